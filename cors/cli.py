@@ -1,0 +1,158 @@
+"""The ``cors`` command line: thin wrappers over the library, one sub-command per job.
+
+Exit codes: 0 success; 1 no route; 2 bad input (map, ranking, arguments).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import sys
+from pathlib import Path
+from typing import Annotated, Any, NoReturn
+
+import typer
+
+from cors.errors import CorsError, MapError, RankingError
+from cors.mapfile import load_map
+from cors.planners import PLANNERS, FixedRanking, Planner, PlanResult, Problem, make_planner
+
+app = typer.Typer(
+    help="CoRS: commonsense-grounded path planning — planner, baselines and benchmark.",
+    no_args_is_help=True,
+    add_completion=False,
+    # Never print local variables in a traceback: they could hold an API key.
+    pretty_exceptions_enable=False,
+)
+
+EXIT_NO_ROUTE = 1
+EXIT_BAD_INPUT = 2
+
+
+def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
+    """Print ``error: message`` on stderr and exit with ``code``."""
+    typer.echo(f"error: {message}", err=True)
+    raise typer.Exit(code)
+
+
+def warn(message: str) -> None:
+    typer.echo(f"warning: {message}", err=True)
+
+
+def _place(tmap, raw: str):
+    """A place id typed on the command line (map files hold string ids)."""
+    return raw
+
+
+@app.command()
+def plan(
+    map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML or JSON).")],
+    start: Annotated[str, typer.Option("--start", "-s", help="Start place id.")],
+    goal: Annotated[str, typer.Option("--goal", "-g", help="Goal place id.")],
+    ranking: Annotated[
+        str | None,
+        typer.Option(help="Plan on this ranking, e.g. 'box = ladder > len > sticker'."),
+    ] = None,
+    planner: Annotated[
+        str | None,
+        typer.Option(help=f"Planner by name: {', '.join(PLANNERS)} (default: shortest)."),
+    ] = None,
+    instruction: Annotated[str, typer.Option(help="The instruction, for planners that read it.")] = "",
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Plan a route on a map: by a given ranking, or with a named planner.
+
+    The oracle and reference planners take the ranking given with --ranking as the
+    problem's reference ranking.
+    """
+    try:
+        tmap = load_map(map_file)
+        for w in tmap.warnings:
+            warn(f"{map_file}: {w}")
+        reference = None
+        if planner is None:
+            chosen: Planner = FixedRanking(ranking) if ranking is not None else make_planner("shortest")
+        else:
+            try:
+                chosen = make_planner(planner)
+            except ValueError as exc:
+                fail(str(exc))
+            if chosen.needs_reference:
+                if ranking is None:
+                    fail(f"the {planner} planner needs the reference ranking: add --ranking SPEC")
+                from cors.ranking import as_ranking
+
+                reference = as_ranking(ranking)
+                reference.check_regions(tmap.region_ids)
+            elif ranking is not None:
+                fail(f"--ranking and --planner {planner} do not go together; give one of them")
+        problem = Problem(tmap, _place(tmap, start), _place(tmap, goal), instruction, reference=reference)
+        result = asyncio.run(chosen.plan(problem))
+    except (MapError, RankingError, CorsError) as exc:
+        fail(str(exc))
+    _print_plan(result, as_json, tmap)
+    if result.status == "no_route":
+        typer.echo(f"error: no route from {start!r} to {goal!r} on {map_file}", err=True)
+        raise typer.Exit(EXIT_NO_ROUTE)
+
+
+def _print_plan(result: PlanResult, as_json: bool, tmap) -> None:
+    route = result.route
+    if as_json:
+        out: dict[str, Any] = {
+            "route": None if route is None else list(route.places),
+            "length": None if route is None else round(route.length, 6),
+            "inside": {} if route is None else {r: round(m, 6) for r, m in sorted(route.inside.items())},
+            "ranking": None if result.ranking is None else result.ranking.to_json(),
+            "status": result.status,
+            "planner": result.planner,
+        }
+        if result.upper_bound:
+            out["upper_bound"] = True
+        typer.echo(json.dumps(out))
+        return
+    if route is None:
+        return
+    label = getattr(make_planner(result.planner), "label", None) if result.planner in PLANNERS else None
+    rows = [
+        ("planner", label or result.planner),
+        ("route", " → ".join(str(p) for p in route.places)),
+        ("length", f"{route.length:.2f} m"),
+        (
+            "inside",
+            ", ".join(f"{r} {m:.2f} m" for r, m in sorted(route.inside.items())) or "no region crossed",
+        ),
+        ("ranking", str(result.ranking) if result.ranking is not None else "none (length alone)"),
+    ]
+    for key, value in rows:
+        typer.echo(f"{key:<8} {value}")
+
+
+@app.command()
+def check(
+    map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML or JSON).")],
+) -> None:
+    """Validate a map file and say what is wrong with it, or summarise it."""
+    try:
+        tmap = load_map(map_file)
+    except CorsError as exc:
+        fail(str(exc))
+    for w in tmap.warnings:
+        warn(f"{map_file}: {w}")
+    n_edges = tmap.graph.number_of_edges()
+    typer.echo(
+        f"{map_file}: ok — {len(tmap.places)} places, {n_edges} edges, {len(tmap.region_ids)} regions"
+    )
+
+
+def main() -> None:
+    """Entry point of the ``cors`` console script."""
+    try:
+        app()
+    except KeyboardInterrupt:
+        typer.echo("interrupted", err=True)
+        sys.exit(130)
+
+
+if __name__ == "__main__":
+    main()

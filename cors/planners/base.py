@@ -1,0 +1,115 @@
+"""The planner interface shared by CoRS and every baseline: a problem in, a result out.
+
+As in OMPL, one interface serves every planner and the benchmark never special-cases a
+planner by name: capabilities are declared (``uses_model``, ``reads_instruction``,
+``needs_reference``), and the outcome is an explicit status, not a bool.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, Literal, Protocol, runtime_checkable
+
+from cors.errors import MapError
+from cors.maps import Place, TopologicalMap
+from cors.ranking import Ranking
+from cors.search import Route
+from cors.sort import Judgment
+
+Status = Literal["ok", "fallback_shortest", "no_route"]
+"""``ok``: the planner's own route. ``fallback_shortest``: the planner's answer was unusable
+(an invalid model route) and the shortest path was taken instead. ``no_route``: the goal
+cannot be reached on the map."""
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A problem instance ``(G, R, {o_r}, v_s, v_g, ℓ)``: map with regions, endpoints, instruction.
+
+    ``texts`` gives each region's text (what a describer wrote, or the source text); by
+    default the texts stored on the map's regions. ``reference`` is the ground-truth
+    ranking where one is known (the benchmark's), used only by planners that declare
+    ``needs_reference``.
+    """
+
+    map: TopologicalMap
+    start: Place
+    goal: Place
+    instruction: str = ""
+    texts: Mapping[str, str] | None = None
+    reference: Ranking | None = None
+    rationale: Mapping[str, str] | None = None
+    id: str = ""
+    meta: Mapping[str, Any] = field(default_factory=dict)
+
+    def check(self) -> None:
+        """Raise :class:`MapError` if the start or goal is not a place on the map."""
+        self.map.require_place(self.start, "start")
+        self.map.require_place(self.goal, "goal")
+
+    def region_texts(self) -> dict[str, str]:
+        """The text of every region; :class:`MapError` naming any region without one."""
+        if self.texts is not None:
+            missing = [r for r in self.map.region_ids if r not in self.texts]
+            texts = {r: self.texts[r] for r in self.map.region_ids if r in self.texts}
+        else:
+            missing = [r for r, reg in self.map.regions.items() if not reg.text]
+            texts = {r: reg.text for r, reg in self.map.regions.items() if reg.text}
+        if missing:
+            raise MapError(
+                [f"region {r!r} has no text; a planner that reads regions needs one" for r in missing],
+                self.map.source,
+            )
+        return texts  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """What a planner returned: the route, the ranking where there is one, and the trace."""
+
+    planner: str
+    status: Status
+    route: Route | None
+    ranking: Ranking | None = None
+    judgments: tuple[Judgment, ...] = ()
+    rounds: int = 0
+    calls: int = 0
+    fallbacks: int = 0
+    seconds: float = 0.0
+    upper_bound: bool = False
+    notes: Mapping[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        route = self.route
+        return {
+            "planner": self.planner,
+            "status": self.status,
+            "route": None if route is None else list(route.places),
+            "length": None if route is None else route.length,
+            "inside": {} if route is None else dict(route.inside),
+            "ranking": None if self.ranking is None else self.ranking.to_json(),
+            "judgments": [j.to_json() for j in self.judgments],
+            "rounds": self.rounds,
+            "calls": self.calls,
+            "fallbacks": self.fallbacks,
+            "seconds": self.seconds,
+            "upper_bound": self.upper_bound,
+            **({"notes": dict(self.notes)} if self.notes else {}),
+        }
+
+
+@runtime_checkable
+class Planner(Protocol):
+    """Every planner: ``await planner.plan(problem)`` returns a :class:`PlanResult`.
+
+    ``plan`` raises :class:`MapError` for a problem whose start or goal is not on the map,
+    and otherwise always returns: an unreachable goal is status ``no_route``.
+    """
+
+    name: str
+    uses_model: ClassVar[bool]
+    reads_instruction: ClassVar[bool]
+    needs_reference: ClassVar[bool]
+
+    async def plan(self, problem: Problem) -> PlanResult: ...

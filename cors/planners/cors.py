@@ -1,0 +1,78 @@
+"""CoRS, commonsense ranked search (Algorithm 1 of the paper): judge, sort, search."""
+
+from __future__ import annotations
+
+import time
+from typing import ClassVar
+
+from cors.errors import NoRoute, RankingError
+from cors.judges import Judge, ReferenceJudge
+from cors.planners.base import PlanResult, Problem
+from cors.search import search
+from cors.sort import commonsense_sort
+
+
+class CoRS:
+    """Ask the judge about every region, sort regions and ``len`` into a ranking, search on it.
+
+    The route always exists on the map and reaches the goal whenever any route does,
+    whatever the judge answers: the judge only sets the ranking the search runs on.
+    With a :class:`~cors.judges.ReferenceJudge` the result is an upper bound and is
+    labelled ``upper_bound``.
+    """
+
+    uses_model: ClassVar[bool] = True
+    reads_instruction: ClassVar[bool] = True
+    needs_reference: ClassVar[bool] = False
+
+    def __init__(self, judge: Judge, *, seed: int = 0, name: str = "cors"):
+        self.judge = judge
+        self.seed = seed
+        self.name = name
+
+    async def plan(self, problem: Problem) -> PlanResult:
+        problem.check()
+        texts = problem.region_texts()
+        t0 = time.perf_counter()
+        sorted_ = await commonsense_sort(problem.instruction, texts, self.judge, seed=self.seed)
+        try:
+            route = search(problem.map, problem.start, problem.goal, sorted_.ranking)
+            status = "ok"
+        except NoRoute:
+            route, status = None, "no_route"
+        return PlanResult(
+            self.name,
+            status,  # type: ignore[arg-type]
+            route,
+            sorted_.ranking,
+            judgments=sorted_.judgments,
+            rounds=sorted_.rounds,
+            calls=sorted_.calls,
+            fallbacks=sorted_.fallbacks,
+            seconds=time.perf_counter() - t0,
+            upper_bound=self.judge.is_reference,
+        )
+
+
+class ReferenceCoRS:
+    """CoRS with the reference judge built from each problem's ground truth: an upper bound.
+
+    Its answers come from the benchmark's reference ranking, not from a model, so its
+    scores show what a perfect judge would reach; results carry ``upper_bound``.
+    """
+
+    name = "reference"
+    label = "CoRS with the reference judge (upper bound)"
+    uses_model: ClassVar[bool] = False
+    reads_instruction: ClassVar[bool] = True
+    needs_reference: ClassVar[bool] = True
+
+    def __init__(self, *, seed: int = 0):
+        self.seed = seed
+
+    async def plan(self, problem: Problem) -> PlanResult:
+        problem.check()
+        if problem.reference is None:
+            raise RankingError("the reference planner needs the problem's reference ranking")
+        judge = ReferenceJudge(problem.reference, problem.region_texts(), problem.rationale)
+        return await CoRS(judge, seed=self.seed, name=self.name).plan(problem)

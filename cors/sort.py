@@ -1,0 +1,176 @@
+"""The commonsense sort: regions and ``len`` into a ranking, from a judge's answers.
+
+Section IV-C of the CoRS paper: the comparator of equation 5 compares two regions by the
+judge's ``compare`` and a region with ``len`` by its ``worth_detour`` answer (``detour``
+and ``none`` above ``len``, ``cross`` below). A seeded three-way quicksort orders
+``R ∪ {len}`` into tie groups.
+
+The sort is concurrent by rounds: every question that waits on no other answer is asked at
+once. The first round asks every region's ``worth_detour`` together with every comparison
+of the first partition; each later round asks the comparisons of every partition at one
+depth of the recursion. Latency thus grows with the depth of the sort (about ``log n``
+rounds), not with its number of comparisons. Each region's ``worth_detour`` is asked once,
+each pair of regions at most once, and the sort returns a permutation of its input in
+finitely many rounds whatever the answers: inconsistent or non-transitive answers change
+the order, never termination.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import random
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from cors.judges import Judge, Verdict, check_verdict
+from cors.ranking import LEN, Ranking
+
+
+@dataclass(frozen=True)
+class Judgment:
+    """One answer the sort used: the question, the regions it was about, and the verdict."""
+
+    kind: str  # "worth_detour" or "compare"
+    regions: tuple[str, ...]  # (r,) or (a, b) in the order they were shown
+    answer: str
+    reason: str = ""
+    fallback: bool = False
+    calls: int = 0
+    round: int = 0
+    usage: Mapping[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "kind": self.kind,
+            "regions": list(self.regions),
+            "answer": self.answer,
+            "reason": self.reason,
+            "round": self.round,
+        }
+        if self.fallback:
+            out["fallback"] = True
+        if self.calls:
+            out["calls"] = self.calls
+        if self.usage:
+            out["usage"] = dict(self.usage)
+        return out
+
+
+@dataclass(frozen=True)
+class SortResult:
+    """The ranking, every judgment behind it, and how many rounds of questions it took."""
+
+    ranking: Ranking
+    judgments: tuple[Judgment, ...]
+    rounds: int
+
+    @property
+    def calls(self) -> int:
+        return sum(j.calls for j in self.judgments)
+
+    @property
+    def fallbacks(self) -> int:
+        return sum(j.fallback for j in self.judgments)
+
+
+async def commonsense_sort(
+    instruction: str,
+    texts: Mapping[str, str],
+    judge: Judge,
+    *,
+    seed: int = 0,
+) -> SortResult:
+    """Sort the regions of ``texts`` (region → text) and ``len`` into a commonsense ranking.
+
+    ``seed`` fixes the pivots. The judge sees only the instruction and texts. Judgments are
+    recorded in the order the questions were issued.
+    """
+    regions = list(texts)
+    if LEN in texts:
+        raise ValueError("'len' cannot be a region")
+    rng = random.Random(seed)
+    worth: dict[str, str] = {}
+    pair: dict[tuple[str, str], int] = {}  # (x, y) -> +1 if x above y, -1 below, 0 tie
+
+    def relation(x: str, y: str) -> int | None:
+        """+1 if x is to be avoided more than y, -1 less, 0 tied; None if not yet known."""
+        if y == LEN:
+            return None if x not in worth else (-1 if worth[x] == "cross" else 1)
+        if x == LEN:
+            r = relation(y, x)
+            return None if r is None else -r
+        return pair.get((x, y))
+
+    async def ask_worth(region: str, rnd: int) -> None:
+        verdict = check_verdict("worth_detour", await judge.worth_detour(instruction, texts[region]))
+        worth[region] = verdict.answer
+        record(slots[(region,)], "worth_detour", (region,), verdict, rnd)
+
+    async def ask_pair(x: str, y: str, rnd: int) -> None:
+        verdict = check_verdict("compare", await judge.compare(instruction, texts[x], texts[y]))
+        sign = {"a": 1, "b": -1, "tie": 0}[verdict.answer]
+        pair[(x, y)], pair[(y, x)] = sign, -sign
+        record(slots[(x, y)], "compare", (x, y), verdict, rnd)
+
+    # Judgments are kept in the order the questions were issued, not the order answers came.
+    slots: dict[tuple[str, ...], int] = {}
+    recorded: list[Judgment | None] = []
+
+    def reserve(key: tuple[str, ...]) -> None:
+        slots[key] = len(recorded)
+        recorded.append(None)
+
+    def record(index: int, kind: str, key: tuple[str, ...], v: Verdict, rnd: int) -> None:
+        recorded[index] = Judgment(
+            kind, key, v.answer, v.reason, v.fallback, v.calls, rnd, dict(v.usage)
+        )
+
+    # The final order is a list of slots: a finished tie group, or a partition still to sort.
+    order: list[tuple[bool, list[str]]] = [(False, regions + [LEN])]
+    rounds = 0
+    first = True
+    while any(not done for done, _ in order):
+        pivots: dict[int, str] = {}
+        questions: list[tuple[str, ...]] = []
+        if first:
+            questions += [(r,) for r in regions]
+        for i, (done, items) in enumerate(order):
+            if done:
+                continue
+            if len(items) == 1:
+                order[i] = (True, items)
+                continue
+            pivot = items[rng.randrange(len(items))]
+            pivots[i] = pivot
+            for x in items:
+                if x != pivot and LEN not in (x, pivot) and relation(x, pivot) is None:
+                    questions.append((x, pivot))
+        first = False
+        if questions:
+            rounds += 1
+            for q in questions:
+                reserve(q)
+            await asyncio.gather(
+                *(ask_worth(q[0], rounds) if len(q) == 1 else ask_pair(q[0], q[1], rounds) for q in questions)
+            )
+        new_order: list[tuple[bool, list[str]]] = []
+        for i, (done, items) in enumerate(order):
+            if i not in pivots:
+                new_order.append((done, items))
+                continue
+            pivot = pivots[i]
+            above, tied, below = [], [pivot], []
+            for x in items:
+                if x == pivot:
+                    continue
+                r = relation(x, pivot)
+                assert r is not None, "every relation to the pivot was asked this round"
+                (above if r > 0 else below if r < 0 else tied).append(x)
+            for part, finished in ((above, False), (tied, True), (below, False)):
+                if part:
+                    new_order.append((finished or len(part) == 1, part))
+        order = new_order
+
+    judgments = [j for j in recorded if j is not None]
+    return SortResult(Ranking(tuple(tuple(items) for _, items in order)), tuple(judgments), rounds)
