@@ -13,9 +13,10 @@ from typing import Annotated, Any, NoReturn
 
 import typer
 
-from cors.errors import CorsError, MapError, RankingError
+from cors.errors import CorsError
 from cors.mapfile import load_map
 from cors.planners import PLANNERS, FixedRanking, Planner, PlanResult, Problem, make_planner
+from cors.ranking import as_ranking
 
 app = typer.Typer(
     help="CoRS: commonsense-grounded path planning — planner, baselines and benchmark.",
@@ -37,11 +38,6 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
 
 def warn(message: str) -> None:
     typer.echo(f"warning: {message}", err=True)
-
-
-def _place(tmap, raw: str):
-    """A place id typed on the command line (map files hold string ids)."""
-    return raw
 
 
 @app.command()
@@ -80,23 +76,21 @@ def plan(
             if chosen.needs_reference:
                 if ranking is None:
                     fail(f"the {planner} planner needs the reference ranking: add --ranking SPEC")
-                from cors.ranking import as_ranking
-
                 reference = as_ranking(ranking)
                 reference.check_regions(tmap.region_ids)
             elif ranking is not None:
                 fail(f"--ranking and --planner {planner} do not go together; give one of them")
-        problem = Problem(tmap, _place(tmap, start), _place(tmap, goal), instruction, reference=reference)
+        problem = Problem(tmap, start, goal, instruction, reference=reference)
         result = asyncio.run(chosen.plan(problem))
-    except (MapError, RankingError, CorsError) as exc:
+    except CorsError as exc:
         fail(str(exc))
-    _print_plan(result, as_json, tmap)
+    _print_plan(result, getattr(chosen, "label", chosen.name), as_json)
     if result.status == "no_route":
         typer.echo(f"error: no route from {start!r} to {goal!r} on {map_file}", err=True)
         raise typer.Exit(EXIT_NO_ROUTE)
 
 
-def _print_plan(result: PlanResult, as_json: bool, tmap) -> None:
+def _print_plan(result: PlanResult, label: str, as_json: bool) -> None:
     route = result.route
     if as_json:
         out: dict[str, Any] = {
@@ -113,9 +107,8 @@ def _print_plan(result: PlanResult, as_json: bool, tmap) -> None:
         return
     if route is None:
         return
-    label = getattr(make_planner(result.planner), "label", None) if result.planner in PLANNERS else None
     rows = [
-        ("planner", label or result.planner),
+        ("planner", label),
         ("route", " → ".join(str(p) for p in route.places)),
         ("length", f"{route.length:.2f} m"),
         (

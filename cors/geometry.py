@@ -23,10 +23,10 @@ def polygon_problem(poly: Polygon) -> str | None:
     """Why ``poly`` cannot be a region (empty, zero area, self-intersecting), or None."""
     if poly.is_empty:
         return "the polygon is empty"
+    if poly.area <= 0.0:
+        return "the polygon has zero area (its corners lie on one line or coincide)"
     if not poly.is_valid:
         return f"the polygon is invalid ({explain_validity(poly)})"
-    if poly.area <= 0.0:
-        return "the polygon has zero area"
     return None
 
 

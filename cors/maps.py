@@ -2,8 +2,7 @@
 
 A :class:`TopologicalMap` is the ``G = (V, E)`` of Section III-A of the CoRS paper together
 with its regions ``R``. The length of every edge inside every region, ``e_r(u, v)``, is
-computed once, exactly (segment ∩ polygon), when the map is built, and quantised for the
-search (see :mod:`cors.cost`). Maps come from a file (:mod:`cors.mapfile`) or from a
+computed once, exactly (segment ∩ polygon), when the map is built. Maps come from a file (:mod:`cors.mapfile`) or from a
 ``networkx.Graph`` whose nodes carry positions (:meth:`TopologicalMap.from_graph`).
 """
 
@@ -20,7 +19,7 @@ import networkx as nx
 from shapely.geometry import Polygon
 
 from cors import geometry
-from cors.cost import QUANTUM, quantise
+from cors.cost import QUANTUM
 from cors.errors import MapError
 
 Place = Hashable
@@ -122,7 +121,7 @@ class TopologicalMap:
                     + (" (the two places are at the same position)" if len(edge) == 2 else "")
                 )
                 continue
-            graph.add_edge(u, v, length=length, q=quantise(length), inside={}, q_inside={})
+            graph.add_edge(u, v, length=length, inside={})
 
         self._regions: dict[str, Region] = {}
         for region in regions:
@@ -149,7 +148,6 @@ class TopologicalMap:
                 inside = geometry.length_inside(self._pos[u], self._pos[v], region.shape, data["length"])
                 if inside > 0.0:
                     data["inside"][rid] = inside
-                    data["q_inside"][rid] = quantise(inside)
                     touched += 1
             if not touched:
                 self.warnings.append(f"region {rid!r} touches no edge; no route can cross it")
@@ -281,21 +279,19 @@ class TopologicalMap:
 
 
 def _heuristic_scale(graph: nx.Graph, pos: Mapping[Place, tuple[float, float]]) -> float:
-    """The factor ``s`` that keeps ``h(u) = floor(s * |u - goal| / QUANTUM)`` consistent.
+    """The factor ``s`` that keeps ``h(u) = s * |u - goal|`` admissible and consistent.
 
-    Consistency needs ``h(u) - h(v) <= c(u, v)`` for every edge, in integer units. The floor
-    can add one unit and the rounding of ``c`` can take half of one, so ``s`` is at most
-    ``(c(u, v) - 1) / (|u - v| / QUANTUM)`` on every edge. On maps whose lengths are the
-    distances between places this is ``1 - O(1e-6 / shortest edge)``: the heuristic keeps
-    almost all its strength. A map with an edge shorter than the distance between its
-    places weakens it accordingly, and the search stays exact.
+    Consistency needs ``h(u) - h(v) <= d(u, v)`` on every edge; by the triangle inequality
+    that holds when ``s * |u - v| <= d(u, v)``. On maps whose lengths are the distances
+    between places ``s`` is 1; an edge shorter than the distance between its places (a set
+    length) lowers it. The factor ``1 - 1e-9`` leaves room for float round-off.
     """
     scale = 1.0
-    for u, v, q in graph.edges(data="q"):
-        dist = math.dist(pos[u], pos[v]) / QUANTUM
+    for u, v, d in graph.edges(data="length"):
+        dist = math.dist(pos[u], pos[v])
         if dist > 0.0:
-            scale = min(scale, (q - 1) / dist)
-    return max(0.0, scale)
+            scale = min(scale, d / dist)
+    return scale * (1.0 - 1e-9)
 
 
 def _coords(xy: object) -> tuple[float, float] | None:

@@ -4,8 +4,9 @@ The cost of a route has one component per level of the ranking: the length insid
 regions of that level, and at ``len``'s level the route length. Routes compare component by
 component from the most avoided level. The heuristic is the Euclidean distance to the goal
 on the ``len`` component only and zero elsewhere; scaled as in
-:func:`cors.maps._heuristic_scale` it is admissible and consistent in the integer units of
-:mod:`cors.cost`, so the search returns a lexicographically optimal route.
+:func:`cors.maps._heuristic_scale` it is admissible and consistent, so the search returns
+a lexicographically optimal route. Costs are compared by :func:`cors.cost.key`, so float
+round-off never orders two routes.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from itertools import count
 
-from cors.cost import QUANTUM, add
+from cors.cost import add, key
 from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
 from cors.ranking import LEN, Ranking, RankingLike, as_ranking
@@ -29,7 +30,7 @@ class Route:
     places: tuple[Place, ...]
     length: float
     inside: Mapping[str, float] = field(default_factory=dict)
-    cost: tuple[int, ...] = ()
+    cost: tuple[int, ...] = ()  # the comparison key of its vector cost, in quanta (cors.cost)
 
     def crossed(self, eps: float = 1e-6) -> frozenset[str]:
         """The regions with more than ``eps`` metres of the route inside them."""
@@ -68,8 +69,8 @@ def search(
     Implements the search of Section IV-D of the CoRS paper: the vector cost of
     equation 6, compared lexicographically, minimised by A* with the Euclidean distance to
     the goal on the ``len`` component (admissible and consistent). ``ranking`` must rank
-    exactly the map's regions; ``None`` searches on length alone. Costs are integers (see
-    :mod:`cors.cost`), so round-off never orders two routes. Raises
+    exactly the map's regions; ``None`` searches on length alone. Costs are compared by
+    :func:`cors.cost.key`, so round-off never orders two routes. Raises
     :class:`~cors.errors.MapError` for an unknown start or goal before searching,
     :class:`~cors.errors.RankingError` for a ranking that does not fit the map, and
     :class:`~cors.errors.NoRoute` when the goal cannot be reached.
@@ -88,45 +89,42 @@ def search(
     scale = tmap.heuristic_scale if heuristic else 0.0
     gx, gy = tmap.position(goal)
 
-    def h(place: Place) -> int:
-        if scale == 0.0:
-            return 0
+    def h(place: Place) -> float:
         x, y = tmap.position(place)
-        return math.floor(scale * math.hypot(x - gx, y - gy) / QUANTUM)
+        return scale * math.hypot(x - gx, y - gy)
 
-    edge_cost: dict[tuple[Place, Place], tuple[int, ...]] = {}
+    edge_cost: dict[tuple[Place, Place], tuple[float, ...]] = {}
 
-    def cost(u: Place, v: Place) -> tuple[int, ...]:
-        key = (u, v)
-        c = edge_cost.get(key)
+    def cost(u: Place, v: Place) -> tuple[float, ...]:
+        c = edge_cost.get((u, v))
         if c is None:
             data = graph.edges[u, v]
-            vec = [0] * n
-            vec[len_at] = data["q"]
-            for r, q in data["q_inside"].items():
-                vec[level[r]] += q
-            c = edge_cost[key] = edge_cost[(v, u)] = tuple(vec)
+            vec = [0.0] * n
+            vec[len_at] = data["length"]
+            if level:  # on length alone, regions play no part
+                for r, m in data["inside"].items():
+                    vec[level[r]] += m
+            c = edge_cost[(u, v)] = edge_cost[(v, u)] = tuple(vec)
         return c
 
-    def with_h(g: tuple[int, ...], place: Place) -> tuple[int, ...]:
-        hv = h(place)
-        if not hv:
-            return g
+    def f_key(g: tuple[float, ...], place: Place) -> tuple[int, ...]:
+        if scale == 0.0:
+            return key(g)
         f = list(g)
-        f[len_at] += hv
-        return tuple(f)
+        f[len_at] += h(place)
+        return key(tuple(f))
 
     # The counter breaks ties so that places are never compared (they may be unorderable).
     tie = count()
-    zero = (0,) * n
-    best: dict[Place, tuple[int, ...]] = {start: zero}
+    zero = (0.0,) * n
+    best: dict[Place, tuple[int, ...]] = {start: key(zero)}
     parent: dict[Place, Place | None] = {start: None}
-    heap: list[tuple[tuple[int, ...], int, tuple[int, ...], Place]] = [
-        (with_h(zero, start), next(tie), zero, start)
+    heap: list[tuple[tuple[int, ...], int, tuple[float, ...], Place]] = [
+        (f_key(zero, start), next(tie), zero, start)
     ]
     while heap:
         _, _, g, u = heapq.heappop(heap)
-        if g != best[u]:
+        if key(g) != best[u]:
             continue  # a stale entry: u was reached more cheaply since
         if u == goal:
             places = [u]
@@ -134,12 +132,13 @@ def search(
                 places.append(parent[places[-1]])  # type: ignore[arg-type]
             places.reverse()
             route = route_on(tmap, places)
-            return Route(route.places, route.length, route.inside, g)
+            return Route(route.places, route.length, route.inside, key(g))
         for v in graph.neighbors(u):
             gv = add(g, cost(u, v))
+            kv = key(gv)
             old = best.get(v)
-            if old is None or gv < old:
-                best[v] = gv
+            if old is None or kv < old:
+                best[v] = kv
                 parent[v] = u
-                heapq.heappush(heap, (with_h(gv, v), next(tie), gv, v))
+                heapq.heappush(heap, (f_key(gv, v), next(tie), gv, v))
     raise NoRoute(start, goal)

@@ -29,6 +29,7 @@ class ShortestPath:
     """The shortest route by length alone; regions play no part."""
 
     name = "shortest"
+    label = "Shortest path"
     uses_model: ClassVar[bool] = False
     reads_instruction: ClassVar[bool] = False
     needs_reference: ClassVar[bool] = False
@@ -41,6 +42,7 @@ class UniformCaution:
     """Every region tied one level above ``len``, no text read: avoid all, least inside first."""
 
     name = "uniform"
+    label = "Uniform caution"
     uses_model: ClassVar[bool] = False
     reads_instruction: ClassVar[bool] = False
     needs_reference: ClassVar[bool] = False
@@ -56,6 +58,7 @@ class OracleRanking:
     """
 
     name = "oracle"
+    label = "Oracle ranking"
     uses_model: ClassVar[bool] = False
     reads_instruction: ClassVar[bool] = False
     needs_reference: ClassVar[bool] = True
@@ -76,6 +79,7 @@ class FixedRanking:
     def __init__(self, ranking: RankingLike, name: str = "ranking"):
         self.ranking = as_ranking(ranking)
         self.name = name
+        self.label = "given ranking"
 
     async def plan(self, problem: Problem) -> PlanResult:
         return _plan_on(self.name, problem, self.ranking)

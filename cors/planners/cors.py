@@ -29,6 +29,7 @@ class CoRS:
         self.judge = judge
         self.seed = seed
         self.name = name
+        self.label = f"CoRS ({judge.name})"
 
     async def plan(self, problem: Problem) -> PlanResult:
         problem.check()

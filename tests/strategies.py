@@ -1,0 +1,60 @@
+"""Hypothesis strategies for small random maps and rankings, shared by the property tests."""
+
+from __future__ import annotations
+
+from hypothesis import strategies as st
+
+from cors.geometry import rect
+from cors.maps import Region, TopologicalMap
+from cors.ranking import LEN, Ranking
+
+
+@st.composite
+def small_maps(draw, max_places: int = 7, max_regions: int = 3, grid: bool = False):
+    """A random map of up to ``max_places`` places with random rectangular regions.
+
+    With ``grid`` the places sit on integer coordinates, so that many routes tie exactly in
+    length and in length inside regions (the hard case for exact comparison).
+    """
+    # hundredths of a metre: places are never closer than 1 cm (a length below QUANTUM is invalid)
+    coord = st.integers(0, 6) if grid else st.integers(0, 1000).map(lambda i: i / 100)
+    points = draw(
+        st.lists(
+            st.tuples(coord.map(float), coord.map(float)), min_size=2, max_size=max_places, unique=True
+        )
+    )
+    n = len(points)
+    places = {f"p{i}": p for i, p in enumerate(points)}
+    pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+    chosen = draw(st.lists(st.sampled_from(pairs), unique=True, max_size=len(pairs)))
+    edges = []
+    for i, j in chosen:
+        if draw(st.booleans()) and not grid:
+            # a set length at least the distance: a path that bends
+            base = ((points[i][0] - points[j][0]) ** 2 + (points[i][1] - points[j][1]) ** 2) ** 0.5
+            edges.append((f"p{i}", f"p{j}", base * draw(st.floats(1.0, 2.0))))
+        else:
+            edges.append((f"p{i}", f"p{j}"))
+    k = draw(st.integers(0, max_regions))
+    regions = []
+    for r in range(k):
+        x0, y0 = draw(coord), draw(coord)
+        w, h = draw(st.integers(1, 4)), draw(st.integers(1, 4))
+        regions.append(Region(f"r{r}", rect(x0, y0, x0 + w, y0 + h)))
+    tmap = TopologicalMap(places, edges, regions)
+    return tmap
+
+
+@st.composite
+def rankings_for(draw, region_ids):
+    """A random ranking (with ties) over ``region_ids`` and ``len``."""
+    items = list(region_ids) + [LEN]
+    order = draw(st.permutations(items))
+    groups: list[list[str]] = []
+    for item in order:
+        tie = item != LEN and groups and LEN not in groups[-1] and draw(st.booleans())
+        if tie:
+            groups[-1].append(item)
+        else:
+            groups.append([item])
+    return Ranking(tuple(tuple(g) for g in groups))

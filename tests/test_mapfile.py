@@ -1,0 +1,221 @@
+"""Map files and map validation: every bad input gets a message that names the offending item."""
+
+from __future__ import annotations
+
+import json
+import textwrap
+
+import networkx as nx
+import pytest
+
+from cors import MapError, TopologicalMap, load_map, map_from_data, map_to_data
+from cors.mapfile import schema
+
+from tests.conftest import EXAMPLES
+
+
+def write(tmp_path, text, name="map.yaml"):
+    path = tmp_path / name
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+GOOD = """
+    places:
+      a: [0, 0]
+      b: {xy: [10, 0], name: "checkout 1"}
+      c: [10, 5]
+    edges:
+      - [a, b]
+      - [b, c, 7.5]
+    regions:
+      wet:
+        rect: [4, -1, 6, 1]
+        text: "Water on the tiles."
+"""
+
+
+def test_a_good_file_loads_with_lengths_names_and_e_r(tmp_path):
+    tmap = load_map(write(tmp_path, GOOD))
+    assert tmap.length("a", "b") == 10.0
+    assert tmap.length("c", "b") == 7.5
+    assert tmap.name("b") == "checkout 1"
+    assert tmap.e("wet", "a", "b") == pytest.approx(2.0)
+    assert tmap.e("wet", "b", "c") == 0.0
+    assert tmap.regions["wet"].text == "Water on the tiles."
+    assert tmap.warnings == []
+
+
+def test_json_files_load_like_yaml(tmp_path):
+    data = map_to_data(load_map(write(tmp_path, GOOD)))
+    path = tmp_path / "map.json"
+    path.write_text(json.dumps(data))
+    again = load_map(path)
+    assert map_to_data(again) == data
+
+
+def test_map_to_data_round_trips_through_the_format(tmp_path):
+    tmap = load_map(write(tmp_path, GOOD))
+    data = map_to_data(tmap)
+    again = map_from_data(data)
+    assert map_to_data(again) == data
+    assert data["edges"] == [["a", "b"], ["b", "c", 7.5]]
+
+
+def test_the_shipped_examples_are_valid():
+    for path in sorted(EXAMPLES.glob("*.yaml")):
+        tmap = load_map(path)
+        assert tmap.warnings == [], path
+
+
+def test_the_schema_is_shipped_and_is_json_schema():
+    assert schema()["title"] == "CoRS topological map"
+
+
+def error(tmp_path, text, name="map.yaml") -> str:
+    with pytest.raises(MapError) as info:
+        load_map(write(tmp_path, text, name))
+    return str(info.value)
+
+
+def test_an_edge_to_an_unknown_place_is_named(tmp_path):
+    msg = error(tmp_path, "places: {a: [0, 0]}\nedges: [[a, z]]\n")
+    assert "edge 0 ['a', 'z']: unknown place 'z'" in msg
+    assert "map.yaml" in msg
+
+
+def test_a_duplicate_place_id_is_named_with_its_lines(tmp_path):
+    msg = error(tmp_path, "places:\n  a: [0, 0]\n  a: [1, 0]\nedges: []\n")
+    assert "duplicate key 'a'" in msg and "line 3" in msg and "line 2" in msg
+
+
+def test_a_duplicate_region_id_is_named(tmp_path):
+    msg = error(
+        tmp_path,
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n"
+        "  r: {rect: [0, 0, 1, 1]}\n  r: {rect: [0, 0, 2, 2]}\n",
+    )
+    assert "duplicate key 'r'" in msg
+
+
+def test_a_duplicate_key_in_json_is_named(tmp_path):
+    msg = error(tmp_path, '{"places": {"a": [0, 0], "a": [1, 1]}, "edges": []}', "map.json")
+    assert "duplicate key 'a'" in msg
+
+
+def test_a_non_positive_length_is_named(tmp_path):
+    msg = error(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b, 0]]\n")
+    assert "edge 0 ['a', 'b', 0]: length must be positive" in msg
+    msg = error(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b, -2]]\n")
+    assert "length must be positive" in msg
+
+
+def test_places_at_the_same_position_need_a_set_length(tmp_path):
+    msg = error(tmp_path, "places: {a: [0, 0], b: [0, 0]}\nedges: [[a, b]]\n")
+    assert "same position" in msg
+
+
+def test_a_self_loop_and_a_duplicate_edge_are_named(tmp_path):
+    msg = error(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, a], [a, b], [b, a]]\n")
+    assert "edge 0 ['a', 'a']: joins place 'a' to itself" in msg
+    assert "edge 2 ['b', 'a']: duplicate edge" in msg
+    assert "2 problems" in msg
+
+
+def test_a_degenerate_polygon_is_named(tmp_path):
+    msg = error(
+        tmp_path,
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\n"
+        "regions:\n  flat: {polygon: [[0, 0], [1, 1], [2, 2]]}\n  thin: {rect: [0, 0, 0, 3]}\n",
+    )
+    assert "region 'flat': the polygon has zero area" in msg
+    assert "region 'thin': the polygon has zero area" in msg
+
+
+def test_a_region_needs_one_shape(tmp_path):
+    msg = error(
+        tmp_path,
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {text: hi}\n",
+    )
+    assert "regions.r: a region needs exactly one of 'rect" in msg
+
+
+def test_schema_errors_name_the_path(tmp_path):
+    msg = error(
+        tmp_path,
+        "places: {a: [0, 0], b: [1]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, 0, 1]}\n",
+    )
+    assert "places.b:" in msg
+    assert "regions.r.rect:" in msg
+
+
+def test_an_unknown_key_is_named(tmp_path):
+    msg = error(tmp_path, "places: {a: [0, 0]}\nedges: []\nregoins: {}\n")
+    assert "unknown key" in msg and "regoins" in msg
+
+
+def test_a_reserved_or_malformed_region_id_is_named(tmp_path):
+    msg = error(
+        tmp_path,
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n"
+        "  len: {rect: [0, 0, 1, 1]}\n  'wet floor': {rect: [0, 0, 1, 1]}\n",
+    )
+    assert "'len' is reserved" in msg
+    assert "'wet floor' must be a string of letters" in msg
+
+
+def test_a_missing_image_is_named_with_where_it_was_looked_for(tmp_path):
+    msg = error(
+        tmp_path,
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n"
+        "  r: {rect: [0, -1, 1, 1], images: [nope.png]}\n",
+    )
+    assert "regions.r.images: no image file 'nope.png'" in msg and str(tmp_path) in msg
+
+
+def test_images_are_resolved_relative_to_the_file(tmp_path):
+    (tmp_path / "r.png").write_bytes(b"\x89PNG")
+    path = write(
+        tmp_path,
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n"
+        "  r: {rect: [0, -1, 1, 1], images: [r.png]}\n",
+    )
+    assert load_map(path).regions["r"].images == (str(tmp_path / "r.png"),)
+
+
+def test_a_region_that_touches_no_edge_is_a_warning_not_an_error(tmp_path):
+    tmap = load_map(
+        write(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  far: {rect: [5, 5, 6, 6]}\n")
+    )
+    assert tmap.warnings == ["region 'far' touches no edge; no route can cross it"]
+
+
+def test_invalid_yaml_and_missing_files_are_messages(tmp_path):
+    assert "invalid YAML" in error(tmp_path, "places: [a, b\n")
+    with pytest.raises(MapError, match="no such file"):
+        load_map(tmp_path / "absent.yaml")
+    assert "the file:" in error(tmp_path, "- just a list\n")
+
+
+def test_numeric_place_ids_are_read_as_text(tmp_path):
+    tmap = load_map(write(tmp_path, "places: {1: [0, 0], 2: [3, 4]}\nedges: [[1, 2]]\n"))
+    assert tmap.length("1", "2") == 5.0
+
+
+def test_a_graph_builds_a_map_and_its_errors_are_named():
+    g = nx.Graph()
+    g.add_node("a", pos=(0, 0))
+    g.add_node("b", pos=(3, 4))
+    g.add_edge("a", "b")
+    assert TopologicalMap.from_graph(g).length("a", "b") == 5.0
+    g.add_node("c")
+    with pytest.raises(MapError, match="place 'c': node has no 'pos' attribute"):
+        TopologicalMap.from_graph(g)
+    with pytest.raises(MapError, match="undirected"):
+        TopologicalMap.from_graph(nx.DiGraph())
+
+
+def test_an_unknown_start_or_goal_is_named(tmp_path):
+    tmap = load_map(write(tmp_path, GOOD))
+    with pytest.raises(MapError, match="start 'x' is not a place on the map"):
+        tmap.require_place("x", "start")
