@@ -1,0 +1,120 @@
+"""The benchmark's metrics (BENCHMARK.md §3), computed from result records.
+
+Each record is one planner's answer to one problem (or, for a planner that reads no
+instruction, to one scenario and endpoint pair, which stands for its five instructions
+equally). A record carries the inputs of every metric — ``crossed``, ``detour``, the
+reference's ``crossed`` and ``detour``, the scenario's ``critical`` regions and
+``detour_right`` — so that metrics, and any new table, are computed from stored rows
+without a rerun.
+
+* **Behavior match** (↑): ``crossed(P) == crossed(ref)`` and ``detour(P) == detour(ref)``.
+* **Critical violation** (↓): among problems whose scenario has a critical region, the
+  fraction whose route crosses one.
+* **Over-conservatism** (↓): among problems where no detour is right, the fraction whose
+  route detours.
+* **Pair agreement** (↑): among the region-to-region comparisons a planner made, the
+  fraction that agree with the reference ranking (a tie is a judgment too); pooled over
+  problems. ``None`` for a planner that made no comparison.
+
+A rate over no problems is ``None``, never 0.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
+
+from cors.ranking import Ranking
+
+METRICS = ("behavior_match", "critical_violation", "over_conservatism", "pair_agreement")
+
+
+def judge_record(
+    *,
+    crossed: Iterable[str] | None,
+    detour: bool | None,
+    ref_crossed: Iterable[str],
+    ref_detour: bool,
+    critical: Iterable[str],
+    detour_right: bool,
+) -> dict[str, bool | None]:
+    """The per-problem outcomes: behaviour match, critical violation, over-conservatism.
+
+    ``crossed`` and ``detour`` are ``None`` when the planner returned no route; that is
+    never a match, and counts as neither a violation nor a detour.
+    """
+    critical = set(critical)
+    if crossed is None or detour is None:
+        return {
+            "behavior_match": False,
+            "critical_violation": False if critical else None,
+            "over_conservative": None if detour_right else False,
+        }
+    crossed = set(crossed)
+    return {
+        "behavior_match": crossed == set(ref_crossed) and detour == ref_detour,
+        "critical_violation": bool(crossed & critical) if critical else None,
+        "over_conservative": None if detour_right else detour,
+    }
+
+
+def pair_agreement_counts(judgments: Sequence[Mapping[str, Any]], reference: Ranking) -> tuple[int, int]:
+    """(agreeing, total) over the ``compare`` judgments, against the reference ranking."""
+    agree = total = 0
+    level = reference.level
+    for j in judgments:
+        if j.get("kind") != "compare":
+            continue
+        a, b = j["regions"]
+        if a not in level or b not in level:
+            continue
+        want = "a" if level[a] < level[b] else "b" if level[b] < level[a] else "tie"
+        total += 1
+        agree += j["answer"] == want
+    return agree, total
+
+
+def rate(values: Iterable[bool | None]) -> float | None:
+    """The fraction of true values among the ones that apply (not ``None``), or ``None``."""
+    applicable = [v for v in values if v is not None]
+    if not applicable:
+        return None
+    return sum(applicable) / len(applicable)
+
+
+def percent(x: float | None) -> float | None:
+    """A fraction as a per cent with one decimal."""
+    return None if x is None else round(100.0 * x, 1)
+
+
+def scores(records: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+    """The four metrics (per cent, one decimal) over ``records``, with ``n`` and model counts."""
+    agree = sum(r.get("pairs", {}).get("agree", 0) for r in records)
+    total = sum(r.get("pairs", {}).get("total", 0) for r in records)
+    out: dict[str, Any] = {
+        "behavior_match": percent(rate(r["outcome"]["behavior_match"] for r in records)),
+        "critical_violation": percent(rate(r["outcome"]["critical_violation"] for r in records)),
+        "over_conservatism": percent(rate(r["outcome"]["over_conservative"] for r in records)),
+        "pair_agreement": percent(agree / total) if total else None,
+        "n": len(records),
+    }
+    trace = [r.get("trace", {}) for r in records]
+    out["calls"] = sum(t.get("calls", 0) for t in trace)
+    out["fallbacks"] = sum(t.get("fallbacks", 0) for t in trace)
+    out["no_route"] = sum(r.get("status") == "no_route" for r in records)
+    out["fallback_shortest"] = sum(r.get("status") == "fallback_shortest" for r in records)
+    return out
+
+
+def summarise(records: Iterable[Mapping[str, Any]]) -> dict[str, Any]:
+    """``{"planners": {name: {env: scores, ..., "all": scores}}}`` over all records."""
+    by: dict[str, dict[str, list[Mapping[str, Any]]]] = defaultdict(lambda: defaultdict(list))
+    for r in records:
+        by[r["planner"]][r["env"]].append(r)
+    planners: dict[str, Any] = {}
+    for name in sorted(by):
+        envs = by[name]
+        planners[name] = {env: scores(envs[env]) for env in sorted(envs)}
+        planners[name]["all"] = scores([r for env in sorted(envs) for r in envs[env]])
+    return {"planners": planners}

@@ -1,0 +1,282 @@
+"""The resumable benchmark runner: planners × problems → ``results.jsonl`` and ``summary.json``.
+
+A planner that reads the instruction solves every problem (five instructions per scenario
+and endpoint pair); one that does not solves each scenario and pair once. Every record is
+appended to ``results.jsonl`` as one whole line and flushed, so a run can be killed at any
+moment: run again with the same output directory and finished records are skipped, and a
+torn last line (a kill in the middle of a write) is dropped and redone. ``summary.json`` is
+computed from the records alone.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import os
+import platform
+import time
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from cors import __version__
+from cors.benchmark.metrics import judge_record, pair_agreement_counts, summarise
+from cors.benchmark.spec import crossed, is_detour
+from cors.errors import CorsError
+from cors.planners import Planner, PlanResult
+
+RESULTS = "results.jsonl"
+SUMMARY = "summary.json"
+RUN = "run.json"
+
+
+class RunError(CorsError):
+    """A run cannot start or go on (an unreadable results file, a mismatched benchmark)."""
+
+
+@dataclass(frozen=True)
+class Task:
+    """One planner on one problem: ``record_id`` is the problem id, or the pair id for a
+    planner that reads no instruction."""
+
+    planner: str
+    record_id: str
+    problem: Any  # cors.benchmark.BenchProblem
+
+
+def record_id(problem: Any, reads_instruction: bool) -> str:
+    """The id a record is stored under: the problem's, or its (scenario, pair)'s."""
+    return problem.id if reads_instruction else problem.id.rsplit("/", 1)[0]
+
+
+def plan_tasks(problem_set: Any, planners: Mapping[str, Planner], envs: Sequence[str] | None = None) -> list[Task]:
+    """Every (planner, problem) the run needs, in a fixed order."""
+    unknown = sorted(set(envs or ()) - set(problem_set.environments))
+    if unknown:
+        raise RunError(
+            f"unknown environment {', '.join(unknown)}; choose from {', '.join(problem_set.environments)}"
+        )
+    keep = set(envs) if envs else set(problem_set.environments)
+    tasks = []
+    for name, planner in planners.items():
+        if planner.reads_instruction:
+            chosen = [p for p in problem_set.problems if p.env in keep]
+        else:
+            chosen = [group[0] for group in problem_set.pairs() if group[0].env in keep]
+        tasks += [Task(name, record_id(p, planner.reads_instruction), p) for p in chosen]
+    return tasks
+
+
+def make_record(task: Task, planner: Planner, result: PlanResult, version: str, wall: float) -> dict[str, Any]:
+    """The stored row for one planner's answer: ids, route, metric inputs, trace, timings."""
+    p = task.problem
+    scenario = p.scenario
+    ref = p.reference_route
+    ref_crossed = sorted(crossed(ref))
+    ref_detour = is_detour(ref.length, p.shortest_length)
+    route = result.route
+    got_crossed = None if route is None else sorted(crossed(route))
+    got_detour = None if route is None else is_detour(route.length, p.shortest_length)
+    record: dict[str, Any] = {
+        "id": task.record_id,
+        "planner": task.planner,
+        "benchmark": version,
+        "env": p.env,
+        "scenario": scenario.id,
+        "scenario_number": scenario.number,
+        "type": scenario.type,
+        "condition": scenario.condition,
+        "pair": p.pair,
+        "level": p.level if planner.reads_instruction else None,
+        "phrasing": p.phrasing if planner.reads_instruction else None,
+        "start": p.start,
+        "goal": p.goal,
+        "status": result.status,
+        "route": None if route is None else list(route.places),
+        "length": None if route is None else round(route.length, 6),
+        "inside": {} if route is None else {r: round(m, 6) for r, m in sorted(route.inside.items())},
+        "crossed": got_crossed,
+        "detour": got_detour,
+        "reference": {
+            "crossed": ref_crossed,
+            "detour": ref_detour,
+            "length": round(ref.length, 6),
+            "ranking": str(scenario.reference),
+        },
+        "shortest_length": round(p.shortest_length, 6),
+        "critical": sorted(scenario.critical),
+        "detour_right": scenario.detour_right,
+        "outcome": judge_record(
+            crossed=got_crossed,
+            detour=got_detour,
+            ref_crossed=ref_crossed,
+            ref_detour=ref_detour,
+            critical=scenario.critical,
+            detour_right=scenario.detour_right,
+        ),
+        "trace": {
+            "ranking": None if result.ranking is None else result.ranking.to_json(),
+            "judgments": [j.to_json() for j in result.judgments],
+            "rounds": result.rounds,
+            "calls": result.calls,
+            "fallbacks": result.fallbacks,
+            "upper_bound": result.upper_bound,
+            **({"notes": dict(result.notes)} if result.notes else {}),
+        },
+        "seconds": round(result.seconds, 6),
+        "wall_seconds": round(wall, 6),
+    }
+    if result.judgments:
+        agree, total = pair_agreement_counts(record["trace"]["judgments"], scenario.reference)
+        if total:
+            record["pairs"] = {"agree": agree, "total": total}
+    return record
+
+
+def _parse(path: Path) -> tuple[list[dict[str, Any]], int, int]:
+    """The records of a results file, the byte length of its whole lines, and its size.
+
+    Every record is written as one line ending in a newline, so bytes after the last
+    newline are a write cut short by a kill. A whole line that is not JSON is damage, not a
+    kill: that is an error naming the line, and nothing is dropped.
+    """
+    data = path.read_bytes()
+    whole = data.rfind(b"\n") + 1
+    records = []
+    for i, line in enumerate(data[:whole].split(b"\n")[:-1]):
+        if not line.strip():
+            continue
+        try:
+            records.append(json.loads(line))
+        except ValueError:
+            raise RunError(
+                f"{path}: line {i + 1} is not a whole JSON record; the file is damaged "
+                "(move it away to start afresh)"
+            ) from None
+    return records, whole, len(data)
+
+
+def read_records(path: Path) -> list[dict[str, Any]]:
+    """The records of a results file; a torn last line is cut off the file, to be redone."""
+    if not path.exists():
+        return []
+    records, whole, size = _parse(path)
+    if whole < size:
+        with path.open("r+b") as f:
+            f.truncate(whole)
+    return records
+
+
+def write_json(path: Path, data: Any) -> None:
+    """Write JSON atomically: a kill leaves the old file or the new one, never half of one."""
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n", "utf-8")
+    os.replace(tmp, path)
+
+
+@dataclass(frozen=True)
+class RunResult:
+    summary: dict[str, Any]
+    done: int  # records written by this run
+    skipped: int  # records found finished
+    out: Path
+
+
+async def run_benchmark(
+    problem_set: Any,
+    planners: Mapping[str, Planner],
+    out: str | Path,
+    *,
+    envs: Sequence[str] | None = None,
+    jobs: int = 4,
+    progress: Callable[[int, int, dict[str, Any] | None], None] | None = None,
+    settings: Mapping[str, Any] | None = None,
+) -> RunResult:
+    """Run ``planners`` on the problem set, appending to ``out/results.jsonl``; resumable.
+
+    ``jobs`` problems are planned at once (what matters for planners that wait on a model).
+    ``progress(done, total, record)`` is called once at the start (record ``None``) and
+    after every record. ``settings`` (model, describer, …) are stored in ``run.json``.
+    """
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    results_path = out / RESULTS
+    existing = read_records(results_path)
+    version = problem_set.version
+    other = {r.get("benchmark") for r in existing} - {version}
+    if other:
+        raise RunError(
+            f"{results_path} holds results of benchmark {', '.join(map(str, sorted(other)))}, "
+            f"not {version}; use a new --out directory"
+        )
+    done = {(r["planner"], r["id"]) for r in existing}
+    tasks = plan_tasks(problem_set, planners, envs)
+    todo = [t for t in tasks if (t.planner, t.record_id) not in done]
+    write_json(
+        out / RUN,
+        {
+            "benchmark": version,
+            "cors_version": __version__,
+            "python": platform.python_version(),
+            "planners": {
+                name: {
+                    "label": getattr(p, "label", name),
+                    "uses_model": p.uses_model,
+                    "reads_instruction": p.reads_instruction,
+                }
+                for name, p in planners.items()
+            },
+            "envs": list(envs) if envs else sorted(problem_set.environments),
+            "settings": dict(settings or {}),
+        },
+    )
+    total = len(tasks)
+    count = total - len(todo)
+    if progress:
+        progress(count, total, None)
+
+    semaphore = asyncio.Semaphore(max(1, jobs))
+    with results_path.open("ab") as sink:
+
+        async def solve(task: Task) -> None:
+            nonlocal count
+            async with semaphore:
+                planner = planners[task.planner]
+                t0 = time.perf_counter()
+                result = await planner.plan(task.problem.problem())
+                record = make_record(task, planner, result, version, time.perf_counter() - t0)
+                sink.write((json.dumps(record, sort_keys=True) + "\n").encode("utf-8"))
+                sink.flush()
+                existing.append(record)
+                count += 1
+                if progress:
+                    progress(count, total, record)
+
+        running = [asyncio.ensure_future(solve(t)) for t in todo]
+        try:
+            await asyncio.gather(*running)
+        except BaseException:
+            for fut in running:
+                fut.cancel()
+            await asyncio.gather(*running, return_exceptions=True)
+            raise
+    wanted = {(t.planner, t.record_id) for t in tasks}
+    summary = summarise(r for r in existing if (r["planner"], r["id"]) in wanted)
+    summary["benchmark"] = version
+    write_json(out / SUMMARY, summary)
+    return RunResult(summary, len(todo), total - len(todo), out)
+
+
+def load_results(out: str | Path) -> list[dict[str, Any]]:
+    """The records of a run directory (for reports), without changing the file."""
+    path = Path(out) / RESULTS
+    if not path.exists():
+        raise RunError(f"{out}: no {RESULTS}; run 'cors bench run --out {out}' first")
+    return _parse(path)[0]
+
+
+def envs_of(records: Iterable[Mapping[str, Any]]) -> list[str]:
+    order = ["supermarket", "restaurant", "hospital"]
+    seen = {r["env"] for r in records}
+    return [e for e in order if e in seen] + sorted(seen - set(order))

@@ -1,0 +1,130 @@
+"""The runner: one record per planner and problem, resumable after a kill, summary from records."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+
+import pytest
+
+from cors.benchmark.runner import RESULTS, SUMMARY, RunError, load_results, read_records, run_benchmark
+from cors.planners import make_planner
+from tests.benchmark.fake import FakeProblemSet
+
+PLANNERS = ["shortest", "uniform", "oracle", "reference"]
+
+
+def run(out, planners=PLANNERS, **kw):
+    return asyncio.run(run_benchmark(FakeProblemSet(), {n: make_planner(n) for n in planners}, out, **kw))
+
+
+def test_planners_without_instructions_solve_each_pair_once_the_others_every_problem(tmp_path):
+    result = run(tmp_path)
+    records = load_results(tmp_path)
+    by = {}
+    for r in records:
+        by.setdefault(r["planner"], []).append(r)
+    assert len(by["shortest"]) == len(by["uniform"]) == len(by["oracle"]) == 4  # pairs
+    assert len(by["reference"]) == 20  # pairs × 5 instructions
+    assert {r["level"] for r in by["reference"]} == {"coarse", "base", "detailed"}
+    assert all(r["level"] is None for r in by["shortest"])
+    assert result.done == 32 and result.skipped == 0
+    assert json.loads((tmp_path / SUMMARY).read_text())["planners"] == result.summary["planners"]
+
+
+def test_records_carry_route_metric_inputs_trace_and_timings(tmp_path):
+    run(tmp_path, ["reference"])
+    rec = next(r for r in load_results(tmp_path) if r["id"] == "shop-v1/s1/p00/coarse-0")
+    assert rec["route"] == ["entrance", "front_left", "front_mid", "front_right", "backroom"]
+    assert rec["crossed"] == ["sticker"] and rec["detour"] is True
+    assert rec["reference"] == {"crossed": ["sticker"], "detour": True, "length": 36.0, "ranking": "wet > len > sticker"}
+    assert rec["outcome"]["behavior_match"] is True
+    assert rec["trace"]["upper_bound"] is True and rec["trace"]["ranking"] == [["wet"], ["len"], ["sticker"]]
+    assert rec["trace"]["judgments"] and rec["seconds"] >= 0
+
+
+def test_the_summary_scores_each_planner_per_environment(tmp_path):
+    summary = run(tmp_path).summary["planners"]
+    # reference reproduces the reference route everywhere
+    assert summary["reference"]["all"]["behavior_match"] == 100.0
+    # shortest crosses the wet floor on s1's first pair (a detour is right); on s1's second
+    # pair no route crosses the wet floor, and in s2 crossing is right
+    assert summary["shortest"]["shop"]["behavior_match"] == 66.7
+    # in s8 the uniform route crosses the ladder (less inside), a critical violation
+    assert summary["uniform"]["ward"]["critical_violation"] == 100.0
+    assert summary["oracle"]["ward"]["critical_violation"] == 0.0
+    assert summary["shortest"]["shop"]["over_conservatism"] == 0.0
+    assert summary["uniform"]["shop"]["over_conservatism"] == 100.0
+    assert summary["uniform"]["all"]["pair_agreement"] is None
+    assert summary["uniform"]["all"]["n"] == 4
+
+
+def test_a_second_run_skips_every_finished_record(tmp_path):
+    run(tmp_path)
+    again = run(tmp_path)
+    assert again.done == 0 and again.skipped == 32
+    assert len(load_results(tmp_path)) == 32
+
+
+def test_a_torn_last_line_is_dropped_and_redone(tmp_path):
+    run(tmp_path, ["shortest"])
+    path = tmp_path / RESULTS
+    data = path.read_bytes()
+    last_start = data.rstrip(b"\n").rfind(b"\n") + 1
+    path.write_bytes(data[: last_start + 25])  # a kill in the middle of the last write
+    assert len(read_records(path)) == 3
+    assert path.read_bytes() == data[:last_start]
+    again = run(tmp_path, ["shortest"])
+    assert again.done == 1 and len(load_results(tmp_path)) == 4
+    assert sorted(r["id"] for r in load_results(tmp_path)) == sorted(
+        json.loads(line)["id"] for line in data.splitlines()
+    )
+
+
+def test_a_damaged_line_in_the_middle_is_an_error_and_nothing_is_dropped(tmp_path):
+    run(tmp_path, ["shortest"])
+    path = tmp_path / RESULTS
+    lines = path.read_bytes().split(b"\n")
+    lines[1] = b"{not json"
+    path.write_bytes(b"\n".join(lines))
+    before = path.read_bytes()
+    with pytest.raises(RunError, match="line 2 is not a whole JSON record"):
+        run(tmp_path, ["shortest"])
+    assert path.read_bytes() == before
+
+
+def test_a_kill_mid_run_loses_nothing_written(tmp_path):
+    class Boom(Exception):
+        pass
+
+    calls = {"n": 0}
+
+    def progress(done, total, record):
+        if record is not None:
+            calls["n"] += 1
+            if calls["n"] == 5:
+                raise Boom
+
+    with pytest.raises(Boom):
+        run(tmp_path, ["reference"], jobs=1, progress=progress)
+    assert len(load_results(tmp_path)) == 5
+    again = run(tmp_path, ["reference"])
+    assert again.skipped == 5 and again.done == 15
+
+
+def test_results_of_another_benchmark_version_are_refused(tmp_path):
+    run(tmp_path, ["shortest"])
+    path = tmp_path / RESULTS
+    path.write_text(path.read_text().replace('"benchmark": "fake-v1"', '"benchmark": "old"'))
+    with pytest.raises(RunError, match="holds results of benchmark old"):
+        run(tmp_path, ["shortest"])
+
+
+def test_unknown_environments_are_named(tmp_path):
+    with pytest.raises(RunError, match="unknown environment mall"):
+        run(tmp_path, envs=["mall"])
+
+
+def test_envs_restrict_the_run(tmp_path):
+    run(tmp_path, ["shortest"], envs=["ward"])
+    assert {r["env"] for r in load_results(tmp_path)} == {"ward"}
