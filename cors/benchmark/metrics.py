@@ -101,6 +101,11 @@ def scores(records: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     }
     trace = [r.get("trace", {}) for r in records]
     out["calls"] = sum(t.get("calls", 0) for t in trace)
+    usage = [t.get("usage") or {} for t in trace]
+    out["input_tokens"] = sum(u.get("input_tokens", 0) for u in usage)
+    out["output_tokens"] = sum(u.get("output_tokens", 0) for u in usage)
+    costs = [u.get("cost", 0.0) for u in usage if u]
+    out["cost"] = None if any(c is None for c in costs) else round(sum(costs), 6)
     out["fallbacks"] = sum(t.get("fallbacks", 0) for t in trace)
     out["no_route"] = sum(r.get("status") == "no_route" for r in records)
     out["fallback_shortest"] = sum(r.get("status") == "fallback_shortest" for r in records)

@@ -1,11 +1,23 @@
-"""Tables from stored results: the paper's Table I layout, from ``results.jsonl`` alone."""
+"""Tables from stored results — the paper's Table I and Table II layouts — in markdown,
+LaTeX or CSV, each rate with a 95 % cluster bootstrap interval (:mod:`.bootstrap`).
+
+Reports read ``results.jsonl`` (and ``run.json`` for labels) only, so a new table never
+needs a rerun.
+"""
 
 from __future__ import annotations
 
+import csv
+import io
+import json
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
-from cors.benchmark.metrics import summarise
+from cors.benchmark.bootstrap import cluster_interval, outcome_fraction, pairs_fraction
+from cors.benchmark.metrics import scores
+from cors.benchmark.runner import RUN, load_results
 
 PLANNER_ORDER = ("shortest", "uniform", "oracle", "direct", "candidates", "absolute", "cors", "reference")
 LABELS = {
@@ -20,6 +32,37 @@ LABELS = {
 }
 ENV_LABELS = {"supermarket": "Supermarket", "restaurant": "Restaurant", "hospital": "Hospital"}
 ENV_ORDER = ("supermarket", "restaurant", "hospital")
+FORMATS = ("md", "latex", "csv")
+RATES = {
+    "behavior_match": ("Behavior match", "↑", outcome_fraction("behavior_match")),
+    "critical_violation": ("Critical violation", "↓", outcome_fraction("critical_violation")),
+    "over_conservatism": ("Over-conservatism", "↓", outcome_fraction("over_conservative")),
+    "pair_agreement": ("Pair agreement", "↑", pairs_fraction),
+}
+
+
+@dataclass(frozen=True)
+class Cell:
+    value: float | int | None
+    interval: tuple[float, float] | None = None
+    fmt: str = "{:.1f}"
+
+    def text(self, with_ci: bool = True) -> str:
+        if self.value is None:
+            return "–"
+        body = self.fmt.format(self.value)
+        if with_ci and self.interval is not None:
+            body += f" [{self.interval[0]:.1f}, {self.interval[1]:.1f}]"
+        return body
+
+
+@dataclass(frozen=True)
+class Table:
+    title: str
+    header: tuple[str, ...]
+    rows: tuple[tuple[str, tuple[Cell, ...]], ...]
+    note: str = ""
+    csv_rows: tuple[dict[str, Any], ...] = ()
 
 
 def ordered_planners(names: Sequence[str]) -> list[str]:
@@ -27,34 +70,190 @@ def ordered_planners(names: Sequence[str]) -> list[str]:
     return known + sorted(set(names) - set(known))
 
 
-def _cell(x: float | None) -> str:
-    return "–" if x is None else f"{x:.1f}"
+def envs_in(records: Sequence[Mapping[str, Any]]) -> list[str]:
+    seen = {r["env"] for r in records}
+    return [e for e in ENV_ORDER if e in seen] + sorted(seen - set(ENV_ORDER))
 
 
-def table_one(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] | None = None) -> str:
-    """Table I as markdown: behaviour match, critical violation and over-conservatism per
-    planner and environment (per cent)."""
-    summary = summarise(records)["planners"]
-    if not summary:
-        return "_no results_\n"
-    envs = [e for e in ENV_ORDER if any(e in s for s in summary.values())]
-    envs += sorted({e for s in summary.values() for e in s if e != "all"} - set(envs))
+def _group(records, key):
+    out: dict[str, list] = {}
+    for r in records:
+        out.setdefault(r[key], []).append(r)
+    return out
+
+
+def table_one(
+    records: Sequence[Mapping[str, Any]],
+    labels: Mapping[str, str] | None = None,
+    *,
+    ci: bool = True,
+    reps: int = 2000,
+    seed: int = 0,
+) -> Table:
+    """Table I: behaviour match, critical violation, over-conservatism per planner and env."""
+    envs = envs_in(records)
     names = {**LABELS, **(labels or {})}
-    metrics = [("behavior_match", "BM ↑"), ("critical_violation", "CV ↓"), ("over_conservatism", "OC ↓")]
-    header = ["Planner"] + [f"{short} {ENV_LABELS.get(e, e)}" for _, short in metrics for e in envs]
-    lines = ["| " + " | ".join(header) + " |", "|" + "|".join(["---"] + [":-:"] * (len(header) - 1)) + "|"]
-    for planner in ordered_planners(list(summary)):
-        row = [names.get(planner, planner)]
-        for key, _ in metrics:
-            row += [_cell(summary[planner].get(e, {}).get(key)) for e in envs]
-        lines.append("| " + " | ".join(row) + " |")
-    counts = ", ".join(
-        f"{names.get(p, p)} n={summary[p]['all']['n']}" for p in ordered_planners(list(summary))
+    metrics = ["behavior_match", "critical_violation", "over_conservatism"]
+    header = ["Planner"] + [
+        f"{RATES[m][0]} {RATES[m][1]} — {ENV_LABELS.get(e, e)}" for m in metrics for e in envs
+    ]
+    rows, flat = [], []
+    by_planner = _group(records, "planner")
+    for planner in ordered_planners(list(by_planner)):
+        by_env = _group(by_planner[planner], "env")
+        cells = []
+        for m in metrics:
+            for e in envs:
+                recs = by_env.get(e, [])
+                value = scores(recs)[m] if recs else None
+                interval = (
+                    cluster_interval(recs, RATES[m][2], reps=reps, seed=seed) if ci and recs else None
+                )
+                cells.append(Cell(value, interval))
+                flat.append(_flat(planner, e, m, value, interval, len(recs)))
+        rows.append((names.get(planner, planner), tuple(cells)))
+    counts = ", ".join(f"{names.get(p, p)} n={len(by_planner[p])}" for p in ordered_planners(list(by_planner)))
+    note = (
+        "All values in %" + (", with 95 % cluster bootstrap intervals (scenarios and endpoint "
+        "pairs resampled)" if ci else "") + f". Records: {counts}. Planners that read no "
+        "instruction solve each scenario and endpoint pair once; the others solve all five "
+        "instructions."
     )
-    lines.append("")
-    lines.append(
-        "All values in %. BM: behavior match; CV: critical violation; OC: over-conservatism. "
-        f"Records: {counts}. Planners that read no instruction solve each scenario and "
-        "endpoint pair once; the others solve all five instructions."
-    )
-    return "\n".join(lines) + "\n"
+    return Table("Table I: benchmark results by environment", tuple(header), tuple(rows), note, tuple(flat))
+
+
+def model_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] | None = None) -> Table | None:
+    """Model use per planner: calls, tokens, cost, fallbacks and invalid routes (only where used)."""
+    names = {**LABELS, **(labels or {})}
+    by_planner = _group(records, "planner")
+    rows, flat = [], []
+    for planner in ordered_planners(list(by_planner)):
+        s = scores(by_planner[planner])
+        if not (s["calls"] or s["input_tokens"] or s["fallbacks"] or s["fallback_shortest"]):
+            continue
+        n = max(1, s["n"])
+        invalid = 100.0 * s["fallback_shortest"] / n
+        cells = (
+            Cell(s["calls"], fmt="{:d}"), Cell(s["calls"] / n, fmt="{:.2f}"),
+            Cell(s["input_tokens"], fmt="{:d}"), Cell(s["output_tokens"], fmt="{:d}"),
+            Cell(s["cost"], fmt="{:.4f}"), Cell(s["fallbacks"], fmt="{:d}"), Cell(invalid),
+        )
+        rows.append((names.get(planner, planner), cells))
+        flat.append({"table": "model", "planner": planner, **{k: s[k] for k in (
+            "calls", "input_tokens", "output_tokens", "cost", "fallbacks", "fallback_shortest", "n")}})
+    if not rows:
+        return None
+    header = ("Planner", "Calls", "Calls / problem", "Input tokens", "Output tokens", "Cost (USD)",
+              "Fallbacks", "Invalid route (%)")
+    note = "Calls count requests sent (cache hits are free); invalid route: the planner's answer was replaced by the shortest path."
+    return Table("Model use", header, tuple(rows), note, tuple(flat))
+
+
+def ablation_table(runs: Sequence[tuple[str, Sequence[Mapping[str, Any]]]], planner: str = "cors",
+                   *, ci: bool = True, reps: int = 2000, seed: int = 0) -> Table | None:
+    """Table II: behaviour match, pair agreement and over-conservatism of one planner per run."""
+    rows, flat = [], []
+    for label, records in runs:
+        recs = [r for r in records if r["planner"] == planner]
+        if not recs:
+            continue
+        s = scores(recs)
+        cells = []
+        for m in ("behavior_match", "pair_agreement", "over_conservatism"):
+            interval = cluster_interval(recs, RATES[m][2], reps=reps, seed=seed) if ci else None
+            cells.append(Cell(s[m], interval))
+            flat.append(_flat(planner, "all", m, s[m], interval, len(recs), run=label))
+        rows.append((label, tuple(cells)))
+    if len(rows) < 2:
+        return None
+    header = ("Run", "Behavior match ↑", "Pair agreement ↑", "Over-conservatism ↓")
+    return Table(f"Table II: ablation of {LABELS.get(planner, planner)} over all environments",
+                 header, tuple(rows), "All values in %.", tuple(flat))
+
+
+def _flat(planner, env, metric, value, interval, n, run=None):
+    row = {"table": "main" if run is None else "ablation", "planner": planner, "env": env, "metric": metric,
+           "value": value, "ci_low": None if interval is None else interval[0],
+           "ci_high": None if interval is None else interval[1], "n": n}
+    if run is not None:
+        row["run"] = run
+    return row
+
+
+def run_label(out: Path) -> str:
+    """A run's label for Table II: its model, describer and thinking budget, from run.json."""
+    try:
+        settings = json.loads((out / RUN).read_text("utf-8")).get("settings", {})
+    except (OSError, ValueError):
+        settings = {}
+    parts = [str(settings[k]) for k in ("model", "describer") if settings.get(k)]
+    if settings.get("thinking"):
+        parts.append(f"thinking {settings['thinking']}")
+    return ", ".join(parts) or out.name
+
+
+def render(tables: Sequence[Table], fmt: str = "md", ci: bool = True) -> str:
+    """The tables in markdown, LaTeX (booktabs) or CSV (one long table of every cell)."""
+    if fmt == "csv":
+        buf = io.StringIO()
+        flat = [row for t in tables for row in t.csv_rows]
+        fields: list[str] = []
+        for row in flat:
+            fields += [k for k in row if k not in fields]
+        writer = csv.DictWriter(buf, fieldnames=fields, lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(flat)
+        return buf.getvalue()
+    out = []
+    for t in tables:
+        if fmt == "md":
+            out.append(f"### {t.title}\n")
+            out.append("| " + " | ".join(t.header) + " |")
+            out.append("|" + "|".join(["---"] + [":-:"] * (len(t.header) - 1)) + "|")
+            for label, cells in t.rows:
+                out.append("| " + " | ".join([label] + [c.text(ci) for c in cells]) + " |")
+            if t.note:
+                out.append(f"\n{t.note}")
+            out.append("")
+        elif fmt == "latex":
+            esc = _latex
+            out.append("\\begin{table}[t]\n\\centering\n\\caption{" + esc(t.title) + "}")
+            out.append("\\begin{tabular}{l" + "c" * (len(t.header) - 1) + "}\n\\toprule")
+            out.append(" & ".join(esc(h) for h in t.header) + " \\\\\n\\midrule")
+            for label, cells in t.rows:
+                out.append(" & ".join([esc(label)] + [esc(c.text(ci)) for c in cells]) + " \\\\")
+            out.append("\\bottomrule\n\\end{tabular}")
+            if t.note:
+                out.append("\\\\[2pt]{\\footnotesize " + esc(t.note) + "}")
+            out.append("\\end{table}\n")
+        else:
+            raise ValueError(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
+    return "\n".join(out)
+
+
+def _latex(text: str) -> str:
+    text = text.replace("\\", "\\textbackslash{}")
+    for a, b in (("%", "\\%"), ("&", "\\&"), ("_", "\\_"), ("#", "\\#"), ("↑", "$\\uparrow$"),
+                 ("↓", "$\\downarrow$"), ("–", "--"), ("—", "--")):
+        text = text.replace(a, b)
+    return text
+
+
+def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps: int = 2000) -> str:
+    """Table I (and model use) of the first run; Table II across all runs when there are several."""
+    runs = [(run_label(Path(d)), load_results(d)) for d in dirs]
+    labels = {}
+    for d in dirs:
+        try:
+            planners = json.loads((Path(d) / RUN).read_text("utf-8")).get("planners", {})
+        except (OSError, ValueError):
+            planners = {}
+        labels.update({k: v.get("label") for k, v in planners.items() if v.get("label") and k not in LABELS})
+    tables = [table_one(runs[0][1], labels, ci=ci, reps=reps)]
+    model = model_table(runs[0][1], labels)
+    if model:
+        tables.append(model)
+    ablation = ablation_table(runs, ci=ci, reps=reps) if len(runs) > 1 else None
+    if ablation:
+        tables.append(ablation)
+    return render(tables, fmt, ci)

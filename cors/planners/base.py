@@ -7,7 +7,7 @@ planner by name: capabilities are declared (``uses_model``, ``reads_instruction`
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Literal, Protocol, runtime_checkable
 
@@ -78,6 +78,7 @@ class PlanResult:
     fallbacks: int = 0
     seconds: float = 0.0
     upper_bound: bool = False
+    usage: Mapping[str, Any] = field(default_factory=dict)
     notes: Mapping[str, Any] = field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:
@@ -95,8 +96,24 @@ class PlanResult:
             "fallbacks": self.fallbacks,
             "seconds": self.seconds,
             "upper_bound": self.upper_bound,
+            "usage": dict(self.usage),
             **({"notes": dict(self.notes)} if self.notes else {}),
         }
+
+
+def total_usage(usages: Iterable[Mapping[str, Any]]) -> dict[str, Any]:
+    """Tokens and cost summed over model calls (``cost`` is ``None`` if any price is unknown)."""
+    total: dict[str, Any] = {"input_tokens": 0, "output_tokens": 0, "cost": 0.0}
+    seen = False
+    for usage in usages:
+        if not usage:
+            continue
+        seen = True
+        total["input_tokens"] += int(usage.get("input_tokens", 0))
+        total["output_tokens"] += int(usage.get("output_tokens", 0))
+        cost = usage.get("cost", 0.0)
+        total["cost"] = None if total["cost"] is None or cost is None else total["cost"] + cost
+    return total if seen else {}
 
 
 @runtime_checkable

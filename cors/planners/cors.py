@@ -7,7 +7,7 @@ from typing import ClassVar
 
 from cors.errors import NoRoute, RankingError
 from cors.judges import Judge, ReferenceJudge
-from cors.planners.base import PlanResult, Problem
+from cors.planners.base import PlanResult, Problem, total_usage
 from cors.search import search
 from cors.sort import commonsense_sort
 
@@ -52,6 +52,7 @@ class CoRS:
             fallbacks=sorted_.fallbacks,
             seconds=time.perf_counter() - t0,
             upper_bound=self.judge.is_reference,
+            usage=total_usage(j.usage for j in sorted_.judgments),
         )
 
 

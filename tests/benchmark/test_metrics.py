@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from cors import Ranking
 from cors.benchmark.metrics import judge_record, pair_agreement_counts, rate, scores, summarise
-from cors.benchmark.report import table_one
+from cors.benchmark.report import render, table_one
 
 
 def outcome(**kw):
@@ -73,7 +73,7 @@ def test_summary_and_table_one_per_environment():
     summary = summarise(recs)["planners"]
     assert summary["uniform"]["all"]["behavior_match"] == 50.0
     assert summary["cors"]["supermarket"]["n"] == 1
-    table = table_one(recs)
-    assert table.splitlines()[0].startswith("| Planner | BM ↑ Supermarket | BM ↑ Hospital |")
+    table = render([table_one(recs, ci=False)], "md", ci=False)
+    assert "| Planner | Behavior match ↑ — Supermarket | Behavior match ↑ — Hospital |" in table
     assert "| Uniform caution | 100.0 | 0.0 |" in table
     assert table.index("Uniform caution") < table.index("| CoRS |")

@@ -128,3 +128,31 @@ def test_unknown_environments_are_named(tmp_path):
 def test_envs_restrict_the_run(tmp_path):
     run(tmp_path, ["shortest"], envs=["ward"])
     assert {r["env"] for r in load_results(tmp_path)} == {"ward"}
+
+
+def test_report_reads_a_run_in_every_format(tmp_path):
+    from cors.benchmark.report import report
+
+    run(tmp_path)
+    md = report([tmp_path], "md", reps=200)
+    assert "### Table I" in md and "| Shortest path |" in md
+    assert "CoRS, reference judge (upper bound)" in md
+    assert "[" in md  # intervals
+    latex = report([tmp_path], "latex", reps=200)
+    assert "\\toprule" in latex and "$\\uparrow$" in latex
+    csv_text = report([tmp_path], "csv", reps=200)
+    header = csv_text.splitlines()[0].split(",")
+    assert header[:4] == ["table", "planner", "env", "metric"] and "ci_low" in header
+
+
+def test_report_across_runs_adds_the_ablation_table(tmp_path):
+    from cors.benchmark.report import ablation_table, report
+    from cors.benchmark.runner import load_results
+
+    a, b = tmp_path / "a", tmp_path / "b"
+    run(a, ["reference"])
+    run(b, ["reference"])
+    table = ablation_table([("a", load_results(a)), ("b", load_results(b))], planner="reference", ci=False)
+    assert [label for label, _ in table.rows] == ["a", "b"]
+    assert table.rows[0][1][0].value == 100.0
+    assert "Table I" in report([a, b], reps=100)

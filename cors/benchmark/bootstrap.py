@@ -1,0 +1,79 @@
+"""Cluster bootstrap confidence intervals for the benchmark's rates.
+
+The problems of one scenario share its regions, and the five instructions of one endpoint
+pair share its map geometry, so they are not independent draws. The interval therefore
+resamples **clusters**: within each environment, scenarios with replacement, and within
+each drawn scenario, its endpoint pairs with replacement; every record of a drawn pair
+(all its instructions) comes along. Environments are strata: each keeps its number of
+scenarios. The interval is the percentile interval of the resampled rates.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+Fraction = Callable[[Mapping[str, Any]], tuple[float, float]]
+"""A record's contribution to a rate: (numerator, denominator), (0, 0) where it does not apply."""
+
+
+def outcome_fraction(key: str) -> Fraction:
+    """The fraction for an outcome flag (``behavior_match``, ``critical_violation``, …)."""
+
+    def fraction(record: Mapping[str, Any]) -> tuple[float, float]:
+        v = record["outcome"][key]
+        return (0.0, 0.0) if v is None else (float(bool(v)), 1.0)
+
+    return fraction
+
+
+def pairs_fraction(record: Mapping[str, Any]) -> tuple[float, float]:
+    p = record.get("pairs") or {}
+    return float(p.get("agree", 0)), float(p.get("total", 0))
+
+
+def cluster_interval(
+    records: Sequence[Mapping[str, Any]],
+    fraction: Fraction,
+    *,
+    reps: int = 2000,
+    seed: int = 0,
+    level: float = 0.95,
+) -> tuple[float, float] | None:
+    """The ``level`` percentile interval (per cent, one decimal) of a pooled rate, or None."""
+    # env -> scenario -> pair -> [num, den]
+    tree: dict[str, dict[str, dict[Any, list[float]]]] = defaultdict(lambda: defaultdict(dict))
+    for r in records:
+        num, den = fraction(r)
+        cell = tree[r["env"]][r["scenario"]].setdefault(r["pair"], [0.0, 0.0])
+        cell[0] += num
+        cell[1] += den
+    if sum(c[1] for env in tree.values() for sc in env.values() for c in sc.values()) == 0:
+        return None
+    rng = np.random.default_rng(seed)
+    num_total = np.zeros(reps)
+    den_total = np.zeros(reps)
+    for env in sorted(tree):
+        scenarios = [tree[env][s] for s in sorted(tree[env])]
+        arrays = [np.array([cell for _, cell in sorted(sc.items(), key=lambda kv: str(kv[0]))]) for sc in scenarios]
+        n = len(arrays)
+        drawn = rng.integers(0, n, size=(reps, n))
+        for k in range(n):
+            for s, arr in enumerate(arrays):
+                mask = drawn[:, k] == s
+                m = int(mask.sum())
+                if not m:
+                    continue
+                picks = rng.integers(0, len(arr), size=(m, len(arr)))
+                num_total[mask] += arr[picks, 0].sum(axis=1)
+                den_total[mask] += arr[picks, 1].sum(axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rates = np.where(den_total > 0, num_total / den_total, np.nan)
+    if np.all(np.isnan(rates)):
+        return None
+    alpha = (1.0 - level) / 2.0
+    lo, hi = np.nanquantile(rates, [alpha, 1.0 - alpha])
+    return round(100.0 * float(lo), 1), round(100.0 * float(hi), 1)

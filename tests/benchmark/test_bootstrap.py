@@ -1,0 +1,45 @@
+"""Cluster bootstrap intervals: they contain the estimate, shrink with data, and respect clusters."""
+
+from __future__ import annotations
+
+from cors.benchmark.bootstrap import cluster_interval, outcome_fraction, pairs_fraction
+
+
+def records(pattern, scenarios=9, pairs=10, per_pair=5, env="e"):
+    out = []
+    for s in range(scenarios):
+        for p in range(pairs):
+            for i in range(per_pair):
+                out.append({"env": env, "scenario": f"s{s}", "pair": p,
+                            "outcome": {"behavior_match": pattern(s, p, i)}})
+    return out
+
+
+BM = outcome_fraction("behavior_match")
+
+
+def test_a_constant_outcome_has_a_degenerate_interval():
+    assert cluster_interval(records(lambda s, p, i: True), BM) == (100.0, 100.0)
+
+
+def test_the_interval_contains_the_estimate_and_is_seeded():
+    recs = records(lambda s, p, i: (s + p) % 3 == 0)
+    lo, hi = cluster_interval(recs, BM, seed=1)
+    est = 100 * sum(r["outcome"]["behavior_match"] for r in recs) / len(recs)
+    assert lo <= est <= hi
+    assert cluster_interval(recs, BM, seed=1) == (lo, hi)
+
+
+def test_outcomes_that_vary_only_between_scenarios_give_a_wider_interval_than_within():
+    # same overall rate (1/3); clustered by scenario vs spread evenly over instructions
+    by_scenario = records(lambda s, p, i: s % 3 == 0)
+    within_pairs = records(lambda s, p, i: (s * 50 + p * 5 + i) % 3 == 0)
+    lo1, hi1 = cluster_interval(by_scenario, BM)
+    lo2, hi2 = cluster_interval(within_pairs, BM)
+    assert hi1 - lo1 > 2 * (hi2 - lo2)
+
+
+def test_no_applicable_record_gives_none():
+    recs = records(lambda s, p, i: None)
+    assert cluster_interval(recs, BM) is None
+    assert cluster_interval(recs, pairs_fraction) is None
