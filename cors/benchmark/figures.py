@@ -1,0 +1,206 @@
+"""The paper's figures from stored results: behaviour match by problem type and level
+(Fig. 4) and case studies (Fig. 5). PNG and vector (SVG or PDF) by the output's suffix."""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from cors.benchmark.report import LABELS, ordered_planners
+from cors.errors import CorsError
+
+TYPES = ("unstated_care", "situational_urgency", "robot_duty", "available_detour")
+TYPE_LABELS = {
+    "unstated_care": "Unstated care",
+    "situational_urgency": "Situational urgency",
+    "robot_duty": "Robot duty",
+    "available_detour": "Available detour",
+}
+LEVELS = ("coarse", "base", "detailed")
+MARKERS = "osD^v<>P*X"
+COLORS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf")
+
+
+class FigureError(CorsError):
+    """A figure cannot be drawn from the given results."""
+
+
+def _pyplot():
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise FigureError(
+            "figures need matplotlib: pip install 'cors-planner[plot]'"
+        ) from None
+    return plt
+
+
+def type_level_scores(records: Sequence[Mapping[str, Any]]) -> dict[str, dict[tuple[str, str], dict[str, float]]]:
+    """Behaviour match (per cent) per planner, problem type and level, pooled over environments.
+
+    For ``base`` the value is the mean of the three phrasings, with their min and max; a
+    planner that reads no instruction has one value per type, shown at every level.
+    """
+    acc: dict[str, dict[tuple[str, str, int], list[int]]] = defaultdict(lambda: defaultdict(lambda: [0, 0]))
+    for r in records:
+        levels = [(r["level"], r["phrasing"])] if r.get("level") else [
+            ("coarse", 0), ("base", 0), ("base", 1), ("base", 2), ("detailed", 0)
+        ]
+        for level, phrasing in levels:
+            cell = acc[r["planner"]][(r["type"], level, phrasing or 0)]
+            cell[0] += bool(r["outcome"]["behavior_match"])
+            cell[1] += 1
+    out: dict[str, dict[tuple[str, str], dict[str, float]]] = {}
+    for planner, cells in acc.items():
+        out[planner] = {}
+        for t in TYPES:
+            for level in LEVELS:
+                values = [100.0 * c[0] / c[1] for (tt, lv, _), c in sorted(cells.items()) if tt == t and lv == level and c[1]]
+                if values:
+                    out[planner][(t, level)] = {
+                        "mean": sum(values) / len(values), "min": min(values), "max": max(values)
+                    }
+    return out
+
+
+def problem_type_figure(records: Sequence[Mapping[str, Any]], out: str | Path,
+                        labels: Mapping[str, str] | None = None) -> Path:
+    """Fig. 4: behaviour match by problem type (panels) and abstraction level (x), one
+    marker per planner; at ``base`` the marker is the mean of the phrasings, the bar their range."""
+    if not records:
+        raise FigureError("no records to draw")
+    plt = _pyplot()
+    data = type_level_scores(records)
+    names = {**LABELS, **(labels or {})}
+    planners = ordered_planners(list(data))
+    types = [t for t in TYPES if any((t, lv) in data[p] for p in planners for lv in LEVELS)]
+    fig, axes = plt.subplots(1, len(types), figsize=(3.2 * len(types), 3.2), sharey=True, squeeze=False)
+    width = 0.6 / max(1, len(planners))
+    for ax, t in zip(axes[0], types):
+        for k, planner in enumerate(planners):
+            xs, ys, lo, hi = [], [], [], []
+            for i, level in enumerate(LEVELS):
+                cell = data[planner].get((t, level))
+                if cell is None:
+                    continue
+                xs.append(i - 0.3 + width * (k + 0.5))
+                ys.append(cell["mean"])
+                lo.append(cell["mean"] - cell["min"])
+                hi.append(cell["max"] - cell["mean"])
+            ax.errorbar(xs, ys, yerr=[lo, hi], fmt=MARKERS[k % len(MARKERS)], color=COLORS[k % len(COLORS)],
+                        capsize=2, markersize=5, linewidth=1, label=names.get(planner, planner))
+        ax.set_title(TYPE_LABELS.get(t, t), fontsize=10)
+        ax.set_xticks(range(len(LEVELS)), LEVELS)
+        ax.set_ylim(-5, 105)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0][0].set_ylabel("Behavior match (%)")
+    handles, lbls = axes[0][0].get_legend_handles_labels()
+    ncol = min(3, len(lbls))
+    rows = -(-len(lbls) // ncol)
+    fig.legend(handles, lbls, loc="lower center", ncol=ncol, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.06 + 0.06 * rows, 1, 1))
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=150, metadata=_metadata(out))
+    plt.close(fig)
+    return out
+
+
+def _metadata(out: Path) -> dict[str, Any]:
+    # no creation dates: the same results give the same file
+    suffix = out.suffix.lower()
+    if suffix == ".png":
+        return {"Software": None}
+    if suffix == ".svg":
+        return {"Date": None}
+    if suffix == ".pdf":
+        return {"CreationDate": None}
+    return {}
+
+
+def case_figure(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_id: str, out: str | Path,
+                *, labels: Mapping[str, str] | None = None,
+                images: Mapping[str, Sequence[str | Path]] | None = None) -> Path:
+    """Fig. 5 style: one problem's map with each planner's route (offset where they
+    coincide; CoRS on the map's own geometry), start ▲ and goal ★, numbered regions, the
+    ranking CoRS returned, and the region images beneath."""
+    problem = next((p for p in problem_set.problems if p.id == problem_id), None)
+    if problem is None:
+        raise FigureError(f"no problem {problem_id!r} in the benchmark")
+    pair = problem_id.rsplit("/", 1)[0]
+    mine = {r["planner"]: r for r in records if r["id"] in (problem_id, pair)}
+    if not mine:
+        raise FigureError(f"the run has no record for problem {problem_id!r}")
+    plt = _pyplot()
+    from matplotlib.patches import Polygon as MplPolygon
+    from matplotlib.patches import Rectangle
+
+    names = {**LABELS, **(labels or {})}
+    sc = problem.scenario
+    tmap = sc.map
+    regions = list(tmap.regions.items())
+    region_images = {rid: list((images or {}).get(rid, reg.images)) for rid, reg in regions}
+    n_img = sum(1 for rid, _ in regions if region_images[rid])
+    fig = plt.figure(figsize=(7, 7 if n_img else 5.2))
+    ax = fig.add_axes((0.05, 0.32 if n_img else 0.04, 0.9, 0.56 if n_img else 0.8))
+    env = problem_set.environments.get(problem.env)
+    for item in (getattr(env, "floorplan", None) or {}).get("furniture", []) or []:
+        x0, y0, x1, y1 = item["rect"]
+        ax.add_patch(Rectangle((min(x0, x1), min(y0, y1)), abs(x1 - x0), abs(y1 - y0), color="#d7d2c8", zorder=0))
+    for u, v, _ in tmap.edges():
+        (x0, y0), (x1, y1) = tmap.position(u), tmap.position(v)
+        ax.plot([x0, x1], [y0, y1], color="#c8c8c8", linewidth=0.8, zorder=1)
+    for u, v in getattr(sc, "blocked", []):
+        (x0, y0), (x1, y1) = tmap.position(u), tmap.position(v)
+        ax.plot([x0, x1], [y0, y1], color="#c62828", linestyle="--", linewidth=1.2, zorder=1)
+    for i, (rid, reg) in enumerate(regions, 1):
+        crit = rid in sc.critical
+        ax.add_patch(MplPolygon(list(reg.shape.exterior.coords), closed=True, alpha=0.4, zorder=2,
+                                color="#e53935" if crit else "#ffb300"))
+        cx, cy = reg.shape.centroid.x, reg.shape.centroid.y
+        ax.text(cx, cy, str(i), ha="center", va="center", fontsize=10, weight="bold", zorder=5)
+    planners = ordered_planners(list(mine))
+    step = 0.25
+    for k, planner in enumerate(planners):
+        route = mine[planner].get("route")
+        if not route:
+            continue
+        off = 0.0 if planner == "cors" else step * (k - (len(planners) - 1) / 2)
+        xs = [tmap.position(p)[0] + off for p in route]
+        ys = [tmap.position(p)[1] + off for p in route]
+        ax.plot(xs, ys, color=COLORS[k % len(COLORS)], linewidth=2.2, alpha=0.9, zorder=3,
+                label=names.get(planner, planner))
+    sx, sy = tmap.position(problem.start)
+    gx, gy = tmap.position(problem.goal)
+    ax.plot([sx], [sy], marker="^", color="black", markersize=10, zorder=6, linestyle="none")
+    ax.plot([gx], [gy], marker="*", color="black", markersize=14, zorder=6, linestyle="none")
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    ax.legend(loc="upper left", fontsize=7, framealpha=0.8)
+    ranking = (mine.get("cors") or mine.get("reference") or {}).get("trace", {}).get("ranking")
+    number = {rid: str(i) for i, (rid, _) in enumerate(regions, 1)}
+    title = f"{problem_id}\n“{problem.instruction}”"
+    if ranking:
+        title += "\nranking: " + " > ".join(" = ".join(number.get(x, x) for x in g) for g in ranking)
+    ax.set_title(title, fontsize=8)
+    if n_img:
+        shown = [(rid, region_images[rid][0]) for rid, _ in regions if region_images[rid]]
+        for j, (rid, path) in enumerate(shown):
+            iax = fig.add_axes((0.05 + j * 0.9 / len(shown), 0.02, 0.9 / len(shown) - 0.02, 0.26))
+            try:
+                iax.imshow(plt.imread(str(path)))
+            except (OSError, ValueError, SyntaxError):
+                iax.text(0.5, 0.5, "image unreadable", ha="center", va="center")
+            iax.set_title(f"{number[rid]}: {rid}", fontsize=8)
+            iax.axis("off")
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=150, metadata=_metadata(out))
+    plt.close(fig)
+    return out
