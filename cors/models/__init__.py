@@ -1,0 +1,55 @@
+"""Chat models behind one small async interface, with caching, retries and cost around them.
+
+A backend implements one method, ``generate`` (:class:`Provider`); :class:`ModelClient`
+wraps any of them once with the response cache, a concurrency limit, retries, timeouts,
+cost accounting, a spend cap and a dry run. Backends import their SDK only when used:
+
+>>> client = make_model("anthropic:claude-haiku-4-5", cache="cache/models.sqlite")  # doctest: +SKIP
+"""
+
+from cors.models.base import Provider
+from cors.models.batch import BatchImport, export_batch, import_batch_results
+from cors.models.cache import ResponseCache, request_key
+from cors.models.client import ModelClient, RetryPolicy, Stats, parse_answer
+from cors.models.errors import (
+    CacheError,
+    ModelConfigError,
+    ModelTimeout,
+    ProviderError,
+    QuotaExceeded,
+    SpendLimitReached,
+)
+from cors.models.pricing import PRICES, Price, price_for
+from cors.models.spec import make_model, parse_model_spec
+from cors.models.types import Completion, Image, Message, Request, Response, Settings, Usage
+
+__all__ = [
+    "PRICES",
+    "BatchImport",
+    "CacheError",
+    "Completion",
+    "Image",
+    "Message",
+    "ModelClient",
+    "ModelConfigError",
+    "ModelTimeout",
+    "Price",
+    "Provider",
+    "ProviderError",
+    "QuotaExceeded",
+    "Request",
+    "ResponseCache",
+    "Response",
+    "RetryPolicy",
+    "Settings",
+    "SpendLimitReached",
+    "Stats",
+    "Usage",
+    "export_batch",
+    "import_batch_results",
+    "make_model",
+    "parse_answer",
+    "parse_model_spec",
+    "price_for",
+    "request_key",
+]

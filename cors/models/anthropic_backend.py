@@ -1,0 +1,184 @@
+"""The Anthropic Messages backend (``anthropic:<model>``), through the official ``anthropic`` SDK.
+
+Images go as base64 image blocks; an answer schema as structured output
+(``output_config.format`` of type ``json_schema``); a thinking budget as extended thinking
+(``thinking: {"type": "enabled", "budget_tokens": …}``). The key comes from ``api_key=`` or
+``ANTHROPIC_API_KEY``, the address from ``base_url=`` or ``ANTHROPIC_BASE_URL``. The SDK's
+own retries are off: :class:`~cors.models.client.ModelClient` retries.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import os
+from collections.abc import Mapping
+from typing import Any
+
+from cors.models.errors import (
+    RETRYABLE_STATUS,
+    ModelConfigError,
+    ModelTimeout,
+    ProviderError,
+    QuotaExceeded,
+    is_quota_error,
+    parse_retry_after,
+    scrub,
+)
+from cors.models.types import Completion, Image, Request, StopReason, Usage
+
+DEFAULT_BASE_URL = "https://api.anthropic.com"
+INSTALL_HINT = "pip install 'cors-planner[anthropic]'"
+
+_STOP: Mapping[str, StopReason] = {
+    "end_turn": "end",
+    "stop_sequence": "end",
+    "max_tokens": "max_tokens",
+    "model_context_window_exceeded": "max_tokens",
+    "refusal": "refusal",
+}
+
+
+def _sdk() -> Any:
+    try:
+        import anthropic
+    except ImportError:
+        raise ModelConfigError(f"the Anthropic backend needs the anthropic SDK: {INSTALL_HINT}") from None
+    return anthropic
+
+
+class AnthropicProvider:
+    """Claude through the Messages API (``POST /v1/messages``)."""
+
+    provider = "anthropic"
+
+    def __init__(
+        self,
+        model: str,
+        *,
+        api_key: str | None = None,
+        base_url: str | None = None,
+        http_client: Any = None,
+    ):
+        if not model:
+            raise ModelConfigError("the Anthropic backend needs a model name, e.g. anthropic:claude-haiku-4-5")
+        self.model = model
+        self.base_url = (base_url or os.environ.get("ANTHROPIC_BASE_URL") or DEFAULT_BASE_URL).rstrip("/")
+        self._api_key = api_key
+        self._http_client = http_client
+        self._clients: dict[int, Any] = {}
+        _sdk()  # fail at construction, with the install hint, when the SDK is missing
+
+    def __repr__(self) -> str:  # never shows the key
+        return f"AnthropicProvider({self.model!r}, base_url={self.base_url!r})"
+
+    def _key(self) -> str:
+        key = self._api_key or os.environ.get("ANTHROPIC_API_KEY")
+        if not key:
+            raise ModelConfigError("no Anthropic API key: set ANTHROPIC_API_KEY (or pass api_key=)")
+        return key
+
+    def _client(self) -> Any:
+        # One SDK client per event loop: its connection pool belongs to the loop that opened it.
+        loop = asyncio.get_running_loop()
+        client = self._clients.get(id(loop))
+        if client is None:
+            sdk = _sdk()
+            client = sdk.AsyncAnthropic(
+                api_key=self._key(), base_url=self.base_url, max_retries=0, http_client=self._http_client
+            )
+            self._clients = {id(loop): client}
+        return client
+
+    def body(self, request: Request) -> dict[str, Any]:
+        """The Messages API parameters for ``request`` (also a batch line's ``params``)."""
+        s = request.settings
+        body: dict[str, Any] = {
+            "model": self.model,
+            "max_tokens": s.max_tokens,
+            "messages": [
+                {"role": m.role, "content": [_block(p) for p in m.content]} for m in request.messages
+            ],
+        }
+        if request.system:
+            body["system"] = request.system
+        if s.thinking_budget is not None:
+            if s.temperature is not None:
+                raise ModelConfigError("Anthropic extended thinking takes no temperature; leave it unset")
+            if not 1024 <= s.thinking_budget < s.max_tokens:
+                raise ModelConfigError(
+                    f"Anthropic thinking_budget must be at least 1024 and below max_tokens "
+                    f"({s.max_tokens}), got {s.thinking_budget}"
+                )
+            body["thinking"] = {"type": "enabled", "budget_tokens": s.thinking_budget}
+        elif s.temperature is not None:
+            body["temperature"] = s.temperature
+        if request.schema is not None:
+            body["output_config"] = {"format": {"type": "json_schema", "schema": dict(request.schema)}}
+        return body
+
+    async def generate(self, request: Request) -> Completion:
+        body = self.body(request)
+        sdk = _sdk()
+        client = self._client()
+        try:
+            message = await client.messages.create(**body)
+        except sdk.APIStatusError as exc:
+            raise self._status_error(exc) from None
+        except sdk.APITimeoutError:
+            raise ModelTimeout(f"anthropic:{self.model}: the request timed out") from None
+        except sdk.APIConnectionError as exc:
+            raise ProviderError(
+                scrub(f"anthropic:{self.model}: connection failed ({exc})", self._api_key, os.environ.get("ANTHROPIC_API_KEY")),
+                retryable=True,
+            ) from None
+        return completion_from_message(message.model_dump())
+
+    def _status_error(self, exc: Any) -> ProviderError:
+        status = exc.status_code
+        detail = getattr(exc, "api_message", None) or getattr(exc, "type", None) or str(exc)
+        message = scrub(
+            f"anthropic:{self.model}: HTTP {status}: {detail}", self._api_key, os.environ.get("ANTHROPIC_API_KEY")
+        )
+        kinds = (getattr(exc, "type", None), getattr(exc, "error_code", None), getattr(exc, "api_message", None))
+        if status in (402, 429) and is_quota_error(*kinds) or status == 400 and is_quota_error(kinds[2]):
+            return QuotaExceeded(message + " (a spend or credit limit; not retried)", status=status)
+        return ProviderError(
+            message,
+            status=status,
+            retryable=status in RETRYABLE_STATUS,
+            retry_after=parse_retry_after(exc.response.headers),
+        )
+
+    def batch_line(self, request: Request, custom_id: str) -> dict[str, Any]:
+        """One line of a Message Batches file."""
+        return {"custom_id": custom_id, "params": self.body(request)}
+
+    def parse_batch_result(self, line: Mapping[str, Any]) -> Completion | None:
+        """The completion in one line of a batch results file (``None`` unless it succeeded)."""
+        result = line.get("result") or {}
+        if result.get("type") != "succeeded":
+            return None
+        return completion_from_message(result["message"])
+
+
+def _block(part: str | Image) -> dict[str, Any]:
+    if isinstance(part, str):
+        return {"type": "text", "text": part}
+    return {"type": "image", "source": {"type": "base64", "media_type": part.media_type, "data": part.base64()}}
+
+
+def completion_from_message(message: Mapping[str, Any]) -> Completion:
+    """A :class:`Completion` from a Messages API response body (thinking blocks left out)."""
+    text = "".join(b.get("text", "") for b in message.get("content") or [] if b.get("type") == "text")
+    usage = message.get("usage") or {}
+    return Completion(
+        text,
+        _STOP.get(message.get("stop_reason") or "", "other"),
+        Usage(
+            int(usage.get("input_tokens") or 0),
+            int(usage.get("output_tokens") or 0),
+            int(usage.get("cache_read_input_tokens") or 0),
+            int(usage.get("cache_creation_input_tokens") or 0),
+        ),
+        str(message.get("model") or ""),
+    )

@@ -1,0 +1,270 @@
+"""The wrapper around every provider: cache, concurrency limit, retries, timeout, cost, dry run.
+
+:class:`ModelClient` is what judges and planners call. It applies, in this order: the
+response cache (a hit sends nothing), the dry run (counts the call and its estimated cost,
+sends nothing), the spend cap (refuses a call whose worst case could pass it), the
+concurrency limit, then up to ``retry.max_attempts`` attempts, each under ``timeout``
+seconds, with exponential backoff and full jitter between them — or exactly the
+``retry-after`` the provider asked for. SDK-level retries are off in every backend
+(``max_retries=0``) so that attempts are never multiplied.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import random
+import time
+from collections.abc import Awaitable, Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+
+from cors.models.base import Provider
+from cors.models.cache import ResponseCache, request_key
+from cors.models.errors import ModelConfigError, ModelTimeout, ProviderError, SpendLimitReached
+from cors.models.pricing import Price, price_for, with_cost
+from cors.models.types import Completion, Request, Response, Usage
+
+# A rough upper bound on tokens per image, for the spend cap and dry-run estimates only.
+IMAGE_TOKENS_ESTIMATE = 1600
+# Characters per token, low on purpose: an estimate of input tokens that errs on the high side.
+CHARS_PER_TOKEN_ESTIMATE = 3.0
+
+
+@dataclass(frozen=True)
+class RetryPolicy:
+    """How often and how long to wait: attempt ``i`` (from 0) waits up to ``base * 2**i``."""
+
+    max_attempts: int = 5
+    base_delay: float = 1.0
+    max_delay: float = 60.0
+
+    def __post_init__(self) -> None:
+        if self.max_attempts < 1:
+            raise ValueError(f"max_attempts must be at least 1, got {self.max_attempts}")
+
+    def delay(self, attempt: int, retry_after: float | None, rng: random.Random) -> float:
+        """Seconds before the next attempt: ``retry_after`` when the provider gave one,
+        otherwise full jitter on the exponential backoff (AWS's "full jitter")."""
+        if retry_after is not None:
+            return retry_after
+        return rng.uniform(0.0, min(self.max_delay, self.base_delay * 2**attempt))
+
+
+@dataclass
+class Stats:
+    """Running totals of one client (mutable accounting, not a value)."""
+
+    calls: int = 0
+    attempts: int = 0
+    retries: int = 0
+    cache_hits: int = 0
+    failures: int = 0
+    dry_run_calls: int = 0
+    estimated_cost: float = 0.0
+    usage: Usage = field(default_factory=Usage)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "calls": self.calls,
+            "attempts": self.attempts,
+            "retries": self.retries,
+            "cache_hits": self.cache_hits,
+            "failures": self.failures,
+            "dry_run_calls": self.dry_run_calls,
+            "estimated_cost": self.estimated_cost,
+            "usage": self.usage.to_json(),
+        }
+
+
+class ModelClient:
+    """A provider with caching, retries, a concurrency limit, timeouts, cost and a spend cap.
+
+    ``cache`` is a :class:`ResponseCache` or a path to one (``None``: no cache).
+    ``spend_cap`` (USD) needs a known price for the model. ``sleep`` is the function that
+    waits between attempts (tests pass a recorder).
+    """
+
+    def __init__(
+        self,
+        provider: Provider,
+        *,
+        cache: ResponseCache | str | Path | None = None,
+        max_connections: int = 8,
+        retry: RetryPolicy | None = None,
+        timeout: float = 120.0,
+        prices: Mapping[str, Price] | None = None,
+        spend_cap: float | None = None,
+        dry_run: bool = False,
+        sleep: Callable[[float], Awaitable[Any]] = asyncio.sleep,
+        seed: int | None = None,
+    ):
+        if not isinstance(provider, Provider):
+            raise ModelConfigError(f"{provider!r} is not a model provider (it needs generate())")
+        if max_connections < 1:
+            raise ModelConfigError(f"max_connections must be at least 1, got {max_connections}")
+        if timeout <= 0:
+            raise ModelConfigError(f"timeout must be positive, got {timeout}")
+        self.provider = provider
+        self.cache = ResponseCache(cache) if isinstance(cache, (str, Path)) else cache
+        self.max_connections = max_connections
+        self.retry = retry or RetryPolicy()
+        self.timeout = timeout
+        self.price = price_for(provider.model, prices)
+        if spend_cap is not None and self.price is None:
+            raise ModelConfigError(
+                f"a spend cap needs the price of {provider.model!r}; pass prices="
+                f"{{{provider.model!r}: Price(input, output)}} (USD per million tokens)"
+            )
+        self.spend_cap = spend_cap
+        self.dry_run = dry_run
+        self.stats = Stats()
+        self._sleep = sleep
+        self._rng = random.Random(seed)
+        self._reserved = 0.0
+        self._semaphores: dict[int, asyncio.Semaphore] = {}
+
+    @property
+    def name(self) -> str:
+        """``provider:model``, as a spec is written."""
+        return f"{self.provider.provider}:{self.provider.model}"
+
+    def key(self, request: Request) -> str:
+        """The cache key of ``request`` for this client's provider, model and base URL."""
+        return request_key(self.provider.provider, self.provider.model, self.provider.base_url, request)
+
+    def estimate_cost(self, request: Request) -> float | None:
+        """An upper-side estimate of one call's cost: estimated input plus ``max_tokens`` output."""
+        if self.price is None:
+            return None
+        chars = len(request.system) + sum(len(m.text) for m in request.messages)
+        if request.schema is not None:
+            chars += len(json.dumps(dict(request.schema)))
+        images = sum(1 for m in request.messages for p in m.content if not isinstance(p, str))
+        tokens_in = int(chars / CHARS_PER_TOKEN_ESTIMATE) + images * IMAGE_TOKENS_ESTIMATE
+        return self.price.cost(Usage(tokens_in, request.settings.max_tokens))
+
+    @property
+    def spent(self) -> float:
+        return self.stats.usage.cost or 0.0
+
+    def _semaphore(self) -> asyncio.Semaphore:
+        # One semaphore per event loop: asyncio primitives are bound to the loop that uses them.
+        loop = asyncio.get_running_loop()
+        sem = self._semaphores.get(id(loop))
+        if sem is None:
+            sem = self._semaphores[id(loop)] = asyncio.Semaphore(self.max_connections)
+        return sem
+
+    async def generate(self, request: Request) -> Response:
+        """Answer ``request``: from the cache, or by calling the provider (with retries)."""
+        key = self.key(request)
+        t0 = time.perf_counter()
+        if self.cache is not None:
+            hit = self.cache.get(key)
+            if hit is not None:
+                self.stats.cache_hits += 1
+                return self._response(request, hit, key, t0, cached=True, calls=0, attempts=0)
+        estimate = self.estimate_cost(request)
+        if self.dry_run:
+            self.stats.dry_run_calls += 1
+            self.stats.estimated_cost += estimate or 0.0
+            return Response("", "dry_run", Usage(cost=0.0), 0.0, None, "dry run: nothing was sent", key=key)
+        reserve = estimate or 0.0
+        if self.spend_cap is not None:
+            if self.spent + self._reserved + reserve > self.spend_cap:
+                raise SpendLimitReached(
+                    f"spend cap ${self.spend_cap:.4f} reached for {self.name}: spent ${self.spent:.4f}, "
+                    f"${self._reserved:.4f} in flight, and the next call may cost up to ${reserve:.4f}; "
+                    "raise the cap or resume later (cached answers are kept)"
+                )
+        self._reserved += reserve
+        try:
+            async with self._semaphore():
+                completion, attempts = await self._attempts(request)
+        finally:
+            self._reserved -= reserve
+        completion = Completion(
+            completion.text, completion.stop_reason, with_cost(completion.usage, self.price), completion.model
+        )
+        self.stats.calls += 1
+        self.stats.usage = self.stats.usage + completion.usage
+        if self.cache is not None:
+            self.cache.put(key, self.provider.provider, self.provider.model, completion)
+        return self._response(request, completion, key, t0, cached=False, calls=1, attempts=attempts)
+
+    async def _attempts(self, request: Request) -> tuple[Completion, int]:
+        for attempt in range(self.retry.max_attempts):
+            self.stats.attempts += 1
+            try:
+                return await asyncio.wait_for(self.provider.generate(request), self.timeout), attempt + 1
+            except (asyncio.TimeoutError, ModelTimeout) as exc:
+                error: ProviderError = (
+                    exc if isinstance(exc, ModelTimeout)
+                    else ModelTimeout(f"{self.name}: no answer within {self.timeout:g} s")
+                )
+            except ProviderError as exc:
+                error = exc
+            if not error.retryable or attempt + 1 == self.retry.max_attempts:
+                self.stats.failures += 1
+                if error.retryable:
+                    error.args = (f"{error} (gave up after {attempt + 1} attempts)",)
+                raise error
+            self.stats.retries += 1
+            await self._sleep(self.retry.delay(attempt, error.retry_after, self._rng))
+        raise AssertionError("unreachable: the loop returns or raises")
+
+    def _response(
+        self, request: Request, c: Completion, key: str, t0: float, *, cached: bool, calls: int, attempts: int
+    ) -> Response:
+        answer, problem = (None, None)
+        if request.schema is not None:
+            answer, problem = parse_answer(c, request.schema)
+        elif c.stop_reason != "end" or not c.text.strip():
+            problem = _stop_problem(c)
+        usage = c.usage if not cached else Usage(cost=0.0)
+        return Response(
+            c.text, c.stop_reason, usage, time.perf_counter() - t0, answer, problem,
+            cached, calls, attempts, c.model, key,
+        )
+
+    def __repr__(self) -> str:
+        return f"ModelClient({self.name}, cache={self.cache!r}, dry_run={self.dry_run})"
+
+
+def _stop_problem(c: Completion) -> str:
+    if c.stop_reason == "max_tokens":
+        return "the answer was cut off at max_tokens"
+    if c.stop_reason == "refusal":
+        return "the model refused to answer"
+    if not c.text.strip():
+        return "the answer is empty"
+    return f"the model stopped for another reason ({c.stop_reason})"
+
+
+def parse_answer(c: Completion, schema: Mapping[str, Any]) -> tuple[Any, str | None]:
+    """The JSON answer in ``c`` if it is complete, is JSON and fits ``schema``; else why not.
+
+    Strict on purpose: the whole text must be one JSON value (a Markdown code fence around
+    it is allowed); text around it, a truncated or refused answer are all unusable.
+    """
+    if c.stop_reason != "end" or not c.text.strip():
+        return None, _stop_problem(c)
+    text = c.text.strip()
+    if text.startswith("```"):
+        first_newline = text.find("\n")
+        if first_newline < 0 or not text.endswith("```"):
+            return None, "the answer is an unclosed code block"
+        text = text[first_newline + 1 : -3].strip()
+    try:
+        value = json.loads(text)
+    except ValueError as exc:
+        return None, f"the answer is not JSON ({exc.msg} at character {exc.pos})"
+    error = jsonschema.exceptions.best_match(jsonschema.Draft202012Validator(dict(schema)).iter_errors(value))
+    if error is not None:
+        where = "/".join(str(p) for p in error.absolute_path) or "the answer"
+        return None, f"{where} does not fit the answer schema: {error.message}"
+    return value, None

@@ -1,0 +1,192 @@
+"""The OpenAI-compatible backend (``openai:<model>``), through the official ``openai`` SDK.
+
+Any server that speaks ``POST /v1/chat/completions`` works: OpenAI, OpenRouter, vLLM,
+Ollama, llama.cpp, LM Studio. Images go as ``data:`` URIs, an answer schema as
+``response_format`` of type ``json_schema``. The name of the max-tokens field differs
+between servers: ``max_completion_tokens`` (OpenAI's current name, the default against
+OpenAI itself) or ``max_tokens`` (the default against any other base URL). The key comes
+from ``api_key=`` or ``OPENAI_API_KEY``; a local server given by ``base_url`` needs none.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import os
+from collections.abc import Mapping
+from typing import Any, Literal
+
+from cors.models.errors import (
+    RETRYABLE_STATUS,
+    ModelConfigError,
+    ModelTimeout,
+    ProviderError,
+    QuotaExceeded,
+    is_quota_error,
+    parse_retry_after,
+    scrub,
+)
+from cors.models.types import Completion, Image, Request, StopReason, Usage
+
+DEFAULT_BASE_URL = "https://api.openai.com/v1"
+INSTALL_HINT = "pip install 'cors-planner[openai]'"
+# Sent as the key to a local server that checks none (vLLM and Ollama accept any).
+NO_KEY = "no-key"
+
+_STOP: Mapping[str, StopReason] = {"stop": "end", "length": "max_tokens", "content_filter": "refusal"}
+
+
+def _sdk() -> Any:
+    try:
+        import openai
+    except ImportError:
+        raise ModelConfigError(f"the OpenAI-compatible backend needs the openai SDK: {INSTALL_HINT}") from None
+    return openai
+
+
+class OpenAIProvider:
+    """A chat model on an OpenAI-compatible server."""
+
+    provider = "openai"
+
+    def __init__(
+        self,
+        model: str,
+        *,
+        api_key: str | None = None,
+        base_url: str | None = None,
+        max_tokens_field: Literal["max_tokens", "max_completion_tokens"] | None = None,
+        http_client: Any = None,
+    ):
+        if not model:
+            raise ModelConfigError("the OpenAI backend needs a model name, e.g. openai:gpt-4o-mini")
+        given = base_url or os.environ.get("OPENAI_BASE_URL")
+        self.model = model
+        self.base_url = (given or DEFAULT_BASE_URL).rstrip("/")
+        self._local = given is not None and self.base_url != DEFAULT_BASE_URL
+        if max_tokens_field is None:
+            max_tokens_field = "max_tokens" if self._local else "max_completion_tokens"
+        if max_tokens_field not in ("max_tokens", "max_completion_tokens"):
+            raise ModelConfigError(
+                f"max_tokens_field must be 'max_tokens' or 'max_completion_tokens', got {max_tokens_field!r}"
+            )
+        self.max_tokens_field = max_tokens_field
+        self._api_key = api_key
+        self._http_client = http_client
+        self._clients: dict[int, Any] = {}
+        _sdk()
+
+    def __repr__(self) -> str:  # never shows the key
+        return f"OpenAIProvider({self.model!r}, base_url={self.base_url!r})"
+
+    def _key(self) -> str:
+        key = self._api_key or os.environ.get("OPENAI_API_KEY")
+        if key:
+            return key
+        if self._local:
+            return NO_KEY
+        raise ModelConfigError(
+            "no OpenAI API key: set OPENAI_API_KEY (or pass api_key=); "
+            "for a local server set OPENAI_BASE_URL or base_url="
+        )
+
+    def _client(self) -> Any:
+        loop = asyncio.get_running_loop()
+        client = self._clients.get(id(loop))
+        if client is None:
+            client = _sdk().AsyncOpenAI(
+                api_key=self._key(), base_url=self.base_url, max_retries=0, http_client=self._http_client
+            )
+            self._clients = {id(loop): client}
+        return client
+
+    def body(self, request: Request) -> dict[str, Any]:
+        """The chat-completions parameters for ``request`` (also a batch line's ``body``)."""
+        s = request.settings
+        if s.thinking_budget is not None:
+            raise ModelConfigError(
+                "the OpenAI-compatible backend takes no thinking budget; leave thinking_budget unset"
+            )
+        messages: list[dict[str, Any]] = []
+        if request.system:
+            messages.append({"role": "system", "content": request.system})
+        for m in request.messages:
+            messages.append({"role": m.role, "content": [_part(p) for p in m.content]})
+        body: dict[str, Any] = {"model": self.model, "messages": messages, self.max_tokens_field: s.max_tokens}
+        if s.temperature is not None:
+            body["temperature"] = s.temperature
+        if request.schema is not None:
+            body["response_format"] = {
+                "type": "json_schema",
+                "json_schema": {"name": request.schema_name, "schema": dict(request.schema), "strict": True},
+            }
+        return body
+
+    async def generate(self, request: Request) -> Completion:
+        body = self.body(request)
+        sdk = _sdk()
+        client = self._client()
+        try:
+            response = await client.chat.completions.create(**body)
+        except sdk.APIStatusError as exc:
+            raise self._status_error(exc) from None
+        except sdk.APITimeoutError:
+            raise ModelTimeout(f"openai:{self.model}: the request timed out") from None
+        except sdk.APIConnectionError as exc:
+            raise ProviderError(
+                scrub(f"openai:{self.model}: connection to {self.base_url} failed ({exc})", *self._secrets()),
+                retryable=True,
+            ) from None
+        return completion_from_chat(response.model_dump())
+
+    def _secrets(self) -> tuple[str | None, ...]:
+        return self._api_key, os.environ.get("OPENAI_API_KEY")
+
+    def _status_error(self, exc: Any) -> ProviderError:
+        status = exc.status_code
+        body = exc.body if isinstance(exc.body, Mapping) else {}
+        error = body.get("error") if isinstance(body.get("error"), Mapping) else body
+        detail = error.get("message") or getattr(exc, "code", None) or str(exc)
+        message = scrub(f"openai:{self.model}: HTTP {status}: {detail}", *self._secrets())
+        if status in (402, 429) and is_quota_error(getattr(exc, "code", None), getattr(exc, "type", None), error.get("code"), error.get("type")):
+            return QuotaExceeded(message + " (a spend or credit limit; not retried)", status=status)
+        return ProviderError(
+            message,
+            status=status,
+            retryable=status in RETRYABLE_STATUS,
+            retry_after=parse_retry_after(exc.response.headers),
+        )
+
+    def batch_line(self, request: Request, custom_id: str) -> dict[str, Any]:
+        """One line of an OpenAI Batch API input file."""
+        return {"custom_id": custom_id, "method": "POST", "url": "/v1/chat/completions", "body": self.body(request)}
+
+    def parse_batch_result(self, line: Mapping[str, Any]) -> Completion | None:
+        """The completion in one line of a batch output file (``None`` unless it succeeded)."""
+        response = line.get("response") or {}
+        if line.get("error") or response.get("status_code") != 200:
+            return None
+        return completion_from_chat(response["body"])
+
+
+def _part(part: str | Image) -> dict[str, Any]:
+    if isinstance(part, str):
+        return {"type": "text", "text": part}
+    return {"type": "image_url", "image_url": {"url": f"data:{part.media_type};base64,{part.base64()}"}}
+
+
+def completion_from_chat(body: Mapping[str, Any]) -> Completion:
+    """A :class:`Completion` from a chat-completions response body."""
+    choices = body.get("choices") or []
+    choice = choices[0] if choices else {}
+    message = choice.get("message") or {}
+    text = message.get("content") or ""
+    stop: StopReason = "refusal" if message.get("refusal") else _STOP.get(choice.get("finish_reason") or "", "other")
+    usage = body.get("usage") or {}
+    details = usage.get("prompt_tokens_details") or {}
+    cached = int(details.get("cached_tokens") or 0)
+    return Completion(
+        text,
+        stop,
+        Usage(int(usage.get("prompt_tokens") or 0) - cached, int(usage.get("completion_tokens") or 0), cached, 0),
+        str(body.get("model") or ""),
+    )
