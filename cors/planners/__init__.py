@@ -4,9 +4,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from cors.planners.absolute import AbsoluteScoring
 from cors.planners.base import Planner, PlanResult, Problem, Status
+from cors.planners.candidates import CandidateSelection
 from cors.planners.classical import FixedRanking, OracleRanking, ShortestPath, UniformCaution
 from cors.planners.cors import CoRS, ReferenceCoRS
+from cors.planners.direct import DirectPlanning
 
 PLANNERS: dict[str, tuple[Callable[[], Planner], str]] = {
     "shortest": (ShortestPath, "Shortest path: length alone"),
@@ -14,7 +17,9 @@ PLANNERS: dict[str, tuple[Callable[[], Planner], str]] = {
     "oracle": (OracleRanking, "Oracle ranking: the reference order, every region above len"),
     "reference": (ReferenceCoRS, "CoRS with the reference judge (upper bound: ground-truth answers)"),
 }
-"""Planners that need nothing but the problem, by name."""
+"""Planners that need nothing but the problem, by name. The model-driven ones (CoRS with an
+LLM judge, AbsoluteScoring, DirectPlanning, CandidateSelection) take a judge and are built
+by the caller."""
 
 
 def make_planner(name: str) -> Planner:
@@ -30,6 +35,9 @@ def make_planner(name: str) -> Planner:
 
 __all__ = [
     "PLANNERS",
+    "AbsoluteScoring",
+    "CandidateSelection",
+    "DirectPlanning",
     "CoRS",
     "FixedRanking",
     "OracleRanking",

@@ -1,0 +1,176 @@
+"""The LLM judge: CoRS's questions (and the baselines') asked of a chat model, parsed strictly.
+
+:class:`LLMJudge` implements :class:`cors.judges.Judge` over a
+:class:`~cors.models.ModelClient`, with the prompts of :mod:`cors.prompts`. An answer that is
+not usable — not JSON, outside its schema, cut off at ``max_tokens``, refused, or not sent
+because of a dry run — takes a defined fallback and is marked ``fallback=True``:
+
+* WorthDetour → ``none`` (no basis: the region stays above ``len``, as the paper places it);
+* Compare → ``tie``;
+* Absolute score → 3 (neutral: the region costs its plain length);
+* a written or selected route → no route (the planner falls back to the shortest path).
+
+A model that fails outright (an HTTP error after the retries, a spend cap) raises its
+:class:`~cors.errors.ModelError`: a failed call is not a judgment.
+"""
+
+from __future__ import annotations
+
+import asyncio
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from cors.errors import JudgeError
+from cors.judges import Verdict
+from cors.models.client import ModelClient
+from cors.models.types import Image, Message, Request, Response, Settings
+from cors.prompts import PROMPT_VERSION, CandidateListing, MapListing, Prompt
+from cors import prompts
+
+SCORE_FALLBACK = 3
+"""The score an unusable Absolute-scoring answer takes: neutral (the factor 6**0 = 1)."""
+
+
+@dataclass(frozen=True)
+class Answer:
+    """An answer that is not a Verdict's word: a score, a route, a candidate, a description.
+
+    ``value`` is ``None`` only for a route or candidate the model gave no usable answer for.
+    """
+
+    value: Any
+    reason: str = ""
+    fallback: bool = False
+    calls: int = 0
+    usage: dict[str, Any] = field(default_factory=dict)
+    problem: str | None = None
+
+
+def _usage(*responses: Response) -> dict[str, Any]:
+    total = {"input_tokens": 0, "output_tokens": 0, "cache_read_tokens": 0, "cache_write_tokens": 0}
+    cost: float | None = 0.0
+    for r in responses:
+        for k in total:
+            total[k] += getattr(r.usage, k)
+        cost = None if cost is None or r.usage.cost is None else cost + r.usage.cost
+    out: dict[str, Any] = {**total, "cost": cost}
+    out["cached"] = all(r.cached for r in responses)
+    out["attempts"] = sum(r.attempts for r in responses)
+    return out
+
+
+class LLMJudge:
+    """A judge over a chat model: WorthDetour, Compare, Absolute scores, routes, descriptions.
+
+    ``both_orders`` asks every Compare twice, as (A, B) and (B, A), and takes a tie when the
+    two answers disagree (position bias shows up as disagreement); it doubles the calls.
+    """
+
+    is_reference = False
+
+    def __init__(
+        self,
+        model: ModelClient,
+        *,
+        settings: Settings | None = None,
+        both_orders: bool = False,
+        name: str | None = None,
+    ):
+        if not isinstance(model, ModelClient):
+            raise TypeError(
+                "LLMJudge needs a ModelClient (e.g. cors.models.make_model('anthropic:claude-haiku-4-5'))"
+            )
+        self.model = model
+        self.settings = settings or Settings(max_tokens=1024)
+        self.both_orders = both_orders
+        self.name = name or f"llm:{model.name}"
+
+    def __repr__(self) -> str:
+        return f"LLMJudge({self.model.name}, both_orders={self.both_orders})"
+
+    async def _ask(self, prompt: Prompt, *extra: Image) -> Response:
+        request = Request(
+            (Message("user", (prompt.user, *extra)),),
+            system=prompt.system,
+            schema=prompt.schema,
+            schema_name=prompt.kind,
+            settings=self.settings,
+            prompt_version=PROMPT_VERSION,
+        )
+        return await self.model.generate(request)
+
+    @staticmethod
+    def _reason(r: Response) -> str:
+        if r.answer is not None:
+            return str(r.answer.get("reason", ""))
+        return f"unusable answer: {r.parse_error}"
+
+    async def worth_detour(self, instruction: str, text: str) -> Verdict:
+        r = await self._ask(prompts.worth_detour(instruction, text))
+        if r.answer is None:
+            return Verdict("none", self._reason(r), True, r.calls, _usage(r))
+        return Verdict(r.answer["answer"], self._reason(r), False, r.calls, _usage(r))
+
+    async def _compare_once(self, instruction: str, text_a: str, text_b: str) -> tuple[str | None, Response]:
+        r = await self._ask(prompts.compare(instruction, text_a, text_b))
+        if r.answer is None:
+            return None, r
+        return {"A": "a", "B": "b", "tie": "tie"}[r.answer["answer"]], r
+
+    async def compare(self, instruction: str, text_a: str, text_b: str) -> Verdict:
+        if not self.both_orders:
+            answer, r = await self._compare_once(instruction, text_a, text_b)
+            if answer is None:
+                return Verdict("tie", self._reason(r), True, r.calls, _usage(r))
+            return Verdict(answer, self._reason(r), False, r.calls, _usage(r))
+        (first, r1), (second, r2) = await asyncio.gather(
+            self._compare_once(instruction, text_a, text_b), self._compare_once(instruction, text_b, text_a)
+        )
+        calls, usage = r1.calls + r2.calls, _usage(r1, r2)
+        if first is None or second is None:
+            bad = r1 if first is None else r2
+            return Verdict("tie", self._reason(bad), True, calls, usage)
+        swapped = {"a": "b", "b": "a", "tie": "tie"}[second]
+        if first == swapped:
+            return Verdict(first, self._reason(r1), False, calls, usage)
+        return Verdict(
+            "tie",
+            f"the two orders disagreed ({first} as shown, {swapped} swapped): {self._reason(r1)} | {self._reason(r2)}",
+            False,
+            calls,
+            usage,
+        )
+
+    async def score(self, instruction: str, text: str) -> Answer:
+        """Absolute scoring: 1 (pass freely) to 5 (avoid as much as possible)."""
+        r = await self._ask(prompts.score(instruction, text))
+        if r.answer is None:
+            return Answer(SCORE_FALLBACK, self._reason(r), True, r.calls, _usage(r), r.parse_error)
+        return Answer(int(r.answer["answer"]), self._reason(r), False, r.calls, _usage(r))
+
+    async def write_route(self, instruction: str, listing: MapListing) -> Answer:
+        """Direct planning: the route the model writes, as place names (not yet checked)."""
+        r = await self._ask(prompts.direct_plan(instruction, listing))
+        if r.answer is None:
+            return Answer(None, self._reason(r), True, r.calls, _usage(r), r.parse_error)
+        return Answer(list(r.answer["route"]), self._reason(r), False, r.calls, _usage(r))
+
+    async def select_route(
+        self, instruction: str, texts: Sequence[str], candidates: Sequence[CandidateListing]
+    ) -> Answer:
+        """Candidate selection: the number (1-based) of the route the model picks."""
+        r = await self._ask(prompts.select_candidate(instruction, texts, candidates))
+        if r.answer is None:
+            return Answer(None, self._reason(r), True, r.calls, _usage(r), r.parse_error)
+        return Answer(int(r.answer["answer"]), self._reason(r), False, r.calls, _usage(r))
+
+    async def describe(self, images: Sequence[bytes | Image]) -> Answer:
+        """Describe: a neutral text of what a region's images show. :class:`JudgeError` if unusable."""
+        parts = tuple(i if isinstance(i, Image) else Image(i) for i in images)
+        if not parts:
+            raise JudgeError("describe needs at least one image of the region")
+        r = await self._ask(prompts.describe(len(parts)), *parts)
+        if r.answer is None or not str(r.answer.get("description", "")).strip():
+            raise JudgeError(f"{self.model.name} gave no usable description: {r.parse_error or 'it is empty'}")
+        return Answer(str(r.answer["description"]).strip(), "", False, r.calls, _usage(r))

@@ -1,0 +1,140 @@
+"""Candidate selection: the model picks one of m routes that differ in shape.
+
+The baseline of Section VI-A of the CoRS paper (after Song et al. and Fang et al.): the
+candidates come from geometry alone — the shortest route, then, among the shortest routes
+through every place (start → p → goal for each place p), greedily the one farthest in
+discrete Hausdorff distance from those already chosen, up to ``m`` (3 in the paper). One
+call shows the candidates as place lists with their lengths and the regions each crosses.
+An answer that names no candidate falls back to the shortest route (status
+``fallback_shortest``, counted). The right route may not be among the candidates.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Mapping, Sequence
+from typing import Any, ClassVar, Protocol
+
+import networkx as nx
+
+from cors.errors import NoRoute
+from cors.maps import Place, TopologicalMap
+from cors.planners._common import judgment, neutral_names, shortest_route
+from cors.planners.base import PlanResult, Problem
+from cors.prompts import CandidateListing
+from cors.search import Route, route_on
+
+
+class RouteSelector(Protocol):
+    """What Candidate selection asks: ``await judge.select_route(instruction, texts, candidates)``,
+    ``.value`` the 1-based number of a candidate."""
+
+    async def select_route(
+        self, instruction: str, texts: Sequence[str], candidates: Sequence[CandidateListing]
+    ) -> Any: ...
+
+
+def hausdorff(tmap: TopologicalMap, a: Sequence[Place], b: Sequence[Place]) -> float:
+    """The discrete Hausdorff distance between two routes' places, in metres."""
+    pa = [tmap.position(p) for p in a]
+    pb = [tmap.position(p) for p in b]
+
+    def directed(xs: list[tuple[float, float]], ys: list[tuple[float, float]]) -> float:
+        return max(min(math.dist(x, y) for y in ys) for x in xs)
+
+    return max(directed(pa, pb), directed(pb, pa))
+
+
+def candidate_routes(tmap: TopologicalMap, start: Place, goal: Place, m: int = 3) -> list[Route]:
+    """Up to ``m`` candidates: the shortest route first, then the farthest-apart via-place routes.
+
+    Raises :class:`~cors.errors.NoRoute` when the goal cannot be reached.
+    """
+    if m < 1:
+        raise ValueError(f"m must be at least 1, got {m}")
+    shortest = shortest_route(tmap, start, goal)
+    _, from_start = nx.single_source_dijkstra(tmap.graph, start, weight="length")
+    _, from_goal = nx.single_source_dijkstra(tmap.graph, goal, weight="length")
+    pool: list[tuple[Place, ...]] = []
+    seen = {shortest.places}
+    for p in tmap.places:
+        if p not in from_start or p not in from_goal:
+            continue
+        places = tuple(from_start[p]) + tuple(reversed(from_goal[p]))[1:]
+        if places not in seen:
+            seen.add(places)
+            pool.append(places)
+    chosen = [shortest.places]
+    lengths = {places: route_on(tmap, places).length for places in pool}
+    while len(chosen) < m and pool:
+        spread = {places: min(hausdorff(tmap, places, c) for c in chosen) for places in pool}
+        # Farthest first; among equals the shorter, then the earlier place (deterministic).
+        best = max(pool, key=lambda ps: (spread[ps], -lengths[ps]))
+        if spread[best] <= 0.0:
+            break
+        chosen.append(best)
+        pool.remove(best)
+    return [shortest] + [route_on(tmap, places) for places in chosen[1:]]
+
+
+def _listing(
+    route: Route, names: Mapping[Place, str], regions: Sequence[str]
+) -> CandidateListing:
+    crossed = [(i, route.inside[r]) for i, r in enumerate(regions) if route.inside.get(r, 0.0) > 1e-6]
+    return CandidateListing([names[p] for p in route.places], route.length, crossed)
+
+
+class CandidateSelection:
+    """Build ``m`` candidates from geometry, ask the judge to pick one, check the answer."""
+
+    uses_model: ClassVar[bool] = True
+    reads_instruction: ClassVar[bool] = True
+    needs_reference: ClassVar[bool] = False
+
+    label = "Candidate selection"
+
+    def __init__(self, judge: RouteSelector, *, m: int = 3, name: str = "candidates"):
+        if m < 1:
+            raise ValueError(f"m must be at least 1, got {m}")
+        self.judge = judge
+        self.m = m
+        self.name = name
+
+    async def plan(self, problem: Problem) -> PlanResult:
+        problem.check()
+        texts = problem.region_texts()
+        t0 = time.perf_counter()
+        try:
+            candidates = candidate_routes(problem.map, problem.start, problem.goal, self.m)
+        except NoRoute:
+            return PlanResult(self.name, "no_route", None, seconds=time.perf_counter() - t0)
+        names = neutral_names(problem.map)
+        regions = list(texts)
+        notes: dict[str, Any] = {"candidates": [list(c.places) for c in candidates]}
+        if len(candidates) == 1:
+            # Nothing to choose: asking would pay for an answer that cannot change the route.
+            notes["chosen"] = 1
+            return PlanResult(self.name, "ok", candidates[0], seconds=time.perf_counter() - t0, notes=notes)
+        listings = [_listing(c, names, regions) for c in candidates]
+        got = await self.judge.select_route(problem.instruction, [texts[r] for r in regions], listings)
+        value = getattr(got, "value", None)
+        valid = not isinstance(value, bool) and isinstance(value, int) and 1 <= value <= len(candidates)
+        if valid:
+            route, status = candidates[value - 1], "ok"
+            notes["chosen"] = value
+        else:
+            route, status = candidates[0], "fallback_shortest"
+            notes["invalid_answer"] = repr(value)
+        record = judgment("select_route", tuple(regions), value, got, fallback=not valid)
+        return PlanResult(
+            self.name,
+            status,  # type: ignore[arg-type]
+            route,
+            judgments=(record,),
+            rounds=1,
+            calls=record.calls,
+            fallbacks=int(not valid),
+            seconds=time.perf_counter() - t0,
+            notes=notes,
+        )

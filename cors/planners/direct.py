@@ -1,0 +1,114 @@
+"""Direct planning: the model writes the route from an adjacency list and the regions' texts.
+
+The baseline of Section VI-A of the CoRS paper (after MapGPT and NavGPT): one call per
+problem. The model sees the map with neutral place names (``n0``, ``n1``, …), every edge's
+length, each region's text and the edges it covers, the start and the goal. A route that is
+absent from the map (an unknown place, a step between places that share no edge) or that
+does not run from the start to the goal is invalid: the planner then takes the shortest
+path, with status ``fallback_shortest``, and the problem counts as an invalid route.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+from typing import Any, ClassVar, Protocol
+
+from cors.maps import Place, TopologicalMap
+from cors.planners._common import judgment, neutral_names, shortest_or_none
+from cors.planners.base import PlanResult, Problem
+from cors.prompts import MapListing
+from cors.search import route_on
+
+
+class RouteWriter(Protocol):
+    """What Direct planning asks: ``await judge.write_route(instruction, listing)``, ``.value`` a list of names."""
+
+    async def write_route(self, instruction: str, listing: MapListing) -> Any: ...
+
+
+def map_listing(
+    tmap: TopologicalMap, start: Place, goal: Place, names: Mapping[Place, str], texts: Mapping[str, str]
+) -> MapListing:
+    """The map as Direct planning shows it, in neutral ``names``, with each region's text."""
+    order = {p: i for i, p in enumerate(tmap.places)}
+    adjacency = {
+        names[u]: [(names[v], tmap.length(u, v)) for v in sorted(tmap.graph.neighbors(u), key=order.__getitem__)]
+        for u in tmap.places
+    }
+    regions = []
+    for rid in tmap.region_ids:
+        edges = sorted(tmap.edges_in(rid), key=lambda e: (min(order[e[0]], order[e[1]]), max(order[e[0]], order[e[1]])))
+        shown = [
+            (names[u], names[v], tmap.e(rid, u, v)) if order[u] < order[v] else (names[v], names[u], tmap.e(rid, u, v))
+            for u, v in edges
+        ]
+        regions.append((texts[rid], shown))
+    return MapListing(adjacency, regions, names[start], names[goal])
+
+
+def check_route(
+    answer: Any, tmap: TopologicalMap, start: Place, goal: Place, names: Mapping[Place, str]
+) -> tuple[list[Place] | None, str | None]:
+    """The places of a written route if it is valid on the map, else ``None`` and why not."""
+    if not isinstance(answer, Sequence) or isinstance(answer, (str, bytes)) or not answer:
+        return None, "the answer is not a non-empty list of places"
+    place_of = {name: place for place, name in names.items()}
+    places: list[Place] = []
+    for i, name in enumerate(answer):
+        if not isinstance(name, str) or name.strip() not in place_of:
+            return None, f"step {i} names {name!r}, not a place on the map"
+        places.append(place_of[name.strip()])
+    if places[0] != start:
+        return None, f"the route starts at {names[places[0]]}, not at the start {names[start]}"
+    if places[-1] != goal:
+        return None, f"the route ends at {names[places[-1]]} and misses the goal {names[goal]}"
+    for u, v in zip(places, places[1:]):
+        if not tmap.has_edge(u, v):
+            return None, f"{names[u]} and {names[v]} share no edge on the map"
+    return places, None
+
+
+class DirectPlanning:
+    """Ask the judge to write the route; check it on the map; fall back to the shortest path."""
+
+    uses_model: ClassVar[bool] = True
+    reads_instruction: ClassVar[bool] = True
+    needs_reference: ClassVar[bool] = False
+
+    label = "Direct planning"
+
+    def __init__(self, judge: RouteWriter, *, name: str = "direct"):
+        self.judge = judge
+        self.name = name
+
+    async def plan(self, problem: Problem) -> PlanResult:
+        problem.check()
+        texts = problem.region_texts()
+        t0 = time.perf_counter()
+        tmap = problem.map
+        names = neutral_names(tmap)
+        listing = map_listing(tmap, problem.start, problem.goal, names, texts)
+        got = await self.judge.write_route(problem.instruction, listing)
+        places, problem_text = check_route(getattr(got, "value", None), tmap, problem.start, problem.goal, names)
+        notes: dict[str, Any] = {}
+        if places is not None:
+            route, status = route_on(tmap, places), "ok"
+        else:
+            route = shortest_or_none(problem)
+            status = "fallback_shortest" if route is not None else "no_route"
+            notes = {"invalid_route": problem_text}
+        record = judgment(
+            "direct_plan", tuple(texts), getattr(got, "value", None), got, fallback=places is None
+        )
+        return PlanResult(
+            self.name,
+            status,  # type: ignore[arg-type]
+            route,
+            judgments=(record,),
+            rounds=1,
+            calls=record.calls,
+            fallbacks=int(places is None),
+            seconds=time.perf_counter() - t0,
+            notes=notes,
+        )

@@ -1,0 +1,25 @@
+"""Fixtures for the model tests: a loopback provider server and a planted API key."""
+
+from __future__ import annotations
+
+import pytest
+
+from .fake_server import FakeServer
+
+# A made-up key planted to check that no file or message ever contains it.
+PLANTED_KEY = "sk-planted-0123456789abcdefSECRET"
+
+
+@pytest.fixture
+def server():
+    srv = FakeServer().start()
+    yield srv
+    srv.stop()
+
+
+@pytest.fixture(autouse=True)
+def _no_real_endpoints(monkeypatch):
+    # Tests never reach a real API: clear every variable that could point a client at one.
+    for name in ("ANTHROPIC_API_KEY", "ANTHROPIC_BASE_URL", "ANTHROPIC_AUTH_TOKEN", "ANTHROPIC_PROFILE",
+                 "OPENAI_API_KEY", "OPENAI_BASE_URL"):
+        monkeypatch.delenv(name, raising=False)
