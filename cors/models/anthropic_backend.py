@@ -2,7 +2,8 @@
 
 Images go as base64 image blocks; an answer schema as structured output
 (``output_config.format`` of type ``json_schema``); a thinking budget as extended thinking
-(``thinking: {"type": "enabled", "budget_tokens": …}``). The key comes from ``api_key=`` or
+(``thinking: {"type": "enabled", "budget_tokens": …}``). A temperature is sent only when
+set (current models take none; a server that refuses it answers 400, not retried). The key comes from ``api_key=`` or
 ``ANTHROPIC_API_KEY``, the address from ``base_url=`` or ``ANTHROPIC_BASE_URL``. The SDK's
 own retries are off: :class:`~cors.models.client.ModelClient` retries.
 """
@@ -27,6 +28,7 @@ from cors.models.errors import (
 from cors.models.types import Completion, Image, Request, StopReason, Usage
 
 DEFAULT_BASE_URL = "https://api.anthropic.com"
+SDK_TIMEOUT = 3600.0
 INSTALL_HINT = "pip install 'cors-planner[anthropic]'"
 
 _STOP: Mapping[str, StopReason] = {
@@ -84,7 +86,13 @@ class AnthropicProvider:
         if client is None:
             sdk = _sdk()
             client = sdk.AsyncAnthropic(
-                api_key=self._key(), base_url=self.base_url, max_retries=0, http_client=self._http_client
+                api_key=self._key(),
+                base_url=self.base_url,
+                max_retries=0,
+                # The per-attempt timeout is ModelClient's; a long SDK timeout also keeps the SDK
+                # from refusing large max_tokens without streaming.
+                timeout=SDK_TIMEOUT,
+                http_client=self._http_client,
             )
             self._clients = {id(loop): client}
         return client
@@ -120,8 +128,11 @@ class AnthropicProvider:
         body = self.body(request)
         sdk = _sdk()
         client = self._client()
+        # The SDK no longer lists ``temperature`` as a parameter (current models fix it), so a
+        # temperature the caller did set goes on the wire as an extra body field.
+        extra = {"temperature": body.pop("temperature")} if "temperature" in body else None
         try:
-            message = await client.messages.create(**body)
+            message = await client.messages.create(**body, extra_body=extra)
         except sdk.APIStatusError as exc:
             raise self._status_error(exc) from None
         except sdk.APITimeoutError:

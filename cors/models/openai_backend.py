@@ -28,6 +28,7 @@ from cors.models.errors import (
 from cors.models.types import Completion, Image, Request, StopReason, Usage
 
 DEFAULT_BASE_URL = "https://api.openai.com/v1"
+SDK_TIMEOUT = 3600.0
 INSTALL_HINT = "pip install 'cors-planner[openai]'"
 # Sent as the key to a local server that checks none (vLLM and Ollama accept any).
 NO_KEY = "no-key"
@@ -94,7 +95,11 @@ class OpenAIProvider:
         client = self._clients.get(id(loop))
         if client is None:
             client = _sdk().AsyncOpenAI(
-                api_key=self._key(), base_url=self.base_url, max_retries=0, http_client=self._http_client
+                api_key=self._key(),
+                base_url=self.base_url,
+                max_retries=0,
+                timeout=SDK_TIMEOUT,  # the per-attempt timeout is ModelClient's
+                http_client=self._http_client,
             )
             self._clients = {id(loop): client}
         return client

@@ -1,0 +1,363 @@
+"""The wrapper around every provider: cache, retries, timeout, concurrency, cost, spend cap, dry run.
+
+All replies here come from ScriptedProvider, scripted by the tests (never a model's).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import sqlite3
+
+import pytest
+
+from cors.errors import ModelError
+from cors.models import (
+    CacheError,
+    Completion,
+    Image,
+    Message,
+    ModelClient,
+    ModelConfigError,
+    ModelTimeout,
+    Price,
+    ProviderError,
+    QuotaExceeded,
+    Request,
+    ResponseCache,
+    RetryPolicy,
+    Settings,
+    SpendLimitReached,
+    Usage,
+    parse_answer,
+    parse_model_spec,
+    request_key,
+)
+from cors.models.testing import ScriptedProvider
+
+SCHEMA = {
+    "type": "object",
+    "properties": {"reason": {"type": "string"}, "answer": {"type": "string", "enum": ["x", "y"]}},
+    "required": ["reason", "answer"],
+    "additionalProperties": False,
+}
+GOOD = '{"reason": "scripted", "answer": "x"}'
+
+
+def req(text: str = "q", **kw) -> Request:
+    return Request((Message.user(text),), schema=kw.pop("schema", SCHEMA), **kw)
+
+
+class Sleeps:
+    """Records the waits the client asks for, without waiting."""
+
+    def __init__(self) -> None:
+        self.waits: list[float] = []
+
+    async def __call__(self, seconds: float) -> None:
+        self.waits.append(seconds)
+
+
+def run(coro):
+    return asyncio.run(coro)
+
+
+# -- cache keys -------------------------------------------------------------------------------
+
+
+def test_key_changes_with_every_setting_prompt_version_and_image_byte():
+    base = req(settings=Settings(max_tokens=100), prompt_version="v1")
+    variants = [
+        req(settings=Settings(max_tokens=101), prompt_version="v1"),
+        req(settings=Settings(max_tokens=100, temperature=0.0), prompt_version="v1"),
+        req(settings=Settings(max_tokens=2000, thinking_budget=1024), prompt_version="v1"),
+        req(settings=Settings(max_tokens=100), prompt_version="v2"),
+        req("other", settings=Settings(max_tokens=100), prompt_version="v1"),
+        Request((Message.user("q", Image(b"\x89PNG-a")),), schema=SCHEMA, settings=Settings(max_tokens=100), prompt_version="v1"),
+    ]
+    with_image_b = Request((Message.user("q", Image(b"\x89PNG-b")),), schema=SCHEMA, settings=Settings(max_tokens=100), prompt_version="v1")
+    keys = {request_key("p", "m", None, r) for r in [base, *variants, with_image_b]}
+    assert len(keys) == len(variants) + 2
+    assert request_key("p", "m", None, base) != request_key("p", "m2", None, base)
+    assert request_key("p", "m", None, base) != request_key("p", "m", "http://other", base)
+    assert request_key("p", "m", None, base) == request_key("p", "m", None, req(settings=Settings(max_tokens=100), prompt_version="v1"))
+
+
+def test_second_identical_run_is_answered_from_the_cache(tmp_path):
+    provider = ScriptedProvider([GOOD])
+    client = ModelClient(provider, cache=tmp_path / "c.sqlite")
+    first = run(client.generate(req()))
+    again = ModelClient(ScriptedProvider([]), cache=tmp_path / "c.sqlite")  # would raise if asked
+    second = run(again.generate(req()))
+    assert (first.cached, first.calls) == (False, 1)
+    assert (second.cached, second.calls, second.answer) == (True, 0, first.answer)
+    assert second.usage.cost == 0.0  # nothing paid again
+
+
+def test_cache_file_uses_wal_and_stores_json(tmp_path):
+    path = tmp_path / "c.sqlite"
+    run(ModelClient(ScriptedProvider([GOOD]), cache=path).generate(req()))
+    db = sqlite3.connect(path)
+    assert db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+    (stored,) = db.execute("SELECT response FROM responses").fetchone()
+    assert '"text"' in stored and "scripted" in stored
+
+
+@pytest.mark.parametrize(
+    "reply",
+    [
+        Completion("", "end"),
+        Completion("   ", "end"),
+        Completion('{"reason": "cut', "max_tokens"),
+        Completion("I can't help with that.", "refusal"),
+    ],
+    ids=["empty", "blank", "truncated", "refused"],
+)
+def test_empty_truncated_and_refused_answers_are_not_cached(tmp_path, reply):
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    response = run(ModelClient(ScriptedProvider([reply]), cache=cache).generate(req()))
+    assert response.answer is None and response.parse_error
+    assert len(cache) == 0
+
+
+def test_errors_are_not_cached(tmp_path):
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    client = ModelClient(ScriptedProvider([ProviderError("bad", status=400)]), cache=cache)
+    with pytest.raises(ProviderError):
+        run(client.generate(req()))
+    assert len(cache) == 0
+
+
+def test_a_corrupt_cache_entry_raises_instead_of_being_ignored(tmp_path):
+    path = tmp_path / "c.sqlite"
+    client = ModelClient(ScriptedProvider([GOOD]), cache=path)
+    run(client.generate(req()))
+    db = sqlite3.connect(path)
+    db.execute("UPDATE responses SET response = 'not json'")
+    db.commit()
+    with pytest.raises(CacheError, match="not a valid response"):
+        run(ModelClient(ScriptedProvider([GOOD]), cache=path).generate(req()))
+
+
+def test_an_unopenable_cache_is_a_clear_error(tmp_path):
+    (tmp_path / "dir.sqlite").mkdir()
+    with pytest.raises(CacheError, match="cannot open the response cache"):
+        ModelClient(ScriptedProvider([]), cache=tmp_path / "dir.sqlite")
+
+
+# -- retries ------------------------------------------------------------------------------------
+
+
+def test_retryable_errors_are_retried_with_the_providers_retry_after():
+    sleeps = Sleeps()
+    provider = ScriptedProvider([
+        ProviderError("429", status=429, retryable=True, retry_after=7.0),
+        ProviderError("529", status=529, retryable=True),
+        GOOD,
+    ])
+    client = ModelClient(provider, sleep=sleeps, retry=RetryPolicy(max_attempts=5, base_delay=2.0), seed=1)
+    response = run(client.generate(req()))
+    assert response.answer["answer"] == "x"
+    assert response.attempts == 3 and client.stats.retries == 2
+    assert sleeps.waits[0] == 7.0  # exactly what the provider asked
+    assert 0.0 <= sleeps.waits[1] <= 2.0 * 2  # full jitter on base * 2**1
+
+
+def test_backoff_grows_exponentially_and_is_capped():
+    policy = RetryPolicy(max_attempts=10, base_delay=1.0, max_delay=5.0)
+    import random
+
+    rng = random.Random(0)
+    for attempt in range(8):
+        bound = min(5.0, 2.0**attempt)
+        assert all(0.0 <= policy.delay(attempt, None, rng) <= bound for _ in range(50))
+
+
+def test_non_retryable_errors_are_raised_at_once():
+    sleeps = Sleeps()
+    for error in (ProviderError("400", status=400), ProviderError("401", status=401), QuotaExceeded("quota")):
+        provider = ScriptedProvider([error, GOOD])
+        with pytest.raises(type(error)):
+            run(ModelClient(provider, sleep=sleeps).generate(req()))
+        assert len(provider.requests) == 1
+    assert sleeps.waits == []
+
+
+def test_gives_up_after_max_attempts_saying_so():
+    provider = ScriptedProvider(lambda r: ProviderError("overloaded", status=529, retryable=True))
+    client = ModelClient(provider, sleep=Sleeps(), retry=RetryPolicy(max_attempts=3))
+    with pytest.raises(ProviderError, match="gave up after 3 attempts"):
+        run(client.generate(req()))
+    assert len(provider.requests) == 3
+
+
+class SlowProvider:
+    """Takes ``delays[i]`` seconds on its i-th call, then answers."""
+
+    provider, model, base_url = "slow", "slow", None
+
+    def __init__(self, delays):
+        self.delays = list(delays)
+        self.calls = 0
+
+    async def generate(self, request):
+        delay = self.delays[self.calls]
+        self.calls += 1
+        await asyncio.sleep(delay)
+        return Completion(GOOD, "end", Usage(1, 1))
+
+
+def test_a_slow_attempt_times_out_and_is_retried():
+    provider = SlowProvider([5.0, 0.0])
+    client = ModelClient(provider, timeout=0.05, sleep=Sleeps())
+    assert run(client.generate(req())).answer["answer"] == "x"
+    assert provider.calls == 2
+
+
+def test_timeouts_on_every_attempt_raise_model_timeout():
+    client = ModelClient(SlowProvider([5.0, 5.0]), timeout=0.05, sleep=Sleeps(), retry=RetryPolicy(max_attempts=2))
+    with pytest.raises(ModelTimeout, match="gave up after 2 attempts"):
+        run(client.generate(req()))
+
+
+# -- concurrency, cost, spend cap, dry run -----------------------------------------------------------
+
+
+class CountingProvider:
+    """Records how many calls are in flight at once."""
+
+    provider, model, base_url = "counting", "claude-haiku-4-5", None
+
+    def __init__(self):
+        self.inflight = 0
+        self.peak = 0
+
+    async def generate(self, request):
+        self.inflight += 1
+        self.peak = max(self.peak, self.inflight)
+        await asyncio.sleep(0.01)
+        self.inflight -= 1
+        return Completion(GOOD, "end", Usage(1_000_000, 100_000))
+
+
+def test_concurrency_never_exceeds_max_connections():
+    provider = CountingProvider()
+    client = ModelClient(provider, max_connections=3)
+
+    async def many():
+        await asyncio.gather(*(client.generate(req(f"q{i}")) for i in range(12)))
+
+    run(many())
+    assert provider.peak == 3
+
+
+def test_cost_comes_from_the_price_table_and_can_be_overridden():
+    client = ModelClient(CountingProvider())
+    response = run(client.generate(req()))
+    assert response.usage.cost == pytest.approx(1.0 * 1 + 5.0 * 0.1)  # haiku: $1 in, $5 out per M
+    cheap = ModelClient(CountingProvider(), prices={"claude-haiku-4-5": Price(0.0, 0.0)})
+    assert run(cheap.generate(req())).usage.cost == 0.0
+    unknown = ModelClient(ScriptedProvider([GOOD], model="my-local-model"))
+    assert run(unknown.generate(req())).usage.cost is None  # unknown, not zero
+
+
+def test_the_spend_cap_stops_before_a_call_that_could_pass_it():
+    provider = CountingProvider()
+    client = ModelClient(provider, spend_cap=2.0)
+    run(client.generate(req()))  # costs $1.50
+    run(client.generate(req("small", settings=Settings(max_tokens=1000))))  # at most ~$0.005 more: sent
+    with pytest.raises(SpendLimitReached, match="spend cap") as info:
+        # up to 200k output tokens could cost $1 more: refused before sending
+        run(client.generate(req("big", settings=Settings(max_tokens=200_000))))
+    assert isinstance(info.value, ModelError)
+    assert client.stats.calls == 2
+
+
+def test_a_spend_cap_needs_a_price():
+    with pytest.raises(ModelConfigError, match="needs the price"):
+        ModelClient(ScriptedProvider([], model="unknown-model"), spend_cap=1.0)
+
+
+def test_dry_run_counts_calls_and_estimated_cost_without_sending(tmp_path):
+    provider = CountingProvider()
+    client = ModelClient(provider, dry_run=True, cache=tmp_path / "c.sqlite")
+    response = run(client.generate(req(settings=Settings(max_tokens=1000))))
+    assert provider.peak == 0  # nothing sent
+    assert response.stop_reason == "dry_run" and response.calls == 0 and response.answer is None
+    assert client.stats.dry_run_calls == 1
+    assert client.stats.estimated_cost >= 1000 * 5.0 / 1e6  # at least max_tokens of output
+    assert len(client.cache) == 0
+
+
+def test_dry_run_still_answers_cached_requests_free(tmp_path):
+    path = tmp_path / "c.sqlite"
+    run(ModelClient(ScriptedProvider([GOOD]), cache=path).generate(req()))
+    dry = ModelClient(ScriptedProvider([]), cache=path, dry_run=True)
+    assert run(dry.generate(req())).answer["answer"] == "x"
+    assert dry.stats.dry_run_calls == 0
+
+
+# -- parsing ---------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "text, ok",
+    [
+        (GOOD, True),
+        ("```json\n" + GOOD + "\n```", True),
+        ("Sure! " + GOOD, False),
+        ('{"reason": "r", "answer": "z"}', False),
+        ('{"answer": "x"}', False),
+        ('{"reason": "r", "answer": "x", "extra": 1}', False),
+        ("[1, 2]", False),
+        ("```json\n" + GOOD, False),
+    ],
+)
+def test_parsing_is_strict(text, ok):
+    answer, problem = parse_answer(Completion(text, "end"), SCHEMA)
+    assert (answer is not None, problem is None) == (ok, ok)
+
+
+# -- specs -------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "spec, message",
+    [
+        ("claude-haiku-4-5", "must be 'backend:model'"),
+        ("gemini:flash", "unknown model backend 'gemini'"),
+        ("anthropic:", "names no model"),
+        ("openai:  ", "names no model"),
+    ],
+)
+def test_bad_specs_are_clear_errors(spec, message):
+    with pytest.raises(ModelConfigError, match=message):
+        parse_model_spec(spec)
+
+
+def test_spec_options_are_checked():
+    with pytest.raises(ModelConfigError, match="takes no option max_tokens_field"):
+        parse_model_spec("anthropic:claude-haiku-4-5", max_tokens_field="max_tokens")
+
+
+def test_a_missing_sdk_gives_the_install_hint(monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "anthropic", None)  # makes `import anthropic` fail
+    with pytest.raises(ModelConfigError, match=r"pip install 'cors-planner\[anthropic\]'"):
+        parse_model_spec("anthropic:claude-haiku-4-5")
+
+
+def test_a_missing_key_is_a_clear_error_when_a_call_is_made():
+    client = ModelClient(parse_model_spec("anthropic:claude-haiku-4-5"))
+    with pytest.raises(ModelConfigError, match="set ANTHROPIC_API_KEY"):
+        run(client.generate(req()))
+    client = ModelClient(parse_model_spec("openai:gpt-4o-mini"))
+    with pytest.raises(ModelConfigError, match="set OPENAI_API_KEY"):
+        run(client.generate(req()))
+
+
+def test_the_openai_max_tokens_field_defaults_by_server():
+    assert parse_model_spec("openai:gpt-4o-mini").max_tokens_field == "max_completion_tokens"
+    assert parse_model_spec("openai:llama", base_url="http://127.0.0.1:8000/v1").max_tokens_field == "max_tokens"
+    with pytest.raises(ModelConfigError, match="max_tokens_field"):
+        parse_model_spec("openai:x", max_tokens_field="max_output")
