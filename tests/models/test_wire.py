@@ -296,3 +296,16 @@ def test_the_api_key_is_written_nowhere(server, backend, tmp_path):
     assert any(p.name == "cache.sqlite" for p in files)
     for path in files:
         assert PLANTED_KEY.encode() not in path.read_bytes(), path
+
+
+def test_the_base_url_and_key_come_from_the_environment(server, monkeypatch):
+    monkeypatch.setenv("ANTHROPIC_BASE_URL", server.url)
+    monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
+    monkeypatch.setenv("OPENAI_BASE_URL", server.url + "/v1")
+    monkeypatch.setenv("OPENAI_API_KEY", PLANTED_KEY)
+    server.handler = lambda seen: Reply(200, anthropic_message('{"answer": "x"}') if seen.path == "/v1/messages"
+                                        else openai_chat('{"answer": "x"}'))
+    for spec in ("anthropic:claude-haiku-4-5", "openai:gpt-4o-mini"):
+        assert run(ModelClient(parse_model_spec(spec)).generate(request_with_image())).answer == {"answer": "x"}
+    assert [r.path for r in server.requests] == ["/v1/messages", "/v1/chat/completions"]
+    assert all(PLANTED_KEY in r.headers.get("x-api-key", "") + r.headers.get("authorization", "") for r in server.requests)
