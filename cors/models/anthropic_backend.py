@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import os
+import weakref
 from collections.abc import Mapping
 from typing import Any
 
@@ -67,7 +68,8 @@ class AnthropicProvider:
         self.base_url = (base_url or os.environ.get("ANTHROPIC_BASE_URL") or DEFAULT_BASE_URL).rstrip("/")
         self._api_key = api_key
         self._http_client = http_client
-        self._clients: dict[int, Any] = {}
+        self._client_loop: weakref.ref[asyncio.AbstractEventLoop] | None = None
+        self._client_obj: Any = None
         _sdk()  # fail at construction, with the install hint, when the SDK is missing
 
     def __repr__(self) -> str:  # never shows the key
@@ -82,7 +84,7 @@ class AnthropicProvider:
     def _client(self) -> Any:
         # One SDK client per event loop: its connection pool belongs to the loop that opened it.
         loop = asyncio.get_running_loop()
-        client = self._clients.get(id(loop))
+        client = self._client_obj if self._client_loop is not None and self._client_loop() is loop else None
         if client is None:
             sdk = _sdk()
             client = sdk.AsyncAnthropic(
@@ -94,7 +96,7 @@ class AnthropicProvider:
                 timeout=SDK_TIMEOUT,
                 http_client=self._http_client,
             )
-            self._clients = {id(loop): client}
+            self._client_loop, self._client_obj = weakref.ref(loop), client
         return client
 
     def body(self, request: Request) -> dict[str, Any]:

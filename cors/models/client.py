@@ -2,8 +2,9 @@
 
 :class:`ModelClient` is what judges and planners call. It applies, in this order: the
 response cache (a hit sends nothing), the dry run (counts the call and its estimated cost,
-sends nothing), the spend cap (refuses a call whose worst case could pass it), the
-concurrency limit, then up to ``retry.max_attempts`` attempts, each under ``timeout``
+sends nothing), single flight (identical requests in flight at once are sent once), the
+spend cap (refuses a call whose worst case could pass it), the concurrency limit, the rate
+limit (``max_requests_per_minute``), then up to ``retry.max_attempts`` attempts, each under ``timeout``
 seconds, with exponential backoff and full jitter between them — or exactly the
 ``retry-after`` the provider asked for. SDK-level retries are off in every backend
 (``max_retries=0``) so that attempts are never multiplied.
@@ -15,6 +16,7 @@ import asyncio
 import json
 import random
 import time
+import weakref
 from collections.abc import Awaitable, Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -55,6 +57,12 @@ class RetryPolicy:
 
 
 @dataclass
+class _LoopState:
+    semaphore: asyncio.Semaphore
+    inflight: dict[str, asyncio.Future[Completion]]
+
+
+@dataclass
 class Stats:
     """Running totals of one client (mutable accounting, not a value)."""
 
@@ -62,6 +70,7 @@ class Stats:
     attempts: int = 0
     retries: int = 0
     cache_hits: int = 0
+    shared: int = 0
     failures: int = 0
     dry_run_calls: int = 0
     estimated_cost: float = 0.0
@@ -73,6 +82,7 @@ class Stats:
             "attempts": self.attempts,
             "retries": self.retries,
             "cache_hits": self.cache_hits,
+            "shared": self.shared,
             "failures": self.failures,
             "dry_run_calls": self.dry_run_calls,
             "estimated_cost": self.estimated_cost,
@@ -84,7 +94,8 @@ class ModelClient:
     """A provider with caching, retries, a concurrency limit, timeouts, cost and a spend cap.
 
     ``cache`` is a :class:`ResponseCache` or a path to one (``None``: no cache).
-    ``spend_cap`` (USD) needs a known price for the model. ``sleep`` is the function that
+    ``spend_cap`` (USD) needs a known price for the model. ``max_requests_per_minute`` paces
+    the start of attempts (retries included). ``sleep`` is the function that
     waits between attempts (tests pass a recorder).
     """
 
@@ -94,6 +105,7 @@ class ModelClient:
         *,
         cache: ResponseCache | str | Path | None = None,
         max_connections: int = 8,
+        max_requests_per_minute: float | None = None,
         retry: RetryPolicy | None = None,
         timeout: float = 120.0,
         prices: Mapping[str, Price] | None = None,
@@ -106,6 +118,8 @@ class ModelClient:
             raise ModelConfigError(f"{provider!r} is not a model provider (it needs generate())")
         if max_connections < 1:
             raise ModelConfigError(f"max_connections must be at least 1, got {max_connections}")
+        if max_requests_per_minute is not None and max_requests_per_minute <= 0:
+            raise ModelConfigError(f"max_requests_per_minute must be positive, got {max_requests_per_minute}")
         if timeout <= 0:
             raise ModelConfigError(f"timeout must be positive, got {timeout}")
         self.provider = provider
@@ -125,7 +139,9 @@ class ModelClient:
         self._sleep = sleep
         self._rng = random.Random(seed)
         self._reserved = 0.0
-        self._semaphores: dict[int, asyncio.Semaphore] = {}
+        self.max_requests_per_minute = max_requests_per_minute
+        self._next_start = 0.0
+        self._loops: weakref.WeakKeyDictionary[asyncio.AbstractEventLoop, _LoopState] = weakref.WeakKeyDictionary()
 
     @property
     def name(self) -> str:
@@ -151,16 +167,20 @@ class ModelClient:
     def spent(self) -> float:
         return self.stats.usage.cost or 0.0
 
-    def _semaphore(self) -> asyncio.Semaphore:
-        # One semaphore per event loop: asyncio primitives are bound to the loop that uses them.
+    def _loop_state(self) -> _LoopState:
+        # asyncio primitives belong to the loop that uses them; keep one set per live loop.
         loop = asyncio.get_running_loop()
-        sem = self._semaphores.get(id(loop))
-        if sem is None:
-            sem = self._semaphores[id(loop)] = asyncio.Semaphore(self.max_connections)
-        return sem
+        state = self._loops.get(loop)
+        if state is None:
+            state = self._loops[loop] = _LoopState(asyncio.Semaphore(self.max_connections), {})
+        return state
 
     async def generate(self, request: Request) -> Response:
-        """Answer ``request``: from the cache, or by calling the provider (with retries)."""
+        """Answer ``request``: from the cache, or by calling the provider (with retries).
+
+        Identical requests in flight at once are sent once: the others wait for that answer
+        and count as answered without a call (``cached``, ``calls == 0``).
+        """
         key = self.key(request)
         t0 = time.perf_counter()
         if self.cache is not None:
@@ -168,22 +188,49 @@ class ModelClient:
             if hit is not None:
                 self.stats.cache_hits += 1
                 return self._response(request, hit, key, t0, cached=True, calls=0, attempts=0)
-        estimate = self.estimate_cost(request)
         if self.dry_run:
             self.stats.dry_run_calls += 1
-            self.stats.estimated_cost += estimate or 0.0
+            self.stats.estimated_cost += self.estimate_cost(request) or 0.0
             return Response("", "dry_run", Usage(cost=0.0), 0.0, None, "dry run: nothing was sent", key=key)
-        reserve = estimate or 0.0
-        if self.spend_cap is not None:
-            if self.spent + self._reserved + reserve > self.spend_cap:
-                raise SpendLimitReached(
-                    f"spend cap ${self.spend_cap:.4f} reached for {self.name}: spent ${self.spent:.4f}, "
-                    f"${self._reserved:.4f} in flight, and the next call may cost up to ${reserve:.4f}; "
-                    "raise the cap or resume later (cached answers are kept)"
-                )
+        state = self._loop_state()
+        pending = state.inflight.get(key)
+        if pending is not None:
+            try:
+                completion = await asyncio.shield(pending)
+            except asyncio.CancelledError:
+                if not pending.cancelled():
+                    raise  # this waiter itself was cancelled
+                return await self.generate(request)  # the sender was cancelled: send it ourselves
+            self.stats.shared += 1
+            return self._response(request, completion, key, t0, cached=True, calls=0, attempts=0)
+        future: asyncio.Future[Completion] = asyncio.get_running_loop().create_future()
+        state.inflight[key] = future
+        try:
+            completion, attempts = await self._send(request, key, state)
+        except asyncio.CancelledError:
+            future.cancel()
+            raise
+        except BaseException as exc:
+            future.set_exception(exc)
+            future.exception()  # marks it retrieved: no "never retrieved" warning without waiters
+            raise
+        else:
+            future.set_result(completion)
+        finally:
+            del state.inflight[key]
+        return self._response(request, completion, key, t0, cached=False, calls=1, attempts=attempts)
+
+    async def _send(self, request: Request, key: str, state: _LoopState) -> tuple[Completion, int]:
+        reserve = self.estimate_cost(request) or 0.0
+        if self.spend_cap is not None and self.spent + self._reserved + reserve > self.spend_cap:
+            raise SpendLimitReached(
+                f"spend cap ${self.spend_cap:.4f} reached for {self.name}: spent ${self.spent:.4f}, "
+                f"${self._reserved:.4f} in flight, and the next call may cost up to ${reserve:.4f}; "
+                "raise the cap or resume later (cached answers are kept)"
+            )
         self._reserved += reserve
         try:
-            async with self._semaphore():
+            async with state.semaphore:
                 completion, attempts = await self._attempts(request)
         finally:
             self._reserved -= reserve
@@ -194,10 +241,21 @@ class ModelClient:
         self.stats.usage = self.stats.usage + completion.usage
         if self.cache is not None:
             self.cache.put(key, self.provider.provider, self.provider.model, completion)
-        return self._response(request, completion, key, t0, cached=False, calls=1, attempts=attempts)
+        return completion, attempts
+
+    async def _pace(self) -> None:
+        """Wait so that attempts start at most ``max_requests_per_minute`` a minute."""
+        if self.max_requests_per_minute is None:
+            return
+        now = time.monotonic()
+        start = max(now, self._next_start)
+        self._next_start = start + 60.0 / self.max_requests_per_minute
+        if start > now:
+            await self._sleep(start - now)
 
     async def _attempts(self, request: Request) -> tuple[Completion, int]:
         for attempt in range(self.retry.max_attempts):
+            await self._pace()
             self.stats.attempts += 1
             try:
                 return await asyncio.wait_for(self.provider.generate(request), self.timeout), attempt + 1

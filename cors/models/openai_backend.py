@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import os
+import weakref
 from collections.abc import Mapping
 from typing import Any, Literal
 
@@ -73,7 +74,8 @@ class OpenAIProvider:
         self.max_tokens_field = max_tokens_field
         self._api_key = api_key
         self._http_client = http_client
-        self._clients: dict[int, Any] = {}
+        self._client_loop: weakref.ref[asyncio.AbstractEventLoop] | None = None
+        self._client_obj: Any = None
         _sdk()
 
     def __repr__(self) -> str:  # never shows the key
@@ -92,7 +94,7 @@ class OpenAIProvider:
 
     def _client(self) -> Any:
         loop = asyncio.get_running_loop()
-        client = self._clients.get(id(loop))
+        client = self._client_obj if self._client_loop is not None and self._client_loop() is loop else None
         if client is None:
             client = _sdk().AsyncOpenAI(
                 api_key=self._key(),
@@ -101,7 +103,7 @@ class OpenAIProvider:
                 timeout=SDK_TIMEOUT,  # the per-attempt timeout is ModelClient's
                 http_client=self._http_client,
             )
-            self._clients = {id(loop): client}
+            self._client_loop, self._client_obj = weakref.ref(loop), client
         return client
 
     def body(self, request: Request) -> dict[str, Any]:

@@ -361,3 +361,55 @@ def test_the_openai_max_tokens_field_defaults_by_server():
     assert parse_model_spec("openai:llama", base_url="http://127.0.0.1:8000/v1").max_tokens_field == "max_tokens"
     with pytest.raises(ModelConfigError, match="max_tokens_field"):
         parse_model_spec("openai:x", max_tokens_field="max_output")
+
+
+def test_identical_requests_in_flight_together_are_sent_once():
+    provider = CountingProvider()
+    client = ModelClient(provider)
+
+    async def same():
+        return await asyncio.gather(*(client.generate(req("same")) for _ in range(5)))
+
+    responses = run(same())
+    assert client.stats.calls == 1 and client.stats.shared == 4
+    assert sorted(r.calls for r in responses) == [0, 0, 0, 0, 1]
+    assert len({r.text for r in responses}) == 1
+
+
+def test_a_failure_reaches_every_waiter_of_a_shared_request():
+    client = ModelClient(SlowFailing())
+
+    async def same():
+        return await asyncio.gather(*(client.generate(req("same")) for _ in range(3)), return_exceptions=True)
+
+    results = run(same())
+    assert all(isinstance(r, ProviderError) for r in results)
+    assert client.stats.attempts == 1
+
+
+class SlowFailing:
+    provider, model, base_url = "failing", "failing", None
+
+    async def generate(self, request):
+        await asyncio.sleep(0.01)
+        raise ProviderError("bad request", status=400)
+
+
+def test_the_rate_limit_spaces_attempt_starts():
+    sleeps = Sleeps()
+    client = ModelClient(ScriptedProvider([GOOD] * 3), max_requests_per_minute=60, sleep=sleeps)
+
+    async def three():
+        for i in range(3):
+            await client.generate(req(f"q{i}"))
+
+    run(three())
+    # The recorder does not wait, so the second and third starts are asked to wait ~1 s and ~2 s.
+    assert len(sleeps.waits) == 2
+    assert sleeps.waits[0] == pytest.approx(1.0, abs=0.5) and sleeps.waits[1] == pytest.approx(2.0, abs=0.5)
+
+
+def test_one_client_serves_several_event_loops():
+    client = ModelClient(ScriptedProvider([GOOD, '{"reason": "r", "answer": "y"}']), max_connections=1)
+    assert run(client.generate(req("a"))).answer["answer"] == "x"
+    assert run(client.generate(req("b"))).answer["answer"] == "y"

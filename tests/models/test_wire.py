@@ -309,3 +309,12 @@ def test_the_base_url_and_key_come_from_the_environment(server, monkeypatch):
         assert run(ModelClient(parse_model_spec(spec)).generate(request_with_image())).answer == {"answer": "x"}
     assert [r.path for r in server.requests] == ["/v1/messages", "/v1/chat/completions"]
     assert all(PLANTED_KEY in r.headers.get("x-api-key", "") + r.headers.get("authorization", "") for r in server.requests)
+
+
+def test_one_provider_works_across_event_loops(server, backend):
+    server.handler = lambda seen: Reply(200, backend.ok('{"answer": "x"}'))
+    client = client_for(backend, server)
+    for text in ("first", "second"):
+        request = Request((Message.user(text),), schema=request_with_image().schema)
+        assert run(client.generate(request)).answer == {"answer": "x"}
+    assert len(server.requests) == 2
