@@ -136,6 +136,8 @@ class ModelClient:
         self.spend_cap = spend_cap
         self.dry_run = dry_run
         self.stats = Stats()
+        self.pending: dict[str, Request] = {}
+        """Requests a dry run would have sent, by cache key (e.g. to export as a batch file)."""
         self._sleep = sleep
         self._rng = random.Random(seed)
         self._reserved = 0.0
@@ -189,6 +191,7 @@ class ModelClient:
                 self.stats.cache_hits += 1
                 return self._response(request, hit, key, t0, cached=True, calls=0, attempts=0)
         if self.dry_run:
+            self.pending.setdefault(key, request)
             self.stats.dry_run_calls += 1
             self.stats.estimated_cost += self.estimate_cost(request) or 0.0
             return Response("", "dry_run", Usage(cost=0.0), 0.0, None, "dry run: nothing was sent", key=key)

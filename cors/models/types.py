@@ -88,7 +88,8 @@ class Settings:
     def to_json(self) -> dict[str, Any]:
         return {
             "max_tokens": self.max_tokens,
-            "temperature": self.temperature,
+            # float() so that 0 and 0.0 give the same cache key
+            "temperature": None if self.temperature is None else float(self.temperature),
             "thinking_budget": self.thinking_budget,
         }
 

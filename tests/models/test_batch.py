@@ -107,3 +107,16 @@ def test_a_broken_results_file_names_the_line(tmp_path):
 def test_a_provider_without_a_batch_format_is_refused(tmp_path):
     with pytest.raises(ModelConfigError, match="no batch format"):
         export_batch(ModelClient(ScriptedProvider([])), requests(1), tmp_path / "b.jsonl")
+
+
+def test_a_dry_run_collects_the_requests_to_batch(tmp_path):
+    c = client("anthropic:claude-haiku-4-5", tmp_path)
+    reqs = requests(2)
+
+    async def ask():
+        for r in reqs + reqs:
+            await c.generate(r)
+
+    asyncio.run(ask())
+    assert list(c.pending) == [c.key(r) for r in reqs]
+    assert export_batch(c, c.pending.values(), tmp_path / "b.jsonl") == 2
