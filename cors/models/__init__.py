@@ -8,7 +8,7 @@ cost accounting, a spend cap and a dry run. Backends import their SDK only when 
 """
 
 from cors.models.base import Provider
-from cors.models.batch import BatchImport, export_batch, import_batch_results
+from cors.models.batch import BatchImport, export_batch, import_batch_results, run_batch
 from cors.models.cache import ResponseCache, request_key
 from cors.models.client import ModelClient, RetryPolicy, Stats, parse_answer
 from cors.models.errors import (
@@ -52,4 +52,5 @@ __all__ = [
     "parse_model_spec",
     "price_for",
     "request_key",
+    "run_batch",
 ]

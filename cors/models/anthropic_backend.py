@@ -174,6 +174,37 @@ class AnthropicProvider:
         return completion_from_message(result["message"])
 
 
+    async def _call(self, what: str, fn: Any, *args: Any, **kwargs: Any) -> Any:
+        sdk = _sdk()
+        try:
+            return await fn(*args, **kwargs)
+        except sdk.APIStatusError as exc:
+            raise self._status_error(exc) from None
+        except sdk.APIConnectionError as exc:
+            raise ProviderError(
+                scrub(f"anthropic: {what} failed ({exc})", self._api_key, os.environ.get("ANTHROPIC_API_KEY")),
+                retryable=True,
+            ) from None
+
+    async def submit_batch(self, lines: list[dict[str, Any]]) -> str:
+        """Create a Message Batch from batch lines; its id."""
+        batches = self._client().messages.batches
+        batch = await self._call("creating a batch", batches.create, requests=lines)
+        return batch.id
+
+    async def poll_batch(self, batch_id: str) -> tuple[bool, str]:
+        """Whether the batch has ended, and its processing status."""
+        batches = self._client().messages.batches
+        batch = await self._call("polling a batch", batches.retrieve, batch_id)
+        return batch.processing_status == "ended", batch.processing_status
+
+    async def batch_results(self, batch_id: str) -> list[dict[str, Any]]:
+        """The result lines of an ended batch."""
+        batches = self._client().messages.batches
+        decoder = await self._call("downloading batch results", batches.results, batch_id)
+        return [item.model_dump() async for item in decoder]
+
+
 def _block(part: str | Image) -> dict[str, Any]:
     if isinstance(part, str):
         return {"type": "text", "text": part}

@@ -7,6 +7,9 @@ cache and the next ordinary run answers every batched request from it without a 
   ``{"custom_id", "result": {"type": "succeeded", "message": …}}``.
 * OpenAI Batch API: ``{"custom_id", "method": "POST", "url": "/v1/chat/completions",
   "body"}``; output lines carry ``{"custom_id", "response": {"status_code", "body"}, "error"}``.
+
+:func:`run_batch` also submits the file through the provider's batch endpoint, polls until
+the batch ends and stores the answers.
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from pathlib import Path
 
 from cors.errors import ModelError
 from cors.models.client import ModelClient
-from cors.models.errors import ModelConfigError
+from cors.models.errors import ModelConfigError, SpendLimitReached
 from cors.models.pricing import with_cost
 from cors.models.types import Completion, Request, Usage
 
@@ -36,6 +39,7 @@ class BatchImport:
     failed: int
     unknown: int
     not_storable: int = 0
+    batch_id: str = ""
 
 
 def _batch_provider(client: ModelClient):
@@ -74,21 +78,29 @@ def import_batch_results(
     provider = _batch_provider(client)
     if client.cache is None:
         raise ModelConfigError("importing batch results needs a client with a cache")
-    wanted = None if requests is None else {client.key(r) for r in requests}
-    stored = failed = unknown = not_storable = 0
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise ModelError(f"cannot read the batch results file {path}: {exc}") from exc
+    lines = []
     for number, raw in enumerate(text.splitlines(), 1):
         if not raw.strip():
             continue
         try:
             line = json.loads(raw)
-            custom_id = line["custom_id"]
+            line["custom_id"]
         except (ValueError, KeyError, TypeError):
             raise ModelError(f"{path}:{number}: not a batch result line (JSON with a custom_id)") from None
+        lines.append(line)
+    wanted = None if requests is None else {client.key(r) for r in requests}
+    return _store(client, provider, lines, wanted)
+
+
+def _store(client: ModelClient, provider, lines: Iterable[dict], wanted: set[str] | None, batch_id: str = "") -> BatchImport:
+    stored = failed = unknown = not_storable = 0
+    for line in lines:
+        custom_id = line.get("custom_id")
         if wanted is not None and custom_id not in wanted:
             unknown += 1
             continue
@@ -100,11 +112,65 @@ def import_batch_results(
             failed += 1
             continue
         completion = _discounted(completion, client)
+        client.stats.usage = client.stats.usage + completion.usage
+        client.stats.batched += 1
         if client.cache.put(custom_id, client.provider.provider, client.provider.model, completion):
             stored += 1
         else:
             not_storable += 1
-    return BatchImport(stored, failed, unknown, not_storable)
+    return BatchImport(stored, failed, unknown, not_storable, batch_id)
+
+
+async def run_batch(
+    client: ModelClient,
+    requests: Iterable[Request],
+    *,
+    poll_interval: float = 60.0,
+    max_wait: float = 24 * 3600.0,
+) -> BatchImport:
+    """Submit the uncached ``requests`` as one batch, poll until it ends, store the answers.
+
+    Waits ``poll_interval`` seconds between polls (with the client's sleep function). A
+    batch still running after ``max_wait`` seconds raises :class:`ModelError` naming its id;
+    its results can be downloaded later and loaded with :func:`import_batch_results`.
+    The spend cap applies to the batch's worst-case cost at the batch price.
+    """
+    provider = _batch_provider(client)
+    if not hasattr(provider, "submit_batch"):
+        raise ModelConfigError(f"{client.name} cannot submit batches")
+    if client.cache is None:
+        raise ModelConfigError("a batch needs a client with a cache to keep its answers")
+    if client.dry_run:
+        raise ModelConfigError("a dry run submits no batch; export the requests with export_batch instead")
+    pending: dict[str, Request] = {}
+    for request in requests:
+        key = client.key(request)
+        if key not in pending and key not in client.cache:
+            pending[key] = request
+    if not pending:
+        return BatchImport(0, 0, 0)
+    if client.spend_cap is not None:
+        worst = sum(client.estimate_cost(r) or 0.0 for r in pending.values()) * BATCH_DISCOUNT
+        if client.spent + worst > client.spend_cap:
+            raise SpendLimitReached(
+                f"spend cap ${client.spend_cap:.4f}: a batch of {len(pending)} requests may cost up to "
+                f"${worst:.4f} more than the ${client.spent:.4f} spent; nothing was submitted"
+            )
+    lines = [provider.batch_line(r, key) for key, r in pending.items()]
+    batch_id = await provider.submit_batch(lines)
+    waited = 0.0
+    while True:
+        done, status = await provider.poll_batch(batch_id)
+        if done:
+            break
+        if waited >= max_wait:
+            raise ModelError(
+                f"batch {batch_id} is still {status} after {waited:g} s; download its results later "
+                "and load them with import_batch_results"
+            )
+        await client._sleep(poll_interval)
+        waited += poll_interval
+    return _store(client, provider, await provider.batch_results(batch_id), set(pending), batch_id)
 
 
 def _discounted(completion: Completion, client: ModelClient) -> Completion:

@@ -73,6 +73,7 @@ class Stats:
     shared: int = 0
     failures: int = 0
     dry_run_calls: int = 0
+    batched: int = 0
     estimated_cost: float = 0.0
     usage: Usage = field(default_factory=Usage)
 
@@ -85,6 +86,7 @@ class Stats:
             "shared": self.shared,
             "failures": self.failures,
             "dry_run_calls": self.dry_run_calls,
+            "batched": self.batched,
             "estimated_cost": self.estimated_cost,
             "usage": self.usage.to_json(),
         }

@@ -11,6 +11,7 @@ from ``api_key=`` or ``OPENAI_API_KEY``; a local server given by ``base_url`` ne
 from __future__ import annotations
 
 import asyncio
+import json
 import os
 import weakref
 from collections.abc import Mapping
@@ -173,6 +174,40 @@ class OpenAIProvider:
         if line.get("error") or response.get("status_code") != 200:
             return None
         return completion_from_chat(response["body"])
+
+
+    async def _call(self, what: str, fn: Any, *args: Any, **kwargs: Any) -> Any:
+        sdk = _sdk()
+        try:
+            return await fn(*args, **kwargs)
+        except sdk.APIStatusError as exc:
+            raise self._status_error(exc) from None
+        except sdk.APIConnectionError as exc:
+            raise ProviderError(scrub(f"openai: {what} failed ({exc})", *self._secrets()), retryable=True) from None
+
+    async def submit_batch(self, lines: list[dict[str, Any]]) -> str:
+        """Upload the batch lines as a file and create a batch on it; the batch's id."""
+        client = self._client()
+        data = "".join(json.dumps(line, ensure_ascii=False) + "\n" for line in lines).encode("utf-8")
+        file = await self._call("uploading a batch file", client.files.create,
+                                file=("cors-batch.jsonl", data), purpose="batch")
+        batch = await self._call("creating a batch", client.batches.create, input_file_id=file.id,
+                                 endpoint="/v1/chat/completions", completion_window="24h")
+        return batch.id
+
+    async def poll_batch(self, batch_id: str) -> tuple[bool, str]:
+        """Whether the batch has ended (completed, failed, expired or cancelled), and its status."""
+        batch = await self._call("polling a batch", self._client().batches.retrieve, batch_id)
+        return batch.status in ("completed", "failed", "expired", "cancelled"), batch.status
+
+    async def batch_results(self, batch_id: str) -> list[dict[str, Any]]:
+        """The output lines of an ended batch (none when it produced no output file)."""
+        client = self._client()
+        batch = await self._call("polling a batch", client.batches.retrieve, batch_id)
+        if not batch.output_file_id:
+            return []
+        content = await self._call("downloading batch results", client.files.content, batch.output_file_id)
+        return [json.loads(line) for line in content.text.splitlines() if line.strip()]
 
 
 def _part(part: str | Image) -> dict[str, Any]:

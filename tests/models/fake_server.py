@@ -25,6 +25,7 @@ class Reply:
     body: Any = None
     headers: dict[str, str] = field(default_factory=dict)
     delay: float = 0.0
+    raw: bytes | None = None  # sent as is (e.g. a JSONL file) instead of the JSON body
 
 
 @dataclass
@@ -52,13 +53,19 @@ class FakeServer:
                 pass
 
             def do_POST(self) -> None:  # noqa: N802 (http.server's naming)
+                self._serve("POST")
+
+            def do_GET(self) -> None:  # noqa: N802
+                self._serve("GET")
+
+            def _serve(self, method: str) -> None:
                 length = int(self.headers.get("content-length") or 0)
                 raw = self.rfile.read(length)
                 try:
                     body = json.loads(raw) if raw else None
                 except ValueError:
                     body = raw.decode("utf-8", "replace")
-                seen = Seen("POST", self.path, {k.lower(): v for k, v in self.headers.items()}, body)
+                seen = Seen(method, self.path, {k.lower(): v for k, v in self.headers.items()}, body)
                 with server._lock:
                     server.requests.append(seen)
                     if server.handler is not None:
@@ -69,10 +76,11 @@ class FakeServer:
                         reply = Reply(500, {"error": {"type": "api_error", "message": "no reply scripted"}})
                 if reply.delay:
                     time.sleep(reply.delay)
-                data = json.dumps(reply.body).encode("utf-8")
+                data = reply.raw if reply.raw is not None else json.dumps(reply.body).encode("utf-8")
                 try:
                     self.send_response(reply.status)
-                    self.send_header("content-type", "application/json")
+                    kind = "application/octet-stream" if reply.raw is not None else "application/json"
+                    self.send_header("content-type", kind)
                     self.send_header("content-length", str(len(data)))
                     for k, v in reply.headers.items():
                         self.send_header(k, v)

@@ -12,11 +12,22 @@ import json
 import pytest
 
 from cors.errors import ModelError
-from cors.models import Message, ModelClient, ModelConfigError, Request, Settings, export_batch, import_batch_results, parse_model_spec
+from cors.models import (
+    Message,
+    ModelClient,
+    ModelConfigError,
+    Request,
+    Settings,
+    SpendLimitReached,
+    export_batch,
+    import_batch_results,
+    parse_model_spec,
+    run_batch,
+)
 from cors.models.testing import ScriptedProvider
 
 from .conftest import PLANTED_KEY
-from .fake_server import anthropic_message, openai_chat
+from .fake_server import FakeServer, Reply, anthropic_message, openai_chat
 
 SCHEMA = {"type": "object", "properties": {"answer": {"type": "string"}}, "required": ["answer"], "additionalProperties": False}
 
@@ -120,3 +131,112 @@ def test_a_dry_run_collects_the_requests_to_batch(tmp_path):
     asyncio.run(ask())
     assert list(c.pending) == [c.key(r) for r in reqs]
     assert export_batch(c, c.pending.values(), tmp_path / "b.jsonl") == 2
+
+
+# -- submitting through the batch endpoints (a loopback server plays the provider) ------------------------
+
+
+
+class Waits:
+    def __init__(self) -> None:
+        self.waits: list[float] = []
+
+    async def __call__(self, seconds: float) -> None:
+        self.waits.append(seconds)
+
+
+@pytest.fixture
+def batch_server():
+    srv = FakeServer().start()
+    yield srv
+    srv.stop()
+
+
+def test_run_batch_through_the_anthropic_batch_endpoints(batch_server, tmp_path):
+    srv = batch_server
+    submitted: list[dict] = []
+    polls = {"n": 0}
+
+    def handle(seen):
+        if seen.method == "POST" and seen.path == "/v1/messages/batches":
+            submitted.extend(seen.body["requests"])
+            return Reply(200, batch("in_progress"))
+        if seen.method == "GET" and seen.path == "/v1/messages/batches/msgbatch_1":
+            polls["n"] += 1
+            return Reply(200, batch("in_progress" if polls["n"] < 3 else "ended"))
+        if seen.method == "GET" and seen.path == "/v1/messages/batches/msgbatch_1/results":
+            lines = [{"custom_id": r["custom_id"], "result": {"type": "succeeded",
+                      "message": {**anthropic_message('{"answer": "batched"}'), "id": "msg_" + r["custom_id"][:8]}}}
+                     for r in submitted]
+            return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
+        return Reply(404, {"type": "error", "error": {"type": "not_found_error", "message": seen.path}})
+
+    def batch(status):
+        return {"id": "msgbatch_1", "type": "message_batch", "processing_status": status,
+                "request_counts": {"processing": 0, "succeeded": 2, "errored": 0, "canceled": 0, "expired": 0},
+                "created_at": "2026-01-01T00:00:00Z", "expires_at": "2026-01-02T00:00:00Z",
+                "ended_at": None, "archived_at": None, "cancel_initiated_at": None,
+                "results_url": f"{srv.url}/v1/messages/batches/msgbatch_1/results" if status == "ended" else None}
+
+    srv.handler = handle
+    waits = Waits()
+    provider = parse_model_spec("anthropic:claude-haiku-4-5", api_key=PLANTED_KEY, base_url=srv.url)
+    c = ModelClient(provider, cache=tmp_path / "cache.sqlite", sleep=waits)
+    report = asyncio.run(run_batch(c, requests(2), poll_interval=5.0))
+    assert (report.stored, report.failed, report.batch_id) == (2, 0, "msgbatch_1")
+    assert [r["custom_id"] for r in submitted] == [c.key(r) for r in requests(2)]
+    assert waits.waits == [5.0, 5.0]  # polled three times
+    before = len(srv.requests)
+    responses = asyncio.run(_all(c, requests(2)))
+    assert all(r.cached and r.answer == {"answer": "batched"} for r in responses)
+    assert len(srv.requests) == before  # answered from the cache
+    assert asyncio.run(run_batch(c, requests(2))).stored == 0  # nothing left to submit
+
+
+async def _all(c, reqs):
+    return [await c.generate(r) for r in reqs]
+
+
+def test_run_batch_through_the_openai_batch_endpoints(batch_server, tmp_path):
+    srv = batch_server
+    uploaded: list[dict] = []
+
+    def handle(seen):
+        if seen.method == "POST" and seen.path == "/v1/files":
+            text = seen.body if isinstance(seen.body, str) else json.dumps(seen.body)
+            uploaded.extend(json.loads(line) for line in text.splitlines() if line.startswith('{"custom_id"'))
+            return Reply(200, {"id": "file-in", "object": "file", "bytes": 1, "created_at": 0,
+                               "filename": "cors-batch.jsonl", "purpose": "batch", "status": "processed"})
+        if seen.method == "POST" and seen.path == "/v1/batches":
+            assert seen.body["input_file_id"] == "file-in" and seen.body["endpoint"] == "/v1/chat/completions"
+            return Reply(200, batch("validating", None))
+        if seen.method == "GET" and seen.path == "/v1/batches/batch_1":
+            return Reply(200, batch("completed", "file-out"))
+        if seen.method == "GET" and seen.path == "/v1/files/file-out/content":
+            lines = [{"id": "r", "custom_id": u["custom_id"], "error": None,
+                      "response": {"status_code": 200, "request_id": "q", "body": openai_chat('{"answer": "batched"}')}}
+                     for u in uploaded]
+            return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
+        return Reply(404, {"error": {"message": seen.path, "type": "invalid_request_error", "code": None}})
+
+    def batch(status, output):
+        return {"id": "batch_1", "object": "batch", "endpoint": "/v1/chat/completions", "input_file_id": "file-in",
+                "completion_window": "24h", "status": status, "created_at": 0, "output_file_id": output}
+
+    srv.handler = handle
+    provider = parse_model_spec("openai:gpt-4o-mini", api_key=PLANTED_KEY, base_url=srv.url + "/v1")
+    c = ModelClient(provider, cache=tmp_path / "cache.sqlite", sleep=Waits())
+    report = asyncio.run(run_batch(c, requests(3)))
+    assert (report.stored, report.failed) == (3, 0)
+    assert [u["custom_id"] for u in uploaded] == [c.key(r) for r in requests(3)]
+    assert all(u["url"] == "/v1/chat/completions" for u in uploaded)
+    assert c.stats.batched == 3 and c.stats.calls == 0
+    for path in tmp_path.rglob("*"):
+        assert PLANTED_KEY.encode() not in path.read_bytes()
+
+
+def test_run_batch_respects_the_spend_cap(tmp_path):
+    provider = parse_model_spec("anthropic:claude-haiku-4-5", api_key=PLANTED_KEY, base_url="http://127.0.0.1:9")
+    c = ModelClient(provider, cache=tmp_path / "c.sqlite", spend_cap=1e-6)
+    with pytest.raises(SpendLimitReached, match="nothing was submitted"):
+        asyncio.run(run_batch(c, requests(2)))
