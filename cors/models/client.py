@@ -43,6 +43,8 @@ class RetryPolicy:
     max_attempts: int = 5
     base_delay: float = 1.0
     max_delay: float = 60.0
+    max_retry_after: float = 600.0
+    """A provider that asks to wait longer than this (a daily limit) is not waited for."""
 
     def __post_init__(self) -> None:
         if self.max_attempts < 1:
@@ -271,6 +273,13 @@ class ModelClient:
                 )
             except ProviderError as exc:
                 error = exc
+            if error.retryable and error.retry_after is not None and error.retry_after > self.retry.max_retry_after:
+                self.stats.failures += 1
+                error.args = (
+                    f"{error} (the provider asks to wait {error.retry_after:g} s, more than "
+                    f"max_retry_after={self.retry.max_retry_after:g} s; not retried)",
+                )
+                raise error
             if not error.retryable or attempt + 1 == self.retry.max_attempts:
                 self.stats.failures += 1
                 if error.retryable:

@@ -59,9 +59,19 @@ class CacheError(ModelError):
 # HTTP statuses worth another attempt: rate limits, overload (Anthropic's 529), server errors.
 RETRYABLE_STATUS = frozenset({408, 409, 429, 500, 502, 503, 504, 529})
 
-# Words by which providers say a 429 is about money, not rate: OpenAI's "insufficient_quota",
-# a billing hard limit, an exhausted credit balance or a workspace spend limit.
-_QUOTA_MARKERS = ("insufficient_quota", "quota", "billing", "credit balance", "spend limit", "spending limit")
+# Words by which providers say a 429 is about money, not rate: OpenAI's "insufficient_quota"
+# ("You exceeded your current quota"), a billing hard limit, an exhausted credit balance, or
+# Anthropic's workspace spend limit ("reached your specified workspace API usage limits").
+# A bare "quota" is not enough: some servers call a per-minute rate limit a quota.
+_QUOTA_MARKERS = (
+    "insufficient_quota",
+    "exceeded your current quota",
+    "billing",
+    "credit balance",
+    "spend limit",
+    "spending limit",
+    "usage limit",
+)
 
 
 def is_quota_error(*texts: object) -> bool:

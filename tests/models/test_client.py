@@ -413,3 +413,29 @@ def test_one_client_serves_several_event_loops():
     client = ModelClient(ScriptedProvider([GOOD, '{"reason": "r", "answer": "y"}']), max_connections=1)
     assert run(client.generate(req("a"))).answer["answer"] == "x"
     assert run(client.generate(req("b"))).answer["answer"] == "y"
+
+
+def test_a_wait_longer_than_max_retry_after_is_not_waited_for():
+    sleeps = Sleeps()
+    provider = ScriptedProvider([ProviderError("429", status=429, retryable=True, retry_after=86400.0), GOOD])
+    client = ModelClient(provider, sleep=sleeps, retry=RetryPolicy(max_retry_after=600.0))
+    with pytest.raises(ProviderError, match="asks to wait 86400 s"):
+        run(client.generate(req()))
+    assert sleeps.waits == [] and len(provider.requests) == 1
+
+
+@pytest.mark.parametrize(
+    "texts, quota",
+    [
+        (("insufficient_quota",), True),
+        (("You have reached your specified workspace API usage limits.",), True),
+        (("Your credit balance is too low to access the Anthropic API.",), True),
+        (("Rate limit reached for gpt-4o on tokens per min (TPM)", "rate_limit_exceeded"), False),
+        (("Quota exceeded for quota metric 'requests per minute'",), False),
+        (("This request would exceed the rate limit for your organization",), False),
+    ],
+)
+def test_spend_limits_are_told_apart_from_rate_limits(texts, quota):
+    from cors.models.errors import is_quota_error
+
+    assert is_quota_error(*texts) is quota

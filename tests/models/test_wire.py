@@ -318,3 +318,11 @@ def test_one_provider_works_across_event_loops(server, backend):
         request = Request((Message.user(text),), schema=request_with_image().schema)
         assert run(client.generate(request)).answer == {"answer": "x"}
     assert len(server.requests) == 2
+
+
+def test_an_anthropic_credit_balance_400_is_a_quota_error(server):
+    server.queue(Reply(400, anthropic_error("invalid_request_error",
+                                            "Your credit balance is too low to access the Anthropic API.")))
+    with pytest.raises(QuotaExceeded):
+        run(client_for(ANTHROPIC, server).generate(request_with_image()))
+    assert len(server.requests) == 1
