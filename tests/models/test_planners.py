@@ -11,7 +11,7 @@ import asyncio
 import json
 import math
 import random
-from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import networkx as nx
@@ -30,7 +30,7 @@ from cors.planners._common import neutral_names
 from cors.planners.absolute import score_factor, scaled_search
 from cors.planners.candidates import candidate_routes, hausdorff
 
-CORRIDOR = "examples/corridor.yaml"
+CORRIDOR = Path(__file__).resolve().parents[2] / "examples" / "corridor.yaml"
 
 
 def run(coro):
