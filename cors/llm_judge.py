@@ -24,6 +24,7 @@ from typing import Any
 from cors.errors import JudgeError
 from cors.judges import Verdict
 from cors.models.client import ModelClient
+from cors.models.spec import make_model
 from cors.models.types import Image, Message, Request, Response, Settings
 from cors.prompts import PROMPT_VERSION, CandidateListing, MapListing, Prompt
 from cors import prompts
@@ -63,6 +64,9 @@ def _usage(*responses: Response) -> dict[str, Any]:
 class LLMJudge:
     """A judge over a chat model: WorthDetour, Compare, Absolute scores, routes, descriptions.
 
+    ``model`` is a :class:`ModelClient` (with its cache, retries and cost settings) or a spec
+    such as ``"anthropic:claude-haiku-4-5"`` for a client with default settings and no cache.
+
     ``both_orders`` asks every Compare twice, as (A, B) and (B, A), and takes a tie when the
     two answers disagree (position bias shows up as disagreement); it doubles the calls.
     """
@@ -71,15 +75,18 @@ class LLMJudge:
 
     def __init__(
         self,
-        model: ModelClient,
+        model: ModelClient | str,
         *,
         settings: Settings | None = None,
         both_orders: bool = False,
         name: str | None = None,
     ):
+        if isinstance(model, str):
+            model = make_model(model)  # a spec such as "anthropic:claude-haiku-4-5", default client
         if not isinstance(model, ModelClient):
             raise TypeError(
-                "LLMJudge needs a ModelClient (e.g. cors.models.make_model('anthropic:claude-haiku-4-5'))"
+                f"LLMJudge needs a ModelClient or a model spec such as 'anthropic:claude-haiku-4-5', "
+                f"got {type(model).__name__}"
             )
         self.model = model
         self.settings = settings or Settings(max_tokens=1024)

@@ -137,3 +137,10 @@ def test_prompts_show_no_region_ids_and_the_texts_verbatim():
     assert "Route 2: n0 -> n2 -> n1; length 9.0 m; crosses no region" in text
     assert prompts.candidate_schema(2)["properties"]["answer"]["enum"] == [1, 2]
     assert [prompts.region_label(i) for i in (0, 25, 26)] == ["Region A", "Region Z", "Region AA"]
+
+
+def test_a_spec_string_builds_the_client_and_anything_else_is_a_clear_error():
+    judge = LLMJudge("openai:gpt-4o-mini")
+    assert judge.model.name == "openai:gpt-4o-mini" and judge.name == "llm:openai:gpt-4o-mini"
+    with pytest.raises(TypeError, match="needs a ModelClient or a model spec"):
+        LLMJudge(object())

@@ -304,3 +304,26 @@ def test_a_goal_that_cannot_be_reached_is_no_route_for_every_planner():
     for planner in planners_for(judge):
         result = run(planner.plan(Problem(tmap, "s", "g", "Go.")))
         assert result.status == "no_route" and result.route is None
+
+
+def test_cors_survives_a_judge_with_position_bias_and_cycles():
+    # Scripted to be inconsistent: Compare always prefers whichever region is shown first
+    # (so a > b and b > a), and WorthDetour flips with every question.
+    flips = iter(range(1000))
+
+    def script(request: Request) -> str:
+        if request.schema_name == "worth_detour":
+            return json.dumps({"reason": "scripted", "answer": ["detour", "cross"][next(flips) % 2]})
+        return json.dumps({"reason": "scripted", "answer": "A"})
+
+    tmap = TopologicalMap(
+        {f"p{i}": (4.0 * i, 0.0) for i in range(6)} | {f"q{i}": (4.0 * i, 4.0) for i in range(6)},
+        [(f"p{i}", f"p{i + 1}") for i in range(5)] + [(f"q{i}", f"q{i + 1}") for i in range(5)]
+        + [(f"p{i}", f"q{i}") for i in range(6)],
+        [Region(f"r{k}", box(4.0 * k + 1, -1, 4.0 * k + 2, 5), f"Situation {k}.") for k in range(5)],
+    )
+    judge, provider = scripted_judge(script)
+    result = run(CoRS(judge, seed=3).plan(Problem(tmap, "p0", "q5", "Go.")))
+    assert sorted(result.ranking.regions) == [f"r{k}" for k in range(5)]
+    assert result.status == "ok" and result.route.places[0] == "p0" and result.route.places[-1] == "q5"
+    assert result.calls == len(provider.requests)
