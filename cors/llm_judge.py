@@ -21,13 +21,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from cors import prompts
 from cors.errors import JudgeError
 from cors.judges import Verdict
 from cors.models.client import ModelClient
 from cors.models.spec import make_model
 from cors.models.types import Image, Message, Request, Response, Settings
 from cors.prompts import PROMPT_VERSION, CandidateListing, MapListing, Prompt
-from cors import prompts
 
 SCORE_FALLBACK = 3
 """The score an unusable Absolute-scoring answer takes: neutral (the factor 6**0 = 1)."""

@@ -136,8 +136,11 @@ class MapListing:
 
 def direct_plan(instruction: str, listing: MapListing) -> Prompt:
     """Direct planning: write the route as a list of place names from start to goal."""
-    lines = [f"The robot's instruction: {instruction}", "", "The map, as each place and its neighbours "
-             "(edge length in metres):"]
+    lines = [
+        f"The robot's instruction: {instruction}",
+        "",
+        "The map, as each place and its neighbours (edge length in metres):",
+    ]
     for name, neighbours in listing.adjacency.items():
         lines.append(f"{name}: " + ", ".join(f"{n} ({d:.1f} m)" for n, d in neighbours))
     lines += ["", "Regions on the floor, with the edges each one covers (metres of the edge inside it):"]

@@ -266,7 +266,7 @@ class ModelClient:
             self.stats.attempts += 1
             try:
                 return await asyncio.wait_for(self.provider.generate(request), self.timeout), attempt + 1
-            except (asyncio.TimeoutError, ModelTimeout) as exc:
+            except (TimeoutError, ModelTimeout) as exc:
                 error: ProviderError = (
                     exc if isinstance(exc, ModelTimeout)
                     else ModelTimeout(f"{self.name}: no answer within {self.timeout:g} s")
@@ -276,8 +276,10 @@ class ModelClient:
             if error.retryable and error.retry_after is not None and error.retry_after > self.retry.max_retry_after:
                 self.stats.failures += 1
                 error.args = (
-                    f"{error} (the provider asks to wait {error.retry_after:g} s, more than "
-                    f"max_retry_after={self.retry.max_retry_after:g} s; not retried)",
+                    (
+                        f"{error} (the provider asks to wait {error.retry_after:g} s, more than "
+                        f"max_retry_after={self.retry.max_retry_after:g} s; not retried)"
+                    ),
                 )
                 raise error
             if not error.retryable or attempt + 1 == self.retry.max_attempts:

@@ -6,6 +6,8 @@ raise (see :func:`scrub`).
 
 from __future__ import annotations
 
+from datetime import UTC
+
 from cors.errors import ModelError
 
 
@@ -106,13 +108,13 @@ def parse_retry_after(headers: object) -> float | None:
         return max(0.0, float(value))
     except ValueError:
         pass
+    from datetime import datetime
     from email.utils import parsedate_to_datetime
-    from datetime import datetime, timezone
 
     try:
         when = parsedate_to_datetime(value)
     except (TypeError, ValueError):
         return None
     if when.tzinfo is None:
-        when = when.replace(tzinfo=timezone.utc)
-    return max(0.0, (when - datetime.now(timezone.utc)).total_seconds())
+        when = when.replace(tzinfo=UTC)
+    return max(0.0, (when - datetime.now(UTC)).total_seconds())

@@ -7,11 +7,11 @@ import json
 
 import pytest
 
+from cors import prompts
 from cors.judges import Judge
 from cors.llm_judge import LLMJudge
 from cors.models import Completion, ModelClient, Request
 from cors.models.testing import ScriptedProvider
-from cors import prompts
 
 WET, STICKER = "Water covers the tiles across the aisle.", "A round sale sticker is printed on the floor."
 
@@ -83,7 +83,7 @@ def test_both_orders_agreeing_keeps_the_answer():
         text = request.messages[0].text
         return reply("A" if text.index(WET) < text.index(STICKER) else "B")
 
-    judge, provider = judge_with(consistent, both_orders=True)
+    judge, _ = judge_with(consistent, both_orders=True)
     verdict = run(judge.compare("Go.", WET, STICKER))
     assert (verdict.answer, verdict.fallback, verdict.calls) == ("a", False, 2)
     assert run(judge.compare("Go.", STICKER, WET)).answer == "b"

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import asyncio
 import json
-import math
 import random
 from pathlib import Path
 from typing import Any
@@ -27,7 +26,7 @@ from cors.models import Completion, ModelClient, Request
 from cors.models.testing import ScriptedProvider
 from cors.planners import AbsoluteScoring, CandidateSelection, CoRS, DirectPlanning, Problem
 from cors.planners._common import neutral_names
-from cors.planners.absolute import score_factor, scaled_search
+from cors.planners.absolute import scaled_search, score_factor
 from cors.planners.candidates import candidate_routes, hausdorff
 
 CORRIDOR = Path(__file__).resolve().parents[2] / "examples" / "corridor.yaml"
