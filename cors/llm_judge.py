@@ -27,6 +27,7 @@ from cors.judges import Verdict
 from cors.models.client import ModelClient
 from cors.models.spec import make_model
 from cors.models.types import Image, Message, Request, Response, Settings
+from cors.planners import AbsoluteScoring, CandidateSelection, CoRS, DirectPlanning
 from cors.prompts import PROMPT_VERSION, CandidateListing, MapListing, Prompt
 
 SCORE_FALLBACK = 3
@@ -181,3 +182,27 @@ class LLMJudge:
         if r.answer is None or not str(r.answer.get("description", "")).strip():
             raise JudgeError(f"{self.model.name} gave no usable description: {r.parse_error or 'it is empty'}")
         return Answer(str(r.answer["description"]).strip(), "", False, r.calls, _usage(r))
+
+
+MODEL_PLANNERS: dict[str, tuple[Any, str]] = {
+    "cors": (CoRS, "CoRS: WorthDetour and Compare into a commonsense ranking, then search"),
+    "absolute": (AbsoluteScoring, "Absolute scoring: each region scored 1-5, length scaled by 6**z"),
+    "direct": (DirectPlanning, "Direct planning: the model writes the route"),
+    "candidates": (CandidateSelection, "Candidate selection: the model picks one of m routes"),
+}
+"""The planners that take a judge, by name, with a one-line description (see
+:func:`make_model_planner`)."""
+
+
+def make_model_planner(name: str, judge: LLMJudge | ModelClient | str, **options: Any) -> Any:
+    """A model-driven planner by name over ``judge`` (an :class:`LLMJudge`, a client or a spec).
+
+    ``options`` go to the planner (``seed`` for ``cors``, ``m`` for ``candidates``).
+    ``ValueError`` listing the names for an unknown one.
+    """
+    if name not in MODEL_PLANNERS:
+        raise ValueError(f"unknown model planner {name!r}; choose one of: {', '.join(MODEL_PLANNERS)}")
+    if not isinstance(judge, LLMJudge):
+        judge = LLMJudge(judge)
+    factory, _ = MODEL_PLANNERS[name]
+    return factory(judge, **options)

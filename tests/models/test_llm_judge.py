@@ -144,3 +144,15 @@ def test_a_spec_string_builds_the_client_and_anything_else_is_a_clear_error():
     assert judge.model.name == "openai:gpt-4o-mini" and judge.name == "llm:openai:gpt-4o-mini"
     with pytest.raises(TypeError, match="needs a ModelClient or a model spec"):
         LLMJudge(object())
+
+
+def test_model_planners_by_name():
+    from cors.llm_judge import MODEL_PLANNERS, make_model_planner
+
+    judge, _ = judge_with([])
+    built = {name: make_model_planner(name, judge) for name in MODEL_PLANNERS}
+    assert {name: p.name for name, p in built.items()} == {n: n for n in MODEL_PLANNERS}
+    assert all(p.uses_model and p.reads_instruction and not p.needs_reference for p in built.values())
+    assert make_model_planner("candidates", judge, m=4).m == 4
+    with pytest.raises(ValueError, match="unknown model planner 'gpt'; choose one of: cors, absolute"):
+        make_model_planner("gpt", judge)
