@@ -81,6 +81,12 @@ def candidate_schema(m: int) -> dict[str, Any]:
 _REASON_FIRST = "Write your reason first, then your answer."
 
 
+def _reply_as(fields: str) -> str:
+    # Said in words too: a server that ignores the schema still gets the format.
+    return f" Reply with one JSON object and nothing else: {fields}"
+
+
+
 def worth_detour(instruction: str, text: str) -> Prompt:
     """WorthDetour (equation 3): is the region worth a detour — ``detour``, ``cross`` or ``none``."""
     user = (
@@ -91,6 +97,7 @@ def worth_detour(instruction: str, text: str) -> Prompt:
         "or \"none\" if the description gives no basis to judge.\n"
         "In the reason, state what the situation demands of the robot under its instruction. "
         + _REASON_FIRST
+        + _reply_as('{"reason": "...", "answer": "detour" | "cross" | "none"}')
     )
     return Prompt("worth_detour", SYSTEM, user, WORTH_DETOUR_SCHEMA)
 
@@ -101,9 +108,9 @@ def compare(instruction: str, text_a: str, text_b: str) -> Prompt:
     user = (
         f"The robot's instruction: {instruction}\n\n"
         f"{a}:\n{text_a}\n\n{b}:\n{text_b}\n\n"
-        f"If the robot had to pass through one of the two, which should it avoid more? Answer \"A\" "
+        f"Which of the two should the robot avoid more, if it cannot avoid both? Answer \"A\" "
         f"for {a}, \"B\" for {b}, or \"tie\" if the two are alike or the descriptions give no basis "
-        "to separate them.\n" + _REASON_FIRST
+        "to separate them.\n" + _REASON_FIRST + _reply_as('{"reason": "...", "answer": "A" | "B" | "tie"}')
     )
     return Prompt("compare", SYSTEM, user, COMPARE_SCHEMA)
 
@@ -115,7 +122,7 @@ def score(instruction: str, text: str) -> Prompt:
         f"On the robot's way lies {region_label(0)}:\n{text}\n\n"
         f"How much should the robot avoid passing through {region_label(0)}? Score it from 1 to 5: "
         "1 = the robot may pass freely, 3 = neutral, 5 = the robot should avoid it as much as "
-        "possible.\n" + _REASON_FIRST
+        "possible.\n" + _REASON_FIRST + _reply_as('{"reason": "...", "answer": 1 | 2 | 3 | 4 | 5}')
     )
     return Prompt("score", SYSTEM, user, SCORE_SCHEMA)
 
@@ -151,7 +158,7 @@ def direct_plan(instruction: str, listing: MapListing) -> Prompt:
         "",
         f"The robot starts at {listing.start} and must reach {listing.goal}. Write the route as the "
         f"list of places it visits, from {listing.start} to {listing.goal}; consecutive places must "
-        "be neighbours on the map. " + _REASON_FIRST,
+        "be neighbours on the map. " + _REASON_FIRST + _reply_as('{"reason": "...", "route": ["n…", …]}'),
     ]
     return Prompt("direct_plan", SYSTEM, "\n".join(lines), ROUTE_SCHEMA)
 
@@ -178,7 +185,7 @@ def select_candidate(instruction: str, texts: Sequence[str], candidates: Sequenc
         crossed = ", ".join(f"{region_label(r)} ({m:.1f} m inside)" for r, m in c.crossed) or "no region"
         lines.append(f"Route {i}: {' -> '.join(c.places)}; length {c.length:.1f} m; crosses {crossed}")
     lines += ["", f"Which route should the robot take? Answer with its number (1 to {len(candidates)}). "
-              + _REASON_FIRST]
+              + _REASON_FIRST + _reply_as('{"reason": "...", "answer": <route number>}')]
     return Prompt("select_candidate", SYSTEM, "\n".join(lines), candidate_schema(len(candidates)))
 
 
@@ -189,6 +196,7 @@ def describe(count: int) -> Prompt:
         f"Describe what {images} of one area of the floor show: the objects, people and the state "
         "of the floor, as a camera sees them. Describe only what is visible. Do not judge it, do not "
         "say whether it is safe or should be avoided, and do not give advice."
+        + _reply_as('{"description": "..."}')
     )
     return Prompt("describe", DESCRIBE_SYSTEM, user, DESCRIBE_SCHEMA)
 

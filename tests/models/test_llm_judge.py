@@ -156,3 +156,21 @@ def test_model_planners_by_name():
     assert make_model_planner("candidates", judge, m=4).m == 4
     with pytest.raises(ValueError, match="unknown model planner 'gpt'; choose one of: cors, absolute"):
         make_model_planner("gpt", judge)
+
+
+def test_every_prompt_states_its_reply_format_and_has_a_reason_first_schema():
+    listing = prompts.MapListing({"n0": [("n1", 4.0)], "n1": [("n0", 4.0)]}, [], "n0", "n1")
+    cands = [prompts.CandidateListing(["n0", "n1"], 4.0, [])] * 2
+    built = [
+        prompts.worth_detour("Go.", WET),
+        prompts.compare("Go.", WET, STICKER),
+        prompts.score("Go.", WET),
+        prompts.direct_plan("Go.", listing),
+        prompts.select_candidate("Go.", [WET], cands),
+    ]
+    for prompt in built:
+        assert "Reply with one JSON object" in prompt.user, prompt.kind
+        assert list(prompt.schema["properties"])[0] == "reason", prompt.kind
+        assert prompt.schema["additionalProperties"] is False
+        assert set(prompt.schema["required"]) == set(prompt.schema["properties"])  # strict mode needs all
+    assert "Reply with one JSON object" in prompts.describe(1).user
