@@ -327,3 +327,34 @@ def test_an_anthropic_credit_balance_400_is_a_quota_error(server):
     with pytest.raises(QuotaExceeded):
         run(client_for(ANTHROPIC, server).generate(request_with_image()))
     assert len(server.requests) == 1
+
+
+def test_cors_end_to_end_over_the_wire_and_again_from_the_cache(server, backend, tmp_path):
+    from pathlib import Path
+
+    from cors import CoRS, load_map
+    from cors.planners import Problem
+
+    # Scripted replies keyed on the prompt: the wet floor is worth a detour and is avoided
+    # more than the sticker. They stand in for a model; they are the test's.
+    def handle(seen):
+        body = seen.body
+        messages = body["messages"]
+        text = json.dumps(messages[-1]["content"])
+        if "worth a detour" in text:
+            answer = "detour" if "Water" in text else "cross"
+        else:
+            answer = "A" if text.find("Water") < text.find("sticker") else "B"
+        return Reply(200, backend.ok(json.dumps({"reason": "scripted by the test", "answer": answer})))
+
+    server.handler = handle
+    tmap = load_map(Path(__file__).resolve().parents[2] / "examples" / "corridor.yaml")
+    problem = Problem(tmap, "entrance", "backroom", "Carry the full tray to the backroom.")
+    cache = tmp_path / "cache.sqlite"
+    first = run(CoRS(LLMJudge(client_for(backend, server, cache=cache))).plan(problem))
+    sent = len(server.requests)
+    second = run(CoRS(LLMJudge(client_for(backend, server, cache=cache))).plan(problem))
+    assert str(first.ranking) == str(second.ranking) == "wet > len > sticker"
+    assert first.route.crossed() == second.route.crossed() == {"sticker"}
+    assert first.calls == sent == 3 and second.calls == 0 and len(server.requests) == sent
+    assert all(r.path == backend.path for r in server.requests)
