@@ -17,7 +17,7 @@ A model that fails outright (an HTTP error after the retries, a spend cap) raise
 from __future__ import annotations
 
 import asyncio
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -182,6 +182,26 @@ class LLMJudge:
         if r.answer is None or not str(r.answer.get("description", "")).strip():
             raise JudgeError(f"{self.model.name} gave no usable description: {r.parse_error or 'it is empty'}")
         return Answer(str(r.answer["description"]).strip(), "", False, r.calls, _usage(r))
+
+
+async def describe_regions(
+    judge: LLMJudge, images: Mapping[str, Sequence[bytes | Image]]
+) -> dict[str, Answer]:
+    """Describe every region's images at once (Algorithm 1, line 2): region id → its text.
+
+    The texts go into :class:`~cors.planners.Problem` as ``texts={r: a.value for r, a in …}``.
+    Raises :class:`JudgeError` naming the region whose description is unusable.
+    """
+    regions = list(images)
+
+    async def one(region: str) -> Answer:
+        try:
+            return await judge.describe(images[region])
+        except JudgeError as exc:
+            raise JudgeError(f"region {region!r}: {exc}") from None
+
+    answers = await asyncio.gather(*(one(r) for r in regions))
+    return dict(zip(regions, answers))
 
 
 MODEL_PLANNERS: dict[str, tuple[Any, str]] = {

@@ -174,3 +174,18 @@ def test_every_prompt_states_its_reply_format_and_has_a_reason_first_schema():
         assert prompt.schema["additionalProperties"] is False
         assert set(prompt.schema["required"]) == set(prompt.schema["properties"])  # strict mode needs all
     assert "Reply with one JSON object" in prompts.describe(1).user
+
+
+def test_describe_regions_names_the_region_whose_description_failed():
+    from cors.errors import JudgeError
+    from cors.llm_judge import describe_regions
+
+    def script(request: Request) -> str:
+        png = request.messages[0].content[1].data
+        return json.dumps({"description": "A mop bucket."}) if png == b"\x89PNG-wet" else "no idea"
+
+    judge, _ = judge_with(script)
+    texts = run(describe_regions(judge, {"wet": [b"\x89PNG-wet"]}))
+    assert texts["wet"].value == "A mop bucket."
+    with pytest.raises(JudgeError, match="region 'sticker': .* gave no usable description"):
+        run(describe_regions(judge, {"wet": [b"\x89PNG-wet"], "sticker": [b"\x89PNG-sticker"]}))
