@@ -22,8 +22,8 @@ import networkx as nx
 from cors.cost import QUANTUM
 from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
-from cors.planners._common import judgment
 from cors.planners.base import PlanResult, Problem
+from cors.planners.direct import judgment
 from cors.search import Route, route_on
 
 NEUTRAL_SCORE = 3

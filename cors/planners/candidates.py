@@ -20,8 +20,8 @@ import networkx as nx
 
 from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
-from cors.planners._common import judgment, neutral_names, shortest_route
 from cors.planners.base import PlanResult, Problem
+from cors.planners.direct import judgment, neutral_names, shortest_route
 from cors.prompts import CandidateListing
 from cors.search import Route, route_on
 

@@ -6,25 +6,72 @@ length, each region's text and the edges it covers, the start and the goal. A ro
 absent from the map (an unknown place, a step between places that share no edge) or that
 does not run from the start to the goal is invalid: the planner then takes the shortest
 path, with status ``fallback_shortest``, and the problem counts as an invalid route.
+
+The helpers the model-driven baselines share (neutral place names, the shortest-path
+fallback, trace entries) live here too.
 """
 
 from __future__ import annotations
 
+import json
 import time
 from collections.abc import Mapping, Sequence
 from typing import Any, ClassVar, Protocol
 
+from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
-from cors.planners._common import judgment, neutral_names, shortest_or_none
 from cors.planners.base import PlanResult, Problem
 from cors.prompts import MapListing
-from cors.search import route_on
+from cors.ranking import LEN, Ranking
+from cors.search import Route, route_on, search
+from cors.sort import Judgment
 
 
 class RouteWriter(Protocol):
     """What Direct planning asks: ``await judge.write_route(instruction, listing)``, ``.value`` a list of names."""
 
     async def write_route(self, instruction: str, listing: MapListing) -> Any: ...
+
+
+def neutral_names(tmap: TopologicalMap) -> dict[Place, str]:
+    """``n0``, ``n1``, … for the map's places in their order: names that say nothing of a place."""
+    return {place: f"n{i}" for i, place in enumerate(tmap.places)}
+
+
+def shortest_route(tmap: TopologicalMap, start: Place, goal: Place) -> Route:
+    """The shortest route (:class:`NoRoute` if none); among equally short ones, the one least
+    inside regions, so that the fallback does not depend on how the search breaks ties.
+
+    The ranking ``len > every region`` puts length first, so the route is a shortest one.
+    """
+    regions = tuple(tmap.region_ids)
+    ranking = Ranking(((LEN,), regions) if regions else ((LEN,),))
+    return search(tmap, start, goal, ranking)
+
+
+def shortest_or_none(problem: Problem) -> Route | None:
+    """The shortest route (see :func:`shortest_route`), or ``None`` when the goal cannot be reached."""
+    try:
+        return shortest_route(problem.map, problem.start, problem.goal)
+    except NoRoute:
+        return None
+
+
+def judgment(kind: str, regions: tuple[str, ...], answer: Any, got: Any, *, fallback: bool | None = None) -> Judgment:
+    """A trace entry for one model answer (``got`` has reason, fallback, calls, usage).
+
+    ``fallback`` overrides the answer's own flag (the planner found it unusable itself)."""
+    shown = answer if isinstance(answer, str) else json.dumps(answer, default=str)
+    return Judgment(
+        kind,
+        regions,
+        shown,
+        str(getattr(got, "reason", "")),
+        bool(getattr(got, "fallback", False)) if fallback is None else fallback,
+        int(getattr(got, "calls", 0) or 0),
+        1,
+        dict(getattr(got, "usage", {}) or {}),
+    )
 
 
 def map_listing(

@@ -25,9 +25,9 @@ from cors.maps import Region, TopologicalMap
 from cors.models import Completion, ModelClient, Request
 from cors.models.testing import ScriptedProvider
 from cors.planners import AbsoluteScoring, CandidateSelection, CoRS, DirectPlanning, Problem
-from cors.planners._common import neutral_names
 from cors.planners.absolute import scaled_search, score_factor
 from cors.planners.candidates import candidate_routes, hausdorff
+from cors.planners.direct import neutral_names
 
 CORRIDOR = Path(__file__).resolve().parents[2] / "examples" / "corridor.yaml"
 
