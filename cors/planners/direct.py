@@ -22,7 +22,6 @@ from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
 from cors.planners.base import PlanResult, Problem
 from cors.prompts import MapListing
-from cors.ranking import LEN, Ranking
 from cors.search import Route, route_on, search
 from cors.sort import Judgment
 
@@ -39,14 +38,9 @@ def neutral_names(tmap: TopologicalMap) -> dict[Place, str]:
 
 
 def shortest_route(tmap: TopologicalMap, start: Place, goal: Place) -> Route:
-    """The shortest route (:class:`NoRoute` if none); among equally short ones, the one least
-    inside regions, so that the fallback does not depend on how the search breaks ties.
-
-    The ranking ``len > every region`` puts length first, so the route is a shortest one.
-    """
-    regions = tuple(tmap.region_ids)
-    ranking = Ranking(((LEN,), regions) if regions else ((LEN,),))
-    return search(tmap, start, goal, ranking)
+    """The shortest route by length alone (:class:`NoRoute` if none): the route the
+    Shortest path planner returns, so that a fallback is exactly that baseline."""
+    return search(tmap, start, goal)
 
 
 def shortest_or_none(problem: Problem) -> Route | None:
