@@ -22,7 +22,7 @@ import networkx as nx
 from cors.cost import QUANTUM
 from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
-from cors.planners.base import PlanResult, Problem
+from cors.planners.base import PlanResult, Problem, total_usage
 from cors.planners.direct import judgment
 from cors.search import Route, route_on
 
@@ -113,5 +113,6 @@ class AbsoluteScoring:
             calls=sum(j.calls for j in judgments),
             fallbacks=fallbacks,
             seconds=time.perf_counter() - t0,
+            usage=total_usage(j.usage for j in judgments),
             notes={"scores": scores},
         )

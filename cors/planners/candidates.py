@@ -20,7 +20,7 @@ import networkx as nx
 
 from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
-from cors.planners.base import PlanResult, Problem
+from cors.planners.base import PlanResult, Problem, total_usage
 from cors.planners.direct import judgment, neutral_names, shortest_route
 from cors.prompts import CandidateListing
 from cors.search import Route, route_on
@@ -132,6 +132,7 @@ class CandidateSelection:
             status,  # type: ignore[arg-type]
             route,
             judgments=(record,),
+            usage=total_usage([record.usage]),
             rounds=1,
             calls=record.calls,
             fallbacks=int(not valid),

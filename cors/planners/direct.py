@@ -20,7 +20,7 @@ from typing import Any, ClassVar, Protocol
 
 from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
-from cors.planners.base import PlanResult, Problem
+from cors.planners.base import PlanResult, Problem, total_usage
 from cors.prompts import MapListing
 from cors.search import Route, route_on, search
 from cors.sort import Judgment
@@ -147,6 +147,7 @@ class DirectPlanning:
             status,  # type: ignore[arg-type]
             route,
             judgments=(record,),
+            usage=total_usage([record.usage]),
             rounds=1,
             calls=record.calls,
             fallbacks=int(places is None),
