@@ -15,7 +15,7 @@ import json
 import os
 import platform
 import time
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Awaitable, Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -24,7 +24,8 @@ from cors import __version__
 from cors.benchmark.metrics import judge_record, pair_agreement_counts, summarise
 from cors.benchmark.spec import crossed, is_detour
 from cors.errors import CorsError
-from cors.planners import Planner, PlanResult
+from cors.models.errors import Deferred
+from cors.planners import Planner, PlanResult, Problem
 
 RESULTS = "results.jsonl"
 SUMMARY = "summary.json"
@@ -182,6 +183,7 @@ class RunResult:
     done: int  # records written by this run
     skipped: int  # records found finished
     out: Path
+    deferred: int = 0  # problems waiting on answers set aside for a batch file
 
 
 async def run_benchmark(
@@ -193,12 +195,16 @@ async def run_benchmark(
     jobs: int = 4,
     progress: Callable[[int, int, dict[str, Any] | None], None] | None = None,
     settings: Mapping[str, Any] | None = None,
+    describe: Callable[[Any, Problem], Awaitable[Problem]] | None = None,
 ) -> RunResult:
     """Run ``planners`` on the problem set, appending to ``out/results.jsonl``; resumable.
 
     ``jobs`` problems are planned at once (what matters for planners that wait on a model).
     ``progress(done, total, record)`` is called once at the start (record ``None``) and
     after every record. ``settings`` (model, describer, …) are stored in ``run.json``.
+    ``describe(bench_problem, problem)`` may replace the problem's region texts (a VLM
+    describer). A planner whose model answers are deferred to a batch file writes no
+    record for that problem; a later run, after the batch is imported, goes on.
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -238,14 +244,22 @@ async def run_benchmark(
         progress(count, total, None)
 
     semaphore = asyncio.Semaphore(max(1, jobs))
+    deferred = 0
     with results_path.open("ab") as sink:
 
         async def solve(task: Task) -> None:
-            nonlocal count
+            nonlocal count, deferred
             async with semaphore:
                 planner = planners[task.planner]
                 t0 = time.perf_counter()
-                result = await planner.plan(task.problem.problem())
+                problem = task.problem.problem()
+                if describe is not None:
+                    problem = await describe(task.problem, problem)
+                try:
+                    result = await planner.plan(problem)
+                except Deferred:
+                    deferred += 1  # its answers are in a batch file; the next run goes on
+                    return
                 record = make_record(task, planner, result, version, time.perf_counter() - t0)
                 sink.write((json.dumps(record, sort_keys=True) + "\n").encode("utf-8"))
                 sink.flush()
@@ -266,7 +280,7 @@ async def run_benchmark(
     summary = summarise(r for r in existing if (r["planner"], r["id"]) in wanted)
     summary["benchmark"] = version
     write_json(out / SUMMARY, summary)
-    return RunResult(summary, len(todo), total - len(todo), out)
+    return RunResult(summary, len(todo) - deferred, total - len(todo), out, deferred)
 
 
 def load_results(out: str | Path) -> list[dict[str, Any]]:
@@ -275,9 +289,3 @@ def load_results(out: str | Path) -> list[dict[str, Any]]:
     if not path.exists():
         raise RunError(f"{out}: no {RESULTS}; run 'cors bench run --out {out}' first")
     return _parse(path)[0]
-
-
-def envs_of(records: Iterable[Mapping[str, Any]]) -> list[str]:
-    order = ["supermarket", "restaurant", "hospital"]
-    seen = {r["env"] for r in records}
-    return [e for e in order if e in seen] + sorted(seen - set(order))

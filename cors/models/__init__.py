@@ -13,6 +13,7 @@ from cors.models.cache import ResponseCache, request_key
 from cors.models.client import ModelClient, RetryPolicy, Stats, parse_answer
 from cors.models.errors import (
     CacheError,
+    Deferred,
     ModelConfigError,
     ModelTimeout,
     ProviderError,
@@ -27,6 +28,7 @@ __all__ = [
     "PRICES",
     "BatchImport",
     "CacheError",
+    "Deferred",
     "Completion",
     "Image",
     "Message",

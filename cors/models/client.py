@@ -26,7 +26,7 @@ import jsonschema
 
 from cors.models.base import Provider
 from cors.models.cache import ResponseCache, request_key
-from cors.models.errors import ModelConfigError, ModelTimeout, ProviderError, SpendLimitReached
+from cors.models.errors import Deferred, ModelConfigError, ModelTimeout, ProviderError, SpendLimitReached
 from cors.models.pricing import Price, price_for, with_cost
 from cors.models.types import Completion, Request, Response, Usage
 
@@ -98,6 +98,9 @@ class ModelClient:
     """A provider with caching, retries, a concurrency limit, timeouts, cost and a spend cap.
 
     ``cache`` is a :class:`ResponseCache` or a path to one (``None``: no cache).
+    ``defer`` collects instead of sending: a request with no cached answer is kept in
+    :attr:`pending` (for a batch file) and raises :class:`Deferred`; ``dry_run`` keeps it
+    too but answers with an empty placeholder, so a run goes on and can be counted.
     ``spend_cap`` (USD) needs a known price for the model. ``max_requests_per_minute`` paces
     the start of attempts (retries included). ``sleep`` is the function that
     waits between attempts (tests pass a recorder).
@@ -115,6 +118,7 @@ class ModelClient:
         prices: Mapping[str, Price] | None = None,
         spend_cap: float | None = None,
         dry_run: bool = False,
+        defer: bool = False,
         sleep: Callable[[float], Awaitable[Any]] = asyncio.sleep,
         seed: int | None = None,
     ):
@@ -139,6 +143,9 @@ class ModelClient:
             )
         self.spend_cap = spend_cap
         self.dry_run = dry_run
+        self.defer = defer
+        if defer and self.cache is None:
+            raise ModelConfigError("collecting requests for a batch needs a cache to keep the answers in")
         self.stats = Stats()
         self.pending: dict[str, Request] = {}
         """Requests a dry run would have sent, by cache key (e.g. to export as a batch file)."""
@@ -194,6 +201,9 @@ class ModelClient:
             if hit is not None:
                 self.stats.cache_hits += 1
                 return self._response(request, hit, key, t0, cached=True, calls=0, attempts=0)
+        if self.defer:
+            self.pending.setdefault(key, request)
+            raise Deferred(f"{self.name}: no cached answer yet; the request is set aside for a batch")
         if self.dry_run:
             self.pending.setdefault(key, request)
             self.stats.dry_run_calls += 1

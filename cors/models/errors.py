@@ -118,3 +118,8 @@ def parse_retry_after(headers: object) -> float | None:
     if when.tzinfo is None:
         when = when.replace(tzinfo=UTC)
     return max(0.0, (when - datetime.now(UTC)).total_seconds())
+
+
+class Deferred(ModelError):
+    """A batch-collecting client has no cached answer yet: the request was set aside for a
+    batch file, and whatever needed the answer stops here, to go on after the import."""
