@@ -31,36 +31,120 @@ def _split(value: str | None) -> list[str]:
 
 
 def run(
-    planners: Annotated[str, typer.Option(help="Comma-separated planner names, e.g. shortest,uniform,oracle,reference.")],
+    planners: Annotated[str, typer.Option(help="Comma-separated planners: shortest, uniform, oracle, reference (no model); cors, absolute, direct, candidates (need --model).")],
     out: Annotated[Path, typer.Option(help="Run directory: results.jsonl, summary.json, run.json.")],
     envs: Annotated[str | None, typer.Option(help="Comma-separated environments (default: all).")] = None,
-    jobs: Annotated[int, typer.Option(min=1, help="Problems planned at once.")] = 4,
+    model: Annotated[str | None, typer.Option(help="Judging model, e.g. anthropic:claude-haiku-4-5 or openai:MODEL.")] = None,
+    base_url: Annotated[str | None, typer.Option(help="Provider base URL (else ANTHROPIC_BASE_URL / OPENAI_BASE_URL).")] = None,
+    max_tokens_field: Annotated[str | None, typer.Option(help="openai: max_tokens or max_completion_tokens.")] = None,
+    describer: Annotated[str, typer.Option(help="'source' (the catalogue's texts) or a VLM spec that describes the rendered images.")] = "source",
+    cache: Annotated[str | None, typer.Option(help="Model answer cache (SQLite; default $CORS_CACHE or ~/.cache/cors/models.sqlite).")] = None,
+    max_connections: Annotated[int, typer.Option(min=1, help="Model requests in flight at once.")] = 8,
+    max_rpm: Annotated[float | None, typer.Option(help="At most this many requests a minute.")] = None,
+    max_cost: Annotated[float | None, typer.Option(help="Stop cleanly before spending more than this (USD).")] = None,
+    timeout: Annotated[float, typer.Option(help="Seconds per model request attempt.")] = 120.0,
+    max_tokens: Annotated[int, typer.Option(min=1, help="Max output tokens per answer.")] = 1024,
+    temperature: Annotated[float | None, typer.Option(help="Sampling temperature (default: the provider's).")] = None,
+    thinking: Annotated[int | None, typer.Option(help="Extended thinking budget in tokens (default: off).")] = None,
+    both_orders: Annotated[bool, typer.Option(help="Ask every Compare in both orders; disagreement is a tie.")] = False,
+    dry_run: Annotated[bool, typer.Option(help="Send nothing: print how many calls the run would make and their cost.")] = False,
+    batch_export: Annotated[Path | None, typer.Option(help="Write the calls the run still needs as a batch file in DIR and stop.")] = None,
+    batch: Annotated[bool, typer.Option(help="Submit the calls to the provider's batch API (half price) and poll, round by round.")] = False,
+    seed: Annotated[int, typer.Option(help="Seed of CoRS's sort.")] = 0,
+    jobs: Annotated[int, typer.Option(min=1, help="Problems planned at once.")] = 8,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
 ) -> None:
     """Run planners on the benchmark; resumable: run again with the same --out to go on."""
     from cors.benchmark import load_problem_set
+    from cors.benchmark.lineup import ModelOptions, build_lineup
     from cors.benchmark.runner import run_benchmark
-    from cors.planners import make_planner
 
     names = _split(planners)
     if not names:
         _fail("--planners is empty; e.g. --planners shortest,uniform,oracle,reference")
+    if sum(bool(x) for x in (dry_run, batch_export, batch)) > 1:
+        _fail("--dry-run, --batch-export and --batch do not go together; choose one")
+    options = ModelOptions(
+        model=model, base_url=base_url, max_tokens_field=max_tokens_field, cache=cache,
+        max_connections=max_connections, max_requests_per_minute=max_rpm, max_cost=max_cost,
+        timeout=timeout, max_tokens=max_tokens, temperature=temperature, thinking=thinking,
+        both_orders=both_orders, dry_run=dry_run, defer=bool(batch_export or batch), seed=seed,
+    )
     try:
-        chosen = {name: make_planner(name) for name in names}
-    except ValueError as exc:
-        _fail(str(exc))
-    try:
+        lineup = build_lineup(names, options)
+        if (dry_run or batch_export or batch) and lineup.client is None:
+            _fail("--dry-run, --batch-export and --batch are for planners with a model")
         problem_set = load_problem_set()
-        result = asyncio.run(_run_with_progress(run_benchmark, problem_set, chosen, out, _split(envs) or None, jobs, quiet))
+        settings = {**lineup.settings, "describer": describer}
+        describe = _describer(describer, lineup, options, problem_set)
+        target = out if not dry_run else Path(out) / "dry-run"
+        rounds = 0
+        while True:
+            result = asyncio.run(
+                _run_with_progress(run_benchmark, problem_set, lineup.planners, target, _split(envs) or None,
+                                   jobs, quiet, settings, describe)
+            )
+            if not batch or not lineup.client.pending:
+                break
+            rounds += 1
+            typer.echo(f"batch round {rounds}: submitting {len(lineup.client.pending)} requests and waiting")
+            asyncio.run(_submit_batch(lineup.client))
     except CorsError as exc:
         _fail(str(exc))
+    client = lineup.client
+    if dry_run:
+        stats = client.stats
+        typer.echo(
+            f"dry run: {stats.dry_run_calls} model calls would be sent ({stats.cache_hits} answered by the cache), "
+            f"estimated cost ${stats.estimated_cost:.4f} at most for the first answers; CoRS's sort asks more "
+            "questions once it has real answers. Nothing was sent and no result was kept."
+        )
+        return
+    if batch_export:
+        from cors.models import export_batch
+
+        batch_export.mkdir(parents=True, exist_ok=True)
+        path = batch_export / f"batch-{client.provider.provider}.jsonl"
+        n = export_batch(client, client.pending.values(), path)
+        typer.echo(
+            f"{result.done} records written; {result.deferred} problems wait on {n} requests written to {path}.\n"
+            f"Submit it to the {client.provider.provider} batch API, then: cors bench batch-import RESULTS "
+            f"--model {model}{' --cache ' + cache if cache else ''}, and run this command again."
+        )
+        return
     typer.echo(f"{out}: {result.done} records written, {result.skipped} already done")
+    if client is not None:
+        st = client.stats
+        typer.echo(f"model: {st.calls} calls sent, {st.cache_hits} answered by the cache, cost ${client.spent:.4f}")
     typer.echo(_summary_lines(result.summary))
 
 
-async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jobs, quiet):
+async def _submit_batch(client) -> None:
+    from cors.models.batch import run_batch
+
+    pending = list(client.pending.values())
+    client.pending.clear()
+    client.defer = False
+    try:
+        report = await run_batch(client, pending)
+    finally:
+        client.defer = True
+    typer.echo(f"  stored {report.stored} answers ({report.failed} failed)")
+
+
+def _describer(describer: str, lineup, options, problem_set):
+    """The describe hook for the runner: None for the source texts."""
+    if describer == "source":
+        return None
+    from cors.benchmark.describe import make_describer
+
+    return make_describer(describer, options, problem_set)
+
+
+async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jobs, quiet, settings=None, describe=None):
+    kw = {"envs": envs, "jobs": jobs, "settings": settings, "describe": describe}
     if quiet:
-        return await run_benchmark(problem_set, planners, out, envs=envs, jobs=jobs)
+        return await run_benchmark(problem_set, planners, out, **kw)
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
     stats = {"calls": 0, "cost": 0.0}
@@ -80,7 +164,7 @@ async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jo
             info = f"calls {stats['calls']}" + (f" · ${stats['cost']:.4f}" if stats["cost"] else "")
             bar.update(task, total=total, completed=done, info=info)
 
-        return await run_benchmark(problem_set, planners, out, envs=envs, jobs=jobs, progress=progress)
+        return await run_benchmark(problem_set, planners, out, progress=progress, **kw)
 
 
 def _summary_lines(summary) -> str:
@@ -161,6 +245,27 @@ def _render_index(images_dir: Path) -> dict[tuple[str, str], list[str]]:
             files = entry.get("images", entry) if isinstance(entry, dict) else entry
             out[(scenario_id, region_id)] = [str(images_dir / f) for f in files]
     return out
+
+
+def batch_import(
+    results: Annotated[Path, typer.Argument(metavar="FILE", help="The provider's batch results file (JSONL).")],
+    model: Annotated[str, typer.Option(help="The model the batch was for, e.g. anthropic:claude-haiku-4-5.")],
+    cache: Annotated[str | None, typer.Option(help="The cache the run uses (default as for 'bench run').")] = None,
+    base_url: Annotated[str | None, typer.Option(help="Provider base URL, as for the run.")] = None,
+) -> None:
+    """Load a provider's batch results into the model cache; then run 'cors bench run' again."""
+    from cors.benchmark.lineup import default_cache_path
+    from cors.models import import_batch_results, make_model
+
+    try:
+        client = make_model(model, provider_options={"base_url": base_url}, cache=cache or str(default_cache_path()))
+        got = import_batch_results(client, results)
+    except CorsError as exc:
+        _fail(str(exc))
+    typer.echo(
+        f"{results}: {got.stored} answers stored in the cache, {got.failed} failed or unusable"
+        + (f", {got.unknown} not asked for" if got.unknown else "")
+    )
 
 
 figure_app = typer.Typer(help="The paper's figures from a run.", no_args_is_help=True)

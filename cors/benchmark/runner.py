@@ -69,8 +69,17 @@ def plan_tasks(problem_set: Any, planners: Mapping[str, Planner], envs: Sequence
     return tasks
 
 
-def make_record(task: Task, planner: Planner, result: PlanResult, version: str, wall: float) -> dict[str, Any]:
-    """The stored row for one planner's answer: ids, route, metric inputs, trace, timings."""
+def make_record(
+    task: Task,
+    planner: Planner,
+    result: PlanResult,
+    version: str,
+    wall: float,
+    settings: Mapping[str, Any] | None = None,
+) -> dict[str, Any]:
+    """The stored row for one planner's answer: ids, provenance, route, metric inputs, trace,
+    timings."""
+    settings = settings or {}
     p = task.problem
     scenario = p.scenario
     ref = p.reference_route
@@ -128,7 +137,11 @@ def make_record(task: Task, planner: Planner, result: PlanResult, version: str, 
         },
         "seconds": round(result.seconds, 6),
         "wall_seconds": round(wall, 6),
+        "describer": settings.get("describer", "source"),
     }
+    if planner.uses_model:
+        record["model"] = settings.get("model")
+        record["prompt_version"] = settings.get("prompt_version")
     if result.judgments:
         agree, total = pair_agreement_counts(record["trace"]["judgments"], scenario.reference)
         if total:
@@ -260,7 +273,7 @@ async def run_benchmark(
                 except Deferred:
                     deferred += 1  # its answers are in a batch file; the next run goes on
                     return
-                record = make_record(task, planner, result, version, time.perf_counter() - t0)
+                record = make_record(task, planner, result, version, time.perf_counter() - t0, settings)
                 sink.write((json.dumps(record, sort_keys=True) + "\n").encode("utf-8"))
                 sink.flush()
                 existing.append(record)

@@ -1,0 +1,128 @@
+"""Which planners a benchmark run uses, built from their names and the model settings.
+
+Planners without a model (``shortest``, ``uniform``, ``oracle``, ``reference``) need
+nothing; the model-based ones (``cors``, ``absolute``, ``direct``, ``candidates``) share
+one :class:`~cors.models.ModelClient` — one cache, one concurrency limit, one spend cap —
+and one :class:`~cors.llm_judge.LLMJudge`. API keys are read by the SDKs from the
+environment and never enter the settings that are stored.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from cors.errors import CorsError
+from cors.planners import PLANNERS, Planner, make_planner
+
+MODEL_PLANNER_NAMES = ("cors", "absolute", "direct", "candidates")
+
+
+class LineupError(CorsError):
+    """The planners or model settings of a run do not fit together."""
+
+
+def default_cache_path() -> Path:
+    """Where model answers are cached unless a run says otherwise: shared by every run, so
+    that a second run of the same calls costs nothing (``$CORS_CACHE``, else the user cache)."""
+    if os.environ.get("CORS_CACHE"):
+        return Path(os.environ["CORS_CACHE"])
+    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+    return base / "cors" / "models.sqlite"
+
+
+@dataclass(frozen=True)
+class ModelOptions:
+    """The model settings of a run (everything but secrets)."""
+
+    model: str | None = None
+    base_url: str | None = None
+    max_tokens_field: str | None = None
+    cache: str | None = None
+    max_connections: int = 8
+    max_requests_per_minute: float | None = None
+    max_cost: float | None = None
+    timeout: float = 120.0
+    max_tokens: int = 1024
+    temperature: float | None = None
+    thinking: int | None = None
+    both_orders: bool = False
+    dry_run: bool = False
+    defer: bool = False
+    seed: int = 0
+
+    def provenance(self) -> dict[str, Any]:
+        from cors.prompts import PROMPT_VERSION
+
+        out = {k: v for k, v in asdict(self).items() if k not in ("dry_run", "defer", "cache")}
+        out["prompt_version"] = PROMPT_VERSION
+        return out
+
+
+@dataclass
+class Lineup:
+    planners: dict[str, Planner]
+    client: Any | None  # cors.models.ModelClient when a planner uses a model
+    judge: Any | None  # cors.llm_judge.LLMJudge
+    settings: dict[str, Any]
+
+
+def build_lineup(names: Sequence[str], options: ModelOptions | None = None) -> Lineup:
+    """The planners named, with a shared model client for those that need one."""
+    options = options or ModelOptions()
+    unknown = [n for n in names if n not in PLANNERS and n not in MODEL_PLANNER_NAMES]
+    if unknown:
+        raise LineupError(
+            f"unknown planner {', '.join(map(repr, unknown))}; choose from "
+            f"{', '.join([*PLANNERS, *MODEL_PLANNER_NAMES])}"
+        )
+    if len(set(names)) != len(names):
+        raise LineupError("a planner is named twice in --planners")
+    wanted_models = [n for n in names if n in MODEL_PLANNER_NAMES]
+    planners: dict[str, Planner] = {}
+    client = judge = None
+    settings: dict[str, Any] = {}
+    if wanted_models:
+        if not options.model:
+            raise LineupError(
+                f"{', '.join(wanted_models)} need a model: add --model, e.g. "
+                "--model anthropic:claude-haiku-4-5 or --model openai:gpt-4o-mini --base-url URL"
+            )
+        from cors.llm_judge import LLMJudge, make_model_planner
+        from cors.models import make_model
+        from cors.models.types import Settings
+
+        provider_options = {"base_url": options.base_url}
+        if options.max_tokens_field:
+            provider_options["max_tokens_field"] = options.max_tokens_field
+        cache = options.cache or str(default_cache_path())
+        Path(cache).parent.mkdir(parents=True, exist_ok=True)
+        try:
+            settings_obj = Settings(
+                max_tokens=options.max_tokens, temperature=options.temperature, thinking_budget=options.thinking
+            )
+        except ValueError as exc:
+            raise LineupError(str(exc)) from None
+        client = make_model(
+            options.model,
+            provider_options=provider_options,
+            cache=cache,
+            max_connections=options.max_connections,
+            max_requests_per_minute=options.max_requests_per_minute,
+            timeout=options.timeout,
+            spend_cap=options.max_cost,
+            dry_run=options.dry_run,
+            defer=options.defer,
+        )
+        judge = LLMJudge(client, settings=settings_obj, both_orders=options.both_orders)
+        settings = options.provenance()
+    for name in names:
+        if name in MODEL_PLANNER_NAMES:
+            extra = {"seed": options.seed} if name == "cors" else {}
+            planners[name] = make_model_planner(name, judge, **extra)
+        else:
+            planners[name] = make_planner(name)
+    return Lineup(planners, client, judge, settings)
