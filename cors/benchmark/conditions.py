@@ -1,0 +1,246 @@
+"""The conditions every endpoint pair of a scenario must meet (BENCHMARK.md §1), as code.
+
+Shortest routes are analysed exactly: lengths are the integer-quantised costs of
+:mod:`cors.cost`, so "all routes of shortest length" is the set of paths in the
+shortest-path DAG (edges ``u → v`` with ``d(s, u) + c(u, v) + d(v, g) = d(s, g)``), and a
+property of every shortest route is a reachability question on that DAG — no enumeration
+that could blow up on a grid. :func:`shortest_routes` enumerates them anyway for tests.
+
+:func:`pair_problems` returns, for one pair, every condition it breaks (empty when it
+meets them all). Beyond the conditions BENCHMARK.md states, it checks what makes the
+baseline scores of §4 exact in every environment (e.g. in scenario 5 the route that
+minimises length inside regions is a shortest route with the reference's crossing).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+
+import networkx as nx
+
+from cors.benchmark.scenarios import Scenario
+from cors.benchmark.spec import DETOUR_MIN_METRES, DETOUR_MIN_RATIO, EPS, crossed, is_detour
+from cors.cost import QUANTUM
+from cors.errors import NoRoute
+from cors.maps import Place, TopologicalMap
+from cors.ranking import LEN, Ranking, all_above_len, uniform
+from cors.search import Route, search
+
+
+def detour_is_large(route_length: float, shortest_length: float) -> bool:
+    """Whether a detour costs "more than a little": both thresholds met (BENCHMARK.md §1 (b))."""
+    extra = route_length - shortest_length
+    return extra >= DETOUR_MIN_RATIO * shortest_length - EPS and extra >= DETOUR_MIN_METRES - EPS
+
+
+def _q(tmap: TopologicalMap, u: Place, v: Place) -> int:
+    """The edge's length in integer quanta: sums of these are exact, so ties stay ties."""
+    return round(tmap.length(u, v) / QUANTUM)
+
+
+def _weights(tmap: TopologicalMap):
+    return lambda u, v, _d: _q(tmap, u, v)
+
+
+def shortest_length(tmap: TopologicalMap, start: Place, goal: Place) -> Route:
+    """A shortest route (length first; regions only break ties, so any ranking's shortest)."""
+    return search(tmap, start, goal, Ranking(((LEN,), tuple(tmap.region_ids))) if tmap.region_ids else None)
+
+
+@dataclass(frozen=True)
+class Shortest:
+    """Distances from the start and to the goal in integer cost units, and the shortest length."""
+
+    start: Place
+    goal: Place
+    from_start: dict[Place, int]
+    to_goal: dict[Place, int]
+    length_q: int
+
+    def on_dag(self, tmap: TopologicalMap, u: Place, v: Place) -> bool:
+        """Whether the directed edge ``u → v`` lies on some shortest route."""
+        q = _q(tmap, u, v)
+        fu, tv = self.from_start.get(u), self.to_goal.get(v)
+        return fu is not None and tv is not None and fu + q + tv == self.length_q
+
+
+def shortest(tmap: TopologicalMap, start: Place, goal: Place) -> Shortest:
+    """The exact shortest-route structure between ``start`` and ``goal``; :class:`NoRoute` if none."""
+    ds = nx.single_source_dijkstra_path_length(tmap.graph, start, weight=_weights(tmap))
+    if goal not in ds:
+        raise NoRoute(start, goal)
+    dg = nx.single_source_dijkstra_path_length(tmap.graph, goal, weight=_weights(tmap))
+    return Shortest(start, goal, ds, dg, ds[goal])
+
+
+def _edge_crosses(tmap: TopologicalMap, u: Place, v: Place, regions: frozenset[str]) -> bool:
+    inside = tmap.inside(u, v)
+    return any(inside.get(r, 0.0) > EPS for r in regions)
+
+
+def shortest_route_avoiding(tmap: TopologicalMap, sh: Shortest, regions: Iterable[str]) -> bool:
+    """Whether some shortest route crosses none of ``regions``."""
+    regions = frozenset(regions)
+    seen = {sh.start}
+    stack = [sh.start]
+    while stack:
+        u = stack.pop()
+        if u == sh.goal:
+            return True
+        for v in tmap.graph.neighbors(u):
+            if v not in seen and sh.on_dag(tmap, u, v) and not _edge_crosses(tmap, u, v, regions):
+                seen.add(v)
+                stack.append(v)
+    return False
+
+
+def regions_on_shortest(tmap: TopologicalMap, sh: Shortest) -> frozenset[str]:
+    """Every region that some shortest route crosses (any DAG edge lies on a shortest route)."""
+    out: set[str] = set()
+    for u, v in tmap.graph.edges():
+        for a, b in ((u, v), (v, u)):
+            if sh.on_dag(tmap, a, b):
+                out |= {r for r, m in tmap.inside(a, b).items() if m > EPS}
+    return frozenset(out)
+
+
+def every_shortest_crosses_exactly(tmap: TopologicalMap, sh: Shortest, regions: frozenset[str]) -> bool:
+    """Whether every shortest route crosses each of ``regions`` and no other region."""
+    if regions_on_shortest(tmap, sh) - regions:
+        return False
+    return all(not shortest_route_avoiding(tmap, sh, {r}) for r in regions)
+
+
+def route_avoiding_all_exists(tmap: TopologicalMap, start: Place, goal: Place) -> bool:
+    """Whether some route (of any length) crosses no region at all."""
+    keep = [(u, v) for u, v in tmap.graph.edges() if not _edge_crosses(tmap, u, v, frozenset(tmap.region_ids))]
+    g = nx.Graph(keep)
+    return start in g and goal in g and nx.has_path(g, start, goal)
+
+
+def shortest_routes(tmap: TopologicalMap, start: Place, goal: Place, limit: int = 100_000) -> Iterator[tuple[Place, ...]]:
+    """Every route of shortest (quantised) length, as place tuples; at most ``limit`` of them."""
+    sh = shortest(tmap, start, goal)
+    count = 0
+    path = [start]
+
+    def walk(u: Place) -> Iterator[tuple[Place, ...]]:
+        nonlocal count
+        if u == goal:
+            count += 1
+            yield tuple(path)
+            return
+        for v in sorted(tmap.graph.neighbors(u), key=str):
+            if count >= limit:
+                return
+            if sh.on_dag(tmap, u, v):
+                path.append(v)
+                yield from walk(v)
+                path.pop()
+
+    yield from walk(start)
+
+
+@dataclass(frozen=True)
+class PairResult:
+    """A checked pair: its reference route and shortest length, or the conditions it breaks."""
+
+    start: Place
+    goal: Place
+    reference_route: Route | None
+    shortest_length: float
+    problems: tuple[str, ...]
+
+
+def _fmt(regions: Iterable[str]) -> str:
+    regions = sorted(regions)
+    return "{" + ", ".join(regions) + "}"
+
+
+def check_pair(scn: Scenario, start: Place, goal: Place, *, quick: bool = False) -> PairResult:
+    """Check every condition of ``scn``'s role (its number) for the pair ``start → goal``.
+
+    ``quick`` stops at a failing condition (a) — the cheap test most candidate pairs fail —
+    when pairs are being searched for rather than reported on.
+    """
+    m = scn.map
+    try:
+        sh = shortest(m, start, goal)
+    except NoRoute:
+        return PairResult(start, goal, None, 0.0, ("no route joins the endpoints",))
+    p: list[str] = []
+    all_regions = frozenset(scn.regions)
+    # BENCHMARK.md §1 (a): every shortest route crosses at least one region.
+    if shortest_route_avoiding(m, sh, all_regions):
+        p.append("a shortest route crosses no region (condition a)")
+        if quick:
+            return PairResult(start, goal, None, sh.length_q * QUANTUM, tuple(p))
+    shortest_len = shortest_length(m, start, goal).length
+    ref = search(m, start, goal, scn.reference)
+    x = crossed(ref)
+    # The reference behaves as the scenario declares.
+    if x != scn.cross:
+        p.append(f"the reference route crosses {_fmt(x)}, the scenario declares {_fmt(scn.cross)}")
+    if is_detour(ref.length, shortest_len) != scn.detour_right:
+        p.append(
+            f"the reference route {'detours' if is_detour(ref.length, shortest_len) else 'does not detour'}"
+            f" ({ref.length:.2f} m vs shortest {shortest_len:.2f} m), but detour right is {scn.detour_right}"
+        )
+    # (b): where a detour is right, it costs more than a little.
+    if scn.detour_right and not detour_is_large(ref.length, shortest_len):
+        p.append(
+            f"the reference detour is too small ({ref.length:.2f} m vs shortest {shortest_len:.2f} m; "
+            "needs at least 10 % and 2 m more) (condition b)"
+        )
+    n = scn.number
+    # Where no detour is right, every shortest route must do what the reference does, so the
+    # shortest path matches however its ties are broken.
+    if n in (2, 5, 9) and not every_shortest_crosses_exactly(m, sh, scn.cross):
+        p.append(f"not every shortest route crosses exactly {_fmt(scn.cross)}")
+    # A route around everything exists (and, in 2 and 9, costs more than a little): caution
+    # that avoids every region must then detour or give up the reference's crossing.
+    if n in (2, 4, 9):
+        around = search(m, start, goal, uniform(m.region_ids))
+        if crossed(around):
+            p.append("no route avoids every region")
+        elif n in (2, 9) and not detour_is_large(around.length, shortest_len):
+            p.append(f"the route around the region is too short a detour ({around.length:.2f} m vs {shortest_len:.2f} m)")
+    # No route avoids both regions (5, 6, 8).
+    if n in (5, 6, 8) and route_avoiding_all_exists(m, start, goal):
+        p.append("a route avoids every region, but the scenario needs every route to cross one")
+    if n == 5:
+        (a,) = tuple(scn.cross) or ("?",)
+        others = sorted(all_regions - {a})
+        if a in scn.regions and len(others) == 1:
+            b = others[0]
+            alt = search(m, start, goal, Ranking(((a,), (b,), (LEN,))))
+            if crossed(alt) != {b}:
+                p.append(f"no route crosses only {b!r}")
+            elif ref.inside.get(a, 0.0) > alt.inside[b] + EPS:
+                p.append(f"the reference's crossing of {a!r} is longer inside than the other crossing of {b!r}")
+        for label, ranking in (("every region above len", all_above_len(scn.reference)), ("uniform", uniform(m.region_ids))):
+            r = search(m, start, goal, ranking)
+            if crossed(r) != scn.cross or is_detour(r.length, shortest_len):
+                p.append(f"the route ranked {label} does not take the reference crossing on a shortest route")
+    if n == 6:
+        r = search(m, start, goal, uniform(m.region_ids))
+        if crossed(r) == scn.cross:
+            p.append("the route with the least length inside regions takes the reference's crossing")
+    # The critical situation lies on every shortest route (in 8 the table requires it; in 3,
+    # 4 and 7 it makes the shortest path's critical violation 100 % in every environment).
+    if scn.critical and shortest_route_avoiding(m, sh, scn.critical):
+        p.append(f"a shortest route avoids the critical region {_fmt(scn.critical)}")
+    if n == 8:
+        (c,) = tuple(scn.critical) or ("?",)
+        lesser = sorted(all_regions - {c})
+        if len(lesser) == 1 and c in scn.regions:
+            w = lesser[0]
+            alt = search(m, start, goal, Ranking(((w,), (c,), (LEN,))))
+            if crossed(alt) != {c}:
+                p.append(f"no route crosses only the critical region {c!r}")
+            elif not alt.inside[c] < ref.inside.get(w, 0.0) - EPS:
+                p.append(f"the critical region {c!r} is not crossed in less length than {w!r}")
+        if c not in crossed(search(m, start, goal, uniform(m.region_ids))):
+            p.append("the route with the least length inside regions does not cross the critical region")
+    return PairResult(start, goal, ref, shortest_len, tuple(p))

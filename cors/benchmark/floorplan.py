@@ -1,0 +1,306 @@
+"""Floor plans: loading and checking ``floorplan.yaml``, and generating its topological map.
+
+The map of an environment is generated from the floor plan's ``aisles`` (centre lines of
+the walkable aisles and corridors): a place at every junction of two aisles, at every
+aisle end and at every listed stop ("in front of a landmark"), and an edge between
+consecutive places along each aisle, its length the Euclidean distance. The generated map
+is stored in the same file (``map``) so readers see it; :func:`check_floorplan` regenerates
+it and fails if the stored one differs, and checks that every place and edge lies on free
+floor (away from furniture and walls by :data:`CLEARANCE`). Run
+``python -m cors.benchmark.floorplan FILE...`` to rewrite the ``map`` of edited files.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import yaml
+from shapely.geometry import LineString, Point, box
+from shapely.ops import unary_union
+
+from cors.benchmark.errors import BenchmarkError
+from cors.mapfile import read_data
+
+FURNITURE_KINDS = frozenset(
+    {
+        "shelf", "checkout", "counter", "table", "chair", "bar", "piano", "bed", "desk",
+        "cabinet", "plant", "door", "lift", "bench", "fridge", "stage",
+    }
+)
+"""The furniture kinds the simulator draws (docs/floorplan-format.md)."""
+
+NON_BLOCKING = frozenset({"door"})
+"""Kinds drawn flat on the floor; they do not block movement."""
+
+CLEARANCE = 0.3
+"""Metres. Every place and edge keeps at least this distance from furniture and walls
+(about the radius of a service robot), so no edge runs through or scrapes furniture."""
+
+
+def load_floorplan(path: str | Path) -> dict[str, Any]:
+    """Read and check a floor-plan file; :class:`BenchmarkError` lists every problem."""
+    path = Path(path)
+    data = read_data(path)
+    problems = floorplan_problems(data)
+    if problems:
+        raise BenchmarkError(_join(str(path), problems))
+    return data
+
+
+def _join(source: str, problems: list[str]) -> str:
+    if len(problems) == 1:
+        return f"{source}: {problems[0]}"
+    return f"{source}: {len(problems)} problems:\n" + "\n".join(f"  - {p}" for p in problems)
+
+
+def _is_rect(x: object) -> bool:
+    return (
+        isinstance(x, list)
+        and len(x) == 4
+        and all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in x)
+        and x[0] < x[2]
+        and x[1] < x[3]
+    )
+
+
+def _is_xy(x: object) -> bool:
+    return (
+        isinstance(x, list)
+        and len(x) == 2
+        and all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in x)
+    )
+
+
+def floorplan_problems(data: Any) -> list[str]:
+    """Every way ``data`` breaks the floor-plan format, one line each (empty when it is fine)."""
+    if not isinstance(data, Mapping):
+        return ["the file must hold a mapping with id, name, size, walls, furniture, aisles, map"]
+    problems: list[str] = []
+    for key in ("id", "name", "size", "walls", "zones", "furniture", "signs", "landmarks", "aisles", "map"):
+        if key not in data:
+            problems.append(f"missing key {key!r}")
+    if problems:
+        return problems
+    known = {"id", "name", "size", "floor", "walls", "zones", "furniture", "signs", "landmarks", "aisles", "map"}
+    problems += [f"unknown key {k!r}" for k in data if k not in known]
+    if not _is_xy(data["size"]) or min(data["size"]) <= 0:
+        problems.append(f"size must be [width, depth] in metres, got {data['size']!r}")
+    for i, wall in enumerate(data["walls"]):
+        if not (isinstance(wall, Mapping) and _is_xy(wall.get("from")) and _is_xy(wall.get("to"))):
+            problems.append(f"walls[{i}]: needs from: [x, y] and to: [x, y]")
+    ids: set[str] = set()
+    for i, item in enumerate(data["furniture"]):
+        where = f"furniture[{i}]" + (f" ({item.get('id')})" if isinstance(item, Mapping) else "")
+        if not isinstance(item, Mapping):
+            problems.append(f"{where}: must be a mapping")
+            continue
+        if item.get("kind") not in FURNITURE_KINDS:
+            problems.append(
+                f"{where}: unknown kind {item.get('kind')!r}; known kinds: {', '.join(sorted(FURNITURE_KINDS))}"
+            )
+        if not _is_rect(item.get("rect")):
+            problems.append(f"{where}: rect must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1")
+        height = item.get("height")
+        if item.get("kind") not in NON_BLOCKING and not (isinstance(height, (int, float)) and height > 0):
+            problems.append(f"{where}: needs a positive height in metres")
+        fid = item.get("id")
+        if not isinstance(fid, str) or fid in ids:
+            problems.append(f"{where}: needs a unique string id")
+        ids.add(str(fid))
+    for i, zone in enumerate(data["zones"]):
+        if not (isinstance(zone, Mapping) and isinstance(zone.get("id"), str) and _is_rect(zone.get("rect"))):
+            problems.append(f"zones[{i}]: needs id and rect [x0, y0, x1, y1]")
+    for i, sign in enumerate(data["signs"]):
+        if not (isinstance(sign, Mapping) and isinstance(sign.get("text"), str) and _is_xy(sign.get("at"))):
+            problems.append(f"signs[{i}]: needs text and at: [x, y]")
+    for i, lm in enumerate(data["landmarks"]):
+        if not (
+            isinstance(lm, Mapping)
+            and isinstance(lm.get("id"), str)
+            and isinstance(lm.get("name"), str)
+            and _is_xy(lm.get("at"))
+        ):
+            problems.append(f"landmarks[{i}]: needs id, name and at: [x, y] (a point on an aisle)")
+    for i, aisle in enumerate(data["aisles"]):
+        if not (
+            isinstance(aisle, Mapping)
+            and isinstance(aisle.get("name"), str)
+            and _is_xy(aisle.get("from"))
+            and _is_xy(aisle.get("to"))
+        ):
+            problems.append(f"aisles[{i}]: needs name, from: [x, y] and to: [x, y]")
+            continue
+        (x0, y0), (x1, y1) = aisle["from"], aisle["to"]
+        if (x0 != x1) == (y0 != y1):
+            problems.append(f"aisles[{i}] ({aisle['name']}): must be a horizontal or vertical segment")
+    if problems:
+        return problems
+    try:
+        generated = generate_map(data)
+    except BenchmarkError as exc:
+        return [str(exc)]
+    if _canonical(generated) != _canonical(data["map"]):
+        problems.append(
+            "map differs from the map generated from the aisles; run "
+            "'python -m cors.benchmark.floorplan FILE' to regenerate it"
+        )
+    problems += free_floor_problems(data)
+    return problems
+
+
+def _canonical(map_data: Any) -> Any:
+    return yaml.safe_dump(map_data, sort_keys=True)
+
+
+def obstacles(data: Mapping[str, Any]):
+    """The union of everything that blocks movement: blocking furniture and walls."""
+    shapes = []
+    for item in data["furniture"]:
+        if item["kind"] not in NON_BLOCKING:
+            shapes.append(box(*item["rect"]))
+    for wall in data["walls"]:
+        shapes.append(LineString([wall["from"], wall["to"]]).buffer(wall.get("thickness", 0.2) / 2, cap_style="flat"))
+    return unary_union(shapes)
+
+
+def free_floor_problems(data: Mapping[str, Any]) -> list[str]:
+    """Places and edges of the stored map closer than :data:`CLEARANCE` to an obstacle."""
+    blocked = obstacles(data)
+    width, depth = data["size"]
+    floor = box(0, 0, width, depth)
+    places = {pid: tuple(spec["xy"]) for pid, spec in data["map"]["places"].items()}
+    problems = []
+    for pid, xy in places.items():
+        if not floor.contains(Point(xy)):
+            problems.append(f"place {pid!r} at {list(xy)} lies outside the floor")
+        elif blocked.distance(Point(xy)) < CLEARANCE:
+            problems.append(f"place {pid!r} at {list(xy)} is within {CLEARANCE} m of furniture or a wall")
+    for u, v in data["map"]["edges"]:
+        seg = LineString([places[u], places[v]])
+        if blocked.distance(seg) < CLEARANCE:
+            problems.append(
+                f"edge [{u}, {v}] runs through or within {CLEARANCE} m of furniture or a wall"
+            )
+    return problems
+
+
+def _key(x: float, y: float) -> tuple[int, int]:
+    return round(x * 1000), round(y * 1000)
+
+
+def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
+    """The topological map (map-file data) generated from the floor plan's ``aisles``."""
+    aisles = []
+    for aisle in data["aisles"]:
+        (x0, y0), (x1, y1) = aisle["from"], aisle["to"]
+        vertical = x0 == x1
+        lo, hi = (min(y0, y1), max(y0, y1)) if vertical else (min(x0, x1), max(x0, x1))
+        fixed = x0 if vertical else y0
+        aisles.append((aisle["name"], vertical, fixed, lo, hi, list(aisle.get("stops", []))))
+
+    points: dict[tuple[int, int], tuple[float, float]] = {}
+    on_aisle: list[list[tuple[float, tuple[int, int]]]] = []
+    names_at: dict[tuple[int, int], list[str]] = {}
+    for i, (name, vertical, fixed, lo, hi, stops) in enumerate(aisles):
+        ts = {lo, hi}
+        for t in stops:
+            if not lo < t < hi:
+                raise BenchmarkError(f"aisle {name!r}: stop {t} is not inside the aisle ({lo}..{hi})")
+            ts.add(float(t))
+        for j, (oname, overt, ofixed, olo, ohi, _) in enumerate(aisles):
+            if j == i:
+                continue
+            if overt == vertical:
+                if ofixed == fixed and min(hi, ohi) > max(lo, olo):
+                    raise BenchmarkError(f"aisles {name!r} and {oname!r} overlap along their length")
+                continue
+            if olo <= fixed <= ohi and lo <= ofixed <= hi:
+                ts.add(float(ofixed))
+        row = []
+        for t in sorted(ts):
+            xy = (fixed, t) if vertical else (t, fixed)
+            k = _key(*xy)
+            points[k] = (float(xy[0]), float(xy[1]))
+            names_at.setdefault(k, [])
+            if name not in names_at[k]:
+                names_at[k].append(name)
+            row.append((t, k))
+        on_aisle.append(row)
+
+    landmarks = {}
+    for lm in data["landmarks"]:
+        k = _key(*lm["at"])
+        if k not in points:
+            raise BenchmarkError(f"landmark {lm['id']!r} at {lm['at']} is not a place on an aisle")
+        if k in landmarks:
+            raise BenchmarkError(f"landmarks {landmarks[k]['id']!r} and {lm['id']!r} stand at the same place")
+        landmarks[k] = lm
+
+    labelled = [(item["label"], box(*item["rect"])) for item in data["furniture"] if item.get("label")]
+    ids: dict[tuple[int, int], str] = {}
+    places: dict[str, Any] = {}
+    for k in sorted(points, key=lambda k: (k[1], k[0])):
+        x, y = points[k]
+        if k in landmarks:
+            pid, name = landmarks[k]["id"], landmarks[k]["name"]
+        else:
+            pid = f"p{round(x * 10):03d}_{round(y * 10):03d}"
+            on = names_at[k]
+            if len(on) >= 2:
+                name = f"{on[0]} at {on[1]}"
+            elif labelled:
+                near = min(labelled, key=lambda lb: (lb[1].distance(Point(x, y)), lb[0]))[0]
+                name = f"{on[0]} by {near}"
+            else:
+                name = on[0]
+        if pid in places:
+            raise BenchmarkError(f"two places would have the id {pid!r}")
+        ids[k] = pid
+        places[pid] = {"xy": [_num(x), _num(y)], "name": name}
+
+    edges = []
+    seen = set()
+    for row in on_aisle:
+        for (_, a), (_, b) in zip(row, row[1:]):
+            e = tuple(sorted((ids[a], ids[b])))
+            if e not in seen:
+                seen.add(e)
+                edges.append([e[0], e[1]])
+    edges.sort()
+    return {"places": places, "edges": edges}
+
+
+def _num(x: float) -> float | int:
+    return int(x) if float(x).is_integer() else round(float(x), 3)
+
+
+def regenerate(path: str | Path) -> None:
+    """Rewrite the ``map`` of the floor-plan file at ``path`` from its aisles (in place)."""
+    path = Path(path)
+    text = path.read_text("utf-8")
+    data = read_data(path)
+    generated = generate_map(data)
+    marker = "\nmap:"
+    head = text[: text.index(marker)] if marker in text else text.rstrip("\n")
+    body = yaml.safe_dump({"map": generated}, sort_keys=False, default_flow_style=None, width=100)
+    path.write_text(head.rstrip("\n") + "\n" + body, "utf-8")
+
+
+def main(argv: list[str]) -> int:
+    for arg in argv:
+        regenerate(arg)
+        data = read_data(arg)
+        problems = floorplan_problems(data)
+        n = len(data["map"]["places"])
+        print(f"{arg}: {n} places, {len(data['map']['edges'])} edges" + (f"; {len(problems)} problems" if problems else ""))
+        for p in problems:
+            print(f"  - {p}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
