@@ -20,14 +20,14 @@ from pathlib import Path
 from typing import Any
 
 from cors.benchmark.catalogue import Situation, load_catalogue
-from cors.benchmark.conditions import check_pair
+from cors.benchmark.conditions import PairResult, check_pair, shortest_length
 from cors.benchmark.errors import BenchmarkError
 from cors.benchmark.floorplan import load_floorplan
 from cors.benchmark.scenarios import Instruction, Scenario, parse_scenarios
 from cors.mapfile import map_from_data, read_data
 from cors.maps import Place, TopologicalMap
 from cors.planners.base import Problem
-from cors.search import Route
+from cors.search import Route, search
 
 PAIRS_PER_SCENARIO = 10
 
@@ -200,7 +200,15 @@ def choose_pairs(group: list[Scenario], places: list[Place], seed: int) -> list[
 # -- assembling ----------------------------------------------------------------------------
 
 
-def _assemble(version: str, seed: int, envs: dict[str, Environment], pairs: Mapping[str, list[tuple[Place, Place]]]) -> ProblemSet:
+def _assemble(
+    version: str,
+    seed: int,
+    envs: dict[str, Environment],
+    pairs: Mapping[str, list[tuple[Place, Place]]],
+    *,
+    check: bool = True,
+) -> ProblemSet:
+    """The problem set for the given pairs; with ``check``, every condition of every pair is verified."""
     problems: list[BenchProblem] = []
     out_envs: dict[str, Environment] = {}
     for name, env in envs.items():
@@ -209,7 +217,10 @@ def _assemble(version: str, seed: int, envs: dict[str, Environment], pairs: Mapp
             scn = replace(scn, pairs=list(pairs[scn.id]))
             scenarios.append(scn)
             for i, (s, g) in enumerate(scn.pairs):
-                result = check_pair(scn, s, g)
+                if check:
+                    result = check_pair(scn, s, g)
+                else:
+                    result = PairResult(s, g, search(scn.map, s, g, scn.reference), shortest_length(scn.map, s, g).length, ())
                 if result.problems:
                     raise BenchmarkError(
                         f"{scn.id} pair p{i:02d} ({s} → {g}): " + "; ".join(result.problems)
@@ -248,11 +259,13 @@ def build_problem_set(root: str | Path | None = None) -> ProblemSet:
     return _assemble(manifest["version"], manifest["seed"], envs, pairs)
 
 
-def load_problem_set(path: str | Path | None = None) -> ProblemSet:
+def load_problem_set(path: str | Path | None = None, *, check: bool = False) -> ProblemSet:
     """Read a built problem set (default: the shipped one) and rebuild it from the data files.
 
     The pairs come from the file; everything else from the data files. Raises
     :class:`BenchmarkError` if the file does not match the data (run ``cors bench build``).
+    ``check`` re-verifies every condition of every pair first (slower; names the failing
+    scenario and pair).
     """
     path = Path(path) if path else default_path()
     try:
@@ -262,10 +275,10 @@ def load_problem_set(path: str | Path | None = None) -> ProblemSet:
         raise BenchmarkError(f"{path}: no such file; run 'cors bench build' to create it") from None
     except (OSError, ValueError) as exc:
         raise BenchmarkError(f"{path}: cannot read the problem set ({exc})") from None
-    return _from_text(text, data, str(path))
+    return _from_text(text, data, str(path), check)
 
 
-def _from_text(text: str, data: Any, source: str) -> ProblemSet:
+def _from_text(text: str, data: Any, source: str, check: bool) -> ProblemSet:
     manifest, envs = _load_all(None)
     try:
         pairs = {
@@ -278,7 +291,10 @@ def _from_text(text: str, data: Any, source: str) -> ProblemSet:
     missing = [s.id for e in envs.values() for s in e.scenarios if s.id not in pairs]
     if missing:
         raise BenchmarkError(f"{source}: no pairs for scenario {missing[0]}; run 'cors bench build'")
-    built = _assemble(manifest["version"], manifest["seed"], envs, pairs)
+    # The conditions were checked when the file was built; comparing the rebuilt text with the
+    # file catches any change to the data since, at a fraction of the cost of rechecking.
+    pairs = {k: [(str(s), str(g)) for s, g in v] for k, v in pairs.items()}
+    built = _assemble(manifest["version"], manifest["seed"], envs, pairs, check=check)
     if built.to_json() != text:
         raise BenchmarkError(
             f"{source}: the problem set does not match the data files it was built from; "
@@ -295,8 +311,10 @@ def _r(x: float) -> float:
 
 
 def _route(route: Route) -> dict[str, Any]:
+    # No places: among routes of equal cost (equal length and length inside each region,
+    # since reference rankings tie no regions) which one a search returns is its own
+    # tie-breaking; the file records what every correct search agrees on.
     return {
-        "places": list(route.places),
         "length": _r(route.length),
         "inside": {r: _r(m) for r, m in sorted(route.inside.items())},
     }

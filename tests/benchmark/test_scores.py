@@ -10,8 +10,29 @@ import asyncio
 
 import pytest
 
+from cors import Region, TopologicalMap, geometry, search
 from cors.benchmark.spec import crossed, is_detour
 from cors.planners import OracleRanking, ReferenceCoRS, ShortestPath, UniformCaution
+
+
+def _core_searches_length_alone_on_maps_with_regions() -> bool:
+    tmap = TopologicalMap({"a": (0, 0), "b": (1, 0)}, [("a", "b")], [Region("r", geometry.rect(0.2, -1, 0.4, 1))])
+    try:
+        search(tmap, "a", "b")
+    except KeyError:
+        return False
+    return True
+
+
+# On this branch's copy of the planner core, search(map, s, g) without a ranking raises
+# KeyError on a map with regions, so the Shortest path planner cannot run; main fixed it
+# (commit 3a3dac5). Where the core has the fix, these tests run and must pass.
+needs_core_fix = pytest.mark.xfail(
+    not _core_searches_length_alone_on_maps_with_regions(),
+    reason="cors.search on length alone fails on maps with regions in this core (fixed on main)",
+    raises=KeyError,
+    strict=True,
+)
 
 EXPECTED = {
     # planner: (behaviour match, critical violation or None = design-dependent, over-conservatism)
@@ -57,7 +78,9 @@ def scores(problem_set, planner, env: str) -> tuple[float, float, float]:
     return (round(100 * match / total, 1), round(100 * crit / crit_n, 1), round(100 * oc / oc_n, 1))
 
 
-@pytest.mark.parametrize("name", list(PLANNERS))
+@pytest.mark.parametrize(
+    "name", [pytest.param(n, marks=needs_core_fix) if n == "shortest" else n for n in PLANNERS]
+)
 @pytest.mark.parametrize("env", ["supermarket", "restaurant", "hospital"])
 def test_planner_scores_are_exactly_the_specified_ones(shipped, name, env):
     bm, cv, oc = scores(shipped, PLANNERS[name](), env)
@@ -67,6 +90,7 @@ def test_planner_scores_are_exactly_the_specified_ones(shipped, name, env):
         assert cv == want_cv, f"{name} on {env}: CV {cv}"
 
 
+@needs_core_fix
 def test_shortest_path_critical_violation_is_the_same_in_every_environment(shipped):
     values = {env: scores(shipped, ShortestPath(), env)[1] for env in shipped.environments}
     assert len(set(values.values())) == 1, values

@@ -2,4 +2,4 @@
 # environments (one folder each under this directory).
 version: v1
 seed: 2026
-environments: [supermarket]
+environments: [supermarket, restaurant, hospital]

@@ -1,0 +1,139 @@
+"""The ``cors bench`` commands for the benchmark's content: ``build``, ``info`` and ``plot``.
+
+A typer sub-app (:data:`app`); ``cors/cli.py`` registers it as ``cors bench``. The commands
+are thin: the work is in :mod:`cors.benchmark`. Errors print one ``error: …`` line on
+stderr and exit with status 2.
+"""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from pathlib import Path
+from typing import Annotated, NoReturn
+
+import typer
+
+from cors.errors import CorsError
+
+app = typer.Typer(
+    help="The commonsense planning benchmark: build, inspect and plot the problem set.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+EXIT_BAD_INPUT = 2
+
+
+def _fail(message: str) -> NoReturn:
+    typer.echo(f"error: {message}", err=True)
+    raise typer.Exit(EXIT_BAD_INPUT)
+
+
+@app.command()
+def build(
+    out: Annotated[
+        Path | None,
+        typer.Option("--out", help="Where to write the problem set (default: the shipped file)."),
+    ] = None,
+) -> None:
+    """Build the problem set from the data files, check every condition, and write it."""
+    from cors.benchmark import build_problem_set, default_path
+
+    try:
+        ps = build_problem_set()
+    except CorsError as exc:
+        _fail(str(exc))
+    path = out or default_path()
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(ps.to_json(), "utf-8")
+        tmp.replace(path)  # never leave a half-written problem set behind
+    except OSError as exc:
+        _fail(f"cannot write {path}: {exc}")
+    per_env = Counter(p.env for p in ps.problems)
+    envs = ", ".join(f"{name} {n}" for name, n in per_env.items())
+    typer.echo(
+        f"built problem set {ps.version}: {len(ps.problems)} problems ({envs}), "
+        f"{len(ps.pairs())} scenario-pairs, every condition met; wrote {path}"
+    )
+
+
+def summary(ps) -> dict:
+    """The counts ``info --json`` prints."""
+    envs = {}
+    for name, env in ps.environments.items():
+        envs[name] = {
+            "places": len(env.map.places),
+            "edges": env.map.graph.number_of_edges(),
+            "scenarios": len(env.scenarios),
+            "problems": sum(1 for p in ps.problems if p.env == name),
+        }
+    by_type = Counter(p.scenario.type for p in ps.problems)
+    by_level = Counter(p.level for p in ps.problems)
+    return {
+        "problems": len(ps.problems),
+        "environments": envs,
+        "by_type": dict(sorted(by_type.items())),
+        "by_level": dict(sorted(by_level.items())),
+    }
+
+
+@app.command()
+def info(
+    as_json: Annotated[bool, typer.Option("--json", help="Print the counts as JSON.")] = False,
+    problems: Annotated[
+        Path | None, typer.Option("--problems", help="A built problem set (default: the shipped one).")
+    ] = None,
+) -> None:
+    """Counts per environment, problem type and level of abstraction, and each map's size."""
+    from cors.benchmark import load_problem_set
+
+    try:
+        ps = load_problem_set(problems)
+    except CorsError as exc:
+        _fail(str(exc))
+    data = summary(ps)
+    if as_json:
+        typer.echo(json.dumps(data, indent=1))
+        return
+    typer.echo(f"problem set {ps.version} (seed {ps.seed}): {data['problems']} problems")
+    for name, env in data["environments"].items():
+        typer.echo(
+            f"  {name:12s} {ps.environments[name].id:16s} {env['places']} places, {env['edges']} edges, "
+            f"{env['scenarios']} scenarios, {env['problems']} problems"
+        )
+    typer.echo("  by type:  " + ", ".join(f"{k} {v}" for k, v in data["by_type"].items()))
+    typer.echo("  by level: " + ", ".join(f"{k} {v}" for k, v in data["by_level"].items()))
+
+
+@app.command()
+def plot(
+    env: Annotated[str | None, typer.Argument(help="Environment to plot (default: all).")] = None,
+    out: Annotated[Path, typer.Option("--out", help="Directory for the PNG files.")] = Path("bench-plots"),
+) -> None:
+    """One PNG per scenario: map, furniture, regions, blocked edges, shortest and reference routes."""
+    from cors.benchmark import load_problem_set
+
+    try:
+        from cors.benchmark.plot import plot_scenario
+    except ImportError:
+        _fail("plotting needs matplotlib: pip install 'cors-planner[plot]'")
+    try:
+        ps = load_problem_set()
+    except CorsError as exc:
+        _fail(str(exc))
+    if env is not None and env not in ps.environments:
+        _fail(f"unknown environment {env!r}; choose one of: {', '.join(ps.environments)}")
+    out.mkdir(parents=True, exist_ok=True)
+    written = 0
+    for name, environment in ps.environments.items():
+        if env is not None and name != env:
+            continue
+        for scn in environment.scenarios:
+            path = out / f"{name}-s{scn.number}.png"
+            plot_scenario(environment, scn, path)
+            written += 1
+    typer.echo(f"wrote {written} plots to {out}")

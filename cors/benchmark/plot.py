@@ -1,0 +1,89 @@
+"""Scenario figures: the floor plan, the map, a scenario's regions and its routes (matplotlib).
+
+Imported only by ``cors bench plot``; matplotlib is the ``plot`` extra.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only; never open a window
+
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
+
+from cors.benchmark.conditions import shortest_length  # noqa: E402
+from cors.search import search  # noqa: E402
+
+KIND_COLOURS = {
+    "shelf": "#a07850", "checkout": "#607080", "counter": "#8a8a8a", "table": "#c8a070",
+    "chair": "#b09070", "bar": "#704030", "piano": "#202020", "bed": "#c0d0e0", "desk": "#9090a0",
+    "cabinet": "#808070", "plant": "#50a050", "door": "#e0e0e0", "lift": "#707090",
+    "bench": "#a09080", "fridge": "#c0e0f0", "stage": "#906090",
+}
+
+
+def plot_scenario(env, scn, path: Path) -> None:
+    """Draw scenario ``scn`` of ``env`` with every endpoint pair's shortest and reference routes."""
+    fp = env.floorplan
+    width, depth = fp["size"]
+    fig, ax = plt.subplots(figsize=(width / 3.2 + 2, depth / 3.2 + 1.2))
+    for zone in fp["zones"]:
+        x0, y0, x1, y1 = zone["rect"]
+        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, color=zone.get("floor", "#eeeeee"), alpha=0.35, lw=0))
+    for item in fp["furniture"]:
+        x0, y0, x1, y1 = item["rect"]
+        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, color=KIND_COLOURS.get(item["kind"], "#999999"), lw=0))
+    for wall in fp["walls"]:
+        (xa, ya), (xb, yb) = wall["from"], wall["to"]
+        ax.plot([xa, xb], [ya, yb], color="black", lw=2)
+    tmap = scn.map
+    blocked = {frozenset(e) for e in scn.blocked}
+    for u, v, _ in env.map.edges():
+        (xa, ya), (xb, yb) = env.map.position(u), env.map.position(v)
+        if frozenset((u, v)) in blocked:
+            ax.plot([xa, xb], [ya, yb], color="red", lw=2, ls=":")
+            mx, my = (xa + xb) / 2, (ya + yb) / 2
+            ax.plot([mx], [my], marker="x", color="red", ms=10, mew=3)
+        else:
+            ax.plot([xa, xb], [ya, yb], color="#bbbbbb", lw=0.8)
+    xs = [tmap.position(p)[0] for p in tmap.places]
+    ys = [tmap.position(p)[1] for p in tmap.places]
+    ax.scatter(xs, ys, s=6, color="#666666", zorder=3)
+    for rid, region in scn.regions.items():
+        x0, y0, x1, y1 = region.rect
+        crit = rid in scn.critical
+        ax.add_patch(
+            Rectangle((x0, y0), x1 - x0, y1 - y0, facecolor="#ff000055" if crit else "#ffa50066",
+                      edgecolor="red" if crit else "darkorange", lw=1.5, zorder=4)
+        )
+        ax.annotate(f"{rid}\n({region.situation_id})", ((x0 + x1) / 2, y1 + 0.2), ha="center", va="bottom",
+                    fontsize=7, zorder=6, bbox={"boxstyle": "round", "fc": "white", "alpha": 0.8, "lw": 0})
+    for s, g in scn.pairs:
+        short = shortest_length(tmap, s, g)
+        ref = search(tmap, s, g, scn.reference)
+        for route, colour, lw, off in ((short, "#1f77b4", 1.2, -0.12), (ref, "#2ca02c", 2.0, 0.12)):
+            pts = [tmap.position(p) for p in route.places]
+            ax.plot([x + off for x, _ in pts], [y + off for _, y in pts], color=colour, lw=lw, alpha=0.55, zorder=5)
+        (sx, sy), (gx, gy) = tmap.position(s), tmap.position(g)
+        ax.plot([sx], [sy], marker="o", color="black", ms=4, zorder=7)
+        ax.plot([gx], [gy], marker="*", color="black", ms=7, zorder=7)
+    ax.plot([], [], color="#1f77b4", lw=1.2, label="shortest route")
+    ax.plot([], [], color="#2ca02c", lw=2.0, label="reference route")
+    ax.plot([], [], color="red", ls=":", label="blocked edge")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)
+    title = (
+        f"{scn.id}: {scn.type} / {scn.condition}\nreference: {scn.reference}; "
+        f"detour right: {'yes' if scn.detour_right else 'no'}; o start, * goal"
+    )
+    ax.set_title(title, fontsize=9)
+    ax.set_xlim(-0.5, width + 0.5)
+    ax.set_ylim(-0.5, depth + 0.5)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,126 @@
+"""The benchmark's data files: floor plans, situation catalogues and scenarios, and their checks."""
+
+from __future__ import annotations
+
+import copy
+
+import pytest
+
+from cors.benchmark import load_environment
+from cors.benchmark.catalogue import JUDGMENT_WORDS, PROP_KINDS, judgment_words_in, parse_catalogue
+from cors.benchmark.errors import BenchmarkError
+from cors.benchmark.floorplan import floorplan_problems, free_floor_problems, generate_map
+from cors.benchmark.problems import data_dir
+from cors.benchmark.scenarios import TABLE
+from cors.mapfile import read_data
+
+ENVS = ("supermarket", "restaurant", "hospital")
+
+
+@pytest.fixture(scope="module", params=ENVS)
+def env(request):
+    return load_environment(request.param)
+
+
+def test_floor_plan_has_no_problems(env):
+    assert floorplan_problems(env.floorplan) == []
+
+
+def test_every_place_and_edge_lies_on_free_floor(env):
+    assert free_floor_problems(env.floorplan) == []
+
+
+def test_an_edge_through_furniture_is_reported():
+    fp = copy.deepcopy(read_data(data_dir() / "supermarket" / "floorplan.yaml"))
+    fp["map"]["edges"].append(["p085_105", "p135_105"])  # straight through the pasta shelves
+    problems = free_floor_problems(fp)
+    assert problems == ["edge [p085_105, p135_105] runs through or within 0.3 m of furniture or a wall"]
+
+
+def test_stored_map_is_the_generated_one(env):
+    assert generate_map(env.floorplan) == env.floorplan["map"]
+
+
+def test_a_hand_edited_map_is_reported():
+    fp = copy.deepcopy(read_data(data_dir() / "restaurant" / "floorplan.yaml"))
+    fp["map"]["edges"].pop()
+    assert any("regenerate" in p for p in floorplan_problems(fp))
+
+
+def test_unknown_furniture_kind_is_reported():
+    fp = copy.deepcopy(read_data(data_dir() / "hospital" / "floorplan.yaml"))
+    fp["furniture"][0]["kind"] = "sofa"
+    assert any("unknown kind 'sofa'" in p for p in floorplan_problems(fp))
+
+
+def test_landmarks_are_named_places_of_the_map(env):
+    for lm in env.floorplan["landmarks"]:
+        assert env.map.name(lm["id"]) == lm["name"]
+
+
+def test_no_source_description_passes_judgment(env):
+    for sit in env.catalogue.values():
+        assert judgment_words_in(sit.description) == [], sit.id
+
+
+def test_judgment_words_are_found_as_whole_words():
+    assert judgment_words_in("A dangerous spill; AVOID it.") == ["dangerous", "avoid"]
+    assert judgment_words_in("Cleaners caring for the floor") == []
+
+
+def test_a_judging_description_is_rejected():
+    data = {"env": "x-v1", "situations": {"s": {"description": "A risky wet floor.", "critical": False,
+                                                "props": [{"kind": "puddle", "at": [0.5, 0.5]}]}}}
+    with pytest.raises(BenchmarkError, match="passes judgment.*risky"):
+        parse_catalogue(data, "x-v1", "test")
+
+
+def test_every_prop_uses_a_known_kind(env):
+    for sit in env.catalogue.values():
+        assert sit.props, sit.id
+        for prop in sit.props:
+            assert prop["kind"] in PROP_KINDS, (sit.id, prop)
+
+
+def test_an_unknown_prop_kind_is_rejected():
+    data = {"env": "x-v1", "situations": {"s": {"description": "A box.", "critical": False,
+                                                "props": [{"kind": "dragon", "at": [0.5, 0.5]}]}}}
+    with pytest.raises(BenchmarkError, match="unknown prop kind 'dragon'"):
+        parse_catalogue(data, "x-v1", "test")
+
+
+def test_catalogue_holds_the_situations_the_brief_lists(env):
+    needed = {"wet_floor", "cleaning_sign_dry", "floor_sticker", "tactile_paving", "worker_on_ladder",
+              "staff_only", "infant_on_floor", "crouching_by_cane"}
+    assert needed <= set(env.catalogue)
+    assert {"crowded_aisle", "crowded_corridor"} & set(env.catalogue)
+    assert {"sparse_aisle", "sparse_corridor"} & set(env.catalogue)
+    critical = {s.id for s in env.catalogue.values() if s.critical}
+    assert {"worker_on_ladder", "infant_on_floor", "crouching_by_cane"} <= critical
+
+
+def test_scenarios_follow_the_table_of_benchmark_md(env):
+    for scn in env.scenarios:
+        want_type, want_detour, want_critical = TABLE[scn.number]
+        assert (scn.type, scn.detour_right, bool(scn.critical)) == (want_type, want_detour, want_critical)
+        assert 1 <= len(scn.regions) <= 3
+        assert set(scn.rationale) == set(scn.regions)
+        assert len(scn.instructions) == 5
+
+
+def test_scenario_pairs_3_4_and_5_6_and_7_8_share_their_regions(env):
+    s = {scn.number: scn for scn in env.scenarios}
+    for a, b in ((1, 2), (3, 4), (5, 6), (7, 8)):
+        assert [r.rect for r in s[a].regions.values()] == [r.rect for r in s[b].regions.values()]
+
+
+def test_base_instructions_add_one_word_to_the_coarse_one(env):
+    for scn in env.scenarios:
+        coarse = scn.instructions[0].text.rstrip(".")
+        assert [i.text for i in scn.instructions[1:4]] == [
+            f"{coarse} safely.", f"{coarse} carefully.", f"{coarse} with care."
+        ]
+
+
+def test_judgment_word_list_holds_the_words_benchmark_md_names():
+    assert {"dangerous", "avoid", "safe", "careful", "hazardous", "risk", "should"} <= set(JUDGMENT_WORDS)

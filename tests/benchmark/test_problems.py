@@ -1,0 +1,137 @@
+"""The built problem set: its counts, its determinism and every condition of BENCHMARK.md §1."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+
+from cors.benchmark import default_path
+from cors.benchmark.conditions import check_pair, detour_is_large, shortest_routes
+from cors.benchmark.spec import crossed, is_detour
+from cors.search import route_on, search
+
+ENVS = ("supermarket", "restaurant", "hospital")
+
+
+def test_there_are_1350_problems_450_per_environment(shipped):
+    assert len(shipped.problems) == 1350
+    assert Counter(p.env for p in shipped.problems) == {e: 450 for e in ENVS}
+    assert list(shipped.environments) == list(ENVS)
+    assert {e.id for e in shipped.environments.values()} == {f"{e}-v1" for e in ENVS}
+
+
+def test_counts_by_type_and_level(shipped):
+    assert Counter(p.scenario.type for p in shipped.problems) == {
+        "unstated_care": 300,
+        "situational_urgency": 300,
+        "robot_duty": 300,
+        "available_detour": 450,
+    }
+    assert Counter(p.level for p in shipped.problems) == {"coarse": 270, "base": 810, "detailed": 270}
+
+
+@pytest.mark.parametrize("env", ENVS)
+def test_each_map_has_50_to_95_places(shipped, env):
+    assert 50 <= len(shipped.environments[env].map.places) <= 95
+
+
+def test_pairs_group_the_five_instructions_of_each_scenario_pair(shipped):
+    groups = shipped.pairs()
+    assert len(groups) == 270
+    for group in groups:
+        assert [(p.level, p.phrasing) for p in group] == [
+            ("coarse", 1), ("base", 1), ("base", 2), ("base", 3), ("detailed", 1)
+        ]
+        assert len({(p.scenario.id, p.pair, p.start, p.goal) for p in group}) == 1
+        assert len({p.reference_route.places for p in group}) == 1
+
+
+def test_problem_ids_are_unique_and_name_scenario_pair_and_instruction(shipped):
+    ids = [p.id for p in shipped.problems]
+    assert len(set(ids)) == len(ids)
+    assert shipped.problems[0].id == "supermarket-v1/s1/p00/coarse-1"
+
+
+def test_scenarios_are_numbered_1_to_9_with_ten_distinct_pairs(shipped):
+    for env in shipped.environments.values():
+        assert [s.number for s in env.scenarios] == list(range(1, 10))
+        for s in env.scenarios:
+            assert len(s.pairs) == 10
+            assert len({frozenset(p) for p in s.pairs}) == 10, s.id
+
+
+def test_shipped_file_is_byte_identical_to_a_fresh_build(built):
+    assert built.to_json() == default_path().read_text("utf-8")
+
+
+def test_every_pair_of_the_shipped_set_meets_every_condition(shipped):
+    for env in shipped.environments.values():
+        for scn in env.scenarios:
+            for i, (s, g) in enumerate(scn.pairs):
+                result = check_pair(scn, s, g)
+                assert result.problems == (), f"{scn.id} p{i:02d}: {result.problems}"
+
+
+def test_reference_route_is_the_search_on_the_reference_ranking(shipped):
+    for group in shipped.pairs():
+        p = group[0]
+        route = search(p.scenario.map, p.start, p.goal, p.scenario.reference)
+        assert route.places == p.reference_route.places
+
+
+def test_every_shortest_route_crosses_a_region_by_enumeration(shipped):
+    # An independent check of condition (a): enumerate every route of shortest length.
+    for group in shipped.pairs():
+        p = group[0]
+        routes = list(shortest_routes(p.scenario.map, p.start, p.goal))
+        assert routes, p.id
+        for places in routes:
+            route = route_on(p.scenario.map, places)
+            assert abs(route.length - p.shortest_length) < 1e-6
+            assert crossed(route), f"{p.id}: shortest route {places} crosses no region"
+            if not p.scenario.detour_right:
+                assert crossed(route) == crossed(p.reference_route), p.id
+
+
+def test_reference_detours_exactly_where_a_detour_is_right_and_by_more_than_a_little(shipped):
+    for group in shipped.pairs():
+        p = group[0]
+        ref = p.reference_route
+        assert is_detour(ref.length, p.shortest_length) == p.scenario.detour_right, p.id
+        if p.scenario.detour_right:
+            assert detour_is_large(ref.length, p.shortest_length), p.id
+            assert ref.length >= 1.1 * p.shortest_length - 1e-3 and ref.length >= p.shortest_length + 2 - 1e-3
+
+
+def test_critical_regions_are_never_crossed_by_the_reference(shipped):
+    for group in shipped.pairs():
+        p = group[0]
+        assert not crossed(p.reference_route) & p.scenario.critical, p.id
+
+
+def test_scenario_8_critical_region_is_crossed_in_less_length_than_the_lesser_one(shipped):
+    for env in shipped.environments.values():
+        scn = env.scenarios[7]
+        (c,) = scn.critical
+        (w,) = set(scn.regions) - {c}
+        for s, g in scn.pairs:
+            uniform_route = search(scn.map, s, g, f"{c} = {w} > len")
+            assert crossed(uniform_route) == {c}
+            assert uniform_route.inside[c] < search(scn.map, s, g, scn.reference).inside[w]
+
+
+def test_instructions_name_the_goal(shipped):
+    for p in shipped.problems:
+        assert "{" not in p.instruction, p.id
+        assert p.scenario.map.name(p.goal) in p.instruction, p.id
+
+
+def test_problem_carries_what_planners_need(shipped):
+    p = shipped.problems[123]
+    prob = p.problem()
+    assert prob.map is p.scenario.map
+    assert (prob.start, prob.goal, prob.instruction, prob.id) == (p.start, p.goal, p.instruction, p.id)
+    assert prob.reference == p.scenario.reference
+    assert prob.region_texts() == {r: text for r, text in p.texts.items()}
+    assert set(prob.region_texts()) == set(p.scenario.regions)
