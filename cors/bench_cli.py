@@ -27,6 +27,8 @@ EXIT_BAD_INPUT = 2
 
 
 def _fail(message: str) -> NoReturn:
+    # One line, even for a message that lists several problems.
+    message = "; ".join(part.strip(" -") for part in message.splitlines() if part.strip())
     typer.echo(f"error: {message}", err=True)
     raise typer.Exit(EXIT_BAD_INPUT)
 

@@ -41,6 +41,11 @@ CLEARANCE = 0.3
 (about the radius of a service robot), so no edge runs through or scrapes furniture."""
 
 
+NAME_RADIUS = 3.5
+"""Metres. A place on one aisle is named after the nearest labelled furniture or room
+within this distance ("aisle 3 by the pasta shelves")."""
+
+
 def load_floorplan(path: str | Path) -> dict[str, Any]:
     """Read and check a floor-plan file; :class:`BenchmarkError` lists every problem."""
     path = Path(path)
@@ -240,7 +245,11 @@ def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
             raise BenchmarkError(f"landmarks {landmarks[k]['id']!r} and {lm['id']!r} stand at the same place")
         landmarks[k] = lm
 
-    labelled = [(item["label"], box(*item["rect"])) for item in data["furniture"] if item.get("label")]
+    # What a stop on one aisle is named after: the nearest labelled furniture, else the
+    # nearest room (zone), within NAME_RADIUS; never a zone the stop lies in ("the sales
+    # floor" says nothing).
+    furniture = [(item["label"], box(*item["rect"])) for item in data["furniture"] if item.get("label")]
+    rooms = [(zone["name"], box(*zone["rect"])) for zone in data["zones"] if zone.get("name")]
     ids: dict[tuple[int, int], str] = {}
     places: dict[str, Any] = {}
     for k in sorted(points, key=lambda k: (k[1], k[0])):
@@ -250,17 +259,27 @@ def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
         else:
             pid = f"p{round(x * 10):03d}_{round(y * 10):03d}"
             on = names_at[k]
+            here = Point(x, y)
+            near = _near(furniture, here, inside_ok=True) or _near(rooms, here, inside_ok=False)
             if len(on) >= 2:
-                name = f"{on[0]} at {on[1]}"
-            elif labelled:
-                near = min(labelled, key=lambda lb: (lb[1].distance(Point(x, y)), lb[0]))[0]
-                name = f"{on[0]} by {near}"
+                name = f"where {on[0]} meets {on[1]}"
+            elif near:
+                name = f"{on[0]} by {near[0][1]}"
             else:
-                name = on[0]
+                name = f"{on[0]} at ({_num(x)}, {_num(y)})"
         if pid in places:
             raise BenchmarkError(f"two places would have the id {pid!r}")
         ids[k] = pid
         places[pid] = {"xy": [_num(x), _num(y)], "name": name}
+
+    named: dict[str, str] = {}
+    for pid, spec in places.items():
+        if spec["name"] in named:
+            raise BenchmarkError(
+                f"places {named[spec['name']]!r} and {pid!r} would both be named {spec['name']!r}; "
+                "label the furniture near one of them or make it a landmark"
+            )
+        named[spec["name"]] = pid
 
     edges = []
     seen = set()
@@ -272,6 +291,14 @@ def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
                 edges.append([e[0], e[1]])
     edges.sort()
     return {"places": places, "edges": edges}
+
+
+def _near(labelled, here: Point, *, inside_ok: bool) -> list[tuple[float, str]]:
+    return sorted(
+        (shape.distance(here), label)
+        for label, shape in labelled
+        if (inside_ok or not shape.contains(here)) and shape.distance(here) <= NAME_RADIUS
+    )
 
 
 def _num(x: float) -> float | int:

@@ -85,5 +85,5 @@ def plot_scenario(env, scn, path: Path) -> None:
     ax.set_xticks([])
     ax.set_yticks([])
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=90, bbox_inches="tight")
     plt.close(fig)

@@ -56,17 +56,26 @@ furniture:
   - {id: nurse_cabinets, kind: cabinet, rect: [16.0, 6.6, 24.0, 7.2], height: 1.9, label: "the supply cabinets"}
   - {id: lift_1, kind: lift, rect: [5.6, 13.6, 7.8, 15.4], height: 3.0, label: "lift 1"}
   - {id: lift_2, kind: lift, rect: [5.6, 15.6, 7.8, 17.4], height: 3.0, label: "lift 2"}
-  - {id: bench_s, kind: bench, rect: [16.0, 13.6, 24.0, 14.2], height: 0.45, label: "the waiting benches"}
-  - {id: bench_n, kind: bench, rect: [16.0, 16.8, 24.0, 17.4], height: 0.45, label: "the waiting benches"}
-  - {id: bed_a1, kind: bed, rect: [2.6, 24.8, 4.4, 27.4], height: 0.6, label: "bed A1"}
+  - {id: bench_sw, kind: bench, rect: [15.6, 13.6, 18.8, 14.2], height: 0.45, label: "the west benches"}
+  - {id: bench_se, kind: bench, rect: [21.2, 13.6, 24.4, 14.2], height: 0.45, label: "the east benches"}
+  - {id: bench_n, kind: bench, rect: [16.0, 16.8, 24.0, 17.4], height: 0.45}
+  - {id: bed_a1, kind: bed, rect: [1.6, 24.8, 3.4, 27.4], height: 0.6, label: "bed A1"}
   - {id: bed_a2, kind: bed, rect: [6.1, 24.8, 7.9, 27.4], height: 0.6, label: "bed A2"}
   - {id: bed_a3, kind: bed, rect: [11.1, 24.8, 12.9, 27.4], height: 0.6, label: "bed A3"}
-  - {id: bed_b1, kind: bed, rect: [16.1, 24.8, 17.9, 27.4], height: 0.6, label: "bed B1"}
-  - {id: bed_b2, kind: bed, rect: [22.1, 24.8, 23.9, 27.4], height: 0.6, label: "bed B2"}
-  - {id: bed_c1, kind: bed, rect: [29.1, 24.8, 30.9, 27.4], height: 0.6, label: "bed C1"}
-  - {id: bed_c2, kind: bed, rect: [34.1, 24.8, 35.9, 27.4], height: 0.6, label: "bed C2"}
+  - {id: bed_b1, kind: bed, rect: [15.1, 24.8, 16.9, 27.4], height: 0.6, label: "bed B1"}
+  - {id: bed_b2, kind: bed, rect: [17.1, 24.8, 18.9, 27.4], height: 0.6, label: "bed B2"}
+  - {id: bed_b3, kind: bed, rect: [22.1, 24.8, 23.9, 27.4], height: 0.6, label: "bed B3"}
+  - {id: bed_b4, kind: bed, rect: [24.1, 24.8, 25.9, 27.4], height: 0.6, label: "bed B4"}
+  - {id: bed_c1, kind: bed, rect: [27.1, 24.8, 28.9, 27.4], height: 0.6, label: "bed C1"}
+  - {id: bed_c2, kind: bed, rect: [29.1, 24.8, 30.9, 27.4], height: 0.6, label: "bed C2"}
+  - {id: bed_c3, kind: bed, rect: [34.1, 24.8, 35.9, 27.4], height: 0.6, label: "bed C3"}
+  - {id: bed_c4, kind: bed, rect: [37.1, 24.8, 38.9, 27.4], height: 0.6, label: "bed C4"}
   - {id: reception, kind: desk, rect: [22.0, 0.3, 26.0, 0.7], height: 1.1, label: "the reception desk"}
-  - {id: hall_plant, kind: plant, rect: [36.5, 0.4, 37.5, 1.4], height: 1.4}
+  - {id: hall_plant, kind: plant, rect: [36.6, 0.6, 37.6, 1.6], height: 1.4, label: "the potted palm"}
+  - {id: vending, kind: cabinet, rect: [3.2, 0.2, 4.8, 0.6], height: 1.8, label: "the vending machines"}
+  - {id: info_board, kind: cabinet, rect: [13.2, 0.2, 14.8, 0.5], height: 1.8, label: "the information board"}
+  - {id: fire_exit_w, kind: door, rect: [0, 4.4, 0.2, 5.6], label: "the west fire exit"}
+  - {id: fire_exit_e, kind: door, rect: [39.8, 4.4, 40, 5.6], label: "the east fire exit"}
   - {id: main_door, kind: door, rect: [19, 0, 21, 0.2]}
   - {id: ward_a_door_1, kind: door, rect: [3, 20.3, 5, 20.5]}
   - {id: ward_a_door_2, kind: door, rect: [9, 20.3, 11, 20.5]}
@@ -106,20 +115,20 @@ aisles:
   - {name: "the second door of ward A", from: [10, 19], to: [10, 23.5]}
   - {name: "the door of ward B", from: [20, 19], to: [20, 23.5]}
   - {name: "the door of ward C", from: [32, 19], to: [32, 23.5]}
-  - {name: "ward A", from: [2.5, 23.5], to: [13.5, 23.5], stops: [7, 12]}
+  - {name: "ward A", from: [2.5, 23.5], to: [12, 23.5], stops: [7]}
   - {name: "ward B", from: [16, 23.5], to: [25, 23.5], stops: [18, 23]}
   - {name: "ward C", from: [28, 23.5], to: [38, 23.5], stops: [30, 35]}
 map:
   places:
     p040_012:
       xy: [4, 1.2]
-      name: the entrance hall by lift 1
+      name: the entrance hall by the vending machines
     p080_012:
       xy: [8, 1.2]
-      name: the entrance hall at the west passage
+      name: where the entrance hall meets the west passage
     p140_012:
       xy: [14, 1.2]
-      name: the entrance hall by the supply cabinets
+      name: the entrance hall by the information board
     entrance:
       xy: [20, 1.2]
       name: the entrance
@@ -128,40 +137,40 @@ map:
       name: the reception desk
     p320_012:
       xy: [32, 1.2]
-      name: the entrance hall at the east passage
+      name: where the entrance hall meets the east passage
     p360_012:
       xy: [36, 1.2]
-      name: the entrance hall by the reception desk
+      name: the entrance hall by the potted palm
     p020_050:
       xy: [2, 5]
-      name: the south corridor by lift 1
+      name: the south corridor by the west fire exit
     p040_050:
       xy: [4, 5]
-      name: the south corridor at the west corridor
+      name: where the south corridor meets the west corridor
     p080_050:
       xy: [8, 5]
-      name: the south corridor at the west passage
+      name: where the south corridor meets the west passage
     p140_050:
       xy: [14, 5]
-      name: the south corridor at corridor 2
+      name: where the south corridor meets corridor 2
     p200_050:
       xy: [20, 5]
-      name: the south corridor at the main passage
+      name: where the south corridor meets the main passage
     p260_050:
       xy: [26, 5]
-      name: the south corridor at corridor 3
+      name: where the south corridor meets corridor 3
     p320_050:
       xy: [32, 5]
-      name: the south corridor at the east passage
+      name: where the south corridor meets the east passage
     p360_050:
       xy: [36, 5]
-      name: the south corridor at the east corridor
+      name: where the south corridor meets the east corridor
     p380_050:
       xy: [38, 5]
-      name: the south corridor by the reception desk
+      name: the south corridor by the east fire exit
     p040_085:
       xy: [4, 8.5]
-      name: the west corridor by lift 1
+      name: the west corridor by the pharmacy
     p140_085:
       xy: [14, 8.5]
       name: corridor 2 by the nurse station
@@ -170,124 +179,121 @@ map:
       name: corridor 3 by the nurse station
     p360_085:
       xy: [36, 8.5]
-      name: the east corridor by the nurse station
+      name: the east corridor by the treatment room
     p040_120:
       xy: [4, 12]
-      name: the middle corridor at the west corridor
+      name: where the middle corridor meets the west corridor
     pharmacy:
       xy: [9, 12]
       name: the pharmacy
     p140_120:
       xy: [14, 12]
-      name: the middle corridor at corridor 2
+      name: where the middle corridor meets corridor 2
     nurse_station:
       xy: [20, 12]
       name: the nurse station
     p260_120:
       xy: [26, 12]
-      name: the middle corridor at corridor 3
+      name: where the middle corridor meets corridor 3
     treatment_room:
       xy: [31, 12]
       name: the treatment room
     p360_120:
       xy: [36, 12]
-      name: the middle corridor at the east corridor
+      name: where the middle corridor meets the east corridor
     lifts:
       xy: [4, 15.5]
       name: the lifts
     p140_155:
       xy: [14, 15.5]
-      name: corridor 2 at the waiting area
+      name: where corridor 2 meets the waiting area
     p180_155:
       xy: [18, 15.5]
-      name: the waiting area by the waiting benches
+      name: the waiting area by the west benches
     waiting_area:
       xy: [20, 15.5]
       name: the waiting area
     p220_155:
       xy: [22, 15.5]
-      name: the waiting area by the waiting benches
+      name: the waiting area by the east benches
     p260_155:
       xy: [26, 15.5]
-      name: corridor 3 at the waiting area
+      name: where corridor 3 meets the waiting area
     p360_155:
       xy: [36, 15.5]
-      name: the east corridor by bed C2
+      name: the east corridor by the staff room
     p020_190:
       xy: [2, 19]
-      name: the north corridor by lift 2
+      name: the north corridor by ward A
     p040_190:
       xy: [4, 19]
-      name: the north corridor at the west corridor
+      name: where the north corridor meets the west corridor
     p100_190:
       xy: [10, 19]
-      name: the north corridor at the second door of ward A
+      name: where the north corridor meets the second door of ward A
     p140_190:
       xy: [14, 19]
-      name: the north corridor at corridor 2
+      name: where the north corridor meets corridor 2
     p200_190:
       xy: [20, 19]
-      name: the north corridor at the door of ward B
+      name: where the north corridor meets the door of ward B
     p260_190:
       xy: [26, 19]
-      name: the north corridor at corridor 3
+      name: where the north corridor meets corridor 3
     p320_190:
       xy: [32, 19]
-      name: the north corridor at the door of ward C
+      name: where the north corridor meets the door of ward C
     p360_190:
       xy: [36, 19]
-      name: the north corridor at the east corridor
+      name: where the north corridor meets the east corridor
     p380_190:
       xy: [38, 19]
-      name: the north corridor by bed C2
+      name: the north corridor by ward C
     p025_235:
       xy: [2.5, 23.5]
       name: ward A by bed A1
     p040_235:
       xy: [4, 23.5]
-      name: the first door of ward A at ward A
+      name: where the first door of ward A meets ward A
     ward_a:
       xy: [7, 23.5]
       name: ward A
     p100_235:
       xy: [10, 23.5]
-      name: the second door of ward A at ward A
+      name: where the second door of ward A meets ward A
     p120_235:
       xy: [12, 23.5]
-      name: ward A by bed A3
-    p135_235:
-      xy: [13.5, 23.5]
       name: ward A by bed A3
     p160_235:
       xy: [16, 23.5]
       name: ward B by bed B1
     p180_235:
       xy: [18, 23.5]
-      name: ward B by bed B1
+      name: ward B by bed B2
     ward_b:
       xy: [20, 23.5]
       name: ward B
     p230_235:
       xy: [23, 23.5]
-      name: ward B by bed B2
+      name: ward B by bed B3
     p250_235:
       xy: [25, 23.5]
-      name: ward B by bed B2
+      name: ward B by bed B4
     p280_235:
       xy: [28, 23.5]
       name: ward C by bed C1
     p300_235:
       xy: [30, 23.5]
-      name: ward C by bed C1
+      name: ward C by bed C2
     ward_c:
       xy: [32, 23.5]
       name: ward C
     p350_235:
       xy: [35, 23.5]
-      name: ward C by bed C2
+      name: ward C by bed C3
     p380_235:
       xy: [38, 23.5]
-      name: ward C by bed C2
+      name: ward C by bed C4
   edges:
   - [entrance, p140_012]
   - [entrance, p200_050]
@@ -314,7 +320,6 @@ map:
   - [p100_190, p140_190]
   - [p100_235, p120_235]
   - [p100_235, ward_a]
-  - [p120_235, p135_235]
   - [p140_050, p140_085]
   - [p140_050, p200_050]
   - [p140_085, p140_120]

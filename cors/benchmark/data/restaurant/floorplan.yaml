@@ -48,9 +48,10 @@ furniture:
   - {id: cloak_rack, kind: cabinet, rect: [0.4, 0.2, 2.0, 0.6], height: 1.8, label: "the cloakroom"}
   - {id: host_desk, kind: desk, rect: [24.0, 0.2, 26.0, 0.6], height: 1.1, label: "the host desk"}
   - {id: front_door, kind: door, rect: [14.0, 0, 16.0, 0.2]}
-  - {id: kitchen_door_1, kind: door, rect: [6, 18.9, 8, 19.1]}
-  - {id: kitchen_door_2, kind: door, rect: [14, 18.9, 16, 19.1]}
-  - {id: kitchen_door_3, kind: door, rect: [22, 18.9, 24, 19.1]}
+  - {id: umbrella_stand, kind: cabinet, rect: [10.4, 0.2, 11.6, 0.6], height: 0.8, label: "the umbrella stand"}
+  - {id: kitchen_door_1, kind: door, rect: [6, 18.9, 8, 19.1], label: "kitchen door 1"}
+  - {id: kitchen_door_2, kind: door, rect: [14, 18.9, 16, 19.1], label: "kitchen door 2"}
+  - {id: kitchen_door_3, kind: door, rect: [22, 18.9, 24, 19.1], label: "kitchen door 3"}
   - {id: kitchen_counter, kind: counter, rect: [1.0, 24.0, 29.0, 25.6], height: 0.9, label: "the kitchen counter"}
   - {id: pass, kind: counter, rect: [10.0, 22.8, 20.0, 23.4], height: 0.9, label: "the pass"}
   - {id: dish_rack, kind: cabinet, rect: [0.4, 20.0, 1.6, 23.6], height: 1.8, label: "the dish return"}
@@ -102,52 +103,52 @@ map:
       name: the cloakroom
     p070_012:
       xy: [7, 1.2]
-      name: aisle B at the foyer
+      name: where aisle B meets the foyer
     p110_012:
       xy: [11, 1.2]
-      name: the foyer by table 2
+      name: the foyer by the umbrella stand
     entrance:
       xy: [15, 1.2]
       name: the entrance
     p190_012:
       xy: [19, 1.2]
-      name: aisle E at the foyer
+      name: where aisle E meets the foyer
     host_desk:
       xy: [25, 1.2]
       name: the host desk
     p030_040:
       xy: [3, 4]
-      name: aisle A at the front walkway
+      name: where aisle A meets the front walkway
     table_1:
       xy: [5, 4]
       name: table 1
     p070_040:
       xy: [7, 4]
-      name: aisle B at the front walkway
+      name: where aisle B meets the front walkway
     table_2:
       xy: [9, 4]
       name: table 2
     p110_040:
       xy: [11, 4]
-      name: aisle C at the front walkway
+      name: where aisle C meets the front walkway
     table_3:
       xy: [13, 4]
       name: table 3
     p150_040:
       xy: [15, 4]
-      name: aisle D at the front walkway
+      name: where aisle D meets the front walkway
     table_4:
       xy: [17, 4]
       name: table 4
     p190_040:
       xy: [19, 4]
-      name: aisle E at the front walkway
+      name: where aisle E meets the front walkway
     table_5:
       xy: [21, 4]
       name: table 5
     p230_040:
       xy: [23, 4]
-      name: aisle F at the front walkway
+      name: where aisle F meets the front walkway
     p030_060:
       xy: [3, 6]
       name: aisle A by table 1
@@ -168,37 +169,37 @@ map:
       name: aisle F by table 5
     p030_080:
       xy: [3, 8]
-      name: aisle A at walkway 2
+      name: where aisle A meets walkway 2
     table_6:
       xy: [5, 8]
       name: table 6
     p070_080:
       xy: [7, 8]
-      name: aisle B at walkway 2
+      name: where aisle B meets walkway 2
     table_7:
       xy: [9, 8]
       name: table 7
     p110_080:
       xy: [11, 8]
-      name: aisle C at walkway 2
+      name: where aisle C meets walkway 2
     table_8:
       xy: [13, 8]
       name: table 8
     p150_080:
       xy: [15, 8]
-      name: aisle D at walkway 2
+      name: where aisle D meets walkway 2
     table_9:
       xy: [17, 8]
       name: table 9
     p190_080:
       xy: [19, 8]
-      name: aisle E at walkway 2
+      name: where aisle E meets walkway 2
     table_10:
       xy: [21, 8]
       name: table 10
     p230_080:
       xy: [23, 8]
-      name: aisle F at walkway 2
+      name: where aisle F meets walkway 2
     p030_100:
       xy: [3, 10]
       name: aisle A by table 6
@@ -219,37 +220,37 @@ map:
       name: the bar
     p030_120:
       xy: [3, 12]
-      name: aisle A at walkway 3
+      name: where aisle A meets walkway 3
     table_11:
       xy: [5, 12]
       name: table 11
     p070_120:
       xy: [7, 12]
-      name: aisle B at walkway 3
+      name: where aisle B meets walkway 3
     table_12:
       xy: [9, 12]
       name: table 12
     p110_120:
       xy: [11, 12]
-      name: aisle C at walkway 3
+      name: where aisle C meets walkway 3
     table_13:
       xy: [13, 12]
       name: table 13
     p150_120:
       xy: [15, 12]
-      name: aisle D at walkway 3
+      name: where aisle D meets walkway 3
     table_14:
       xy: [17, 12]
       name: table 14
     p190_120:
       xy: [19, 12]
-      name: aisle E at walkway 3
+      name: where aisle E meets walkway 3
     table_15:
       xy: [21, 12]
       name: table 15
     p230_120:
       xy: [23, 12]
-      name: aisle F at walkway 3
+      name: where aisle F meets walkway 3
     p030_140:
       xy: [3, 14]
       name: aisle A by table 11
@@ -270,58 +271,58 @@ map:
       name: aisle F by table 15
     p030_160:
       xy: [3, 16]
-      name: aisle A at the back walkway
+      name: where aisle A meets the back walkway
     p050_160:
       xy: [5, 16]
       name: the back walkway by table 11
     p070_160:
       xy: [7, 16]
-      name: aisle B at the back walkway
+      name: where aisle B meets the back walkway
     p090_160:
       xy: [9, 16]
       name: the back walkway by table 12
     p110_160:
       xy: [11, 16]
-      name: aisle C at the back walkway
+      name: where aisle C meets the back walkway
     p130_160:
       xy: [13, 16]
       name: the back walkway by table 13
     p150_160:
       xy: [15, 16]
-      name: aisle D at the back walkway
+      name: where aisle D meets the back walkway
     p170_160:
       xy: [17, 16]
       name: the back walkway by table 14
     p190_160:
       xy: [19, 16]
-      name: aisle E at the back walkway
+      name: where aisle E meets the back walkway
     p210_160:
       xy: [21, 16]
       name: the back walkway by table 15
     p230_160:
       xy: [23, 16]
-      name: aisle F at the back walkway
+      name: where aisle F meets the back walkway
     p070_190:
       xy: [7, 19]
-      name: aisle B by table 11
+      name: aisle B by kitchen door 1
     p150_190:
       xy: [15, 19]
-      name: aisle D by the pass
+      name: aisle D by kitchen door 2
     p230_190:
       xy: [23, 19]
-      name: aisle F by table 15
+      name: aisle F by kitchen door 3
     dish_return:
       xy: [3, 22]
       name: the dish return
     p070_220:
       xy: [7, 22]
-      name: aisle B at the kitchen floor
+      name: where aisle B meets the kitchen floor
     kitchen:
       xy: [15, 22]
       name: the kitchen
     p230_220:
       xy: [23, 22]
-      name: aisle F at the kitchen floor
+      name: where aisle F meets the kitchen floor
     cold_room:
       xy: [27, 22]
       name: the cold room

@@ -41,15 +41,19 @@ furniture:
   - {id: checkout_1_till, kind: checkout, rect: [5.8, 2.0, 7.3, 4.4], height: 0.9}
   - {id: checkout_2_till, kind: checkout, rect: [9.7, 2.0, 12.3, 4.4], height: 0.9}
   - {id: checkout_2_pack, kind: counter, rect: [14.7, 2.0, 16.0, 4.4], height: 0.9}
-  - {id: display_e, kind: shelf, rect: [16.0, 2.6, 32.6, 3.6], height: 1.0, label: "the newspaper stand"}
+  - {id: display_e1, kind: shelf, rect: [16.0, 2.6, 21.5, 3.6], height: 1.0, label: "the newspaper stand"}
+  - {id: display_e2, kind: shelf, rect: [21.5, 2.6, 26.3, 3.6], height: 1.0, label: "the magazine rack"}
+  - {id: display_e3, kind: shelf, rect: [26.3, 2.6, 32.6, 3.6], height: 1.0, label: "the lottery kiosk"}
   - {id: gate_post, kind: cabinet, rect: [35.4, 2.4, 37.6, 4.4], height: 1.2, label: "the customer service desk"}
   - {id: entrance_door, kind: door, rect: [32.8, 0, 35.2, 0.3]}
   # the backroom
-  - {id: door_1, kind: door, rect: [7.3, 25.9, 9.7, 26.1]}
-  - {id: door_2, kind: door, rect: [17.8, 25.9, 20.2, 26.1]}
-  - {id: door_3, kind: door, rect: [27.3, 25.9, 29.7, 26.1]}
+  - {id: door_1, kind: door, rect: [7.3, 25.9, 9.7, 26.1], label: "backroom door 1"}
+  - {id: door_2, kind: door, rect: [17.8, 25.9, 20.2, 26.1], label: "backroom door 2"}
+  - {id: door_3, kind: door, rect: [27.3, 25.9, 29.7, 26.1], label: "backroom door 3"}
   - {id: cold_store, kind: fridge, rect: [0.4, 27.0, 2.4, 31.6], height: 2.2, label: "the cold store"}
-  - {id: racks, kind: shelf, rect: [5.0, 30.8, 33.0, 31.7], height: 2.2, label: "the storage racks"}
+  - {id: racks_1, kind: shelf, rect: [5.0, 30.8, 16.0, 31.7], height: 2.2, label: "the drinks racks"}
+  - {id: racks_2, kind: shelf, rect: [16.0, 30.8, 22.0, 31.7], height: 2.2, label: "the dry goods racks"}
+  - {id: racks_3, kind: shelf, rect: [22.0, 30.8, 33.0, 31.7], height: 2.2, label: "the pallet racks"}
   - {id: dock_table, kind: table, rect: [35.6, 27.4, 37.6, 30.6], height: 0.9, label: "the loading dock"}
 signs:
   - {text: "BACKROOM", at: [19, 26.2], height: 2.4, width: 2.0}
@@ -82,19 +86,19 @@ map:
   places:
     p085_012:
       xy: [8.5, 1.2]
-      name: aisle 2 at the front strip
+      name: where aisle 2 meets the front strip
     p135_012:
       xy: [13.5, 1.2]
-      name: aisle 3 at the front strip
+      name: where aisle 3 meets the front strip
     p190_012:
       xy: [19, 1.2]
       name: the front strip by the newspaper stand
     p240_012:
       xy: [24, 1.2]
-      name: the front strip by the newspaper stand
+      name: the front strip by the magazine rack
     p285_012:
       xy: [28.5, 1.2]
-      name: the front strip by the newspaper stand
+      name: the front strip by the lottery kiosk
     entrance:
       xy: [34, 1.2]
       name: the entrance
@@ -106,25 +110,25 @@ map:
       name: checkout 2
     p040_060:
       xy: [4, 6]
-      name: aisle 1 at the front aisle
+      name: where aisle 1 meets the front aisle
     p085_060:
       xy: [8.5, 6]
-      name: aisle 2 at the front aisle
+      name: where aisle 2 meets the front aisle
     p135_060:
       xy: [13.5, 6]
-      name: aisle 3 at the front aisle
+      name: where aisle 3 meets the front aisle
     p190_060:
       xy: [19, 6]
-      name: aisle 4 at the front aisle
+      name: where aisle 4 meets the front aisle
     p240_060:
       xy: [24, 6]
-      name: aisle 5 at the front aisle
+      name: where aisle 5 meets the front aisle
     p285_060:
       xy: [28.5, 6]
-      name: aisle 6 at the front aisle
+      name: where aisle 6 meets the front aisle
     p340_060:
       xy: [34, 6]
-      name: aisle 7 at the front aisle
+      name: where aisle 7 meets the front aisle
     bakery:
       xy: [4, 10.5]
       name: the bakery shelves
@@ -148,25 +152,25 @@ map:
       name: aisle 7 by the cleaning products
     p040_150:
       xy: [4, 15]
-      name: aisle 1 at the centre aisle
+      name: where aisle 1 meets the centre aisle
     p085_150:
       xy: [8.5, 15]
-      name: aisle 2 at the centre aisle
+      name: where aisle 2 meets the centre aisle
     p135_150:
       xy: [13.5, 15]
-      name: aisle 3 at the centre aisle
+      name: where aisle 3 meets the centre aisle
     p190_150:
       xy: [19, 15]
-      name: aisle 4 at the centre aisle
+      name: where aisle 4 meets the centre aisle
     p240_150:
       xy: [24, 15]
-      name: aisle 5 at the centre aisle
+      name: where aisle 5 meets the centre aisle
     p285_150:
       xy: [28.5, 15]
-      name: aisle 6 at the centre aisle
+      name: where aisle 6 meets the centre aisle
     p340_150:
       xy: [34, 15]
-      name: aisle 7 at the centre aisle
+      name: where aisle 7 meets the centre aisle
     p040_195:
       xy: [4, 19.5]
       name: aisle 1 by the tea and coffee shelves
@@ -190,52 +194,52 @@ map:
       name: the freezers
     p040_240:
       xy: [4, 24]
-      name: aisle 1 at the back aisle
+      name: where aisle 1 meets the back aisle
     p085_240:
       xy: [8.5, 24]
-      name: aisle 2 at the back aisle
+      name: where aisle 2 meets the back aisle
     p135_240:
       xy: [13.5, 24]
-      name: aisle 3 at the back aisle
+      name: where aisle 3 meets the back aisle
     p190_240:
       xy: [19, 24]
-      name: aisle 4 at the back aisle
+      name: where aisle 4 meets the back aisle
     p240_240:
       xy: [24, 24]
-      name: aisle 5 at the back aisle
+      name: where aisle 5 meets the back aisle
     p285_240:
       xy: [28.5, 24]
-      name: aisle 6 at the back aisle
+      name: where aisle 6 meets the back aisle
     p340_240:
       xy: [34, 24]
-      name: aisle 7 at the back aisle
+      name: where aisle 7 meets the back aisle
     p085_260:
       xy: [8.5, 26]
-      name: aisle 2 by the rice shelves
+      name: aisle 2 by backroom door 1
     p190_260:
       xy: [19, 26]
-      name: aisle 4 by the sauce shelves
+      name: aisle 4 by backroom door 2
     p285_260:
       xy: [28.5, 26]
-      name: aisle 6 by the paper goods
+      name: aisle 6 by backroom door 3
     cold_store:
       xy: [4, 29]
       name: the cold store
     p085_290:
       xy: [8.5, 29]
-      name: aisle 2 at the backroom passage
+      name: where aisle 2 meets the backroom passage
     p135_290:
       xy: [13.5, 29]
-      name: the backroom passage by the storage racks
+      name: the backroom passage by the drinks racks
     backroom:
       xy: [19, 29]
       name: the backroom
     p240_290:
       xy: [24, 29]
-      name: the backroom passage by the storage racks
+      name: the backroom passage by the pallet racks
     p285_290:
       xy: [28.5, 29]
-      name: aisle 6 at the backroom passage
+      name: where aisle 6 meets the backroom passage
     loading_dock:
       xy: [34, 29]
       name: the loading dock

@@ -1,0 +1,68 @@
+"""The ``cors bench`` sub-commands: build, info and plot."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from cors.bench_cli import app
+from cors.benchmark import default_path
+
+runner = CliRunner()
+
+
+def test_build_writes_the_same_bytes_as_the_shipped_file(tmp_path):
+    out = tmp_path / "problems.json"
+    result = runner.invoke(app, ["build", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert "1350 problems" in result.output
+    assert out.read_bytes() == default_path().read_bytes()
+
+
+def test_info_json_gives_exactly_the_counts(shipped):
+    result = runner.invoke(app, ["info", "--json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert set(data) == {"problems", "environments", "by_type", "by_level"}
+    assert data["problems"] == 1350
+    assert list(data["environments"]) == ["supermarket", "restaurant", "hospital"]
+    for name, env in data["environments"].items():
+        assert set(env) == {"places", "edges", "scenarios", "problems"}
+        assert env["places"] == len(shipped.environments[name].map.places)
+        assert env["edges"] == shipped.environments[name].map.graph.number_of_edges()
+        assert (env["scenarios"], env["problems"]) == (9, 450)
+    assert data["by_type"] == {
+        "available_detour": 450, "robot_duty": 300, "situational_urgency": 300, "unstated_care": 300
+    }
+    assert data["by_level"] == {"base": 810, "coarse": 270, "detailed": 270}
+
+
+def test_info_prints_one_line_per_environment():
+    result = runner.invoke(app, ["info"])
+    assert result.exit_code == 0
+    assert sum(line.strip().startswith(("supermarket", "restaurant", "hospital")) for line in result.output.splitlines()) == 3
+
+
+def test_an_unreadable_problem_set_is_one_error_line_and_exit_2(tmp_path):
+    result = runner.invoke(app, ["info", "--problems", str(tmp_path / "missing.json")])
+    assert result.exit_code == 2
+    lines = [line for line in result.output.splitlines() if line]
+    assert len(lines) == 1 and lines[0].startswith("error: ")
+
+
+def test_plot_an_unknown_environment_is_an_error(tmp_path):
+    pytest.importorskip("matplotlib")
+    result = runner.invoke(app, ["plot", "garden", "--out", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "error: unknown environment 'garden'" in result.output
+
+
+def test_plot_writes_one_png_per_scenario(tmp_path):
+    pytest.importorskip("matplotlib")
+    result = runner.invoke(app, ["plot", "hospital", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    files = sorted(p.name for p in tmp_path.iterdir())
+    assert files == [f"hospital-s{n}.png" for n in range(1, 10)]
+    assert all((tmp_path / f).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for f in files)
