@@ -32,6 +32,13 @@ TABLE: dict[int, tuple[str, bool, bool]] = {
 }
 """Scenario number → (type, detour right, holds a critical region), from BENCHMARK.md §1."""
 
+REGION_COUNT: dict[int, int] = {1: 1, 2: 1, 3: 3, 4: 3, 5: 2, 6: 2, 7: 2, 8: 2, 9: 1}
+"""Scenario number → number of regions, as the table's examples give them (BENCHMARK.md
+only bounds it to 1–3; the pair conditions of 5, 6 and 8 compare exactly two regions)."""
+
+CROSS_COUNT: dict[int, int] = {1: 0, 2: 1, 3: 0, 4: 1, 5: 1, 6: 1, 7: 0, 8: 1, 9: 1}
+"""Scenario number → number of regions the reference route crosses (the table's behaviour)."""
+
 TYPES = ("unstated_care", "situational_urgency", "robot_duty", "available_detour")
 LEVELS = ("coarse", "base", "detailed")
 BASE_WORDS = ("safely", "carefully", "with care")
@@ -145,8 +152,8 @@ def parse_scenarios(
             sp.append("needs a condition label")
         regions: dict[str, ScenarioRegion] = {}
         raw_regions = spec.get("regions")
-        if not isinstance(raw_regions, Mapping) or not 1 <= len(raw_regions) <= 3:
-            sp.append("needs 1 to 3 regions")
+        if not isinstance(raw_regions, Mapping) or len(raw_regions) != REGION_COUNT[n]:
+            sp.append(f"needs {REGION_COUNT[n]} region(s) (docs/benchmark.md)")
             raw_regions = {}
         for rid, r in raw_regions.items():
             rect = _rect(r.get("rect")) if isinstance(r, Mapping) else None
@@ -185,6 +192,8 @@ def parse_scenarios(
         if not isinstance(cross, list) or not set(cross) <= set(regions):
             sp.append("cross must list the regions the reference route crosses")
             cross = []
+        elif regions and len(set(cross)) != CROSS_COUNT[n]:
+            sp.append(f"the reference route crosses {CROSS_COUNT[n]} region(s) in this scenario (BENCHMARK.md §1), cross lists {len(set(cross))}")
         if reference is not None:
             for r in critical:
                 if not reference.above_len(r):

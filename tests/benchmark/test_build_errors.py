@@ -29,8 +29,8 @@ def _edit_scenarios(root, env, edit):
 
 def test_a_scenario_whose_condition_cannot_hold_names_the_scenario(data_copy):
     def edit(scenarios):
-        # Declare that the reference crosses the wet floor: no pair can satisfy that.
-        scenarios[0]["cross"] = ["wet"]
+        # Rank the wet floor below len: the reference never detours, as scenario 1 requires.
+        scenarios[0]["reference"] = "len > wet"
 
     _edit_scenarios(data_copy, "supermarket", edit)
     with pytest.raises(BenchmarkError, match=r"supermarket-v1/s1, supermarket-v1/s2: only 0 of \d+ endpoint pairs"):
@@ -67,3 +67,12 @@ def test_a_stale_file_is_refused(tmp_path):
 def test_a_missing_file_says_how_to_make_it(tmp_path):
     with pytest.raises(BenchmarkError, match="run 'cors bench build'"):
         load_problem_set(tmp_path / "nope.json")
+
+
+def test_a_scenario_with_the_wrong_number_of_regions_is_rejected(data_copy):
+    def edit(scenarios):
+        del scenarios[4]["regions"]["call"]
+
+    _edit_scenarios(data_copy, "supermarket", edit)
+    with pytest.raises(BenchmarkError, match=r"scenario 5: needs 2 region\(s\)"):
+        build_problem_set(data_copy)
