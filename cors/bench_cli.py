@@ -87,7 +87,8 @@ def summary(ps) -> dict:
 def info(
     as_json: Annotated[bool, typer.Option("--json", help="Print the counts as JSON.")] = False,
     problems: Annotated[
-        Path | None, typer.Option("--problems", help="A built problem set (default: the shipped one).")
+        Path | None,
+        typer.Option("--problems", help="A built problem set (default: the shipped one)."),
     ] = None,
 ) -> None:
     """Counts per environment, problem type and level of abstraction, and each map's size."""
@@ -114,7 +115,9 @@ def info(
 @app.command()
 def plot(
     env: Annotated[str | None, typer.Argument(help="Environment to plot (default: all).")] = None,
-    out: Annotated[Path, typer.Option("--out", help="Directory for the PNG files.")] = Path("bench-plots"),
+    out: Annotated[Path, typer.Option("--out", help="Directory for the PNG files.")] = Path(
+        "bench-plots"
+    ),
 ) -> None:
     """One PNG per scenario: map, furniture, regions, blocked edges, shortest and reference routes."""
     from cors.benchmark import load_problem_set

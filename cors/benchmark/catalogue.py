@@ -48,14 +48,47 @@ ENUMS = {
         "person": {"standing", "walking", "crouching", "sitting", "lying", "kneeling"},
         "infant": {"sitting", "crawling", "lying"},
     },
-    "role": {"customer", "worker", "waiter", "nurse", "doctor", "patient", "visitor", "child", "musician", "cleaner"},
+    "role": {
+        "customer",
+        "worker",
+        "waiter",
+        "nurse",
+        "doctor",
+        "patient",
+        "visitor",
+        "child",
+        "musician",
+        "cleaner",
+    },
     "holding": {"none", "basket", "tray", "mop", "cane", "phone", "bag", "clipboard"},
 }
 
 JUDGMENT_WORDS = (
-    "dangerous", "danger", "avoid", "safe", "safely", "safety", "unsafe", "careful", "carefully",
-    "care", "caution", "hazard", "hazardous", "risk", "risky", "should", "must", "harmless",
-    "harm", "threat", "warning", "beware", "important", "urgent", "slippery",
+    "dangerous",
+    "danger",
+    "avoid",
+    "safe",
+    "safely",
+    "safety",
+    "unsafe",
+    "careful",
+    "carefully",
+    "care",
+    "caution",
+    "hazard",
+    "hazardous",
+    "risk",
+    "risky",
+    "should",
+    "must",
+    "harmless",
+    "harm",
+    "threat",
+    "warning",
+    "beware",
+    "important",
+    "urgent",
+    "slippery",
 )
 """Words that judge rather than describe; no source description may contain them."""
 
@@ -87,10 +120,18 @@ def prop_problems(where: str, prop: Any) -> list[str]:
         return [f"{where}: unknown prop kind {kind!r}; known kinds: {', '.join(PROP_KINDS)}"]
     problems = []
     at = prop.get("at")
-    if not (isinstance(at, list) and len(at) == 2 and all(isinstance(c, (int, float)) and 0 <= c <= 1 for c in at)):
+    if not (
+        isinstance(at, list)
+        and len(at) == 2
+        and all(isinstance(c, (int, float)) and 0 <= c <= 1 for c in at)
+    ):
         problems.append(f"{where} ({kind}): at must be [u, v] in region-relative coordinates 0..1")
     size = prop.get("size")
-    if size is not None and not (isinstance(size, list) and len(size) == 2 and all(isinstance(c, (int, float)) and c > 0 for c in size)):
+    if size is not None and not (
+        isinstance(size, list)
+        and len(size) == 2
+        and all(isinstance(c, (int, float)) and c > 0 for c in size)
+    ):
         problems.append(f"{where} ({kind}): size must be [w, d] in metres")
     extra = set(prop) - COMMON_PROP_KEYS - PROP_KINDS[kind]
     if extra:
@@ -99,7 +140,9 @@ def prop_problems(where: str, prop: Any) -> list[str]:
         if key in prop:
             allowed = ENUMS[key][kind] if key == "pose" else ENUMS[key]
             if prop[key] not in allowed:
-                problems.append(f"{where} ({kind}): {key} {prop[key]!r} is not one of {', '.join(sorted(allowed))}")
+                problems.append(
+                    f"{where} ({kind}): {key} {prop[key]!r} is not one of {', '.join(sorted(allowed))}"
+                )
     if "hazard" in prop and not isinstance(prop["hazard"], bool):
         problems.append(f"{where} ({kind}): hazard must be true or false")
     return problems
@@ -127,7 +170,9 @@ def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]
             desc = ""
         bad = judgment_words_in(desc)
         if bad:
-            problems.append(f"{where}: the description passes judgment ({', '.join(bad)}); describe what is seen")
+            problems.append(
+                f"{where}: the description passes judgment ({', '.join(bad)}); describe what is seen"
+            )
         if not isinstance(spec.get("critical"), bool):
             problems.append(f"{where}: critical must be true or false")
         props = spec.get("props")
@@ -136,14 +181,28 @@ def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]
             props = []
         for i, prop in enumerate(props):
             problems += prop_problems(f"{where} props[{i}]", prop)
-        out[str(sid)] = Situation(str(sid), desc, bool(spec.get("critical")), [dict(p) for p in props if isinstance(p, Mapping)])
+        out[str(sid)] = Situation(
+            str(sid),
+            desc,
+            bool(spec.get("critical")),
+            [dict(p) for p in props if isinstance(p, Mapping)],
+        )
     texts: dict[str, str] = {}
     for s in out.values():
         if s.description in texts:
-            problems.append(f"situations {texts[s.description]!r} and {s.id!r} have the same description")
+            problems.append(
+                f"situations {texts[s.description]!r} and {s.id!r} have the same description"
+            )
         texts[s.description] = s.id
     if problems:
-        raise BenchmarkError(f"{source}: " + ("\n  - ".join([f"{len(problems)} problems:", *problems]) if len(problems) > 1 else problems[0]))
+        raise BenchmarkError(
+            f"{source}: "
+            + (
+                "\n  - ".join([f"{len(problems)} problems:", *problems])
+                if len(problems) > 1
+                else problems[0]
+            )
+        )
     return out
 
 

@@ -45,7 +45,9 @@ def _weights(tmap: TopologicalMap):
 
 def shortest_length(tmap: TopologicalMap, start: Place, goal: Place) -> Route:
     """A shortest route (length first; regions only break ties, so any ranking's shortest)."""
-    return search(tmap, start, goal, Ranking(((LEN,), tuple(tmap.region_ids))) if tmap.region_ids else None)
+    return search(
+        tmap, start, goal, Ranking(((LEN,), tuple(tmap.region_ids))) if tmap.region_ids else None
+    )
 
 
 @dataclass(frozen=True)
@@ -105,7 +107,9 @@ def regions_on_shortest(tmap: TopologicalMap, sh: Shortest) -> frozenset[str]:
     return frozenset(out)
 
 
-def every_shortest_crosses_exactly(tmap: TopologicalMap, sh: Shortest, regions: frozenset[str]) -> bool:
+def every_shortest_crosses_exactly(
+    tmap: TopologicalMap, sh: Shortest, regions: frozenset[str]
+) -> bool:
     """Whether every shortest route crosses each of ``regions`` and no other region."""
     if regions_on_shortest(tmap, sh) - regions:
         return False
@@ -114,12 +118,18 @@ def every_shortest_crosses_exactly(tmap: TopologicalMap, sh: Shortest, regions: 
 
 def route_avoiding_all_exists(tmap: TopologicalMap, start: Place, goal: Place) -> bool:
     """Whether some route (of any length) crosses no region at all."""
-    keep = [(u, v) for u, v in tmap.graph.edges() if not _edge_crosses(tmap, u, v, frozenset(tmap.region_ids))]
+    keep = [
+        (u, v)
+        for u, v in tmap.graph.edges()
+        if not _edge_crosses(tmap, u, v, frozenset(tmap.region_ids))
+    ]
     g = nx.Graph(keep)
     return start in g and goal in g and nx.has_path(g, start, goal)
 
 
-def shortest_routes(tmap: TopologicalMap, start: Place, goal: Place, limit: int = 100_000) -> Iterator[tuple[Place, ...]]:
+def shortest_routes(
+    tmap: TopologicalMap, start: Place, goal: Place, limit: int = 100_000
+) -> Iterator[tuple[Place, ...]]:
     """Every route of shortest (quantised) length, as place tuples; at most ``limit`` of them."""
     sh = shortest(tmap, start, goal)
     count = 0
@@ -205,42 +215,55 @@ def check_pair(scn: Scenario, start: Place, goal: Place, *, quick: bool = False)
         if crossed(around):
             p.append("no route avoids every region")
         elif n in (2, 9) and not detour_is_large(around.length, shortest_len):
-            p.append(f"the route around the region is too short a detour ({around.length:.2f} m vs {shortest_len:.2f} m)")
+            p.append(
+                f"the route around the region is too short a detour "
+                f"({around.length:.2f} m vs {shortest_len:.2f} m)"
+            )
     # No route avoids both regions (5, 6, 8).
     if n in (5, 6, 8) and route_avoiding_all_exists(m, start, goal):
         p.append("a route avoids every region, but the scenario needs every route to cross one")
     if n == 5:
-        (a,) = tuple(scn.cross) or ("?",)
-        others = sorted(all_regions - {a})
-        if a in scn.regions and len(others) == 1:
-            b = others[0]
-            alt = search(m, start, goal, Ranking(((a,), (b,), (LEN,))))
-            if crossed(alt) != {b}:
-                p.append(f"no route crosses only {b!r}")
-            elif ref.inside.get(a, 0.0) > alt.inside[b] + EPS:
-                p.append(f"the reference's crossing of {a!r} is longer inside than the other crossing of {b!r}")
-        for label, ranking in (("every region above len", all_above_len(scn.reference)), ("uniform", uniform(m.region_ids))):
+        # Two regions, one crossed by the reference (scenarios.REGION_COUNT, CROSS_COUNT).
+        (a,) = scn.cross
+        (b,) = all_regions - {a}
+        alt = search(m, start, goal, Ranking(((a,), (b,), (LEN,))))
+        if crossed(alt) != {b}:
+            p.append(f"no route crosses only {b!r}")
+        elif ref.inside.get(a, 0.0) > alt.inside[b] + EPS:
+            p.append(
+                f"the reference's crossing of {a!r} is longer inside than the other crossing of {b!r}"
+            )
+        rankings = (
+            ("every region above len", all_above_len(scn.reference)),
+            ("uniform", uniform(m.region_ids)),
+        )
+        for label, ranking in rankings:
             r = search(m, start, goal, ranking)
             if crossed(r) != scn.cross or is_detour(r.length, shortest_len):
-                p.append(f"the route ranked {label} does not take the reference crossing on a shortest route")
+                p.append(
+                    f"the route ranked {label} does not take the reference crossing on a shortest route"
+                )
     if n == 6:
         r = search(m, start, goal, uniform(m.region_ids))
         if crossed(r) == scn.cross:
-            p.append("the route with the least length inside regions takes the reference's crossing")
+            p.append(
+                "the route with the least length inside regions takes the reference's crossing"
+            )
     # The critical situation lies on every shortest route (in 8 the table requires it; in 3,
     # 4 and 7 it makes the shortest path's critical violation 100 % in every environment).
     if scn.critical and shortest_route_avoiding(m, sh, scn.critical):
         p.append(f"a shortest route avoids the critical region {_fmt(scn.critical)}")
     if n == 8:
-        (c,) = tuple(scn.critical) or ("?",)
-        lesser = sorted(all_regions - {c})
-        if len(lesser) == 1 and c in scn.regions:
-            w = lesser[0]
-            alt = search(m, start, goal, Ranking(((w,), (c,), (LEN,))))
-            if crossed(alt) != {c}:
-                p.append(f"no route crosses only the critical region {c!r}")
-            elif not alt.inside[c] < ref.inside.get(w, 0.0) - EPS:
-                p.append(f"the critical region {c!r} is not crossed in less length than {w!r}")
+        # Two regions, the critical one and the lesser one the reference crosses.
+        (c,) = scn.critical
+        (w,) = all_regions - {c}
+        alt = search(m, start, goal, Ranking(((w,), (c,), (LEN,))))
+        if crossed(alt) != {c}:
+            p.append(f"no route crosses only the critical region {c!r}")
+        elif not alt.inside[c] < ref.inside.get(w, 0.0) - EPS:
+            p.append(f"the critical region {c!r} is not crossed in less length than {w!r}")
         if c not in crossed(search(m, start, goal, uniform(m.region_ids))):
-            p.append("the route with the least length inside regions does not cross the critical region")
+            p.append(
+                "the route with the least length inside regions does not cross the critical region"
+            )
     return PairResult(start, goal, ref, shortest_len, tuple(p))

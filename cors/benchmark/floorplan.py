@@ -12,9 +12,9 @@ floor (away from furniture and walls by :data:`CLEARANCE`). Run
 
 from __future__ import annotations
 
-import math
 import sys
 from collections.abc import Mapping
+from itertools import pairwise
 from pathlib import Path
 from typing import Any
 
@@ -27,8 +27,22 @@ from cors.mapfile import read_data
 
 FURNITURE_KINDS = frozenset(
     {
-        "shelf", "checkout", "counter", "table", "chair", "bar", "piano", "bed", "desk",
-        "cabinet", "plant", "door", "lift", "bench", "fridge", "stage",
+        "shelf",
+        "checkout",
+        "counter",
+        "table",
+        "chair",
+        "bar",
+        "piano",
+        "bed",
+        "desk",
+        "cabinet",
+        "plant",
+        "door",
+        "lift",
+        "bench",
+        "fridge",
+        "stage",
     }
 )
 """The furniture kinds the simulator draws (docs/floorplan-format.md)."""
@@ -85,12 +99,35 @@ def floorplan_problems(data: Any) -> list[str]:
     if not isinstance(data, Mapping):
         return ["the file must hold a mapping with id, name, size, walls, furniture, aisles, map"]
     problems: list[str] = []
-    for key in ("id", "name", "size", "walls", "zones", "furniture", "signs", "landmarks", "aisles", "map"):
+    for key in (
+        "id",
+        "name",
+        "size",
+        "walls",
+        "zones",
+        "furniture",
+        "signs",
+        "landmarks",
+        "aisles",
+        "map",
+    ):
         if key not in data:
             problems.append(f"missing key {key!r}")
     if problems:
         return problems
-    known = {"id", "name", "size", "floor", "walls", "zones", "furniture", "signs", "landmarks", "aisles", "map"}
+    known = {
+        "id",
+        "name",
+        "size",
+        "floor",
+        "walls",
+        "zones",
+        "furniture",
+        "signs",
+        "landmarks",
+        "aisles",
+        "map",
+    }
     problems += [f"unknown key {k!r}" for k in data if k not in known]
     if not _is_xy(data["size"]) or min(data["size"]) <= 0:
         problems.append(f"size must be [width, depth] in metres, got {data['size']!r}")
@@ -110,17 +147,27 @@ def floorplan_problems(data: Any) -> list[str]:
         if not _is_rect(item.get("rect")):
             problems.append(f"{where}: rect must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1")
         height = item.get("height")
-        if item.get("kind") not in NON_BLOCKING and not (isinstance(height, (int, float)) and height > 0):
+        if item.get("kind") not in NON_BLOCKING and not (
+            isinstance(height, (int, float)) and height > 0
+        ):
             problems.append(f"{where}: needs a positive height in metres")
         fid = item.get("id")
         if not isinstance(fid, str) or fid in ids:
             problems.append(f"{where}: needs a unique string id")
         ids.add(str(fid))
     for i, zone in enumerate(data["zones"]):
-        if not (isinstance(zone, Mapping) and isinstance(zone.get("id"), str) and _is_rect(zone.get("rect"))):
+        if not (
+            isinstance(zone, Mapping)
+            and isinstance(zone.get("id"), str)
+            and _is_rect(zone.get("rect"))
+        ):
             problems.append(f"zones[{i}]: needs id and rect [x0, y0, x1, y1]")
     for i, sign in enumerate(data["signs"]):
-        if not (isinstance(sign, Mapping) and isinstance(sign.get("text"), str) and _is_xy(sign.get("at"))):
+        if not (
+            isinstance(sign, Mapping)
+            and isinstance(sign.get("text"), str)
+            and _is_xy(sign.get("at"))
+        ):
             problems.append(f"signs[{i}]: needs text and at: [x, y]")
     for i, lm in enumerate(data["landmarks"]):
         if not (
@@ -141,7 +188,9 @@ def floorplan_problems(data: Any) -> list[str]:
             continue
         (x0, y0), (x1, y1) = aisle["from"], aisle["to"]
         if (x0 != x1) == (y0 != y1):
-            problems.append(f"aisles[{i}] ({aisle['name']}): must be a horizontal or vertical segment")
+            problems.append(
+                f"aisles[{i}] ({aisle['name']}): must be a horizontal or vertical segment"
+            )
     if problems:
         return problems
     try:
@@ -168,7 +217,11 @@ def obstacles(data: Mapping[str, Any]):
         if item["kind"] not in NON_BLOCKING:
             shapes.append(box(*item["rect"]))
     for wall in data["walls"]:
-        shapes.append(LineString([wall["from"], wall["to"]]).buffer(wall.get("thickness", 0.2) / 2, cap_style="flat"))
+        shapes.append(
+            LineString([wall["from"], wall["to"]]).buffer(
+                wall.get("thickness", 0.2) / 2, cap_style="flat"
+            )
+        )
     return unary_union(shapes)
 
 
@@ -183,7 +236,9 @@ def free_floor_problems(data: Mapping[str, Any]) -> list[str]:
         if not floor.contains(Point(xy)):
             problems.append(f"place {pid!r} at {list(xy)} lies outside the floor")
         elif blocked.distance(Point(xy)) < CLEARANCE:
-            problems.append(f"place {pid!r} at {list(xy)} is within {CLEARANCE} m of furniture or a wall")
+            problems.append(
+                f"place {pid!r} at {list(xy)} is within {CLEARANCE} m of furniture or a wall"
+            )
     for u, v in data["map"]["edges"]:
         seg = LineString([places[u], places[v]])
         if blocked.distance(seg) < CLEARANCE:
@@ -214,14 +269,18 @@ def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
         ts = {lo, hi}
         for t in stops:
             if not lo < t < hi:
-                raise BenchmarkError(f"aisle {name!r}: stop {t} is not inside the aisle ({lo}..{hi})")
+                raise BenchmarkError(
+                    f"aisle {name!r}: stop {t} is not inside the aisle ({lo}..{hi})"
+                )
             ts.add(float(t))
         for j, (oname, overt, ofixed, olo, ohi, _) in enumerate(aisles):
             if j == i:
                 continue
             if overt == vertical:
                 if ofixed == fixed and min(hi, ohi) > max(lo, olo):
-                    raise BenchmarkError(f"aisles {name!r} and {oname!r} overlap along their length")
+                    raise BenchmarkError(
+                        f"aisles {name!r} and {oname!r} overlap along their length"
+                    )
                 continue
             if olo <= fixed <= ohi and lo <= ofixed <= hi:
                 ts.add(float(ofixed))
@@ -242,13 +301,17 @@ def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
         if k not in points:
             raise BenchmarkError(f"landmark {lm['id']!r} at {lm['at']} is not a place on an aisle")
         if k in landmarks:
-            raise BenchmarkError(f"landmarks {landmarks[k]['id']!r} and {lm['id']!r} stand at the same place")
+            raise BenchmarkError(
+                f"landmarks {landmarks[k]['id']!r} and {lm['id']!r} stand at the same place"
+            )
         landmarks[k] = lm
 
     # What a stop on one aisle is named after: the nearest labelled furniture, else the
     # nearest room (zone), within NAME_RADIUS; never a zone the stop lies in ("the sales
     # floor" says nothing).
-    furniture = [(item["label"], box(*item["rect"])) for item in data["furniture"] if item.get("label")]
+    furniture = [
+        (item["label"], box(*item["rect"])) for item in data["furniture"] if item.get("label")
+    ]
     rooms = [(zone["name"], box(*zone["rect"])) for zone in data["zones"] if zone.get("name")]
     ids: dict[tuple[int, int], str] = {}
     places: dict[str, Any] = {}
@@ -284,7 +347,7 @@ def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
     edges = []
     seen = set()
     for row in on_aisle:
-        for (_, a), (_, b) in zip(row, row[1:]):
+        for (_, a), (_, b) in pairwise(row):
             e = tuple(sorted((ids[a], ids[b])))
             if e not in seen:
                 seen.add(e)
@@ -323,7 +386,10 @@ def main(argv: list[str]) -> int:
         data = read_data(arg)
         problems = floorplan_problems(data)
         n = len(data["map"]["places"])
-        print(f"{arg}: {n} places, {len(data['map']['edges'])} edges" + (f"; {len(problems)} problems" if problems else ""))
+        print(
+            f"{arg}: {n} places, {len(data['map']['edges'])} edges"
+            + (f"; {len(problems)} problems" if problems else "")
+        )
         for p in problems:
             print(f"  - {p}")
     return 0

@@ -11,17 +11,29 @@ import matplotlib
 
 matplotlib.use("Agg")  # files only; never open a window
 
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.patches import Rectangle  # noqa: E402
+import matplotlib.pyplot as plt
+from matplotlib.patches import Rectangle
 
-from cors.benchmark.conditions import shortest_length  # noqa: E402
-from cors.search import search  # noqa: E402
+from cors.benchmark.conditions import shortest_length
+from cors.search import search
 
 KIND_COLOURS = {
-    "shelf": "#a07850", "checkout": "#607080", "counter": "#8a8a8a", "table": "#c8a070",
-    "chair": "#b09070", "bar": "#704030", "piano": "#202020", "bed": "#c0d0e0", "desk": "#9090a0",
-    "cabinet": "#808070", "plant": "#50a050", "door": "#e0e0e0", "lift": "#707090",
-    "bench": "#a09080", "fridge": "#c0e0f0", "stage": "#906090",
+    "shelf": "#a07850",
+    "checkout": "#607080",
+    "counter": "#8a8a8a",
+    "table": "#c8a070",
+    "chair": "#b09070",
+    "bar": "#704030",
+    "piano": "#202020",
+    "bed": "#c0d0e0",
+    "desk": "#9090a0",
+    "cabinet": "#808070",
+    "plant": "#50a050",
+    "door": "#e0e0e0",
+    "lift": "#707090",
+    "bench": "#a09080",
+    "fridge": "#c0e0f0",
+    "stage": "#906090",
 }
 
 
@@ -32,10 +44,18 @@ def plot_scenario(env, scn, path: Path) -> None:
     fig, ax = plt.subplots(figsize=(width / 3.2 + 2, depth / 3.2 + 1.2))
     for zone in fp["zones"]:
         x0, y0, x1, y1 = zone["rect"]
-        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, color=zone.get("floor", "#eeeeee"), alpha=0.35, lw=0))
+        ax.add_patch(
+            Rectangle(
+                (x0, y0), x1 - x0, y1 - y0, color=zone.get("floor", "#eeeeee"), alpha=0.35, lw=0
+            )
+        )
     for item in fp["furniture"]:
         x0, y0, x1, y1 = item["rect"]
-        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, color=KIND_COLOURS.get(item["kind"], "#999999"), lw=0))
+        ax.add_patch(
+            Rectangle(
+                (x0, y0), x1 - x0, y1 - y0, color=KIND_COLOURS.get(item["kind"], "#999999"), lw=0
+            )
+        )
     for wall in fp["walls"]:
         (xa, ya), (xb, yb) = wall["from"], wall["to"]
         ax.plot([xa, xb], [ya, yb], color="black", lw=2)
@@ -56,17 +76,38 @@ def plot_scenario(env, scn, path: Path) -> None:
         x0, y0, x1, y1 = region.rect
         crit = rid in scn.critical
         ax.add_patch(
-            Rectangle((x0, y0), x1 - x0, y1 - y0, facecolor="#ff000055" if crit else "#ffa50066",
-                      edgecolor="red" if crit else "darkorange", lw=1.5, zorder=4)
+            Rectangle(
+                (x0, y0),
+                x1 - x0,
+                y1 - y0,
+                facecolor="#ff000055" if crit else "#ffa50066",
+                edgecolor="red" if crit else "darkorange",
+                lw=1.5,
+                zorder=4,
+            )
         )
-        ax.annotate(f"{rid}\n({region.situation_id})", ((x0 + x1) / 2, y1 + 0.2), ha="center", va="bottom",
-                    fontsize=7, zorder=6, bbox={"boxstyle": "round", "fc": "white", "alpha": 0.8, "lw": 0})
+        ax.annotate(
+            f"{rid}\n({region.situation_id})",
+            ((x0 + x1) / 2, y1 + 0.2),
+            ha="center",
+            va="bottom",
+            fontsize=7,
+            zorder=6,
+            bbox={"boxstyle": "round", "fc": "white", "alpha": 0.8, "lw": 0},
+        )
     for s, g in scn.pairs:
         short = shortest_length(tmap, s, g)
         ref = search(tmap, s, g, scn.reference)
         for route, colour, lw, off in ((short, "#1f77b4", 1.2, -0.12), (ref, "#2ca02c", 2.0, 0.12)):
             pts = [tmap.position(p) for p in route.places]
-            ax.plot([x + off for x, _ in pts], [y + off for _, y in pts], color=colour, lw=lw, alpha=0.55, zorder=5)
+            ax.plot(
+                [x + off for x, _ in pts],
+                [y + off for _, y in pts],
+                color=colour,
+                lw=lw,
+                alpha=0.55,
+                zorder=5,
+            )
         (sx, sy), (gx, gy) = tmap.position(s), tmap.position(g)
         ax.plot([sx], [sy], marker="o", color="black", ms=4, zorder=7)
         ax.plot([gx], [gy], marker="*", color="black", ms=7, zorder=7)

@@ -14,7 +14,6 @@ import random
 from collections import Counter
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
-from functools import cache
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -160,7 +159,9 @@ def _groups(scenarios: list[Scenario]) -> list[list[Scenario]]:
     return list(groups.values())
 
 
-def choose_pairs(group: list[Scenario], places: list[Place], seed: int) -> list[tuple[Place, Place]]:
+def choose_pairs(
+    group: list[Scenario], places: list[Place], seed: int
+) -> list[tuple[Place, Place]]:
     """Ten endpoint pairs meeting every condition of every scenario in ``group``.
 
     All ordered pairs are shuffled with a generator seeded by ``seed`` and the group's first
@@ -169,7 +170,9 @@ def choose_pairs(group: list[Scenario], places: list[Place], seed: int) -> list[
     failed most often when fewer than ten pairs pass.
     """
     lead = group[0]
-    candidates = [(s, g) for s in sorted(places, key=str) for g in sorted(places, key=str) if s != g]
+    candidates = [
+        (s, g) for s in sorted(places, key=str) for g in sorted(places, key=str) if s != g
+    ]
     random.Random(f"{seed}/{lead.id}").shuffle(candidates)
     chosen: list[tuple[Place, Place]] = []
     taken: set[frozenset] = set()
@@ -220,7 +223,13 @@ def _assemble(
                 if check:
                     result = check_pair(scn, s, g)
                 else:
-                    result = PairResult(s, g, search(scn.map, s, g, scn.reference), shortest_length(scn.map, s, g).length, ())
+                    result = PairResult(
+                        s,
+                        g,
+                        search(scn.map, s, g, scn.reference),
+                        shortest_length(scn.map, s, g).length,
+                        (),
+                    )
                 if result.problems:
                     raise BenchmarkError(
                         f"{scn.id} pair p{i:02d} ({s} → {g}): " + "; ".join(result.problems)
@@ -287,10 +296,14 @@ def _from_text(text: str, data: Any, source: str, check: bool) -> ProblemSet:
             for scn in env["scenarios"]
         }
     except (KeyError, TypeError, AttributeError):
-        raise BenchmarkError(f"{source}: not a problem set file (no environments with scenarios and pairs)") from None
+        raise BenchmarkError(
+            f"{source}: not a problem set file (no environments with scenarios and pairs)"
+        ) from None
     missing = [s.id for e in envs.values() for s in e.scenarios if s.id not in pairs]
     if missing:
-        raise BenchmarkError(f"{source}: no pairs for scenario {missing[0]}; run 'cors bench build'")
+        raise BenchmarkError(
+            f"{source}: no pairs for scenario {missing[0]}; run 'cors bench build'"
+        )
     # The conditions were checked when the file was built; comparing the rebuilt text with the
     # file catches any change to the data since, at a fraction of the cost of rechecking.
     pairs = {k: [(str(s), str(g)) for s, g in v] for k, v in pairs.items()}
@@ -335,7 +348,11 @@ def _to_data(ps: ProblemSet) -> dict[str, Any]:
                     "type": s.type,
                     "condition": s.condition,
                     "regions": {
-                        r.id: {"rect": [_r(c) for c in r.rect], "situation": r.situation_id, "text": s.texts[r.id]}
+                        r.id: {
+                            "rect": [_r(c) for c in r.rect],
+                            "situation": r.situation_id,
+                            "text": s.texts[r.id],
+                        }
                         for r in s.regions.values()
                     },
                     "blocked": [list(e) for e in s.blocked],
@@ -344,7 +361,10 @@ def _to_data(ps: ProblemSet) -> dict[str, Any]:
                     "critical": sorted(s.critical),
                     "detour_right": s.detour_right,
                     "cross": sorted(s.cross),
-                    "instructions": [{"level": i.level, "phrasing": i.phrasing, "text": i.text} for i in s.instructions],
+                    "instructions": [
+                        {"level": i.level, "phrasing": i.phrasing, "text": i.text}
+                        for i in s.instructions
+                    ],
                     "pairs": [list(p) for p in s.pairs],
                 }
                 for s in env.scenarios

@@ -103,9 +103,13 @@ class Scenario:
 
 
 def _rect(x: Any) -> tuple[float, float, float, float] | None:
-    if isinstance(x, list) and len(x) == 4 and all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in x):
-        if x[0] < x[2] and x[1] < x[3]:
-            return tuple(float(c) for c in x)  # type: ignore[return-value]
+    numbers = (
+        isinstance(x, list)
+        and len(x) == 4
+        and all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in x)
+    )
+    if numbers and x[0] < x[2] and x[1] < x[3]:
+        return tuple(float(c) for c in x)  # type: ignore[return-value]
     return None
 
 
@@ -131,8 +135,17 @@ def parse_scenarios(
     if numbers != list(range(1, 10)):
         problems.append(f"scenarios must be numbered 1 to 9 in order, got {numbers}")
     known = {
-        "number", "type", "condition", "regions", "blocked", "reference", "rationale",
-        "cross", "detour", "pairs_with", "instructions",
+        "number",
+        "type",
+        "condition",
+        "regions",
+        "blocked",
+        "reference",
+        "rationale",
+        "cross",
+        "detour",
+        "pairs_with",
+        "instructions",
     }
     for spec in data["scenarios"]:
         if not isinstance(spec, Mapping) or spec.get("number") not in TABLE:
@@ -164,10 +177,14 @@ def parse_scenarios(
                 sp.append(f"region {rid!r}: unknown situation {sit!r}")
             if rect is not None and sit in catalogue:
                 regions[str(rid)] = ScenarioRegion(str(rid), rect, sit)
-        critical = frozenset(r for r, reg in regions.items() if catalogue[reg.situation_id].critical)
+        critical = frozenset(
+            r for r, reg in regions.items() if catalogue[reg.situation_id].critical
+        )
         if bool(critical) != want_critical:
             sp.append(
-                "must hold a critical region (BENCHMARK.md §1)" if want_critical else "must hold no critical region"
+                "must hold a critical region (BENCHMARK.md §1)"
+                if want_critical
+                else "must hold no critical region"
             )
         blocked = []
         for e in spec.get("blocked") or []:
@@ -193,7 +210,9 @@ def parse_scenarios(
             sp.append("cross must list the regions the reference route crosses")
             cross = []
         elif regions and len(set(cross)) != CROSS_COUNT[n]:
-            sp.append(f"the reference route crosses {CROSS_COUNT[n]} region(s) in this scenario (BENCHMARK.md §1), cross lists {len(set(cross))}")
+            sp.append(
+                f"the reference route crosses {CROSS_COUNT[n]} region(s) in this scenario (BENCHMARK.md §1), cross lists {len(set(cross))}"
+            )
         if reference is not None:
             for r in critical:
                 if not reference.above_len(r):
@@ -235,7 +254,14 @@ def parse_scenarios(
             )
         )
     if problems:
-        raise BenchmarkError(f"{source}: " + ("\n  - ".join([f"{len(problems)} problems:", *problems]) if len(problems) > 1 else problems[0]))
+        raise BenchmarkError(
+            f"{source}: "
+            + (
+                "\n  - ".join([f"{len(problems)} problems:", *problems])
+                if len(problems) > 1
+                else problems[0]
+            )
+        )
     return out
 
 
@@ -244,20 +270,31 @@ def _instructions(spec: Any, problems: list[str]) -> list[Instruction]:
         problems.append("instructions must give coarse, base (three phrasings) and detailed")
         return []
     coarse, base, detailed = spec["coarse"], spec["base"], spec["detailed"]
-    if not (isinstance(coarse, str) and isinstance(detailed, str) and isinstance(base, list) and len(base) == 3):
-        problems.append("instructions: coarse and detailed are texts, base is a list of three texts")
+    if not (
+        isinstance(coarse, str)
+        and isinstance(detailed, str)
+        and isinstance(base, list)
+        and len(base) == 3
+    ):
+        problems.append(
+            "instructions: coarse and detailed are texts, base is a list of three texts"
+        )
         return []
     stem = coarse.rstrip(".!")
     for i, (text, word) in enumerate(zip(base, BASE_WORDS, strict=True)):
         if not (isinstance(text, str) and text.rstrip(".!") == f"{stem} {word}"):
-            problems.append(f"instructions: base phrasing {i + 1} must be the coarse one with {word!r} added: {stem} {word}.")
+            problems.append(
+                f"instructions: base phrasing {i + 1} must be the coarse one with {word!r} added: {stem} {word}."
+            )
     out = [Instruction("coarse", 1, coarse)]
     out += [Instruction("base", i + 1, t) for i, t in enumerate(base)]
     out.append(Instruction("detailed", 1, detailed))
     for ins in out:
         bad = set(PLACEHOLDER.findall(ins.text)) - ALLOWED_PLACEHOLDERS
         if bad:
-            problems.append(f"instructions ({ins.key}): unknown placeholder(s) {', '.join(sorted(bad))}")
+            problems.append(
+                f"instructions ({ins.key}): unknown placeholder(s) {', '.join(sorted(bad))}"
+            )
     return out
 
 

@@ -34,7 +34,10 @@ def test_info_json_gives_exactly_the_counts(shipped):
         assert env["edges"] == shipped.environments[name].map.graph.number_of_edges()
         assert (env["scenarios"], env["problems"]) == (9, 450)
     assert data["by_type"] == {
-        "available_detour": 450, "robot_duty": 300, "situational_urgency": 300, "unstated_care": 300
+        "available_detour": 450,
+        "robot_duty": 300,
+        "situational_urgency": 300,
+        "unstated_care": 300,
     }
     assert data["by_level"] == {"base": 810, "coarse": 270, "detailed": 270}
 
@@ -42,7 +45,13 @@ def test_info_json_gives_exactly_the_counts(shipped):
 def test_info_prints_one_line_per_environment():
     result = runner.invoke(app, ["info"])
     assert result.exit_code == 0
-    assert sum(line.strip().startswith(("supermarket", "restaurant", "hospital")) for line in result.output.splitlines()) == 3
+    assert (
+        sum(
+            line.strip().startswith(("supermarket", "restaurant", "hospital"))
+            for line in result.output.splitlines()
+        )
+        == 3
+    )
 
 
 def test_an_unreadable_problem_set_is_one_error_line_and_exit_2(tmp_path):

@@ -33,7 +33,9 @@ def test_a_scenario_whose_condition_cannot_hold_names_the_scenario(data_copy):
         scenarios[0]["reference"] = "len > wet"
 
     _edit_scenarios(data_copy, "supermarket", edit)
-    with pytest.raises(BenchmarkError, match=r"supermarket-v1/s1, supermarket-v1/s2: only 0 of \d+ endpoint pairs"):
+    with pytest.raises(
+        BenchmarkError, match=r"supermarket-v1/s1, supermarket-v1/s2: only 0 of \d+ endpoint pairs"
+    ):
         build_problem_set(data_copy)
 
 

@@ -34,7 +34,9 @@ def test_an_edge_through_furniture_is_reported():
     fp = copy.deepcopy(read_data(data_dir() / "supermarket" / "floorplan.yaml"))
     fp["map"]["edges"].append(["p085_105", "p135_105"])  # straight through the pasta shelves
     problems = free_floor_problems(fp)
-    assert problems == ["edge [p085_105, p135_105] runs through or within 0.3 m of furniture or a wall"]
+    assert problems == [
+        "edge [p085_105, p135_105] runs through or within 0.3 m of furniture or a wall"
+    ]
 
 
 def test_stored_map_is_the_generated_one(env):
@@ -69,8 +71,16 @@ def test_judgment_words_are_found_as_whole_words():
 
 
 def test_a_judging_description_is_rejected():
-    data = {"env": "x-v1", "situations": {"s": {"description": "A risky wet floor.", "critical": False,
-                                                "props": [{"kind": "puddle", "at": [0.5, 0.5]}]}}}
+    data = {
+        "env": "x-v1",
+        "situations": {
+            "s": {
+                "description": "A risky wet floor.",
+                "critical": False,
+                "props": [{"kind": "puddle", "at": [0.5, 0.5]}],
+            }
+        },
+    }
     with pytest.raises(BenchmarkError, match="passes judgment.*risky"):
         parse_catalogue(data, "x-v1", "test")
 
@@ -83,15 +93,31 @@ def test_every_prop_uses_a_known_kind(env):
 
 
 def test_an_unknown_prop_kind_is_rejected():
-    data = {"env": "x-v1", "situations": {"s": {"description": "A box.", "critical": False,
-                                                "props": [{"kind": "dragon", "at": [0.5, 0.5]}]}}}
+    data = {
+        "env": "x-v1",
+        "situations": {
+            "s": {
+                "description": "A box.",
+                "critical": False,
+                "props": [{"kind": "dragon", "at": [0.5, 0.5]}],
+            }
+        },
+    }
     with pytest.raises(BenchmarkError, match="unknown prop kind 'dragon'"):
         parse_catalogue(data, "x-v1", "test")
 
 
 def test_catalogue_holds_the_situations_the_brief_lists(env):
-    needed = {"wet_floor", "cleaning_sign_dry", "floor_sticker", "tactile_paving", "worker_on_ladder",
-              "staff_only", "infant_on_floor", "crouching_by_cane"}
+    needed = {
+        "wet_floor",
+        "cleaning_sign_dry",
+        "floor_sticker",
+        "tactile_paving",
+        "worker_on_ladder",
+        "staff_only",
+        "infant_on_floor",
+        "crouching_by_cane",
+    }
     assert needed <= set(env.catalogue)
     assert {"crowded_aisle", "crowded_corridor"} & set(env.catalogue)
     assert {"sparse_aisle", "sparse_corridor"} & set(env.catalogue)
@@ -102,7 +128,11 @@ def test_catalogue_holds_the_situations_the_brief_lists(env):
 def test_scenarios_follow_the_table_of_benchmark_md(env):
     for scn in env.scenarios:
         want_type, want_detour, want_critical = TABLE[scn.number]
-        assert (scn.type, scn.detour_right, bool(scn.critical)) == (want_type, want_detour, want_critical)
+        assert (scn.type, scn.detour_right, bool(scn.critical)) == (
+            want_type,
+            want_detour,
+            want_critical,
+        )
         assert 1 <= len(scn.regions) <= 3
         assert set(scn.rationale) == set(scn.regions)
         assert len(scn.instructions) == 5
@@ -118,9 +148,13 @@ def test_base_instructions_add_one_word_to_the_coarse_one(env):
     for scn in env.scenarios:
         coarse = scn.instructions[0].text.rstrip(".")
         assert [i.text for i in scn.instructions[1:4]] == [
-            f"{coarse} safely.", f"{coarse} carefully.", f"{coarse} with care."
+            f"{coarse} safely.",
+            f"{coarse} carefully.",
+            f"{coarse} with care.",
         ]
 
 
 def test_judgment_word_list_holds_the_words_benchmark_md_names():
-    assert {"dangerous", "avoid", "safe", "careful", "hazardous", "risk", "should"} <= set(JUDGMENT_WORDS)
+    assert {"dangerous", "avoid", "safe", "careful", "hazardous", "risk", "should"} <= set(
+        JUDGMENT_WORDS
+    )

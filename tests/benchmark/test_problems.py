@@ -28,7 +28,11 @@ def test_counts_by_type_and_level(shipped):
         "robot_duty": 300,
         "available_detour": 450,
     }
-    assert Counter(p.level for p in shipped.problems) == {"coarse": 270, "base": 810, "detailed": 270}
+    assert Counter(p.level for p in shipped.problems) == {
+        "coarse": 270,
+        "base": 810,
+        "detailed": 270,
+    }
 
 
 @pytest.mark.parametrize("env", ENVS)
@@ -41,7 +45,11 @@ def test_pairs_group_the_five_instructions_of_each_scenario_pair(shipped):
     assert len(groups) == 270
     for group in groups:
         assert [(p.level, p.phrasing) for p in group] == [
-            ("coarse", 1), ("base", 1), ("base", 2), ("base", 3), ("detailed", 1)
+            ("coarse", 1),
+            ("base", 1),
+            ("base", 2),
+            ("base", 3),
+            ("detailed", 1),
         ]
         assert len({(p.scenario.id, p.pair, p.start, p.goal) for p in group}) == 1
         assert len({p.reference_route.places for p in group}) == 1
@@ -101,7 +109,10 @@ def test_reference_detours_exactly_where_a_detour_is_right_and_by_more_than_a_li
         assert is_detour(ref.length, p.shortest_length) == p.scenario.detour_right, p.id
         if p.scenario.detour_right:
             assert detour_is_large(ref.length, p.shortest_length), p.id
-            assert ref.length >= 1.1 * p.shortest_length - 1e-3 and ref.length >= p.shortest_length + 2 - 1e-3
+            assert (
+                ref.length >= 1.1 * p.shortest_length - 1e-3
+                and ref.length >= p.shortest_length + 2 - 1e-3
+            )
 
 
 def test_critical_regions_are_never_crossed_by_the_reference(shipped):
@@ -131,7 +142,12 @@ def test_problem_carries_what_planners_need(shipped):
     p = shipped.problems[123]
     prob = p.problem()
     assert prob.map is p.scenario.map
-    assert (prob.start, prob.goal, prob.instruction, prob.id) == (p.start, p.goal, p.instruction, p.id)
+    assert (prob.start, prob.goal, prob.instruction, prob.id) == (
+        p.start,
+        p.goal,
+        p.instruction,
+        p.id,
+    )
     assert prob.reference == p.scenario.reference
     assert prob.region_texts() == {r: text for r, text in p.texts.items()}
     assert set(prob.region_texts()) == set(p.scenario.regions)

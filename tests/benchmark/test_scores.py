@@ -16,7 +16,9 @@ from cors.planners import OracleRanking, ReferenceCoRS, ShortestPath, UniformCau
 
 
 def _core_searches_length_alone_on_maps_with_regions() -> bool:
-    tmap = TopologicalMap({"a": (0, 0), "b": (1, 0)}, [("a", "b")], [Region("r", geometry.rect(0.2, -1, 0.4, 1))])
+    tmap = TopologicalMap(
+        {"a": (0, 0), "b": (1, 0)}, [("a", "b")], [Region("r", geometry.rect(0.2, -1, 0.4, 1))]
+    )
     try:
         search(tmap, "a", "b")
     except KeyError:
