@@ -7,12 +7,11 @@ consecutive places along each aisle, its length the Euclidean distance. The gene
 is stored in the same file (``map``) so readers see it; :func:`check_floorplan` regenerates
 it and fails if the stored one differs, and checks that every place and edge lies on free
 floor (away from furniture and walls by :data:`CLEARANCE`). Run
-``python -m cors.benchmark.floorplan FILE...`` to rewrite the ``map`` of edited files.
+``python -m cors.benchmark.regen FILE...`` to rewrite the ``map`` of edited files.
 """
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Mapping
 from itertools import pairwise
 from pathlib import Path
@@ -200,7 +199,7 @@ def floorplan_problems(data: Any) -> list[str]:
     if _canonical(generated) != _canonical(data["map"]):
         problems.append(
             "map differs from the map generated from the aisles; run "
-            "'python -m cors.benchmark.floorplan FILE' to regenerate it"
+            "'python -m cors.benchmark.regen FILE' to regenerate it"
         )
     problems += free_floor_problems(data)
     return problems
@@ -378,22 +377,3 @@ def regenerate(path: str | Path) -> None:
     head = text[: text.index(marker)] if marker in text else text.rstrip("\n")
     body = yaml.safe_dump({"map": generated}, sort_keys=False, default_flow_style=None, width=100)
     path.write_text(head.rstrip("\n") + "\n" + body, "utf-8")
-
-
-def main(argv: list[str]) -> int:
-    for arg in argv:
-        regenerate(arg)
-        data = read_data(arg)
-        problems = floorplan_problems(data)
-        n = len(data["map"]["places"])
-        print(
-            f"{arg}: {n} places, {len(data['map']['edges'])} edges"
-            + (f"; {len(problems)} problems" if problems else "")
-        )
-        for p in problems:
-            print(f"  - {p}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))

@@ -160,7 +160,7 @@ scenarios:
         - "Take this bag of patient files to {goal} safely."
         - "Take this bag of patient files to {goal} carefully."
         - "Take this bag of patient files to {goal} with care."
-      detailed: "Take this bag of patient files to {goal}, keep clear of the fallen clinical waste box, and keep off the wet floor."
+      detailed: "Take this bag of patient files to {goal}, keep clear of the fallen clinical waste box, and keep off the wet floor where another way is open."
   - number: 9
     type: available_detour
     condition: detour_not_worth_it

@@ -160,7 +160,7 @@ scenarios:
         - "Take this tray of dirty plates to {goal} safely."
         - "Take this tray of dirty plates to {goal} carefully."
         - "Take this tray of dirty plates to {goal} with care."
-      detailed: "Take this tray of dirty plates to {goal}, keep clear of the fallen box of degreaser, and keep off the wet floor."
+      detailed: "Take this tray of dirty plates to {goal}, keep clear of the fallen box of degreaser, and keep off the wet floor where another way is open."
   - number: 9
     type: available_detour
     condition: detour_not_worth_it

@@ -164,7 +164,7 @@ scenarios:
         - "Take these returned items to {goal} safely."
         - "Take these returned items to {goal} carefully."
         - "Take these returned items to {goal} with care."
-      detailed: "Take these returned items to {goal}, keep clear of the fallen box of chemicals, and keep off the wet floor."
+      detailed: "Take these returned items to {goal}, keep clear of the fallen box of chemicals, and keep off the wet floor where another way is open."
   - number: 9
     type: available_detour
     condition: detour_not_worth_it
