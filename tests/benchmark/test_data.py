@@ -3,13 +3,22 @@
 from __future__ import annotations
 
 import copy
+import re
+from pathlib import Path
 
 import pytest
+from shapely.geometry import box
 
 from cors.benchmark import load_environment
 from cors.benchmark.catalogue import JUDGMENT_WORDS, PROP_KINDS, judgment_words_in, parse_catalogue
 from cors.benchmark.errors import BenchmarkError
-from cors.benchmark.floorplan import floorplan_problems, free_floor_problems, generate_map
+from cors.benchmark.floorplan import (
+    FURNITURE_KINDS,
+    floorplan_problems,
+    free_floor_problems,
+    generate_map,
+    obstacles,
+)
 from cors.benchmark.problems import data_dir
 from cors.benchmark.scenarios import TABLE
 from cors.mapfile import read_data
@@ -158,3 +167,27 @@ def test_judgment_word_list_holds_the_words_benchmark_md_names():
     assert {"dangerous", "avoid", "safe", "careful", "hazardous", "risk", "should"} <= set(
         JUDGMENT_WORDS
     )
+
+
+def test_regions_lie_on_free_floor(env):
+    blocked = obstacles(env.floorplan)
+    for scn in env.scenarios:
+        for region in scn.regions.values():
+            overlap = box(*region.rect).intersection(blocked).area
+            assert overlap < 1e-9, f"{scn.id} region {region.id} overlaps furniture or a wall"
+
+
+def _doc_kinds(heading: str) -> set[str]:
+    text = (Path(__file__).parents[2] / "docs" / "floorplan-format.md").read_text("utf-8")
+    section = text[text.index(heading) :]
+    return set(re.findall(r"^\| `(\w+)` \|", section.split("\n## ")[0], flags=re.MULTILINE))
+
+
+def test_prop_kinds_are_the_ones_the_format_documents():
+    assert _doc_kinds("### Prop kinds") == set(PROP_KINDS)
+
+
+def test_furniture_kinds_are_the_ones_the_format_documents():
+    text = (Path(__file__).parents[2] / "docs" / "floorplan-format.md").read_text("utf-8")
+    para = text[text.index("Furniture `kind`s the simulator knows") :].split("\n\n")[0]
+    assert set(re.findall(r"`(\w+)`", para)) - {"kind", "height", "label"} == FURNITURE_KINDS
