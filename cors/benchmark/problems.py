@@ -219,7 +219,17 @@ def _assemble(
         for scn in env.scenarios:
             scn = replace(scn, pairs=list(pairs[scn.id]))
             scenarios.append(scn)
+            if len({frozenset(p) for p in scn.pairs}) != PAIRS_PER_SCENARIO:
+                raise BenchmarkError(
+                    f"{scn.id}: needs {PAIRS_PER_SCENARIO} distinct endpoint pairs, got "
+                    f"{len(scn.pairs)}; run 'cors bench build'"
+                )
             for i, (s, g) in enumerate(scn.pairs):
+                unknown = [q for q in (s, g) if not scn.map.has_place(q)]
+                if unknown:
+                    raise BenchmarkError(
+                        f"{scn.id} pair p{i:02d}: {unknown[0]!r} is not a place of the map"
+                    )
                 if check:
                     result = check_pair(scn, s, g)
                 else:

@@ -78,3 +78,25 @@ def test_a_scenario_with_the_wrong_number_of_regions_is_rejected(data_copy):
     _edit_scenarios(data_copy, "supermarket", edit)
     with pytest.raises(BenchmarkError, match=r"scenario 5: needs 2 region\(s\)"):
         build_problem_set(data_copy)
+
+
+def test_a_file_with_too_few_pairs_is_refused(tmp_path):
+    data = json.loads(default_path().read_text())
+    data["environments"]["hospital"]["scenarios"][8]["pairs"].pop()
+    path = tmp_path / "problems.json"
+    path.write_text(json.dumps(data))
+    with pytest.raises(
+        BenchmarkError, match="hospital-v1/s9: needs 10 distinct endpoint pairs, got 9"
+    ):
+        load_problem_set(path)
+
+
+def test_a_pair_with_an_unknown_place_is_named(tmp_path):
+    data = json.loads(default_path().read_text())
+    data["environments"]["supermarket"]["scenarios"][0]["pairs"][3] = ["entrance", "the moon"]
+    path = tmp_path / "problems.json"
+    path.write_text(json.dumps(data))
+    with pytest.raises(
+        BenchmarkError, match="supermarket-v1/s1 pair p03: 'the moon' is not a place"
+    ):
+        load_problem_set(path)
