@@ -35,6 +35,14 @@ def _fail(message: str) -> NoReturn:
 
 @app.command()
 def build(
+    data: Annotated[
+        Path | None,
+        typer.Option(
+            "--data",
+            help="Build from this data directory (benchmark.yaml and one folder per environment) "
+            "instead of the shipped one, e.g. to check your own environments.",
+        ),
+    ] = None,
     out: Annotated[
         Path | None,
         typer.Option("--out", help="Where to write the problem set (default: the shipped file)."),
@@ -43,8 +51,10 @@ def build(
     """Build the problem set from the data files, check every condition, and write it."""
     from cors.benchmark import build_problem_set, default_path
 
+    if data is not None and out is None:
+        _fail("--data needs --out (the shipped file is built from the shipped data only)")
     try:
-        ps = build_problem_set()
+        ps = build_problem_set(data)
     except CorsError as exc:
         _fail(str(exc))
     path = out or default_path()

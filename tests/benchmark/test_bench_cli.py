@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import json
+import shutil
 
 import pytest
 from typer.testing import CliRunner
 
 from cors.bench_cli import app
 from cors.benchmark import default_path
+from cors.benchmark.problems import data_dir
 
 runner = CliRunner()
 
@@ -75,3 +77,18 @@ def test_plot_writes_one_png_per_scenario(tmp_path):
     files = sorted(p.name for p in tmp_path.iterdir())
     assert files == [f"hospital-s{n}.png" for n in range(1, 10)]
     assert all((tmp_path / f).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for f in files)
+
+
+def test_build_checks_a_users_data_directory_and_names_what_is_wrong(tmp_path):
+    root = tmp_path / "data"
+    shutil.copytree(data_dir(), root)
+    (root / "benchmark.yaml").write_text("version: v1\nseed: 2026\nenvironments: [restaurant]\n")
+    situations = root / "restaurant" / "situations.yaml"
+    situations.write_text(
+        situations.read_text().replace("A baby crawls", "A dangerous baby crawls")
+    )
+    result = runner.invoke(app, ["build", "--data", str(root), "--out", str(tmp_path / "p.json")])
+    assert result.exit_code == 2
+    lines = [line for line in result.output.splitlines() if line]
+    assert len(lines) == 1
+    assert "situation 'infant_on_floor': the description passes judgment (dangerous)" in lines[0]
