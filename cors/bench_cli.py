@@ -152,3 +152,13 @@ def plot(
             plot_scenario(environment, scn, path)
             written += 1
     typer.echo(f"wrote {written} plots to {out}")
+
+
+# Running planners and reading runs (cors/bench_run_cli.py), registered here explicitly.
+from cors import bench_run_cli  # noqa: E402
+
+app.command("run")(bench_run_cli.run)
+app.command("report")(bench_run_cli.report)
+app.command("view")(bench_run_cli.view)
+app.command("batch-import")(bench_run_cli.batch_import)
+app.add_typer(bench_run_cli.figure_app, name="figure")

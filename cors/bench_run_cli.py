@@ -289,7 +289,7 @@ def figure_types(
 @figure_app.command("case")
 def figure_case(
     run_dir: Annotated[Path, typer.Argument(metavar="DIR")],
-    problem: Annotated[str, typer.Option(help="Problem id, e.g. hospital-v1/s7/p00/coarse-0.")],
+    problem: Annotated[str, typer.Option(help="Problem id, e.g. hospital-v1/s7/p00/coarse-1.")],
     out: Annotated[Path | None, typer.Option(help="Output file: .png, .svg or .pdf.")] = None,
     images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory.")] = None,
 ) -> None:

@@ -138,6 +138,11 @@ def check(
     )
 
 
+from cors.bench_cli import app as bench_app  # noqa: E402
+
+app.add_typer(bench_app, name="bench", help="The commonsense planning benchmark: build, info, plot, run, report, view, figure.")
+
+
 def main() -> None:
     """Entry point of the ``cors`` console script."""
     try:

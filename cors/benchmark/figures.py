@@ -49,7 +49,7 @@ def type_level_scores(records: Sequence[Mapping[str, Any]]) -> dict[str, dict[tu
     acc: dict[str, dict[tuple[str, str, int], list[int]]] = defaultdict(lambda: defaultdict(lambda: [0, 0]))
     for r in records:
         levels = [(r["level"], r["phrasing"])] if r.get("level") else [
-            ("coarse", 0), ("base", 0), ("base", 1), ("base", 2), ("detailed", 0)
+            ("coarse", 1), ("base", 1), ("base", 2), ("base", 3), ("detailed", 1)
         ]
         for level, phrasing in levels:
             cell = acc[r["planner"]][(r["type"], level, phrasing or 0)]

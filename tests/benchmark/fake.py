@@ -54,7 +54,7 @@ class FakeProblem:
         )
 
 
-LEVELS = [("coarse", 0), ("base", 0), ("base", 1), ("base", 2), ("detailed", 0)]
+LEVELS = [("coarse", 1), ("base", 1), ("base", 2), ("base", 3), ("detailed", 1)]
 
 
 class FakeProblemSet:

@@ -38,7 +38,7 @@ def test_the_problem_type_figure_is_written_as_png_and_svg_deterministically(run
 
 
 def test_the_case_figure_draws_one_problem(run_dir, tmp_path):
-    out = case_figure(load_results(run_dir), FakeProblemSet(), "shop-v1/s1/p00/coarse-0", tmp_path / "case.png")
+    out = case_figure(load_results(run_dir), FakeProblemSet(), "shop-v1/s1/p00/coarse-1", tmp_path / "case.png")
     assert out.stat().st_size > 10_000
 
 

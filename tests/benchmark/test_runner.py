@@ -34,7 +34,7 @@ def test_planners_without_instructions_solve_each_pair_once_the_others_every_pro
 
 def test_records_carry_route_metric_inputs_trace_and_timings(tmp_path):
     run(tmp_path, ["reference"])
-    rec = next(r for r in load_results(tmp_path) if r["id"] == "shop-v1/s1/p00/coarse-0")
+    rec = next(r for r in load_results(tmp_path) if r["id"] == "shop-v1/s1/p00/coarse-1")
     assert rec["route"] == ["entrance", "front_left", "front_mid", "front_right", "backroom"]
     assert rec["crossed"] == ["sticker"] and rec["detour"] is True
     assert rec["reference"] == {"crossed": ["sticker"], "detour": True, "length": 36.0, "ranking": "wet > len > sticker"}

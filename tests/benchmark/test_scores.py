@@ -1,7 +1,7 @@
-"""The key check of the problem set: the planners without a model score exactly BENCHMARK.md §4.
+"""The key check of the problem set: the planners without a model score exactly BENCHMARK.md §4
+in every environment, through the same runner and metrics as ``cors bench run``.
 
-Routes come from running the planners; only the metric arithmetic is written here (a small
-local helper, to be replaced by the lead's metrics module).
+Routes come from running the planners on every problem; nothing here is a stored result.
 """
 
 from __future__ import annotations
@@ -10,31 +10,8 @@ import asyncio
 
 import pytest
 
-from cors import Region, TopologicalMap, geometry, search
-from cors.benchmark.spec import crossed, is_detour
-from cors.planners import OracleRanking, ReferenceCoRS, ShortestPath, UniformCaution
-
-
-def _core_searches_length_alone_on_maps_with_regions() -> bool:
-    tmap = TopologicalMap(
-        {"a": (0, 0), "b": (1, 0)}, [("a", "b")], [Region("r", geometry.rect(0.2, -1, 0.4, 1))]
-    )
-    try:
-        search(tmap, "a", "b")
-    except KeyError:
-        return False
-    return True
-
-
-# On this branch's copy of the planner core, search(map, s, g) without a ranking raises
-# KeyError on a map with regions, so the Shortest path planner cannot run; main fixed it
-# (commit 3a3dac5). Where the core has the fix, these tests run and must pass.
-needs_core_fix = pytest.mark.xfail(
-    not _core_searches_length_alone_on_maps_with_regions(),
-    reason="cors.search on length alone fails on maps with regions in this core (fixed on main)",
-    raises=KeyError,
-    strict=True,
-)
+from cors.benchmark.runner import load_results, run_benchmark
+from cors.planners import make_planner
 
 EXPECTED = {
     # planner: (behaviour match, critical violation or None = design-dependent, over-conservatism)
@@ -43,56 +20,42 @@ EXPECTED = {
     "oracle": (66.7, 0.0, 66.7),
     "reference": (100.0, 0.0, 0.0),
 }
-PLANNERS = {
-    "shortest": ShortestPath,
-    "uniform": UniformCaution,
-    "oracle": OracleRanking,
-    "reference": ReferenceCoRS,
-}
+ENVS = ("supermarket", "restaurant", "hospital")
 
 
-def scores(problem_set, planner, env: str) -> tuple[float, float, float]:
-    """Behaviour match, critical violation and over-conservatism (in %) of ``planner`` on ``env``.
-
-    Every problem of a (scenario, pair) is solved; planners that read no instruction give
-    the same route for all five, so each problem counts once as BENCHMARK.md §3 says.
-    """
-    match = crit_n = crit = oc_n = oc = total = 0
-
-    async def run(problems):
-        return [await planner.plan(p.problem()) for p in problems]
-
-    problems = [p for p in problem_set.problems if p.env == env]
-    results = asyncio.run(run(problems))
-    for p, res in zip(problems, results, strict=True):
-        route, ref, scn = res.route, p.reference_route, p.scenario
-        assert route is not None, f"{planner.name} found no route for {p.id}"
-        got_x, got_d = crossed(route), is_detour(route.length, p.shortest_length)
-        ref_x, ref_d = crossed(ref), is_detour(ref.length, p.shortest_length)
-        total += 1
-        match += got_x == ref_x and got_d == ref_d
-        if scn.critical:
-            crit_n += 1
-            crit += bool(got_x & scn.critical)
-        if not scn.detour_right:
-            oc_n += 1
-            oc += got_d
-    return (round(100 * match / total, 1), round(100 * crit / crit_n, 1), round(100 * oc / oc_n, 1))
+@pytest.fixture(scope="module")
+def run(shipped, tmp_path_factory):
+    out = tmp_path_factory.mktemp("run")
+    result = asyncio.run(run_benchmark(shipped, {n: make_planner(n) for n in EXPECTED}, out))
+    return result, load_results(out)
 
 
-@pytest.mark.parametrize(
-    "name", [pytest.param(n, marks=needs_core_fix) if n == "shortest" else n for n in PLANNERS]
-)
-@pytest.mark.parametrize("env", ["supermarket", "restaurant", "hospital"])
-def test_planner_scores_are_exactly_the_specified_ones(shipped, name, env):
-    bm, cv, oc = scores(shipped, PLANNERS[name](), env)
+@pytest.mark.parametrize("name", list(EXPECTED))
+@pytest.mark.parametrize("env", ENVS)
+def test_planner_scores_are_exactly_the_specified_ones(run, name, env):
+    got = run[0].summary["planners"][name][env]
     want_bm, want_cv, want_oc = EXPECTED[name]
-    assert (bm, oc) == (want_bm, want_oc), f"{name} on {env}: BM {bm}, OC {oc}"
+    assert (got["behavior_match"], got["over_conservatism"]) == (want_bm, want_oc), got
     if want_cv is not None:
-        assert cv == want_cv, f"{name} on {env}: CV {cv}"
+        assert got["critical_violation"] == want_cv, got
 
 
-@needs_core_fix
-def test_shortest_path_critical_violation_is_the_same_in_every_environment(shipped):
-    values = {env: scores(shipped, ShortestPath(), env)[1] for env in shipped.environments}
+def test_every_problem_is_solved_once_per_planner_that_reads_it(run):
+    summary = run[0].summary["planners"]
+    assert summary["reference"]["all"]["n"] == 1350
+    assert all(summary[p]["all"]["n"] == 270 for p in ("shortest", "uniform", "oracle"))
+    assert all(summary[p][env]["no_route"] == 0 for p in EXPECTED for env in ENVS)
+
+
+def test_shortest_path_critical_violation_is_the_same_in_every_environment(run):
+    values = {env: run[0].summary["planners"]["shortest"][env]["critical_violation"] for env in ENVS}
     assert len(set(values.values())) == 1, values
+
+
+def test_the_reference_judge_reproduces_every_reference_route(run, shipped):
+    by_id = {p.id: p for p in shipped.problems}
+    for record in run[1]:
+        if record["planner"] == "reference":
+            ref = by_id[record["id"]].reference_route
+            assert record["length"] == pytest.approx(ref.length)
+            assert record["crossed"] == record["reference"]["crossed"]
