@@ -10,6 +10,7 @@ import asyncio
 import functools
 import http.server
 import json
+import tempfile
 import threading
 from pathlib import Path
 from typing import Annotated
@@ -77,7 +78,9 @@ def run(
         problem_set = load_problem_set()
         settings = {**lineup.settings, "describer": describer}
         describe = _describer(describer, lineup, options, problem_set)
-        target = out if not dry_run else Path(out) / "dry-run"
+        # a dry run's answers are placeholders: its records go to a directory that is deleted
+        scratch = tempfile.TemporaryDirectory(prefix="cors-dry-run-") if dry_run else None
+        target = Path(scratch.name) if scratch else out
         rounds = 0
         while True:
             result = asyncio.run(
@@ -91,13 +94,18 @@ def run(
             asyncio.run(_submit_batch(lineup.client))
     except CorsError as exc:
         _fail(str(exc))
+    finally:
+        if "scratch" in locals() and scratch is not None:
+            scratch.cleanup()
     client = lineup.client
     if dry_run:
         stats = client.stats
+        estimate = sum(client.estimate_cost(r) or 0.0 for r in client.pending.values())
         typer.echo(
-            f"dry run: {stats.dry_run_calls} model calls would be sent ({stats.cache_hits} answered by the cache), "
-            f"estimated cost ${stats.estimated_cost:.4f} at most for the first answers; CoRS's sort asks more "
-            "questions once it has real answers. Nothing was sent and no result was kept."
+            f"dry run: {len(client.pending)} model calls would be sent ({stats.cache_hits} questions answered "
+            f"by the cache), estimated cost ${estimate:.4f} at most (every answer as long as --max-tokens). "
+            "CoRS's later rounds are counted as if the model agreed with the reference ranking. "
+            "Nothing was sent and no result was kept."
         )
         return
     if batch_export:

@@ -120,9 +120,52 @@ def build_lineup(names: Sequence[str], options: ModelOptions | None = None) -> L
         judge = LLMJudge(client, settings=settings_obj, both_orders=options.both_orders)
         settings = options.provenance()
     for name in names:
-        if name in MODEL_PLANNER_NAMES:
+        if name == "cors" and options.dry_run:
+            planners[name] = DryRunCoRS(judge, seed=options.seed)
+        elif name in MODEL_PLANNER_NAMES:
             extra = {"seed": options.seed} if name == "cors" else {}
             planners[name] = make_model_planner(name, judge, **extra)
         else:
             planners[name] = make_planner(name)
     return Lineup(planners, client, judge, settings)
+
+
+class _Shadow:
+    """Sends (in a dry run: counts) every question to the model judge, answers from the
+    reference judge, so that the sort asks what it would ask a judge that agrees with the
+    ground truth. Used only to count a dry run's calls; no answer of it is ever kept."""
+
+    is_reference = False
+
+    def __init__(self, model_judge: Any, reference_judge: Any):
+        self.model, self.reference = model_judge, reference_judge
+        self.name = f"dry run of {model_judge.name}"
+
+    async def worth_detour(self, instruction: str, text: str):
+        await self.model.worth_detour(instruction, text)
+        return await self.reference.worth_detour(instruction, text)
+
+    async def compare(self, instruction: str, text_a: str, text_b: str):
+        await self.model.compare(instruction, text_a, text_b)
+        return await self.reference.compare(instruction, text_a, text_b)
+
+
+class DryRunCoRS:
+    """CoRS for ``--dry-run`` only: the sort's later rounds depend on the answers, which a
+    dry run does not have; it goes on as if the model agreed with the reference, so the
+    count covers every round. The runner keeps no result of a dry run."""
+
+    name = "cors"
+    uses_model = True
+    reads_instruction = True
+    needs_reference = True
+
+    def __init__(self, judge: Any, *, seed: int = 0):
+        self.judge, self.seed = judge, seed
+
+    async def plan(self, problem):
+        from cors.judges import ReferenceJudge
+        from cors.planners import CoRS
+
+        reference = ReferenceJudge(problem.reference, problem.region_texts())
+        return await CoRS(_Shadow(self.judge, reference), seed=self.seed).plan(problem)

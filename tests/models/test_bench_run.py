@@ -113,7 +113,7 @@ def test_dry_run_counts_calls_and_keeps_no_result(server, tmp_path):
     assert result.exit_code == 0, result.output
     assert "model calls would be sent" in result.stdout and "estimated cost $" in result.stdout
     assert server.requests == []
-    assert not (tmp_path / "run" / "results.jsonl").exists()
+    assert not (tmp_path / "run").exists()  # no placeholder answer is kept anywhere
 
 
 def _answer_batch(lines: list[dict], provider: str) -> list[dict]:
