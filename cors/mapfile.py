@@ -20,7 +20,7 @@ import yaml
 
 from cors import geometry
 from cors.errors import MapError
-from cors.maps import Region, TopologicalMap
+from cors.maps import Region, TopologicalMap, _hashable
 
 
 @cache
@@ -189,10 +189,3 @@ def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:
 def _num(x: float) -> float | int:
     return int(x) if float(x).is_integer() else round(float(x), 6)
 
-
-def _hashable(x: object) -> bool:
-    try:
-        hash(x)
-    except TypeError:
-        return False
-    return True
