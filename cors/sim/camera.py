@@ -1,0 +1,167 @@
+"""Pinhole cameras mounted over the places of the map, and projection of world points.
+
+World axes are the floor plan's: ``x`` east, ``y`` north, ``z`` up, metres. A camera's
+``yaw`` is the compass heading it looks along (0 = east, 90 = north, degrees) and its
+``pitch`` how far below the horizon it looks (90 = straight down). Image rows grow
+downwards, so a straight-down camera with ``yaw = 90`` shows north at the top, as a plan.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from cors.sim.errors import SceneError
+
+NEAR = 0.05
+"""Points closer than this in front of the camera (metres) are not projected."""
+
+
+@dataclass(frozen=True)
+class Camera:
+    """A pinhole camera: where it hangs, where it looks, and its image size."""
+
+    place: str
+    x: float
+    y: float
+    height: float = 3.0
+    pitch: float = 90.0
+    yaw: float = 90.0
+    fov: float = 100.0
+    """Field of view across the image width, degrees (the image is square by default)."""
+    width: int = 512
+    aspect: float = 1.0
+    """Image height / width."""
+
+    def __post_init__(self) -> None:
+        if not 0 < self.fov < 170:
+            raise SceneError(f"camera {self.place!r}: fov must be between 0 and 170 degrees, got {self.fov}")
+        if not 0 <= self.pitch <= 90:
+            raise SceneError(f"camera {self.place!r}: pitch must be 0..90 degrees below the horizon, got {self.pitch}")
+        if self.height <= 0 or self.width < 8:
+            raise SceneError(f"camera {self.place!r}: needs height > 0 and width >= 8 pixels")
+
+    @property
+    def image_height(self) -> int:
+        return max(1, round(self.width * self.aspect))
+
+    @property
+    def position(self) -> np.ndarray:
+        return np.array([self.x, self.y, self.height])
+
+    def basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Unit vectors ``(right, up, forward)`` of the camera in world coordinates."""
+        p, w = math.radians(self.pitch), math.radians(self.yaw)
+        forward = np.array([math.cos(p) * math.cos(w), math.cos(p) * math.sin(w), -math.sin(p)])
+        right = np.array([math.sin(w), -math.cos(w), 0.0])
+        up = np.cross(right, forward)
+        return right, up, forward
+
+    @property
+    def focal(self) -> float:
+        """Focal length in pixels."""
+        return (self.width / 2) / math.tan(math.radians(self.fov) / 2)
+
+    def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Pixel coordinates ``(col, row)`` of world points ``(..., 3)`` and a mask of those
+        in front of the camera; pixel ``(0, 0)``'s top-left corner is ``(0, 0)``."""
+        right, up, forward = self.basis()
+        d = np.asarray(points, dtype=float) - self.position
+        zc = d @ forward
+        front = zc > NEAR
+        safe = np.where(front, zc, 1.0)
+        col = self.width / 2 + self.focal * (d @ right) / safe
+        row = self.image_height / 2 - self.focal * (d @ up) / safe
+        return np.stack([col, row], axis=-1), front
+
+    def project_point(self, point: tuple[float, float, float]) -> tuple[float, float] | None:
+        """The pixel ``(col, row)`` a world point lands on, or None behind the camera."""
+        px, front = self.project(np.array([point], dtype=float))
+        if not front[0]:
+            return None
+        return float(px[0, 0]), float(px[0, 1])
+
+    def rays(self, scale: int = 1) -> np.ndarray:
+        """Unit ray directions through every pixel centre, shape ``(rows, cols, 3)``."""
+        return _rays(self, scale)
+
+    def _rays(self, scale: int) -> np.ndarray:
+        w, h = self.width * scale, self.image_height * scale
+        f = self.focal * scale
+        right, up, forward = self.basis()
+        cols = (np.arange(w) + 0.5 - w / 2) / f
+        rows = (h / 2 - (np.arange(h) + 0.5)) / f
+        d = (
+            forward[None, None, :]
+            + cols[None, :, None] * right[None, None, :]
+            + rows[:, None, None] * up[None, None, :]
+        )
+        d = (d / np.linalg.norm(d, axis=-1, keepdims=True)).astype(np.float32)
+        d.setflags(write=False)
+        return d
+
+    def pose(self) -> dict[str, float | str | int]:
+        """The camera as plain data (for index files)."""
+        return {
+            "place": self.place, "x": self.x, "y": self.y, "height": self.height,
+            "pitch": self.pitch, "yaw": self.yaw, "fov": self.fov,
+            "width": self.width, "height_px": self.image_height,
+        }
+
+
+@lru_cache(maxsize=8)
+def _rays(camera: Camera, scale: int) -> np.ndarray:
+    # Cameras are frozen values: the rays of the last few are kept, not recomputed per image.
+    return camera._rays(scale)
+
+
+@dataclass(frozen=True)
+class CameraRig:
+    """How every place's camera is mounted (one rig for the whole scene).
+
+    ``yaw=None`` points each camera along the longest edge of the map at its place — along
+    the aisle — so that it sees the aisle ahead; ``yaws`` overrides single places.
+    """
+
+    height: float = 3.0
+    pitch: float = 60.0
+    yaw: float | None = None
+    fov: float = 90.0
+    width: int = 512
+    yaws: Mapping[str, float] | None = None
+
+    def at(self, place: str, xy: tuple[float, float], yaw: float = 90.0) -> Camera:
+        if self.yaws and place in self.yaws:
+            yaw = self.yaws[place]
+        elif self.yaw is not None:
+            yaw = self.yaw
+        return Camera(place, xy[0], xy[1], self.height, self.pitch, yaw, self.fov, self.width)
+
+
+def aisle_yaw(place: str, places: Mapping[str, tuple[float, float]], edges) -> float:
+    """The heading (degrees) of the longest map edge at ``place`` (north if it has none)."""
+    best: tuple[float, float] | None = None
+    x, y = places[place]
+    for u, v in edges:
+        if place not in (u, v):
+            continue
+        other = places[v if u == place else u]
+        length = math.dist((x, y), other)
+        heading = math.degrees(math.atan2(other[1] - y, other[0] - x)) % 360
+        # Longest first; among equal lengths the smallest heading, so the choice is stable.
+        key = (-round(length, 6), round(heading, 6))
+        if best is None or key < best:
+            best = key
+    return 90.0 if best is None else best[1]
+
+
+def place_cameras(
+    places: Mapping[str, tuple[float, float]], edges=(), rig: CameraRig | None = None
+) -> dict[str, Camera]:
+    """One camera per place, all mounted the same way, each looking along its aisle."""
+    rig = rig or CameraRig()
+    return {pid: rig.at(pid, xy, aisle_yaw(pid, places, edges)) for pid, xy in places.items()}

@@ -1,0 +1,375 @@
+"""The 2.5D scene: a validated floor plan (floor, zones, walls, furniture, signs, places)
+and the situation props staged in it.
+
+A :class:`Scene` is built from the parsed ``floorplan.yaml`` (docs/floorplan-format.md) by
+:meth:`Scene.from_floorplan`, which reports every problem of the file in one
+:class:`~cors.sim.errors.SceneError`. :meth:`Scene.with_situation` returns a new scene with
+a situation's props drawn into a region; the scene itself never changes.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from cors.sim.errors import SceneError
+from cors.sim.kinds import COMMON_PROP_KEYS, FURNITURE, PROPS
+
+Rect = tuple[float, float, float, float]
+
+_HEX = re.compile(r"^#[0-9a-fA-F]{6}$")
+
+
+@dataclass(frozen=True)
+class Wall:
+    """A wall segment extruded to ``height``."""
+
+    start: tuple[float, float]
+    end: tuple[float, float]
+    height: float = 3.0
+    thickness: float = 0.2
+
+
+@dataclass(frozen=True)
+class Zone:
+    """A floor area (a room) with its own floor colour."""
+
+    id: str
+    rect: Rect
+    floor: str
+    name: str = ""
+
+
+@dataclass(frozen=True)
+class Furniture:
+    """A furniture footprint extruded to ``height``."""
+
+    id: str
+    kind: str
+    rect: Rect
+    height: float
+    label: str = ""
+
+
+@dataclass(frozen=True)
+class Sign:
+    """Readable text of the floor plan: a board hung at ``height`` above ``at``."""
+
+    text: str
+    at: tuple[float, float]
+    height: float = 2.4
+    width: float = 2.0
+
+
+@dataclass(frozen=True)
+class Prop:
+    """One situation prop placed in world coordinates (metres, degrees)."""
+
+    kind: str
+    xy: tuple[float, float]
+    size: tuple[float, float]
+    rotation: float = 0.0
+    options: Mapping[str, Any] = field(default_factory=dict)
+    seed: int = 0
+    """Deterministic per-prop variation (puddle outline, clothes colour)."""
+
+    def get(self, key: str, default: Any = None) -> Any:
+        return self.options.get(key, default)
+
+
+@dataclass(frozen=True)
+class Situation:
+    """A situation staged in a region: the region's rectangle and its props."""
+
+    rect: Rect
+    props: tuple[Prop, ...]
+    region_id: str = ""
+
+
+@dataclass(frozen=True, eq=False)
+class Scene:
+    """A floor plan ready to render, plus the situations staged in it.
+
+    Compared and hashed by identity: the renderer caches what it computes per scene.
+    """
+
+    id: str
+    size: tuple[float, float]
+    floor_color: str = "#d8d2c4"
+    tile: float = 0.6
+    walls: tuple[Wall, ...] = ()
+    zones: tuple[Zone, ...] = ()
+    furniture: tuple[Furniture, ...] = ()
+    signs: tuple[Sign, ...] = ()
+    places: Mapping[str, tuple[float, float]] = field(default_factory=dict)
+    edges: tuple[tuple[str, str], ...] = ()
+    """The map's edges, which the cameras look along."""
+    situations: tuple[Situation, ...] = ()
+    base: Scene | None = None
+    """The scene without situations that this one was staged from (None for a base)."""
+
+    @classmethod
+    def from_floorplan(cls, data: Any, *, source: str | None = None) -> Scene:
+        """Validate a parsed floor plan (docs/floorplan-format.md) and build its scene."""
+        return _parse_floorplan(data, source)
+
+    @property
+    def root(self) -> Scene:
+        """The scene without any situation."""
+        return self.base if self.base is not None else self
+
+    def with_situation(
+        self, rect: Sequence[float], props: Sequence[Mapping[str, Any]], *, region_id: str = ""
+    ) -> Scene:
+        """A new scene with ``props`` (prop dicts, ``at`` region-relative) staged in ``rect``."""
+        where = f"region {region_id!r}" if region_id else "situation"
+        problems: list[str] = []
+        box = _rect(rect, f"{where}: rect", problems)
+        if box is None:
+            raise SceneError(problems)
+        situation = Situation(box, parse_props(props, box, where), region_id)
+        return replace(self, situations=self.situations + (situation,), base=self.root)
+
+    def blockers(self) -> tuple[Furniture, ...]:
+        """The furniture that hides what is behind it."""
+        return tuple(f for f in self.furniture if FURNITURE[f.kind].blocks and f.height > 0)
+
+
+def parse_props(
+    props: Sequence[Mapping[str, Any]], rect: Rect, where: str = "situation"
+) -> tuple[Prop, ...]:
+    """Validate prop dicts and place them in world coordinates inside ``rect``."""
+    if isinstance(props, (str, bytes)) or not isinstance(props, Sequence):
+        raise SceneError(f"{where}: props must be a list of prop dicts, got {props!r}")
+    if not props:
+        raise SceneError(f"{where}: a situation needs at least one prop")
+    problems: list[str] = []
+    out: list[Prop] = []
+    x0, y0, x1, y1 = rect
+    for i, spec in enumerate(props):
+        at_where = f"{where}: prop {i}"
+        if not isinstance(spec, Mapping):
+            problems.append(f"{at_where}: must be a mapping with a 'kind', got {spec!r}")
+            continue
+        kind = spec.get("kind")
+        if kind not in PROPS:
+            problems.append(
+                f"{at_where}: unknown prop kind {kind!r}; known kinds: {', '.join(sorted(PROPS))}"
+            )
+            continue
+        at_where = f"{where}: prop {i} ({kind})"
+        pk = PROPS[kind]
+        allowed = set(COMMON_PROP_KEYS) | set(pk.keys)
+        for key in spec:
+            if key not in allowed:
+                problems.append(
+                    f"{at_where}: unknown key {key!r}; a {kind} takes {', '.join(sorted(allowed))}"
+                )
+        for key, values in pk.keys.items():
+            if key not in spec:
+                continue
+            value = spec[key]
+            if values is not None and value not in values:
+                problems.append(
+                    f"{at_where}: {key} must be one of {', '.join(map(str, values))}, got {value!r}"
+                )
+            elif key == "color" and not (isinstance(value, str) and _HEX.match(value)):
+                problems.append(f"{at_where}: color must be '#rrggbb', got {value!r}")
+            elif key == "text" and not isinstance(value, str):
+                problems.append(f"{at_where}: text must be a string, got {value!r}")
+        at = _pair(spec.get("at"), f"{at_where}: at", problems)
+        if at is not None and not all(-0.5 <= c <= 1.5 for c in at):
+            problems.append(
+                f"{at_where}: at {list(at)} is region-relative ([0, 0]..[1, 1]) and lies far outside"
+            )
+        size = pk.size
+        if "size" in spec:
+            size = _pair(spec["size"], f"{at_where}: size", problems) or size
+            if min(size) <= 0:
+                problems.append(f"{at_where}: size must be positive metres [w, d], got {spec['size']!r}")
+        rotation = spec.get("rotation", 0.0)
+        if not _finite(rotation):
+            problems.append(f"{at_where}: rotation must be degrees, got {rotation!r}")
+            rotation = 0.0
+        if at is None:
+            continue
+        xy = (x0 + at[0] * (x1 - x0), y0 + at[1] * (y1 - y0))
+        options = {k: v for k, v in spec.items() if k not in COMMON_PROP_KEYS}
+        seed = (i * 7919 + int(xy[0] * 1000) * 31 + int(xy[1] * 1000)) & 0x7FFFFFFF
+        out.append(Prop(kind, xy, tuple(size), float(rotation), options, seed))
+    if problems:
+        raise SceneError(problems)
+    return tuple(out)
+
+
+def _parse_floorplan(data: Any, source: str | None) -> Scene:
+    if not isinstance(data, Mapping):
+        raise SceneError(f"a floor plan must be a mapping, got {type(data).__name__}", source)
+    problems: list[str] = []
+    size = _pair(data.get("size"), "size", problems)
+    if size is not None and min(size) <= 0:
+        problems.append(f"size must be positive [width, depth] in metres, got {list(size)}")
+    floor = data.get("floor") or {}
+    floor_color = floor.get("color", "#d8d2c4") if isinstance(floor, Mapping) else None
+    tile = floor.get("tile", 0.6) if isinstance(floor, Mapping) else None
+    if not isinstance(floor_color, str) or not _HEX.match(floor_color):
+        problems.append(f"floor.color must be '#rrggbb', got {floor_color!r}")
+        floor_color = "#d8d2c4"
+    if not _finite(tile) or tile < 0:
+        problems.append(f"floor.tile must be a tile edge in metres (0 = plain), got {tile!r}")
+        tile = 0.0
+
+    walls = []
+    for i, w in enumerate(_list(data, "walls", problems)):
+        where = f"walls[{i}]"
+        if not isinstance(w, Mapping):
+            problems.append(f"{where}: must be {{from: [x, y], to: [x, y], height, thickness}}")
+            continue
+        a = _pair(w.get("from"), f"{where}.from", problems)
+        b = _pair(w.get("to"), f"{where}.to", problems)
+        height = _positive(w.get("height", 3.0), f"{where}.height", problems)
+        thick = _positive(w.get("thickness", 0.2), f"{where}.thickness", problems)
+        if a and b and math.dist(a, b) == 0:
+            problems.append(f"{where}: from and to are the same point {list(a)}")
+        elif a and b and height and thick:
+            walls.append(Wall(a, b, height, thick))
+
+    zones = []
+    for i, z in enumerate(_list(data, "zones", problems)):
+        where = f"zones[{i}]" + (f" ({z.get('id')})" if isinstance(z, Mapping) else "")
+        if not isinstance(z, Mapping):
+            problems.append(f"{where}: must be {{id, name, rect, floor}}")
+            continue
+        rect = _rect(z.get("rect"), f"{where}.rect", problems)
+        color = z.get("floor", floor_color)
+        if not isinstance(color, str) or not _HEX.match(color):
+            problems.append(f"{where}.floor must be '#rrggbb', got {color!r}")
+            continue
+        if rect:
+            zones.append(Zone(str(z.get("id", i)), rect, color, str(z.get("name", ""))))
+
+    furniture = []
+    seen: set[str] = set()
+    for i, f in enumerate(_list(data, "furniture", problems)):
+        if not isinstance(f, Mapping):
+            problems.append(f"furniture[{i}]: must be {{id, kind, rect, height}}")
+            continue
+        fid = str(f.get("id", f"furniture_{i}"))
+        where = f"furniture {fid!r}"
+        if fid in seen:
+            problems.append(f"{where}: duplicate furniture id")
+        seen.add(fid)
+        kind = f.get("kind")
+        if kind not in FURNITURE:
+            problems.append(
+                f"{where}: unknown furniture kind {kind!r}; known kinds: {', '.join(FURNITURE)}"
+            )
+            continue
+        rect = _rect(f.get("rect"), f"{where}: rect", problems)
+        default_height = FURNITURE[kind].height
+        height = f.get("height", default_height)
+        if not _finite(height) or height < 0 or (FURNITURE[kind].blocks and height == 0):
+            problems.append(f"{where}: height must be positive metres, got {height!r}")
+            continue
+        if rect and size and (rect[2] <= 0 or rect[3] <= 0 or rect[0] >= size[0] or rect[1] >= size[1]):
+            problems.append(f"{where}: rect {list(rect)} lies outside the floor 0..{size[0]} x 0..{size[1]}")
+            continue
+        if rect:
+            furniture.append(Furniture(fid, kind, rect, float(height), str(f.get("label", ""))))
+
+    signs = []
+    for i, s in enumerate(_list(data, "signs", problems)):
+        where = f"signs[{i}]"
+        if not isinstance(s, Mapping) or not isinstance(s.get("text"), str) or not s.get("text"):
+            problems.append(f"{where}: must be {{text: '...', at: [x, y], height, width}}")
+            continue
+        at = _pair(s.get("at"), f"{where}.at", problems)
+        height = _positive(s.get("height", 2.4), f"{where}.height", problems)
+        width = _positive(s.get("width", 2.0), f"{where}.width", problems)
+        if at and height and width:
+            signs.append(Sign(s["text"], at, height, width))
+
+    places: dict[str, tuple[float, float]] = {}
+    tmap = data.get("map")
+    raw_places = tmap.get("places") if isinstance(tmap, Mapping) else None
+    if not isinstance(raw_places, Mapping) or not raw_places:
+        problems.append("map.places: the floor plan needs its map's places (one camera each)")
+    else:
+        for pid, spec in raw_places.items():
+            xy = spec.get("xy") if isinstance(spec, Mapping) else spec
+            pos = _pair(xy, f"map.places.{pid}", problems)
+            if pos is not None:
+                places[str(pid)] = pos
+    edges: list[tuple[str, str]] = []
+    raw_edges = tmap.get("edges") if isinstance(tmap, Mapping) else None
+    for i, e in enumerate(raw_edges or []):
+        if not isinstance(e, (list, tuple)) or len(e) not in (2, 3):
+            problems.append(f"map.edges[{i}]: must be [u, v] or [u, v, length], got {e!r}")
+            continue
+        u, v = str(e[0]), str(e[1])
+        missing = [p for p in (u, v) if p not in places]
+        if missing and places:
+            problems.append(f"map.edges[{i}]: unknown place {' and '.join(map(repr, missing))}")
+        elif u != v:
+            edges.append((u, v))
+    if problems:
+        raise SceneError(problems, source)
+    assert size is not None  # a None size was reported above
+    return Scene(
+        id=str(data.get("id", "floorplan")),
+        size=size,
+        floor_color=floor_color,
+        tile=float(tile),
+        walls=tuple(walls),
+        zones=tuple(zones),
+        furniture=tuple(furniture),
+        signs=tuple(signs),
+        places=places,
+        edges=tuple(edges),
+    )
+
+
+def _list(data: Mapping[str, Any], key: str, problems: list[str]) -> list[Any]:
+    value = data.get(key) or []
+    if not isinstance(value, list):
+        problems.append(f"{key}: must be a list, got {type(value).__name__}")
+        return []
+    return value
+
+
+def _finite(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+
+
+def _pair(value: Any, where: str, problems: list[str]) -> tuple[float, float] | None:
+    if (
+        isinstance(value, (list, tuple))
+        and len(value) == 2
+        and all(_finite(v) for v in value)
+    ):
+        return (float(value[0]), float(value[1]))
+    problems.append(f"{where}: must be two finite numbers [a, b], got {value!r}")
+    return None
+
+
+def _positive(value: Any, where: str, problems: list[str]) -> float | None:
+    if _finite(value) and value > 0:
+        return float(value)
+    problems.append(f"{where}: must be a positive number of metres, got {value!r}")
+    return None
+
+
+def _rect(value: Any, where: str, problems: list[str]) -> Rect | None:
+    if not (
+        isinstance(value, (list, tuple)) and len(value) == 4 and all(_finite(v) for v in value)
+    ):
+        problems.append(f"{where}: must be [x0, y0, x1, y1] (four finite numbers), got {value!r}")
+        return None
+    x0, y0, x1, y1 = (float(v) for v in value)
+    if not (x0 < x1 and y0 < y1):
+        problems.append(f"{where}: {list(value)} needs x0 < x1 and y0 < y1")
+        return None
+    return (x0, y0, x1, y1)

@@ -1,0 +1,227 @@
+"""Flat pictures the scene is painted with: floor layers, readable text, surface patterns.
+
+Text uses Pillow's built-in font (``ImageFont.load_default(size=...)``), never a system
+font, so that images are the same on every machine. Floor layers are drawn in plan view
+(north up) with Pillow and sampled by the ray caster at the floor point each ray hits.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+from PIL import Image, ImageDraw, ImageFilter, ImageFont
+
+RGB = tuple[int, int, int]
+
+
+@lru_cache(maxsize=64)
+def font(size: int) -> ImageFont.FreeTypeFont | ImageFont.ImageFont:
+    """Pillow's built-in font at ``size`` pixels."""
+    return ImageFont.load_default(size=max(6, int(size)))
+
+
+def rgb(value: str) -> RGB:
+    value = value.lstrip("#")
+    return (int(value[0:2], 16), int(value[2:4], 16), int(value[4:6], 16))
+
+
+def shade(color: RGB, factor: float) -> RGB:
+    return tuple(max(0, min(255, round(c * factor))) for c in color)  # type: ignore[return-value]
+
+
+def text_color_on(bg: RGB) -> RGB:
+    """Black on light backgrounds, white on dark ones."""
+    return (20, 20, 20) if sum(bg) / 3 > 140 else (250, 250, 250)
+
+
+def fit_text(
+    draw: ImageDraw.ImageDraw, text: str, box: tuple[int, int, int, int], fill: RGB,
+    max_size: int | None = None,
+) -> None:
+    """Draw ``text`` (lines split on newlines) as large as fits, centred in ``box``."""
+    x0, y0, x1, y1 = box
+    w, h = x1 - x0, y1 - y0
+    lines = text.split("\n")
+    size = max_size or h
+    size = min(size, max(6, int(h / len(lines) * 0.9)))
+    while size > 6:
+        f = font(size)
+        widths = [draw.textbbox((0, 0), line, font=f)[2] for line in lines]
+        if max(widths) <= w * 0.92:
+            break
+        size -= 1
+    f = font(size)
+    line_h = size * 1.1
+    top = y0 + (h - line_h * len(lines)) / 2
+    for k, line in enumerate(lines):
+        draw.text(
+            ((x0 + x1) / 2, top + line_h * k + line_h / 2), line, fill=fill, font=f, anchor="mm"
+        )
+
+
+def text_panel(
+    text: str, size_px: tuple[int, int], bg: RGB, *, fg: RGB | None = None, border: RGB | None = None,
+    warning: bool = False,
+) -> np.ndarray:
+    """A sign face: ``text`` on ``bg``, optionally under a warning triangle."""
+    w, h = size_px
+    img = Image.new("RGB", (w, h), bg)
+    draw = ImageDraw.Draw(img)
+    fg = fg or text_color_on(bg)
+    pad = max(2, w // 20)
+    if border is not None:
+        draw.rectangle((0, 0, w - 1, h - 1), outline=border, width=pad)
+    text_top = pad
+    if warning:
+        s = min(w, h) * 0.38
+        cx, top = w / 2, pad * 2
+        draw.polygon([(cx, top), (cx - s / 2, top + s * 0.87), (cx + s / 2, top + s * 0.87)], outline=fg, width=max(2, pad // 2))
+        fit_text(draw, "!", (int(cx - s / 4), int(top + s * 0.25), int(cx + s / 4), int(top + s * 0.85)), fg)
+        text_top = int(top + s * 0.95)
+    fit_text(draw, text.replace("\\n", "\n"), (pad * 2, text_top, w - pad * 2, h - pad * 2), fg)
+    return np.asarray(img)
+
+
+def product_texture(seed: int, length_m: float, height_m: float, ppm: int = 40) -> np.ndarray:
+    """The long face of a shelf: levels of brightly packed products."""
+    rng = random.Random(seed)
+    w, h = max(8, int(length_m * ppm)), max(8, int(height_m * ppm))
+    img = Image.new("RGB", (w, h), (70, 74, 80))
+    draw = ImageDraw.Draw(img)
+    levels = max(2, int(height_m / 0.4))
+    palette = [(200, 40, 40), (40, 120, 200), (240, 200, 40), (60, 160, 70), (240, 130, 30),
+               (150, 60, 160), (230, 230, 225), (120, 80, 50), (30, 170, 170)]
+    for k in range(levels):
+        y1 = h - k * h / levels - 3
+        y0 = y1 - h / levels + 6
+        draw.rectangle((0, y1, w, y1 + 3), fill=(190, 192, 196))
+        x = 1.0
+        block = rng.choice(palette)
+        while x < w:
+            if rng.random() < 0.25:
+                block = rng.choice(palette)
+            pw = rng.uniform(0.06, 0.14) * ppm
+            top = y0 + rng.uniform(0, 0.3) * (y1 - y0)
+            draw.rectangle((x, top, x + pw - 1, y1), fill=shade(block, rng.uniform(0.85, 1.1)))
+            x += pw
+    return np.asarray(img)
+
+
+@dataclass
+class Layer:
+    """A plan-view picture of the floor over ``rect``: colour, coverage and wetness."""
+
+    rect: tuple[float, float, float, float]
+    ppm: float
+    rgba: np.ndarray
+    """(rows, cols, 4) uint8, row 0 at the north edge."""
+    wet: np.ndarray | None = None
+    """(rows, cols) uint8 — how glossy each texel is (puddles, spills)."""
+    _rgb_f: np.ndarray | None = None
+
+    def contains(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        x0, y0, x1, y1 = self.rect
+        return (x >= x0) & (x < x1) & (y >= y0) & (y < y1)
+
+    def _texels(self, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        x0, _, _, y1 = self.rect
+        rows, cols = self.rgba.shape[:2]
+        j = np.clip(((x - x0) * self.ppm).astype(np.int32), 0, cols - 1)
+        i = np.clip(((y1 - y) * self.ppm).astype(np.int32), 0, rows - 1)
+        return i, j
+
+    def sample_all(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Float RGB at every floor point (clamped to the layer's edge outside it)."""
+        i, j = self._texels(x, y)
+        return self.rgb_f[i, j]
+
+    def sample_at(self, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """``(rgb, alpha, wet or None)`` at floor points inside the layer."""
+        i, j = self._texels(x, y)
+        texel = self.rgba[i, j].astype(np.float32) * np.float32(1 / 255)
+        wet = self.wet[i, j].astype(np.float32) * np.float32(1 / 255) if self.wet is not None else None
+        return texel[:, :3], texel[:, 3], wet
+
+    @property
+    def rgb_f(self) -> np.ndarray:
+        if self._rgb_f is None:
+            self._rgb_f = self.rgba[:, :, :3].astype(np.float32) / 255
+        return self._rgb_f
+
+
+class Canvas:
+    """Pillow drawing on a floor layer in world metres (north up)."""
+
+    def __init__(self, rect: tuple[float, float, float, float], ppm: float, base: RGB | None = None):
+        self.rect = rect
+        self.ppm = ppm
+        x0, y0, x1, y1 = rect
+        self.size = (max(1, math.ceil((x1 - x0) * ppm)), max(1, math.ceil((y1 - y0) * ppm)))
+        fill = (*base, 255) if base is not None else (0, 0, 0, 0)
+        self.image = Image.new("RGBA", self.size, fill)
+        self.draw = ImageDraw.Draw(self.image)
+        self.shadow = Image.new("L", self.size, 0)
+        self.shadow_draw = ImageDraw.Draw(self.shadow)
+        self.wet = Image.new("L", self.size, 0)
+        self.wet_draw = ImageDraw.Draw(self.wet)
+
+    def px(self, x: float, y: float) -> tuple[float, float]:
+        return ((x - self.rect[0]) * self.ppm, (self.rect[3] - y) * self.ppm)
+
+    def pts(self, points: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
+        return [self.px(x, y) for x, y in points]
+
+    def polygon(self, points, fill: RGB | tuple[int, int, int, int], outline=None, width: int = 1) -> None:
+        self.draw.polygon(self.pts(points), fill=fill, outline=outline, width=width)
+
+    def shadow_polygon(self, points, strength: int = 150) -> None:
+        self.shadow_draw.polygon(self.pts(points), fill=strength)
+
+    def paste(self, picture: Image.Image, center: tuple[float, float], rotation: float) -> None:
+        """Paste an RGBA picture (already at this canvas's scale) rotated about its centre."""
+        pic = picture.rotate(rotation, resample=Image.BICUBIC, expand=True)
+        cx, cy = self.px(*center)
+        self.image.alpha_composite(pic, (round(cx - pic.width / 2), round(cy - pic.height / 2)))
+
+    def finish(self, shadow_blur_m: float = 0.06) -> Layer:
+        """Composite the blurred shadows under what was drawn and return the layer."""
+        shadow = self.shadow.filter(ImageFilter.GaussianBlur(max(1.0, shadow_blur_m * self.ppm)))
+        dark = Image.new("RGBA", self.size, (0, 0, 0, 0))
+        dark.putalpha(shadow)
+        if self.image.getextrema()[3][0] == 255:  # an opaque base: shadows darken it
+            out = Image.alpha_composite(self.image, dark)
+        else:
+            out = Image.alpha_composite(dark, self.image)
+        wet = np.asarray(self.wet)
+        return Layer(self.rect, self.ppm, np.asarray(out).copy(), wet if wet.any() else None)
+
+
+def rotated_rect(cx: float, cy: float, w: float, d: float, rotation: float) -> list[tuple[float, float]]:
+    """Corners of a ``w`` x ``d`` rectangle centred at ``(cx, cy)``, turned ``rotation`` degrees."""
+    a = math.radians(rotation)
+    c, s = math.cos(a), math.sin(a)
+    out = []
+    for lx, ly in ((-w / 2, -d / 2), (w / 2, -d / 2), (w / 2, d / 2), (-w / 2, d / 2)):
+        out.append((cx + lx * c - ly * s, cy + lx * s + ly * c))
+    return out
+
+
+def blob(cx: float, cy: float, w: float, d: float, rotation: float, seed: int, points: int = 28,
+         roughness: float = 0.25) -> list[tuple[float, float]]:
+    """An irregular closed outline roughly ``w`` x ``d`` (puddles, spills)."""
+    rng = random.Random(seed)
+    a = math.radians(rotation)
+    c, s = math.cos(a), math.sin(a)
+    harmonics = [(k, rng.uniform(-roughness, roughness) / k ** 0.7, rng.uniform(0, 2 * math.pi)) for k in range(2, 6)]
+    out = []
+    for i in range(points):
+        t = 2 * math.pi * i / points
+        r = 1 + sum(amp * math.sin(k * t + ph) for k, amp, ph in harmonics)
+        lx, ly = r * w / 2 * math.cos(t), r * d / 2 * math.sin(t)
+        out.append((cx + lx * c - ly * s, cy + lx * s + ly * c))
+    return out

@@ -1,0 +1,140 @@
+"""Which cameras see a region: the view frustum and lines of sight past furniture and walls.
+
+A region is sampled on a grid of floor points. A camera sees a sample when the sample
+projects inside its image and the segment from the camera to it passes through no wall and
+no blocking furniture box (a slab test per box). A camera sees the region when it sees at
+least :data:`MIN_VISIBLE` of the samples that are not inside furniture; views are ranked by
+how large the seen part of the region appears in the image.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+from shapely.geometry import MultiPoint
+
+from cors.sim.camera import Camera
+from cors.sim.errors import SceneError
+from cors.sim.primitives import yaw_matrix
+from cors.sim.scene import Rect, Scene
+
+MIN_VISIBLE = 0.5
+"""The fraction of a region's samples a camera must see to count as seeing the region."""
+SAMPLES = 7
+"""Samples per side of a region's grid."""
+SAMPLE_Z = 0.05
+
+
+@dataclass(frozen=True)
+class View:
+    """One camera's view of a region: how much of it is seen and how large it appears."""
+
+    camera: Camera
+    visible: float
+    """Fraction of the region's free samples the camera sees."""
+    area: float
+    """Pixel area of the seen part of the region in the image."""
+
+    @property
+    def score(self) -> float:
+        return self.visible * self.area
+
+
+@dataclass(frozen=True)
+class Occluder:
+    """A solid box that hides what is behind it: centre, rotation, half extents."""
+
+    center: np.ndarray
+    rot: np.ndarray
+    half: np.ndarray
+
+
+def occluders(scene: Scene) -> list[Occluder]:
+    """The walls and blocking furniture of the scene as boxes."""
+    out = []
+    for f in scene.blockers():
+        x0, y0, x1, y1 = f.rect
+        out.append(Occluder(np.array([(x0 + x1) / 2, (y0 + y1) / 2, f.height / 2]), np.eye(3),
+                            np.array([(x1 - x0) / 2, (y1 - y0) / 2, f.height / 2])))
+    for w in scene.walls:
+        (ax, ay), (bx, by) = w.start, w.end
+        yaw = math.degrees(math.atan2(by - ay, bx - ax))
+        length = math.dist(w.start, w.end) + w.thickness
+        out.append(Occluder(np.array([(ax + bx) / 2, (ay + by) / 2, w.height / 2]), yaw_matrix(yaw),
+                            np.array([length / 2, w.thickness / 2, w.height / 2])))
+    return out
+
+
+def region_samples(rect: Rect, n: int = SAMPLES) -> np.ndarray:
+    """An ``n`` x ``n`` grid of floor points inside the rectangle, ``(n*n, 3)``."""
+    x0, y0, x1, y1 = rect
+    xs = x0 + (np.arange(n) + 0.5) / n * (x1 - x0)
+    ys = y0 + (np.arange(n) + 0.5) / n * (y1 - y0)
+    gx, gy = np.meshgrid(xs, ys)
+    return np.stack([gx.ravel(), gy.ravel(), np.full(n * n, SAMPLE_Z)], axis=1)
+
+
+def _inside(box: Occluder, points: np.ndarray) -> np.ndarray:
+    local = (points - box.center) @ box.rot
+    return np.all(np.abs(local) <= box.half, axis=1)
+
+
+def _blocked(box: Occluder, origin: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Whether the segments from ``origin`` to each point pass through the box."""
+    o = (origin - box.center) @ box.rot
+    d = (points - origin) @ box.rot
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1 = (-box.half - o) / d
+        t2 = (box.half - o) / d
+    lo = np.where(np.isnan(t1), -np.inf, np.minimum(t1, t2)).max(axis=1)
+    hi = np.where(np.isnan(t2), np.inf, np.maximum(t1, t2)).min(axis=1)
+    return (lo <= hi) & (hi > 0) & (lo < 1)
+
+
+def view_of(camera: Camera, rect: Rect, boxes: list[Occluder]) -> View:
+    """How much of the region ``rect`` the camera sees, and how large it appears."""
+    points = region_samples(rect)
+    free = np.ones(len(points), bool)
+    for box in boxes:
+        free &= ~_inside(box, points)
+    if not free.any():
+        return View(camera, 0.0, 0.0)
+    points = points[free]
+    px, front = camera.project(points)
+    seen = front & (px[:, 0] >= 0) & (px[:, 0] < camera.width) & (px[:, 1] >= 0) & (px[:, 1] < camera.image_height)
+    origin = camera.position
+    for box in boxes:
+        if not seen.any():
+            break
+        idx = np.nonzero(seen)[0]
+        seen[idx[_blocked(box, origin, points[idx])]] = False
+    fraction = float(seen.mean())
+    area = float(MultiPoint([tuple(p) for p in px[seen]]).convex_hull.area) if seen.sum() >= 3 else 0.0
+    return View(camera, fraction, area)
+
+
+def views_of(
+    scene: Scene, rect: Rect, cameras: Iterable[Camera], *, max_views: int = 3,
+    min_visible: float = MIN_VISIBLE, region_id: str = "",
+) -> list[View]:
+    """The cameras that see the region, best first (at most ``max_views``).
+
+    Raises :class:`SceneError` naming the region when no camera sees it.
+    """
+    boxes = occluders(scene.root)
+    views = [view_of(c, rect, boxes) for c in cameras]
+    good = [v for v in views if v.visible >= min_visible and v.area > 0]
+    good.sort(key=lambda v: (-v.score, v.camera.place))
+    if not good:
+        name = f"region {region_id!r}" if region_id else "the region"
+        best = max(views, key=lambda v: v.visible, default=None)
+        hint = (f"; the best camera, at place {best.camera.place!r}, sees {best.visible:.0%} of it"
+                if best is not None and best.visible > 0 else "")
+        raise SceneError(
+            f"{name} {list(rect)}: no camera sees at least {min_visible:.0%} of it{hint} "
+            "(move the region into an aisle near a place, or mount the cameras differently)"
+        )
+    return good[:max_views]
