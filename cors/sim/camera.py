@@ -128,9 +128,9 @@ class CameraRig:
     """
 
     height: float = 3.0
-    pitch: float = 60.0
+    pitch: float = 40.0
     yaw: float | None = None
-    fov: float = 90.0
+    fov: float = 80.0
     width: int = 512
     yaws: Mapping[str, float] | None = None
 

@@ -40,7 +40,9 @@ def _top_texture(f: Furniture, base: str, ppm: int = 48) -> np.ndarray | None:
         img = img.rotate(90, expand=True)
         draw = ImageDraw.Draw(img)
     iw, ih = img.size
-    pw, ph = int(iw * 0.9), int(min(ih * 0.8, iw * 0.3))
+    # A placard of at most 1.6 m along the top, so that the label reads without hiding the top.
+    pw = int(min(iw * 0.9, 1.6 * ppm))
+    ph = int(min(ih * 0.8, pw * 0.3))
     box = ((iw - pw) // 2, (ih - ph) // 2, (iw + pw) // 2, (ih + ph) // 2)
     draw.rectangle(box, fill=(250, 250, 245), outline=(30, 30, 30), width=max(1, ph // 12))
     fit_text(draw, f.label, box, (20, 20, 20))

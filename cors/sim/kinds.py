@@ -65,7 +65,7 @@ PROPS: dict[str, PropKind] = {
     "ladder": PropKind((0.6, 0.8), {}),
     "puddle": PropKind((1.5, 1.0), {"color": None}),
     "spill": PropKind((1.0, 0.8), {"color": None}),
-    "floor_sign": PropKind((0.35, 0.45), {"text": None, "color": None}),
+    "floor_sign": PropKind((0.4, 0.5), {"text": None, "color": None}),
     "wall_sign": PropKind((0.7, 0.3), {"text": None, "color": None}),
     "barrier": PropKind((3.0, 0.3), {"color": None}),
     "cart": PropKind((0.55, 0.9), {"color": None}),

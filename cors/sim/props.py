@@ -466,9 +466,9 @@ def draw_fallen_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
 def draw_puddle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     w, d = prop.size
-    base = rgb(prop.get("color", "#7fa6bf"))
+    base = rgb(prop.get("color", "#5f8fb0"))
     outline = blob(f.x, f.y, w, d, f.yaw, prop.seed)
-    canvas.polygon(outline, fill=(*base, 120), outline=(*shade(base, 0.6), 170), width=5)
+    canvas.polygon(outline, fill=(*base, 135), outline=(*shade(base, 0.55), 190), width=6)
     canvas.wet_draw.polygon(canvas.pts(outline), fill=235)
     rng = random.Random(prop.seed + 1)
     for k in range(3):
@@ -540,8 +540,8 @@ def draw_floor_sticker(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 def draw_mop_bucket(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     w, d = prop.size
     yellow = hex_color("#f2c200")
-    out.append(f.box(0, 0, w * 0.62, d, 0.06, 0.38, yellow, faces={PZ: hex_color("#6f8a96")}))
-    out.append(f.box(w * 0.32, 0, w * 0.36, d, 0.06, 0.55, (0.45, 0.45, 0.48), faces={PZ: (0.3, 0.3, 0.32)}))
+    out.append(f.box(0, 0, w, d, 0.06, 0.4, yellow, faces={PZ: hex_color("#6f8a96")}))
+    out.append(f.box(w * 0.3, 0, w * 0.3, d * 0.9, 0.4, 0.5, (0.5, 0.5, 0.52)))
     out.append(f.rod((0.0, 0.0, 0.38), (-0.1, 0.3, 1.3), 0.035, hex_color("#1565c0")))
     for lx in (-w * 0.4, w * 0.4):
         for ly in (-d * 0.4, d * 0.4):

@@ -15,7 +15,7 @@ furniture:
   - {id: shelf_1, kind: shelf, rect: [4, 3, 12, 4.2], height: 1.8, label: "Aisle 1"}
   - {id: shelf_2, kind: shelf, rect: [4, 6.6, 12, 7.8], height: 1.8, label: "Aisle 2"}
   - {id: till, kind: checkout, rect: [15.5, 1, 17.5, 2], height: 0.9}
-  - {id: fridge_1, kind: fridge, rect: [1, 9, 3, 9.8], height: 2.0}
+  - {id: fridge_1, kind: fridge, rect: [0.4, 10.8, 3.4, 11.6], height: 2.0}
   - {id: plant_1, kind: plant, rect: [13, 10.5, 13.8, 11.3], height: 1.3}
   - {id: door_1, kind: door, rect: [15, 8.6, 15.15, 9.6]}
 signs:

@@ -1,0 +1,124 @@
+"""Rendering many regions to files: jobs, parallel workers, the index and contact sheets.
+
+A :class:`RegionJob` is one region of one scenario with its situation's props. Jobs are
+rendered in worker processes (each builds the scene once from the floor-plan dict), written
+as PNGs under ``out_dir/<scenario>/`` and listed in ``index.json``. Output does not depend
+on the number of workers.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Mapping, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from PIL import Image, ImageDraw
+
+from cors.sim.camera import CameraRig
+from cors.sim.observe import observe_region
+from cors.sim.render import SUPERSAMPLE, png_bytes
+from cors.sim.scene import Scene
+from cors.sim.textures import font
+
+
+@dataclass(frozen=True)
+class RegionJob:
+    """One region of one scenario to render, with its situation's props."""
+
+    scenario_id: str
+    region_id: str
+    situation_id: str
+    rect: tuple[float, float, float, float]
+    props: tuple[Mapping[str, Any], ...]
+
+
+@dataclass(frozen=True)
+class Settings:
+    rig: CameraRig = CameraRig()
+    max_views: int = 3
+    supersample: int = SUPERSAMPLE
+
+
+_WORKER: dict[str, Any] = {}
+
+
+def _init(floorplan: Mapping[str, Any]) -> None:
+    _WORKER["scene"] = Scene.from_floorplan(floorplan)
+
+
+def _run(job: RegionJob, settings: Settings, out_dir: str) -> dict[str, Any]:
+    scene: Scene = _WORKER["scene"]
+    shots = observe_region(
+        scene, job.rect, job.props, region_id=job.region_id, rig=settings.rig,
+        max_views=settings.max_views, supersample=settings.supersample,
+    )
+    images = []
+    for rank, shot in enumerate(shots):
+        rel = f"{job.scenario_id}/{job.region_id}_{rank}_{shot.view.camera.place}.png"
+        path = Path(out_dir) / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(".png.tmp")
+        tmp.write_bytes(png_bytes(shot.image))
+        os.replace(tmp, path)  # never leave a half-written image behind
+        images.append({
+            "file": rel, "camera": shot.view.camera.pose(),
+            "visible": round(shot.view.visible, 4), "area_px": round(shot.view.area, 1),
+        })
+    return {"situation": job.situation_id, "rect": list(job.rect), "images": images}
+
+
+def render_jobs(
+    floorplan: Mapping[str, Any], jobs: Sequence[RegionJob], out_dir: str | Path, *,
+    settings: Settings | None = None, workers: int = 1, env_id: str = "",
+) -> dict[str, Any]:
+    """Render every job's region images into ``out_dir`` and write ``index.json``.
+
+    Returns the index: ``scenarios -> scenario -> region -> {situation, rect, images}``.
+    """
+    settings = settings or Settings()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    Scene.from_floorplan(floorplan)  # fail on a bad floor plan before starting workers
+    if workers <= 1:
+        _init(floorplan)
+        results = [_run(job, settings, str(out)) for job in jobs]
+    else:
+        with ProcessPoolExecutor(workers, initializer=_init, initargs=(floorplan,)) as pool:
+            results = list(pool.map(_run, jobs, [settings] * len(jobs), [str(out)] * len(jobs)))
+    index: dict[str, Any] = {
+        "env": env_id or str(floorplan.get("id", "")),
+        "camera_rig": {k: v for k, v in asdict(settings.rig).items() if k != "yaws"},
+        "scenarios": {},
+    }
+    for job, result in zip(jobs, results):
+        index["scenarios"].setdefault(job.scenario_id, {})[job.region_id] = result
+    (out / "index.json").write_text(json.dumps(index, indent=2, sort_keys=True) + "\n", "utf-8")
+    return index
+
+
+def contact_sheet(index: Mapping[str, Any], scenario_id: str, out_dir: str | Path, *, thumb: int = 256) -> Path:
+    """One labelled grid PNG of every region's images of a scenario: a row per region."""
+    out = Path(out_dir)
+    regions = index["scenarios"][scenario_id]
+    cols = max(1, max(len(r["images"]) for r in regions.values()))
+    label_h, pad = 40, 6
+    width = pad + cols * (thumb + pad)
+    height = pad + len(regions) * (thumb + label_h + pad)
+    sheet = Image.new("RGB", (width, height), (250, 250, 250))
+    draw = ImageDraw.Draw(sheet)
+    for row, (rid, entry) in enumerate(sorted(regions.items())):
+        y = pad + row * (thumb + label_h + pad)
+        draw.text((pad, y + 2), f"{scenario_id} / {rid}: {entry['situation']}", fill=(10, 10, 10), font=font(16))
+        for col, img in enumerate(entry["images"]):
+            x = pad + col * (thumb + pad)
+            with Image.open(out / img["file"]) as im:
+                sheet.paste(im.convert("RGB").resize((thumb, thumb), Image.BOX), (x, y + label_h))
+            cam = img["camera"]
+            draw.text((x, y + 22), f"#{col + 1} {cam['place']} ({img['visible']:.0%} seen)", fill=(60, 60, 60), font=font(13))
+    path = out / f"{scenario_id}_sheet.png"
+    path.write_bytes(png_bytes(sheet))
+    return path

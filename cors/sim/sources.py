@@ -1,0 +1,110 @@
+"""Where the regions to render come from: the benchmark's problem set, or plain files.
+
+The benchmark is imported only when an environment is asked for by name, so that the
+simulator works (and its tests run) without it. The file form is a floor plan plus a
+situations file holding a catalogue (``situations:``, as in docs/floorplan-format.md) and
+``scenarios:``, each ``{id, regions: {region_id: {rect, situation}}}``; catalogue and
+scenarios may also come in two files.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from cors.mapfile import read_data
+from cors.errors import MapError
+from cors.sim.batch import RegionJob
+from cors.sim.errors import SceneError
+
+BENCHMARK_ENVS = ("supermarket", "restaurant", "hospital")
+
+
+@dataclass(frozen=True)
+class RenderSet:
+    """A floor plan and the region jobs of its scenarios."""
+
+    env_id: str
+    floorplan: Mapping[str, Any]
+    jobs: tuple[RegionJob, ...]
+
+    def scenario_ids(self) -> list[str]:
+        return list(dict.fromkeys(j.scenario_id for j in self.jobs))
+
+    def only(self, scenario: str | None) -> RenderSet:
+        if scenario is None:
+            return self
+        jobs = tuple(j for j in self.jobs if j.scenario_id == scenario)
+        if not jobs:
+            raise SceneError(f"no scenario {scenario!r}; scenarios: {', '.join(self.scenario_ids())}")
+        return RenderSet(self.env_id, self.floorplan, jobs)
+
+
+def from_benchmark(name: str) -> RenderSet:
+    """The regions of every scenario of a benchmark environment (``cors.benchmark``)."""
+    try:
+        from cors.benchmark import load_problem_set  # the benchmark is optional here
+    except ImportError as exc:
+        raise SceneError(
+            f"environment {name!r} needs the benchmark package (cors.benchmark), which is not "
+            f"importable ({exc}); pass a floorplan.yaml and --situations instead"
+        ) from None
+    problem_set = load_problem_set()
+    envs = problem_set.environments
+    key = name if name in envs else next((k for k in envs if k.split("-v")[0] == name), None)
+    if key is None:
+        raise SceneError(f"no environment {name!r}; environments: {', '.join(envs)}")
+    env = envs[key]
+    jobs = []
+    for scenario in env.scenarios:
+        for rid, region in scenario.regions.items():
+            sid = region.situation_id
+            if sid not in env.catalogue:
+                raise SceneError(f"scenario {scenario.id!r} region {rid!r}: no situation {sid!r} in the catalogue")
+            jobs.append(RegionJob(str(scenario.id), str(rid), str(sid), tuple(region.rect),
+                                  tuple(env.catalogue[sid].props)))
+    return RenderSet(str(env.floorplan.get("id", key)), env.floorplan, tuple(jobs))
+
+
+def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> RenderSet:
+    """A floor-plan file and the files holding its situation catalogue and scenarios."""
+    try:
+        plan = read_data(floorplan)
+        catalogue: dict[str, Any] = {}
+        scenarios: list[Any] = []
+        for path in situations:
+            data = read_data(path)
+            if not isinstance(data, Mapping):
+                raise SceneError(f"{path}: must be a mapping with 'situations' and/or 'scenarios'")
+            catalogue.update(data.get("situations") or {})
+            scenarios.extend(data.get("scenarios") or [])
+    except MapError as exc:
+        raise SceneError(str(exc)) from None
+    if not isinstance(plan, Mapping):
+        raise SceneError(f"{floorplan}: a floor plan must be a mapping")
+    if not scenarios:
+        raise SceneError("no scenarios: the situations file needs 'scenarios: [{id, regions}]'")
+    jobs = []
+    problems = []
+    for i, sc in enumerate(scenarios):
+        sid = str(sc.get("id", i)) if isinstance(sc, Mapping) else str(i)
+        regions = sc.get("regions") if isinstance(sc, Mapping) else None
+        if not isinstance(regions, Mapping) or not regions:
+            problems.append(f"scenario {sid!r}: needs regions: {{region_id: {{rect, situation}}}}")
+            continue
+        for rid, spec in regions.items():
+            situation = spec.get("situation", spec.get("situation_id")) if isinstance(spec, Mapping) else None
+            if situation not in catalogue:
+                problems.append(f"scenario {sid!r} region {rid!r}: no situation {situation!r} in the catalogue")
+                continue
+            props = catalogue[situation].get("props") if isinstance(catalogue[situation], Mapping) else None
+            rect = spec.get("rect")
+            if not (isinstance(rect, list) and len(rect) == 4):
+                problems.append(f"scenario {sid!r} region {rid!r}: rect must be [x0, y0, x1, y1], got {rect!r}")
+                continue
+            jobs.append(RegionJob(sid, str(rid), str(situation), tuple(float(v) for v in rect), tuple(props or ())))
+    if problems:
+        raise SceneError(problems)
+    return RenderSet(str(plan.get("id", Path(floorplan).stem)), plan, tuple(jobs))

@@ -1,0 +1,83 @@
+"""The ``cors render`` command: observation images of every region of an environment.
+
+A typer sub-app (``app``); the main CLI registers it as ``cors render``. Logic lives in
+:mod:`cors.sim`; this module parses arguments and prints progress.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from cors.errors import CorsError
+
+app = typer.Typer(
+    help="Render the simulator's observation images of an environment's regions.",
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+
+# A callback, not a command, so that `cors render ENV --out DIR` needs no sub-command name;
+# interspersed arguments let options follow ENV as in any command.
+@app.callback(invoke_without_command=True, context_settings={"allow_interspersed_args": True})
+def render(
+    env: Annotated[str, typer.Argument(
+        metavar="ENV_OR_FLOORPLAN",
+        help="A benchmark environment (supermarket, restaurant, hospital) or a floorplan.yaml.",
+    )],
+    out: Annotated[Path, typer.Option("--out", "-o", help="Directory for the images and index.json.")],
+    scenario: Annotated[str | None, typer.Option(help="Render only this scenario.")] = None,
+    situations: Annotated[list[Path] | None, typer.Option(
+        help="With a floorplan.yaml: the file(s) holding 'situations:' and 'scenarios:'.",
+    )] = None,
+    contact_sheet: Annotated[bool, typer.Option(
+        "--contact-sheet", help="Also write one labelled grid PNG per scenario.",
+    )] = False,
+    max_views: Annotated[int, typer.Option(min=1, max=3, help="Images per region, best first.")] = 3,
+    height: Annotated[float | None, typer.Option(help="Camera mounting height, metres [default: 3.0].")] = None,
+    pitch: Annotated[float | None, typer.Option(help="Camera pitch below the horizon, degrees; 90 = straight down [default: 40].")] = None,
+    fov: Annotated[float | None, typer.Option(help="Camera field of view across the image, degrees [default: 80].")] = None,
+    size: Annotated[int | None, typer.Option(help="Image width and height, pixels [default: 512].")] = None,
+    supersample: Annotated[int, typer.Option(min=1, max=4, help="Rays per pixel side (anti-aliasing).")] = 2,
+    jobs: Annotated[int, typer.Option(min=0, help="Worker processes (0 = one per CPU).")] = 0,
+) -> None:
+    """Write every region's observation images and an index.json under --out."""
+    from cors.sim.batch import Settings, contact_sheet as write_sheet, render_jobs
+    from cors.sim.camera import CameraRig
+    from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files
+
+    try:
+        path = Path(env)
+        if path.is_file():
+            if not situations:
+                _fail(f"{env} is a floor plan: also pass --situations FILE with its situations and scenarios")
+            source = from_files(path, situations)
+        elif env in BENCHMARK_ENVS or "-v" in env:
+            source = from_benchmark(env)
+        else:
+            _fail(f"{env!r} is neither a file nor a benchmark environment ({', '.join(BENCHMARK_ENVS)})")
+        source = source.only(scenario)
+        # Only what was given overrides the rig; its defaults live in CameraRig alone.
+        mount = {"height": height, "pitch": pitch, "fov": fov, "width": size}
+        rig = CameraRig(**{k: v for k, v in mount.items() if v is not None})
+        settings = Settings(rig, max_views, supersample)
+        workers = jobs or os.cpu_count() or 1
+        start = time.perf_counter()
+        index = render_jobs(source.floorplan, source.jobs, out, settings=settings, workers=workers, env_id=source.env_id)
+        count = sum(len(r["images"]) for sc in index["scenarios"].values() for r in sc.values())
+        typer.echo(f"{count} images of {len(source.jobs)} regions in {time.perf_counter() - start:.1f} s -> {out}/index.json")
+        if contact_sheet:
+            for sid in index["scenarios"]:
+                typer.echo(f"contact sheet: {write_sheet(index, sid, out)}")
+    except CorsError as exc:
+        _fail(str(exc))
+
+
+def _fail(message: str) -> None:
+    typer.echo(f"error: {message}", err=True)
+    raise typer.Exit(2)
