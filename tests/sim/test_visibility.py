@@ -1,0 +1,49 @@
+"""Which cameras see a region: the frustum, and lines of sight blocked by tall shelves."""
+
+from __future__ import annotations
+
+import pytest
+
+from cors.sim import Camera, SceneError, region_views
+from cors.sim.visibility import occluders, view_of
+
+# The aisle between the two shelves of the test shop (shelf_1 y 3..4.2, shelf_2 y 6.6..7.8).
+MIDDLE_AISLE = (7.0, 4.6, 9.0, 6.2)
+
+
+def test_a_region_behind_a_tall_shelf_is_not_seen_from_the_next_aisle(shop):
+    # In the south aisle, looking north across shelf_1 (1.8 m) at the middle aisle.
+    behind = Camera("south", 8.0, 1.5, height=3.0, pitch=40, yaw=90, fov=80)
+    view = view_of(behind, MIDDLE_AISLE, occluders(shop))
+    assert view.visible < 0.2
+
+
+def test_the_same_region_is_seen_from_its_own_aisle(shop):
+    along = Camera("west", 4.0, 5.4, height=3.0, pitch=40, yaw=0, fov=80)
+    view = view_of(along, MIDDLE_AISLE, occluders(shop))
+    assert view.visible == 1.0
+    assert view.area > 0
+
+
+def test_without_the_shelf_the_next_aisle_camera_would_see_the_region(shop):
+    behind = Camera("south", 8.0, 1.5, height=3.0, pitch=40, yaw=90, fov=80)
+    assert view_of(behind, MIDDLE_AISLE, []).visible > 0.8
+
+
+def test_a_region_outside_the_frustum_is_not_seen(shop):
+    looking_away = Camera("west", 4.0, 5.4, height=3.0, pitch=40, yaw=180, fov=80)
+    assert view_of(looking_away, MIDDLE_AISLE, occluders(shop)).visible == 0.0
+
+
+def test_views_of_a_region_are_one_to_three_best_first(shop):
+    views = region_views(shop, MIDDLE_AISLE, region_id="aisle")
+    assert 1 <= len(views) <= 3
+    assert [v.score for v in views] == sorted((v.score for v in views), reverse=True)
+    assert all(v.visible >= 0.5 for v in views)
+    assert "a_south" not in {v.camera.place for v in views}  # behind shelf_1
+
+
+def test_a_region_no_camera_sees_is_an_error_naming_it(shop):
+    # Inside the backroom's north-east corner, behind the cameras' backs and walls.
+    with pytest.raises(SceneError, match="region 'hidden'.*no camera sees"):
+        region_views(shop, (19.0, 11.0, 19.8, 11.8), region_id="hidden")
