@@ -1,0 +1,69 @@
+"""The ``cors render`` sub-app: images and index.json from files; clear errors otherwise."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from PIL import Image
+from typer.testing import CliRunner
+
+from cors.sim_cli import app
+
+HERE = Path(__file__).parent
+ARGS = [str(HERE / "shop.yaml"), "--situations", str(HERE / "situations.yaml"),
+        "--size", "64", "--supersample", "1", "--jobs", "1"]
+
+
+def test_render_writes_images_and_an_index(tmp_path):
+    result = CliRunner().invoke(app, [*ARGS, "--scenario", "s2", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    index = json.loads((tmp_path / "index.json").read_text())
+    regions = index["scenarios"]["s2"]
+    assert set(regions) == {"sign", "ladder", "shoppers"}
+    for entry in regions.values():
+        assert 1 <= len(entry["images"]) <= 3
+        for image in entry["images"]:
+            assert {"place", "x", "y", "height", "pitch", "yaw", "fov"} <= set(image["camera"])
+            with Image.open(tmp_path / image["file"]) as im:
+                assert im.size == (64, 64)
+    assert regions["ladder"]["situation"] == "ladder_worker"
+
+
+def test_contact_sheet_is_one_png_per_scenario(tmp_path):
+    result = CliRunner().invoke(app, [*ARGS, "--out", str(tmp_path), "--contact-sheet"])
+    assert result.exit_code == 0, result.output
+    assert sorted(p.name for p in tmp_path.glob("*_sheet.png")) == ["s1_sheet.png", "s2_sheet.png", "s3_sheet.png"]
+
+
+def test_an_unknown_scenario_is_a_clear_error(tmp_path):
+    result = CliRunner().invoke(app, [*ARGS, "--scenario", "nope", "--out", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "no scenario 'nope'" in result.output
+
+
+def test_a_floor_plan_without_situations_is_a_clear_error(tmp_path):
+    result = CliRunner().invoke(app, [str(HERE / "shop.yaml"), "--out", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "--situations" in result.output
+
+
+def test_an_environment_name_without_the_benchmark_is_a_clear_error(tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "cors.benchmark", None)  # makes the import fail
+    result = CliRunner().invoke(app, ["supermarket", "--out", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "cors.benchmark" in result.output
+
+
+def test_a_region_no_camera_sees_fails_naming_it(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(
+        "situations:\n  s: {description: x, critical: false, props: [{kind: puddle, at: [0.5, 0.5]}]}\n"
+        "scenarios:\n  - {id: x1, regions: {corner: {rect: [19.0, 11.0, 19.8, 11.8], situation: s}}}\n"
+    )
+    result = CliRunner().invoke(
+        app, [str(HERE / "shop.yaml"), "--situations", str(bad), "--size", "64", "--jobs", "1", "--out", str(tmp_path / "o")]
+    )
+    assert result.exit_code == 2
+    assert "region 'corner'" in result.output
