@@ -43,12 +43,13 @@ def render(
     pitch: Annotated[float | None, typer.Option(help="Camera pitch below the horizon, degrees; 90 = straight down [default: 40].")] = None,
     fov: Annotated[float | None, typer.Option(help="Camera field of view across the image, degrees [default: 80].")] = None,
     size: Annotated[int | None, typer.Option(help="Image width and height, pixels [default: 512].")] = None,
-    supersample: Annotated[int, typer.Option(min=1, max=4, help="Rays per pixel side (anti-aliasing).")] = 2,
+    supersample: Annotated[float | None, typer.Option(min=1, max=4, help="Rays per pixel side, anti-aliasing [default: 1.5].")] = None,
     jobs: Annotated[int, typer.Option(min=0, help="Worker processes (0 = one per CPU).")] = 0,
 ) -> None:
     """Write every region's observation images and an index.json under --out."""
     from cors.sim.batch import Settings, contact_sheet as write_sheet, render_jobs
     from cors.sim.camera import CameraRig
+    from cors.sim.render import SUPERSAMPLE
     from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files
 
     try:
@@ -65,7 +66,7 @@ def render(
         # Only what was given overrides the rig; its defaults live in CameraRig alone.
         mount = {"height": height, "pitch": pitch, "fov": fov, "width": size}
         rig = CameraRig(**{k: v for k, v in mount.items() if v is not None})
-        settings = Settings(rig, max_views, supersample)
+        settings = Settings(rig, max_views, supersample or SUPERSAMPLE)
         workers = jobs or os.cpu_count() or 1
         start = time.perf_counter()
         index = render_jobs(source.floorplan, source.jobs, out, settings=settings, workers=workers, env_id=source.env_id)
@@ -81,3 +82,7 @@ def render(
 def _fail(message: str) -> None:
     typer.echo(f"error: {message}", err=True)
     raise typer.Exit(2)
+
+
+if __name__ == "__main__":
+    app()

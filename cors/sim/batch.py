@@ -40,7 +40,7 @@ class RegionJob:
 class Settings:
     rig: CameraRig = CameraRig()
     max_views: int = 3
-    supersample: int = SUPERSAMPLE
+    supersample: float = SUPERSAMPLE
 
 
 _WORKER: dict[str, Any] = {}

@@ -85,13 +85,14 @@ class Camera:
             return None
         return float(px[0, 0]), float(px[0, 1])
 
-    def rays(self, scale: int = 1) -> np.ndarray:
-        """Unit ray directions through every pixel centre, shape ``(rows, cols, 3)``."""
+    def rays(self, scale: float = 1) -> np.ndarray:
+        """Unit ray directions through every pixel centre of the image rendered ``scale``
+        times larger, shape ``(rows, cols, 3)``."""
         return _rays(self, scale)
 
-    def _rays(self, scale: int) -> np.ndarray:
-        w, h = self.width * scale, self.image_height * scale
-        f = self.focal * scale
+    def _rays(self, scale: float) -> np.ndarray:
+        w, h = round(self.width * scale), round(self.image_height * scale)
+        f = self.focal * w / self.width
         right, up, forward = self.basis()
         cols = (np.arange(w) + 0.5 - w / 2) / f
         rows = (h / 2 - (np.arange(h) + 0.5)) / f
@@ -114,7 +115,7 @@ class Camera:
 
 
 @lru_cache(maxsize=8)
-def _rays(camera: Camera, scale: int) -> np.ndarray:
+def _rays(camera: Camera, scale: float) -> np.ndarray:
     # Cameras are frozen values: the rays of the last few are kept, not recomputed per image.
     return camera._rays(scale)
 

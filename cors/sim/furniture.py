@@ -14,7 +14,7 @@ import numpy as np
 from PIL import Image, ImageDraw
 
 from cors.sim.kinds import FURNITURE
-from cors.sim.primitives import NX, NY, PX, PY, PZ, Box, Cylinder, Ellipsoid, Primitive, hex_color
+from cors.sim.primitives import NX, NY, PX, PY, PZ, Box, Cylinder, Ellipsoid, Primitive, hex_color, yaw_matrix
 from cors.sim.scene import Furniture, Scene
 from cors.sim.textures import Canvas, Layer, fit_text, product_texture, rgb, shade, text_panel
 
@@ -208,16 +208,36 @@ def wall_solids(scene: Scene) -> list[Primitive]:
 
 
 def sign_solids(scene: Scene) -> list[Primitive]:
-    """Fixture signs as boards facing up, so that an overhead camera reads them."""
+    """Fixture signs as upright double-sided boards hung at their height.
+
+    A board hangs across the aisle that its nearest shelf (or other furniture) runs along,
+    so that cameras looking along the aisle read it; with no furniture nearby it faces
+    north and south.
+    """
     out: list[Primitive] = []
     for sign in scene.signs:
-        depth = max(0.3, min(0.6, sign.width * 0.28))
-        panel = text_panel(sign.text, (int(sign.width * 120), int(depth * 120)), (24, 70, 140), border=(250, 250, 250))
+        board_h = max(0.3, min(0.5, sign.width * 0.25))
+        panel = text_panel(sign.text, (int(sign.width * 120), int(board_h * 120)), (24, 70, 140), border=(250, 250, 250))
+        yaw = 90.0 if _aisle_runs_east_west(scene, sign.at) else 0.0
         out.append(Box(
-            np.array([sign.at[0], sign.at[1], sign.height]), np.eye(3),
-            np.array([sign.width / 2, depth / 2, 0.02]), (0.1, 0.27, 0.55), textures={PZ: panel},
+            np.array([sign.at[0], sign.at[1], sign.height]), yaw_matrix(yaw),
+            np.array([sign.width / 2, 0.02, board_h / 2]), (0.1, 0.27, 0.55),
+            textures={NY: panel, PY: panel},
         ))
+        out.append(Box.rod((sign.at[0], sign.at[1], sign.height + board_h / 2), (sign.at[0], sign.at[1], 3.2), 0.03, (0.3, 0.3, 0.3)))
     return out
+
+
+def _aisle_runs_east_west(scene: Scene, at: tuple[float, float]) -> bool:
+    best, east_west = 3.0, False
+    for f in scene.furniture:
+        x0, y0, x1, y1 = f.rect
+        if f.kind == "door" or (x1 - x0) == (y1 - y0):
+            continue
+        gap = math.hypot(max(x0 - at[0], 0, at[0] - x1), max(y0 - at[1], 0, at[1] - y1))
+        if gap < best:
+            best, east_west = gap, (x1 - x0) > (y1 - y0)
+    return east_west
 
 
 def floor_layer(scene: Scene) -> Layer:

@@ -49,7 +49,7 @@ def region_views(
 def observe_region(
     scene: Scene, rect: Sequence[float], props: Sequence[Mapping[str, Any]], *,
     region_id: str = "", rig: CameraRig | None = None, max_views: int = 3,
-    min_visible: float = MIN_VISIBLE, supersample: int = SUPERSAMPLE,
+    min_visible: float = MIN_VISIBLE, supersample: float = SUPERSAMPLE,
 ) -> list[RegionImage]:
     """The observation images of a region with its situation's ``props`` drawn in."""
     staged = scene.root.with_situation(rect, props, region_id=region_id)

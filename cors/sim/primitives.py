@@ -58,9 +58,26 @@ class Primitive:
         """The 8 corners of a world box around the primitive, for culling."""
         raise NotImplementedError
 
-    def intersect(self, origin: np.ndarray, dirs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(t, normal, color)`` for rays ``dirs`` ``(n, 3)``; ``t`` is inf where missed."""
+    def hit(self, origin: np.ndarray, dirs: np.ndarray) -> np.ndarray:
+        """The distance at which each ray ``dirs`` ``(n, 3)`` enters the solid (inf: missed)."""
         raise NotImplementedError
+
+    def surface(self, origin: np.ndarray, dirs: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(normal, color)`` where rays that hit (at distances ``t``) enter the solid.
+
+        Split from :meth:`hit` because only the rays that end up nearest need shading.
+        """
+        raise NotImplementedError
+
+    def intersect(self, origin: np.ndarray, dirs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(t, normal, color)`` for rays ``dirs``; ``t`` is inf where missed."""
+        t = self.hit(origin, dirs)
+        normal = np.zeros((len(dirs), 3), np.float32)
+        color = np.zeros((len(dirs), 3), np.float32)
+        ok = np.isfinite(t)
+        if ok.any():
+            normal[ok], color[ok] = self.surface(origin, dirs[ok], t[ok])
+        return t, normal, color
 
 
 def _box_corners(center: np.ndarray, rot: np.ndarray, half: np.ndarray) -> np.ndarray:
@@ -101,38 +118,42 @@ class Box(Primitive):
     def corners(self) -> np.ndarray:
         return _box_corners(self.center, self.rot, self.half)
 
-    def intersect(self, origin, dirs):
-        o = (origin - self.center) @ self.rot
-        d = dirs @ self.rot
+    def hit(self, origin, dirs):
+        rot = self.rot.astype(np.float32)
+        o = ((origin - self.center) @ self.rot).astype(np.float32)
+        d = dirs @ rot
+        tnear = np.full(len(d), -np.inf, np.float32)
+        tfar = np.full(len(d), np.inf, np.float32)
         with np.errstate(divide="ignore", invalid="ignore"):
-            inv = 1.0 / d
-            t1 = (-self.half - o) * inv
-            t2 = (self.half - o) * inv
-        tlo = np.minimum(t1, t2)
-        thi = np.maximum(t1, t2)
-        tlo = np.where(np.isnan(tlo), -np.inf, tlo)
-        thi = np.where(np.isnan(thi), np.inf, thi)
-        axis = np.argmax(tlo, axis=1)
-        tnear = tlo[np.arange(len(tlo)), axis]
-        tfar = thi.min(axis=1)
-        hit = (tnear <= tfar) & (tnear > 0)
-        t = np.where(hit, tnear, np.inf)
-        # The face a ray enters lies against the ray on the entering axis.
-        sign = -np.sign(d[np.arange(len(d)), axis])
+            for k in range(3):
+                inv = 1.0 / d[:, k]
+                a = (-self.half[k] - o[k]) * inv
+                b = (self.half[k] - o[k]) * inv
+                # fmax/fmin skip the NaN of a ray lying exactly in a face's plane.
+                tnear = np.fmax(tnear, np.fmin(a, b))
+                tfar = np.fmin(tfar, np.fmax(a, b))
+        return np.where((tnear <= tfar) & (tnear > 0), tnear, np.inf)
+
+    def surface(self, origin, dirs, t):
+        o = (origin - self.center) @ self.rot
+        p = o + (dirs @ self.rot) * t[:, None]
+        # The entry face is the one the entry point lies on: the largest |p| / half.
+        axis = np.argmax(np.abs(p) / self.half, axis=1)
+        rows = np.arange(len(p))
+        sign = np.sign(p[rows, axis])
         face = axis * 2 + (sign < 0)
-        normal_local = np.zeros_like(d)
-        normal_local[np.arange(len(d)), axis] = sign
+        normal_local = np.zeros_like(p)
+        normal_local[rows, axis] = sign
         normal = normal_local @ self.rot.T
-        color = np.broadcast_to(np.array(self.color, np.float32), d.shape).copy()
+        color = np.empty((len(p), 3), np.float32)
+        color[:] = self.color
         for fid, c in self.faces.items():
             color[face == fid] = c
-        if self.textures and hit.any():
-            p = o + d * np.where(hit, t, 0)[:, None]
-            for fid, tex in self.textures.items():
-                sel = hit & (face == fid)
-                if sel.any():
-                    color[sel] = _sample_face(tex, p[sel], fid, self.half)
-        return t, normal, color
+        for fid, tex in self.textures.items():
+            sel = face == fid
+            if sel.any():
+                color[sel] = _sample_face(tex, p[sel], fid, self.half)
+        return normal, color
 
 
 def _sample_face(tex: np.ndarray, p: np.ndarray, fid: int, half: np.ndarray) -> np.ndarray:
@@ -172,22 +193,24 @@ class Ellipsoid(Primitive):
     def corners(self) -> np.ndarray:
         return _box_corners(self.center, self.rot, self.radii)
 
-    def intersect(self, origin, dirs):
-        o = ((origin - self.center) @ self.rot) / self.radii
-        d = (dirs @ self.rot) / self.radii
+    def hit(self, origin, dirs):
+        o = ((origin - self.center) @ self.rot / self.radii).astype(np.float32)
+        d = dirs @ (self.rot / self.radii[None, :]).astype(np.float32)
         a = np.einsum("ij,ij->i", d, d)
         b = 2 * d @ o
         c = o @ o - 1
         disc = b * b - 4 * a * c
-        hit = disc >= 0
-        t = (-b - np.sqrt(np.where(hit, disc, 0))) / (2 * a)
-        hit &= t > 0
-        t = np.where(hit, t, np.inf)
-        p = o + d * np.where(hit, t, 0)[:, None]
-        normal = (p / self.radii) @ self.rot.T
+        ok = disc >= 0
+        t = (-b - np.sqrt(np.where(ok, disc, 0))) / (2 * a)
+        return np.where(ok & (t > 0), t, np.inf)
+
+    def surface(self, origin, dirs, t):
+        p = (origin - self.center) @ self.rot + (dirs @ self.rot) * t[:, None]
+        normal = (p / self.radii**2) @ self.rot.T
         normal /= np.maximum(np.linalg.norm(normal, axis=1, keepdims=True), 1e-9)
-        color = np.broadcast_to(np.array(self.color, np.float32), d.shape).copy()
-        return t, normal, color
+        color = np.empty((len(p), 3), np.float32)
+        color[:] = self.color
+        return normal, color
 
 
 @dataclass(eq=False)
@@ -210,12 +233,15 @@ class Cylinder(Primitive):
             np.array([self.rx, self.ry, (self.z1 - self.z0) / 2]),
         )
 
-    def intersect(self, origin, dirs):
+    def _local(self, origin, dirs):
         rot = yaw_matrix(self.yaw)
         o = (origin - np.array([self.x, self.y, 0.0])) @ rot
-        d = dirs @ rot
+        return rot, o, dirs @ rot.astype(np.float32)
+
+    def hit(self, origin, dirs):
+        _, o, d = self._local(origin, dirs)
         r = np.array([self.rx, self.ry])
-        o2, d2 = o[:2] / r, d[:, :2] / r
+        o2, d2 = (o[:2] / r).astype(np.float32), d[:, :2] / r.astype(np.float32)
         a = np.einsum("ij,ij->i", d2, d2)
         b = 2 * d2 @ o2
         c = o2 @ o2 - 1
@@ -225,20 +251,23 @@ class Cylinder(Primitive):
             zs = o[2] + ts * d[:, 2]
             side = (disc >= 0) & (ts > 0) & (zs >= self.z0) & (zs <= self.z1)
             tt = (self.z1 - o[2]) / d[:, 2]
-        ptop = o[:2] + d[:, :2] * np.where(np.isfinite(tt), tt, 0)[:, None]
-        top = np.isfinite(tt) & (tt > 0) & (((ptop / r) ** 2).sum(axis=1) <= 1) & (o[2] > self.z1)
-        t = np.full(len(d), np.inf)
-        t = np.where(side, ts, t)
-        use_top = top & (tt < t)
-        t = np.where(use_top, tt, t)
-        p = o + d * np.where(np.isfinite(t), t, 0)[:, None]
-        n_local = np.zeros_like(d)
-        n_local[:, 0] = p[:, 0] / self.rx**2
-        n_local[:, 1] = p[:, 1] / self.ry**2
-        n_local[use_top] = (0.0, 0.0, 1.0)
+        t = np.where(side, ts, np.inf)
+        if o[2] > self.z1:  # the top is seen only from above it
+            ptop = o2 + d2 * np.where(np.isfinite(tt), tt, 0)[:, None]
+            top = np.isfinite(tt) & (tt > 0) & ((ptop**2).sum(axis=1) <= 1)
+            t = np.where(top & (tt < t), tt, t)
+        return t
+
+    def surface(self, origin, dirs, t):
+        rot, o, d = self._local(origin, dirs)
+        p = o + d * t[:, None]
+        on_top = np.abs(p[:, 2] - self.z1) < 1e-4
+        n_local = np.stack([p[:, 0] / self.rx**2, p[:, 1] / self.ry**2, np.zeros(len(p))], axis=1)
+        n_local[on_top] = (0.0, 0.0, 1.0)
         normal = n_local @ rot.T
         normal /= np.maximum(np.linalg.norm(normal, axis=1, keepdims=True), 1e-9)
-        color = np.broadcast_to(np.array(self.color, np.float32), d.shape).copy()
+        color = np.empty((len(p), 3), np.float32)
+        color[:] = self.color
         if self.top is not None:
-            color[use_top] = self.top
-        return t, normal, color
+            color[on_top] = self.top
+        return normal, color

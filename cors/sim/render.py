@@ -3,7 +3,7 @@
 Every pixel's ray is intersected with the floor plane and with each solid whose projected
 bounding box covers the pixel; the nearest hit wins (an exact z-buffer, so no painter's
 sorting artefacts). The floor colour comes from plan-view layers (tiles, zones, decals of
-props), glossy texels add a specular highlight. Rendering at 2x and averaging down gives
+props), glossy texels add a specular highlight. Rendering at 1.5x and averaging down gives
 anti-aliased edges and readable text. Same inputs give byte-identical PNGs.
 """
 
@@ -28,7 +28,8 @@ AMBIENT, DIFFUSE, FILL = 0.6, 0.45, 0.15
 FILL_LIGHT = np.array([0.5, 0.6, 0.3]) / np.linalg.norm([0.5, 0.6, 0.3])
 BACKGROUND = (0.16, 0.16, 0.18)
 OUTSIDE = (0.30, 0.30, 0.32)
-SUPERSAMPLE = 2
+SUPERSAMPLE = 1.5
+"""Rays per pixel side: 1.5 gives readable text at half the cost of 2 (docs/simulator.md)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -59,12 +60,12 @@ def compile_scene(scene: Scene) -> Compiled:
     return Compiled(tuple(solids), tuple(layers), scene.size)
 
 
-def render(scene: Scene, camera: Camera, *, supersample: int = SUPERSAMPLE) -> Image.Image:
+def render(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE) -> Image.Image:
     """The camera's view of the scene as an RGB image."""
     return Image.fromarray(render_array(scene, camera, supersample=supersample))
 
 
-def render_array(scene: Scene, camera: Camera, *, supersample: int = SUPERSAMPLE) -> np.ndarray:
+def render_array(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE) -> np.ndarray:
     """The camera's view as a ``(rows, cols, 3)`` uint8 array."""
     compiled = compile_scene(scene)
     dirs = camera.rays(supersample)
@@ -78,31 +79,30 @@ def render_array(scene: Scene, camera: Camera, *, supersample: int = SUPERSAMPLE
     _floor(compiled, origin, flat, depth, color)
     depth2, color2 = depth.reshape(rows, cols), color.reshape(rows, cols, 3)
     for solid in compiled.solids:
-        window = _screen_window(camera, solid.corners(), supersample, rows, cols)
+        window = _screen_window(camera, solid.corners(), cols / camera.width, rows, cols)
         if window is None:
             continue
         r0, r1, c0, c1 = window
         sub = dirs[r0:r1, c0:c1].reshape(-1, 3)
-        t, normal, col = solid.intersect(origin, sub)
+        t = solid.hit(origin, sub)
         dsub = depth2[r0:r1, c0:c1]
-        closer = (t < dsub.reshape(-1))
+        closer = t < dsub.reshape(-1)
         if not closer.any():
             continue
-        n = normal[closer]
         d = sub[closer]
+        n, col = solid.surface(origin, d, t[closer])
         # Thin solids are seen from both sides; closed ones only ever from outside.
         facing = np.einsum("ij,ij->i", n, d) > 0
         n[facing] = -n[facing]
         light = AMBIENT + DIFFUSE * np.clip(n @ LIGHT, 0, 1) + FILL * np.clip(n @ FILL_LIGHT, 0, 1)
         mask = closer.reshape(dsub.shape)
         dsub[mask] = t[closer]
-        color2[r0:r1, c0:c1][mask] = col[closer] * light[:, None]
+        color2[r0:r1, c0:c1][mask] = col * light[:, None]
     color = color2
     image = np.clip(color * 255 + 0.5, 0, 255).astype(np.uint8)
-    if supersample > 1:
-        image = np.asarray(
-            Image.fromarray(image).reduce(supersample)
-        )
+    if (rows, cols) != (camera.image_height, camera.width):
+        # A box filter: each output pixel is the mean of the rays that fall inside it.
+        image = np.asarray(Image.fromarray(image).resize((camera.width, camera.image_height), Image.BOX))
     return image
 
 
@@ -147,7 +147,7 @@ def _floor(compiled: Compiled, origin: np.ndarray, dirs: np.ndarray, depth: np.n
 _EDGES = [(a, b) for a in range(8) for b in range(a + 1, 8) if bin(a ^ b).count("1") == 1]
 
 
-def _screen_window(camera: Camera, corners: np.ndarray, scale: int, rows: int, cols: int):
+def _screen_window(camera: Camera, corners: np.ndarray, scale: float, rows: int, cols: int):
     """The pixel rows and columns a solid's bounding box can cover, or None if none.
 
     A box that crosses the camera's near plane is clipped there first: its visible part
@@ -183,5 +183,5 @@ def png_bytes(image: Image.Image) -> bytes:
     return buf.getvalue()
 
 
-def render_png(scene: Scene, camera: Camera, *, supersample: int = SUPERSAMPLE) -> bytes:
+def render_png(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE) -> bytes:
     return png_bytes(render(scene, camera, supersample=supersample))
