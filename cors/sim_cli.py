@@ -42,6 +42,7 @@ def render(
     height: Annotated[float | None, typer.Option(help="Camera mounting height, metres [default: 3.0].")] = None,
     pitch: Annotated[float | None, typer.Option(help="Camera pitch below the horizon, degrees; 90 = straight down [default: 40].")] = None,
     fov: Annotated[float | None, typer.Option(help="Camera field of view across the image, degrees [default: 80].")] = None,
+    aim: Annotated[str | None, typer.Option(help="'region': cameras turn towards the region; 'aisle': fixed, along the aisle [default: region].")] = None,
     size: Annotated[int | None, typer.Option(help="Image width and height, pixels [default: 512].")] = None,
     supersample: Annotated[float | None, typer.Option(min=1, max=4, help="Rays per pixel side, anti-aliasing [default: 1.5].")] = None,
     jobs: Annotated[int, typer.Option(min=0, help="Worker processes (0 = one per CPU).")] = 0,
@@ -64,7 +65,7 @@ def render(
             _fail(f"{env!r} is neither a file nor a benchmark environment ({', '.join(BENCHMARK_ENVS)})")
         source = source.only(scenario)
         # Only what was given overrides the rig; its defaults live in CameraRig alone.
-        mount = {"height": height, "pitch": pitch, "fov": fov, "width": size}
+        mount = {"height": height, "pitch": pitch, "fov": fov, "width": size, "aim": aim}
         rig = CameraRig(**{k: v for k, v in mount.items() if v is not None})
         settings = Settings(rig, max_views, supersample or SUPERSAMPLE)
         workers = jobs or os.cpu_count() or 1

@@ -120,27 +120,57 @@ def _rays(camera: Camera, scale: float) -> np.ndarray:
     return camera._rays(scale)
 
 
+AIMS = ("region", "aisle")
+
+
 @dataclass(frozen=True)
 class CameraRig:
-    """How every place's camera is mounted (one rig for the whole scene).
+    """How every place's camera is mounted and where it looks (one rig for the whole scene).
 
-    ``yaw=None`` points each camera along the longest edge of the map at its place — along
-    the aisle — so that it sees the aisle ahead; ``yaws`` overrides single places.
+    ``aim="region"`` (the default): each place's camera is a pan-tilt camera that turns
+    towards the region being observed — panned to face the region's centre, tilted down at
+    least ``pitch`` and at most ``max_pitch`` so that a nearby region is not cut off at the
+    bottom of the image. Places farther than ``reach`` metres from the region are not asked.
+    ``aim="aisle"``: fixed cameras, each looking along the longest map edge at its place
+    (``yaw`` fixes one heading for all, ``yaws`` overrides single places).
+    ``pitch=90`` with either aim gives straight-down cameras.
     """
 
     height: float = 3.0
     pitch: float = 40.0
-    yaw: float | None = None
     fov: float = 80.0
     width: int = 512
+    aim: str = "region"
+    max_pitch: float = 70.0
+    reach: float = 10.0
+    yaw: float | None = None
     yaws: Mapping[str, float] | None = None
 
-    def at(self, place: str, xy: tuple[float, float], yaw: float = 90.0) -> Camera:
+    def __post_init__(self) -> None:
+        if self.aim not in AIMS:
+            raise SceneError(f"camera aim must be one of {', '.join(AIMS)}, got {self.aim!r}")
+
+    def at(self, place: str, xy: tuple[float, float], yaw: float = 90.0, pitch: float | None = None) -> Camera:
         if self.yaws and place in self.yaws:
             yaw = self.yaws[place]
         elif self.yaw is not None:
             yaw = self.yaw
-        return Camera(place, xy[0], xy[1], self.height, self.pitch, yaw, self.fov, self.width)
+        return Camera(place, xy[0], xy[1], self.height, self.pitch if pitch is None else pitch, yaw, self.fov, self.width)
+
+    def aimed(self, place: str, xy: tuple[float, float], rect, fallback_yaw: float) -> Camera | None:
+        """The place's camera turned towards the region ``rect``, or None beyond reach."""
+        x0, y0, x1, y1 = rect
+        gap = math.hypot(max(x0 - xy[0], 0, xy[0] - x1), max(y0 - xy[1], 0, xy[1] - y1))
+        if gap > self.reach:
+            return None
+        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+        dist = math.dist(xy, (cx, cy))
+        yaw = math.degrees(math.atan2(cy - xy[1], cx - xy[0])) % 360 if dist > 0.3 else fallback_yaw
+        pitch = self.pitch
+        if self.pitch < self.max_pitch:
+            # Tilt down to the region's centre, within [pitch, max_pitch].
+            pitch = min(self.max_pitch, max(self.pitch, math.degrees(math.atan2(self.height, max(dist, 1e-6)))))
+        return Camera(place, xy[0], xy[1], self.height, round(pitch, 6), round(yaw, 6), self.fov, self.width)
 
 
 def aisle_yaw(place: str, places: Mapping[str, tuple[float, float]], edges) -> float:
@@ -163,6 +193,21 @@ def aisle_yaw(place: str, places: Mapping[str, tuple[float, float]], edges) -> f
 def place_cameras(
     places: Mapping[str, tuple[float, float]], edges=(), rig: CameraRig | None = None
 ) -> dict[str, Camera]:
-    """One camera per place, all mounted the same way, each looking along its aisle."""
+    """One fixed camera per place, all mounted the same way, each looking along its aisle."""
     rig = rig or CameraRig()
     return {pid: rig.at(pid, xy, aisle_yaw(pid, places, edges)) for pid, xy in places.items()}
+
+
+def region_cameras(
+    places: Mapping[str, tuple[float, float]], edges, rect, rig: CameraRig | None = None
+) -> dict[str, Camera]:
+    """Each place's camera as it looks when observing the region ``rect``."""
+    rig = rig or CameraRig()
+    if rig.aim == "aisle":
+        return place_cameras(places, edges, rig)
+    out = {}
+    for pid, xy in places.items():
+        cam = rig.aimed(pid, xy, rect, aisle_yaw(pid, places, edges))
+        if cam is not None:
+            out[pid] = cam
+    return out

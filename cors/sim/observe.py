@@ -14,7 +14,7 @@ from typing import Any
 
 from PIL import Image
 
-from cors.sim.camera import Camera, CameraRig, place_cameras
+from cors.sim.camera import Camera, CameraRig, place_cameras, region_cameras
 from cors.sim.render import SUPERSAMPLE, render
 from cors.sim.scene import Rect, Scene
 from cors.sim.visibility import MIN_VISIBLE, View, views_of
@@ -30,7 +30,7 @@ class RegionImage:
 
 
 def cameras(scene: Scene, rig: CameraRig | None = None) -> dict[str, Camera]:
-    """The scene's cameras, one per place of its map."""
+    """The scene's cameras, one per place of its map, at rest (looking along the aisle)."""
     return place_cameras(scene.places, scene.edges, rig)
 
 
@@ -41,7 +41,7 @@ def region_views(
     """The views of the cameras that see the region, best first."""
     box: Rect = tuple(float(v) for v in rect)  # type: ignore[assignment]
     return views_of(
-        scene, box, cameras(scene, rig).values(), max_views=max_views,
+        scene, box, region_cameras(scene.places, scene.edges, box, rig).values(), max_views=max_views,
         min_visible=min_visible, region_id=region_id,
     )
 

@@ -68,6 +68,15 @@ def from_benchmark(name: str) -> RenderSet:
     return RenderSet(str(env.floorplan.get("id", key)), env.floorplan, tuple(jobs))
 
 
+def _scenario_id(spec: Any, i: int) -> str:
+    """A scenario's ``id``, else ``s<number>`` (the benchmark's files number them), else its index."""
+    if isinstance(spec, Mapping) and spec.get("id") is not None:
+        return str(spec["id"])
+    if isinstance(spec, Mapping) and spec.get("number") is not None:
+        return f"s{spec['number']}"
+    return f"s{i + 1}"
+
+
 def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> RenderSet:
     """A floor-plan file and the files holding its situation catalogue and scenarios."""
     try:
@@ -89,7 +98,7 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
     jobs = []
     problems = []
     for i, sc in enumerate(scenarios):
-        sid = str(sc.get("id", i)) if isinstance(sc, Mapping) else str(i)
+        sid = _scenario_id(sc, i)
         regions = sc.get("regions") if isinstance(sc, Mapping) else None
         if not isinstance(regions, Mapping) or not regions:
             problems.append(f"scenario {sid!r}: needs regions: {{region_id: {{rect, situation}}}}")

@@ -60,7 +60,8 @@ def test_a_region_no_camera_sees_fails_naming_it(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text(
         "situations:\n  s: {description: x, critical: false, props: [{kind: puddle, at: [0.5, 0.5]}]}\n"
-        "scenarios:\n  - {id: x1, regions: {corner: {rect: [19.0, 11.0, 19.8, 11.8], situation: s}}}\n"
+        # A region wholly inside shelf_1: no camera can see its floor.
+        "scenarios:\n  - {id: x1, regions: {corner: {rect: [5.0, 3.2, 11.0, 4.0], situation: s}}}\n"
     )
     result = CliRunner().invoke(
         app, [str(HERE / "shop.yaml"), "--situations", str(bad), "--size", "64", "--jobs", "1", "--out", str(tmp_path / "o")]

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import copy
+import math
+
 import pytest
 
-from cors.sim import Camera, SceneError, region_views
+from cors.sim import Camera, CameraRig, Scene, SceneError, region_views
 from cors.sim.visibility import occluders, view_of
 
 # The aisle between the two shelves of the test shop (shelf_1 y 3..4.2, shelf_2 y 6.6..7.8).
@@ -43,7 +46,30 @@ def test_views_of_a_region_are_one_to_three_best_first(shop):
     assert "a_south" not in {v.camera.place for v in views}  # behind shelf_1
 
 
-def test_a_region_no_camera_sees_is_an_error_naming_it(shop):
-    # Inside the backroom's north-east corner, behind the cameras' backs and walls.
+def test_a_region_no_camera_sees_is_an_error_naming_it(shop_data):
+    # A closet walled off to the camera height in the south-east corner, with no place in it.
+    data = copy.deepcopy(shop_data)
+    data["walls"] += [
+        {"from": [18, 0], "to": [18, 4], "height": 3.0, "thickness": 0.2},
+        {"from": [18, 4], "to": [20, 4], "height": 3.0, "thickness": 0.2},
+    ]
+    closet = Scene.from_floorplan(data)
     with pytest.raises(SceneError, match="region 'hidden'.*no camera sees"):
-        region_views(shop, (19.0, 11.0, 19.8, 11.8), region_id="hidden")
+        region_views(closet, (18.5, 0.5, 19.5, 3.5), region_id="hidden")
+
+
+def test_cameras_turn_towards_the_region_they_observe(shop):
+    views = region_views(shop, MIDDLE_AISLE)
+    assert len(views) >= 2
+    for view in views:
+        cam = view.camera
+        if math.dist((cam.x, cam.y), (8.0, 5.4)) < 0.3:
+            continue  # a camera at the region's centre keeps its aisle heading
+        heading = math.degrees(math.atan2(5.4 - cam.y, 8.0 - cam.x)) % 360
+        assert abs((cam.yaw - heading + 180) % 360 - 180) < 1e-3
+        assert 40 <= cam.pitch <= 70
+
+
+def test_fixed_aisle_cameras_are_available(shop):
+    views = region_views(shop, MIDDLE_AISLE, rig=CameraRig(aim="aisle"))
+    assert {v.camera.yaw for v in views} <= {0.0, 180.0}
