@@ -141,8 +141,11 @@ class CameraRig:
     fov: float = 80.0
     width: int = 512
     aim: str = "region"
-    max_pitch: float = 70.0
+    max_pitch: float = 60.0
     reach: float = 10.0
+    aim_height: float = 1.0
+    """Cameras tilt towards this height above the region's centre — mid-height of people —
+    so that standing props are not cut off at the top of a close view."""
     yaw: float | None = None
     yaws: Mapping[str, float] | None = None
 
@@ -168,8 +171,9 @@ class CameraRig:
         yaw = math.degrees(math.atan2(cy - xy[1], cx - xy[0])) % 360 if dist > 0.3 else fallback_yaw
         pitch = self.pitch
         if self.pitch < self.max_pitch:
-            # Tilt down to the region's centre, within [pitch, max_pitch].
-            pitch = min(self.max_pitch, max(self.pitch, math.degrees(math.atan2(self.height, max(dist, 1e-6)))))
+            # Tilt down towards the region's centre, within [pitch, max_pitch].
+            drop = max(0.1, self.height - self.aim_height)
+            pitch = min(self.max_pitch, max(self.pitch, math.degrees(math.atan2(drop, max(dist, 1e-6)))))
         return Camera(place, xy[0], xy[1], self.height, round(pitch, 6), round(yaw, 6), self.fov, self.width)
 
 

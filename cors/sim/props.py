@@ -27,6 +27,7 @@ MARGIN = 1.5
 SKIN = [(0.93, 0.76, 0.62), (0.78, 0.57, 0.42), (0.55, 0.38, 0.26), (0.98, 0.84, 0.72)]
 HAIR = [(0.15, 0.1, 0.07), (0.35, 0.22, 0.12), (0.6, 0.45, 0.25), (0.08, 0.08, 0.08), (0.55, 0.55, 0.55)]
 CUSTOMER = ["#c0392b", "#2e86c1", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#f1c40f"]
+VISITOR = ["#8a6a4a", "#556b2f", "#7b2d26", "#34495e", "#6c5b7b", "#b08850", "#3d5a80"]
 
 # role -> (shirt, torso / vest, trousers, hat or None)
 ROLES: dict[str, tuple[str, str, str, str | None]] = {
@@ -94,8 +95,9 @@ def _color(prop: Prop, default: str):
 def _person_colors(prop: Prop, role: str):
     rng = random.Random(prop.seed)
     shirt, torso, trousers, hat = ROLES[role]
-    if role == "customer":
-        shirt = torso = rng.choice(CUSTOMER)
+    if role in ("customer", "visitor"):
+        # Members of the public wear their own clothes; staff wear their role's colours.
+        shirt = torso = rng.choice(CUSTOMER if role == "customer" else VISITOR)
         trousers = rng.choice(["#34495e", "#2c3e50", "#5d4037", "#424242"])
     return (hex_color(shirt), hex_color(torso), hex_color(trousers),
             hex_color(hat) if hat else rng.choice(HAIR), rng.choice(SKIN))
@@ -177,7 +179,8 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas, *, z0: float = 0
         _shadow(canvas, f, 0.6 * s, 0.45 * s if not seated else 0.7)
         hand = (0.27 * s, 0.05 * s, b1 - 0.58 * s)
         hand_z = hand[2]
-    if role == "musician" and holding == "none":
+    # A standing musician carries a guitar; a seated one plays the furniture (a piano).
+    if role == "musician" and holding == "none" and pose in ("standing", "walking"):
         _guitar(f, out, canvas, hand_z + 0.2)
     _held(holding, f, out, canvas, hand, s)
 
@@ -386,7 +389,7 @@ def draw_floor_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     text = prop.get("text", "CAUTION")
     panel_h = 0.68
     lean = math.degrees(math.asin(min(0.9, (d / 2) / panel_h)))
-    face = text_panel(text.replace(" ", "\n") if len(text) > 8 else text, (150, 290), rgb(color), warning=True, border=(20, 20, 20))
+    face = text_panel(text, (150, 290), rgb(color), warning=True, border=(20, 20, 20))
     zc = math.sqrt(max(0.01, panel_h**2 - (d / 2) ** 2)) / 2
     out.append(Box(f.p(0, -d / 4, zc), tilt_matrix(f.yaw, -lean), np.array([w / 2, 0.012, panel_h / 2]), hex_color(color), textures={NY: face}))
     out.append(Box(f.p(0, d / 4, zc), tilt_matrix(f.yaw, lean), np.array([w / 2, 0.012, panel_h / 2]), hex_color(color), textures={PY: face}))

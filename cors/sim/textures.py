@@ -39,22 +39,45 @@ def text_color_on(bg: RGB) -> RGB:
     return (20, 20, 20) if sum(bg) / 3 > 140 else (250, 250, 250)
 
 
+def _wrap(words: list[str], lines: int) -> list[str]:
+    """Words in ``lines`` lines of roughly equal length (greedy)."""
+    target = sum(len(w) for w in words) / lines
+    out: list[str] = []
+    current = ""
+    for word in words:
+        if current and len(current) + 1 + len(word) > target * 1.15 and len(out) < lines - 1:
+            out.append(current)
+            current = word
+        else:
+            current = f"{current} {word}".strip()
+    out.append(current)
+    return out
+
+
 def fit_text(
     draw: ImageDraw.ImageDraw, text: str, box: tuple[int, int, int, int], fill: RGB,
     max_size: int | None = None,
 ) -> None:
-    """Draw ``text`` (lines split on newlines) as large as fits, centred in ``box``."""
+    """Draw ``text`` as large as fits, centred in ``box``; long text is wrapped onto the
+    number of lines (up to four) that gives the largest letters. Newlines are kept."""
     x0, y0, x1, y1 = box
     w, h = x1 - x0, y1 - y0
-    lines = text.split("\n")
-    size = max_size or h
-    size = min(size, max(6, int(h / len(lines) * 0.9)))
-    while size > 6:
-        f = font(size)
-        widths = [draw.textbbox((0, 0), line, font=f)[2] for line in lines]
-        if max(widths) <= w * 0.92:
-            break
-        size -= 1
+    if "\n" in text:
+        layouts = [text.split("\n")]
+    else:
+        words = text.split()
+        layouts = [_wrap(words, n) for n in range(1, min(4, len(words)) + 1)] or [[text]]
+    best: tuple[int, list[str]] | None = None
+    for lines in layouts:
+        size = min(max_size or h, max(6, int(h / len(lines) / 1.1)))
+        while size > 6:
+            widths = [draw.textbbox((0, 0), line, font=font(size))[2] for line in lines]
+            if max(widths) <= w * 0.92:
+                break
+            size -= 1
+        if best is None or size > best[0]:
+            best = (size, lines)
+    size, lines = best  # type: ignore[misc]
     f = font(size)
     line_h = size * 1.1
     top = y0 + (h - line_h * len(lines)) / 2

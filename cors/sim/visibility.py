@@ -4,7 +4,7 @@ A region is sampled on a grid of floor points. A camera sees a sample when the s
 projects inside its image and the segment from the camera to it passes through no wall and
 no blocking furniture box (a slab test per box). A camera sees the region when it sees at
 least :data:`MIN_VISIBLE` of the samples that are not inside furniture; views are ranked by
-how large the seen part of the region appears in the image.
+the seen fraction times how large the seen part appears in the image (up to a cap).
 """
 
 from __future__ import annotations
@@ -26,6 +26,8 @@ MIN_VISIBLE = 0.5
 SAMPLES = 7
 """Samples per side of a region's grid."""
 SAMPLE_Z = 0.05
+AREA_ENOUGH = 0.12
+"""The image fraction beyond which a region's apparent size no longer improves a view."""
 
 
 @dataclass(frozen=True)
@@ -40,7 +42,11 @@ class View:
 
     @property
     def score(self) -> float:
-        return self.visible * self.area
+        """How good the view is: the seen fraction times the apparent size, which stops
+        counting once the region fills :data:`AREA_ENOUGH` of the image (closer is not
+        better then: a close view cuts off tall props)."""
+        enough = AREA_ENOUGH * self.camera.width * self.camera.image_height
+        return self.visible * min(self.area, enough) / enough
 
 
 @dataclass(frozen=True)
@@ -127,7 +133,9 @@ def views_of(
     boxes = occluders(scene.root)
     views = [view_of(c, rect, boxes) for c in cameras]
     good = [v for v in views if v.visible >= min_visible and v.area > 0]
-    good.sort(key=lambda v: (-v.score, v.camera.place))
+    centre = ((rect[0] + rect[2]) / 2, (rect[1] + rect[3]) / 2)
+    # Equal scores (the region large enough in both): the farther camera shows more context.
+    good.sort(key=lambda v: (-round(v.score, 3), -math.dist((v.camera.x, v.camera.y), centre), v.camera.place))
     if not good:
         name = f"region {region_id!r}" if region_id else "the region"
         best = max(views, key=lambda v: v.visible, default=None)
