@@ -2,7 +2,7 @@
 
 With the benchmark package installed it renders all three environments' scenarios; without
 it, a stand-in workload of the same size on the test shop (27 scenarios x 3 regions).
-Usage: python benchmarks/render_speed.py [--workers N] [--out DIR]
+Usage: python benchmarks/render_speed.py [--workers N] [--out DIR] [--data cors/benchmark/data]
 """
 
 from __future__ import annotations
@@ -21,7 +21,13 @@ from cors.sim.batch import RegionJob, render_jobs  # noqa: E402
 from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files  # noqa: E402
 
 
-def workloads() -> list[tuple[str, dict, list[RegionJob]]]:
+def workloads(data: Path | None = None) -> list[tuple[str, dict, list[RegionJob]]]:
+    if data is not None:  # folders <env>/{floorplan,situations,scenarios}.yaml
+        out = []
+        for env in sorted(p for p in data.iterdir() if (p / "floorplan.yaml").is_file()):
+            source = from_files(env / "floorplan.yaml", [env / "situations.yaml", env / "scenarios.yaml"])
+            out.append((source.env_id, dict(source.floorplan), list(source.jobs)))
+        return out
     try:
         import cors.benchmark  # noqa: F401
     except ImportError:
@@ -45,11 +51,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", type=Path, default=None)
+    parser.add_argument("--data", type=Path, default=None,
+                        help="render the environments in these folders instead (floorplan/situations/scenarios.yaml)")
     args = parser.parse_args()
     total_images = total_regions = 0
     start = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
-        for name, floorplan, jobs in workloads():
+        for name, floorplan, jobs in workloads(args.data):
             t0 = time.perf_counter()
             out = (args.out or Path(tmp)) / name.split(" ")[0]
             index = render_jobs(floorplan, jobs, out, workers=args.workers)

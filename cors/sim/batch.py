@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 from collections.abc import Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass
@@ -44,6 +45,12 @@ class Settings:
 
 
 _WORKER: dict[str, Any] = {}
+_UNSAFE = re.compile(r"[^A-Za-z0-9_.\-]")
+
+
+def _safe(name: str) -> str:
+    """A file-name part for an id ('supermarket-v1/3' -> 'supermarket-v1_3')."""
+    return _UNSAFE.sub("_", name)
 
 
 def _init(floorplan: Mapping[str, Any]) -> None:
@@ -58,7 +65,7 @@ def _run(job: RegionJob, settings: Settings, out_dir: str) -> dict[str, Any]:
     )
     images = []
     for rank, shot in enumerate(shots):
-        rel = f"{job.scenario_id}/{job.region_id}_{rank}_{shot.view.camera.place}.png"
+        rel = f"{_safe(job.scenario_id)}/{_safe(job.region_id)}_{rank}_{_safe(shot.view.camera.place)}.png"
         path = Path(out_dir) / rel
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(".png.tmp")
@@ -119,6 +126,6 @@ def contact_sheet(index: Mapping[str, Any], scenario_id: str, out_dir: str | Pat
                 sheet.paste(im.convert("RGB").resize((thumb, thumb), Image.BOX), (x, y + label_h))
             cam = img["camera"]
             draw.text((x, y + 22), f"#{col + 1} {cam['place']} ({img['visible']:.0%} seen)", fill=(60, 60, 60), font=font(13))
-    path = out / f"{scenario_id}_sheet.png"
+    path = out / f"{_safe(scenario_id)}_sheet.png"
     path.write_bytes(png_bytes(sheet))
     return path

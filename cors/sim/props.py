@@ -97,7 +97,9 @@ def _person_colors(prop: Prop, role: str):
     shirt, torso, trousers, hat = ROLES[role]
     if role in ("customer", "visitor"):
         # Members of the public wear their own clothes; staff wear their role's colours.
-        shirt = torso = rng.choice(CUSTOMER if role == "customer" else VISITOR)
+        palette = CUSTOMER if role == "customer" else VISITOR
+        # Stepping by 3 through 7 colours: consecutive people never wear the same.
+        shirt = torso = palette[(prop.index * 3 + prop.seed) % len(palette)]
         trousers = rng.choice(["#34495e", "#2c3e50", "#5d4037", "#424242"])
     return (hex_color(shirt), hex_color(torso), hex_color(trousers),
             hex_color(hat) if hat else rng.choice(HAIR), rng.choice(SKIN))

@@ -75,6 +75,8 @@ class Prop:
     options: Mapping[str, Any] = field(default_factory=dict)
     seed: int = 0
     """Deterministic per-prop variation (puddle outline, clothes colour)."""
+    index: int = 0
+    """The prop's place in its situation's list (neighbours get different clothes)."""
 
     def get(self, key: str, default: Any = None) -> Any:
         return self.options.get(key, default)
@@ -199,7 +201,7 @@ def parse_props(
         xy = (x0 + at[0] * (x1 - x0), y0 + at[1] * (y1 - y0))
         options = {k: v for k, v in spec.items() if k not in COMMON_PROP_KEYS}
         seed = (i * 7919 + int(xy[0] * 1000) * 31 + int(xy[1] * 1000)) & 0x7FFFFFFF
-        out.append(Prop(kind, xy, tuple(size), float(rotation), options, seed))
+        out.append(Prop(kind, xy, tuple(size), float(rotation), options, seed, i))
     if problems:
         raise SceneError(problems)
     return tuple(out)

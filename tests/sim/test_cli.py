@@ -68,3 +68,32 @@ def test_a_region_no_camera_sees_fails_naming_it(tmp_path):
     )
     assert result.exit_code == 2
     assert "region 'corner'" in result.output
+
+
+def test_an_environment_name_renders_through_the_benchmark_api(tmp_path, monkeypatch):
+    """With cors.benchmark importable, ENV names go through load_problem_set()."""
+    import types
+
+    import yaml
+
+    catalogue_data = yaml.safe_load((HERE / "situations.yaml").read_text())
+    situations = {
+        sid: types.SimpleNamespace(description=s["description"], critical=s["critical"], props=s["props"])
+        for sid, s in catalogue_data["situations"].items()
+    }
+    region = types.SimpleNamespace(rect=(7.0, 4.4, 9.0, 6.4), situation_id="wet_floor")
+    env = types.SimpleNamespace(
+        floorplan=yaml.safe_load((HERE / "shop.yaml").read_text()),
+        catalogue=situations,
+        scenarios=[types.SimpleNamespace(id="supermarket-1", regions={"wet": region})],
+    )
+    stub = types.ModuleType("cors.benchmark")
+    stub.load_problem_set = lambda: types.SimpleNamespace(environments={"supermarket": env})
+    monkeypatch.setitem(sys.modules, "cors.benchmark", stub)
+    result = CliRunner().invoke(
+        app, ["supermarket", "--out", str(tmp_path), "--size", "64", "--supersample", "1", "--jobs", "1"]
+    )
+    assert result.exit_code == 0, result.output
+    index = json.loads((tmp_path / "index.json").read_text())
+    assert index["scenarios"]["supermarket-1"]["wet"]["situation"] == "wet_floor"
+    assert index["env"] == "test-shop-v1"

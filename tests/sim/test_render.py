@@ -87,3 +87,19 @@ def test_a_camera_behind_a_shelf_does_not_show_the_region(shop):
     empty = _pixels(shop, hidden)
     staged = _pixels(shop.with_situation(AISLE, puddle), hidden)
     assert (np.abs(staged - empty).max(axis=-1) > 30).sum() == 0
+
+
+def test_every_furniture_kind_renders_distinctly(shop_data):
+    from cors.sim import FURNITURE, Scene
+
+    images = {}
+    for kind in FURNITURE:
+        data = dict(shop_data)
+        height = {} if kind == "door" else {"height": FURNITURE[kind].height}
+        data["furniture"] = [{"id": "thing", "kind": kind, "rect": [8.0, 4.9, 9.6, 5.9], **height}]
+        cam = Camera("c", 6.0, 5.4, height=3.0, pitch=45, yaw=0, fov=70, width=64)
+        images[kind] = np.asarray(render(Scene.from_floorplan(data), cam, supersample=1), dtype=np.int16)
+    kinds = sorted(images)
+    for i, a in enumerate(kinds):
+        for b in kinds[i + 1:]:
+            assert np.abs(images[a] - images[b]).max() > 30, f"{a} and {b} look the same"
