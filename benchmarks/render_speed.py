@@ -17,15 +17,17 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from cors.sim.batch import RegionJob, render_jobs  # noqa: E402
-from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files  # noqa: E402
+from cors.sim.batch import RegionJob, render_jobs
+from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files
 
 
 def workloads(data: Path | None = None) -> list[tuple[str, dict, list[RegionJob]]]:
     if data is not None:  # folders <env>/{floorplan,situations,scenarios}.yaml
         out = []
         for env in sorted(p for p in data.iterdir() if (p / "floorplan.yaml").is_file()):
-            source = from_files(env / "floorplan.yaml", [env / "situations.yaml", env / "scenarios.yaml"])
+            source = from_files(
+                env / "floorplan.yaml", [env / "situations.yaml", env / "scenarios.yaml"]
+            )
             out.append((source.env_id, dict(source.floorplan), list(source.jobs)))
         return out
     try:
@@ -38,7 +40,9 @@ def workloads(data: Path | None = None) -> list[tuple[str, dict, list[RegionJob]
         for k in range(27):  # as many scenarios as the benchmark, three regions each
             for r in range(3):
                 j = regions[(k * 3 + r) % len(regions)]
-                jobs.append(RegionJob(f"s{k}", f"{j.region_id}{r}", j.situation_id, j.rect, j.props))
+                jobs.append(
+                    RegionJob(f"s{k}", f"{j.region_id}{r}", j.situation_id, j.rect, j.props)
+                )
         return [("test-shop (stand-in for the benchmark)", dict(source.floorplan), jobs)]
     out = []
     for env in BENCHMARK_ENVS:
@@ -51,8 +55,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", type=Path, default=None)
-    parser.add_argument("--data", type=Path, default=None,
-                        help="render the environments in these folders instead (floorplan/situations/scenarios.yaml)")
+    parser.add_argument(
+        "--data",
+        type=Path,
+        default=None,
+        help="render the environments in these folders instead (floorplan/situations/scenarios.yaml)",
+    )
     args = parser.parse_args()
     total_images = total_regions = 0
     start = time.perf_counter()
@@ -61,13 +69,19 @@ def main() -> None:
             t0 = time.perf_counter()
             out = (args.out or Path(tmp)) / name.split(" ")[0]
             index = render_jobs(floorplan, jobs, out, workers=args.workers)
-            images = sum(len(r["images"]) for sc in index["scenarios"].values() for r in sc.values())
+            images = sum(
+                len(r["images"]) for sc in index["scenarios"].values() for r in sc.values()
+            )
             total_images += images
             total_regions += len(jobs)
-            print(f"{name}: {len(jobs)} regions, {images} images in {time.perf_counter() - t0:.1f} s")
+            print(
+                f"{name}: {len(jobs)} regions, {images} images in {time.perf_counter() - t0:.1f} s"
+            )
     elapsed = time.perf_counter() - start
-    print(f"total: {total_regions} regions, {total_images} images in {elapsed:.1f} s "
-          f"with {args.workers} workers ({total_images / elapsed:.2f} images/s)")
+    print(
+        f"total: {total_regions} regions, {total_images} images in {elapsed:.1f} s "
+        f"with {args.workers} workers ({total_images / elapsed:.2f} images/s)"
+    )
 
 
 if __name__ == "__main__":

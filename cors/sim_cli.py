@@ -26,29 +26,64 @@ app = typer.Typer(
 # interspersed arguments let options follow ENV as in any command.
 @app.callback(invoke_without_command=True, context_settings={"allow_interspersed_args": True})
 def render(
-    env: Annotated[str, typer.Argument(
-        metavar="ENV_OR_FLOORPLAN",
-        help="A benchmark environment (supermarket, restaurant, hospital) or a floorplan.yaml.",
-    )],
-    out: Annotated[Path, typer.Option("--out", "-o", help="Directory for the images and index.json.")],
+    env: Annotated[
+        str,
+        typer.Argument(
+            metavar="ENV_OR_FLOORPLAN",
+            help="A benchmark environment (supermarket, restaurant, hospital) or a floorplan.yaml.",
+        ),
+    ],
+    out: Annotated[
+        Path, typer.Option("--out", "-o", help="Directory for the images and index.json.")
+    ],
     scenario: Annotated[str | None, typer.Option(help="Render only this scenario.")] = None,
-    situations: Annotated[list[Path] | None, typer.Option(
-        help="With a floorplan.yaml: the file(s) holding 'situations:' and 'scenarios:'.",
-    )] = None,
-    contact_sheet: Annotated[bool, typer.Option(
-        "--contact-sheet", help="Also write one labelled grid PNG per scenario.",
-    )] = False,
-    max_views: Annotated[int, typer.Option(min=1, max=3, help="Images per region, best first.")] = 3,
-    height: Annotated[float | None, typer.Option(help="Camera mounting height, metres [default: 3.0].")] = None,
-    pitch: Annotated[float | None, typer.Option(help="Camera pitch below the horizon, degrees; 90 = straight down [default: 40].")] = None,
-    fov: Annotated[float | None, typer.Option(help="Camera field of view across the image, degrees [default: 80].")] = None,
-    aim: Annotated[str | None, typer.Option(help="'region': cameras turn towards the region; 'aisle': fixed, along the aisle [default: region].")] = None,
-    size: Annotated[int | None, typer.Option(help="Image width and height, pixels [default: 512].")] = None,
-    supersample: Annotated[float | None, typer.Option(min=1, max=4, help="Rays per pixel side, anti-aliasing [default: 1.5].")] = None,
+    situations: Annotated[
+        list[Path] | None,
+        typer.Option(
+            help="With a floorplan.yaml: the file(s) holding 'situations:' and 'scenarios:'.",
+        ),
+    ] = None,
+    contact_sheet: Annotated[
+        bool,
+        typer.Option(
+            "--contact-sheet",
+            help="Also write one labelled grid PNG per scenario.",
+        ),
+    ] = False,
+    max_views: Annotated[
+        int, typer.Option(min=1, max=3, help="Images per region, best first.")
+    ] = 3,
+    height: Annotated[
+        float | None, typer.Option(help="Camera mounting height, metres [default: 3.0].")
+    ] = None,
+    pitch: Annotated[
+        float | None,
+        typer.Option(
+            help="Camera pitch below the horizon, degrees; 90 = straight down [default: 40]."
+        ),
+    ] = None,
+    fov: Annotated[
+        float | None,
+        typer.Option(help="Camera field of view across the image, degrees [default: 80]."),
+    ] = None,
+    aim: Annotated[
+        str | None,
+        typer.Option(
+            help="'region': cameras turn towards the region; 'aisle': fixed, along the aisle [default: region]."
+        ),
+    ] = None,
+    size: Annotated[
+        int | None, typer.Option(help="Image width and height, pixels [default: 512].")
+    ] = None,
+    supersample: Annotated[
+        float | None,
+        typer.Option(min=1, max=4, help="Rays per pixel side, anti-aliasing [default: 1.5]."),
+    ] = None,
     jobs: Annotated[int, typer.Option(min=0, help="Worker processes (0 = one per CPU).")] = 0,
 ) -> None:
     """Write every region's observation images and an index.json under --out."""
-    from cors.sim.batch import Settings, contact_sheet as write_sheet, render_jobs
+    from cors.sim.batch import Settings, render_jobs
+    from cors.sim.batch import contact_sheet as write_sheet
     from cors.sim.camera import CameraRig
     from cors.sim.render import SUPERSAMPLE
     from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files
@@ -57,12 +92,16 @@ def render(
         path = Path(env)
         if path.is_file():
             if not situations:
-                _fail(f"{env} is a floor plan: also pass --situations FILE with its situations and scenarios")
+                _fail(
+                    f"{env} is a floor plan: also pass --situations FILE with its situations and scenarios"
+                )
             source = from_files(path, situations)
         elif env in BENCHMARK_ENVS or "-v" in env:
             source = from_benchmark(env)
         else:
-            _fail(f"{env!r} is neither a file nor a benchmark environment ({', '.join(BENCHMARK_ENVS)})")
+            _fail(
+                f"{env!r} is neither a file nor a benchmark environment ({', '.join(BENCHMARK_ENVS)})"
+            )
         source = source.only(scenario)
         # Only what was given overrides the rig; its defaults live in CameraRig alone.
         mount = {"height": height, "pitch": pitch, "fov": fov, "width": size, "aim": aim}
@@ -70,9 +109,18 @@ def render(
         settings = Settings(rig, max_views, supersample or SUPERSAMPLE)
         workers = jobs or os.cpu_count() or 1
         start = time.perf_counter()
-        index = render_jobs(source.floorplan, source.jobs, out, settings=settings, workers=workers, env_id=source.env_id)
+        index = render_jobs(
+            source.floorplan,
+            source.jobs,
+            out,
+            settings=settings,
+            workers=workers,
+            env_id=source.env_id,
+        )
         count = sum(len(r["images"]) for sc in index["scenarios"].values() for r in sc.values())
-        typer.echo(f"{count} images of {len(source.jobs)} regions in {time.perf_counter() - start:.1f} s -> {out}/index.json")
+        typer.echo(
+            f"{count} images of {len(source.jobs)} regions in {time.perf_counter() - start:.1f} s -> {out}/index.json"
+        )
         if contact_sheet:
             for sid in index["scenarios"]:
                 typer.echo(f"contact sheet: {write_sheet(index, sid, out)}")

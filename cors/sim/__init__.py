@@ -20,7 +20,21 @@ from cors.sim.scene import Prop, Scene, Situation
 from cors.sim.visibility import View
 
 __all__ = [
-    "FURNITURE", "PROPS", "Camera", "CameraRig", "Prop", "RegionImage", "Scene", "SceneError",
-    "Situation", "View", "cameras", "observe_region", "place_cameras", "png_bytes",
-    "region_views", "render", "render_png",
+    "FURNITURE",
+    "PROPS",
+    "Camera",
+    "CameraRig",
+    "Prop",
+    "RegionImage",
+    "Scene",
+    "SceneError",
+    "Situation",
+    "View",
+    "cameras",
+    "observe_region",
+    "place_cameras",
+    "png_bytes",
+    "region_views",
+    "render",
+    "render_png",
 ]

@@ -13,7 +13,7 @@ import os
 import re
 from collections.abc import Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -39,7 +39,9 @@ class RegionJob:
 
 @dataclass(frozen=True)
 class Settings:
-    rig: CameraRig = CameraRig()
+    """How the images of a batch are made."""
+
+    rig: CameraRig = field(default_factory=CameraRig)
     max_views: int = 3
     supersample: float = SUPERSAMPLE
 
@@ -60,8 +62,13 @@ def _init(floorplan: Mapping[str, Any]) -> None:
 def _run(job: RegionJob, settings: Settings, out_dir: str) -> dict[str, Any]:
     scene: Scene = _WORKER["scene"]
     shots = observe_region(
-        scene, job.rect, job.props, region_id=job.region_id, rig=settings.rig,
-        max_views=settings.max_views, supersample=settings.supersample,
+        scene,
+        job.rect,
+        job.props,
+        region_id=job.region_id,
+        rig=settings.rig,
+        max_views=settings.max_views,
+        supersample=settings.supersample,
     )
     images = []
     for rank, shot in enumerate(shots):
@@ -71,16 +78,25 @@ def _run(job: RegionJob, settings: Settings, out_dir: str) -> dict[str, Any]:
         tmp = path.with_suffix(".png.tmp")
         tmp.write_bytes(png_bytes(shot.image))
         os.replace(tmp, path)  # never leave a half-written image behind
-        images.append({
-            "file": rel, "camera": shot.view.camera.pose(),
-            "visible": round(shot.view.visible, 4), "area_px": round(shot.view.area, 1),
-        })
+        images.append(
+            {
+                "file": rel,
+                "camera": shot.view.camera.pose(),
+                "visible": round(shot.view.visible, 4),
+                "area_px": round(shot.view.area, 1),
+            }
+        )
     return {"situation": job.situation_id, "rect": list(job.rect), "images": images}
 
 
 def render_jobs(
-    floorplan: Mapping[str, Any], jobs: Sequence[RegionJob], out_dir: str | Path, *,
-    settings: Settings | None = None, workers: int = 1, env_id: str = "",
+    floorplan: Mapping[str, Any],
+    jobs: Sequence[RegionJob],
+    out_dir: str | Path,
+    *,
+    settings: Settings | None = None,
+    workers: int = 1,
+    env_id: str = "",
 ) -> dict[str, Any]:
     """Render every job's region images into ``out_dir`` and write ``index.json``.
 
@@ -107,7 +123,9 @@ def render_jobs(
     return index
 
 
-def contact_sheet(index: Mapping[str, Any], scenario_id: str, out_dir: str | Path, *, thumb: int = 256) -> Path:
+def contact_sheet(
+    index: Mapping[str, Any], scenario_id: str, out_dir: str | Path, *, thumb: int = 256
+) -> Path:
     """One labelled grid PNG of every region's images of a scenario: a row per region."""
     out = Path(out_dir)
     regions = index["scenarios"][scenario_id]
@@ -119,13 +137,23 @@ def contact_sheet(index: Mapping[str, Any], scenario_id: str, out_dir: str | Pat
     draw = ImageDraw.Draw(sheet)
     for row, (rid, entry) in enumerate(sorted(regions.items())):
         y = pad + row * (thumb + label_h + pad)
-        draw.text((pad, y + 2), f"{scenario_id} / {rid}: {entry['situation']}", fill=(10, 10, 10), font=font(16))
+        draw.text(
+            (pad, y + 2),
+            f"{scenario_id} / {rid}: {entry['situation']}",
+            fill=(10, 10, 10),
+            font=font(16),
+        )
         for col, img in enumerate(entry["images"]):
             x = pad + col * (thumb + pad)
             with Image.open(out / img["file"]) as im:
                 sheet.paste(im.convert("RGB").resize((thumb, thumb), Image.BOX), (x, y + label_h))
             cam = img["camera"]
-            draw.text((x, y + 22), f"#{col + 1} {cam['place']} ({img['visible']:.0%} seen)", fill=(60, 60, 60), font=font(13))
+            draw.text(
+                (x, y + 22),
+                f"#{col + 1} {cam['place']} ({img['visible']:.0%} seen)",
+                fill=(60, 60, 60),
+                font=font(13),
+            )
     path = out / f"{_safe(scenario_id)}_sheet.png"
     path.write_bytes(png_bytes(sheet))
     return path

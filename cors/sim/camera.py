@@ -39,9 +39,13 @@ class Camera:
 
     def __post_init__(self) -> None:
         if not 0 < self.fov < 170:
-            raise SceneError(f"camera {self.place!r}: fov must be between 0 and 170 degrees, got {self.fov}")
+            raise SceneError(
+                f"camera {self.place!r}: fov must be between 0 and 170 degrees, got {self.fov}"
+            )
         if not 0 <= self.pitch <= 90:
-            raise SceneError(f"camera {self.place!r}: pitch must be 0..90 degrees below the horizon, got {self.pitch}")
+            raise SceneError(
+                f"camera {self.place!r}: pitch must be 0..90 degrees below the horizon, got {self.pitch}"
+            )
         if self.height <= 0 or self.width < 8:
             raise SceneError(f"camera {self.place!r}: needs height > 0 and width >= 8 pixels")
 
@@ -108,9 +112,15 @@ class Camera:
     def pose(self) -> dict[str, float | str | int]:
         """The camera as plain data (for index files)."""
         return {
-            "place": self.place, "x": self.x, "y": self.y, "height": self.height,
-            "pitch": self.pitch, "yaw": self.yaw, "fov": self.fov,
-            "width": self.width, "height_px": self.image_height,
+            "place": self.place,
+            "x": self.x,
+            "y": self.y,
+            "height": self.height,
+            "pitch": self.pitch,
+            "yaw": self.yaw,
+            "fov": self.fov,
+            "width": self.width,
+            "height_px": self.image_height,
         }
 
 
@@ -153,14 +163,27 @@ class CameraRig:
         if self.aim not in AIMS:
             raise SceneError(f"camera aim must be one of {', '.join(AIMS)}, got {self.aim!r}")
 
-    def at(self, place: str, xy: tuple[float, float], yaw: float = 90.0, pitch: float | None = None) -> Camera:
+    def at(
+        self, place: str, xy: tuple[float, float], yaw: float = 90.0, pitch: float | None = None
+    ) -> Camera:
         if self.yaws and place in self.yaws:
             yaw = self.yaws[place]
         elif self.yaw is not None:
             yaw = self.yaw
-        return Camera(place, xy[0], xy[1], self.height, self.pitch if pitch is None else pitch, yaw, self.fov, self.width)
+        return Camera(
+            place,
+            xy[0],
+            xy[1],
+            self.height,
+            self.pitch if pitch is None else pitch,
+            yaw,
+            self.fov,
+            self.width,
+        )
 
-    def aimed(self, place: str, xy: tuple[float, float], rect, fallback_yaw: float) -> Camera | None:
+    def aimed(
+        self, place: str, xy: tuple[float, float], rect, fallback_yaw: float
+    ) -> Camera | None:
         """The place's camera turned towards the region ``rect``, or None beyond reach."""
         x0, y0, x1, y1 = rect
         gap = math.hypot(max(x0 - xy[0], 0, xy[0] - x1), max(y0 - xy[1], 0, xy[1] - y1))
@@ -173,8 +196,12 @@ class CameraRig:
         if self.pitch < self.max_pitch:
             # Tilt down towards the region's centre, within [pitch, max_pitch].
             drop = max(0.1, self.height - self.aim_height)
-            pitch = min(self.max_pitch, max(self.pitch, math.degrees(math.atan2(drop, max(dist, 1e-6)))))
-        return Camera(place, xy[0], xy[1], self.height, round(pitch, 6), round(yaw, 6), self.fov, self.width)
+            pitch = min(
+                self.max_pitch, max(self.pitch, math.degrees(math.atan2(drop, max(dist, 1e-6))))
+            )
+        return Camera(
+            place, xy[0], xy[1], self.height, round(pitch, 6), round(yaw, 6), self.fov, self.width
+        )
 
 
 def aisle_yaw(place: str, places: Mapping[str, tuple[float, float]], edges) -> float:

@@ -14,7 +14,19 @@ import numpy as np
 from PIL import Image, ImageDraw
 
 from cors.sim.kinds import FURNITURE
-from cors.sim.primitives import NX, NY, PX, PY, PZ, Box, Cylinder, Ellipsoid, Primitive, hex_color, yaw_matrix
+from cors.sim.primitives import (
+    NX,
+    NY,
+    PX,
+    PY,
+    PZ,
+    Box,
+    Cylinder,
+    Ellipsoid,
+    Primitive,
+    hex_color,
+    yaw_matrix,
+)
 from cors.sim.scene import Furniture, Scene
 from cors.sim.textures import Canvas, Layer, fit_text, product_texture, rgb, shade, text_panel
 
@@ -64,16 +76,48 @@ def furniture_solids(f: Furniture) -> list[Primitive]:
     if k == "shelf":
         tex = product_texture(_seed(f.id), max(w, d), h)
         faces = {PY: tex, NY: tex} if long_x else {PX: tex, NX: tex}
-        return [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})]
+        return [
+            Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})
+        ]
     if k == "checkout":
         belt = 0.45
-        out: list[Primitive] = [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: hex_color("#c9ccd1")}, textures=textures)]
+        out: list[Primitive] = [
+            Box.on_floor(
+                cx, cy, w, d, 0, h, side, faces={PZ: hex_color("#c9ccd1")}, textures=textures
+            )
+        ]
         if long_x:
-            out.append(Box.on_floor(cx - w * 0.1, cy, w * 0.7, min(belt, d * 0.6), h, h + 0.02, top))
-            out.append(Box.on_floor(x1 - 0.3, cy, 0.35, 0.3, h, h + 0.3, hex_color("#1e1e1e"), faces={PZ: hex_color("#3a6ec0")}))
+            out.append(
+                Box.on_floor(cx - w * 0.1, cy, w * 0.7, min(belt, d * 0.6), h, h + 0.02, top)
+            )
+            out.append(
+                Box.on_floor(
+                    x1 - 0.3,
+                    cy,
+                    0.35,
+                    0.3,
+                    h,
+                    h + 0.3,
+                    hex_color("#1e1e1e"),
+                    faces={PZ: hex_color("#3a6ec0")},
+                )
+            )
         else:
-            out.append(Box.on_floor(cx, cy - d * 0.1, min(belt, w * 0.6), d * 0.7, h, h + 0.02, top))
-            out.append(Box.on_floor(cx, y1 - 0.3, 0.3, 0.35, h, h + 0.3, hex_color("#1e1e1e"), faces={PZ: hex_color("#3a6ec0")}))
+            out.append(
+                Box.on_floor(cx, cy - d * 0.1, min(belt, w * 0.6), d * 0.7, h, h + 0.02, top)
+            )
+            out.append(
+                Box.on_floor(
+                    cx,
+                    y1 - 0.3,
+                    0.3,
+                    0.35,
+                    h,
+                    h + 0.3,
+                    hex_color("#1e1e1e"),
+                    faces={PZ: hex_color("#3a6ec0")},
+                )
+            )
         return out
     if k in ("table", "desk"):
         out = [Box.on_floor(cx, cy, w, d, h - 0.05, h, top, textures=textures)]
@@ -82,71 +126,148 @@ def furniture_solids(f: Furniture) -> list[Primitive]:
                 out.append(Box.on_floor(lx, ly, 0.06, 0.06, 0, h - 0.05, side))
         if k == "desk":
             mx, my = (cx, y1 - 0.15) if long_x else (x1 - 0.15, cy)
-            out.append(Box.on_floor(mx, my, 0.5 if long_x else 0.05, 0.05 if long_x else 0.5, h, h + 0.35, hex_color("#202428")))
+            out.append(
+                Box.on_floor(
+                    mx,
+                    my,
+                    0.5 if long_x else 0.05,
+                    0.05 if long_x else 0.5,
+                    h,
+                    h + 0.35,
+                    hex_color("#202428"),
+                )
+            )
         else:
             r = min(w, d) * 0.18
-            for px_, py_ in ((cx - w / 4, cy), (cx + w / 4, cy)) if long_x else ((cx, cy - d / 4), (cx, cy + d / 4)):
-                out.append(Cylinder(px_, py_, r, r, h, h + 0.015, hex_color("#f7f7f4"), top=hex_color("#fbfbf8")))
+            for px_, py_ in (
+                ((cx - w / 4, cy), (cx + w / 4, cy))
+                if long_x
+                else ((cx, cy - d / 4), (cx, cy + d / 4))
+            ):
+                out.append(
+                    Cylinder(
+                        px_, py_, r, r, h, h + 0.015, hex_color("#f7f7f4"), top=hex_color("#fbfbf8")
+                    )
+                )
         return out
     if k == "chair":
         seat = min(h, 0.45)
         out = [Box.on_floor(cx, cy, w, d, seat - 0.05, seat, top)]
-        out.append(Box.on_floor(cx, y1 - 0.03, w, 0.06, seat, h, side) if not long_x or w == d
-                   else Box.on_floor(x1 - 0.03, cy, 0.06, d, seat, h, side))
+        out.append(
+            Box.on_floor(cx, y1 - 0.03, w, 0.06, seat, h, side)
+            if not long_x or w == d
+            else Box.on_floor(x1 - 0.03, cy, 0.06, d, seat, h, side)
+        )
         return out
     if k == "bench":
         out = [Box.on_floor(cx, cy, w, d, h - 0.05, h, top)]
         n = max(2, int((w if long_x else d) / 0.12))
         for i in range(1, n):
             if long_x:
-                out.append(Box.on_floor(cx, y0 + d * i / n, w, 0.015, h, h + 0.005, shade_c(top, 0.7)))
+                out.append(
+                    Box.on_floor(cx, y0 + d * i / n, w, 0.015, h, h + 0.005, shade_c(top, 0.7))
+                )
             else:
-                out.append(Box.on_floor(x0 + w * i / n, cy, 0.015, d, h, h + 0.005, shade_c(top, 0.7)))
+                out.append(
+                    Box.on_floor(x0 + w * i / n, cy, 0.015, d, h, h + 0.005, shade_c(top, 0.7))
+                )
         for lx in (x0 + 0.1, x1 - 0.1) if long_x else (cx,):
             for ly in (cy,) if long_x else (y0 + 0.1, y1 - 0.1):
-                out.append(Box.on_floor(lx, ly, 0.08 if long_x else w * 0.9, d * 0.9 if long_x else 0.08, 0, h - 0.05, side))
+                out.append(
+                    Box.on_floor(
+                        lx,
+                        ly,
+                        0.08 if long_x else w * 0.9,
+                        d * 0.9 if long_x else 0.08,
+                        0,
+                        h - 0.05,
+                        side,
+                    )
+                )
         return out
     if k == "piano":
         # An upright piano: the keyboard runs along the south (or west) side of the body.
         keys = _piano_keys(w if long_x else d)
         if long_x:
             body = Box.on_floor(cx, cy + 0.12, w, d - 0.25, 0, h, side, faces={PZ: top})
-            keyboard = Box.on_floor(cx, y0 + 0.12, w * 0.92, 0.24, 0.72, 0.74, (1, 1, 1), textures={PZ: keys})
+            keyboard = Box.on_floor(
+                cx, y0 + 0.12, w * 0.92, 0.24, 0.72, 0.74, (1, 1, 1), textures={PZ: keys}
+            )
         else:
             body = Box.on_floor(cx + 0.12, cy, w - 0.25, d, 0, h, side, faces={PZ: top})
-            keyboard = Box.on_floor(x0 + 0.12, cy, 0.24, d * 0.92, 0.72, 0.74, (1, 1, 1), textures={PZ: np.rot90(keys, -1).copy()})
+            keyboard = Box.on_floor(
+                x0 + 0.12,
+                cy,
+                0.24,
+                d * 0.92,
+                0.72,
+                0.74,
+                (1, 1, 1),
+                textures={PZ: np.rot90(keys, -1).copy()},
+            )
         return [body, keyboard, Box.on_floor(cx, cy, w, d, 0, 0.7, side)]
     if k == "bed":
-        out = [Box.on_floor(cx, cy, w, d, 0, h, hex_color("#9aa4ae"), faces={PZ: top}, textures=textures)]
+        out = [
+            Box.on_floor(
+                cx, cy, w, d, 0, h, hex_color("#9aa4ae"), faces={PZ: top}, textures=textures
+            )
+        ]
         if long_x:
             out.append(Box.on_floor(x1 - 0.25, cy, 0.35, d * 0.7, h, h + 0.1, (1, 1, 1)))
-            out.append(Box.on_floor(cx - 0.25, cy, w * 0.6, d * 0.98, h, h + 0.06, hex_color("#7fa7d6")))
+            out.append(
+                Box.on_floor(cx - 0.25, cy, w * 0.6, d * 0.98, h, h + 0.06, hex_color("#7fa7d6"))
+            )
         else:
             out.append(Box.on_floor(cx, y1 - 0.25, w * 0.7, 0.35, h, h + 0.1, (1, 1, 1)))
-            out.append(Box.on_floor(cx, cy - 0.25, w * 0.98, d * 0.6, h, h + 0.06, hex_color("#7fa7d6")))
+            out.append(
+                Box.on_floor(cx, cy - 0.25, w * 0.98, d * 0.6, h, h + 0.06, hex_color("#7fa7d6"))
+            )
         return out
     if k == "plant":
         r = min(w, d) / 2
         return [
             Cylinder(cx, cy, r * 0.55, r * 0.55, 0, 0.4, side, top=hex_color("#3a2a1a")),
             Ellipsoid.at(cx, cy, max(0.6, h * 0.65), r, r, max(0.3, h * 0.35), top),
-            Ellipsoid.at(cx + r * 0.35, cy - r * 0.3, max(0.6, h * 0.7), r * 0.6, r * 0.6, max(0.25, h * 0.3), shade_c(top, 1.25)),
+            Ellipsoid.at(
+                cx + r * 0.35,
+                cy - r * 0.3,
+                max(0.6, h * 0.7),
+                r * 0.6,
+                r * 0.6,
+                max(0.25, h * 0.3),
+                shade_c(top, 1.25),
+            ),
         ]
     if k == "fridge":
         glass = _fridge_glass(max(w, d), h)
         faces = {PY: glass, NY: glass} if long_x else {PX: glass, NX: glass}
-        return [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})]
+        return [
+            Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})
+        ]
     if k == "lift":
         doors = _lift_doors(max(w, d), h)
         faces = {PY: doors, NY: doors} if long_x else {PX: doors, NX: doors}
-        return [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})]
+        return [
+            Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})
+        ]
     if k == "bar":
         out = [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures=textures)]
         n = max(2, int(max(w, d) / 0.5))
         for i in range(n):
             t = (i + 0.5) / n
             bx, by = (x0 + w * t, cy) if long_x else (cx, y0 + d * t)
-            out.append(Cylinder(bx, by, 0.04, 0.04, h, h + 0.3, hex_color(["#2f6b2f", "#7a2020", "#c8a040"][i % 3]), top=hex_color("#d0d0d0")))
+            out.append(
+                Cylinder(
+                    bx,
+                    by,
+                    0.04,
+                    0.04,
+                    h,
+                    h + 0.3,
+                    hex_color(["#2f6b2f", "#7a2020", "#c8a040"][i % 3]),
+                    top=hex_color("#d0d0d0"),
+                )
+            )
         return out
     # counter, cabinet, stage and anything plain: a coloured box
     return [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures=textures)]
@@ -177,9 +298,18 @@ def _fridge_glass(length: float, height: float) -> np.ndarray:
     doors = max(1, int(length / 0.7))
     for i in range(doors):
         dx0 = i * w / doors + 3
-        draw.rectangle((dx0, 6, (i + 1) * w / doors - 3, h - 10), fill=(150, 195, 225), outline=(90, 90, 95), width=2)
+        draw.rectangle(
+            (dx0, 6, (i + 1) * w / doors - 3, h - 10),
+            fill=(150, 195, 225),
+            outline=(90, 90, 95),
+            width=2,
+        )
         for k in range(1, 5):
-            draw.line((dx0, 6 + k * (h - 16) / 5, (i + 1) * w / doors - 3, 6 + k * (h - 16) / 5), fill=(235, 235, 240), width=2)
+            draw.line(
+                (dx0, 6 + k * (h - 16) / 5, (i + 1) * w / doors - 3, 6 + k * (h - 16) / 5),
+                fill=(235, 235, 240),
+                width=2,
+            )
     return np.asarray(img)
 
 
@@ -188,9 +318,16 @@ def _lift_doors(length: float, height: float) -> np.ndarray:
     img = Image.new("RGB", (w, h), (170, 176, 184))
     draw = ImageDraw.Draw(img)
     dw = min(w * 0.8, 1.1 * 40)
-    draw.rectangle((w / 2 - dw / 2, h * 0.12, w / 2 + dw / 2, h - 1), fill=(205, 210, 216), outline=(80, 80, 85), width=2)
+    draw.rectangle(
+        (w / 2 - dw / 2, h * 0.12, w / 2 + dw / 2, h - 1),
+        fill=(205, 210, 216),
+        outline=(80, 80, 85),
+        width=2,
+    )
     draw.line((w / 2, h * 0.12, w / 2, h), fill=(80, 80, 85), width=2)
-    fit_text(draw, "LIFT", (int(w / 2 - dw / 2), 0, int(w / 2 + dw / 2), int(h * 0.11)), (20, 20, 20))
+    fit_text(
+        draw, "LIFT", (int(w / 2 - dw / 2), 0, int(w / 2 + dw / 2), int(h * 0.11)), (20, 20, 20)
+    )
     return np.asarray(img)
 
 
@@ -200,10 +337,19 @@ def wall_solids(scene: Scene) -> list[Primitive]:
         (ax, ay), (bx, by) = wall.start, wall.end
         length = math.dist(wall.start, wall.end)
         yaw = math.degrees(math.atan2(by - ay, bx - ax))
-        out.append(Box.on_floor(
-            (ax + bx) / 2, (ay + by) / 2, length + wall.thickness, wall.thickness, 0, wall.height,
-            hex_color("#ece8e0"), yaw=yaw, faces={PZ: hex_color("#5a5a5a")},
-        ))
+        out.append(
+            Box.on_floor(
+                (ax + bx) / 2,
+                (ay + by) / 2,
+                length + wall.thickness,
+                wall.thickness,
+                0,
+                wall.height,
+                hex_color("#ece8e0"),
+                yaw=yaw,
+                faces={PZ: hex_color("#5a5a5a")},
+            )
+        )
     return out
 
 
@@ -217,14 +363,30 @@ def sign_solids(scene: Scene) -> list[Primitive]:
     out: list[Primitive] = []
     for sign in scene.signs:
         board_h = max(0.3, min(0.5, sign.width * 0.25))
-        panel = text_panel(sign.text, (int(sign.width * 120), int(board_h * 120)), (24, 70, 140), border=(250, 250, 250))
+        panel = text_panel(
+            sign.text,
+            (int(sign.width * 120), int(board_h * 120)),
+            (24, 70, 140),
+            border=(250, 250, 250),
+        )
         yaw = 90.0 if _aisle_runs_east_west(scene, sign.at) else 0.0
-        out.append(Box(
-            np.array([sign.at[0], sign.at[1], sign.height]), yaw_matrix(yaw),
-            np.array([sign.width / 2, 0.02, board_h / 2]), (0.1, 0.27, 0.55),
-            textures={NY: panel, PY: panel},
-        ))
-        out.append(Box.rod((sign.at[0], sign.at[1], sign.height + board_h / 2), (sign.at[0], sign.at[1], 3.2), 0.03, (0.3, 0.3, 0.3)))
+        out.append(
+            Box(
+                np.array([sign.at[0], sign.at[1], sign.height]),
+                yaw_matrix(yaw),
+                np.array([sign.width / 2, 0.02, board_h / 2]),
+                (0.1, 0.27, 0.55),
+                textures={NY: panel, PY: panel},
+            )
+        )
+        out.append(
+            Box.rod(
+                (sign.at[0], sign.at[1], sign.height + board_h / 2),
+                (sign.at[0], sign.at[1], 3.2),
+                0.03,
+                (0.3, 0.3, 0.3),
+            )
+        )
     return out
 
 
@@ -253,13 +415,30 @@ def floor_layer(scene: Scene) -> Layer:
     for f in scene.furniture:
         x0, y0, x1, y1 = f.rect
         if f.kind == "door":
-            canvas.polygon([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], fill=rgb(FURNITURE["door"].color), outline=(60, 40, 25), width=3)
+            canvas.polygon(
+                [(x0, y0), (x1, y0), (x1, y1), (x0, y1)],
+                fill=rgb(FURNITURE["door"].color),
+                outline=(60, 40, 25),
+                width=3,
+            )
             continue
         pad = 0.08
-        canvas.shadow_polygon([(x0 - pad, y0 - pad), (x1 + pad, y0 - pad), (x1 + pad, y1 + pad), (x0 - pad, y1 + pad)], 110)
+        canvas.shadow_polygon(
+            [
+                (x0 - pad, y0 - pad),
+                (x1 + pad, y0 - pad),
+                (x1 + pad, y1 + pad),
+                (x0 - pad, y1 + pad),
+            ],
+            110,
+        )
     for wall in scene.walls:
         (ax, ay), (bx, by) = wall.start, wall.end
-        canvas.shadow_draw.line([canvas.px(ax, ay), canvas.px(bx, by)], fill=110, width=int((wall.thickness + 0.16) * FLOOR_PPM))
+        canvas.shadow_draw.line(
+            [canvas.px(ax, ay), canvas.px(bx, by)],
+            fill=110,
+            width=int((wall.thickness + 0.16) * FLOOR_PPM),
+        )
     return canvas.finish(shadow_blur_m=0.12)
 
 

@@ -51,8 +51,16 @@ class PropKind:
 
 PERSON_POSES = ("standing", "walking", "crouching", "sitting", "lying", "kneeling")
 PERSON_ROLES = (
-    "customer", "worker", "waiter", "nurse", "doctor", "patient", "visitor", "child",
-    "musician", "cleaner",
+    "customer",
+    "worker",
+    "waiter",
+    "nurse",
+    "doctor",
+    "patient",
+    "visitor",
+    "child",
+    "musician",
+    "cleaner",
 )
 PERSON_HOLDING = ("none", "basket", "tray", "mop", "cane", "phone", "bag", "clipboard")
 

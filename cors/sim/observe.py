@@ -35,23 +35,42 @@ def cameras(scene: Scene, rig: CameraRig | None = None) -> dict[str, Camera]:
 
 
 def region_views(
-    scene: Scene, rect: Sequence[float], *, rig: CameraRig | None = None, max_views: int = 3,
-    min_visible: float = MIN_VISIBLE, region_id: str = "",
+    scene: Scene,
+    rect: Sequence[float],
+    *,
+    rig: CameraRig | None = None,
+    max_views: int = 3,
+    min_visible: float = MIN_VISIBLE,
+    region_id: str = "",
 ) -> list[View]:
     """The views of the cameras that see the region, best first."""
     box: Rect = tuple(float(v) for v in rect)  # type: ignore[assignment]
     return views_of(
-        scene, box, region_cameras(scene.places, scene.edges, box, rig).values(), max_views=max_views,
-        min_visible=min_visible, region_id=region_id,
+        scene,
+        box,
+        region_cameras(scene.places, scene.edges, box, rig).values(),
+        max_views=max_views,
+        min_visible=min_visible,
+        region_id=region_id,
     )
 
 
 def observe_region(
-    scene: Scene, rect: Sequence[float], props: Sequence[Mapping[str, Any]], *,
-    region_id: str = "", rig: CameraRig | None = None, max_views: int = 3,
-    min_visible: float = MIN_VISIBLE, supersample: float = SUPERSAMPLE,
+    scene: Scene,
+    rect: Sequence[float],
+    props: Sequence[Mapping[str, Any]],
+    *,
+    region_id: str = "",
+    rig: CameraRig | None = None,
+    max_views: int = 3,
+    min_visible: float = MIN_VISIBLE,
+    supersample: float = SUPERSAMPLE,
 ) -> list[RegionImage]:
     """The observation images of a region with its situation's ``props`` drawn in."""
     staged = scene.root.with_situation(rect, props, region_id=region_id)
-    views = region_views(scene, rect, rig=rig, max_views=max_views, min_visible=min_visible, region_id=region_id)
-    return [RegionImage(region_id, v, render(staged, v.camera, supersample=supersample)) for v in views]
+    views = region_views(
+        scene, rect, rig=rig, max_views=max_views, min_visible=min_visible, region_id=region_id
+    )
+    return [
+        RegionImage(region_id, v, render(staged, v.camera, supersample=supersample)) for v in views
+    ]

@@ -62,14 +62,18 @@ class Primitive:
         """The distance at which each ray ``dirs`` ``(n, 3)`` enters the solid (inf: missed)."""
         raise NotImplementedError
 
-    def surface(self, origin: np.ndarray, dirs: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def surface(
+        self, origin: np.ndarray, dirs: np.ndarray, t: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
         """``(normal, color)`` where rays that hit (at distances ``t``) enter the solid.
 
         Split from :meth:`hit` because only the rays that end up nearest need shading.
         """
         raise NotImplementedError
 
-    def intersect(self, origin: np.ndarray, dirs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def intersect(
+        self, origin: np.ndarray, dirs: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(t, normal, color)`` for rays ``dirs``; ``t`` is inf where missed."""
         t = self.hit(origin, dirs)
         normal = np.zeros((len(dirs), 3), np.float32)
@@ -99,13 +103,24 @@ class Box(Primitive):
 
     @classmethod
     def on_floor(
-        cls, x: float, y: float, w: float, d: float, z0: float, z1: float, color: Color,
-        yaw: float = 0.0, **kw,
+        cls,
+        x: float,
+        y: float,
+        w: float,
+        d: float,
+        z0: float,
+        z1: float,
+        color: Color,
+        yaw: float = 0.0,
+        **kw,
     ) -> Box:
         """A box of footprint ``w`` x ``d`` centred at ``(x, y)`` from ``z0`` up to ``z1``."""
         return cls(
-            np.array([x, y, (z0 + z1) / 2]), yaw_matrix(yaw),
-            np.array([w / 2, d / 2, (z1 - z0) / 2]), color, **kw,
+            np.array([x, y, (z0 + z1) / 2]),
+            yaw_matrix(yaw),
+            np.array([w / 2, d / 2, (z1 - z0) / 2]),
+            color,
+            **kw,
         )
 
     @classmethod
@@ -188,7 +203,9 @@ class Ellipsoid(Primitive):
 
     @classmethod
     def at(cls, x, y, z, rx, ry, rz, color: Color, yaw: float = 0.0) -> Ellipsoid:
-        return cls(np.array([x, y, z], float), yaw_matrix(yaw), np.array([rx, ry, rz], float), color)
+        return cls(
+            np.array([x, y, z], float), yaw_matrix(yaw), np.array([rx, ry, rz], float), color
+        )
 
     def corners(self) -> np.ndarray:
         return _box_corners(self.center, self.rot, self.radii)
@@ -229,7 +246,8 @@ class Cylinder(Primitive):
 
     def corners(self) -> np.ndarray:
         return _box_corners(
-            np.array([self.x, self.y, (self.z0 + self.z1) / 2]), yaw_matrix(self.yaw),
+            np.array([self.x, self.y, (self.z0 + self.z1) / 2]),
+            yaw_matrix(self.yaw),
             np.array([self.rx, self.ry, (self.z1 - self.z0) / 2]),
         )
 

@@ -16,16 +16,42 @@ from collections.abc import Callable
 import numpy as np
 from PIL import Image, ImageDraw
 
-from cors.sim.primitives import NY, PY, PZ, Box, Cylinder, Ellipsoid, Primitive, hex_color, tilt_matrix
+from cors.sim.primitives import (
+    NY,
+    PY,
+    PZ,
+    Box,
+    Cylinder,
+    Ellipsoid,
+    Primitive,
+    hex_color,
+    tilt_matrix,
+)
 from cors.sim.scene import Prop, Situation
-from cors.sim.textures import Canvas, Layer, blob, fit_text, rgb, rotated_rect, shade, text_color_on, text_panel
+from cors.sim.textures import (
+    Canvas,
+    Layer,
+    blob,
+    fit_text,
+    rgb,
+    rotated_rect,
+    shade,
+    text_color_on,
+    text_panel,
+)
 
 DECAL_PPM = 128
 MARGIN = 1.5
 """Metres around a region where its props may still draw (a sign's shadow, a long cable)."""
 
 SKIN = [(0.93, 0.76, 0.62), (0.78, 0.57, 0.42), (0.55, 0.38, 0.26), (0.98, 0.84, 0.72)]
-HAIR = [(0.15, 0.1, 0.07), (0.35, 0.22, 0.12), (0.6, 0.45, 0.25), (0.08, 0.08, 0.08), (0.55, 0.55, 0.55)]
+HAIR = [
+    (0.15, 0.1, 0.07),
+    (0.35, 0.22, 0.12),
+    (0.6, 0.45, 0.25),
+    (0.08, 0.08, 0.08),
+    (0.55, 0.55, 0.55),
+]
 CUSTOMER = ["#c0392b", "#2e86c1", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#f1c40f"]
 VISITOR = ["#8a6a4a", "#556b2f", "#7b2d26", "#34495e", "#6c5b7b", "#b08850", "#3d5a80"]
 
@@ -80,7 +106,9 @@ Out = list[Primitive]
 Drawer = Callable[[Prop, Frame, Out, Canvas], None]
 
 
-def _shadow(canvas: Canvas, f: Frame, w: float, d: float, strength: int = 140, lx: float = 0, ly: float = 0) -> None:
+def _shadow(
+    canvas: Canvas, f: Frame, w: float, d: float, strength: int = 140, lx: float = 0, ly: float = 0
+) -> None:
     cx, cy = f.xy(lx, ly)
     canvas.shadow_polygon(blob(cx, cy, w, d, f.yaw, 1, points=20, roughness=0.0), strength)
 
@@ -101,8 +129,13 @@ def _person_colors(prop: Prop, role: str):
         # Stepping by 3 through 7 colours: consecutive people never wear the same.
         shirt = torso = palette[(prop.index * 3 + prop.seed) % len(palette)]
         trousers = rng.choice(["#34495e", "#2c3e50", "#5d4037", "#424242"])
-    return (hex_color(shirt), hex_color(torso), hex_color(trousers),
-            hex_color(hat) if hat else rng.choice(HAIR), rng.choice(SKIN))
+    return (
+        hex_color(shirt),
+        hex_color(torso),
+        hex_color(trousers),
+        hex_color(hat) if hat else rng.choice(HAIR),
+        rng.choice(SKIN),
+    )
 
 
 def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas, *, z0: float = 0.0) -> None:
@@ -128,12 +161,21 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas, *, z0: float = 0
         low = pose == "crouching"
         hip = (0.45 if low else 0.55) * s
         for side in (-1, 1):
-            out.append(f.ell(side * 0.1 * s, 0.12 * s, hip * 0.6, 0.08 * s, 0.22 * s, 0.12 * s, trousers))
+            out.append(
+                f.ell(side * 0.1 * s, 0.12 * s, hip * 0.6, 0.08 * s, 0.22 * s, 0.12 * s, trousers)
+            )
             out.append(f.box(side * 0.1 * s, -0.1 * s, 0.1 * s, 0.25 * s, 0, 0.1 * s, trousers))
         out.append(f.ell(0, 0.05 * s, hip + 0.25 * s, 0.19 * s, 0.15 * s, 0.28 * s, torso))
         out.append(f.ell(0, 0.1 * s, hip + 0.48 * s, 0.23 * s, 0.13 * s, 0.07 * s, shirt))
         for side in (-1, 1):
-            out.append(f.rod((side * 0.22 * s, 0.1 * s, hip + 0.45 * s), (side * 0.18 * s, 0.4 * s, hip * 0.5), 0.09 * s, shirt))
+            out.append(
+                f.rod(
+                    (side * 0.22 * s, 0.1 * s, hip + 0.45 * s),
+                    (side * 0.18 * s, 0.4 * s, hip * 0.5),
+                    0.09 * s,
+                    shirt,
+                )
+            )
         out.append(f.ell(0, 0.2 * s, hip + 0.66 * s, 0.1 * s, 0.11 * s, 0.11 * s, skin))
         out.append(f.ell(0, 0.16 * s, hip + 0.71 * s, 0.105 * s, 0.1 * s, 0.08 * s, hair))
         _shadow(canvas, f, 0.6 * s, 0.7 * s)
@@ -155,8 +197,22 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas, *, z0: float = 0
         else:
             stride = 0.13 * s if pose == "walking" else 0.0
             for side in (-1, 1):
-                out.append(f.cyl(side * 0.09 * s, side * stride, 0.075 * s, 0.075 * s, 0, 0.86 * s, trousers))
-                out.append(f.box(side * 0.09 * s, side * stride + 0.05 * s, 0.1 * s, 0.25 * s, 0, 0.07 * s, hex_color("#222222")))
+                out.append(
+                    f.cyl(
+                        side * 0.09 * s, side * stride, 0.075 * s, 0.075 * s, 0, 0.86 * s, trousers
+                    )
+                )
+                out.append(
+                    f.box(
+                        side * 0.09 * s,
+                        side * stride + 0.05 * s,
+                        0.1 * s,
+                        0.25 * s,
+                        0,
+                        0.07 * s,
+                        hex_color("#222222"),
+                    )
+                )
             body = (0.84 * s, 1.42 * s)
         b0, b1 = body
         coat_low = b0 - 0.3 if role == "doctor" and not seated else b0
@@ -166,18 +222,51 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas, *, z0: float = 0
         for side in (-1, 1):
             if holding in ("tray", "phone", "clipboard") and side == 1:
                 continue
-            out.append(f.rod((side * 0.25 * s, 0, b1 - 0.05 * s), (side * 0.27 * s, -side * arm_swing, b1 - 0.55 * s), 0.09 * s, shirt))
-            out.append(f.ell(side * 0.27 * s, -side * arm_swing, b1 - 0.58 * s, 0.045 * s, 0.045 * s, 0.05 * s, skin))
+            out.append(
+                f.rod(
+                    (side * 0.25 * s, 0, b1 - 0.05 * s),
+                    (side * 0.27 * s, -side * arm_swing, b1 - 0.55 * s),
+                    0.09 * s,
+                    shirt,
+                )
+            )
+            out.append(
+                f.ell(
+                    side * 0.27 * s,
+                    -side * arm_swing,
+                    b1 - 0.58 * s,
+                    0.045 * s,
+                    0.045 * s,
+                    0.05 * s,
+                    skin,
+                )
+            )
         if holding in ("tray", "phone", "clipboard"):
-            out.append(f.rod((0.25 * s, 0, b1 - 0.05 * s), (0.25 * s, 0.25 * s, b1 - 0.3 * s), 0.09 * s, shirt))
-            out.append(f.rod((0.25 * s, 0.25 * s, b1 - 0.3 * s), (0.12 * s, 0.3 * s, b1 - 0.2 * s), 0.08 * s, shirt))
+            out.append(
+                f.rod(
+                    (0.25 * s, 0, b1 - 0.05 * s),
+                    (0.25 * s, 0.25 * s, b1 - 0.3 * s),
+                    0.09 * s,
+                    shirt,
+                )
+            )
+            out.append(
+                f.rod(
+                    (0.25 * s, 0.25 * s, b1 - 0.3 * s),
+                    (0.12 * s, 0.3 * s, b1 - 0.2 * s),
+                    0.08 * s,
+                    shirt,
+                )
+            )
         head_z = b1 + 0.16 * s
         out.append(f.ell(0, 0.02 * s, head_z, 0.1 * s, 0.11 * s, 0.12 * s, skin))
         out.append(f.ell(0, -0.015 * s, head_z + 0.04 * s, 0.105 * s, 0.105 * s, 0.09 * s, hair))
         if role == "nurse":
             out.append(f.ell(0, -0.01, head_z + 0.06, 0.1, 0.1, 0.07, hex_color("#5dade2")))
         if role == "doctor":
-            out.append(f.rod((-0.1, 0.12, b1 - 0.05), (0.1, 0.12, b1 - 0.05), 0.025, (0.15, 0.15, 0.2)))
+            out.append(
+                f.rod((-0.1, 0.12, b1 - 0.05), (0.1, 0.12, b1 - 0.05), 0.025, (0.15, 0.15, 0.2))
+            )
         _shadow(canvas, f, 0.6 * s, 0.45 * s if not seated else 0.7)
         hand = (0.27 * s, 0.05 * s, b1 - 0.58 * s)
         hand_z = hand[2]
@@ -192,42 +281,122 @@ def _guitar(f: Frame, out: Out, canvas: Canvas, z: float) -> None:
     out.append(f.cyl(-0.02, 0.265, 0.045, 0.01, z - 0.05, z + 0.05, (0.1, 0.07, 0.05)))
     out.append(f.rod((0.05, 0.2, z + 0.12), (0.4, 0.23, z + 0.42), 0.05, hex_color("#4a2c16")))
     # An open case in front of the player, as street musicians leave one.
-    out.append(f.box(0, 0.8, 0.38, 0.95, 0, 0.06, hex_color("#141414"), faces={PZ: hex_color("#7a1f2b")}))
+    out.append(
+        f.box(0, 0.8, 0.38, 0.95, 0, 0.06, hex_color("#141414"), faces={PZ: hex_color("#7a1f2b")})
+    )
     for k in range(4):
-        out.append(f.cyl(-0.08 + k * 0.05, 0.7 + (k % 2) * 0.12, 0.02, 0.02, 0.06, 0.07, (0.85, 0.7, 0.2)))
+        out.append(
+            f.cyl(-0.08 + k * 0.05, 0.7 + (k % 2) * 0.12, 0.02, 0.02, 0.06, 0.07, (0.85, 0.7, 0.2))
+        )
     _shadow(canvas, f, 0.5, 1.05, 120, ly=0.8)
 
 
 def _held(holding: str, f: Frame, out: Out, canvas: Canvas, hand, s: float) -> None:
     hx, hy, hz = hand
     if holding == "basket":
-        out.append(f.box(hx + 0.12, hy, 0.24, 0.4, max(0.05, hz - 0.3), hz - 0.08, hex_color("#d62828"), faces={PZ: hex_color("#7a1010")}))
-        out.append(f.rod((hx + 0.12, hy - 0.18, hz - 0.08), (hx + 0.12, hy + 0.18, hz - 0.08), 0.025, hex_color("#111111")))
+        out.append(
+            f.box(
+                hx + 0.12,
+                hy,
+                0.24,
+                0.4,
+                max(0.05, hz - 0.3),
+                hz - 0.08,
+                hex_color("#d62828"),
+                faces={PZ: hex_color("#7a1010")},
+            )
+        )
+        out.append(
+            f.rod(
+                (hx + 0.12, hy - 0.18, hz - 0.08),
+                (hx + 0.12, hy + 0.18, hz - 0.08),
+                0.025,
+                hex_color("#111111"),
+            )
+        )
     elif holding == "bag":
-        out.append(f.box(hx + 0.08, hy, 0.14, 0.35, max(0.05, hz - 0.35), hz - 0.05, hex_color("#6d4c41")))
+        out.append(
+            f.box(hx + 0.08, hy, 0.14, 0.35, max(0.05, hz - 0.35), hz - 0.05, hex_color("#6d4c41"))
+        )
     elif holding == "tray":
         tz = hz + 0.35
-        out.append(f.cyl(0.3 * s, 0.3 * s, 0.2, 0.2, tz, tz + 0.015, hex_color("#2b2b2b"), top=hex_color("#6b6b6b")))
+        out.append(
+            f.cyl(
+                0.3 * s,
+                0.3 * s,
+                0.2,
+                0.2,
+                tz,
+                tz + 0.015,
+                hex_color("#2b2b2b"),
+                top=hex_color("#6b6b6b"),
+            )
+        )
         for lx, ly in ((0.25, 0.25), (0.36, 0.36), (0.22, 0.4)):
-            out.append(f.cyl(lx * s, ly * s, 0.04, 0.04, tz, tz + 0.1, (0.95, 0.95, 0.95), top=(0.55, 0.3, 0.15)))
+            out.append(
+                f.cyl(
+                    lx * s,
+                    ly * s,
+                    0.04,
+                    0.04,
+                    tz,
+                    tz + 0.1,
+                    (0.95, 0.95, 0.95),
+                    top=(0.55, 0.3, 0.15),
+                )
+            )
     elif holding == "phone":
-        out.append(f.box(0.1 * s, 0.2 * s, 0.07, 0.13, hz + 0.55, hz + 0.57, (0.05, 0.05, 0.06), faces={PZ: hex_color("#4fa3e0")}))
+        out.append(
+            f.box(
+                0.1 * s,
+                0.2 * s,
+                0.07,
+                0.13,
+                hz + 0.55,
+                hz + 0.57,
+                (0.05, 0.05, 0.06),
+                faces={PZ: hex_color("#4fa3e0")},
+            )
+        )
     elif holding == "clipboard":
-        out.append(Box(f.p(0.1, 0.3 * s, hz + 0.45), tilt_matrix(f.yaw, -35), np.array([0.12, 0.01, 0.16]), hex_color("#8d6e63"), faces={NY: (0.97, 0.97, 0.95), PZ: (0.97, 0.97, 0.95)}))
+        out.append(
+            Box(
+                f.p(0.1, 0.3 * s, hz + 0.45),
+                tilt_matrix(f.yaw, -35),
+                np.array([0.12, 0.01, 0.16]),
+                hex_color("#8d6e63"),
+                faces={NY: (0.97, 0.97, 0.95), PZ: (0.97, 0.97, 0.95)},
+            )
+        )
     elif holding == "mop":
         out.append(f.rod((hx, hy, hz + 0.25), (hx + 0.15, 0.75, 0.05), 0.035, hex_color("#1565c0")))
         out.append(f.box(hx + 0.15, 0.8, 0.4, 0.14, 0, 0.06, hex_color("#e0e0d8")))
-        canvas.wet_draw.polygon(canvas.pts(blob(*f.xy(hx + 0.15, 0.8), 0.8, 0.5, f.yaw, 11)), fill=120)
+        canvas.wet_draw.polygon(
+            canvas.pts(blob(*f.xy(hx + 0.15, 0.8), 0.8, 0.5, f.yaw, 11)), fill=120
+        )
     elif holding == "cane":
-        out.append(f.rod((hx, hy + 0.05, hz + 0.05), (hx + 0.05, hy + 0.2, 0.0), 0.03, hex_color("#3e2a1e")))
-        out.append(f.rod((hx - 0.08, hy + 0.05, hz + 0.07), (hx + 0.02, hy + 0.05, hz + 0.07), 0.035, hex_color("#3e2a1e")))
+        out.append(
+            f.rod(
+                (hx, hy + 0.05, hz + 0.05), (hx + 0.05, hy + 0.2, 0.0), 0.03, hex_color("#3e2a1e")
+            )
+        )
+        out.append(
+            f.rod(
+                (hx - 0.08, hy + 0.05, hz + 0.07),
+                (hx + 0.02, hy + 0.05, hz + 0.07),
+                0.035,
+                hex_color("#3e2a1e"),
+            )
+        )
 
 
 def draw_infant(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     pose = prop.get("pose", "crawling")
     onesie, skin, hair = hex_color("#f7a1c4"), SKIN[prop.seed % len(SKIN)], HAIR[prop.seed % 3]
     if pose == "lying":
-        canvas.polygon(f.rect(0, 0, 0.7, 0.95), fill=(150, 200, 235, 255), outline=(255, 255, 255), width=6)
+        canvas.polygon(
+            f.rect(0, 0, 0.7, 0.95), fill=(150, 200, 235, 255), outline=(255, 255, 255), width=6
+        )
         out.append(f.ell(0, -0.05, 0.08, 0.13, 0.2, 0.08, onesie))
         for side in (-1, 1):
             out.append(f.ell(side * 0.06, -0.28, 0.05, 0.045, 0.1, 0.045, onesie))
@@ -281,7 +450,14 @@ def draw_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     w, d = prop.size
     _ladder(f, out, canvas, w, d, top=1.0)
-    worker = Prop("person", prop.xy, (0.5, 0.35), prop.rotation, {"pose": "standing", "role": "worker"}, prop.seed)
+    worker = Prop(
+        "person",
+        prop.xy,
+        (0.5, 0.35),
+        prop.rotation,
+        {"pose": "standing", "role": "worker"},
+        prop.seed,
+    )
     sub: Out = []
     draw_person(worker, Frame(worker), sub, Canvas((0, 0, 1, 1), 1))
     out.extend(_lifted(sub, 1.02))
@@ -316,7 +492,15 @@ def draw_barrier(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     for k in range(0, stripes.width, 16):
         draw.polygon([(k, 0), (k + 8, 0), (k + 4, 8), (k - 4, 8)], fill=tape)
     tex = np.asarray(stripes)
-    out.append(Box(f.p(0, 0, 0.93), tilt_matrix(f.yaw, 0), np.array([w / 2, 0.04, 0.01]), tape, textures={PZ: tex, NY: tex, PY: tex}))
+    out.append(
+        Box(
+            f.p(0, 0, 0.93),
+            tilt_matrix(f.yaw, 0),
+            np.array([w / 2, 0.04, 0.01]),
+            tape,
+            textures={PZ: tex, NY: tex, PY: tex},
+        )
+    )
     canvas.shadow_polygon(f.rect(0, -0.2, w, 0.06), 70)
 
 
@@ -335,11 +519,24 @@ def draw_cart(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     accent = _color(prop, "#c8102e")
     metal = (0.75, 0.77, 0.8)
     mesh = _mesh((200, 204, 210))
-    out.append(f.box(0, 0.05, w, d * 0.75, 0.5, 0.95, metal, textures={PZ: _mesh((200, 204, 210), bg=(70, 72, 76)), NY: mesh, PY: mesh}))
+    out.append(
+        f.box(
+            0,
+            0.05,
+            w,
+            d * 0.75,
+            0.5,
+            0.95,
+            metal,
+            textures={PZ: _mesh((200, 204, 210), bg=(70, 72, 76)), NY: mesh, PY: mesh},
+        )
+    )
     out.append(f.box(0, 0, w * 0.85, d * 0.8, 0.14, 0.17, metal))
     out.append(f.rod((-w / 2, -d / 2, 1.02), (w / 2, -d / 2, 1.02), 0.05, accent))
     for side in (-1, 1):
-        out.append(f.rod((side * w * 0.45, -d / 2, 1.02), (side * w * 0.45, -d * 0.3, 0.1), 0.03, metal))
+        out.append(
+            f.rod((side * w * 0.45, -d / 2, 1.02), (side * w * 0.45, -d * 0.3, 0.1), 0.03, metal)
+        )
         for ly in (-d * 0.4, d * 0.4):
             out.append(f.cyl(side * w * 0.4, ly, 0.05, 0.05, 0, 0.1, (0.15, 0.15, 0.15)))
     out.append(f.box(0, d * 0.2, w * 0.6, 0.06, 0.95, 0.98, accent))
@@ -355,8 +552,22 @@ def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         dr.rectangle((4, 4 + k * 14, 55, 14 + k * 14), outline=(90, 110, 130), width=2)
         dr.rectangle((24, 8 + k * 14, 35, 10 + k * 14), fill=(90, 110, 130))
     tex = np.asarray(drawers)
-    out.append(f.box(0, 0, w, d, 0.12, 0.9, body, faces={PZ: hex_color("#b0c4d4")}, textures={NY: tex, PY: tex}))
-    out.append(f.rod((-w / 2, d / 2 + 0.05, 1.0), (w / 2, d / 2 + 0.05, 1.0), 0.04, (0.4, 0.45, 0.5)))
+    out.append(
+        f.box(
+            0,
+            0,
+            w,
+            d,
+            0.12,
+            0.9,
+            body,
+            faces={PZ: hex_color("#b0c4d4")},
+            textures={NY: tex, PY: tex},
+        )
+    )
+    out.append(
+        f.rod((-w / 2, d / 2 + 0.05, 1.0), (w / 2, d / 2 + 0.05, 1.0), 0.04, (0.4, 0.45, 0.5))
+    )
     for lx in (-w * 0.4, w * 0.4):
         for ly in (-d * 0.4, d * 0.4):
             out.append(f.cyl(lx, ly, 0.05, 0.05, 0, 0.12, (0.1, 0.1, 0.1)))
@@ -372,12 +583,30 @@ def draw_wheelchair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     w, d = prop.size
     frame, seat = (0.55, 0.58, 0.62), hex_color("#1d3557")
     out.append(f.box(0, 0, w * 0.7, 0.45, 0.45, 0.5, seat))
-    out.append(Box(f.p(0, -0.25, 0.72), tilt_matrix(f.yaw, 10), np.array([w * 0.35, 0.02, 0.22]), seat))
+    out.append(
+        Box(f.p(0, -0.25, 0.72), tilt_matrix(f.yaw, 10), np.array([w * 0.35, 0.02, 0.22]), seat)
+    )
     for side in (-1, 1):
-        out.append(Ellipsoid(f.p(side * w / 2, -0.05, 0.3), tilt_matrix(f.yaw, 0), np.array([0.025, 0.3, 0.3]), (0.18, 0.18, 0.2)))
-        out.append(f.rod((side * w * 0.32, -0.27, 0.95), (side * w * 0.32, -0.38, 0.95), 0.03, (0.1, 0.1, 0.1)))
+        out.append(
+            Ellipsoid(
+                f.p(side * w / 2, -0.05, 0.3),
+                tilt_matrix(f.yaw, 0),
+                np.array([0.025, 0.3, 0.3]),
+                (0.18, 0.18, 0.2),
+            )
+        )
+        out.append(
+            f.rod(
+                (side * w * 0.32, -0.27, 0.95),
+                (side * w * 0.32, -0.38, 0.95),
+                0.03,
+                (0.1, 0.1, 0.1),
+            )
+        )
         out.append(f.cyl(side * w * 0.3, d * 0.4, 0.04, 0.04, 0, 0.08, (0.1, 0.1, 0.1)))
-        out.append(f.rod((side * w * 0.3, 0.2, 0.45), (side * w * 0.25, d * 0.45, 0.1), 0.03, frame))
+        out.append(
+            f.rod((side * w * 0.3, 0.2, 0.45), (side * w * 0.25, d * 0.45, 0.1), 0.03, frame)
+        )
     out.append(f.box(0, d * 0.45, w * 0.5, 0.14, 0.08, 0.1, frame))
     _shadow(canvas, f, w + 0.1, d, 110)
 
@@ -393,8 +622,24 @@ def draw_floor_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     lean = math.degrees(math.asin(min(0.9, (d / 2) / panel_h)))
     face = text_panel(text, (150, 290), rgb(color), warning=True, border=(20, 20, 20))
     zc = math.sqrt(max(0.01, panel_h**2 - (d / 2) ** 2)) / 2
-    out.append(Box(f.p(0, -d / 4, zc), tilt_matrix(f.yaw, -lean), np.array([w / 2, 0.012, panel_h / 2]), hex_color(color), textures={NY: face}))
-    out.append(Box(f.p(0, d / 4, zc), tilt_matrix(f.yaw, lean), np.array([w / 2, 0.012, panel_h / 2]), hex_color(color), textures={PY: face}))
+    out.append(
+        Box(
+            f.p(0, -d / 4, zc),
+            tilt_matrix(f.yaw, -lean),
+            np.array([w / 2, 0.012, panel_h / 2]),
+            hex_color(color),
+            textures={NY: face},
+        )
+    )
+    out.append(
+        Box(
+            f.p(0, d / 4, zc),
+            tilt_matrix(f.yaw, lean),
+            np.array([w / 2, 0.012, panel_h / 2]),
+            hex_color(color),
+            textures={PY: face},
+        )
+    )
     out.append(f.box(0, 0, w * 0.5, 0.08, 2 * zc - 0.01, 2 * zc + 0.03, (0.15, 0.15, 0.15)))
     _shadow(canvas, f, w + 0.1, d + 0.15, 110)
 
@@ -408,7 +653,15 @@ def draw_wall_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     # Leaning back like an easel, so that an overhead camera reads it.
     lean = 30
     zc = 0.75 + ph / 2 * math.cos(math.radians(lean))
-    out.append(Box(f.p(0, -0.05, zc), tilt_matrix(f.yaw, lean), np.array([w / 2, 0.015, ph / 2]), hex_color(color), textures={NY: face, PY: face}))
+    out.append(
+        Box(
+            f.p(0, -0.05, zc),
+            tilt_matrix(f.yaw, lean),
+            np.array([w / 2, 0.015, ph / 2]),
+            hex_color(color),
+            textures={NY: face, PY: face},
+        )
+    )
     out.append(f.rod((0, 0.05, 0.0), (0, 0.05, zc), 0.04, (0.25, 0.25, 0.28)))
     out.append(f.box(0, 0.05, 0.45, max(0.3, d), 0, 0.03, (0.2, 0.2, 0.22)))
     _shadow(canvas, f, w, max(0.4, d), 100)
@@ -432,9 +685,21 @@ def _hazard_diamond(size: int, bg: tuple[int, int, int]) -> Image.Image:
     img = Image.new("RGB", (size, size), bg)
     dr = ImageDraw.Draw(img)
     c, r = size / 2, size * 0.46
-    dr.polygon([(c, c - r), (c + r, c), (c, c + r), (c - r, c)], fill=(255, 140, 0), outline=(10, 10, 10), width=max(2, size // 24))
-    fit_text(dr, "!", (int(c - r / 3), int(c - r * 0.75), int(c + r / 3), int(c + r * 0.2)), (10, 10, 10))
-    fit_text(dr, "TOXIC", (int(c - r * 0.55), int(c + r * 0.15), int(c + r * 0.55), int(c + r * 0.45)), (10, 10, 10))
+    dr.polygon(
+        [(c, c - r), (c + r, c), (c, c + r), (c - r, c)],
+        fill=(255, 140, 0),
+        outline=(10, 10, 10),
+        width=max(2, size // 24),
+    )
+    fit_text(
+        dr, "!", (int(c - r / 3), int(c - r * 0.75), int(c + r / 3), int(c + r * 0.2)), (10, 10, 10)
+    )
+    fit_text(
+        dr,
+        "TOXIC",
+        (int(c - r * 0.55), int(c + r * 0.15), int(c + r * 0.55), int(c + r * 0.45)),
+        (10, 10, 10),
+    )
     return img
 
 
@@ -457,16 +722,27 @@ def draw_fallen_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     rng = random.Random(prop.seed)
     if hazard:
         cx, cy = f.xy(w / 2 + 0.55, 0)
-        canvas.polygon(blob(cx, cy, 1.0, 0.8, f.yaw, prop.seed), fill=(150, 200, 40, 215), outline=(90, 130, 20), width=4)
+        canvas.polygon(
+            blob(cx, cy, 1.0, 0.8, f.yaw, prop.seed),
+            fill=(150, 200, 40, 215),
+            outline=(90, 130, 20),
+            width=4,
+        )
         canvas.wet_draw.polygon(canvas.pts(blob(cx, cy, 1.0, 0.8, f.yaw, prop.seed)), fill=200)
         for k in range(3):
             bx, by = f.xy(w / 2 + rng.uniform(0.2, 0.9), rng.uniform(-0.4, 0.4))
-            out.append(Cylinder(bx, by, 0.05, 0.05, 0, 0.2, (0.92, 0.92, 0.9), top=(1.0, 0.55, 0.0)))
+            out.append(
+                Cylinder(bx, by, 0.05, 0.05, 0, 0.2, (0.92, 0.92, 0.9), top=(1.0, 0.55, 0.0))
+            )
     else:
         for k in range(9):
             lx, ly = w / 2 + rng.uniform(0.1, 0.9), rng.uniform(-0.5, 0.5)
-            c = rng.choice([(0.85, 0.2, 0.2), (0.2, 0.45, 0.85), (0.95, 0.8, 0.2), (0.3, 0.7, 0.35)])
-            out.append(Box.on_floor(*f.xy(lx, ly), 0.14, 0.09, 0, 0.06, c, yaw=f.yaw + rng.uniform(0, 180)))
+            c = rng.choice(
+                [(0.85, 0.2, 0.2), (0.2, 0.45, 0.85), (0.95, 0.8, 0.2), (0.3, 0.7, 0.35)]
+            )
+            out.append(
+                Box.on_floor(*f.xy(lx, ly), 0.14, 0.09, 0, 0.06, c, yaw=f.yaw + rng.uniform(0, 180))
+            )
 
 
 def draw_puddle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -478,7 +754,10 @@ def draw_puddle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     rng = random.Random(prop.seed + 1)
     for k in range(3):
         lx, ly = rng.uniform(-w / 3, w / 3), rng.uniform(-d / 3, d / 3)
-        canvas.polygon(blob(*f.xy(lx, ly), w * 0.25, d * 0.06, f.yaw + 20, prop.seed + k, roughness=0.05), fill=(255, 255, 255, 170))
+        canvas.polygon(
+            blob(*f.xy(lx, ly), w * 0.25, d * 0.06, f.yaw + 20, prop.seed + k, roughness=0.05),
+            fill=(255, 255, 255, 170),
+        )
     for k in range(5):
         a = rng.uniform(0, 2 * math.pi)
         lx, ly = math.cos(a) * w * 0.6, math.sin(a) * d * 0.6
@@ -497,7 +776,14 @@ def draw_spill(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     for k in range(10):
         a = rng.uniform(0, 2 * math.pi)
         r = rng.uniform(0.55, 0.85)
-        drop = blob(*f.xy(math.cos(a) * w * r, math.sin(a) * d * r), rng.uniform(0.05, 0.14), rng.uniform(0.05, 0.12), 0, prop.seed + k, points=10)
+        drop = blob(
+            *f.xy(math.cos(a) * w * r, math.sin(a) * d * r),
+            rng.uniform(0.05, 0.14),
+            rng.uniform(0.05, 0.12),
+            0,
+            prop.seed + k,
+            points=10,
+        )
         canvas.polygon(drop, fill=(*color, 225))
 
 
@@ -533,10 +819,18 @@ def draw_floor_sticker(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     fg = text_color_on(color)
     border = max(2, pw // 25)
     if abs(w - d) < 0.15 * max(w, d):
-        dr.ellipse((0, 0, pw - 1, ph - 1), fill=(*color, 255), outline=(255, 255, 255, 255), width=border)
+        dr.ellipse(
+            (0, 0, pw - 1, ph - 1), fill=(*color, 255), outline=(255, 255, 255, 255), width=border
+        )
         box = (int(pw * 0.16), int(ph * 0.25), int(pw * 0.84), int(ph * 0.75))
     else:
-        dr.rounded_rectangle((0, 0, pw - 1, ph - 1), radius=pw // 12, fill=(*color, 255), outline=(255, 255, 255, 255), width=border)
+        dr.rounded_rectangle(
+            (0, 0, pw - 1, ph - 1),
+            radius=pw // 12,
+            fill=(*color, 255),
+            outline=(255, 255, 255, 255),
+            width=border,
+        )
         box = (border * 2, border * 2, pw - border * 2, ph - border * 2)
     fit_text(dr, text.replace("\\n", "\n"), box, fg)
     canvas.paste(pic, (f.x, f.y), f.yaw)
@@ -587,11 +881,34 @@ def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         ly = (d / 2 - 0.05) * math.sin(2 * math.pi * 1.3 * k / n + phase)
         pts.append(f.xy(lx, ly))
     width = max(2, int(0.03 * canvas.ppm))
-    canvas.shadow_draw.line(canvas.pts([(x + 0.01, y - 0.01) for x, y in pts]), fill=150, width=width + 2, joint="curve")
+    canvas.shadow_draw.line(
+        canvas.pts([(x + 0.01, y - 0.01) for x, y in pts]), fill=150, width=width + 2, joint="curve"
+    )
     canvas.draw.line(canvas.pts(pts), fill=(20, 20, 20, 255), width=width + 2, joint="curve")
     canvas.draw.line(canvas.pts(pts), fill=(255, 111, 0, 255), width=width, joint="curve")
-    out.append(f.box(w / 2, pts and (d / 2 - 0.05) * math.sin(2 * math.pi * 1.3 + phase), 0.12, 0.07, 0, 0.05, hex_color("#ff6f00")))
-    out.append(f.box(-w / 2, (d / 2 - 0.05) * math.sin(phase), 0.2, 0.12, 0, 0.07, (0.12, 0.12, 0.12), faces={PZ: (0.9, 0.9, 0.9)}))
+    out.append(
+        f.box(
+            w / 2,
+            pts and (d / 2 - 0.05) * math.sin(2 * math.pi * 1.3 + phase),
+            0.12,
+            0.07,
+            0,
+            0.05,
+            hex_color("#ff6f00"),
+        )
+    )
+    out.append(
+        f.box(
+            -w / 2,
+            (d / 2 - 0.05) * math.sin(phase),
+            0.2,
+            0.12,
+            0,
+            0.07,
+            (0.12, 0.12, 0.12),
+            faces={PZ: (0.9, 0.9, 0.9)},
+        )
+    )
 
 
 def draw_person_prop(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:

@@ -10,7 +10,6 @@ anti-aliased edges and readable text. Same inputs give byte-identical PNGs.
 from __future__ import annotations
 
 import io
-from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -102,15 +101,21 @@ def render_array(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMP
     image = np.clip(color * 255 + 0.5, 0, 255).astype(np.uint8)
     if (rows, cols) != (camera.image_height, camera.width):
         # A box filter: each output pixel is the mean of the rays that fall inside it.
-        image = np.asarray(Image.fromarray(image).resize((camera.width, camera.image_height), Image.BOX))
+        image = np.asarray(
+            Image.fromarray(image).resize((camera.width, camera.image_height), Image.BOX)
+        )
     return image
 
 
-def _floor(compiled: Compiled, origin: np.ndarray, dirs: np.ndarray, depth: np.ndarray, color: np.ndarray) -> None:
+def _floor(
+    compiled: Compiled, origin: np.ndarray, dirs: np.ndarray, depth: np.ndarray, color: np.ndarray
+) -> None:
     dz = dirs[:, 2]
     down = dz < -1e-6
     with np.errstate(divide="ignore"):
-        t = np.where(down, np.float32(-origin[2]) / np.where(down, dz, -1), np.inf).astype(np.float32)
+        t = np.where(down, np.float32(-origin[2]) / np.where(down, dz, -1), np.inf).astype(
+            np.float32
+        )
     tf = np.where(down, t, 0)
     x = np.float32(origin[0]) + tf * dirs[:, 0]
     y = np.float32(origin[1]) + tf * dirs[:, 1]
@@ -144,7 +149,7 @@ def _floor(compiled: Compiled, origin: np.ndarray, dirs: np.ndarray, depth: np.n
     color[down] = floor[down]
 
 
-_EDGES = [(a, b) for a in range(8) for b in range(a + 1, 8) if bin(a ^ b).count("1") == 1]
+_EDGES = [(a, b) for a in range(8) for b in range(a + 1, 8) if (a ^ b).bit_count() == 1]
 
 
 def _screen_window(camera: Camera, corners: np.ndarray, scale: float, rows: int, cols: int):

@@ -191,7 +191,9 @@ def parse_props(
         if "size" in spec:
             size = _pair(spec["size"], f"{at_where}: size", problems) or size
             if min(size) <= 0:
-                problems.append(f"{at_where}: size must be positive metres [w, d], got {spec['size']!r}")
+                problems.append(
+                    f"{at_where}: size must be positive metres [w, d], got {spec['size']!r}"
+                )
         rotation = spec.get("rotation", 0.0)
         if not _finite(rotation):
             problems.append(f"{at_where}: rotation must be degrees, got {rotation!r}")
@@ -276,8 +278,14 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
         if not _finite(height) or height < 0 or (FURNITURE[kind].blocks and height == 0):
             problems.append(f"{where}: height must be positive metres, got {height!r}")
             continue
-        if rect and size and (rect[2] <= 0 or rect[3] <= 0 or rect[0] >= size[0] or rect[1] >= size[1]):
-            problems.append(f"{where}: rect {list(rect)} lies outside the floor 0..{size[0]} x 0..{size[1]}")
+        if (
+            rect
+            and size
+            and (rect[2] <= 0 or rect[3] <= 0 or rect[0] >= size[0] or rect[1] >= size[1])
+        ):
+            problems.append(
+                f"{where}: rect {list(rect)} lies outside the floor 0..{size[0]} x 0..{size[1]}"
+            )
             continue
         if rect:
             furniture.append(Furniture(fid, kind, rect, float(height), str(f.get("label", ""))))
@@ -347,11 +355,7 @@ def _finite(x: Any) -> bool:
 
 
 def _pair(value: Any, where: str, problems: list[str]) -> tuple[float, float] | None:
-    if (
-        isinstance(value, (list, tuple))
-        and len(value) == 2
-        and all(_finite(v) for v in value)
-    ):
+    if isinstance(value, (list, tuple)) and len(value) == 2 and all(_finite(v) for v in value):
         return (float(value[0]), float(value[1]))
     problems.append(f"{where}: must be two finite numbers [a, b], got {value!r}")
     return None

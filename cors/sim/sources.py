@@ -14,8 +14,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from cors.mapfile import read_data
 from cors.errors import MapError
+from cors.mapfile import read_data
 from cors.sim.batch import RegionJob
 from cors.sim.errors import SceneError
 
@@ -38,7 +38,9 @@ class RenderSet:
             return self
         jobs = tuple(j for j in self.jobs if j.scenario_id == scenario)
         if not jobs:
-            raise SceneError(f"no scenario {scenario!r}; scenarios: {', '.join(self.scenario_ids())}")
+            raise SceneError(
+                f"no scenario {scenario!r}; scenarios: {', '.join(self.scenario_ids())}"
+            )
         return RenderSet(self.env_id, self.floorplan, jobs)
 
 
@@ -62,9 +64,18 @@ def from_benchmark(name: str) -> RenderSet:
         for rid, region in scenario.regions.items():
             sid = region.situation_id
             if sid not in env.catalogue:
-                raise SceneError(f"scenario {scenario.id!r} region {rid!r}: no situation {sid!r} in the catalogue")
-            jobs.append(RegionJob(str(scenario.id), str(rid), str(sid), tuple(region.rect),
-                                  tuple(env.catalogue[sid].props)))
+                raise SceneError(
+                    f"scenario {scenario.id!r} region {rid!r}: no situation {sid!r} in the catalogue"
+                )
+            jobs.append(
+                RegionJob(
+                    str(scenario.id),
+                    str(rid),
+                    str(sid),
+                    tuple(region.rect),
+                    tuple(env.catalogue[sid].props),
+                )
+            )
     return RenderSet(str(env.floorplan.get("id", key)), env.floorplan, tuple(jobs))
 
 
@@ -104,16 +115,32 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
             problems.append(f"scenario {sid!r}: needs regions: {{region_id: {{rect, situation}}}}")
             continue
         for rid, spec in regions.items():
-            situation = spec.get("situation", spec.get("situation_id")) if isinstance(spec, Mapping) else None
+            situation = (
+                spec.get("situation", spec.get("situation_id"))
+                if isinstance(spec, Mapping)
+                else None
+            )
             if situation not in catalogue:
-                problems.append(f"scenario {sid!r} region {rid!r}: no situation {situation!r} in the catalogue")
+                problems.append(
+                    f"scenario {sid!r} region {rid!r}: no situation {situation!r} in the catalogue"
+                )
                 continue
-            props = catalogue[situation].get("props") if isinstance(catalogue[situation], Mapping) else None
+            props = (
+                catalogue[situation].get("props")
+                if isinstance(catalogue[situation], Mapping)
+                else None
+            )
             rect = spec.get("rect")
             if not (isinstance(rect, list) and len(rect) == 4):
-                problems.append(f"scenario {sid!r} region {rid!r}: rect must be [x0, y0, x1, y1], got {rect!r}")
+                problems.append(
+                    f"scenario {sid!r} region {rid!r}: rect must be [x0, y0, x1, y1], got {rect!r}"
+                )
                 continue
-            jobs.append(RegionJob(sid, str(rid), str(situation), tuple(float(v) for v in rect), tuple(props or ())))
+            jobs.append(
+                RegionJob(
+                    sid, str(rid), str(situation), tuple(float(v) for v in rect), tuple(props or ())
+                )
+            )
     if problems:
         raise SceneError(problems)
     return RenderSet(str(plan.get("id", Path(floorplan).stem)), plan, tuple(jobs))

@@ -55,7 +55,10 @@ def _wrap(words: list[str], lines: int) -> list[str]:
 
 
 def fit_text(
-    draw: ImageDraw.ImageDraw, text: str, box: tuple[int, int, int, int], fill: RGB,
+    draw: ImageDraw.ImageDraw,
+    text: str,
+    box: tuple[int, int, int, int],
+    fill: RGB,
     max_size: int | None = None,
 ) -> None:
     """Draw ``text`` as large as fits, centred in ``box``; long text is wrapped onto the
@@ -88,7 +91,12 @@ def fit_text(
 
 
 def text_panel(
-    text: str, size_px: tuple[int, int], bg: RGB, *, fg: RGB | None = None, border: RGB | None = None,
+    text: str,
+    size_px: tuple[int, int],
+    bg: RGB,
+    *,
+    fg: RGB | None = None,
+    border: RGB | None = None,
     warning: bool = False,
 ) -> np.ndarray:
     """A sign face: ``text`` on ``bg``, optionally under a warning triangle."""
@@ -103,8 +111,17 @@ def text_panel(
     if warning:
         s = min(w, h) * 0.38
         cx, top = w / 2, pad * 2
-        draw.polygon([(cx, top), (cx - s / 2, top + s * 0.87), (cx + s / 2, top + s * 0.87)], outline=fg, width=max(2, pad // 2))
-        fit_text(draw, "!", (int(cx - s / 4), int(top + s * 0.25), int(cx + s / 4), int(top + s * 0.85)), fg)
+        draw.polygon(
+            [(cx, top), (cx - s / 2, top + s * 0.87), (cx + s / 2, top + s * 0.87)],
+            outline=fg,
+            width=max(2, pad // 2),
+        )
+        fit_text(
+            draw,
+            "!",
+            (int(cx - s / 4), int(top + s * 0.25), int(cx + s / 4), int(top + s * 0.85)),
+            fg,
+        )
         text_top = int(top + s * 0.95)
     fit_text(draw, text.replace("\\n", "\n"), (pad * 2, text_top, w - pad * 2, h - pad * 2), fg)
     return np.asarray(img)
@@ -117,8 +134,17 @@ def product_texture(seed: int, length_m: float, height_m: float, ppm: int = 40) 
     img = Image.new("RGB", (w, h), (70, 74, 80))
     draw = ImageDraw.Draw(img)
     levels = max(2, int(height_m / 0.4))
-    palette = [(200, 40, 40), (40, 120, 200), (240, 200, 40), (60, 160, 70), (240, 130, 30),
-               (150, 60, 160), (230, 230, 225), (120, 80, 50), (30, 170, 170)]
+    palette = [
+        (200, 40, 40),
+        (40, 120, 200),
+        (240, 200, 40),
+        (60, 160, 70),
+        (240, 130, 30),
+        (150, 60, 160),
+        (230, 230, 225),
+        (120, 80, 50),
+        (30, 170, 170),
+    ]
     for k in range(levels):
         y1 = h - k * h / levels - 3
         y0 = y1 - h / levels + 6
@@ -163,11 +189,17 @@ class Layer:
         i, j = self._texels(x, y)
         return self.rgb_f[i, j]
 
-    def sample_at(self, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    def sample_at(
+        self, x: np.ndarray, y: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
         """``(rgb, alpha, wet or None)`` at floor points inside the layer."""
         i, j = self._texels(x, y)
         texel = self.rgba[i, j].astype(np.float32) * np.float32(1 / 255)
-        wet = self.wet[i, j].astype(np.float32) * np.float32(1 / 255) if self.wet is not None else None
+        wet = (
+            self.wet[i, j].astype(np.float32) * np.float32(1 / 255)
+            if self.wet is not None
+            else None
+        )
         return texel[:, :3], texel[:, 3], wet
 
     @property
@@ -180,7 +212,9 @@ class Layer:
 class Canvas:
     """Pillow drawing on a floor layer in world metres (north up)."""
 
-    def __init__(self, rect: tuple[float, float, float, float], ppm: float, base: RGB | None = None):
+    def __init__(
+        self, rect: tuple[float, float, float, float], ppm: float, base: RGB | None = None
+    ):
         self.rect = rect
         self.ppm = ppm
         x0, y0, x1, y1 = rect
@@ -199,7 +233,9 @@ class Canvas:
     def pts(self, points: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
         return [self.px(x, y) for x, y in points]
 
-    def polygon(self, points, fill: RGB | tuple[int, int, int, int], outline=None, width: int = 1) -> None:
+    def polygon(
+        self, points, fill: RGB | tuple[int, int, int, int], outline=None, width: int = 1
+    ) -> None:
         self.draw.polygon(self.pts(points), fill=fill, outline=outline, width=width)
 
     def shadow_polygon(self, points, strength: int = 150) -> None:
@@ -224,7 +260,9 @@ class Canvas:
         return Layer(self.rect, self.ppm, np.asarray(out).copy(), wet if wet.any() else None)
 
 
-def rotated_rect(cx: float, cy: float, w: float, d: float, rotation: float) -> list[tuple[float, float]]:
+def rotated_rect(
+    cx: float, cy: float, w: float, d: float, rotation: float
+) -> list[tuple[float, float]]:
     """Corners of a ``w`` x ``d`` rectangle centred at ``(cx, cy)``, turned ``rotation`` degrees."""
     a = math.radians(rotation)
     c, s = math.cos(a), math.sin(a)
@@ -234,13 +272,24 @@ def rotated_rect(cx: float, cy: float, w: float, d: float, rotation: float) -> l
     return out
 
 
-def blob(cx: float, cy: float, w: float, d: float, rotation: float, seed: int, points: int = 28,
-         roughness: float = 0.25) -> list[tuple[float, float]]:
+def blob(
+    cx: float,
+    cy: float,
+    w: float,
+    d: float,
+    rotation: float,
+    seed: int,
+    points: int = 28,
+    roughness: float = 0.25,
+) -> list[tuple[float, float]]:
     """An irregular closed outline roughly ``w`` x ``d`` (puddles, spills)."""
     rng = random.Random(seed)
     a = math.radians(rotation)
     c, s = math.cos(a), math.sin(a)
-    harmonics = [(k, rng.uniform(-roughness, roughness) / k ** 0.7, rng.uniform(0, 2 * math.pi)) for k in range(2, 6)]
+    harmonics = [
+        (k, rng.uniform(-roughness, roughness) / k**0.7, rng.uniform(0, 2 * math.pi))
+        for k in range(2, 6)
+    ]
     out = []
     for i in range(points):
         t = 2 * math.pi * i / points

@@ -63,14 +63,24 @@ def occluders(scene: Scene) -> list[Occluder]:
     out = []
     for f in scene.blockers():
         x0, y0, x1, y1 = f.rect
-        out.append(Occluder(np.array([(x0 + x1) / 2, (y0 + y1) / 2, f.height / 2]), np.eye(3),
-                            np.array([(x1 - x0) / 2, (y1 - y0) / 2, f.height / 2])))
+        out.append(
+            Occluder(
+                np.array([(x0 + x1) / 2, (y0 + y1) / 2, f.height / 2]),
+                np.eye(3),
+                np.array([(x1 - x0) / 2, (y1 - y0) / 2, f.height / 2]),
+            )
+        )
     for w in scene.walls:
         (ax, ay), (bx, by) = w.start, w.end
         yaw = math.degrees(math.atan2(by - ay, bx - ax))
         length = math.dist(w.start, w.end) + w.thickness
-        out.append(Occluder(np.array([(ax + bx) / 2, (ay + by) / 2, w.height / 2]), yaw_matrix(yaw),
-                            np.array([length / 2, w.thickness / 2, w.height / 2])))
+        out.append(
+            Occluder(
+                np.array([(ax + bx) / 2, (ay + by) / 2, w.height / 2]),
+                yaw_matrix(yaw),
+                np.array([length / 2, w.thickness / 2, w.height / 2]),
+            )
+        )
     return out
 
 
@@ -110,7 +120,13 @@ def view_of(camera: Camera, rect: Rect, boxes: list[Occluder]) -> View:
         return View(camera, 0.0, 0.0)
     points = points[free]
     px, front = camera.project(points)
-    seen = front & (px[:, 0] >= 0) & (px[:, 0] < camera.width) & (px[:, 1] >= 0) & (px[:, 1] < camera.image_height)
+    seen = (
+        front
+        & (px[:, 0] >= 0)
+        & (px[:, 0] < camera.width)
+        & (px[:, 1] >= 0)
+        & (px[:, 1] < camera.image_height)
+    )
     origin = camera.position
     for box in boxes:
         if not seen.any():
@@ -118,13 +134,20 @@ def view_of(camera: Camera, rect: Rect, boxes: list[Occluder]) -> View:
         idx = np.nonzero(seen)[0]
         seen[idx[_blocked(box, origin, points[idx])]] = False
     fraction = float(seen.mean())
-    area = float(MultiPoint([tuple(p) for p in px[seen]]).convex_hull.area) if seen.sum() >= 3 else 0.0
+    area = (
+        float(MultiPoint([tuple(p) for p in px[seen]]).convex_hull.area) if seen.sum() >= 3 else 0.0
+    )
     return View(camera, fraction, area)
 
 
 def views_of(
-    scene: Scene, rect: Rect, cameras: Iterable[Camera], *, max_views: int = 3,
-    min_visible: float = MIN_VISIBLE, region_id: str = "",
+    scene: Scene,
+    rect: Rect,
+    cameras: Iterable[Camera],
+    *,
+    max_views: int = 3,
+    min_visible: float = MIN_VISIBLE,
+    region_id: str = "",
 ) -> list[View]:
     """The cameras that see the region, best first (at most ``max_views``).
 
@@ -135,12 +158,21 @@ def views_of(
     good = [v for v in views if v.visible >= min_visible and v.area > 0]
     centre = ((rect[0] + rect[2]) / 2, (rect[1] + rect[3]) / 2)
     # Equal scores (the region large enough in both): the farther camera shows more context.
-    good.sort(key=lambda v: (-round(v.score, 3), -math.dist((v.camera.x, v.camera.y), centre), v.camera.place))
+    good.sort(
+        key=lambda v: (
+            -round(v.score, 3),
+            -math.dist((v.camera.x, v.camera.y), centre),
+            v.camera.place,
+        )
+    )
     if not good:
         name = f"region {region_id!r}" if region_id else "the region"
         best = max(views, key=lambda v: v.visible, default=None)
-        hint = (f"; the best camera, at place {best.camera.place!r}, sees {best.visible:.0%} of it"
-                if best is not None and best.visible > 0 else "")
+        hint = (
+            f"; the best camera, at place {best.camera.place!r}, sees {best.visible:.0%} of it"
+            if best is not None and best.visible > 0
+            else ""
+        )
         raise SceneError(
             f"{name} {list(rect)}: no camera sees at least {min_visible:.0%} of it{hint} "
             "(move the region into an aisle near a place, or mount the cameras differently)"

@@ -12,8 +12,17 @@ from typer.testing import CliRunner
 from cors.sim_cli import app
 
 HERE = Path(__file__).parent
-ARGS = [str(HERE / "shop.yaml"), "--situations", str(HERE / "situations.yaml"),
-        "--size", "64", "--supersample", "1", "--jobs", "1"]
+ARGS = [
+    str(HERE / "shop.yaml"),
+    "--situations",
+    str(HERE / "situations.yaml"),
+    "--size",
+    "64",
+    "--supersample",
+    "1",
+    "--jobs",
+    "1",
+]
 
 
 def test_render_writes_images_and_an_index(tmp_path):
@@ -34,7 +43,11 @@ def test_render_writes_images_and_an_index(tmp_path):
 def test_contact_sheet_is_one_png_per_scenario(tmp_path):
     result = CliRunner().invoke(app, [*ARGS, "--out", str(tmp_path), "--contact-sheet"])
     assert result.exit_code == 0, result.output
-    assert sorted(p.name for p in tmp_path.glob("*_sheet.png")) == ["s1_sheet.png", "s2_sheet.png", "s3_sheet.png"]
+    assert sorted(p.name for p in tmp_path.glob("*_sheet.png")) == [
+        "s1_sheet.png",
+        "s2_sheet.png",
+        "s3_sheet.png",
+    ]
 
 
 def test_an_unknown_scenario_is_a_clear_error(tmp_path):
@@ -64,7 +77,18 @@ def test_a_region_no_camera_sees_fails_naming_it(tmp_path):
         "scenarios:\n  - {id: x1, regions: {corner: {rect: [5.0, 3.2, 11.0, 4.0], situation: s}}}\n"
     )
     result = CliRunner().invoke(
-        app, [str(HERE / "shop.yaml"), "--situations", str(bad), "--size", "64", "--jobs", "1", "--out", str(tmp_path / "o")]
+        app,
+        [
+            str(HERE / "shop.yaml"),
+            "--situations",
+            str(bad),
+            "--size",
+            "64",
+            "--jobs",
+            "1",
+            "--out",
+            str(tmp_path / "o"),
+        ],
     )
     assert result.exit_code == 2
     assert "region 'corner'" in result.output
@@ -78,7 +102,9 @@ def test_an_environment_name_renders_through_the_benchmark_api(tmp_path, monkeyp
 
     catalogue_data = yaml.safe_load((HERE / "situations.yaml").read_text())
     situations = {
-        sid: types.SimpleNamespace(description=s["description"], critical=s["critical"], props=s["props"])
+        sid: types.SimpleNamespace(
+            description=s["description"], critical=s["critical"], props=s["props"]
+        )
         for sid, s in catalogue_data["situations"].items()
     }
     region = types.SimpleNamespace(rect=(7.0, 4.4, 9.0, 6.4), situation_id="wet_floor")
@@ -91,7 +117,18 @@ def test_an_environment_name_renders_through_the_benchmark_api(tmp_path, monkeyp
     stub.load_problem_set = lambda: types.SimpleNamespace(environments={"supermarket": env})
     monkeypatch.setitem(sys.modules, "cors.benchmark", stub)
     result = CliRunner().invoke(
-        app, ["supermarket", "--out", str(tmp_path), "--size", "64", "--supersample", "1", "--jobs", "1"]
+        app,
+        [
+            "supermarket",
+            "--out",
+            str(tmp_path),
+            "--size",
+            "64",
+            "--supersample",
+            "1",
+            "--jobs",
+            "1",
+        ],
     )
     assert result.exit_code == 0, result.output
     index = json.loads((tmp_path / "index.json").read_text())

@@ -10,7 +10,6 @@ from cors.sim import PROPS, Camera, CameraRig, png_bytes, render, render_png
 SMALL = CameraRig(width=96)
 
 
-
 AISLE = [6.5, 4.4, 9.5, 6.4]
 # Looking east along the middle aisle from 1.5 m before the region.
 CAMERA = Camera("test", 5.0, 5.4, height=3.0, pitch=40, yaw=0, fov=80, width=96)
@@ -55,8 +54,12 @@ def test_images_of_different_situations_differ(shop, catalogue):
 )
 def test_prop_options_change_what_is_drawn(shop, variant_a, variant_b):
     close = Camera("close", 6.8, 5.4, height=3.0, pitch=45, yaw=0, fov=70, width=128)
-    a = _pixels(shop.with_situation(AISLE, [{**variant_a, "at": [0.5, 0.5], "rotation": 90}]), close)
-    b = _pixels(shop.with_situation(AISLE, [{**variant_b, "at": [0.5, 0.5], "rotation": 90}]), close)
+    a = _pixels(
+        shop.with_situation(AISLE, [{**variant_a, "at": [0.5, 0.5], "rotation": 90}]), close
+    )
+    b = _pixels(
+        shop.with_situation(AISLE, [{**variant_b, "at": [0.5, 0.5], "rotation": 90}]), close
+    )
     assert (np.abs(a - b).max(axis=-1) > 30).sum() >= 10
 
 
@@ -98,8 +101,10 @@ def test_every_furniture_kind_renders_distinctly(shop_data):
         height = {} if kind == "door" else {"height": FURNITURE[kind].height}
         data["furniture"] = [{"id": "thing", "kind": kind, "rect": [8.0, 4.9, 9.6, 5.9], **height}]
         cam = Camera("c", 6.0, 5.4, height=3.0, pitch=45, yaw=0, fov=70, width=64)
-        images[kind] = np.asarray(render(Scene.from_floorplan(data), cam, supersample=1), dtype=np.int16)
+        images[kind] = np.asarray(
+            render(Scene.from_floorplan(data), cam, supersample=1), dtype=np.int16
+        )
     kinds = sorted(images)
     for i, a in enumerate(kinds):
-        for b in kinds[i + 1:]:
+        for b in kinds[i + 1 :]:
             assert np.abs(images[a] - images[b]).max() > 30, f"{a} and {b} look the same"

@@ -19,8 +19,22 @@ def test_the_test_shop_loads_with_its_places_and_furniture(shop):
 
 def test_the_known_kinds_are_those_of_the_format():
     assert set(FURNITURE) == {
-        "shelf", "checkout", "counter", "table", "chair", "bar", "piano", "bed", "desk",
-        "cabinet", "plant", "door", "lift", "bench", "fridge", "stage",
+        "shelf",
+        "checkout",
+        "counter",
+        "table",
+        "chair",
+        "bar",
+        "piano",
+        "bed",
+        "desk",
+        "cabinet",
+        "plant",
+        "door",
+        "lift",
+        "bench",
+        "fridge",
+        "stage",
     }
     assert len(PROPS) == 20
 
