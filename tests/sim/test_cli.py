@@ -134,3 +134,20 @@ def test_an_environment_name_renders_through_the_benchmark_api(tmp_path, monkeyp
     index = json.loads((tmp_path / "index.json").read_text())
     assert index["scenarios"]["supermarket-1"]["wet"]["situation"] == "wet_floor"
     assert index["env"] == "test-shop-v1"
+
+
+def test_the_number_of_workers_does_not_change_the_images(tmp_path):
+    from cors.sim.batch import Settings, render_jobs
+    from cors.sim.camera import CameraRig
+    from cors.sim.sources import from_files
+
+    source = from_files(HERE / "shop.yaml", [HERE / "situations.yaml"]).only("s2")
+    settings = Settings(CameraRig(width=48), max_views=2, supersample=1)
+    one = render_jobs(source.floorplan, source.jobs, tmp_path / "one", settings=settings, workers=1)
+    two = render_jobs(source.floorplan, source.jobs, tmp_path / "two", settings=settings, workers=2)
+    assert one == two
+    for region in one["scenarios"]["s2"].values():
+        for image in region["images"]:
+            assert (tmp_path / "one" / image["file"]).read_bytes() == (
+                tmp_path / "two" / image["file"]
+            ).read_bytes()
