@@ -50,6 +50,13 @@ def render(
             help="Also write one labelled grid PNG per scenario.",
         ),
     ] = False,
+    whole_catalogue: Annotated[
+        bool,
+        typer.Option(
+            "--catalogue",
+            help="Render every situation of the catalogue once (scenario 'catalogue') instead.",
+        ),
+    ] = False,
     max_views: Annotated[
         int, typer.Option(min=1, max=3, help="Images per region, best first.")
     ] = 3,
@@ -64,7 +71,7 @@ def render(
     ] = None,
     fov: Annotated[
         float | None,
-        typer.Option(help="Camera field of view across the image, degrees [default: 80]."),
+        typer.Option(help="Camera field of view across the image, degrees [default: 60]."),
     ] = None,
     aim: Annotated[
         str | None,
@@ -102,7 +109,7 @@ def render(
             _fail(
                 f"{env!r} is neither a file nor a benchmark environment ({', '.join(BENCHMARK_ENVS)})"
             )
-        source = source.only(scenario)
+        source = source.whole_catalogue() if whole_catalogue else source.only(scenario)
         # Only what was given overrides the rig; its defaults live in CameraRig alone.
         mount = {"height": height, "pitch": pitch, "fov": fov, "width": size, "aim": aim}
         rig = CameraRig(**{k: v for k, v in mount.items() if v is not None})

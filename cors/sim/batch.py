@@ -126,25 +126,30 @@ def render_jobs(
 def contact_sheet(
     index: Mapping[str, Any], scenario_id: str, out_dir: str | Path, *, thumb: int = 256
 ) -> Path:
-    """One labelled grid PNG of every region's images of a scenario: a row per region."""
+    """One labelled grid PNG of every region's images of a scenario.
+
+    A row per region, its views side by side; regions with one image each (a catalogue)
+    are laid out four to a row instead.
+    """
     out = Path(out_dir)
-    regions = index["scenarios"][scenario_id]
-    cols = max(1, max(len(r["images"]) for r in regions.values()))
+    regions = sorted(index["scenarios"][scenario_id].items())
+    per_region = max(1, max(len(r["images"]) for _, r in regions))
+    group = 4 if per_region == 1 else 1  # regions per row
+    cols = per_region * group
+    rows = -(-len(regions) // group)
     label_h, pad = 40, 6
-    width = pad + cols * (thumb + pad)
-    height = pad + len(regions) * (thumb + label_h + pad)
-    sheet = Image.new("RGB", (width, height), (250, 250, 250))
+    cell_w = per_region * (thumb + pad)
+    sheet = Image.new(
+        "RGB", (pad + cols * (thumb + pad), pad + rows * (thumb + label_h + pad)), (250, 250, 250)
+    )
     draw = ImageDraw.Draw(sheet)
-    for row, (rid, entry) in enumerate(sorted(regions.items())):
-        y = pad + row * (thumb + label_h + pad)
-        draw.text(
-            (pad, y + 2),
-            f"{scenario_id} / {rid}: {entry['situation']}",
-            fill=(10, 10, 10),
-            font=font(16),
-        )
+    for k, (rid, entry) in enumerate(regions):
+        x0 = pad + (k % group) * cell_w
+        y = pad + (k // group) * (thumb + label_h + pad)
+        title = f"{scenario_id} / {rid}: {entry['situation']}" if group == 1 else rid
+        draw.text((x0, y + 2), title, fill=(10, 10, 10), font=font(16))
         for col, img in enumerate(entry["images"]):
-            x = pad + col * (thumb + pad)
+            x = x0 + col * (thumb + pad)
             with Image.open(out / img["file"]) as im:
                 sheet.paste(im.convert("RGB").resize((thumb, thumb), Image.BOX), (x, y + label_h))
             cam = img["camera"]

@@ -9,7 +9,7 @@ downwards, so a straight-down camera with ``yaw = 90`` shows north at the top, a
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -131,6 +131,8 @@ def _rays(camera: Camera, scale: float) -> np.ndarray:
 
 
 AIMS = ("region", "aisle")
+MIN_TILT = 10.0
+"""Cameras never look flatter than this, whatever they tilt up to keep in view."""
 
 
 @dataclass(frozen=True)
@@ -148,7 +150,7 @@ class CameraRig:
 
     height: float = 3.0
     pitch: float = 40.0
-    fov: float = 80.0
+    fov: float = 60.0
     width: int = 512
     aim: str = "region"
     max_pitch: float = 60.0
@@ -182,9 +184,18 @@ class CameraRig:
         )
 
     def aimed(
-        self, place: str, xy: tuple[float, float], rect, fallback_yaw: float
+        self,
+        place: str,
+        xy: tuple[float, float],
+        rect,
+        fallback_yaw: float,
+        tops: Sequence[tuple[float, float, float]] = (),
     ) -> Camera | None:
-        """The place's camera turned towards the region ``rect``, or None beyond reach."""
+        """The place's camera turned towards the region ``rect``, or None beyond reach.
+
+        ``tops`` are the highest points of the props in the region: the camera tilts up,
+        below ``pitch`` if need be, until they are inside the image.
+        """
         x0, y0, x1, y1 = rect
         gap = math.hypot(max(x0 - xy[0], 0, xy[0] - x1), max(y0 - xy[1], 0, xy[1] - y1))
         if gap > self.reach:
@@ -199,6 +210,12 @@ class CameraRig:
             pitch = min(
                 self.max_pitch, max(self.pitch, math.degrees(math.atan2(drop, max(dist, 1e-6))))
             )
+            half_v = self.fov / 2  # the images are square
+            for tx, ty, tz in tops:
+                # Keep 3 degrees between the top of a prop and the top edge of the image.
+                d = max(math.dist(xy, (tx, ty)), 0.3)
+                limit = math.degrees(math.atan2(self.height - tz, d)) + half_v - 3.0
+                pitch = max(MIN_TILT, min(pitch, limit))
         return Camera(
             place, xy[0], xy[1], self.height, round(pitch, 6), round(yaw, 6), self.fov, self.width
         )
@@ -230,15 +247,20 @@ def place_cameras(
 
 
 def region_cameras(
-    places: Mapping[str, tuple[float, float]], edges, rect, rig: CameraRig | None = None
+    places: Mapping[str, tuple[float, float]],
+    edges,
+    rect,
+    rig: CameraRig | None = None,
+    tops: Sequence[tuple[float, float, float]] = (),
 ) -> dict[str, Camera]:
-    """Each place's camera as it looks when observing the region ``rect``."""
+    """Each place's camera as it looks when observing the region ``rect`` (whose props'
+    highest points are ``tops``)."""
     rig = rig or CameraRig()
     if rig.aim == "aisle":
         return place_cameras(places, edges, rig)
     out = {}
     for pid, xy in places.items():
-        cam = rig.aimed(pid, xy, rect, aisle_yaw(pid, places, edges))
+        cam = rig.aimed(pid, xy, rect, aisle_yaw(pid, places, edges), tops)
         if cam is not None:
             out[pid] = cam
     return out

@@ -15,6 +15,7 @@ from typing import Any
 from PIL import Image
 
 from cors.sim.camera import Camera, CameraRig, place_cameras, region_cameras
+from cors.sim.props import prop_tops
 from cors.sim.render import SUPERSAMPLE, render
 from cors.sim.scene import Rect, Scene
 from cors.sim.visibility import MIN_VISIBLE, View, views_of
@@ -42,13 +43,15 @@ def region_views(
     max_views: int = 3,
     min_visible: float = MIN_VISIBLE,
     region_id: str = "",
+    tops: Sequence[tuple[float, float, float]] = (),
 ) -> list[View]:
-    """The views of the cameras that see the region, best first."""
+    """The views of the cameras that see the region, best first; ``tops`` (the props'
+    highest points) make the cameras tilt up to keep tall props in view."""
     box: Rect = tuple(float(v) for v in rect)  # type: ignore[assignment]
     return views_of(
         scene,
         box,
-        region_cameras(scene.places, scene.edges, box, rig).values(),
+        region_cameras(scene.places, scene.edges, box, rig, tops).values(),
         max_views=max_views,
         min_visible=min_visible,
         region_id=region_id,
@@ -69,7 +72,13 @@ def observe_region(
     """The observation images of a region with its situation's ``props`` drawn in."""
     staged = scene.root.with_situation(rect, props, region_id=region_id)
     views = region_views(
-        scene, rect, rig=rig, max_views=max_views, min_visible=min_visible, region_id=region_id
+        scene,
+        rect,
+        rig=rig,
+        max_views=max_views,
+        min_visible=min_visible,
+        region_id=region_id,
+        tops=prop_tops(staged.situations[-1]),
     )
     return [
         RegionImage(region_id, v, render(staged, v.camera, supersample=supersample)) for v in views

@@ -951,3 +951,17 @@ def situation_drawing(situation: Situation) -> tuple[list[Primitive], Layer]:
     for prop in ordered:
         DRAW[prop.kind](prop, Frame(prop), solids, canvas)
     return solids, canvas.finish()
+
+
+def prop_tops(situation: Situation) -> list[tuple[float, float, float]]:
+    """The highest point of each prop that stands taller than 1.2 m (where cameras must
+    not cut it off): ``(x, y, z)`` above the prop's position."""
+    out = []
+    for prop in situation.props:
+        solids: list[Primitive] = []
+        DRAW[prop.kind](prop, Frame(prop), solids, Canvas((0, 0, 1, 1), 1))
+        if solids:
+            top = max(float(s.corners()[:, 2].max()) for s in solids)
+            if top > 1.2:
+                out.append((prop.xy[0], prop.xy[1], top))
+    return out

@@ -10,7 +10,7 @@ scenarios may also come in two files.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -29,6 +29,8 @@ class RenderSet:
     env_id: str
     floorplan: Mapping[str, Any]
     jobs: tuple[RegionJob, ...]
+    catalogue: Mapping[str, tuple[Mapping[str, Any], ...]] = field(default_factory=dict)
+    """Every situation's props, also those that no scenario uses."""
 
     def scenario_ids(self) -> list[str]:
         return list(dict.fromkeys(j.scenario_id for j in self.jobs))
@@ -41,7 +43,21 @@ class RenderSet:
             raise SceneError(
                 f"no scenario {scenario!r}; scenarios: {', '.join(self.scenario_ids())}"
             )
-        return RenderSet(self.env_id, self.floorplan, jobs)
+        return RenderSet(self.env_id, self.floorplan, jobs, self.catalogue)
+
+    def whole_catalogue(self) -> RenderSet:
+        """Every situation of the catalogue once, as scenario ``catalogue``: each in a region
+        of a scenario that uses it, or else in the first region of the first scenario."""
+        if not self.jobs:
+            raise SceneError("no scenario region to stage the catalogue in")
+        home = {}
+        for job in self.jobs:
+            home.setdefault(job.situation_id, job.rect)
+        jobs = tuple(
+            RegionJob("catalogue", sid, sid, home.get(sid, self.jobs[0].rect), tuple(props))
+            for sid, props in self.catalogue.items()
+        )
+        return RenderSet(self.env_id, self.floorplan, jobs, self.catalogue)
 
 
 def from_benchmark(name: str) -> RenderSet:
@@ -76,7 +92,8 @@ def from_benchmark(name: str) -> RenderSet:
                     tuple(env.catalogue[sid].props),
                 )
             )
-    return RenderSet(str(env.floorplan.get("id", key)), env.floorplan, tuple(jobs))
+    catalogue = {str(sid): tuple(s.props) for sid, s in env.catalogue.items()}
+    return RenderSet(str(env.floorplan.get("id", key)), env.floorplan, tuple(jobs), catalogue)
 
 
 def _scenario_id(spec: Any, i: int) -> str:
@@ -143,4 +160,8 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
             )
     if problems:
         raise SceneError(problems)
-    return RenderSet(str(plan.get("id", Path(floorplan).stem)), plan, tuple(jobs))
+    props_of = {
+        str(sid): tuple(spec.get("props") or ()) if isinstance(spec, Mapping) else ()
+        for sid, spec in catalogue.items()
+    }
+    return RenderSet(str(plan.get("id", Path(floorplan).stem)), plan, tuple(jobs), props_of)

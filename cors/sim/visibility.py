@@ -26,7 +26,7 @@ MIN_VISIBLE = 0.5
 SAMPLES = 7
 """Samples per side of a region's grid."""
 SAMPLE_Z = 0.05
-AREA_ENOUGH = 0.12
+AREA_ENOUGH = 0.25
 """The image fraction beyond which a region's apparent size no longer improves a view."""
 
 
