@@ -151,3 +151,19 @@ def test_the_number_of_workers_does_not_change_the_images(tmp_path):
             assert (tmp_path / "one" / image["file"]).read_bytes() == (
                 tmp_path / "two" / image["file"]
             ).read_bytes()
+
+
+def test_mounted_as_a_sub_command_it_takes_options_after_the_argument(tmp_path):
+    """The lead registers ``app`` as ``cors render``; options may follow ENV_OR_FLOORPLAN."""
+    import typer
+
+    main = typer.Typer()
+
+    @main.command()
+    def other() -> None:
+        """Another command, so that ``main`` is a group as the real CLI is."""
+
+    main.add_typer(app, name="render")
+    result = CliRunner().invoke(main, ["render", *ARGS, "--scenario", "s3", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "index.json").is_file()
