@@ -73,3 +73,17 @@ def test_cameras_turn_towards_the_region_they_observe(shop):
 def test_fixed_aisle_cameras_are_available(shop):
     views = region_views(shop, MIDDLE_AISLE, rig=CameraRig(aim="aisle"))
     assert {v.camera.yaw for v in views} <= {0.0, 180.0}
+
+
+def test_cameras_tilt_up_to_keep_a_tall_prop_in_view(shop):
+    rect = (7.0, 4.6, 9.0, 6.2)
+    low = {v.camera.place: v.camera for v in region_views(shop, rect)}
+    tall = {v.camera.place: v.camera for v in region_views(shop, rect, tops=[(8.0, 5.4, 2.7)])}
+    shared = set(low) & set(tall)
+    assert shared
+    for place in shared:
+        cam = tall[place]
+        assert cam.pitch <= low[place].pitch
+        # The top of the prop projects inside the image, below its top edge.
+        col_row = cam.project_point((8.0, 5.4, 2.7))
+        assert col_row is not None and 0 <= col_row[1] < cam.image_height
