@@ -12,10 +12,11 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
 from PIL import Image
 
 from cors.sim.camera import Camera, CameraRig, place_cameras, region_cameras
-from cors.sim.props import prop_tops
+from cors.sim.props import prop_points
 from cors.sim.render import SUPERSAMPLE, render
 from cors.sim.scene import Rect, Scene
 from cors.sim.visibility import MIN_VISIBLE, View, views_of
@@ -44,9 +45,11 @@ def region_views(
     min_visible: float = MIN_VISIBLE,
     region_id: str = "",
     tops: Sequence[tuple[float, float, float]] = (),
+    keypoints: np.ndarray | None = None,
 ) -> list[View]:
     """The views of the cameras that see the region, best first; ``tops`` (the props'
-    highest points) make the cameras tilt up to keep tall props in view."""
+    highest points) make the cameras tilt up to keep tall props in view; views that cut off
+    the props' ``keypoints`` (bounding-box corners) rank lower."""
     box: Rect = tuple(float(v) for v in rect)  # type: ignore[assignment]
     return views_of(
         scene,
@@ -55,6 +58,7 @@ def region_views(
         max_views=max_views,
         min_visible=min_visible,
         region_id=region_id,
+        keypoints=keypoints,
     )
 
 
@@ -71,6 +75,7 @@ def observe_region(
 ) -> list[RegionImage]:
     """The observation images of a region with its situation's ``props`` drawn in."""
     staged = scene.root.with_situation(rect, props, region_id=region_id)
+    tops, keypoints = prop_points(staged.situations[-1])
     views = region_views(
         scene,
         rect,
@@ -78,7 +83,8 @@ def observe_region(
         max_views=max_views,
         min_visible=min_visible,
         region_id=region_id,
-        tops=prop_tops(staged.situations[-1]),
+        tops=tops,
+        keypoints=keypoints,
     )
     return [
         RegionImage(region_id, v, render(staged, v.camera, supersample=supersample)) for v in views

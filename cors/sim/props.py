@@ -953,15 +953,23 @@ def situation_drawing(situation: Situation) -> tuple[list[Primitive], Layer]:
     return solids, canvas.finish()
 
 
-def prop_tops(situation: Situation) -> list[tuple[float, float, float]]:
-    """The highest point of each prop that stands taller than 1.2 m (where cameras must
-    not cut it off): ``(x, y, z)`` above the prop's position."""
-    out = []
+def prop_points(situation: Situation) -> tuple[list[tuple[float, float, float]], np.ndarray]:
+    """Where the props reach: the highest point of each prop taller than 1.2 m (cameras
+    tilt up to keep it in view), and the corners of every prop's bounding box, ``(k, 3)``
+    (a good view keeps them in the image)."""
+    tops = []
+    corners = []
     for prop in situation.props:
         solids: list[Primitive] = []
         DRAW[prop.kind](prop, Frame(prop), solids, Canvas((0, 0, 1, 1), 1))
         if solids:
-            top = max(float(s.corners()[:, 2].max()) for s in solids)
-            if top > 1.2:
-                out.append((prop.xy[0], prop.xy[1], top))
-    return out
+            pts = np.vstack([s.corners() for s in solids])
+            lo, hi = pts.min(axis=0), pts.max(axis=0)
+            if hi[2] > 1.2:
+                tops.append((prop.xy[0], prop.xy[1], float(hi[2])))
+            corners += [
+                (x, y, z) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (0.0, hi[2])
+            ]
+        else:  # a flat prop: its footprint on the floor
+            corners += [(x, y, 0.0) for x, y in Frame(prop).rect(0, 0, *prop.size)]
+    return tops, np.array(corners, dtype=float).reshape(-1, 3)

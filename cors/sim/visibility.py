@@ -39,14 +39,18 @@ class View:
     """Fraction of the region's free samples the camera sees."""
     area: float
     """Pixel area of the seen part of the region in the image."""
+    framed: float = 1.0
+    """Fraction of the props' corners and tops inside the image (a prop cut by the image
+    edge makes a worse view)."""
 
     @property
     def score(self) -> float:
         """How good the view is: the seen fraction times the apparent size, which stops
         counting once the region fills :data:`AREA_ENOUGH` of the image (closer is not
-        better then: a close view cuts off tall props)."""
+        better then: a close view cuts off tall props), times the fraction of the props
+        inside the image."""
         enough = AREA_ENOUGH * self.camera.width * self.camera.image_height
-        return self.visible * min(self.area, enough) / enough
+        return self.visible * self.framed * min(self.area, enough) / enough
 
 
 @dataclass(frozen=True)
@@ -110,8 +114,11 @@ def _blocked(box: Occluder, origin: np.ndarray, points: np.ndarray) -> np.ndarra
     return (lo <= hi) & (hi > 0) & (lo < 1)
 
 
-def view_of(camera: Camera, rect: Rect, boxes: list[Occluder]) -> View:
-    """How much of the region ``rect`` the camera sees, and how large it appears."""
+def view_of(
+    camera: Camera, rect: Rect, boxes: list[Occluder], keypoints: np.ndarray | None = None
+) -> View:
+    """How much of the region ``rect`` the camera sees, how large it appears, and which
+    fraction of the props' ``keypoints`` ``(k, 3)`` (their corners and tops) is in the image."""
     points = region_samples(rect)
     free = np.ones(len(points), bool)
     for box in boxes:
@@ -137,7 +144,13 @@ def view_of(camera: Camera, rect: Rect, boxes: list[Occluder]) -> View:
     area = (
         float(MultiPoint([tuple(p) for p in px[seen]]).convex_hull.area) if seen.sum() >= 3 else 0.0
     )
-    return View(camera, fraction, area)
+    framed = 1.0
+    if keypoints is not None and len(keypoints):
+        kp, kfront = camera.project(keypoints)
+        inside = kfront & (kp[:, 0] >= 0) & (kp[:, 0] < camera.width)
+        inside &= (kp[:, 1] >= 0) & (kp[:, 1] < camera.image_height)
+        framed = float(inside.mean())
+    return View(camera, fraction, area, framed)
 
 
 def views_of(
@@ -148,18 +161,22 @@ def views_of(
     max_views: int = 3,
     min_visible: float = MIN_VISIBLE,
     region_id: str = "",
+    keypoints: np.ndarray | None = None,
 ) -> list[View]:
-    """The cameras that see the region, best first (at most ``max_views``).
+    """The cameras that see the region, best first (at most ``max_views``); ``keypoints``
+    are the corners and tops of the region's props, which a good view keeps in the image.
 
     Raises :class:`SceneError` naming the region when no camera sees it.
     """
     boxes = occluders(scene.root)
-    views = [view_of(c, rect, boxes) for c in cameras]
+    views = [view_of(c, rect, boxes, keypoints) for c in cameras]
     good = [v for v in views if v.visible >= min_visible and v.area > 0]
     centre = ((rect[0] + rect[2]) / 2, (rect[1] + rect[3]) / 2)
     # Equal scores (the region large enough in both): the farther camera shows more context.
+    # Views that show every prop whole come first; then by score.
     good.sort(
         key=lambda v: (
+            v.framed < 1.0,
             -round(v.score, 3),
             -math.dist((v.camera.x, v.camera.y), centre),
             v.camera.place,
