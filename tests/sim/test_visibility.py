@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 import math
 
+import numpy as np
 import pytest
 
 from cors.sim import Camera, CameraRig, Scene, SceneError, region_views
@@ -87,3 +88,11 @@ def test_cameras_tilt_up_to_keep_a_tall_prop_in_view(shop):
         # The top of the prop projects inside the image, below its top edge.
         col_row = cam.project_point((8.0, 5.4, 2.7))
         assert col_row is not None and 0 <= col_row[1] < cam.image_height
+
+
+def test_a_view_that_cuts_off_a_prop_counts_it(shop):
+    along = Camera("west", 4.0, 5.4, height=3.0, pitch=40, yaw=0, fov=60)
+    inside = np.array([[8.0, 5.4, 0.0], [8.0, 5.4, 1.7]])
+    behind = np.array([[8.0, 5.4, 0.0], [1.0, 5.4, 0.0]])  # the second is behind the camera
+    assert view_of(along, MIDDLE_AISLE, occluders(shop), inside).framed == 1.0
+    assert view_of(along, MIDDLE_AISLE, occluders(shop), behind).framed == 0.5
