@@ -127,7 +127,7 @@ def _person_colors(prop: Prop, role: str):
         # Members of the public wear their own clothes; staff wear their role's colours.
         palette = CUSTOMER if role == "customer" else VISITOR
         # Stepping by 3 through 7 colours: consecutive people never wear the same.
-        shirt = torso = palette[(prop.index * 3 + prop.seed) % len(palette)]
+        shirt = torso = palette[(prop.index * 3) % len(palette)]
         trousers = rng.choice(["#34495e", "#2c3e50", "#5d4037", "#424242"])
     return (
         hex_color(shirt),
