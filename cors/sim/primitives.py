@@ -1,7 +1,8 @@
 """Solid primitives the ray caster draws: oriented boxes, ellipsoids, vertical cylinders.
 
-Each primitive answers one question for a batch of rays from one origin: at what distance
-does each ray enter it, with which surface normal and colour there. Colours are float RGB
+Each primitive answers two questions for a batch of rays from one origin: at what distance
+does each ray enter it (:meth:`Primitive.hit`), and, for the rays that end up nearest,
+with which surface normal and colour (:meth:`Primitive.surface`). Colours are float RGB
 in 0..1; a box face may carry a texture (``(rows, cols, 3)`` uint8) stretched over it.
 """
 
@@ -70,18 +71,6 @@ class Primitive:
         Split from :meth:`hit` because only the rays that end up nearest need shading.
         """
         raise NotImplementedError
-
-    def intersect(
-        self, origin: np.ndarray, dirs: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(t, normal, color)`` for rays ``dirs``; ``t`` is inf where missed."""
-        t = self.hit(origin, dirs)
-        normal = np.zeros((len(dirs), 3), np.float32)
-        color = np.zeros((len(dirs), 3), np.float32)
-        ok = np.isfinite(t)
-        if ok.any():
-            normal[ok], color[ok] = self.surface(origin, dirs[ok], t[ok])
-        return t, normal, color
 
 
 def _box_corners(center: np.ndarray, rot: np.ndarray, half: np.ndarray) -> np.ndarray:

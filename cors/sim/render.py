@@ -19,6 +19,7 @@ from PIL import Image
 from cors.sim.camera import NEAR, Camera
 from cors.sim.furniture import base_solids, floor_layer
 from cors.sim.primitives import Primitive
+from cors.sim.props import situation_drawing
 from cors.sim.scene import Scene
 from cors.sim.textures import Layer
 
@@ -48,7 +49,6 @@ def _compile_base(scene: Scene) -> Compiled:
 @lru_cache(maxsize=32)
 def compile_scene(scene: Scene) -> Compiled:
     """The solids and layers of a scene; its floor plan is compiled once and shared."""
-    from cors.sim.props import situation_drawing  # props import the scene model too
 
     base = _compile_base(scene.root)
     solids, layers = list(base.solids), list(base.layers)
