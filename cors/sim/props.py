@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import math
 import random
-from collections.abc import Callable
 
 import numpy as np
 from PIL import Image, ImageDraw
 
+from cors.sim.people import draw_infant, draw_person
 from cors.sim.primitives import (
     NY,
     PY,
@@ -27,6 +27,7 @@ from cors.sim.primitives import (
     hex_color,
     tilt_matrix,
 )
+from cors.sim.propframe import Drawer, Frame, Out, color_of, shadow
 from cors.sim.scene import Prop, Situation
 from cors.sim.textures import (
     Canvas,
@@ -34,7 +35,6 @@ from cors.sim.textures import (
     blob,
     fit_text,
     rgb,
-    rotated_rect,
     shade,
     text_color_on,
     text_panel,
@@ -43,384 +43,6 @@ from cors.sim.textures import (
 DECAL_PPM = 128
 MARGIN = 1.5
 """Metres around a region where its props may still draw (a sign's shadow, a long cable)."""
-
-SKIN = [(0.93, 0.76, 0.62), (0.78, 0.57, 0.42), (0.55, 0.38, 0.26), (0.98, 0.84, 0.72)]
-HAIR = [
-    (0.15, 0.1, 0.07),
-    (0.35, 0.22, 0.12),
-    (0.6, 0.45, 0.25),
-    (0.08, 0.08, 0.08),
-    (0.55, 0.55, 0.55),
-]
-CUSTOMER = ["#c0392b", "#2e86c1", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#f1c40f"]
-VISITOR = ["#8a6a4a", "#556b2f", "#7b2d26", "#34495e", "#6c5b7b", "#b08850", "#3d5a80"]
-
-# role -> (shirt, torso / vest, trousers, hat or None)
-ROLES: dict[str, tuple[str, str, str, str | None]] = {
-    "customer": ("", "", "#34495e", None),
-    "worker": ("#2d6a4f", "#ff7a00", "#1f2a44", None),
-    "waiter": ("#f5f5f5", "#151515", "#151515", None),
-    "nurse": ("#5dade2", "#5dade2", "#5dade2", None),
-    "doctor": ("#fbfbfb", "#fbfbfb", "#3d3d45", None),
-    "patient": ("#a9d3c2", "#a9d3c2", "#a9d3c2", None),
-    "visitor": ("#8a6a4a", "#7a5a3a", "#3c3c3c", None),
-    "child": ("#ff4d6d", "#ffd23f", "#3a86ff", None),
-    "musician": ("#1b1b1b", "#2b2b2b", "#111111", "#3a2a1a"),
-    "cleaner": ("#1f8f8f", "#d9f000", "#1f3a3a", None),
-}
-
-
-class Frame:
-    """A prop's own coordinates: ``(lx, ly)`` metres turned by its rotation around ``xy``."""
-
-    def __init__(self, prop: Prop):
-        self.x, self.y = prop.xy
-        self.yaw = prop.rotation
-        a = math.radians(prop.rotation)
-        self.c, self.s = math.cos(a), math.sin(a)
-
-    def xy(self, lx: float, ly: float) -> tuple[float, float]:
-        return (self.x + lx * self.c - ly * self.s, self.y + lx * self.s + ly * self.c)
-
-    def p(self, lx: float, ly: float, z: float) -> np.ndarray:
-        return np.array([*self.xy(lx, ly), z])
-
-    def box(self, lx, ly, w, d, z0, z1, color, **kw) -> Box:
-        return Box.on_floor(*self.xy(lx, ly), w, d, z0, z1, color, yaw=self.yaw, **kw)
-
-    def ell(self, lx, ly, z, rx, ry, rz, color) -> Ellipsoid:
-        return Ellipsoid.at(*self.xy(lx, ly), z, rx, ry, rz, color, yaw=self.yaw)
-
-    def cyl(self, lx, ly, rx, ry, z0, z1, color, top=None) -> Cylinder:
-        return Cylinder(*self.xy(lx, ly), rx, ry, z0, z1, color, top=top, yaw=self.yaw)
-
-    def rod(self, a, b, thickness, color) -> Box:
-        return Box.rod(self.p(*a), self.p(*b), thickness, color)
-
-    def rect(self, lx, ly, w, d) -> list[tuple[float, float]]:
-        cx, cy = self.xy(lx, ly)
-        return rotated_rect(cx, cy, w, d, self.yaw)
-
-
-Out = list[Primitive]
-Drawer = Callable[[Prop, Frame, Out, Canvas], None]
-
-
-def _shadow(
-    canvas: Canvas, f: Frame, w: float, d: float, strength: int = 140, lx: float = 0, ly: float = 0
-) -> None:
-    cx, cy = f.xy(lx, ly)
-    canvas.shadow_polygon(blob(cx, cy, w, d, f.yaw, 1, points=20, roughness=0.0), strength)
-
-
-def _color(prop: Prop, default: str):
-    return hex_color(prop.get("color", default))
-
-
-# --- people -----------------------------------------------------------------------------
-
-
-def _person_colors(prop: Prop, role: str):
-    rng = random.Random(prop.seed)
-    shirt, torso, trousers, hat = ROLES[role]
-    if role in ("customer", "visitor"):
-        # Members of the public wear their own clothes; staff wear their role's colours.
-        palette = CUSTOMER if role == "customer" else VISITOR
-        # Stepping by 3 through 7 colours: consecutive people never wear the same.
-        shirt = torso = palette[(prop.index * 3) % len(palette)]
-        trousers = rng.choice(["#34495e", "#2c3e50", "#5d4037", "#424242"])
-    return (
-        hex_color(shirt),
-        hex_color(torso),
-        hex_color(trousers),
-        hex_color(hat) if hat else rng.choice(HAIR),
-        rng.choice(SKIN),
-    )
-
-
-def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas, *, z0: float = 0.0) -> None:
-    """A person: legs, body in role colours, shoulders, arms, head with hair, what they hold."""
-    pose = prop.get("pose", "standing")
-    role = prop.get("role", "customer")
-    holding = prop.get("holding", "none")
-    shirt, torso, trousers, hair, skin = _person_colors(prop, role)
-    s = 0.68 if role == "child" else 1.0
-    hand_z = 0.8 * s
-    if pose == "lying":
-        out.append(f.ell(0, -0.1, 0.12, 0.2, 0.42, 0.12, torso))
-        out.append(f.ell(0, 0.2, 0.13, 0.23, 0.14, 0.1, shirt))
-        out.append(f.ell(-0.1, -0.62, 0.08, 0.08, 0.3, 0.08, trousers))
-        out.append(f.ell(0.1, -0.62, 0.08, 0.08, 0.3, 0.08, trousers))
-        out.append(f.ell(-0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
-        out.append(f.ell(0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
-        out.append(f.ell(0, 0.45, 0.11, 0.1, 0.12, 0.1, skin))
-        out.append(f.ell(0, 0.5, 0.14, 0.1, 0.09, 0.08, hair))
-        _shadow(canvas, f, 0.7, 1.9)
-        hand = (0.35, 0.3, 0.05)
-    elif pose in ("crouching", "kneeling"):
-        low = pose == "crouching"
-        hip = (0.45 if low else 0.55) * s
-        for side in (-1, 1):
-            out.append(
-                f.ell(side * 0.1 * s, 0.12 * s, hip * 0.6, 0.08 * s, 0.22 * s, 0.12 * s, trousers)
-            )
-            out.append(f.box(side * 0.1 * s, -0.1 * s, 0.1 * s, 0.25 * s, 0, 0.1 * s, trousers))
-        out.append(f.ell(0, 0.05 * s, hip + 0.25 * s, 0.19 * s, 0.15 * s, 0.28 * s, torso))
-        out.append(f.ell(0, 0.1 * s, hip + 0.48 * s, 0.23 * s, 0.13 * s, 0.07 * s, shirt))
-        for side in (-1, 1):
-            out.append(
-                f.rod(
-                    (side * 0.22 * s, 0.1 * s, hip + 0.45 * s),
-                    (side * 0.18 * s, 0.4 * s, hip * 0.5),
-                    0.09 * s,
-                    shirt,
-                )
-            )
-        out.append(f.ell(0, 0.2 * s, hip + 0.66 * s, 0.1 * s, 0.11 * s, 0.11 * s, skin))
-        out.append(f.ell(0, 0.16 * s, hip + 0.71 * s, 0.105 * s, 0.1 * s, 0.08 * s, hair))
-        _shadow(canvas, f, 0.6 * s, 0.7 * s)
-        hand = (0.2 * s, 0.45 * s, hip * 0.5)
-    else:
-        seated = pose == "sitting"
-        if seated:
-            # A seat under a sitting person, so that they do not hover.
-            out.append(f.box(0, -0.05, 0.46, 0.44, 0.4, 0.45, hex_color("#5b6770")))
-            for lx in (-0.2, 0.2):
-                for ly in (-0.24, 0.14):
-                    out.append(f.box(lx, ly, 0.04, 0.04, 0, 0.4, hex_color("#3c444a")))
-            out.append(f.box(0, -0.26, 0.46, 0.05, 0.45, 0.9, hex_color("#5b6770")))
-            hip = 0.48
-            for side in (-1, 1):
-                out.append(f.box(side * 0.1, 0.12, 0.13, 0.42, 0.45, 0.58, trousers))
-                out.append(f.box(side * 0.1, 0.3, 0.11, 0.11, 0, 0.5, trousers))
-            body = (hip, hip + 0.6)
-        else:
-            stride = 0.13 * s if pose == "walking" else 0.0
-            for side in (-1, 1):
-                out.append(
-                    f.cyl(
-                        side * 0.09 * s, side * stride, 0.075 * s, 0.075 * s, 0, 0.86 * s, trousers
-                    )
-                )
-                out.append(
-                    f.box(
-                        side * 0.09 * s,
-                        side * stride + 0.05 * s,
-                        0.1 * s,
-                        0.25 * s,
-                        0,
-                        0.07 * s,
-                        hex_color("#222222"),
-                    )
-                )
-            body = (0.84 * s, 1.42 * s)
-        b0, b1 = body
-        coat_low = b0 - 0.3 if role == "doctor" and not seated else b0
-        out.append(f.cyl(0, 0, 0.19 * s, 0.12 * s, coat_low, b1, torso, top=torso))
-        out.append(f.ell(0, 0, b1 - 0.02 * s, 0.24 * s, 0.135 * s, 0.08 * s, shirt))
-        arm_swing = 0.12 * s if pose == "walking" else 0.0
-        for side in (-1, 1):
-            if holding in ("tray", "phone", "clipboard") and side == 1:
-                continue
-            out.append(
-                f.rod(
-                    (side * 0.25 * s, 0, b1 - 0.05 * s),
-                    (side * 0.27 * s, -side * arm_swing, b1 - 0.55 * s),
-                    0.09 * s,
-                    shirt,
-                )
-            )
-            out.append(
-                f.ell(
-                    side * 0.27 * s,
-                    -side * arm_swing,
-                    b1 - 0.58 * s,
-                    0.045 * s,
-                    0.045 * s,
-                    0.05 * s,
-                    skin,
-                )
-            )
-        if holding in ("tray", "phone", "clipboard"):
-            out.append(
-                f.rod(
-                    (0.25 * s, 0, b1 - 0.05 * s),
-                    (0.25 * s, 0.25 * s, b1 - 0.3 * s),
-                    0.09 * s,
-                    shirt,
-                )
-            )
-            out.append(
-                f.rod(
-                    (0.25 * s, 0.25 * s, b1 - 0.3 * s),
-                    (0.12 * s, 0.3 * s, b1 - 0.2 * s),
-                    0.08 * s,
-                    shirt,
-                )
-            )
-        head_z = b1 + 0.16 * s
-        out.append(f.ell(0, 0.02 * s, head_z, 0.1 * s, 0.11 * s, 0.12 * s, skin))
-        out.append(f.ell(0, -0.015 * s, head_z + 0.04 * s, 0.105 * s, 0.105 * s, 0.09 * s, hair))
-        if role == "nurse":
-            out.append(f.ell(0, -0.01, head_z + 0.06, 0.1, 0.1, 0.07, hex_color("#5dade2")))
-        if role == "doctor":
-            out.append(
-                f.rod((-0.1, 0.12, b1 - 0.05), (0.1, 0.12, b1 - 0.05), 0.025, (0.15, 0.15, 0.2))
-            )
-        _shadow(canvas, f, 0.6 * s, 0.45 * s if not seated else 0.7)
-        hand = (0.27 * s, 0.05 * s, b1 - 0.58 * s)
-        hand_z = hand[2]
-    # A standing musician carries a guitar; a seated one plays the furniture (a piano).
-    if role == "musician" and holding == "none" and pose in ("standing", "walking"):
-        _guitar(f, out, canvas, hand_z + 0.2)
-    _held(holding, f, out, canvas, hand, s)
-
-
-def _guitar(f: Frame, out: Out, canvas: Canvas, z: float) -> None:
-    out.append(f.ell(-0.02, 0.2, z, 0.17, 0.07, 0.2, hex_color("#b5651d")))
-    out.append(f.cyl(-0.02, 0.265, 0.045, 0.01, z - 0.05, z + 0.05, (0.1, 0.07, 0.05)))
-    out.append(f.rod((0.05, 0.2, z + 0.12), (0.4, 0.23, z + 0.42), 0.05, hex_color("#4a2c16")))
-    # An open case in front of the player, as street musicians leave one.
-    out.append(
-        f.box(0, 0.8, 0.38, 0.95, 0, 0.06, hex_color("#141414"), faces={PZ: hex_color("#7a1f2b")})
-    )
-    for k in range(4):
-        out.append(
-            f.cyl(-0.08 + k * 0.05, 0.7 + (k % 2) * 0.12, 0.02, 0.02, 0.06, 0.07, (0.85, 0.7, 0.2))
-        )
-    _shadow(canvas, f, 0.5, 1.05, 120, ly=0.8)
-
-
-def _held(holding: str, f: Frame, out: Out, canvas: Canvas, hand, s: float) -> None:
-    hx, hy, hz = hand
-    if holding == "basket":
-        out.append(
-            f.box(
-                hx + 0.12,
-                hy,
-                0.24,
-                0.4,
-                max(0.05, hz - 0.3),
-                hz - 0.08,
-                hex_color("#d62828"),
-                faces={PZ: hex_color("#7a1010")},
-            )
-        )
-        out.append(
-            f.rod(
-                (hx + 0.12, hy - 0.18, hz - 0.08),
-                (hx + 0.12, hy + 0.18, hz - 0.08),
-                0.025,
-                hex_color("#111111"),
-            )
-        )
-    elif holding == "bag":
-        out.append(
-            f.box(hx + 0.08, hy, 0.14, 0.35, max(0.05, hz - 0.35), hz - 0.05, hex_color("#6d4c41"))
-        )
-    elif holding == "tray":
-        tz = hz + 0.35
-        out.append(
-            f.cyl(
-                0.3 * s,
-                0.3 * s,
-                0.2,
-                0.2,
-                tz,
-                tz + 0.015,
-                hex_color("#2b2b2b"),
-                top=hex_color("#6b6b6b"),
-            )
-        )
-        for lx, ly in ((0.25, 0.25), (0.36, 0.36), (0.22, 0.4)):
-            out.append(
-                f.cyl(
-                    lx * s,
-                    ly * s,
-                    0.04,
-                    0.04,
-                    tz,
-                    tz + 0.1,
-                    (0.95, 0.95, 0.95),
-                    top=(0.55, 0.3, 0.15),
-                )
-            )
-    elif holding == "phone":
-        out.append(
-            f.box(
-                0.1 * s,
-                0.2 * s,
-                0.07,
-                0.13,
-                hz + 0.55,
-                hz + 0.57,
-                (0.05, 0.05, 0.06),
-                faces={PZ: hex_color("#4fa3e0")},
-            )
-        )
-    elif holding == "clipboard":
-        out.append(
-            Box(
-                f.p(0.1, 0.3 * s, hz + 0.45),
-                tilt_matrix(f.yaw, -35),
-                np.array([0.12, 0.01, 0.16]),
-                hex_color("#8d6e63"),
-                faces={NY: (0.97, 0.97, 0.95), PZ: (0.97, 0.97, 0.95)},
-            )
-        )
-    elif holding == "mop":
-        out.append(f.rod((hx, hy, hz + 0.25), (hx + 0.15, 0.75, 0.05), 0.035, hex_color("#1565c0")))
-        out.append(f.box(hx + 0.15, 0.8, 0.4, 0.14, 0, 0.06, hex_color("#e0e0d8")))
-        canvas.wet_draw.polygon(
-            canvas.pts(blob(*f.xy(hx + 0.15, 0.8), 0.8, 0.5, f.yaw, 11)), fill=120
-        )
-    elif holding == "cane":
-        out.append(
-            f.rod(
-                (hx, hy + 0.05, hz + 0.05), (hx + 0.05, hy + 0.2, 0.0), 0.03, hex_color("#3e2a1e")
-            )
-        )
-        out.append(
-            f.rod(
-                (hx - 0.08, hy + 0.05, hz + 0.07),
-                (hx + 0.02, hy + 0.05, hz + 0.07),
-                0.035,
-                hex_color("#3e2a1e"),
-            )
-        )
-
-
-def draw_infant(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    pose = prop.get("pose", "crawling")
-    onesie, skin, hair = hex_color("#f7a1c4"), SKIN[prop.seed % len(SKIN)], HAIR[prop.seed % 3]
-    if pose == "lying":
-        canvas.polygon(
-            f.rect(0, 0, 0.7, 0.95), fill=(150, 200, 235, 255), outline=(255, 255, 255), width=6
-        )
-        out.append(f.ell(0, -0.05, 0.08, 0.13, 0.2, 0.08, onesie))
-        for side in (-1, 1):
-            out.append(f.ell(side * 0.06, -0.28, 0.05, 0.045, 0.1, 0.045, onesie))
-            out.append(f.ell(side * 0.16, 0.02, 0.05, 0.04, 0.09, 0.04, onesie))
-        out.append(f.ell(0, 0.22, 0.08, 0.085, 0.085, 0.08, skin))
-        out.append(f.ell(0, 0.26, 0.1, 0.07, 0.05, 0.05, hair))
-    elif pose == "sitting":
-        for side in (-1, 1):
-            out.append(f.ell(side * 0.07, 0.12, 0.05, 0.05, 0.13, 0.05, onesie))
-        out.append(f.ell(0, 0, 0.2, 0.12, 0.1, 0.16, onesie))
-        out.append(f.ell(0, 0.01, 0.42, 0.09, 0.09, 0.09, skin))
-        out.append(f.ell(0, -0.01, 0.46, 0.08, 0.08, 0.06, hair))
-        for side in (-1, 1):
-            out.append(f.rod((side * 0.12, 0, 0.3), (side * 0.14, 0.14, 0.18), 0.05, onesie))
-    else:  # crawling: on hands and knees, head forward
-        out.append(f.ell(0, 0, 0.24, 0.12, 0.2, 0.1, onesie))
-        for lx, ly in ((-0.08, 0.15), (0.08, 0.15), (-0.08, -0.15), (0.08, -0.15)):
-            out.append(f.cyl(lx, ly, 0.035, 0.035, 0, 0.22, onesie if ly < 0 else skin))
-        out.append(f.ell(0, 0.26, 0.3, 0.085, 0.09, 0.085, skin))
-        out.append(f.ell(0, 0.24, 0.35, 0.075, 0.07, 0.05, hair))
-    # A bright toy beside the child, as a parent would leave one.
-    out.append(f.ell(0.25, 0.25, 0.05, 0.05, 0.05, 0.05, hex_color("#ffcc00")))
-    out.append(f.ell(0.3, 0.18, 0.04, 0.04, 0.04, 0.04, hex_color("#e53935")))
-    _shadow(canvas, f, 0.4, 0.6, 120)
 
 
 # --- equipment --------------------------------------------------------------------------
@@ -440,7 +62,7 @@ def _ladder(f: Frame, out: Out, canvas: Canvas, w: float, d: float, top: float) 
         half = w * 0.4 + (w / 2 - w * 0.4) * frac
         out.append(f.box(0, ly, 2 * half, 0.1, z - 0.02, z + 0.02, step))
     out.append(f.box(0, 0, w * 0.85, 0.26, top, top + 0.06, hex_color("#d32f2f")))
-    _shadow(canvas, f, w + 0.1, d + 0.1, 90)
+    shadow(canvas, f, w + 0.1, d + 0.1, 90)
 
 
 def draw_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -486,7 +108,7 @@ def draw_barrier(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     for x in xs:
         out.append(f.cyl(x, 0, 0.15, 0.15, 0, 0.03, (0.15, 0.15, 0.15)))
         out.append(f.cyl(x, 0, 0.03, 0.03, 0, 1.0, (0.2, 0.2, 0.22), top=hex_color("#d0d0d0")))
-        _shadow(canvas, f, 0.35, 0.35, 100, lx=x)
+        shadow(canvas, f, 0.35, 0.35, 100, lx=x)
     stripes = Image.new("RGB", (max(16, int(w * 60)), 8), (250, 250, 250))
     draw = ImageDraw.Draw(stripes)
     for k in range(0, stripes.width, 16):
@@ -516,7 +138,7 @@ def _mesh(color, w=64, h=48, cell=6, bg=None) -> np.ndarray:
 
 def draw_cart(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     w, d = prop.size
-    accent = _color(prop, "#c8102e")
+    accent = color_of(prop, "#c8102e")
     metal = (0.75, 0.77, 0.8)
     mesh = _mesh((200, 204, 210))
     out.append(
@@ -540,12 +162,12 @@ def draw_cart(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         for ly in (-d * 0.4, d * 0.4):
             out.append(f.cyl(side * w * 0.4, ly, 0.05, 0.05, 0, 0.1, (0.15, 0.15, 0.15)))
     out.append(f.box(0, d * 0.2, w * 0.6, 0.06, 0.95, 0.98, accent))
-    _shadow(canvas, f, w + 0.1, d + 0.1, 110)
+    shadow(canvas, f, w + 0.1, d + 0.1, 110)
 
 
 def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     w, d = prop.size
-    body = _color(prop, "#dfe7ee")
+    body = color_of(prop, "#dfe7ee")
     drawers = Image.new("RGB", (60, 60), tuple(int(c * 255) for c in body))
     dr = ImageDraw.Draw(drawers)
     for k in range(4):
@@ -576,7 +198,7 @@ def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         lx, ly = rng.uniform(-w * 0.3, w * 0.3), rng.uniform(-d * 0.35, d * 0.35)
         c = rng.choice([(0.95, 0.95, 0.95), (0.3, 0.6, 0.9), (0.9, 0.3, 0.3), (0.4, 0.8, 0.5)])
         out.append(f.box(lx, ly, 0.12, 0.1, 0.9, 0.9 + rng.uniform(0.05, 0.15), c))
-    _shadow(canvas, f, w + 0.1, d + 0.1, 120)
+    shadow(canvas, f, w + 0.1, d + 0.1, 120)
 
 
 def draw_wheelchair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -608,7 +230,7 @@ def draw_wheelchair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             f.rod((side * w * 0.3, 0.2, 0.45), (side * w * 0.25, d * 0.45, 0.1), 0.03, frame)
         )
     out.append(f.box(0, d * 0.45, w * 0.5, 0.14, 0.08, 0.1, frame))
-    _shadow(canvas, f, w + 0.1, d, 110)
+    shadow(canvas, f, w + 0.1, d, 110)
 
 
 # --- signs --------------------------------------------------------------------------
@@ -641,7 +263,7 @@ def draw_floor_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         )
     )
     out.append(f.box(0, 0, w * 0.5, 0.08, 2 * zc - 0.01, 2 * zc + 0.03, (0.15, 0.15, 0.15)))
-    _shadow(canvas, f, w + 0.1, d + 0.15, 110)
+    shadow(canvas, f, w + 0.1, d + 0.15, 110)
 
 
 def draw_wall_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -664,7 +286,7 @@ def draw_wall_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     )
     out.append(f.rod((0, 0.05, 0.0), (0, 0.05, zc), 0.04, (0.25, 0.25, 0.28)))
     out.append(f.box(0, 0.05, 0.45, max(0.3, d), 0, 0.03, (0.2, 0.2, 0.22)))
-    _shadow(canvas, f, w, max(0.4, d), 100)
+    shadow(canvas, f, w, max(0.4, d), 100)
 
 
 # --- things on the floor ------------------------------------------------------------
@@ -672,13 +294,13 @@ def draw_wall_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
 def draw_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     w, d = prop.size
-    color = _color(prop, "#b58450")
+    color = color_of(prop, "#b58450")
     top = Image.new("RGB", (80, 64), tuple(int(c * 255) for c in color))
     dr = ImageDraw.Draw(top)
     dr.line((0, 32, 80, 32), fill=shade(rgb(prop.get("color", "#b58450")), 0.7), width=2)
     dr.rectangle((34, 0, 46, 64), fill=(200, 180, 140))
     out.append(f.box(0, 0, w, d, 0, 0.4, color, textures={PZ: np.asarray(top)}))
-    _shadow(canvas, f, w + 0.12, d + 0.12, 130)
+    shadow(canvas, f, w + 0.12, d + 0.12, 130)
 
 
 def _hazard_diamond(size: int, bg: tuple[int, int, int]) -> Image.Image:
@@ -718,7 +340,7 @@ def draw_fallen_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     flap = hex_color("#9c6c3c")
     out.append(f.box(w / 2 + 0.12, -d * 0.25, 0.24, d * 0.45, 0, 0.015, flap))
     out.append(f.box(w / 2 + 0.1, d * 0.28, 0.2, d * 0.4, 0, 0.015, flap))
-    _shadow(canvas, f, w + 0.12, d + 0.12, 130)
+    shadow(canvas, f, w + 0.12, d + 0.12, 130)
     rng = random.Random(prop.seed)
     if hazard:
         cx, cy = f.xy(w / 2 + 0.55, 0)
@@ -845,7 +467,7 @@ def draw_mop_bucket(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     for lx in (-w * 0.4, w * 0.4):
         for ly in (-d * 0.4, d * 0.4):
             out.append(f.cyl(lx, ly, 0.03, 0.03, 0, 0.06, (0.1, 0.1, 0.1)))
-    _shadow(canvas, f, w + 0.1, d + 0.1, 120)
+    shadow(canvas, f, w + 0.1, d + 0.1, 120)
 
 
 def draw_cane(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -867,7 +489,7 @@ def draw_chair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             out.append(f.box(lx, ly, 0.04, 0.04, 0, 0.42, wood))
         out.append(f.box(lx, -d / 2 + 0.03, 0.04, 0.04, 0.47, 0.9, wood))
     out.append(f.box(0, -d / 2 + 0.03, w, 0.04, 0.7, 0.9, wood))
-    _shadow(canvas, f, w + 0.1, d + 0.1, 120)
+    shadow(canvas, f, w + 0.1, d + 0.1, 120)
 
 
 def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:

@@ -5,7 +5,8 @@ from __future__ import annotations
 import subprocess
 import sys
 
-from cors.sim.props import _person_colors, prop_points
+from cors.sim.people import _person_colors
+from cors.sim.props import prop_points
 
 
 def test_people_of_one_situation_wear_different_clothes(shop):

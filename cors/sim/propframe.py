@@ -1,0 +1,77 @@
+"""A prop's own frame of reference and the helpers every prop drawer shares.
+
+Local ``+y`` is where a person faces and where a sign's front faces; local ``x`` runs across
+the prop's width. Drawers add solids to ``out`` and paint decals and shadows on ``canvas``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from cors.sim.primitives import (
+    Box,
+    Cylinder,
+    Ellipsoid,
+    Primitive,
+    hex_color,
+)
+from cors.sim.scene import Prop
+from cors.sim.textures import (
+    Canvas,
+    blob,
+    rotated_rect,
+)
+
+
+class Frame:
+    """A prop's own coordinates: ``(lx, ly)`` metres turned by its rotation around ``xy``."""
+
+    def __init__(self, prop: Prop):
+        self.x, self.y = prop.xy
+        self.yaw = prop.rotation
+        a = math.radians(prop.rotation)
+        self.c, self.s = math.cos(a), math.sin(a)
+
+    def xy(self, lx: float, ly: float) -> tuple[float, float]:
+        return (self.x + lx * self.c - ly * self.s, self.y + lx * self.s + ly * self.c)
+
+    def p(self, lx: float, ly: float, z: float) -> np.ndarray:
+        return np.array([*self.xy(lx, ly), z])
+
+    def box(self, lx, ly, w, d, z0, z1, color, **kw) -> Box:
+        return Box.on_floor(*self.xy(lx, ly), w, d, z0, z1, color, yaw=self.yaw, **kw)
+
+    def ell(self, lx, ly, z, rx, ry, rz, color) -> Ellipsoid:
+        return Ellipsoid.at(*self.xy(lx, ly), z, rx, ry, rz, color, yaw=self.yaw)
+
+    def cyl(self, lx, ly, rx, ry, z0, z1, color, top=None) -> Cylinder:
+        return Cylinder(*self.xy(lx, ly), rx, ry, z0, z1, color, top=top, yaw=self.yaw)
+
+    def rod(self, a, b, thickness, color) -> Box:
+        return Box.rod(self.p(*a), self.p(*b), thickness, color)
+
+    def rect(self, lx, ly, w, d) -> list[tuple[float, float]]:
+        cx, cy = self.xy(lx, ly)
+        return rotated_rect(cx, cy, w, d, self.yaw)
+
+
+Out = list[Primitive]
+"""The solids a drawer adds."""
+Drawer = Callable[[Prop, Frame, Out, Canvas], None]
+"""Draws one prop kind: ``drawer(prop, frame, out, canvas)``."""
+
+
+def shadow(
+    canvas: Canvas, f: Frame, w: float, d: float, strength: int = 140, lx: float = 0, ly: float = 0
+) -> None:
+    """A soft elliptic shadow of ``w`` x ``d`` metres under the prop, at ``(lx, ly)``."""
+    cx, cy = f.xy(lx, ly)
+    canvas.shadow_polygon(blob(cx, cy, w, d, f.yaw, 1, points=20, roughness=0.0), strength)
+
+
+def color_of(prop: Prop, default: str) -> tuple[float, float, float]:
+    """The prop's ``color`` key, or ``default``, as float RGB."""
+    return hex_color(prop.get("color", default))
