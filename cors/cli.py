@@ -142,6 +142,10 @@ from cors.bench_cli import app as bench_app  # noqa: E402
 
 app.add_typer(bench_app, name="bench", help="The commonsense planning benchmark: build, info, plot, run, report, view, figure.")
 
+from cors.sim_cli import app as render_app  # noqa: E402
+
+app.add_typer(render_app, name="render", help="Render the overhead camera views of every region (the 2.5D simulator).")
+
 
 def main() -> None:
     """Entry point of the ``cors`` console script."""

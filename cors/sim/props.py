@@ -1,0 +1,597 @@
+"""Situation props: each prop kind drawn as solids and floor decals, recognisable from above.
+
+One function per kind (:data:`DRAW`) receives the prop in its own frame — local ``+y`` is
+where a person faces, local ``x`` runs across the prop's width — and adds solids (people,
+signs, carts) and decals on the floor layer of the situation (puddles, stickers, tactile
+paving, soft contact shadows). Variation (a puddle's outline, a customer's clothes) comes
+from the prop's seed, so the same situation always looks the same.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+
+import numpy as np
+from PIL import Image, ImageDraw
+
+from cors.sim.people import draw_infant, draw_person
+from cors.sim.primitives import (
+    NY,
+    PY,
+    PZ,
+    Box,
+    Cylinder,
+    Ellipsoid,
+    Primitive,
+    hex_color,
+    tilt_matrix,
+)
+from cors.sim.propframe import Drawer, Frame, Out, color_of, shadow
+from cors.sim.scene import Prop, Situation
+from cors.sim.textures import (
+    Canvas,
+    Layer,
+    blob,
+    fit_text,
+    rgb,
+    shade,
+    text_color_on,
+    text_panel,
+)
+
+DECAL_PPM = 128
+MARGIN = 1.5
+"""Metres around a region where its props may still draw (a sign's shadow, a long cable)."""
+
+
+# --- equipment --------------------------------------------------------------------------
+
+
+def _ladder(f: Frame, out: Out, canvas: Canvas, w: float, d: float, top: float) -> None:
+    rail, step = hex_color("#e0a800"), hex_color("#b0b4b8")
+    for side in (-1, 1):
+        x_foot, x_top = side * w / 2, side * w * 0.4
+        out.append(f.rod((x_foot, -d / 2, 0), (x_top, -0.08, top), 0.05, rail))
+        out.append(f.rod((x_foot, d / 2, 0), (x_top, 0.08, top), 0.05, rail))
+    steps = max(2, int(top / 0.3))
+    for k in range(1, steps):
+        z = top * k / steps
+        frac = 1 - z / top
+        ly = -0.08 - (d / 2 - 0.08) * frac
+        half = w * 0.4 + (w / 2 - w * 0.4) * frac
+        out.append(f.box(0, ly, 2 * half, 0.1, z - 0.02, z + 0.02, step))
+    out.append(f.box(0, 0, w * 0.85, 0.26, top, top + 0.06, hex_color("#d32f2f")))
+    shadow(canvas, f, w + 0.1, d + 0.1, 90)
+
+
+def draw_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    _ladder(f, out, canvas, *prop.size, top=1.5)
+
+
+def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    _ladder(f, out, canvas, w, d, top=1.0)
+    worker = Prop(
+        "person",
+        prop.xy,
+        (0.5, 0.35),
+        prop.rotation,
+        {"pose": "standing", "role": "worker"},
+        prop.seed,
+    )
+    sub: Out = []
+    draw_person(worker, Frame(worker), sub, Canvas((0, 0, 1, 1), 1))
+    out.extend(_lifted(sub, 1.02))
+    head = f.p(0, 0.0, 1.02 + 1.62)
+    out.append(Ellipsoid(head, np.eye(3), np.array([0.14, 0.15, 0.08]), hex_color("#ffd000")))
+    # A box held up towards the top shelf.
+    out.append(f.box(0, 0.35, 0.35, 0.25, 2.0, 2.25, hex_color("#b58450")))
+
+
+def _lifted(solids: Out, dz: float) -> Out:
+    """The same solids raised by ``dz`` metres (a person standing on a ladder step)."""
+    for solid in solids:
+        if isinstance(solid, Cylinder):
+            solid.z0 += dz
+            solid.z1 += dz
+        else:
+            solid.center = solid.center + np.array([0.0, 0.0, dz])  # type: ignore[attr-defined]
+    return solids
+
+
+def draw_barrier(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, _ = prop.size
+    tape = rgb(prop.get("color", "#d32f2f"))
+    posts = max(2, math.ceil(w / 1.5) + 1)
+    xs = [-w / 2 + w * k / (posts - 1) for k in range(posts)]
+    for x in xs:
+        out.append(f.cyl(x, 0, 0.15, 0.15, 0, 0.03, (0.15, 0.15, 0.15)))
+        out.append(f.cyl(x, 0, 0.03, 0.03, 0, 1.0, (0.2, 0.2, 0.22), top=hex_color("#d0d0d0")))
+        shadow(canvas, f, 0.35, 0.35, 100, lx=x)
+    stripes = Image.new("RGB", (max(16, int(w * 60)), 8), (250, 250, 250))
+    draw = ImageDraw.Draw(stripes)
+    for k in range(0, stripes.width, 16):
+        draw.polygon([(k, 0), (k + 8, 0), (k + 4, 8), (k - 4, 8)], fill=tape)
+    tex = np.asarray(stripes)
+    out.append(
+        Box(
+            f.p(0, 0, 0.93),
+            tilt_matrix(f.yaw, 0),
+            np.array([w / 2, 0.04, 0.01]),
+            tape,
+            textures={PZ: tex, NY: tex, PY: tex},
+        )
+    )
+    canvas.shadow_polygon(f.rect(0, -0.2, w, 0.06), 70)
+
+
+def _mesh(color, w=64, h=48, cell=6, bg=None) -> np.ndarray:
+    img = Image.new("RGB", (w, h), bg or shade(color, 0.45))
+    draw = ImageDraw.Draw(img)
+    for x in range(0, w, cell):
+        draw.line((x, 0, x, h), fill=color)
+    for y in range(0, h, cell):
+        draw.line((0, y, w, y), fill=color)
+    return np.asarray(img)
+
+
+def draw_cart(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    accent = color_of(prop, "#c8102e")
+    metal = (0.75, 0.77, 0.8)
+    mesh = _mesh((200, 204, 210))
+    out.append(
+        f.box(
+            0,
+            0.05,
+            w,
+            d * 0.75,
+            0.5,
+            0.95,
+            metal,
+            textures={PZ: _mesh((200, 204, 210), bg=(70, 72, 76)), NY: mesh, PY: mesh},
+        )
+    )
+    out.append(f.box(0, 0, w * 0.85, d * 0.8, 0.14, 0.17, metal))
+    out.append(f.rod((-w / 2, -d / 2, 1.02), (w / 2, -d / 2, 1.02), 0.05, accent))
+    for side in (-1, 1):
+        out.append(
+            f.rod((side * w * 0.45, -d / 2, 1.02), (side * w * 0.45, -d * 0.3, 0.1), 0.03, metal)
+        )
+        for ly in (-d * 0.4, d * 0.4):
+            out.append(f.cyl(side * w * 0.4, ly, 0.05, 0.05, 0, 0.1, (0.15, 0.15, 0.15)))
+    out.append(f.box(0, d * 0.2, w * 0.6, 0.06, 0.95, 0.98, accent))
+    shadow(canvas, f, w + 0.1, d + 0.1, 110)
+
+
+def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    body = color_of(prop, "#dfe7ee")
+    drawers = Image.new("RGB", (60, 60), tuple(int(c * 255) for c in body))
+    dr = ImageDraw.Draw(drawers)
+    for k in range(4):
+        dr.rectangle((4, 4 + k * 14, 55, 14 + k * 14), outline=(90, 110, 130), width=2)
+        dr.rectangle((24, 8 + k * 14, 35, 10 + k * 14), fill=(90, 110, 130))
+    tex = np.asarray(drawers)
+    out.append(
+        f.box(
+            0,
+            0,
+            w,
+            d,
+            0.12,
+            0.9,
+            body,
+            faces={PZ: hex_color("#b0c4d4")},
+            textures={NY: tex, PY: tex},
+        )
+    )
+    out.append(
+        f.rod((-w / 2, d / 2 + 0.05, 1.0), (w / 2, d / 2 + 0.05, 1.0), 0.04, (0.4, 0.45, 0.5))
+    )
+    for lx in (-w * 0.4, w * 0.4):
+        for ly in (-d * 0.4, d * 0.4):
+            out.append(f.cyl(lx, ly, 0.05, 0.05, 0, 0.12, (0.1, 0.1, 0.1)))
+    rng = random.Random(prop.seed)
+    for k in range(4):
+        lx, ly = rng.uniform(-w * 0.3, w * 0.3), rng.uniform(-d * 0.35, d * 0.35)
+        c = rng.choice([(0.95, 0.95, 0.95), (0.3, 0.6, 0.9), (0.9, 0.3, 0.3), (0.4, 0.8, 0.5)])
+        out.append(f.box(lx, ly, 0.12, 0.1, 0.9, 0.9 + rng.uniform(0.05, 0.15), c))
+    shadow(canvas, f, w + 0.1, d + 0.1, 120)
+
+
+def draw_wheelchair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    frame, seat = (0.55, 0.58, 0.62), hex_color("#1d3557")
+    out.append(f.box(0, 0, w * 0.7, 0.45, 0.45, 0.5, seat))
+    out.append(
+        Box(f.p(0, -0.25, 0.72), tilt_matrix(f.yaw, 10), np.array([w * 0.35, 0.02, 0.22]), seat)
+    )
+    for side in (-1, 1):
+        out.append(
+            Ellipsoid(
+                f.p(side * w / 2, -0.05, 0.3),
+                tilt_matrix(f.yaw, 0),
+                np.array([0.025, 0.3, 0.3]),
+                (0.18, 0.18, 0.2),
+            )
+        )
+        out.append(
+            f.rod(
+                (side * w * 0.32, -0.27, 0.95),
+                (side * w * 0.32, -0.38, 0.95),
+                0.03,
+                (0.1, 0.1, 0.1),
+            )
+        )
+        out.append(f.cyl(side * w * 0.3, d * 0.4, 0.04, 0.04, 0, 0.08, (0.1, 0.1, 0.1)))
+        out.append(
+            f.rod((side * w * 0.3, 0.2, 0.45), (side * w * 0.25, d * 0.45, 0.1), 0.03, frame)
+        )
+    out.append(f.box(0, d * 0.45, w * 0.5, 0.14, 0.08, 0.1, frame))
+    shadow(canvas, f, w + 0.1, d, 110)
+
+
+# --- signs --------------------------------------------------------------------------
+
+
+def draw_floor_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    color = prop.get("color", "#f2c200")
+    text = prop.get("text", "CAUTION")
+    panel_h = 0.68
+    lean = math.degrees(math.asin(min(0.9, (d / 2) / panel_h)))
+    face = text_panel(text, (150, 290), rgb(color), warning=True, border=(20, 20, 20))
+    zc = math.sqrt(max(0.01, panel_h**2 - (d / 2) ** 2)) / 2
+    out.append(
+        Box(
+            f.p(0, -d / 4, zc),
+            tilt_matrix(f.yaw, -lean),
+            np.array([w / 2, 0.012, panel_h / 2]),
+            hex_color(color),
+            textures={NY: face},
+        )
+    )
+    out.append(
+        Box(
+            f.p(0, d / 4, zc),
+            tilt_matrix(f.yaw, lean),
+            np.array([w / 2, 0.012, panel_h / 2]),
+            hex_color(color),
+            textures={PY: face},
+        )
+    )
+    out.append(f.box(0, 0, w * 0.5, 0.08, 2 * zc - 0.01, 2 * zc + 0.03, (0.15, 0.15, 0.15)))
+    shadow(canvas, f, w + 0.1, d + 0.15, 110)
+
+
+def draw_wall_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    color = prop.get("color", "#ffffff")
+    text = prop.get("text", "NOTICE")
+    ph = max(0.4, w * 0.7)
+    face = text_panel(text, (int(w * 200), int(ph * 200)), rgb(color), border=(30, 60, 130))
+    # Leaning back like an easel, so that an overhead camera reads it.
+    lean = 30
+    zc = 0.75 + ph / 2 * math.cos(math.radians(lean))
+    out.append(
+        Box(
+            f.p(0, -0.05, zc),
+            tilt_matrix(f.yaw, lean),
+            np.array([w / 2, 0.015, ph / 2]),
+            hex_color(color),
+            textures={NY: face, PY: face},
+        )
+    )
+    out.append(f.rod((0, 0.05, 0.0), (0, 0.05, zc), 0.04, (0.25, 0.25, 0.28)))
+    out.append(f.box(0, 0.05, 0.45, max(0.3, d), 0, 0.03, (0.2, 0.2, 0.22)))
+    shadow(canvas, f, w, max(0.4, d), 100)
+
+
+# --- things on the floor ------------------------------------------------------------
+
+
+def draw_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    color = color_of(prop, "#b58450")
+    top = Image.new("RGB", (80, 64), tuple(int(c * 255) for c in color))
+    dr = ImageDraw.Draw(top)
+    dr.line((0, 32, 80, 32), fill=shade(rgb(prop.get("color", "#b58450")), 0.7), width=2)
+    dr.rectangle((34, 0, 46, 64), fill=(200, 180, 140))
+    out.append(f.box(0, 0, w, d, 0, 0.4, color, textures={PZ: np.asarray(top)}))
+    shadow(canvas, f, w + 0.12, d + 0.12, 130)
+
+
+def _hazard_diamond(size: int, bg: tuple[int, int, int]) -> Image.Image:
+    img = Image.new("RGB", (size, size), bg)
+    dr = ImageDraw.Draw(img)
+    c, r = size / 2, size * 0.46
+    dr.polygon(
+        [(c, c - r), (c + r, c), (c, c + r), (c - r, c)],
+        fill=(255, 140, 0),
+        outline=(10, 10, 10),
+        width=max(2, size // 24),
+    )
+    fit_text(
+        dr, "!", (int(c - r / 3), int(c - r * 0.75), int(c + r / 3), int(c + r * 0.2)), (10, 10, 10)
+    )
+    fit_text(
+        dr,
+        "TOXIC",
+        (int(c - r * 0.55), int(c + r * 0.15), int(c + r * 0.55), int(c + r * 0.45)),
+        (10, 10, 10),
+    )
+    return img
+
+
+def draw_fallen_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    hazard = bool(prop.get("hazard", False))
+    color = hex_color("#b58450")
+    side = Image.new("RGB", (96, 72), (181, 132, 80))
+    if hazard:
+        side.paste(_hazard_diamond(68, (181, 132, 80)), (14, 2))
+    else:
+        ImageDraw.Draw(side).rectangle((0, 32, 96, 40), fill=(205, 180, 140))
+    tex = np.asarray(side)
+    out.append(f.box(0, 0, w, d, 0, 0.32, color, textures={PZ: tex, NY: tex, PY: tex}))
+    # Open flaps lying on the floor at the box's open end.
+    flap = hex_color("#9c6c3c")
+    out.append(f.box(w / 2 + 0.12, -d * 0.25, 0.24, d * 0.45, 0, 0.015, flap))
+    out.append(f.box(w / 2 + 0.1, d * 0.28, 0.2, d * 0.4, 0, 0.015, flap))
+    shadow(canvas, f, w + 0.12, d + 0.12, 130)
+    rng = random.Random(prop.seed)
+    if hazard:
+        cx, cy = f.xy(w / 2 + 0.55, 0)
+        canvas.polygon(
+            blob(cx, cy, 1.0, 0.8, f.yaw, prop.seed),
+            fill=(150, 200, 40, 215),
+            outline=(90, 130, 20),
+            width=4,
+        )
+        canvas.wet_draw.polygon(canvas.pts(blob(cx, cy, 1.0, 0.8, f.yaw, prop.seed)), fill=200)
+        for k in range(3):
+            bx, by = f.xy(w / 2 + rng.uniform(0.2, 0.9), rng.uniform(-0.4, 0.4))
+            out.append(
+                Cylinder(bx, by, 0.05, 0.05, 0, 0.2, (0.92, 0.92, 0.9), top=(1.0, 0.55, 0.0))
+            )
+    else:
+        for k in range(9):
+            lx, ly = w / 2 + rng.uniform(0.1, 0.9), rng.uniform(-0.5, 0.5)
+            c = rng.choice(
+                [(0.85, 0.2, 0.2), (0.2, 0.45, 0.85), (0.95, 0.8, 0.2), (0.3, 0.7, 0.35)]
+            )
+            out.append(
+                Box.on_floor(*f.xy(lx, ly), 0.14, 0.09, 0, 0.06, c, yaw=f.yaw + rng.uniform(0, 180))
+            )
+
+
+def draw_puddle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    base = rgb(prop.get("color", "#5f8fb0"))
+    outline = blob(f.x, f.y, w, d, f.yaw, prop.seed)
+    canvas.polygon(outline, fill=(*base, 135), outline=(*shade(base, 0.55), 190), width=6)
+    canvas.wet_draw.polygon(canvas.pts(outline), fill=235)
+    rng = random.Random(prop.seed + 1)
+    for k in range(3):
+        lx, ly = rng.uniform(-w / 3, w / 3), rng.uniform(-d / 3, d / 3)
+        canvas.polygon(
+            blob(*f.xy(lx, ly), w * 0.25, d * 0.06, f.yaw + 20, prop.seed + k, roughness=0.05),
+            fill=(255, 255, 255, 170),
+        )
+    for k in range(5):
+        a = rng.uniform(0, 2 * math.pi)
+        lx, ly = math.cos(a) * w * 0.6, math.sin(a) * d * 0.6
+        drop = blob(*f.xy(lx, ly), 0.12, 0.09, 0, prop.seed + 10 + k, points=12)
+        canvas.polygon(drop, fill=(*base, 120))
+        canvas.wet_draw.polygon(canvas.pts(drop), fill=235)
+
+
+def draw_spill(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    color = rgb(prop.get("color", "#c0392b"))
+    rng = random.Random(prop.seed)
+    outline = blob(f.x, f.y, w, d, f.yaw, prop.seed, roughness=0.35)
+    canvas.polygon(outline, fill=(*color, 225), outline=(*shade(color, 0.75), 240), width=4)
+    canvas.wet_draw.polygon(canvas.pts(outline), fill=110)
+    for k in range(10):
+        a = rng.uniform(0, 2 * math.pi)
+        r = rng.uniform(0.55, 0.85)
+        drop = blob(
+            *f.xy(math.cos(a) * w * r, math.sin(a) * d * r),
+            rng.uniform(0.05, 0.14),
+            rng.uniform(0.05, 0.12),
+            0,
+            prop.seed + k,
+            points=10,
+        )
+        canvas.polygon(drop, fill=(*color, 225))
+
+
+def draw_tactile_paving(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    color = rgb(prop.get("color", "#f2c200"))
+    ppm = canvas.ppm
+    pic = Image.new("RGBA", (max(1, int(w * ppm)), max(1, int(d * ppm))), (*color, 255))
+    dr = ImageDraw.Draw(pic)
+    tile = 0.3
+    dark, light = shade(color, 0.72), shade(color, 1.15)
+    for i in range(math.ceil(w / tile)):
+        for j in range(math.ceil(d / tile)):
+            x0, y0 = i * tile * ppm, j * tile * ppm
+            dr.rectangle((x0, y0, x0 + tile * ppm, y0 + tile * ppm), outline=dark, width=2)
+            for a in range(5):
+                for b in range(5):
+                    cx, cy = x0 + (a + 0.5) * tile * ppm / 5, y0 + (b + 0.5) * tile * ppm / 5
+                    r = tile * ppm * 0.045
+                    dr.ellipse((cx - r, cy - r, cx + r, cy + r), fill=dark)
+                    dr.ellipse((cx - r * 0.9, cy - r * 0.9, cx + r * 0.2, cy + r * 0.2), fill=light)
+    canvas.paste(pic, (f.x, f.y), f.yaw)
+
+
+def draw_floor_sticker(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    color = rgb(prop.get("color", "#e53935"))
+    text = prop.get("text", "SALE")
+    ppm = canvas.ppm
+    pw, ph = max(8, int(w * ppm)), max(8, int(d * ppm))
+    pic = Image.new("RGBA", (pw, ph), (0, 0, 0, 0))
+    dr = ImageDraw.Draw(pic)
+    fg = text_color_on(color)
+    border = max(2, pw // 25)
+    if abs(w - d) < 0.15 * max(w, d):
+        dr.ellipse(
+            (0, 0, pw - 1, ph - 1), fill=(*color, 255), outline=(255, 255, 255, 255), width=border
+        )
+        box = (int(pw * 0.16), int(ph * 0.25), int(pw * 0.84), int(ph * 0.75))
+    else:
+        dr.rounded_rectangle(
+            (0, 0, pw - 1, ph - 1),
+            radius=pw // 12,
+            fill=(*color, 255),
+            outline=(255, 255, 255, 255),
+            width=border,
+        )
+        box = (border * 2, border * 2, pw - border * 2, ph - border * 2)
+    fit_text(dr, text.replace("\\n", "\n"), box, fg)
+    canvas.paste(pic, (f.x, f.y), f.yaw)
+
+
+def draw_mop_bucket(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    yellow = hex_color("#f2c200")
+    out.append(f.box(0, 0, w, d, 0.06, 0.4, yellow, faces={PZ: hex_color("#6f8a96")}))
+    out.append(f.box(w * 0.3, 0, w * 0.3, d * 0.9, 0.4, 0.5, (0.5, 0.5, 0.52)))
+    out.append(f.rod((0.0, 0.0, 0.38), (-0.1, 0.3, 1.3), 0.035, hex_color("#1565c0")))
+    for lx in (-w * 0.4, w * 0.4):
+        for ly in (-d * 0.4, d * 0.4):
+            out.append(f.cyl(lx, ly, 0.03, 0.03, 0, 0.06, (0.1, 0.1, 0.1)))
+    shadow(canvas, f, w + 0.1, d + 0.1, 120)
+
+
+def draw_cane(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    length, _ = prop.size
+    wood = hex_color("#3e2418")
+    out.append(f.rod((-length / 2, 0, 0.015), (length / 2, 0, 0.015), 0.028, wood))
+    out.append(f.rod((length / 2 - 0.01, 0, 0.02), (length / 2 + 0.04, 0.1, 0.02), 0.03, wood))
+    out.append(f.rod((length / 2 + 0.04, 0.1, 0.02), (length / 2 - 0.06, 0.14, 0.02), 0.03, wood))
+    out.append(f.cyl(-length / 2, 0, 0.02, 0.02, 0, 0.03, (0.05, 0.05, 0.05)))
+    canvas.shadow_polygon(f.rect(0.02, -0.02, length, 0.05), 120)
+
+
+def draw_chair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    wood, seat = hex_color("#6d4c35"), hex_color("#8d6346")
+    out.append(f.box(0, 0, w, d, 0.42, 0.47, seat))
+    for lx in (-w / 2 + 0.03, w / 2 - 0.03):
+        for ly in (-d / 2 + 0.03, d / 2 - 0.03):
+            out.append(f.box(lx, ly, 0.04, 0.04, 0, 0.42, wood))
+        out.append(f.box(lx, -d / 2 + 0.03, 0.04, 0.04, 0.47, 0.9, wood))
+    out.append(f.box(0, -d / 2 + 0.03, w, 0.04, 0.7, 0.9, wood))
+    shadow(canvas, f, w + 0.1, d + 0.1, 120)
+
+
+def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    w, d = prop.size
+    rng = random.Random(prop.seed)
+    phase = rng.uniform(0, math.pi)
+    pts = []
+    n = 60
+    for k in range(n + 1):
+        lx = -w / 2 + w * k / n
+        ly = (d / 2 - 0.05) * math.sin(2 * math.pi * 1.3 * k / n + phase)
+        pts.append(f.xy(lx, ly))
+    width = max(2, int(0.03 * canvas.ppm))
+    canvas.shadow_draw.line(
+        canvas.pts([(x + 0.01, y - 0.01) for x, y in pts]), fill=150, width=width + 2, joint="curve"
+    )
+    canvas.draw.line(canvas.pts(pts), fill=(20, 20, 20, 255), width=width + 2, joint="curve")
+    canvas.draw.line(canvas.pts(pts), fill=(255, 111, 0, 255), width=width, joint="curve")
+    out.append(
+        f.box(
+            w / 2,
+            pts and (d / 2 - 0.05) * math.sin(2 * math.pi * 1.3 + phase),
+            0.12,
+            0.07,
+            0,
+            0.05,
+            hex_color("#ff6f00"),
+        )
+    )
+    out.append(
+        f.box(
+            -w / 2,
+            (d / 2 - 0.05) * math.sin(phase),
+            0.2,
+            0.12,
+            0,
+            0.07,
+            (0.12, 0.12, 0.12),
+            faces={PZ: (0.9, 0.9, 0.9)},
+        )
+    )
+
+
+def draw_person_prop(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    draw_person(prop, f, out, canvas)
+
+
+DRAW: dict[str, Drawer] = {
+    "person": draw_person_prop,
+    "infant": draw_infant,
+    "worker_on_ladder": draw_worker_on_ladder,
+    "ladder": draw_ladder,
+    "puddle": draw_puddle,
+    "spill": draw_spill,
+    "floor_sign": draw_floor_sign,
+    "wall_sign": draw_wall_sign,
+    "barrier": draw_barrier,
+    "cart": draw_cart,
+    "trolley": draw_trolley,
+    "wheelchair": draw_wheelchair,
+    "box": draw_box,
+    "fallen_box": draw_fallen_box,
+    "tactile_paving": draw_tactile_paving,
+    "floor_sticker": draw_floor_sticker,
+    "mop_bucket": draw_mop_bucket,
+    "cane": draw_cane,
+    "chair": draw_chair,
+    "cable": draw_cable,
+}
+
+# Flat props are painted first so that standing props' shadows fall on top of them.
+FLAT = ("tactile_paving", "floor_sticker", "puddle", "spill", "cable")
+
+
+def situation_drawing(situation: Situation) -> tuple[list[Primitive], Layer]:
+    """The solids and the floor layer that draw a situation's props."""
+    x0, y0, x1, y1 = situation.rect
+    canvas = Canvas((x0 - MARGIN, y0 - MARGIN, x1 + MARGIN, y1 + MARGIN), DECAL_PPM)
+    solids: list[Primitive] = []
+    ordered = sorted(situation.props, key=lambda p: p.kind not in FLAT)
+    for prop in ordered:
+        DRAW[prop.kind](prop, Frame(prop), solids, canvas)
+    return solids, canvas.finish()
+
+
+def prop_points(situation: Situation) -> tuple[list[tuple[float, float, float]], np.ndarray]:
+    """Where the props reach: the highest point of each prop taller than 1.2 m (cameras
+    tilt up to keep it in view), and the corners of every prop's bounding box, ``(k, 3)``
+    (a good view keeps them in the image)."""
+    tops = []
+    corners = []
+    for prop in situation.props:
+        solids: list[Primitive] = []
+        DRAW[prop.kind](prop, Frame(prop), solids, Canvas((0, 0, 1, 1), 1))
+        if solids:
+            pts = np.vstack([s.corners() for s in solids])
+            lo, hi = pts.min(axis=0), pts.max(axis=0)
+            if hi[2] > 1.2:
+                tops.append((prop.xy[0], prop.xy[1], float(hi[2])))
+            corners += [
+                (x, y, z) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (0.0, hi[2])
+            ]
+        else:  # a flat prop: its footprint on the floor
+            corners += [(x, y, 0.0) for x, y in Frame(prop).rect(0, 0, *prop.size)]
+    return tops, np.array(corners, dtype=float).reshape(-1, 3)

@@ -1,0 +1,169 @@
+"""The ``cors render`` sub-app: images and index.json from files; clear errors otherwise."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from PIL import Image
+from typer.testing import CliRunner
+
+from cors.sim_cli import app
+
+HERE = Path(__file__).parent
+ARGS = [
+    str(HERE / "shop.yaml"),
+    "--situations",
+    str(HERE / "situations.yaml"),
+    "--size",
+    "64",
+    "--supersample",
+    "1",
+    "--jobs",
+    "1",
+]
+
+
+def test_render_writes_images_and_an_index(tmp_path):
+    result = CliRunner().invoke(app, [*ARGS, "--scenario", "s2", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    index = json.loads((tmp_path / "index.json").read_text())
+    regions = index["scenarios"]["s2"]
+    assert set(regions) == {"sign", "ladder", "shoppers"}
+    for entry in regions.values():
+        assert 1 <= len(entry["images"]) <= 3
+        for image in entry["images"]:
+            assert {"place", "x", "y", "height", "pitch", "yaw", "fov"} <= set(image["camera"])
+            with Image.open(tmp_path / image["file"]) as im:
+                assert im.size == (64, 64)
+    assert regions["ladder"]["situation"] == "ladder_worker"
+
+
+def test_contact_sheet_is_one_png_per_scenario(tmp_path):
+    result = CliRunner().invoke(app, [*ARGS, "--out", str(tmp_path), "--contact-sheet"])
+    assert result.exit_code == 0, result.output
+    assert sorted(p.name for p in tmp_path.glob("*_sheet.png")) == [
+        "s1_sheet.png",
+        "s2_sheet.png",
+        "s3_sheet.png",
+    ]
+
+
+def test_an_unknown_scenario_is_a_clear_error(tmp_path):
+    result = CliRunner().invoke(app, [*ARGS, "--scenario", "nope", "--out", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "no scenario 'nope'" in result.output
+
+
+def test_a_floor_plan_without_situations_is_a_clear_error(tmp_path):
+    result = CliRunner().invoke(app, [str(HERE / "shop.yaml"), "--out", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "--situations" in result.output
+
+
+def test_an_environment_name_without_the_benchmark_is_a_clear_error(tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "cors.benchmark", None)  # makes the import fail
+    result = CliRunner().invoke(app, ["supermarket", "--out", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "cors.benchmark" in result.output
+
+
+def test_a_region_no_camera_sees_fails_naming_it(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(
+        "situations:\n  s: {description: x, critical: false, props: [{kind: puddle, at: [0.5, 0.5]}]}\n"
+        # A region wholly inside shelf_1: no camera can see its floor.
+        "scenarios:\n  - {id: x1, regions: {corner: {rect: [5.0, 3.2, 11.0, 4.0], situation: s}}}\n"
+    )
+    result = CliRunner().invoke(
+        app,
+        [
+            str(HERE / "shop.yaml"),
+            "--situations",
+            str(bad),
+            "--size",
+            "64",
+            "--jobs",
+            "1",
+            "--out",
+            str(tmp_path / "o"),
+        ],
+    )
+    assert result.exit_code == 2
+    assert "region 'corner'" in result.output
+
+
+def test_an_environment_name_renders_through_the_benchmark_api(tmp_path, monkeypatch):
+    """With cors.benchmark importable, ENV names go through load_problem_set()."""
+    import types
+
+    import yaml
+
+    catalogue_data = yaml.safe_load((HERE / "situations.yaml").read_text())
+    situations = {
+        sid: types.SimpleNamespace(
+            description=s["description"], critical=s["critical"], props=s["props"]
+        )
+        for sid, s in catalogue_data["situations"].items()
+    }
+    region = types.SimpleNamespace(rect=(7.0, 4.4, 9.0, 6.4), situation_id="wet_floor")
+    env = types.SimpleNamespace(
+        floorplan=yaml.safe_load((HERE / "shop.yaml").read_text()),
+        catalogue=situations,
+        scenarios=[types.SimpleNamespace(id="supermarket-1", regions={"wet": region})],
+    )
+    stub = types.ModuleType("cors.benchmark")
+    stub.load_problem_set = lambda: types.SimpleNamespace(environments={"supermarket": env})
+    monkeypatch.setitem(sys.modules, "cors.benchmark", stub)
+    result = CliRunner().invoke(
+        app,
+        [
+            "supermarket",
+            "--out",
+            str(tmp_path),
+            "--size",
+            "64",
+            "--supersample",
+            "1",
+            "--jobs",
+            "1",
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    index = json.loads((tmp_path / "index.json").read_text())
+    assert index["scenarios"]["supermarket-1"]["wet"]["situation"] == "wet_floor"
+    assert index["env"] == "test-shop-v1"
+
+
+def test_the_number_of_workers_does_not_change_the_images(tmp_path):
+    from cors.sim.batch import Settings, render_jobs
+    from cors.sim.camera import CameraRig
+    from cors.sim.sources import from_files
+
+    source = from_files(HERE / "shop.yaml", [HERE / "situations.yaml"]).only("s2")
+    settings = Settings(CameraRig(width=48), max_views=2, supersample=1)
+    one = render_jobs(source.floorplan, source.jobs, tmp_path / "one", settings=settings, workers=1)
+    two = render_jobs(source.floorplan, source.jobs, tmp_path / "two", settings=settings, workers=2)
+    assert one == two
+    for region in one["scenarios"]["s2"].values():
+        for image in region["images"]:
+            assert (tmp_path / "one" / image["file"]).read_bytes() == (
+                tmp_path / "two" / image["file"]
+            ).read_bytes()
+
+
+def test_mounted_as_a_sub_command_it_takes_options_after_the_argument(tmp_path):
+    """The lead registers ``app`` as ``cors render``; options may follow ENV_OR_FLOORPLAN."""
+    import typer
+
+    main = typer.Typer()
+
+    @main.command()
+    def other() -> None:
+        """Another command, so that ``main`` is a group as the real CLI is."""
+
+    main.add_typer(app, name="render")
+    result = CliRunner().invoke(main, ["render", *ARGS, "--scenario", "s3", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "index.json").is_file()
