@@ -39,6 +39,8 @@ def run(
     base_url: Annotated[str | None, typer.Option(help="Provider base URL (else ANTHROPIC_BASE_URL / OPENAI_BASE_URL).")] = None,
     max_tokens_field: Annotated[str | None, typer.Option(help="openai: max_tokens or max_completion_tokens.")] = None,
     describer: Annotated[str, typer.Option(help="'source' (the catalogue's texts) or a VLM spec that describes the rendered images.")] = "source",
+    describer_base_url: Annotated[str | None, typer.Option(help="Base URL for the describer's provider (default: --base-url).")] = None,
+    images: Annotated[Path | None, typer.Option(help="Describe the images of this 'cors render' directory instead of rendering them.")] = None,
     cache: Annotated[str | None, typer.Option(help="Model answer cache (SQLite; default $CORS_CACHE or ~/.cache/cors/models.sqlite).")] = None,
     max_connections: Annotated[int, typer.Option(min=1, help="Model requests in flight at once.")] = 8,
     max_rpm: Annotated[float | None, typer.Option(help="At most this many requests a minute.")] = None,
@@ -77,7 +79,7 @@ def run(
             _fail("--dry-run, --batch-export and --batch are for planners with a model")
         problem_set = load_problem_set()
         settings = {**lineup.settings, "describer": describer}
-        describe = _describer(describer, lineup, options, problem_set)
+        describe = _describer(describer, options, problem_set, images, describer_base_url)
         # a dry run's answers are placeholders: its records go to a directory that is deleted
         scratch = tempfile.TemporaryDirectory(prefix="cors-dry-run-") if dry_run else None
         target = Path(scratch.name) if scratch else out
@@ -140,13 +142,15 @@ async def _submit_batch(client) -> None:
     typer.echo(f"  stored {report.stored} answers ({report.failed} failed)")
 
 
-def _describer(describer: str, lineup, options, problem_set):
+def _describer(describer: str, options, problem_set, images: Path | None, base_url: str | None):
     """The describe hook for the runner: None for the source texts."""
     if describer == "source":
+        if images is not None:
+            raise CorsError("--images is for a VLM describer; with --describer source the texts are the catalogue's")
         return None
     from cors.benchmark.describe import make_describer
 
-    return make_describer(describer, options, problem_set)
+    return make_describer(describer, options, problem_set, images_dir=images, base_url=base_url)
 
 
 async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jobs, quiet, settings=None, describe=None):
@@ -250,8 +254,10 @@ def _render_index(images_dir: Path) -> dict[tuple[str, str], list[str]]:
     out: dict[tuple[str, str], list[str]] = {}
     for scenario_id, regions in (index.get("scenarios") or {}).items():
         for region_id, entry in regions.items():
-            files = entry.get("images", entry) if isinstance(entry, dict) else entry
-            out[(scenario_id, region_id)] = [str(images_dir / f) for f in files]
+            files = entry.get("images", []) if isinstance(entry, dict) else entry
+            out[(scenario_id, region_id)] = [
+                str(images_dir / (f["file"] if isinstance(f, dict) else f)) for f in files
+            ]
     return out
 
 

@@ -76,6 +76,7 @@ def make_record(
     version: str,
     wall: float,
     settings: Mapping[str, Any] | None = None,
+    texts: Mapping[str, str] | None = None,
 ) -> dict[str, Any]:
     """The stored row for one planner's answer: ids, provenance, route, metric inputs, trace,
     timings."""
@@ -139,6 +140,8 @@ def make_record(
         "wall_seconds": round(wall, 6),
         "describer": settings.get("describer", "source"),
     }
+    if texts is not None and record["describer"] != "source":
+        record["texts"] = dict(texts)  # what the planner read, where it is not the source text
     if planner.uses_model:
         record["model"] = settings.get("model")
         record["prompt_version"] = settings.get("prompt_version")
@@ -273,7 +276,9 @@ async def run_benchmark(
                 except Deferred:
                     deferred += 1  # its answers are in a batch file; the next run goes on
                     return
-                record = make_record(task, planner, result, version, time.perf_counter() - t0, settings)
+                record = make_record(
+                    task, planner, result, version, time.perf_counter() - t0, settings, problem.texts
+                )
                 sink.write((json.dumps(record, sort_keys=True) + "\n").encode("utf-8"))
                 sink.flush()
                 existing.append(record)

@@ -100,6 +100,7 @@ def viewer_data(
             "rounds": trace.get("rounds", 0),
             "fallbacks": trace.get("fallbacks", 0),
             "cost": (trace.get("usage") or {}).get("cost"),
+            **({"texts": r["texts"], "describer": r.get("describer")} if r.get("texts") else {}),
         }
     names = {**LABELS, **(labels or {})}
     return {

@@ -157,3 +157,35 @@ def test_batch_export_and_import_round_trip_a_whole_run(server, tmp_path, spec, 
     records = (out / "results.jsonl").read_text().splitlines()
     assert len(records) == 4 * 450
     assert round_ >= 2  # CoRS's sort needs more than one round of answers
+
+
+def test_a_vlm_describer_describes_rendered_images_and_the_judge_reads_its_texts(server, tmp_path, monkeypatch):
+    pytest.importorskip("PIL")
+    monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
+
+    def handler(seen):
+        body = seen.body
+        if "description" in body["output_config"]["format"]["schema"]["properties"]:
+            images = [b for m in body["messages"] for b in m["content"] if isinstance(b, dict) and b.get("type") == "image"]
+            assert images and images[0]["source"]["media_type"] == "image/png"
+            return Reply(200, anthropic_message(json.dumps({"description": f"scripted view of {len(images)} images"})))
+        return anthropic_handler(seen)
+
+    server.handler = handler
+    out = tmp_path / "run"
+    result = runner.invoke(app, ["bench", "run", "--planners", "cors", "--envs", "supermarket", "-q",
+                                 "--model", "anthropic:claude-haiku-4-5", "--describer", "anthropic:claude-sonnet-4-5",
+                                 "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    describes = [r for r in server.requests if "description" in r.body["output_config"]["format"]["schema"]["properties"]]
+    regions = sum(len(s.regions) for s in __import__("cors.benchmark", fromlist=["x"]).load_problem_set()
+                  .environments["supermarket"].scenarios)
+    # each region is described once for all its problems; scenarios that share an
+    # arrangement show the same images, so they share the request through the cache
+    assert 0 < len(describes) <= regions
+    records = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
+    assert len(records) == 450
+    assert all(r["describer"] == "anthropic:claude-sonnet-4-5" for r in records)
+    assert all(set(r["texts"].values()) <= {f"scripted view of {n} images" for n in (1, 2, 3)} for r in records)
+    judged = [r for r in server.requests if r not in describes]
+    assert any("scripted view of" in json.dumps(r.body) for r in judged)

@@ -1,0 +1,113 @@
+"""The VLM describer: each region's text written by a vision model from its rendered images.
+
+Algorithm 1, line 2 of the paper: ``t_r = Describe(o_r)``. For every scenario the
+simulator renders each region's observation images (or a ``cors render`` directory
+supplies them); a vision-language model describes them through the model layer (cached
+like every call); the description replaces the source text in every problem of the
+scenario. A scenario is described once per run, however many problems share it.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import dataclasses
+import json
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from cors.errors import CorsError
+from cors.planners import Problem
+
+
+class DescriberError(CorsError):
+    """The region images for the describer cannot be had."""
+
+
+def render_region_images(environment: Any, scenario: Any) -> dict[str, list[bytes]]:
+    """region id → its observation images as PNG bytes, rendered by the simulator."""
+    try:
+        from cors.sim.observe import observe_region
+        from cors.sim.render import png_bytes
+        from cors.sim.scene import Scene
+    except ImportError as exc:
+        raise DescriberError(f"describing images needs the simulator: pip install 'cors-planner[sim]' ({exc})") from None
+    scene = Scene.from_floorplan(environment.floorplan, source=environment.id)
+    out: dict[str, list[bytes]] = {}
+    for rid, region in scenario.regions.items():
+        props = environment.catalogue[region.situation_id].props
+        views = observe_region(scene, region.rect, props, region_id=rid)
+        out[rid] = [png_bytes(v.image) for v in views]
+    return out
+
+
+def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list[bytes]]:
+    """region id → PNG bytes, from a ``cors render`` output directory's index.json."""
+    index_path = Path(images_dir) / "index.json"
+    try:
+        index = json.loads(index_path.read_text("utf-8"))
+    except (OSError, ValueError) as exc:
+        raise DescriberError(f"{index_path}: cannot read the render index ({exc})") from None
+    regions = (index.get("scenarios") or {}).get(scenario_id)
+    if not regions:
+        raise DescriberError(f"{index_path} has no images of scenario {scenario_id}; render it with cors render")
+    out = {}
+    for rid, entry in regions.items():
+        files = [f["file"] if isinstance(f, Mapping) else f for f in entry.get("images", [])]
+        out[rid] = [(Path(images_dir) / f).read_bytes() for f in files]
+    return out
+
+
+class Describer:
+    """The runner's describe hook: replaces each problem's texts with the VLM's descriptions."""
+
+    def __init__(self, judge: Any, problem_set: Any, *, images_dir: Path | None = None, name: str = ""):
+        self.judge = judge
+        self.problem_set = problem_set
+        self.images_dir = images_dir
+        self.name = name or judge.name
+        self._texts: dict[str, asyncio.Future[dict[str, str]]] = {}
+
+    async def texts_of(self, bench_problem: Any) -> dict[str, str]:
+        scenario = bench_problem.scenario
+        future = self._texts.get(scenario.id)
+        if future is None:
+            future = self._texts[scenario.id] = asyncio.ensure_future(self._describe(bench_problem))
+        return await asyncio.shield(future)
+
+    async def _describe(self, bench_problem: Any) -> dict[str, str]:
+        from cors.llm_judge import describe_regions
+
+        scenario = bench_problem.scenario
+        if self.images_dir is not None:
+            images = images_from_render_dir(self.images_dir, scenario.id)
+        else:
+            environment = self.problem_set.environments[bench_problem.env]
+            images = await asyncio.to_thread(render_region_images, environment, scenario)
+        answers = await describe_regions(self.judge, images)
+        return {rid: answer.value for rid, answer in answers.items()}
+
+    async def __call__(self, bench_problem: Any, problem: Problem) -> Problem:
+        return dataclasses.replace(problem, texts=await self.texts_of(bench_problem))
+
+
+def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Path | None = None,
+                   base_url: str | None = None) -> Describer:
+    """A describer over the VLM ``spec``, with the run's cache and limits (``options``)."""
+    from cors.benchmark.lineup import default_cache_path
+    from cors.llm_judge import LLMJudge
+    from cors.models import make_model
+    from cors.models.types import Settings
+
+    cache = options.cache or str(default_cache_path())
+    Path(cache).parent.mkdir(parents=True, exist_ok=True)
+    client = make_model(
+        spec,
+        provider_options={"base_url": base_url if base_url is not None else options.base_url},
+        cache=cache,
+        max_connections=options.max_connections,
+        timeout=options.timeout,
+        spend_cap=options.max_cost,
+    )
+    judge = LLMJudge(client, settings=Settings(max_tokens=max(options.max_tokens, 512)))
+    return Describer(judge, problem_set, images_dir=images_dir, name=spec)
