@@ -101,6 +101,8 @@ def render_jobs(
     """Render every job's region images into ``out_dir`` and write ``index.json``.
 
     Returns the index: ``scenarios -> scenario -> region -> {situation, rect, images}``.
+    An ``index.json`` already in ``out_dir`` keeps its other scenarios, so that the three
+    environments rendered into one directory share one index (``envs`` lists them).
     """
     settings = settings or Settings()
     out = Path(out_dir)
@@ -112,11 +114,20 @@ def render_jobs(
     else:
         with ProcessPoolExecutor(workers, initializer=_init, initargs=(floorplan,)) as pool:
             results = list(pool.map(_run, jobs, [settings] * len(jobs), [str(out)] * len(jobs)))
+    env = env_id or str(floorplan.get("id", ""))
     index: dict[str, Any] = {
-        "env": env_id or str(floorplan.get("id", "")),
+        "env": env,
+        "envs": [env],
         "camera_rig": {k: v for k, v in asdict(settings.rig).items() if k != "yaws"},
         "scenarios": {},
     }
+    try:
+        before = json.loads((out / "index.json").read_text("utf-8"))
+    except (OSError, ValueError):
+        before = None
+    if isinstance(before, dict) and before.get("camera_rig") == index["camera_rig"]:
+        index["scenarios"] = dict(before.get("scenarios") or {})
+        index["envs"] = sorted(set(before.get("envs") or [before.get("env")]) - {None, ""} | {env})
     for job, result in zip(jobs, results):
         index["scenarios"].setdefault(job.scenario_id, {})[job.region_id] = result
     (out / "index.json").write_text(json.dumps(index, indent=2, sort_keys=True) + "\n", "utf-8")

@@ -40,6 +40,15 @@ def test_render_writes_images_and_an_index(tmp_path):
     assert regions["ladder"]["situation"] == "ladder_worker"
 
 
+def test_renders_into_one_directory_share_one_index(tmp_path):
+    for scenario in ("s2", "s1"):
+        result = CliRunner().invoke(app, [*ARGS, "--scenario", scenario, "--out", str(tmp_path)])
+        assert result.exit_code == 0, result.output
+    index = json.loads((tmp_path / "index.json").read_text())
+    assert {"s1", "s2"} <= set(index["scenarios"])
+    assert index["envs"] == [index["env"]]
+
+
 def test_contact_sheet_is_one_png_per_scenario(tmp_path):
     result = CliRunner().invoke(app, [*ARGS, "--out", str(tmp_path), "--contact-sheet"])
     assert result.exit_code == 0, result.output
