@@ -53,6 +53,7 @@ def run(
     dry_run: Annotated[bool, typer.Option(help="Send nothing: print how many calls the run would make and their cost.")] = False,
     batch_export: Annotated[Path | None, typer.Option(help="Write the calls the run still needs as a batch file in DIR and stop.")] = None,
     batch: Annotated[bool, typer.Option(help="Submit the calls to the provider's batch API (half price) and poll, round by round.")] = False,
+    poll_interval: Annotated[float, typer.Option(min=0, help="Seconds between polls of a submitted batch.")] = 60.0,
     seed: Annotated[int, typer.Option(help="Seed of CoRS's sort.")] = 0,
     jobs: Annotated[int, typer.Option(min=1, help="Problems planned at once.")] = 8,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
@@ -93,7 +94,7 @@ def run(
                 break
             rounds += 1
             typer.echo(f"batch round {rounds}: submitting {len(lineup.client.pending)} requests and waiting")
-            asyncio.run(_submit_batch(lineup.client))
+            asyncio.run(_submit_batch(lineup.client, poll_interval))
     except CorsError as exc:
         _fail(str(exc))
     finally:
@@ -129,14 +130,14 @@ def run(
     typer.echo(_summary_lines(result.summary))
 
 
-async def _submit_batch(client) -> None:
+async def _submit_batch(client, poll_interval: float) -> None:
     from cors.models.batch import run_batch
 
     pending = list(client.pending.values())
     client.pending.clear()
     client.defer = False
     try:
-        report = await run_batch(client, pending)
+        report = await run_batch(client, pending, poll_interval=poll_interval)
     finally:
         client.defer = True
     typer.echo(f"  stored {report.stored} answers ({report.failed} failed)")

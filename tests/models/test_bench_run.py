@@ -189,3 +189,40 @@ def test_a_vlm_describer_describes_rendered_images_and_the_judge_reads_its_texts
     assert all(set(r["texts"].values()) <= {f"scripted view of {n} images" for n in (1, 2, 3)} for r in records)
     judged = [r for r in server.requests if r not in describes]
     assert any("scripted view of" in json.dumps(r.body) for r in judged)
+
+
+def test_batch_mode_submits_each_round_to_the_batch_endpoint_and_finishes_the_run(server, tmp_path, monkeypatch):
+    monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
+    batches: dict[str, list[dict]] = {}
+
+    def status(bid, state):
+        return {"id": bid, "type": "message_batch", "processing_status": state,
+                "request_counts": {"processing": 0, "succeeded": len(batches[bid]), "errored": 0, "canceled": 0,
+                                   "expired": 0},
+                "created_at": "2026-01-01T00:00:00Z", "expires_at": "2026-01-02T00:00:00Z", "ended_at": None,
+                "archived_at": None, "cancel_initiated_at": None,
+                "results_url": f"{server.url}/v1/messages/batches/{bid}/results" if state == "ended" else None}
+
+    def handle(seen):
+        if seen.method == "POST" and seen.path == "/v1/messages/batches":
+            bid = f"msgbatch_{len(batches) + 1}"
+            batches[bid] = seen.body["requests"]
+            return Reply(200, status(bid, "in_progress"))
+        parts = seen.path.strip("/").split("/")
+        if seen.method == "GET" and len(parts) == 4 and parts[3] in batches:
+            return Reply(200, status(parts[3], "ended"))
+        if seen.method == "GET" and len(parts) == 5 and parts[4] == "results":
+            lines = _answer_batch(batches[parts[3]], "anthropic")
+            return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
+        return Reply(404, {"type": "error", "error": {"type": "not_found_error", "message": seen.path}})
+
+    server.handler = handle
+    out = tmp_path / "run"
+    result = runner.invoke(app, ["bench", "run", "--planners", "cors,absolute", "--envs", "restaurant", "-q",
+                                 "--model", "anthropic:claude-haiku-4-5", "--base-url", server.url,
+                                 "--cache", str(tmp_path / "c.sqlite"), "--out", str(out), "--batch",
+                                 "--poll-interval", "0"])
+    assert result.exit_code == 0, result.output
+    assert len(batches) >= 2 and "batch round 2" in result.stdout
+    assert not any(r.path == "/v1/messages" for r in server.requests)  # every answer came by batch
+    assert len((out / "results.jsonl").read_text().splitlines()) == 2 * 450
