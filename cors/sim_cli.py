@@ -89,11 +89,15 @@ def render(
     jobs: Annotated[int, typer.Option(min=0, help="Worker processes (0 = one per CPU).")] = 0,
 ) -> None:
     """Write every region's observation images and an index.json under --out."""
-    from cors.sim.batch import Settings, render_jobs
-    from cors.sim.batch import contact_sheet as write_sheet
-    from cors.sim.camera import CameraRig
-    from cors.sim.render import SUPERSAMPLE
-    from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files
+    try:
+        from cors.sim.batch import Settings, render_jobs
+        from cors.sim.batch import contact_sheet as write_sheet
+        from cors.sim.camera import CameraRig
+        from cors.sim.render import SUPERSAMPLE
+        from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files
+    except ImportError as exc:
+        typer.echo(f"error: rendering needs Pillow: pip install 'cors-planner[sim]' ({exc})", err=True)
+        raise typer.Exit(2) from None
 
     try:
         path = Path(env)

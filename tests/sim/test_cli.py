@@ -176,3 +176,14 @@ def test_mounted_as_a_sub_command_it_takes_options_after_the_argument(tmp_path):
     result = CliRunner().invoke(main, ["render", *ARGS, "--scenario", "s3", "--out", str(tmp_path)])
     assert result.exit_code == 0, result.output
     assert (tmp_path / "index.json").is_file()
+
+
+def test_without_pillow_render_says_which_extra_to_install(tmp_path, monkeypatch):
+    import sys
+
+    for name in [m for m in sys.modules if m == "PIL" or m.startswith(("PIL.", "cors.sim."))]:
+        monkeypatch.delitem(sys.modules, name)
+    monkeypatch.setitem(sys.modules, "PIL", None)  # import PIL now fails
+    result = CliRunner().invoke(app, [*ARGS, "--out", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "rendering needs Pillow: pip install 'cors-planner[sim]'" in result.output
