@@ -14,54 +14,8 @@ from pathlib import Path
 from typing import Any
 
 from cors.benchmark.errors import BenchmarkError
+from cors.kinds import COMMON_PROP_KEYS, PROPS
 from cors.mapfile import read_data
-
-PROP_KINDS: dict[str, frozenset[str]] = {
-    "person": frozenset({"pose", "role", "holding"}),
-    "infant": frozenset({"pose"}),
-    "worker_on_ladder": frozenset(),
-    "ladder": frozenset(),
-    "puddle": frozenset({"color"}),
-    "spill": frozenset({"color"}),
-    "floor_sign": frozenset({"text", "color"}),
-    "wall_sign": frozenset({"text", "color"}),
-    "barrier": frozenset({"color"}),
-    "cart": frozenset({"color"}),
-    "trolley": frozenset({"color"}),
-    "wheelchair": frozenset(),
-    "box": frozenset({"color"}),
-    "fallen_box": frozenset({"hazard"}),
-    "tactile_paving": frozenset({"color"}),
-    "floor_sticker": frozenset({"text", "color"}),
-    "mop_bucket": frozenset(),
-    "cane": frozenset(),
-    "chair": frozenset(),
-    "cable": frozenset(),
-}
-"""Prop kinds the simulator draws, with the keys each takes beyond ``kind``, ``at``, ``size``
-and ``rotation`` (docs/floorplan-format.md, "Prop kinds")."""
-
-COMMON_PROP_KEYS = frozenset({"kind", "at", "size", "rotation"})
-
-ENUMS = {
-    "pose": {
-        "person": {"standing", "walking", "crouching", "sitting", "lying", "kneeling"},
-        "infant": {"sitting", "crawling", "lying"},
-    },
-    "role": {
-        "customer",
-        "worker",
-        "waiter",
-        "nurse",
-        "doctor",
-        "patient",
-        "visitor",
-        "child",
-        "musician",
-        "cleaner",
-    },
-    "holding": {"none", "basket", "tray", "mop", "cane", "phone", "bag", "clipboard"},
-}
 
 JUDGMENT_WORDS = (
     "dangerous",
@@ -116,8 +70,9 @@ def prop_problems(where: str, prop: Any) -> list[str]:
     if not isinstance(prop, Mapping):
         return [f"{where}: a prop must be a mapping with kind and at"]
     kind = prop.get("kind")
-    if kind not in PROP_KINDS:
-        return [f"{where}: unknown prop kind {kind!r}; known kinds: {', '.join(PROP_KINDS)}"]
+    if kind not in PROPS:
+        return [f"{where}: unknown prop kind {kind!r}; known kinds: {', '.join(PROPS)}"]
+    keys = PROPS[kind].keys
     problems = []
     at = prop.get("at")
     if not (
@@ -133,18 +88,15 @@ def prop_problems(where: str, prop: Any) -> list[str]:
         and all(isinstance(c, (int, float)) and c > 0 for c in size)
     ):
         problems.append(f"{where} ({kind}): size must be [w, d] in metres")
-    extra = set(prop) - COMMON_PROP_KEYS - PROP_KINDS[kind]
+    extra = set(prop) - set(COMMON_PROP_KEYS) - set(keys)
     if extra:
         problems.append(f"{where} ({kind}): unknown key(s) {', '.join(sorted(extra))}")
-    for key in ("pose", "role", "holding"):
-        if key in prop:
-            allowed = ENUMS[key][kind] if key == "pose" else ENUMS[key]
-            if prop[key] not in allowed:
-                problems.append(
-                    f"{where} ({kind}): {key} {prop[key]!r} is not one of {', '.join(sorted(allowed))}"
-                )
-    if "hazard" in prop and not isinstance(prop["hazard"], bool):
-        problems.append(f"{where} ({kind}): hazard must be true or false")
+    for key, allowed in keys.items():
+        if key not in prop or allowed is None:
+            continue
+        if prop[key] not in allowed or type(prop[key]) is not type(allowed[0]):
+            shown = ", ".join(str(a).lower() if isinstance(a, bool) else str(a) for a in allowed)
+            problems.append(f"{where} ({kind}): {key} {prop[key]!r} is not one of {shown}")
     return problems
 
 

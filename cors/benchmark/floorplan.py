@@ -22,31 +22,13 @@ from shapely.geometry import LineString, Point, box
 from shapely.ops import unary_union
 
 from cors.benchmark.errors import BenchmarkError
+from cors.kinds import FURNITURE
 from cors.mapfile import read_data
 
-FURNITURE_KINDS = frozenset(
-    {
-        "shelf",
-        "checkout",
-        "counter",
-        "table",
-        "chair",
-        "bar",
-        "piano",
-        "bed",
-        "desk",
-        "cabinet",
-        "plant",
-        "door",
-        "lift",
-        "bench",
-        "fridge",
-        "stage",
-    }
-)
-"""The furniture kinds the simulator draws (docs/floorplan-format.md)."""
+FURNITURE_KINDS = frozenset(FURNITURE)
+"""Furniture kinds a floor plan may use (the format's table, :mod:`cors.kinds`)."""
 
-NON_BLOCKING = frozenset({"door"})
+NON_BLOCKING = frozenset(k for k, kind in FURNITURE.items() if not kind.blocks)
 """Kinds drawn flat on the floor; they do not block movement."""
 
 CLEARANCE = 0.3

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from cors.sim.camera import Camera, CameraRig, place_cameras
 from cors.sim.errors import SceneError
-from cors.sim.kinds import FURNITURE, PROPS
+from cors.kinds import FURNITURE, PROPS
 from cors.sim.observe import RegionImage, cameras, observe_region, region_views
 from cors.sim.render import png_bytes, render, render_png
 from cors.sim.scene import Prop, Scene, Situation

@@ -13,7 +13,7 @@ import zlib
 import numpy as np
 from PIL import Image, ImageDraw
 
-from cors.sim.kinds import FURNITURE
+from cors.kinds import FURNITURE
 from cors.sim.primitives import (
     NX,
     NY,

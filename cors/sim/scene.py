@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from cors.sim.errors import SceneError
-from cors.sim.kinds import COMMON_PROP_KEYS, FURNITURE, PROPS
+from cors.kinds import COMMON_PROP_KEYS, FURNITURE, PROPS
 
 Rect = tuple[float, float, float, float]
 

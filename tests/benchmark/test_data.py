@@ -10,7 +10,8 @@ import pytest
 from shapely.geometry import box
 
 from cors.benchmark import load_environment
-from cors.benchmark.catalogue import JUDGMENT_WORDS, PROP_KINDS, judgment_words_in, parse_catalogue
+from cors.benchmark.catalogue import JUDGMENT_WORDS, judgment_words_in, parse_catalogue
+from cors.kinds import PROPS as PROP_KINDS
 from cors.benchmark.errors import BenchmarkError
 from cors.benchmark.floorplan import (
     FURNITURE_KINDS,

@@ -1,8 +1,10 @@
-"""The furniture and prop kinds the simulator knows, with their defaults and allowed keys.
+"""The furniture and prop kinds of the floor-plan format, with their defaults and allowed keys.
 
 The tables here are the single place that says which kinds exist (docs/floorplan-format.md
-lists the same ones); validation in :mod:`cors.sim.scene` and drawing in
-:mod:`cors.sim.furniture` and :mod:`cors.sim.props` both read them.
+lists the same ones): the benchmark validates its floor plans and situation catalogues
+against them, and the simulator (:mod:`cors.sim.scene`, :mod:`cors.sim.furniture`,
+:mod:`cors.sim.props`) draws them. Plain data, so the benchmark reads it without the
+simulator's dependencies.
 """
 
 from __future__ import annotations
