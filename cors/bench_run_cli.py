@@ -60,7 +60,7 @@ def run(
 ) -> None:
     """Run planners on the benchmark; resumable: run again with the same --out to go on."""
     from cors.benchmark import load_problem_set
-    from cors.benchmark.lineup import ModelOptions, build_lineup
+    from cors.lineup import ModelOptions, build_lineup
     from cors.benchmark.runner import run_benchmark
 
     names = _split(planners)
@@ -269,7 +269,7 @@ def batch_import(
     base_url: Annotated[str | None, typer.Option(help="Provider base URL, as for the run.")] = None,
 ) -> None:
     """Load a provider's batch results into the model cache; then run 'cors bench run' again."""
-    from cors.benchmark.lineup import default_cache_path
+    from cors.lineup import default_cache_path
     from cors.models import import_batch_results, make_model
 
     try:

@@ -51,28 +51,46 @@ def plan(
     ] = None,
     planner: Annotated[
         str | None,
-        typer.Option(help=f"Planner by name: {', '.join(PLANNERS)} (default: shortest)."),
+        typer.Option(
+            help=f"Planner by name: {', '.join(PLANNERS)}; with --model also "
+            "cors, absolute, direct, candidates (default: shortest)."
+        ),
     ] = None,
     instruction: Annotated[str, typer.Option(help="The instruction, for planners that read it.")] = "",
+    model: Annotated[
+        str | None, typer.Option(help="Model for cors/absolute/direct/candidates, e.g. anthropic:claude-haiku-4-5.")
+    ] = None,
+    base_url: Annotated[str | None, typer.Option(help="The model provider's base URL.")] = None,
+    cache: Annotated[str | None, typer.Option(help="Model answer cache (default ~/.cache/cors/models.sqlite).")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Plan a route on a map: by a given ranking, or with a named planner.
 
     The oracle and reference planners take the ranking given with --ranking as the
-    problem's reference ranking.
+    problem's reference ranking. CoRS and the other model-based planners read each
+    region's text and the --instruction, and ask the --model.
     """
+    from cors.lineup import MODEL_PLANNER_NAMES, ModelOptions, build_lineup
+
     try:
         tmap = load_map(map_file)
         for w in tmap.warnings:
             warn(f"{map_file}: {w}")
         reference = None
         if planner is None:
+            if model is not None:
+                fail("--model needs a --planner that uses it: cors, absolute, direct or candidates")
             chosen: Planner = FixedRanking(ranking) if ranking is not None else make_planner("shortest")
+        elif planner in MODEL_PLANNER_NAMES:
+            if ranking is not None:
+                fail(f"--ranking and --planner {planner} do not go together; the {planner} planner ranks by itself")
+            options = ModelOptions(model=model, base_url=base_url, cache=cache)
+            chosen = build_lineup([planner], options).planners[planner]
         else:
             try:
                 chosen = make_planner(planner)
             except ValueError as exc:
-                fail(str(exc))
+                fail(f"{exc}, or with --model: {', '.join(MODEL_PLANNER_NAMES)}")
             if chosen.needs_reference:
                 if ranking is None:
                     fail(f"the {planner} planner needs the reference ranking: add --ranking SPEC")
@@ -103,6 +121,10 @@ def _print_plan(result: PlanResult, label: str, as_json: bool) -> None:
         }
         if result.upper_bound:
             out["upper_bound"] = True
+        if result.judgments:
+            out["judgments"] = [j.to_json() for j in result.judgments]
+            out["calls"] = result.calls
+            out["usage"] = dict(result.usage)
         typer.echo(json.dumps(out))
         return
     if route is None:
@@ -117,8 +139,16 @@ def _print_plan(result: PlanResult, label: str, as_json: bool) -> None:
         ),
         ("ranking", str(result.ranking) if result.ranking is not None else "none (length alone)"),
     ]
+    if result.judgments:
+        cost = (result.usage or {}).get("cost")
+        rows.append(
+            ("model", f"{result.calls} calls, {result.rounds} rounds" + (f", ${cost:.4f}" if cost else "")
+             + (f", {result.fallbacks} fallbacks" if result.fallbacks else ""))
+        )
     for key, value in rows:
         typer.echo(f"{key:<8} {value}")
+    for j in result.judgments:
+        typer.echo(f"  {j.kind:<12} {' vs '.join(j.regions):<24} {j.answer:<7} {j.reason}")
 
 
 @app.command()

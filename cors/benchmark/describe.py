@@ -94,7 +94,7 @@ class Describer:
 def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Path | None = None,
                    base_url: str | None = None) -> Describer:
     """A describer over the VLM ``spec``, with the run's cache and limits (``options``)."""
-    from cors.benchmark.lineup import default_cache_path
+    from cors.lineup import default_cache_path
     from cors.llm_judge import LLMJudge
     from cors.models import make_model
     from cors.models.types import Settings

@@ -1,4 +1,4 @@
-"""Which planners a benchmark run uses, built from their names and the model settings.
+"""Planners by name with their model settings: what ``cors plan`` and ``cors bench run`` use.
 
 Planners without a model (``shortest``, ``uniform``, ``oracle``, ``reference``) need
 nothing; the model-based ones (``cors``, ``absolute``, ``direct``, ``candidates``) share
