@@ -115,6 +115,8 @@ def map_from_data(
     data: Any, *, source: str | None = None, base_dir: str | Path | None = None
 ) -> TopologicalMap:
     """Validate parsed map data against the schema and build the map."""
+    if data is None:
+        raise MapError("the file is empty; a map needs 'places' and 'edges' (see docs/map-format.md)", source)
     problems = schema_problems(data)
     if problems:
         raise MapError(problems, source)

@@ -85,3 +85,26 @@ def test_check_summarises_a_good_map_and_names_what_is_wrong_in_a_bad_one(tmp_pa
     bad.write_text("places: {a: [0, 0]}\nedges: [[a, z]]\n")
     result = run("check", str(bad))
     assert result.exit_code == 2 and "unknown place 'z'" in result.stderr
+
+
+def test_an_empty_map_file_says_so(tmp_path):
+    path = tmp_path / "empty.yaml"
+    path.write_text("")
+    one_line_error(run("check", str(path)), 2, "the file is empty")
+
+
+def test_a_file_that_cannot_be_written_is_one_line_not_a_traceback(tmp_path):
+    import subprocess
+    import sys
+
+    def cors(*args):
+        return subprocess.run([sys.executable, "-c", "from cors.cli import main; main()", *args],
+                              capture_output=True, text=True)
+
+    run_dir = tmp_path / "run"
+    assert cors("bench", "run", "--planners", "shortest", "--envs", "hospital", "-q", "--out", str(run_dir)).returncode == 0
+    blocker = tmp_path / "afile"
+    blocker.write_text("")
+    out = cors("bench", "view", str(run_dir), "--out", str(blocker / "x.html"))
+    assert out.returncode == 2 and "Traceback" not in out.stderr
+    assert out.stderr.strip() == f"error: Not a directory ({blocker / 'x.html'})"

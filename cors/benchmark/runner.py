@@ -223,7 +223,10 @@ async def run_benchmark(
     record for that problem; a later run, after the batch is imported, goes on.
     """
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise RunError(f"cannot use {out} as the run directory: {exc.strerror or exc}") from None
     results_path = out / RESULTS
     existing = read_records(results_path)
     version = problem_set.version

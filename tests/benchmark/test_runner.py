@@ -156,3 +156,10 @@ def test_report_across_runs_adds_the_ablation_table(tmp_path):
     assert [label for label, _ in table.rows] == ["a", "b"]
     assert table.rows[0][1][0].value == 100.0
     assert "Table I" in report([a, b], reps=100)
+
+
+def test_an_out_path_that_is_a_file_is_a_clear_error(tmp_path):
+    blocker = tmp_path / "afile"
+    blocker.write_text("")
+    with pytest.raises(RunError, match="cannot use .* as the run directory"):
+        run(blocker, ["shortest"])
