@@ -149,6 +149,31 @@ def model_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] 
     return Table("Model use", header, tuple(rows), note, tuple(flat))
 
 
+def type_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] | None = None) -> Table:
+    """Behaviour match by problem type and level, pooled over environments (Fig. 4 as a
+    table); at base the mean of the three phrasings."""
+    from cors.benchmark.figures import LEVELS, TYPE_LABELS, TYPES, type_level_scores
+
+    names = {**LABELS, **(labels or {})}
+    data = type_level_scores(records)
+    types = [t for t in TYPES if any((t, lv) in data[p] for p in data for lv in LEVELS)]
+    header = ["Planner"] + [f"{TYPE_LABELS[t]} — {lv}" for t in types for lv in LEVELS]
+    rows, flat = [], []
+    for planner in ordered_planners(list(data)):
+        cells = []
+        for t in types:
+            for lv in LEVELS:
+                cell = data[planner].get((t, lv))
+                cells.append(Cell(None if cell is None else round(cell["mean"], 1)))
+                if cell is not None:
+                    flat.append({"table": "types", "planner": planner, "type": t, "level": lv,
+                                 "metric": "behavior_match", "value": round(cell["mean"], 1),
+                                 "min": round(cell["min"], 1), "max": round(cell["max"], 1)})
+        rows.append((names.get(planner, planner), tuple(cells)))
+    return Table("Behavior match by problem type and level (all environments)", tuple(header), tuple(rows),
+                 "All values in %; at base the mean of the three phrasings.", tuple(flat))
+
+
 def ablation_table(runs: Sequence[tuple[str, Sequence[Mapping[str, Any]]]], planner: str = "cors",
                    *, ci: bool = True, reps: int = 2000, seed: int = 0) -> Table | None:
     """Table II: behaviour match, pair agreement and over-conservatism of one planner per run."""
@@ -240,7 +265,8 @@ def _latex(text: str) -> str:
 
 
 def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps: int = 2000) -> str:
-    """Table I (and model use) of the first run; Table II across all runs when there are several."""
+    """Table I, behaviour match by type and level, and model use of the first run; Table II
+    across all runs when there are several."""
     runs = [(run_label(Path(d)), load_results(d)) for d in dirs]
     labels = {}
     for d in dirs:
@@ -250,6 +276,7 @@ def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps
             planners = {}
         labels.update({k: v.get("label") for k, v in planners.items() if v.get("label") and k not in LABELS})
     tables = [table_one(runs[0][1], labels, ci=ci, reps=reps)]
+    tables.append(type_table(runs[0][1], labels))
     model = model_table(runs[0][1], labels)
     if model:
         tables.append(model)

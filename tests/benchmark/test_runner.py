@@ -136,6 +136,7 @@ def test_report_reads_a_run_in_every_format(tmp_path):
     run(tmp_path)
     md = report([tmp_path], "md", reps=200)
     assert "### Table I" in md and "| Shortest path |" in md
+    assert "### Behavior match by problem type and level" in md
     assert "CoRS, reference judge (upper bound)" in md
     assert "[" in md  # intervals
     latex = report([tmp_path], "latex", reps=200)
