@@ -35,6 +35,8 @@ class RegionJob:
     situation_id: str
     rect: tuple[float, float, float, float]
     props: tuple[Mapping[str, Any], ...]
+    description: str = ""
+    """The situation's source description (catalogue text); not drawn, used by a repaint."""
 
 
 @dataclass(frozen=True)
@@ -130,8 +132,15 @@ def render_jobs(
         index["envs"] = sorted(set(before.get("envs") or [before.get("env")]) - {None, ""} | {env})
     for job, result in zip(jobs, results):
         index["scenarios"].setdefault(job.scenario_id, {})[job.region_id] = result
-    (out / "index.json").write_text(json.dumps(index, indent=2, sort_keys=True) + "\n", "utf-8")
+    write_index(out, index)
     return index
+
+
+def write_index(out_dir: str | Path, index: Mapping[str, Any]) -> Path:
+    """Write ``index`` as ``out_dir/index.json`` (sorted keys, so equal indexes are equal files)."""
+    path = Path(out_dir) / "index.json"
+    path.write_text(json.dumps(index, indent=2, sort_keys=True) + "\n", "utf-8")
+    return path
 
 
 def contact_sheet(

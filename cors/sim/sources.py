@@ -31,6 +31,8 @@ class RenderSet:
     jobs: tuple[RegionJob, ...]
     catalogue: Mapping[str, tuple[Mapping[str, Any], ...]] = field(default_factory=dict)
     """Every situation's props, also those that no scenario uses."""
+    descriptions: Mapping[str, str] = field(default_factory=dict)
+    """Every situation's source description (catalogue text), where it has one."""
 
     def scenario_ids(self) -> list[str]:
         return list(dict.fromkeys(j.scenario_id for j in self.jobs))
@@ -43,7 +45,7 @@ class RenderSet:
             raise SceneError(
                 f"no scenario {scenario!r}; scenarios: {', '.join(self.scenario_ids())}"
             )
-        return RenderSet(self.env_id, self.floorplan, jobs, self.catalogue)
+        return RenderSet(self.env_id, self.floorplan, jobs, self.catalogue, self.descriptions)
 
     def whole_catalogue(self) -> RenderSet:
         """Every situation of the catalogue once, as scenario ``catalogue``: each in a region
@@ -54,10 +56,17 @@ class RenderSet:
         for job in self.jobs:
             home.setdefault(job.situation_id, job.rect)
         jobs = tuple(
-            RegionJob("catalogue", sid, sid, home.get(sid, self.jobs[0].rect), tuple(props))
+            RegionJob(
+                "catalogue",
+                sid,
+                sid,
+                home.get(sid, self.jobs[0].rect),
+                tuple(props),
+                self.descriptions.get(sid, ""),
+            )
             for sid, props in self.catalogue.items()
         )
-        return RenderSet(self.env_id, self.floorplan, jobs, self.catalogue)
+        return RenderSet(self.env_id, self.floorplan, jobs, self.catalogue, self.descriptions)
 
 
 def from_benchmark(name: str) -> RenderSet:
@@ -90,10 +99,14 @@ def from_benchmark(name: str) -> RenderSet:
                     str(sid),
                     tuple(region.rect),
                     tuple(env.catalogue[sid].props),
+                    str(env.catalogue[sid].description),
                 )
             )
     catalogue = {str(sid): tuple(s.props) for sid, s in env.catalogue.items()}
-    return RenderSet(str(env.floorplan.get("id", key)), env.floorplan, tuple(jobs), catalogue)
+    descriptions = {str(sid): str(s.description) for sid, s in env.catalogue.items()}
+    return RenderSet(
+        str(env.floorplan.get("id", key)), env.floorplan, tuple(jobs), catalogue, descriptions
+    )
 
 
 def _scenario_id(spec: Any, i: int) -> str:
@@ -155,7 +168,12 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
                 continue
             jobs.append(
                 RegionJob(
-                    sid, str(rid), str(situation), tuple(float(v) for v in rect), tuple(props or ())
+                    sid,
+                    str(rid),
+                    str(situation),
+                    tuple(float(v) for v in rect),
+                    tuple(props or ()),
+                    _description(catalogue[situation]),
                 )
             )
     if problems:
@@ -164,4 +182,13 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
         str(sid): tuple(spec.get("props") or ()) if isinstance(spec, Mapping) else ()
         for sid, spec in catalogue.items()
     }
-    return RenderSet(str(plan.get("id", Path(floorplan).stem)), plan, tuple(jobs), props_of)
+    descriptions = {str(sid): _description(spec) for sid, spec in catalogue.items()}
+    return RenderSet(
+        str(plan.get("id", Path(floorplan).stem)), plan, tuple(jobs), props_of, descriptions
+    )
+
+
+def _description(spec: Any) -> str:
+    """A catalogue entry's ``description``, or "" (rendering needs none; a repaint does)."""
+    value = spec.get("description") if isinstance(spec, Mapping) else None
+    return value.strip() if isinstance(value, str) else ""

@@ -1,6 +1,6 @@
 """A loopback HTTP server that speaks the providers' wire formats, for tests only.
 
-It records every request (path, headers, JSON body) and replies from a queue of scripted
+It records every request (path, headers, JSON body, raw bytes) and replies from a queue of scripted
 replies that the test supplies. The replies are a test's, never a model's. Real SDKs are
 pointed at it through their base URL; nothing is monkeypatched.
 """
@@ -36,6 +36,7 @@ class Seen:
     path: str
     headers: dict[str, str]
     body: Any
+    raw: bytes = b""  # the body as received (multipart uploads are not JSON)
 
 
 class FakeServer:
@@ -65,7 +66,7 @@ class FakeServer:
                     body = json.loads(raw) if raw else None
                 except ValueError:
                     body = raw.decode("utf-8", "replace")
-                seen = Seen(method, self.path, {k.lower(): v for k, v in self.headers.items()}, body)
+                seen = Seen(method, self.path, {k.lower(): v for k, v in self.headers.items()}, body, raw)
                 with server._lock:
                     server.requests.append(seen)
                     if server.handler is not None:
