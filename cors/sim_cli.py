@@ -9,11 +9,15 @@ from __future__ import annotations
 import os
 import time
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
 from cors.errors import CorsError
+
+if TYPE_CHECKING:  # Pillow-dependent modules: imported inside the command, after its check
+    from cors.sim.batch import RegionJob
+    from cors.sim.repaint import Repainter, RepaintTask
 
 app = typer.Typer(
     help="Render the simulator's observation images of an environment's regions.",
@@ -87,6 +91,32 @@ def render(
         typer.Option(min=1, max=4, help="Rays per pixel side, anti-aliasing [default: 1.5]."),
     ] = None,
     jobs: Annotated[int, typer.Option(min=0, help="Worker processes (0 = one per CPU).")] = 0,
+    repaint: Annotated[
+        str | None,
+        typer.Option(
+            metavar="SPEC",
+            help="Also repaint every image with an image-edit model, e.g. openai:gpt-image-1 "
+            "(paid calls; off by default): writes <image>_repainted.png beside each image.",
+        ),
+    ] = None,
+    repaint_base_url: Annotated[
+        str | None,
+        typer.Option(help="The image model's base URL [default: $OPENAI_BASE_URL, else OpenAI]."),
+    ] = None,
+    repaint_cache: Annotated[
+        Path | None,
+        typer.Option(help="Directory of repainted images already paid for [default: beside the model cache]."),
+    ] = None,
+    repaint_size: Annotated[
+        str, typer.Option(help="Size of the repainted images, as the image API takes it.")
+    ] = "1024x1024",
+    repaint_quality: Annotated[
+        str | None,
+        typer.Option(help="The image model's quality (low, medium, high) [default: the model's]."),
+    ] = None,
+    repaint_connections: Annotated[
+        int, typer.Option(min=1, help="Repaint requests in flight at once.")
+    ] = 4,
 ) -> None:
     """Write every region's observation images and an index.json under --out."""
     try:
@@ -114,6 +144,21 @@ def render(
                 f"{env!r} is neither a file nor a benchmark environment ({', '.join(BENCHMARK_ENVS)})"
             )
         source = source.whole_catalogue() if whole_catalogue else source.only(scenario)
+        repainter = None
+        if repaint is not None:
+            # Checked before rendering: a missing key or description fails in a second, not
+            # after minutes of ray casting.
+            from cors.sim.repaint import Repainter
+
+            missing = sorted({j.situation_id for j in source.jobs if not j.description})
+            if missing:
+                _fail(
+                    "--repaint draws each situation from its description, and these situations "
+                    f"have none: {', '.join(missing)} (add 'description:' to the catalogue)"
+                )
+            repainter = Repainter(
+                repaint, base_url=repaint_base_url, cache=repaint_cache, quality=repaint_quality
+            )
         # Only what was given overrides the rig; its defaults live in CameraRig alone.
         mount = {"height": height, "pitch": pitch, "fov": fov, "width": size, "aim": aim}
         rig = CameraRig(**{k: v for k, v in mount.items() if v is not None})
@@ -132,11 +177,50 @@ def render(
         typer.echo(
             f"{count} images of {len(source.jobs)} regions in {time.perf_counter() - start:.1f} s -> {out}/index.json"
         )
+        if repainter is not None:
+            _repaint(repainter, index, source.jobs, out, repaint_size, repaint_connections)
         if contact_sheet:
             for sid in index["scenarios"]:
                 typer.echo(f"contact sheet: {write_sheet(index, sid, out)}")
     except CorsError as exc:
         _fail(str(exc))
+
+
+def _repaint(
+    repainter: Repainter,
+    index: dict[str, Any],
+    jobs: tuple[RegionJob, ...],
+    out: Path,
+    size: str,
+    connections: int,
+) -> None:
+    """Repaint the images just rendered, record them in index.json and print the counts."""
+    import asyncio
+
+    from cors.sim.batch import write_index
+    from cors.sim.repaint import record_repainted, repaint_files, repaint_tasks
+
+    tasks = repaint_tasks(index, {(j.scenario_id, j.region_id): j.description for j in jobs})
+
+    def progress(done: int, total: int, task: RepaintTask, error: str | None) -> None:
+        typer.echo(f"repaint {done}/{total}: {task.file}" + (" FAILED" if error else ""), err=True)
+
+    start = time.perf_counter()
+    report = asyncio.run(
+        repaint_files(repainter, tasks, out, size=size, concurrency=connections, progress=progress)
+    )
+    record_repainted(index, report)
+    write_index(out, index)
+    stats = repainter.stats
+    typer.echo(
+        f"repainted {len(report.written)} of {len(tasks)} images with {repainter.name} in "
+        f"{time.perf_counter() - start:.1f} s: {stats.calls} calls, {stats.cache_hits} from the "
+        f"cache ({repainter.cache.directory}), {stats.retries} retries, {len(report.failed)} failed"
+    )
+    if report.failed:
+        for file, error in sorted(report.failed.items()):
+            typer.echo(f"error: repainting {file}: {error}", err=True)
+        raise typer.Exit(1)
 
 
 def _fail(message: str) -> None:
