@@ -19,6 +19,9 @@ if TYPE_CHECKING:  # Pillow-dependent modules: imported inside the command, afte
     from cors.sim.batch import RegionJob
     from cors.sim.repaint import Repainter, RepaintTask
 
+SHOWN_FAILURES = 5
+"""Failed repaints listed one by one; one cause (a bad key, a quota) fails every image."""
+
 app = typer.Typer(
     help="Render the simulator's observation images of an environment's regions.",
     add_completion=False,
@@ -218,8 +221,12 @@ def _repaint(
         f"cache ({repainter.cache.directory}), {stats.retries} retries, {len(report.failed)} failed"
     )
     if report.failed:
-        for file, error in sorted(report.failed.items()):
+        failed = sorted(report.failed.items())
+        for file, error in failed[:SHOWN_FAILURES]:
             typer.echo(f"error: repainting {file}: {error}", err=True)
+        if len(failed) > SHOWN_FAILURES:
+            typer.echo(f"... and {len(failed) - SHOWN_FAILURES} more failed", err=True)
+        typer.echo("run the same command again to retry them; what was repainted is cached", err=True)
         raise typer.Exit(1)
 
 

@@ -289,7 +289,7 @@ class Repainter:
         try:
             # A file tuple with a name and type: servers check the upload's media type.
             response = await self._openai._call(
-                "the image edit", client.images.edit, image=("view.png", image_png, "image/png"), **options
+                f"the image edit of {self.model} at {self.base_url}", client.images.edit, image=("view.png", image_png, "image/png"), **options
             )
         except sdk.APIError as exc:  # e.g. a body that is not the JSON of an images response
             raise ProviderError(
