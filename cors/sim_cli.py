@@ -108,7 +108,9 @@ def render(
     ] = None,
     repaint_cache: Annotated[
         Path | None,
-        typer.Option(help="Directory of repainted images already paid for [default: beside the model cache]."),
+        typer.Option(
+            help="Directory of repainted images already paid for [default: beside the model cache]."
+        ),
     ] = None,
     repaint_size: Annotated[
         str, typer.Option(help="Size of the repainted images, as the image API takes it.")

@@ -209,13 +209,17 @@ class Repainter:
         # The chat backend already owns the SDK import (with its install hint), the key and
         # base-URL rules and the mapping of SDK errors to ours (scrubbed, retryable, quota,
         # retry-after); the image edit borrows its client rather than repeating all of that.
-        self._openai = OpenAIProvider(model, api_key=api_key, base_url=base_url, http_client=http_client)
+        self._openai = OpenAIProvider(
+            model, api_key=api_key, base_url=base_url, http_client=http_client
+        )
         self._openai._key()  # no key: fail now, before anything is rendered or sent
         self.provider = backend
         self.model = model
         self.base_url = self._openai.base_url
         self.quality = quality
-        self.cache = cache if isinstance(cache, RepaintCache) else RepaintCache(cache or default_cache_dir())
+        self.cache = (
+            cache if isinstance(cache, RepaintCache) else RepaintCache(cache or default_cache_dir())
+        )
         self.retry = retry or RetryPolicy()
         self.timeout = timeout
         self.stats = RepaintStats()
@@ -243,7 +247,9 @@ class Repainter:
         }
         return hashlib.sha256(canonical_json(payload).encode("utf-8")).hexdigest()
 
-    async def repaint(self, image_png: bytes, description: str, *, size: str = DEFAULT_SIZE) -> bytes:
+    async def repaint(
+        self, image_png: bytes, description: str, *, size: str = DEFAULT_SIZE
+    ) -> bytes:
         """``image_png`` repainted with ``description``: PNG bytes, from the cache or the model."""
         check_png(image_png, "the image to repaint")
         key = self.key(image_png, description, size=size)
@@ -262,16 +268,22 @@ class Repainter:
             try:
                 return await asyncio.wait_for(self._edit(image_png, prompt, size), self.timeout)
             except TimeoutError:
-                error: ProviderError = ModelTimeout(f"{self.name}: no image within {self.timeout:g} s")
+                error: ProviderError = ModelTimeout(
+                    f"{self.name}: no image within {self.timeout:g} s"
+                )
             except ProviderError as exc:
                 error = exc
-            too_long = error.retry_after is not None and error.retry_after > self.retry.max_retry_after
+            too_long = (
+                error.retry_after is not None and error.retry_after > self.retry.max_retry_after
+            )
             if not error.retryable or too_long or attempt + 1 == self.retry.max_attempts:
                 self.stats.failures += 1
                 if error.retryable and too_long:
                     error.args = (
-                        f"{error} (the provider asks to wait {error.retry_after:g} s, more than "
-                        f"max_retry_after={self.retry.max_retry_after:g} s; not retried)",
+                        (
+                            f"{error} (the provider asks to wait {error.retry_after:g} s, more "
+                            f"than max_retry_after={self.retry.max_retry_after:g} s; not retried)"
+                        ),
                     )
                 elif error.retryable:
                     error.args = (f"{error} (gave up after {attempt + 1} attempts)",)
@@ -289,11 +301,17 @@ class Repainter:
         try:
             # A file tuple with a name and type: servers check the upload's media type.
             response = await self._openai._call(
-                f"the image edit of {self.model} at {self.base_url}", client.images.edit, image=("view.png", image_png, "image/png"), **options
+                f"the image edit of {self.model} at {self.base_url}",
+                client.images.edit,
+                image=("view.png", image_png, "image/png"),
+                **options,
             )
         except sdk.APIError as exc:  # e.g. a body that is not the JSON of an images response
             raise ProviderError(
-                scrub(f"{self.name}: unusable answer from {self.base_url} ({exc})", *self._openai._secrets())
+                scrub(
+                    f"{self.name}: unusable answer from {self.base_url} ({exc})",
+                    *self._openai._secrets(),
+                )
             ) from None
         self._count_usage(getattr(response, "usage", None))
         data = getattr(response, "data", None) or []
@@ -303,7 +321,9 @@ class Repainter:
         try:
             png = base64.b64decode(b64, validate=True)
         except (binascii.Error, ValueError):
-            raise ProviderError(f"{self.name}: the answer's data[0].b64_json is not valid base64") from None
+            raise ProviderError(
+                f"{self.name}: the answer's data[0].b64_json is not valid base64"
+            ) from None
         try:
             check_png(png, f"{self.name}'s answer")
         except ValueError as exc:
@@ -329,8 +349,7 @@ class RepaintTask:
     @property
     def repainted_file(self) -> str:
         """Where the repainted copy goes: beside the image, ``<stem>_repainted.png``."""
-        stem = self.file[: -len(".png")] if self.file.endswith(".png") else self.file
-        return f"{stem}_repainted.png"
+        return f"{self.file.removesuffix('.png')}_repainted.png"
 
 
 @dataclass
@@ -368,7 +387,9 @@ async def repaint_files(
         error: str | None = None
         async with gate:
             try:
-                png = await repainter.repaint((out / task.file).read_bytes(), task.description, size=size)
+                png = await repainter.repaint(
+                    (out / task.file).read_bytes(), task.description, size=size
+                )
                 target = out / task.repainted_file
                 tmp = target.with_suffix(".png.tmp")
                 tmp.write_bytes(png)

@@ -9,6 +9,7 @@ import asyncio
 import base64
 import io
 import json
+import sys
 from email.parser import BytesParser
 from email.policy import HTTP
 from pathlib import Path
@@ -21,14 +22,30 @@ from typer.testing import CliRunner
 from cors.models.client import RetryPolicy
 from cors.models.errors import CacheError, ModelConfigError, ProviderError
 from cors.sim.render import png_bytes
-from cors.sim.repaint import REPAINT_PROMPT_VERSION, Repainter, repaint_prompt
+from cors.sim.repaint import (
+    REPAINT_PROMPT_VERSION,
+    Repainter,
+    RepaintTask,
+    repaint_files,
+    repaint_prompt,
+)
 from cors.sim_cli import app
-from tests.models.conftest import PLANTED_KEY
 from tests.models.fake_server import FakeServer, Reply, Seen, openai_error
 
 HERE = Path(__file__).parent
-ARGS = [str(HERE / "shop.yaml"), "--situations", str(HERE / "situations.yaml"),
-        "--size", "64", "--supersample", "1", "--jobs", "1"]
+ARGS = [
+    str(HERE / "shop.yaml"),
+    "--situations",
+    str(HERE / "situations.yaml"),
+    "--size",
+    "64",
+    "--supersample",
+    "1",
+    "--jobs",
+    "1",
+]
+# A made-up key planted to check that no file or message ever contains it.
+PLANTED_KEY = "sk-planted-0123456789abcdefSECRET"
 DESCRIPTION = "A worker stands on a stepladder, reaching to the top shelf."
 
 
@@ -39,14 +56,26 @@ def _png(color: tuple[int, int, int], size: int = 16) -> bytes:
 RENDERED = _png((90, 90, 90))
 PAINTED = _png((200, 30, 30))
 # Noise does not compress, so half of its file cuts the pixel data (a flat image would not).
-NOISE = png_bytes(Image.fromarray(np.random.default_rng(0).integers(0, 255, (64, 64, 3), dtype=np.uint8)))
+NOISE = png_bytes(
+    Image.fromarray(np.random.default_rng(0).integers(0, 255, (64, 64, 3), dtype=np.uint8))
+)
 
 
 def _images_reply(data: bytes) -> Reply:
     """The body shape of POST /v1/images/edits; the image in it is the test's."""
-    return Reply(200, {"created": 0, "data": [{"b64_json": base64.b64encode(data).decode()}],
-                       "usage": {"input_tokens": 50, "output_tokens": 4000, "total_tokens": 4050,
-                                 "input_tokens_details": {"image_tokens": 40, "text_tokens": 10}}})
+    return Reply(
+        200,
+        {
+            "created": 0,
+            "data": [{"b64_json": base64.b64encode(data).decode()}],
+            "usage": {
+                "input_tokens": 50,
+                "output_tokens": 4000,
+                "total_tokens": 4050,
+                "input_tokens_details": {"image_tokens": 40, "text_tokens": 10},
+            },
+        },
+    )
 
 
 def _form(seen: Seen) -> dict[str, bytes]:
@@ -54,8 +83,10 @@ def _form(seen: Seen) -> dict[str, bytes]:
     message = BytesParser(policy=HTTP).parsebytes(
         b"content-type: " + seen.headers["content-type"].encode() + b"\r\n\r\n" + seen.raw
     )
-    return {part.get_param("name", header="content-disposition"): part.get_payload(decode=True)
-            for part in message.iter_parts()}
+    return {
+        part.get_param("name", header="content-disposition"): part.get_payload(decode=True)
+        for part in message.iter_parts()
+    }
 
 
 @pytest.fixture
@@ -84,7 +115,9 @@ class Sleeps:
 
 def _repainter(server: FakeServer, tmp_path: Path, **options) -> Repainter:
     options.setdefault("retry", RetryPolicy(max_attempts=3, base_delay=0.0))
-    return Repainter("openai:gpt-image-1", base_url=server.url + "/v1", cache=tmp_path / "cache", **options)
+    return Repainter(
+        "openai:gpt-image-1", base_url=server.url + "/v1", cache=tmp_path / "cache", **options
+    )
 
 
 def test_the_edit_request_carries_model_prompt_and_image(server, tmp_path):
@@ -111,7 +144,9 @@ def test_a_second_identical_repaint_comes_from_the_cache(server, tmp_path):
     assert (again.stats.calls, again.stats.cache_hits) == (0, 1)
 
 
-def test_the_cache_key_changes_with_the_image_text_size_and_prompt_version(server, tmp_path, monkeypatch):
+def test_the_cache_key_changes_with_the_image_text_size_and_prompt_version(
+    server, tmp_path, monkeypatch
+):
     r = _repainter(server, tmp_path)
     key = r.key(RENDERED, DESCRIPTION)
     assert r.key(PAINTED, DESCRIPTION) != key
@@ -135,7 +170,9 @@ def test_a_429_is_retried_after_the_time_the_server_asks(server, tmp_path):
 
 
 def test_a_400_is_not_retried_and_names_the_problem(server, tmp_path):
-    server.queue(Reply(400, openai_error("invalid_value", "Invalid size '7x7'")), _images_reply(PAINTED))
+    server.queue(
+        Reply(400, openai_error("invalid_value", "Invalid size '7x7'")), _images_reply(PAINTED)
+    )
     with pytest.raises(ProviderError, match="HTTP 400: Invalid size") as info:
         asyncio.run(_repainter(server, tmp_path, sleep=Sleeps()).repaint(RENDERED, DESCRIPTION))
     assert info.value.retryable is False
@@ -143,7 +180,9 @@ def test_a_400_is_not_retried_and_names_the_problem(server, tmp_path):
 
 
 @pytest.mark.parametrize(
-    "answer", [b"GIF89a not a png at all", NOISE[: len(NOISE) // 2], b""], ids=["gif", "truncated", "empty"]
+    "answer",
+    [b"GIF89a not a png at all", NOISE[: len(NOISE) // 2], b""],
+    ids=["gif", "truncated", "empty"],
 )
 def test_an_answer_that_is_not_a_png_is_an_error_and_is_not_cached(server, tmp_path, answer):
     server.queue(_images_reply(answer), _images_reply(PAINTED))
@@ -169,8 +208,10 @@ def test_a_damaged_cache_entry_is_an_error_not_a_silent_miss(server, tmp_path):
 def test_the_api_key_is_sent_but_never_written_or_shown(server, tmp_path, monkeypatch):
     monkeypatch.setenv("OPENAI_API_KEY", PLANTED_KEY)
     monkeypatch.setenv("OPENAI_BASE_URL", server.url + "/v1")
-    server.queue(Reply(401, openai_error("invalid_api_key", f"Incorrect API key provided: {PLANTED_KEY}")),
-                 _images_reply(PAINTED))
+    server.queue(
+        Reply(401, openai_error("invalid_api_key", f"Incorrect API key provided: {PLANTED_KEY}")),
+        _images_reply(PAINTED),
+    )
     r = Repainter("openai:gpt-image-1", cache=tmp_path / "cache")
     with pytest.raises(ProviderError) as info:
         asyncio.run(r.repaint(RENDERED, DESCRIPTION))
@@ -194,6 +235,28 @@ def test_an_unknown_backend_is_a_clear_error(tmp_path):
         Repainter("gemini:imagen", cache=tmp_path)
 
 
+def test_repaint_files_keeps_to_the_concurrency_limit(server, tmp_path):
+    r = _repainter(server, tmp_path)
+    in_flight, most = 0, 0
+
+    async def counting(image_png: bytes, description: str, *, size: str) -> bytes:
+        nonlocal in_flight, most
+        in_flight += 1
+        most = max(most, in_flight)
+        await asyncio.sleep(0.01)  # lets the other tasks start if the limit allowed them
+        in_flight -= 1
+        return PAINTED
+
+    r.repaint = counting  # the limit is repaint_files' own, whatever the repainter does
+    for i in range(6):
+        (tmp_path / f"v{i}.png").write_bytes(RENDERED)
+    tasks = [RepaintTask(f"v{i}.png", DESCRIPTION) for i in range(6)]
+    report = asyncio.run(repaint_files(r, tasks, tmp_path, concurrency=2))
+    assert most == 2
+    assert sorted(report.written) == sorted(t.file for t in tasks)
+    assert (tmp_path / "v0_repainted.png").read_bytes() == PAINTED
+
+
 # -- cors render --repaint -------------------------------------------------------------
 
 
@@ -208,8 +271,14 @@ def test_render_with_repaint_writes_copies_and_index_entries(server, tmp_path, m
     monkeypatch.setenv("OPENAI_API_KEY", PLANTED_KEY)
     server.handler = _paint_by_request
     out, cache = tmp_path / "out", tmp_path / "cache"
-    repaint = ["--repaint", "openai:gpt-image-1", "--repaint-base-url", server.url + "/v1",
-               "--repaint-cache", str(cache)]
+    repaint = [
+        "--repaint",
+        "openai:gpt-image-1",
+        "--repaint-base-url",
+        server.url + "/v1",
+        "--repaint-cache",
+        str(cache),
+    ]
     result = CliRunner().invoke(app, [*ARGS, "--scenario", "s2", "--out", str(out), *repaint])
     assert result.exit_code == 0, result.output
     index = json.loads((out / "index.json").read_text())
@@ -240,9 +309,24 @@ def test_a_failed_repaint_exits_1_and_keeps_the_others(server, tmp_path):
 
     server.handler = handler
     out = tmp_path / "out"
-    result = CliRunner().invoke(app, [*ARGS, "--scenario", "s1", "--out", str(out), "--repaint-connections", "1",
-                                      "--repaint", "openai:gpt-image-1", "--repaint-base-url", server.url + "/v1",
-                                      "--repaint-cache", str(tmp_path / "cache")])
+    result = CliRunner().invoke(
+        app,
+        [
+            *ARGS,
+            "--scenario",
+            "s1",
+            "--out",
+            str(out),
+            "--repaint-connections",
+            "1",
+            "--repaint",
+            "openai:gpt-image-1",
+            "--repaint-base-url",
+            server.url + "/v1",
+            "--repaint-cache",
+            str(tmp_path / "cache"),
+        ],
+    )
     assert result.exit_code == 1
     assert "Your request was rejected" in result.output
     images = json.loads((out / "index.json").read_text())["scenarios"]["s1"]["wet"]["images"]
@@ -251,7 +335,9 @@ def test_a_failed_repaint_exits_1_and_keeps_the_others(server, tmp_path):
     assert all("repainted" in img for img in images[1:])
 
 
-def test_render_without_repaint_sends_nothing_and_writes_what_it_always_did(server, tmp_path, monkeypatch):
+def test_render_without_repaint_sends_nothing_and_writes_what_it_always_did(
+    server, tmp_path, monkeypatch
+):
     from cors.sim.batch import Settings, render_jobs
     from cors.sim.camera import CameraRig
     from cors.sim.sources import from_files
@@ -261,10 +347,17 @@ def test_render_without_repaint_sends_nothing_and_writes_what_it_always_did(serv
     result = CliRunner().invoke(app, [*ARGS, "--scenario", "s2", "--out", str(out)])
     assert result.exit_code == 0, result.output
     source = from_files(HERE / "shop.yaml", [HERE / "situations.yaml"]).only("s2")
-    render_jobs(source.floorplan, source.jobs, tmp_path / "direct",
-                settings=Settings(CameraRig(width=64), supersample=1), env_id=source.env_id)
+    render_jobs(
+        source.floorplan,
+        source.jobs,
+        tmp_path / "direct",
+        settings=Settings(CameraRig(width=64), supersample=1),
+        env_id=source.env_id,
+    )
     files = sorted(p.relative_to(out) for p in out.rglob("*") if p.is_file())
-    assert files == sorted(p.relative_to(tmp_path / "direct") for p in (tmp_path / "direct").rglob("*") if p.is_file())
+    assert files == sorted(
+        p.relative_to(tmp_path / "direct") for p in (tmp_path / "direct").rglob("*") if p.is_file()
+    )
     for rel in files:
         assert (out / rel).read_bytes() == (tmp_path / "direct" / rel).read_bytes()
     assert not [f for f in files if "repaint" in str(f)]
@@ -274,12 +367,31 @@ def test_render_without_repaint_sends_nothing_and_writes_what_it_always_did(serv
 
 def test_repaint_of_a_situation_without_a_description_fails_before_rendering(server, tmp_path):
     bare = tmp_path / "bare.yaml"
-    bare.write_text("situations:\n  s: {props: [{kind: puddle, at: [0.5, 0.5]}]}\n"
-                    "scenarios:\n  - {id: x1, regions: {wet: {rect: [7, 4.4, 9, 6.4], situation: s}}}\n")
-    result = CliRunner().invoke(app, [str(HERE / "shop.yaml"), "--situations", str(bare), "--out",
-                                      str(tmp_path / "o"), "--repaint", "openai:gpt-image-1",
-                                      "--repaint-base-url", server.url + "/v1"])
+    bare.write_text(
+        "situations:\n  s: {props: [{kind: puddle, at: [0.5, 0.5]}]}\n"
+        "scenarios:\n  - {id: x1, regions: {wet: {rect: [7, 4.4, 9, 6.4], situation: s}}}\n"
+    )
+    result = CliRunner().invoke(
+        app,
+        [
+            str(HERE / "shop.yaml"),
+            "--situations",
+            str(bare),
+            "--out",
+            str(tmp_path / "o"),
+            "--repaint",
+            "openai:gpt-image-1",
+            "--repaint-base-url",
+            server.url + "/v1",
+        ],
+    )
     assert result.exit_code == 2
     assert "have none: s" in result.output
     assert not (tmp_path / "o").exists()
     assert server.requests == []
+
+
+def test_without_the_openai_sdk_it_names_the_extra_to_install(tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "openai", None)  # import openai now fails
+    with pytest.raises(ModelConfigError, match=r"pip install 'cors-planner\[openai\]'"):
+        Repainter("openai:gpt-image-1", base_url="http://127.0.0.1:9/v1", cache=tmp_path)
