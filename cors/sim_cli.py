@@ -104,12 +104,12 @@ def render(
     ] = None,
     repaint_base_url: Annotated[
         str | None,
-        typer.Option(help="The image model's base URL [default: $OPENAI_BASE_URL, else OpenAI]."),
+        typer.Option(help="The image model's base URL (default: $OPENAI_BASE_URL, else OpenAI's)."),
     ] = None,
     repaint_cache: Annotated[
         Path | None,
         typer.Option(
-            help="Directory of repainted images already paid for [default: beside the model cache]."
+            help="Directory of repainted images already paid for (default: beside the model cache)."
         ),
     ] = None,
     repaint_size: Annotated[
@@ -117,7 +117,7 @@ def render(
     ] = "1024x1024",
     repaint_quality: Annotated[
         str | None,
-        typer.Option(help="The image model's quality (low, medium, high) [default: the model's]."),
+        typer.Option(help="The image model's quality: low, medium or high (default: the model's)."),
     ] = None,
     repaint_connections: Annotated[
         int, typer.Option(min=1, help="Repaint requests in flight at once.")
