@@ -68,30 +68,30 @@ def render(
         int, typer.Option(min=1, max=3, help="Images per region, best first.")
     ] = 3,
     height: Annotated[
-        float | None, typer.Option(help="Camera mounting height, metres [default: 3.0].")
+        float | None, typer.Option(help="Camera mounting height, metres (default: 3.0).")
     ] = None,
     pitch: Annotated[
         float | None,
         typer.Option(
-            help="Camera pitch below the horizon, degrees; 90 = straight down [default: 40]."
+            help="Camera pitch below the horizon, degrees; 90 = straight down (default: 40)."
         ),
     ] = None,
     fov: Annotated[
         float | None,
-        typer.Option(help="Camera field of view across the image, degrees [default: 60]."),
+        typer.Option(help="Camera field of view across the image, degrees (default: 60)."),
     ] = None,
     aim: Annotated[
         str | None,
         typer.Option(
-            help="'region': cameras turn towards the region; 'aisle': fixed, along the aisle [default: region]."
+            help="'region': cameras turn towards the region; 'aisle': fixed, along the aisle (default: region)."
         ),
     ] = None,
     size: Annotated[
-        int | None, typer.Option(help="Image width and height, pixels [default: 512].")
+        int | None, typer.Option(help="Image width and height, pixels (default: 512).")
     ] = None,
     supersample: Annotated[
         float | None,
-        typer.Option(min=1, max=4, help="Rays per pixel side, anti-aliasing [default: 1.5]."),
+        typer.Option(min=1, max=4, help="Rays per pixel side, anti-aliasing (default: 1.5)."),
     ] = None,
     jobs: Annotated[int, typer.Option(min=0, help="Worker processes (0 = one per CPU).")] = 0,
     repaint: Annotated[
