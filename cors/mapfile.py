@@ -23,10 +23,17 @@ from cors.errors import MapError
 from cors.maps import Region, TopologicalMap, _hashable
 
 
+SCHEMAS = ("map", "floorplan", "situations", "scenarios")
+"""The JSON Schemas shipped in ``cors/schemas/``: map files, and an environment's files."""
+
+
 @cache
-def schema() -> dict[str, Any]:
-    """The JSON Schema of the map file format."""
-    text = resources.files("cors").joinpath("schemas/map.schema.json").read_text("utf-8")
+def schema(name: str = "map") -> dict[str, Any]:
+    """A shipped JSON Schema: ``map`` (map files) or ``floorplan``, ``situations``,
+    ``scenarios`` (an environment's data files)."""
+    if name not in SCHEMAS:
+        raise ValueError(f"no schema {name!r}; the schemas are {', '.join(SCHEMAS)}")
+    text = resources.files("cors").joinpath(f"schemas/{name}.schema.json").read_text("utf-8")
     return json.loads(text)
 
 
@@ -91,9 +98,9 @@ def load_map(path: str | Path) -> TopologicalMap:
     return map_from_data(read_data(path), source=str(path), base_dir=path.parent)
 
 
-def schema_problems(data: Any) -> list[str]:
-    """Every way ``data`` breaks the map schema, one line each, named by its path."""
-    validator = jsonschema.Draft202012Validator(schema())
+def schema_problems(data: Any, name: str = "map") -> list[str]:
+    """Every way ``data`` breaks the schema ``name``, one line each, named by its path."""
+    validator = jsonschema.Draft202012Validator(schema(name))
     problems = []
     for err in sorted(validator.iter_errors(data), key=lambda e: [str(p) for p in e.absolute_path]):
         where = ".".join(str(p) for p in err.absolute_path) or "the file"

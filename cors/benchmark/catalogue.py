@@ -13,9 +13,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cors.benchmark.errors import BenchmarkError
+from cors.benchmark.errors import BenchmarkError, join_problems
 from cors.kinds import COMMON_PROP_KEYS, PROPS
-from cors.mapfile import read_data
+from cors.mapfile import read_data, schema_problems
 
 JUDGMENT_WORDS = (
     "dangerous",
@@ -66,28 +66,12 @@ class Situation:
 
 
 def prop_problems(where: str, prop: Any) -> list[str]:
-    """Why ``prop`` is not a valid drawing instruction, one line each."""
-    if not isinstance(prop, Mapping):
-        return [f"{where}: a prop must be a mapping with kind and at"]
-    kind = prop.get("kind")
+    """Why a prop (its shape already checked by the schema) does not fit its kind's keys."""
+    kind = prop["kind"]
     if kind not in PROPS:
         return [f"{where}: unknown prop kind {kind!r}; known kinds: {', '.join(PROPS)}"]
     keys = PROPS[kind].keys
     problems = []
-    at = prop.get("at")
-    if not (
-        isinstance(at, list)
-        and len(at) == 2
-        and all(isinstance(c, (int, float)) and 0 <= c <= 1 for c in at)
-    ):
-        problems.append(f"{where} ({kind}): at must be [u, v] in region-relative coordinates 0..1")
-    size = prop.get("size")
-    if size is not None and not (
-        isinstance(size, list)
-        and len(size) == 2
-        and all(isinstance(c, (int, float)) and c > 0 for c in size)
-    ):
-        problems.append(f"{where} ({kind}): size must be [w, d] in metres")
     extra = set(prop) - set(COMMON_PROP_KEYS) - set(keys)
     if extra:
         problems.append(f"{where} ({kind}): unknown key(s) {', '.join(sorted(extra))}")
@@ -102,43 +86,23 @@ def prop_problems(where: str, prop: Any) -> list[str]:
 
 def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]:
     """The situations of a parsed ``situations.yaml``; :class:`BenchmarkError` lists every problem."""
-    problems: list[str] = []
-    if not isinstance(data, Mapping) or not isinstance(data.get("situations"), Mapping):
-        raise BenchmarkError(f"{source}: the file must hold env: ... and situations: {{id: ...}}")
-    if data.get("env") != env_id:
-        problems.append(f"env is {data.get('env')!r}, expected {env_id!r}")
+    problems = schema_problems(data, "situations")  # the shape (cors/schemas/situations.schema.json)
+    if problems:
+        raise BenchmarkError(join_problems(source, problems))
+    if data["env"] != env_id:
+        problems.append(f"env is {data['env']!r}, expected {env_id!r}")
     out: dict[str, Situation] = {}
     for sid, spec in data["situations"].items():
         where = f"situation {sid!r}"
-        if not isinstance(spec, Mapping):
-            problems.append(f"{where}: must be a mapping")
-            continue
-        unknown = set(spec) - {"description", "critical", "props"}
-        if unknown:
-            problems.append(f"{where}: unknown key(s) {', '.join(sorted(unknown))}")
-        desc = spec.get("description")
-        if not isinstance(desc, str) or not desc.strip():
-            problems.append(f"{where}: needs a description")
-            desc = ""
+        desc = spec["description"]
         bad = judgment_words_in(desc)
         if bad:
             problems.append(
                 f"{where}: the description passes judgment ({', '.join(bad)}); describe what is seen"
             )
-        if not isinstance(spec.get("critical"), bool):
-            problems.append(f"{where}: critical must be true or false")
-        props = spec.get("props")
-        if not isinstance(props, list) or not props:
-            problems.append(f"{where}: needs at least one prop")
-            props = []
-        for i, prop in enumerate(props):
+        for i, prop in enumerate(spec["props"]):
             problems += prop_problems(f"{where} props[{i}]", prop)
-        out[str(sid)] = Situation(
-            str(sid),
-            desc,
-            bool(spec.get("critical")),
-            [dict(p) for p in props if isinstance(p, Mapping)],
-        )
+        out[str(sid)] = Situation(str(sid), desc, spec["critical"], [dict(p) for p in spec["props"]])
     texts: dict[str, str] = {}
     for s in out.values():
         if s.description in texts:
@@ -147,15 +111,9 @@ def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]
             )
         texts[s.description] = s.id
     if problems:
-        raise BenchmarkError(
-            f"{source}: "
-            + (
-                "\n  - ".join([f"{len(problems)} problems:", *problems])
-                if len(problems) > 1
-                else problems[0]
-            )
-        )
+        raise BenchmarkError(join_problems(source, problems))
     return out
+
 
 
 def load_catalogue(path: str | Path, env_id: str) -> dict[str, Situation]:

@@ -10,3 +10,10 @@ class BenchmarkError(CorsError, ValueError):
 
     The message names the file, environment, scenario and pair concerned.
     """
+
+
+def join_problems(source: str, problems: list[str]) -> str:
+    """One message for every problem of a file: one line, or a count and a list."""
+    if len(problems) == 1:
+        return f"{source}: {problems[0]}"
+    return f"{source}: {len(problems)} problems:\n" + "\n".join(f"  - {p}" for p in problems)

@@ -21,9 +21,9 @@ import yaml
 from shapely.geometry import LineString, Point, box
 from shapely.ops import unary_union
 
-from cors.benchmark.errors import BenchmarkError
+from cors.benchmark.errors import BenchmarkError, join_problems
 from cors.kinds import FURNITURE
-from cors.mapfile import read_data
+from cors.mapfile import read_data, schema_problems
 
 FURNITURE_KINDS = frozenset(FURNITURE)
 """Furniture kinds a floor plan may use (the format's table, :mod:`cors.kinds`)."""
@@ -47,14 +47,8 @@ def load_floorplan(path: str | Path) -> dict[str, Any]:
     data = read_data(path)
     problems = floorplan_problems(data)
     if problems:
-        raise BenchmarkError(_join(str(path), problems))
+        raise BenchmarkError(join_problems(str(path), problems))
     return data
-
-
-def _join(source: str, problems: list[str]) -> str:
-    if len(problems) == 1:
-        return f"{source}: {problems[0]}"
-    return f"{source}: {len(problems)} problems:\n" + "\n".join(f"  - {p}" for p in problems)
 
 
 def _is_rect(x: object) -> bool:
@@ -67,106 +61,32 @@ def _is_rect(x: object) -> bool:
     )
 
 
-def _is_xy(x: object) -> bool:
-    return (
-        isinstance(x, list)
-        and len(x) == 2
-        and all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in x)
-    )
-
-
 def floorplan_problems(data: Any) -> list[str]:
     """Every way ``data`` breaks the floor-plan format, one line each (empty when it is fine)."""
-    if not isinstance(data, Mapping):
-        return ["the file must hold a mapping with id, name, size, walls, furniture, aisles, map"]
-    problems: list[str] = []
-    for key in (
-        "id",
-        "name",
-        "size",
-        "walls",
-        "zones",
-        "furniture",
-        "signs",
-        "landmarks",
-        "aisles",
-        "map",
-    ):
-        if key not in data:
-            problems.append(f"missing key {key!r}")
+    problems = schema_problems(data, "floorplan")  # the shape (cors/schemas/floorplan.schema.json)
     if problems:
         return problems
-    known = {
-        "id",
-        "name",
-        "size",
-        "floor",
-        "walls",
-        "zones",
-        "furniture",
-        "signs",
-        "landmarks",
-        "aisles",
-        "map",
-    }
-    problems += [f"unknown key {k!r}" for k in data if k not in known]
-    if not _is_xy(data["size"]) or min(data["size"]) <= 0:
+    # What the schema cannot say: positive sizes, ordered rectangles, known kinds, unique ids.
+    if min(data["size"]) <= 0:
         problems.append(f"size must be [width, depth] in metres, got {data['size']!r}")
-    for i, wall in enumerate(data["walls"]):
-        if not (isinstance(wall, Mapping) and _is_xy(wall.get("from")) and _is_xy(wall.get("to"))):
-            problems.append(f"walls[{i}]: needs from: [x, y] and to: [x, y]")
     ids: set[str] = set()
     for i, item in enumerate(data["furniture"]):
-        where = f"furniture[{i}]" + (f" ({item.get('id')})" if isinstance(item, Mapping) else "")
-        if not isinstance(item, Mapping):
-            problems.append(f"{where}: must be a mapping")
-            continue
-        if item.get("kind") not in FURNITURE_KINDS:
+        where = f"furniture[{i}] ({item['id']})"
+        if item["kind"] not in FURNITURE_KINDS:
             problems.append(
-                f"{where}: unknown kind {item.get('kind')!r}; known kinds: {', '.join(sorted(FURNITURE_KINDS))}"
+                f"{where}: unknown kind {item['kind']!r}; known kinds: {', '.join(sorted(FURNITURE_KINDS))}"
             )
-        if not _is_rect(item.get("rect")):
+        if not _is_rect(item["rect"]):
             problems.append(f"{where}: rect must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1")
-        height = item.get("height")
-        if item.get("kind") not in NON_BLOCKING and not (
-            isinstance(height, (int, float)) and height > 0
-        ):
+        if item["kind"] not in NON_BLOCKING and not item.get("height", 0) > 0:
             problems.append(f"{where}: needs a positive height in metres")
-        fid = item.get("id")
-        if not isinstance(fid, str) or fid in ids:
-            problems.append(f"{where}: needs a unique string id")
-        ids.add(str(fid))
+        if item["id"] in ids:
+            problems.append(f"{where}: needs a unique id")
+        ids.add(item["id"])
     for i, zone in enumerate(data["zones"]):
-        if not (
-            isinstance(zone, Mapping)
-            and isinstance(zone.get("id"), str)
-            and _is_rect(zone.get("rect"))
-        ):
-            problems.append(f"zones[{i}]: needs id and rect [x0, y0, x1, y1]")
-    for i, sign in enumerate(data["signs"]):
-        if not (
-            isinstance(sign, Mapping)
-            and isinstance(sign.get("text"), str)
-            and _is_xy(sign.get("at"))
-        ):
-            problems.append(f"signs[{i}]: needs text and at: [x, y]")
-    for i, lm in enumerate(data["landmarks"]):
-        if not (
-            isinstance(lm, Mapping)
-            and isinstance(lm.get("id"), str)
-            and isinstance(lm.get("name"), str)
-            and _is_xy(lm.get("at"))
-        ):
-            problems.append(f"landmarks[{i}]: needs id, name and at: [x, y] (a point on an aisle)")
+        if not _is_rect(zone["rect"]):
+            problems.append(f"zones[{i}] ({zone['id']}): rect must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1")
     for i, aisle in enumerate(data["aisles"]):
-        if not (
-            isinstance(aisle, Mapping)
-            and isinstance(aisle.get("name"), str)
-            and _is_xy(aisle.get("from"))
-            and _is_xy(aisle.get("to"))
-        ):
-            problems.append(f"aisles[{i}]: needs name, from: [x, y] and to: [x, y]")
-            continue
         (x0, y0), (x1, y1) = aisle["from"], aisle["to"]
         if (x0 != x1) == (y0 != y1):
             problems.append(

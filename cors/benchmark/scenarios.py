@@ -14,8 +14,9 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from cors.benchmark.catalogue import Situation
-from cors.benchmark.errors import BenchmarkError
+from cors.benchmark.errors import BenchmarkError, join_problems
 from cors.errors import RankingError
+from cors.mapfile import schema_problems
 from cors.maps import TopologicalMap
 from cors.ranking import LEN, Ranking
 
@@ -125,44 +126,26 @@ def parse_scenarios(
     from cors import geometry
     from cors.maps import Region
 
-    if not isinstance(data, Mapping) or not isinstance(data.get("scenarios"), list):
-        raise BenchmarkError(f"{source}: the file must hold env: ... and scenarios: [...]")
-    problems: list[str] = []
+    problems = schema_problems(data, "scenarios")  # the shape (cors/schemas/scenarios.schema.json)
+    if problems:
+        raise BenchmarkError(join_problems(source, problems))
     if data.get("env") != env_id:
         problems.append(f"env is {data.get('env')!r}, expected {env_id!r}")
     out: list[Scenario] = []
     numbers = [s.get("number") if isinstance(s, Mapping) else None for s in data["scenarios"]]
     if numbers != list(range(1, 10)):
         problems.append(f"scenarios must be numbered 1 to 9 in order, got {numbers}")
-    known = {
-        "number",
-        "type",
-        "condition",
-        "regions",
-        "blocked",
-        "reference",
-        "rationale",
-        "cross",
-        "detour",
-        "pairs_with",
-        "instructions",
-    }
     for spec in data["scenarios"]:
         if not isinstance(spec, Mapping) or spec.get("number") not in TABLE:
             continue
         n = spec["number"]
         where = f"scenario {n}"
         sp: list[str] = []
-        unknown = set(spec) - known
-        if unknown:
-            sp.append(f"unknown key(s) {', '.join(sorted(unknown))}")
         want_type, want_detour, want_critical = TABLE[n]
         if spec.get("type") != want_type:
             sp.append(f"type must be {want_type!r} (BENCHMARK.md §1), got {spec.get('type')!r}")
         if spec.get("detour") is not want_detour:
             sp.append(f"detour must be {str(want_detour).lower()} (BENCHMARK.md §1)")
-        if not isinstance(spec.get("condition"), str):
-            sp.append("needs a condition label")
         regions: dict[str, ScenarioRegion] = {}
         raw_regions = spec.get("regions")
         if not isinstance(raw_regions, Mapping) or len(raw_regions) != REGION_COUNT[n]:
@@ -254,32 +237,12 @@ def parse_scenarios(
             )
         )
     if problems:
-        raise BenchmarkError(
-            f"{source}: "
-            + (
-                "\n  - ".join([f"{len(problems)} problems:", *problems])
-                if len(problems) > 1
-                else problems[0]
-            )
-        )
+        raise BenchmarkError(join_problems(source, problems))
     return out
 
 
 def _instructions(spec: Any, problems: list[str]) -> list[Instruction]:
-    if not isinstance(spec, Mapping) or set(spec) != set(LEVELS):
-        problems.append("instructions must give coarse, base (three phrasings) and detailed")
-        return []
-    coarse, base, detailed = spec["coarse"], spec["base"], spec["detailed"]
-    if not (
-        isinstance(coarse, str)
-        and isinstance(detailed, str)
-        and isinstance(base, list)
-        and len(base) == 3
-    ):
-        problems.append(
-            "instructions: coarse and detailed are texts, base is a list of three texts"
-        )
-        return []
+    coarse, base, detailed = spec["coarse"], spec["base"], spec["detailed"]  # shape: the schema
     stem = coarse.rstrip(".!")
     for i, (text, word) in enumerate(zip(base, BASE_WORDS, strict=True)):
         if not (isinstance(text, str) and text.rstrip(".!") == f"{stem} {word}"):

@@ -192,3 +192,24 @@ def test_furniture_kinds_are_the_ones_the_format_documents():
     text = (Path(__file__).parents[2] / "docs" / "floorplan-format.md").read_text("utf-8")
     para = text[text.index("Furniture `kind`s the simulator knows") :].split("\n\n")[0]
     assert set(re.findall(r"`(\w+)`", para)) - {"kind", "height", "label"} == FURNITURE_KINDS
+
+
+@pytest.mark.parametrize("name", ["floorplan", "situations", "scenarios"])
+def test_the_shipped_data_files_fit_their_shipped_schemas(name):
+    from cors.benchmark.problems import data_dir
+    from cors.mapfile import read_data, schema_problems
+
+    for env in ("supermarket", "restaurant", "hospital"):
+        assert schema_problems(read_data(data_dir() / env / f"{name}.yaml"), name) == []
+
+
+def test_a_malformed_data_file_is_named_by_its_path():
+    from cors.benchmark.scenarios import parse_scenarios
+
+    data = {"env": "x-v1", "scenarios": [{"number": 1, "type": "unstated_care"}]}
+    with pytest.raises(BenchmarkError, match=r"(?s)test: 7 problems:.*scenarios\.0: 'condition' is a required property"):
+        parse_scenarios(data, "x-v1", "x", None, {}, "test")
+    bad_prop = {"env": "x-v1", "situations": {"s": {"description": "A box.", "critical": False,
+                                                   "props": [{"kind": "box", "at": [2, 0.5]}]}}}
+    with pytest.raises(BenchmarkError, match=r"situations\.s\.props\.0\.at\.0: 2 is greater than the maximum of 1"):
+        parse_catalogue(bad_prop, "x-v1", "test")
