@@ -13,12 +13,9 @@ class CorsError(Exception):
     """Base class of every error CoRS raises on purpose."""
 
 
-class MapError(CorsError, ValueError):
-    """A map (file, graph or problem endpoints) is malformed.
-
-    ``problems`` holds one line per offending item; ``str()`` joins them, so a whole file
-    is reported in one message.
-    """
+class ProblemsError(CorsError, ValueError):
+    """Bad input with one line per offending item in ``problems``; ``str()`` joins them, so a
+    whole file is reported in one message, prefixed by its ``source``."""
 
     def __init__(self, problems: str | list[str], source: str | None = None):
         if isinstance(problems, str):
@@ -33,6 +30,10 @@ class MapError(CorsError, ValueError):
                 f"  - {p}" for p in self.problems
             )
         super().__init__(message)
+
+
+class MapError(ProblemsError):
+    """A map (file, graph or problem endpoints) is malformed."""
 
 
 class RankingError(CorsError, ValueError):

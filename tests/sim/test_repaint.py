@@ -31,19 +31,8 @@ from cors.sim.repaint import (
 )
 from cors.sim_cli import app
 from tests.models.fake_server import FakeServer, Reply, Seen, openai_error
+from tests.sim.test_cli import ARGS, HERE  # the small test shop, rendered fast
 
-HERE = Path(__file__).parent
-ARGS = [
-    str(HERE / "shop.yaml"),
-    "--situations",
-    str(HERE / "situations.yaml"),
-    "--size",
-    "64",
-    "--supersample",
-    "1",
-    "--jobs",
-    "1",
-]
 # A made-up key planted to check that no file or message ever contains it.
 PLANTED_KEY = "sk-planted-0123456789abcdefSECRET"
 DESCRIPTION = "A worker stands on a stepladder, reaching to the top shelf."
