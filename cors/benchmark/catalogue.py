@@ -8,7 +8,6 @@ judgment instead and are rejected when a catalogue is loaded.
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
