@@ -244,7 +244,7 @@ def render(tables: Sequence[Table], fmt: str = "md", ci: bool = True) -> str:
             esc = _latex
             out.append("\\begin{table}[t]\n\\centering\n\\caption{" + esc(t.title) + "}")
             out.append("\\begin{tabular}{l" + "c" * (len(t.header) - 1) + "}\n\\toprule")
-            out.append(" & ".join(esc(h) for h in t.header) + " \\\\\n\\midrule")
+            out += _latex_header(t.header)
             for label, cells in t.rows:
                 out.append(" & ".join([esc(label)] + [esc(c.text(ci)) for c in cells]) + " \\\\")
             out.append("\\bottomrule\n\\end{tabular}")
@@ -254,6 +254,29 @@ def render(tables: Sequence[Table], fmt: str = "md", ci: bool = True) -> str:
         else:
             raise ValueError(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
     return "\n".join(out)
+
+
+def _latex_header(header: Sequence[str]) -> list[str]:
+    """Header rows: columns named "Group — Column" get a grouped first row, as in the paper."""
+    esc = _latex
+    parts = [h.split(" — ", 1) if " — " in h else [h] for h in header]
+    if not any(len(p) == 2 for p in parts[1:]):
+        return [" & ".join(esc(h) for h in header) + " \\\\", "\\midrule"]
+    groups: list[tuple[str, int, int]] = []  # (name, first column, width)
+    for i, p in enumerate(parts[1:], 1):
+        name = p[0] if len(p) == 2 else ""
+        if groups and groups[-1][0] == name and name:
+            groups[-1] = (name, groups[-1][1], groups[-1][2] + 1)
+        else:
+            groups.append((name, i, 1))
+    top = [esc(parts[0][0]) if len(parts[0]) == 1 else ""]
+    rules = []
+    for name, first, width in groups:
+        top.append(f"\\multicolumn{{{width}}}{{c}}{{{esc(name)}}}" if width > 1 else esc(name))
+        if name:
+            rules.append(f"\\cmidrule(lr){{{first + 1}-{first + width}}}")
+    second = [""] + [esc(p[1] if len(p) == 2 else p[0]) for p in parts[1:]]
+    return [" & ".join(top) + " \\\\", " ".join(rules), " & ".join(second) + " \\\\", "\\midrule"]
 
 
 def _latex(text: str) -> str:

@@ -141,6 +141,8 @@ def test_report_reads_a_run_in_every_format(tmp_path):
     assert "[" in md  # intervals
     latex = report([tmp_path], "latex", reps=200)
     assert "\\toprule" in latex and "$\\uparrow$" in latex
+    # Table I's metric groups span their environment columns, as in the paper
+    assert "\\multicolumn{2}{c}{Behavior match $\\uparrow$}" in latex and "\\cmidrule(lr){2-3}" in latex
     csv_text = report([tmp_path], "csv", reps=200)
     header = csv_text.splitlines()[0].split(",")
     assert header[:4] == ["table", "planner", "env", "metric"] and "ci_low" in header
