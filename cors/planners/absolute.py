@@ -22,7 +22,7 @@ import networkx as nx
 from cors.cost import QUANTUM
 from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
-from cors.planners.base import PlanResult, Problem, total_usage
+from cors.planners.base import PlanResult, Problem, route_or_no_route, total_usage
 from cors.planners.direct import judgment
 from cors.search import Route, route_on
 
@@ -99,11 +99,9 @@ class AbsoluteScoring:
             fallbacks += fell_back
             judgments.append(judgment("score", (region,), str(scores[region]), got, fallback=fell_back))
         factors = {r: score_factor(s) for r, s in scores.items()}
-        try:
-            route = scaled_search(problem.map, problem.start, problem.goal, factors)
-            status = "ok"
-        except NoRoute:
-            route, status = None, "no_route"
+        route, status = route_or_no_route(
+            lambda: scaled_search(problem.map, problem.start, problem.goal, factors)
+        )
         return PlanResult(
             self.name,
             status,  # type: ignore[arg-type]

@@ -7,11 +7,11 @@ planner by name: capabilities are declared (``uses_model``, ``reads_instruction`
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Literal, Protocol, runtime_checkable
 
-from cors.errors import MapError
+from cors.errors import MapError, NoRoute
 from cors.maps import Place, TopologicalMap
 from cors.ranking import Ranking
 from cors.search import Route
@@ -99,6 +99,14 @@ class PlanResult:
             "usage": dict(self.usage),
             **({"notes": dict(self.notes)} if self.notes else {}),
         }
+
+
+def route_or_no_route(find: Callable[[], Route]) -> tuple[Route | None, Status]:
+    """``(route, "ok")`` from ``find()``, or ``(None, "no_route")`` when it raises NoRoute."""
+    try:
+        return find(), "ok"
+    except NoRoute:
+        return None, "no_route"
 
 
 def total_usage(usages: Iterable[Mapping[str, Any]]) -> dict[str, Any]:

@@ -6,8 +6,8 @@ from __future__ import annotations
 import time
 from typing import ClassVar
 
-from cors.errors import NoRoute, RankingError
-from cors.planners.base import PlanResult, Problem
+from cors.errors import RankingError
+from cors.planners.base import PlanResult, Problem, route_or_no_route
 from cors.ranking import Ranking, RankingLike, all_above_len, as_ranking, uniform
 from cors.search import search
 
@@ -15,11 +15,7 @@ from cors.search import search
 def _plan_on(name: str, problem: Problem, ranking: Ranking | None, **extra) -> PlanResult:
     problem.check()
     t0 = time.perf_counter()
-    try:
-        route = search(problem.map, problem.start, problem.goal, ranking)
-        status = "ok"
-    except NoRoute:
-        route, status = None, "no_route"
+    route, status = route_or_no_route(lambda: search(problem.map, problem.start, problem.goal, ranking))
     return PlanResult(
         name, status, route, ranking, seconds=time.perf_counter() - t0, **extra  # type: ignore[arg-type]
     )

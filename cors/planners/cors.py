@@ -5,9 +5,9 @@ from __future__ import annotations
 import time
 from typing import ClassVar
 
-from cors.errors import NoRoute, RankingError
+from cors.errors import RankingError
 from cors.judges import Judge, ReferenceJudge
-from cors.planners.base import PlanResult, Problem, total_usage
+from cors.planners.base import PlanResult, Problem, route_or_no_route, total_usage
 from cors.search import search
 from cors.sort import commonsense_sort
 
@@ -36,11 +36,9 @@ class CoRS:
         texts = problem.region_texts()
         t0 = time.perf_counter()
         sorted_ = await commonsense_sort(problem.instruction, texts, self.judge, seed=self.seed)
-        try:
-            route = search(problem.map, problem.start, problem.goal, sorted_.ranking)
-            status = "ok"
-        except NoRoute:
-            route, status = None, "no_route"
+        route, status = route_or_no_route(
+            lambda: search(problem.map, problem.start, problem.goal, sorted_.ranking)
+        )
         return PlanResult(
             self.name,
             status,  # type: ignore[arg-type]
