@@ -17,13 +17,11 @@ from collections.abc import Mapping
 from typing import Any
 
 from cors.models.errors import (
-    RETRYABLE_STATUS,
     ModelConfigError,
     ModelTimeout,
     ProviderError,
-    QuotaExceeded,
     is_quota_error,
-    parse_retry_after,
+    status_error,
     scrub,
 )
 from cors.models.types import Completion, Image, Request, StopReason, Usage
@@ -153,14 +151,8 @@ class AnthropicProvider:
             f"anthropic:{self.model}: HTTP {status}: {detail}", self._api_key, os.environ.get("ANTHROPIC_API_KEY")
         )
         kinds = (getattr(exc, "type", None), getattr(exc, "error_code", None), getattr(exc, "api_message", None))
-        if status in (402, 429) and is_quota_error(*kinds) or status == 400 and is_quota_error(kinds[2]):
-            return QuotaExceeded(message + " (a spend or credit limit; not retried)", status=status)
-        return ProviderError(
-            message,
-            status=status,
-            retryable=status in RETRYABLE_STATUS,
-            retry_after=parse_retry_after(exc.response.headers),
-        )
+        quota = status in (402, 429) and is_quota_error(*kinds) or status == 400 and is_quota_error(kinds[2])
+        return status_error(message, status, exc.response.headers, quota=quota)
 
     def batch_line(self, request: Request, custom_id: str) -> dict[str, Any]:
         """One line of a Message Batches file."""

@@ -123,3 +123,13 @@ def parse_retry_after(headers: object) -> float | None:
 class Deferred(ModelError):
     """A batch-collecting client has no cached answer yet: the request was set aside for a
     batch file, and whatever needed the answer stops here, to go on after the import."""
+
+
+def status_error(message: str, status: int, headers: object, *, quota: bool) -> ProviderError:
+    """The error for an HTTP error status: a quota refusal (not retried), or a provider error
+    retried when the status is one of :data:`RETRYABLE_STATUS`, honouring ``retry-after``."""
+    if quota:
+        return QuotaExceeded(message + " (a spend or credit limit; not retried)", status=status)
+    return ProviderError(
+        message, status=status, retryable=status in RETRYABLE_STATUS, retry_after=parse_retry_after(headers)
+    )

@@ -18,13 +18,11 @@ from collections.abc import Mapping
 from typing import Any, Literal
 
 from cors.models.errors import (
-    RETRYABLE_STATUS,
     ModelConfigError,
     ModelTimeout,
     ProviderError,
-    QuotaExceeded,
     is_quota_error,
-    parse_retry_after,
+    status_error,
     scrub,
 )
 from cors.models.types import Completion, Image, Request, StopReason, Usage
@@ -155,14 +153,10 @@ class OpenAIProvider:
         error = body.get("error") if isinstance(body.get("error"), Mapping) else body
         detail = error.get("message") or getattr(exc, "code", None) or str(exc)
         message = scrub(f"openai:{self.model}: HTTP {status}: {detail}", *self._secrets())
-        if status in (402, 429) and is_quota_error(getattr(exc, "code", None), getattr(exc, "type", None), error.get("code"), error.get("type")):
-            return QuotaExceeded(message + " (a spend or credit limit; not retried)", status=status)
-        return ProviderError(
-            message,
-            status=status,
-            retryable=status in RETRYABLE_STATUS,
-            retry_after=parse_retry_after(exc.response.headers),
+        quota = status in (402, 429) and is_quota_error(
+            getattr(exc, "code", None), getattr(exc, "type", None), error.get("code"), error.get("type")
         )
+        return status_error(message, status, exc.response.headers, quota=quota)
 
     def batch_line(self, request: Request, custom_id: str) -> dict[str, Any]:
         """One line of an OpenAI Batch API input file."""
