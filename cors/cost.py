@@ -1,31 +1,41 @@
-"""Exact lexicographic comparison of vector costs in the face of float round-off.
+"""Exact lexicographic costs: every edge's cost in whole quanta, a route's cost their sum.
 
-The vector cost of equation 6 of the CoRS paper is compared component by component. A
-region crossed along three edges of a straight aisle and the same region crossed along one
-edge of the same length give float sums that differ in the last bits; compared as floats,
-that round-off would order the two routes at the higher level and hide the lower levels
-that should decide. Rounding each edge's length to an integer unit does not help either:
-the rounded parts of a split crossing need not add up to the rounded whole.
+The vector cost of equation 6 of the CoRS paper has one component per level of a ranking.
+Here each edge carries integers: its length and its length inside each region, each
+rounded to a whole number of :data:`QUANTUM` metres (half to even) once, when the map is
+built. A route's cost is the component-wise *sum* of its edges' integers, and routes are
+compared by that sum, exactly. Integer sums are associative and monotone under addition
+(if a ≤ b then a + c ≤ b + c, component by component and lexicographically), which is what
+a label-setting search needs; float sums rounded afterwards are not: three sub-micrometre
+parts can round to one quantum in one route and to none in another and so make a search
+keep the wrong partial route.
 
-So costs are summed as floats along the route, and compared by :func:`key`: every
-component rounded to an integer number of :data:`QUANTUM` metres. Float round-off (about
-1e-15 m on benchmark-sized maps) is nine orders of magnitude below the quantum, so two
-sums that are equal in exact arithmetic get the same key — except in the vanishing case
-where the exact value lies within round-off of a half-quantum boundary. Rounding is
-monotone, so a cheaper route never gets a dearer key, which is what the search needs.
+The price is that the integer cost of a crossing split over several edges is the sum of
+its rounded parts, which may differ by up to one quantum per edge from the rounded whole
+(rare on maps with coordinates in whole millimetres and regions along the axes, where the
+parts are whole micrometres). That difference is part of the definition: the cost is
+what the search minimises and what :attr:`cors.search.Route.cost` reports, and every
+search strategy and the tests' oracle use it.
 """
 
 from __future__ import annotations
 
+import numpy as np
+
 QUANTUM = 1e-6
-"""The resolution of cost comparison, in metres: costs closer than this may compare equal."""
+"""The resolution of cost comparison, in metres: each edge's lengths are whole quanta."""
+
+
+def quanta(metres: np.ndarray) -> np.ndarray:
+    """Lengths in metres as whole quanta (int64, rounded half to even like :func:`round`)."""
+    return np.rint(np.asarray(metres, dtype=np.float64) / QUANTUM).astype(np.int64)
 
 
 def key(cost: tuple[float, ...]) -> tuple[int, ...]:
-    """The comparison key of a float cost vector: each component in whole quanta."""
+    """A float cost vector in whole quanta (for reporting; the search sums integers)."""
     return tuple(round(c / QUANTUM) for c in cost)
 
 
-def add(a: tuple[float, ...], b: tuple[float, ...]) -> tuple[float, ...]:
+def add(a: tuple[int, ...], b: tuple[int, ...]) -> tuple[int, ...]:
     """Element-wise sum of two cost vectors (``+`` on tuples would concatenate them)."""
     return tuple(x + y for x, y in zip(a, b, strict=True))

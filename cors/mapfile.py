@@ -20,7 +20,7 @@ import yaml
 
 from cors import geometry
 from cors.errors import MapError
-from cors.maps import Region, TopologicalMap, _hashable
+from cors.maps import Region, TopologicalMap, _hashable, _polyline_length
 
 
 SCHEMAS = ("map", "floorplan", "situations", "scenarios")
@@ -144,6 +144,7 @@ def map_from_data(
             places[pid] = tuple(spec)  # type: ignore[assignment]
 
     edges = [[str(e[0]), str(e[1]), *e[2:]] for e in data["edges"]]
+    directed = bool(data.get("directed", False))
 
     regions = []
     for rid, spec in (data.get("regions") or {}).items():
@@ -160,7 +161,7 @@ def map_from_data(
         regions.append(Region(rid, shape, spec.get("text"), tuple(images)))
     if problems:
         raise MapError(problems, source)
-    return TopologicalMap(places, edges, regions, names=names, source=source)
+    return TopologicalMap(places, edges, regions, names=names, source=source, directed=directed)
 
 
 def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:
@@ -171,11 +172,21 @@ def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:
         name = tmap.name(p)
         places[str(p)] = {"xy": xy, "name": name} if name else xy
     edges = []
-    for u, v, length in tmap.edges():
-        if abs(length - math.dist(tmap.position(u), tmap.position(v))) <= 1e-9:
-            edges.append([str(u), str(v)])
+    for e, (u, v, length) in enumerate(tmap.edges()):
+        given = dict(tmap._given_attrs(e))
+        if "path" in given:
+            given["path"] = [[_num(x), _num(y)] for x, y in given["path"]]
+            natural = _polyline_length(given["path"])
         else:
-            edges.append([str(u), str(v), _num(length)])
+            natural = math.dist(tmap.position(u), tmap.position(v))
+        if tmap._oneway[e] and not tmap.all_oneway:
+            given["oneway"] = True
+        edge: list[Any] = [str(u), str(v)]
+        if abs(length - natural) > 1e-9:
+            edge.append(_num(length))
+        if given:
+            edge.append({k: given[k] for k in ("oneway", "path", "id", "meta") if k in given})
+        edges.append(edge)
     regions: dict[str, Any] = {}
     for rid, region in tmap.regions.items():
         spec: dict[str, Any] = {}
@@ -190,6 +201,8 @@ def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:
             spec["images"] = list(region.images)
         regions[rid] = spec
     out: dict[str, Any] = {"places": places, "edges": edges}
+    if tmap.all_oneway:
+        out["directed"] = True
     if regions:
         out["regions"] = regions
     return out

@@ -1,9 +1,13 @@
-"""The topological map: places, undirected edges with lengths, and regions on the floor.
+"""The topological map: places, edges (two-way or one-way) with lengths, and regions on the floor.
 
 A :class:`TopologicalMap` is the ``G = (V, E)`` of Section III-A of the CoRS paper together
 with its regions ``R``. The length of every edge inside every region, ``e_r(u, v)``, is
-computed once, exactly (segment ∩ polygon), when the map is built. Maps come from a file (:mod:`cors.mapfile`) or from a
-``networkx.Graph`` whose nodes carry positions (:meth:`TopologicalMap.from_graph`).
+computed once, exactly (segment ∩ polygon, or polyline ∩ polygon for an edge with a
+``path``), when the map is built. The map is held in arrays: edge endpoints and lengths, a
+CSR adjacency of the traversable directions, and a sparse edge × region matrix of in-region
+lengths, so maps of a million places build in seconds. Maps come from a file
+(:mod:`cors.mapfile`) or from a ``networkx`` graph whose nodes carry positions
+(:meth:`TopologicalMap.from_graph`); :attr:`TopologicalMap.graph` gives one back on demand.
 """
 
 from __future__ import annotations
@@ -13,13 +17,16 @@ import numbers
 import re
 from collections.abc import Hashable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import networkx as nx
-from shapely.geometry import Polygon
+import numpy as np
+import shapely
+from shapely.geometry import Point, Polygon
 
 from cors import geometry
-from cors.cost import QUANTUM
+from cors.cost import QUANTUM, quanta
 from cors.errors import MapError
 
 Place = Hashable
@@ -27,6 +34,9 @@ Place = Hashable
 
 REGION_ID = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.:\-]*$")
 RESERVED = frozenset({"len"})
+EDGE_KEYS = ("length", "oneway", "path", "id", "meta")
+PATH_TOLERANCE = 1e-6
+"""How far (metres) a polyline's first and last points may lie from its edge's places."""
 
 
 @dataclass(frozen=True)
@@ -53,7 +63,13 @@ def region_id_problem(rid: object) -> str | None:
 
 
 class TopologicalMap:
-    """Places with coordinates, undirected edges with lengths ``d(u, v) > 0``, and regions.
+    """Places with coordinates, edges with lengths ``d(u, v) > 0``, and regions.
+
+    An edge is ``[u, v]``, ``[u, v, length]``, ``[u, v, attrs]`` or ``[u, v, length, attrs]``;
+    ``attrs`` may hold ``length``, ``oneway`` (traversable from ``u`` to ``v`` only),
+    ``path`` (a polyline ``[[x, y], ...]`` from ``u``'s position to ``v``'s, along which the
+    edge's length and in-region lengths are measured), ``id`` and ``meta`` (kept as given).
+    ``directed=True`` makes every edge one-way as written.
 
     Built once and not changed afterwards; :meth:`without_edges` and :meth:`with_regions`
     return new maps. Construction validates everything and raises one :class:`MapError`
@@ -69,10 +85,14 @@ class TopologicalMap:
         *,
         names: Mapping[Place, str] | None = None,
         source: str | None = None,
+        directed: bool = False,
+        place_meta: Mapping[Place, Mapping[str, Any]] | None = None,
     ):
         problems: list[str] = []
         self.source = source
         self._names = dict(names or {})
+        self._place_meta = dict(place_meta or {})
+        self._all_oneway = bool(directed)
         self._pos: dict[Place, tuple[float, float]] = {}
         for pid, xy in places.items():
             pos = _coords(xy)
@@ -80,48 +100,90 @@ class TopologicalMap:
                 problems.append(f"place {pid!r}: position must be two finite numbers [x, y], got {xy!r}")
                 continue
             self._pos[pid] = pos
+        place_problems = list(problems)
+        self._places: list[Place] = list(self._pos)
+        self._index: dict[Place, int] = {p: i for i, p in enumerate(self._places)}
 
-        graph = nx.Graph()
-        graph.add_nodes_from(self._pos)
+        edge_problems: list[tuple[int, str]] = []
+        nums: list[int] = []
+        raws: list[Any] = []
+        us: list[int] = []
+        vs: list[int] = []
+        lengths: list[float] = []
+        chords: list[float] = []
+        oneway: list[bool] = []
+        attrs: dict[int, dict[str, Any]] = {}  # edge -> the attrs given (but length)
+        index, pos, dist = self._index, self._pos, math.dist
         for i, edge in enumerate(edges):
-            where = f"edge {i} {_show_edge(edge)}"
-            if not isinstance(edge, (list, tuple)) or len(edge) not in (2, 3):
-                problems.append(f"{where}: must be [u, v] or [u, v, length]")
+            parsed = _parse_edge(edge)
+            if isinstance(parsed, str):
+                edge_problems.append((i, f"edge {i} {_show_edge(edge)}: {parsed}"))
                 continue
-            u, v = edge[0], edge[1]
-            missing = [p for p in (u, v) if not _hashable(p) or p not in places]
-            if missing:
-                problems.append(
-                    f"{where}: unknown place " + " and ".join(repr(p) for p in missing)
-                )
-                continue
+            u, v, length, given = parsed
+            try:
+                iu, iv = index.get(u), index.get(v)
+            except TypeError:
+                iu = iv = None
+            if iu is None or iv is None:
+                missing = [p for p in (u, v) if not _hashable(p) or p not in places]
+                if missing:
+                    edge_problems.append(
+                        (i, f"edge {i} {_show_edge(edge)}: unknown place " + " and ".join(repr(p) for p in missing))
+                    )
+                    continue
             if u == v:
-                problems.append(f"{where}: joins place {u!r} to itself")
+                edge_problems.append((i, f"edge {i} {_show_edge(edge)}: joins place {u!r} to itself"))
                 continue
-            if u not in self._pos or v not in self._pos:
+            if iu is None or iv is None:
                 continue  # its place is already reported
-            if graph.has_edge(u, v):
-                problems.append(f"{where}: duplicate edge between {u!r} and {v!r}")
-                continue
-            if len(edge) == 3:
-                length = edge[2]
-                if (
-                    isinstance(length, bool)
-                    or not isinstance(length, numbers.Real)
-                    or not math.isfinite(length)
-                ):
-                    problems.append(f"{where}: length must be a finite number, got {length!r}")
+            chord = dist(pos[u], pos[v])
+            if given:
+                bad = _attrs_problem(given, pos[u], pos[v], length is not None)
+                if bad:
+                    edge_problems.append((i, f"edge {i} {_show_edge(edge)}: {bad}"))
+                    continue
+                if length is None and "length" in given:
+                    length = given["length"]
+            if length is not None:
+                if isinstance(length, bool) or not isinstance(length, numbers.Real) or not math.isfinite(length):
+                    edge_problems.append((i, f"edge {i} {_show_edge(edge)}: length must be a finite number, got {length!r}"))
                     continue
                 length = float(length)
+                set_length = True
             else:
-                length = math.dist(self._pos[u], self._pos[v])
+                path = given.get("path") if given else None
+                length = _polyline_length(path) if path is not None else chord
+                set_length = False
             if length < QUANTUM:
-                problems.append(
-                    f"{where}: length must be positive (at least {QUANTUM:g} m), got {length:g}"
-                    + (" (the two places are at the same position)" if len(edge) == 2 else "")
+                edge_problems.append(
+                    (
+                        i,
+                        f"edge {i} {_show_edge(edge)}: length must be positive (at least {QUANTUM:g} m), got {length:g}"
+                        + (" (the two places are at the same position)" if not set_length and not (given and "path" in given) else ""),
+                    )
                 )
                 continue
-            graph.add_edge(u, v, length=length, inside={})
+            if given:
+                kept = {k: val for k, val in given.items() if k != "length"}
+                if "path" in kept:
+                    kept["path"] = tuple(_coords(p) for p in kept["path"])
+                if kept:
+                    attrs[len(us)] = kept
+            nums.append(i)
+            raws.append(edge)
+            us.append(iu)
+            vs.append(iv)
+            lengths.append(length)
+            chords.append(chord)
+            oneway.append(self._all_oneway or bool(given and given.get("oneway", False)))
+
+        self._u = np.asarray(us, dtype=np.int64)
+        self._v = np.asarray(vs, dtype=np.int64)
+        self._len = np.asarray(lengths, dtype=np.float64)
+        self._chord = np.asarray(chords, dtype=np.float64)
+        self._oneway = np.asarray(oneway, dtype=bool)
+        self._attrs = attrs
+        self._duplicates(nums, raws, edge_problems)
 
         self._regions: dict[str, Region] = {}
         for region in regions:
@@ -138,21 +200,150 @@ class TopologicalMap:
                 continue
             self._regions[region.id] = region
 
-        if problems:
-            raise MapError(problems, source)
+        if problems or edge_problems:
+            # places, then edges in the order given, then regions (as the input is read)
+            edge_msgs = [m for _, m in sorted(edge_problems, key=lambda p: p[0])]
+            raise MapError(place_problems + edge_msgs + problems[len(place_problems):], source)
 
+        self.directed = bool(self._oneway.any())
+        self._build_adjacency()
+        self._build_inside()
+        self.heuristic_scale = self._heuristic_scale()
+
+    # -- construction helpers ------------------------------------------------------------
+
+    def _duplicates(self, nums: list[int], raws: list[Any], edge_problems: list[tuple[int, str]]) -> None:
+        """Report duplicate edges: the same direction twice, or a two-way edge and another."""
+        if len(self._u) < 2:
+            return None
+        lo, hi = np.minimum(self._u, self._v), np.maximum(self._u, self._v)
+        keys = lo * max(len(self._places), 1) + hi
+        order = np.argsort(keys, kind="stable")
+        sk = keys[order]
+        same = np.flatnonzero(sk[1:] == sk[:-1])
+        if not len(same):
+            return None
+        groups: dict[int, list[int]] = {}
+        for j in same:
+            groups.setdefault(int(sk[j]), [int(order[j])]).append(int(order[j + 1]))
+        for members in groups.values():
+            members = sorted(set(members))
+            kept: list[int] = []
+            for e in members:
+                clash = any(
+                    not (self._oneway[e] and self._oneway[k] and self._u[e] != self._u[k]) for k in kept
+                )
+                if clash:
+                    u, v = self._places[self._u[e]], self._places[self._v[e]]
+                    i = nums[e]
+                    one = self._oneway[e] and all(self._oneway[k] for k in kept)
+                    what = f"from {u!r} to {v!r}" if one else f"between {u!r} and {v!r}"
+                    edge_problems.append((i, f"edge {i} {_show_edge(raws[e])}: duplicate edge {what}"))
+                else:
+                    kept.append(e)
+        return None
+
+    def _build_adjacency(self) -> None:
+        """The CSR adjacency of traversable directions, each row in the order edges were given."""
+        n, m = len(self._places), len(self._u)
+        two = np.flatnonzero(~self._oneway)
+        src = np.concatenate([self._u, self._v[two]])
+        dst = np.concatenate([self._v, self._u[two]])
+        eid = np.concatenate([np.arange(m, dtype=np.int64), two])
+        order = np.lexsort((eid, src))
+        self._arc_dst = dst[order]
+        self._arc_eid = eid[order]
+        self._indptr = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(np.bincount(src, minlength=n), out=self._indptr[1:])
+
+    def _build_inside(self) -> None:
+        """``e_r`` for every edge near every region: a sparse edge × region matrix (CSR by edge).
+
+        Only the segments whose bounding box meets a region's are intersected with it
+        (vectorised, shapely 2); an edge with a ``path`` is measured segment by segment.
+        """
+        m = len(self._u)
+        xy = np.array([self._pos[p] for p in self._places], dtype=np.float64).reshape(-1, 2)
+        self._xy = xy
+        # one row per straight segment: a straight edge is one, a polyline several
+        paths = {e: a["path"] for e, a in self._attrs.items() if "path" in a}
+        start, end, owner = xy[self._u], xy[self._v], np.arange(m, dtype=np.int64)
+        natural = self._chord.copy()
+        if paths:
+            straight = np.ones(m, dtype=bool)
+            straight[list(paths)] = False
+            bent = [np.asarray(paths[e], dtype=np.float64) for e in sorted(paths)]
+            start = np.concatenate([start[straight]] + [b[:-1] for b in bent])
+            end = np.concatenate([end[straight]] + [b[1:] for b in bent])
+            owner = np.concatenate(
+                [owner[straight]] + [np.full(len(b) - 1, e, dtype=np.int64) for e, b in zip(sorted(paths), bent)]
+            )
+            for e, path in paths.items():
+                natural[e] = _polyline_length(path)
+        lo, hi = np.minimum(start, end), np.maximum(start, end)
+        edges_out, regions_out, values_out = [], [], []
         self.warnings: list[str] = []
-        for rid, region in self._regions.items():
-            touched = 0
-            for u, v, data in graph.edges(data=True):
-                inside = geometry.length_inside(self._pos[u], self._pos[v], region.shape, data["length"])
-                if inside > 0.0:
-                    data["inside"][rid] = inside
-                    touched += 1
-            if not touched:
+        for r, (rid, region) in enumerate(self._regions.items()):
+            x0, y0, x1, y1 = region.shape.bounds
+            near = np.flatnonzero((hi[:, 0] >= x0) & (lo[:, 0] <= x1) & (hi[:, 1] >= y0) & (lo[:, 1] <= y1))
+            lines = shapely.linestrings(np.stack([start[near], end[near]], axis=1))
+            part = shapely.length(shapely.intersection(lines, region.shape))
+            point = np.flatnonzero(np.all(start[near] == end[near], axis=1))
+            for k in point.tolist():  # a segment whose ends coincide
+                part[k] = 0.0
+            if len(paths):
+                edges_near, inv = np.unique(owner[near], return_inverse=True)
+                inside = np.bincount(inv, weights=part, minlength=len(edges_near))
+            else:
+                edges_near, inside = owner[near], part
+            s, length = natural[edges_near], self._len[edges_near]
+            inside = np.minimum(inside, s)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                scaled = np.where(length != s, length * (inside / s), inside)
+            inside = np.where(inside > 0.0, scaled, 0.0)
+            for k in np.flatnonzero(s == 0.0).tolist():  # an edge whose ends coincide
+                e = int(edges_near[k])
+                inside[k] = self._len[e] if region.shape.covers(Point(xy[self._u[e]])) else 0.0
+            hit = inside > 0.0
+            if not hit.any():
                 self.warnings.append(f"region {rid!r} touches no edge; no route can cross it")
-        self._graph = graph
-        self.heuristic_scale = _heuristic_scale(graph, self._pos)
+                continue
+            edges_out.append(edges_near[hit])
+            regions_out.append(np.full(int(hit.sum()), r, dtype=np.int64))
+            values_out.append(inside[hit])
+        if edges_out:
+            e_all = np.concatenate(edges_out)
+            r_all = np.concatenate(regions_out)
+            v_all = np.concatenate(values_out)
+            order = np.lexsort((r_all, e_all))
+            e_all, r_all, v_all = e_all[order], r_all[order], v_all[order]
+        else:
+            e_all = np.zeros(0, dtype=np.int64)
+            r_all = np.zeros(0, dtype=np.int64)
+            v_all = np.zeros(0)
+        self._in_ptr = np.zeros(m + 1, dtype=np.int64)
+        np.cumsum(np.bincount(e_all, minlength=m), out=self._in_ptr[1:])
+        self._in_region = r_all
+        self._in_len = v_all
+        self._in_edge = e_all
+        self._region_list = list(self._regions)
+        # integer costs, in whole quanta per edge (cors.cost): a route's cost is their sum
+        self._q_len = quanta(self._len)
+        self._q_in = quanta(v_all)
+
+    def _heuristic_scale(self) -> float:
+        """The factor ``s`` that keeps ``h(u) = s * |u - goal|`` admissible and consistent.
+
+        Consistency needs ``h(u) - h(v) <= d(u, v)`` on every edge; by the triangle
+        inequality that holds when ``s * |u - v| <= d(u, v)``. On maps whose lengths are the
+        distances between places ``s`` is 1; an edge shorter than the distance between its
+        places (a set length) lowers it. The factor ``1 - 1e-9`` leaves room for round-off.
+        """
+        scale = 1.0
+        ok = self._chord > 0.0
+        if ok.any():
+            scale = min(scale, float(np.min(self._len[ok] / self._chord[ok])))
+        return scale * (1.0 - 1e-9)
 
     # -- construction -------------------------------------------------------------------
 
@@ -166,14 +357,12 @@ class TopologicalMap:
         length: str | None = "length",
         source: str | None = None,
     ) -> TopologicalMap:
-        """A map from an undirected ``networkx.Graph`` whose nodes carry positions.
+        """A map from a ``networkx.Graph`` (or ``DiGraph``, one-way edges) with node positions.
 
         ``pos`` names the node attribute holding ``(x, y)`` in metres; ``length`` names the
         edge attribute holding the length (an edge without it takes the distance between
         its places; ``None`` ignores edge attributes).
         """
-        if graph.is_directed():
-            raise MapError("the graph must be undirected (use graph.to_undirected())", source)
         if graph.is_multigraph():
             raise MapError("the graph must not be a multigraph", source)
         missing = [n for n, d in graph.nodes(data=True) if pos not in d]
@@ -188,40 +377,77 @@ class TopologicalMap:
                 edges.append((u, v, d[length]))
             else:
                 edges.append((u, v))
-        return cls(places, edges, regions, names=names, source=source)
+        return cls(places, edges, regions, names=names, source=source, directed=graph.is_directed())
+
+    def _edges_as_given(self, drop: np.ndarray | None = None) -> list[tuple[Any, ...]]:
+        out = []
+        for e in range(len(self._u)):
+            if drop is not None and drop[e]:
+                continue
+            given = self._attrs.get(e)
+            edge: tuple[Any, ...] = (self._places[self._u[e]], self._places[self._v[e]], float(self._len[e]))
+            extra = dict(given) if given else {}
+            if self._oneway[e] and not self._all_oneway:
+                extra["oneway"] = True
+            if extra:
+                edge = (*edge, extra)
+            out.append(edge)
+        return out
+
+    def _copy(self, edges: list[tuple[Any, ...]], regions: Iterable[Region]) -> TopologicalMap:
+        return TopologicalMap(
+            self._pos, edges, regions, names=self._names, source=self.source,
+            directed=self._all_oneway, place_meta=self._place_meta,
+        )
 
     def without_edges(self, blocked: Iterable[tuple[Place, Place]]) -> TopologicalMap:
-        """A copy of this map with the ``blocked`` edges removed (a closed aisle)."""
+        """A copy of this map with the ``blocked`` edges removed (a closed aisle).
+
+        A blocked pair removes every edge between the two places that is traversable from
+        the first to the second (on a two-way map, the edge between them).
+        """
         blocked = list(blocked)
-        unknown = [e for e in blocked if not self._graph.has_edge(*e)]
+        unknown = [e for e in blocked if not (len(e) == 2 and self.has_place(e[0]) and self.has_place(e[1]) and self.has_edge(*e))]
         if unknown:
             raise MapError(
                 [f"blocked edge {_show_edge(e)}: no such edge on the map" for e in unknown],
                 self.source,
             )
-        drop = {frozenset(e) for e in blocked}
-        edges = [
-            (u, v, d["length"]) for u, v, d in self._graph.edges(data=True) if frozenset((u, v)) not in drop
-        ]
-        return TopologicalMap(
-            self._pos, edges, self._regions.values(), names=self._names, source=self.source
-        )
+        drop = np.zeros(len(self._u), dtype=bool)
+        for u, v in blocked:
+            drop[self._edge_id(u, v)] = True
+        return self._copy(self._edges_as_given(drop), self._regions.values())
 
     def with_regions(self, regions: Iterable[Region]) -> TopologicalMap:
         """A copy of this map whose regions are ``regions`` (and no others)."""
-        edges = [(u, v, d["length"]) for u, v, d in self._graph.edges(data=True)]
-        return TopologicalMap(self._pos, edges, regions, names=self._names, source=self.source)
+        return self._copy(self._edges_as_given(), regions)
 
     # -- queries --------------------------------------------------------------------------
 
-    @property
+    @cached_property
     def graph(self) -> nx.Graph:
-        """The underlying graph (edge attributes ``length`` and ``inside``). Do not modify."""
-        return self._graph
+        """The map as a networkx graph, made on first use (a ``DiGraph`` when :attr:`directed`).
+
+        Edge attributes ``length`` and ``inside`` (``{region: e_r}``), and ``path``, ``id``,
+        ``meta`` where given. Do not modify.
+        """
+        g: nx.Graph = nx.DiGraph() if self.directed else nx.Graph()
+        g.add_nodes_from(self._places)
+        places = self._places
+        for e in range(len(self._u)):
+            u, v = places[self._u[e]], places[self._v[e]]
+            data = {"length": float(self._len[e]), "inside": self._inside_of(e)}
+            given = self._attrs.get(e)
+            if given:
+                data.update({k: val for k, val in given.items() if k in ("path", "id", "meta")})
+            g.add_edge(u, v, **data)
+            if self.directed and not self._oneway[e]:
+                g.add_edge(v, u, **data)
+        return g
 
     @property
     def places(self) -> list[Place]:
-        return list(self._pos)
+        return list(self._places)
 
     @property
     def regions(self) -> dict[str, Region]:
@@ -231,6 +457,11 @@ class TopologicalMap:
     def region_ids(self) -> list[str]:
         return list(self._regions)
 
+    @property
+    def all_oneway(self) -> bool:
+        """True when the map was built with ``directed=True`` (every edge one-way as written)."""
+        return self._all_oneway
+
     def position(self, place: Place) -> tuple[float, float]:
         return self._pos[place]
 
@@ -238,60 +469,190 @@ class TopologicalMap:
         """The human name of a place ("checkout 1"), if it has one."""
         return self._names.get(place)
 
+    def place_meta(self, place: Place) -> Mapping[str, Any]:
+        """What was given about ``place`` beyond its position (``place_meta``), or ``{}``."""
+        return self._place_meta.get(place, {})
+
     def has_place(self, place: object) -> bool:
-        return _hashable(place) and place in self._pos
+        return _hashable(place) and place in self._index
 
     def require_place(self, place: object, role: str = "place") -> None:
         """Raise :class:`MapError` naming ``role`` (start, goal) if ``place`` is not on the map."""
         if not self.has_place(place):
             raise MapError(f"{role} {place!r} is not a place on the map", self.source)
 
+    def _edge_id(self, u: Place, v: Place) -> int:
+        """The edge traversable from ``u`` to ``v``; KeyError if there is none."""
+        iu, iv = self._index[u], self._index[v]
+        a, b = self._indptr[iu], self._indptr[iu + 1]
+        hit = np.flatnonzero(self._arc_dst[a:b] == iv)
+        if not len(hit):
+            raise KeyError((u, v))
+        return int(self._arc_eid[a + hit[0]])
+
+    def _edge(self, u: Place, v: Place) -> int:
+        try:
+            return self._edge_id(u, v)
+        except KeyError:
+            raise MapError(f"no edge from {u!r} to {v!r} on the map", self.source) from None
+
     def has_edge(self, u: Place, v: Place) -> bool:
-        return self._graph.has_edge(u, v)
+        """True when an edge can be taken from ``u`` to ``v`` (either way if two-way)."""
+        if not (self.has_place(u) and self.has_place(v)):
+            return False
+        try:
+            self._edge_id(u, v)
+        except KeyError:
+            return False
+        return True
+
+    def successors(self, u: Place) -> list[Place]:
+        """The places reachable from ``u`` along one edge, in the order the edges were given."""
+        i = self._index[u]
+        return [self._places[j] for j in self._arc_dst[self._indptr[i] : self._indptr[i + 1]].tolist()]
 
     def edges(self) -> Iterator[tuple[Place, Place, float]]:
-        for u, v, d in self._graph.edges(data="length"):
-            yield u, v, d
+        """Every edge once, as written: ``(u, v, length)``."""
+        places = self._places
+        for u, v, d in zip(self._u.tolist(), self._v.tolist(), self._len.tolist()):
+            yield places[u], places[v], d
+
+    def number_of_edges(self) -> int:
+        return len(self._u)
+
+    def is_oneway(self, u: Place, v: Place) -> bool:
+        """True when the edge from ``u`` to ``v`` cannot be taken back from ``v`` to ``u``."""
+        return bool(self._oneway[self._edge(u, v)])
+
+    def edge_attrs(self, u: Place, v: Place) -> dict[str, Any]:
+        """``{oneway, path, id, meta}`` of the edge from ``u`` to ``v``, as given.
+
+        ``path`` runs from the edge's first place to its second as written (not reversed
+        for a two-way edge taken backwards); None for a straight edge.
+        """
+        e = self._edge(u, v)
+        given = self._attrs.get(e, {})
+        return {
+            "oneway": bool(self._oneway[e]),
+            "path": [list(p) for p in given["path"]] if "path" in given else None,
+            "id": given.get("id"),
+            "meta": dict(given.get("meta", {})),
+        }
+
+    def _given_attrs(self, e: int) -> Mapping[str, Any]:
+        return self._attrs.get(e, {})
 
     def length(self, u: Place, v: Place) -> float:
-        """``d(u, v)``: the length of the edge between ``u`` and ``v`` in metres."""
-        return self._graph.edges[u, v]["length"]
+        """``d(u, v)``: the length of the edge from ``u`` to ``v`` in metres."""
+        return float(self._len[self._edge(u, v)])
+
+    def _inside_of(self, e: int) -> dict[str, float]:
+        a, b = self._in_ptr[e], self._in_ptr[e + 1]
+        if a == b:
+            return {}
+        regions = self._region_list
+        return {regions[r]: m for r, m in zip(self._in_region[a:b].tolist(), self._in_len[a:b].tolist())}
 
     def inside(self, u: Place, v: Place) -> Mapping[str, float]:
         """``{r: e_r(u, v)}`` for every region the edge passes through (zero ones left out)."""
-        return self._graph.edges[u, v]["inside"]
+        return self._inside_of(self._edge(u, v))
 
     def e(self, region: str, u: Place, v: Place) -> float:
         """``e_r(u, v)``: the length of edge ``(u, v)`` inside ``region`` in metres."""
         if region not in self._regions:
             raise MapError(f"unknown region {region!r}", self.source)
-        return self._graph.edges[u, v]["inside"].get(region, 0.0)
+        return self._inside_of(self._edge(u, v)).get(region, 0.0)
 
     def edges_in(self, region: str) -> list[tuple[Place, Place]]:
-        """The edges that pass through ``region``."""
-        return [(u, v) for u, v, d in self._graph.edges(data="inside") if region in d]
+        """The edges that pass through ``region``, as written."""
+        if region not in self._regions:
+            return []
+        r = self._region_list.index(region)
+        hit = self._in_edge[self._in_region == r]
+        return [(self._places[self._u[e]], self._places[self._v[e]]) for e in hit.tolist()]
+
+    # -- for the search (cors.search) ----------------------------------------------------
+
+    def index_of(self, place: Place) -> int:
+        """The place's row in the map's arrays (its position in :attr:`places`)."""
+        return self._index[place]
+
+    @cached_property
+    def _arcs(self) -> list[list[tuple[int, int]]]:
+        """Per place index: ``(successor index, edge)`` in the order the edges were given."""
+        dst, eid, ptr = self._arc_dst.tolist(), self._arc_eid.tolist(), self._indptr.tolist()
+        return [list(zip(dst[ptr[i] : ptr[i + 1]], eid[ptr[i] : ptr[i + 1]])) for i in range(len(self._places))]
+
+    @cached_property
+    def _edge_quanta(self) -> list[tuple[tuple[int, int], ...]]:
+        """Per edge: ``((region index, e_r in quanta), ...)`` for the regions it crosses."""
+        ptr, reg, q = self._in_ptr.tolist(), self._in_region.tolist(), self._q_in.tolist()
+        return [tuple(zip(reg[ptr[e] : ptr[e + 1]], q[ptr[e] : ptr[e + 1]])) for e in range(len(self._u))]
+
+    @cached_property
+    def quantum_heuristic_scale(self) -> float:
+        """Quanta per metre ``S`` such that ``floor(S * |u - goal|)`` is a consistent heuristic.
+
+        ``floor(a) - floor(b) <= c`` for integers ``c`` whenever ``a - b <= c``, so
+        ``S * |u - v| <= c_len(u, v)`` on every edge suffices (triangle inequality);
+        the factor ``1 - 1e-9`` leaves room for float round-off.
+        """
+        ok = self._chord > 0.0
+        if not ok.any():
+            return 0.0
+        return float(np.min(self._q_len[ok] / self._chord[ok])) * (1.0 - 1e-9)
 
     def __repr__(self) -> str:
         return (
-            f"TopologicalMap({len(self._pos)} places, {self._graph.number_of_edges()} edges, "
+            f"TopologicalMap({len(self._places)} places, {len(self._u)} edges, "
             f"{len(self._regions)} regions)"
         )
 
 
-def _heuristic_scale(graph: nx.Graph, pos: Mapping[Place, tuple[float, float]]) -> float:
-    """The factor ``s`` that keeps ``h(u) = s * |u - goal|`` admissible and consistent.
+def _parse_edge(edge: object) -> tuple[Any, Any, Any, Mapping[str, Any] | None] | str:
+    """``(u, v, length or None, attrs or None)``, or why ``edge`` is malformed."""
+    shape = "must be [u, v] or [u, v, length], optionally followed by an attrs mapping"
+    if not isinstance(edge, (list, tuple)) or not 2 <= len(edge) <= 4:
+        return shape
+    rest = list(edge[2:])
+    given = None
+    if rest and isinstance(rest[-1], Mapping):
+        given = rest.pop()
+    if len(rest) > 1 or any(isinstance(x, Mapping) for x in rest):
+        return shape
+    return edge[0], edge[1], (rest[0] if rest else None), given
 
-    Consistency needs ``h(u) - h(v) <= d(u, v)`` on every edge; by the triangle inequality
-    that holds when ``s * |u - v| <= d(u, v)``. On maps whose lengths are the distances
-    between places ``s`` is 1; an edge shorter than the distance between its places (a set
-    length) lowers it. The factor ``1 - 1e-9`` leaves room for float round-off.
-    """
-    scale = 1.0
-    for u, v, d in graph.edges(data="length"):
-        dist = math.dist(pos[u], pos[v])
-        if dist > 0.0:
-            scale = min(scale, d / dist)
-    return scale * (1.0 - 1e-9)
+
+def _attrs_problem(given: Mapping[str, Any], pu: tuple[float, float], pv: tuple[float, float], positional: bool) -> str | None:
+    unknown = [k for k in given if k not in EDGE_KEYS]
+    if unknown:
+        return f"unknown edge attribute {unknown[0]!r} (known: {', '.join(EDGE_KEYS)})"
+    if positional and "length" in given:
+        return "length is given twice (as the third item and in attrs)"
+    if "oneway" in given and not isinstance(given["oneway"], bool):
+        return f"oneway must be true or false, got {given['oneway']!r}"
+    if "id" in given and not (given["id"] is None or isinstance(given["id"], (str, int, float, bool))):
+        return f"id must be a string, number, boolean or null, got {given['id']!r}"
+    if "meta" in given and not isinstance(given["meta"], Mapping):
+        return f"meta must be a mapping, got {given['meta']!r}"
+    if "path" in given:
+        path = given["path"]
+        if isinstance(path, (str, bytes)) or not isinstance(path, Sequence) or len(path) < 2:
+            return "path must be a list of at least two points [[x, y], ...]"
+        points = [_coords(p) for p in path]
+        bad = [k for k, p in enumerate(points) if p is None]
+        if bad:
+            return f"path point {bad[0]} must be two finite numbers [x, y], got {path[bad[0]]!r}"
+        if math.dist(points[0], pu) > PATH_TOLERANCE:
+            return f"path must start at the first place's position {list(pu)}, starts at {list(points[0])}"
+        if math.dist(points[-1], pv) > PATH_TOLERANCE:
+            return f"path must end at the second place's position {list(pv)}, ends at {list(points[-1])}"
+    return None
+
+
+def _polyline_length(path: Sequence[Sequence[float]]) -> float:
+    pts = [_coords(p) for p in path]
+    return math.fsum(math.dist(a, b) for a, b in zip(pts, pts[1:]))  # type: ignore[arg-type]
 
 
 def _coords(xy: object) -> tuple[float, float] | None:

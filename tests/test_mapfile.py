@@ -211,8 +211,101 @@ def test_a_graph_builds_a_map_and_its_errors_are_named():
     g.add_node("c")
     with pytest.raises(MapError, match="place 'c': node has no 'pos' attribute"):
         TopologicalMap.from_graph(g)
-    with pytest.raises(MapError, match="undirected"):
-        TopologicalMap.from_graph(nx.DiGraph())
+    with pytest.raises(MapError, match="multigraph"):
+        TopologicalMap.from_graph(nx.MultiGraph())
+
+
+def test_a_digraph_builds_a_map_of_one_way_edges():
+    g = nx.DiGraph()
+    g.add_node("a", pos=(0, 0))
+    g.add_node("b", pos=(3, 4))
+    g.add_edge("a", "b")
+    g.add_edge("b", "a", length=7.0)
+    tmap = TopologicalMap.from_graph(g)
+    assert tmap.directed and tmap.length("a", "b") == 5.0 and tmap.length("b", "a") == 7.0
+    assert isinstance(tmap.graph, nx.DiGraph) and tmap.graph.edges["b", "a"]["length"] == 7.0
+
+
+DIRECTED = """
+    places:
+      a: [0, 0]
+      b: [10, 0]
+      c: [10, 5]
+    edges:
+      - [a, b, {oneway: true, id: 7, meta: {lanes: 1}}]
+      - [b, a, 12.5, {oneway: true}]
+      - [b, c, {path: [[10, 0], [12, 2.5], [10, 5]], id: bc}]
+    regions:
+      wet:
+        rect: [11, 0, 13, 5]
+"""
+
+
+def test_one_way_and_polyline_edges_load_and_round_trip_exactly(tmp_path):
+    tmap = load_map(write(tmp_path, DIRECTED))
+    assert tmap.directed and not tmap.has_edge("c", "a")
+    assert tmap.successors("a") == ["b"] and tmap.successors("c") == ["b"]
+    assert tmap.length("a", "b") == 10.0 and tmap.length("b", "a") == 12.5
+    bent = 2 * (2**2 + 2.5**2) ** 0.5
+    assert tmap.length("b", "c") == pytest.approx(bent)
+    # along the polyline (x from 11 to the bend at 12 and back), though the chord x = 10 misses wet
+    assert tmap.e("wet", "c", "b") == pytest.approx(bent / 2)
+    assert tmap.edge_attrs("a", "b") == {"oneway": True, "path": None, "id": 7, "meta": {"lanes": 1}}
+    assert tmap.edge_attrs("c", "b")["path"] == [[10, 0], [12, 2.5], [10, 5]]
+    assert list(tmap.edges())[1] == ("b", "a", 12.5)
+    data = map_to_data(tmap)
+    assert data["edges"] == [
+        ["a", "b", {"oneway": True, "id": 7, "meta": {"lanes": 1}}],
+        ["b", "a", 12.5, {"oneway": True}],
+        ["b", "c", {"path": [[10, 0], [12, 2.5], [10, 5]], "id": "bc"}],
+    ]
+    assert map_to_data(map_from_data(data)) == data
+    path = tmp_path / "again.json"
+    path.write_text(json.dumps(data))
+    assert map_to_data(load_map(path)) == data
+
+
+def test_a_directed_file_makes_every_edge_one_way_and_round_trips(tmp_path):
+    text = GOOD.replace("places:", "directed: true\n    places:", 1)
+    tmap = load_map(write(tmp_path, text))
+    assert tmap.directed and tmap.has_edge("a", "b") and not tmap.has_edge("b", "a")
+    data = map_to_data(tmap)
+    assert data["directed"] is True and data["edges"] == [["a", "b"], ["b", "c", 7.5]]
+    assert map_to_data(map_from_data(data)) == data
+
+
+@pytest.mark.parametrize(
+    ("edges", "message"),
+    [
+        ("[[a, b, {oneway: true}], [a, b, {oneway: true}]]", "edge 1 ['a', 'b', {'oneway': True}]: duplicate edge from 'a' to 'b'"),
+        ("[[a, b], [b, a, {oneway: true}]]", "edge 1 ['b', 'a', {'oneway': True}]: duplicate edge between 'b' and 'a'"),
+        ("[[a, b, {oneway: true}], [b, a]]", "edge 1 ['b', 'a']: duplicate edge between 'b' and 'a'"),
+        ("[[a, b, {path: [[0, 0], [5, 5], [10, 1]]}]]", "edge 0 ['a', 'b', {'path': [[0, 0], [5, 5], [10, 1]]}]: path must end at"),
+        ("[[a, b, {path: [[1, 0], [10, 0]]}]]", "path must start at the first place's position [0.0, 0.0]"),
+        ("[[a, b, 3, {length: 4}]]", "length is given twice"),
+        ("[[a, b, {oneway: yes please}]]", "edges.0.2"),
+        ("[[a, b, {lanes: 2}]]", "edges.0"),
+    ],
+)
+def test_bad_one_way_and_path_edges_are_named(tmp_path, edges, message):
+    text = f"""
+    places:
+      a: [0, 0]
+      b: [10, 0]
+    edges: {edges}
+    """
+    assert message in error(tmp_path, text)
+
+
+def test_copies_keep_one_way_edges_and_their_attributes(tmp_path):
+    tmap = load_map(write(tmp_path, DIRECTED))
+    fewer = tmap.without_edges([("b", "a")])
+    assert fewer.has_edge("a", "b") and not fewer.has_edge("b", "a")
+    assert fewer.edge_attrs("a", "b")["meta"] == {"lanes": 1}
+    assert fewer.edge_attrs("b", "c")["path"] == [[10, 0], [12, 2.5], [10, 5]]
+    with pytest.raises(MapError, match="blocked edge"):
+        tmap.without_edges([("c", "a")])
+    assert map_to_data(tmap.with_regions(tmap.regions.values())) == map_to_data(tmap)
 
 
 def test_an_unknown_start_or_goal_is_named(tmp_path):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import networkx as nx
 import pytest
@@ -10,53 +11,97 @@ from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from cors import LEN, MapError, NoRoute, Ranking, RankingError, Region, TopologicalMap, load_map, search
-from cors.cost import QUANTUM, key
+from cors.search import route_on
 from cors.geometry import length_inside, rect
 from tests.conftest import EXAMPLES
-from tests.strategies import rankings_for, small_maps
+from tests.strategies import maps_and_edges, rankings_for
 
 
-def brute_cost(tmap: TopologicalMap, path, ranking: Ranking | None) -> tuple[int, ...]:
-    """The comparison key of ``path``'s vector cost, from the geometry itself (equation 6)."""
-    if ranking is None:
-        return key((math.fsum(tmap.length(u, v) for u, v in zip(path, path[1:])),))
-    cost: list[list[float]] = [[] for _ in ranking.groups]
+def q(metres: float) -> int:
+    """Metres in whole micrometres, rounded half to even, in exact rational arithmetic."""
+    return round(Fraction(metres) * 1_000_000)
+
+
+def own_length(edge, places) -> float:
+    """The length of an edge of the input list, from the input alone."""
+    rest = list(edge[2:])
+    attrs = rest.pop() if rest and isinstance(rest[-1], dict) else {}
+    if rest:
+        return rest[0]
+    pts = attrs.get("path") or [places[edge[0]], places[edge[1]]]
+    return math.fsum(math.dist(a, b) for a, b in zip(pts, pts[1:]))
+
+
+def own_inside(edge, places, shape, length) -> float:
+    """``e_r`` of an input edge: its segments ∩ the region, scaled to the edge's length."""
+    attrs = edge[-1] if isinstance(edge[-1], dict) else {}
+    pts = attrs.get("path") or [places[edge[0]], places[edge[1]]]
+    if len(pts) == 2:
+        return length_inside(pts[0], pts[1], shape, length)
+    natural = math.fsum(math.dist(a, b) for a, b in zip(pts, pts[1:]))
+    inside = math.fsum(length_inside(a, b, shape) for a, b in zip(pts, pts[1:]))
+    return length * (inside / natural) if length != natural else inside
+
+
+def arcs_of(tmap: TopologicalMap, edges) -> dict:
+    """``{(u, v): edge}`` for every direction an input edge may be taken in."""
+    places = {p: tmap.position(p) for p in tmap.places}
+    out = {}
+    for edge in edges:
+        attrs = edge[-1] if isinstance(edge[-1], dict) else {}
+        out[(edge[0], edge[1])] = edge
+        if not attrs.get("oneway"):
+            out[(edge[1], edge[0])] = edge
+    return out, places
+
+
+def brute_cost(tmap: TopologicalMap, edges, path, ranking: Ranking | None) -> tuple[int, ...]:
+    """The vector cost of ``path`` from the input and the geometry alone: per edge its length
+    and its length inside each region in whole micrometres (exact arithmetic), summed."""
+    arcs, places = arcs_of(tmap, edges)
+    n, len_at = (1, 0) if ranking is None else (len(ranking.groups), ranking.len_level)
+    cost = [0] * n
     for u, v in zip(path, path[1:]):
-        d = tmap.length(u, v)
-        cost[ranking.len_level].append(d)
-        for rid, region in tmap.regions.items():
-            inside = length_inside(tmap.position(u), tmap.position(v), region.shape, d)
-            if inside > 0:
-                cost[ranking.level[rid]].append(inside)
-    return key(tuple(math.fsum(c) for c in cost))
+        edge = arcs[(u, v)]
+        d = own_length(edge, places)
+        cost[len_at] += q(d)
+        if ranking is not None:
+            for rid, region in tmap.regions.items():
+                inside = own_inside(edge, places, region.shape, d)
+                if inside > 0:
+                    cost[ranking.level[rid]] += q(inside)
+    return tuple(cost)
 
 
-def brute_best(tmap, start, goal, ranking):
-    paths = list(nx.all_simple_paths(tmap.graph, start, goal))
-    if start == goal:
-        paths = [[start]]
-    return min((brute_cost(tmap, p, ranking) for p in paths), default=None)
+def brute_best(tmap, edges, start, goal, ranking):
+    """The cheapest cost over every simple path that follows the input edges' directions."""
+    arcs, _ = arcs_of(tmap, edges)
+    graph = nx.DiGraph(list(arcs))
+    graph.add_nodes_from(tmap.places)
+    paths = [[start]] if start == goal else list(nx.all_simple_paths(graph, start, goal))
+    return min((brute_cost(tmap, edges, p, ranking) for p in paths), default=None)
 
 
 @st.composite
-def problems(draw, grid=False):
-    tmap = draw(small_maps(grid=grid))
+def problems(draw, grid=False, directed=False):
+    tmap, edges = draw(maps_and_edges(grid=grid, directed=directed))
     start, goal = draw(st.sampled_from(tmap.places)), draw(st.sampled_from(tmap.places))
     ranking = draw(st.none() | rankings_for(tmap.region_ids))
-    return tmap, start, goal, ranking
+    return tmap, edges, start, goal, ranking
 
 
-def check_optimal(tmap, start, goal, ranking):
-    best = brute_best(tmap, start, goal, ranking)
+def check_optimal(tmap, edges, start, goal, ranking):
+    best = brute_best(tmap, edges, start, goal, ranking)
     if best is None:
         with pytest.raises(NoRoute):
             search(tmap, start, goal, ranking)
         return
     route = search(tmap, start, goal, ranking)
     assert route.places[0] == start and route.places[-1] == goal
-    assert all(tmap.has_edge(u, v) for u, v in route.edges), "the route is a walk on the map"
+    arcs, _ = arcs_of(tmap, edges)
+    assert all((u, v) in arcs for u, v in route.edges), "the route follows edges in their direction"
     assert len(set(route.places)) == len(route.places)
-    assert route.cost == brute_cost(tmap, route.places, ranking) == best
+    assert route.cost == brute_cost(tmap, edges, route.places, ranking) == best
     assert route.length == pytest.approx(sum(tmap.length(u, v) for u, v in route.edges))
 
 
@@ -70,44 +115,100 @@ def test_the_route_is_optimal_where_many_routes_tie_exactly(problem):
     check_optimal(*problem)
 
 
+@given(problems(directed=True))
+def test_the_route_is_optimal_on_maps_with_one_way_and_polyline_edges(problem):
+    check_optimal(*problem)
+
+
+@given(problems(grid=True, directed=True))
+def test_the_route_is_optimal_on_directed_grids(problem):
+    check_optimal(*problem)
+
+
 @given(problems())
 def test_the_heuristic_changes_nothing_but_speed(problem):
-    tmap, start, goal, ranking = problem
+    tmap, _, start, goal, ranking = problem
     assume(nx.has_path(tmap.graph, start, goal))
     assert search(tmap, start, goal, ranking).cost == search(tmap, start, goal, ranking, heuristic=False).cost
 
 
 def round_off_map(sticker_on_split: bool) -> TopologicalMap:
-    """Two routes that cross ``wet`` along the same diagonal: once in three edges, once in one.
+    """Two routes that cross ``wet`` along parallel diagonals: once in three edges, once in one.
 
-    In exact arithmetic both crossings are equally long, and so are both routes; in floats
-    the split crossing comes out longer in the last bit. A sticker below ``len`` lies on one.
+    Both crossings are 4 m long; in floats one part of the split crossing comes out longer in
+    the last bit. Every part is a whole number of micrometres, so the integer costs tie and
+    a sticker below ``len`` on one route decides.
     """
-    k = 0.37
     places = {
         "s": (-2, -2), "g": (5, -2),
-        "p0": (0.0, 0.0), "p1": (0.3, 0.3 * k), "p2": (1.7, 1.7 * k), "p3": (3.0, 3 * k),
-        "q0": (0.0, -5.0), "q3": (3.0, -5 + 3 * k),
+        "p0": (0.0, 0.0), "p1": (0.8, 0.6), "p2": (2.4, 1.8), "p3": (3.2, 2.4),
+        "q0": (0.0, -5.0), "q3": (3.2, -2.6),
     }
     edges = [
         ("s", "p0", 1.0), ("p0", "p1"), ("p1", "p2"), ("p2", "p3"), ("p3", "g", 1.0),
         ("s", "q0", 1.0), ("q0", "q3"), ("q3", "g", 1.0),
     ]
-    sticker = rect(1.4, 0.3, 1.6, 0.9) if sticker_on_split else rect(1.4, -4.9, 1.6, -4.3)
-    return TopologicalMap(places, edges, [Region("wet", rect(0, -5.5, 3, 1.5)), Region("sticker", sticker)])
+    sticker = rect(1.5, 1.0, 1.7, 1.4) if sticker_on_split else rect(1.5, -4.0, 1.7, -3.6)
+    return TopologicalMap(places, edges, [Region("wet", rect(0, -5.5, 3.2, 2.5)), Region("sticker", sticker)])
 
 
 @pytest.mark.parametrize("sticker_on_split", [True, False])
 def test_routes_equal_but_for_round_off_are_not_ordered_by_it(sticker_on_split):
     tmap = round_off_map(sticker_on_split)
-    split = math.fsum(tmap.e("wet", u, v) for u, v in [("p0", "p1"), ("p1", "p2"), ("p2", "p3")])
-    whole = tmap.e("wet", "q0", "q3")
-    assert split != whole and abs(split - whole) < 1e-12  # the round-off is real
-    # wet and len tie in exact arithmetic, so the sticker below len must decide
+    assert tmap.length("p2", "p3") != 1.0  # the round-off is real
     route = search(tmap, "s", "g", "wet > len > sticker")
     assert "sticker" not in route.inside
     assert route.places[1] == ("q0" if sticker_on_split else "p0")
-    assert route.cost[0] == round(whole / QUANTUM)
+    assert route.cost[0] == 4_000_000
+
+
+def test_a_split_crossing_costs_the_sum_of_its_rounded_parts():
+    # wet spans x in [0, 1.0000012]: crossed in two parts of 0.5000006 m (500001 quanta
+    # each) along y = 0, or whole (1.0000012 m, 1000001 quanta) along y = 1
+    places = {"s": (-1, 0), "a": (0, 0), "m": (0.5000006, 0), "b": (1.0000012, 0), "g": (2, 0),
+              "c": (0, 1), "d": (1.0000012, 1)}
+    edges = [("s", "a"), ("a", "m"), ("m", "b"), ("b", "g"), ("s", "c"), ("c", "d"), ("d", "g")]
+    tmap = TopologicalMap(places, edges, [Region("wet", rect(0, -0.5, 1.0000012, 1.5))])
+    around = search(tmap, "s", "g", "wet > len")
+    assert around.places == ("s", "c", "d", "g")  # one quantum less wet
+    assert around.cost[0] == 1000001
+    split = search(tmap, "s", "g", "len > wet")
+    assert split.places == ("s", "a", "m", "b", "g") and split.cost[1] == 1000002
+
+
+def test_an_edge_in_two_tied_regions_counts_both():
+    # the short route's edge lies in a and in b (1 m each); the long one in a for 1.5 m only
+    places = {"s": (0, 0), "g": (2, 0), "m": (1, 3)}
+    regions = [Region("a", rect(0, -0.5, 1, 0.5)), Region("b", rect(1, -0.5, 2, 0.5)),
+               Region("c", rect(0.5, 3 - 0.01, 1.0, 3 + 0.01))]
+    edges = [("s", "g"), ("s", "m", 5.0), ("m", "g", 5.0)]
+    tmap = TopologicalMap(places, edges, regions)
+    assert tmap.inside("s", "g") == {"a": 1.0, "b": 1.0}
+    assert tmap.e("c", "s", "m") > 0
+    route = search(tmap, "s", "g", "a = b = c > len")
+    assert route.places == ("s", "m", "g") and route.cost[0] < 2_000_000
+
+
+def test_a_shortened_edge_far_from_the_goal_does_not_mislead_the_heuristic():
+    # s -> m -> g is 2 m long, but m lies 10 m beyond the goal: unscaled, h(m) = 10 m > 2 m
+    tmap = TopologicalMap({"s": (0, 0), "g": (10, 0), "m": (20, 0)}, [("s", "g"), ("s", "m", 1), ("m", "g", 1)])
+    assert search(tmap, "s", "g").places == ("s", "m", "g")
+    assert search(tmap, "s", "g", heuristic=False).places == ("s", "m", "g")
+
+
+def test_one_way_edges_are_never_taken_against_their_direction():
+    places = {"a": (0, 0), "b": (1, 0), "c": (1, 5)}
+    tmap = TopologicalMap(places, [("a", "b", {"oneway": True}), ("b", "c"), ("c", "a")])
+    assert tmap.directed and tmap.has_edge("a", "b") and not tmap.has_edge("b", "a")
+    assert tmap.successors("b") == ["c"]
+    assert search(tmap, "a", "b").places == ("a", "b")
+    assert search(tmap, "b", "a").places == ("b", "c", "a")
+    with pytest.raises(MapError, match="no edge from 'b' to 'a'"):
+        route_on(tmap, ["b", "a"])
+    back = TopologicalMap(places, [("a", "b", {"oneway": True}), ("b", "a", 3.0, {"oneway": True})])
+    assert back.length("a", "b") == 1.0 and back.length("b", "a") == 3.0
+    with pytest.raises(NoRoute):
+        search(TopologicalMap(places, [("a", "b")], directed=True), "b", "a")
 
 
 def test_a_region_above_len_is_avoided_and_below_len_is_crossed():
