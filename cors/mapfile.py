@@ -18,7 +18,7 @@ from typing import Any
 import jsonschema
 import yaml
 
-from cors import geometry
+from cors import geometry, nav2
 from cors.errors import MapError
 from cors.maps import Region, TopologicalMap, _hashable, _polyline_length
 
@@ -68,7 +68,7 @@ def _json_pairs(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
 
 
 def read_data(path: str | Path) -> Any:
-    """Parse a YAML or JSON file (by its suffix; YAML otherwise), rejecting duplicate keys."""
+    """Parse a YAML or JSON file (``.json``/``.geojson``; YAML otherwise), rejecting duplicate keys."""
     path = Path(path)
     source = str(path)
     try:
@@ -78,7 +78,7 @@ def read_data(path: str | Path) -> Any:
     except (OSError, UnicodeDecodeError) as exc:
         raise MapError(f"cannot read the file ({exc})", source) from None
     try:
-        if path.suffix.lower() == ".json":
+        if path.suffix.lower() in (".json", ".geojson"):
             return json.loads(text, object_pairs_hook=_json_pairs)
         return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
     except MapError as exc:
@@ -92,10 +92,40 @@ def read_data(path: str | Path) -> Any:
         raise MapError(f"{where}invalid YAML ({problem})", source) from None
 
 
-def load_map(path: str | Path) -> TopologicalMap:
-    """Read and validate a map file; image paths are resolved relative to the file."""
+def load_map(path: str | Path, *, regions: str | Path | None = None) -> TopologicalMap:
+    """Read and validate a map file; image paths are resolved relative to the file.
+
+    A GeoJSON FeatureCollection (a Nav2 route graph, :mod:`cors.nav2`) is read as one;
+    anything else is a CoRS map file. ``regions`` names a separate regions file
+    (:func:`load_regions`) whose regions are added to the map's own.
+    """
     path = Path(path)
-    return map_from_data(read_data(path), source=str(path), base_dir=path.parent)
+    data = read_data(path)
+    extra = load_regions(regions) if regions is not None else []
+    if nav2.is_geojson(data):
+        return nav2.map_from_geojson(data, source=str(path), base_dir=path.parent, regions=extra)
+    tmap = map_from_data(data, source=str(path), base_dir=path.parent)
+    if not extra:
+        return tmap
+    twice = [r.id for r in extra if r.id in tmap.regions]
+    if twice:
+        raise MapError([f"region {rid!r} is both in the map and in {regions}" for rid in twice], str(path))
+    return tmap.with_regions([*tmap.regions.values(), *extra])
+
+
+def load_regions(path: str | Path) -> list[Region]:
+    """The regions of a regions file: a GeoJSON FeatureCollection of ``Polygon`` features
+    with a ``region`` id, or a CoRS map file's ``regions:`` part (alone or in a whole map)."""
+    path = Path(path)
+    source = str(path)
+    data = read_data(path)
+    if nav2.is_geojson(data):
+        return nav2.regions_from_geojson(data, source=source, base_dir=path.parent)
+    if not isinstance(data, Mapping) or "regions" not in data:
+        raise MapError("a regions file is a GeoJSON FeatureCollection or has a 'regions:' part", source)
+    # the regions part is validated and built as the regions of a map with one place
+    probe = {"places": {"_": [0, 0]}, "edges": [], "regions": data["regions"]}
+    return list(map_from_data(probe, source=source, base_dir=path.parent).regions.values())
 
 
 def schema_problems(data: Any, name: str = "map") -> list[str]:
