@@ -15,6 +15,7 @@ import typer
 
 from cors.errors import CorsError
 from cors.mapfile import load_map
+from cors.nav2 import EDGE_TYPES, map_to_geojson, route_feature
 from cors.planners import PLANNERS, FixedRanking, Planner, PlanResult, Problem, make_planner
 from cors.ranking import as_ranking
 
@@ -42,7 +43,7 @@ def warn(message: str) -> None:
 
 @app.command()
 def plan(
-    map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML or JSON).")],
+    map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")],
     start: Annotated[str, typer.Option("--start", "-s", help="Start place id.")],
     goal: Annotated[str, typer.Option("--goal", "-g", help="Goal place id.")],
     ranking: Annotated[
@@ -63,6 +64,12 @@ def plan(
     base_url: Annotated[str | None, typer.Option(help="The model provider's base URL.")] = None,
     cache: Annotated[str | None, typer.Option(help="Model answer cache (default ~/.cache/cors/models.sqlite).")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    as_geojson: Annotated[
+        bool, typer.Option("--geojson", help="Print the route as one GeoJSON Feature (a LineString).")
+    ] = False,
+    regions: Annotated[
+        Path | None, typer.Option(help="A separate regions file (GeoJSON polygons or a CoRS 'regions:' part).")
+    ] = None,
 ) -> None:
     """Plan a route on a map: by a given ranking, or with a named planner.
 
@@ -72,8 +79,10 @@ def plan(
     """
     from cors.lineup import MODEL_PLANNER_NAMES, ModelOptions, build_lineup
 
+    if as_json and as_geojson:
+        fail("--json and --geojson do not go together; give one of them")
     try:
-        tmap = load_map(map_file)
+        tmap = load_map(map_file, regions=regions)
         for w in tmap.warnings:
             warn(f"{map_file}: {w}")
         reference = None
@@ -102,23 +111,30 @@ def plan(
         result = asyncio.run(chosen.plan(problem))
     except CorsError as exc:
         fail(str(exc))
-    _print_plan(result, getattr(chosen, "label", chosen.name), as_json)
+    if as_geojson:
+        typer.echo(json.dumps(route_feature(tmap, result.route and result.route.places, _plan_summary(result))))
+    else:
+        _print_plan(result, getattr(chosen, "label", chosen.name), as_json)
     if result.status == "no_route":
         typer.echo(f"error: no route from {start!r} to {goal!r} on {map_file}", err=True)
         raise typer.Exit(EXIT_NO_ROUTE)
 
 
+def _plan_summary(result: PlanResult) -> dict[str, Any]:
+    route = result.route
+    return {
+        "length": None if route is None else round(route.length, 6),
+        "inside": {} if route is None else {r: round(m, 6) for r, m in sorted(route.inside.items())},
+        "ranking": None if result.ranking is None else result.ranking.to_json(),
+        "status": result.status,
+        "planner": result.planner,
+    }
+
+
 def _print_plan(result: PlanResult, label: str, as_json: bool) -> None:
     route = result.route
     if as_json:
-        out: dict[str, Any] = {
-            "route": None if route is None else list(route.places),
-            "length": None if route is None else round(route.length, 6),
-            "inside": {} if route is None else {r: round(m, 6) for r, m in sorted(route.inside.items())},
-            "ranking": None if result.ranking is None else result.ranking.to_json(),
-            "status": result.status,
-            "planner": result.planner,
-        }
+        out: dict[str, Any] = {"route": None if route is None else list(route.places), **_plan_summary(result)}
         if result.upper_bound:
             out["upper_bound"] = True
         if result.judgments:
@@ -153,11 +169,14 @@ def _print_plan(result: PlanResult, label: str, as_json: bool) -> None:
 
 @app.command()
 def check(
-    map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML or JSON).")],
+    map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")],
+    regions: Annotated[
+        Path | None, typer.Option(help="A separate regions file (GeoJSON polygons or a CoRS 'regions:' part).")
+    ] = None,
 ) -> None:
     """Validate a map file and say what is wrong with it, or summarise it."""
     try:
-        tmap = load_map(map_file)
+        tmap = load_map(map_file, regions=regions)
     except CorsError as exc:
         fail(str(exc))
     for w in tmap.warnings:
@@ -166,6 +185,33 @@ def check(
     typer.echo(
         f"{map_file}: ok — {len(tmap.places)} places, {n_edges} edges, {len(tmap.region_ids)} regions"
     )
+
+
+EXPORT_FORMATS = ("nav2",)
+
+
+@app.command()
+def export(
+    fmt: Annotated[str, typer.Argument(metavar="FORMAT", help=f"Output format: {', '.join(EXPORT_FORMATS)}.")],
+    map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="The file to write.")],
+    regions: Annotated[
+        Path | None, typer.Option(help="A separate regions file (GeoJSON polygons or a CoRS 'regions:' part).")
+    ] = None,
+) -> None:
+    """Write a map in another format: nav2 is a Nav2 Route Server GeoJSON route graph."""
+    if fmt not in EXPORT_FORMATS:
+        fail(f"no export format {fmt!r}; the formats are {', '.join(EXPORT_FORMATS)}")
+    try:
+        tmap = load_map(map_file, regions=regions)
+    except CorsError as exc:
+        fail(str(exc))
+    for w in tmap.warnings:
+        warn(f"{map_file}: {w}")
+    data = map_to_geojson(tmap, base_dir=out.resolve().parent)
+    out.write_text(json.dumps(data, indent=2, allow_nan=False) + "\n", encoding="utf-8")
+    n_edges = sum(1 for f in data["features"] if f["geometry"]["type"] in EDGE_TYPES)
+    typer.echo(f"{out}: {len(tmap.places)} nodes, {n_edges} edges, {len(tmap.region_ids)} regions")
 
 
 from cors.bench_cli import app as bench_app  # noqa: E402

@@ -108,3 +108,74 @@ def test_a_file_that_cannot_be_written_is_one_line_not_a_traceback(tmp_path):
     out = cors("bench", "view", str(run_dir), "--out", str(blocker / "x.html"))
     assert out.returncode == 2 and "Traceback" not in out.stderr
     assert out.stderr.strip() == f"error: Not a directory ({blocker / 'x.html'})"
+
+
+def nav2_sample(tmp_path):
+    from tests.test_nav2 import SAMPLE
+
+    path = tmp_path / "graph.geojson"
+    path.write_text(json.dumps(SAMPLE))
+    return path
+
+
+def test_plan_on_a_nav2_graph_respects_one_way_edges_and_prints_geojson(tmp_path):
+    graph = str(nav2_sample(tmp_path))
+    result = run("plan", graph, "-s", "2", "-g", "1", "--geojson")
+    assert result.exit_code == 0, result.output
+    assert "self-loop at node 2 dropped" in result.stderr
+    feature = json.loads(result.stdout)
+    assert feature["type"] == "Feature" and feature["geometry"]["type"] == "LineString"
+    assert feature["properties"]["nodes"] == [2, 3, 0, 1]  # not lane 1 -> 2 backwards
+    assert feature["properties"]["edges"] == [13, 15, 10]
+    assert feature["geometry"]["coordinates"] == [[10, 10], [5, 12], [0, 10], [0, 0], [10, 0]]
+    assert feature["properties"]["status"] == "ok" and feature["properties"]["ranking"] is None
+
+
+def test_plan_geojson_carries_the_ranking(tmp_path):
+    graph = str(nav2_sample(tmp_path))
+    feature = json.loads(run("plan", graph, "-s", "0", "-g", "4", "--ranking", "wet > len > ramp", "--geojson").stdout)
+    assert feature["properties"]["ranking"] == [["wet"], ["len"], ["ramp"]]
+    assert feature["properties"]["nodes"] == [0, 1, 4]
+
+
+def test_plan_geojson_without_a_route_has_a_null_geometry_and_exit_1(tmp_path):
+    path = tmp_path / "split.yaml"
+    path.write_text("places: {a: [0, 0], b: [1, 0], c: [5, 5], d: [6, 5]}\nedges: [[a, b], [c, d]]\n")
+    result = run("plan", str(path), "-s", "a", "-g", "d", "--geojson")
+    assert result.exit_code == 1
+    feature = json.loads(result.stdout)
+    assert feature["geometry"] is None and feature["properties"]["status"] == "no_route"
+
+
+def test_export_nav2_writes_a_graph_that_plans_like_the_map(tmp_path):
+    out = tmp_path / "corridor.geojson"
+    result = run("export", "nav2", CORRIDOR, "--out", str(out))
+    assert result.exit_code == 0, result.output
+    assert "6 nodes, 12 edges, 2 regions" in result.stdout
+    plan = run("plan", str(out), "-s", "entrance", "-g", "backroom", "--ranking", "wet > len > sticker", "--json")
+    assert json.loads(plan.stdout)["route"] == ["entrance", "front_left", "front_mid", "front_right", "backroom"]
+    assert run("check", str(out)).stdout.strip().endswith("6 places, 12 edges, 2 regions")
+
+
+def test_export_an_unknown_format_and_a_bad_graph_are_one_line_errors(tmp_path):
+    one_line_error(run("export", "osm", CORRIDOR, "--out", str(tmp_path / "x")), 2, "no export format 'osm'")
+    bad = tmp_path / "bad.geojson"
+    bad.write_text(json.dumps({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "geometry": {"type": "Point", "coordinates": [0, 0]}, "properties": {"id": 0}},
+        {"type": "Feature", "geometry": {"type": "MultiLineString", "coordinates": [[[0, 0], [1, 0]]]},
+         "properties": {"id": 1, "startid": 0, "endid": 5}},
+    ]}))
+    one_line_error(run("check", str(bad)), 2, "feature 1 (edge id 1): endid 5 is not the id of a node")
+
+
+def test_plan_takes_regions_from_a_separate_file(tmp_path):
+    from tests.test_nav2 import SAMPLE
+
+    data = dict(SAMPLE, features=SAMPLE["features"][:-2])
+    graph = tmp_path / "graph.geojson"
+    graph.write_text(json.dumps(data))
+    regions = tmp_path / "regions.yaml"
+    regions.write_text("regions:\n  wet: {rect: [4, -1, 6, 1], text: Water.}\n")
+    out = json.loads(run("plan", str(graph), "-s", "0", "-g", "4", "--regions", str(regions), "--json").stdout)
+    assert out["inside"] == {"wet": 2.0}
+    assert "1 regions" in run("check", str(graph), "--regions", str(regions)).stdout
