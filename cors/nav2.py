@@ -21,8 +21,10 @@ from typing import Any
 
 from shapely.geometry import Polygon
 
+from cors.cost import QUANTUM
 from cors.errors import MapError
-from cors.maps import Place, Region, TopologicalMap
+from cors.geometry import polygon_problem
+from cors.maps import Place, Region, TopologicalMap, region_id_problem
 
 END_TOLERANCE = 1e-3
 """How far (metres) a polyline's ends may be from its nodes; within it they are snapped."""
@@ -114,6 +116,7 @@ def parse_geojson(
             out.warnings.append(f"feature {i}: a {kind} geometry is not part of a route graph; ignored")
 
     edge_ids: dict[int, int] = {}
+    arcs: dict[tuple[int, int], int] = {}
     for i, geometry, props in edge_features:
         where = _where(i, "edge", props)
         eid = props.get("id")
@@ -148,6 +151,13 @@ def parse_geojson(
         if problem:
             problems.append(f"{where}: {problem}")
             continue
+        if (start, end) in arcs:
+            problems.append(f"{where}: a second edge from node {start} to node {end} (the first is feature {arcs[start, end]})")
+            continue
+        if _path_length(path or (out.places[u], out.places[v])) < QUANTUM and "length" not in props:
+            problems.append(f"{where}: the edge has zero length (nodes {start} and {end} are at the same position)")
+            continue
+        arcs[start, end] = i
         attrs: dict[str, Any] = {"oneway": True, "id": eid, "meta": _edge_meta(geometry, props)}
         if path is not None:
             attrs["path"] = path
@@ -155,6 +165,9 @@ def parse_geojson(
             length = props["length"]
             if isinstance(length, bool) or not isinstance(length, numbers.Real) or not math.isfinite(length):
                 problems.append(f"{where}: 'length' must be a finite number, got {length!r}")
+                continue
+            if length < QUANTUM:
+                problems.append(f"{where}: 'length' must be positive (at least {QUANTUM:g} m), got {length!r}")
                 continue
             attrs["length"] = float(length)
         out.edges.append([u, v, attrs])
@@ -409,6 +422,9 @@ def _region(
     rid = props.get("region")
     if rid is None:
         return None, "a Polygon needs a 'region' id in its properties"
+    bad = region_id_problem(rid)
+    if bad:
+        return None, bad
     rings = geometry.get("coordinates")
     if not isinstance(rings, list) or not rings or not all(isinstance(r, list) for r in rings):
         return None, "a Polygon needs coordinates [[[x, y], ...], ...] (its rings)"
@@ -439,6 +455,9 @@ def _region(
         resolved.append(str(image_path))
     meta = {k: v for k, v in props.items() if k not in ("region", "text", "images")}
     shape = Polygon(points[0], points[1:])
+    bad = polygon_problem(shape)
+    if bad:
+        return None, bad
     return Region(rid, shape, text, tuple(resolved), meta), None
 
 

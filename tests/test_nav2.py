@@ -158,6 +158,8 @@ def test_an_edge_without_coordinates_is_straight(tmp_path):
     data["features"][6]["geometry"] = {"type": "MultiLineString"}  # edge 11, 1 -> 0
     tmap = load_map(write(tmp_path, data))
     assert tmap.length("1", "0") == 10.0 and tmap.e("wet", "1", "0") == pytest.approx(2.0)
+    del data["features"][SELF_LOOP]
+    assert map_to_geojson(tmap) == data  # written back without coordinates
 
 
 def test_a_linestring_edge_is_read_like_a_multilinestring(tmp_path):
@@ -165,6 +167,7 @@ def test_a_linestring_edge_is_read_like_a_multilinestring(tmp_path):
     data["features"][8]["geometry"] = {"type": "LineString", "coordinates": [[10, 10], [5, 12], [0, 10]]}
     tmap = load_map(write(tmp_path, data))
     assert tmap.length("2", "3") == pytest.approx(BEND)
+    assert map_to_geojson(tmap)["features"][8]["geometry"] == data["features"][8]["geometry"]
 
 
 def test_a_json_file_holding_a_feature_collection_is_read_as_nav2(tmp_path):
@@ -394,3 +397,26 @@ def test_a_duplicate_node_id_and_a_bad_id_are_named():
 def test_a_file_that_is_not_a_feature_collection_is_named():
     with pytest.raises(MapError, match="FeatureCollection"):
         parse_geojson({"type": "Feature"})
+
+
+def test_a_second_edge_in_the_same_direction_is_named():
+    data = copy.deepcopy(SAMPLE)
+    data["features"].insert(10, edge(99, 1, 2, (10, 0), (10, 10)))
+    assert problems(data) == ["feature 10 (edge id 99): a second edge from node 1 to node 2 (the first is feature 7)"]
+
+
+def test_an_edge_between_nodes_at_one_position_is_named():
+    data = copy.deepcopy(SAMPLE)
+    data["features"].insert(5, node(7, 20.0, 0.0))
+    data["features"].append(edge(98, 4, 7, (20, 0), (20, 0)))
+    assert problems(data) == ["feature 17 (edge id 98): the edge has zero length (nodes 4 and 7 are at the same position)"]
+
+
+def test_a_bad_region_is_named_by_its_feature():
+    data = copy.deepcopy(SAMPLE)
+    data["features"][-1]["properties"]["region"] = "len"
+    data["features"][-2]["geometry"]["coordinates"] = [[[0, 0], [1, 1], [2, 2], [0, 0]]]
+    assert problems(data) == [
+        "feature 14 (region 'wet'): the polygon has zero area (its corners lie on one line or coincide)",
+        "feature 15 (region 'len'): region id 'len' is reserved for the route length",
+    ]
