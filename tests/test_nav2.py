@@ -420,3 +420,11 @@ def test_a_bad_region_is_named_by_its_feature():
         "feature 14 (region 'wet'): the polygon has zero area (its corners lie on one line or coincide)",
         "feature 15 (region 'len'): region id 'len' is reserved for the route length",
     ]
+
+
+def test_a_cors_map_takes_regions_from_a_geojson_regions_file(tmp_path):
+    ramp = polygon("ramp", [(9, -1), (11, -1), (11, 1), (9, 1), (9, -1)], text="A ramp.")
+    regions = write(tmp_path, {"type": "FeatureCollection", "features": [ramp]}, "regions.geojson")
+    tmap = load_map(EXAMPLES / "corridor.yaml", regions=regions)
+    assert tmap.region_ids == ["wet", "sticker", "ramp"]
+    assert tmap.regions["ramp"].text == "A ramp." and tmap.edges_in("ramp")
