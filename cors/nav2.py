@@ -70,6 +70,7 @@ def parse_geojson(
     by_node_id: dict[int, tuple[Place, int]] = {}
     edge_features: list[tuple[int, Mapping[str, Any], Mapping[str, Any]]] = []
     seen_places: dict[Place, int] = {}
+    reported: set[int] = set()  # node ids of nodes already reported as bad
     for i, feature in enumerate(features):
         geometry, props, problem = _parts(feature)
         if problem:
@@ -85,6 +86,7 @@ def parse_geojson(
             if nid in by_node_id:
                 problems.append(f"{where}: duplicate node id {nid} (first in feature {by_node_id[nid][1]})")
                 continue
+            reported.add(nid)
             pid = props.get("place", str(nid))
             if not isinstance(pid, str) or not pid:
                 problems.append(f"{where}: 'place' must be a non-empty string, got {pid!r}")
@@ -98,6 +100,7 @@ def parse_geojson(
                     f"{where}: coordinates must be two finite numbers [x, y], got {geometry.get('coordinates')!r}"
                 )
                 continue
+            reported.discard(nid)
             by_node_id[nid] = (pid, i)
             seen_places[pid] = i
             out.places[pid] = xy
@@ -134,6 +137,8 @@ def parse_geojson(
                 problems.append(f"{where}: no '{key}'")
             elif not _is_id(nid):
                 problems.append(f"{where}: '{key}' must be a non-negative integer, got {nid!r}")
+            elif nid in reported:
+                pass  # its node is already reported
             elif nid not in by_node_id:
                 problems.append(f"{where}: {key} {nid} is not the id of a node")
             else:

@@ -379,8 +379,10 @@ def test_ends_within_the_tolerance_are_snapped_to_the_nodes():
 def test_non_finite_coordinates_are_named(tmp_path):
     path = tmp_path / "nan.geojson"
     path.write_text(json.dumps(broken(2, lambda f: f["geometry"].update(coordinates=[float("nan"), 0]))))
-    with pytest.raises(MapError, match=r"feature 2 \(node id 2\): coordinates must be two finite numbers"):
+    with pytest.raises(MapError) as info:
         load_map(path)
+    # one line for the node; its edges are not reported again as edges to an unknown node
+    assert info.value.problems == ["feature 2 (node id 2): coordinates must be two finite numbers [x, y], got [nan, 0]"]
     data = broken(8, lambda f: f["geometry"].update(coordinates=[[[10, 10], [float("inf"), 12], [0, 10]]]))
     assert problems(data) == ["feature 8 (edge id 13): coordinates must be finite numbers [x, y], got [inf, 12]"]
 
