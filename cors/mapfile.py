@@ -18,9 +18,9 @@ from typing import Any
 import jsonschema
 import yaml
 
-from cors import geometry
+from cors import geometry, nav2
 from cors.errors import MapError
-from cors.maps import Region, TopologicalMap, _hashable
+from cors.maps import Region, TopologicalMap, _hashable, _polyline_length
 
 
 SCHEMAS = ("map", "floorplan", "situations", "scenarios")
@@ -68,7 +68,7 @@ def _json_pairs(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
 
 
 def read_data(path: str | Path) -> Any:
-    """Parse a YAML or JSON file (by its suffix; YAML otherwise), rejecting duplicate keys."""
+    """Parse a YAML or JSON file (``.json``/``.geojson``; YAML otherwise), rejecting duplicate keys."""
     path = Path(path)
     source = str(path)
     try:
@@ -78,7 +78,7 @@ def read_data(path: str | Path) -> Any:
     except (OSError, UnicodeDecodeError) as exc:
         raise MapError(f"cannot read the file ({exc})", source) from None
     try:
-        if path.suffix.lower() == ".json":
+        if path.suffix.lower() in (".json", ".geojson"):
             return json.loads(text, object_pairs_hook=_json_pairs)
         return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
     except MapError as exc:
@@ -92,10 +92,40 @@ def read_data(path: str | Path) -> Any:
         raise MapError(f"{where}invalid YAML ({problem})", source) from None
 
 
-def load_map(path: str | Path) -> TopologicalMap:
-    """Read and validate a map file; image paths are resolved relative to the file."""
+def load_map(path: str | Path, *, regions: str | Path | None = None) -> TopologicalMap:
+    """Read and validate a map file; image paths are resolved relative to the file.
+
+    A GeoJSON FeatureCollection (a Nav2 route graph, :mod:`cors.nav2`) is read as one;
+    anything else is a CoRS map file. ``regions`` names a separate regions file
+    (:func:`load_regions`) whose regions are added to the map's own.
+    """
     path = Path(path)
-    return map_from_data(read_data(path), source=str(path), base_dir=path.parent)
+    data = read_data(path)
+    extra = load_regions(regions) if regions is not None else []
+    if nav2.is_geojson(data):
+        return nav2.map_from_geojson(data, source=str(path), base_dir=path.parent, regions=extra)
+    tmap = map_from_data(data, source=str(path), base_dir=path.parent)
+    if not extra:
+        return tmap
+    twice = [r.id for r in extra if r.id in tmap.regions]
+    if twice:
+        raise MapError([f"region {rid!r} is both in the map and in {regions}" for rid in twice], str(path))
+    return tmap.with_regions([*tmap.regions.values(), *extra])
+
+
+def load_regions(path: str | Path) -> list[Region]:
+    """The regions of a regions file: a GeoJSON FeatureCollection of ``Polygon`` features
+    with a ``region`` id, or a CoRS map file's ``regions:`` part (alone or in a whole map)."""
+    path = Path(path)
+    source = str(path)
+    data = read_data(path)
+    if nav2.is_geojson(data):
+        return nav2.regions_from_geojson(data, source=source, base_dir=path.parent)
+    if not isinstance(data, Mapping) or "regions" not in data:
+        raise MapError("a regions file is a GeoJSON FeatureCollection or has a 'regions:' part", source)
+    # the regions part is validated and built as the regions of a map with one place
+    probe = {"places": {"_": [0, 0]}, "edges": [], "regions": data["regions"]}
+    return list(map_from_data(probe, source=source, base_dir=path.parent).regions.values())
 
 
 def schema_problems(data: Any, name: str = "map") -> list[str]:
@@ -144,6 +174,7 @@ def map_from_data(
             places[pid] = tuple(spec)  # type: ignore[assignment]
 
     edges = [[str(e[0]), str(e[1]), *e[2:]] for e in data["edges"]]
+    directed = bool(data.get("directed", False))
 
     regions = []
     for rid, spec in (data.get("regions") or {}).items():
@@ -160,7 +191,7 @@ def map_from_data(
         regions.append(Region(rid, shape, spec.get("text"), tuple(images)))
     if problems:
         raise MapError(problems, source)
-    return TopologicalMap(places, edges, regions, names=names, source=source)
+    return TopologicalMap(places, edges, regions, names=names, source=source, directed=directed)
 
 
 def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:
@@ -171,11 +202,21 @@ def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:
         name = tmap.name(p)
         places[str(p)] = {"xy": xy, "name": name} if name else xy
     edges = []
-    for u, v, length in tmap.edges():
-        if abs(length - math.dist(tmap.position(u), tmap.position(v))) <= 1e-9:
-            edges.append([str(u), str(v)])
+    for e, (u, v, length) in enumerate(tmap.edges()):
+        given = dict(tmap._given_attrs(e))
+        if "path" in given:
+            given["path"] = [[_num(x), _num(y)] for x, y in given["path"]]
+            natural = _polyline_length(given["path"])
         else:
-            edges.append([str(u), str(v), _num(length)])
+            natural = math.dist(tmap.position(u), tmap.position(v))
+        if tmap._oneway[e] and not tmap.all_oneway:
+            given["oneway"] = True
+        edge: list[Any] = [str(u), str(v)]
+        if abs(length - natural) > 1e-9:
+            edge.append(_num(length))
+        if given:
+            edge.append({k: given[k] for k in ("oneway", "path", "id", "meta") if k in given})
+        edges.append(edge)
     regions: dict[str, Any] = {}
     for rid, region in tmap.regions.items():
         spec: dict[str, Any] = {}
@@ -190,6 +231,8 @@ def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:
             spec["images"] = list(region.images)
         regions[rid] = spec
     out: dict[str, Any] = {"places": places, "edges": edges}
+    if tmap.all_oneway:
+        out["directed"] = True
     if regions:
         out["regions"] = regions
     return out
