@@ -5,14 +5,19 @@ judge's ``compare`` and a region with ``len`` by its ``worth_detour`` answer (``
 and ``none`` above ``len``, ``cross`` below). A seeded three-way quicksort orders
 ``R ∪ {len}`` into tie groups.
 
-The sort is concurrent by rounds: every question that waits on no other answer is asked at
-once. The first round asks every region's ``worth_detour`` together with every comparison
-of the first partition; each later round asks the comparisons of every partition at one
-depth of the recursion. Latency thus grows with the depth of the sort (about ``log n``
-rounds), not with its number of comparisons. Each region's ``worth_detour`` is asked once,
-each pair of regions at most once, and the sort returns a permutation of its input in
-finitely many rounds whatever the answers: inconsistent or non-transitive answers change
-the order, never termination.
+Every ``worth_detour`` answer is asked before anything else (the first round), so ``len``
+is the first pivot: the regions answered ``detour`` or ``none`` go above it and those
+answered ``cross`` below it, as the paper promises, whatever the ``compare`` answers.
+Each side is then sorted by the seeded three-way quicksort, concurrently by rounds: each
+later round asks, all at once, the comparisons of every partition at one depth of the
+recursion. Latency thus grows with the depth of the sort (about ``log n`` rounds), not with
+its number of comparisons. Which region of a pair is shown first (as "Region A") is drawn
+per pair from the seed, so a judge's position bias does not always fall on the pivot.
+
+Each region's ``worth_detour`` is asked once, each pair of regions at most once, and the
+sort returns a permutation of its input in finitely many rounds whatever the answers:
+inconsistent or non-transitive answers change the order within a side of ``len``, never
+termination and never the side.
 """
 
 from __future__ import annotations
@@ -93,25 +98,17 @@ async def commonsense_sort(
     worth: dict[str, str] = {}
     pair: dict[tuple[str, str], int] = {}  # (x, y) -> +1 if x above y, -1 below, 0 tie
 
-    def relation(x: str, y: str) -> int | None:
-        """+1 if x is to be avoided more than y, -1 less, 0 tied; None if not yet known."""
-        if y == LEN:
-            return None if x not in worth else (-1 if worth[x] == "cross" else 1)
-        if x == LEN:
-            r = relation(y, x)
-            return None if r is None else -r
-        return pair.get((x, y))
-
     async def ask_worth(region: str, rnd: int) -> None:
         verdict = check_verdict("worth_detour", await judge.worth_detour(instruction, texts[region]))
         worth[region] = verdict.answer
         record(slots[(region,)], "worth_detour", (region,), verdict, rnd)
 
-    async def ask_pair(x: str, y: str, rnd: int) -> None:
-        verdict = check_verdict("compare", await judge.compare(instruction, texts[x], texts[y]))
+    async def ask_pair(a: str, b: str, rnd: int) -> None:
+        """Ask about ``a`` (shown as Region A) and ``b`` (Region B)."""
+        verdict = check_verdict("compare", await judge.compare(instruction, texts[a], texts[b]))
         sign = {"a": 1, "b": -1, "tie": 0}[verdict.answer]
-        pair[(x, y)], pair[(y, x)] = sign, -sign
-        record(slots[(x, y)], "compare", (x, y), verdict, rnd)
+        pair[(a, b)], pair[(b, a)] = sign, -sign
+        record(slots[(a, b)], "compare", (a, b), verdict, rnd)
 
     # Judgments are kept in the order the questions were issued, not the order answers came.
     slots: dict[tuple[str, ...], int] = {}
@@ -126,48 +123,47 @@ async def commonsense_sort(
             kind, key, v.answer, v.reason, v.fallback, v.calls, rnd, dict(v.usage)
         )
 
-    # The final order is a list of slots: a finished tie group, or a partition still to sort.
-    order: list[tuple[bool, list[str]]] = [(False, regions + [LEN])]
     rounds = 0
-    first = True
-    while any(not done for done, _ in order):
+    if regions:
+        rounds = 1
+        for r in regions:
+            reserve((r,))
+        await asyncio.gather(*(ask_worth(r, rounds) for r in regions))
+
+    # len is the first pivot: its partition needs only the WorthDetour answers.
+    # The final order is a list of slots: a finished tie group, or a partition still to sort.
+    above = [r for r in regions if worth[r] != "cross"]
+    below = [r for r in regions if worth[r] == "cross"]
+    order: list[tuple[bool, list[str]]] = [
+        (len(part) <= 1, part) for part in (above, [LEN], below) if part
+    ]
+    while not all(done for done, _ in order):
         pivots: dict[int, str] = {}
-        questions: list[tuple[str, ...]] = []
-        if first:
-            questions += [(r,) for r in regions]
+        questions: list[tuple[str, str]] = []
         for i, (done, items) in enumerate(order):
             if done:
-                continue
-            if len(items) == 1:
-                order[i] = (True, items)
                 continue
             pivot = items[rng.randrange(len(items))]
             pivots[i] = pivot
             for x in items:
-                if x != pivot and LEN not in (x, pivot) and relation(x, pivot) is None:
-                    questions.append((x, pivot))
-        first = False
-        if questions:
-            rounds += 1
-            for q in questions:
-                reserve(q)
-            await asyncio.gather(
-                *(ask_worth(q[0], rounds) if len(q) == 1 else ask_pair(q[0], q[1], rounds) for q in questions)
-            )
+                if x != pivot:
+                    questions.append((x, pivot) if rng.random() < 0.5 else (pivot, x))
+        rounds += 1
+        for q in questions:
+            reserve(q)
+        await asyncio.gather(*(ask_pair(a, b, rounds) for a, b in questions))
         new_order: list[tuple[bool, list[str]]] = []
         for i, (done, items) in enumerate(order):
             if i not in pivots:
                 new_order.append((done, items))
                 continue
             pivot = pivots[i]
-            above, tied, below = [], [pivot], []
+            higher, tied, lower = [], [pivot], []
             for x in items:
-                if x == pivot:
-                    continue
-                r = relation(x, pivot)
-                assert r is not None, "every relation to the pivot was asked this round"
-                (above if r > 0 else below if r < 0 else tied).append(x)
-            for part, finished in ((above, False), (tied, True), (below, False)):
+                if x != pivot:
+                    r = pair[(x, pivot)]
+                    (higher if r > 0 else lower if r < 0 else tied).append(x)
+            for part, finished in ((higher, False), (tied, True), (lower, False)):
                 if part:
                     new_order.append((finished or len(part) == 1, part))
         order = new_order

@@ -210,3 +210,73 @@ def test_fallback_verdicts_are_counted():
 def test_an_empty_map_ranks_len_alone():
     result = sort({}, ScriptedJudge())
     assert result.ranking == Ranking(((LEN,),)) and result.rounds == 0
+
+
+@given(n=st.integers(0, 8), seed=st.integers(0, 2**16), data=st.data())
+def test_whatever_the_answers_detour_and_none_end_above_len_and_cross_below(n, seed, data):
+    # The paper's promise (equation 5 and the sentence after it), checked against the
+    # WorthDetour answers themselves, whatever the Compare answers are.
+    texts = texts_for(n)
+    said: dict[str, str] = {}
+
+    def worth(_i, text):
+        said[region_of(text)] = data.draw(worths)
+        return said[region_of(text)]
+
+    judge = ScriptedJudge(worth, lambda _i, _a, _b: data.draw(answers))
+    ranking = sort(texts, judge, seed).ranking
+    assert {r for r in texts if ranking.above_len(r)} == {r for r, a in said.items() if a != "cross"}
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_a_compare_answer_against_the_worth_detour_answers_cannot_move_a_region_across_len(seed):
+    # x = cross, y = detour, and Compare says x is to be avoided more than y.
+    texts = {"x": "text of region x", "y": "text of region y"}
+    judge = ScriptedJudge(
+        {"text of region x": "cross", "text of region y": "detour"},
+        lambda _i, a, _b: "a" if a == "text of region x" else "b",
+    )
+    result = sort(texts, judge, seed)
+    assert str(result.ranking) == "y > len > x"
+    assert result.rounds == 1 and not any(q[0] == "compare" for q in judge.log)
+
+
+def test_the_worth_detour_answers_come_first_and_alone():
+    truth = Ranking.parse("r0 > r1 > len > r2 = r3")
+    texts = {r: f"text of region {r[1:]}" for r in truth.regions}
+    judge = LoggingJudge(ReferenceJudge(truth, texts))
+    result = sort(texts, judge, seed=5)
+    assert [q[0] for q in judge.log[:4]] == ["worth_detour"] * 4
+    assert {j.kind for j in result.judgments if j.round == 1} == {"worth_detour"}
+    # a pair on opposite sides of len is never asked
+    sides = {"r0": 0, "r1": 0, "r2": 1, "r3": 1}
+    assert all(sides[region_of(a)] == sides[region_of(b)] for k, a, b in (q for q in judge.log if q[0] == "compare"))
+    assert result.ranking == truth and result.rounds == 2
+
+
+def test_which_region_is_shown_first_is_drawn_per_pair_not_always_the_pivot_second():
+    # All six regions on one side, so the first partition compares five regions with one pivot.
+    texts = texts_for(6)
+    shown_first_is_pivot = set()
+    for seed in range(20):
+        judge = ScriptedJudge(lambda _i, _t: "detour", lambda _i, _a, _b: "tie")
+        result = sort(texts, judge, seed)
+        first_round = [j.regions for j in result.judgments if j.round == 2]
+        (pivot,) = set.intersection(*(set(p) for p in first_round))
+        shown_first_is_pivot |= {a == pivot for a, _b in first_round}
+        # the record keeps the order the judge saw
+        asked = [(region_of(a), region_of(b)) for k, a, b in (q for q in judge.log if q[0] == "compare")]
+        assert asked == [j.regions for j in result.judgments if j.kind == "compare"]
+    assert shown_first_is_pivot == {True, False}
+
+
+def test_a_judge_that_always_prefers_region_a_does_not_always_favour_the_pivot():
+    # Position bias: the answer is always "a". Were the pivot always Region B, every other
+    # region would land above it; drawn per pair, some land below.
+    texts = texts_for(7)
+    judge = ScriptedJudge(lambda _i, _t: "detour", lambda _i, _a, _b: "a")
+    result = sort(texts, judge, seed=0)
+    first_round = [j.regions for j in result.judgments if j.round == 2]
+    (pivot,) = set.intersection(*(set(p) for p in first_round))
+    level = result.ranking.level
+    assert {level[x] < level[pivot] for pair in first_round for x in pair if x != pivot} == {True, False}
