@@ -3,10 +3,15 @@
 The baseline of Section VI-A of the CoRS paper (after Song et al. and Fang et al.): the
 candidates come from geometry alone — the shortest route, then, among the shortest routes
 through every place (start → p → goal for each place p), greedily the one farthest in
-discrete Hausdorff distance from those already chosen, up to ``m`` (3 in the paper). One
-call shows the candidates as place lists with their lengths and the regions each crosses.
-An answer that names no candidate falls back to the shortest route (status
-``fallback_shortest``, counted). The right route may not be among the candidates.
+Hausdorff distance from those already chosen, up to ``m`` (3 in the paper). A route
+through a place that visits a place twice (out to a far place and back along the same
+way) is first shortened to the simple path it contains, so no candidate visits a place
+twice or turns back on itself. The Hausdorff distance is taken between the routes as
+drawn (polylines), not between their places: two routes along the same line are 0 apart.
+One call shows the candidates as place lists with their lengths and the regions each
+crosses. An answer that names no candidate falls back to the shortest route (status
+``fallback_shortest``, counted). The right route may not be among the candidates:
+``benchmarks/candidate_ceiling.py`` measures how often it is.
 """
 
 from __future__ import annotations
@@ -17,6 +22,8 @@ from collections.abc import Mapping, Sequence
 from typing import Any, ClassVar, Protocol
 
 import networkx as nx
+import shapely
+from shapely.geometry import LineString
 
 from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
@@ -35,21 +42,50 @@ class RouteSelector(Protocol):
     ) -> Any: ...
 
 
-def hausdorff(tmap: TopologicalMap, a: Sequence[Place], b: Sequence[Place]) -> float:
-    """The discrete Hausdorff distance between two routes' places, in metres."""
-    pa = [tmap.position(p) for p in a]
-    pb = [tmap.position(p) for p in b]
+HAUSDORFF_STEP = 0.25
+"""Metres between the points at which :func:`hausdorff` samples a route (see there)."""
 
-    def directed(xs: list[tuple[float, float]], ys: list[tuple[float, float]]) -> float:
-        return max(min(math.dist(x, y) for y in ys) for x in xs)
 
-    return max(directed(pa, pb), directed(pb, pa))
+def route_line(tmap: TopologicalMap, places: Sequence[Place]) -> LineString:
+    """A route as drawn: the polyline through its places (a point for a one-place route)."""
+    points = [tmap.position(p) for p in places]
+    return LineString(points if len(points) > 1 else points * 2)
+
+
+def hausdorff(tmap: TopologicalMap, a: Sequence[Place], b: Sequence[Place], *, step: float = HAUSDORFF_STEP) -> float:
+    """The Hausdorff distance between two routes as drawn (polylines), in metres.
+
+    Each route is sampled every ``step`` metres at most and the distance from every sample
+    of one to the other polyline (not to its samples) is taken both ways (GEOS). The
+    distance to a polyline changes by at most the distance moved, so the result is below
+    the exact Hausdorff distance by at most ``step / 2``, and exact where the farthest
+    point is a place.
+    """
+    la = shapely.segmentize(route_line(tmap, a), step)
+    lb = shapely.segmentize(route_line(tmap, b), step)
+    return float(shapely.hausdorff_distance(la, lb))
+
+
+def simple_path(places: Sequence[Place]) -> tuple[Place, ...]:
+    """The simple path a walk contains: each loop (a place visited again) cut out.
+
+    From the start, the walk jumps to the last visit of each place it reaches, so every
+    place appears once and every step is a step of the walk.
+    """
+    last = {p: i for i, p in enumerate(places)}
+    out: list[Place] = []
+    i = 0
+    while i < len(places):
+        out.append(places[i])
+        i = last[places[i]] + 1
+    return tuple(out)
 
 
 def candidate_routes(tmap: TopologicalMap, start: Place, goal: Place, m: int = 3) -> list[Route]:
     """Up to ``m`` candidates: the shortest route first, then the farthest-apart via-place routes.
 
-    Raises :class:`~cors.errors.NoRoute` when the goal cannot be reached.
+    Every candidate is a simple path (no place twice). Raises
+    :class:`~cors.errors.NoRoute` when the goal cannot be reached.
     """
     if m < 1:
         raise ValueError(f"m must be at least 1, got {m}")
@@ -61,14 +97,18 @@ def candidate_routes(tmap: TopologicalMap, start: Place, goal: Place, m: int = 3
     for p in tmap.places:
         if p not in from_start or p not in from_goal:
             continue
-        places = tuple(from_start[p]) + tuple(reversed(from_goal[p]))[1:]
+        places = simple_path(tuple(from_start[p]) + tuple(reversed(from_goal[p]))[1:])
         if places not in seen:
             seen.add(places)
             pool.append(places)
     chosen = [shortest.places]
     lengths = {places: route_on(tmap, places).length for places in pool}
+    # Each route's distance to the nearest chosen one, updated as routes are chosen.
+    spread = {places: math.inf for places in pool}
     while len(chosen) < m and pool:
-        spread = {places: min(hausdorff(tmap, places, c) for c in chosen) for places in pool}
+        for places in pool:
+            # Rounded to micrometres so that sampling noise never breaks a tie.
+            spread[places] = min(spread[places], round(hausdorff(tmap, places, chosen[-1]), 6))
         # Farthest first; among equals the shorter, then the earlier place (deterministic).
         best = max(pool, key=lambda ps: (spread[ps], -lengths[ps]))
         if spread[best] <= 0.0:
@@ -101,12 +141,18 @@ class CandidateSelection:
         self.m = m
         self.name = name
 
+    def candidates(self, problem: Problem) -> list[Route]:
+        """The routes this planner shows for ``problem`` (from geometry alone; no model).
+
+        Raises :class:`~cors.errors.NoRoute` when the goal cannot be reached."""
+        return candidate_routes(problem.map, problem.start, problem.goal, self.m)
+
     async def plan(self, problem: Problem) -> PlanResult:
         problem.check()
         texts = problem.region_texts()
         t0 = time.perf_counter()
         try:
-            candidates = candidate_routes(problem.map, problem.start, problem.goal, self.m)
+            candidates = self.candidates(problem)
         except NoRoute:
             return PlanResult(self.name, "no_route", None, seconds=time.perf_counter() - t0)
         names = neutral_names(problem.map)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import math
 import random
 from pathlib import Path
 from typing import Any
@@ -26,7 +27,7 @@ from cors.models import Completion, ModelClient, Request
 from cors.models.testing import ScriptedProvider
 from cors.planners import AbsoluteScoring, CandidateSelection, CoRS, DirectPlanning, Problem
 from cors.planners.absolute import scaled_search, score_factor
-from cors.planners.candidates import candidate_routes, hausdorff
+from cors.planners.candidates import candidate_routes, hausdorff, simple_path
 from cors.planners.direct import neutral_names
 
 CORRIDOR = Path(__file__).resolve().parents[2] / "examples" / "corridor.yaml"
@@ -172,6 +173,28 @@ def test_candidates_start_with_a_shortest_route_and_are_distinct(problem):
     assert 1 <= len(cands) <= 3 and len({c.places for c in cands}) == len(cands)
     for c in cands:
         assert c.places[0] == problem.start and c.places[-1] == problem.goal
+        assert len(set(c.places)) == len(c.places), f"{c.places} visits a place twice"
+        assert all(tmap.has_edge(u, v) for u, v in zip(c.places, c.places[1:]))
+
+
+@settings(max_examples=60, deadline=None)
+@given(problem=problems())
+def test_no_route_through_a_place_visits_a_place_twice_and_each_is_the_simple_path_of_its_walk(problem):
+    # Brute force: every via-place walk, shortened by hand-checkable rules, against the pool.
+    tmap = problem.map
+    if not nx.has_path(tmap.graph, problem.start, problem.goal):
+        return
+    for p in tmap.places:
+        if not nx.has_path(tmap.graph, p, problem.goal):
+            continue
+        walk = nx.shortest_path(tmap.graph, problem.start, p, weight="length")
+        walk += nx.shortest_path(tmap.graph, p, problem.goal, weight="length")[1:]
+        path = simple_path(walk)
+        assert len(set(path)) == len(path) and set(path) <= set(walk)
+        assert path[0] == problem.start and path[-1] == problem.goal
+        assert all(tmap.has_edge(u, v) for u, v in zip(path, path[1:]))
+        if len(set(walk)) == len(walk):
+            assert path == tuple(walk)
 
 
 # -- fixed maps -----------------------------------------------------------------------------------------------
@@ -326,3 +349,60 @@ def test_cors_survives_a_judge_with_position_bias_and_cycles():
     assert sorted(result.ranking.regions) == [f"r{k}" for k in range(5)]
     assert result.status == "ok" and result.route.places[0] == "p0" and result.route.places[-1] == "q5"
     assert result.calls == len(provider.requests)
+
+
+def test_an_out_and_back_walk_is_shortened_to_the_simple_path_it_contains():
+    walk = ("s", "p285_150", "p340_150", "freezers", "p340_150", "p285_150", "g")
+    assert simple_path(walk) == ("s", "p285_150", "g")
+    # from a, on from its last visit: s a (b a) c b g → s a c b g
+    assert simple_path(("s", "a", "b", "a", "c", "b", "g")) == ("s", "a", "c", "b", "g")
+    assert simple_path(("s",)) == ("s",)
+
+
+def test_a_via_place_route_out_to_a_dead_end_and_back_is_never_a_candidate():
+    # s - a - g straight, with a spur a - far: the route through far is s a far a g.
+    places = {"s": (0, 0), "a": (5, 0), "g": (10, 0), "far": (5, 20), "b": (5, -3)}
+    edges = [("s", "a"), ("a", "g"), ("a", "far"), ("s", "b"), ("b", "g")]
+    tmap = TopologicalMap(places, edges)
+    cands = [c.places for c in candidate_routes(tmap, "s", "g", 3)]
+    assert cands == [("s", "a", "g"), ("s", "b", "g")]
+
+
+def test_the_hausdorff_distance_is_between_the_routes_as_drawn():
+    places = {"s": (0, 0), "m": (5, 0), "g": (10, 0), "top": (5, 5)}
+    tmap = TopologicalMap(places, [("s", "m"), ("m", "g"), ("s", "g"), ("s", "top"), ("top", "g")])
+    # the same line, one with a place halfway: 0 apart (their place sets are 5 m apart)
+    assert hausdorff(tmap, ("s", "m", "g"), ("s", "g")) == 0.0
+    # the apex of the roof is 5 m from the floor line; the floor's farthest point from the
+    # roof, its middle, is 5 / sqrt(2) from it, so the distance is 5
+    assert hausdorff(tmap, ("s", "g"), ("s", "top", "g")) == pytest.approx(5.0)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(st.integers(-8, 8), st.integers(-8, 8)), min_size=2, max_size=5, unique=True),
+       st.lists(st.tuples(st.integers(-8, 8), st.integers(-8, 8)), min_size=2, max_size=5, unique=True))
+def test_hausdorff_agrees_with_a_dense_brute_force_within_its_sampling_bound(xs, ys):
+    pts = {f"a{i}": p for i, p in enumerate(xs)} | {f"b{i}": p for i, p in enumerate(ys)}
+    tmap = TopologicalMap(pts, [])
+    a, b = [f"a{i}" for i in range(len(xs))], [f"b{i}" for i in range(len(ys))]
+
+    def dense(ps, k=400):
+        out = []
+        for (x0, y0), (x1, y1) in zip(ps, ps[1:]):
+            out += [(x0 + (x1 - x0) * t / k, y0 + (y1 - y0) * t / k) for t in range(k + 1)]
+        return out
+
+    da, db = dense(xs), dense(ys)
+    # distance from each dense point to the other polyline, by point-to-segment formula
+    def to_polyline(p, ps):
+        best = math.inf
+        for (x0, y0), (x1, y1) in zip(ps, ps[1:]):
+            dx, dy = x1 - x0, y1 - y0
+            t = max(0.0, min(1.0, ((p[0] - x0) * dx + (p[1] - y0) * dy) / (dx * dx + dy * dy)))
+            best = min(best, math.dist(p, (x0 + t * dx, y0 + t * dy)))
+        return best
+
+    brute = max(max(to_polyline(p, ys) for p in da), max(to_polyline(p, xs) for p in db))
+    got = hausdorff(tmap, a, b)
+    assert got <= brute + 1e-9
+    assert got >= brute - 0.125 - 1e-9  # below by at most step / 2
