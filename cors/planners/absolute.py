@@ -2,11 +2,15 @@
 
 The baseline of Section VI-A of the CoRS paper (after Sugino et al., 2026): one call per
 region gives a score ``s`` in 1–5; the length inside region ``r`` is scaled by ``6**z_r``
-with ``z_r = (s_r - 3) / 2``, so an edge costs ``(d - Σ_r e_r) + Σ_r e_r · 6**z_r``. The
-route minimises this scalar cost (Dijkstra). A scalar cost has no lower component that
-round-off could hide, so float sums are exact enough: round-off can only choose between
-routes of equal cost. No comparison enters a score, so the same region costs the same in
-any situation.
+with ``z_r = (s_r - 3) / 2``. Where regions overlap, the overlap is costed once, with the
+largest factor of the regions it lies in: an edge costs the sum, over the parts of the edge
+that lie in the same set of regions, of each part's length times the largest factor of
+that set (1 outside every region). Without overlaps this is the paper's
+``(d - Σ_r e_r) + Σ_r e_r · 6**z_r``; with them it never counts a metre twice nor turns
+negative. The route minimises this scalar cost (Dijkstra). A scalar cost has no lower
+component that round-off could hide, so float sums are exact enough: round-off can only
+choose between routes of equal cost. No comparison enters a score, so the same region
+costs the same in any situation.
 """
 
 from __future__ import annotations
@@ -14,10 +18,12 @@ from __future__ import annotations
 import asyncio
 import math
 import time
-from collections.abc import Mapping
+import weakref
+from collections.abc import Mapping, Sequence
 from typing import Any, ClassVar, Protocol
 
 import networkx as nx
+from shapely.geometry import LineString, Point
 
 from cors.cost import QUANTUM
 from cors.errors import NoRoute
@@ -41,20 +47,94 @@ def score_factor(score: int) -> float:
     return 6.0 ** ((score - 3) / 2)
 
 
-def scaled_search(tmap: TopologicalMap, start: Place, goal: Place, factor: Mapping[str, float]) -> Route:
-    """The route of least ``Σ (d - Σ_r e_r) + Σ_r e_r · factor_r`` from ``start`` to ``goal``.
+Pieces = tuple[tuple[frozenset[str], float], ...]
+"""An edge cut into parts by region boundaries: (regions containing the part, metres), one
+entry per distinct set of regions (the empty set for the part outside every region)."""
 
-    Edge costs are never negative (where overlapping regions would make an edge's cost
-    negative it counts as zero), so Dijkstra applies. ``Route.cost`` is the total in
+_PIECES: weakref.WeakKeyDictionary[TopologicalMap, dict[tuple[Place, Place], Pieces]] = weakref.WeakKeyDictionary()
+
+
+def _intervals(line: LineString, shape: Any) -> list[tuple[float, float]]:
+    """The stretches ``(from, to)`` (metres along the straight ``line``) that lie in ``shape``."""
+    inter = line.intersection(shape)
+    parts = getattr(inter, "geoms", [inter])
+    out = []
+    for part in parts:
+        if part.is_empty or part.length <= 0.0:
+            continue  # a point where the line touches the shape: no length
+        ts = [line.project(Point(c)) for c in part.coords]
+        out.append((min(ts), max(ts)))
+    return out
+
+
+def edge_pieces(
+    points: Sequence[tuple[float, float]], length: float, regions: Mapping[str, Any]
+) -> Pieces:
+    """Cut the edge drawn through ``points`` into parts lying in the same set of ``regions``.
+
+    ``regions`` maps region ids to shapely polygons (closed: a stretch along a boundary is
+    inside). Each straight stretch of the drawing is cut exactly (shapely) at every region
+    boundary it crosses; a part's length is scaled by ``length`` over the drawn length, as
+    :func:`cors.geometry.length_inside` scales ``e_r``.
+    """
+    drawn = math.fsum(math.dist(p, q) for p, q in zip(points, points[1:]))
+    if drawn == 0.0:
+        inside = frozenset(r for r, shape in regions.items() if shape.covers(Point(points[0])))
+        return ((inside, length),)
+    scale = length / drawn
+    total: dict[frozenset[str], float] = {}
+    for p, q in zip(points, points[1:]):
+        if p == q:
+            continue
+        line = LineString([p, q])
+        spans = {r: _intervals(line, shape) for r, shape in regions.items()}
+        cuts = sorted({0.0, line.length} | {t for iv in spans.values() for span in iv for t in span})
+        for t0, t1 in zip(cuts, cuts[1:]):
+            if t1 <= t0:
+                continue
+            mid = (t0 + t1) / 2
+            inside = frozenset(r for r, iv in spans.items() if any(a <= mid <= b for a, b in iv))
+            total[inside] = total.get(inside, 0.0) + (t1 - t0) * scale
+    return tuple(total.items())
+
+
+def map_pieces(tmap: TopologicalMap) -> dict[tuple[Place, Place], Pieces]:
+    """:func:`edge_pieces` of every edge of ``tmap``, keyed both ways; computed once per map."""
+    cached = _PIECES.get(tmap)
+    if cached is None:
+        cached = {}
+        for u, v, length in tmap.edges():
+            shapes = {r: tmap.regions[r].shape for r in tmap.inside(u, v)}
+            pieces = edge_pieces([tmap.position(u), tmap.position(v)], length, shapes)
+            cached[(u, v)] = cached[(v, u)] = pieces
+        _PIECES[tmap] = cached
+    return cached
+
+
+def scaled_cost(pieces: Pieces, factor: Mapping[str, float]) -> float:
+    """An edge's cost: each part's length times the largest factor of its regions (1 for none)."""
+    return math.fsum(
+        length * (max(factor.get(r, 1.0) for r in regions) if regions else 1.0) for regions, length in pieces
+    )
+
+
+def scaled_search(tmap: TopologicalMap, start: Place, goal: Place, factor: Mapping[str, float]) -> Route:
+    """The route of least scaled cost (:func:`scaled_cost`) from ``start`` to ``goal``.
+
+    A region missing from ``factor`` counts at factor 1. Every factor is positive, so
+    every edge costs more than zero and Dijkstra applies. ``Route.cost`` is the total in
     :data:`cors.cost.QUANTUM` units. Raises :class:`~cors.errors.NoRoute` when the goal
     cannot be reached.
     """
     tmap.require_place(start, "start")
     tmap.require_place(goal, "goal")
+    pieces = map_pieces(tmap)
+    bad = {r: f for r, f in factor.items() if not (isinstance(f, (int, float)) and math.isfinite(f) and f > 0)}
+    if bad:
+        raise ValueError(f"factors must be positive finite numbers, got {bad}")
 
-    def weight(u: Place, v: Place, data: Mapping[str, Any]) -> float:
-        extra = math.fsum(e * (factor.get(r, 1.0) - 1.0) for r, e in data["inside"].items())
-        return max(0.0, data["length"] + extra)
+    def weight(u: Place, v: Place, _data: Mapping[str, Any]) -> float:
+        return scaled_cost(pieces[(u, v)], factor)
 
     try:
         cost, places = nx.single_source_dijkstra(tmap.graph, start, goal, weight=weight)

@@ -141,8 +141,49 @@ def test_every_planner_reaches_the_goal_whatever_the_model_answers(problem, seed
         assert result.fallbacks == sum(j.fallback for j in result.judgments)
 
 
-@settings(max_examples=40, deadline=None)
-@given(problem=problems(), scores=st.lists(st.integers(1, 5), min_size=3, max_size=3))
+def clip_to_box(p, q, bounds) -> tuple[float, float] | None:
+    """Liang–Barsky: the stretch (fractions of p→q) inside an axis-aligned closed box, or None."""
+    (x0, y0), (x1, y1) = p, q
+    lo, hi = 0.0, 1.0
+    for d, a, b0, b1 in ((x1 - x0, x0, bounds[0], bounds[2]), (y1 - y0, y0, bounds[1], bounds[3])):
+        if d == 0:
+            if not b0 <= a <= b1:
+                return None
+            continue
+        t0, t1 = sorted(((b0 - a) / d, (b1 - a) / d))
+        lo, hi = max(lo, t0), min(hi, t1)
+    return (lo, hi) if hi > lo else None
+
+
+def brute_edge_cost(tmap, u, v, factor) -> float:
+    """Independent of the planner: box clipping by hand, each elementary stretch at its largest factor."""
+    p, q = tmap.position(u), tmap.position(v)
+    spans = {r: clip_to_box(p, q, reg.shape.bounds) for r, reg in tmap.regions.items()}
+    cuts = sorted({0.0, 1.0} | {t for s in spans.values() if s for t in s})
+    total = 0.0
+    for t0, t1 in zip(cuts, cuts[1:]):
+        mid = (t0 + t1) / 2
+        inside = [factor[r] for r, s in spans.items() if s and s[0] <= mid <= s[1]]
+        total += (t1 - t0) * tmap.length(u, v) * (max(inside) if inside else 1.0)
+    return total
+
+
+@st.composite
+def overlapping(draw) -> Problem:
+    """A problem whose three regions all contain one point of the map, so they overlap."""
+    problem = draw(problems())
+    xs = [x for x, _ in (problem.map.position(p) for p in problem.map.places)]
+    ys = [y for _, y in (problem.map.position(p) for p in problem.map.places)]
+    cx, cy = draw(st.floats(min(xs), max(xs))), draw(st.floats(min(ys), max(ys)))
+    regions = []
+    for k in range(3):
+        left, right, down, up = (draw(st.floats(0.2, 5)) for _ in range(4))
+        regions.append(Region(f"r{k}", box(cx - left, cy - down, cx + right, cy + up), f"Situation {k}."))
+    return Problem(problem.map.with_regions(regions), problem.start, problem.goal, problem.instruction)
+
+
+@settings(max_examples=60, deadline=None)
+@given(problem=st.one_of(problems(), overlapping()), scores=st.lists(st.integers(1, 5), min_size=3, max_size=3))
 def test_absolute_scoring_finds_the_cheapest_route_by_brute_force(problem, scores):
     tmap = problem.map
     if problem.start == problem.goal or not nx.has_path(tmap.graph, problem.start, problem.goal):
@@ -150,15 +191,39 @@ def test_absolute_scoring_finds_the_cheapest_route_by_brute_force(problem, score
     factor = {r: score_factor(s) for r, s in zip(tmap.region_ids, scores)}
 
     def cost(path) -> float:
-        total = 0.0
-        for u, v in zip(path, path[1:]):
-            inside = tmap.inside(u, v)
-            total += max(0.0, tmap.length(u, v) + sum(e * (factor[r] - 1) for r, e in inside.items()))
-        return total
+        return sum(brute_edge_cost(tmap, u, v, factor) for u, v in zip(path, path[1:]))
 
     best = min(cost(p) for p in nx.all_simple_paths(tmap.graph, problem.start, problem.goal))
     route = scaled_search(tmap, problem.start, problem.goal, factor)
+    event("regions overlap" if any(
+        a.shape.intersection(b.shape).area > 0 for a in tmap.regions.values() for b in tmap.regions.values() if a is not b
+    ) else "no overlap")
     assert cost(route.places) == pytest.approx(best, rel=1e-9, abs=1e-9)
+    assert route.cost[0] * 1e-6 == pytest.approx(best, abs=1e-5)
+
+
+def test_an_overlap_is_costed_once_at_the_largest_factor_of_its_regions():
+    # A 10 m edge, 6 m of it inside two regions at once.
+    tmap = TopologicalMap({"s": (0, 0), "g": (10, 0)}, [("s", "g")], [
+        Region("a", box(0, -1, 6, 1), "A mat."), Region("b", box(0, -1, 6, 1), "A rug."),
+    ])
+    one = score_factor(1)  # 1/6
+    # both scored 1: 4 m outside + 6 m at 1/6 = 5 m (the old sum gave 10 - 12 + 12/6 = 0)
+    assert scaled_search(tmap, "s", "g", {"a": one, "b": one}).cost[0] * 1e-6 == pytest.approx(5.0)
+    # one scored 5, one scored 1: the overlap costs at the larger factor, 6
+    assert scaled_search(tmap, "s", "g", {"a": 6.0, "b": one}).cost[0] * 1e-6 == pytest.approx(4 + 36)
+
+
+def test_partly_overlapping_regions_cost_each_part_at_its_own_largest_factor():
+    # a covers 0–6 m, b covers 4–10 m of a 10 m edge: 4 m at a's factor, 2 m at the larger, 4 m at b's.
+    tmap = TopologicalMap({"s": (0, 0), "g": (10, 0)}, [("s", "g")], [
+        Region("a", box(0, -1, 6, 1), "A mat."), Region("b", box(4, -1, 10, 1), "A rug."),
+    ])
+    got = scaled_search(tmap, "s", "g", {"a": 6.0, "b": 1 / 6}).cost[0] * 1e-6
+    assert got == pytest.approx(4 * 6 + 2 * 6 + 4 / 6)
+    # an edge whose set length differs from its drawing scales every part alike
+    long = TopologicalMap({"s": (0, 0), "g": (10, 0)}, [("s", "g", 20.0)], list(tmap.regions.values()))
+    assert scaled_search(long, "s", "g", {"a": 6.0, "b": 1 / 6}).cost[0] * 1e-6 == pytest.approx(2 * got)
 
 
 @settings(max_examples=30, deadline=None)
