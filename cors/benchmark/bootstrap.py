@@ -6,6 +6,11 @@ resamples **clusters**: within each environment, scenarios with replacement, and
 each drawn scenario, its endpoint pairs with replacement; every record of a drawn pair
 (all its instructions) comes along. Environments are strata: each keeps its number of
 scenarios. The interval is the percentile interval of the resampled rates.
+
+A resample can draw only records where the rate does not apply (a denominator of 0, e.g.
+only scenarios without a critical region); it has no rate and is dropped. The interval
+says how many it dropped (:attr:`Interval.dropped`), since many drops mean the interval
+rests on fewer resamples than asked for.
 """
 
 from __future__ import annotations
@@ -35,6 +40,23 @@ def pairs_fraction(record: Mapping[str, Any]) -> tuple[float, float]:
     return float(p.get("agree", 0)), float(p.get("total", 0))
 
 
+class Interval(tuple):
+    """``(low, high)`` in per cent, with ``reps`` resamples asked for and ``dropped`` of them
+    dropped for an empty denominator (the percentiles are over the other ``reps - dropped``)."""
+
+    reps: int
+    dropped: int
+
+    def __new__(cls, low: float, high: float, *, reps: int, dropped: int) -> Interval:
+        interval = super().__new__(cls, (low, high))
+        interval.reps = reps
+        interval.dropped = dropped
+        return interval
+
+    def __repr__(self) -> str:
+        return f"Interval({self[0]}, {self[1]}, reps={self.reps}, dropped={self.dropped})"
+
+
 def cluster_interval(
     records: Sequence[Mapping[str, Any]],
     fraction: Fraction,
@@ -42,8 +64,10 @@ def cluster_interval(
     reps: int = 2000,
     seed: int = 0,
     level: float = 0.95,
-) -> tuple[float, float] | None:
-    """The ``level`` percentile interval (per cent, one decimal) of a pooled rate, or None."""
+) -> Interval | None:
+    """The ``level`` percentile interval (per cent, one decimal) of a pooled rate, or None.
+
+    None when no record applies, or when every resample was dropped."""
     # env -> scenario -> pair -> [num, den]
     tree: dict[str, dict[str, dict[Any, list[float]]]] = defaultdict(lambda: defaultdict(dict))
     for r in records:
@@ -72,8 +96,9 @@ def cluster_interval(
                 den_total[mask] += arr[picks, 1].sum(axis=1)
     with np.errstate(invalid="ignore", divide="ignore"):
         rates = np.where(den_total > 0, num_total / den_total, np.nan)
-    if np.all(np.isnan(rates)):
+    dropped = int(np.isnan(rates).sum())
+    if dropped == reps:
         return None
     alpha = (1.0 - level) / 2.0
     lo, hi = np.nanquantile(rates, [alpha, 1.0 - alpha])
-    return round(100.0 * float(lo), 1), round(100.0 * float(hi), 1)
+    return Interval(round(100.0 * float(lo), 1), round(100.0 * float(hi), 1), reps=reps, dropped=dropped)

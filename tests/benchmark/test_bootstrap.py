@@ -43,3 +43,21 @@ def test_no_applicable_record_gives_none():
     recs = records(lambda s, p, i: None)
     assert cluster_interval(recs, BM) is None
     assert cluster_interval(recs, pairs_fraction) is None
+
+
+def test_it_says_how_many_resamples_it_dropped_for_an_empty_denominator():
+    # Only scenario s0 of nine has applicable records: a resample misses it with
+    # probability (8/9)**9 ≈ 0.346, so about 692 of 2000 resamples have no rate.
+    recs = records(lambda s, p, i: (p % 2 == 0) if s == 0 else None)
+    interval = cluster_interval(recs, BM, reps=2000)
+    assert interval.reps == 2000
+    expected = 2000 * (8 / 9) ** 9
+    sd = (2000 * (8 / 9) ** 9 * (1 - (8 / 9) ** 9)) ** 0.5
+    assert abs(interval.dropped - expected) < 5 * sd
+    lo, hi = interval
+    assert lo <= 50.0 <= hi
+
+
+def test_no_resample_is_dropped_when_every_record_applies():
+    interval = cluster_interval(records(lambda s, p, i: (s + p) % 2 == 0), BM, reps=500)
+    assert interval.dropped == 0 and interval.reps == 500
