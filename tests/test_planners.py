@@ -21,7 +21,6 @@ from cors import (
     UniformCaution,
     load_map,
     make_planner,
-    search,
 )
 from cors.errors import RankingError
 from cors.planners import PLANNERS, Planner
@@ -73,7 +72,9 @@ def test_cors_with_the_reference_judge_reproduces_the_reference_route_and_is_lab
     result = plan(ReferenceCoRS(), problem)
     assert result.upper_bound and result.status == "ok"
     assert result.ranking == reference
-    assert result.route == search(problem.map, "entrance", "backroom", reference)
+    # by hand: the short way crosses 2 m of wet floor, the 36 m way round only the sticker
+    assert result.route.places == ("entrance", "front_left", "front_mid", "front_right", "backroom")
+    assert result.route.length == pytest.approx(36.0) and result.route.crossed() == {"sticker"}
     assert result.rounds >= 1 and result.calls == 0
     assert {j.kind for j in result.judgments} <= {"worth_detour", "compare"}
 
@@ -94,6 +95,30 @@ def test_an_unreachable_goal_is_status_no_route_and_a_bad_start_is_an_error():
             plan(planner, Problem(tmap, "q", "c"))
 
 
+def brute_force_best(tmap, start, goal, ranking):
+    """The least cost of equation 6 over every simple path, by enumeration: (key, paths at it).
+
+    Components are compared rounded to micrometres, as the search's exact costs are."""
+    def key(path):
+        comps = [0.0] * len(ranking.groups)
+        for u, v in zip(path, path[1:]):
+            comps[ranking.len_level] += tmap.length(u, v)
+            for r, e in tmap.inside(u, v).items():
+                if ranking.level[r] != ranking.len_level:
+                    comps[ranking.level[r]] += e
+        return tuple(round(c / 1e-6) for c in comps)
+
+    paths = [[start]] if start == goal else list(nx.all_simple_paths(tmap.graph, start, goal))
+    keys = {tuple(p): key(p) for p in paths}
+    best = min(keys.values())
+    return best, {p for p, k in keys.items() if k == best}, key
+
+
+def near(a, b, slack=2):
+    """Two micrometre keys equal to within float summation order (a unit or two)."""
+    return all(abs(x - y) <= slack for x, y in zip(a, b))
+
+
 @given(
     problem=small_maps().flatmap(
         lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))
@@ -109,20 +134,30 @@ def test_cors_returns_a_valid_route_whenever_one_exists_whatever_the_judge_says(
     texts = {r: f"what is seen in {r}" for r in tmap.region_ids}
     result = plan(CoRS(judge), Problem(tmap, start, goal, "carefully", texts=texts))
     if not nx.has_path(tmap.graph, start, goal):
-        assert result.status == "no_route"
+        assert result.status == "no_route" and result.route is None
         return
     assert result.status == "ok"
     places = result.route.places
     assert places[0] == start and places[-1] == goal
     assert all(tmap.has_edge(u, v) for u, v in zip(places, places[1:]))
-    assert result.route == search(tmap, start, goal, result.ranking)
+    # the route is the cheapest under the ranking the sort returned, by enumeration
+    best, _, key = brute_force_best(tmap, start, goal, result.ranking)
+    assert near(key(places), best)
 
 
-@given(small_maps(max_regions=3).flatmap(lambda m: st.tuples(st.just(m), rankings_for(m.region_ids))))
-def test_reference_cors_is_search_on_the_reference_ranking(args):
-    tmap, reference = args
-    start, goal = tmap.places[0], tmap.places[-1]
+@given(
+    small_maps(max_regions=3).flatmap(
+        lambda m: st.tuples(st.just(m), rankings_for(m.region_ids), st.sampled_from(m.places), st.sampled_from(m.places))
+    )
+)
+def test_reference_cors_is_the_cheapest_route_on_the_reference_ranking_by_enumeration(args):
+    tmap, reference, start, goal = args
     texts = {r: f"what is seen in {r}" for r in tmap.region_ids}
     result = plan(ReferenceCoRS(), Problem(tmap, start, goal, texts=texts, reference=reference))
-    if result.status == "ok":
-        assert result.route.cost == search(tmap, start, goal, reference).cost
+    if not nx.has_path(tmap.graph, start, goal):
+        assert result.status == "no_route" and result.route is None
+        return
+    assert result.status == "ok"
+    assert [set(g) for g in result.ranking.groups] == [set(g) for g in reference.groups]
+    best, _, key = brute_force_best(tmap, start, goal, reference)
+    assert near(key(result.route.places), best)
