@@ -356,5 +356,6 @@ def test_cors_end_to_end_over_the_wire_and_again_from_the_cache(server, backend,
     second = run(CoRS(LLMJudge(client_for(backend, server, cache=cache))).plan(problem))
     assert str(first.ranking) == str(second.ranking) == "wet > len > sticker"
     assert first.route.crossed() == second.route.crossed() == {"sticker"}
-    assert first.calls == sent == 3 and second.calls == 0 and len(server.requests) == sent
+    # two WorthDetour calls; wet and sticker fall on opposite sides of len, so no Compare
+    assert first.calls == sent == 2 and second.calls == 0 and len(server.requests) == sent
     assert all(r.path == backend.path for r in server.requests)
