@@ -133,12 +133,15 @@ class MapListing:
 
     ``adjacency`` maps each name to its neighbours with the edge length in metres;
     ``regions`` lists each region's text and the edges it covers with the metres inside.
+    ``directed``: some edges are one-way, and ``adjacency`` lists only the places the robot
+    can go to from each place.
     """
 
     adjacency: Mapping[str, Sequence[tuple[str, float]]]
     regions: Sequence[tuple[str, Sequence[tuple[str, str, float]]]]
     start: str
     goal: str
+    directed: bool = False
 
 
 def direct_plan(instruction: str, listing: MapListing) -> Prompt:
@@ -146,7 +149,10 @@ def direct_plan(instruction: str, listing: MapListing) -> Prompt:
     lines = [
         f"The robot's instruction: {instruction}",
         "",
-        "The map, as each place and its neighbours (edge length in metres):",
+        "The map, as each place and its neighbours (edge length in metres):"
+        if not listing.directed
+        else "The map, as each place and the places the robot can go to from it (edge length in "
+        "metres). Some edges are one-way: an edge listed from one place only cannot be taken back.",
     ]
     for name, neighbours in listing.adjacency.items():
         lines.append(f"{name}: " + ", ".join(f"{n} ({d:.1f} m)" for n, d in neighbours))
@@ -158,7 +164,8 @@ def direct_plan(instruction: str, listing: MapListing) -> Prompt:
         "",
         f"The robot starts at {listing.start} and must reach {listing.goal}. Write the route as the "
         f"list of places it visits, from {listing.start} to {listing.goal}; consecutive places must "
-        "be neighbours on the map. " + _REASON_FIRST + _reply_as('{"reason": "...", "route": ["n…", …]}'),
+        + ("be neighbours on the map. " if not listing.directed else "follow an edge listed from the first of them. ")
+        + _REASON_FIRST + _reply_as('{"reason": "...", "route": ["n…", …]}'),
     ]
     return Prompt("direct_plan", SYSTEM, "\n".join(lines), ROUTE_SCHEMA)
 

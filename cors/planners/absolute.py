@@ -29,7 +29,7 @@ from cors.cost import QUANTUM
 from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
 from cors.planners.base import PlanResult, Problem, route_or_no_route, total_usage
-from cors.planners.direct import judgment
+from cors.planners.direct import edge_drawings, judgment
 from cors.search import Route, route_on
 
 NEUTRAL_SCORE = 3
@@ -99,14 +99,15 @@ def edge_pieces(
 
 
 def map_pieces(tmap: TopologicalMap) -> dict[tuple[Place, Place], Pieces]:
-    """:func:`edge_pieces` of every edge of ``tmap``, keyed both ways; computed once per map."""
+    """:func:`edge_pieces` of every way an edge can be taken, ``(u, v)``; computed once per map.
+
+    Each edge is cut along its drawing (its ``path`` where given)."""
     cached = _PIECES.get(tmap)
     if cached is None:
         cached = {}
-        for u, v, length in tmap.edges():
+        for (u, v), drawing in edge_drawings(tmap).items():
             shapes = {r: tmap.regions[r].shape for r in tmap.inside(u, v)}
-            pieces = edge_pieces([tmap.position(u), tmap.position(v)], length, shapes)
-            cached[(u, v)] = cached[(v, u)] = pieces
+            cached[(u, v)] = edge_pieces(drawing, tmap.length(u, v), shapes)
         _PIECES[tmap] = cached
     return cached
 

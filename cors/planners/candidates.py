@@ -6,7 +6,8 @@ through every place (start → p → goal for each place p), greedily the one fa
 Hausdorff distance from those already chosen, up to ``m`` (3 in the paper). A route
 through a place that visits a place twice (out to a far place and back along the same
 way) is first shortened to the simple path it contains, so no candidate visits a place
-twice or turns back on itself. The Hausdorff distance is taken between the routes as
+twice or turns back on itself; on a map with one-way edges every candidate follows them.
+The Hausdorff distance is taken between the routes as
 drawn (polylines), not between their places: two routes along the same line are 0 apart.
 One call shows the candidates as place lists with their lengths and the regions each
 crosses. An answer that names no candidate falls back to the shortest route (status
@@ -28,7 +29,7 @@ from shapely.geometry import LineString
 from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
 from cors.planners.base import PlanResult, Problem, total_usage
-from cors.planners.direct import judgment, neutral_names, shortest_route
+from cors.planners.direct import edge_drawings, judgment, neutral_names, shortest_route
 from cors.prompts import CandidateListing
 from cors.search import Route, route_on
 
@@ -47,8 +48,11 @@ HAUSDORFF_STEP = 0.25
 
 
 def route_line(tmap: TopologicalMap, places: Sequence[Place]) -> LineString:
-    """A route as drawn: the polyline through its places (a point for a one-place route)."""
-    points = [tmap.position(p) for p in places]
+    """A route as drawn: its edges' drawings (``path`` where given) joined (a point for one place)."""
+    drawings = edge_drawings(tmap)
+    points = [tmap.position(places[0])]
+    for u, v in zip(places, places[1:]):
+        points += drawings[(u, v)][1:]
     return LineString(points if len(points) > 1 else points * 2)
 
 
@@ -90,8 +94,11 @@ def candidate_routes(tmap: TopologicalMap, start: Place, goal: Place, m: int = 3
     if m < 1:
         raise ValueError(f"m must be at least 1, got {m}")
     shortest = shortest_route(tmap, start, goal)
-    _, from_start = nx.single_source_dijkstra(tmap.graph, start, weight="length")
-    _, from_goal = nx.single_source_dijkstra(tmap.graph, goal, weight="length")
+    graph = tmap.graph
+    _, from_start = nx.single_source_dijkstra(graph, start, weight="length")
+    # the shortest route from each place to the goal: backwards from the goal, against the
+    # direction of one-way edges
+    _, from_goal = nx.single_source_dijkstra(graph.reverse(copy=False) if graph.is_directed() else graph, goal, weight="length")
     pool: list[tuple[Place, ...]] = []
     seen = {shortest.places}
     for p in tmap.places:

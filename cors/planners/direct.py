@@ -2,10 +2,12 @@
 
 The baseline of Section VI-A of the CoRS paper (after MapGPT and NavGPT): one call per
 problem. The model sees the map with neutral place names (``n0``, ``n1``, …), every edge's
-length, each region's text and the edges it covers, the start and the goal. A route that is
-absent from the map (an unknown place, a step between places that share no edge) or that
-does not run from the start to the goal is invalid: the planner then takes the shortest
-path, with status ``fallback_shortest``, and the problem counts as an invalid route.
+length, each region's text and the edges it covers, the start and the goal; on a map with
+one-way edges each place lists only the places the robot may go to from it. A route that
+is absent from the map (an unknown place, a step between places that share no edge, a
+one-way edge taken the wrong way) or that does not run from the start to the goal is
+invalid: the planner then takes the shortest path, with status ``fallback_shortest``, and
+the problem counts as an invalid route.
 
 The helpers the model-driven baselines share (neutral place names, the shortest-path
 fallback, trace entries) live here too.
@@ -15,6 +17,7 @@ from __future__ import annotations
 
 import json
 import time
+import weakref
 from collections.abc import Mapping, Sequence
 from typing import Any, ClassVar, Protocol
 
@@ -51,6 +54,31 @@ def shortest_or_none(problem: Problem) -> Route | None:
         return None
 
 
+_DRAWINGS: weakref.WeakKeyDictionary[TopologicalMap, dict[tuple[Place, Place], tuple[tuple[float, float], ...]]] = (
+    weakref.WeakKeyDictionary()
+)
+
+
+def edge_drawings(tmap: TopologicalMap) -> dict[tuple[Place, Place], tuple[tuple[float, float], ...]]:
+    """Every way an edge can be taken, ``(u, v)``, with its drawing from ``u`` to ``v``.
+
+    The drawing is the edge's ``path`` where it has one (reversed for a two-way edge taken
+    against the way it was written), else the straight line between the two places. A
+    one-way edge appears only in its own direction. Computed once per map.
+    """
+    cached = _DRAWINGS.get(tmap)
+    if cached is None:
+        cached = {}
+        for u, v, _ in tmap.edges():
+            path = tmap.edge_attrs(u, v)["path"]
+            cached[(u, v)] = tuple(map(tuple, path)) if path else (tmap.position(u), tmap.position(v))
+        for u, v, _ in tmap.edges():
+            if not tmap.is_oneway(u, v):
+                cached.setdefault((v, u), tuple(reversed(cached[(u, v)])))
+        _DRAWINGS[tmap] = cached
+    return cached
+
+
 def judgment(kind: str, regions: tuple[str, ...], answer: Any, got: Any, *, fallback: bool | None = None) -> Judgment:
     """A trace entry for one model answer (``got`` has reason, fallback, calls, usage).
 
@@ -71,21 +99,27 @@ def judgment(kind: str, regions: tuple[str, ...], answer: Any, got: Any, *, fall
 def map_listing(
     tmap: TopologicalMap, start: Place, goal: Place, names: Mapping[Place, str], texts: Mapping[str, str]
 ) -> MapListing:
-    """The map as Direct planning shows it, in neutral ``names``, with each region's text."""
+    """The map as Direct planning shows it, in neutral ``names``, with each region's text.
+
+    Each place lists the places the robot can go to from it along one edge; on a map with
+    one-way edges that is said, and a one-way edge is listed only from its start.
+    """
     order = {p: i for i, p in enumerate(tmap.places)}
+    number = {names[p]: i for p, i in order.items()}
     adjacency = {
-        names[u]: [(names[v], tmap.length(u, v)) for v in sorted(tmap.graph.neighbors(u), key=order.__getitem__)]
+        names[u]: [(names[v], tmap.length(u, v)) for v in sorted(set(tmap.successors(u)), key=order.__getitem__)]
         for u in tmap.places
     }
     regions = []
     for rid in tmap.region_ids:
-        edges = sorted(tmap.edges_in(rid), key=lambda e: (min(order[e[0]], order[e[1]]), max(order[e[0]], order[e[1]])))
-        shown = [
-            (names[u], names[v], tmap.e(rid, u, v)) if order[u] < order[v] else (names[v], names[u], tmap.e(rid, u, v))
-            for u, v in edges
-        ]
+        shown = []
+        for u, v in tmap.edges_in(rid):
+            if order[u] > order[v] and not tmap.is_oneway(u, v):
+                u, v = v, u  # a two-way edge is shown from its earlier place
+            shown.append((names[u], names[v], tmap.e(rid, u, v)))
+        shown.sort(key=lambda e: (number[e[0]], number[e[1]]))
         regions.append((texts[rid], shown))
-    return MapListing(adjacency, regions, names[start], names[goal])
+    return MapListing(adjacency, regions, names[start], names[goal], directed=tmap.directed)
 
 
 def check_route(
@@ -106,6 +140,8 @@ def check_route(
         return None, f"the route ends at {names[places[-1]]} and misses the goal {names[goal]}"
     for u, v in zip(places, places[1:]):
         if not tmap.has_edge(u, v):
+            if tmap.has_edge(v, u):
+                return None, f"the edge between {names[u]} and {names[v]} is one-way, from {names[v]} to {names[u]}"
             return None, f"{names[u]} and {names[v]} share no edge on the map"
     return places, None
 

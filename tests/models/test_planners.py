@@ -21,6 +21,7 @@ from hypothesis import strategies as st
 from shapely.geometry import box
 
 from cors import load_map
+from cors.errors import NoRoute
 from cors.llm_judge import LLMJudge
 from cors.maps import Region, TopologicalMap
 from cors.models import Completion, ModelClient, Request
@@ -29,6 +30,7 @@ from cors.planners import AbsoluteScoring, CandidateSelection, CoRS, DirectPlann
 from cors.planners.absolute import scaled_search, score_factor
 from cors.planners.candidates import candidate_routes, hausdorff, simple_path
 from cors.planners.direct import neutral_names
+from tests.strategies import small_maps
 
 CORRIDOR = Path(__file__).resolve().parents[2] / "examples" / "corridor.yaml"
 
@@ -448,8 +450,8 @@ def test_the_hausdorff_distance_is_between_the_routes_as_drawn():
        st.lists(st.tuples(st.integers(-8, 8), st.integers(-8, 8)), min_size=2, max_size=5, unique=True))
 def test_hausdorff_agrees_with_a_dense_brute_force_within_its_sampling_bound(xs, ys):
     pts = {f"a{i}": p for i, p in enumerate(xs)} | {f"b{i}": p for i, p in enumerate(ys)}
-    tmap = TopologicalMap(pts, [])
     a, b = [f"a{i}" for i in range(len(xs))], [f"b{i}" for i in range(len(ys))]
+    tmap = TopologicalMap(pts, list(zip(a, a[1:])) + list(zip(b, b[1:])))
 
     def dense(ps, k=400):
         out = []
@@ -471,3 +473,120 @@ def test_hausdorff_agrees_with_a_dense_brute_force_within_its_sampling_bound(xs,
     got = hausdorff(tmap, a, b)
     assert got <= brute + 1e-9
     assert got >= brute - 0.125 - 1e-9  # below by at most step / 2
+
+
+# -- one-way edges ----------------------------------------------------------------------------------------------
+
+
+def one_way_ring(**extra) -> TopologicalMap:
+    """s and g joined both ways; round the top only from s to g, round the bottom only from g to s."""
+    places = {"s": (0, 0), "g": (10, 0), "t": (5, 5), "u": (5, -5)}
+    edges = [("s", "g"), ("s", "t", {"oneway": True}), ("t", "g", {"oneway": True}),
+             ("g", "u", {"oneway": True}), ("u", "s", {"oneway": True})]
+    return TopologicalMap(places, edges, **extra)
+
+
+def test_candidates_follow_one_way_edges():
+    tmap = one_way_ring()
+    assert [c.places for c in candidate_routes(tmap, "s", "g", 3)] == [("s", "g"), ("s", "t", "g")]
+    assert [c.places for c in candidate_routes(tmap, "g", "s", 3)] == [("g", "s"), ("g", "u", "s")]
+    # the same map with every edge two-way offers both sides both ways
+    both = TopologicalMap({"s": (0, 0), "g": (10, 0), "t": (5, 5), "u": (5, -5)},
+                          [("s", "g"), ("s", "t"), ("t", "g"), ("g", "u"), ("u", "s")])
+    assert {c.places for c in candidate_routes(both, "s", "g", 3)} == {("s", "g"), ("s", "t", "g"), ("s", "u", "g")}
+
+
+@settings(max_examples=60, deadline=None)
+@given(small_maps(directed=True).flatmap(lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))))
+def test_on_maps_with_one_way_edges_every_candidate_is_a_simple_route_along_them(args):
+    tmap, start, goal = args
+    if not nx.has_path(tmap.graph, start, goal):
+        with pytest.raises(NoRoute):
+            candidate_routes(tmap, start, goal, 3)
+        return
+    cands = candidate_routes(tmap, start, goal, 3)
+    best = nx.shortest_path_length(tmap.graph, start, goal, weight="length")
+    assert cands[0].length == pytest.approx(best)
+    for c in cands:
+        assert c.places[0] == start and c.places[-1] == goal
+        assert len(set(c.places)) == len(c.places)
+        assert all(tmap.has_edge(u, v) for u, v in zip(c.places, c.places[1:])), c.places
+
+
+def test_the_hausdorff_distance_follows_an_edge_drawn_as_a_polyline():
+    # s–g drawn straight, and a second way s–h–g where h–g bends out to (8, 4)
+    places = {"s": (0, 0), "g": (10, 0), "h": (5, 0)}
+    tmap = TopologicalMap(places, [("s", "g"), ("s", "h"), ("h", "g", {"path": [[5, 0], [8, 4], [10, 0]]})])
+    assert hausdorff(tmap, ("s", "g"), ("s", "h", "g")) == pytest.approx(4.0)
+
+
+def test_direct_planning_lists_only_the_ways_the_robot_can_go_and_rejects_a_one_way_edge_taken_back():
+    tmap = one_way_ring(regions=[Region("r", box(4, 4, 6, 6), "A mat.")])
+    problem = Problem(tmap, "g", "s", "Go.")  # n1 to n0; the top (n2) only runs from n0 to n1
+    judge, provider = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n1", "n2", "n0"]}))
+    result = run(DirectPlanning(judge).plan(problem))
+    assert result.status == "fallback_shortest"
+    assert "the edge between n1 and n2 is one-way, from n2 to n1" in result.notes["invalid_route"]
+    prompt = provider.requests[0].messages[0].text
+    assert "n0: n1 (10.0 m), n2 (7.1 m)\nn1: n0 (10.0 m), n3 (7.1 m)\nn2: n1 (7.1 m)\nn3: n0 (7.1 m)" in prompt
+    assert "Some edges are one-way" in prompt and "covers: n0-n2 (1.4 m), n2-n1 (1.4 m)" in prompt
+    judge, _ = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n1", "n3", "n0"]}))
+    result = run(DirectPlanning(judge).plan(problem))
+    assert result.status == "ok" and result.route.places == ("g", "u", "s")
+
+
+def test_direct_planning_shows_an_undirected_map_as_before():
+    judge, provider = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n0", "n1", "n2"]}))
+    run(DirectPlanning(judge).plan(corridor_problem()))
+    prompt = provider.requests[0].messages[0].text
+    assert "Some edges are one-way" not in prompt and "consecutive places must be neighbours on the map" in prompt
+
+
+def drawn_edge_cost(tmap, u, v, factor) -> float:
+    """Like brute_edge_cost, along each straight stretch of the edge's drawing."""
+    path = tmap.edge_attrs(u, v)["path"] or [tmap.position(u), tmap.position(v)]
+    drawn = sum(math.dist(p, q) for p, q in zip(path, path[1:]))
+    total = 0.0
+    for p, q in zip(path, path[1:]):
+        spans = {r: clip_to_box(p, q, reg.shape.bounds) for r, reg in tmap.regions.items()}
+        cuts = sorted({0.0, 1.0} | {t for s in spans.values() if s for t in s})
+        for t0, t1 in zip(cuts, cuts[1:]):
+            mid = (t0 + t1) / 2
+            inside = [factor[r] for r, s in spans.items() if s and s[0] <= mid <= s[1]]
+            total += (t1 - t0) * math.dist(p, q) * (max(inside) if inside else 1.0)
+    return total * tmap.length(u, v) / drawn
+
+
+@settings(max_examples=60, deadline=None)
+@given(small_maps(directed=True).flatmap(lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))),
+       st.lists(st.integers(1, 5), min_size=3, max_size=3))
+def test_absolute_scoring_on_one_way_and_polyline_edges_finds_the_cheapest_route_by_brute_force(args, scores):
+    tmap, start, goal = args
+    if start == goal or not nx.has_path(tmap.graph, start, goal):
+        return
+    factor = {r: score_factor(s) for r, s in zip(tmap.region_ids, scores)}
+
+    def cost(path) -> float:
+        return sum(drawn_edge_cost(tmap, u, v, factor) for u, v in zip(path, path[1:]))
+
+    best = min(cost(p) for p in nx.all_simple_paths(tmap.graph, start, goal))
+    route = scaled_search(tmap, start, goal, factor)
+    assert all(tmap.has_edge(u, v) for u, v in zip(route.places, route.places[1:]))
+    assert cost(route.places) == pytest.approx(best, rel=1e-9, abs=1e-9)
+    assert route.cost[0] * 1e-6 == pytest.approx(best, abs=1e-5)  # its own cost, along the drawings
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(small_maps(directed=True).flatmap(lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))),
+       st.integers(0, 2**32 - 1))
+def test_every_planner_follows_one_way_edges_whatever_the_model_answers(args, seed):
+    tmap, start, goal = args
+    texts = {r: f"Situation in {r}." for r in tmap.region_ids}
+    problem = Problem(tmap, start, goal, "Go carefully.", texts=texts)
+    rng = random.Random(seed)
+    script = adversarial(rng, valid_named_routes(problem), len(tmap.places))
+    judge = LLMJudge(ModelClient(ScriptedProvider(script)))
+    for planner in planners_for(judge):
+        result = run(planner.plan(problem))
+        event(f"{planner.name}: {result.status}")
+        assert_route_reaches_goal(result, problem)
