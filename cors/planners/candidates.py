@@ -7,9 +7,9 @@ Hausdorff distance from those already chosen, up to ``m`` (3 in the paper). A ro
 through a place that visits a place twice (out to a far place and back along the same
 way) is first shortened to the simple path it contains, so no candidate visits a place
 twice or turns back on itself; on a map with one-way edges every candidate follows them.
-The Hausdorff distance is taken between the routes as
-drawn (polylines), not between their places: two routes along the same line are 0 apart.
-One call shows the candidates as place lists with their lengths and the regions each
+The Hausdorff distance is taken between the routes as drawn (polylines, along each edge's
+``path`` where given), not between their places: two routes along the same line are 0
+apart. One call shows the candidates as place lists with their lengths and the regions each
 crosses. An answer that names no candidate falls back to the shortest route (status
 ``fallback_shortest``, counted). The right route may not be among the candidates:
 ``benchmarks/candidate_ceiling.py`` measures how often it is.
@@ -61,9 +61,8 @@ def hausdorff(tmap: TopologicalMap, a: Sequence[Place], b: Sequence[Place], *, s
 
     Each route is sampled every ``step`` metres at most and the distance from every sample
     of one to the other polyline (not to its samples) is taken both ways (GEOS). The
-    distance to a polyline changes by at most the distance moved, so the result is below
-    the exact Hausdorff distance by at most ``step / 2``, and exact where the farthest
-    point is a place.
+    distance to a polyline changes by at most the distance moved, so the result is never
+    above the exact Hausdorff distance and below it by at most ``step / 2``.
     """
     la = shapely.segmentize(route_line(tmap, a), step)
     lb = shapely.segmentize(route_line(tmap, b), step)
