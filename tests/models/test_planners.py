@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import math
 import random
 from pathlib import Path
 from typing import Any
@@ -20,14 +21,16 @@ from hypothesis import strategies as st
 from shapely.geometry import box
 
 from cors import load_map
+from cors.errors import NoRoute
 from cors.llm_judge import LLMJudge
 from cors.maps import Region, TopologicalMap
 from cors.models import Completion, ModelClient, Request
 from cors.models.testing import ScriptedProvider
 from cors.planners import AbsoluteScoring, CandidateSelection, CoRS, DirectPlanning, Problem
 from cors.planners.absolute import scaled_search, score_factor
-from cors.planners.candidates import candidate_routes, hausdorff
+from cors.planners.candidates import candidate_routes, hausdorff, simple_path
 from cors.planners.direct import neutral_names
+from tests.strategies import small_maps
 
 CORRIDOR = Path(__file__).resolve().parents[2] / "examples" / "corridor.yaml"
 
@@ -140,8 +143,49 @@ def test_every_planner_reaches_the_goal_whatever_the_model_answers(problem, seed
         assert result.fallbacks == sum(j.fallback for j in result.judgments)
 
 
-@settings(max_examples=40, deadline=None)
-@given(problem=problems(), scores=st.lists(st.integers(1, 5), min_size=3, max_size=3))
+def clip_to_box(p, q, bounds) -> tuple[float, float] | None:
+    """Liang–Barsky: the stretch (fractions of p→q) inside an axis-aligned closed box, or None."""
+    (x0, y0), (x1, y1) = p, q
+    lo, hi = 0.0, 1.0
+    for d, a, b0, b1 in ((x1 - x0, x0, bounds[0], bounds[2]), (y1 - y0, y0, bounds[1], bounds[3])):
+        if d == 0:
+            if not b0 <= a <= b1:
+                return None
+            continue
+        t0, t1 = sorted(((b0 - a) / d, (b1 - a) / d))
+        lo, hi = max(lo, t0), min(hi, t1)
+    return (lo, hi) if hi > lo else None
+
+
+def brute_edge_cost(tmap, u, v, factor) -> float:
+    """Independent of the planner: box clipping by hand, each elementary stretch at its largest factor."""
+    p, q = tmap.position(u), tmap.position(v)
+    spans = {r: clip_to_box(p, q, reg.shape.bounds) for r, reg in tmap.regions.items()}
+    cuts = sorted({0.0, 1.0} | {t for s in spans.values() if s for t in s})
+    total = 0.0
+    for t0, t1 in zip(cuts, cuts[1:]):
+        mid = (t0 + t1) / 2
+        inside = [factor[r] for r, s in spans.items() if s and s[0] <= mid <= s[1]]
+        total += (t1 - t0) * tmap.length(u, v) * (max(inside) if inside else 1.0)
+    return total
+
+
+@st.composite
+def overlapping(draw) -> Problem:
+    """A problem whose three regions all contain one point of the map, so they overlap."""
+    problem = draw(problems())
+    xs = [x for x, _ in (problem.map.position(p) for p in problem.map.places)]
+    ys = [y for _, y in (problem.map.position(p) for p in problem.map.places)]
+    cx, cy = draw(st.floats(min(xs), max(xs))), draw(st.floats(min(ys), max(ys)))
+    regions = []
+    for k in range(3):
+        left, right, down, up = (draw(st.floats(0.2, 5)) for _ in range(4))
+        regions.append(Region(f"r{k}", box(cx - left, cy - down, cx + right, cy + up), f"Situation {k}."))
+    return Problem(problem.map.with_regions(regions), problem.start, problem.goal, problem.instruction)
+
+
+@settings(max_examples=60, deadline=None)
+@given(problem=st.one_of(problems(), overlapping()), scores=st.lists(st.integers(1, 5), min_size=3, max_size=3))
 def test_absolute_scoring_finds_the_cheapest_route_by_brute_force(problem, scores):
     tmap = problem.map
     if problem.start == problem.goal or not nx.has_path(tmap.graph, problem.start, problem.goal):
@@ -149,15 +193,39 @@ def test_absolute_scoring_finds_the_cheapest_route_by_brute_force(problem, score
     factor = {r: score_factor(s) for r, s in zip(tmap.region_ids, scores)}
 
     def cost(path) -> float:
-        total = 0.0
-        for u, v in zip(path, path[1:]):
-            inside = tmap.inside(u, v)
-            total += max(0.0, tmap.length(u, v) + sum(e * (factor[r] - 1) for r, e in inside.items()))
-        return total
+        return sum(brute_edge_cost(tmap, u, v, factor) for u, v in zip(path, path[1:]))
 
     best = min(cost(p) for p in nx.all_simple_paths(tmap.graph, problem.start, problem.goal))
     route = scaled_search(tmap, problem.start, problem.goal, factor)
+    event("regions overlap" if any(
+        a.shape.intersection(b.shape).area > 0 for a in tmap.regions.values() for b in tmap.regions.values() if a is not b
+    ) else "no overlap")
     assert cost(route.places) == pytest.approx(best, rel=1e-9, abs=1e-9)
+    assert route.cost[0] * 1e-6 == pytest.approx(best, abs=1e-5)
+
+
+def test_an_overlap_is_costed_once_at_the_largest_factor_of_its_regions():
+    # A 10 m edge, 6 m of it inside two regions at once.
+    tmap = TopologicalMap({"s": (0, 0), "g": (10, 0)}, [("s", "g")], [
+        Region("a", box(0, -1, 6, 1), "A mat."), Region("b", box(0, -1, 6, 1), "A rug."),
+    ])
+    one = score_factor(1)  # 1/6
+    # both scored 1: 4 m outside + 6 m at 1/6 = 5 m (the old sum gave 10 - 12 + 12/6 = 0)
+    assert scaled_search(tmap, "s", "g", {"a": one, "b": one}).cost[0] * 1e-6 == pytest.approx(5.0)
+    # one scored 5, one scored 1: the overlap costs at the larger factor, 6
+    assert scaled_search(tmap, "s", "g", {"a": 6.0, "b": one}).cost[0] * 1e-6 == pytest.approx(4 + 36)
+
+
+def test_partly_overlapping_regions_cost_each_part_at_its_own_largest_factor():
+    # a covers 0–6 m, b covers 4–10 m of a 10 m edge: 4 m at a's factor, 2 m at the larger, 4 m at b's.
+    tmap = TopologicalMap({"s": (0, 0), "g": (10, 0)}, [("s", "g")], [
+        Region("a", box(0, -1, 6, 1), "A mat."), Region("b", box(4, -1, 10, 1), "A rug."),
+    ])
+    got = scaled_search(tmap, "s", "g", {"a": 6.0, "b": 1 / 6}).cost[0] * 1e-6
+    assert got == pytest.approx(4 * 6 + 2 * 6 + 4 / 6)
+    # an edge whose set length differs from its drawing scales every part alike
+    long = TopologicalMap({"s": (0, 0), "g": (10, 0)}, [("s", "g", 20.0)], list(tmap.regions.values()))
+    assert scaled_search(long, "s", "g", {"a": 6.0, "b": 1 / 6}).cost[0] * 1e-6 == pytest.approx(2 * got)
 
 
 @settings(max_examples=30, deadline=None)
@@ -172,6 +240,28 @@ def test_candidates_start_with_a_shortest_route_and_are_distinct(problem):
     assert 1 <= len(cands) <= 3 and len({c.places for c in cands}) == len(cands)
     for c in cands:
         assert c.places[0] == problem.start and c.places[-1] == problem.goal
+        assert len(set(c.places)) == len(c.places), f"{c.places} visits a place twice"
+        assert all(tmap.has_edge(u, v) for u, v in zip(c.places, c.places[1:]))
+
+
+@settings(max_examples=60, deadline=None)
+@given(problem=problems())
+def test_no_route_through_a_place_visits_a_place_twice_and_each_is_the_simple_path_of_its_walk(problem):
+    # Brute force: every via-place walk, shortened by hand-checkable rules, against the pool.
+    tmap = problem.map
+    if not nx.has_path(tmap.graph, problem.start, problem.goal):
+        return
+    for p in tmap.places:
+        if not nx.has_path(tmap.graph, p, problem.goal):
+            continue
+        walk = nx.shortest_path(tmap.graph, problem.start, p, weight="length")
+        walk += nx.shortest_path(tmap.graph, p, problem.goal, weight="length")[1:]
+        path = simple_path(walk)
+        assert len(set(path)) == len(path) and set(path) <= set(walk)
+        assert path[0] == problem.start and path[-1] == problem.goal
+        assert all(tmap.has_edge(u, v) for u, v in zip(path, path[1:]))
+        if len(set(walk)) == len(walk):
+            assert path == tuple(walk)
 
 
 # -- fixed maps -----------------------------------------------------------------------------------------------
@@ -326,3 +416,177 @@ def test_cors_survives_a_judge_with_position_bias_and_cycles():
     assert sorted(result.ranking.regions) == [f"r{k}" for k in range(5)]
     assert result.status == "ok" and result.route.places[0] == "p0" and result.route.places[-1] == "q5"
     assert result.calls == len(provider.requests)
+
+
+def test_an_out_and_back_walk_is_shortened_to_the_simple_path_it_contains():
+    walk = ("s", "p285_150", "p340_150", "freezers", "p340_150", "p285_150", "g")
+    assert simple_path(walk) == ("s", "p285_150", "g")
+    # from a, on from its last visit: s a (b a) c b g → s a c b g
+    assert simple_path(("s", "a", "b", "a", "c", "b", "g")) == ("s", "a", "c", "b", "g")
+    assert simple_path(("s",)) == ("s",)
+
+
+def test_a_via_place_route_out_to_a_dead_end_and_back_is_never_a_candidate():
+    # s - a - g straight, with a spur a - far: the route through far is s a far a g.
+    places = {"s": (0, 0), "a": (5, 0), "g": (10, 0), "far": (5, 20), "b": (5, -3)}
+    edges = [("s", "a"), ("a", "g"), ("a", "far"), ("s", "b"), ("b", "g")]
+    tmap = TopologicalMap(places, edges)
+    cands = [c.places for c in candidate_routes(tmap, "s", "g", 3)]
+    assert cands == [("s", "a", "g"), ("s", "b", "g")]
+
+
+def test_the_hausdorff_distance_is_between_the_routes_as_drawn():
+    places = {"s": (0, 0), "m": (5, 0), "g": (10, 0), "top": (5, 5)}
+    tmap = TopologicalMap(places, [("s", "m"), ("m", "g"), ("s", "g"), ("s", "top"), ("top", "g")])
+    # the same line, one with a place halfway: 0 apart (their place sets are 5 m apart)
+    assert hausdorff(tmap, ("s", "m", "g"), ("s", "g")) == 0.0
+    # the apex of the roof is 5 m from the floor line; the floor's farthest point from the
+    # roof, its middle, is 5 / sqrt(2) from it, so the distance is 5
+    assert hausdorff(tmap, ("s", "g"), ("s", "top", "g")) == pytest.approx(5.0)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(st.integers(-8, 8), st.integers(-8, 8)), min_size=2, max_size=5, unique=True),
+       st.lists(st.tuples(st.integers(-8, 8), st.integers(-8, 8)), min_size=2, max_size=5, unique=True))
+def test_hausdorff_agrees_with_a_dense_brute_force_within_its_sampling_bound(xs, ys):
+    pts = {f"a{i}": p for i, p in enumerate(xs)} | {f"b{i}": p for i, p in enumerate(ys)}
+    a, b = [f"a{i}" for i in range(len(xs))], [f"b{i}" for i in range(len(ys))]
+    tmap = TopologicalMap(pts, list(zip(a, a[1:])) + list(zip(b, b[1:])))
+
+    def dense(ps, k=400):
+        out = []
+        for (x0, y0), (x1, y1) in zip(ps, ps[1:]):
+            out += [(x0 + (x1 - x0) * t / k, y0 + (y1 - y0) * t / k) for t in range(k + 1)]
+        return out
+
+    da, db = dense(xs), dense(ys)
+    # distance from each dense point to the other polyline, by point-to-segment formula
+    def to_polyline(p, ps):
+        best = math.inf
+        for (x0, y0), (x1, y1) in zip(ps, ps[1:]):
+            dx, dy = x1 - x0, y1 - y0
+            t = max(0.0, min(1.0, ((p[0] - x0) * dx + (p[1] - y0) * dy) / (dx * dx + dy * dy)))
+            best = min(best, math.dist(p, (x0 + t * dx, y0 + t * dy)))
+        return best
+
+    brute = max(max(to_polyline(p, ys) for p in da), max(to_polyline(p, xs) for p in db))
+    got = hausdorff(tmap, a, b)
+    assert got <= brute + 1e-9
+    assert got >= brute - 0.125 - 1e-9  # below by at most step / 2
+
+
+# -- one-way edges ----------------------------------------------------------------------------------------------
+
+
+def one_way_ring(**extra) -> TopologicalMap:
+    """s and g joined both ways; round the top only from s to g, round the bottom only from g to s."""
+    places = {"s": (0, 0), "g": (10, 0), "t": (5, 5), "u": (5, -5)}
+    edges = [("s", "g"), ("s", "t", {"oneway": True}), ("t", "g", {"oneway": True}),
+             ("g", "u", {"oneway": True}), ("u", "s", {"oneway": True})]
+    return TopologicalMap(places, edges, **extra)
+
+
+def test_candidates_follow_one_way_edges():
+    tmap = one_way_ring()
+    assert [c.places for c in candidate_routes(tmap, "s", "g", 3)] == [("s", "g"), ("s", "t", "g")]
+    assert [c.places for c in candidate_routes(tmap, "g", "s", 3)] == [("g", "s"), ("g", "u", "s")]
+    # the same map with every edge two-way offers both sides both ways
+    both = TopologicalMap({"s": (0, 0), "g": (10, 0), "t": (5, 5), "u": (5, -5)},
+                          [("s", "g"), ("s", "t"), ("t", "g"), ("g", "u"), ("u", "s")])
+    assert {c.places for c in candidate_routes(both, "s", "g", 3)} == {("s", "g"), ("s", "t", "g"), ("s", "u", "g")}
+
+
+@settings(max_examples=60, deadline=None)
+@given(small_maps(directed=True).flatmap(lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))))
+def test_on_maps_with_one_way_edges_every_candidate_is_a_simple_route_along_them(args):
+    tmap, start, goal = args
+    if not nx.has_path(tmap.graph, start, goal):
+        with pytest.raises(NoRoute):
+            candidate_routes(tmap, start, goal, 3)
+        return
+    cands = candidate_routes(tmap, start, goal, 3)
+    best = nx.shortest_path_length(tmap.graph, start, goal, weight="length")
+    assert cands[0].length == pytest.approx(best)
+    for c in cands:
+        assert c.places[0] == start and c.places[-1] == goal
+        assert len(set(c.places)) == len(c.places)
+        assert all(tmap.has_edge(u, v) for u, v in zip(c.places, c.places[1:])), c.places
+
+
+def test_the_hausdorff_distance_follows_an_edge_drawn_as_a_polyline():
+    # s–g drawn straight, and a second way s–h–g where h–g bends out to (8, 4)
+    places = {"s": (0, 0), "g": (10, 0), "h": (5, 0)}
+    tmap = TopologicalMap(places, [("s", "g"), ("s", "h"), ("h", "g", {"path": [[5, 0], [8, 4], [10, 0]]})])
+    assert hausdorff(tmap, ("s", "g"), ("s", "h", "g")) == pytest.approx(4.0)
+
+
+def test_direct_planning_lists_only_the_ways_the_robot_can_go_and_rejects_a_one_way_edge_taken_back():
+    tmap = one_way_ring(regions=[Region("r", box(4, 4, 6, 6), "A mat.")])
+    problem = Problem(tmap, "g", "s", "Go.")  # n1 to n0; the top (n2) only runs from n0 to n1
+    judge, provider = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n1", "n2", "n0"]}))
+    result = run(DirectPlanning(judge).plan(problem))
+    assert result.status == "fallback_shortest"
+    assert "the edge between n1 and n2 is one-way, from n2 to n1" in result.notes["invalid_route"]
+    prompt = provider.requests[0].messages[0].text
+    assert "n0: n1 (10.0 m), n2 (7.1 m)\nn1: n0 (10.0 m), n3 (7.1 m)\nn2: n1 (7.1 m)\nn3: n0 (7.1 m)" in prompt
+    assert "Some edges are one-way" in prompt and "covers: n0-n2 (1.4 m), n2-n1 (1.4 m)" in prompt
+    judge, _ = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n1", "n3", "n0"]}))
+    result = run(DirectPlanning(judge).plan(problem))
+    assert result.status == "ok" and result.route.places == ("g", "u", "s")
+
+
+def test_direct_planning_shows_an_undirected_map_as_before():
+    judge, provider = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n0", "n1", "n2"]}))
+    run(DirectPlanning(judge).plan(corridor_problem()))
+    prompt = provider.requests[0].messages[0].text
+    assert "Some edges are one-way" not in prompt and "consecutive places must be neighbours on the map" in prompt
+
+
+def drawn_edge_cost(tmap, u, v, factor) -> float:
+    """Like brute_edge_cost, along each straight stretch of the edge's drawing."""
+    path = tmap.edge_attrs(u, v)["path"] or [tmap.position(u), tmap.position(v)]
+    drawn = sum(math.dist(p, q) for p, q in zip(path, path[1:]))
+    total = 0.0
+    for p, q in zip(path, path[1:]):
+        spans = {r: clip_to_box(p, q, reg.shape.bounds) for r, reg in tmap.regions.items()}
+        cuts = sorted({0.0, 1.0} | {t for s in spans.values() if s for t in s})
+        for t0, t1 in zip(cuts, cuts[1:]):
+            mid = (t0 + t1) / 2
+            inside = [factor[r] for r, s in spans.items() if s and s[0] <= mid <= s[1]]
+            total += (t1 - t0) * math.dist(p, q) * (max(inside) if inside else 1.0)
+    return total * tmap.length(u, v) / drawn
+
+
+@settings(max_examples=60, deadline=None)
+@given(small_maps(directed=True).flatmap(lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))),
+       st.lists(st.integers(1, 5), min_size=3, max_size=3))
+def test_absolute_scoring_on_one_way_and_polyline_edges_finds_the_cheapest_route_by_brute_force(args, scores):
+    tmap, start, goal = args
+    if start == goal or not nx.has_path(tmap.graph, start, goal):
+        return
+    factor = {r: score_factor(s) for r, s in zip(tmap.region_ids, scores)}
+
+    def cost(path) -> float:
+        return sum(drawn_edge_cost(tmap, u, v, factor) for u, v in zip(path, path[1:]))
+
+    best = min(cost(p) for p in nx.all_simple_paths(tmap.graph, start, goal))
+    route = scaled_search(tmap, start, goal, factor)
+    assert all(tmap.has_edge(u, v) for u, v in zip(route.places, route.places[1:]))
+    assert cost(route.places) == pytest.approx(best, rel=1e-9, abs=1e-9)
+    assert route.cost[0] * 1e-6 == pytest.approx(best, abs=1e-5)  # its own cost, along the drawings
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(small_maps(directed=True).flatmap(lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))),
+       st.integers(0, 2**32 - 1))
+def test_every_planner_follows_one_way_edges_whatever_the_model_answers(args, seed):
+    tmap, start, goal = args
+    texts = {r: f"Situation in {r}." for r in tmap.region_ids}
+    problem = Problem(tmap, start, goal, "Go carefully.", texts=texts)
+    rng = random.Random(seed)
+    script = adversarial(rng, valid_named_routes(problem), len(tmap.places))
+    judge = LLMJudge(ModelClient(ScriptedProvider(script)))
+    for planner in planners_for(judge):
+        result = run(planner.plan(problem))
+        event(f"{planner.name}: {result.status}")
+        assert_route_reaches_goal(result, problem)
