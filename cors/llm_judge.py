@@ -3,7 +3,9 @@
 :class:`LLMJudge` implements :class:`cors.judges.Judge` over a
 :class:`~cors.models.ModelClient`, with the prompts of :mod:`cors.prompts`. An answer that is
 not usable — not JSON, outside its schema, cut off at ``max_tokens``, refused, or not sent
-because of a dry run — takes a defined fallback and is marked ``fallback=True``:
+because of a dry run — is asked again a few times by the client (never cached; see
+:meth:`ModelClient.usable <cors.models.client.ModelClient.usable>`); if it stays unusable it
+takes a defined fallback, for this run only, and is marked ``fallback=True``:
 
 * WorthDetour → ``none`` (no basis: the region stays above ``len``, as the paper places it);
 * Compare → ``tie``;
@@ -24,7 +26,7 @@ from typing import Any
 from cors import prompts
 from cors.errors import JudgeError
 from cors.judges import Verdict
-from cors.models.client import ModelClient
+from cors.models.client import Check, ModelClient
 from cors.models.spec import make_model
 from cors.models.types import Image, Message, Request, Response, Settings
 from cors.planners import AbsoluteScoring, CandidateSelection, CoRS, DirectPlanning
@@ -59,7 +61,14 @@ def _usage(*responses: Response) -> dict[str, Any]:
     out: dict[str, Any] = {**total, "cost": cost}
     out["cached"] = all(r.cached for r in responses)
     out["attempts"] = sum(r.attempts for r in responses)
+    # answers that were not usable: each asked again, never cached; the last counts if it stays so
+    out["unusable"] = sum(len(r.rejected) + (r.parse_error is not None and r.stop_reason != "dry_run") for r in responses)
     return out
+
+
+def _has_description(answer: Any) -> str | None:
+    """A description answer is usable only with some text in it."""
+    return None if str(answer.get("description", "")).strip() else "the description is empty"
 
 
 class LLMJudge:
@@ -97,7 +106,7 @@ class LLMJudge:
     def __repr__(self) -> str:
         return f"LLMJudge({self.model.name}, both_orders={self.both_orders})"
 
-    async def _ask(self, prompt: Prompt, *extra: Image) -> Response:
+    async def _ask(self, prompt: Prompt, *extra: Image, check: Check | None = None) -> Response:
         request = Request(
             (Message("user", (prompt.user, *extra)),),
             system=prompt.system,
@@ -106,7 +115,7 @@ class LLMJudge:
             settings=self.settings,
             prompt_version=PROMPT_VERSION,
         )
-        return await self.model.generate(request)
+        return await self.model.generate(request, check=check)
 
     @staticmethod
     def _reason(r: Response) -> str:
@@ -178,7 +187,7 @@ class LLMJudge:
         parts = tuple(i if isinstance(i, Image) else Image(i) for i in images)
         if not parts:
             raise JudgeError("describe needs at least one image of the region")
-        r = await self._ask(prompts.describe(len(parts)), *parts)
+        r = await self._ask(prompts.describe(len(parts)), *parts, check=_has_description)
         if r.answer is None or not str(r.answer.get("description", "")).strip():
             raise JudgeError(f"{self.model.name} gave no usable description: {r.parse_error or 'it is empty'}")
         return Answer(str(r.answer["description"]).strip(), "", False, r.calls, _usage(r))

@@ -59,7 +59,7 @@ def export_batch(client: ModelClient, requests: Iterable[Request], path: str | P
     lines: list[str] = []
     for request in requests:
         key = client.key(request)
-        if key in seen or (client.cache is not None and key in client.cache):
+        if key in seen or client.has_usable(request, key):
             continue
         seen.add(key)
         lines.append(json.dumps(provider.batch_line(request, key), ensure_ascii=False))
@@ -93,11 +93,16 @@ def import_batch_results(
         except (ValueError, KeyError, TypeError):
             raise ModelError(f"{path}:{number}: not a batch result line (JSON with a custom_id)") from None
         lines.append(line)
-    wanted = None if requests is None else {client.key(r) for r in requests}
+    wanted = None if requests is None else {client.key(r): r for r in requests}
     return _store(client, provider, lines, wanted)
 
 
-def _store(client: ModelClient, provider, lines: Iterable[dict], wanted: set[str] | None, batch_id: str = "") -> BatchImport:
+def _store(
+    client: ModelClient, provider, lines: Iterable[dict], wanted: dict[str, Request] | None, batch_id: str = ""
+) -> BatchImport:
+    """Store the answers of ``lines``. With the ``wanted`` requests known, only usable answers
+    are stored (an unusable one is counted in ``client.rejected``, to be asked again); without
+    them only complete ones, and the client ignores any that do not fit their schema."""
     stored = failed = unknown = not_storable = 0
     for line in lines:
         custom_id = line.get("custom_id")
@@ -114,6 +119,13 @@ def _store(client: ModelClient, provider, lines: Iterable[dict], wanted: set[str
         completion = _discounted(completion, client)
         client.stats.usage = client.stats.usage + completion.usage
         client.stats.batched += 1
+        if wanted is not None:
+            problem = client.usable(wanted[custom_id], completion)[1]
+            if problem is not None:
+                client.stats.unusable += 1
+                client.rejected.setdefault(custom_id, []).append(problem)
+                not_storable += 1
+                continue
         if client.cache.put(custom_id, client.provider.provider, client.provider.model, completion):
             stored += 1
         else:
@@ -145,7 +157,7 @@ async def run_batch(
     pending: dict[str, Request] = {}
     for request in requests:
         key = client.key(request)
-        if key not in pending and key not in client.cache:
+        if key not in pending and not client.has_usable(request, key):
             pending[key] = request
     if not pending:
         return BatchImport(0, 0, 0)
@@ -170,7 +182,7 @@ async def run_batch(
             )
         await client._sleep(poll_interval)
         waited += poll_interval
-    return _store(client, provider, await provider.batch_results(batch_id), set(pending), batch_id)
+    return _store(client, provider, await provider.batch_results(batch_id), pending, batch_id)
 
 
 def _discounted(completion: Completion, client: ModelClient) -> Completion:

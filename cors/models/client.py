@@ -6,8 +6,16 @@ sends nothing), single flight (identical requests in flight at once are sent onc
 spend cap (refuses a call whose worst case could pass it), the concurrency limit, the rate
 limit (``max_requests_per_minute``), then up to ``retry.max_attempts`` attempts, each under ``timeout``
 seconds, with exponential backoff and full jitter between them — or exactly the
-``retry-after`` the provider asked for. SDK-level retries are off in every backend
-(``max_retries=0``) so that attempts are never multiplied.
+``retry-after`` the provider asked for — while the client's retry budget lasts. SDK-level
+retries are off in every backend (``max_retries=0``) so that attempts are never multiplied.
+
+Only usable answers are cached. Whether an answer is usable is decided in one place,
+:meth:`ModelClient.usable`: complete (not cut off at ``max_tokens``, not refused, not
+empty), and — for a request with a schema — one JSON value that fits it, and accepted by the
+caller's ``check``. An unusable answer is asked again up to ``retry.unusable_retries`` times
+(each one counted in :attr:`Response.rejected` and ``stats.unusable``) and never stored; a
+cache entry that is not usable (written by an older version, or by a batch import that
+could not see the schema) is ignored.
 """
 
 from __future__ import annotations
@@ -30,6 +38,9 @@ from cors.models.errors import Deferred, ModelConfigError, ModelTimeout, Provide
 from cors.models.pricing import Price, price_for, with_cost
 from cors.models.types import Completion, Request, Response, Usage
 
+Check = Callable[[Any], "str | None"]
+"""A caller's test of a parsed answer: ``None`` to accept it, or why it is not usable."""
+
 # A rough upper bound on tokens per image, for the spend cap and dry-run estimates only.
 IMAGE_TOKENS_ESTIMATE = 1600
 # Characters per token, low on purpose: an estimate of input tokens that errs on the high side.
@@ -38,17 +49,37 @@ CHARS_PER_TOKEN_ESTIMATE = 3.0
 
 @dataclass(frozen=True)
 class RetryPolicy:
-    """How often and how long to wait: attempt ``i`` (from 0) waits up to ``base * 2**i``."""
+    """How often and how long to wait: attempt ``i`` (from 0) waits up to ``base * 2**i``.
+
+    The retry budget bounds the retries of one client (one run): at most ``budget_floor +
+    budget_ratio × requests sent`` in all, so a provider that is down fails the run's
+    problems quickly instead of every request waiting through all its attempts.
+    ``unusable_retries`` is how many more times a request is asked when its answer is not
+    usable (not JSON, outside its schema, cut off, refused).
+    """
 
     max_attempts: int = 5
     base_delay: float = 1.0
     max_delay: float = 60.0
     max_retry_after: float = 600.0
     """A provider that asks to wait longer than this (a daily limit) is not waited for."""
+    budget_ratio: float = 1.0
+    budget_floor: int = 100
+    unusable_retries: int = 2
 
     def __post_init__(self) -> None:
         if self.max_attempts < 1:
             raise ValueError(f"max_attempts must be at least 1, got {self.max_attempts}")
+        if self.base_delay < 0 or self.max_delay < 0:
+            raise ValueError(f"backoff delays must not be negative, got {self.base_delay}, {self.max_delay}")
+        if self.budget_ratio < 0 or self.budget_floor < 0:
+            raise ValueError(f"the retry budget must not be negative, got {self.budget_floor} + {self.budget_ratio}×")
+        if self.unusable_retries < 0:
+            raise ValueError(f"unusable_retries must not be negative, got {self.unusable_retries}")
+
+    def budget(self, requests: int) -> float:
+        """How many retries a client that has sent ``requests`` requests may have made in all."""
+        return self.budget_floor + self.budget_ratio * requests
 
     def delay(self, attempt: int, retry_after: float | None, rng: random.Random) -> float:
         """Seconds before the next attempt: ``retry_after`` when the provider gave one,
@@ -74,6 +105,14 @@ class Stats:
     cache_hits: int = 0
     shared: int = 0
     failures: int = 0
+    unusable: int = 0
+    """Answers that were not usable (asked again, never cached)."""
+    stale_ignored: int = 0
+    """Cache entries that were not usable and were ignored."""
+    budget_exhausted: int = 0
+    """Requests that failed because the retry budget was spent."""
+    requests: int = 0
+    """Requests that went to the provider (first attempts)."""
     dry_run_calls: int = 0
     batched: int = 0
     estimated_cost: float = 0.0
@@ -87,6 +126,10 @@ class Stats:
             "cache_hits": self.cache_hits,
             "shared": self.shared,
             "failures": self.failures,
+            "unusable": self.unusable,
+            "stale_ignored": self.stale_ignored,
+            "budget_exhausted": self.budget_exhausted,
+            "requests": self.requests,
             "dry_run_calls": self.dry_run_calls,
             "batched": self.batched,
             "estimated_cost": self.estimated_cost,
@@ -149,6 +192,8 @@ class ModelClient:
         self.stats = Stats()
         self.pending: dict[str, Request] = {}
         """Requests a dry run would have sent, by cache key (e.g. to export as a batch file)."""
+        self.rejected: dict[str, list[str]] = {}
+        """Why the answers batched for a key were unusable, by cache key (see :mod:`.batch`)."""
         self._sleep = sleep
         self._rng = random.Random(seed)
         self._reserved = 0.0
@@ -188,19 +233,55 @@ class ModelClient:
             state = self._loops[loop] = _LoopState(asyncio.Semaphore(self.max_connections), {})
         return state
 
-    async def generate(self, request: Request) -> Response:
+    def has_usable(self, request: Request, key: str | None = None) -> bool:
+        """Whether the cache holds a usable answer to ``request``."""
+        if self.cache is None:
+            return False
+        hit = self.cache.get(key or self.key(request))
+        return hit is not None and self.usable(request, hit)[1] is None
+
+    def usable(
+        self, request: Request, completion: Completion, check: Check | None = None
+    ) -> tuple[Any, str | None]:
+        """The answer in ``completion`` and ``None`` when it is usable; else ``None`` and why not.
+
+        The one place the decision is made: what is cached, what is asked again, and what a
+        caller gets as ``Response.answer`` / ``parse_error``. ``check`` is the caller's own
+        test of a parsed answer (the text, without a schema): ``None`` to accept, or a reason.
+        """
+        if request.schema is not None:
+            answer, problem = parse_answer(completion, request.schema)
+        elif completion.stop_reason != "end" or not completion.text.strip():
+            answer, problem = None, _stop_problem(completion)
+        else:
+            answer, problem = completion.text, None
+        if problem is None and check is not None:
+            problem = check(answer)
+        if problem is not None:
+            return None, problem
+        return (answer if request.schema is not None else None), None
+
+    async def generate(self, request: Request, *, check: Check | None = None) -> Response:
         """Answer ``request``: from the cache, or by calling the provider (with retries).
 
         Identical requests in flight at once are sent once: the others wait for that answer
-        and count as answered without a call (``cached``, ``calls == 0``).
+        and count as answered without a call (``cached``, ``calls == 0``). ``check`` adds the
+        caller's test to what makes an answer usable (see :meth:`usable`).
         """
         key = self.key(request)
         t0 = time.perf_counter()
         if self.cache is not None:
             hit = self.cache.get(key)
             if hit is not None:
-                self.stats.cache_hits += 1
-                return self._response(request, hit, key, t0, cached=True, calls=0, attempts=0)
+                answer, problem = self.usable(request, hit, check)
+                if problem is None:
+                    self.stats.cache_hits += 1
+                    return self._response(hit, (answer, None), key, t0, cached=True, calls=0, attempts=0)
+                self.stats.stale_ignored += 1
+        if self.defer and len(self.rejected.get(key, ())) > self.retry.unusable_retries:
+            # batched often enough with no usable answer: this run takes the fallback, the next asks again
+            *earlier, last = self.rejected[key]
+            return Response("", "other", Usage(cost=0.0), 0.0, None, last, True, 0, 0, "", key, tuple(earlier))
         if self.defer:
             self.pending.setdefault(key, request)
             raise Deferred(f"{self.name}: no cached answer yet; the request is set aside for a batch")
@@ -217,13 +298,14 @@ class ModelClient:
             except asyncio.CancelledError:
                 if not pending.cancelled():
                     raise  # this waiter itself was cancelled
-                return await self.generate(request)  # the sender was cancelled: send it ourselves
+                return await self.generate(request, check=check)  # the sender was cancelled: send it ourselves
             self.stats.shared += 1
-            return self._response(request, completion, key, t0, cached=True, calls=0, attempts=0)
+            return self._response(completion, self.usable(request, completion, check), key, t0,
+                                  cached=True, calls=0, attempts=0)
         future: asyncio.Future[Completion] = asyncio.get_running_loop().create_future()
         state.inflight[key] = future
         try:
-            completion, attempts = await self._send(request, key, state)
+            completion, verdict, attempts, rejected = await self._send(request, key, state, check)
         except asyncio.CancelledError:
             future.cancel()
             raise
@@ -235,9 +317,35 @@ class ModelClient:
             future.set_result(completion)
         finally:
             del state.inflight[key]
-        return self._response(request, completion, key, t0, cached=False, calls=1, attempts=attempts)
+        return self._response(completion, verdict, key, t0, cached=False, calls=1 + len(rejected),
+                              attempts=attempts, rejected=tuple(rejected))
 
-    async def _send(self, request: Request, key: str, state: _LoopState) -> tuple[Completion, int]:
+    async def _send(
+        self, request: Request, key: str, state: _LoopState, check: Check | None
+    ) -> tuple[Completion, tuple[Any, str | None], int, list[str]]:
+        """Ask until the answer is usable (at most ``1 + unusable_retries`` times); cache only
+        a usable one. The completion returned carries the usage of every answer paid for."""
+        rejected: list[str] = []
+        attempts = 0
+        usage = Usage(cost=0.0)
+        while True:
+            completion, n = await self._call(request, state)
+            attempts += n
+            usage = usage + completion.usage
+            verdict = self.usable(request, completion, check)
+            if verdict[1] is None:
+                if self.cache is not None:
+                    self.cache.put(key, self.provider.provider, self.provider.model, completion)
+                break
+            self.stats.unusable += 1
+            rejected.append(verdict[1])
+            if len(rejected) > self.retry.unusable_retries:
+                rejected.pop()  # the last one is the answer returned, not a rejected one
+                break
+        return Completion(completion.text, completion.stop_reason, usage, completion.model), verdict, attempts, rejected
+
+    async def _call(self, request: Request, state: _LoopState) -> tuple[Completion, int]:
+        """One call: the spend cap, the concurrency limit, the attempts, and its cost."""
         reserve = self.estimate_cost(request) or 0.0
         if self.spend_cap is not None and self.spent + self._reserved + reserve > self.spend_cap:
             raise SpendLimitReached(
@@ -256,8 +364,6 @@ class ModelClient:
         )
         self.stats.calls += 1
         self.stats.usage = self.stats.usage + completion.usage
-        if self.cache is not None:
-            self.cache.put(key, self.provider.provider, self.provider.model, completion)
         return completion, attempts
 
     async def _pace(self) -> None:
@@ -271,6 +377,7 @@ class ModelClient:
             await self._sleep(start - now)
 
     async def _attempts(self, request: Request) -> tuple[Completion, int]:
+        self.stats.requests += 1
         for attempt in range(self.retry.max_attempts):
             await self._pace()
             self.stats.attempts += 1
@@ -297,22 +404,27 @@ class ModelClient:
                 if error.retryable:
                     error.args = (f"{error} (gave up after {attempt + 1} attempts)",)
                 raise error
+            if self.stats.retries + 1 > self.retry.budget(self.stats.requests):
+                self.stats.failures += 1
+                self.stats.budget_exhausted += 1
+                error.args = (
+                    f"{error} (not retried: the run's retry budget of {self.retry.budget_floor} + "
+                    f"{self.retry.budget_ratio:g} per request is spent, {self.stats.retries} retries so far)",
+                )
+                raise error
             self.stats.retries += 1
             await self._sleep(self.retry.delay(attempt, error.retry_after, self._rng))
         raise AssertionError("unreachable: the loop returns or raises")
 
     def _response(
-        self, request: Request, c: Completion, key: str, t0: float, *, cached: bool, calls: int, attempts: int
+        self, c: Completion, verdict: tuple[Any, str | None], key: str, t0: float, *,
+        cached: bool, calls: int, attempts: int, rejected: tuple[str, ...] = (),
     ) -> Response:
-        answer, problem = (None, None)
-        if request.schema is not None:
-            answer, problem = parse_answer(c, request.schema)
-        elif c.stop_reason != "end" or not c.text.strip():
-            problem = _stop_problem(c)
+        answer, problem = verdict
         usage = c.usage if not cached else Usage(cost=0.0)
         return Response(
             c.text, c.stop_reason, usage, time.perf_counter() - t0, answer, problem,
-            cached, calls, attempts, c.model, key,
+            cached, calls, attempts, c.model, key, rejected,
         )
 
     def __repr__(self) -> str:

@@ -206,8 +206,10 @@ class Response:
 
     ``answer`` is the parsed and validated JSON answer when the request had a schema and
     the text fits it; otherwise ``None`` with ``parse_error`` saying why. ``calls`` is 1
-    when a request was sent (0 on a cache hit or a dry run); ``attempts`` counts every
-    HTTP attempt, retries included; ``latency`` is wall seconds including retries.
+    when a request was sent (0 on a cache hit or a dry run), more when unusable answers
+    were asked again; ``attempts`` counts every HTTP attempt, retries included; ``latency``
+    is wall seconds including retries. ``rejected`` says why each answer that was asked
+    again was not usable (those answers were paid for and never cached).
     """
 
     text: str
@@ -221,6 +223,7 @@ class Response:
     attempts: int = 0
     model: str = ""
     key: str = ""
+    rejected: tuple[str, ...] = ()
 
     @property
     def ok(self) -> bool:

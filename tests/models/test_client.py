@@ -114,9 +114,66 @@ def test_cache_file_uses_wal_and_stores_json(tmp_path):
 )
 def test_empty_truncated_and_refused_answers_are_not_cached(tmp_path, reply):
     cache = ResponseCache(tmp_path / "c.sqlite")
-    response = run(ModelClient(ScriptedProvider([reply]), cache=cache).generate(req()))
+    provider = ScriptedProvider([reply] * 3)
+    response = run(ModelClient(provider, cache=cache).generate(req()))
     assert response.answer is None and response.parse_error
+    assert len(provider.requests) == 3 and len(response.rejected) == 2  # asked twice more
     assert len(cache) == 0
+
+
+@pytest.mark.parametrize(
+    "bad",
+    ["not json", '{"reason": "r", "answer": "z"}', Completion('{"reason": "cut', "max_tokens"), Completion("", "refusal")],
+    ids=["not-json", "off-schema", "truncated", "refused"],
+)
+def test_an_unusable_answer_is_asked_again_and_only_the_usable_one_is_cached(tmp_path, bad):
+    path = tmp_path / "c.sqlite"
+    client = ModelClient(ScriptedProvider([bad, GOOD]), cache=path)
+    response = run(client.generate(req()))
+    assert response.answer == {"reason": "scripted", "answer": "x"}
+    assert response.calls == 2 and len(response.rejected) == 1 and client.stats.unusable == 1
+    again = ModelClient(ScriptedProvider([]), cache=path)
+    assert run(again.generate(req())).cached  # the usable answer is what was stored
+
+
+def test_an_answer_that_stays_unusable_is_a_fallback_for_this_run_only(tmp_path):
+    path = tmp_path / "c.sqlite"
+    first = run(ModelClient(ScriptedProvider(["nope"] * 3), cache=path).generate(req()))
+    assert first.answer is None and "not JSON" in first.parse_error
+    provider = ScriptedProvider([GOOD])
+    second = run(ModelClient(provider, cache=path).generate(req()))
+    assert len(provider.requests) == 1 and second.answer["answer"] == "x"  # the next run asked again
+
+
+def test_an_unusable_cache_entry_is_ignored(tmp_path):
+    path = tmp_path / "c.sqlite"
+    cache = ResponseCache(path)
+    client = ModelClient(ScriptedProvider([GOOD]), cache=cache)
+    # an entry from before answers were checked: complete, but not in the schema
+    cache.put(client.key(req()), "scripted", "scripted", Completion('{"answer": "z"}', "end"))
+    response = run(client.generate(req()))
+    assert not response.cached and response.answer["answer"] == "x"
+    assert client.stats.stale_ignored == 1
+    assert run(ModelClient(ScriptedProvider([]), cache=cache).generate(req())).cached  # replaced
+
+
+def test_the_callers_check_decides_too_and_a_rejected_answer_is_not_cached(tmp_path):
+    path = tmp_path / "c.sqlite"
+    provider = ScriptedProvider(['{"reason": "", "answer": "y"}', GOOD])
+
+    def check(answer):
+        return None if answer["reason"] else "the reason is empty"
+
+    response = run(ModelClient(provider, cache=path).generate(req(), check=check))
+    assert response.rejected == ("the reason is empty",) and response.answer["answer"] == "x"
+    # the same check on a later run accepts the cached answer
+    assert run(ModelClient(ScriptedProvider([]), cache=path).generate(req(), check=check)).cached
+
+
+def test_unusable_retries_zero_asks_once():
+    provider = ScriptedProvider(["nope", GOOD])
+    response = run(ModelClient(provider, retry=RetryPolicy(unusable_retries=0)).generate(req()))
+    assert response.answer is None and len(provider.requests) == 1
 
 
 def test_errors_are_not_cached(tmp_path):
@@ -180,6 +237,38 @@ def test_non_retryable_errors_are_raised_at_once():
             run(ModelClient(provider, sleep=sleeps).generate(req()))
         assert len(provider.requests) == 1
     assert sleeps.waits == []
+
+
+def test_the_retry_budget_bounds_retries_and_then_fails_the_request():
+    sleeps = Sleeps()
+    provider = ScriptedProvider(lambda r: ProviderError("overloaded", status=529, retryable=True))
+    policy = RetryPolicy(max_attempts=5, budget_floor=3, budget_ratio=0.0)
+    client = ModelClient(provider, sleep=sleeps, retry=policy)
+    with pytest.raises(ProviderError, match="retry budget"):
+        run(client.generate(req("a")))
+    assert len(provider.requests) == 4 and client.stats.retries == 3  # 1 attempt + the 3 retries budgeted
+    with pytest.raises(ProviderError, match="retry budget"):
+        run(client.generate(req("b")))
+    assert len(provider.requests) == 5 and client.stats.budget_exhausted == 2  # no retry left
+    assert len(sleeps.waits) == 3
+
+
+def test_the_retry_budget_grows_with_the_requests_sent():
+    policy = RetryPolicy(budget_floor=10, budget_ratio=0.5)
+    assert policy.budget(0) == 10 and policy.budget(100) == 60
+
+
+def test_backoff_is_jittered_and_its_ceiling_grows():
+    import random
+
+    policy = RetryPolicy(max_attempts=10, base_delay=1.0, max_delay=100.0)
+    rng = random.Random(3)
+    draws = {a: [policy.delay(a, None, rng) for _ in range(200)] for a in range(5)}
+    for a, ds in draws.items():
+        assert len(set(ds)) == len(ds)  # jittered: no two waits alike
+        assert max(ds) > 0.8 * 2**a  # reaches toward its ceiling base * 2**a ...
+    assert [max(draws[a]) for a in range(5)] == sorted(max(draws[a]) for a in range(5))  # ... which grows
+    assert policy.delay(0, 12.5, rng) == 12.5  # retry-after is honoured exactly
 
 
 def test_gives_up_after_max_attempts_saying_so():

@@ -74,7 +74,9 @@ def test_unusable_answers_take_the_defined_fallback(bad):
     assert (worth.answer, worth.fallback) == ("none", True)
     assert (compare.answer, compare.fallback) == ("tie", True)
     assert (score.value, score.fallback) == (3, True)
-    assert worth.calls == compare.calls == score.calls == 1  # a fallback still counts the call sent
+    # an unusable answer is asked twice more; every call sent counts, the discarded ones too
+    assert worth.calls == compare.calls == score.calls == 3
+    assert worth.usage["unusable"] == 3
 
 
 def test_both_orders_agreeing_keeps_the_answer():
