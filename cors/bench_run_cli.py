@@ -20,6 +20,8 @@ import typer
 from cors.errors import CorsError
 
 EXIT_BAD_INPUT = 2
+EXIT_INCOMPLETE = 3
+"""Some problems failed (a model request failed after its retries); run again to retry them."""
 
 
 def _fail(message: str) -> None:
@@ -56,12 +58,18 @@ def run(
     poll_interval: Annotated[float, typer.Option(min=0, help="Seconds between polls of a submitted batch.")] = 60.0,
     seed: Annotated[int, typer.Option(help="Seed of CoRS's sort.")] = 0,
     jobs: Annotated[int, typer.Option(min=1, help="Problems planned at once.")] = 8,
+    retry_delay: Annotated[float, typer.Option(min=0, help="Base seconds of the jittered exponential backoff between attempts (a provider's retry-after wins).")] = 1.0,
+    retry_pause: Annotated[float, typer.Option(min=0, help="Seconds to wait before trying the failed problems once more at the end.")] = 30.0,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
 ) -> None:
-    """Run planners on the benchmark; resumable: run again with the same --out to go on."""
+    """Run planners on the benchmark; resumable: run again with the same --out to go on.
+
+    A problem whose model request fails after its retries is recorded as an error and the
+    run goes on; the exit status is 3 while any problem is still failed, and the next run
+    on the same --out retries exactly those."""
     from cors.benchmark import load_problem_set
     from cors.lineup import ModelOptions, build_lineup
-    from cors.benchmark.runner import run_benchmark
+    from cors.benchmark.runner import run_benchmark, run_lock
 
     names = _split(planners)
     if not names:
@@ -73,6 +81,7 @@ def run(
         max_connections=max_connections, max_requests_per_minute=max_rpm, max_cost=max_cost,
         timeout=timeout, max_tokens=max_tokens, temperature=temperature, thinking=thinking,
         both_orders=both_orders, dry_run=dry_run, defer=bool(batch_export or batch), seed=seed,
+        retry_delay=retry_delay,
     )
     try:
         lineup = build_lineup(names, options)
@@ -85,16 +94,17 @@ def run(
         scratch = tempfile.TemporaryDirectory(prefix="cors-dry-run-") if dry_run else None
         target = Path(scratch.name) if scratch else out
         rounds = 0
-        while True:
-            result = asyncio.run(
-                _run_with_progress(run_benchmark, problem_set, lineup.planners, target, _split(envs) or None,
-                                   jobs, quiet, settings, describe)
-            )
-            if not batch or not lineup.client.pending:
-                break
-            rounds += 1
-            typer.echo(f"batch round {rounds}: submitting {len(lineup.client.pending)} requests and waiting")
-            asyncio.run(_submit_batch(lineup.client, poll_interval))
+        with run_lock(target):  # one writer per run directory, across every batch round
+            while True:
+                result = asyncio.run(
+                    _run_with_progress(run_benchmark, problem_set, lineup.planners, target, _split(envs) or None,
+                                       jobs, quiet, settings, describe, retry_pause)
+                )
+                if not batch or not lineup.client.pending:
+                    break
+                rounds += 1
+                typer.echo(f"batch round {rounds}: submitting {len(lineup.client.pending)} requests and waiting")
+                asyncio.run(_submit_batch(lineup.client, poll_interval))
     except CorsError as exc:
         _fail(str(exc))
     finally:
@@ -126,8 +136,21 @@ def run(
     typer.echo(f"{out}: {result.done} records written, {result.skipped} already done")
     if client is not None:
         st = client.stats
-        typer.echo(f"model: {st.calls} calls sent, {st.cache_hits} answered by the cache, cost ${client.spent:.4f}")
+        typer.echo(
+            f"model: {st.calls} calls sent, {st.cache_hits} answered by the cache, cost ${client.spent:.4f}; "
+            f"{st.retries} retries, {st.unusable} unusable answers asked again"
+        )
     typer.echo(_summary_lines(result.summary))
+    failed = sum(result.summary.get("failed", {}).values())
+    if result.recovered:
+        typer.echo(f"{result.recovered} problems failed at first and succeeded when tried again")
+    if failed:
+        typer.echo(
+            f"{failed} problems still failed (status \"error\" in {out / 'results.jsonl'}, counted in no metric); "
+            f"run the same command again to retry exactly those",
+            err=True,
+        )
+        raise typer.Exit(EXIT_INCOMPLETE)
 
 
 async def _submit_batch(client, poll_interval: float) -> None:
@@ -154,8 +177,9 @@ def _describer(describer: str, options, problem_set, images: Path | None, base_u
     return make_describer(describer, options, problem_set, images_dir=images, base_url=base_url)
 
 
-async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jobs, quiet, settings=None, describe=None):
-    kw = {"envs": envs, "jobs": jobs, "settings": settings, "describe": describe}
+async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jobs, quiet, settings=None, describe=None,
+                             retry_pause=30.0):
+    kw = {"envs": envs, "jobs": jobs, "settings": settings, "describe": describe, "retry_pause": retry_pause}
     if quiet:
         return await run_benchmark(problem_set, planners, out, **kw)
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn

@@ -53,6 +53,7 @@ class ModelOptions:
     dry_run: bool = False
     defer: bool = False
     seed: int = 0
+    retry_delay: float = 1.0
 
     def provenance(self) -> dict[str, Any]:
         from cors.prompts import PROMPT_VERSION
@@ -92,7 +93,7 @@ def build_lineup(names: Sequence[str], options: ModelOptions | None = None) -> L
                 "--model anthropic:claude-haiku-4-5 or --model openai:gpt-4o-mini --base-url URL"
             )
         from cors.llm_judge import LLMJudge, make_model_planner
-        from cors.models import make_model
+        from cors.models import RetryPolicy, make_model
         from cors.models.types import Settings
 
         provider_options = {"base_url": options.base_url}
@@ -116,6 +117,7 @@ def build_lineup(names: Sequence[str], options: ModelOptions | None = None) -> L
             spend_cap=options.max_cost,
             dry_run=options.dry_run,
             defer=options.defer,
+            retry=RetryPolicy(base_delay=options.retry_delay),
         )
         judge = LLMJudge(client, settings=settings_obj, both_orders=options.both_orders)
         settings = options.provenance()

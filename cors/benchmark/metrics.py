@@ -113,9 +113,12 @@ def scores(records: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
 
 
 def summarise(records: Iterable[Mapping[str, Any]]) -> dict[str, Any]:
-    """``{"planners": {name: {env: scores, ..., "all": scores}}}`` over all records."""
+    """``{"planners": {name: {env: scores, ..., "all": scores}}}`` over all records but the
+    errors (``status: "error"``: the problem failed and has no result)."""
     by: dict[str, dict[str, list[Mapping[str, Any]]]] = defaultdict(lambda: defaultdict(list))
     for r in records:
+        if r.get("status") == "error":
+            continue  # a problem that failed has no result: it counts in no metric
         by[r["planner"]][r["env"]].append(r)
     planners: dict[str, Any] = {}
     for name in sorted(by):

@@ -17,7 +17,7 @@ from typing import Any
 
 from cors.benchmark.bootstrap import cluster_interval, outcome_fraction, pairs_fraction
 from cors.benchmark.metrics import scores
-from cors.benchmark.runner import RUN, load_results
+from cors.benchmark.runner import ERROR, RESULTS, RUN, RunError, load_results
 
 PLANNER_ORDER = ("shortest", "uniform", "oracle", "direct", "candidates", "absolute", "cors", "reference")
 LABELS = {
@@ -205,6 +205,30 @@ def _flat(planner, env, metric, value, interval, n, run=None):
     return row
 
 
+def results_once(out: str | Path) -> list[dict[str, Any]]:
+    """The result records of run directory ``out``, refusing a file that holds one twice.
+
+    Two results for one planner and problem mean two runs wrote the file at once (before
+    runs were locked); counting both would double ``n``. Error records (problems that
+    failed and have no result) are left out; a later result supersedes them.
+    """
+    first: dict[tuple[str, str], int] = {}
+    kept = []
+    for line, r in enumerate(load_results(out, errors=True), 1):
+        if r.get("status") == ERROR:
+            continue
+        key = (r["planner"], r["id"])
+        if key in first:
+            raise RunError(
+                f"{Path(out) / RESULTS}: planner {key[0]!r} has two records for {key[1]!r} (records "
+                f"{first[key]} and {line}); two runs wrote this file at once — keep one run's records "
+                "or run again into a new --out"
+            )
+        first[key] = line
+        kept.append(r)
+    return kept
+
+
 def run_label(out: Path) -> str:
     """A run's label for Table II: its model, describer and thinking budget, from run.json."""
     try:
@@ -290,7 +314,7 @@ def _latex(text: str) -> str:
 def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps: int = 2000) -> str:
     """Table I, behaviour match by type and level, and model use of the first run; Table II
     across all runs when there are several."""
-    runs = [(run_label(Path(d)), load_results(d)) for d in dirs]
+    runs = [(run_label(Path(d)), results_once(d)) for d in dirs]
     labels = {}
     for d in dirs:
         try:

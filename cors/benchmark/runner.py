@@ -6,16 +6,30 @@ appended to ``results.jsonl`` as one whole line and flushed, so a run can be kil
 moment: run again with the same output directory and finished records are skipped, and a
 torn last line (a kill in the middle of a write) is dropped and redone. ``summary.json`` is
 computed from the records alone.
+
+A model request that fails after its retries fails its problem, not the run: the other
+problems go on, the failed ones are tried once more at the end (after ``retry_pause``
+seconds), and those still failing are recorded with ``status: "error"`` and the reason.
+Error records count in no metric, and the next run on the directory retries exactly them.
+A spend cap, an exhausted quota, a broken cache or a wrong configuration still stop the run
+(every further problem would meet them too).
+
+One run writes to a directory at a time: the run holds an exclusive lock on its
+``run.lock`` (released by the OS if the process dies), and a second run stops at once,
+naming the first one's process.
 """
 
 from __future__ import annotations
 
 import asyncio
+import contextlib
+import fcntl
 import json
 import os
 import platform
+import socket
 import time
-from collections.abc import Awaitable, Callable, Mapping, Sequence
+from collections.abc import Awaitable, Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -23,17 +37,87 @@ from typing import Any
 from cors import __version__
 from cors.benchmark.metrics import judge_record, pair_agreement_counts, summarise
 from cors.benchmark.spec import crossed, is_detour
-from cors.errors import CorsError
-from cors.models.errors import Deferred
+from cors.errors import CorsError, JudgeError
+from cors.models.errors import Deferred, ProviderError, QuotaExceeded
+from cors.models.redact import redact_urls, redact_value
 from cors.planners import Planner, PlanResult, Problem
 
 RESULTS = "results.jsonl"
 SUMMARY = "summary.json"
 RUN = "run.json"
+LOCK = "run.lock"
+ERROR = "error"
+"""The status of a record whose problem failed (a model request failed after its retries)."""
+RETRY_PAUSE = 30.0
+"""Seconds a run waits before trying its failed problems once more."""
 
 
 class RunError(CorsError):
     """A run cannot start or go on (an unreadable results file, a mismatched benchmark)."""
+
+
+class RunLocked(RunError):
+    """Another process is running on the same run directory."""
+
+
+_HELD: dict[Path, tuple[int, int]] = {}  # run directories this process holds: fd, depth
+
+
+@contextlib.contextmanager
+def run_lock(out: str | Path) -> Iterator[None]:
+    """Hold the exclusive lock of run directory ``out`` (re-entrant within one process).
+
+    ``fcntl.flock`` on ``out/run.lock``: the OS releases it when the process ends, however
+    it ends, so a killed run never leaves a stale lock. A second process raises
+    :class:`RunLocked` at once, naming the holder's process id, host and start time.
+    """
+    out = Path(out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        key = out.resolve()
+    except OSError as exc:
+        raise RunError(f"cannot use {out} as the run directory: {exc.strerror or exc}") from None
+    if key in _HELD:
+        fd, depth = _HELD[key]
+        _HELD[key] = (fd, depth + 1)
+        try:
+            yield
+        finally:
+            fd, depth = _HELD[key]
+            _HELD[key] = (fd, depth - 1)
+        return
+    path = out / LOCK
+    try:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError as exc:
+        raise RunError(f"cannot create the lock file {path}: {exc.strerror or exc}") from None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        holder = _holder(fd)
+        os.close(fd)
+        raise RunLocked(
+            f"{out} is in use by another run ({holder}); wait for it to finish or use another --out"
+        ) from None
+    try:
+        os.ftruncate(fd, 0)
+        info = {"pid": os.getpid(), "host": socket.gethostname(), "started": time.strftime("%Y-%m-%d %H:%M:%S %Z")}
+        os.write(fd, (json.dumps(info) + "\n").encode("utf-8"))
+        _HELD[key] = (fd, 1)
+        yield
+    finally:
+        _HELD.pop(key, None)
+        os.close(fd)  # closing the descriptor releases the lock
+
+
+def _holder(fd: int) -> str:
+    try:
+        info = json.loads(os.pread(fd, 4096, 0).decode("utf-8") or "{}")
+    except (OSError, ValueError):
+        info = {}
+    if not info.get("pid"):
+        return "a process that has not written its id yet"
+    return f"process {info['pid']} on {info.get('host', '?')}, started {info.get('started', '?')}"
 
 
 @dataclass(frozen=True)
@@ -67,6 +151,34 @@ def plan_tasks(problem_set: Any, planners: Mapping[str, Planner], envs: Sequence
             chosen = [group[0] for group in problem_set.pairs() if group[0].env in keep]
         tasks += [Task(name, record_id(p, planner.reads_instruction), p) for p in chosen]
     return tasks
+
+
+def error_record(task: Task, reason: str, version: str, wall: float, settings: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """The stored row for a problem that failed: its ids, ``status: "error"`` and why; no
+    result (it counts in no metric) and a later run retries it."""
+    settings = settings or {}
+    p = task.problem
+    return {
+        "id": task.record_id,
+        "planner": task.planner,
+        "benchmark": version,
+        "env": p.env,
+        "scenario": p.scenario.id,
+        "pair": p.pair,
+        "start": p.start,
+        "goal": p.goal,
+        "status": ERROR,
+        "error": redact_urls(reason),
+        "model": settings.get("model"),
+        "prompt_version": settings.get("prompt_version"),
+        "describer": settings.get("describer", "source"),
+        "wall_seconds": round(wall, 6),
+    }
+
+
+def current_records(records: Iterable[Mapping[str, Any]]) -> dict[tuple[str, str], Mapping[str, Any]]:
+    """The latest record of every (planner, id): an error row is superseded by a later result."""
+    return {(r["planner"], r["id"]): r for r in records}
 
 
 def make_record(
@@ -200,6 +312,14 @@ class RunResult:
     skipped: int  # records found finished
     out: Path
     deferred: int = 0  # problems waiting on answers set aside for a batch file
+    failed: int = 0  # problems recorded as errors by this run (the next run retries them)
+    recovered: int = 0  # problems that failed at first and succeeded when tried again at the end
+
+
+# Failures that are a problem's own (a request that failed after its retries, an unusable
+# description): the problem fails and the run goes on. QuotaExceeded is a ProviderError too,
+# but every later request would meet it: it stops the run, like a spend cap or a cache error.
+_PROBLEM_FAILURES = (ProviderError, JudgeError)
 
 
 async def run_benchmark(
@@ -212,21 +332,26 @@ async def run_benchmark(
     progress: Callable[[int, int, dict[str, Any] | None], None] | None = None,
     settings: Mapping[str, Any] | None = None,
     describe: Callable[[Any, Problem], Awaitable[Problem]] | None = None,
+    retry_pause: float = RETRY_PAUSE,
 ) -> RunResult:
     """Run ``planners`` on the problem set, appending to ``out/results.jsonl``; resumable.
 
     ``jobs`` problems are planned at once (what matters for planners that wait on a model).
     ``progress(done, total, record)`` is called once at the start (record ``None``) and
-    after every record. ``settings`` (model, describer, …) are stored in ``run.json``.
-    ``describe(bench_problem, problem)`` may replace the problem's region texts (a VLM
-    describer). A planner whose model answers are deferred to a batch file writes no
-    record for that problem; a later run, after the batch is imported, goes on.
+    after every record. ``settings`` (model, describer, …) are stored in ``run.json``, with
+    secrets taken out of any URL. ``describe(bench_problem, problem)`` may replace the
+    problem's region texts (a VLM describer). A planner whose model answers are deferred to
+    a batch file writes no record for that problem; a later run, after the batch is
+    imported, goes on. A problem whose model request fails is tried once more at the end,
+    ``retry_pause`` seconds after the rest, and recorded as an error if it fails again.
+    Raises :class:`RunLocked` if another process runs on ``out``.
     """
     out = Path(out)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise RunError(f"cannot use {out} as the run directory: {exc.strerror or exc}") from None
+    with run_lock(out):
+        return await _run(problem_set, planners, out, envs, jobs, progress, settings, describe, retry_pause)
+
+
+async def _run(problem_set, planners, out, envs, jobs, progress, settings, describe, retry_pause) -> RunResult:
     results_path = out / RESULTS
     existing = read_records(results_path)
     version = problem_set.version
@@ -236,7 +361,7 @@ async def run_benchmark(
             f"{results_path} holds results of benchmark {', '.join(map(str, sorted(other)))}, "
             f"not {version}; use a new --out directory"
         )
-    done = {(r["planner"], r["id"]) for r in existing}
+    done = {key for key, r in current_records(existing).items() if r.get("status") != ERROR}
     tasks = plan_tasks(problem_set, planners, envs)
     todo = [t for t in tasks if (t.planner, t.record_id) not in done]
     write_json(
@@ -254,7 +379,7 @@ async def run_benchmark(
                 for name, p in planners.items()
             },
             "envs": list(envs) if envs else sorted(problem_set.environments),
-            "settings": dict(settings or {}),
+            "settings": redact_value(dict(settings or {})),
         },
     )
     total = len(tasks)
@@ -264,49 +389,78 @@ async def run_benchmark(
 
     semaphore = asyncio.Semaphore(max(1, jobs))
     deferred = 0
+    failures: dict[tuple[str, str], tuple[Task, str, float]] = {}
     with results_path.open("ab") as sink:
+
+        def write(record: dict[str, Any]) -> None:
+            sink.write((json.dumps(record, sort_keys=True) + "\n").encode("utf-8"))
+            sink.flush()
+            existing.append(record)
 
         async def solve(task: Task) -> None:
             nonlocal count, deferred
             async with semaphore:
                 planner = planners[task.planner]
                 t0 = time.perf_counter()
-                problem = task.problem.problem()
-                if describe is not None:
-                    problem = await describe(task.problem, problem)
                 try:
+                    problem = task.problem.problem()
+                    if describe is not None:
+                        problem = await describe(task.problem, problem)
                     result = await planner.plan(problem)
                 except Deferred:
                     deferred += 1  # its answers are in a batch file; the next run goes on
                     return
+                except QuotaExceeded:
+                    raise
+                except _PROBLEM_FAILURES as exc:
+                    failures[(task.planner, task.record_id)] = (task, str(exc) or type(exc).__name__, time.perf_counter() - t0)
+                    return
+                failures.pop((task.planner, task.record_id), None)
                 record = make_record(
                     task, planner, result, version, time.perf_counter() - t0, settings, problem.texts
                 )
-                sink.write((json.dumps(record, sort_keys=True) + "\n").encode("utf-8"))
-                sink.flush()
-                existing.append(record)
+                write(record)
                 count += 1
                 if progress:
                     progress(count, total, record)
 
-        running = [asyncio.ensure_future(solve(t)) for t in todo]
-        try:
-            await asyncio.gather(*running)
-        except BaseException:
-            for fut in running:
-                fut.cancel()
-            await asyncio.gather(*running, return_exceptions=True)
-            raise
+        async def solve_all(batch: Sequence[Task]) -> None:
+            running = [asyncio.ensure_future(solve(t)) for t in batch]
+            try:
+                await asyncio.gather(*running)
+            except BaseException:
+                for fut in running:
+                    fut.cancel()
+                await asyncio.gather(*running, return_exceptions=True)
+                raise
+
+        await solve_all(todo)
+        first_failures = len(failures)
+        if failures:
+            await asyncio.sleep(retry_pause)  # a provider in trouble may have recovered
+            await solve_all([task for task, _, _ in failures.values()])
+        for task, reason, wall in failures.values():
+            write(error_record(task, reason, version, wall, settings))
     wanted = {(t.planner, t.record_id) for t in tasks}
-    summary = summarise(r for r in existing if (r["planner"], r["id"]) in wanted)
+    current = [r for key, r in current_records(existing).items() if key in wanted]
+    summary = summarise(r for r in current if r.get("status") != ERROR)
+    failed_now = [r for r in current if r.get("status") == ERROR]
+    summary["failed"] = {
+        name: sum(r["planner"] == name for r in failed_now) for name in planners if any(r["planner"] == name for r in failed_now)
+    }
     summary["benchmark"] = version
     write_json(out / SUMMARY, summary)
-    return RunResult(summary, len(todo) - deferred, total - len(todo), out, deferred)
+    written = len(todo) - deferred - len(failures)
+    return RunResult(summary, written, total - len(todo), out, deferred, len(failures), first_failures - len(failures))
 
 
-def load_results(out: str | Path) -> list[dict[str, Any]]:
-    """The records of a run directory (for reports), without changing the file."""
+def load_results(out: str | Path, *, errors: bool = False) -> list[dict[str, Any]]:
+    """The records of a run directory (for reports), without changing the file.
+
+    Error records (problems that failed; no result) are left out unless ``errors``.
+    """
     path = Path(out) / RESULTS
     if not path.exists():
         raise RunError(f"{out}: no {RESULTS}; run 'cors bench run --out {out}' first")
-    return _parse(path)[0]
+    records = _parse(path)[0]
+    return records if errors else [r for r in records if r.get("status") != ERROR]

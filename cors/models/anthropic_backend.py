@@ -24,6 +24,7 @@ from cors.models.errors import (
     status_error,
     scrub,
 )
+from cors.models.redact import redact_url
 from cors.models.types import Completion, Image, Request, StopReason, Usage
 
 DEFAULT_BASE_URL = "https://api.anthropic.com"
@@ -71,7 +72,7 @@ class AnthropicProvider:
         _sdk()  # fail at construction, with the install hint, when the SDK is missing
 
     def __repr__(self) -> str:  # never shows the key
-        return f"AnthropicProvider({self.model!r}, base_url={self.base_url!r})"
+        return f"AnthropicProvider({self.model!r}, base_url={redact_url(self.base_url)!r})"
 
     def _key(self) -> str:
         key = self._api_key or os.environ.get("ANTHROPIC_API_KEY")

@@ -1,7 +1,7 @@
 """The model layer's errors, all :class:`cors.errors.ModelError`: which are retried and which not.
 
-Messages never carry an API key: providers scrub the key out of every error text they
-raise (see :func:`scrub`).
+Messages never carry an API key: providers scrub the key, and any credential in a URL, out
+of every error text they raise (see :func:`scrub`).
 """
 
 from __future__ import annotations
@@ -83,11 +83,14 @@ def is_quota_error(*texts: object) -> bool:
 
 
 def scrub(text: str, *secrets: str | None) -> str:
-    """``text`` with every secret (API key) replaced by ``***``."""
+    """``text`` with every secret (API key) replaced by ``***``, and every URL in it without
+    userinfo or key-like query values (see :func:`cors.models.redact.redact_url`)."""
+    from cors.models.redact import redact_urls
+
     for secret in secrets:
         if secret:
             text = text.replace(secret, "***")
-    return text
+    return redact_urls(text)
 
 
 def parse_retry_after(headers: object) -> float | None:

@@ -25,6 +25,7 @@ from cors.models.errors import (
     status_error,
     scrub,
 )
+from cors.models.redact import redact_url
 from cors.models.types import Completion, Image, Request, StopReason, Usage
 
 DEFAULT_BASE_URL = "https://api.openai.com/v1"
@@ -78,7 +79,7 @@ class OpenAIProvider:
         _sdk()
 
     def __repr__(self) -> str:  # never shows the key
-        return f"OpenAIProvider({self.model!r}, base_url={self.base_url!r})"
+        return f"OpenAIProvider({self.model!r}, base_url={redact_url(self.base_url)!r})"
 
     def _key(self) -> str:
         key = self._api_key or os.environ.get("OPENAI_API_KEY")

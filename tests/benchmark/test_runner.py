@@ -166,3 +166,138 @@ def test_an_out_path_that_is_a_file_is_a_clear_error(tmp_path):
     blocker.write_text("")
     with pytest.raises(RunError, match="cannot use .* as the run directory"):
         run(blocker, ["shortest"])
+
+
+# -- failures, locking, duplicates ---------------------------------------------------------------
+
+
+class Flaky:
+    """The reference planner, except that ``fails(problem)`` decides per call whether this
+    call raises ``error`` instead (a model request that failed after its retries)."""
+
+    uses_model = True
+    reads_instruction = True
+    label = "flaky"
+
+    def __init__(self, fails, error=None):
+        from cors.models.errors import ProviderError
+
+        self.inner = make_planner("reference")
+        self.fails = fails
+        self.error = error or ProviderError("HTTP 500: overloaded (gave up after 5 attempts)", status=500)
+        self.asked: list[str] = []
+
+    async def plan(self, problem):
+        self.asked.append(problem.id)
+        if self.fails(problem):
+            raise self.error
+        return await self.inner.plan(problem)
+
+
+def run_flaky(out, planner, **kw):
+    return asyncio.run(run_benchmark(FakeProblemSet(), {"flaky": planner}, out, retry_pause=0.0, **kw))
+
+
+def test_a_failed_problem_is_tried_again_at_the_end_and_the_run_finishes(tmp_path):
+    seen: dict[str, int] = {}
+
+    def fails(problem):  # the first ask of every other problem fails
+        seen[problem.id] = seen.get(problem.id, 0) + 1
+        return len(seen) % 2 == 0 and seen[problem.id] == 1
+
+    result = run_flaky(tmp_path, Flaky(fails))
+    assert result.recovered > 0 and result.failed == 0
+    records = load_results(tmp_path, errors=True)
+    assert len(records) == 20 and all(r["status"] != "error" for r in records)
+    assert result.summary["failed"] == {}
+
+
+def test_a_problem_that_keeps_failing_is_an_error_record_in_no_metric_and_the_next_run_retries_it(tmp_path):
+    bad = {p.id for p in FakeProblemSet().problems[::9]}
+    planner = Flaky(lambda p: p.id in bad)
+    result = run_flaky(tmp_path, planner)
+    assert len(bad) == 3 and result.failed == 3 and result.done == 17
+    errors = [r for r in load_results(tmp_path, errors=True) if r["status"] == "error"]
+    assert {r["id"] for r in errors} == bad
+    assert all("gave up after 5 attempts" in r["error"] for r in errors)
+    assert load_results(tmp_path) == [r for r in load_results(tmp_path, errors=True) if r["status"] != "error"]
+    assert result.summary["planners"]["flaky"]["all"]["n"] == 17  # the failed ones count nowhere
+    assert result.summary["failed"] == {"flaky": 3}
+    # twice each (the first pass and the retry at the end), nothing else asked twice
+    assert sorted(i for i in planner.asked if i in bad) == sorted([*bad, *bad])
+    # the next run asks exactly the failed problems, and their results supersede the errors
+    again = Flaky(lambda p: False)
+    result = run_flaky(tmp_path, again)
+    assert sorted(again.asked) == sorted(bad)
+    assert result.failed == 0 and result.summary["failed"] == {}
+    assert result.summary["planners"]["flaky"]["all"]["n"] == 20
+
+
+def test_a_quota_error_stops_the_run(tmp_path):
+    from cors.models.errors import QuotaExceeded
+
+    with pytest.raises(QuotaExceeded):
+        run_flaky(tmp_path, Flaky(lambda p: True, QuotaExceeded("no credit")))
+
+
+def test_a_second_run_on_a_locked_directory_stops_at_once_naming_the_holder(tmp_path):
+    import subprocess
+    import sys
+
+    from cors.benchmark.runner import RunLocked
+
+    holder = subprocess.Popen(
+        [sys.executable, "-c",
+         "import sys, time; from cors.benchmark.runner import run_lock\n"
+         f"with run_lock({str(tmp_path)!r}):\n    print('held', flush=True); sys.stdin.read()"],
+        stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+    )
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        with pytest.raises(RunLocked, match=f"in use by another run \\(process {holder.pid} on "):
+            run(tmp_path, ["shortest"])
+        assert not (tmp_path / RESULTS).exists()  # it wrote nothing
+    finally:
+        holder.stdin.close()
+        holder.wait(timeout=30)
+    assert run(tmp_path, ["shortest"]).done == 4  # the lock went with its process
+
+
+def test_the_lock_is_released_when_a_run_ends_and_is_reentrant_in_a_process(tmp_path):
+    from cors.benchmark.runner import run_lock
+
+    with run_lock(tmp_path):
+        assert run(tmp_path, ["shortest"]).done == 4  # the same process may run inside its own lock
+    with run_lock(tmp_path):
+        pass
+
+
+def test_report_refuses_a_results_file_that_holds_a_record_twice(tmp_path):
+    from cors.benchmark.report import report
+
+    run(tmp_path, ["shortest"])
+    path = tmp_path / RESULTS
+    lines = path.read_text().splitlines(keepends=True)
+    path.write_text("".join(lines + lines[:1]))
+    with pytest.raises(RunError, match="has two records for .* two runs wrote this file at once"):
+        report([tmp_path], reps=100)
+
+
+def test_report_skips_error_records_and_takes_a_later_result(tmp_path):
+    from cors.benchmark.report import results_once
+
+    run(tmp_path, ["shortest"])
+    path = tmp_path / RESULTS
+    first = json.loads(path.read_text().splitlines()[0])
+    error = {k: first[k] for k in ("id", "planner", "benchmark", "env")} | {"status": "error", "error": "HTTP 500"}
+    path.write_text(json.dumps(error) + "\n" + path.read_text())
+    assert len(results_once(tmp_path)) == 4
+
+
+def test_urls_are_stored_without_credentials(tmp_path):
+    secret = "sk-planted-0123456789abcdefSECRET"
+    settings = {"base_url": f"http://user:{secret}@127.0.0.1:9/v1?api_key={secret}&region=eu", "model": "openai:m"}
+    run(tmp_path, ["shortest"], settings=settings)
+    stored = (tmp_path / "run.json").read_text()
+    assert secret not in stored
+    assert json.loads(stored)["settings"]["base_url"] == "http://127.0.0.1:9/v1?api_key=***&region=eu"

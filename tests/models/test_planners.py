@@ -258,9 +258,11 @@ def test_direct_planning_falls_back_to_the_shortest_path_on_an_invalid_route(rou
 
 
 def test_direct_planning_counts_an_unparseable_answer_as_invalid():
-    judge, _ = scripted_judge(lambda r: "entrance, aisle, backroom")
+    judge, provider = scripted_judge(lambda r: "entrance, aisle, backroom")
     result = run(DirectPlanning(judge).plan(corridor_problem()))
-    assert result.status == "fallback_shortest" and result.fallbacks == 1 and result.calls == 1
+    # the unparseable answer is asked twice more before the fallback; every call is counted
+    assert result.status == "fallback_shortest" and result.fallbacks == 1
+    assert result.calls == 3 == len(provider.requests)
 
 
 def test_candidate_selection_shows_the_candidates_and_takes_the_choice():

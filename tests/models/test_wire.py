@@ -247,15 +247,43 @@ def test_unusable_answers_fall_back_and_are_counted(server, backend, kind):
         "refused": backend.refused(),
         "off_schema": backend.ok('{"reason": "r", "answer": "maybe"}'),
     }[kind]
-    server.queue(Reply(200, reply))
+    server.queue(*[Reply(200, reply)] * 3)
     judge = LLMJudge(client_for(backend, server))
     verdict = run(judge.worth_detour("Go to the backroom.", "Water on the floor."))
-    assert (verdict.answer, verdict.fallback, verdict.calls) == ("none", True, 1)
-    assert verdict.reason.startswith("unusable answer")
+    # asked three times in all (two more after the first unusable answer), then the fallback
+    assert (verdict.answer, verdict.fallback, verdict.calls) == ("none", True, 3)
+    assert verdict.reason.startswith("unusable answer") and verdict.usage["unusable"] == 3
+    assert len(server.requests) == 3
+
+
+@pytest.mark.parametrize("kind", ["malformed", "truncated", "refused", "off_schema"])
+def test_an_unusable_answer_is_asked_again_and_never_cached(server, backend, kind, tmp_path):
+    bad = {
+        "malformed": backend.ok("I think it is worth a detour."),
+        "truncated": backend.truncated('{"reason": "the floor is'),
+        "refused": backend.refused(),
+        "off_schema": backend.ok('{"reason": "r", "answer": "maybe"}'),
+    }[kind]
+    server.queue(Reply(200, bad), Reply(200, backend.ok(GOOD)))
+    cache = tmp_path / "cache.sqlite"
+    verdict = run(LLMJudge(client_for(backend, server, cache=cache)).worth_detour("Go.", "Water on the floor."))
+    assert (verdict.fallback, verdict.calls, verdict.usage["unusable"]) == (False, 2, 1)
+    again = run(LLMJudge(client_for(backend, server, cache=cache)).worth_detour("Go.", "Water on the floor."))
+    assert again.calls == 0 and again.answer == verdict.answer and len(server.requests) == 2
+
+
+def _schema_of(body) -> dict:
+    if "output_config" in body:
+        return body["output_config"]["format"]["schema"]
+    return body["response_format"]["json_schema"]["schema"]
 
 
 def test_a_second_identical_run_sends_nothing(server, backend, tmp_path):
-    server.handler = lambda seen: Reply(200, backend.ok(GOOD))
+    def answer(seen):  # the first answer the question's schema allows
+        choice = _schema_of(seen.body)["properties"]["answer"]["enum"][0]
+        return Reply(200, backend.ok(json.dumps({"reason": "scripted by the test", "answer": choice})))
+
+    server.handler = answer
     cache = tmp_path / "cache.sqlite"
 
     async def ask(judge):
