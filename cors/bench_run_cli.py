@@ -83,18 +83,20 @@ def run(
         both_orders=both_orders, dry_run=dry_run, defer=bool(batch_export or batch), seed=seed,
         retry_delay=retry_delay,
     )
+    # a dry run's answers are placeholders: its records go to a directory that is deleted
+    scratch = tempfile.TemporaryDirectory(prefix="cors-dry-run-") if dry_run else None
+    target = Path(scratch.name) if scratch else out
     try:
-        lineup = build_lineup(names, options)
-        if (dry_run or batch_export or batch) and lineup.client is None:
-            _fail("--dry-run, --batch-export and --batch are for planners with a model")
-        problem_set = load_problem_set()
-        settings = {**lineup.settings, "describer": describer}
-        describe = _describer(describer, options, problem_set, images, describer_base_url)
-        # a dry run's answers are placeholders: its records go to a directory that is deleted
-        scratch = tempfile.TemporaryDirectory(prefix="cors-dry-run-") if dry_run else None
-        target = Path(scratch.name) if scratch else out
-        rounds = 0
-        with run_lock(target):  # one writer per run directory, across every batch round
+        # one writer per run directory, taken first (a second run stops before any work) and
+        # held across every batch round
+        with run_lock(target):
+            lineup = build_lineup(names, options)
+            if (dry_run or batch_export or batch) and lineup.client is None:
+                _fail("--dry-run, --batch-export and --batch are for planners with a model")
+            problem_set = load_problem_set()
+            settings = {**lineup.settings, "describer": describer}
+            describe = _describer(describer, options, problem_set, images, describer_base_url)
+            rounds = 0
             while True:
                 result = asyncio.run(
                     _run_with_progress(run_benchmark, problem_set, lineup.planners, target, _split(envs) or None,
@@ -108,7 +110,7 @@ def run(
     except CorsError as exc:
         _fail(str(exc))
     finally:
-        if "scratch" in locals() and scratch is not None:
+        if scratch is not None:
             scratch.cleanup()
     client = lineup.client
     if dry_run:

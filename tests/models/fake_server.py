@@ -3,11 +3,18 @@
 It records every request (path, headers, JSON body, raw bytes) and replies from a queue of scripted
 replies that the test supplies. The replies are a test's, never a model's. Real SDKs are
 pointed at it through their base URL; nothing is monkeypatched.
+
+:class:`Faults` injects trouble into the generation endpoints (``/v1/messages``,
+``…/chat/completions``): error statuses with ``retry-after``, answers cut off at
+``max_tokens`` (Anthropic ``stop_reason: max_tokens``, OpenAI ``finish_reason: length``) and
+answers that are not JSON, in each provider's own wire format.
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
+import random
 import threading
 import time
 from collections import deque
@@ -39,13 +46,77 @@ class Seen:
     raw: bytes = b""  # the body as received (multipart uploads are not JSON)
 
 
+@dataclass
+class Faults:
+    """Trouble on the generation endpoints: a fraction ``rate`` of requests (drawn with
+    ``seed``) answered with one of ``statuses`` and ``retry-after-ms: retry_after_ms``; of the
+    answers that get through, every ``truncate_every``-th is cut off at max_tokens and every
+    ``non_json_every``-th is prose instead of JSON (0: never)."""
+
+    rate: float = 0.3
+    statuses: tuple[int, ...] = (429, 529, 500)
+    retry_after_ms: int | None = 1
+    truncate_every: int = 0
+    non_json_every: int = 0
+    seed: int = 0
+    injected: dict[str, int] = field(default_factory=lambda: {"status": 0, "truncated": 0, "non_json": 0, "ok": 0})
+
+    def __post_init__(self) -> None:
+        self._rng = random.Random(self.seed)
+        self._answers = 0
+
+    def apply(self, seen: Seen, answer: Callable[[Seen], Reply]) -> Reply:
+        """The reply to ``seen``: a fault, or ``answer(seen)`` possibly spoiled."""
+        anthropic = seen.path.endswith("/v1/messages")
+        if self._rng.random() < self.rate:
+            status = self._rng.choice(self.statuses)
+            self.injected["status"] += 1
+            headers = {} if self.retry_after_ms is None else {"retry-after-ms": str(self.retry_after_ms)}
+            kind = "overloaded_error" if status == 529 else "rate_limit_error" if status == 429 else "api_error"
+            body = anthropic_error(kind, f"injected {status}") if anthropic else openai_error(kind, f"injected {status}", kind)
+            return Reply(status, body, headers)
+        reply = answer(seen)
+        if reply.status != 200 or not isinstance(reply.body, dict):
+            return reply
+        self._answers += 1
+        body = json.loads(json.dumps(reply.body))
+        if self.truncate_every and self._answers % self.truncate_every == 0:
+            self.injected["truncated"] += 1
+            _set_text(body, anthropic, lambda t: t[: len(t) // 2], "max_tokens" if anthropic else "length")
+        elif self.non_json_every and self._answers % self.non_json_every == 0:
+            self.injected["non_json"] += 1
+            _set_text(body, anthropic, lambda t: "I would say it is worth a detour.", None)
+        else:
+            self.injected["ok"] += 1
+        return Reply(reply.status, body, reply.headers, reply.delay, reply.raw)
+
+
+def _set_text(body: dict[str, Any], anthropic: bool, change: Callable[[str], str], stop: str | None) -> None:
+    if anthropic:
+        block = body["content"][0]
+        block["text"] = change(block["text"])
+        if stop:
+            body["stop_reason"] = stop
+    else:
+        choice = body["choices"][0]
+        choice["message"]["content"] = change(choice["message"]["content"] or "")
+        if stop:
+            choice["finish_reason"] = stop
+
+
+def _is_generation(path: str) -> bool:
+    return path.endswith("/v1/messages") or path.endswith("/chat/completions")
+
+
 class FakeServer:
-    """A threaded HTTP server on 127.0.0.1 with a reply queue (or a reply function)."""
+    """A threaded HTTP server on 127.0.0.1 with a reply queue (or a reply function), and
+    optional :class:`Faults` on the generation endpoints."""
 
     def __init__(self) -> None:
         self.requests: list[Seen] = []
         self.replies: deque[Reply] = deque()
         self.handler: Callable[[Seen], Reply] | None = None
+        self.faults: Faults | None = None
         self._lock = threading.Lock()
         server = self
 
@@ -69,12 +140,10 @@ class FakeServer:
                 seen = Seen(method, self.path, {k.lower(): v for k, v in self.headers.items()}, body, raw)
                 with server._lock:
                     server.requests.append(seen)
-                    if server.handler is not None:
-                        reply = server.handler(seen)
-                    elif server.replies:
-                        reply = server.replies.popleft()
+                    if server.faults is not None and _is_generation(seen.path):
+                        reply = server.faults.apply(seen, server._answer)
                     else:
-                        reply = Reply(500, {"error": {"type": "api_error", "message": "no reply scripted"}})
+                        reply = server._answer(seen)
                 if reply.delay:
                     time.sleep(reply.delay)
                 data = reply.raw if reply.raw is not None else json.dumps(reply.body).encode("utf-8")
@@ -110,6 +179,13 @@ class FakeServer:
 
     def queue(self, *replies: Reply) -> None:
         self.replies.extend(replies)
+
+    def _answer(self, seen: Seen) -> Reply:
+        if self.handler is not None:
+            return self.handler(seen)
+        if self.replies:
+            return self.replies.popleft()
+        return Reply(500, {"error": {"type": "api_error", "message": "no reply scripted"}})
 
 
 # -- wire-format bodies (the shapes the real APIs return; the contents are the test's) ----
@@ -150,3 +226,43 @@ def openai_chat(text: str | None, *, finish_reason: str = "stop", refusal: str |
 
 def openai_error(code: str, message: str, kind: str = "invalid_request_error") -> dict[str, Any]:
     return {"error": {"message": message, "type": kind, "code": code, "param": None}}
+
+
+# -- scripted answers by schema (a test's deterministic script, never a model's) ---------------
+
+
+def scripted_answer(schema: dict[str, Any], text: str) -> str:
+    """A deterministic scripted reply that fits ``schema``; varied by a hash of the prompt."""
+    h = int(hashlib.sha256(text.encode()).hexdigest(), 16)
+    props = schema["properties"]
+    if "description" in props:
+        return json.dumps({"description": "scripted description"})
+    if "route" in props:
+        return json.dumps({"reason": "scripted", "route": ["n0", "n1"]})  # not a route: a fallback
+    choices = props["answer"]["enum"]
+    return json.dumps({"reason": "scripted", "answer": choices[h % len(choices)]})
+
+
+def text_of(content: Any) -> str:
+    if isinstance(content, str):
+        return content
+    return "".join(block.get("text", "") for block in content if isinstance(block, dict))
+
+
+def request_schema(body: dict[str, Any]) -> dict[str, Any]:
+    """The answer schema a generation request asks for, in either wire format."""
+    if "output_config" in body:
+        return body["output_config"]["format"]["schema"]
+    return body["response_format"]["json_schema"]["schema"]
+
+
+def anthropic_handler(seen: Seen) -> Reply:
+    body = seen.body
+    text = "".join(text_of(m["content"]) for m in body["messages"])
+    return Reply(200, anthropic_message(scripted_answer(request_schema(body), text), input_tokens=300, output_tokens=40))
+
+
+def openai_handler(seen: Seen) -> Reply:
+    body = seen.body
+    text = "".join(text_of(m["content"]) for m in body["messages"] if m["role"] == "user")
+    return Reply(200, openai_chat(scripted_answer(request_schema(body), text), prompt_tokens=300, completion_tokens=40))

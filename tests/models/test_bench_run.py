@@ -2,7 +2,7 @@
 real wire formats, all four model-based planners on one environment, then a rerun that
 sends nothing, and a batch export / import round trip of a whole run.
 
-The answers come from ``scripted_answer`` below — a test's deterministic script keyed on a
+The answers come from ``scripted_answer`` (tests/models/fake_server.py) — a test's deterministic script keyed on a
 hash of the prompt, never a model's answer.
 """
 
@@ -16,42 +16,20 @@ from typer.testing import CliRunner
 
 from cors.cli import app
 from tests.models.conftest import PLANTED_KEY
-from tests.models.fake_server import Reply, anthropic_message, openai_chat
+from tests.models.fake_server import (
+    Faults,
+    Reply,
+    text_of,
+    anthropic_handler,
+    anthropic_message,
+    openai_chat,
+    openai_handler,
+    request_schema,
+    scripted_answer,
+)
 
 runner = CliRunner()
 PLANNERS = "cors,absolute,direct,candidates"
-
-
-def scripted_answer(schema: dict, text: str) -> str:
-    """A deterministic scripted reply that fits ``schema``; varied by a hash of the prompt."""
-    h = int(hashlib.sha256(text.encode()).hexdigest(), 16)
-    props = schema["properties"]
-    if "description" in props:
-        return json.dumps({"description": "scripted description"})
-    if "route" in props:
-        return json.dumps({"reason": "scripted", "route": ["n0", "n1"]})  # not a route: a fallback
-    choices = props["answer"]["enum"]
-    return json.dumps({"reason": "scripted", "answer": choices[h % len(choices)]})
-
-
-def _text(content) -> str:
-    if isinstance(content, str):
-        return content
-    return "".join(block.get("text", "") for block in content if isinstance(block, dict))
-
-
-def anthropic_handler(seen):
-    body = seen.body
-    schema = body["output_config"]["format"]["schema"]
-    text = "".join(_text(m["content"]) for m in body["messages"])
-    return Reply(200, anthropic_message(scripted_answer(schema, text), input_tokens=300, output_tokens=40))
-
-
-def openai_handler(seen):
-    body = seen.body
-    schema = body["response_format"]["json_schema"]["schema"]
-    text = "".join(_text(m["content"]) for m in body["messages"] if m["role"] == "user")
-    return Reply(200, openai_chat(scripted_answer(schema, text), prompt_tokens=300, completion_tokens=40))
 
 
 def bench(*args):
@@ -122,13 +100,13 @@ def _answer_batch(lines: list[dict], provider: str) -> list[dict]:
     for line in lines:
         if provider == "anthropic":
             params = line["params"]
-            text = "".join(_text(m["content"]) for m in params["messages"])
+            text = "".join(text_of(m["content"]) for m in params["messages"])
             reply = scripted_answer(params["output_config"]["format"]["schema"], text)
             out.append({"custom_id": line["custom_id"],
                         "result": {"type": "succeeded", "message": anthropic_message(reply)}})
         else:
             body = line["body"]
-            text = "".join(_text(m["content"]) for m in body["messages"] if m["role"] == "user")
+            text = "".join(text_of(m["content"]) for m in body["messages"] if m["role"] == "user")
             reply = scripted_answer(body["response_format"]["json_schema"]["schema"], text)
             out.append({"id": "b", "custom_id": line["custom_id"], "error": None,
                         "response": {"status_code": 200, "request_id": "r", "body": openai_chat(reply)}})
@@ -226,3 +204,129 @@ def test_batch_mode_submits_each_round_to_the_batch_endpoint_and_finishes_the_ru
     assert len(batches) >= 2 and "batch round 2" in result.stdout
     assert not any(r.path == "/v1/messages" for r in server.requests)  # every answer came by batch
     assert len((out / "results.jsonl").read_text().splitlines()) == 2 * 450
+
+
+def _cache_entries(path) -> list[dict]:
+    import sqlite3
+
+    db = sqlite3.connect(path)
+    try:
+        return [json.loads(row[0]) for row in db.execute("SELECT response FROM responses")]
+    finally:
+        db.close()
+
+
+def unusable_entries(cache_path, schemas) -> list[dict]:
+    """Cache entries that are not a complete JSON answer fitting one of ``schemas``."""
+    import jsonschema
+
+    validators = [jsonschema.Draft202012Validator(s) for s in schemas]
+    bad = []
+    for entry in _cache_entries(cache_path):
+        try:
+            value = json.loads(entry["text"])
+        except ValueError:
+            bad.append(entry)
+            continue
+        if entry["stop_reason"] != "end" or not any(v.is_valid(value) for v in validators):
+            bad.append(entry)
+    return bad
+
+
+@pytest.fixture
+def few_problems(monkeypatch):
+    """``cors bench run`` on every 10th supermarket problem (45), to keep the fault tests fast."""
+    import dataclasses
+
+    import cors.benchmark
+    from cors.benchmark import load_problem_set
+
+    full = load_problem_set()
+    subset = dataclasses.replace(full, problems=[p for p in full.problems if p.env == "supermarket"][::10])
+    monkeypatch.setattr(cors.benchmark, "load_problem_set", lambda: subset)
+    return subset
+
+
+def fault_run(server, tmp_path, planners="absolute,direct"):
+    return ["bench", "run", "--planners", planners, "--envs", "supermarket", "-q",
+            "--model", "anthropic:claude-haiku-4-5", "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"),
+            "--out", str(tmp_path / "run"), "--retry-delay", "0", "--retry-pause", "0"]
+
+
+def current(out) -> dict:
+    return {(r["planner"], r["id"]): r for r in map(json.loads, (out / "results.jsonl").read_text().splitlines())}
+
+
+def test_a_run_through_faults_finishes_and_caches_no_unusable_answer(server, tmp_path, monkeypatch, few_problems):
+    # the issue's soak in small: 30 % of requests 429/529/500 (retry-after-ms 1), every 7th
+    # answer cut off at max_tokens and every 11th not JSON (benchmarks/fault_soak.py: full size)
+    monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
+    server.handler = anthropic_handler
+    server.faults = Faults(rate=0.3, truncate_every=7, non_json_every=11, seed=5)
+    first = runner.invoke(app, fault_run(server, tmp_path))
+    assert first.exit_code == 0, first.output
+    records = current(tmp_path / "run")
+    assert len(records) == 2 * 45 and all(r["status"] != "error" for r in records.values())
+    injected = server.faults.injected
+    assert injected["status"] > 0 and injected["truncated"] > 0 and injected["non_json"] > 0
+    assert unusable_entries(tmp_path / "c.sqlite", [request_schema(s.body) for s in server.requests]) == []
+    # what was asked again is told: retries, and unusable answers that were asked again
+    assert "retries" in first.stdout and "unusable answers asked again" in first.stdout
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert summary["failed"] == {} and summary["planners"]["absolute"]["all"]["n"] == 45
+
+
+def test_problems_whose_requests_keep_failing_are_errors_and_the_next_run_retries_exactly_them(
+    server, tmp_path, monkeypatch, few_problems
+):
+    monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
+    broken = {"on": True}
+
+    def handler(seen):  # a quarter of Direct planning's requests (by a hash of the prompt) fail while broken
+        text = "".join(text_of(m["content"]) for m in seen.body["messages"])
+        if broken["on"] and hashlib.sha256(text.encode()).digest()[0] % 4 == 0:
+            return Reply(500, {"type": "error", "error": {"type": "api_error", "message": "down"}})
+        return anthropic_handler(seen)
+
+    server.handler = handler
+    first = runner.invoke(app, fault_run(server, tmp_path, "direct"))
+    assert first.exit_code == 3, first.output
+    assert "problems still failed" in first.stderr and "run the same command again" in first.stderr
+    errors = {k for k, r in current(tmp_path / "run").items() if r["status"] == "error"}
+    assert errors and all("HTTP 500" in current(tmp_path / "run")[k]["error"] for k in errors)
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert summary["failed"] == {"direct": len(errors)}
+    assert summary["planners"]["direct"]["all"]["n"] == 45 - len(errors)  # errors count in no metric
+    broken["on"] = False
+    sent = len(server.requests)
+    second = runner.invoke(app, fault_run(server, tmp_path, "direct"))
+    assert second.exit_code == 0, second.output
+    assert f"{len(errors)} records written, {45 - len(errors)} already done" in second.stdout
+    assert len(server.requests) - sent == len(errors)  # exactly the failed problems were asked again
+    assert all(r["status"] != "error" for r in current(tmp_path / "run").values())
+
+
+def test_two_runs_on_one_out_the_second_stops_at_once(server, tmp_path, monkeypatch):
+    import subprocess
+    import sys
+
+    out = tmp_path / "run"
+    holder = subprocess.Popen(
+        [sys.executable, "-c",
+         "import sys; from cors.benchmark.runner import run_lock\n"
+         f"with run_lock({str(out)!r}):\n    print('held', flush=True); sys.stdin.read()"],
+        stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+    )
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        server.handler = anthropic_handler
+        monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
+        second = runner.invoke(app, ["bench", "run", "--planners", "absolute", "--envs", "supermarket", "-q",
+                                     "--model", "anthropic:claude-haiku-4-5", "--base-url", server.url,
+                                     "--cache", str(tmp_path / "c.sqlite"), "--out", str(out)])
+        assert second.exit_code == 2
+        assert f"in use by another run (process {holder.pid} on " in second.stderr
+        assert server.requests == [] and not (out / "results.jsonl").exists()
+    finally:
+        holder.stdin.close()
+        holder.wait(timeout=30)
