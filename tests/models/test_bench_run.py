@@ -48,8 +48,12 @@ def test_a_model_run_completes_records_cost_and_a_rerun_sends_nothing(server, tm
         monkeypatch.setenv(k, v)
     server.handler = handler
     out, cache = tmp_path / "run", tmp_path / "cache.sqlite"
-    result = bench("--model", spec, "--base-url", server.url, "--cache", str(cache), "--out", str(out))
+    # a credential in the base URL (userinfo, sent as basic auth) is planted too
+    url_with_key = server.url.replace("http://", f"http://cors:{PLANTED_KEY}@")
+    result = bench("--model", spec, "--base-url", url_with_key, "--cache", str(cache), "--out", str(out))
     assert result.exit_code == 0, result.output
+    assert PLANTED_KEY not in result.output
+    assert json.loads((out / "run.json").read_text())["settings"]["base_url"] == server.url
     sent = len(server.requests)
     assert sent > 0
     records = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
@@ -72,7 +76,7 @@ def test_a_model_run_completes_records_cost_and_a_rerun_sends_nothing(server, tm
     for path in [*out.iterdir(), cache]:
         assert PLANTED_KEY.encode() not in path.read_bytes(), path
     # a second identical run into a new directory is answered by the cache alone
-    again = bench("--model", spec, "--base-url", server.url, "--cache", str(cache), "--out", str(tmp_path / "again"))
+    again = bench("--model", spec, "--base-url", url_with_key, "--cache", str(cache), "--out", str(tmp_path / "again"))
     assert again.exit_code == 0, again.output
     assert len(server.requests) == sent
     assert "0 calls sent" in again.stdout

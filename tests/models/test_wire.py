@@ -386,3 +386,31 @@ def test_cors_end_to_end_over_the_wire_and_again_from_the_cache(server, backend,
     assert first.route.crossed() == second.route.crossed() == {"sticker"}
     assert first.calls == sent == 3 and second.calls == 0 and len(server.requests) == sent
     assert all(r.path == backend.path for r in server.requests)
+
+
+@pytest.mark.parametrize(
+    ("url", "shown"),
+    [
+        ("http://user:sk-planted@host:8000/v1", "http://host:8000/v1"),
+        ("https://sk-planted@api.example.com", "https://api.example.com"),
+        ("https://api.example.com/v1?api_key=sk-planted&region=eu", "https://api.example.com/v1?api_key=***&region=eu"),
+        ("https://api.example.com/v1?x=abcDEF0123456789ghij", "https://api.example.com/v1?x=***"),
+        ("http://127.0.0.1:8000/v1", "http://127.0.0.1:8000/v1"),
+        ("http://[::1]:8000", "http://[::1]:8000"),
+    ],
+)
+def test_urls_lose_userinfo_and_key_like_query_values(url, shown):
+    from cors.models.redact import redact_url, redact_urls
+
+    assert redact_url(url) == shown
+    assert redact_urls(f"connection to {url} failed") == f"connection to {shown} failed"
+
+
+def test_a_key_in_the_base_url_is_in_no_repr_or_error(backend):
+    url = f"http://cors:{PLANTED_KEY}@127.0.0.1:9" + ("/v1" if backend.name == "openai" else "")
+    client = ModelClient(parse_model_spec(backend.spec, api_key="k", base_url=url), sleep=Sleeps(),
+                         retry=RetryPolicy(max_attempts=1))
+    assert PLANTED_KEY not in repr(client)
+    with pytest.raises(ProviderError) as info:  # nothing listens on port 9
+        run(client.generate(request_with_image()))
+    assert PLANTED_KEY not in str(info.value)
