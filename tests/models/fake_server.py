@@ -121,6 +121,11 @@ class FakeServer:
         server = self
 
         class Handler(BaseHTTPRequestHandler):
+            # HTTP/1.1 keeps connections alive, as real APIs do: the SDKs' pools reuse them
+            # instead of opening a connection per request (every reply has a content-length)
+            protocol_version = "HTTP/1.1"
+            disable_nagle_algorithm = True  # headers and body go in two writes: no delayed-ACK stall
+
             def log_message(self, *args: Any) -> None:  # keep test output quiet
                 pass
 

@@ -32,6 +32,34 @@ runner = CliRunner()
 PLANNERS = "cors,absolute,direct,candidates"
 
 
+def scenario_subset(monkeypatch, env: str, per_type: int = 1):
+    """Make ``cors bench run`` see only the first ``per_type`` scenarios of each problem type
+    of ``env`` (whole scenarios: every pair and instruction of each, so that questions are
+    shared through the cache as in a full run). The full environment runs in
+    benchmarks/fault_soak.py; here it would only repeat the same paths."""
+    import dataclasses
+
+    import cors.benchmark
+    from cors.benchmark import load_problem_set
+
+    full = load_problem_set()
+    chosen: dict[str, list[str]] = {}
+    for p in full.problems:
+        if p.env == env and p.scenario.id not in chosen.setdefault(p.scenario.type, []):
+            if len(chosen[p.scenario.type]) < per_type:
+                chosen[p.scenario.type].append(p.scenario.id)
+    keep = {sid for ids in chosen.values() for sid in ids}
+    subset = dataclasses.replace(full, problems=[p for p in full.problems if p.scenario.id in keep])
+    monkeypatch.setattr(cors.benchmark, "load_problem_set", lambda: subset)
+    return len(subset.problems)
+
+
+@pytest.fixture
+def supermarket(monkeypatch):
+    """One scenario of each problem type of the supermarket (4 × 50 problems)."""
+    return scenario_subset(monkeypatch, "supermarket")
+
+
 def bench(*args):
     return runner.invoke(app, ["bench", "run", "--planners", PLANNERS, "--envs", "supermarket", "-q", *args])
 
@@ -43,7 +71,9 @@ def bench(*args):
         ("openai:gpt-4o-mini", openai_handler, {"OPENAI_API_KEY": PLANTED_KEY}),
     ],
 )
-def test_a_model_run_completes_records_cost_and_a_rerun_sends_nothing(server, tmp_path, monkeypatch, spec, handler, env):
+def test_a_model_run_completes_records_cost_and_a_rerun_sends_nothing(
+    server, tmp_path, monkeypatch, spec, handler, env, supermarket
+):
     for k, v in env.items():
         monkeypatch.setenv(k, v)
     server.handler = handler
@@ -58,7 +88,7 @@ def test_a_model_run_completes_records_cost_and_a_rerun_sends_nothing(server, tm
     assert sent > 0
     records = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
     by = {p: [r for r in records if r["planner"] == p] for p in PLANNERS.split(",")}
-    assert all(len(rs) == 450 for rs in by.values()), {p: len(rs) for p, rs in by.items()}
+    assert all(len(rs) == supermarket for rs in by.values()), {p: len(rs) for p, rs in by.items()}
     for r in records:
         assert r["model"] == spec and r["prompt_version"] and r["describer"] == "source"
         assert r["route"][0] == r["start"] and r["route"][-1] == r["goal"]
@@ -71,7 +101,7 @@ def test_a_model_run_completes_records_cost_and_a_rerun_sends_nothing(server, tm
     for p in PLANNERS.split(","):
         s = summary[p]["all"]
         assert s["calls"] > 0 and s["input_tokens"] > 0 and s["cost"] > 0, (p, s)
-    assert summary["direct"]["all"]["fallback_shortest"] == 450
+    assert summary["direct"]["all"]["fallback_shortest"] == supermarket
     # the key is on the wire, and nowhere on disk
     for path in [*out.iterdir(), cache]:
         assert PLANTED_KEY.encode() not in path.read_bytes(), path
@@ -118,7 +148,7 @@ def _answer_batch(lines: list[dict], provider: str) -> list[dict]:
 
 
 @pytest.mark.parametrize(("spec", "provider"), [("anthropic:claude-haiku-4-5", "anthropic"), ("openai:gpt-4o-mini", "openai")])
-def test_batch_export_and_import_round_trip_a_whole_run(server, tmp_path, spec, provider):
+def test_batch_export_and_import_round_trip_a_whole_run(server, tmp_path, spec, provider, supermarket):
     cache, out, batches = tmp_path / "c.sqlite", tmp_path / "run", tmp_path / "batches"
     common = ["--model", spec, "--base-url", server.url, "--cache", str(cache), "--out", str(out)]
     for round_ in range(1, 12):
@@ -137,12 +167,13 @@ def test_batch_export_and_import_round_trip_a_whole_run(server, tmp_path, spec, 
         pytest.fail("the batch rounds did not finish")
     assert server.requests == []  # nothing went to the live endpoint
     records = (out / "results.jsonl").read_text().splitlines()
-    assert len(records) == 4 * 450
+    assert len(records) == 4 * supermarket
     assert round_ >= 2  # CoRS's sort needs more than one round of answers
 
 
 def test_a_vlm_describer_describes_rendered_images_and_the_judge_reads_its_texts(server, tmp_path, monkeypatch):
     pytest.importorskip("PIL")
+    n = scenario_subset(monkeypatch, "supermarket")  # rendering is the cost: four scenarios' regions
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
 
     def handler(seen):
@@ -160,13 +191,15 @@ def test_a_vlm_describer_describes_rendered_images_and_the_judge_reads_its_texts
                                  "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(out)])
     assert result.exit_code == 0, result.output
     describes = [r for r in server.requests if "description" in r.body["output_config"]["format"]["schema"]["properties"]]
-    regions = sum(len(s.regions) for s in __import__("cors.benchmark", fromlist=["x"]).load_problem_set()
-                  .environments["supermarket"].scenarios)
+    import cors.benchmark
+
+    scenarios = {p.scenario.id: p.scenario for p in cors.benchmark.load_problem_set().problems}  # the subset's
+    regions = sum(len(s.regions) for s in scenarios.values())
     # each region is described once for all its problems; scenarios that share an
     # arrangement show the same images, so they share the request through the cache
     assert 0 < len(describes) <= regions
     records = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
-    assert len(records) == 450
+    assert len(records) == n
     assert all(r["describer"] == "anthropic:claude-sonnet-4-5" for r in records)
     assert all(set(r["texts"].values()) <= {f"scripted view of {n} images" for n in (1, 2, 3)} for r in records)
     judged = [r for r in server.requests if r not in describes]
@@ -174,6 +207,7 @@ def test_a_vlm_describer_describes_rendered_images_and_the_judge_reads_its_texts
 
 
 def test_batch_mode_submits_each_round_to_the_batch_endpoint_and_finishes_the_run(server, tmp_path, monkeypatch):
+    n = scenario_subset(monkeypatch, "restaurant")
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
     batches: dict[str, list[dict]] = {}
 
@@ -207,7 +241,7 @@ def test_batch_mode_submits_each_round_to_the_batch_endpoint_and_finishes_the_ru
     assert result.exit_code == 0, result.output
     assert len(batches) >= 2 and "batch round 2" in result.stdout
     assert not any(r.path == "/v1/messages" for r in server.requests)  # every answer came by batch
-    assert len((out / "results.jsonl").read_text().splitlines()) == 2 * 450
+    assert len((out / "results.jsonl").read_text().splitlines()) == 2 * n
 
 
 def _cache_entries(path) -> list[dict]:
