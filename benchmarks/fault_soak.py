@@ -28,7 +28,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from tests.models.fake_server import FakeServer, Faults, anthropic_handler, request_schema  # noqa: E402
+from tests.models.fake_server import FakeServer, Faults, anthropic_handler, request_schema
 
 KEY = "sk-soak-planted-0123456789SECRET"
 
@@ -43,7 +43,7 @@ def command(args, server, cache: Path, out: Path) -> list[str]:
 
 def run(cmd: list[str]) -> subprocess.CompletedProcess:
     env = {**os.environ, "ANTHROPIC_API_KEY": KEY, "PYTHONPATH": str(ROOT)}
-    return subprocess.run(cmd, env=env, capture_output=True, text=True, cwd=ROOT)
+    return subprocess.run(cmd, env=env, capture_output=True, text=True, cwd=ROOT, check=False)
 
 
 def records(out: Path) -> list[dict]:

@@ -34,7 +34,13 @@ import jsonschema
 
 from cors.models.base import Provider
 from cors.models.cache import ResponseCache, request_key
-from cors.models.errors import Deferred, ModelConfigError, ModelTimeout, ProviderError, SpendLimitReached
+from cors.models.errors import (
+    Deferred,
+    ModelConfigError,
+    ModelTimeout,
+    ProviderError,
+    SpendLimitReached,
+)
 from cors.models.pricing import Price, price_for, with_cost
 from cors.models.types import Completion, Request, Response, Usage
 
@@ -408,8 +414,10 @@ class ModelClient:
                 self.stats.failures += 1
                 self.stats.budget_exhausted += 1
                 error.args = (
-                    f"{error} (not retried: the run's retry budget of {self.retry.budget_floor} + "
-                    f"{self.retry.budget_ratio:g} per request is spent, {self.stats.retries} retries so far)",
+                    (
+                        f"{error} (not retried: the run's retry budget of {self.retry.budget_floor} + "
+                        f"{self.retry.budget_ratio:g} per request is spent, {self.stats.retries} retries so far)"
+                    ),
                 )
                 raise error
             self.stats.retries += 1

@@ -22,8 +22,8 @@ from cors.models.errors import (
     ModelTimeout,
     ProviderError,
     is_quota_error,
-    status_error,
     scrub,
+    status_error,
 )
 from cors.models.redact import redact_url
 from cors.models.types import Completion, Image, Request, StopReason, Usage

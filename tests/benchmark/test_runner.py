@@ -7,7 +7,14 @@ import json
 
 import pytest
 
-from cors.benchmark.runner import RESULTS, SUMMARY, RunError, load_results, read_records, run_benchmark
+from cors.benchmark.runner import (
+    RESULTS,
+    SUMMARY,
+    RunError,
+    load_results,
+    read_records,
+    run_benchmark,
+)
 from cors.planners import make_planner
 from tests.benchmark.fake import FakeProblemSet
 
@@ -241,25 +248,13 @@ def test_a_quota_error_stops_the_run(tmp_path):
 
 
 def test_a_second_run_on_a_locked_directory_stops_at_once_naming_the_holder(tmp_path):
-    import subprocess
-    import sys
-
     from cors.benchmark.runner import RunLocked
+    from tests.models.conftest import another_process_holding_the_run_lock
 
-    holder = subprocess.Popen(
-        [sys.executable, "-c",
-         "import sys, time; from cors.benchmark.runner import run_lock\n"
-         f"with run_lock({str(tmp_path)!r}):\n    print('held', flush=True); sys.stdin.read()"],
-        stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
-    )
-    try:
-        assert holder.stdout.readline().strip() == "held"
-        with pytest.raises(RunLocked, match=f"in use by another run \\(process {holder.pid} on "):
+    with another_process_holding_the_run_lock(tmp_path) as pid:
+        with pytest.raises(RunLocked, match=f"in use by another run \\(process {pid} on "):
             run(tmp_path, ["shortest"])
         assert not (tmp_path / RESULTS).exists()  # it wrote nothing
-    finally:
-        holder.stdin.close()
-        holder.wait(timeout=30)
     assert run(tmp_path, ["shortest"]).done == 4  # the lock went with its process
 
 

@@ -105,7 +105,7 @@ def _set_text(body: dict[str, Any], anthropic: bool, change: Callable[[str], str
 
 
 def _is_generation(path: str) -> bool:
-    return path.endswith("/v1/messages") or path.endswith("/chat/completions")
+    return path.endswith(("/v1/messages", "/chat/completions"))
 
 
 class FakeServer:

@@ -15,17 +15,17 @@ import pytest
 from typer.testing import CliRunner
 
 from cors.cli import app
-from tests.models.conftest import PLANTED_KEY
+from tests.models.conftest import PLANTED_KEY, another_process_holding_the_run_lock
 from tests.models.fake_server import (
     Faults,
     Reply,
-    text_of,
     anthropic_handler,
     anthropic_message,
     openai_chat,
     openai_handler,
     request_schema,
     scripted_answer,
+    text_of,
 )
 
 runner = CliRunner()
@@ -45,9 +45,9 @@ def scenario_subset(monkeypatch, env: str, per_type: int = 1):
     full = load_problem_set()
     chosen: dict[str, list[str]] = {}
     for p in full.problems:
-        if p.env == env and p.scenario.id not in chosen.setdefault(p.scenario.type, []):
-            if len(chosen[p.scenario.type]) < per_type:
-                chosen[p.scenario.type].append(p.scenario.id)
+        ids = chosen.setdefault(p.scenario.type, [])
+        if p.env == env and p.scenario.id not in ids and len(ids) < per_type:
+            ids.append(p.scenario.id)
     keep = {sid for ids in chosen.values() for sid in ids}
     subset = dataclasses.replace(full, problems=[p for p in full.problems if p.scenario.id in keep])
     monkeypatch.setattr(cors.benchmark, "load_problem_set", lambda: subset)
@@ -345,26 +345,13 @@ def test_problems_whose_requests_keep_failing_are_errors_and_the_next_run_retrie
 
 
 def test_two_runs_on_one_out_the_second_stops_at_once(server, tmp_path, monkeypatch):
-    import subprocess
-    import sys
-
     out = tmp_path / "run"
-    holder = subprocess.Popen(
-        [sys.executable, "-c",
-         "import sys; from cors.benchmark.runner import run_lock\n"
-         f"with run_lock({str(out)!r}):\n    print('held', flush=True); sys.stdin.read()"],
-        stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
-    )
-    try:
-        assert holder.stdout.readline().strip() == "held"
-        server.handler = anthropic_handler
-        monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
+    server.handler = anthropic_handler
+    monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
+    with another_process_holding_the_run_lock(out) as pid:
         second = runner.invoke(app, ["bench", "run", "--planners", "absolute", "--envs", "supermarket", "-q",
                                      "--model", "anthropic:claude-haiku-4-5", "--base-url", server.url,
                                      "--cache", str(tmp_path / "c.sqlite"), "--out", str(out)])
         assert second.exit_code == 2
-        assert f"in use by another run (process {holder.pid} on " in second.stderr
+        assert f"in use by another run (process {pid} on " in second.stderr
         assert server.requests == [] and not (out / "results.jsonl").exists()
-    finally:
-        holder.stdin.close()
-        holder.wait(timeout=30)
