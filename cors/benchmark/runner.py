@@ -29,6 +29,7 @@ import os
 import platform
 import socket
 import time
+from collections import Counter
 from collections.abc import Awaitable, Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -413,7 +414,8 @@ async def _run(problem_set, planners, out, envs, jobs, progress, settings, descr
                 except QuotaExceeded:
                     raise
                 except _PROBLEM_FAILURES as exc:
-                    failures[(task.planner, task.record_id)] = (task, str(exc) or type(exc).__name__, time.perf_counter() - t0)
+                    reason = str(exc) or type(exc).__name__
+                    failures[(task.planner, task.record_id)] = (task, reason, time.perf_counter() - t0)
                     return
                 failures.pop((task.planner, task.record_id), None)
                 record = make_record(
@@ -444,10 +446,7 @@ async def _run(problem_set, planners, out, envs, jobs, progress, settings, descr
     wanted = {(t.planner, t.record_id) for t in tasks}
     current = [r for key, r in current_records(existing).items() if key in wanted]
     summary = summarise(r for r in current if r.get("status") != ERROR)
-    failed_now = [r for r in current if r.get("status") == ERROR]
-    summary["failed"] = {
-        name: sum(r["planner"] == name for r in failed_now) for name in planners if any(r["planner"] == name for r in failed_now)
-    }
+    summary["failed"] = dict(sorted(Counter(r["planner"] for r in current if r.get("status") == ERROR).items()))
     summary["benchmark"] = version
     write_json(out / SUMMARY, summary)
     written = len(todo) - deferred - len(failures)
