@@ -251,11 +251,21 @@ def test_a_second_run_on_a_locked_directory_stops_at_once_naming_the_holder(tmp_
     from cors.benchmark.runner import RunLocked
     from tests.models.conftest import another_process_holding_the_run_lock
 
-    with another_process_holding_the_run_lock(tmp_path) as pid:
-        with pytest.raises(RunLocked, match=f"in use by another run \\(process {pid} on "):
+    with another_process_holding_the_run_lock(tmp_path) as holder:
+        with pytest.raises(RunLocked, match=f"in use by another run \\(process {holder.pid} on "):
             run(tmp_path, ["shortest"])
         assert not (tmp_path / RESULTS).exists()  # it wrote nothing
     assert run(tmp_path, ["shortest"]).done == 4  # the lock went with its process
+
+
+def test_a_run_killed_with_sigkill_leaves_no_stale_lock(tmp_path):
+    from tests.models.conftest import another_process_holding_the_run_lock
+
+    with another_process_holding_the_run_lock(tmp_path) as holder:
+        holder.kill()  # SIGKILL: no cleanup runs; the OS releases the lock
+        holder.wait(timeout=30)
+        assert (tmp_path / "run.lock").exists()
+        assert run(tmp_path, ["shortest"]).done == 4
 
 
 def test_the_lock_is_released_when_a_run_ends_and_is_reentrant_in_a_process(tmp_path):

@@ -31,7 +31,8 @@ def _no_real_endpoints(monkeypatch):
 
 @contextlib.contextmanager
 def another_process_holding_the_run_lock(out):
-    """Another process that holds ``out``'s run lock until the block ends; yields its pid."""
+    """Another process that holds ``out``'s run lock until the block ends; yields its
+    :class:`subprocess.Popen` (its ``pid``; ``kill()`` it to end it at once)."""
     code = (
         "import sys\nfrom cors.benchmark.runner import run_lock\n"
         f"with run_lock({str(out)!r}):\n    print('held', flush=True)\n    sys.stdin.read()\n"
@@ -39,7 +40,7 @@ def another_process_holding_the_run_lock(out):
     holder = subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     try:
         assert holder.stdout.readline().strip() == "held"
-        yield holder.pid
+        yield holder
     finally:
         holder.stdin.close()
         holder.wait(timeout=30)

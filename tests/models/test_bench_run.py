@@ -348,10 +348,10 @@ def test_two_runs_on_one_out_the_second_stops_at_once(server, tmp_path, monkeypa
     out = tmp_path / "run"
     server.handler = anthropic_handler
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
-    with another_process_holding_the_run_lock(out) as pid:
+    with another_process_holding_the_run_lock(out) as holder:
         second = runner.invoke(app, ["bench", "run", "--planners", "absolute", "--envs", "supermarket", "-q",
                                      "--model", "anthropic:claude-haiku-4-5", "--base-url", server.url,
                                      "--cache", str(tmp_path / "c.sqlite"), "--out", str(out)])
         assert second.exit_code == 2
-        assert f"in use by another run (process {pid} on " in second.stderr
+        assert f"in use by another run (process {holder.pid} on " in second.stderr
         assert server.requests == [] and not (out / "results.jsonl").exists()
