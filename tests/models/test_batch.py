@@ -240,3 +240,43 @@ def test_run_batch_respects_the_spend_cap(tmp_path):
     c = ModelClient(provider, cache=tmp_path / "c.sqlite", spend_cap=1e-6)
     with pytest.raises(SpendLimitReached, match="nothing was submitted"):
         asyncio.run(run_batch(c, requests(2)))
+
+
+def test_batched_answers_that_stay_unusable_end_in_the_fallback_and_are_never_stored(batch_server, tmp_path):
+    srv = batch_server
+    batches: dict[str, list[dict]] = {}
+
+    def status(bid, state):
+        return {"id": bid, "type": "message_batch", "processing_status": state,
+                "request_counts": {"processing": 0, "succeeded": 1, "errored": 0, "canceled": 0, "expired": 0},
+                "created_at": "2026-01-01T00:00:00Z", "expires_at": "2026-01-02T00:00:00Z",
+                "ended_at": None, "archived_at": None, "cancel_initiated_at": None,
+                "results_url": f"{srv.url}/v1/messages/batches/{bid}/results" if state == "ended" else None}
+
+    def handle(seen):  # every batched answer is cut off at max_tokens
+        if seen.method == "POST" and seen.path == "/v1/messages/batches":
+            bid = f"msgbatch_{len(batches) + 1}"
+            batches[bid] = seen.body["requests"]
+            return Reply(200, status(bid, "ended"))
+        parts = seen.path.strip("/").split("/")
+        if parts[-1] == "results":
+            lines = [{"custom_id": r["custom_id"], "result": {"type": "succeeded",
+                      "message": anthropic_message('{"answer": "cut', stop_reason="max_tokens")}}
+                     for r in batches[parts[3]]]
+            return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
+        return Reply(200, status(parts[3], "ended"))
+
+    srv.handler = handle
+    provider = parse_model_spec("anthropic:claude-haiku-4-5", api_key=PLANTED_KEY, base_url=srv.url)
+    c = ModelClient(provider, cache=tmp_path / "cache.sqlite", defer=True, sleep=Waits())
+    (request,) = requests(1)
+    for _ in range(3):  # asked once and twice more, each in a batch of its own
+        with pytest.raises(ModelError):
+            asyncio.run(c.generate(request))
+        pending = list(c.pending.values())
+        c.pending.clear()
+        assert asyncio.run(run_batch(c, pending, poll_interval=0)).not_storable == 1
+    response = asyncio.run(c.generate(request))  # no fourth batch: this run takes the fallback
+    assert response.answer is None and "cut off at max_tokens" in response.parse_error
+    assert len(response.rejected) == 2 and len(batches) == 3
+    assert len(c.cache) == 0
