@@ -247,15 +247,43 @@ def test_unusable_answers_fall_back_and_are_counted(server, backend, kind):
         "refused": backend.refused(),
         "off_schema": backend.ok('{"reason": "r", "answer": "maybe"}'),
     }[kind]
-    server.queue(Reply(200, reply))
+    server.queue(*[Reply(200, reply)] * 3)
     judge = LLMJudge(client_for(backend, server))
     verdict = run(judge.worth_detour("Go to the backroom.", "Water on the floor."))
-    assert (verdict.answer, verdict.fallback, verdict.calls) == ("none", True, 1)
-    assert verdict.reason.startswith("unusable answer")
+    # asked three times in all (two more after the first unusable answer), then the fallback
+    assert (verdict.answer, verdict.fallback, verdict.calls) == ("none", True, 3)
+    assert verdict.reason.startswith("unusable answer") and verdict.usage["unusable"] == 3
+    assert len(server.requests) == 3
+
+
+@pytest.mark.parametrize("kind", ["malformed", "truncated", "refused", "off_schema"])
+def test_an_unusable_answer_is_asked_again_and_never_cached(server, backend, kind, tmp_path):
+    bad = {
+        "malformed": backend.ok("I think it is worth a detour."),
+        "truncated": backend.truncated('{"reason": "the floor is'),
+        "refused": backend.refused(),
+        "off_schema": backend.ok('{"reason": "r", "answer": "maybe"}'),
+    }[kind]
+    server.queue(Reply(200, bad), Reply(200, backend.ok(GOOD)))
+    cache = tmp_path / "cache.sqlite"
+    verdict = run(LLMJudge(client_for(backend, server, cache=cache)).worth_detour("Go.", "Water on the floor."))
+    assert (verdict.fallback, verdict.calls, verdict.usage["unusable"]) == (False, 2, 1)
+    again = run(LLMJudge(client_for(backend, server, cache=cache)).worth_detour("Go.", "Water on the floor."))
+    assert again.calls == 0 and again.answer == verdict.answer and len(server.requests) == 2
+
+
+def _schema_of(body) -> dict:
+    if "output_config" in body:
+        return body["output_config"]["format"]["schema"]
+    return body["response_format"]["json_schema"]["schema"]
 
 
 def test_a_second_identical_run_sends_nothing(server, backend, tmp_path):
-    server.handler = lambda seen: Reply(200, backend.ok(GOOD))
+    def answer(seen):  # the first answer the question's schema allows
+        choice = _schema_of(seen.body)["properties"]["answer"]["enum"][0]
+        return Reply(200, backend.ok(json.dumps({"reason": "scripted by the test", "answer": choice})))
+
+    server.handler = answer
     cache = tmp_path / "cache.sqlite"
 
     async def ask(judge):
@@ -359,3 +387,31 @@ def test_cors_end_to_end_over_the_wire_and_again_from_the_cache(server, backend,
     # two WorthDetour calls; wet and sticker fall on opposite sides of len, so no Compare
     assert first.calls == sent == 2 and second.calls == 0 and len(server.requests) == sent
     assert all(r.path == backend.path for r in server.requests)
+
+
+@pytest.mark.parametrize(
+    ("url", "shown"),
+    [
+        ("http://user:sk-planted@host:8000/v1", "http://host:8000/v1"),
+        ("https://sk-planted@api.example.com", "https://api.example.com"),
+        ("https://api.example.com/v1?api_key=sk-planted&region=eu", "https://api.example.com/v1?api_key=***&region=eu"),
+        ("https://api.example.com/v1?x=abcDEF0123456789ghij", "https://api.example.com/v1?x=***"),
+        ("http://127.0.0.1:8000/v1", "http://127.0.0.1:8000/v1"),
+        ("http://[::1]:8000", "http://[::1]:8000"),
+    ],
+)
+def test_urls_lose_userinfo_and_key_like_query_values(url, shown):
+    from cors.models.redact import redact_url, redact_urls
+
+    assert redact_url(url) == shown
+    assert redact_urls(f"connection to {url} failed") == f"connection to {shown} failed"
+
+
+def test_a_key_in_the_base_url_is_in_no_repr_or_error(backend):
+    url = f"http://cors:{PLANTED_KEY}@127.0.0.1:9" + ("/v1" if backend.name == "openai" else "")
+    client = ModelClient(parse_model_spec(backend.spec, api_key="k", base_url=url), sleep=Sleeps(),
+                         retry=RetryPolicy(max_attempts=1))
+    assert PLANTED_KEY not in repr(client)
+    with pytest.raises(ProviderError) as info:  # nothing listens on port 9
+        run(client.generate(request_with_image()))
+    assert PLANTED_KEY not in str(info.value)
