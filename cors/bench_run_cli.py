@@ -35,6 +35,8 @@ def run(
     planners: Annotated[str, typer.Option(help="Comma-separated planners: shortest, uniform, oracle, reference (no model); cors, absolute, direct, candidates (need --model).")],
     out: Annotated[Path, typer.Option(help="Run directory: results.jsonl, summary.json, run.json.")],
     envs: Annotated[str | None, typer.Option(help="Comma-separated environments (default: all).")] = None,
+    problems: Annotated[str | None, typer.Option(help="Only problems whose ids match these comma-separated globs, e.g. 'supermarket-v1/s1/*'.")] = None,
+    sample: Annotated[float | None, typer.Option(help="Only this fraction of the problems, stratified by environment, scenario and level (seeded by --seed), e.g. 0.1.")] = None,
     model: Annotated[str | None, typer.Option(help="Judging model, e.g. anthropic:claude-haiku-4-5 or openai:MODEL.")] = None,
     base_url: Annotated[str | None, typer.Option(help="Provider base URL (else ANTHROPIC_BASE_URL / OPENAI_BASE_URL).")] = None,
     max_tokens_field: Annotated[str | None, typer.Option(help="openai: max_tokens or max_completion_tokens.")] = None,
@@ -54,7 +56,7 @@ def run(
     batch_export: Annotated[Path | None, typer.Option(help="Write the calls the run still needs as a batch file in DIR and stop.")] = None,
     batch: Annotated[bool, typer.Option(help="Submit the calls to the provider's batch API (half price) and poll, round by round.")] = False,
     poll_interval: Annotated[float, typer.Option(min=0, help="Seconds between polls of a submitted batch.")] = 60.0,
-    seed: Annotated[int, typer.Option(help="Seed of CoRS's sort.")] = 0,
+    seed: Annotated[int, typer.Option(help="Seed of CoRS's sort and of --sample.")] = 0,
     jobs: Annotated[int, typer.Option(min=1, help="Problems planned at once.")] = 8,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
 ) -> None:
@@ -62,6 +64,7 @@ def run(
     from cors.benchmark import load_problem_set
     from cors.lineup import ModelOptions, build_lineup
     from cors.benchmark.runner import run_benchmark
+    from cors.benchmark.selection import Selection
 
     names = _split(planners)
     if not names:
@@ -79,6 +82,8 @@ def run(
         if (dry_run or batch_export or batch) and lineup.client is None:
             _fail("--dry-run, --batch-export and --batch are for planners with a model")
         problem_set = load_problem_set()
+        selection = Selection(tuple(_split(problems)), sample, seed)
+        partial = _partial_line(problem_set, _split(envs) or None, selection)
         settings = {**lineup.settings, "describer": describer}
         describe = _describer(describer, options, problem_set, images, describer_base_url)
         # a dry run's answers are placeholders: its records go to a directory that is deleted
@@ -88,7 +93,7 @@ def run(
         while True:
             result = asyncio.run(
                 _run_with_progress(run_benchmark, problem_set, lineup.planners, target, _split(envs) or None,
-                                   jobs, quiet, settings, describe)
+                                   jobs, quiet, settings, describe, selection)
             )
             if not batch or not lineup.client.pending:
                 break
@@ -105,7 +110,7 @@ def run(
         stats = client.stats
         estimate = sum(client.estimate_cost(r) or 0.0 for r in client.pending.values())
         typer.echo(
-            f"dry run: {len(client.pending)} model calls would be sent ({stats.cache_hits} questions answered "
+            partial + f"dry run: {len(client.pending)} model calls would be sent ({stats.cache_hits} questions answered "
             f"by the cache), estimated cost ${estimate:.4f} at most (every answer as long as --max-tokens). "
             "CoRS's later rounds are counted as if the model agreed with the reference ranking. "
             "Nothing was sent and no result was kept."
@@ -118,12 +123,12 @@ def run(
         path = batch_export / f"batch-{client.provider.provider}.jsonl"
         n = export_batch(client, client.pending.values(), path)
         typer.echo(
-            f"{result.done} records written; {result.deferred} problems wait on {n} requests written to {path}.\n"
+            partial + f"{result.done} records written; {result.deferred} problems wait on {n} requests written to {path}.\n"
             f"Submit it to the {client.provider.provider} batch API, then: cors bench batch-import RESULTS "
             f"--model {model}{' --cache ' + cache if cache else ''}, and run this command again."
         )
         return
-    typer.echo(f"{out}: {result.done} records written, {result.skipped} already done")
+    typer.echo(partial + f"{out}: {result.done} records written, {result.skipped} already done")
     if client is not None:
         st = client.stats
         typer.echo(f"model: {st.calls} calls sent, {st.cache_hits} answered by the cache, cost ${client.spent:.4f}")
@@ -154,8 +159,19 @@ def _describer(describer: str, options, problem_set, images: Path | None, base_u
     return make_describer(describer, options, problem_set, images_dir=images, base_url=base_url)
 
 
-async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jobs, quiet, settings=None, describe=None):
-    kw = {"envs": envs, "jobs": jobs, "settings": settings, "describe": describe}
+def _partial_line(problem_set, envs, selection) -> str:
+    """``partial run: 135 of 1350 problems (…)``, or ``""`` for the whole benchmark."""
+    if not selection.partial:
+        return ""
+    from cors.benchmark.runner import selected_problems
+
+    n, of = len(selected_problems(problem_set, envs, selection)), len(selected_problems(problem_set, envs))
+    return f"partial run: {n} of {of} problems ({selection.describe()}); fewer records per cell, wider intervals\n"
+
+
+async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jobs, quiet, settings=None, describe=None,
+                             selection=None):
+    kw = {"envs": envs, "jobs": jobs, "settings": settings, "describe": describe, "selection": selection}
     if quiet:
         return await run_benchmark(problem_set, planners, out, **kw)
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn

@@ -18,6 +18,7 @@ from typing import Any
 from cors.benchmark.bootstrap import cluster_interval, outcome_fraction, pairs_fraction
 from cors.benchmark.metrics import scores
 from cors.benchmark.runner import RUN, load_results
+from cors.benchmark.selection import partial_note
 
 PLANNER_ORDER = ("shortest", "uniform", "oracle", "direct", "candidates", "absolute", "cors", "reference")
 LABELS = {
@@ -46,6 +47,7 @@ class Cell:
     value: float | int | None
     interval: tuple[float, float] | None = None
     fmt: str = "{:.1f}"
+    n: int | None = None  # records behind the value, shown for partial runs
 
     def text(self, with_ci: bool = True) -> str:
         if self.value is None:
@@ -53,6 +55,8 @@ class Cell:
         body = self.fmt.format(self.value)
         if with_ci and self.interval is not None:
             body += f" [{self.interval[0]:.1f}, {self.interval[1]:.1f}]"
+        if self.n is not None:
+            body += f" (n={self.n})"
         return body
 
 
@@ -66,8 +70,17 @@ class Table:
 
 
 def ordered_planners(names: Sequence[str]) -> list[str]:
-    known = [p for p in PLANNER_ORDER if p in names]
-    return known + sorted(set(names) - set(known))
+    """The paper's planner order; a row of run ``i`` (``name#i``, see :func:`merge_runs`)
+    goes with its planner, by run."""
+
+    def key(name: str) -> tuple[int, str, int]:
+        base, _, run = name.rpartition("#")
+        if not (base and run.isdigit()):
+            base, run = name, "0"
+        rank = PLANNER_ORDER.index(base) if base in PLANNER_ORDER else len(PLANNER_ORDER)
+        return (rank, base if rank == len(PLANNER_ORDER) else "", int(run))
+
+    return sorted(dict.fromkeys(names), key=key)
 
 
 def envs_in(records: Sequence[Mapping[str, Any]]) -> list[str]:
@@ -89,8 +102,13 @@ def table_one(
     ci: bool = True,
     reps: int = 2000,
     seed: int = 0,
+    show_n: bool = False,
+    partial: str = "",
 ) -> Table:
-    """Table I: behaviour match, critical violation, over-conservatism per planner and env."""
+    """Table I: behaviour match, critical violation, over-conservatism per planner and env.
+
+    ``show_n`` prints each cell's number of records (for partial runs, whose cells are
+    small); ``partial`` is a sentence for the note saying which runs are partial."""
     envs = envs_in(records)
     names = {**LABELS, **(labels or {})}
     metrics = ["behavior_match", "critical_violation", "over_conservatism"]
@@ -109,7 +127,7 @@ def table_one(
                 interval = (
                     cluster_interval(recs, RATES[m][2], reps=reps, seed=seed) if ci and recs else None
                 )
-                cells.append(Cell(value, interval))
+                cells.append(Cell(value, interval, n=len(recs) if show_n and recs else None))
                 flat.append(_flat(planner, e, m, value, interval, len(recs)))
         rows.append((names.get(planner, planner), tuple(cells)))
     counts = ", ".join(f"{names.get(p, p)} n={len(by_planner[p])}" for p in ordered_planners(list(by_planner)))
@@ -117,7 +135,7 @@ def table_one(
         "All values in %" + (", with 95 % cluster bootstrap intervals (scenarios and endpoint "
         "pairs resampled)" if ci else "") + f". Records: {counts}. Planners that read no "
         "instruction solve each scenario and endpoint pair once; the others solve all five "
-        "instructions."
+        "instructions." + (f" {partial}" if partial else "")
     )
     return Table("Table I: benchmark results by environment", tuple(header), tuple(rows), note, tuple(flat))
 
@@ -287,23 +305,98 @@ def _latex(text: str) -> str:
     return text
 
 
-def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps: int = 2000) -> str:
-    """Table I, behaviour match by type and level, and model use of the first run; Table II
-    across all runs when there are several."""
-    runs = [(run_label(Path(d)), load_results(d)) for d in dirs]
-    labels = {}
-    for d in dirs:
+@dataclass(frozen=True)
+class Run:
+    """A run directory read for a report: its records and ``run.json``."""
+
+    path: Path
+    records: list[dict[str, Any]]
+    info: dict[str, Any]
+
+    @classmethod
+    def read(cls, path: str | Path) -> Run:
+        path = Path(path)
+        records = load_results(path)
         try:
-            planners = json.loads((Path(d) / RUN).read_text("utf-8")).get("planners", {})
+            info = json.loads((path / RUN).read_text("utf-8"))
         except (OSError, ValueError):
-            planners = {}
-        labels.update({k: v.get("label") for k, v in planners.items() if v.get("label") and k not in LABELS})
-    tables = [table_one(runs[0][1], labels, ci=ci, reps=reps)]
-    tables.append(type_table(runs[0][1], labels))
-    model = model_table(runs[0][1], labels)
+            info = {}
+        return cls(path, records, info if isinstance(info, dict) else {})
+
+    @property
+    def partial(self) -> str:
+        return partial_note(self.info)
+
+    def labels(self) -> dict[str, str]:
+        planners = self.info.get("planners", {}) or {}
+        return {k: v.get("label") for k, v in planners.items() if v.get("label") and k not in LABELS}
+
+
+def row_label(planner: str, records: Sequence[Mapping[str, Any]], info: Mapping[str, Any],
+              labels: Mapping[str, str]) -> str:
+    """A planner's row across runs: its name, and for a model planner the model, the
+    describer (unless the source texts) and the thinking budget."""
+    name = labels.get(planner, planner)
+    first = records[0] if records else {}
+    if not first.get("model"):
+        return name
+    settings = info.get("settings", {}) or {}
+    parts = [str(first["model"])]
+    if first.get("describer") and first["describer"] != "source":
+        parts.append(f"described by {first['describer']}")
+    if settings.get("thinking"):
+        parts.append(f"thinking {settings['thinking']}")
+    return f"{name} ({', '.join(parts)})"
+
+
+def merge_runs(runs: Sequence[Run]) -> tuple[list[dict[str, Any]], dict[str, str]]:
+    """Every planner of every run as one set of records, and each row's label.
+
+    A model planner is a row per run (``name#i``), labelled with its model and describer;
+    a planner without a model that several runs share on the same problems is one row.
+    """
+    merged: list[dict[str, Any]] = []
+    labels: dict[str, str] = {}
+    seen: dict[str, frozenset[str]] = {}
+    for i, run in enumerate(runs):
+        names = {**LABELS, **run.labels()}
+        by_planner = _group(run.records, "planner")
+        for planner in ordered_planners(list(by_planner)):
+            recs = by_planner[planner]
+            ids = frozenset(r["id"] for r in recs)
+            uses_model = any(r.get("model") for r in recs)
+            if not uses_model and seen.get(planner) == ids:
+                continue  # the same planner on the same problems: the same numbers
+            key = planner if not uses_model and planner not in seen else f"{planner}#{i}"
+            label = row_label(planner, recs, run.info, names)
+            if not uses_model and key != planner:
+                label += f" ({run.path.name})"
+            seen.setdefault(planner, ids)
+            labels[key] = label
+            merged += [{**r, "planner": key} for r in recs]
+    return merged, labels
+
+
+def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps: int = 2000) -> str:
+    """Table I with every planner of every run, behaviour match by type and level, and model
+    use; Table II across runs when there are several. Partial runs say so, with n per cell."""
+    runs = [Run.read(d) for d in dirs]
+    if len(runs) == 1:
+        records, labels = runs[0].records, runs[0].labels()
+    else:
+        records, labels = merge_runs(runs)
+    partial = [r for r in runs if r.partial]
+    note = " ".join(
+        (f"{r.path}: " if len(runs) > 1 else "") + r.partial[0].upper() + r.partial[1:] + "." for r in partial
+    )
+    if partial:
+        note += " Each cell shows its number of records n; intervals are wider than a full run's."
+    tables = [table_one(records, labels, ci=ci, reps=reps, show_n=bool(partial), partial=note)]
+    tables.append(type_table(records, labels))
+    model = model_table(records, labels)
     if model:
         tables.append(model)
-    ablation = ablation_table(runs, ci=ci, reps=reps) if len(runs) > 1 else None
+    ablation = ablation_table([(run_label(r.path), r.records) for r in runs], ci=ci, reps=reps) if len(runs) > 1 else None
     if ablation:
         tables.append(ablation)
     return render(tables, fmt, ci)

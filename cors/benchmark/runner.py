@@ -22,6 +22,7 @@ from typing import Any
 
 from cors import __version__
 from cors.benchmark.metrics import judge_record, pair_agreement_counts, summarise
+from cors.benchmark.selection import Selection, check_same
 from cors.benchmark.spec import crossed, is_detour
 from cors.errors import CorsError
 from cors.models.errors import Deferred
@@ -51,22 +52,39 @@ def record_id(problem: Any, reads_instruction: bool) -> str:
     return problem.id if reads_instruction else problem.id.rsplit("/", 1)[0]
 
 
-def plan_tasks(problem_set: Any, planners: Mapping[str, Planner], envs: Sequence[str] | None = None) -> list[Task]:
-    """Every (planner, problem) the run needs, in a fixed order."""
+def plan_tasks(
+    problem_set: Any,
+    planners: Mapping[str, Planner],
+    envs: Sequence[str] | None = None,
+    selection: Selection | None = None,
+) -> list[Task]:
+    """Every (planner, problem) the run needs, in a fixed order.
+
+    With a partial ``selection`` a planner that reads no instruction solves the endpoint
+    pairs of the selected problems."""
     unknown = sorted(set(envs or ()) - set(problem_set.environments))
     if unknown:
         raise RunError(
             f"unknown environment {', '.join(unknown)}; choose from {', '.join(problem_set.environments)}"
         )
     keep = set(envs) if envs else set(problem_set.environments)
+    selected = {p.id for p in selected_problems(problem_set, envs, selection)}
     tasks = []
     for name, planner in planners.items():
         if planner.reads_instruction:
-            chosen = [p for p in problem_set.problems if p.env in keep]
+            chosen = [p for p in problem_set.problems if p.id in selected]
         else:
-            chosen = [group[0] for group in problem_set.pairs() if group[0].env in keep]
+            chosen = [g[0] for g in problem_set.pairs() if g[0].env in keep and any(p.id in selected for p in g)]
         tasks += [Task(name, record_id(p, planner.reads_instruction), p) for p in chosen]
     return tasks
+
+
+def selected_problems(problem_set: Any, envs: Sequence[str] | None = None,
+                      selection: Selection | None = None) -> list[Any]:
+    """The problems of ``envs`` (default all) that ``selection`` keeps (default all)."""
+    keep = set(envs) if envs else set(problem_set.environments)
+    problems = [p for p in problem_set.problems if p.env in keep]
+    return selection.choose(problems) if selection is not None else problems
 
 
 def make_record(
@@ -212,6 +230,7 @@ async def run_benchmark(
     progress: Callable[[int, int, dict[str, Any] | None], None] | None = None,
     settings: Mapping[str, Any] | None = None,
     describe: Callable[[Any, Problem], Awaitable[Problem]] | None = None,
+    selection: Selection | None = None,
 ) -> RunResult:
     """Run ``planners`` on the problem set, appending to ``out/results.jsonl``; resumable.
 
@@ -219,7 +238,8 @@ async def run_benchmark(
     ``progress(done, total, record)`` is called once at the start (record ``None``) and
     after every record. ``settings`` (model, describer, …) are stored in ``run.json``.
     ``describe(bench_problem, problem)`` may replace the problem's region texts (a VLM
-    describer). A planner whose model answers are deferred to a batch file writes no
+    describer). ``selection`` makes the run partial (recorded in ``run.json``; going on
+    with another selection is refused). A planner whose model answers are deferred to a batch file writes no
     record for that problem; a later run, after the batch is imported, goes on.
     """
     out = Path(out)
@@ -236,8 +256,11 @@ async def run_benchmark(
             f"{results_path} holds results of benchmark {', '.join(map(str, sorted(other)))}, "
             f"not {version}; use a new --out directory"
         )
+    selection = selection or Selection()
+    if existing:
+        check_same(_read_run(out / RUN), selection, str(out))
     done = {(r["planner"], r["id"]) for r in existing}
-    tasks = plan_tasks(problem_set, planners, envs)
+    tasks = plan_tasks(problem_set, planners, envs, selection)
     todo = [t for t in tasks if (t.planner, t.record_id) not in done]
     write_json(
         out / RUN,
@@ -255,6 +278,7 @@ async def run_benchmark(
             },
             "envs": list(envs) if envs else sorted(problem_set.environments),
             "settings": dict(settings or {}),
+            **_selection_entry(problem_set, envs, selection),
         },
     )
     total = len(tasks)
@@ -302,6 +326,22 @@ async def run_benchmark(
     summary["benchmark"] = version
     write_json(out / SUMMARY, summary)
     return RunResult(summary, len(todo) - deferred, total - len(todo), out, deferred)
+
+
+def _read_run(path: Path) -> dict[str, Any] | None:
+    try:
+        return json.loads(path.read_text("utf-8"))
+    except (OSError, ValueError):
+        return None
+
+
+def _selection_entry(problem_set: Any, envs: Sequence[str] | None, selection: Selection) -> dict[str, Any]:
+    """``{"selection": {globs or sample and seed, n, of}}`` for a partial run, else nothing."""
+    spec = selection.spec()
+    if spec is None:
+        return {}
+    n = len(selected_problems(problem_set, envs, selection))
+    return {"selection": {**spec, "n": n, "of": len(selected_problems(problem_set, envs))}}
 
 
 def load_results(out: str | Path) -> list[dict[str, Any]]:

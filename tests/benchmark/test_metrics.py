@@ -77,3 +77,26 @@ def test_summary_and_table_one_per_environment():
     assert "| Planner | Behavior match ↑ — Supermarket | Behavior match ↑ — Hospital |" in table
     assert "| Uniform caution | 100.0 | 0.0 |" in table
     assert table.index("Uniform caution") < table.index("| CoRS |")
+
+
+def test_table_one_across_runs_has_every_planner_of_every_run_labelled_by_model_and_describer(tmp_path):
+    from pathlib import Path
+
+    from cors.benchmark.report import Run, merge_runs
+
+    def rec(planner, i, bm, **extra):
+        return {**record(planner, "hospital", bm), "id": f"p{i}", **extra}
+
+    a = Run(Path("runs/a"), [rec("shortest", 0, False), rec("cors", 0, True, model="anthropic:m", describer="source")],
+            {"settings": {"thinking": 2048}})
+    b = Run(Path("runs/b"), [rec("shortest", 0, False),
+                             rec("cors", 0, False, model="openai:g", describer="openai:v")], {})
+    c = Run(Path("runs/c"), [rec("shortest", 1, True)], {})
+    records, labels = merge_runs([a, b, c])
+    table = render([table_one(records, labels, ci=False)], "md", ci=False)
+    rows = [line.split(" | ")[0].lstrip("| ") for line in table.splitlines() if line.startswith("| ")][1:]
+    # the shortest path on the same problems is one row; on other problems it is the run's own row
+    assert rows == ["Shortest path", "Shortest path (c)", "CoRS (anthropic:m, thinking 2048)",
+                    "CoRS (openai:g, described by openai:v)"]
+    assert "| CoRS (anthropic:m, thinking 2048) | 100.0 |" in table
+    assert "| CoRS (openai:g, described by openai:v) | 0.0 |" in table
