@@ -79,13 +79,15 @@ def run(
     )
     try:
         lineup = build_lineup(names, options)
-        if (dry_run or batch_export or batch) and lineup.client is None:
-            _fail("--dry-run, --batch-export and --batch are for planners with a model")
         problem_set = load_problem_set()
         selection = Selection(tuple(_split(problems)), sample, seed)
         partial = _partial_line(problem_set, _split(envs) or None, selection)
         settings = {**lineup.settings, "describer": describer}
         describe = _describer(describer, options, problem_set, images, describer_base_url)
+        # the describer's requests come first: the planners read what it writes
+        clients = [c for c in (describe.client if describe else None, lineup.client) if c is not None]
+        if (dry_run or batch_export or batch) and not clients:
+            _fail("--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer")
         # a dry run's answers are placeholders: its records go to a directory that is deleted
         scratch = tempfile.TemporaryDirectory(prefix="cors-dry-run-") if dry_run else None
         target = Path(scratch.name) if scratch else out
@@ -95,43 +97,61 @@ def run(
                 _run_with_progress(run_benchmark, problem_set, lineup.planners, target, _split(envs) or None,
                                    jobs, quiet, settings, describe, selection)
             )
-            if not batch or not lineup.client.pending:
+            waiting = [c for c in clients if c.pending]
+            if not batch or not waiting:
                 break
             rounds += 1
-            typer.echo(f"batch round {rounds}: submitting {len(lineup.client.pending)} requests and waiting")
-            asyncio.run(_submit_batch(lineup.client, poll_interval))
+            for c in waiting:
+                what = "describe" if describe is not None and c is describe.client else "judge"
+                typer.echo(f"batch round {rounds}: submitting {len(c.pending)} {what} requests to {c.name} and waiting")
+                asyncio.run(_submit_batch(c, poll_interval))
     except CorsError as exc:
         _fail(str(exc))
     finally:
         if "scratch" in locals() and scratch is not None:
             scratch.cleanup()
     client = lineup.client
+    vlm = describe.client if describe is not None else None
     if dry_run:
-        stats = client.stats
-        estimate = sum(client.estimate_cost(r) or 0.0 for r in client.pending.values())
-        typer.echo(
-            partial + f"dry run: {len(client.pending)} model calls would be sent ({stats.cache_hits} questions answered "
-            f"by the cache), estimated cost ${estimate:.4f} at most (every answer as long as --max-tokens). "
-            "CoRS's later rounds are counted as if the model agreed with the reference ranking. "
-            "Nothing was sent and no result was kept."
-        )
+        lines = [partial + "dry run: nothing was sent and no result was kept."]
+        for c, what in ((vlm, "describe requests (the planners read the source texts in their place)"),
+                        (client, "model calls")):
+            if c is None:
+                continue
+            estimate = sum(c.estimate_cost(r) or 0.0 for r in c.pending.values())
+            lines.append(
+                f"{c.name}: {len(c.pending)} {what} would be sent ({c.stats.cache_hits} answered by the cache), "
+                f"estimated cost ${estimate:.4f} at most (every answer as long as --max-tokens)."
+            )
+        if client is not None:
+            lines.append("CoRS's later rounds are counted as if the model agreed with the reference ranking.")
+        typer.echo("\n".join(lines))
         return
     if batch_export:
         from cors.models import export_batch
 
         batch_export.mkdir(parents=True, exist_ok=True)
-        path = batch_export / f"batch-{client.provider.provider}.jsonl"
-        n = export_batch(client, client.pending.values(), path)
-        typer.echo(
-            partial + f"{result.done} records written; {result.deferred} problems wait on {n} requests written to {path}.\n"
-            f"Submit it to the {client.provider.provider} batch API, then: cors bench batch-import RESULTS "
-            f"--model {model}{' --cache ' + cache if cache else ''}, and run this command again."
-        )
+        lines = [partial + f"{result.done} records written; {result.deferred} problems wait on batched requests:"]
+        for c, spec, what, stem in ((vlm, describer, "describe requests (images inline)", "batch-describe"),
+                                    (client, model, "judge requests", "batch")):
+            if c is None:
+                continue
+            # written even when empty, so a file of an earlier round is never submitted again
+            path = batch_export / f"{stem}-{c.provider.provider}.jsonl"
+            n = export_batch(c, c.pending.values(), path)
+            lines.append(
+                f"  {n} {what} written to {path}"
+                + (f"; submit it to the {c.provider.provider} batch API, then: cors bench batch-import RESULTS "
+                   f"--model {spec}{' --cache ' + cache if cache else ''}" if n else "")
+            )
+        lines.append("Run this command again after importing the results.")
+        typer.echo("\n".join(lines))
         return
     typer.echo(partial + f"{out}: {result.done} records written, {result.skipped} already done")
-    if client is not None:
-        st = client.stats
-        typer.echo(f"model: {st.calls} calls sent, {st.cache_hits} answered by the cache, cost ${client.spent:.4f}")
+    for c, what in ((vlm, "describer"), (client, "model")):
+        if c is not None:
+            st = c.stats
+            typer.echo(f"{what}: {st.calls} calls sent, {st.cache_hits} answered by the cache, cost ${c.spent:.4f}")
     typer.echo(_summary_lines(result.summary))
 
 

@@ -5,6 +5,13 @@ simulator renders each region's observation images (or a ``cors render`` directo
 supplies them); a vision-language model describes them through the model layer (cached
 like every call); the description replaces the source text in every problem of the
 scenario. A scenario is described once per run, however many problems share it.
+
+Through batches (the run's ``--batch-export``/``--batch``) the describer's client collects
+instead of sending: the first round's batch holds every region's describe request, images
+inline; every problem of a scenario still to be described is deferred
+(:class:`~cors.models.errors.Deferred`), and once the answers are in the cache the next
+round describes from it and the judge's rounds follow. In a dry run the requests are
+counted and the planners read the source texts in their place (nothing is kept).
 """
 
 from __future__ import annotations
@@ -17,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from cors.errors import CorsError
+from cors.models.errors import Deferred
 from cors.planners import Problem
 
 
@@ -68,15 +76,25 @@ class Describer:
         self.name = name or judge.name
         self._texts: dict[str, asyncio.Future[dict[str, str]]] = {}
 
-    async def texts_of(self, bench_problem: Any) -> dict[str, str]:
+    @property
+    def client(self) -> Any:
+        """The describer's model client (its ``pending`` requests go into a batch file)."""
+        return self.judge.model
+
+    async def texts_of(self, bench_problem: Any) -> dict[str, str] | None:
+        """The scenario's texts as described (``None`` in a dry run: the source texts stand in).
+
+        Raises :class:`Deferred` while its describe requests wait for a batch.
+        """
         scenario = bench_problem.scenario
         future = self._texts.get(scenario.id)
-        if future is None:
+        if future is None or _deferred(future):
+            # a deferred scenario is asked again in the next round (the answers may be in by then)
             future = self._texts[scenario.id] = asyncio.ensure_future(self._describe(bench_problem))
         return await asyncio.shield(future)
 
-    async def _describe(self, bench_problem: Any) -> dict[str, str]:
-        from cors.llm_judge import describe_regions
+    async def _describe(self, bench_problem: Any) -> dict[str, str] | None:
+        from cors.llm_judge import JudgeError
 
         scenario = bench_problem.scenario
         if self.images_dir is not None:
@@ -84,11 +102,29 @@ class Describer:
         else:
             environment = self.problem_set.environments[bench_problem.env]
             images = await asyncio.to_thread(render_region_images, environment, scenario)
-        answers = await describe_regions(self.judge, images)
-        return {rid: answer.value for rid, answer in answers.items()}
+        regions = list(images)
+        # every region is asked before any outcome counts, so a batch round collects them all
+        answers = await asyncio.gather(*(self.judge.describe(images[r]) for r in regions), return_exceptions=True)
+        for answer in answers:
+            if isinstance(answer, Deferred):
+                raise answer
+        if getattr(self.client, "dry_run", False):
+            return None  # placeholder answers: the run is only counted
+        for rid, answer in zip(regions, answers):
+            if isinstance(answer, JudgeError):
+                raise JudgeError(f"region {rid!r}: {answer}") from None
+            if isinstance(answer, BaseException):
+                raise answer
+        return {rid: answer.value for rid, answer in zip(regions, answers)}
 
     async def __call__(self, bench_problem: Any, problem: Problem) -> Problem:
-        return dataclasses.replace(problem, texts=await self.texts_of(bench_problem))
+        texts = await self.texts_of(bench_problem)
+        return problem if texts is None else dataclasses.replace(problem, texts=texts)
+
+
+def _deferred(future: asyncio.Future) -> bool:
+    """Whether ``future`` (maybe of an earlier round's event loop) is to be asked again."""
+    return future.done() and (future.cancelled() or isinstance(future.exception(), Deferred))
 
 
 def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Path | None = None,
@@ -108,6 +144,8 @@ def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Pat
         max_connections=options.max_connections,
         timeout=options.timeout,
         spend_cap=options.max_cost,
+        dry_run=options.dry_run,
+        defer=options.defer,
     )
     judge = LLMJudge(client, settings=Settings(max_tokens=max(options.max_tokens, 512)))
     return Describer(judge, problem_set, images_dir=images_dir, name=spec)

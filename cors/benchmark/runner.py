@@ -296,9 +296,9 @@ async def run_benchmark(
                 planner = planners[task.planner]
                 t0 = time.perf_counter()
                 problem = task.problem.problem()
-                if describe is not None:
-                    problem = await describe(task.problem, problem)
                 try:
+                    if describe is not None:
+                        problem = await describe(task.problem, problem)
                     result = await planner.plan(problem)
                 except Deferred:
                     deferred += 1  # its answers are in a batch file; the next run goes on

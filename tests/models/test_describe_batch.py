@@ -1,0 +1,162 @@
+"""The VLM step through batches: ``cors bench run --describer MODEL`` with ``--batch-export``,
+``--batch`` and ``--dry-run``, both SDKs against the loopback server in the real wire formats.
+
+The first round exports the describe requests (images inline) and sends nothing; after
+``cors bench batch-import`` the next round describes from the cache and exports the judge's
+requests, which carry the descriptions. The answers are ``scripted_answer``'s, a test's
+script, never a model's.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from cors.cli import app
+from tests.models.conftest import PLANTED_KEY
+from tests.models.fake_server import Reply
+from tests.models.test_bench_run import _answer_batch
+
+runner = CliRunner()
+SLICE = "restaurant-v1/s1/p0[01]/*"  # one scenario, two endpoint pairs: ten problems
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def is_describe(body: dict, provider: str) -> bool:
+    schema = (body["output_config"]["format"] if provider == "anthropic" else body["response_format"]["json_schema"])["schema"]
+    return "description" in schema["properties"]
+
+
+def images_of(body: dict, provider: str) -> list[bytes]:
+    out = []
+    for m in body["messages"]:
+        for block in m["content"] if isinstance(m["content"], list) else []:
+            if provider == "anthropic" and block.get("type") == "image":
+                out.append(base64.b64decode(block["source"]["data"]))
+            elif provider == "openai" and block.get("type") == "image_url":
+                out.append(base64.b64decode(block["image_url"]["url"].split(",", 1)[1]))
+    return out
+
+
+def body_of(line: dict, provider: str) -> dict:
+    return line["params"] if provider == "anthropic" else line["body"]
+
+
+def bench(*args):
+    return runner.invoke(app, ["bench", "run", "--planners", "cors", "--problems", SLICE, "-q", *args])
+
+
+@pytest.mark.parametrize(
+    ("judge", "vlm", "provider"),
+    [("anthropic:claude-haiku-4-5", "anthropic:claude-sonnet-4-5", "anthropic"),
+     ("openai:gpt-4o-mini", "openai:gpt-4o", "openai")],
+)
+def test_batch_export_writes_the_describe_requests_first_then_the_judge_rounds(server, tmp_path, judge, vlm, provider):
+    pytest.importorskip("PIL")
+    cache, out, batches = tmp_path / "c.sqlite", tmp_path / "run", tmp_path / "batches"
+    common = ["--model", judge, "--describer", vlm, "--base-url", server.url, "--cache", str(cache),
+              "--out", str(out), "--batch-export", str(batches)]
+    describe_file, judge_file = batches / f"batch-describe-{provider}.jsonl", batches / f"batch-{provider}.jsonl"
+
+    first = bench(*common)
+    assert first.exit_code == 0, first.output
+    assert "0 records written; 10 problems wait" in first.stdout
+    described = [json.loads(x) for x in describe_file.read_text().splitlines()]
+    assert described and all(is_describe(body_of(x, provider), provider) for x in described)
+    assert all(images_of(body_of(x, provider), provider)[0].startswith(PNG) for x in described)  # images inline
+    assert judge_file.read_text() == ""  # the judge waits for the descriptions
+    assert f"--model {vlm}" in first.stdout
+
+    for round_ in range(1, 12):
+        file = describe_file if round_ == 1 else judge_file
+        lines = [json.loads(x) for x in file.read_text().splitlines()]
+        answers = tmp_path / f"results-{round_}.jsonl"
+        answers.write_text("".join(json.dumps(a) + "\n" for a in _answer_batch(lines, provider)))
+        spec = vlm if round_ == 1 else judge
+        imported = runner.invoke(app, ["bench", "batch-import", str(answers), "--model", spec, "--cache", str(cache)])
+        assert imported.exit_code == 0 and f"{len(lines)} answers stored" in imported.stdout, imported.output
+        again = bench(*common)
+        assert again.exit_code == 0, again.output
+        assert describe_file.read_text() == ""  # described once, from the cache ever after
+        pending = [json.loads(x) for x in judge_file.read_text().splitlines()]
+        if round_ == 1:
+            # the judge's first round reads what the describer wrote
+            assert pending and all("scripted description" in json.dumps(body_of(x, provider)) for x in pending)
+        if not pending:
+            break
+    else:
+        pytest.fail("the batch rounds did not finish")
+    assert server.requests == []  # nothing went to a live endpoint
+    records = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
+    assert len(records) == 10
+    assert all(r["describer"] == vlm and set(r["texts"].values()) == {"scripted description"} for r in records)
+
+
+def test_batch_mode_submits_the_describe_batch_then_the_judge_batches(server, tmp_path, monkeypatch):
+    pytest.importorskip("PIL")
+    monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
+    batches: dict[str, list[dict]] = {}
+
+    def status(bid, state):
+        return {"id": bid, "type": "message_batch", "processing_status": state,
+                "request_counts": {"processing": 0, "succeeded": len(batches[bid]), "errored": 0, "canceled": 0,
+                                   "expired": 0},
+                "created_at": "2026-01-01T00:00:00Z", "expires_at": "2026-01-02T00:00:00Z", "ended_at": None,
+                "archived_at": None, "cancel_initiated_at": None,
+                "results_url": f"{server.url}/v1/messages/batches/{bid}/results" if state == "ended" else None}
+
+    def handle(seen):
+        if seen.method == "POST" and seen.path == "/v1/messages/batches":
+            bid = f"msgbatch_{len(batches) + 1}"
+            batches[bid] = seen.body["requests"]
+            return Reply(200, status(bid, "in_progress"))
+        parts = seen.path.strip("/").split("/")
+        if seen.method == "GET" and len(parts) == 4 and parts[3] in batches:
+            return Reply(200, status(parts[3], "ended"))
+        if seen.method == "GET" and len(parts) == 5 and parts[4] == "results":
+            lines = _answer_batch(batches[parts[3]], "anthropic")
+            return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
+        return Reply(404, {"type": "error", "error": {"type": "not_found_error", "message": seen.path}})
+
+    server.handler = handle
+    out = tmp_path / "run"
+    result = bench("--model", "anthropic:claude-haiku-4-5", "--describer", "anthropic:claude-sonnet-4-5",
+                   "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(out),
+                   "--batch", "--poll-interval", "0")
+    assert result.exit_code == 0, result.output
+    assert "batch round 1: submitting" in result.stdout and "describe requests to anthropic:claude-sonnet-4-5" in result.stdout
+    first, *later = batches.values()
+    assert all(x["params"]["model"] == "claude-sonnet-4-5" and is_describe(x["params"], "anthropic") for x in first)
+    assert later and all(x["params"]["model"] == "claude-haiku-4-5" for b in later for x in b)
+    assert not any(r.path == "/v1/messages" for r in server.requests)  # every answer came by batch
+    assert len((out / "results.jsonl").read_text().splitlines()) == 10
+
+
+def test_a_dry_run_counts_the_describe_requests_and_sends_nothing(server, tmp_path):
+    pytest.importorskip("PIL")
+    result = bench("--model", "anthropic:claude-haiku-4-5", "--describer", "anthropic:claude-sonnet-4-5",
+                   "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(tmp_path / "run"),
+                   "--dry-run")
+    assert result.exit_code == 0, result.output
+    assert "partial run: 10 of 1350 problems" in result.stdout
+    line = next(x for x in result.stdout.splitlines() if x.startswith("anthropic:claude-sonnet-4-5:"))
+    assert int(line.split()[1]) > 0 and "describe requests" in line
+    assert any(x.startswith("anthropic:claude-haiku-4-5:") for x in result.stdout.splitlines())
+    assert server.requests == [] and not (tmp_path / "run").exists()
+
+
+def test_a_live_run_reports_the_describers_calls_beside_the_judges(server, tmp_path, monkeypatch):
+    pytest.importorskip("PIL")
+    monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
+    from tests.models.test_bench_run import anthropic_handler
+
+    server.handler = anthropic_handler
+    result = bench("--model", "anthropic:claude-haiku-4-5", "--describer", "anthropic:claude-sonnet-4-5",
+                   "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(tmp_path / "run"))
+    assert result.exit_code == 0, result.output
+    describes = [r for r in server.requests if is_describe(r.body, "anthropic")]
+    assert describes and all(images_of(r.body, "anthropic") for r in describes)
+    assert "describer: " in result.stdout and "model: " in result.stdout  # each client's calls and cost
