@@ -9,7 +9,6 @@ from __future__ import annotations
 import asyncio
 import functools
 import http.server
-import json
 import tempfile
 import threading
 from pathlib import Path
@@ -82,8 +81,10 @@ def run(
         problem_set = load_problem_set()
         selection = Selection(tuple(_split(problems)), sample, seed)
         partial = _partial_line(problem_set, _split(envs) or None, selection)
-        settings = {**lineup.settings, "describer": describer}
-        describe = _describer(describer, options, problem_set, images, describer_base_url)
+        settings = {**lineup.settings, "describer": describer, **({"images": str(images)} if images else {})}
+        # the images a VLM describer renders are kept in the run (not a dry run's) for the viewer
+        keep = None if dry_run or images is not None else out / "images"
+        describe = _describer(describer, options, problem_set, images, describer_base_url, keep)
         # the describer's requests come first: the planners read what it writes
         clients = [c for c in (describe.client if describe else None, lineup.client) if c is not None]
         if (dry_run or batch_export or batch) and not clients:
@@ -168,7 +169,8 @@ async def _submit_batch(client, poll_interval: float) -> None:
     typer.echo(f"  stored {report.stored} answers ({report.failed} failed)")
 
 
-def _describer(describer: str, options, problem_set, images: Path | None, base_url: str | None):
+def _describer(describer: str, options, problem_set, images: Path | None, base_url: str | None,
+               save_dir: Path | None = None):
     """The describe hook for the runner: None for the source texts."""
     if describer == "source":
         if images is not None:
@@ -176,7 +178,7 @@ def _describer(describer: str, options, problem_set, images: Path | None, base_u
         return None
     from cors.benchmark.describe import make_describer
 
-    return make_describer(describer, options, problem_set, images_dir=images, base_url=base_url)
+    return make_describer(describer, options, problem_set, images_dir=images, base_url=base_url, save_dir=save_dir)
 
 
 def _partial_line(problem_set, envs, selection) -> str:
@@ -258,17 +260,21 @@ def view(
 ) -> None:
     """Write one self-contained HTML page to browse every problem, route and judgment."""
     from cors.benchmark import load_problem_set
-    from cors.benchmark.runner import load_results
-    from cors.benchmark.viewer import build_viewer, viewer_data
+    from cors.benchmark.report import Run
+    from cors.benchmark.viewer import build_viewer, render_index, run_images, viewer_data
 
     try:
-        records = load_results(run_dir)
-        data = viewer_data(records, load_problem_set(), images=_render_index(images) if images else None)
+        run_ = Run.read(run_dir)
+        records = run_.records
+        source = images or run_images(run_dir)
+        data = viewer_data(records, load_problem_set(), labels=run_.labels(),
+                           images=render_index(source) if source else None, partial=run_.partial)
     except CorsError as exc:
         _fail(str(exc))
     target = out or run_dir / "viewer.html"
     target.write_text(build_viewer(data, title=f"CoRS run {run_dir}"), "utf-8")
-    typer.echo(f"wrote {target} ({len(data['problems'])} problems, {len(records)} records)")
+    typer.echo(f"wrote {target} ({len(data['problems'])} problems, {len(records)} records"
+               + (f"; {data['partial']}" if data["partial"] else "") + ")")
     if serve:
         handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(target.parent))
         with http.server.ThreadingHTTPServer(("127.0.0.1", port), handler) as httpd:
@@ -279,23 +285,6 @@ def view(
                 thread.join()
             except KeyboardInterrupt:
                 httpd.shutdown()
-
-
-def _render_index(images_dir: Path) -> dict[tuple[str, str], list[str]]:
-    """(scenario id, region id) → image paths, from a ``cors render`` index.json."""
-    index_path = images_dir / "index.json"
-    try:
-        index = json.loads(index_path.read_text("utf-8"))
-    except (OSError, ValueError) as exc:
-        raise CorsError(f"{index_path}: cannot read the render index ({exc})") from None
-    out: dict[tuple[str, str], list[str]] = {}
-    for scenario_id, regions in (index.get("scenarios") or {}).items():
-        for region_id, entry in regions.items():
-            files = entry.get("images", []) if isinstance(entry, dict) else entry
-            out[(scenario_id, region_id)] = [
-                str(images_dir / (f["file"] if isinstance(f, dict) else f)) for f in files
-            ]
-    return out
 
 
 def batch_import(
@@ -348,10 +337,12 @@ def figure_case(
     from cors.benchmark import load_problem_set
     from cors.benchmark.figures import case_figure
     from cors.benchmark.runner import load_results
+    from cors.benchmark.viewer import render_index, run_images
 
     target = out or Path(problem.replace("/", "_") + ".png")
     try:
-        index = _render_index(images) if images else {}
+        source = images or run_images(run_dir)
+        index = render_index(source) if source else {}
         scenario_id = problem.rsplit("/", 2)[0]
         region_images = {rid: paths for (sid, rid), paths in index.items() if sid == scenario_id}
         typer.echo(f"wrote {case_figure(load_results(run_dir), load_problem_set(), problem, target, images=region_images)}")

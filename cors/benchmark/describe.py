@@ -66,13 +66,41 @@ def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list
     return out
 
 
+def save_region_images(out_dir: Path, scenario_id: str, images: Mapping[str, list[bytes]]) -> None:
+    """Keep a scenario's rendered images under ``out_dir`` with a ``cors render``-style
+    ``index.json`` (so ``cors bench view`` and ``figure case`` show what the describer saw)."""
+    out_dir = Path(out_dir)
+    folder = "".join(c if c.isalnum() or c in "-_." else "_" for c in scenario_id)
+    entry = {}
+    for rid, pngs in images.items():
+        files = []
+        for k, data in enumerate(pngs):
+            rel = f"{folder}/{''.join(c if c.isalnum() or c in '-_.' else '_' for c in rid)}_{k}.png"
+            path = out_dir / rel
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_bytes(data)
+            files.append({"file": rel})
+        entry[rid] = {"images": files}
+    index_path = out_dir / "index.json"
+    try:
+        index = json.loads(index_path.read_text("utf-8"))
+    except (OSError, ValueError):
+        index = {}
+    index.setdefault("scenarios", {})[scenario_id] = entry
+    tmp = index_path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(index, indent=1, sort_keys=True) + "\n", "utf-8")
+    tmp.replace(index_path)
+
+
 class Describer:
     """The runner's describe hook: replaces each problem's texts with the VLM's descriptions."""
 
-    def __init__(self, judge: Any, problem_set: Any, *, images_dir: Path | None = None, name: str = ""):
+    def __init__(self, judge: Any, problem_set: Any, *, images_dir: Path | None = None, name: str = "",
+                 save_dir: Path | None = None):
         self.judge = judge
         self.problem_set = problem_set
         self.images_dir = images_dir
+        self.save_dir = save_dir  # where rendered images are kept (the run's images/), if anywhere
         self.name = name or judge.name
         self._texts: dict[str, asyncio.Future[dict[str, str]]] = {}
 
@@ -102,6 +130,8 @@ class Describer:
         else:
             environment = self.problem_set.environments[bench_problem.env]
             images = await asyncio.to_thread(render_region_images, environment, scenario)
+            if self.save_dir is not None:
+                save_region_images(self.save_dir, scenario.id, images)
         regions = list(images)
         # every region is asked before any outcome counts, so a batch round collects them all
         answers = await asyncio.gather(*(self.judge.describe(images[r]) for r in regions), return_exceptions=True)
@@ -128,7 +158,7 @@ def _deferred(future: asyncio.Future) -> bool:
 
 
 def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Path | None = None,
-                   base_url: str | None = None) -> Describer:
+                   base_url: str | None = None, save_dir: Path | None = None) -> Describer:
     """A describer over the VLM ``spec``, with the run's cache and limits (``options``)."""
     from cors.lineup import default_cache_path
     from cors.llm_judge import LLMJudge
@@ -148,4 +178,4 @@ def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Pat
         defer=options.defer,
     )
     judge = LLMJudge(client, settings=Settings(max_tokens=max(options.max_tokens, 512)))
-    return Describer(judge, problem_set, images_dir=images_dir, name=spec)
+    return Describer(judge, problem_set, images_dir=images_dir, name=spec, save_dir=save_dir)

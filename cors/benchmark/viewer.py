@@ -4,8 +4,13 @@
 and any region images are inlined. A person filters problems by environment, problem
 type, abstraction level, planner and outcome, and for one problem sees the map with every
 planner's route, the regions with their texts and images, CoRS's ranking with the reason
-behind each judgment, and the model calls and cost it took. The list is paged, so runs of
-thousands of records stay responsive.
+behind each judgment, and the model calls and cost it took. A search box finds problem
+ids (and ``viewer.html#PROBLEM-ID`` opens one). The list is paged, so runs of thousands of
+records stay responsive. A partial run shows only its problems and says it is partial.
+
+Region images come from a ``cors render`` directory: the one given, else the one the run
+described (``run.json``), else the images a VLM describer rendered into the run's
+``images/``.
 """
 
 from __future__ import annotations
@@ -19,6 +24,8 @@ from pathlib import Path
 from typing import Any
 
 from cors.benchmark.report import LABELS, ordered_planners
+from cors.benchmark.runner import RUN
+from cors.errors import CorsError
 
 
 def _polygon(shape) -> list[list[float]]:
@@ -45,16 +52,54 @@ def _furniture(problem_set: Any, env: str) -> list[list[Any]]:
     return out
 
 
+def render_index(images_dir: str | Path) -> dict[tuple[str, str], list[str]]:
+    """(scenario id, region id) → image paths, from a ``cors render`` ``index.json``."""
+    images_dir = Path(images_dir)
+    index_path = images_dir / "index.json"
+    try:
+        index = json.loads(index_path.read_text("utf-8"))
+    except (OSError, ValueError) as exc:
+        raise CorsError(f"{index_path}: cannot read the render index ({exc})") from None
+    out: dict[tuple[str, str], list[str]] = {}
+    for scenario_id, regions in (index.get("scenarios") or {}).items():
+        for region_id, entry in regions.items():
+            files = entry.get("images", []) if isinstance(entry, Mapping) else entry
+            out[(scenario_id, region_id)] = [
+                str(images_dir / (f["file"] if isinstance(f, Mapping) else f)) for f in files
+            ]
+    return out
+
+
+def run_images(run_dir: str | Path) -> Path | None:
+    """The images of a run: the render directory it described, else its own ``images/``."""
+    run_dir = Path(run_dir)
+    try:
+        given = json.loads((run_dir / RUN).read_text("utf-8")).get("settings", {}).get("images")
+    except (OSError, ValueError, AttributeError):
+        given = None
+    for candidate in ([Path(given)] if given else []) + [run_dir / "images"]:
+        if (candidate / "index.json").is_file():
+            return candidate
+    return None
+
+
 def viewer_data(
     records: Sequence[Mapping[str, Any]],
     problem_set: Any,
     *,
     labels: Mapping[str, str] | None = None,
     images: Mapping[tuple[str, str], Sequence[str | Path]] | None = None,
+    partial: str = "",
 ) -> dict[str, Any]:
-    """The data the page shows: scenarios (geometry once each), problems and compact records."""
+    """The data the page shows: scenarios (geometry once each), problems and compact records.
+
+    ``partial`` (a run's "partial: n of N problems") limits the problems to those with a
+    record and is shown on the page."""
     envs = {r["env"] for r in records}
     problems = [p for p in problem_set.problems if p.env in envs]
+    if partial:
+        ids = {r["id"] for r in records}
+        problems = [p for p in problems if p.id in ids or p.id.rsplit("/", 1)[0] in ids]
     scenarios: dict[str, Any] = {}
     for p in problems:
         sc = p.scenario
@@ -104,6 +149,7 @@ def viewer_data(
         }
     names = {**LABELS, **(labels or {})}
     return {
+        "partial": partial,
         "planners": [{"id": p, "label": names.get(p, p)} for p in ordered_planners(list(by_planner))],
         "scenarios": scenarios,
         "problems": [

@@ -3,16 +3,26 @@
 from __future__ import annotations
 
 import asyncio
+import base64
 import json
 import os
 import shutil
+from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
+from cors.benchmark.report import Run
 from cors.benchmark.runner import load_results, run_benchmark
+from cors.benchmark.selection import Selection
 from cors.benchmark.viewer import build_viewer, viewer_data
 from cors.planners import make_planner
 from tests.benchmark.fake import FakeProblemSet
+
+
+# a 2 x 1 PNG: the browser must decode it to the right size
+PNG = base64.b64decode(
+    "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAIAAAB7QOjdAAAADUlEQVR4nGP4zwAE/wEHAAH/4iOeWQAAAABJRU5ErkJggg=="
+)
 
 
 @pytest.fixture(scope="module")
@@ -20,9 +30,25 @@ def page_file(tmp_path_factory):
     out = tmp_path_factory.mktemp("run")
     ps = FakeProblemSet()
     asyncio.run(run_benchmark(ps, {n: make_planner(n) for n in ("shortest", "uniform", "reference")}, out))
-    html = build_viewer(viewer_data(load_results(out), ps), title="test <run>")
+    (out / "wet.png").write_bytes(PNG)
+    images = {("shop-v1/s1", "wet"): [out / "wet.png", out / "missing.png"]}
+    html = build_viewer(viewer_data(load_results(out), ps, images=images), title="test <run>")
     path = out / "viewer.html"
     path.write_text(html, "utf-8")
+    return path
+
+
+@pytest.fixture(scope="module")
+def partial_page(tmp_path_factory):
+    out = tmp_path_factory.mktemp("partial")
+    ps = FakeProblemSet()
+    run = run_benchmark(ps, {n: make_planner(n) for n in ("shortest", "reference")}, out,
+                        selection=Selection(("shop-v1/s2/*",)))
+    with ThreadPoolExecutor(1) as pool:  # the browser's event loop may be running in this thread
+        pool.submit(asyncio.run, run).result()
+    run = Run.read(out)
+    path = out / "viewer.html"
+    path.write_text(build_viewer(viewer_data(run.records, ps, partial=run.partial)), "utf-8")
     return path
 
 
@@ -89,4 +115,53 @@ def test_the_page_loads_filters_and_draws_routes_in_a_browser(page_file, browser
     assert page.locator("#map polygon.region").count() == 2
     assert page.locator("#map .start").count() == 1 and page.locator("#map .goal").count() == 1
     assert "reference ranking" in page.locator("#detail").inner_text()
+    assert errors == []
+
+
+def _open(browser, url):
+    page = browser.new_page()
+    errors = []
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto(url)
+    return page, errors
+
+
+def test_each_region_shows_its_images_beside_the_text_the_planner_read(page_file, browser):
+    page, errors = _open(browser, page_file.as_uri())
+    page.locator("#list-body tr.row", has_text="shop-v1/s1/p00/coarse-1").click()
+    wet = page.locator(".region-box[data-region=wet]")
+    assert wet.locator("img").count() == 1  # the missing file is left out, not shown broken
+    assert wet.locator("img").evaluate("i => [i.naturalWidth, i.naturalHeight]") == [2, 1]
+    assert wet.locator(".imgs + .texts .read").inner_text().strip() != ""
+    sticker = page.locator(".region-box[data-region=sticker]")
+    assert sticker.locator("img").count() == 0 and "no images in this run" in sticker.inner_text()
+    assert errors == []
+
+
+def test_the_search_box_narrows_the_list_and_opens_a_problem_by_id(page_file, browser):
+    page, errors = _open(browser, page_file.as_uri())
+    rows = page.locator("#list-body tr.row")
+    page.fill("#f-id", "ward-v1")
+    assert rows.count() == 5 and "5 of 20 problems" in page.locator("#count").inner_text()
+    page.fill("#f-id", "shop-v1/s2/p00/base-2")
+    assert rows.count() == 1
+    assert page.locator("#detail h3").inner_text() == "shop-v1/s2/p00/base-2"
+    page.fill("#f-id", "s1/p01/det")
+    page.press("#f-id", "Enter")  # Enter opens the first match
+    assert page.locator("#detail h3").inner_text() == "shop-v1/s1/p01/detailed-1"
+    page.fill("#f-id", "")
+    assert rows.count() == 20
+    # a link to a problem id opens it
+    linked, more_errors = _open(browser, page_file.as_uri() + "#" + "ward-v1/s8/p00/base-3")
+    assert linked.locator("#detail h3").inner_text() == "ward-v1/s8/p00/base-3"
+    assert linked.locator("#list-body tr.row.sel").count() == 1
+    assert errors == [] and more_errors == []
+
+
+def test_a_partial_run_shows_its_problems_only_and_says_it_is_partial(partial_page, browser):
+    page, errors = _open(browser, partial_page.as_uri())
+    assert page.locator("#list-body tr.row").count() == 5
+    banner = page.locator("#partial")
+    assert banner.is_visible() and "partial: 5 of 20 problems (problems shop-v1/s2/*)" in banner.inner_text()
     assert errors == []

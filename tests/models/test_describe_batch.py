@@ -148,7 +148,7 @@ def test_a_dry_run_counts_the_describe_requests_and_sends_nothing(server, tmp_pa
     assert server.requests == [] and not (tmp_path / "run").exists()
 
 
-def test_a_live_run_reports_the_describers_calls_beside_the_judges(server, tmp_path, monkeypatch):
+def test_a_live_run_reports_the_describers_calls_and_keeps_its_images_for_the_viewer(server, tmp_path, monkeypatch):
     pytest.importorskip("PIL")
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
     from tests.models.test_bench_run import anthropic_handler
@@ -160,3 +160,11 @@ def test_a_live_run_reports_the_describers_calls_beside_the_judges(server, tmp_p
     describes = [r for r in server.requests if is_describe(r.body, "anthropic")]
     assert describes and all(images_of(r.body, "anthropic") for r in describes)
     assert "describer: " in result.stdout and "model: " in result.stdout  # each client's calls and cost
+    # the run keeps the images the describer saw; the viewer shows them beside the texts
+    index = json.loads((tmp_path / "run" / "images" / "index.json").read_text())
+    assert set(index["scenarios"]) == {"restaurant-v1/s1"}
+    viewed = runner.invoke(app, ["bench", "view", str(tmp_path / "run")])
+    assert viewed.exit_code == 0 and "partial: 10 of 1350 problems" in viewed.stdout, viewed.output
+    html = (tmp_path / "run" / "viewer.html").read_text()
+    shown = html.count("data:image/png;base64,")
+    assert shown == sum(len(r["images"]) for r in index["scenarios"]["restaurant-v1/s1"].values()) > 0
