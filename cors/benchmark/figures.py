@@ -8,6 +8,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from cors.benchmark.markers import GOAL, GOAL_LABEL, START, START_LABEL
 from cors.benchmark.report import LABELS, ordered_planners
 from cors.errors import CorsError
 
@@ -126,9 +127,33 @@ def _metadata(out: Path) -> dict[str, Any]:
 def case_figure(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_id: str, out: str | Path,
                 *, labels: Mapping[str, str] | None = None,
                 images: Mapping[str, Sequence[str | Path]] | None = None) -> Path:
-    """Fig. 5 style: one problem's map with each planner's route (offset where they
-    coincide; CoRS on the map's own geometry), start ▲ and goal ★, numbered regions, the
-    ranking CoRS returned, and the region images beneath."""
+    """Fig. 5 style, written to ``out``: see :func:`draw_case`."""
+    plt = _pyplot()
+    fig = draw_case(records, problem_set, problem_id, labels=labels, images=images)
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=150, metadata=_metadata(out))
+    plt.close(fig)
+    return out
+
+
+def region_names(scenario: Any) -> dict[str, str]:
+    """region id → ``"1 spill (spilled fluid)"``: its number in the figure, id and situation."""
+    situations = {rid: getattr(r, "situation_id", "") for rid, r in (getattr(scenario, "regions", None) or {}).items()}
+    out = {}
+    for i, rid in enumerate(scenario.map.regions, 1):
+        situation = situations.get(rid, "").replace("_", " ")
+        out[rid] = f"{i} {rid}" + (f" ({situation})" if situation and situation != rid else "")
+    return out
+
+
+def draw_case(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_id: str,
+              *, labels: Mapping[str, str] | None = None,
+              images: Mapping[str, Sequence[str | Path]] | None = None) -> Any:
+    """One problem's map with each planner's route (offset where they coincide; CoRS on
+    the map's own geometry), start ▲ and goal ★, its regions numbered and named on the map
+    (red for critical), the ranking CoRS returned, a legend beneath the map, and each
+    region's first image below that; the matplotlib figure."""
     problem = next((p for p in problem_set.problems if p.id == problem_id), None)
     if problem is None:
         raise FigureError(f"no problem {problem_id!r} in the benchmark")
@@ -137,6 +162,8 @@ def case_figure(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_
     if not mine:
         raise FigureError(f"the run has no record for problem {problem_id!r}")
     plt = _pyplot()
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
     from matplotlib.patches import Polygon as MplPolygon
     from matplotlib.patches import Rectangle
 
@@ -144,10 +171,23 @@ def case_figure(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_
     sc = problem.scenario
     tmap = sc.map
     regions = list(tmap.regions.items())
+    named = region_names(sc)
     region_images = {rid: list((images or {}).get(rid, reg.images)) for rid, reg in regions}
     n_img = sum(1 for rid, _ in regions if region_images[rid])
-    fig = plt.figure(figsize=(7, 7 if n_img else 5.2))
-    ax = fig.add_axes((0.05, 0.32 if n_img else 0.04, 0.9, 0.56 if n_img else 0.8))
+    planners = ordered_planners(list(mine))
+    # heights in inches: title, map, legend, images; the map keeps the plan's aspect ratio
+    xs_all = [tmap.position(p)[0] for p in tmap.places]
+    ys_all = [tmap.position(p)[1] for p in tmap.places]
+    aspect = (max(ys_all) - min(ys_all) + 2) / max(1e-9, max(xs_all) - min(xs_all) + 2)
+    width = 7.0
+    map_h = min(6.0, max(2.5, 0.9 * width * aspect))
+    n_legend = len(planners) + 4
+    legend_h = 0.22 * -(-n_legend // 3) + 0.2 + (0.0 if n_img else 0.25)
+    title_h, img_h = 0.75, (1.9 if n_img else 0.0)
+    height = title_h + map_h + legend_h + img_h + 0.1
+    fig = plt.figure(figsize=(width, height))
+    y_map = (img_h + legend_h + 0.05) / height
+    ax = fig.add_axes((0.05, y_map, 0.9, map_h / height))
     env = problem_set.environments.get(problem.env)
     for item in (getattr(env, "floorplan", None) or {}).get("furniture", []) or []:
         x0, y0, x1, y1 = item["rect"]
@@ -155,52 +195,66 @@ def case_figure(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_
     for u, v, _ in tmap.edges():
         (x0, y0), (x1, y1) = tmap.position(u), tmap.position(v)
         ax.plot([x0, x1], [y0, y1], color="#c8c8c8", linewidth=0.8, zorder=1)
-    for u, v in getattr(sc, "blocked", []):
+    blocked = list(getattr(sc, "blocked", []))
+    for u, v in blocked:
         (x0, y0), (x1, y1) = tmap.position(u), tmap.position(v)
         ax.plot([x0, x1], [y0, y1], color="#c62828", linestyle="--", linewidth=1.2, zorder=1)
-    for i, (rid, reg) in enumerate(regions, 1):
+    for rid, reg in regions:
         crit = rid in sc.critical
         ax.add_patch(MplPolygon(list(reg.shape.exterior.coords), closed=True, alpha=0.4, zorder=2,
                                 color="#e53935" if crit else "#ffb300"))
-        cx, cy = reg.shape.centroid.x, reg.shape.centroid.y
-        ax.text(cx, cy, str(i), ha="center", va="center", fontsize=10, weight="bold", zorder=5)
-    planners = ordered_planners(list(mine))
+        # the name just above the region, so it hides no route through it
+        x0, _, x1, top = reg.shape.bounds
+        number, _, _ = named[rid].partition(" ")
+        ax.text((x0 + x1) / 2, top + 0.15, f"{number} {rid}", ha="center", va="bottom", fontsize=7.5,
+                weight="bold", zorder=7, bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8})
     step = 0.25
+    handles = []
     for k, planner in enumerate(planners):
         route = mine[planner].get("route")
+        label = names.get(planner, planner)
         if not route:
+            handles.append(Line2D([], [], color=COLORS[k % len(COLORS)], linestyle=":", label=label + " (no route)"))
             continue
         off = 0.0 if planner == "cors" else step * (k - (len(planners) - 1) / 2)
         xs = [tmap.position(p)[0] + off for p in route]
         ys = [tmap.position(p)[1] + off for p in route]
-        ax.plot(xs, ys, color=COLORS[k % len(COLORS)], linewidth=2.2, alpha=0.9, zorder=3,
-                label=names.get(planner, planner))
+        (line,) = ax.plot(xs, ys, color=COLORS[k % len(COLORS)], linewidth=2.2, alpha=0.9, zorder=3, label=label)
+        handles.append(line)
     sx, sy = tmap.position(problem.start)
     gx, gy = tmap.position(problem.goal)
-    ax.plot([sx], [sy], marker="^", color="black", markersize=10, zorder=6, linestyle="none")
-    ax.plot([gx], [gy], marker="*", color="black", markersize=14, zorder=6, linestyle="none")
-    ax.set_aspect("equal")
+    ax.plot([sx], [sy], markersize=10, zorder=6, **START)
+    ax.plot([gx], [gy], markersize=14, zorder=6, **GOAL)
+    handles += [
+        Line2D([], [], markersize=8, label=f"{START_LABEL} {problem.start}", **START),
+        Line2D([], [], markersize=11, label=f"{GOAL_LABEL} {problem.goal}", **GOAL),
+        Patch(color="#ffb300", alpha=0.4, label="region"),
+        Patch(color="#e53935", alpha=0.4, label="critical region"),
+    ]
+    if blocked:
+        handles.append(Line2D([], [], color="#c62828", linestyle="--", label="blocked edge"))
+    ax.set_aspect("equal", adjustable="datalim")
     ax.set_xticks([])
     ax.set_yticks([])
-    ax.legend(loc="upper left", fontsize=7, framealpha=0.8)
+    # the legend sits beneath the map, never on it
+    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, y_map - 0.01 / height), ncol=3,
+               fontsize=7, frameon=False)
+    if not n_img:  # no image titles to name the regions: a key beneath the legend
+        fig.text(0.5, 0.02, "Regions: " + "; ".join(named[rid] for rid, _ in regions), ha="center", va="bottom",
+                 fontsize=7, wrap=True)
     ranking = (mine.get("cors") or mine.get("reference") or {}).get("trace", {}).get("ranking")
-    number = {rid: str(i) for i, (rid, _) in enumerate(regions, 1)}
     title = f"{problem_id}\n“{problem.instruction}”"
     if ranking:
-        title += "\nranking: " + " > ".join(" = ".join(number.get(x, x) for x in g) for g in ranking)
+        title += "\nranking: " + " > ".join(" = ".join(g) for g in ranking)
     ax.set_title(title, fontsize=8)
     if n_img:
         shown = [(rid, region_images[rid][0]) for rid, _ in regions if region_images[rid]]
         for j, (rid, path) in enumerate(shown):
-            iax = fig.add_axes((0.05 + j * 0.9 / len(shown), 0.02, 0.9 / len(shown) - 0.02, 0.26))
+            iax = fig.add_axes((0.05 + j * 0.9 / len(shown), 0.02, 0.9 / len(shown) - 0.02, (img_h - 0.3) / height))
             try:
                 iax.imshow(plt.imread(str(path)))
             except (OSError, ValueError, SyntaxError):
                 iax.text(0.5, 0.5, "image unreadable", ha="center", va="center")
-            iax.set_title(f"{number[rid]}: {rid}", fontsize=8)
+            iax.set_title(named[rid], fontsize=8)
             iax.axis("off")
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=150, metadata=_metadata(out))
-    plt.close(fig)
-    return out
+    return fig

@@ -15,6 +15,7 @@ import matplotlib.pyplot as plt
 from matplotlib.patches import Rectangle
 
 from cors.benchmark.conditions import shortest_length
+from cors.benchmark.markers import GOAL, GOAL_LABEL, START, START_LABEL
 from cors.search import search
 
 KIND_COLOURS = {
@@ -109,15 +110,17 @@ def plot_scenario(env, scn, path: Path) -> None:
                 zorder=5,
             )
         (sx, sy), (gx, gy) = tmap.position(s), tmap.position(g)
-        ax.plot([sx], [sy], marker="o", color="black", ms=4, zorder=7)
-        ax.plot([gx], [gy], marker="*", color="black", ms=7, zorder=7)
+        ax.plot([sx], [sy], ms=6, zorder=7, **START)
+        ax.plot([gx], [gy], ms=9, zorder=7, **GOAL)
+    ax.plot([], [], ms=6, label=START_LABEL, **START)
+    ax.plot([], [], ms=9, label=GOAL_LABEL, **GOAL)
     ax.plot([], [], color="#1f77b4", lw=1.2, label="shortest route")
     ax.plot([], [], color="#2ca02c", lw=2.0, label="reference route")
     ax.plot([], [], color="red", ls=":", label="blocked edge")
     ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)
     title = (
         f"{scn.id}: {scn.type} / {scn.condition}\nreference: {scn.reference}; "
-        f"detour right: {'yes' if scn.detour_right else 'no'}; o start, * goal"
+        f"detour right: {'yes' if scn.detour_right else 'no'}"
     )
     ax.set_title(title, fontsize=9)
     ax.set_xlim(-0.5, width + 0.5)

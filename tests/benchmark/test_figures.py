@@ -47,3 +47,37 @@ def test_unknown_problems_are_named(run_dir, tmp_path):
         case_figure(load_results(run_dir), FakeProblemSet(), "nope", tmp_path / "x.png")
     with pytest.raises(FigureError, match="no records"):
         problem_type_figure([], tmp_path / "x.png")
+
+
+def test_the_case_figure_names_its_regions_and_keeps_the_legend_with_start_and_goal_off_the_map(run_dir):
+    from cors.benchmark.figures import draw_case
+    from cors.benchmark.markers import GOAL, START
+
+    fig = draw_case(load_results(run_dir), FakeProblemSet(), "shop-v1/s1/p00/coarse-1")
+    fig.canvas.draw()
+    ax = fig.axes[0]
+    assert {t.get_text() for t in ax.texts} == {"1 wet", "2 sticker"}  # numbered and named on the map
+    (legend,) = fig.legends
+    labels = [t.get_text() for t in legend.get_texts()]
+    assert "Shortest path" in labels and "start entrance" in labels and "goal backroom" in labels
+    handles = dict(zip(labels, legend.legend_handles))
+    assert handles["start entrance"].get_marker() == START["marker"] == "^"
+    assert handles["goal backroom"].get_marker() == GOAL["marker"] == "*"
+    assert [line.get_marker() for line in ax.lines if line.get_marker() in ("^", "*")] == ["^", "*"]
+    renderer = fig.canvas.get_renderer()
+    assert not legend.get_window_extent(renderer).overlaps(ax.get_window_extent(renderer))
+    key = [t.get_text() for t in fig.texts]
+    assert key and key[0].startswith("Regions: 1 wet") and "2 sticker" in key[0]
+
+
+def test_scenario_plots_mark_start_and_goal_as_the_figures_do(tmp_path):
+    import matplotlib
+
+    from cors.benchmark import load_problem_set
+    from cors.benchmark.plot import plot_scenario
+
+    env = load_problem_set().environments["hospital"]
+    with matplotlib.rc_context({"svg.fonttype": "none"}):  # text stays text in the SVG
+        plot_scenario(env, env.scenarios[0], tmp_path / "s1.svg")
+    svg = (tmp_path / "s1.svg").read_text()
+    assert ">start<" in svg and ">goal<" in svg and "o start" not in svg
