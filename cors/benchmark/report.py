@@ -128,7 +128,7 @@ def table_one(
                     cluster_interval(recs, RATES[m][2], reps=reps, seed=seed) if ci and recs else None
                 )
                 cells.append(Cell(value, interval, n=len(recs) if show_n and recs else None))
-                flat.append(_flat(planner, e, m, value, interval, len(recs)))
+                flat.append({**_flat(planner, e, m, value, interval, len(recs)), "label": names.get(planner, planner)})
         rows.append((names.get(planner, planner), tuple(cells)))
     counts = ", ".join(f"{names.get(p, p)} n={len(by_planner[p])}" for p in ordered_planners(list(by_planner)))
     note = (

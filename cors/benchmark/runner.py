@@ -324,6 +324,7 @@ async def run_benchmark(
     wanted = {(t.planner, t.record_id) for t in tasks}
     summary = summarise(r for r in existing if (r["planner"], r["id"]) in wanted)
     summary["benchmark"] = version
+    summary.update(_selection_entry(problem_set, envs, selection))
     write_json(out / SUMMARY, summary)
     return RunResult(summary, len(todo) - deferred, total - len(todo), out, deferred)
 

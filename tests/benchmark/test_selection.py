@@ -78,10 +78,13 @@ def test_a_sampled_run_solves_the_sample_records_it_and_the_report_says_it_is_pa
     assert {r["id"] for r in records if r["planner"] == "shortest"} == pairs
     selection = json.loads((out / "run.json").read_text())["selection"]
     assert selection == {"sample": 0.1, "seed": 1, "n": 135, "of": 1350}
+    assert json.loads((out / "summary.json").read_text())["selection"] == selection
     report = runner.invoke(app, ["bench", "report", str(out), "--reps", "100"])
     assert report.exit_code == 0, report.output
     assert "Partial: 135 of 1350 problems (a stratified 10 % sample, seed 1)" in report.stdout
     assert "(n=45)" in report.stdout  # each cell says how few records it rests on
+    csv_text = runner.invoke(app, ["bench", "report", str(out), "--reps", "100", "--format", "csv"]).stdout
+    assert ",reference," in csv_text and "CoRS, reference judge (upper bound)" in csv_text  # rows carry labels
 
 
 def test_going_on_with_another_selection_is_refused(tmp_path):
