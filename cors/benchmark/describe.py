@@ -70,26 +70,33 @@ def save_region_images(out_dir: Path, scenario_id: str, images: Mapping[str, lis
     """Keep a scenario's rendered images under ``out_dir`` with a ``cors render``-style
     ``index.json`` (so ``cors bench view`` and ``figure case`` show what the describer saw)."""
     out_dir = Path(out_dir)
-    folder = "".join(c if c.isalnum() or c in "-_." else "_" for c in scenario_id)
-    entry = {}
-    for rid, pngs in images.items():
-        files = []
-        for k, data in enumerate(pngs):
-            rel = f"{folder}/{''.join(c if c.isalnum() or c in '-_.' else '_' for c in rid)}_{k}.png"
-            path = out_dir / rel
-            path.parent.mkdir(parents=True, exist_ok=True)
-            path.write_bytes(data)
-            files.append({"file": rel})
-        entry[rid] = {"images": files}
     index_path = out_dir / "index.json"
     try:
         index = json.loads(index_path.read_text("utf-8"))
     except (OSError, ValueError):
         index = {}
-    index.setdefault("scenarios", {})[scenario_id] = entry
-    tmp = index_path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(index, indent=1, sort_keys=True) + "\n", "utf-8")
-    tmp.replace(index_path)
+    entry = {}
+    try:
+        for rid, pngs in images.items():
+            files = []
+            for k, data in enumerate(pngs):
+                rel = f"{_safe(scenario_id)}/{_safe(rid)}_{k}.png"
+                path = out_dir / rel
+                path.parent.mkdir(parents=True, exist_ok=True)
+                path.write_bytes(data)
+                files.append({"file": rel})
+            entry[rid] = {"images": files}
+        index.setdefault("scenarios", {})[scenario_id] = entry
+        tmp = index_path.with_suffix(".json.tmp")
+        tmp.write_text(json.dumps(index, indent=1, sort_keys=True) + "\n", "utf-8")
+        tmp.replace(index_path)
+    except OSError as exc:
+        raise DescriberError(f"cannot keep the rendered images in {out_dir}: {exc.strerror or exc}") from None
+
+
+def _safe(name: str) -> str:
+    """A file-name part for an id ('hospital-v1/s3' -> 'hospital-v1_s3')."""
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
 
 
 class Describer:

@@ -54,6 +54,12 @@ def test_globs_keep_the_matching_problem_ids(shipped):
     }
 
 
+def test_a_sample_with_globs_is_drawn_from_the_matching_problems(shipped):
+    chosen = Selection(("hospital-v1/*",), 0.2, seed=3).choose(shipped.problems)
+    assert len(chosen) == 90 and {p.env for p in chosen} == {"hospital"}
+    assert Counter(p.level for p in chosen) == {"coarse": 18, "base": 54, "detailed": 18}
+
+
 def test_a_glob_that_matches_nothing_and_a_bad_fraction_are_named(shipped):
     with pytest.raises(SelectionError, match="'garden/\\*' matches no problem id"):
         Selection(("garden/*",)).choose(shipped.problems)

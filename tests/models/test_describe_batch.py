@@ -168,3 +168,12 @@ def test_a_live_run_reports_the_describers_calls_and_keeps_its_images_for_the_vi
     html = (tmp_path / "run" / "viewer.html").read_text()
     shown = html.count("data:image/png;base64,")
     assert shown == sum(len(r["images"]) for r in index["scenarios"]["restaurant-v1/s1"].values()) > 0
+
+
+def test_images_that_cannot_be_kept_are_a_one_line_error(tmp_path):
+    from cors.benchmark.describe import DescriberError, save_region_images
+
+    blocker = tmp_path / "images"
+    blocker.write_text("a file where the images folder would go")
+    with pytest.raises(DescriberError, match="cannot keep the rendered images in"):
+        save_region_images(blocker, "restaurant-v1/s1", {"wet": [PNG]})
