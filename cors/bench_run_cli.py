@@ -52,7 +52,7 @@ def run(
     thinking: Annotated[int | None, typer.Option(help="Extended thinking budget in tokens (default: off).")] = None,
     both_orders: Annotated[bool, typer.Option(help="Ask every Compare in both orders; disagreement is a tie.")] = False,
     dry_run: Annotated[bool, typer.Option(help="Send nothing: print how many calls the run would make and their cost.")] = False,
-    batch_export: Annotated[Path | None, typer.Option(help="Write the calls the run still needs as a batch file in DIR and stop.")] = None,
+    batch_export: Annotated[Path | None, typer.Option(help="Write the calls the run still needs as batch files in DIR (a VLM describer's first) and stop.")] = None,
     batch: Annotated[bool, typer.Option(help="Submit the calls to the provider's batch API (half price) and poll, round by round.")] = False,
     poll_interval: Annotated[float, typer.Option(min=0, help="Seconds between polls of a submitted batch.")] = 60.0,
     seed: Annotated[int, typer.Option(help="Seed of CoRS's sort and of --sample.")] = 0,
@@ -318,10 +318,11 @@ def figure_types(
 ) -> None:
     """Behaviour match by problem type and abstraction level (the paper's Fig. 4)."""
     from cors.benchmark.figures import problem_type_figure
-    from cors.benchmark.runner import load_results
+    from cors.benchmark.report import Run
 
     try:
-        typer.echo(f"wrote {problem_type_figure(load_results(run_dir), out)}")
+        run_ = Run.read(run_dir)
+        typer.echo(f"wrote {problem_type_figure(run_.records, out, run_.labels(), note=run_.partial)}")
     except CorsError as exc:
         _fail(str(exc))
 

@@ -70,9 +70,10 @@ def type_level_scores(records: Sequence[Mapping[str, Any]]) -> dict[str, dict[tu
 
 
 def problem_type_figure(records: Sequence[Mapping[str, Any]], out: str | Path,
-                        labels: Mapping[str, str] | None = None) -> Path:
+                        labels: Mapping[str, str] | None = None, *, note: str = "") -> Path:
     """Fig. 4: behaviour match by problem type (panels) and abstraction level (x), one
-    marker per planner; at ``base`` the marker is the mean of the phrasings, the bar their range."""
+    marker per planner; at ``base`` the marker is the mean of the phrasings, the bar their range.
+    ``note`` (e.g. a partial run's "partial: 135 of 1350 problems") is printed above."""
     if not records:
         raise FigureError("no records to draw")
     plt = _pyplot()
@@ -104,7 +105,9 @@ def problem_type_figure(records: Sequence[Mapping[str, Any]], out: str | Path,
     ncol = min(3, len(lbls))
     rows = -(-len(lbls) // ncol)
     fig.legend(handles, lbls, loc="lower center", ncol=ncol, fontsize=8, frameon=False)
-    fig.tight_layout(rect=(0, 0.06 + 0.06 * rows, 1, 1))
+    if note:
+        fig.suptitle(note, fontsize=8, color="#7a5200")
+    fig.tight_layout(rect=(0, 0.06 + 0.06 * rows, 1, 0.93 if note else 1))
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=150, metadata=_metadata(out))

@@ -81,3 +81,11 @@ def test_scenario_plots_mark_start_and_goal_as_the_figures_do(tmp_path):
         plot_scenario(env, env.scenarios[0], tmp_path / "s1.svg")
     svg = (tmp_path / "s1.svg").read_text()
     assert ">start<" in svg and ">goal<" in svg and "o start" not in svg
+
+
+def test_the_problem_type_figure_of_a_partial_run_says_so(run_dir, tmp_path):
+    import matplotlib
+
+    with matplotlib.rc_context({"svg.fonttype": "none"}):
+        svg = problem_type_figure(load_results(run_dir), tmp_path / "p.svg", note="partial: 5 of 20 problems")
+    assert "partial: 5 of 20 problems" in svg.read_text()
