@@ -234,12 +234,12 @@ def _summary_lines(summary) -> str:
 
 
 def report(
-    dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help="Run directories; several give Table II.")],
+    dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help="Run directories; several give one Table I with every planner of every run, and Table II.")],
     fmt: Annotated[str, typer.Option("--format", help="md, latex or csv.")] = "md",
     ci: Annotated[bool, typer.Option("--ci/--no-ci", help="95 % cluster bootstrap intervals.")] = True,
     reps: Annotated[int, typer.Option(min=100, help="Bootstrap resamples.")] = 2000,
 ) -> None:
-    """Print Table I (with intervals), model use, and across runs Table II."""
+    """Print Table I (with intervals; every planner of every run), model use, and across runs Table II."""
     from cors.benchmark.report import FORMATS
     from cors.benchmark.report import report as make_report
 
