@@ -81,7 +81,7 @@ def run(
         problem_set = load_problem_set()
         selection = Selection(tuple(_split(problems)), sample, seed)
         partial = _partial_line(problem_set, _split(envs) or None, selection)
-        settings = {**lineup.settings, "describer": describer, **({"images": str(images)} if images else {})}
+        settings = {**lineup.settings, "describer": describer, **({"images": str(images.resolve())} if images else {})}
         # the images a VLM describer renders are kept in the run (not a dry run's) for the viewer
         keep = None if dry_run or images is not None else out / "images"
         describe = _describer(describer, options, problem_set, images, describer_base_url, keep)
