@@ -165,3 +165,19 @@ def test_a_partial_run_shows_its_problems_only_and_says_it_is_partial(partial_pa
     banner = page.locator("#partial")
     assert banner.is_visible() and "partial: 5 of 20 problems (problems shop-v1/s2/*)" in banner.inner_text()
     assert errors == []
+
+
+def test_a_runs_images_are_the_render_directory_it_described_else_its_own(tmp_path):
+    from cors.benchmark.viewer import render_index, run_images
+
+    run, renders = tmp_path / "run", tmp_path / "renders"
+    run.mkdir()
+    assert run_images(run) is None
+    (run / "images").mkdir()
+    (run / "images" / "index.json").write_text(json.dumps({"scenarios": {"s/1": {"wet": {"images": [{"file": "a.png"}]}}}}))
+    assert run_images(run) == run / "images"
+    assert render_index(run / "images") == {("s/1", "wet"): [str(run / "images" / "a.png")]}
+    renders.mkdir()
+    (renders / "index.json").write_text(json.dumps({"scenarios": {}}))
+    (run / "run.json").write_text(json.dumps({"settings": {"images": str(renders)}}))
+    assert run_images(run) == renders
