@@ -63,6 +63,7 @@ def test_batch_export_writes_the_describe_requests_first_then_the_judge_rounds(s
 
     first = bench(*common)
     assert first.exit_code == 0, first.output
+    assert "partial run: 10 of 1350 problems" in first.stdout  # a slice, and the export says so
     assert "0 records written; 10 problems wait" in first.stdout
     described = [json.loads(x) for x in describe_file.read_text().splitlines()]
     assert described and all(is_describe(body_of(x, provider), provider) for x in described)
