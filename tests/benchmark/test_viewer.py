@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import asyncio
 import base64
+import dataclasses
 import json
 import os
 import shutil
@@ -42,8 +43,12 @@ def page_file(tmp_path_factory):
 def partial_page(tmp_path_factory):
     out = tmp_path_factory.mktemp("partial")
     ps = FakeProblemSet()
+    async def describe(bench_problem, problem):  # a scripted describer: each text rewritten
+        return dataclasses.replace(problem, texts={r: f"scripted view of {r}" for r in problem.texts})
+
     run = run_benchmark(ps, {n: make_planner(n) for n in ("shortest", "reference")}, out,
-                        selection=Selection(("shop-v1/s2/*",)))
+                        selection=Selection(("shop-v1/s2/*",)), describe=describe,
+                        settings={"describer": "test:vlm"})
     with ThreadPoolExecutor(1) as pool:  # the browser's event loop may be running in this thread
         pool.submit(asyncio.run, run).result()
     run = Run.read(out)
@@ -164,6 +169,11 @@ def test_a_partial_run_shows_its_problems_only_and_says_it_is_partial(partial_pa
     assert page.locator("#list-body tr.row").count() == 5
     banner = page.locator("#partial")
     assert banner.is_visible() and "partial: 5 of 20 problems (problems shop-v1/s2/*)" in banner.inner_text()
+    page.locator("#list-body tr.row").first.click()
+    wet = page.locator(".region-box[data-region=wet]")
+    # the text the planners read is the describer's, with the source text beneath
+    assert wet.locator(".read").inner_text() == "read (described by test:vlm): scripted view of wet"
+    assert "source text:" in wet.inner_text()
     assert errors == []
 
 
