@@ -9,7 +9,6 @@ from __future__ import annotations
 import asyncio
 import functools
 import http.server
-import json
 import tempfile
 import threading
 from pathlib import Path
@@ -37,6 +36,8 @@ def run(
     planners: Annotated[str, typer.Option(help="Comma-separated planners: shortest, uniform, oracle, reference (no model); cors, absolute, direct, candidates (need --model).")],
     out: Annotated[Path, typer.Option(help="Run directory: results.jsonl, summary.json, run.json.")],
     envs: Annotated[str | None, typer.Option(help="Comma-separated environments (default: all).")] = None,
+    problems: Annotated[str | None, typer.Option(help="Only problems whose ids match these comma-separated globs, e.g. 'supermarket-v1/s1/*'.")] = None,
+    sample: Annotated[float | None, typer.Option(help="Only this fraction of the problems, stratified by environment, scenario and level (seeded by --seed), e.g. 0.1.")] = None,
     model: Annotated[str | None, typer.Option(help="Judging model, e.g. anthropic:claude-haiku-4-5 or openai:MODEL.")] = None,
     base_url: Annotated[str | None, typer.Option(help="Provider base URL (else ANTHROPIC_BASE_URL / OPENAI_BASE_URL).")] = None,
     max_tokens_field: Annotated[str | None, typer.Option(help="openai: max_tokens or max_completion_tokens.")] = None,
@@ -53,10 +54,10 @@ def run(
     thinking: Annotated[int | None, typer.Option(help="Extended thinking budget in tokens (default: off).")] = None,
     both_orders: Annotated[bool, typer.Option(help="Ask every Compare in both orders; disagreement is a tie.")] = False,
     dry_run: Annotated[bool, typer.Option(help="Send nothing: print how many calls the run would make and their cost.")] = False,
-    batch_export: Annotated[Path | None, typer.Option(help="Write the calls the run still needs as a batch file in DIR and stop.")] = None,
+    batch_export: Annotated[Path | None, typer.Option(help="Write the calls the run still needs as batch files in DIR (a VLM describer's first) and stop.")] = None,
     batch: Annotated[bool, typer.Option(help="Submit the calls to the provider's batch API (half price) and poll, round by round.")] = False,
     poll_interval: Annotated[float, typer.Option(min=0, help="Seconds between polls of a submitted batch.")] = 60.0,
-    seed: Annotated[int, typer.Option(help="Seed of CoRS's sort.")] = 0,
+    seed: Annotated[int, typer.Option(help="Seed of CoRS's sort and of --sample.")] = 0,
     jobs: Annotated[int, typer.Option(min=1, help="Problems planned at once.")] = 8,
     retry_delay: Annotated[float, typer.Option(min=0, help="Base seconds of the jittered exponential backoff between attempts (a provider's retry-after wins).")] = 1.0,
     retry_pause: Annotated[float, typer.Option(min=0, help="Seconds to wait before trying the failed problems once more at the end.")] = 30.0,
@@ -70,6 +71,7 @@ def run(
     from cors.benchmark import load_problem_set
     from cors.lineup import ModelOptions, build_lineup
     from cors.benchmark.runner import run_benchmark, run_lock
+    from cors.benchmark.selection import Selection
 
     names = _split(planners)
     if not names:
@@ -91,57 +93,81 @@ def run(
         # held across every batch round
         with run_lock(target):
             lineup = build_lineup(names, options)
-            if (dry_run or batch_export or batch) and lineup.client is None:
-                _fail("--dry-run, --batch-export and --batch are for planners with a model")
             problem_set = load_problem_set()
-            settings = {**lineup.settings, "describer": describer}
-            describe = _describer(describer, options, problem_set, images, describer_base_url)
+            selection = Selection(tuple(_split(problems)), sample, seed)
+            partial = _partial_line(problem_set, _split(envs) or None, selection)
+            settings = {**lineup.settings, "describer": describer, **({"images": str(images.resolve())} if images else {})}
+            # the images a VLM describer renders are kept in the run (not a dry run's) for the viewer
+            keep = None if dry_run or images is not None else out / "images"
+            describe = _describer(describer, options, problem_set, images, describer_base_url, keep)
+            # the describer's requests come first: the planners read what it writes
+            clients = [c for c in (describe.client if describe else None, lineup.client) if c is not None]
+            if (dry_run or batch_export or batch) and not clients:
+                _fail("--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer")
             rounds = 0
             while True:
                 result = asyncio.run(
                     _run_with_progress(run_benchmark, problem_set, lineup.planners, target, _split(envs) or None,
-                                       jobs, quiet, settings, describe, retry_pause)
+                                       jobs, quiet, settings, describe, retry_pause, selection)
                 )
-                if not batch or not lineup.client.pending:
+                waiting = [c for c in clients if c.pending]
+                if not batch or not waiting:
                     break
                 rounds += 1
-                typer.echo(f"batch round {rounds}: submitting {len(lineup.client.pending)} requests and waiting")
-                asyncio.run(_submit_batch(lineup.client, poll_interval))
+                for c in waiting:
+                    what = "describe" if describe is not None and c is describe.client else "judge"
+                    typer.echo(f"batch round {rounds}: submitting {len(c.pending)} {what} requests to {c.name} and waiting")
+                    asyncio.run(_submit_batch(c, poll_interval))
     except CorsError as exc:
         _fail(str(exc))
     finally:
         if scratch is not None:
             scratch.cleanup()
     client = lineup.client
+    vlm = describe.client if describe is not None else None
     if dry_run:
-        stats = client.stats
-        estimate = sum(client.estimate_cost(r) or 0.0 for r in client.pending.values())
-        typer.echo(
-            f"dry run: {len(client.pending)} model calls would be sent ({stats.cache_hits} questions answered "
-            f"by the cache), estimated cost ${estimate:.4f} at most (every answer as long as --max-tokens). "
-            "CoRS's later rounds are counted as if the model agreed with the reference ranking. "
-            "Nothing was sent and no result was kept."
-        )
+        lines = [partial + "dry run: nothing was sent and no result was kept."]
+        for c, what in ((vlm, "describe requests (the planners read the source texts in their place)"),
+                        (client, "model calls")):
+            if c is None:
+                continue
+            estimate = sum(c.estimate_cost(r) or 0.0 for r in c.pending.values())
+            lines.append(
+                f"{c.name}: {len(c.pending)} {what} would be sent ({c.stats.cache_hits} answered by the cache), "
+                f"estimated cost ${estimate:.4f} at most (every answer as long as --max-tokens)."
+            )
+        if client is not None:
+            lines.append("CoRS's later rounds are counted as if the model agreed with the reference ranking.")
+        typer.echo("\n".join(lines))
         return
     if batch_export:
         from cors.models import export_batch
 
         batch_export.mkdir(parents=True, exist_ok=True)
-        path = batch_export / f"batch-{client.provider.provider}.jsonl"
-        n = export_batch(client, client.pending.values(), path)
-        typer.echo(
-            f"{result.done} records written; {result.deferred} problems wait on {n} requests written to {path}.\n"
-            f"Submit it to the {client.provider.provider} batch API, then: cors bench batch-import RESULTS "
-            f"--model {model}{' --cache ' + cache if cache else ''}, and run this command again."
-        )
+        lines = [partial + f"{result.done} records written; {result.deferred} problems wait on batched requests:"]
+        for c, spec, what, stem in ((vlm, describer, "describe requests (images inline)", "batch-describe"),
+                                    (client, model, "judge requests", "batch")):
+            if c is None:
+                continue
+            # written even when empty, so a file of an earlier round is never submitted again
+            path = batch_export / f"{stem}-{c.provider.provider}.jsonl"
+            n = export_batch(c, c.pending.values(), path)
+            lines.append(
+                f"  {n} {what} written to {path}"
+                + (f"; submit it to the {c.provider.provider} batch API, then: cors bench batch-import RESULTS "
+                   f"--model {spec}{' --cache ' + cache if cache else ''}" if n else "")
+            )
+        lines.append("Run this command again after importing the results.")
+        typer.echo("\n".join(lines))
         return
-    typer.echo(f"{out}: {result.done} records written, {result.skipped} already done")
-    if client is not None:
-        st = client.stats
-        typer.echo(
-            f"model: {st.calls} calls sent, {st.cache_hits} answered by the cache, cost ${client.spent:.4f}; "
-            f"{st.retries} retries, {st.unusable} unusable answers asked again"
-        )
+    typer.echo(partial + f"{out}: {result.done} records written, {result.skipped} already done")
+    for c, what in ((vlm, "describer"), (client, "model")):
+        if c is not None:
+            st = c.stats
+            typer.echo(
+                f"{what}: {st.calls} calls sent, {st.cache_hits} answered by the cache, cost ${c.spent:.4f}; "
+                f"{st.retries} retries, {st.unusable} unusable answers asked again"
+            )
     typer.echo(_summary_lines(result.summary))
     failed = sum(result.summary.get("failed", {}).values())
     if result.recovered:
@@ -168,7 +194,8 @@ async def _submit_batch(client, poll_interval: float) -> None:
     typer.echo(f"  stored {report.stored} answers ({report.failed} failed)")
 
 
-def _describer(describer: str, options, problem_set, images: Path | None, base_url: str | None):
+def _describer(describer: str, options, problem_set, images: Path | None, base_url: str | None,
+               save_dir: Path | None = None):
     """The describe hook for the runner: None for the source texts."""
     if describer == "source":
         if images is not None:
@@ -176,12 +203,23 @@ def _describer(describer: str, options, problem_set, images: Path | None, base_u
         return None
     from cors.benchmark.describe import make_describer
 
-    return make_describer(describer, options, problem_set, images_dir=images, base_url=base_url)
+    return make_describer(describer, options, problem_set, images_dir=images, base_url=base_url, save_dir=save_dir)
+
+
+def _partial_line(problem_set, envs, selection) -> str:
+    """``partial run: 135 of 1350 problems (…)``, or ``""`` for the whole benchmark."""
+    if not selection.partial:
+        return ""
+    from cors.benchmark.runner import selected_problems
+
+    n, of = len(selected_problems(problem_set, envs, selection)), len(selected_problems(problem_set, envs))
+    return f"partial run: {n} of {of} problems ({selection.describe()}); fewer records per cell, wider intervals\n"
 
 
 async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jobs, quiet, settings=None, describe=None,
-                             retry_pause=30.0):
-    kw = {"envs": envs, "jobs": jobs, "settings": settings, "describe": describe, "retry_pause": retry_pause}
+                             retry_pause=30.0, selection=None):
+    kw = {"envs": envs, "jobs": jobs, "settings": settings, "describe": describe, "retry_pause": retry_pause,
+          "selection": selection}
     if quiet:
         return await run_benchmark(problem_set, planners, out, **kw)
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
@@ -222,12 +260,12 @@ def _summary_lines(summary) -> str:
 
 
 def report(
-    dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help="Run directories; several give Table II.")],
+    dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help="Run directories; several give one Table I with every planner of every run, and Table II.")],
     fmt: Annotated[str, typer.Option("--format", help="md, latex or csv.")] = "md",
     ci: Annotated[bool, typer.Option("--ci/--no-ci", help="95 % cluster bootstrap intervals.")] = True,
     reps: Annotated[int, typer.Option(min=100, help="Bootstrap resamples.")] = 2000,
 ) -> None:
-    """Print Table I (with intervals), model use, and across runs Table II."""
+    """Print Table I (with intervals; every planner of every run), model use, and across runs Table II."""
     from cors.benchmark.report import FORMATS
     from cors.benchmark.report import report as make_report
 
@@ -248,17 +286,21 @@ def view(
 ) -> None:
     """Write one self-contained HTML page to browse every problem, route and judgment."""
     from cors.benchmark import load_problem_set
-    from cors.benchmark.runner import load_results
-    from cors.benchmark.viewer import build_viewer, viewer_data
+    from cors.benchmark.report import Run
+    from cors.benchmark.viewer import build_viewer, render_index, run_images, viewer_data
 
     try:
-        records = load_results(run_dir)
-        data = viewer_data(records, load_problem_set(), images=_render_index(images) if images else None)
+        run_ = Run.read(run_dir)
+        records = run_.records
+        source = images or run_images(run_dir)
+        data = viewer_data(records, load_problem_set(), labels=run_.labels(),
+                           images=render_index(source) if source else None, partial=run_.partial)
     except CorsError as exc:
         _fail(str(exc))
     target = out or run_dir / "viewer.html"
     target.write_text(build_viewer(data, title=f"CoRS run {run_dir}"), "utf-8")
-    typer.echo(f"wrote {target} ({len(data['problems'])} problems, {len(records)} records)")
+    typer.echo(f"wrote {target} ({len(data['problems'])} problems, {len(records)} records"
+               + (f"; {data['partial']}" if data["partial"] else "") + ")")
     if serve:
         handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(target.parent))
         with http.server.ThreadingHTTPServer(("127.0.0.1", port), handler) as httpd:
@@ -269,23 +311,6 @@ def view(
                 thread.join()
             except KeyboardInterrupt:
                 httpd.shutdown()
-
-
-def _render_index(images_dir: Path) -> dict[tuple[str, str], list[str]]:
-    """(scenario id, region id) → image paths, from a ``cors render`` index.json."""
-    index_path = images_dir / "index.json"
-    try:
-        index = json.loads(index_path.read_text("utf-8"))
-    except (OSError, ValueError) as exc:
-        raise CorsError(f"{index_path}: cannot read the render index ({exc})") from None
-    out: dict[tuple[str, str], list[str]] = {}
-    for scenario_id, regions in (index.get("scenarios") or {}).items():
-        for region_id, entry in regions.items():
-            files = entry.get("images", []) if isinstance(entry, dict) else entry
-            out[(scenario_id, region_id)] = [
-                str(images_dir / (f["file"] if isinstance(f, dict) else f)) for f in files
-            ]
-    return out
 
 
 def batch_import(
@@ -319,10 +344,11 @@ def figure_types(
 ) -> None:
     """Behaviour match by problem type and abstraction level (the paper's Fig. 4)."""
     from cors.benchmark.figures import problem_type_figure
-    from cors.benchmark.runner import load_results
+    from cors.benchmark.report import Run
 
     try:
-        typer.echo(f"wrote {problem_type_figure(load_results(run_dir), out)}")
+        run_ = Run.read(run_dir)
+        typer.echo(f"wrote {problem_type_figure(run_.records, out, run_.labels(), note=run_.partial)}")
     except CorsError as exc:
         _fail(str(exc))
 
@@ -338,10 +364,12 @@ def figure_case(
     from cors.benchmark import load_problem_set
     from cors.benchmark.figures import case_figure
     from cors.benchmark.runner import load_results
+    from cors.benchmark.viewer import render_index, run_images
 
     target = out or Path(problem.replace("/", "_") + ".png")
     try:
-        index = _render_index(images) if images else {}
+        source = images or run_images(run_dir)
+        index = render_index(source) if source else {}
         scenario_id = problem.rsplit("/", 2)[0]
         region_images = {rid: paths for (sid, rid), paths in index.items() if sid == scenario_id}
         typer.echo(f"wrote {case_figure(load_results(run_dir), load_problem_set(), problem, target, images=region_images)}")

@@ -5,6 +5,13 @@ simulator renders each region's observation images (or a ``cors render`` directo
 supplies them); a vision-language model describes them through the model layer (cached
 like every call); the description replaces the source text in every problem of the
 scenario. A scenario is described once per run, however many problems share it.
+
+Through batches (the run's ``--batch-export``/``--batch``) the describer's client collects
+instead of sending: the first round's batch holds every region's describe request, images
+inline; every problem of a scenario still to be described is deferred
+(:class:`~cors.models.errors.Deferred`), and once the answers are in the cache the next
+round describes from it and the judge's rounds follow. In a dry run the requests are
+counted and the planners read the source texts in their place (nothing is kept).
 """
 
 from __future__ import annotations
@@ -17,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from cors.errors import CorsError
+from cors.models.errors import Deferred
 from cors.planners import Problem
 
 
@@ -58,25 +66,70 @@ def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list
     return out
 
 
+def save_region_images(out_dir: Path, scenario_id: str, images: Mapping[str, list[bytes]]) -> None:
+    """Keep a scenario's rendered images under ``out_dir`` with a ``cors render``-style
+    ``index.json`` (so ``cors bench view`` and ``figure case`` show what the describer saw)."""
+    out_dir = Path(out_dir)
+    index_path = out_dir / "index.json"
+    try:
+        index = json.loads(index_path.read_text("utf-8"))
+    except (OSError, ValueError):
+        index = {}
+    entry = {}
+    try:
+        for rid, pngs in images.items():
+            files = []
+            for k, data in enumerate(pngs):
+                rel = f"{_safe(scenario_id)}/{_safe(rid)}_{k}.png"
+                path = out_dir / rel
+                path.parent.mkdir(parents=True, exist_ok=True)
+                path.write_bytes(data)
+                files.append({"file": rel})
+            entry[rid] = {"images": files}
+        index.setdefault("scenarios", {})[scenario_id] = entry
+        tmp = index_path.with_suffix(".json.tmp")
+        tmp.write_text(json.dumps(index, indent=1, sort_keys=True) + "\n", "utf-8")
+        tmp.replace(index_path)
+    except OSError as exc:
+        raise DescriberError(f"cannot keep the rendered images in {out_dir}: {exc.strerror or exc}") from None
+
+
+def _safe(name: str) -> str:
+    """A file-name part for an id ('hospital-v1/s3' -> 'hospital-v1_s3')."""
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
+
+
 class Describer:
     """The runner's describe hook: replaces each problem's texts with the VLM's descriptions."""
 
-    def __init__(self, judge: Any, problem_set: Any, *, images_dir: Path | None = None, name: str = ""):
+    def __init__(self, judge: Any, problem_set: Any, *, images_dir: Path | None = None, name: str = "",
+                 save_dir: Path | None = None):
         self.judge = judge
         self.problem_set = problem_set
         self.images_dir = images_dir
+        self.save_dir = save_dir  # where rendered images are kept (the run's images/), if anywhere
         self.name = name or judge.name
         self._texts: dict[str, asyncio.Future[dict[str, str]]] = {}
 
-    async def texts_of(self, bench_problem: Any) -> dict[str, str]:
+    @property
+    def client(self) -> Any:
+        """The describer's model client (its ``pending`` requests go into a batch file)."""
+        return self.judge.model
+
+    async def texts_of(self, bench_problem: Any) -> dict[str, str] | None:
+        """The scenario's texts as described (``None`` in a dry run: the source texts stand in).
+
+        Raises :class:`Deferred` while its describe requests wait for a batch.
+        """
         scenario = bench_problem.scenario
         future = self._texts.get(scenario.id)
-        if future is None:
+        if future is None or _deferred(future):
+            # a deferred scenario is asked again in the next round (the answers may be in by then)
             future = self._texts[scenario.id] = asyncio.ensure_future(self._describe(bench_problem))
         return await asyncio.shield(future)
 
-    async def _describe(self, bench_problem: Any) -> dict[str, str]:
-        from cors.llm_judge import describe_regions
+    async def _describe(self, bench_problem: Any) -> dict[str, str] | None:
+        from cors.llm_judge import JudgeError
 
         scenario = bench_problem.scenario
         if self.images_dir is not None:
@@ -84,15 +137,35 @@ class Describer:
         else:
             environment = self.problem_set.environments[bench_problem.env]
             images = await asyncio.to_thread(render_region_images, environment, scenario)
-        answers = await describe_regions(self.judge, images)
-        return {rid: answer.value for rid, answer in answers.items()}
+            if self.save_dir is not None:
+                save_region_images(self.save_dir, scenario.id, images)
+        regions = list(images)
+        # every region is asked before any outcome counts, so a batch round collects them all
+        answers = await asyncio.gather(*(self.judge.describe(images[r]) for r in regions), return_exceptions=True)
+        for answer in answers:
+            if isinstance(answer, Deferred):
+                raise answer
+        if getattr(self.client, "dry_run", False):
+            return None  # placeholder answers: the run is only counted
+        for rid, answer in zip(regions, answers):
+            if isinstance(answer, JudgeError):
+                raise JudgeError(f"region {rid!r}: {answer}") from None
+            if isinstance(answer, BaseException):
+                raise answer
+        return {rid: answer.value for rid, answer in zip(regions, answers)}
 
     async def __call__(self, bench_problem: Any, problem: Problem) -> Problem:
-        return dataclasses.replace(problem, texts=await self.texts_of(bench_problem))
+        texts = await self.texts_of(bench_problem)
+        return problem if texts is None else dataclasses.replace(problem, texts=texts)
+
+
+def _deferred(future: asyncio.Future) -> bool:
+    """Whether ``future`` (maybe of an earlier round's event loop) is to be asked again."""
+    return future.done() and (future.cancelled() or isinstance(future.exception(), Deferred))
 
 
 def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Path | None = None,
-                   base_url: str | None = None) -> Describer:
+                   base_url: str | None = None, save_dir: Path | None = None) -> Describer:
     """A describer over the VLM ``spec``, with the run's cache and limits (``options``)."""
     from cors.lineup import default_cache_path
     from cors.llm_judge import LLMJudge
@@ -108,6 +181,8 @@ def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Pat
         max_connections=options.max_connections,
         timeout=options.timeout,
         spend_cap=options.max_cost,
+        dry_run=options.dry_run,
+        defer=options.defer,
     )
     judge = LLMJudge(client, settings=Settings(max_tokens=max(options.max_tokens, 512)))
-    return Describer(judge, problem_set, images_dir=images_dir, name=spec)
+    return Describer(judge, problem_set, images_dir=images_dir, name=spec, save_dir=save_dir)
