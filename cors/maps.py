@@ -95,6 +95,11 @@ class TopologicalMap:
         self._all_oneway = bool(directed)
         self._pos: dict[Place, tuple[float, float]] = {}
         for pid, xy in places.items():
+            if type(xy) is tuple and len(xy) == 2:  # the common case, fast
+                x, y = xy
+                if type(x) is float and type(y) is float and x - x == 0.0 and y - y == 0.0:
+                    self._pos[pid] = xy
+                    continue
             pos = _coords(xy)
             if pos is None:
                 problems.append(f"place {pid!r}: position must be two finite numbers [x, y], got {xy!r}")
@@ -105,16 +110,28 @@ class TopologicalMap:
         self._index: dict[Place, int] = {p: i for i, p in enumerate(self._places)}
 
         edge_problems: list[tuple[int, str]] = []
-        nums: list[int] = []
-        raws: list[Any] = []
+        nums: list[int] = []  # per kept edge: its number in the input
+        raws: list[Any] = []  # per kept edge: the input item (for messages)
         us: list[int] = []
         vs: list[int] = []
-        lengths: list[float] = []
-        chords: list[float] = []
-        oneway: list[bool] = []
-        attrs: dict[int, dict[str, Any]] = {}  # edge -> the attrs given (but length)
-        index, pos, dist = self._index, self._pos, math.dist
+        explicit: dict[int, float] = {}  # kept edge -> its set length (or its path's length)
+        oneway_at: list[int] = []
+        attrs: dict[int, dict[str, Any]] = {}  # kept edge -> the attrs given (but length)
+        index, pos = self._index, self._pos
         for i, edge in enumerate(edges):
+            kind = type(edge)
+            if (kind is tuple or kind is list) and len(edge) == 2:  # the common case, fast
+                u, v = edge
+                try:
+                    iu, iv = index[u], index[v]
+                except (KeyError, TypeError):
+                    iu = iv = None
+                if iu is not None and iu != iv:
+                    nums.append(i)
+                    raws.append(edge)
+                    us.append(iu)
+                    vs.append(iv)
+                    continue
             parsed = _parse_edge(edge)
             if isinstance(parsed, str):
                 edge_problems.append((i, f"edge {i} {_show_edge(edge)}: {parsed}"))
@@ -136,7 +153,6 @@ class TopologicalMap:
                 continue
             if iu is None or iv is None:
                 continue  # its place is already reported
-            chord = dist(pos[u], pos[v])
             if given:
                 bad = _attrs_problem(given, pos[u], pos[v], length is not None)
                 if bad:
@@ -144,44 +160,72 @@ class TopologicalMap:
                     continue
                 if length is None and "length" in given:
                     length = given["length"]
+            path = given.get("path") if given else None
             if length is not None:
                 if isinstance(length, bool) or not isinstance(length, numbers.Real) or not math.isfinite(length):
                     edge_problems.append((i, f"edge {i} {_show_edge(edge)}: length must be a finite number, got {length!r}"))
                     continue
                 length = float(length)
-                set_length = True
-            else:
-                path = given.get("path") if given else None
-                length = _polyline_length(path) if path is not None else chord
-                set_length = False
-            if length < QUANTUM:
-                edge_problems.append(
-                    (
-                        i,
-                        f"edge {i} {_show_edge(edge)}: length must be positive (at least {QUANTUM:g} m), got {length:g}"
-                        + (" (the two places are at the same position)" if not set_length and not (given and "path" in given) else ""),
+                if length < QUANTUM:
+                    edge_problems.append(
+                        (i, f"edge {i} {_show_edge(edge)}: length must be positive (at least {QUANTUM:g} m), got {length:g}")
                     )
-                )
-                continue
+                    continue
+            elif path is not None:
+                length = _polyline_length(path)
+                if length < QUANTUM:
+                    edge_problems.append(
+                        (i, f"edge {i} {_show_edge(edge)}: length must be positive (at least {QUANTUM:g} m), got {length:g}")
+                    )
+                    continue
+            k = len(us)
+            if length is not None:
+                explicit[k] = length
             if given:
-                kept = {k: val for k, val in given.items() if k != "length"}
+                kept = {key: val for key, val in given.items() if key != "length"}
                 if "path" in kept:
                     kept["path"] = tuple(_coords(p) for p in kept["path"])
                 if kept:
-                    attrs[len(us)] = kept
+                    attrs[k] = kept
+                if given.get("oneway", False):
+                    oneway_at.append(k)
             nums.append(i)
             raws.append(edge)
             us.append(iu)
             vs.append(iv)
-            lengths.append(length)
-            chords.append(chord)
-            oneway.append(self._all_oneway or bool(given and given.get("oneway", False)))
 
+        # lengths: the distance between the places unless set (math.dist, exactly as before)
+        xy_list = [pos[p] for p in self._places]
+        chords = list(map(math.dist, map(xy_list.__getitem__, us), map(xy_list.__getitem__, vs)))
+        self._chord = np.asarray(chords, dtype=np.float64)
+        lengths = self._chord.copy()
+        if explicit:
+            lengths[list(explicit)] = list(explicit.values())
+        short = np.flatnonzero(lengths < QUANTUM)
+        if len(short):
+            for k in short.tolist():
+                i = nums[k]
+                edge_problems.append(
+                    (
+                        i,
+                        f"edge {i} {_show_edge(raws[k])}: length must be positive (at least {QUANTUM:g} m), "
+                        f"got {lengths[k]:g} (the two places are at the same position)",
+                    )
+                )
+            ok = np.ones(len(us), dtype=bool)
+            ok[short] = False
+            keep = np.flatnonzero(ok).tolist()
+            nums, raws = [nums[k] for k in keep], [raws[k] for k in keep]
+            us, vs = [us[k] for k in keep], [vs[k] for k in keep]
+            lengths, self._chord = lengths[ok], self._chord[ok]
+            renumber = {k: j for j, k in enumerate(keep)}
+            attrs = {renumber[k]: a for k, a in attrs.items() if k in renumber}
+            oneway_at = [renumber[k] for k in oneway_at if k in renumber]
         self._u = np.asarray(us, dtype=np.int64)
         self._v = np.asarray(vs, dtype=np.int64)
-        self._len = np.asarray(lengths, dtype=np.float64)
-        self._chord = np.asarray(chords, dtype=np.float64)
-        self._oneway = np.asarray(oneway, dtype=bool)
+        self._len = lengths
+        self._oneway = np.full(len(us), self._all_oneway, dtype=bool)
+        self._oneway[oneway_at] = True
         self._attrs = attrs
         self._duplicates(nums, raws, edge_problems)
 
@@ -251,8 +295,11 @@ class TopologicalMap:
         dst = np.concatenate([self._v, self._u[two]])
         eid = np.concatenate([np.arange(m, dtype=np.int64), two])
         order = np.lexsort((eid, src))
-        self._arc_dst = dst[order]
+        small = np.int32 if max(n, len(src)) < 2**31 - 1 else np.int64  # SciPy's csgraph is fastest on int32
+        self._arc_src = src[order].astype(small)
+        self._arc_dst = dst[order].astype(small)
         self._arc_eid = eid[order]
+        self._arc_by_dst = np.argsort(self._arc_dst, kind="stable")  # the arcs in order of their head
         self._indptr = np.zeros(n + 1, dtype=np.int64)
         np.cumsum(np.bincount(src, minlength=n), out=self._indptr[1:])
 
@@ -287,7 +334,11 @@ class TopologicalMap:
             x0, y0, x1, y1 = region.shape.bounds
             near = np.flatnonzero((hi[:, 0] >= x0) & (lo[:, 0] <= x1) & (hi[:, 1] >= y0) & (lo[:, 1] <= y1))
             lines = shapely.linestrings(np.stack([start[near], end[near]], axis=1))
-            part = shapely.length(shapely.intersection(lines, region.shape))
+            part = shapely.length(lines)
+            # a segment the region covers is its own intersection with it; cut the others
+            shapely.prepare(region.shape)
+            cut = np.flatnonzero(~shapely.covers(region.shape, lines))
+            part[cut] = shapely.length(shapely.intersection(lines[cut], region.shape))
             point = np.flatnonzero(np.all(start[near] == end[near], axis=1))
             for k in point.tolist():  # a segment whose ends coincide
                 part[k] = 0.0
@@ -380,8 +431,18 @@ class TopologicalMap:
         return cls(places, edges, regions, names=names, source=source, directed=graph.is_directed())
 
     def _edges_as_given(self, drop: np.ndarray | None = None) -> list[tuple[Any, ...]]:
+        """The edges as given, for a copy of the map.
+
+        On a map of two-way edges they come in the order networkx lists a graph's edges (by
+        their earlier place in map order, then as given), as copies did when the map was a
+        ``networkx.Graph``, so a copy's searches break ties between equal routes as before.
+        """
         out = []
-        for e in range(len(self._u)):
+        if self.directed:
+            order = range(len(self._u))
+        else:
+            order = np.argsort(np.minimum(self._u, self._v), kind="stable").tolist()
+        for e in order:
             if drop is not None and drop[e]:
                 continue
             given = self._attrs.get(e)
@@ -656,6 +717,12 @@ def _polyline_length(path: Sequence[Sequence[float]]) -> float:
 
 
 def _coords(xy: object) -> tuple[float, float] | None:
+    kind = type(xy)
+    if (kind is tuple or kind is list) and len(xy) == 2:  # the common case, fast
+        x, y = xy  # type: ignore[misc]
+        kx, ky = type(x), type(y)
+        if (kx is float or kx is int) and (ky is float or ky is int) and math.isfinite(x) and math.isfinite(y):
+            return float(x), float(y)
     if isinstance(xy, (str, bytes)) or not isinstance(xy, Sequence | Iterable):
         return None
     try:

@@ -17,6 +17,10 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from itertools import count
 
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import breadth_first_order, dijkstra
+
 from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
 from cors.ranking import LEN, Ranking, RankingLike, as_ranking
@@ -75,6 +79,7 @@ def search(
     ranking: RankingLike | None = None,
     *,
     heuristic: bool = True,
+    method: str = "auto",
 ) -> Route:
     """The lexicographically cheapest route from ``start`` to ``goal`` under ``ranking``.
 
@@ -85,32 +90,198 @@ def search(
     :class:`~cors.errors.MapError` for an unknown start or goal before searching,
     :class:`~cors.errors.RankingError` for a ranking that does not fit the map, and
     :class:`~cors.errors.NoRoute` when the goal cannot be reached.
+
+    ``method`` picks the strategy: ``"astar"`` (lexicographic A*, fastest on small maps),
+    ``"levels"`` (one compiled Dijkstra per level, for large maps) or ``"auto"`` (A* below
+    :data:`LEVELS_FROM` places). Both return a route of the same, optimal cost; between
+    several routes of exactly that cost, A* returns the first it settles (places reached
+    earlier, and edges given earlier, first) and the level search the goal's path in its
+    last Dijkstra's shortest-path tree, so the two may pick different ones of the tied routes.
     """
+    if method not in ("auto", "astar", "levels"):
+        raise ValueError(f"method must be 'auto', 'astar' or 'levels', got {method!r}")
     tmap.require_place(start, "start")
     tmap.require_place(goal, "goal")
     n, len_at, level = levels_of(tmap, ranking)
-    places = _astar(tmap, start, goal, n, len_at, level, heuristic)
-    if places is None:
+    if method == "levels" or (method == "auto" and len(tmap._places) >= LEVELS_FROM):
+        found = _by_levels(tmap, start, goal, n, len_at, level)
+    else:
+        found = _astar(tmap, start, goal, n, len_at, level, heuristic)
+    if found is None:
         raise NoRoute(start, goal)
-    route = route_on(tmap, places)
-    return Route(route.places, route.length, route.inside, cost_of(tmap, places, n, len_at, level))
+    return _route(tmap, *found, n, len_at, level)
 
 
-def cost_of(tmap: TopologicalMap, places, n: int, len_at: int, level: list[int | None]) -> tuple[int, ...]:
-    """The integer vector cost of the walk through ``places`` (sum over its edges)."""
+def _route(tmap: TopologicalMap, nodes: list[int], edges: list[int], n: int, len_at: int, level) -> Route:
+    """The :class:`Route` through place indices ``nodes`` along edges ``edges`` (as route_on)."""
+    regions = tmap._region_list
+    ptr, reg, lens, q_in = tmap._in_ptr, tmap._in_region, tmap._in_len, tmap._q_in
+    inside: dict[str, list[float]] = {}
     vec = [0] * n
-    quanta = tmap._edge_quanta
-    for u, v in zip(places, places[1:]):
-        e = tmap._edge(u, v)
-        vec[len_at] += int(tmap._q_len[e])
-        for r, q in quanta[e]:
-            lv = level[r]
-            if lv is not None:
-                vec[lv] += q
-    return tuple(vec)
+    vec[len_at] = int(tmap._q_len[edges].sum()) if edges else 0
+    for e in edges:
+        a, b = int(ptr[e]), int(ptr[e + 1])
+        for r, m, q in zip(reg[a:b].tolist(), lens[a:b].tolist(), q_in[a:b].tolist()):
+            inside.setdefault(regions[r], []).append(m)
+            if level[r] is not None:
+                vec[level[r]] += q
+    return Route(
+        tuple(tmap._places[i] for i in nodes),
+        math.fsum(tmap._len[edges].tolist()),
+        {r: math.fsum(ms) for r, ms in inside.items()},
+        tuple(vec),
+    )
 
 
-def _astar(tmap, start, goal, n, len_at, level, heuristic) -> list[Place] | None:
+LEVELS_FROM = 2000
+"""Maps with at least this many places are searched level by level (:func:`_by_levels`)."""
+
+
+def _level_costs(tmap: TopologicalMap, n: int, len_at: int, level: list[int | None]) -> list[np.ndarray | None]:
+    """Per level, every edge's cost in quanta (float64, exact below 2**53), or None if all zero."""
+    m = len(tmap._u)
+    lv = np.array([-1 if x is None else x for x in level], dtype=np.int64)
+    entry_level = lv[tmap._in_region] if len(lv) else np.zeros(0, dtype=np.int64)
+    out: list[np.ndarray | None] = []
+    for k in range(n):
+        sel = entry_level == k
+        c = np.bincount(tmap._in_edge[sel], weights=tmap._q_in[sel], minlength=m) if sel.any() else None
+        if k == len_at:
+            c = tmap._q_len.astype(np.float64) if c is None else c + tmap._q_len
+        out.append(c)
+    return out
+
+
+def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
+    """Exact lexicographic search, one level after another, with SciPy's compiled graph routines.
+
+    It keeps a set of *allowed* arcs, at first every arc, such that every start-to-goal walk
+    along allowed arcs is optimal at the levels done so far and every optimal route is
+    made of allowed arcs. A level is done in one of two ways:
+
+    * if the goal can be reached from the start on allowed arcs that cost nothing at this
+      level (a breadth-first search), the optimum is zero: allowed become the zero-cost
+      arcs reachable from the start and reaching the goal; consecutive levels are taken
+      together while the goal stays reachable at zero cost on all of them;
+    * otherwise Dijkstra from the start with this level's integer costs: allowed become the
+      *tight* arcs (``dist[u] + c(u, v) == dist[v]``) from whose head the goal can be
+      reached along tight arcs; every walk along them costs exactly ``dist[goal]`` (the
+      costs telescope).
+
+    Levels whose costs are zero on every allowed arc are skipped. The route is a
+    breadth-first path from the start in the last allowed set: of the optimal routes, one
+    with the fewest edges. Integer costs in float64 are exact while sums stay below
+    ``2**53`` quanta (9·10⁹ km at 1 µm).
+    """
+    s, t = tmap.index_of(start), tmap.index_of(goal)
+    if s == t:
+        return [s], []
+    costs = _level_costs(tmap, n, len_at, level)
+    g = _Arcs(tmap._arc_src, tmap._arc_dst, tmap._arc_eid, tmap._arc_by_dst, len(tmap._places))
+    nodes = np.arange(len(tmap._places), dtype=np.int64)  # current node -> place index
+    ls, lt = s, t
+    if not g.reached(ls)[lt]:
+        return None
+    k = 0
+    while k < n:
+        c = costs[k]
+        w = None if c is None else c[g.eid]
+        if w is None or not w.any():
+            k += 1
+            continue
+        zero = w == 0
+        forward = g.reached(ls, zero)
+        if forward[lt]:
+            # zero at this level, and at the next ones while the goal stays reachable
+            keep, k = zero, k + 1
+            while k < n:
+                c = costs[k]
+                if c is None:
+                    k += 1
+                    continue
+                also = keep & (c[g.eid] == 0)
+                ahead = g.reached(ls, also)
+                if not ahead[lt]:
+                    break
+                keep, forward, k = also, ahead, k + 1
+            back = g.reached(lt, keep, reverse=True)
+            keep &= forward[g.src] & back[g.dst]
+        else:
+            dist = dijkstra(g.csr(w), directed=True, indices=ls)
+            ds = dist[g.src]
+            tight = np.isfinite(ds) & (ds + w == dist[g.dst])
+            back = g.reached(lt, tight, reverse=True)
+            keep = tight & back[g.dst]
+            k += 1
+        used = g.keep(keep, (ls, lt))
+        new = np.cumsum(used) - 1
+        ls, lt = int(new[ls]), int(new[lt])
+        nodes = nodes[used]
+    _, pred = breadth_first_order(g.csr(), ls, directed=True, return_predecessors=True)
+    path = [lt]
+    while path[-1] != ls:
+        path.append(int(pred[path[-1]]))
+    path.reverse()
+    # the edge of each step: look the steps up among the allowed arcs
+    size = g.size
+    keys = g.src.astype(np.int64) * size + g.dst
+    order = np.argsort(keys)
+    steps = np.asarray(path[:-1], dtype=np.int64) * size + np.asarray(path[1:], dtype=np.int64)
+    edges = g.eid[order[np.searchsorted(keys[order], steps)]]
+    return nodes[path].tolist(), edges.tolist()
+
+
+class _Arcs:
+    """The allowed arcs of :func:`_by_levels`: ``src`` sorted, ``by_dst`` the order by ``dst``."""
+
+    def __init__(self, src, dst, eid, by_dst, size):
+        self.src, self.dst, self.eid, self.by_dst, self.size = src, dst, eid, by_dst, size
+        self._ones = np.ones(len(src))
+
+    def _indptr(self, heads: np.ndarray) -> np.ndarray:
+        indptr = np.zeros(self.size + 1, dtype=np.int32)
+        np.cumsum(np.bincount(heads, minlength=self.size), out=indptr[1:])
+        return indptr
+
+    def csr(self, weights: np.ndarray | None = None, sel: np.ndarray | None = None, reverse: bool = False) -> csr_matrix:
+        """The (selected) arcs as a CSR matrix, explicit zero weights kept as arcs;
+        ``reverse`` turns every arc around."""
+        if reverse:
+            order = self.by_dst if sel is None else self.by_dst[sel[self.by_dst]]
+            tails, heads = self.dst[order], self.src[order]
+        elif sel is None:
+            tails, heads, order = self.src, self.dst, None
+        else:
+            tails, heads, order = self.src[sel], self.dst[sel], sel
+        if weights is None:
+            data = self._ones[: len(tails)]
+        else:
+            data = weights if order is None else weights[order]
+        return csr_matrix((data, heads, self._indptr(tails)), shape=(self.size, self.size))
+
+    def reached(self, root: int, sel: np.ndarray | None = None, reverse: bool = False) -> np.ndarray:
+        """Which nodes ``root`` reaches along the (selected) arcs, or reaches ``root`` if ``reverse``."""
+        seen = np.zeros(self.size, dtype=bool)
+        graph = self.csr(None, sel, reverse)
+        seen[breadth_first_order(graph, root, directed=True, return_predecessors=False)] = True
+        return seen
+
+    def keep(self, sel: np.ndarray, also: tuple[int, ...]) -> np.ndarray:
+        """Keep the selected arcs and renumber the nodes still in use (and ``also``), in order,
+        so both orders stay sorted; returns the mask of nodes kept."""
+        moved = np.cumsum(sel) - 1
+        by_dst = moved[self.by_dst[sel[self.by_dst]]]
+        src, dst, eid = self.src[sel], self.dst[sel], self.eid[sel]
+        used = np.zeros(self.size, dtype=bool)
+        used[src] = used[dst] = True
+        used[list(also)] = True
+        new = (np.cumsum(used) - 1).astype(src.dtype)
+        self.src, self.dst, self.eid, self.by_dst = new[src], new[dst], eid, by_dst
+        self.size = int(used.sum())
+        return used
+
+
+def _astar(tmap, start, goal, n, len_at, level, heuristic) -> tuple[list[int], list[int]] | None:
     arcs, quanta, q_len = tmap._arcs, tmap._edge_quanta, tmap._q_len
     s, t = tmap.index_of(start), tmap.index_of(goal)
     scale = tmap.quantum_heuristic_scale if heuristic else 0.0
@@ -151,24 +322,27 @@ def _astar(tmap, start, goal, n, len_at, level, heuristic) -> list[Place] | None
     tie = count()  # the counter breaks ties in the order places were reached
     zero = (0,) * n
     best: dict[int, tuple[int, ...]] = {s: zero}
-    parent: dict[int, int | None] = {s: None}
+    parent: dict[int, tuple[int, int] | None] = {s: None}
     heap = [(f_key(zero, s), next(tie), zero, s)]
     while heap:
         _, _, g, u = heapq.heappop(heap)
         if g != best[u]:
             continue  # a stale entry: u was reached more cheaply since
         if u == t:
-            path = [u]
+            path, edges = [u], []
             while parent[path[-1]] is not None:
-                path.append(parent[path[-1]])  # type: ignore[arg-type]
+                p, e = parent[path[-1]]  # type: ignore[misc]
+                path.append(p)
+                edges.append(e)
             path.reverse()
-            return [tmap._places[i] for i in path]
+            edges.reverse()
+            return path, edges
         for v, e in arcs[u]:
             c = cost(e)
             gv = tuple(a + b for a, b in zip(g, c))
             old = best.get(v)
             if old is None or gv < old:
                 best[v] = gv
-                parent[v] = u
+                parent[v] = (u, e)
                 heapq.heappush(heap, (f_key(gv, v), next(tie), gv, v))
     return None

@@ -92,11 +92,16 @@ def problems(draw, grid=False, directed=False):
 
 def check_optimal(tmap, edges, start, goal, ranking):
     best = brute_best(tmap, edges, start, goal, ranking)
+    for method in ("astar", "levels"):
+        check_route(tmap, edges, start, goal, ranking, best, method)
+
+
+def check_route(tmap, edges, start, goal, ranking, best, method):
     if best is None:
         with pytest.raises(NoRoute):
-            search(tmap, start, goal, ranking)
+            search(tmap, start, goal, ranking, method=method)
         return
-    route = search(tmap, start, goal, ranking)
+    route = search(tmap, start, goal, ranking, method=method)
     assert route.places[0] == start and route.places[-1] == goal
     arcs, _ = arcs_of(tmap, edges)
     assert all((u, v) in arcs for u, v in route.edges), "the route follows edges in their direction"
@@ -153,30 +158,33 @@ def round_off_map(sticker_on_split: bool) -> TopologicalMap:
 
 
 @pytest.mark.parametrize("sticker_on_split", [True, False])
-def test_routes_equal_but_for_round_off_are_not_ordered_by_it(sticker_on_split):
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_routes_equal_but_for_round_off_are_not_ordered_by_it(sticker_on_split, method):
     tmap = round_off_map(sticker_on_split)
     assert tmap.length("p2", "p3") != 1.0  # the round-off is real
-    route = search(tmap, "s", "g", "wet > len > sticker")
+    route = search(tmap, "s", "g", "wet > len > sticker", method=method)
     assert "sticker" not in route.inside
     assert route.places[1] == ("q0" if sticker_on_split else "p0")
     assert route.cost[0] == 4_000_000
 
 
-def test_a_split_crossing_costs_the_sum_of_its_rounded_parts():
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_a_split_crossing_costs_the_sum_of_its_rounded_parts(method):
     # wet spans x in [0, 1.0000012]: crossed in two parts of 0.5000006 m (500001 quanta
     # each) along y = 0, or whole (1.0000012 m, 1000001 quanta) along y = 1
     places = {"s": (-1, 0), "a": (0, 0), "m": (0.5000006, 0), "b": (1.0000012, 0), "g": (2, 0),
               "c": (0, 1), "d": (1.0000012, 1)}
     edges = [("s", "a"), ("a", "m"), ("m", "b"), ("b", "g"), ("s", "c"), ("c", "d"), ("d", "g")]
     tmap = TopologicalMap(places, edges, [Region("wet", rect(0, -0.5, 1.0000012, 1.5))])
-    around = search(tmap, "s", "g", "wet > len")
+    around = search(tmap, "s", "g", "wet > len", method=method)
     assert around.places == ("s", "c", "d", "g")  # one quantum less wet
     assert around.cost[0] == 1000001
-    split = search(tmap, "s", "g", "len > wet")
+    split = search(tmap, "s", "g", "len > wet", method=method)
     assert split.places == ("s", "a", "m", "b", "g") and split.cost[1] == 1000002
 
 
-def test_an_edge_in_two_tied_regions_counts_both():
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_an_edge_in_two_tied_regions_counts_both(method):
     # the short route's edge lies in a and in b (1 m each); the long one in a for 1.5 m only
     places = {"s": (0, 0), "g": (2, 0), "m": (1, 3)}
     regions = [Region("a", rect(0, -0.5, 1, 0.5)), Region("b", rect(1, -0.5, 2, 0.5)),
@@ -185,24 +193,26 @@ def test_an_edge_in_two_tied_regions_counts_both():
     tmap = TopologicalMap(places, edges, regions)
     assert tmap.inside("s", "g") == {"a": 1.0, "b": 1.0}
     assert tmap.e("c", "s", "m") > 0
-    route = search(tmap, "s", "g", "a = b = c > len")
+    route = search(tmap, "s", "g", "a = b = c > len", method=method)
     assert route.places == ("s", "m", "g") and route.cost[0] < 2_000_000
 
 
-def test_a_shortened_edge_far_from_the_goal_does_not_mislead_the_heuristic():
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_a_shortened_edge_far_from_the_goal_does_not_mislead_the_heuristic(method):
     # s -> m -> g is 2 m long, but m lies 10 m beyond the goal: unscaled, h(m) = 10 m > 2 m
     tmap = TopologicalMap({"s": (0, 0), "g": (10, 0), "m": (20, 0)}, [("s", "g"), ("s", "m", 1), ("m", "g", 1)])
-    assert search(tmap, "s", "g").places == ("s", "m", "g")
-    assert search(tmap, "s", "g", heuristic=False).places == ("s", "m", "g")
+    assert search(tmap, "s", "g", method=method).places == ("s", "m", "g")
+    assert search(tmap, "s", "g", heuristic=False, method=method).places == ("s", "m", "g")
 
 
-def test_one_way_edges_are_never_taken_against_their_direction():
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_one_way_edges_are_never_taken_against_their_direction(method):
     places = {"a": (0, 0), "b": (1, 0), "c": (1, 5)}
     tmap = TopologicalMap(places, [("a", "b", {"oneway": True}), ("b", "c"), ("c", "a")])
     assert tmap.directed and tmap.has_edge("a", "b") and not tmap.has_edge("b", "a")
     assert tmap.successors("b") == ["c"]
-    assert search(tmap, "a", "b").places == ("a", "b")
-    assert search(tmap, "b", "a").places == ("b", "c", "a")
+    assert search(tmap, "a", "b", method=method).places == ("a", "b")
+    assert search(tmap, "b", "a", method=method).places == ("b", "c", "a")
     with pytest.raises(MapError, match="no edge from 'b' to 'a'"):
         route_on(tmap, ["b", "a"])
     back = TopologicalMap(places, [("a", "b", {"oneway": True}), ("b", "a", 3.0, {"oneway": True})])
@@ -211,36 +221,40 @@ def test_one_way_edges_are_never_taken_against_their_direction():
         search(TopologicalMap(places, [("a", "b")], directed=True), "b", "a")
 
 
-def test_a_region_above_len_is_avoided_and_below_len_is_crossed():
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_a_region_above_len_is_avoided_and_below_len_is_crossed(method):
     tmap = load_map(EXAMPLES / "corridor.yaml")
-    around = search(tmap, "entrance", "backroom", "wet > len > sticker")
-    through = search(tmap, "entrance", "backroom", "len > wet = sticker")
+    around = search(tmap, "entrance", "backroom", "wet > len > sticker", method=method)
+    through = search(tmap, "entrance", "backroom", "len > wet = sticker", method=method)
     assert "wet" not in around.inside and around.length == pytest.approx(36.0)
     assert through.places == ("entrance", "aisle", "backroom")
     assert through.inside == {"wet": pytest.approx(2.0)}
 
 
-def test_when_every_route_crosses_the_lesser_region_is_crossed():
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_when_every_route_crosses_the_lesser_region_is_crossed(method):
     tmap = load_map(EXAMPLES / "forced.yaml")
-    assert search(tmap, "dock", "ward", "ladder > wet > len").places == ("dock", "south", "ward")
-    assert search(tmap, "dock", "ward", "wet > ladder > len").places == ("dock", "north", "ward")
+    assert search(tmap, "dock", "ward", "ladder > wet > len", method=method).places == ("dock", "south", "ward")
+    assert search(tmap, "dock", "ward", "wet > ladder > len", method=method).places == ("dock", "north", "ward")
 
 
-def test_tied_regions_add_up_in_one_component():
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_tied_regions_add_up_in_one_component(method):
     tmap = load_map(EXAMPLES / "tie.yaml")
-    tied = search(tmap, "a", "d", "box = ladder > len")
+    tied = search(tmap, "a", "d", "box = ladder > len", method=method)
     assert tied.crossed() == {"box"}  # less length inside than the ladder crossing
-    assert search(tmap, "a", "d", "box > ladder > len").crossed() == {"ladder"}
+    assert search(tmap, "a", "d", "box > ladder > len", method=method).crossed() == {"ladder"}
 
 
-def test_no_route_is_its_own_exception_raised_after_checking_input():
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_no_route_is_its_own_exception_raised_after_checking_input(method):
     tmap = TopologicalMap({"a": (0, 0), "b": (1, 0), "c": (5, 5)}, [("a", "b")])
     with pytest.raises(NoRoute, match="no route from 'a' to 'c'"):
-        search(tmap, "a", "c")
+        search(tmap, "a", "c", method=method)
     with pytest.raises(MapError, match="goal 'z' is not a place"):
-        search(tmap, "a", "z")
+        search(tmap, "a", "z", method=method)
     with pytest.raises(RankingError, match="names 'wet'"):
-        search(tmap, "a", "b", "wet > len")
+        search(tmap, "a", "b", "wet > len", method=method)
 
 
 class Spot:
@@ -253,22 +267,24 @@ class Spot:
         return f"Spot({self.name})"
 
 
-def test_unorderable_place_ids_work():
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_unorderable_place_ids_work(method):
     s, a, b, g = Spot("s"), Spot("a"), Spot("b"), Spot("g")
     graph = nx.Graph()
     for spot, xy in ((s, (0, 0)), (a, (1, 1)), (b, (1, -1)), (g, (2, 0))):
         graph.add_node(spot, pos=xy)
     graph.add_edges_from([(s, a), (a, g), (s, b), (b, g)])
     tmap = TopologicalMap.from_graph(graph, [Region("r", rect(0.8, 0.5, 1.2, 1.5))])
-    route = search(tmap, s, g, "r > len")
+    route = search(tmap, s, g, "r > len", method=method)
     assert route.places == (s, b, g)
-    tied = search(tmap, s, g)  # both routes have the same length: the tie never compares places
+    tied = search(tmap, s, g, method=method)  # both routes have the same length: the tie never compares places
     assert tied.places[0] is s and tied.places[-1] is g
 
 
-def test_start_equal_to_goal_is_the_empty_route():
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_start_equal_to_goal_is_the_empty_route(method):
     tmap = load_map(EXAMPLES / "corridor.yaml")
-    route = search(tmap, "aisle", "aisle", "wet > len > sticker")
+    route = search(tmap, "aisle", "aisle", "wet > len > sticker", method=method)
     assert route.places == ("aisle",) and route.length == 0.0
 
 
@@ -279,7 +295,31 @@ def test_an_edge_shorter_than_its_places_distance_keeps_the_search_exact():
     assert search(tmap, "s", "g").places == ("s", "m", "g")
 
 
-def test_len_first_ranking_lets_regions_break_exact_length_ties_only():
+@pytest.mark.parametrize("method", ["astar", "levels"])
+def test_len_first_ranking_lets_regions_break_exact_length_ties_only(method):
     tmap = load_map(EXAMPLES / "tie.yaml")
     route = search(tmap, "a", "d", Ranking(((LEN,), ("box", "ladder"))))
     assert route.crossed() == {"box"}
+
+
+def test_the_level_search_returns_an_optimal_route_with_the_fewest_edges():
+    # two routes of exactly 2 m: one edge of a set length, or two straight edges
+    tmap = TopologicalMap({"s": (0, 0), "m": (1, 0), "g": (2, 0)}, [("s", "m"), ("m", "g"), ("s", "g", 2.0)])
+    assert search(tmap, "s", "g", method="levels").places == ("s", "g")
+    with pytest.raises(ValueError, match="method must be"):
+        search(tmap, "s", "g", method="fast")
+
+
+def test_large_maps_are_searched_by_levels_with_the_same_costs_as_astar():
+    side = 50  # 2500 places: method="auto" takes the level search
+    places = {(i, j): (float(i), float(j)) for i in range(side) for j in range(side)}
+    edges = [((i, j), (i + 1, j)) for i in range(side - 1) for j in range(side)]
+    edges += [((i, j), (i, j + 1), {"oneway": (i + j) % 3 == 0}) for i in range(side) for j in range(side - 1)]
+    regions = [Region(f"r{k}", rect(3 + 9 * k, 2 + 4 * k, 9 + 9 * k, 30 - 2 * k)) for k in range(5)]
+    tmap = TopologicalMap(places, edges, regions)
+    ranking = "r0 > r1 = r2 > len > r3 > r4"
+    for start, goal in [((0, 0), (49, 49)), ((49, 0), (0, 49)), ((10, 40), (45, 3))]:
+        auto = search(tmap, start, goal, ranking)
+        astar = search(tmap, start, goal, ranking, method="astar")
+        assert auto.cost == astar.cost
+        assert all(tmap.has_edge(u, v) for u, v in auto.edges)

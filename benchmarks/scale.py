@@ -1,0 +1,131 @@
+"""Planning at building and campus scale: map build and lexicographic search on large grids.
+
+    python benchmarks/scale.py [--places 10000,100000,1000000] [--pairs 3] [--seed 0]
+
+For every size, in a fresh process (so that peak memory is that size's own): a square grid
+of places 1 m apart with 4-neighbour two-way edges and 20 random rectangular regions, then
+for each of a few random start/goal pairs the lexicographic search under a 3-level ranking
+(10 regions tied above ``len``, 10 tied below) and a 21-level one (every region its own
+level, 10 above ``len`` and 10 below), and SciPy's compiled scalar Dijkstra on the same
+graph (edge lengths, from the start) in the same run. Prints one JSON line per size and
+ranking: build time, median search time, median SciPy time, their ratio, and the peak
+resident memory of the process (``ru_maxrss``). Figures, not assertions: timing belongs
+here, never in a test.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import resource
+import statistics
+import subprocess
+import sys
+import time
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from cors import Ranking, Region, TopologicalMap, search
+from cors.geometry import rect
+from cors.ranking import LEN
+
+
+def grid(side: int, seed: int) -> tuple[dict, list, list[Region]]:
+    """Places, edges and 20 regions of a ``side`` × ``side`` grid (place ids are ints)."""
+    places = {i: (float(i % side), float(i // side)) for i in range(side * side)}
+    edges = [(i, i + 1) for i in range(side * side) if i % side != side - 1]
+    edges += [(i, i + side) for i in range(side * (side - 1))]
+    rng = random.Random(seed)
+    regions = []
+    for r in range(20):
+        w, h = rng.uniform(0.03, 0.12) * side, rng.uniform(0.03, 0.12) * side
+        x0, y0 = rng.uniform(0, side - 1 - w), rng.uniform(0, side - 1 - h)
+        regions.append(Region(f"r{r}", rect(x0, y0, x0 + w, y0 + h)))
+    return places, edges, regions
+
+
+def rankings() -> dict[str, Ranking]:
+    above, below = [f"r{r}" for r in range(10)], [f"r{r}" for r in range(10, 20)]
+    return {
+        "3 levels": Ranking((tuple(above), (LEN,), tuple(below))),
+        "21 levels": Ranking(tuple((r,) for r in above) + ((LEN,),) + tuple((r,) for r in below)),
+    }
+
+
+def scipy_dijkstra(tmap: TopologicalMap, start) -> float:
+    """Seconds for SciPy's scalar Dijkstra from ``start`` on the map's edges by length."""
+    n = len(tmap.places)
+    src, dst, weight = [], [], []
+    for u, v, d in tmap.edges():
+        src += [u, v]
+        dst += [v, u]
+        weight += [d, d]
+    graph = csr_matrix((weight, (src, dst)), shape=(n, n))  # place ids are their indices here
+    t0 = time.perf_counter()
+    dijkstra(graph, directed=True, indices=tmap.index_of(start))
+    return time.perf_counter() - t0
+
+
+def one(places_wanted: int, pairs: int, seed: int) -> None:
+    side = round(places_wanted**0.5)
+    t0 = time.perf_counter()
+    places, edges, regions = grid(side, seed)
+    data_s = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    tmap = TopologicalMap(places, edges, regions)
+    build_s = time.perf_counter() - t0
+    del places, edges
+    rng = random.Random(seed + 1)
+    ends = [(rng.randrange(side * side), rng.randrange(side * side)) for _ in range(pairs)]
+    for name, ranking in rankings().items():
+        search_s, scipy_s, first = [], [], None
+        for start, goal in ends:
+            t0 = time.perf_counter()
+            route = search(tmap, start, goal, ranking)
+            search_s.append(time.perf_counter() - t0)
+            scipy_s.append(scipy_dijkstra(tmap, start))
+            first = first or route
+        s, d = statistics.median(search_s), statistics.median(scipy_s)
+        print(
+            json.dumps(
+                {
+                    "places": side * side,
+                    "edges": tmap.number_of_edges(),
+                    "regions": len(regions),
+                    "ranking": name,
+                    "pairs": pairs,
+                    "data_s": round(data_s, 3),
+                    "build_s": round(build_s, 3),
+                    "search_s": round(s, 4),
+                    "scipy_dijkstra_s": round(d, 4),
+                    "ratio": round(s / d, 2),
+                    "build_plus_search_s": round(build_s + s, 3),
+                    "peak_rss_gb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20, 3),
+                    "route_places": len(first.places) if first else None,
+                }
+            ),
+            flush=True,
+        )
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--places", default="10000,100000,1000000", help="grid sizes, comma-separated")
+    parser.add_argument("--pairs", type=int, default=3, help="random start/goal pairs per size")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # run one size in this process
+    args = parser.parse_args()
+    if args.one:
+        one(args.one, args.pairs, args.seed)
+        return
+    for n in (int(float(x)) for x in args.places.split(",")):
+        cmd = [sys.executable, __file__, "--one", str(n), "--pairs", str(args.pairs), "--seed", str(args.seed)]
+        subprocess.run(cmd, check=True)
+
+
+if __name__ == "__main__":
+    np.seterr(all="raise")
+    main()
