@@ -55,15 +55,15 @@ def rankings() -> dict[str, Ranking]:
     }
 
 
-def scipy_dijkstra(tmap: TopologicalMap, start) -> float:
-    """Seconds for SciPy's scalar Dijkstra from ``start`` on the map's edges by length."""
+def scalar_graph(tmap: TopologicalMap) -> csr_matrix:
+    """The map's two-way edges by length as a SciPy CSR matrix (places by their index)."""
     n = len(tmap.places)
-    src, dst, weight = [], [], []
-    for u, v, d in tmap.edges():
-        src += [u, v]
-        dst += [v, u]
-        weight += [d, d]
-    graph = csr_matrix((weight, (src, dst)), shape=(n, n))  # place ids are their indices here
+    u, v, d = tmap._u, tmap._v, tmap._len  # the map's own arrays: the very same graph
+    return csr_matrix((np.concatenate([d, d]), (np.concatenate([u, v]), np.concatenate([v, u]))), shape=(n, n))
+
+
+def scipy_dijkstra(graph: csr_matrix, tmap: TopologicalMap, start) -> float:
+    """Seconds for SciPy's scalar Dijkstra from ``start`` (to every place: SciPy has no target)."""
     t0 = time.perf_counter()
     dijkstra(graph, directed=True, indices=tmap.index_of(start))
     return time.perf_counter() - t0
@@ -78,6 +78,7 @@ def one(places_wanted: int, pairs: int, seed: int) -> None:
     tmap = TopologicalMap(places, edges, regions)
     build_s = time.perf_counter() - t0
     del places, edges
+    scalar = scalar_graph(tmap)
     rng = random.Random(seed + 1)
     ends = [(rng.randrange(side * side), rng.randrange(side * side)) for _ in range(pairs)]
     for name, ranking in rankings().items():
@@ -86,7 +87,7 @@ def one(places_wanted: int, pairs: int, seed: int) -> None:
             t0 = time.perf_counter()
             route = search(tmap, start, goal, ranking)
             search_s.append(time.perf_counter() - t0)
-            scipy_s.append(scipy_dijkstra(tmap, start))
+            scipy_s.append(scipy_dijkstra(scalar, tmap, start))
             first = first or route
         s, d = statistics.median(search_s), statistics.median(scipy_s)
         print(

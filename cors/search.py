@@ -180,8 +180,6 @@ def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
     g = _Arcs(tmap._arc_src, tmap._arc_dst, tmap._arc_eid, tmap._arc_by_dst, len(tmap._places))
     nodes = np.arange(len(tmap._places), dtype=np.int64)  # current node -> place index
     ls, lt = s, t
-    if not g.reached(ls)[lt]:
-        return None
     k = 0
     while k < n:
         c = costs[k]
@@ -190,45 +188,58 @@ def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
             k += 1
             continue
         zero = w == 0
-        forward = g.reached(ls, zero)
-        if forward[lt]:
-            # zero at this level, and at the next ones while the goal stays reachable
-            keep, k = zero, k + 1
-            while k < n:
-                c = costs[k]
-                if c is None:
-                    k += 1
-                    continue
-                also = keep & (c[g.eid] == 0)
-                ahead = g.reached(ls, also)
-                if not ahead[lt]:
+        forward = g.reached(ls, zero) if zero.any() else None
+        if forward is not None and forward[lt]:
+            # zero at this level; and at the next ones while the goal stays reachable at zero
+            masks = [zero]  # masks[i]: the allowed arcs that cost nothing at levels k .. k + i
+            for c in costs[k + 1 :]:
+                more = masks[-1] if c is None else masks[-1] & (c[g.eid] == 0)
+                if not more.any():
                     break
-                keep, forward, k = also, ahead, k + 1
+                masks.append(more)
+            reach = {0: forward}
+            lo, hi = 0, len(masks) - 1  # masks[lo] reaches the goal; find the last that does
+            while lo < hi:
+                mid = hi if len(reach) == 1 else (lo + hi + 1) // 2  # the furthest first
+                reach[mid] = g.reached(ls, masks[mid])
+                if reach[mid][lt]:
+                    lo = mid
+                else:
+                    hi = mid - 1
+            keep, forward, k = masks[lo], reach[lo], k + lo + 1
             back = g.reached(lt, keep, reverse=True)
-            keep &= forward[g.src] & back[g.dst]
+            keep = keep & forward[g.src] & back[g.dst]
         else:
             dist = dijkstra(g.csr(w), directed=True, indices=ls)
+            if not np.isfinite(dist[lt]):
+                return None
             ds = dist[g.src]
             tight = np.isfinite(ds) & (ds + w == dist[g.dst])
             back = g.reached(lt, tight, reverse=True)
             keep = tight & back[g.dst]
             k += 1
+        size = g.size
         used = g.keep(keep, (ls, lt))
-        new = np.cumsum(used) - 1
-        ls, lt = int(new[ls]), int(new[lt])
-        nodes = nodes[used]
+        if g.size < size:
+            new = np.cumsum(used) - 1
+            ls, lt = int(new[ls]), int(new[lt])
+            nodes = nodes[used]
     _, pred = breadth_first_order(g.csr(), ls, directed=True, return_predecessors=True)
+    if pred[lt] < 0:
+        return None  # only when no level had a cost to minimise (a map without edges)
     path = [lt]
     while path[-1] != ls:
         path.append(int(pred[path[-1]]))
     path.reverse()
-    # the edge of each step: look the steps up among the allowed arcs
-    size = g.size
-    keys = g.src.astype(np.int64) * size + g.dst
-    order = np.argsort(keys)
-    steps = np.asarray(path[:-1], dtype=np.int64) * size + np.asarray(path[1:], dtype=np.int64)
-    edges = g.eid[order[np.searchsorted(keys[order], steps)]]
-    return nodes[path].tolist(), edges.tolist()
+    # the edge of each step: find its head in its tail's row of the allowed arcs
+    rows = np.searchsorted(g.src, path[:-1]).tolist()
+    dst, eid = g.dst, g.eid
+    edges = []
+    for row, head in zip(rows, path[1:]):
+        while dst[row] != head:
+            row += 1
+        edges.append(int(eid[row]))
+    return nodes[path].tolist(), edges
 
 
 class _Arcs:
@@ -275,6 +286,10 @@ class _Arcs:
         used = np.zeros(self.size, dtype=bool)
         used[src] = used[dst] = True
         used[list(also)] = True
+        if used.sum() > 0.75 * self.size:  # not worth renumbering: keep every node
+            used[:] = True
+            self.src, self.dst, self.eid, self.by_dst = src, dst, eid, by_dst
+            return used
         new = (np.cumsum(used) - 1).astype(src.dtype)
         self.src, self.dst, self.eid, self.by_dst = new[src], new[dst], eid, by_dst
         self.size = int(used.sum())
