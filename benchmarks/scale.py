@@ -8,8 +8,9 @@ for each of a few random start/goal pairs the lexicographic search under a 3-lev
 (10 regions tied above ``len``, 10 tied below) and a 21-level one (every region its own
 level, 10 above ``len`` and 10 below), and SciPy's compiled scalar Dijkstra on the same
 graph (edge lengths, from the start) in the same run. Prints one JSON line per size and
-ranking: build time, median search time, median SciPy time, their ratio, and the peak
-resident memory of the process (``ru_maxrss``). Figures, not assertions: timing belongs
+ranking: build time, search time and SciPy's time (each the best of ``--repeat`` runs, then
+the median over the pairs), their ratio, and the peak resident memory of the process
+(``ru_maxrss``, which includes the grid's input data). Figures, not assertions: timing belongs
 here, never in a test.
 """
 
@@ -69,7 +70,7 @@ def scipy_dijkstra(graph: csr_matrix, tmap: TopologicalMap, start) -> float:
     return time.perf_counter() - t0
 
 
-def one(places_wanted: int, pairs: int, seed: int) -> None:
+def one(places_wanted: int, pairs: int, seed: int, repeat: int) -> None:
     side = round(places_wanted**0.5)
     t0 = time.perf_counter()
     places, edges, regions = grid(side, seed)
@@ -84,10 +85,13 @@ def one(places_wanted: int, pairs: int, seed: int) -> None:
     for name, ranking in rankings().items():
         search_s, scipy_s, first = [], [], None
         for start, goal in ends:
-            t0 = time.perf_counter()
-            route = search(tmap, start, goal, ranking)
-            search_s.append(time.perf_counter() - t0)
-            scipy_s.append(scipy_dijkstra(scalar, tmap, start))
+            best = float("inf")
+            for _ in range(repeat):
+                t0 = time.perf_counter()
+                route = search(tmap, start, goal, ranking)
+                best = min(best, time.perf_counter() - t0)
+            search_s.append(best)
+            scipy_s.append(min(scipy_dijkstra(scalar, tmap, start) for _ in range(repeat)))
             first = first or route
         s, d = statistics.median(search_s), statistics.median(scipy_s)
         print(
@@ -98,6 +102,7 @@ def one(places_wanted: int, pairs: int, seed: int) -> None:
                     "regions": len(regions),
                     "ranking": name,
                     "pairs": pairs,
+                    "repeat": repeat,
                     "data_s": round(data_s, 3),
                     "build_s": round(build_s, 3),
                     "search_s": round(s, 4),
@@ -117,13 +122,15 @@ def main() -> None:
     parser.add_argument("--places", default="10000,100000,1000000", help="grid sizes, comma-separated")
     parser.add_argument("--pairs", type=int, default=3, help="random start/goal pairs per size")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--repeat", type=int, default=2, help="runs of each timing; the best is kept")
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # run one size in this process
     args = parser.parse_args()
     if args.one:
-        one(args.one, args.pairs, args.seed)
+        one(args.one, args.pairs, args.seed, args.repeat)
         return
     for n in (int(float(x)) for x in args.places.split(",")):
         cmd = [sys.executable, __file__, "--one", str(n), "--pairs", str(args.pairs), "--seed", str(args.seed)]
+        cmd += ["--repeat", str(args.repeat)]
         subprocess.run(cmd, check=True)
 
 

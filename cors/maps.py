@@ -298,8 +298,8 @@ class TopologicalMap:
         small = np.int32 if max(n, len(src)) < 2**31 - 1 else np.int64  # SciPy's csgraph is fastest on int32
         self._arc_src = src[order].astype(small)
         self._arc_dst = dst[order].astype(small)
-        self._arc_eid = eid[order]
-        self._arc_by_dst = np.argsort(self._arc_dst, kind="stable")  # the arcs in order of their head
+        self._arc_eid = eid[order].astype(small)
+        self._arc_by_dst = np.argsort(self._arc_dst, kind="stable").astype(small)  # the arcs by head
         self._indptr = np.zeros(n + 1, dtype=np.int64)
         np.cumsum(np.bincount(src, minlength=n), out=self._indptr[1:])
 

@@ -161,8 +161,8 @@ def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
 
     * if the goal can be reached from the start on allowed arcs that cost nothing at this
       level (a breadth-first search), the optimum is zero: allowed become the zero-cost
-      arcs reachable from the start and reaching the goal; consecutive levels are taken
-      together while the goal stays reachable at zero cost on all of them;
+      arcs; consecutive levels are taken together while the goal stays reachable at zero
+      cost on all of them (found by bisection, the furthest first);
     * otherwise Dijkstra from the start with this level's integer costs: allowed become the
       *tight* arcs (``dist[u] + c(u, v) == dist[v]``) from whose head the goal can be
       reached along tight arcs; every walk along them costs exactly ``dist[goal]`` (the
@@ -206,9 +206,7 @@ def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
                     lo = mid
                 else:
                     hi = mid - 1
-            keep, forward, k = masks[lo], reach[lo], k + lo + 1
-            back = g.reached(lt, keep, reverse=True)
-            keep = keep & forward[g.src] & back[g.dst]
+            keep, k = masks[lo], k + lo + 1
         else:
             dist = dijkstra(g.csr(w), directed=True, indices=ls)
             if not np.isfinite(dist[lt]):
@@ -280,7 +278,7 @@ class _Arcs:
     def keep(self, sel: np.ndarray, also: tuple[int, ...]) -> np.ndarray:
         """Keep the selected arcs and renumber the nodes still in use (and ``also``), in order,
         so both orders stay sorted; returns the mask of nodes kept."""
-        moved = np.cumsum(sel) - 1
+        moved = np.cumsum(sel, dtype=self.src.dtype) - 1
         by_dst = moved[self.by_dst[sel[self.by_dst]]]
         src, dst, eid = self.src[sel], self.dst[sel], self.eid[sel]
         used = np.zeros(self.size, dtype=bool)
@@ -290,7 +288,7 @@ class _Arcs:
             used[:] = True
             self.src, self.dst, self.eid, self.by_dst = src, dst, eid, by_dst
             return used
-        new = (np.cumsum(used) - 1).astype(src.dtype)
+        new = np.cumsum(used, dtype=src.dtype) - 1
         self.src, self.dst, self.eid, self.by_dst = new[src], new[dst], eid, by_dst
         self.size = int(used.sum())
         return used
