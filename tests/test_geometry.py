@@ -4,9 +4,14 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
+from cors.cost import QUANTUM, quanta
 from cors.geometry import length_inside, polygon, polygon_problem, rect
+from tests.strategies import small_maps
 
 SQUARE = rect(2, -1, 4, 1)
 
@@ -69,3 +74,15 @@ def test_a_concave_polygon_counts_both_parts_of_a_crossing():
 )
 def test_degenerate_polygons_are_named(shape, problem):
     assert problem in polygon_problem(shape)
+
+
+@given(st.booleans().flatmap(lambda grid: small_maps(grid=grid)))
+def test_the_maps_in_region_lengths_are_the_segment_intersections(tmap):
+    """The vectorised build (bounding boxes, covered segments, GEOS for the rest) gives every
+    edge's e_r as length_inside does, to the last quantum, boundaries included."""
+    for u, v, d in tmap.edges():
+        for rid, region in tmap.regions.items():
+            want = length_inside(tmap.position(u), tmap.position(v), region.shape, d)
+            got = tmap.e(rid, u, v)
+            assert got == pytest.approx(want, abs=1e-12)
+            assert quanta(np.array([got]))[0] == round(want / QUANTUM)
