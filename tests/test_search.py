@@ -185,16 +185,17 @@ def test_a_split_crossing_costs_the_sum_of_its_rounded_parts(method):
 
 @pytest.mark.parametrize("method", ["astar", "levels"])
 def test_an_edge_in_two_tied_regions_counts_both(method):
-    # the short route's edge lies in a and in b (1 m each); the long one in a for 1.5 m only
+    # s-g lies in a and in b for 1 m each (2 m at their level); s-m-g crosses c for 1.5 m
+    # and a and b for about 0.05 m each: it is the cheaper, though it is the longer
     places = {"s": (0, 0), "g": (2, 0), "m": (1, 3)}
-    regions = [Region("a", rect(0, -0.5, 1, 0.5)), Region("b", rect(1, -0.5, 2, 0.5)),
-               Region("c", rect(0.5, 3 - 0.01, 1.0, 3 + 0.01))]
-    edges = [("s", "g"), ("s", "m", 5.0), ("m", "g", 5.0)]
-    tmap = TopologicalMap(places, edges, regions)
+    regions = [Region("a", rect(0, -0.05, 1, 0.05)), Region("b", rect(1, -0.05, 2, 0.05)),
+               Region("c", rect(0, 1, 1, 1 + 1.5 * 3 / math.sqrt(10)))]
+    tmap = TopologicalMap(places, [("s", "g"), ("s", "m"), ("m", "g")], regions)
     assert tmap.inside("s", "g") == {"a": 1.0, "b": 1.0}
-    assert tmap.e("c", "s", "m") > 0
+    assert tmap.e("c", "s", "m") == pytest.approx(1.5)
     route = search(tmap, "s", "g", "a = b = c > len", method=method)
-    assert route.places == ("s", "m", "g") and route.cost[0] < 2_000_000
+    assert route.places == ("s", "m", "g")
+    assert 1_500_000 < route.cost[0] < 1_700_000
 
 
 @pytest.mark.parametrize("method", ["astar", "levels"])
