@@ -162,7 +162,7 @@ def check(
         fail(str(exc))
     for w in tmap.warnings:
         warn(f"{map_file}: {w}")
-    n_edges = tmap.graph.number_of_edges()
+    n_edges = tmap.number_of_edges()
     typer.echo(
         f"{map_file}: ok — {len(tmap.places)} places, {n_edges} edges, {len(tmap.region_ids)} regions"
     )

@@ -244,6 +244,8 @@ DIRECTED = """
 def test_one_way_and_polyline_edges_load_and_round_trip_exactly(tmp_path):
     tmap = load_map(write(tmp_path, DIRECTED))
     assert tmap.directed and not tmap.has_edge("c", "a")
+    assert tmap.number_of_edges() == 3  # as written; the DiGraph view has both arcs of b-c
+    assert tmap.graph.number_of_edges() == 4
     assert tmap.successors("a") == ["b"] and tmap.successors("c") == ["b"]
     assert tmap.length("a", "b") == 10.0 and tmap.length("b", "a") == 12.5
     bent = 2 * (2**2 + 2.5**2) ** 0.5
