@@ -7,13 +7,14 @@ from __future__ import annotations
 
 import asyncio
 import json
+import os
 import sys
 from pathlib import Path
 from typing import Annotated, Any, NoReturn
 
 import typer
 
-from cors.errors import CorsError
+from cors.errors import CorsError, clip_text
 from cors.mapfile import load_map
 from cors.planners import PLANNERS, FixedRanking, Planner, PlanResult, Problem, make_planner
 from cors.ranking import as_ranking
@@ -163,9 +164,15 @@ def check(
     for w in tmap.warnings:
         warn(f"{map_file}: {w}")
     n_edges = tmap.graph.number_of_edges()
-    typer.echo(
-        f"{map_file}: ok — {len(tmap.places)} places, {n_edges} edges, {len(tmap.region_ids)} regions"
+    counts = ", ".join(
+        _count(n, what)
+        for n, what in ((len(tmap.places), "place"), (n_edges, "edge"), (len(tmap.region_ids), "region"))
     )
+    typer.echo(f"{map_file}: ok — {counts}")
+
+
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
 
 
 from cors.bench_cli import app as bench_app  # noqa: E402
@@ -186,8 +193,21 @@ def main() -> None:
         sys.exit(130)
     except OSError as exc:
         # a file that cannot be read or written: say which, without a traceback
-        where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
-        typer.echo(f"error: {exc.strerror or exc}{where}", err=True)
+        where = f" ({clip_text(str(exc.filename))})" if getattr(exc, "filename", None) else ""
+        typer.echo(f"error: {clip_text(str(exc.strerror or exc))}{where}", err=True)
+        sys.exit(EXIT_BAD_INPUT)
+    except CorsError as exc:  # a library error a command did not catch itself
+        typer.echo(f"error: {clip_text(str(exc), 4000)}", err=True)
+        sys.exit(EXIT_BAD_INPUT)
+    except Exception as exc:  # noqa: BLE001 - no input may end in a traceback
+        # A bug, not the user's fault; still one line, and never exit 1 (that means "no route").
+        if os.environ.get("CORS_DEBUG"):
+            raise
+        typer.echo(
+            f"error: internal error ({type(exc).__name__}: {clip_text(str(exc))}); please report it "
+            "with the input that caused it (CORS_DEBUG=1 shows the traceback)",
+            err=True,
+        )
         sys.exit(EXIT_BAD_INPUT)
 
 

@@ -8,6 +8,43 @@ offending place, edge or region; :class:`NoRoute` is raised by a search that fou
 
 from __future__ import annotations
 
+import reprlib
+
+MAX_QUOTE = 200
+"""At most this many characters of any value are quoted in a message (:func:`clip`)."""
+
+MAX_PROBLEMS_SHOWN = 20
+"""A :class:`ProblemsError` message lists at most this many problems, then how many more."""
+
+MAX_LINE = 500
+"""A problem line in a message is cut to this many characters."""
+
+
+def clip(value: object, limit: int = MAX_QUOTE) -> str:
+    """A ``repr`` of ``value`` of at most about ``limit`` characters, for quoting input in a
+    message: a huge value (a long text, a deep or aliased structure) never floods the output,
+    and is never expanded in full to be shown."""
+    try:
+        text = _REPR.repr(value)
+    except ValueError:  # an integer too long to print (Python's int_max_str_digits)
+        text = f"<an integer of {value.bit_length()} bits>" if isinstance(value, int) else "<unprintable>"
+    return clip_text(text, limit)
+
+
+_REPR = reprlib.Repr()
+_REPR.maxlevel = 3
+_REPR.maxstring = MAX_QUOTE
+_REPR.maxother = MAX_QUOTE
+_REPR.maxlong = 40
+
+
+def clip_text(text: str, limit: int = MAX_QUOTE) -> str:
+    """``text`` cut to ``limit`` characters, with ``… (N characters)`` when it was cut."""
+    if len(text) <= limit:
+        return text
+    return f"{text[:limit]}… ({len(text)} characters)"
+
+
 
 class CorsError(Exception):
     """Base class of every error CoRS raises on purpose."""
@@ -15,20 +52,23 @@ class CorsError(Exception):
 
 class ProblemsError(CorsError, ValueError):
     """Bad input with one line per offending item in ``problems``; ``str()`` joins them, so a
-    whole file is reported in one message, prefixed by its ``source``."""
+    whole file is reported in one message, prefixed by its ``source``. The message shows at
+    most :data:`MAX_PROBLEMS_SHOWN` problems, each cut to :data:`MAX_LINE` characters;
+    ``problems`` keeps them all."""
 
     def __init__(self, problems: str | list[str], source: str | None = None):
         if isinstance(problems, str):
             problems = [problems]
         self.problems = list(problems)
         self.source = source
-        prefix = f"{source}: " if source else ""
+        prefix = f"{clip_text(source, MAX_LINE)}: " if source else ""
+        shown = [clip_text(p, MAX_LINE) for p in self.problems[:MAX_PROBLEMS_SHOWN]]
         if len(self.problems) == 1:
-            message = prefix + self.problems[0]
+            message = prefix + shown[0]
         else:
-            message = prefix + f"{len(self.problems)} problems:\n" + "\n".join(
-                f"  - {p}" for p in self.problems
-            )
+            message = prefix + f"{len(self.problems)} problems:\n" + "\n".join(f"  - {p}" for p in shown)
+            if len(self.problems) > len(shown):
+                message += f"\n  … and {len(self.problems) - len(shown)} more"
         super().__init__(message)
 
 

@@ -23,6 +23,7 @@ from typing import Any
 
 from cors import prompts
 from cors.errors import JudgeError
+from cors.images import media_type
 from cors.judges import Verdict
 from cors.models.client import ModelClient
 from cors.models.spec import make_model
@@ -175,7 +176,8 @@ class LLMJudge:
 
     async def describe(self, images: Sequence[bytes | Image]) -> Answer:
         """Describe: a neutral text of what a region's images show. :class:`JudgeError` if unusable."""
-        parts = tuple(i if isinstance(i, Image) else Image(i) for i in images)
+        # bytes are labelled by their signature: a JPEG read from a map's folder is sent as one
+        parts = tuple(i if isinstance(i, Image) else Image(i, media_type(i) or "image/png") for i in images)
         if not parts:
             raise JudgeError("describe needs at least one image of the region")
         r = await self._ask(prompts.describe(len(parts)), *parts)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 from collections.abc import Mapping
 from functools import cache
 from importlib import resources
@@ -19,8 +20,9 @@ import jsonschema
 import yaml
 
 from cors import geometry
-from cors.errors import MapError
-from cors.maps import Region, TopologicalMap, _hashable
+from cors.errors import MapError, clip, clip_text
+from cors.images import resolve_image
+from cors.maps import MAX_COORD, Region, TopologicalMap, _hashable, _out_of_range
 
 
 SCHEMAS = ("map", "floorplan", "situations", "scenarios")
@@ -37,8 +39,89 @@ def schema(name: str = "map") -> dict[str, Any]:
     return json.loads(text)
 
 
+MAX_FILE_BYTES = 32 * 1024 * 1024
+"""A map or data file is at most this large (32 MiB); a larger one is refused unread."""
+
+MAX_DEPTH = 64
+"""Lists and mappings nest at most this deep in a file (a map needs 4 levels)."""
+
+MAX_ALIAS_VALUES = 100_000
+"""YAML aliases (``*name``) may repeat at most this many values in all, so that a few
+lines cannot expand into gigabytes (a "billion laughs" file is refused)."""
+
+MAX_INT = 2**63
+"""Integers in a file are smaller than this in magnitude (they fit in 64 bits)."""
+
+
 class _UniqueKeyLoader(yaml.SafeLoader):
-    """A safe YAML loader that rejects duplicate keys instead of keeping the last one."""
+    """A safe YAML loader that rejects duplicate keys instead of keeping the last one, and
+    bounds how deep values nest and how much aliases expand."""
+
+    def __init__(self, stream: str):
+        super().__init__(stream)
+        self._depth = 0
+
+    def compose_node(self, parent, index):  # noqa: ANN001 - PyYAML's signature
+        if self.check_event(yaml.AliasEvent):
+            return super().compose_node(parent, index)
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                line = self.peek_event().start_mark.line + 1
+                raise MapError(f"line {line}: values nest deeper than {MAX_DEPTH} levels")
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+    def get_single_node(self):  # noqa: ANN201 - PyYAML's signature
+        node = super().get_single_node()
+        if node is not None:
+            _check_expansion(node)
+        return node
+
+
+def _check_expansion(root: yaml.Node) -> None:
+    """Refuse a document whose aliases repeat more than :data:`MAX_ALIAS_VALUES` values, nest
+    it deeper than :data:`MAX_DEPTH`, or make a value contain itself."""
+    size: dict[int, int] = {}
+    depth: dict[int, int] = {}
+    active: set[int] = set()
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while stack:  # iterative post-order walk over the node graph, each node once
+        node, done = stack.pop()
+        key = id(node)
+        children = _children(node)
+        if done:
+            active.discard(key)
+            size[key] = 1 + sum(size[id(c)] for c in children)
+            depth[key] = 1 + max((depth[id(c)] for c in children), default=0)
+            continue
+        if key in size:
+            continue
+        if key in active:
+            raise MapError(f"line {node.start_mark.line + 1}: a YAML alias makes a value contain itself")
+        active.add(key)
+        stack.append((node, True))
+        for child in children:
+            if id(child) in active:
+                raise MapError(f"line {child.start_mark.line + 1}: a YAML alias makes a value contain itself")
+            if id(child) not in size:
+                stack.append((child, False))
+    repeated = size[id(root)] - len(size)
+    if repeated > MAX_ALIAS_VALUES:
+        raise MapError(
+            f"YAML aliases repeat {repeated} values (at most {MAX_ALIAS_VALUES}); write the values out"
+        )
+    if depth[id(root)] > MAX_DEPTH:
+        raise MapError(f"values nest deeper than {MAX_DEPTH} levels (through YAML aliases)")
+
+
+def _children(node: yaml.Node) -> list[yaml.Node]:
+    if isinstance(node, yaml.SequenceNode):
+        return list(node.value)
+    if isinstance(node, yaml.MappingNode):
+        return [n for pair in node.value for n in pair]
+    return []
 
 
 def _construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False):
@@ -47,7 +130,7 @@ def _construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bo
         key = loader.construct_object(key_node, deep=deep)
         line = key_node.start_mark.line + 1
         if _hashable(key) and key in seen:
-            raise MapError(f"line {line}: duplicate key {key!r} (first at line {seen[key]})")
+            raise MapError(f"line {line}: duplicate key {clip(key)} (first at line {seen[key]})")
         if _hashable(key):
             seen[key] = line
     return loader.construct_mapping(node, deep=deep)
@@ -62,40 +145,105 @@ def _json_pairs(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for key, value in pairs:
         if key in out:
-            raise MapError(f"duplicate key {key!r}")
+            raise MapError(f"duplicate key {clip(key)}")
         out[key] = value
     return out
 
 
 def read_data(path: str | Path) -> Any:
-    """Parse a YAML or JSON file (by its suffix; YAML otherwise), rejecting duplicate keys."""
+    """Parse a YAML or JSON file (by its suffix; YAML otherwise), rejecting duplicate keys.
+
+    Every way a file can be bad is a :class:`MapError`: larger than :data:`MAX_FILE_BYTES`,
+    nested deeper than :data:`MAX_DEPTH`, YAML aliases repeating more than
+    :data:`MAX_ALIAS_VALUES` values, an integer of :data:`MAX_INT` or more.
+    """
     path = Path(path)
     source = str(path)
     try:
-        text = path.read_text("utf-8")
+        with path.open("rb") as f:
+            raw = f.read(MAX_FILE_BYTES + 1)
+        if len(raw) > MAX_FILE_BYTES:
+            raise MapError(f"the file is larger than {MAX_FILE_BYTES // 2**20} MiB", source)
+        text = raw.decode("utf-8")
     except FileNotFoundError:
         raise MapError("no such file", source) from None
     except (OSError, UnicodeDecodeError) as exc:
-        raise MapError(f"cannot read the file ({exc})", source) from None
+        raise MapError(f"cannot read the file ({clip_text(str(exc))})", source) from None
     try:
         if path.suffix.lower() == ".json":
-            return json.loads(text, object_pairs_hook=_json_pairs)
-        return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+            data = json.loads(text, object_pairs_hook=_json_pairs)
+        else:
+            data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+        problem = _value_problem(data)
     except MapError as exc:
         raise MapError(exc.problems, source) from None
     except json.JSONDecodeError as exc:
         raise MapError(f"line {exc.lineno}: invalid JSON ({exc.msg})", source) from None
     except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"line {mark.line + 1}: " if mark else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise MapError(f"{where}invalid YAML ({problem})", source) from None
+        raise MapError(_yaml_problem(exc, text), source) from None
+    except RecursionError:
+        raise MapError(f"values nest deeper than {MAX_DEPTH} levels", source) from None
+    except ValueError:  # an integer longer than Python reads (sys.int_max_str_digits)
+        raise MapError(
+            f"a number has more than {sys.get_int_max_str_digits()} digits", source
+        ) from None
+    if problem:
+        raise MapError(problem, source)
+    return data
 
 
-def load_map(path: str | Path) -> TopologicalMap:
-    """Read and validate a map file; image paths are resolved relative to the file."""
+def _yaml_problem(exc: yaml.YAMLError, text: str) -> str:
+    """The message for a YAML syntax error, at the line where the broken construct starts.
+
+    PyYAML notices many mistakes (an unclosed bracket or quote) only on a later line, or at
+    the end of the file; its ``context_mark`` is where the construct it was reading began.
+    """
+    problem = getattr(exc, "problem", None) or str(exc)
+    mark = getattr(exc, "problem_mark", None)
+    context = getattr(exc, "context", None)
+    context_mark = getattr(exc, "context_mark", None)
+    last_line = max(1, text.count("\n") + (0 if text.endswith("\n") else 1))
+    if mark is None:
+        return f"invalid YAML ({clip_text(problem)})"
+    line = min(mark.line + 1, last_line)
+    if context and context_mark is not None:
+        start = min(context_mark.line + 1, last_line)
+        at = "" if start == line else f" at line {line}"
+        return f"line {start}: invalid YAML ({context}: {clip_text(problem)}{at})"
+    return f"line {line}: invalid YAML ({clip_text(problem)})"
+
+
+def _value_problem(data: Any) -> str | None:
+    """Why parsed ``data`` is out of bounds (too deep, an integer too large), or None."""
+    stack: list[tuple[Any, int]] = [(data, 1)]
+    seen: set[int] = set()
+    while stack:
+        value, level = stack.pop()
+        if isinstance(value, bool):
+            continue
+        if isinstance(value, int) and abs(value) >= MAX_INT:
+            return f"the integer {clip(value, 40)} is too large (at most 2**63 - 1 in magnitude)"
+        if isinstance(value, (list, dict)):
+            if level > MAX_DEPTH:
+                return f"values nest deeper than {MAX_DEPTH} levels"
+            if id(value) in seen:  # shared by YAML aliases: already checked
+                continue
+            seen.add(id(value))
+            items = value.items() if isinstance(value, dict) else enumerate(value)
+            for k, v in items:
+                stack.append((v, level + 1))
+                if isinstance(value, dict):
+                    stack.append((k, level + 1))
+    return None
+
+
+def load_map(path: str | Path, *, images_root: str | Path | None = None) -> TopologicalMap:
+    """Read and validate a map file; image paths are resolved relative to the file and must
+    stay inside its folder, or inside ``images_root`` when one is given."""
     path = Path(path)
-    return map_from_data(read_data(path), source=str(path), base_dir=path.parent)
+    return map_from_data(
+        read_data(path), source=str(path), base_dir=path.parent, images_root=images_root
+    )
 
 
 def schema_problems(data: Any, name: str = "map") -> list[str]:
@@ -119,9 +267,16 @@ def _schema_message(err: jsonschema.ValidationError) -> str:
 
 
 def map_from_data(
-    data: Any, *, source: str | None = None, base_dir: str | Path | None = None
+    data: Any,
+    *,
+    source: str | None = None,
+    base_dir: str | Path | None = None,
+    images_root: str | Path | None = None,
 ) -> TopologicalMap:
-    """Validate parsed map data against the schema and build the map."""
+    """Validate parsed map data against the schema and build the map.
+
+    Image paths are relative to ``base_dir`` (the current directory if None) and must stay
+    inside ``images_root``, which defaults to ``base_dir`` (:func:`resolve_images`)."""
     if data is None:
         raise MapError("the file is empty; a map needs 'places' and 'edges' (see docs/map-format.md)", source)
     problems = schema_problems(data)
@@ -148,19 +303,43 @@ def map_from_data(
     regions = []
     for rid, spec in (data.get("regions") or {}).items():
         rid = str(rid)
-        shape = geometry.rect(*spec["rect"]) if "rect" in spec else geometry.polygon(spec["polygon"])
-        images = []
-        for image in spec.get("images", []):
-            image_path = Path(image)
-            if base_dir is not None and not image_path.is_absolute():
-                image_path = Path(base_dir) / image_path
-            if not image_path.is_file():
-                problems.append(f"regions.{rid}.images: no image file {image!r} (looked for {image_path})")
-            images.append(str(image_path))
-        regions.append(Region(rid, shape, spec.get("text"), tuple(images)))
+        shape = _region_shape(rid, spec, problems)
+        images = resolve_images(rid, spec.get("images", []), base_dir, images_root, problems)
+        if shape is not None:
+            regions.append(Region(rid, shape, spec.get("text"), tuple(images)))
     if problems:
         raise MapError(problems, source)
     return TopologicalMap(places, edges, regions, names=names, source=source)
+
+
+def resolve_images(
+    rid: str,
+    images: list[Any],
+    base_dir: str | Path | None,
+    images_root: str | Path | None,
+    problems: list[str],
+) -> list[str]:
+    """The region's image paths, relative ones joined to ``base_dir``; each must resolve to a
+    PNG or JPEG file inside ``images_root`` (default ``base_dir``), else a problem is added."""
+    base = Path(base_dir) if base_dir is not None else Path.cwd()
+    root = Path(images_root) if images_root is not None else base
+    out = []
+    for image in images:
+        path, problem = resolve_image(image, root, base)
+        if path is None:
+            problems.append(f"regions.{clip_text(rid, 40)}.images: {problem}")
+        else:
+            out.append(str(path))
+    return out
+
+
+def _region_shape(rid: str, spec: Mapping[str, Any], problems: list[str]) -> Any:
+    """The region's polygon, or None with a problem when a corner is out of range."""
+    corners = [spec["rect"][0:2], spec["rect"][2:4]] if "rect" in spec else spec["polygon"]
+    if any(_out_of_range(c, MAX_COORD) for xy in corners for c in xy):
+        problems.append(f"regions.{clip_text(rid, 40)}: corners must be within ±{MAX_COORD:g} m")
+        return None
+    return geometry.rect(*spec["rect"]) if "rect" in spec else geometry.polygon(spec["polygon"])
 
 
 def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:

@@ -20,13 +20,22 @@ from shapely.geometry import Polygon
 
 from cors import geometry
 from cors.cost import QUANTUM
-from cors.errors import MapError
+from cors.errors import MapError, clip
 
 Place = Hashable
 """A place id: any hashable (strings in map files; any node of a ``networkx.Graph``)."""
 
 REGION_ID = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.:\-]*$")
 RESERVED = frozenset({"len"})
+
+MAX_COORD = 1e7
+"""Metres. Every coordinate (of a place or a region's corner) lies within ±MAX_COORD."""
+
+MAX_LENGTH = 1e8
+"""Metres. A set edge length is at most this (more than any distance within ±MAX_COORD)."""
+
+MAX_PLACE_ID = 200
+"""Characters. A place id (text) is at most this long."""
 
 
 @dataclass(frozen=True)
@@ -52,6 +61,63 @@ def region_id_problem(rid: object) -> str | None:
     return None
 
 
+def place_id_problem(pid: object) -> str | None:
+    """Why ``pid`` cannot name a place, or None.
+
+    A text id must be non-empty, at most :data:`MAX_PLACE_ID` characters, and printable
+    (no control characters, no line breaks); other hashables (the nodes of a
+    ``networkx.Graph``) are taken as they are.
+    """
+    if not isinstance(pid, str):
+        return None
+    if not pid:
+        return "place id '' is empty; a place id is non-empty printable text"
+    if len(pid) > MAX_PLACE_ID:
+        return f"place id {clip(pid, 40)} is longer than {MAX_PLACE_ID} characters"
+    if not pid.isprintable():
+        return f"place id {clip(pid, 40)} has a control or other non-printable character"
+    return None
+
+
+def _out_of_range(x: object, limit: float) -> bool:
+    """True for a number (not a bool) that is not within ±limit (inf and nan are not)."""
+    if isinstance(x, bool) or not isinstance(x, numbers.Real):
+        return False  # not a number at all: the caller's own check reports it
+    return not abs(x) <= limit  # written so that nan is out of range
+
+
+def bounds_problems(
+    places: Mapping[Place, Any], edges: Sequence[Any], regions: Sequence[Region]
+) -> list[str]:
+    """Every place id that breaks :func:`place_id_problem`, and every coordinate or set length
+    out of range (:data:`MAX_COORD`, :data:`MAX_LENGTH`), one line each.
+
+    Checked before anything is computed from the numbers, so that a huge one (``1e308``, an
+    integer of 400 digits) is a message instead of an overflow later in a search.
+    """
+    problems = []
+    for pid, xy in places.items():
+        bad = place_id_problem(pid)
+        if bad:
+            problems.append(bad)
+        if isinstance(xy, (list, tuple)) and any(_out_of_range(c, MAX_COORD) for c in xy):
+            problems.append(
+                f"place {clip(pid, 40)}: coordinates must be within ±{MAX_COORD:g} m, got {clip(xy, 80)}"
+            )
+    for i, edge in enumerate(edges):
+        if isinstance(edge, (list, tuple)) and len(edge) == 3 and _out_of_range(edge[2], MAX_LENGTH):
+            problems.append(
+                f"edge {i} {clip(edge, 80)}: length must be within {MAX_LENGTH:g} m, got {clip(edge[2], 40)}"
+            )
+    for region in regions:
+        bounds = getattr(region.shape, "bounds", None)
+        if bounds and any(_out_of_range(c, MAX_COORD) for c in bounds):
+            problems.append(
+                f"region {clip(region.id, 40)}: corners must be within ±{MAX_COORD:g} m, got bounds {clip(bounds, 80)}"
+            )
+    return problems
+
+
 class TopologicalMap:
     """Places with coordinates, undirected edges with lengths ``d(u, v) > 0``, and regions.
 
@@ -70,7 +136,10 @@ class TopologicalMap:
         names: Mapping[Place, str] | None = None,
         source: str | None = None,
     ):
-        problems: list[str] = []
+        edges, regions = list(edges), list(regions)
+        problems = bounds_problems(places, edges, regions)
+        if problems:
+            raise MapError(problems, source)
         self.source = source
         self._names = dict(names or {})
         self._pos: dict[Place, tuple[float, float]] = {}

@@ -174,7 +174,7 @@ def test_a_missing_image_is_named_with_where_it_was_looked_for(tmp_path):
 
 
 def test_images_are_resolved_relative_to_the_file(tmp_path):
-    (tmp_path / "r.png").write_bytes(b"\x89PNG")
+    (tmp_path / "r.png").write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(16))  # a PNG signature
     path = write(
         tmp_path,
         "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n"
@@ -219,3 +219,159 @@ def test_an_unknown_start_or_goal_is_named(tmp_path):
     tmap = load_map(write(tmp_path, GOOD))
     with pytest.raises(MapError, match="start 'x' is not a place on the map"):
         tmap.require_place("x", "start")
+
+
+# -- bounded input: every out-of-range or oversized value is a one-line problem ----------------
+
+PNG = b"\x89PNG\r\n\x1a\n" + bytes(16)
+
+
+def test_coordinates_and_lengths_out_of_range_are_problems_not_overflows(tmp_path):
+    msg = error(
+        tmp_path,
+        "places: {a: [0, 0], b: [1.0e+308, 0], c: [0, -20000000]}\nedges: [[a, b], [a, c, 1.0e+300]]\n",
+    )
+    assert "place 'b': coordinates must be within ±1e+07 m" in msg
+    assert "place 'c': coordinates must be within ±1e+07 m" in msg
+    assert "length must be within 1e+08 m" in msg
+
+
+def test_huge_integers_from_python_are_range_problems_too():
+    with pytest.raises(MapError, match="coordinates must be within"):
+        TopologicalMap({"a": (0, 10**400), "b": (1, 0)}, [("a", "b")])
+    with pytest.raises(MapError, match="length must be within"):
+        TopologicalMap({"a": (0, 0), "b": (1, 0)}, [("a", "b", 10**400)])
+    with pytest.raises(MapError, match="regions.r: corners must be within"):
+        map_from_data({"places": {"a": [0, 0], "b": [1, 0]}, "edges": [["a", "b"]],
+                       "regions": {"r": {"rect": [0, 0, 10**400, 1]}}})
+
+
+def test_region_corners_out_of_range_are_a_problem(tmp_path):
+    msg = error(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {polygon: [[0, 0], [1.0e+9, 0], [0, 1]]}\n")
+    assert "regions.r: corners must be within ±1e+07 m" in msg
+
+
+def test_place_ids_must_be_non_empty_printable_text():
+    for pid, why in [("", "is empty"), ("a\0", "non-printable"), ("a\nb", "non-printable"), ("x" * 201, "longer than 200")]:
+        with pytest.raises(MapError, match=why):
+            TopologicalMap({pid: (0, 0), "b": (1, 0)}, [(pid, "b")])
+
+
+def test_a_number_with_thousands_of_digits_is_a_message(tmp_path):
+    assert "a number has more than 4300 digits" in error(tmp_path, "places: {a: [0, 1" + "1" * 4400 + "]}\nedges: []\n")
+    assert "a number has more than 4300 digits" in error(tmp_path, '{"places": {"a": [0, 1' + "1" * 4400 + ']}}', "m.json")
+
+
+def test_an_integer_beyond_64_bits_is_refused_when_read(tmp_path):
+    assert "is too large" in error(tmp_path, "places: {a: [0, 1" + "0" * 30 + "]}\nedges: []\n")
+
+
+def test_deep_nesting_is_refused_in_yaml_and_json(tmp_path):
+    assert "nest deeper than 64 levels" in error(tmp_path, "[" * 50_000)
+    assert "nest deeper than 64 levels" in error(tmp_path, "[" * 50_000, "m.json")
+    assert "nest deeper than 64 levels" in error(tmp_path, '{"a": ' + "[" * 80 + "]" * 80 + "}", "m.json")
+
+
+def billion_laughs(levels: int = 9) -> str:
+    lines = ['  l0: &l0 ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
+    lines += [f"  l{i}: &l{i} [" + ", ".join([f"*l{i - 1}"] * 9) + "]" for i in range(1, levels + 1)]
+    return (
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nextra:\n" + "\n".join(lines)
+        + f"\nregions:\n  r: {{rect: [0, -1, 1, 1], text: *l{levels}}}\n"
+    )
+
+
+def test_a_yaml_alias_bomb_is_refused_before_it_expands(tmp_path):
+    msg = error(tmp_path, billion_laughs())
+    assert "YAML aliases repeat" in msg and len(msg) < 300
+
+
+def test_a_few_aliases_are_still_fine(tmp_path):
+    tmap = load_map(write(tmp_path, "places: {a: &o [0, 0], b: [1, 0], c: [0, 1]}\nedges: [[a, b], [a, c]]\n"))
+    assert tmap.position("a") == (0.0, 0.0)
+
+
+def test_a_recursive_alias_is_refused(tmp_path):
+    assert "contain itself" in error(tmp_path, "places: &p\n  a: [0, 0]\n  c: *p\nedges: []\n")
+
+
+def test_a_file_over_the_size_limit_is_refused_unread(tmp_path, monkeypatch):
+    import cors.mapfile
+
+    monkeypatch.setattr(cors.mapfile, "MAX_FILE_BYTES", 100)
+    assert "larger than" in error(tmp_path, "places: {a: [0, 0]}\n" + "#" * 200 + "\nedges: []\n")
+
+
+def test_a_huge_value_is_quoted_short_in_the_message(tmp_path):
+    msg = error(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], text: [" + "1, " * 50_000 + "1]}\n")
+    assert "regions.r.text" in msg and len(msg) < 1000
+
+
+def test_many_problems_are_listed_up_to_a_limit(tmp_path):
+    edges = ", ".join(f"[a, z{i}]" for i in range(500))
+    msg = error(tmp_path, f"places: {{a: [0, 0]}}\nedges: [{edges}]\n")
+    assert msg.count("unknown place") == 20 and "… and 480 more" in msg
+
+
+def test_a_yaml_error_names_the_line_where_the_broken_construct_starts(tmp_path):
+    msg = error(tmp_path, "places:\n  a: [0, 0\n  b: [1, 0]\nedges: []\n")
+    assert msg.split(": ", 1)[1].startswith("line 2: invalid YAML") and "at line 3" in msg
+    msg = error(tmp_path, 'places:\n  a: "x\nedges: []\n')
+    assert "line 2: invalid YAML" in msg  # not line 4, past the end of the file
+
+
+# -- images stay inside the map's folder and are PNG or JPEG by their bytes --------------------
+
+
+def image_map(tmp_path, image: str) -> str:
+    return error(
+        tmp_path,
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n"
+        f"  r: {{rect: [0, -1, 1, 1], images: [{json.dumps(image)}]}}\n",
+    )
+
+
+def test_an_image_path_outside_the_maps_folder_is_refused(tmp_path):
+    (tmp_path / "outside.png").write_bytes(PNG)
+    (tmp_path / "maps").mkdir()
+    path = tmp_path / "maps" / "map.yaml"
+    for image in ["/etc/passwd", "../../../etc/hostname", "../outside.png", str(tmp_path / "outside.png")]:
+        path.write_text(
+            "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n"
+            f"  r: {{rect: [0, -1, 1, 1], images: [{json.dumps(image)}]}}\n"
+        )
+        with pytest.raises(MapError, match="leads outside the images folder"):
+            load_map(path)
+
+
+def test_a_symlink_out_of_the_maps_folder_is_refused(tmp_path):
+    (tmp_path / "maps").mkdir()
+    (tmp_path / "secret.png").write_bytes(PNG)
+    (tmp_path / "maps" / "link.png").symlink_to(tmp_path / "secret.png")
+    path = tmp_path / "maps" / "map.yaml"
+    path.write_text("places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [link.png]}\n")
+    with pytest.raises(MapError, match="leads outside"):
+        load_map(path)
+
+
+def test_an_images_root_given_explicitly_admits_images_under_it(tmp_path):
+    (tmp_path / "shared").mkdir()
+    (tmp_path / "shared" / "r.jpg").write_bytes(b"\xff\xd8\xff\xe0" + bytes(16))
+    (tmp_path / "maps").mkdir()
+    path = tmp_path / "maps" / "map.yaml"
+    path.write_text("places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [../shared/r.jpg]}\n")
+    with pytest.raises(MapError, match="leads outside"):
+        load_map(path)
+    assert load_map(path, images_root=tmp_path).regions["r"].images == (str(tmp_path / "maps" / "../shared/r.jpg"),)
+
+
+def test_a_file_that_is_not_png_or_jpeg_by_its_bytes_is_refused(tmp_path):
+    (tmp_path / "fake.png").write_text("root:x:0:0:root:/root:/bin/bash\n")
+    assert "is not a PNG or JPEG file" in image_map(tmp_path, "fake.png")
+
+
+def test_a_path_inside_the_folder_through_dotdot_is_fine(tmp_path):
+    (tmp_path / "img").mkdir()
+    (tmp_path / "r.png").write_bytes(PNG)
+    path = write(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [img/../r.png]}\n")
+    assert load_map(path).regions["r"].images

@@ -11,12 +11,13 @@ from __future__ import annotations
 
 import asyncio
 import dataclasses
-import json
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from cors.errors import CorsError
+from cors.errors import CorsError, clip
+from cors.images import read_image
+from cors.mapfile import read_data
 from cors.planners import Problem
 
 
@@ -45,16 +46,22 @@ def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list
     """region id → PNG bytes, from a ``cors render`` output directory's index.json."""
     index_path = Path(images_dir) / "index.json"
     try:
-        index = json.loads(index_path.read_text("utf-8"))
-    except (OSError, ValueError) as exc:
-        raise DescriberError(f"{index_path}: cannot read the render index ({exc})") from None
+        index = read_data(index_path)
+    except CorsError as exc:
+        raise DescriberError(f"cannot read the render index: {exc}") from None
+    if not isinstance(index, Mapping) or not isinstance(index.get("scenarios") or {}, Mapping):
+        raise DescriberError(f"{index_path}: not a render index (a mapping with 'scenarios')")
     regions = (index.get("scenarios") or {}).get(scenario_id)
     if not regions:
         raise DescriberError(f"{index_path} has no images of scenario {scenario_id}; render it with cors render")
     out = {}
     for rid, entry in regions.items():
-        files = [f["file"] if isinstance(f, Mapping) else f for f in entry.get("images", [])]
-        out[rid] = [(Path(images_dir) / f).read_bytes() for f in files]
+        listed = entry.get("images", []) if isinstance(entry, Mapping) else []
+        files = [f.get("file") if isinstance(f, Mapping) else f for f in listed]
+        try:  # only PNG or JPEG files inside the render directory are sent to a model
+            out[rid] = [read_image(f, images_dir) for f in files]
+        except (ValueError, OSError) as exc:
+            raise DescriberError(f"{index_path}: region {clip(rid, 40)}: {exc}") from None
     return out
 
 
