@@ -50,6 +50,19 @@ class CorsError(Exception):
     """Base class of every error CoRS raises on purpose."""
 
 
+def problems_message(source: str | None, problems: list[str]) -> str:
+    """One message for every problem of ``source``: one line, or a count and a list of at most
+    :data:`MAX_PROBLEMS_SHOWN` lines of at most :data:`MAX_LINE` characters each."""
+    prefix = f"{clip_text(source, MAX_LINE)}: " if source else ""
+    shown = [clip_text(p, MAX_LINE) for p in problems[:MAX_PROBLEMS_SHOWN]]
+    if len(problems) == 1:
+        return prefix + shown[0]
+    message = prefix + f"{len(problems)} problems:\n" + "\n".join(f"  - {p}" for p in shown)
+    if len(problems) > len(shown):
+        message += f"\n  … and {len(problems) - len(shown)} more"
+    return message
+
+
 class ProblemsError(CorsError, ValueError):
     """Bad input with one line per offending item in ``problems``; ``str()`` joins them, so a
     whole file is reported in one message, prefixed by its ``source``. The message shows at
@@ -61,15 +74,7 @@ class ProblemsError(CorsError, ValueError):
             problems = [problems]
         self.problems = list(problems)
         self.source = source
-        prefix = f"{clip_text(source, MAX_LINE)}: " if source else ""
-        shown = [clip_text(p, MAX_LINE) for p in self.problems[:MAX_PROBLEMS_SHOWN]]
-        if len(self.problems) == 1:
-            message = prefix + shown[0]
-        else:
-            message = prefix + f"{len(self.problems)} problems:\n" + "\n".join(f"  - {p}" for p in shown)
-            if len(self.problems) > len(shown):
-                message += f"\n  … and {len(self.problems) - len(shown)} more"
-        super().__init__(message)
+        super().__init__(problems_message(source, self.problems))
 
 
 class MapError(ProblemsError):

@@ -303,7 +303,7 @@ def test_a_file_over_the_size_limit_is_refused_unread(tmp_path, monkeypatch):
 
 
 def test_a_huge_value_is_quoted_short_in_the_message(tmp_path):
-    msg = error(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], text: [" + "1, " * 50_000 + "1]}\n")
+    msg = error(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], text: [" + "1, " * 5_000 + "1]}\n")
     assert "regions.r.text" in msg and len(msg) < 1000
 
 

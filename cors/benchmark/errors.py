@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from cors.errors import CorsError
+from cors.errors import CorsError, problems_message
 
 
 class BenchmarkError(CorsError, ValueError):
@@ -13,7 +13,5 @@ class BenchmarkError(CorsError, ValueError):
 
 
 def join_problems(source: str, problems: list[str]) -> str:
-    """One message for every problem of a file: one line, or a count and a list."""
-    if len(problems) == 1:
-        return f"{source}: {problems[0]}"
-    return f"{source}: {len(problems)} problems:\n" + "\n".join(f"  - {p}" for p in problems)
+    """One message for every problem of a file: one line, or a count and a (capped) list."""
+    return problems_message(source, problems)

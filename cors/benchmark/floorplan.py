@@ -23,7 +23,9 @@ from shapely.ops import unary_union
 
 from cors.benchmark.errors import BenchmarkError, join_problems
 from cors.kinds import FURNITURE
+from cors.errors import clip
 from cors.mapfile import read_data, schema_problems
+from cors.maps import MAX_COORD
 
 FURNITURE_KINDS = frozenset(FURNITURE)
 """Furniture kinds a floor plan may use (the format's table, :mod:`cors.kinds`)."""
@@ -67,8 +69,8 @@ def floorplan_problems(data: Any) -> list[str]:
     if problems:
         return problems
     # What the schema cannot say: positive sizes, ordered rectangles, known kinds, unique ids.
-    if min(data["size"]) <= 0:
-        problems.append(f"size must be [width, depth] in metres, got {data['size']!r}")
+    if min(data["size"]) <= 0 or max(data["size"]) > MAX_COORD:
+        problems.append(f"size must be [width, depth] in metres, each at most {MAX_COORD:g}, got {clip(data['size'])}")
     ids: set[str] = set()
     for i, item in enumerate(data["furniture"]):
         where = f"furniture[{i}] ({item['id']})"
@@ -103,7 +105,8 @@ def floorplan_problems(data: Any) -> list[str]:
             "map differs from the map generated from the aisles; run "
             "'python -m cors.benchmark.regen FILE' to regenerate it"
         )
-    problems += free_floor_problems(data)
+    # on the generated map: the stored one may be malformed (it is reported above if it differs)
+    problems += free_floor_problems({**data, "map": generated})
     return problems
 
 
