@@ -286,3 +286,28 @@ def test_mutated_floor_plans_give_a_message_or_a_build(tmp_path, env):
         result = invoke(["bench", "build", "--data", str(root), "--out", str(tmp_path / "ps.json")], f"{env} case {i}")
         if expected is not None:
             assert result.exit_code == 2 and expected in result.stderr, (i, result.stderr[:300])
+
+
+# -- situations and scenarios: cors render FLOORPLAN --situations ... ---------------------------
+
+RENDER_CASES = 8
+
+
+def test_mutated_situation_files_give_a_message(tmp_path):
+    """``--scenario`` names none, so every case stops before rendering: at a message about the
+    files, or at "no scenario"."""
+    pytest.importorskip("PIL")
+    env = DATA / "restaurant"
+    rng = random.Random(f"{SEED}-render")
+    floorplan = tmp_path / "floorplan.yaml"
+    shutil.copy(env / "floorplan.yaml", floorplan)
+    for name in ("situations.yaml", "scenarios.yaml"):
+        text = (env / name).read_text("utf-8")
+        for i, mutated in enumerate(mutations(text, rng, RENDER_CASES)):
+            files = {n: tmp_path / n for n in ("situations.yaml", "scenarios.yaml")}
+            for n, path in files.items():
+                path.write_text(mutated if n == name else (env / n).read_text("utf-8"), "utf-8")
+            args = ["render", str(floorplan), "--out", str(tmp_path / "out"), "--scenario", "__none__"]
+            args += [x for path in files.values() for x in ("--situations", str(path))]
+            result = invoke(args, f"{name} case {i}")
+            assert result.exit_code == 2, (name, i, result.stdout[:300])

@@ -14,8 +14,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cors.errors import MapError
+from cors.errors import MapError, clip
 from cors.mapfile import read_data
+from cors.maps import MAX_COORD, _hashable
 from cors.sim.batch import RegionJob
 from cors.sim.errors import SceneError
 
@@ -128,8 +129,11 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
             data = read_data(path)
             if not isinstance(data, Mapping):
                 raise SceneError(f"{path}: must be a mapping with 'situations' and/or 'scenarios'")
-            catalogue.update(data.get("situations") or {})
-            scenarios.extend(data.get("scenarios") or [])
+            found, listed = data.get("situations") or {}, data.get("scenarios") or []
+            if not isinstance(found, Mapping) or not isinstance(listed, list):
+                raise SceneError(f"{path}: 'situations' must be a mapping and 'scenarios' a list")
+            catalogue.update(found)
+            scenarios.extend(listed)
     except MapError as exc:
         raise SceneError(str(exc)) from None
     if not isinstance(plan, Mapping):
@@ -150,9 +154,9 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
                 if isinstance(spec, Mapping)
                 else None
             )
-            if situation not in catalogue:
+            if not _hashable(situation) or situation not in catalogue:
                 problems.append(
-                    f"scenario {sid!r} region {rid!r}: no situation {situation!r} in the catalogue"
+                    f"scenario {clip(sid, 40)} region {clip(rid, 40)}: no situation {clip(situation, 80)} in the catalogue"
                 )
                 continue
             props = (
@@ -160,10 +164,15 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
                 if isinstance(catalogue[situation], Mapping)
                 else None
             )
-            rect = spec.get("rect")
-            if not (isinstance(rect, list) and len(rect) == 4):
+            rect = spec.get("rect") if isinstance(spec, Mapping) else None
+            if not (
+                isinstance(rect, list)
+                and len(rect) == 4
+                and all(isinstance(v, (int, float)) and not isinstance(v, bool) and abs(v) <= MAX_COORD for v in rect)
+            ):
                 problems.append(
-                    f"scenario {sid!r} region {rid!r}: rect must be [x0, y0, x1, y1], got {rect!r}"
+                    f"scenario {clip(sid, 40)} region {clip(rid, 40)}: rect must be [x0, y0, x1, y1] "
+                    f"in metres within ±{MAX_COORD:g}, got {clip(rect, 80)}"
                 )
                 continue
             jobs.append(
