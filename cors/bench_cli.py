@@ -14,7 +14,7 @@ from typing import Annotated, NoReturn
 
 import typer
 
-from cors.errors import CorsError
+from cors.errors import CorsError, install_hint
 
 app = typer.Typer(
     help="The commonsense planning benchmark: build, inspect and plot the problem set.",
@@ -135,7 +135,7 @@ def plot(
     try:
         from cors.benchmark.plot import plot_scenario
     except ImportError:
-        _fail("plotting needs matplotlib: pip install 'cors-planner[plot]'")
+        _fail(f"plotting needs matplotlib: {install_hint('plot')}")
     try:
         ps = load_problem_set()
     except CorsError as exc:

@@ -20,6 +20,11 @@ MAX_LINE = 500
 """A problem line in a message is cut to this many characters."""
 
 
+def install_hint(extra: str) -> str:
+    """How to install the optional dependencies ``extra``, in both forms the README uses."""
+    return f"pip install 'cors-planner[{extra}]' (from a checkout: pip install '.[{extra}]')"
+
+
 def clip(value: object, limit: int = MAX_QUOTE) -> str:
     """A ``repr`` of ``value`` of at most about ``limit`` characters, for quoting input in a
     message: a huge value (a long text, a deep or aliased structure) never floods the output,

@@ -88,7 +88,9 @@ def build_lineup(names: Sequence[str], options: ModelOptions | None = None) -> L
     if wanted_models:
         if not options.model:
             raise LineupError(
-                f"{', '.join(wanted_models)} need a model: add --model, e.g. "
+                f"the {', '.join(wanted_models)} planner"
+                + (" needs" if len(wanted_models) == 1 else "s need")
+                + " a model: add --model, e.g. "
                 "--model anthropic:claude-haiku-4-5 or --model openai:gpt-4o-mini --base-url URL"
             )
         from cors.llm_judge import LLMJudge, make_model_planner

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from cors.errors import CorsError
+from cors.errors import CorsError, install_hint
 
 if TYPE_CHECKING:  # Pillow-dependent modules: imported inside the command, after its check
     from cors.sim.batch import RegionJob
@@ -131,7 +131,7 @@ def render(
         from cors.sim.render import SUPERSAMPLE
         from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files
     except ImportError as exc:
-        typer.echo(f"error: rendering needs Pillow: pip install 'cors-planner[sim]' ({exc})", err=True)
+        typer.echo(f"error: rendering needs Pillow: {install_hint('sim')} ({exc})", err=True)
         raise typer.Exit(2) from None
 
     try:

@@ -108,3 +108,15 @@ def test_a_file_that_cannot_be_written_is_one_line_not_a_traceback(tmp_path):
     out = cors("bench", "view", str(run_dir), "--out", str(blocker / "x.html"))
     assert out.returncode == 2 and "Traceback" not in out.stderr
     assert out.stderr.strip() == f"error: Not a directory ({blocker / 'x.html'})"
+
+
+def test_check_counts_are_pluralised(tmp_path):
+    path = tmp_path / "one.yaml"
+    path.write_text("places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1]}\n")
+    assert "ok — 2 places, 1 edge, 1 region" in run("check", str(path)).stdout
+
+
+def test_install_hints_give_both_forms_of_the_readme():
+    from cors.errors import install_hint
+
+    assert install_hint("plot") == "pip install 'cors-planner[plot]' (from a checkout: pip install '.[plot]')"

@@ -15,7 +15,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from cors.errors import CorsError, clip
+from cors.errors import CorsError, clip, install_hint
 from cors.images import read_image
 from cors.mapfile import read_data
 from cors.planners import Problem
@@ -32,7 +32,7 @@ def render_region_images(environment: Any, scenario: Any) -> dict[str, list[byte
         from cors.sim.render import png_bytes
         from cors.sim.scene import Scene
     except ImportError as exc:
-        raise DescriberError(f"describing images needs the simulator: pip install 'cors-planner[sim]' ({exc})") from None
+        raise DescriberError(f"describing images needs the simulator: {install_hint('sim')} ({exc})") from None
     scene = Scene.from_floorplan(environment.floorplan, source=environment.id)
     out: dict[str, list[bytes]] = {}
     for rid, region in scenario.regions.items():

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from cors.benchmark.report import LABELS, ordered_planners
-from cors.errors import CorsError
+from cors.errors import CorsError, install_hint
 
 TYPES = ("unstated_care", "situational_urgency", "robot_duty", "available_detour")
 TYPE_LABELS = {
@@ -35,7 +35,7 @@ def _pyplot():
         import matplotlib.pyplot as plt
     except ImportError:
         raise FigureError(
-            "figures need matplotlib: pip install 'cors-planner[plot]'"
+            f"figures need matplotlib: {install_hint('plot')}"
         ) from None
     return plt
 

@@ -16,6 +16,7 @@ import weakref
 from collections.abc import Mapping
 from typing import Any
 
+from cors.errors import install_hint
 from cors.models.errors import (
     ModelConfigError,
     ModelTimeout,
@@ -28,7 +29,7 @@ from cors.models.types import Completion, Image, Request, StopReason, Usage
 
 DEFAULT_BASE_URL = "https://api.anthropic.com"
 SDK_TIMEOUT = 3600.0
-INSTALL_HINT = "pip install 'cors-planner[anthropic]'"
+INSTALL_HINT = install_hint("anthropic")
 
 _STOP: Mapping[str, StopReason] = {
     "end_turn": "end",

@@ -17,6 +17,7 @@ import weakref
 from collections.abc import Mapping
 from typing import Any, Literal
 
+from cors.errors import install_hint
 from cors.models.errors import (
     ModelConfigError,
     ModelTimeout,
@@ -29,7 +30,7 @@ from cors.models.types import Completion, Image, Request, StopReason, Usage
 
 DEFAULT_BASE_URL = "https://api.openai.com/v1"
 SDK_TIMEOUT = 3600.0
-INSTALL_HINT = "pip install 'cors-planner[openai]'"
+INSTALL_HINT = install_hint("openai")
 # Sent as the key to a local server that checks none (vLLM and Ollama accept any).
 NO_KEY = "no-key"
 

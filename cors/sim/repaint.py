@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from cors.errors import install_hint
 from cors.models.cache import canonical_json
 from cors.models.client import RetryPolicy
 from cors.models.errors import CacheError, ModelConfigError, ModelTimeout, ProviderError, scrub
@@ -52,7 +53,7 @@ REPAINT_PROMPT = (
 )
 
 PROVIDERS = ("openai",)
-INSTALL_HINT = "pip install 'cors-planner[repaint]'"
+INSTALL_HINT = install_hint("repaint")
 DEFAULT_SIZE = "1024x1024"
 DEFAULT_TIMEOUT = 300.0
 """Seconds per attempt: an image edit takes far longer than a chat answer."""

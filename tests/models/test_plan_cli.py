@@ -45,6 +45,6 @@ def test_cors_on_my_map_asks_the_model_and_prints_route_ranking_and_judgments(se
 def test_a_model_planner_needs_a_model_and_a_model_needs_a_planner(tmp_path):
     base = ["plan", str(EXAMPLES / "corridor.yaml"), "-s", "entrance", "-g", "backroom"]
     no_model = runner.invoke(app, [*base, "--planner", "cors"])
-    assert no_model.exit_code == 2 and "need a model" in no_model.stderr
+    assert no_model.exit_code == 2 and "the cors planner needs a model" in no_model.stderr
     no_planner = runner.invoke(app, [*base, "--model", "anthropic:claude-haiku-4-5"])
     assert no_planner.exit_code == 2 and "--model needs a --planner" in no_planner.stderr

@@ -186,4 +186,4 @@ def test_without_pillow_render_says_which_extra_to_install(tmp_path, monkeypatch
     monkeypatch.setitem(sys.modules, "PIL", None)  # import PIL now fails
     result = CliRunner().invoke(app, [*ARGS, "--out", str(tmp_path)])
     assert result.exit_code == 2
-    assert "rendering needs Pillow: pip install 'cors-planner[sim]'" in result.output
+    assert "rendering needs Pillow: pip install 'cors-planner[sim]' (from a checkout: pip install '.[sim]')" in result.output
