@@ -260,7 +260,7 @@ def _schema_message(err: jsonschema.ValidationError) -> str:
     if err.validator == "oneOf" and err.absolute_path and err.absolute_path[0] == "regions":
         return "a region needs exactly one of 'rect: [x0, y0, x1, y1]' or 'polygon: [[x, y], ...]'"
     if err.validator == "oneOf" and err.absolute_path and err.absolute_path[0] == "places":
-        return f"a place is [x, y] or {{xy: [x, y], name: ...}}, got {err.instance!r}"
+        return f"a place is [x, y] or {{xy: [x, y], name: ...}}, got {clip(err.instance, 80)}"
     if err.validator == "additionalProperties":
         return err.message.replace("Additional properties are not allowed", "unknown key")
     return err.message
