@@ -86,6 +86,16 @@ def _out_of_range(x: object, limit: float) -> bool:
     return not abs(x) <= limit  # written so that nan is out of range
 
 
+def _numbers(xy: object) -> list[Any]:
+    """The items of a position given as any sequence (a list, a tuple, a numpy array), or []."""
+    if isinstance(xy, (str, bytes, Mapping)) or not isinstance(xy, Iterable):
+        return []
+    try:
+        return list(xy)  # type: ignore[call-overload]
+    except TypeError:
+        return []
+
+
 def bounds_problems(
     places: Mapping[Place, Any], edges: Sequence[Any], regions: Sequence[Region]
 ) -> list[str]:
@@ -100,7 +110,7 @@ def bounds_problems(
         bad = place_id_problem(pid)
         if bad:
             problems.append(bad)
-        if isinstance(xy, (list, tuple)) and any(_out_of_range(c, MAX_COORD) for c in xy):
+        if _numbers(xy) and any(_out_of_range(c, MAX_COORD) for c in _numbers(xy)):
             problems.append(
                 f"place {clip(pid, 40)}: coordinates must be within ±{MAX_COORD:g} m, got {clip(xy, 80)}"
             )

@@ -375,3 +375,14 @@ def test_a_path_inside_the_folder_through_dotdot_is_fine(tmp_path):
     (tmp_path / "r.png").write_bytes(PNG)
     path = write(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [img/../r.png]}\n")
     assert load_map(path).regions["r"].images
+
+
+def test_positions_from_a_networkx_graph_are_range_checked_too():
+    import numpy as np
+
+    graph = nx.Graph()
+    graph.add_node("a", pos=np.array([0.0, 0.0]))
+    graph.add_node("b", pos=np.array([1e308, 0.0]))
+    graph.add_edge("a", "b")
+    with pytest.raises(MapError, match="place 'b': coordinates must be within"):
+        TopologicalMap.from_graph(graph)
