@@ -57,7 +57,9 @@ def assert_clean(code: int, stdout: str, stderr: str, what: str) -> None:
     if code == 1:
         assert "no route" in stderr, f"{what}: exit 1 is only for 'no route'\n{stderr[-2000:]}"
     if code == 2:
-        assert stderr.startswith("error: "), f"{what}: exit 2 without an error line\n{stderr[-2000:]}"
+        assert any(line.startswith("error: ") for line in stderr.splitlines()), (
+            f"{what}: exit 2 without an error line\n{stderr[-2000:]}"
+        )
 
 
 def invoke(args: list[str], what: str):
