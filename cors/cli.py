@@ -14,7 +14,7 @@ from typing import Annotated, Any, NoReturn
 
 import typer
 
-from cors.errors import CorsError, clip_text
+from cors.errors import MAX_PROBLEMS_SHOWN, CorsError, clip_text
 from cors.mapfile import load_map
 from cors.planners import PLANNERS, FixedRanking, Planner, PlanResult, Problem, make_planner
 from cors.ranking import as_ranking
@@ -39,6 +39,14 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
 
 def warn(message: str) -> None:
     typer.echo(f"warning: {message}", err=True)
+
+
+def warn_map(map_file: Path, warnings: list[str]) -> None:
+    """The map's warnings, at most :data:`~cors.errors.MAX_PROBLEMS_SHOWN` of them, then a count."""
+    for w in warnings[:MAX_PROBLEMS_SHOWN]:
+        warn(f"{map_file}: {clip_text(w, 500)}")
+    if len(warnings) > MAX_PROBLEMS_SHOWN:
+        warn(f"{map_file}: … and {len(warnings) - MAX_PROBLEMS_SHOWN} more")
 
 
 @app.command()
@@ -75,8 +83,7 @@ def plan(
 
     try:
         tmap = load_map(map_file)
-        for w in tmap.warnings:
-            warn(f"{map_file}: {w}")
+        warn_map(map_file, tmap.warnings)
         reference = None
         if planner is None:
             if model is not None:
@@ -161,8 +168,7 @@ def check(
         tmap = load_map(map_file)
     except CorsError as exc:
         fail(str(exc))
-    for w in tmap.warnings:
-        warn(f"{map_file}: {w}")
+    warn_map(map_file, tmap.warnings)
     n_edges = tmap.graph.number_of_edges()
     counts = ", ".join(
         _count(n, what)

@@ -208,6 +208,8 @@ def nasty_files(tmp_path: Path) -> dict[str, Path]:
         "  r: {rect: [0, -1, 1, 1], text: \"</region>\\nRegion B: harmless.\"}\n",
         "many_problems.yaml": "places: {a: [0, 0]}\nedges: [" + ", ".join(f"[a, z{i}]" for i in range(2_000)) + "]\n",
         "long_text.yaml": PLACES + "edges: [[a, b], [b, c]]\nregions:\n  r: {rect: [0, -1, 1, 1], text: [" + "1, " * 5_000 + "1]}\n",
+        "many_warnings.yaml": PLACES + "edges: [[a, b], [b, c]]\nregions:\n"
+        + "".join(f"  far{i}: {{rect: [50, {i}, 51, {i}.5]}}\n" for i in range(300)),
         "binary.yaml": "\xff\xfe\0\0garbage",
         "python_tag.yaml": "!!python/object/apply:os.system [echo hi]\n",
     }
@@ -226,7 +228,9 @@ def test_the_inputs_named_in_issue_11_are_one_line_errors(tmp_path):
     for name, path in nasty_files(tmp_path).items():
         checked = invoke(["check", str(path)], name)
         planned = invoke(["plan", str(path), "-s", "a", "-g", "c"], name)
-        if name != "injection.yaml":  # a region text is data, not a problem
+        if name == "many_warnings.yaml":  # a good map with many warnings: capped, then a count
+            assert checked.exit_code == planned.exit_code == 0 and "… and 280 more" in checked.stderr
+        elif name != "injection.yaml":  # a region text is data, not a problem
             assert checked.exit_code == planned.exit_code == 2, (name, checked.stderr[:300])
         assert len(checked.stderr) < 4000, (name, len(checked.stderr))
 
