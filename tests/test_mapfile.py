@@ -296,9 +296,9 @@ def test_a_recursive_alias_is_refused(tmp_path):
 
 
 def test_a_file_over_the_size_limit_is_refused_unread(tmp_path, monkeypatch):
-    import cors.mapfile
+    import cors.datafile
 
-    monkeypatch.setattr(cors.mapfile, "MAX_FILE_BYTES", 100)
+    monkeypatch.setattr(cors.datafile, "MAX_FILE_BYTES", 100)
     assert "larger than" in error(tmp_path, "places: {a: [0, 0]}\n" + "#" * 200 + "\nedges: []\n")
 
 
