@@ -4,6 +4,9 @@ Bad input and "no answer" are different exceptions raised at different times, as
 networkx (``NodeNotFound`` before a search, ``NetworkXNoPath`` after it): a
 :class:`MapError` or :class:`RankingError` is raised before any search starts and names the
 offending place, edge or region; :class:`NoRoute` is raised by a search that found nothing.
+
+Messages quote input through :func:`clip` and :func:`problems_message`, so no value, however
+large, floods the output; :func:`install_hint` words every "pip install" hint the same way.
 """
 
 from __future__ import annotations
@@ -18,6 +21,13 @@ MAX_PROBLEMS_SHOWN = 20
 
 MAX_LINE = 500
 """A problem line in a message is cut to this many characters."""
+
+
+_REPR = reprlib.Repr()
+_REPR.maxlevel = 3
+_REPR.maxstring = MAX_QUOTE
+_REPR.maxother = MAX_QUOTE
+_REPR.maxlong = 40
 
 
 def install_hint(extra: str) -> str:
@@ -36,19 +46,11 @@ def clip(value: object, limit: int = MAX_QUOTE) -> str:
     return clip_text(text, limit)
 
 
-_REPR = reprlib.Repr()
-_REPR.maxlevel = 3
-_REPR.maxstring = MAX_QUOTE
-_REPR.maxother = MAX_QUOTE
-_REPR.maxlong = 40
-
-
 def clip_text(text: str, limit: int = MAX_QUOTE) -> str:
     """``text`` cut to ``limit`` characters, with ``… (N characters)`` when it was cut."""
     if len(text) <= limit:
         return text
     return f"{text[:limit]}… ({len(text)} characters)"
-
 
 
 class CorsError(Exception):

@@ -386,3 +386,15 @@ def test_positions_from_a_networkx_graph_are_range_checked_too():
     graph.add_edge("a", "b")
     with pytest.raises(MapError, match="place 'b': coordinates must be within"):
         TopologicalMap.from_graph(graph)
+
+
+def test_clip_quotes_any_value_short_without_expanding_it():
+    from cors.errors import clip
+
+    shared = [1]
+    for _ in range(40):  # 2**40 leaves if expanded
+        shared = [shared, shared]
+    assert len(clip(shared)) < 260
+    assert len(clip("x" * 10**6)) < 260
+    assert clip(10**5000) == "<an integer of 16610 bits>"
+    assert clip("a\0") == "'a\\x00'"
