@@ -7,13 +7,14 @@ from __future__ import annotations
 
 import asyncio
 import json
+import os
 import sys
 from pathlib import Path
 from typing import Annotated, Any, NoReturn
 
 import typer
 
-from cors.errors import CorsError
+from cors.errors import MAX_PROBLEMS_SHOWN, CorsError, clip_text
 from cors.mapfile import load_map
 from cors.nav2 import EDGE_TYPES, map_to_geojson, route_feature
 from cors.planners import PLANNERS, FixedRanking, Planner, PlanResult, Problem, make_planner
@@ -39,6 +40,14 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
 
 def warn(message: str) -> None:
     typer.echo(f"warning: {message}", err=True)
+
+
+def warn_map(map_file: Path, warnings: list[str]) -> None:
+    """The map's warnings, at most :data:`~cors.errors.MAX_PROBLEMS_SHOWN` of them, then a count."""
+    for w in warnings[:MAX_PROBLEMS_SHOWN]:
+        warn(f"{map_file}: {clip_text(w, 500)}")
+    if len(warnings) > MAX_PROBLEMS_SHOWN:
+        warn(f"{map_file}: … and {len(warnings) - MAX_PROBLEMS_SHOWN} more")
 
 
 @app.command()
@@ -83,8 +92,7 @@ def plan(
         fail("--json and --geojson do not go together; give one of them")
     try:
         tmap = load_map(map_file, regions=regions)
-        for w in tmap.warnings:
-            warn(f"{map_file}: {w}")
+        warn_map(map_file, tmap.warnings)
         reference = None
         if planner is None:
             if model is not None:
@@ -179,12 +187,17 @@ def check(
         tmap = load_map(map_file, regions=regions)
     except CorsError as exc:
         fail(str(exc))
-    for w in tmap.warnings:
-        warn(f"{map_file}: {w}")
+    warn_map(map_file, tmap.warnings)
     n_edges = tmap.number_of_edges()
-    typer.echo(
-        f"{map_file}: ok — {len(tmap.places)} places, {n_edges} edges, {len(tmap.region_ids)} regions"
+    counts = ", ".join(
+        _count(n, what)
+        for n, what in ((len(tmap.places), "place"), (n_edges, "edge"), (len(tmap.region_ids), "region"))
     )
+    typer.echo(f"{map_file}: ok — {counts}")
+
+
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
 
 
 EXPORT_FORMATS = ("nav2",)
@@ -206,8 +219,7 @@ def export(
         tmap = load_map(map_file, regions=regions)
     except CorsError as exc:
         fail(str(exc))
-    for w in tmap.warnings:
-        warn(f"{map_file}: {w}")
+    warn_map(map_file, tmap.warnings)
     data = map_to_geojson(tmap, base_dir=out.resolve().parent)
     out.write_text(json.dumps(data, indent=2, allow_nan=False) + "\n", encoding="utf-8")
     n_edges = sum(1 for f in data["features"] if f["geometry"]["type"] in EDGE_TYPES)
@@ -232,8 +244,21 @@ def main() -> None:
         sys.exit(130)
     except OSError as exc:
         # a file that cannot be read or written: say which, without a traceback
-        where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
-        typer.echo(f"error: {exc.strerror or exc}{where}", err=True)
+        where = f" ({clip_text(str(exc.filename))})" if getattr(exc, "filename", None) else ""
+        typer.echo(f"error: {clip_text(str(exc.strerror or exc))}{where}", err=True)
+        sys.exit(EXIT_BAD_INPUT)
+    except CorsError as exc:  # a library error a command did not catch itself
+        typer.echo(f"error: {clip_text(str(exc), 4000)}", err=True)
+        sys.exit(EXIT_BAD_INPUT)
+    except Exception as exc:  # noqa: BLE001 - no input may end in a traceback
+        # A bug, not the user's fault; still one line, and never exit 1 (that means "no route").
+        if os.environ.get("CORS_DEBUG"):
+            raise
+        typer.echo(
+            f"error: internal error ({type(exc).__name__}: {clip_text(str(exc))}); please report it "
+            "with the input that caused it (CORS_DEBUG=1 shows the traceback)",
+            err=True,
+        )
         sys.exit(EXIT_BAD_INPUT)
 
 

@@ -16,12 +16,15 @@ from pathlib import Path
 from typing import Any
 
 import jsonschema
-import yaml
 
 from cors import geometry, nav2
-from cors.errors import MapError
-from cors.maps import Region, TopologicalMap, _hashable, _polyline_length
+from cors.datafile import read_data
+from cors.errors import MapError, clip, clip_text
+from cors.images import resolve_image
+from cors.maps import MAX_COORD, Region, TopologicalMap, _out_of_range, _polyline_length
 
+
+__all__ = ["SCHEMAS", "load_map", "map_from_data", "map_to_data", "read_data", "resolve_images", "schema", "schema_problems"]
 
 SCHEMAS = ("map", "floorplan", "situations", "scenarios")
 """The JSON Schemas shipped in ``cors/schemas/``: map files, and an environment's files."""
@@ -37,63 +40,11 @@ def schema(name: str = "map") -> dict[str, Any]:
     return json.loads(text)
 
 
-class _UniqueKeyLoader(yaml.SafeLoader):
-    """A safe YAML loader that rejects duplicate keys instead of keeping the last one."""
-
-
-def _construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False):
-    seen: dict[Any, int] = {}
-    for key_node, _ in node.value:
-        key = loader.construct_object(key_node, deep=deep)
-        line = key_node.start_mark.line + 1
-        if _hashable(key) and key in seen:
-            raise MapError(f"line {line}: duplicate key {key!r} (first at line {seen[key]})")
-        if _hashable(key):
-            seen[key] = line
-    return loader.construct_mapping(node, deep=deep)
-
-
-_UniqueKeyLoader.add_constructor(
-    yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping
-)
-
-
-def _json_pairs(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for key, value in pairs:
-        if key in out:
-            raise MapError(f"duplicate key {key!r}")
-        out[key] = value
-    return out
-
-
-def read_data(path: str | Path) -> Any:
-    """Parse a YAML or JSON file (``.json``/``.geojson``; YAML otherwise), rejecting duplicate keys."""
-    path = Path(path)
-    source = str(path)
-    try:
-        text = path.read_text("utf-8")
-    except FileNotFoundError:
-        raise MapError("no such file", source) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise MapError(f"cannot read the file ({exc})", source) from None
-    try:
-        if path.suffix.lower() in (".json", ".geojson"):
-            return json.loads(text, object_pairs_hook=_json_pairs)
-        return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
-    except MapError as exc:
-        raise MapError(exc.problems, source) from None
-    except json.JSONDecodeError as exc:
-        raise MapError(f"line {exc.lineno}: invalid JSON ({exc.msg})", source) from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"line {mark.line + 1}: " if mark else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise MapError(f"{where}invalid YAML ({problem})", source) from None
-
-
-def load_map(path: str | Path, *, regions: str | Path | None = None) -> TopologicalMap:
-    """Read and validate a map file; image paths are resolved relative to the file.
+def load_map(
+    path: str | Path, *, regions: str | Path | None = None, images_root: str | Path | None = None
+) -> TopologicalMap:
+    """Read and validate a map file; image paths are resolved relative to the file and must
+    stay inside its folder, or inside ``images_root`` when one is given.
 
     A GeoJSON FeatureCollection (a Nav2 route graph, :mod:`cors.nav2`) is read as one;
     anything else is a CoRS map file. ``regions`` names a separate regions file
@@ -101,31 +52,35 @@ def load_map(path: str | Path, *, regions: str | Path | None = None) -> Topologi
     """
     path = Path(path)
     data = read_data(path)
-    extra = load_regions(regions) if regions is not None else []
+    extra = load_regions(regions, images_root=images_root) if regions is not None else []
     if nav2.is_geojson(data):
-        return nav2.map_from_geojson(data, source=str(path), base_dir=path.parent, regions=extra)
-    tmap = map_from_data(data, source=str(path), base_dir=path.parent)
+        return nav2.map_from_geojson(
+            data, source=str(path), base_dir=path.parent, regions=extra, images_root=images_root
+        )
+    tmap = map_from_data(data, source=str(path), base_dir=path.parent, images_root=images_root)
     if not extra:
         return tmap
     twice = [r.id for r in extra if r.id in tmap.regions]
     if twice:
-        raise MapError([f"region {rid!r} is both in the map and in {regions}" for rid in twice], str(path))
+        raise MapError([f"region {clip(rid, 80)} is both in the map and in {regions}" for rid in twice], str(path))
     return tmap.with_regions([*tmap.regions.values(), *extra])
 
 
-def load_regions(path: str | Path) -> list[Region]:
+def load_regions(path: str | Path, *, images_root: str | Path | None = None) -> list[Region]:
     """The regions of a regions file: a GeoJSON FeatureCollection of ``Polygon`` features
     with a ``region`` id, or a CoRS map file's ``regions:`` part (alone or in a whole map)."""
     path = Path(path)
     source = str(path)
     data = read_data(path)
     if nav2.is_geojson(data):
-        return nav2.regions_from_geojson(data, source=source, base_dir=path.parent)
+        return nav2.regions_from_geojson(data, source=source, base_dir=path.parent, images_root=images_root)
     if not isinstance(data, Mapping) or "regions" not in data:
         raise MapError("a regions file is a GeoJSON FeatureCollection or has a 'regions:' part", source)
     # the regions part is validated and built as the regions of a map with one place
     probe = {"places": {"_": [0, 0]}, "edges": [], "regions": data["regions"]}
-    return list(map_from_data(probe, source=source, base_dir=path.parent).regions.values())
+    return list(
+        map_from_data(probe, source=source, base_dir=path.parent, images_root=images_root).regions.values()
+    )
 
 
 def schema_problems(data: Any, name: str = "map") -> list[str]:
@@ -142,16 +97,23 @@ def _schema_message(err: jsonschema.ValidationError) -> str:
     if err.validator == "oneOf" and err.absolute_path and err.absolute_path[0] == "regions":
         return "a region needs exactly one of 'rect: [x0, y0, x1, y1]' or 'polygon: [[x, y], ...]'"
     if err.validator == "oneOf" and err.absolute_path and err.absolute_path[0] == "places":
-        return f"a place is [x, y] or {{xy: [x, y], name: ...}}, got {err.instance!r}"
+        return f"a place is [x, y] or {{xy: [x, y], name: ...}}, got {clip(err.instance, 80)}"
     if err.validator == "additionalProperties":
         return err.message.replace("Additional properties are not allowed", "unknown key")
     return err.message
 
 
 def map_from_data(
-    data: Any, *, source: str | None = None, base_dir: str | Path | None = None
+    data: Any,
+    *,
+    source: str | None = None,
+    base_dir: str | Path | None = None,
+    images_root: str | Path | None = None,
 ) -> TopologicalMap:
-    """Validate parsed map data against the schema and build the map."""
+    """Validate parsed map data against the schema and build the map.
+
+    Image paths are relative to ``base_dir`` (the current directory if None) and must stay
+    inside ``images_root``, which defaults to ``base_dir`` (:func:`resolve_images`)."""
     if data is None:
         raise MapError("the file is empty; a map needs 'places' and 'edges' (see docs/map-format.md)", source)
     problems = schema_problems(data)
@@ -179,19 +141,43 @@ def map_from_data(
     regions = []
     for rid, spec in (data.get("regions") or {}).items():
         rid = str(rid)
-        shape = geometry.rect(*spec["rect"]) if "rect" in spec else geometry.polygon(spec["polygon"])
-        images = []
-        for image in spec.get("images", []):
-            image_path = Path(image)
-            if base_dir is not None and not image_path.is_absolute():
-                image_path = Path(base_dir) / image_path
-            if not image_path.is_file():
-                problems.append(f"regions.{rid}.images: no image file {image!r} (looked for {image_path})")
-            images.append(str(image_path))
-        regions.append(Region(rid, shape, spec.get("text"), tuple(images)))
+        shape = _region_shape(rid, spec, problems)
+        images = resolve_images(rid, spec.get("images", []), base_dir, images_root, problems)
+        if shape is not None:
+            regions.append(Region(rid, shape, spec.get("text"), tuple(images)))
     if problems:
         raise MapError(problems, source)
     return TopologicalMap(places, edges, regions, names=names, source=source, directed=directed)
+
+
+def resolve_images(
+    rid: str,
+    images: list[Any],
+    base_dir: str | Path | None,
+    images_root: str | Path | None,
+    problems: list[str],
+) -> list[str]:
+    """The region's image paths, relative ones joined to ``base_dir``; each must resolve to a
+    PNG or JPEG file inside ``images_root`` (default ``base_dir``), else a problem is added."""
+    base = Path(base_dir) if base_dir is not None else Path.cwd()
+    root = Path(images_root) if images_root is not None else base
+    out = []
+    for image in images:
+        path, problem = resolve_image(image, root, base)
+        if path is None:
+            problems.append(f"regions.{clip_text(rid, 40)}.images: {problem}")
+        else:
+            out.append(str(path))
+    return out
+
+
+def _region_shape(rid: str, spec: Mapping[str, Any], problems: list[str]) -> Any:
+    """The region's polygon, or None with a problem when a corner is out of range."""
+    corners = [spec["rect"][0:2], spec["rect"][2:4]] if "rect" in spec else spec["polygon"]
+    if any(_out_of_range(c, MAX_COORD) for xy in corners for c in xy):
+        problems.append(f"regions.{clip_text(rid, 40)}: corners must be within ±{MAX_COORD:g} m")
+        return None
+    return geometry.rect(*spec["rect"]) if "rect" in spec else geometry.polygon(spec["polygon"])
 
 
 def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:

@@ -24,6 +24,7 @@ from shapely.geometry import Polygon
 from cors.cost import QUANTUM
 from cors.errors import MapError
 from cors.geometry import polygon_problem
+from cors.images import resolve_image
 from cors.maps import Place, Region, TopologicalMap, region_id_problem
 
 END_TOLERANCE = 1e-3
@@ -54,7 +55,11 @@ class Nav2Graph:
 
 
 def parse_geojson(
-    data: Any, *, source: str | None = None, base_dir: str | Path | None = None
+    data: Any,
+    *,
+    source: str | None = None,
+    base_dir: str | Path | None = None,
+    images_root: str | Path | None = None,
 ) -> Nav2Graph:
     """Read a Nav2 route graph; raise one :class:`MapError` naming every bad feature.
 
@@ -110,7 +115,7 @@ def parse_geojson(
         elif kind in EDGE_TYPES:
             edge_features.append((i, geometry, props))
         elif kind == "Polygon":
-            region, problem = _region(geometry, props, base_dir)
+            region, problem = _region(geometry, props, base_dir, images_root)
             if problem:
                 problems.append(f"{_where(i, 'region', props, key='region')}: {problem}")
             else:
@@ -187,9 +192,10 @@ def map_from_geojson(
     source: str | None = None,
     base_dir: str | Path | None = None,
     regions: Iterable[Region] = (),
+    images_root: str | Path | None = None,
 ) -> TopologicalMap:
     """A directed :class:`TopologicalMap` from a Nav2 route graph (and extra ``regions``)."""
-    graph = parse_geojson(data, source=source, base_dir=base_dir)
+    graph = parse_geojson(data, source=source, base_dir=base_dir, images_root=images_root)
     regions = list(regions)
     own = {r.id for r in graph.regions}
     twice = [r.id for r in regions if r.id in own]
@@ -209,7 +215,11 @@ def map_from_geojson(
 
 
 def regions_from_geojson(
-    data: Any, *, source: str | None = None, base_dir: str | Path | None = None
+    data: Any,
+    *,
+    source: str | None = None,
+    base_dir: str | Path | None = None,
+    images_root: str | Path | None = None,
 ) -> list[Region]:
     """The regions of a GeoJSON FeatureCollection of ``Polygon`` features (a regions file)."""
     features = _features(data, source)
@@ -220,7 +230,7 @@ def regions_from_geojson(
         if not problem and (geometry is None or geometry.get("type") != "Polygon"):
             problem = "a regions file holds only Polygon features"
         if not problem:
-            region, problem = _region(geometry, props, base_dir)
+            region, problem = _region(geometry, props, base_dir, images_root)
         if problem:
             problems.append(f"{_where(i, 'region', props or {}, key='region')}: {problem}")
         else:
@@ -422,7 +432,10 @@ def _edge_geometry(meta: Any, path: list[list[float]]) -> dict[str, Any]:
 
 
 def _region(
-    geometry: Mapping[str, Any], props: Mapping[str, Any], base_dir: str | Path | None
+    geometry: Mapping[str, Any],
+    props: Mapping[str, Any],
+    base_dir: str | Path | None,
+    images_root: str | Path | None = None,
 ) -> tuple[Region | None, str | None]:
     rid = props.get("region")
     if rid is None:
@@ -451,12 +464,12 @@ def _region(
     if not isinstance(images, list) or not all(isinstance(x, str) for x in images):
         return None, f"'images' must be a list of paths, got {images!r}"
     resolved = []
+    # images stay inside the graph file's folder (or images_root) and are PNG/JPEG by bytes
+    root = images_root if images_root is not None else (base_dir if base_dir is not None else Path.cwd())
     for image in images:
-        image_path = Path(image)
-        if base_dir is not None and not image_path.is_absolute():
-            image_path = Path(base_dir) / image_path
-        if not image_path.is_file():
-            return None, f"no image file {image!r} (looked for {image_path})"
+        image_path, bad = resolve_image(image, root, base_dir)
+        if bad:
+            return None, bad
         resolved.append(str(image_path))
     meta = {k: v for k, v in props.items() if k not in ("region", "text", "images")}
     shape = Polygon(points[0], points[1:])

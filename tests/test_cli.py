@@ -178,4 +178,14 @@ def test_plan_takes_regions_from_a_separate_file(tmp_path):
     regions.write_text("regions:\n  wet: {rect: [4, -1, 6, 1], text: Water.}\n")
     out = json.loads(run("plan", str(graph), "-s", "0", "-g", "4", "--regions", str(regions), "--json").stdout)
     assert out["inside"] == {"wet": 2.0}
-    assert "1 regions" in run("check", str(graph), "--regions", str(regions)).stdout
+    assert "1 region" in run("check", str(graph), "--regions", str(regions)).stdout
+def test_check_counts_are_pluralised(tmp_path):
+    path = tmp_path / "one.yaml"
+    path.write_text("places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1]}\n")
+    assert "ok — 2 places, 1 edge, 1 region" in run("check", str(path)).stdout
+
+
+def test_install_hints_give_both_forms_of_the_readme():
+    from cors.errors import install_hint
+
+    assert install_hint("plot") == "pip install 'cors-planner[plot]' (from a checkout: pip install '.[plot]')"

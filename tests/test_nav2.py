@@ -285,7 +285,7 @@ def test_a_set_length_survives_the_round_trip(tmp_path):
 
 def test_region_images_are_written_relative_to_the_output(tmp_path):
     (tmp_path / "img").mkdir()
-    (tmp_path / "img" / "wet.png").write_bytes(b"\x89PNG")
+    (tmp_path / "img" / "wet.png").write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(16))
     data = copy.deepcopy(SAMPLE)
     data["features"][-2]["properties"]["images"] = ["img/wet.png"]
     tmap = load_map(write(tmp_path, data))
@@ -430,3 +430,14 @@ def test_a_cors_map_takes_regions_from_a_geojson_regions_file(tmp_path):
     tmap = load_map(EXAMPLES / "corridor.yaml", regions=regions)
     assert tmap.region_ids == ["wet", "sticker", "ramp"]
     assert tmap.regions["ramp"].text == "A ramp." and tmap.edges_in("ramp")
+
+
+def test_region_images_outside_the_graphs_folder_or_not_images_are_refused(tmp_path):
+    (tmp_path / "g").mkdir()
+    (tmp_path / "secret.png").write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(16))
+    (tmp_path / "g" / "notes.png").write_text("not an image")
+    for name, says in (("../secret.png", "leads outside"), ("notes.png", "not a PNG or JPEG")):
+        data = copy.deepcopy(SAMPLE)
+        data["features"][-2]["properties"]["images"] = [name]
+        with pytest.raises(MapError, match=says):
+            load_map(write(tmp_path / "g", data))
