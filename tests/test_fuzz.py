@@ -30,6 +30,10 @@ from tests.conftest import EXAMPLES, ROOT
 SEED = 11
 MAX_STDERR = 64 * 1024
 CASE_SECONDS = 10
+# A floor plan that survives its mutation is built whole (every pair of every scenario
+# checked): seconds of honest work, longer on a loaded machine. The limit catches a hang or
+# a blow-up (an alias bomb, a quadratic check), not slowness; speed is measured in benchmarks/.
+BUILD_SECONDS = 60
 DATA = ROOT / "cors" / "benchmark" / "data"
 runner = CliRunner()
 
@@ -62,8 +66,8 @@ def assert_clean(code: int, stdout: str, stderr: str, what: str) -> None:
         )
 
 
-def invoke(args: list[str], what: str):
-    with time_limit():
+def invoke(args: list[str], what: str, seconds: int = CASE_SECONDS):
+    with time_limit(seconds):
         result = runner.invoke(app, args)
     if result.exception is not None and not isinstance(result.exception, SystemExit):
         exc = result.exception
@@ -289,7 +293,7 @@ def test_mutated_floor_plans_give_a_message_or_a_build(tmp_path, env):
     ]
     for i, (floorplan, expected) in enumerate(cases):
         root = data_dir_with(tmp_path, env, floorplan)
-        result = invoke(["bench", "build", "--data", str(root), "--out", str(tmp_path / "ps.json")], f"{env} case {i}")
+        result = invoke(["bench", "build", "--data", str(root), "--out", str(tmp_path / "ps.json")], f"{env} case {i}", BUILD_SECONDS)
         if expected is not None:
             assert result.exit_code == 2 and expected in result.stderr, (i, result.stderr[:300])
 
