@@ -22,6 +22,7 @@ from cors.models.errors import (
 )
 from cors.models.pricing import PRICES, Price, price_for
 from cors.models.spec import make_model, parse_model_spec
+from cors.models.spend import SpendCap
 from cors.models.types import Completion, Image, Message, Request, Response, Settings, Usage
 
 __all__ = [
@@ -44,6 +45,7 @@ __all__ = [
     "ResponseCache",
     "RetryPolicy",
     "Settings",
+    "SpendCap",
     "SpendLimitReached",
     "Stats",
     "Usage",

@@ -23,7 +23,7 @@ from pathlib import Path
 
 from cors.errors import ModelError
 from cors.models.client import ModelClient
-from cors.models.errors import ModelConfigError, SpendLimitReached
+from cors.models.errors import ModelConfigError
 from cors.models.pricing import with_cost
 from cors.models.types import Completion, Request, Usage
 
@@ -117,7 +117,7 @@ def _store(
             failed += 1
             continue
         completion = _discounted(completion, client)
-        client.stats.usage = client.stats.usage + completion.usage
+        client.record_usage(completion.usage)
         client.stats.batched += 1
         if wanted is not None:
             problem = client.usable(wanted[custom_id], completion)[1]
@@ -161,13 +161,9 @@ async def run_batch(
             pending[key] = request
     if not pending:
         return BatchImport(0, 0, 0)
-    if client.spend_cap is not None:
+    if client.spend is not None:
         worst = sum(client.estimate_cost(r) or 0.0 for r in pending.values()) * BATCH_DISCOUNT
-        if client.spent + worst > client.spend_cap:
-            raise SpendLimitReached(
-                f"spend cap ${client.spend_cap:.4f}: a batch of {len(pending)} requests may cost up to "
-                f"${worst:.4f} more than the ${client.spent:.4f} spent; nothing was submitted"
-            )
+        client.spend.check(worst, client.name, f"a batch of {len(pending)} requests (nothing was submitted)")
     lines = [provider.batch_line(r, key) for key, r in pending.items()]
     batch_id = await provider.submit_batch(lines)
     waited = 0.0

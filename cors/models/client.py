@@ -3,7 +3,8 @@
 :class:`ModelClient` is what judges and planners call. It applies, in this order: the
 response cache (a hit sends nothing), the dry run (counts the call and its estimated cost,
 sends nothing), single flight (identical requests in flight at once are sent once), the
-spend cap (refuses a call whose worst case could pass it), the concurrency limit, the rate
+spend cap (refuses a call whose worst case could pass it; a :class:`~cors.models.spend.SpendCap`
+shared by several clients is one budget for all of them), the concurrency limit, the rate
 limit (``max_requests_per_minute``), then up to ``retry.max_attempts`` attempts, each under ``timeout``
 seconds, with exponential backoff and full jitter between them — or exactly the
 ``retry-after`` the provider asked for — while the client's retry budget lasts. SDK-level
@@ -39,9 +40,9 @@ from cors.models.errors import (
     ModelConfigError,
     ModelTimeout,
     ProviderError,
-    SpendLimitReached,
 )
 from cors.models.pricing import Price, price_for, with_cost
+from cors.models.spend import SpendCap
 from cors.models.types import Completion, Request, Response, Usage
 
 Check = Callable[[Any], "str | None"]
@@ -150,7 +151,8 @@ class ModelClient:
     ``defer`` collects instead of sending: a request with no cached answer is kept in
     :attr:`pending` (for a batch file) and raises :class:`Deferred`; ``dry_run`` keeps it
     too but answers with an empty placeholder, so a run goes on and can be counted.
-    ``spend_cap`` (USD) needs a known price for the model. ``max_requests_per_minute`` paces
+    ``spend_cap`` (USD, or a :class:`SpendCap` shared with other clients so that together they
+    stay under it) needs a known price for the model. ``max_requests_per_minute`` paces
     the start of attempts (retries included). ``sleep`` is the function that
     waits between attempts (tests pass a recorder).
     """
@@ -165,7 +167,7 @@ class ModelClient:
         retry: RetryPolicy | None = None,
         timeout: float = 120.0,
         prices: Mapping[str, Price] | None = None,
-        spend_cap: float | None = None,
+        spend_cap: float | SpendCap | None = None,
         dry_run: bool = False,
         defer: bool = False,
         sleep: Callable[[float], Awaitable[Any]] = asyncio.sleep,
@@ -190,7 +192,7 @@ class ModelClient:
                 f"a spend cap needs the price of {provider.model!r}; pass prices="
                 f"{{{provider.model!r}: Price(input, output)}} (USD per million tokens)"
             )
-        self.spend_cap = spend_cap
+        self.spend = spend_cap if isinstance(spend_cap, SpendCap) or spend_cap is None else SpendCap(spend_cap)
         self.dry_run = dry_run
         self.defer = defer
         if defer and self.cache is None:
@@ -202,7 +204,6 @@ class ModelClient:
         """Why the answers batched for a key were unusable, by cache key (see :mod:`.batch`)."""
         self._sleep = sleep
         self._rng = random.Random(seed)
-        self._reserved = 0.0
         self.max_requests_per_minute = max_requests_per_minute
         self._next_start = 0.0
         self._loops: weakref.WeakKeyDictionary[asyncio.AbstractEventLoop, _LoopState] = weakref.WeakKeyDictionary()
@@ -229,7 +230,19 @@ class ModelClient:
 
     @property
     def spent(self) -> float:
+        """What this client has paid (USD); a shared cap's ``spend.spent`` is every client's."""
         return self.stats.usage.cost or 0.0
+
+    @property
+    def spend_cap(self) -> float | None:
+        """The cap in USD (shared with other clients when :attr:`spend` is shared), or None."""
+        return None if self.spend is None else self.spend.limit
+
+    def record_usage(self, usage: Usage) -> None:
+        """Count what an answer cost, in this client's stats and against its spend cap."""
+        self.stats.usage = self.stats.usage + usage
+        if self.spend is not None:
+            self.spend.charge(usage.cost)
 
     def _loop_state(self) -> _LoopState:
         # asyncio primitives belong to the loop that uses them; keep one set per live loop.
@@ -353,23 +366,19 @@ class ModelClient:
     async def _call(self, request: Request, state: _LoopState) -> tuple[Completion, int]:
         """One call: the spend cap, the concurrency limit, the attempts, and its cost."""
         reserve = self.estimate_cost(request) or 0.0
-        if self.spend_cap is not None and self.spent + self._reserved + reserve > self.spend_cap:
-            raise SpendLimitReached(
-                f"spend cap ${self.spend_cap:.4f} reached for {self.name}: spent ${self.spent:.4f}, "
-                f"${self._reserved:.4f} in flight, and the next call may cost up to ${reserve:.4f}; "
-                "raise the cap or resume later (cached answers are kept)"
-            )
-        self._reserved += reserve
+        if self.spend is not None:
+            self.spend.reserve(reserve, self.name)
         try:
             async with state.semaphore:
                 completion, attempts = await self._attempts(request)
         finally:
-            self._reserved -= reserve
+            if self.spend is not None:
+                self.spend.release(reserve)
         completion = Completion(
             completion.text, completion.stop_reason, with_cost(completion.usage, self.price), completion.model
         )
         self.stats.calls += 1
-        self.stats.usage = self.stats.usage + completion.usage
+        self.record_usage(completion.usage)
         return completion, attempts
 
     async def _pace(self) -> None:

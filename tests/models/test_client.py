@@ -26,6 +26,7 @@ from cors.models import (
     ResponseCache,
     RetryPolicy,
     Settings,
+    SpendCap,
     SpendLimitReached,
     Usage,
     parse_answer,
@@ -359,6 +360,34 @@ def test_the_spend_cap_stops_before_a_call_that_could_pass_it():
         run(client.generate(req("big", settings=Settings(max_tokens=200_000))))
     assert isinstance(info.value, ModelError)
     assert client.stats.calls == 2
+
+
+def test_clients_sharing_a_spend_cap_stop_when_their_sum_could_pass_it():
+    cap = SpendCap(2.0)
+    judge, describer = ModelClient(CountingProvider(), spend_cap=cap), ModelClient(CountingProvider(), spend_cap=cap)
+    run(judge.generate(req()))  # $1.50 of the $2.00
+    big = Settings(max_tokens=200_000)  # worst case $1: alone within $2.00, but $0.50 are left
+    with pytest.raises(SpendLimitReached, match="every model client of the run"):
+        run(describer.generate(req("big", settings=big)))
+    assert describer.stats.calls == 0
+    assert cap.spent == pytest.approx(1.5) and cap.reserved == 0.0
+    run(describer.generate(req("small", settings=Settings(max_tokens=1000))))  # its worst case fits: sent
+    assert cap.spent == pytest.approx(judge.spent + describer.spent)
+
+
+def test_calls_in_flight_on_one_client_hold_back_the_other():
+    cap = SpendCap(1.5)
+    a, b = ModelClient(CountingProvider(), spend_cap=cap), ModelClient(CountingProvider(), spend_cap=cap)
+    big = Settings(max_tokens=200_000)  # worst case $1 each: one fits the $1.50, two do not
+
+    async def both():
+        return await asyncio.gather(a.generate(req("a", settings=big)), b.generate(req("b", settings=big)),
+                                    return_exceptions=True)
+
+    first, second = run(both())
+    assert first.calls == 1  # reserved its worst case before the other was checked
+    assert isinstance(second, SpendLimitReached)
+    assert cap.reserved == 0.0
 
 
 def test_a_spend_cap_needs_a_price():
