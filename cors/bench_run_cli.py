@@ -47,7 +47,7 @@ def run(
     cache: Annotated[str | None, typer.Option(help="Model answer cache (SQLite; default $CORS_CACHE or ~/.cache/cors/models.sqlite).")] = None,
     max_connections: Annotated[int, typer.Option(min=1, help="Model requests in flight at once.")] = 8,
     max_rpm: Annotated[float | None, typer.Option(help="At most this many requests a minute.")] = None,
-    max_cost: Annotated[float | None, typer.Option(help="Stop cleanly before spending more than this (USD).")] = None,
+    max_cost: Annotated[float | None, typer.Option(help="Stop cleanly before spending more than this (USD), the judge and a VLM describer together.")] = None,
     timeout: Annotated[float, typer.Option(help="Seconds per model request attempt.")] = 120.0,
     max_tokens: Annotated[int, typer.Option(min=1, help="Max output tokens per answer.")] = 1024,
     temperature: Annotated[float | None, typer.Option(help="Sampling temperature (default: the provider's).")] = None,
@@ -99,7 +99,8 @@ def run(
             settings = {**lineup.settings, "describer": describer, **({"images": str(images.resolve())} if images else {})}
             # the images a VLM describer renders are kept in the run (not a dry run's) for the viewer
             keep = None if dry_run or images is not None else out / "images"
-            describe = _describer(describer, options, problem_set, images, describer_base_url, keep)
+            # one --max-cost for the whole run: the describer draws on the lineup's spend cap
+            describe = _describer(describer, options, problem_set, images, describer_base_url, keep, lineup.spend)
             # the describer's requests come first: the planners read what it writes
             clients = [c for c in (describe.client if describe else None, lineup.client) if c is not None]
             if (dry_run or batch_export or batch) and not clients:
@@ -195,7 +196,7 @@ async def _submit_batch(client, poll_interval: float) -> None:
 
 
 def _describer(describer: str, options, problem_set, images: Path | None, base_url: str | None,
-               save_dir: Path | None = None):
+               save_dir: Path | None = None, spend=None):
     """The describe hook for the runner: None for the source texts."""
     if describer == "source":
         if images is not None:
@@ -203,7 +204,8 @@ def _describer(describer: str, options, problem_set, images: Path | None, base_u
         return None
     from cors.benchmark.describe import make_describer
 
-    return make_describer(describer, options, problem_set, images_dir=images, base_url=base_url, save_dir=save_dir)
+    return make_describer(describer, options, problem_set, images_dir=images, base_url=base_url, save_dir=save_dir,
+                          spend=spend)
 
 
 def _partial_line(problem_set, envs, selection) -> str:

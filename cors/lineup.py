@@ -2,8 +2,10 @@
 
 Planners without a model (``shortest``, ``uniform``, ``oracle``, ``reference``) need
 nothing; the model-based ones (``cors``, ``absolute``, ``direct``, ``candidates``) share
-one :class:`~cors.models.ModelClient` — one cache, one concurrency limit, one spend cap —
-and one :class:`~cors.llm_judge.LLMJudge`. API keys are read by the SDKs from the
+one :class:`~cors.models.ModelClient` — one cache, one concurrency limit — and one
+:class:`~cors.llm_judge.LLMJudge`. ``--max-cost`` is one :class:`~cors.models.SpendCap`
+(:attr:`Lineup.spend`) that the run's VLM describer draws on too, so the run as a whole
+stays under it. API keys are read by the SDKs from the
 environment and never enter the settings that are stored.
 """
 
@@ -69,10 +71,14 @@ class Lineup:
     client: Any | None  # cors.models.ModelClient when a planner uses a model
     judge: Any | None  # cors.llm_judge.LLMJudge
     settings: dict[str, Any]
+    spend: Any | None = None  # cors.models.SpendCap of --max-cost, for every client of the run
 
 
 def build_lineup(names: Sequence[str], options: ModelOptions | None = None) -> Lineup:
-    """The planners named, with a shared model client for those that need one."""
+    """The planners named, with a shared model client for those that need one.
+
+    The lineup's :attr:`~Lineup.spend` is the run's spend cap; give it to every other model
+    client of the run (the describer's) so that they share it."""
     options = options or ModelOptions()
     unknown = [n for n in names if n not in PLANNERS and n not in MODEL_PLANNER_NAMES]
     if unknown:
@@ -86,6 +92,11 @@ def build_lineup(names: Sequence[str], options: ModelOptions | None = None) -> L
     planners: dict[str, Planner] = {}
     client = judge = None
     settings: dict[str, Any] = {}
+    spend = None
+    if options.max_cost is not None:
+        from cors.models import SpendCap
+
+        spend = SpendCap(options.max_cost)  # a bad amount is a ModelConfigError naming it
     if wanted_models:
         if not options.model:
             raise LineupError(
@@ -114,7 +125,7 @@ def build_lineup(names: Sequence[str], options: ModelOptions | None = None) -> L
             max_connections=options.max_connections,
             max_requests_per_minute=options.max_requests_per_minute,
             timeout=options.timeout,
-            spend_cap=options.max_cost,
+            spend_cap=spend,
             dry_run=options.dry_run,
             defer=options.defer,
             retry=RetryPolicy(base_delay=options.retry_delay),
@@ -129,7 +140,7 @@ def build_lineup(names: Sequence[str], options: ModelOptions | None = None) -> L
             planners[name] = make_model_planner(name, judge, **extra)
         else:
             planners[name] = make_planner(name)
-    return Lineup(planners, client, judge, settings)
+    return Lineup(planners, client, judge, settings, spend)
 
 
 class _Shadow:

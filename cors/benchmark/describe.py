@@ -165,8 +165,11 @@ def _deferred(future: asyncio.Future) -> bool:
 
 
 def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Path | None = None,
-                   base_url: str | None = None, save_dir: Path | None = None) -> Describer:
-    """A describer over the VLM ``spec``, with the run's cache and limits (``options``)."""
+                   base_url: str | None = None, save_dir: Path | None = None, spend: Any = None) -> Describer:
+    """A describer over the VLM ``spec``, with the run's cache and limits (``options``).
+
+    ``spend`` is the run's :class:`~cors.models.SpendCap` (the lineup's), shared with the
+    judge's client; without it the describer has a cap of ``options.max_cost`` of its own."""
     from cors.lineup import default_cache_path
     from cors.llm_judge import LLMJudge
     from cors.models import make_model
@@ -180,7 +183,7 @@ def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Pat
         cache=cache,
         max_connections=options.max_connections,
         timeout=options.timeout,
-        spend_cap=options.max_cost,
+        spend_cap=spend if spend is not None else options.max_cost,
         dry_run=options.dry_run,
         defer=options.defer,
     )

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import sqlite3
 
+import pytest
+
 from typer.testing import CliRunner
 
 from cors.cli import app
@@ -80,3 +82,39 @@ def test_max_cost_stops_a_run_before_it_pays_for_more(server, tmp_path, monkeypa
     assert "spend cap" in result.output
     # the cap is below the worst case of a single call: nothing was sent, nothing paid
     assert len(server.requests) == 0
+
+
+def test_max_cost_is_one_budget_for_the_describer_and_the_judge_together(server, tmp_path, monkeypatch):
+    pytest.importorskip("PIL")
+    from cors.models import Usage, price_for
+    from tests.models.fake_server import Reply, anthropic_message, request_schema, scripted_answer, text_of
+    from tests.models.test_describe_batch import SLICE, is_describe
+
+    monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
+    # every answer, describe or judge, is this long: a short prompt (below the client's estimate
+    # of the input, as real prompts are) and nearly --max-tokens of output
+    usage = Usage(100, 1000)
+
+    def handler(seen):
+        text = "".join(text_of(m["content"]) for m in seen.body["messages"])
+        answer = scripted_answer(request_schema(seen.body), text)
+        return Reply(200, anthropic_message(answer, input_tokens=usage.input_tokens, output_tokens=usage.output_tokens))
+
+    server.handler = handler
+    judge, vlm = SPEC, "anthropic:claude-sonnet-4-5"
+    per_judge, per_describe = price_for("claude-haiku-4-5").cost(usage), price_for("claude-sonnet-4-5").cost(usage)
+    cap = 0.062
+    # alone, each would fit the cap (one describe call; the ten problems' judge calls, one at a
+    # time, with the worst case of the next in reserve), together they would not
+    assert per_describe < cap and 10 * per_judge + 0.0056 < cap < per_describe + 10 * per_judge
+    result = runner.invoke(
+        app,
+        ["bench", "run", "--planners", "cors", "--problems", SLICE, "-q", "--jobs", "1", "--model", judge,
+         "--describer", vlm, "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"),
+         "--out", str(tmp_path / "run"), "--max-cost", str(cap)],
+    )
+    assert result.exit_code != 0 and f"spend cap ${cap:.4f} reached for {judge}" in result.output, result.output
+    described = sum(is_describe(r.body, "anthropic") for r in server.requests)
+    judged = len(server.requests) - described
+    assert described == 1 and judged > 0
+    assert described * per_describe + judged * per_judge <= cap  # what the run paid, both clients together
