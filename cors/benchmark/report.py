@@ -2,7 +2,9 @@
 LaTeX or CSV, each rate with a 95 % cluster bootstrap interval (:mod:`.bootstrap`).
 
 Reports read ``results.jsonl`` (and ``run.json`` for labels) only, so a new table never
-needs a rerun.
+needs a rerun. Under a table, a line says which intervals rest on fewer resamples than
+asked for (marked †: resamples with an empty denominator are dropped), and Table I's note
+says how many problems of each planner failed (``status: "error"``: no result, in no cell).
 """
 
 from __future__ import annotations
@@ -11,11 +13,11 @@ import csv
 import io
 import json
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from cors.benchmark.bootstrap import cluster_interval, outcome_fraction, pairs_fraction
+from cors.benchmark.bootstrap import Interval, cluster_interval, outcome_fraction, pairs_fraction
 from cors.benchmark.metrics import scores
 from cors.benchmark.runner import ERROR, RESULTS, RUN, RunError, load_results
 from cors.benchmark.selection import partial_note
@@ -34,6 +36,7 @@ LABELS = {
 ENV_LABELS = {"supermarket": "Supermarket", "restaurant": "Restaurant", "hospital": "Hospital"}
 ENV_ORDER = ("supermarket", "restaurant", "hospital")
 FORMATS = ("md", "latex", "csv")
+DAGGER = "†"
 RATES = {
     "behavior_match": ("Behavior match", "↑", outcome_fraction("behavior_match")),
     "critical_violation": ("Critical violation", "↓", outcome_fraction("critical_violation")),
@@ -49,12 +52,17 @@ class Cell:
     fmt: str = "{:.1f}"
     n: int | None = None  # records behind the value, shown for partial runs
 
+    @property
+    def dropped(self) -> int:
+        """Bootstrap resamples dropped for an empty denominator (0 without an :class:`Interval`)."""
+        return self.interval.dropped if isinstance(self.interval, Interval) else 0
+
     def text(self, with_ci: bool = True) -> str:
         if self.value is None:
             return "–"
         body = self.fmt.format(self.value)
         if with_ci and self.interval is not None:
-            body += f" [{self.interval[0]:.1f}, {self.interval[1]:.1f}]"
+            body += f" [{self.interval[0]:.1f}, {self.interval[1]:.1f}]" + (DAGGER if self.dropped else "")
         if self.n is not None:
             body += f" (n={self.n})"
         return body
@@ -104,11 +112,14 @@ def table_one(
     seed: int = 0,
     show_n: bool = False,
     partial: str = "",
+    failed: str = "",
 ) -> Table:
     """Table I: behaviour match, critical violation, over-conservatism per planner and env.
 
     ``show_n`` prints each cell's number of records (for partial runs, whose cells are
-    small); ``partial`` is a sentence for the note saying which runs are partial."""
+    small); ``partial`` is a sentence for the note saying which runs are partial.
+    ``failed`` is a sentence for the note saying how many problems of each planner failed
+    (:func:`failed_note`), since those rows are over fewer problems."""
     envs = envs_in(records)
     names = {**LABELS, **(labels or {})}
     metrics = ["behavior_match", "critical_violation", "over_conservatism"]
@@ -135,9 +146,33 @@ def table_one(
         "All values in %" + (", with 95 % cluster bootstrap intervals (scenarios and endpoint "
         "pairs resampled)" if ci else "") + f". Records: {counts}. Planners that read no "
         "instruction solve each scenario and endpoint pair once; the others solve all five "
-        "instructions." + (f" {partial}" if partial else "")
+        "instructions." + (f" {failed}" if failed else "") + (f" {partial}" if partial else "")
     )
     return Table("Table I: benchmark results by environment", tuple(header), tuple(rows), note, tuple(flat))
+
+
+def failure_counts(runs: Sequence[Run]) -> list[dict[str, Any]]:
+    """One row per run and planner with failed problems: how many failed, of how many given."""
+    rows = []
+    for run in runs:
+        names = {**LABELS, **run.labels()}
+        done = _group(run.records, "planner")
+        for planner in ordered_planners(list(run.failed)):
+            k = len(run.failed[planner])
+            rows.append({"table": "failed", "run": str(run.path), "planner": planner,
+                         "label": names.get(planner, planner), "value": k, "n": k + len(done.get(planner, ()))})
+    return rows
+
+
+def failed_note(runs: Sequence[Run]) -> str:
+    """``Failed problems (…): CoRS 3 of 250.`` — per planner (and run, for several), or ``""``."""
+    rows = failure_counts(runs)
+    if not rows:
+        return ""
+    parts = ", ".join((f"{r['run']}: " if len(runs) > 1 else "") + f"{r['label']} {r['value']} of {r['n']}"
+                      for r in rows)
+    return ("Failed problems (status \"error\", e.g. a model request that failed after its retries: no "
+            f"result and in no cell, so these rows are over fewer problems; run again to retry them): {parts}.")
 
 
 def model_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] | None = None) -> Table | None:
@@ -217,7 +252,8 @@ def ablation_table(runs: Sequence[tuple[str, Sequence[Mapping[str, Any]]]], plan
 def _flat(planner, env, metric, value, interval, n, run=None):
     row = {"table": "main" if run is None else "ablation", "planner": planner, "env": env, "metric": metric,
            "value": value, "ci_low": None if interval is None else interval[0],
-           "ci_high": None if interval is None else interval[1], "n": n}
+           "ci_high": None if interval is None else interval[1], "n": n,
+           "ci_reps": getattr(interval, "reps", None), "ci_dropped": getattr(interval, "dropped", None)}
     if run is not None:
         row["run"] = run
     return row
@@ -230,10 +266,18 @@ def results_once(out: str | Path) -> list[dict[str, Any]]:
     runs were locked); counting both would double ``n``. Error records (problems that
     failed and have no result) are left out; a later result supersedes them.
     """
+    return _read_results(out)[0]
+
+
+def _read_results(out: str | Path) -> tuple[list[dict[str, Any]], dict[str, list[str]]]:
+    """:func:`results_once`'s records, and the ids of each planner's problems that failed
+    and have no result (error records that no result superseded)."""
     first: dict[tuple[str, str], int] = {}
     kept = []
+    errors: dict[tuple[str, str], None] = {}
     for line, r in enumerate(load_results(out, errors=True), 1):
         if r.get("status") == ERROR:
+            errors[(r["planner"], r["id"])] = None
             continue
         key = (r["planner"], r["id"])
         if key in first:
@@ -244,7 +288,11 @@ def results_once(out: str | Path) -> list[dict[str, Any]]:
             )
         first[key] = line
         kept.append(r)
-    return kept
+    failed: dict[str, list[str]] = {}
+    for planner, pid in errors:
+        if (planner, pid) not in first:
+            failed.setdefault(planner, []).append(pid)
+    return kept, failed
 
 
 def run_label(out: Path) -> str:
@@ -281,6 +329,8 @@ def render(tables: Sequence[Table], fmt: str = "md", ci: bool = True) -> str:
                 out.append("| " + " | ".join([label] + [c.text(ci) for c in cells]) + " |")
             if t.note:
                 out.append(f"\n{t.note}")
+            if ci and dropped_note(t):
+                out.append(f"\n{dropped_note(t)}")
             out.append("")
         elif fmt == "latex":
             esc = _latex
@@ -292,10 +342,26 @@ def render(tables: Sequence[Table], fmt: str = "md", ci: bool = True) -> str:
             out.append("\\bottomrule\n\\end{tabular}")
             if t.note:
                 out.append("\\\\[2pt]{\\footnotesize " + esc(t.note) + "}")
+            if ci and dropped_note(t):
+                out.append("\\\\[2pt]{\\footnotesize " + esc(dropped_note(t)) + "}")
             out.append("\\end{table}\n")
         else:
             raise ValueError(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
     return "\n".join(out)
+
+
+def dropped_note(table: Table) -> str:
+    """The line under a table for its intervals (marked †) that dropped bootstrap resamples,
+    each with how many of how many; ``""`` when none did."""
+    parts = []
+    for label, cells in table.rows:
+        for column, cell in zip(table.header[1:], cells):
+            if cell.dropped and cell.value is not None:
+                parts.append(f"{label}, {column}: {cell.dropped} of {cell.interval.reps}")
+    if not parts:
+        return ""
+    return (f"{DAGGER} Interval over fewer bootstrap resamples: resamples that drew no record the "
+            f"rate applies to (an empty denominator) were dropped — {'; '.join(parts)}.")
 
 
 def _latex_header(header: Sequence[str]) -> list[str]:
@@ -324,7 +390,7 @@ def _latex_header(header: Sequence[str]) -> list[str]:
 def _latex(text: str) -> str:
     text = text.replace("\\", "\\textbackslash{}")
     for a, b in (("%", "\\%"), ("&", "\\&"), ("_", "\\_"), ("#", "\\#"), ("↑", "$\\uparrow$"),
-                 ("↓", "$\\downarrow$"), ("–", "--"), ("—", "--")):
+                 ("↓", "$\\downarrow$"), ("–", "--"), ("—", "--"), (DAGGER, "$^\\dagger$")):
         text = text.replace(a, b)
     return text
 
@@ -336,16 +402,18 @@ class Run:
     path: Path
     records: list[dict[str, Any]]
     info: dict[str, Any]
+    failed: dict[str, list[str]] = field(default_factory=dict)
+    """planner → ids of its problems that failed (error records no result superseded)."""
 
     @classmethod
     def read(cls, path: str | Path) -> Run:
         path = Path(path)
-        records = results_once(path)
+        records, failed = _read_results(path)
         try:
             info = json.loads((path / RUN).read_text("utf-8"))
         except (OSError, ValueError):
             info = {}
-        return cls(path, records, info if isinstance(info, dict) else {})
+        return cls(path, records, info if isinstance(info, dict) else {}, failed)
 
     @property
     def partial(self) -> str:
@@ -415,7 +483,8 @@ def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps
     )
     if partial:
         note += " Each cell shows its number of records n; intervals are wider than a full run's."
-    tables = [table_one(records, labels, ci=ci, reps=reps, show_n=bool(partial), partial=note)]
+    main = table_one(records, labels, ci=ci, reps=reps, show_n=bool(partial), partial=note, failed=failed_note(runs))
+    tables = [replace(main, csv_rows=main.csv_rows + tuple(failure_counts(runs)))]
     tables.append(type_table(records, labels))
     model = model_table(records, labels)
     if model:
