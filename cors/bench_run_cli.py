@@ -296,12 +296,15 @@ def view(
         records = run_.records
         source = images or run_images(run_dir)
         data = viewer_data(records, load_problem_set(), labels=run_.labels(),
-                           images=render_index(source) if source else None, partial=run_.partial)
+                           images=render_index(source) if source else None, partial=run_.partial,
+                           failed=run_.failed)
     except CorsError as exc:
         _fail(str(exc))
     target = out or run_dir / "viewer.html"
     target.write_text(build_viewer(data, title=f"CoRS run {run_dir}"), "utf-8")
+    failed = sum(len(ids) for ids in run_.failed.values())
     typer.echo(f"wrote {target} ({len(data['problems'])} problems, {len(records)} records"
+               + (f", {failed} failed" if failed else "")
                + (f"; {data['partial']}" if data["partial"] else "") + ")")
     if serve:
         handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(target.parent))

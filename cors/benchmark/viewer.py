@@ -90,15 +90,21 @@ def viewer_data(
     labels: Mapping[str, str] | None = None,
     images: Mapping[tuple[str, str], Sequence[str | Path]] | None = None,
     partial: str = "",
+    failed: Mapping[str, Sequence[str]] | None = None,
 ) -> dict[str, Any]:
     """The data the page shows: scenarios (geometry once each), problems and compact records.
 
     ``partial`` (a run's "partial: n of N problems") limits the problems to those with a
-    record and is shown on the page."""
-    envs = {r["env"] for r in records}
+    record and is shown on the page. ``failed`` (planner → ids of problems that failed and
+    have no result, :attr:`cors.benchmark.report.Run.failed`) are marked failed in the list
+    and counted in a banner."""
+    failed = {p: sorted(ids) for p, ids in (failed or {}).items() if ids}
+    failed_ids = {i for ids in failed.values() for i in ids}
+    envs = {r["env"] for r in records} | {p.env for p in problem_set.problems if p.id in failed_ids
+                                          or p.id.rsplit("/", 1)[0] in failed_ids}
     problems = [p for p in problem_set.problems if p.env in envs]
     if partial:
-        ids = {r["id"] for r in records}
+        ids = {r["id"] for r in records} | failed_ids
         problems = [p for p in problems if p.id in ids or p.id.rsplit("/", 1)[0] in ids]
     scenarios: dict[str, Any] = {}
     for p in problems:
@@ -150,7 +156,8 @@ def viewer_data(
     names = {**LABELS, **(labels or {})}
     return {
         "partial": partial,
-        "planners": [{"id": p, "label": names.get(p, p)} for p in ordered_planners(list(by_planner))],
+        "failed": failed,
+        "planners": [{"id": p, "label": names.get(p, p)} for p in ordered_planners([*by_planner, *failed])],
         "scenarios": scenarios,
         "problems": [
             {

@@ -191,3 +191,46 @@ def test_a_runs_images_are_the_render_directory_it_described_else_its_own(tmp_pa
     (renders / "index.json").write_text(json.dumps({"scenarios": {}}))
     (run / "run.json").write_text(json.dumps({"settings": {"images": str(renders)}}))
     assert run_images(run) == renders
+
+
+@pytest.fixture(scope="module")
+def failed_page(tmp_path_factory):
+    out = tmp_path_factory.mktemp("failed")
+    ps = FakeProblemSet()
+    run = run_benchmark(ps, {n: make_planner(n) for n in ("shortest", "reference")}, out)
+    with ThreadPoolExecutor(1) as pool:  # the browser's event loop may be running in this thread
+        pool.submit(asyncio.run, run).result()
+    path = out / "results.jsonl"
+    lines = [json.loads(x) for x in path.read_text().splitlines()]
+    # two of reference's problems failed: error records in place of their results
+    failed = [r["id"] for r in lines if r["planner"] == "reference"][:2]
+    kept = [r if r["id"] not in failed or r["planner"] != "reference" else
+            {**{k: r[k] for k in ("id", "planner", "benchmark", "env", "scenario", "pair")},
+             "status": "error", "error": "HTTP 500"} for r in lines]
+    path.write_text("".join(json.dumps(r) + "\n" for r in kept))
+    run = Run.read(out)
+    page = out / "viewer.html"
+    page.write_text(build_viewer(viewer_data(run.records, ps, failed=run.failed)), "utf-8")
+    return page, failed
+
+
+def test_failed_problems_are_counted_in_a_banner_and_marked_in_the_list(failed_page, browser):
+    path, failed = failed_page
+    page, errors = _open(browser, path.as_uri())
+    banner = page.locator("#failed")
+    assert banner.is_visible() and "CoRS, reference judge (upper bound) 2" in banner.inner_text()
+    assert page.locator("#list-body td.failed").count() == 2
+    page.select_option("#f-planner", "reference")
+    page.select_option("#f-outcome", "failed")
+    rows = page.locator("#list-body tr.row")
+    assert [t.split("\t")[0].strip() for t in rows.all_inner_texts()] == failed
+    rows.first.click()
+    assert "failed (no result; run again to retry)" in page.locator("#detail .legend").inner_text()
+    assert errors == []
+
+
+def test_a_run_without_failures_shows_no_failure_banner(page_file, browser):
+    page, errors = _open(browser, page_file.as_uri())
+    assert not page.locator("#failed").is_visible()
+    assert page.locator("#list-body td.failed").count() == 0
+    assert errors == []
