@@ -1,6 +1,7 @@
 """CoRS: commonsense-grounded path planning.
 
-The planner core: maps (:class:`TopologicalMap`, :func:`load_map`), the commonsense
+The planner core: maps (:class:`TopologicalMap`, :func:`load_map`, :func:`load_regions`
+for a separate regions file), the commonsense
 ranking (:class:`Ranking`), lexicographic search (:func:`search`), the commonsense sort
 (:func:`commonsense_sort`), judges and planners. The core does no I/O beyond reading map
 files and imports nothing from models, simulator or benchmark.
@@ -8,7 +9,7 @@ files and imports nothing from models, simulator or benchmark.
 
 from cors.errors import CorsError, JudgeError, MapError, ModelError, NoRoute, RankingError
 from cors.judges import Judge, ReferenceJudge, Verdict
-from cors.mapfile import load_map, map_from_data, map_to_data
+from cors.mapfile import load_map, load_regions, map_from_data, map_to_data
 from cors.maps import Region, TopologicalMap
 from cors.planners import (
     CoRS,
@@ -55,6 +56,7 @@ __all__ = [
     "as_ranking",
     "commonsense_sort",
     "load_map",
+    "load_regions",
     "make_planner",
     "map_from_data",
     "map_to_data",
