@@ -30,8 +30,8 @@ class SpendCap:
         """Raise :class:`SpendLimitReached` if ``amount`` more could take the spend past the cap."""
         if self.spent + self.reserved + amount > self.limit:
             raise SpendLimitReached(
-                f"spend cap ${self.limit:.4f} reached for {who}: spent ${self.spent:.4f} (by every model "
-                f"client of the run), ${self.reserved:.4f} in flight, and {what} may cost up to "
+                f"spend cap ${self.limit:.4f} reached for {who}: spent ${self.spent:.4f} (by every client "
+                f"sharing this cap), ${self.reserved:.4f} in flight, and {what} may cost up to "
                 f"${amount:.4f}; raise the cap or resume later (cached answers are kept)"
             )
 

@@ -367,7 +367,7 @@ def test_clients_sharing_a_spend_cap_stop_when_their_sum_could_pass_it():
     judge, describer = ModelClient(CountingProvider(), spend_cap=cap), ModelClient(CountingProvider(), spend_cap=cap)
     run(judge.generate(req()))  # $1.50 of the $2.00
     big = Settings(max_tokens=200_000)  # worst case $1: alone within $2.00, but $0.50 are left
-    with pytest.raises(SpendLimitReached, match="every model client of the run"):
+    with pytest.raises(SpendLimitReached, match="by every client sharing this cap"):
         run(describer.generate(req("big", settings=big)))
     assert describer.stats.calls == 0
     assert cap.spent == pytest.approx(1.5) and cap.reserved == 0.0
