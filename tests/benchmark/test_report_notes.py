@@ -87,3 +87,23 @@ def test_across_runs_the_failures_are_named_by_run(tmp_path):
     md = report([a, b], reps=100)
     assert f"{b}: Shortest path 1 of 4" in md and f"{a}: " not in md.split("Failed problems")[1]
     assert len(load_results(b)) == 3
+
+
+def test_the_commands_say_how_many_problems_failed(tmp_path):
+    from typer.testing import CliRunner
+
+    from cors.cli import app
+
+    cli = CliRunner()
+    out = tmp_path / "run"
+    ran = cli.invoke(app, ["bench", "run", "--planners", "shortest,reference", "--problems", "restaurant-v1/s1/*",
+                           "-q", "--out", str(out)])
+    assert ran.exit_code == 0, ran.output
+    failed = fail_one(out, "reference")
+    reported = cli.invoke(app, ["bench", "report", str(out), "--reps", "100"])
+    assert reported.exit_code == 0 and "CoRS, reference judge (upper bound) 1 of " in reported.stdout
+    viewed = cli.invoke(app, ["bench", "view", str(out)])
+    assert viewed.exit_code == 0 and ", 1 failed;" in viewed.stdout, viewed.output
+    html = (out / "viewer.html").read_text()
+    data = html.split('<script id="data" type="application/json">', 1)[1].split("</script>", 1)[0]
+    assert json.loads(data.replace("<\\/", "</"))["failed"] == {"reference": [failed]}
