@@ -172,9 +172,13 @@ from cors.bench_cli import app as bench_app  # noqa: E402
 
 app.add_typer(bench_app, name="bench", help="The commonsense planning benchmark: build, info, plot, run, report, view, figure.")
 
-from cors.sim_cli import app as render_app  # noqa: E402
+from cors.sim_cli import render as render_command  # noqa: E402
 
-app.add_typer(render_app, name="render", help="Render the overhead camera views of every region (the 2.5D simulator).")
+app.command(
+    name="render",
+    help="Render the overhead camera views of every region (the 2.5D simulator).",
+    context_settings={"allow_interspersed_args": True},
+)(render_command)
 
 
 def main() -> None:

@@ -1,7 +1,8 @@
 """The ``cors render`` command: observation images of every region of an environment.
 
-A typer sub-app (``app``); the main CLI registers it as ``cors render``. Logic lives in
-:mod:`cors.sim`; this module parses arguments and prints progress.
+One command (:func:`render`, also runnable alone as ``app``); the main CLI registers it as
+``cors render``, a plain command with no sub-commands. Logic lives in :mod:`cors.sim`; this
+module parses arguments and prints progress.
 """
 
 from __future__ import annotations
@@ -29,9 +30,9 @@ app = typer.Typer(
 )
 
 
-# A callback, not a command, so that `cors render ENV --out DIR` needs no sub-command name;
-# interspersed arguments let options follow ENV as in any command.
-@app.callback(invoke_without_command=True, context_settings={"allow_interspersed_args": True})
+# A command, not a group callback: a group would read `--situations A B`'s B as a
+# sub-command name and show `COMMAND [ARGS]...` in its help.
+@app.command(context_settings={"allow_interspersed_args": True})
 def render(
     env: Annotated[
         str,
@@ -43,11 +44,20 @@ def render(
     out: Annotated[
         Path, typer.Option("--out", "-o", help="Directory for the images and index.json.")
     ],
+    more_files: Annotated[
+        list[Path] | None,
+        typer.Argument(
+            metavar="SITUATION_FILES",
+            help="More files for --situations: `--situations A B` reads both A and B.",
+            show_default=False,
+        ),
+    ] = None,
     scenario: Annotated[str | None, typer.Option(help="Render only this scenario.")] = None,
     situations: Annotated[
         list[Path] | None,
         typer.Option(
-            help="With a floorplan.yaml: the file(s) holding 'situations:' and 'scenarios:'.",
+            help="With a floorplan.yaml: the file(s) holding 'situations:' and 'scenarios:' "
+            "(--situations A B, or --situations A --situations B).",
         ),
     ] = None,
     contact_sheet: Annotated[
@@ -134,6 +144,12 @@ def render(
         typer.echo(f"error: rendering needs Pillow: pip install 'cors-planner[sim]' ({exc})", err=True)
         raise typer.Exit(2) from None
 
+    if more_files and not situations:
+        _fail(
+            f"unexpected argument(s) {' '.join(map(str, more_files))}: files after ENV are "
+            "read only with --situations (cors render FLOORPLAN --situations A B --out DIR)"
+        )
+    situations = [*(situations or []), *(more_files or [])]
     try:
         path = Path(env)
         if path.is_file():

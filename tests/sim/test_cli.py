@@ -162,20 +162,51 @@ def test_the_number_of_workers_does_not_change_the_images(tmp_path):
             ).read_bytes()
 
 
-def test_mounted_as_a_sub_command_it_takes_options_after_the_argument(tmp_path):
-    """The lead registers ``app`` as ``cors render``; options may follow ENV_OR_FLOORPLAN."""
-    import typer
+def test_in_the_main_cli_options_follow_the_argument(tmp_path):
+    from cors.cli import app as main
 
-    main = typer.Typer()
-
-    @main.command()
-    def other() -> None:
-        """Another command, so that ``main`` is a group as the real CLI is."""
-
-    main.add_typer(app, name="render")
     result = CliRunner().invoke(main, ["render", *ARGS, "--scenario", "s3", "--out", str(tmp_path)])
     assert result.exit_code == 0, result.output
     assert (tmp_path / "index.json").is_file()
+
+
+def test_render_help_shows_no_sub_commands():
+    from cors.cli import app as main
+
+    result = CliRunner().invoke(main, ["render", "--help"], env={"COLUMNS": "200"})
+    assert result.exit_code == 0, result.output
+    assert "COMMAND" not in result.output
+    assert "SITUATION_FILES" in result.output
+
+
+def _split_situations(tmp_path):
+    """The test catalogue and its scenarios as two files."""
+    import yaml
+
+    data = yaml.safe_load((HERE / "situations.yaml").read_text())
+    cat, scen = tmp_path / "cat.yaml", tmp_path / "scen.yaml"
+    cat.write_text(yaml.safe_dump({"env": data["env"], "situations": data["situations"]}))
+    scen.write_text(yaml.safe_dump({"scenarios": data["scenarios"]}))
+    return cat, scen
+
+
+def test_situations_takes_several_files_after_one_flag(tmp_path):
+    from cors.cli import app as main
+
+    cat, scen = _split_situations(tmp_path)
+    args = [str(HERE / "shop.yaml"), "--situations", str(cat), str(scen)]
+    rest = ["--size", "64", "--supersample", "1", "--jobs", "1", "--scenario", "s3"]
+    result = CliRunner().invoke(main, ["render", *args, *rest, "--out", str(tmp_path / "o")])
+    assert result.exit_code == 0, result.output
+    assert "s3" in json.loads((tmp_path / "o" / "index.json").read_text())["scenarios"]
+
+
+def test_files_after_the_argument_without_situations_are_a_clear_error(tmp_path):
+    result = CliRunner().invoke(
+        app, [str(HERE / "shop.yaml"), str(HERE / "situations.yaml"), "--out", str(tmp_path)]
+    )
+    assert result.exit_code == 2
+    assert "read only with --situations" in result.output
 
 
 def test_without_pillow_render_says_which_extra_to_install(tmp_path, monkeypatch):
