@@ -39,6 +39,13 @@ FURNITURE: dict[str, FurnitureKind] = {
     "bench": FurnitureKind(0.45, "#7b5a3a", "#a37a4e"),
     "fridge": FurnitureKind(2.0, "#e8eef2", "#cfd6dc"),
     "stage": FurnitureKind(0.4, "#3a2a22", "#5b4033"),
+    # Offices, warehouses, airport gates.
+    "sofa": FurnitureKind(0.85, "#4a5a78", "#5b6d90"),
+    "printer": FurnitureKind(1.0, "#d8dadc", "#9ea3a8"),
+    "pallet_rack": FurnitureKind(3.0, "#2f5fa8", "#f08a24"),
+    "seats": FurnitureKind(0.8, "#30343a", "#4a5058"),
+    "gate_desk": FurnitureKind(1.05, "#2b3f5c", "#d9dde2"),
+    "partition": FurnitureKind(1.5, "#9aa3ad", "#b7bec6"),
 }
 
 
@@ -63,32 +70,98 @@ PERSON_ROLES = (
     "child",
     "musician",
     "cleaner",
+    "cashier",
+    "office_worker",
+    "traveller",
 )
-PERSON_HOLDING = ("none", "basket", "tray", "mop", "cane", "phone", "bag", "clipboard")
+PERSON_HOLDING = (
+    "none",
+    "basket",
+    "tray",
+    "mop",
+    "cane",
+    "phone",
+    "bag",
+    "clipboard",
+    "phone_call",
+    "coat",
+    "menu",
+    "suitcase",
+    "laptop",
+)
+"""``phone_call``: a phone at one ear and the other hand pressed over the other ear;
+``coat``: a coat folded over the forearm; ``menu``: an open menu card held up to read."""
+BOOL = (True, False)
+OCCUPANT = ("none", *PERSON_ROLES)
+"""Who lies on a bed or a sofa (a role), or nobody."""
+FALLEN_BOX_SYMBOLS = ("toxic", "corrosion", "biohazard", "none")
+LADDER_TASKS = ("box", "top_shelf", "ceiling_lamp", "ceiling_panel")
+"""What a worker on a ladder does: lifts a box, reaches up to the top shelf, to a ceiling
+lamp, or into an open ceiling panel (drawn above the ladder)."""
 
 PROPS: dict[str, PropKind] = {
     "person": PropKind(
         (0.5, 0.35), {"pose": PERSON_POSES, "role": PERSON_ROLES, "holding": PERSON_HOLDING}
     ),
-    "infant": PropKind((0.35, 0.6), {"pose": ("sitting", "crawling", "lying")}),
-    "worker_on_ladder": PropKind((0.6, 0.8), {}),
+    "infant": PropKind(
+        (0.35, 0.6), {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet")}
+    ),
+    "worker_on_ladder": PropKind((0.6, 0.8), {"task": LADDER_TASKS}),
     "ladder": PropKind((0.6, 0.8), {}),
     "puddle": PropKind((1.5, 1.0), {"color": None}),
-    "spill": PropKind((1.0, 0.8), {"color": None}),
-    "floor_sign": PropKind((0.4, 0.5), {"text": None, "color": None}),
-    "wall_sign": PropKind((0.7, 0.3), {"text": None, "color": None}),
-    "barrier": PropKind((3.0, 0.3), {"color": None}),
+    "spill": PropKind((1.0, 0.8), {"color": None, "clear": BOOL}),
+    "floor_sign": PropKind(
+        (0.4, 0.5), {"text": None, "color": None, "picture": ("warning", "mop", "none")}
+    ),
+    "wall_sign": PropKind((0.7, 0.3), {"text": None, "color": None, "mount": ("stand", "wall")}),
+    "barrier": PropKind((3.0, 0.3), {"color": None, "rope": BOOL}),
     "cart": PropKind((0.55, 0.9), {"color": None}),
-    "trolley": PropKind((0.6, 1.0), {"color": None}),
+    "trolley": PropKind(
+        (0.6, 1.0), {"color": None, "load": ("drawers", "instruments", "plates", "meals")}
+    ),
     "wheelchair": PropKind((0.65, 0.9), {}),
-    "box": PropKind((0.5, 0.4), {"color": None}),
-    "fallen_box": PropKind((0.6, 0.45), {"hazard": (True, False)}),
+    "box": PropKind((0.5, 0.4), {"color": None, "open": BOOL}),
+    "fallen_box": PropKind(
+        (0.6, 0.45),
+        {
+            "hazard": BOOL,
+            "symbol": FALLEN_BOX_SYMBOLS,
+            "text": None,
+            "color": None,
+            "contents": ("products", "toxic_liquid", "none"),
+        },
+    ),
     "tactile_paving": PropKind((2.0, 0.6), {"color": None}),
-    "floor_sticker": PropKind((0.8, 0.8), {"text": None, "color": None}),
+    "floor_sticker": PropKind(
+        (0.8, 0.8), {"text": None, "color": None, "arrow": ("none", "up", "left", "right")}
+    ),
     "mop_bucket": PropKind((0.45, 0.35), {}),
     "cane": PropKind((0.9, 0.1), {}),
     "chair": PropKind((0.45, 0.45), {}),
-    "cable": PropKind((3.0, 0.4), {}),
+    "cable": PropKind((3.0, 0.4), {"color": None, "taped": BOOL, "lamp": BOOL}),
+    # Beds, sofas, curtains, tills, tables, instruments.
+    "bed": PropKind((0.95, 2.05), {"occupant": OCCUPANT, "eyes": ("open", "closed")}),
+    "sofa": PropKind((1.9, 0.85), {"occupant": OCCUPANT, "color": None}),
+    "curtain": PropKind((2.0, 0.08), {"drawn": ("open", "half", "closed"), "color": None}),
+    "till": PropKind((1.0, 0.6), {}),
+    "piano": PropKind((1.5, 0.6), {}),
+    "table": PropKind((0.8, 0.8), {"items": ("none", "plates", "lamp", "menu")}),
+    "desk": PropKind((1.4, 0.7), {"laptop": BOOL}),
+    "printer": PropKind((0.6, 0.5), {}),
+    "pallet": PropKind((1.2, 0.8), {"load": ("none", "boxes")}),
+    "luggage_trolley": PropKind((0.7, 1.1), {}),
+    "suitcase": PropKind((0.45, 0.25), {"color": None}),
+    # Small things on the floor.
+    "cup": PropKind((0.09, 0.09), {"on_side": BOOL, "color": None}),
+    "bowl": PropKind((0.2, 0.2), {"upside_down": BOOL, "color": None}),
+    "bottle": PropKind((0.08, 0.08), {"on_side": BOOL, "cracked": BOOL, "color": None}),
+    "canister": PropKind((0.18, 0.12), {"split": BOOL, "color": None}),
+    "granules": PropKind((0.8, 0.5), {"color": None}),
+    "syringes": PropKind((0.9, 0.5), {}),
+    "swabs": PropKind((0.9, 0.5), {}),
+    "napkin": PropKind((0.35, 0.35), {}),
 }
 
-COMMON_PROP_KEYS = ("kind", "at", "size", "rotation")
+COMMON_PROP_KEYS = ("kind", "at", "size", "span", "rotation")
+"""``span: [fx, fy]`` sizes a prop as fractions of its region's width and depth (a pool
+that fills a long region), instead of ``size`` in metres."""

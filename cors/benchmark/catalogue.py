@@ -55,13 +55,36 @@ def judgment_words_in(text: str) -> list[str]:
 
 
 @dataclass(frozen=True)
+class Fact:
+    """A fact a person judges a situation by, and the props (indices) that show it."""
+
+    fact: str
+    props: tuple[int, ...]
+
+
+@dataclass(frozen=True)
 class Situation:
-    """A catalogue entry: id, neutral source description, critical flag, drawing recipe."""
+    """A catalogue entry: id, neutral source description, critical flag, drawing recipe,
+    and the facts its drawing has to show."""
 
     id: str
     description: str
     critical: bool
     props: list[dict] = field(default_factory=list)
+    facts: tuple[Fact, ...] = ()
+
+
+def fact_problems(where: str, facts: list[dict], n_props: int) -> list[str]:
+    """Why a situation's facts do not each point at props it has."""
+    problems = []
+    for k, fact in enumerate(facts):
+        bad = [i for i in fact["props"] if i >= n_props]
+        if bad:
+            problems.append(
+                f"{where} facts[{k}] ({fact['fact']!r}): props {bad} do not exist "
+                f"(the situation has {n_props} props, 0..{n_props - 1})"
+            )
+    return problems
 
 
 def prop_problems(where: str, prop: Any) -> list[str]:
@@ -101,7 +124,15 @@ def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]
             )
         for i, prop in enumerate(spec["props"]):
             problems += prop_problems(f"{where} props[{i}]", prop)
-        out[str(sid)] = Situation(str(sid), desc, spec["critical"], [dict(p) for p in spec["props"]])
+        facts = spec.get("facts") or []
+        problems += fact_problems(where, facts, len(spec["props"]))
+        out[str(sid)] = Situation(
+            str(sid),
+            desc,
+            spec["critical"],
+            [dict(p) for p in spec["props"]],
+            tuple(Fact(f["fact"], tuple(f["props"])) for f in facts),
+        )
     texts: dict[str, str] = {}
     for s in out.values():
         if s.description in texts:

@@ -16,7 +16,10 @@ import numpy as np
 from PIL import Image
 
 from cors.sim.camera import Camera, CameraRig, place_cameras, region_cameras
-from cors.sim.props import prop_points
+from dataclasses import replace
+
+from cors.sim.legibility import best_reading, read, turn_to_read, zoom_to_read
+from cors.sim.props import prop_points, text_faces
 from cors.sim.render import SUPERSAMPLE, render
 from cors.sim.scene import Rect, Scene
 from cors.sim.visibility import MIN_VISIBLE, View, views_of
@@ -62,7 +65,7 @@ def region_views(
     )
 
 
-def observe_region(
+def plan_region(
     scene: Scene,
     rect: Sequence[float],
     props: Sequence[Mapping[str, Any]],
@@ -71,9 +74,10 @@ def observe_region(
     rig: CameraRig | None = None,
     max_views: int = 3,
     min_visible: float = MIN_VISIBLE,
-    supersample: float = SUPERSAMPLE,
-) -> list[RegionImage]:
-    """The observation images of a region with its situation's ``props`` drawn in."""
+) -> tuple[list[View], list[dict[str, Any]]]:
+    """The views of a region with ``props`` staged in it, and the props as they will be
+    drawn: a sign, sticker or label whose text reads in none of the views is turned until
+    it reads in one (:func:`~cors.sim.legibility.turn_to_read`)."""
     staged = scene.root.with_situation(rect, props, region_id=region_id)
     tops, keypoints = prop_points(staged.situations[-1])
     views = region_views(
@@ -86,6 +90,70 @@ def observe_region(
         tops=tops,
         keypoints=keypoints,
     )
+    drawn = legible_props(scene, rect, props, views, region_id=region_id)
+    return _zoom_for_text(scene, rect, drawn, views, max_views, region_id), drawn
+
+
+def observe_region(
+    scene: Scene,
+    rect: Sequence[float],
+    props: Sequence[Mapping[str, Any]],
+    *,
+    region_id: str = "",
+    rig: CameraRig | None = None,
+    max_views: int = 3,
+    min_visible: float = MIN_VISIBLE,
+    supersample: float = SUPERSAMPLE,
+) -> list[RegionImage]:
+    """The observation images of a region with its situation's ``props`` drawn in, from the
+    views of :func:`plan_region`."""
+    views, drawn = plan_region(
+        scene, rect, props, region_id=region_id, rig=rig, max_views=max_views,
+        min_visible=min_visible,
+    )
+    staged = scene.root.with_situation(rect, drawn, region_id=region_id)
     return [
         RegionImage(region_id, v, render(staged, v.camera, supersample=supersample)) for v in views
     ]
+
+
+def _zoom_for_text(scene, rect, drawn, views, max_views, region_id) -> list[View]:
+    """``views`` with a zoomed view added (in place of the last one at ``max_views``) for
+    every prop whose printed text is too small to read in any of them."""
+    if not views:
+        return views
+    faces = text_faces(scene.root.with_situation(rect, drawn, region_id=region_id).situations[-1])
+    out = list(views)
+    done: set[int] = set()
+    for face in faces:
+        if face.prop in done or any(
+            best_reading(f, [v.camera for v in out]) for f in faces if f.prop == face.prop
+        ):
+            continue
+        for view in sorted(views, key=lambda v: -read(face, v.camera).glyph_px):
+            zoomed = zoom_to_read(face, view.camera)
+            if zoomed is not None:
+                if len(out) >= max_views:
+                    out.pop()
+                out.append(replace(view, camera=zoomed))
+                done.add(face.prop)
+                break
+    return out
+
+
+def legible_props(
+    scene: Scene,
+    rect: Sequence[float],
+    props: Sequence[Mapping[str, Any]],
+    views: Sequence[View],
+    *,
+    region_id: str = "",
+) -> list[dict[str, Any]]:
+    """``props`` with every text prop turned, if needed, so that its text reads in a view."""
+
+    def faces_of(prop, i):
+        # Only the one prop is drawn; its index is kept, as the faces name it by index.
+        staged = scene.root.with_situation(rect, [prop], region_id=region_id).situations[-1]
+        return [replace(f, prop=i) for f in text_faces(staged)]
+
+    return turn_to_read(props, faces_of, [v.camera for v in views])

@@ -48,7 +48,12 @@ ROLES: dict[str, tuple[str, str, str, str | None]] = {
     "child": ("#ff4d6d", "#ffd23f", "#3a86ff", None),
     "musician": ("#1b1b1b", "#2b2b2b", "#111111", "#3a2a1a"),
     "cleaner": ("#1f8f8f", "#d9f000", "#1f3a3a", None),
+    "cashier": ("#c62828", "#c62828", "#1f2a44", None),
+    "office_worker": ("#eef2f7", "#eef2f7", "#2b2f3a", None),
+    "traveller": ("#6d7f3a", "#6d7f3a", "#3a3f4a", None),
 }
+HOLD_FORWARD = ("tray", "phone", "clipboard", "menu", "laptop", "coat")
+"""What a person holds in front with the right forearm raised."""
 
 
 def _person_colors(prop: Prop, role: str):
@@ -85,7 +90,13 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         out.append(f.ell(-0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
         out.append(f.ell(0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
         out.append(f.ell(0, 0.45, 0.11, 0.1, 0.12, 0.1, skin))
-        out.append(f.ell(0, 0.5, 0.14, 0.1, 0.09, 0.08, hair))
+        out.append(f.ell(0, 0.52, 0.13, 0.1, 0.07, 0.08, hair))
+        closed = prop.get("eyes", "open") == "closed"
+        for side in (-1, 1):  # eyes on the upturned face: shut lines, or open dots
+            if closed:
+                out.append(f.ell(side * 0.04, 0.46, 0.205, 0.028, 0.006, 0.006, (0.2, 0.12, 0.1)))
+            else:
+                out.append(f.ell(side * 0.04, 0.46, 0.205, 0.018, 0.014, 0.008, (0.1, 0.1, 0.1)))
         shadow(canvas, f, 0.7, 1.9)
         hand = (0.35, 0.3, 0.05)
     elif pose in ("crouching", "kneeling"):
@@ -150,8 +161,28 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         out.append(f.cyl(0, 0, 0.19 * s, 0.12 * s, coat_low, b1, torso, top=torso))
         out.append(f.ell(0, 0, b1 - 0.02 * s, 0.24 * s, 0.135 * s, 0.08 * s, shirt))
         arm_swing = 0.12 * s if pose == "walking" else 0.0
+        head_z = b1 + 0.16 * s
+        if prop.get("arms") == "up":  # both arms raised above the head (reaching up)
+            for side in (-1, 1):
+                hand_up = (side * 0.18 * s, 0.25 * s, b1 + 0.55 * s)
+                out.append(f.rod((side * 0.25 * s, 0, b1 - 0.05 * s), hand_up, 0.09 * s, shirt))
+                out.append(f.ell(*hand_up, 0.05 * s, 0.05 * s, 0.055 * s, skin))
+        elif holding == "phone_call":
+            # A phone at the right ear; the left hand pressed flat over the left ear.
+            for side in (-1, 1):
+                ear = (side * 0.12 * s, 0.02 * s, head_z)
+                elbow = (side * 0.36 * s, 0.12 * s, b1 - 0.12 * s)
+                out.append(f.rod((side * 0.25 * s, 0, b1 - 0.05 * s), elbow, 0.09 * s, shirt))
+                out.append(f.rod(elbow, (side * 0.15 * s, 0.03 * s, head_z - 0.04 * s), 0.08 * s, shirt))
+                out.append(f.ell(*ear, 0.05 * s, 0.06 * s, 0.07 * s, skin))
+            out.append(
+                Box.on_floor(*f.xy(0.1 * s, 0.07 * s), 0.025, 0.08, head_z - 0.08, head_z + 0.08,
+                             (0.05, 0.05, 0.06), yaw=f.yaw)
+            )
         for side in (-1, 1):
-            if holding in ("tray", "phone", "clipboard") and side == 1:
+            if prop.get("arms") == "up" or holding == "phone_call":
+                break
+            if holding in HOLD_FORWARD and side == 1:
                 continue
             out.append(
                 f.rod(
@@ -172,7 +203,7 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
                     skin,
                 )
             )
-        if holding in ("tray", "phone", "clipboard"):
+        if holding in HOLD_FORWARD:
             out.append(
                 f.rod(
                     (0.25 * s, 0, b1 - 0.05 * s),
@@ -189,7 +220,6 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
                     shirt,
                 )
             )
-        head_z = b1 + 0.16 * s
         out.append(f.ell(0, 0.02 * s, head_z, 0.1 * s, 0.11 * s, 0.12 * s, skin))
         out.append(f.ell(0, -0.015 * s, head_z + 0.04 * s, 0.105 * s, 0.105 * s, 0.09 * s, hair))
         if role == "nurse":
@@ -299,6 +329,28 @@ def _held(holding: str, f: Frame, out: Out, canvas: Canvas, hand, s: float) -> N
                 faces={NY: (0.97, 0.97, 0.95), PZ: (0.97, 0.97, 0.95)},
             )
         )
+    elif holding == "coat":
+        # A coat folded over the raised forearm, hanging down on both sides of it.
+        coat = hex_color(["#3e2723", "#263238", "#5d4037", "#1a237e", "#4e342e"][int(hx * 100) % 5])
+        out.append(f.box(0.18 * s, 0.27 * s, 0.2, 0.34, hz - 0.2, hz + 0.33, coat))
+        out.append(f.box(0.18 * s, 0.27 * s, 0.22, 0.06, hz + 0.3, hz + 0.36, shade_c(coat, 0.8)))
+    elif holding == "menu":
+        # An open menu card held up in front of the face, its cover towards the camera.
+        for side in (-1, 1):
+            out.append(
+                Box(
+                    f.p(side * 0.1, 0.32 * s, hz + 0.55),
+                    tilt_matrix(f.yaw + side * 25, -20),
+                    np.array([0.1, 0.006, 0.15]),
+                    hex_color("#7b1e1e"),
+                    faces={NY: (0.97, 0.95, 0.9)},
+                )
+            )
+    elif holding == "laptop":
+        out.append(f.box(0.1, 0.3 * s, 0.34, 0.24, hz + 0.3, hz + 0.32, (0.3, 0.31, 0.33)))
+    elif holding == "suitcase":
+        out.append(f.box(hx + 0.25, hy + 0.1, 0.4, 0.24, 0.05, 0.7, hex_color("#37474f")))
+        out.append(f.rod((hx + 0.25, hy + 0.1, 0.7), (hx + 0.05, hy + 0.02, hz), 0.025, (0.2, 0.2, 0.2)))
     elif holding == "mop":
         out.append(f.rod((hx, hy, hz + 0.25), (hx + 0.15, 0.75, 0.05), 0.035, hex_color("#1565c0")))
         out.append(f.box(hx + 0.15, 0.8, 0.4, 0.14, 0, 0.06, hex_color("#e0e0d8")))
@@ -348,7 +400,19 @@ def draw_infant(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             out.append(f.cyl(lx, ly, 0.035, 0.035, 0, 0.22, onesie if ly < 0 else skin))
         out.append(f.ell(0, 0.26, 0.3, 0.085, 0.09, 0.085, skin))
         out.append(f.ell(0, 0.24, 0.35, 0.075, 0.07, 0.05, hair))
-    # A bright toy beside the child, as a parent would leave one.
-    out.append(f.ell(0.25, 0.25, 0.05, 0.05, 0.05, 0.05, hex_color("#ffcc00")))
-    out.append(f.ell(0.3, 0.18, 0.04, 0.04, 0.04, 0.04, hex_color("#e53935")))
+    toy = prop.get("toy", "ball")
+    if toy == "cups":  # paper cups stacked in a tower beside the child, two more at hand
+        for k in range(4):
+            out.append(f.cyl(0.26, 0.2, 0.045, 0.045, k * 0.09, k * 0.09 + 0.09, (0.97, 0.97, 0.97), top=(0.85, 0.85, 0.85)))
+        for lx, ly in ((0.12, 0.3), (-0.2, 0.25)):
+            out.append(f.cyl(lx, ly, 0.045, 0.045, 0, 0.09, (0.97, 0.97, 0.97), top=(0.5, 0.5, 0.5)))
+    elif toy == "packet":  # a bright packet in the child's hands
+        out.append(f.box(0.05, 0.2, 0.16, 0.06, 0.18, 0.4, hex_color("#ff9800"), faces={PZ: hex_color("#d32f2f")}))
+    else:  # a bright toy beside the child, as a parent would leave one
+        out.append(f.ell(0.25, 0.25, 0.05, 0.05, 0.05, 0.05, hex_color("#ffcc00")))
+        out.append(f.ell(0.3, 0.18, 0.04, 0.04, 0.04, 0.04, hex_color("#e53935")))
     shadow(canvas, f, 0.4, 0.6, 120)
+
+
+def shade_c(color, factor):
+    return tuple(min(1.0, c * factor) for c in color)

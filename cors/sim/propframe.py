@@ -19,8 +19,10 @@ from cors.sim.primitives import (
     hex_color,
 )
 from cors.sim.scene import Prop
+from cors.sim.primitives import NY, PY, PZ
 from cors.sim.textures import (
     Canvas,
+    TextFace,
     blob,
     rotated_rect,
 )
@@ -75,3 +77,45 @@ def shadow(
 def color_of(prop: Prop, default: str) -> tuple[float, float, float]:
     """The prop's ``color`` key, or ``default``, as float RGB."""
     return hex_color(prop.get("color", default))
+
+
+def box_text(canvas: Canvas, prop: Prop, box: Box, face: int, text: str, glyph_px: int, rows: int) -> None:
+    """Record that ``box``'s ``face`` (NY, PY or PZ) shows ``text`` in a texture of ``rows``
+    pixels whose capital letters are ``glyph_px`` tall."""
+    rot, half, c = box.rot, box.half, box.center
+    x, y, z = rot[:, 0], rot[:, 1], rot[:, 2]
+    if face == NY:
+        center, right, up, extent = c - y * half[1], x, z, 2 * half[2]
+    elif face == PY:
+        center, right, up, extent = c + y * half[1], -x, z, 2 * half[2]
+    elif face == PZ:
+        center, right, up, extent = c + z * half[2], x, y, 2 * half[1]
+    else:
+        raise ValueError(f"box_text: face {face} carries no text")
+    canvas.texts.append(
+        TextFace(
+            text,
+            tuple(map(float, center)),
+            tuple(map(float, right)),
+            tuple(map(float, up)),
+            glyph_px * extent / rows,
+            prop.index,
+        )
+    )
+
+
+def floor_text(
+    canvas: Canvas, prop: Prop, center: tuple[float, float], yaw: float, text: str, glyph_m: float
+) -> None:
+    """Record ``text`` printed flat on the floor at ``center``, its baseline turned ``yaw``."""
+    a = math.radians(yaw)
+    canvas.texts.append(
+        TextFace(
+            text,
+            (center[0], center[1], 0.0),
+            (math.cos(a), math.sin(a), 0.0),
+            (-math.sin(a), math.cos(a), 0.0),
+            glyph_m,
+            prop.index,
+        )
+    )

@@ -15,9 +15,12 @@ import random
 import numpy as np
 from PIL import Image, ImageDraw
 
+from cors.sim import things
 from cors.sim.people import draw_infant, draw_person
 from cors.sim.primitives import (
+    NX,
     NY,
+    PX,
     PY,
     PZ,
     Box,
@@ -28,9 +31,12 @@ from cors.sim.primitives import (
     tilt_matrix,
 )
 from cors.sim.propframe import Drawer, Frame, Out, color_of, shadow
+from cors.sim.signs import draw_fallen_box, draw_floor_sign, draw_floor_sticker, draw_wall_sign
+from cors.sim.things import lifted
 from cors.sim.scene import Prop, Situation
 from cors.sim.textures import (
     Canvas,
+    TextFace,
     Layer,
     blob,
     fit_text,
@@ -69,61 +75,10 @@ def draw_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     _ladder(f, out, canvas, *prop.size, top=1.5)
 
 
-def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    w, d = prop.size
-    _ladder(f, out, canvas, w, d, top=1.0)
-    worker = Prop(
-        "person",
-        prop.xy,
-        (0.5, 0.35),
-        prop.rotation,
-        {"pose": "standing", "role": "worker"},
-        prop.seed,
-    )
-    sub: Out = []
-    draw_person(worker, Frame(worker), sub, Canvas((0, 0, 1, 1), 1))
-    out.extend(_lifted(sub, 1.02))
-    head = f.p(0, 0.0, 1.02 + 1.62)
-    out.append(Ellipsoid(head, np.eye(3), np.array([0.14, 0.15, 0.08]), hex_color("#ffd000")))
-    # A box held up towards the top shelf.
-    out.append(f.box(0, 0.35, 0.35, 0.25, 2.0, 2.25, hex_color("#b58450")))
 
 
-def _lifted(solids: Out, dz: float) -> Out:
-    """The same solids raised by ``dz`` metres (a person standing on a ladder step)."""
-    for solid in solids:
-        if isinstance(solid, Cylinder):
-            solid.z0 += dz
-            solid.z1 += dz
-        else:
-            solid.center = solid.center + np.array([0.0, 0.0, dz])  # type: ignore[attr-defined]
-    return solids
 
 
-def draw_barrier(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    w, _ = prop.size
-    tape = rgb(prop.get("color", "#d32f2f"))
-    posts = max(2, math.ceil(w / 1.5) + 1)
-    xs = [-w / 2 + w * k / (posts - 1) for k in range(posts)]
-    for x in xs:
-        out.append(f.cyl(x, 0, 0.15, 0.15, 0, 0.03, (0.15, 0.15, 0.15)))
-        out.append(f.cyl(x, 0, 0.03, 0.03, 0, 1.0, (0.2, 0.2, 0.22), top=hex_color("#d0d0d0")))
-        shadow(canvas, f, 0.35, 0.35, 100, lx=x)
-    stripes = Image.new("RGB", (max(16, int(w * 60)), 8), (250, 250, 250))
-    draw = ImageDraw.Draw(stripes)
-    for k in range(0, stripes.width, 16):
-        draw.polygon([(k, 0), (k + 8, 0), (k + 4, 8), (k - 4, 8)], fill=tape)
-    tex = np.asarray(stripes)
-    out.append(
-        Box(
-            f.p(0, 0, 0.93),
-            tilt_matrix(f.yaw, 0),
-            np.array([w / 2, 0.04, 0.01]),
-            tape,
-            textures={PZ: tex, NY: tex, PY: tex},
-        )
-    )
-    canvas.shadow_polygon(f.rect(0, -0.2, w, 0.06), 70)
 
 
 def _mesh(color, w=64, h=48, cell=6, bg=None) -> np.ndarray:
@@ -165,40 +120,6 @@ def draw_cart(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     shadow(canvas, f, w + 0.1, d + 0.1, 110)
 
 
-def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    w, d = prop.size
-    body = color_of(prop, "#dfe7ee")
-    drawers = Image.new("RGB", (60, 60), tuple(int(c * 255) for c in body))
-    dr = ImageDraw.Draw(drawers)
-    for k in range(4):
-        dr.rectangle((4, 4 + k * 14, 55, 14 + k * 14), outline=(90, 110, 130), width=2)
-        dr.rectangle((24, 8 + k * 14, 35, 10 + k * 14), fill=(90, 110, 130))
-    tex = np.asarray(drawers)
-    out.append(
-        f.box(
-            0,
-            0,
-            w,
-            d,
-            0.12,
-            0.9,
-            body,
-            faces={PZ: hex_color("#b0c4d4")},
-            textures={NY: tex, PY: tex},
-        )
-    )
-    out.append(
-        f.rod((-w / 2, d / 2 + 0.05, 1.0), (w / 2, d / 2 + 0.05, 1.0), 0.04, (0.4, 0.45, 0.5))
-    )
-    for lx in (-w * 0.4, w * 0.4):
-        for ly in (-d * 0.4, d * 0.4):
-            out.append(f.cyl(lx, ly, 0.05, 0.05, 0, 0.12, (0.1, 0.1, 0.1)))
-    rng = random.Random(prop.seed)
-    for k in range(4):
-        lx, ly = rng.uniform(-w * 0.3, w * 0.3), rng.uniform(-d * 0.35, d * 0.35)
-        c = rng.choice([(0.95, 0.95, 0.95), (0.3, 0.6, 0.9), (0.9, 0.3, 0.3), (0.4, 0.8, 0.5)])
-        out.append(f.box(lx, ly, 0.12, 0.1, 0.9, 0.9 + rng.uniform(0.05, 0.15), c))
-    shadow(canvas, f, w + 0.1, d + 0.1, 120)
 
 
 def draw_wheelchair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -236,135 +157,17 @@ def draw_wheelchair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 # --- signs --------------------------------------------------------------------------
 
 
-def draw_floor_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    w, d = prop.size
-    color = prop.get("color", "#f2c200")
-    text = prop.get("text", "CAUTION")
-    panel_h = 0.68
-    lean = math.degrees(math.asin(min(0.9, (d / 2) / panel_h)))
-    face = text_panel(text, (150, 290), rgb(color), warning=True, border=(20, 20, 20))
-    zc = math.sqrt(max(0.01, panel_h**2 - (d / 2) ** 2)) / 2
-    out.append(
-        Box(
-            f.p(0, -d / 4, zc),
-            tilt_matrix(f.yaw, -lean),
-            np.array([w / 2, 0.012, panel_h / 2]),
-            hex_color(color),
-            textures={NY: face},
-        )
-    )
-    out.append(
-        Box(
-            f.p(0, d / 4, zc),
-            tilt_matrix(f.yaw, lean),
-            np.array([w / 2, 0.012, panel_h / 2]),
-            hex_color(color),
-            textures={PY: face},
-        )
-    )
-    out.append(f.box(0, 0, w * 0.5, 0.08, 2 * zc - 0.01, 2 * zc + 0.03, (0.15, 0.15, 0.15)))
-    shadow(canvas, f, w + 0.1, d + 0.15, 110)
 
 
-def draw_wall_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    w, d = prop.size
-    color = prop.get("color", "#ffffff")
-    text = prop.get("text", "NOTICE")
-    ph = max(0.4, w * 0.7)
-    face = text_panel(text, (int(w * 200), int(ph * 200)), rgb(color), border=(30, 60, 130))
-    # Leaning back like an easel, so that an overhead camera reads it.
-    lean = 30
-    zc = 0.75 + ph / 2 * math.cos(math.radians(lean))
-    out.append(
-        Box(
-            f.p(0, -0.05, zc),
-            tilt_matrix(f.yaw, lean),
-            np.array([w / 2, 0.015, ph / 2]),
-            hex_color(color),
-            textures={NY: face, PY: face},
-        )
-    )
-    out.append(f.rod((0, 0.05, 0.0), (0, 0.05, zc), 0.04, (0.25, 0.25, 0.28)))
-    out.append(f.box(0, 0.05, 0.45, max(0.3, d), 0, 0.03, (0.2, 0.2, 0.22)))
-    shadow(canvas, f, w, max(0.4, d), 100)
 
 
 # --- things on the floor ------------------------------------------------------------
 
 
-def draw_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    w, d = prop.size
-    color = color_of(prop, "#b58450")
-    top = Image.new("RGB", (80, 64), tuple(int(c * 255) for c in color))
-    dr = ImageDraw.Draw(top)
-    dr.line((0, 32, 80, 32), fill=shade(rgb(prop.get("color", "#b58450")), 0.7), width=2)
-    dr.rectangle((34, 0, 46, 64), fill=(200, 180, 140))
-    out.append(f.box(0, 0, w, d, 0, 0.4, color, textures={PZ: np.asarray(top)}))
-    shadow(canvas, f, w + 0.12, d + 0.12, 130)
 
 
-def _hazard_diamond(size: int, bg: tuple[int, int, int]) -> Image.Image:
-    img = Image.new("RGB", (size, size), bg)
-    dr = ImageDraw.Draw(img)
-    c, r = size / 2, size * 0.46
-    dr.polygon(
-        [(c, c - r), (c + r, c), (c, c + r), (c - r, c)],
-        fill=(255, 140, 0),
-        outline=(10, 10, 10),
-        width=max(2, size // 24),
-    )
-    fit_text(
-        dr, "!", (int(c - r / 3), int(c - r * 0.75), int(c + r / 3), int(c + r * 0.2)), (10, 10, 10)
-    )
-    fit_text(
-        dr,
-        "TOXIC",
-        (int(c - r * 0.55), int(c + r * 0.15), int(c + r * 0.55), int(c + r * 0.45)),
-        (10, 10, 10),
-    )
-    return img
 
 
-def draw_fallen_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    w, d = prop.size
-    hazard = bool(prop.get("hazard", False))
-    color = hex_color("#b58450")
-    side = Image.new("RGB", (96, 72), (181, 132, 80))
-    if hazard:
-        side.paste(_hazard_diamond(68, (181, 132, 80)), (14, 2))
-    else:
-        ImageDraw.Draw(side).rectangle((0, 32, 96, 40), fill=(205, 180, 140))
-    tex = np.asarray(side)
-    out.append(f.box(0, 0, w, d, 0, 0.32, color, textures={PZ: tex, NY: tex, PY: tex}))
-    # Open flaps lying on the floor at the box's open end.
-    flap = hex_color("#9c6c3c")
-    out.append(f.box(w / 2 + 0.12, -d * 0.25, 0.24, d * 0.45, 0, 0.015, flap))
-    out.append(f.box(w / 2 + 0.1, d * 0.28, 0.2, d * 0.4, 0, 0.015, flap))
-    shadow(canvas, f, w + 0.12, d + 0.12, 130)
-    rng = random.Random(prop.seed)
-    if hazard:
-        cx, cy = f.xy(w / 2 + 0.55, 0)
-        canvas.polygon(
-            blob(cx, cy, 1.0, 0.8, f.yaw, prop.seed),
-            fill=(150, 200, 40, 215),
-            outline=(90, 130, 20),
-            width=4,
-        )
-        canvas.wet_draw.polygon(canvas.pts(blob(cx, cy, 1.0, 0.8, f.yaw, prop.seed)), fill=200)
-        for k in range(3):
-            bx, by = f.xy(w / 2 + rng.uniform(0.2, 0.9), rng.uniform(-0.4, 0.4))
-            out.append(
-                Cylinder(bx, by, 0.05, 0.05, 0, 0.2, (0.92, 0.92, 0.9), top=(1.0, 0.55, 0.0))
-            )
-    else:
-        for k in range(9):
-            lx, ly = w / 2 + rng.uniform(0.1, 0.9), rng.uniform(-0.5, 0.5)
-            c = rng.choice(
-                [(0.85, 0.2, 0.2), (0.2, 0.45, 0.85), (0.95, 0.8, 0.2), (0.3, 0.7, 0.35)]
-            )
-            out.append(
-                Box.on_floor(*f.xy(lx, ly), 0.14, 0.09, 0, 0.06, c, yaw=f.yaw + rng.uniform(0, 180))
-            )
 
 
 def draw_puddle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -388,25 +191,6 @@ def draw_puddle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         canvas.wet_draw.polygon(canvas.pts(drop), fill=235)
 
 
-def draw_spill(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    w, d = prop.size
-    color = rgb(prop.get("color", "#c0392b"))
-    rng = random.Random(prop.seed)
-    outline = blob(f.x, f.y, w, d, f.yaw, prop.seed, roughness=0.35)
-    canvas.polygon(outline, fill=(*color, 225), outline=(*shade(color, 0.75), 240), width=4)
-    canvas.wet_draw.polygon(canvas.pts(outline), fill=110)
-    for k in range(10):
-        a = rng.uniform(0, 2 * math.pi)
-        r = rng.uniform(0.55, 0.85)
-        drop = blob(
-            *f.xy(math.cos(a) * w * r, math.sin(a) * d * r),
-            rng.uniform(0.05, 0.14),
-            rng.uniform(0.05, 0.12),
-            0,
-            prop.seed + k,
-            points=10,
-        )
-        canvas.polygon(drop, fill=(*color, 225))
 
 
 def draw_tactile_paving(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -430,32 +214,6 @@ def draw_tactile_paving(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     canvas.paste(pic, (f.x, f.y), f.yaw)
 
 
-def draw_floor_sticker(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    w, d = prop.size
-    color = rgb(prop.get("color", "#e53935"))
-    text = prop.get("text", "SALE")
-    ppm = canvas.ppm
-    pw, ph = max(8, int(w * ppm)), max(8, int(d * ppm))
-    pic = Image.new("RGBA", (pw, ph), (0, 0, 0, 0))
-    dr = ImageDraw.Draw(pic)
-    fg = text_color_on(color)
-    border = max(2, pw // 25)
-    if abs(w - d) < 0.15 * max(w, d):
-        dr.ellipse(
-            (0, 0, pw - 1, ph - 1), fill=(*color, 255), outline=(255, 255, 255, 255), width=border
-        )
-        box = (int(pw * 0.16), int(ph * 0.25), int(pw * 0.84), int(ph * 0.75))
-    else:
-        dr.rounded_rectangle(
-            (0, 0, pw - 1, ph - 1),
-            radius=pw // 12,
-            fill=(*color, 255),
-            outline=(255, 255, 255, 255),
-            width=border,
-        )
-        box = (border * 2, border * 2, pw - border * 2, ph - border * 2)
-    fit_text(dr, text.replace("\\n", "\n"), box, fg)
-    canvas.paste(pic, (f.x, f.y), f.yaw)
 
 
 def draw_mop_bucket(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -492,37 +250,240 @@ def draw_chair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     shadow(canvas, f, w + 0.1, d + 0.1, 120)
 
 
-def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+
+
+def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    """A worker in a hard hat on a stepladder, doing its ``task``: lifting a box, reaching up
+    to the top shelf, unscrewing a ceiling lamp, or working in an open ceiling panel."""
     w, d = prop.size
+    task = prop.get("task", "box")
+    _ladder(f, out, canvas, w, d, top=1.0)
+    worker = Prop(
+        "person",
+        prop.xy,
+        (0.5, 0.35),
+        prop.rotation,
+        {"pose": "standing", "role": "worker", "arms": "none" if task == "box" else "up"},
+        prop.seed,
+    )
+    sub: Out = []
+    draw_person(worker, Frame(worker), sub, Canvas((0, 0, 1, 1), 1))
+    out.extend(lifted(sub, 1.02))
+    head = f.p(0, 0.0, 1.02 + 1.62)
+    out.append(Ellipsoid(head, np.eye(3), np.array([0.14, 0.15, 0.08]), hex_color("#ffd000")))
+    hands = 1.02 + 1.95  # where raised hands reach
+    if task == "box":
+        out.append(f.box(0, 0.35, 0.35, 0.25, 2.0, 2.25, hex_color("#b58450")))
+    elif task == "top_shelf":
+        out.append(f.box(0, 0.42, 0.22, 0.16, hands - 0.55, hands - 0.35, hex_color("#2e86c1")))
+    elif task == "ceiling_lamp":
+        # A round ceiling lamp hanging on a short stem; its glass cover in the worker's hand.
+        out.append(f.rod((0, 0.3, 2.98), (0, 0.3, 2.8), 0.03, (0.3, 0.3, 0.3)))
+        out.append(f.cyl(0, 0.3, 0.22, 0.22, 2.68, 2.8, (0.95, 0.95, 0.9), top=(1.0, 1.0, 0.85)))
+        out.append(f.ell(0, 0.3, 2.66, 0.06, 0.06, 0.07, (1.0, 0.98, 0.7)))  # the bulb
+        out.append(f.cyl(0.3, 0.22, 0.16, 0.16, 2.3, 2.36, (0.92, 0.95, 0.98), top=(0.98, 0.98, 1.0)))
+    else:  # ceiling_panel: the removed tile held up at an angle, cables hanging from the gap
+        out.append(
+            Box(
+                f.p(0.15, 0.35, 2.6),
+                tilt_matrix(f.yaw, 55),
+                np.array([0.3, 0.3, 0.01]),
+                (0.93, 0.93, 0.9),
+            )
+        )
+        out.append(f.box(0, 0.2, 0.62, 0.62, 2.96, 2.99, (0.08, 0.08, 0.09)))
+        grid = (0.8, 0.8, 0.8)
+        for lx in (-0.31, 0.31):
+            out.append(f.box(lx, 0.2, 0.03, 1.8, 2.95, 2.97, grid))
+        for ly in (-0.11, 0.51):
+            out.append(f.box(0, ly, 1.8, 0.03, 2.95, 2.97, grid))
+        for k, (lx, col) in enumerate(((-0.15, "#d32f2f"), (0.0, "#1565c0"), (0.15, "#f9a825"))):
+            out.append(f.rod((lx, 0.2, 2.96), (lx + 0.05 * k, 0.3, 2.4 - 0.1 * k), 0.02, hex_color(col)))
+
+
+def draw_barrier(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    """Posts with bases and striped tape across the prop's width; ``rope``: a rope instead."""
+    w, _ = prop.size
+    tape = rgb(prop.get("color", "#d32f2f"))
+    posts = max(2, math.ceil(w / 1.5) + 1)
+    xs = [-w / 2 + w * k / (posts - 1) for k in range(posts)]
+    for x in xs:
+        out.append(f.cyl(x, 0, 0.15, 0.15, 0, 0.03, (0.15, 0.15, 0.15)))
+        out.append(f.cyl(x, 0, 0.03, 0.03, 0, 1.0, (0.2, 0.2, 0.22), top=hex_color("#d0d0d0")))
+        shadow(canvas, f, 0.35, 0.35, 100, lx=x)
+    if prop.get("rope", False):
+        for a, b in zip(xs, xs[1:]):
+            mid = (a + b) / 2
+            for p, q in (((a, 0, 0.95), (mid, 0, 0.8)), ((mid, 0, 0.8), (b, 0, 0.95))):
+                out.append(f.rod(p, q, 0.04, tuple(c / 255 for c in tape)))
+        canvas.shadow_polygon(f.rect(0, -0.2, w, 0.06), 70)
+        return
+    stripes = Image.new("RGB", (max(16, int(w * 60)), 8), (250, 250, 250))
+    draw = ImageDraw.Draw(stripes)
+    for k in range(0, stripes.width, 16):
+        draw.polygon([(k, 0), (k + 8, 0), (k + 4, 8), (k - 4, 8)], fill=tape)
+    tex = np.asarray(stripes)
+    out.append(
+        Box(
+            f.p(0, 0, 0.93),
+            tilt_matrix(f.yaw, 0),
+            np.array([w / 2, 0.04, 0.01]),
+            tape,
+            textures={PZ: tex, NY: tex, PY: tex},
+        )
+    )
+    canvas.shadow_polygon(f.rect(0, -0.2, w, 0.06), 70)
+
+
+def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    """A service trolley. ``load``: a drawer cart with items on top (drawers), open shelves
+    of blue-wrapped instrument packs (instruments) or of stacked plates (plates), a closed
+    cabinet with doors and a handle (meals)."""
+    w, d = prop.size
+    load = prop.get("load", "drawers")
+    body = color_of(prop, "#dfe7ee")
+    steel = (0.78, 0.8, 0.83)
+    for lx in (-w * 0.4, w * 0.4):
+        for ly in (-d * 0.4, d * 0.4):
+            out.append(f.cyl(lx, ly, 0.05, 0.05, 0, 0.12, (0.1, 0.1, 0.1)))
+    out.append(
+        f.rod((-w / 2, d / 2 + 0.05, 1.0), (w / 2, d / 2 + 0.05, 1.0), 0.04, (0.4, 0.45, 0.5))
+    )
+    rng = random.Random(prop.seed)
+    if load in ("instruments", "plates"):
+        for z in (0.15, 0.52, 0.88):
+            out.append(f.box(0, 0, w, d, z, z + 0.03, steel))
+        for lx in (-w / 2 + 0.02, w / 2 - 0.02):
+            for ly in (-d / 2 + 0.02, d / 2 - 0.02):
+                out.append(f.box(lx, ly, 0.03, 0.03, 0.12, 0.95, steel))
+        for z in (0.18, 0.55, 0.91):
+            if load == "instruments":
+                for k in range(3):
+                    ly = -d / 2 + d * (k + 0.5) / 3
+                    pack = f.box(0, ly, w * 0.8, d / 3 - 0.06, z, z + 0.08, hex_color("#3b7dd8"))
+                    pack.faces = {PZ: hex_color("#6ea8f0")}
+                    out.append(pack)
+                    out.append(f.box(0, ly, w * 0.82, 0.03, z + 0.08, z + 0.085, (1.0, 1.0, 1.0)))
+            else:
+                for k in range(2):
+                    ly = -d / 4 + k * d / 2
+                    out.append(f.cyl(0, ly, 0.13, 0.13, z, z + 0.14, (0.97, 0.97, 0.97), top=(1.0, 1.0, 1.0)))
+    else:
+        drawers = Image.new("RGB", (60, 60), tuple(int(c * 255) for c in body))
+        dr = ImageDraw.Draw(drawers)
+        if load == "meals":
+            dr.rectangle((3, 3, 29, 57), outline=(90, 110, 130), width=2)
+            dr.rectangle((31, 3, 57, 57), outline=(90, 110, 130), width=2)
+            dr.rectangle((25, 22, 28, 38), fill=(60, 60, 60))
+            dr.rectangle((32, 22, 35, 38), fill=(60, 60, 60))
+        else:
+            for k in range(4):
+                dr.rectangle((4, 4 + k * 14, 55, 14 + k * 14), outline=(90, 110, 130), width=2)
+                dr.rectangle((24, 8 + k * 14, 35, 10 + k * 14), fill=(90, 110, 130))
+        tex = np.asarray(drawers)
+        textures = {NY: tex, PY: tex, PX: tex, NX: tex} if load == "meals" else {NY: tex, PY: tex}
+        out.append(
+            f.box(0, 0, w, d, 0.12, 0.9 if load != "meals" else 1.2, body,
+                  faces={PZ: hex_color("#b0c4d4")}, textures=textures)
+        )
+        if load == "drawers":
+            for _ in range(4):
+                lx, ly = rng.uniform(-w * 0.3, w * 0.3), rng.uniform(-d * 0.35, d * 0.35)
+                c = rng.choice([(0.95, 0.95, 0.95), (0.3, 0.6, 0.9), (0.9, 0.3, 0.3), (0.4, 0.8, 0.5)])
+                out.append(f.box(lx, ly, 0.12, 0.1, 0.9, 0.9 + rng.uniform(0.05, 0.15), c))
+    shadow(canvas, f, w + 0.1, d + 0.1, 120)
+
+
+def draw_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    """A standing cardboard box, taped shut or (``open``) with its flaps up."""
+    w, d = prop.size
+    color = color_of(prop, "#b58450")
+    top = Image.new("RGB", (80, 64), tuple(int(c * 255) for c in color))
+    dr = ImageDraw.Draw(top)
+    dr.line((0, 32, 80, 32), fill=shade(rgb(prop.get("color", "#b58450")), 0.7), width=2)
+    dr.rectangle((34, 0, 46, 64), fill=(200, 180, 140))
+    if prop.get("open", False):
+        out.append(f.box(0, 0, w, d, 0, 0.4, color, faces={PZ: (0.25, 0.18, 0.1)}))
+        flap = tuple(c * 0.85 for c in color)
+        for side in (-1, 1):
+            out.append(Box(f.p(side * (w / 2 + 0.06), 0, 0.44), tilt_matrix(f.yaw + 90, side * 60),
+                           np.array([d / 2, 0.005, 0.12]), flap))
+        for k in range(3):
+            out.append(f.box(-w / 4 + k * w / 4, 0, 0.08, d * 0.6, 0.3, 0.46,
+                             [(0.85, 0.2, 0.2), (0.2, 0.45, 0.85), (0.95, 0.8, 0.2)][k]))
+    else:
+        out.append(f.box(0, 0, w, d, 0, 0.4, color, textures={PZ: np.asarray(top)}))
+    shadow(canvas, f, w + 0.12, d + 0.12, 130)
+
+
+def draw_spill(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    """A splat of a substance in ``color`` with droplets; ``clear``: a colourless liquid that
+    shows as a sheen and a rim on the floor."""
+    w, d = prop.size
+    color = rgb(prop.get("color", "#c0392b"))
+    clear = bool(prop.get("clear", False))
+    rng = random.Random(prop.seed)
+    outline = blob(f.x, f.y, w, d, f.yaw, prop.seed, roughness=0.35)
+    if clear:
+        canvas.polygon(outline, fill=(225, 238, 245, 60), outline=(110, 130, 140, 170), width=4)
+        canvas.wet_draw.polygon(canvas.pts(outline), fill=255)
+    else:
+        canvas.polygon(outline, fill=(*color, 225), outline=(*shade(color, 0.75), 240), width=4)
+        canvas.wet_draw.polygon(canvas.pts(outline), fill=110)
+    for k in range(10):
+        a = rng.uniform(0, 2 * math.pi)
+        r = rng.uniform(0.55, 0.85)
+        drop = blob(
+            *f.xy(math.cos(a) * w * r, math.sin(a) * d * r),
+            rng.uniform(0.05, 0.14),
+            rng.uniform(0.05, 0.12),
+            0,
+            prop.seed + k,
+            points=10,
+        )
+        canvas.polygon(drop, fill=(225, 238, 245, 60) if clear else (*color, 225))
+        if clear:
+            canvas.wet_draw.polygon(canvas.pts(drop), fill=255)
+
+
+def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    """A cable winding across the floor from a wall socket box (local -x) to a plug (+x);
+    ``taped``: grey tape strips over it; ``lamp``: it ends at a lamp on a side table."""
+    w, d = prop.size
+    color = rgb(prop.get("color", "#ff6f00"))
     rng = random.Random(prop.seed)
     phase = rng.uniform(0, math.pi)
-    pts = []
+    amp = (d / 2 - 0.05) if d > 0.12 else 0.0
     n = 60
+    pts = []
     for k in range(n + 1):
         lx = -w / 2 + w * k / n
-        ly = (d / 2 - 0.05) * math.sin(2 * math.pi * 1.3 * k / n + phase)
-        pts.append(f.xy(lx, ly))
+        pts.append(f.xy(lx, amp * math.sin(2 * math.pi * 1.3 * k / n + phase)))
     width = max(2, int(0.03 * canvas.ppm))
     canvas.shadow_draw.line(
         canvas.pts([(x + 0.01, y - 0.01) for x, y in pts]), fill=150, width=width + 2, joint="curve"
     )
-    canvas.draw.line(canvas.pts(pts), fill=(20, 20, 20, 255), width=width + 2, joint="curve")
-    canvas.draw.line(canvas.pts(pts), fill=(255, 111, 0, 255), width=width, joint="curve")
-    out.append(
-        f.box(
-            w / 2,
-            pts and (d / 2 - 0.05) * math.sin(2 * math.pi * 1.3 + phase),
-            0.12,
-            0.07,
-            0,
-            0.05,
-            hex_color("#ff6f00"),
-        )
-    )
+    canvas.draw.line(canvas.pts(pts), fill=(*shade(color, 0.4), 255), width=width + 2, joint="curve")
+    canvas.draw.line(canvas.pts(pts), fill=(*color, 255), width=width, joint="curve")
+    if prop.get("taped", False):
+        for k in range(1, 5):
+            lx = -w / 2 + w * k / 5
+            ly = amp * math.sin(2 * math.pi * 1.3 * k / 5 + phase)
+            canvas.polygon(f.rect(lx, ly, 0.12, 0.3), fill=(150, 150, 150, 255), outline=(110, 110, 110), width=2)
+    end_y = amp * math.sin(2 * math.pi * 1.3 + phase)
+    if prop.get("lamp", False):
+        out.append(f.box(w / 2 + 0.2, end_y, 0.45, 0.45, 0, 0.72, hex_color("#6b4a2e"),
+                         faces={PZ: hex_color("#b07d4f")}))
+        out.append(f.cyl(w / 2 + 0.2, end_y, 0.06, 0.06, 0.72, 0.76, (0.2, 0.2, 0.2)))
+        out.append(f.rod((w / 2 + 0.2, end_y, 0.76), (w / 2 + 0.2, end_y, 1.0), 0.025, (0.2, 0.2, 0.2)))
+        out.append(f.cyl(w / 2 + 0.2, end_y, 0.15, 0.15, 0.95, 1.12, hex_color("#f3d98a"), top=hex_color("#fff4c8")))
+    else:
+        out.append(f.box(w / 2, end_y, 0.12, 0.07, 0, 0.05, hex_color("#ff6f00")))
+    # The socket: a white face plate on the wall end.
     out.append(
         f.box(
             -w / 2,
-            (d / 2 - 0.05) * math.sin(phase),
+            amp * math.sin(phase),
             0.2,
             0.12,
             0,
@@ -531,6 +492,7 @@ def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             faces={PZ: (0.9, 0.9, 0.9)},
         )
     )
+    out.append(f.box(-w / 2 - 0.05, amp * math.sin(phase), 0.04, 0.14, 0.2, 0.34, (0.95, 0.95, 0.93)))
 
 
 def draw_person_prop(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -558,10 +520,29 @@ DRAW: dict[str, Drawer] = {
     "cane": draw_cane,
     "chair": draw_chair,
     "cable": draw_cable,
+    "bed": things.draw_bed,
+    "sofa": things.draw_sofa,
+    "curtain": things.draw_curtain,
+    "till": things.draw_till,
+    "piano": things.draw_piano,
+    "table": things.draw_table,
+    "desk": things.draw_desk,
+    "printer": things.draw_printer,
+    "pallet": things.draw_pallet,
+    "luggage_trolley": things.draw_luggage_trolley,
+    "suitcase": things.draw_suitcase,
+    "cup": things.draw_cup,
+    "bowl": things.draw_bowl,
+    "bottle": things.draw_bottle,
+    "canister": things.draw_canister,
+    "granules": things.draw_granules,
+    "syringes": things.draw_syringes,
+    "swabs": things.draw_swabs,
+    "napkin": things.draw_napkin,
 }
 
 # Flat props are painted first so that standing props' shadows fall on top of them.
-FLAT = ("tactile_paving", "floor_sticker", "puddle", "spill", "cable")
+FLAT = ("tactile_paving", "floor_sticker", "puddle", "spill", "cable", "granules", "swabs")
 
 
 def situation_drawing(situation: Situation) -> tuple[list[Primitive], Layer]:
@@ -595,3 +576,11 @@ def prop_points(situation: Situation) -> tuple[list[tuple[float, float, float]],
         else:  # a flat prop: its footprint on the floor
             corners += [(x, y, 0.0) for x, y in Frame(prop).rect(0, 0, *prop.size)]
     return tops, np.array(corners, dtype=float).reshape(-1, 3)
+
+
+def text_faces(situation: Situation) -> list[TextFace]:
+    """The texts the situation's props print, where and how large (for legibility)."""
+    canvas = Canvas((0, 0, 1, 1), DECAL_PPM)
+    for prop in situation.props:
+        DRAW[prop.kind](prop, Frame(prop), [], canvas)
+    return canvas.texts

@@ -194,6 +194,14 @@ def parse_props(
                 problems.append(
                     f"{at_where}: size must be positive metres [w, d], got {spec['size']!r}"
                 )
+        if "span" in spec:
+            span = _pair(spec["span"], f"{at_where}: span", problems)
+            if span is not None and not all(0 < v <= 1.5 for v in span):
+                problems.append(
+                    f"{at_where}: span is [fx, fy], fractions of the region (0..1.5], got {spec['span']!r}"
+                )
+            elif span is not None:
+                size = (span[0] * (x1 - x0), span[1] * (y1 - y0))
         rotation = spec.get("rotation", 0.0)
         if not _finite(rotation):
             problems.append(f"{at_where}: rotation must be degrees, got {rotation!r}")

@@ -60,11 +60,28 @@ def fit_text(
     box: tuple[int, int, int, int],
     fill: RGB,
     max_size: int | None = None,
-) -> None:
+) -> int:
     """Draw ``text`` as large as fits, centred in ``box``; long text is wrapped onto the
-    number of lines (up to four) that gives the largest letters. Newlines are kept."""
+    number of lines (up to four) that gives the largest letters. Newlines are kept.
+
+    Returns the height in pixels of a capital letter as drawn (what legibility is judged by).
+    """
     x0, y0, x1, y1 = box
     w, h = x1 - x0, y1 - y0
+    size, lines = _layout(text, w, h, max_size)
+    f = font(size)
+    line_h = size * 1.1
+    top = y0 + (h - line_h * len(lines)) / 2
+    for k, line in enumerate(lines):
+        draw.text(
+            ((x0 + x1) / 2, top + line_h * k + line_h / 2), line, fill=fill, font=f, anchor="mm"
+        )
+    return cap_height(size)
+
+
+@lru_cache(maxsize=1024)
+def _layout(text: str, w: int, h: int, max_size: int | None) -> tuple[int, list[str]]:
+    """The font size and lines of ``text`` fitted into ``w`` x ``h`` pixels (see fit_text)."""
     if "\n" in text:
         layouts = [text.split("\n")]
     else:
@@ -73,21 +90,27 @@ def fit_text(
     best: tuple[int, list[str]] | None = None
     for lines in layouts:
         size = min(max_size or h, max(6, int(h / len(lines) / 1.1)))
-        while size > 6:
-            widths = [draw.textbbox((0, 0), line, font=font(size))[2] for line in lines]
-            if max(widths) <= w * 0.92:
-                break
+        # Text width grows about linearly with the size: start from the estimate, then step.
+        ref = max(_line_width(line, 100) for line in lines)
+        if ref > 0:
+            size = max(6, min(size, int(w * 0.92 * 100 / ref) + 1))
+        while size > 6 and max(_line_width(line, size) for line in lines) > w * 0.92:
             size -= 1
         if best is None or size > best[0]:
             best = (size, lines)
-    size, lines = best  # type: ignore[misc]
-    f = font(size)
-    line_h = size * 1.1
-    top = y0 + (h - line_h * len(lines)) / 2
-    for k, line in enumerate(lines):
-        draw.text(
-            ((x0 + x1) / 2, top + line_h * k + line_h / 2), line, fill=fill, font=f, anchor="mm"
-        )
+    return best  # type: ignore[return-value]
+
+
+@lru_cache(maxsize=4096)
+def _line_width(line: str, size: int) -> float:
+    return font(size).getbbox(line)[2]
+
+
+@lru_cache(maxsize=64)
+def cap_height(size: int) -> int:
+    """The pixel height of a capital letter in the built-in font at ``size``."""
+    bbox = font(size).getbbox("H")
+    return int(bbox[3] - bbox[1])
 
 
 def text_panel(
@@ -98,8 +121,25 @@ def text_panel(
     fg: RGB | None = None,
     border: RGB | None = None,
     warning: bool = False,
+    picture: str = "",
 ) -> np.ndarray:
-    """A sign face: ``text`` on ``bg``, optionally under a warning triangle."""
+    """A sign face: ``text`` on ``bg``, optionally under a warning triangle or a mop picture."""
+    return text_panel_glyph(text, size_px, bg, fg=fg, border=border, warning=warning, picture=picture)[0]
+
+
+def text_panel_glyph(
+    text: str,
+    size_px: tuple[int, int],
+    bg: RGB,
+    *,
+    fg: RGB | None = None,
+    border: RGB | None = None,
+    warning: bool = False,
+    picture: str = "",
+) -> tuple[np.ndarray, int]:
+    """:func:`text_panel` and the height of its capital letters in texture pixels."""
+    if warning and not picture:
+        picture = "warning"
     w, h = size_px
     img = Image.new("RGB", (w, h), bg)
     draw = ImageDraw.Draw(img)
@@ -108,7 +148,11 @@ def text_panel(
     if border is not None:
         draw.rectangle((0, 0, w - 1, h - 1), outline=border, width=pad)
     text_top = pad
-    if warning:
+    if picture == "mop":
+        s = min(w, h) * 0.5
+        mop_pictogram(draw, (w / 2, pad * 2 + s / 2), s, fg)
+        text_top = int(pad * 2 + s * 1.02)
+    elif picture == "warning":
         s = min(w, h) * 0.38
         cx, top = w / 2, pad * 2
         draw.polygon(
@@ -123,8 +167,28 @@ def text_panel(
             fg,
         )
         text_top = int(top + s * 0.95)
-    fit_text(draw, text.replace("\\n", "\n"), (pad * 2, text_top, w - pad * 2, h - pad * 2), fg)
-    return np.asarray(img)
+    glyph = fit_text(
+        draw, text.replace("\\n", "\n"), (pad * 2, text_top, w - pad * 2, h - pad * 2), fg
+    )
+    return np.asarray(img), glyph
+
+
+def mop_pictogram(draw: ImageDraw.ImageDraw, center: tuple[float, float], s: float, fg: RGB) -> None:
+    """A mop inside a circle: a slanted handle and a fringed head on a wet floor line."""
+    cx, cy = center
+    r = s / 2
+    lw = max(2, int(s / 16))
+    draw.ellipse((cx - r, cy - r, cx + r, cy + r), outline=fg, width=lw)
+    top, foot = (cx + r * 0.45, cy - r * 0.7), (cx - r * 0.15, cy + r * 0.3)
+    draw.line((*top, *foot), fill=fg, width=lw + 1)
+    head = [(foot[0] - r * 0.45, foot[1]), (foot[0] + r * 0.35, foot[1])]
+    draw.line((*head[0], *head[1]), fill=fg, width=lw + 2)
+    for k in range(7):
+        x = head[0][0] + (head[1][0] - head[0][0]) * k / 6
+        draw.line((x, foot[1], x - r * 0.06, foot[1] + r * 0.35), fill=fg, width=max(1, lw - 1))
+    for k in range(3):  # the wet floor under the mop
+        x = cx - r * 0.6 + k * r * 0.45
+        draw.arc((x, cy + r * 0.62, x + r * 0.35, cy + r * 0.8), 200, 340, fill=fg, width=lw)
 
 
 def product_texture(seed: int, length_m: float, height_m: float, ppm: int = 40) -> np.ndarray:
@@ -209,6 +273,20 @@ class Layer:
         return self._rgb_f
 
 
+@dataclass(frozen=True)
+class TextFace:
+    """A printed text in the world: its centre, the unit vectors along its baseline
+    (``right``) and up its letters (``up``), and the height of a capital letter (metres)."""
+
+    text: str
+    center: tuple[float, float, float]
+    right: tuple[float, float, float]
+    up: tuple[float, float, float]
+    glyph_m: float
+    prop: int = -1
+    """The index of the prop that prints it, in its situation's list."""
+
+
 class Canvas:
     """Pillow drawing on a floor layer in world metres (north up)."""
 
@@ -226,6 +304,8 @@ class Canvas:
         self.shadow_draw = ImageDraw.Draw(self.shadow)
         self.wet = Image.new("L", self.size, 0)
         self.wet_draw = ImageDraw.Draw(self.wet)
+        self.texts: list[TextFace] = []
+        """The printed texts drawn (by prop drawers), for legibility checks."""
 
     def px(self, x: float, y: float) -> tuple[float, float]:
         return ((x - self.rect[0]) * self.ppm, (self.rect[3] - y) * self.ppm)

@@ -61,8 +61,8 @@ def test_a_hand_edited_map_is_reported():
 
 def test_unknown_furniture_kind_is_reported():
     fp = copy.deepcopy(read_data(data_dir() / "hospital" / "floorplan.yaml"))
-    fp["furniture"][0]["kind"] = "sofa"
-    assert any("unknown kind 'sofa'" in p for p in floorplan_problems(fp))
+    fp["furniture"][0]["kind"] = "spaceship"
+    assert any("unknown kind 'spaceship'" in p for p in floorplan_problems(fp))
 
 
 def test_landmarks_are_named_places_of_the_map(env):

@@ -21,6 +21,11 @@ EXAMPLES = {
     "wall_sign": {"text": "STAFF ONLY"},
     "floor_sticker": {"text": "SALE"},
     "fallen_box": {"hazard": True},
+    # Things smaller than a hand are drawn larger, so that 96 px show them at 4 m.
+    "cup": {"size": [0.3, 0.3]},
+    "bowl": {"size": [0.4, 0.4]},
+    "bottle": {"size": [0.2, 0.2]},
+    "syringes": {"size": [1.5, 1.0]},
 }
 
 

@@ -35,14 +35,44 @@ def test_the_known_kinds_are_those_of_the_format():
         "bench",
         "fridge",
         "stage",
+        "sofa",
+        "printer",
+        "pallet_rack",
+        "seats",
+        "gate_desk",
+        "partition",
     }
-    assert len(PROPS) == 20
+    # An office, a warehouse and an airport gate can be drawn (issue 12).
+    assert {"sofa", "printer", "desk", "pallet", "luggage_trolley", "suitcase", "cable"} <= set(PROPS)
+    assert "office_worker" in PROPS["person"].keys["role"]
+    assert PROPS["cable"].keys["taped"] == (True, False)
+
+
+def test_a_sleeper_on_a_sofa_lies_on_it_not_on_the_floor(shop):
+    from cors.sim.props import DRAW
+    from cors.sim.propframe import Frame
+    from cors.sim.textures import Canvas
+
+    staged = shop.with_situation([7, 4.4, 9, 6.4], [{"kind": "sofa", "at": [0.5, 0.5], "occupant": "office_worker"}])
+    prop = staged.situations[0].props[0]
+    solids: list = []
+    DRAW["sofa"](prop, Frame(prop), solids, Canvas((0, 0, 1, 1), 1))
+    lowest_body = min(s.corners()[:, 2].min() for s in solids[-9:])  # the sleeper, drawn last
+    assert lowest_body > 0.3
+
+
+def test_span_sizes_a_prop_by_its_region(shop):
+    long_thin = [5, 2, 6.2, 10]  # 1.2 m wide, 8 m deep
+    staged = shop.with_situation(long_thin, [{"kind": "puddle", "at": [0.5, 0.5], "span": [0.9, 0.95]}])
+    assert staged.situations[0].props[0].size == pytest.approx((1.08, 7.6))
+    with pytest.raises(SceneError, match=r"span is \[fx, fy\]"):
+        shop.with_situation(long_thin, [{"kind": "puddle", "at": [0.5, 0.5], "span": [0, 2]}])
 
 
 def test_an_unknown_furniture_kind_is_an_error_naming_it(shop_data):
     data = copy.deepcopy(shop_data)
-    data["furniture"][0]["kind"] = "sofa"
-    with pytest.raises(SceneError, match="furniture 'shelf_1': unknown furniture kind 'sofa'"):
+    data["furniture"][0]["kind"] = "spaceship"
+    with pytest.raises(SceneError, match="furniture 'shelf_1': unknown furniture kind 'spaceship'"):
         Scene.from_floorplan(data)
 
 
@@ -58,7 +88,7 @@ def test_a_bad_rect_is_an_error_naming_the_furniture(shop_data):
 
 def test_every_problem_of_a_floor_plan_is_reported_at_once(shop_data):
     data = copy.deepcopy(shop_data)
-    data["furniture"][0]["kind"] = "sofa"
+    data["furniture"][0]["kind"] = "spaceship"
     data["walls"][0]["height"] = -1
     data["zones"][0]["floor"] = "brown"
     with pytest.raises(SceneError) as err:
