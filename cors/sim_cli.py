@@ -104,6 +104,13 @@ def render(
         typer.Option(min=1, max=4, help="Rays per pixel side, anti-aliasing (default: 1.5)."),
     ] = None,
     jobs: Annotated[int, typer.Option(min=0, help="Worker processes (0 = one per CPU).")] = 0,
+    plain: Annotated[
+        bool,
+        typer.Option(
+            "--plain",
+            help="Plain renders: even light, no sensor noise or compression, no bystanders.",
+        ),
+    ] = False,
     repaint: Annotated[
         str | None,
         typer.Option(
@@ -138,6 +145,7 @@ def render(
         from cors.sim.batch import Settings, render_jobs
         from cors.sim.batch import contact_sheet as write_sheet
         from cors.sim.camera import CameraRig
+        from cors.sim.look import PLAIN, Look
         from cors.sim.render import SUPERSAMPLE
         from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files
     except ImportError as exc:
@@ -183,7 +191,7 @@ def render(
         # Only what was given overrides the rig; its defaults live in CameraRig alone.
         mount = {"height": height, "pitch": pitch, "fov": fov, "width": size, "aim": aim}
         rig = CameraRig(**{k: v for k, v in mount.items() if v is not None})
-        settings = Settings(rig, max_views, supersample or SUPERSAMPLE)
+        settings = Settings(rig, max_views, supersample or SUPERSAMPLE, PLAIN if plain else Look())
         workers = jobs or os.cpu_count() or 1
         start = time.perf_counter()
         index = render_jobs(

@@ -20,6 +20,7 @@ from typing import Any
 from PIL import Image, ImageDraw
 
 from cors.sim.camera import CameraRig
+from cors.sim.look import Look
 from cors.sim.observe import observe_region
 from cors.sim.render import SUPERSAMPLE, png_bytes
 from cors.sim.scene import Scene
@@ -46,6 +47,8 @@ class Settings:
     rig: CameraRig = field(default_factory=CameraRig)
     max_views: int = 3
     supersample: float = SUPERSAMPLE
+    look: Look = field(default_factory=Look)
+    """Lamp light, sensor noise, compression, bystanders (``PLAIN``: none of them)."""
 
 
 _WORKER: dict[str, Any] = {}
@@ -71,6 +74,7 @@ def _run(job: RegionJob, settings: Settings, out_dir: str) -> dict[str, Any]:
         rig=settings.rig,
         max_views=settings.max_views,
         supersample=settings.supersample,
+        look=settings.look,
     )
     images = []
     for rank, shot in enumerate(shots):

@@ -18,6 +18,7 @@ from PIL import Image
 from cors.sim.camera import Camera, CameraRig, place_cameras, region_cameras
 from dataclasses import replace
 
+from cors.sim.look import Look, bystanders
 from cors.sim.legibility import best_reading, read, turn_to_read, zoom_to_read
 from cors.sim.props import prop_points, text_faces
 from cors.sim.render import SUPERSAMPLE, render
@@ -104,16 +105,23 @@ def observe_region(
     max_views: int = 3,
     min_visible: float = MIN_VISIBLE,
     supersample: float = SUPERSAMPLE,
+    look: Look = Look(),
 ) -> list[RegionImage]:
     """The observation images of a region with its situation's ``props`` drawn in, from the
-    views of :func:`plan_region`."""
+    views of :func:`plan_region`, as a ceiling camera shows them (``look``: lamp light,
+    sensor noise, compression, bystanders outside the region; :data:`~cors.sim.look.PLAIN`
+    for plain renders)."""
     views, drawn = plan_region(
         scene, rect, props, region_id=region_id, rig=rig, max_views=max_views,
         min_visible=min_visible,
     )
     staged = scene.root.with_situation(rect, drawn, region_id=region_id)
+    box: Rect = tuple(float(v) for v in rect)  # type: ignore[assignment]
+    for small, people in bystanders(scene.root, box, [v.camera for v in views], look):
+        staged = staged.with_situation(small, people, region_id=f"{region_id}:bystander")
     return [
-        RegionImage(region_id, v, render(staged, v.camera, supersample=supersample)) for v in views
+        RegionImage(region_id, v, render(staged, v.camera, supersample=supersample, look=look))
+        for v in views
     ]
 
 

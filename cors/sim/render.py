@@ -18,6 +18,7 @@ from PIL import Image
 
 from cors.sim.camera import NEAR, Camera
 from cors.sim.furniture import base_solids, floor_layer
+from cors.sim.look import Look, light_field, scene_seed, sensor
 from cors.sim.primitives import Primitive
 from cors.sim.props import situation_drawing
 from cors.sim.scene import Scene
@@ -59,13 +60,21 @@ def compile_scene(scene: Scene) -> Compiled:
     return Compiled(tuple(solids), tuple(layers), scene.size)
 
 
-def render(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE) -> Image.Image:
-    """The camera's view of the scene as an RGB image."""
-    return Image.fromarray(render_array(scene, camera, supersample=supersample))
+def render(
+    scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE, look: Look | None = None
+) -> Image.Image:
+    """The camera's view of the scene as an RGB image; ``look`` adds the light of ceiling
+    lamps, sensor noise and compression (:mod:`cors.sim.look`)."""
+    image = Image.fromarray(render_array(scene, camera, supersample=supersample, look=look))
+    if look is not None:
+        image = sensor(image, look, camera, scene_seed(scene.root))
+    return image
 
 
-def render_array(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE) -> np.ndarray:
-    """The camera's view as a ``(rows, cols, 3)`` uint8 array."""
+def render_array(
+    scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE, look: Look | None = None
+) -> np.ndarray:
+    """The camera's view as a ``(rows, cols, 3)`` uint8 array (lit by ``look``'s lamps)."""
     compiled = compile_scene(scene)
     dirs = camera.rays(supersample)
     rows, cols = dirs.shape[:2]
@@ -98,6 +107,10 @@ def render_array(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMP
         dsub[mask] = t[closer]
         color2[r0:r1, c0:c1][mask] = col * light[:, None]
     color = color2
+    if look is not None and look.light > 0:
+        hit = np.isfinite(depth2)
+        pts = origin[None, :] + dirs[hit] * depth2[hit][:, None]
+        color[hit] *= light_field(pts[:, 0], pts[:, 1], look, scene_seed(scene.root))[:, None]
     image = np.clip(color * 255 + 0.5, 0, 255).astype(np.uint8)
     if (rows, cols) != (camera.image_height, camera.width):
         # A box filter: each output pixel is the mean of the rays that fall inside it.

@@ -65,6 +65,9 @@ def test_span_sizes_a_prop_by_its_region(shop):
     long_thin = [5, 2, 6.2, 10]  # 1.2 m wide, 8 m deep
     staged = shop.with_situation(long_thin, [{"kind": "puddle", "at": [0.5, 0.5], "span": [0.9, 0.95]}])
     assert staged.situations[0].props[0].size == pytest.approx((1.08, 7.6))
+    queue = [{"kind": "person", "at": [0.5, 0.1 + 0.2 * k]} for k in range(5)]
+    ys = [p.xy[1] for p in shop.with_situation(long_thin, queue).situations[0].props]
+    assert max(ys) - min(ys) == pytest.approx(0.8 * 8)  # a queue spreads along a long region
     with pytest.raises(SceneError, match=r"span is \[fx, fy\]"):
         shop.with_situation(long_thin, [{"kind": "puddle", "at": [0.5, 0.5], "span": [0, 2]}])
 
