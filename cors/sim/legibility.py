@@ -3,8 +3,8 @@
 A text (a sign's words, a sticker's, a box's label) is a :class:`~cors.sim.textures.TextFace`:
 its centre, the directions of its baseline and of its letters' up, and the height of a
 capital letter. Projected into a camera's image it is readable when it lies inside the
-image, in front of the camera, upright (the baseline turned less than 90° from the image's
-x axis), not mirrored (seen from its front: the projected up lies counter-clockwise of the
+image, in front of the camera, upright (the baseline turned less than :data:`MAX_TILT` from the
+image's x axis), not mirrored (seen from its front: the projected up lies counter-clockwise of the
 baseline) and its capital letters are at least :data:`MIN_GLYPH_PX` pixels tall.
 :func:`turn_to_read` turns a text prop until its text reads in the best view.
 """
@@ -23,8 +23,9 @@ from cors.sim.textures import TextFace
 
 MIN_GLYPH_PX = 10.0
 """Capital letters shorter than this (pixels, at the rendered image size) are not readable."""
-MAX_TILT = 90.0
-"""Degrees the baseline may turn away from the image's x axis."""
+MAX_TILT = 45.0
+"""Degrees the baseline may turn away from the image's x axis: a text turned further reads
+sideways (upside down past 90°)."""
 
 
 @dataclass(frozen=True)

@@ -153,5 +153,7 @@ def test_a_mirrored_or_tiny_text_does_not_read():
     assert read(mirrored, camera).mirrored
     upside_down = TextFace("A", (0.0, 3.0, 1.0), (-1.0, 0.0, 0.0), (0.0, 0.0, -1.0), 0.12)
     assert not read(upside_down, camera).upright
+    sideways = TextFace("A", (0.0, 3.0, 1.0), (0.0, 0.0, 1.0), (-1.0, 0.0, 0.0), 0.12)
+    assert not read(sideways, camera).upright
     tiny = TextFace("A", (0.0, 3.0, 1.0), (1.0, 0.0, 0.0), (0.0, 0.0, 1.0), 0.01)
     assert read(tiny, camera).glyph_px < MIN_GLYPH_PX
