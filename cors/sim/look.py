@@ -69,14 +69,16 @@ def light_field(x: np.ndarray, y: np.ndarray, look: Look, seed: int) -> np.ndarr
     if look.light <= 0:
         return np.ones_like(x, dtype=np.float32)
     rng = random.Random(seed)
-    s = look.lamp_spacing
-    ox, oy = rng.uniform(0, s), rng.uniform(0, s)
+    s = np.float32(look.lamp_spacing)
+    x, y = x.astype(np.float32, copy=False), y.astype(np.float32, copy=False)
+    ox, oy = np.float32(rng.uniform(0, s)), np.float32(rng.uniform(0, s))
     # Distance to the nearest lamp of the grid (lamps at ox + i s, oy + j s).
     dx = np.abs(((x - ox) + s / 2) % s - s / 2)
     dy = np.abs(((y - oy) + s / 2) % s - s / 2)
-    pool = np.exp(-(dx**2 + dy**2) / (2 * (0.3 * s) ** 2))
-    slow = 0.04 * np.sin(x * 0.21 + rng.uniform(0, 6.3)) * np.cos(y * 0.17 + rng.uniform(0, 6.3))
-    return (1.0 - look.light * 0.55 + look.light * pool + slow).astype(np.float32)
+    pool = np.exp((dx * dx + dy * dy) * np.float32(-1 / (2 * (0.3 * s) ** 2)))
+    a, b = np.float32(rng.uniform(0, 6.3)), np.float32(rng.uniform(0, 6.3))
+    slow = np.float32(0.04) * np.sin(x * np.float32(0.21) + a) * np.cos(y * np.float32(0.17) + b)
+    return np.float32(1.0 - look.light * 0.55) + np.float32(look.light) * pool + slow
 
 
 def sensor(image: Image.Image, look: Look, camera: Camera, seed: int) -> Image.Image:
@@ -88,9 +90,8 @@ def sensor(image: Image.Image, look: Look, camera: Camera, seed: int) -> Image.I
         key = zlib.crc32(repr((seed, sorted(camera.pose().items()))).encode())
         rng = np.random.default_rng(key)
         arr = np.asarray(image, dtype=np.float32)
-        grain = rng.normal(0.0, look.noise, arr.shape[:2])[..., None]  # luminance noise
-        chroma = rng.normal(0.0, look.noise * 0.4, arr.shape)
-        out = Image.fromarray(np.clip(arr + grain + chroma + 0.5, 0, 255).astype(np.uint8))
+        grain = rng.standard_normal(arr.shape[:2], dtype=np.float32) * np.float32(look.noise)
+        out = Image.fromarray(np.clip(arr + grain[..., None] + 0.5, 0, 255).astype(np.uint8))
     if look.jpeg > 0:
         buf = io.BytesIO()
         out.save(buf, format="JPEG", quality=look.jpeg, subsampling=2, optimize=False)

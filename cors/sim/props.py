@@ -24,27 +24,23 @@ from cors.sim.primitives import (
     PY,
     PZ,
     Box,
-    Cylinder,
     Ellipsoid,
     Primitive,
     hex_color,
     tilt_matrix,
 )
 from cors.sim.propframe import Drawer, Frame, Out, color_of, shadow
-from cors.sim.signs import draw_fallen_box, draw_floor_sign, draw_floor_sticker, draw_wall_sign
-from cors.sim.things import lifted
 from cors.sim.scene import Prop, Situation
+from cors.sim.signs import draw_fallen_box, draw_floor_sign, draw_floor_sticker, draw_wall_sign
 from cors.sim.textures import (
     Canvas,
-    TextFace,
     Layer,
+    TextFace,
     blob,
-    fit_text,
     rgb,
     shade,
-    text_color_on,
-    text_panel,
 )
+from cors.sim.things import lifted
 
 DECAL_PPM = 128
 MARGIN = 1.5

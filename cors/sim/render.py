@@ -84,7 +84,9 @@ def render_array(
     color = np.empty((rows * cols, 3), np.float32)
     color[:] = BACKGROUND
 
-    _floor(compiled, origin, flat, depth, color)
+    seed = scene_seed(scene.root)
+    lit = look is not None and look.light > 0
+    _floor(compiled, origin, flat, depth, color, look if lit else None, seed)
     depth2, color2 = depth.reshape(rows, cols), color.reshape(rows, cols, 3)
     for solid in compiled.solids:
         window = _screen_window(camera, solid.corners(), cols / camera.width, rows, cols)
@@ -103,14 +105,13 @@ def render_array(
         facing = np.einsum("ij,ij->i", n, d) > 0
         n[facing] = -n[facing]
         light = AMBIENT + DIFFUSE * np.clip(n @ LIGHT, 0, 1) + FILL * np.clip(n @ FILL_LIGHT, 0, 1)
+        if lit:  # a solid is lit by the lamps above its centre (cheaper than per pixel)
+            cx, cy = solid.corners()[:, :2].mean(axis=0)
+            light = light * float(light_field(np.array([cx]), np.array([cy]), look, seed)[0])
         mask = closer.reshape(dsub.shape)
         dsub[mask] = t[closer]
         color2[r0:r1, c0:c1][mask] = col * light[:, None]
     color = color2
-    if look is not None and look.light > 0:
-        hit = np.isfinite(depth2)
-        pts = origin[None, :] + dirs[hit] * depth2[hit][:, None]
-        color[hit] *= light_field(pts[:, 0], pts[:, 1], look, scene_seed(scene.root))[:, None]
     image = np.clip(color * 255 + 0.5, 0, 255).astype(np.uint8)
     if (rows, cols) != (camera.image_height, camera.width):
         # A box filter: each output pixel is the mean of the rays that fall inside it.
@@ -121,7 +122,13 @@ def render_array(
 
 
 def _floor(
-    compiled: Compiled, origin: np.ndarray, dirs: np.ndarray, depth: np.ndarray, color: np.ndarray
+    compiled: Compiled,
+    origin: np.ndarray,
+    dirs: np.ndarray,
+    depth: np.ndarray,
+    color: np.ndarray,
+    look: Look | None = None,
+    seed: int = 0,
 ) -> None:
     dz = dirs[:, 2]
     down = dz < -1e-6
@@ -148,6 +155,9 @@ def _floor(
                 wet = np.zeros(len(x), np.float32)
             wet[sel] = np.maximum(wet[sel] * (1 - alpha), w)
     floor *= np.float32(AMBIENT + DIFFUSE * LIGHT[2])
+    if look is not None:
+        sel = np.nonzero(on)[0]
+        floor[sel] *= light_field(x[sel], y[sel], look, seed)[:, None]
     if wet is not None:
         glossy = np.nonzero(wet > 0)[0]
         # Blinn-Phong on wet texels: a sheen that moves with the viewpoint, plus a constant

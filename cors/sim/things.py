@@ -16,10 +16,10 @@ import numpy as np
 from PIL import Image, ImageDraw
 
 from cors.sim.people import draw_person
-from cors.sim.primitives import NY, PY, PZ, Box, Cylinder, Ellipsoid, hex_color, tilt_matrix
+from cors.sim.primitives import NY, PY, PZ, Box, Cylinder, hex_color, tilt_matrix
 from cors.sim.propframe import Frame, Out, color_of, shadow
 from cors.sim.scene import Prop
-from cors.sim.textures import Canvas, blob, fit_text, rgb, shade
+from cors.sim.textures import Canvas, blob, rgb, shade
 
 
 def lifted(solids: Out, dz: float) -> Out:
@@ -255,7 +255,7 @@ def draw_cup(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     color = color_of(prop, "#f5f5f5")
     if prop.get("on_side", True):
         out.append(f.rod((-r * 1.1, 0, r), (r * 1.1, 0, r), 2 * r, color))
-        out.append(Box(f.p(r * 1.12, 0, r), tilt_matrix(f.yaw + 90, 90) @ np.eye(3), np.array([r * 0.85, r * 0.85, 0.004]),
+        out.append(Box(f.p(r * 1.12, 0, r), tilt_matrix(f.yaw + 90, 90), np.array([r * 0.85, r * 0.85, 0.004]),
                        (0.25, 0.18, 0.12)))
         out.append(f.rod((-r * 0.3, -r * 1.05, r * 1.2), (r * 0.5, -r * 1.3, r * 1.2), r * 0.35, color))  # handle
     else:
@@ -383,8 +383,3 @@ def draw_napkin(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     shadow(canvas, f, w * 1.1, d * 1.1, 90)
 
 
-def draw_label_card(text: str, size: tuple[int, int], bg, fg) -> np.ndarray:
-    """A small printed card (a menu cover)."""
-    img = Image.new("RGB", size, bg)
-    fit_text(ImageDraw.Draw(img), text, (4, 4, size[0] - 4, size[1] - 4), fg)
-    return np.asarray(img)
