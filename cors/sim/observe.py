@@ -117,8 +117,10 @@ def observe_region(
     )
     staged = scene.root.with_situation(rect, drawn, region_id=region_id)
     box: Rect = tuple(float(v) for v in rect)  # type: ignore[assignment]
-    for small, people in bystanders(scene.root, box, [v.camera for v in views], look):
-        staged = staged.with_situation(small, people, region_id=f"{region_id}:bystander")
+    for k, (small, people) in enumerate(bystanders(scene.root, box, [v.camera for v in views], look)):
+        staged = staged.with_situation(
+            small, people, region_id=f"{region_id}:bystander", first_index=len(drawn) + k
+        )
     return [
         RegionImage(region_id, v, render(staged, v.camera, supersample=supersample, look=look))
         for v in views

@@ -124,15 +124,24 @@ class Scene:
         return self.base if self.base is not None else self
 
     def with_situation(
-        self, rect: Sequence[float], props: Sequence[Mapping[str, Any]], *, region_id: str = ""
+        self,
+        rect: Sequence[float],
+        props: Sequence[Mapping[str, Any]],
+        *,
+        region_id: str = "",
+        first_index: int = 0,
     ) -> Scene:
-        """A new scene with ``props`` (prop dicts, ``at`` region-relative) staged in ``rect``."""
+        """A new scene with ``props`` (prop dicts, ``at`` region-relative) staged in ``rect``;
+        ``first_index`` numbers them on from an earlier list (people then dress apart)."""
         where = f"region {region_id!r}" if region_id else "situation"
         problems: list[str] = []
         box = _rect(rect, f"{where}: rect", problems)
         if box is None:
             raise SceneError(problems)
-        situation = Situation(box, parse_props(props, box, where), region_id)
+        placed = parse_props(props, box, where)
+        if first_index:
+            placed = tuple(replace(p, index=p.index + first_index) for p in placed)
+        situation = Situation(box, placed, region_id)
         return replace(self, situations=self.situations + (situation,), base=self.root)
 
     def blockers(self) -> tuple[Furniture, ...]:

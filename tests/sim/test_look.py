@@ -49,3 +49,14 @@ def test_bystanders_stand_outside_the_region_and_off_the_furniture(shop):
             assert not (fx0 < x < fx1 and fy0 < y < fy1), f"a bystander stands in {f.id}"
         assert props[0]["kind"] == "person"
     assert bystanders(shop, tuple(AISLE), [camera], PLAIN) == []
+
+
+def test_people_staged_one_by_one_dress_apart_when_numbered_on(shop):
+    from cors.sim.people import _person_colors
+
+    person = [{"kind": "person", "at": [0.5, 0.5], "role": "customer"}]
+    shirts = {
+        _person_colors(shop.with_situation(AISLE, person, first_index=k).situations[0].props[0], "customer")[0]
+        for k in range(3)
+    }
+    assert len(shirts) == 3
