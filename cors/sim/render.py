@@ -18,6 +18,7 @@ from PIL import Image
 
 from cors.sim.camera import NEAR, Camera
 from cors.sim.furniture import base_solids, floor_layer
+from cors.sim.look import Look, light_field, scene_seed, sensor
 from cors.sim.primitives import Primitive
 from cors.sim.props import situation_drawing
 from cors.sim.scene import Scene
@@ -59,13 +60,21 @@ def compile_scene(scene: Scene) -> Compiled:
     return Compiled(tuple(solids), tuple(layers), scene.size)
 
 
-def render(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE) -> Image.Image:
-    """The camera's view of the scene as an RGB image."""
-    return Image.fromarray(render_array(scene, camera, supersample=supersample))
+def render(
+    scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE, look: Look | None = None
+) -> Image.Image:
+    """The camera's view of the scene as an RGB image; ``look`` adds the light of ceiling
+    lamps, sensor noise and compression (:mod:`cors.sim.look`)."""
+    image = Image.fromarray(render_array(scene, camera, supersample=supersample, look=look))
+    if look is not None:
+        image = sensor(image, look, camera, scene_seed(scene.root))
+    return image
 
 
-def render_array(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE) -> np.ndarray:
-    """The camera's view as a ``(rows, cols, 3)`` uint8 array."""
+def render_array(
+    scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE, look: Look | None = None
+) -> np.ndarray:
+    """The camera's view as a ``(rows, cols, 3)`` uint8 array (lit by ``look``'s lamps)."""
     compiled = compile_scene(scene)
     dirs = camera.rays(supersample)
     rows, cols = dirs.shape[:2]
@@ -75,7 +84,9 @@ def render_array(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMP
     color = np.empty((rows * cols, 3), np.float32)
     color[:] = BACKGROUND
 
-    _floor(compiled, origin, flat, depth, color)
+    seed = scene_seed(scene.root)
+    lit = look is not None and look.light > 0
+    _floor(compiled, origin, flat, depth, color, look if lit else None, seed)
     depth2, color2 = depth.reshape(rows, cols), color.reshape(rows, cols, 3)
     for solid in compiled.solids:
         window = _screen_window(camera, solid.corners(), cols / camera.width, rows, cols)
@@ -94,6 +105,9 @@ def render_array(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMP
         facing = np.einsum("ij,ij->i", n, d) > 0
         n[facing] = -n[facing]
         light = AMBIENT + DIFFUSE * np.clip(n @ LIGHT, 0, 1) + FILL * np.clip(n @ FILL_LIGHT, 0, 1)
+        if lit:  # a solid is lit by the lamps above its centre (cheaper than per pixel)
+            cx, cy = solid.corners()[:, :2].mean(axis=0)
+            light = light * float(light_field(np.array([cx]), np.array([cy]), look, seed)[0])
         mask = closer.reshape(dsub.shape)
         dsub[mask] = t[closer]
         color2[r0:r1, c0:c1][mask] = col * light[:, None]
@@ -108,7 +122,13 @@ def render_array(scene: Scene, camera: Camera, *, supersample: float = SUPERSAMP
 
 
 def _floor(
-    compiled: Compiled, origin: np.ndarray, dirs: np.ndarray, depth: np.ndarray, color: np.ndarray
+    compiled: Compiled,
+    origin: np.ndarray,
+    dirs: np.ndarray,
+    depth: np.ndarray,
+    color: np.ndarray,
+    look: Look | None = None,
+    seed: int = 0,
 ) -> None:
     dz = dirs[:, 2]
     down = dz < -1e-6
@@ -135,6 +155,9 @@ def _floor(
                 wet = np.zeros(len(x), np.float32)
             wet[sel] = np.maximum(wet[sel] * (1 - alpha), w)
     floor *= np.float32(AMBIENT + DIFFUSE * LIGHT[2])
+    if look is not None:
+        sel = np.nonzero(on)[0]
+        floor[sel] *= light_field(x[sel], y[sel], look, seed)[:, None]
     if wet is not None:
         glossy = np.nonzero(wet > 0)[0]
         # Blinn-Phong on wet texels: a sheen that moves with the viewpoint, plus a constant
