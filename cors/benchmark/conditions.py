@@ -267,3 +267,95 @@ def check_pair(scn: Scenario, start: Place, goal: Place, *, quick: bool = False)
                 "the route with the least length inside regions does not cross the critical region"
             )
     return PairResult(start, goal, ref, shortest_len, tuple(p))
+
+
+# -- ρ: how much a detour costs against the length it keeps out of regions (rules v2) --------
+
+RHO_PAYS = 1.45
+"""ρ below this: a score of 4 (factor 6^0.5 ≈ 2.45, so 1.45 extra per metre inside) already
+pays for the detour."""
+RHO_NEVER = 5.0
+"""ρ above this: not even a score of 5 (factor 6, so 5 extra per metre inside) pays for it."""
+RHO_MEDIAN = (1.5, 4.0)
+"""The range the median ρ of an environment's problems must lie in (per set, see below)."""
+RHO_TAIL_SHARE = 0.20
+"""At least this share of an environment's problems of each set has ρ < :data:`RHO_PAYS`,
+and at least this share ρ > :data:`RHO_NEVER`."""
+RHO_BAND_SHARE = 0.40
+"""Pair choice under rules v2: at most this share of an environment's problems of each set
+falls in each of the three bands (below RHO_PAYS, within RHO_MEDIAN, above RHO_NEVER), and
+none between them, so each band holds at least 1 − 2 × 0.4 = 20 % and the median lies in
+the middle band."""
+
+RHO_SETS = ("detour_right", "no_detour_right")
+
+
+def rho_set(scn: Scenario) -> str | None:
+    """Which ρ set a scenario's problems belong to: ``detour_right`` (a detour is right),
+    ``no_detour_right`` (scenarios 2 and 9: none is, but a route around exists), or None."""
+    if scn.detour_right:
+        return "detour_right"
+    if scn.number in (2, 9):
+        return "no_detour_right"
+    return None
+
+
+def rho(scn: Scenario, start: Place, goal: Place) -> float | None:
+    """ρ = (detour length − shortest length) / (length of the shortest route inside regions).
+
+    The detour is the reference route where a detour is right, else (2, 9) the shortest route
+    that crosses no region; the shortest route is the one with least length inside regions
+    among the shortest. A cost-based planner scaling the length inside a region by ``f``
+    prefers the detour exactly when ``f − 1 > ρ``. None for scenarios in neither set.
+    """
+    which = rho_set(scn)
+    if which is None:
+        return None
+    m = scn.map
+    short = shortest_length(m, start, goal)
+    inside = sum(short.inside.values())
+    if which == "detour_right":
+        detour = search(m, start, goal, scn.reference)
+    else:
+        detour = search(m, start, goal, uniform(m.region_ids))
+        if crossed(detour):
+            return None
+    if inside <= EPS:
+        return None
+    return (detour.length - short.length) / inside
+
+
+def rho_band(value: float) -> str | None:
+    """``pays``, ``middle`` or ``never``: the band of ρ pair choice balances; None between bands."""
+    if value < RHO_PAYS:
+        return "pays"
+    if RHO_MEDIAN[0] <= value <= RHO_MEDIAN[1]:
+        return "middle"
+    if value > RHO_NEVER:
+        return "never"
+    return None
+
+
+def percentile(values: list[float], q: float) -> float:
+    """The ``q``-th percentile (0–100) of ``values``, linear between ranks (numpy's default)."""
+    import numpy as np
+
+    return float(np.percentile(values, q))
+
+
+def spread_problems(values: list[float], where: str) -> list[str]:
+    """How the ρ values of one set of an environment break the v2 spread (empty: it holds)."""
+    if not values:
+        return []
+    n = len(values)
+    median = percentile(values, 50)
+    low = sum(v < RHO_PAYS for v in values) / n
+    high = sum(v > RHO_NEVER for v in values) / n
+    out = []
+    if not RHO_MEDIAN[0] <= median <= RHO_MEDIAN[1]:
+        out.append(f"{where}: median ρ is {median:.2f}, needs {RHO_MEDIAN[0]}–{RHO_MEDIAN[1]}")
+    if low < RHO_TAIL_SHARE:
+        out.append(f"{where}: {low:.0%} of problems have ρ < {RHO_PAYS}, needs {RHO_TAIL_SHARE:.0%}")
+    if high < RHO_TAIL_SHARE:
+        out.append(f"{where}: {high:.0%} of problems have ρ > {RHO_NEVER}, needs {RHO_TAIL_SHARE:.0%}")
+    return out

@@ -18,8 +18,18 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from cors.benchmark.catalogue import Situation, load_catalogue
-from cors.benchmark.conditions import PairResult, check_pair, shortest_length
+from cors.benchmark.catalogue import Situation, parse_catalogue
+from cors.benchmark.conditions import (
+    RHO_BAND_SHARE,
+    RHO_SETS,
+    PairResult,
+    check_pair,
+    rho,
+    rho_band,
+    rho_set,
+    shortest_length,
+    spread_problems,
+)
 from cors.benchmark.errors import BenchmarkError
 from cors.benchmark.floorplan import load_floorplan
 from cors.benchmark.scenarios import Instruction, Scenario, parse_scenarios
@@ -31,14 +41,114 @@ from cors.search import Route, search
 PAIRS_PER_SCENARIO = 10
 
 
+RULES = ("v1", "v2")
+"""The benchmark versions whose rules a data folder can be built under (its manifest's
+``version``): v1 checks the scenario conditions, v2 adds the spread of ρ
+(:mod:`cors.benchmark.conditions`)."""
+
+DEFAULT_VERSION = "v2"
+"""The shipped version the commands use when ``--benchmark`` is not given."""
+
+MANIFEST = "benchmark.yaml"
+
+
 def data_dir() -> Path:
     """The directory of the shipped benchmark data."""
     return Path(str(resources.files("cors.benchmark").joinpath("data")))
 
 
-def default_path() -> Path:
-    """Where the built problem set ships: ``cors/benchmark/data/problems-v1.json``."""
-    return data_dir() / "problems-v1.json"
+@dataclass(frozen=True)
+class Manifest:
+    """A benchmark version of a data folder: what ``benchmark[-VERSION].yaml`` says.
+
+    ``version`` names the rules (v1 or v2); ``label`` is what records and the problem file
+    carry: the version itself for the shipped data, ``VERSION+NAME`` for any other folder
+    (``name`` from the manifest, else the folder's name), so a run on a user's environments
+    is never mistaken for one on the shipped benchmark.
+    """
+
+    path: Path
+    root: Path
+    version: str
+    label: str
+    seed: int
+    environments: list[str]
+    floorplan: str
+    scenarios: str
+    problems: Path
+
+
+def _is_shipped(root: Path) -> bool:
+    return root.resolve() == data_dir().resolve()
+
+
+def _manifest_files(root: Path) -> list[Path]:
+    return sorted(p for p in root.glob("benchmark*.yaml") if p.is_file())
+
+
+def _read_manifest(path: Path) -> Manifest:
+    root = path.parent
+    try:
+        data = read_data(path)
+    except FileNotFoundError:
+        raise BenchmarkError(f"{path}: no such file; a data folder needs a {MANIFEST}") from None
+    files = data.get("files", {}) if isinstance(data, Mapping) else None
+    if not (
+        isinstance(data, Mapping)
+        and isinstance(data.get("version"), str)
+        and isinstance(data.get("seed"), int)
+        and isinstance(data.get("environments"), list)
+        and all(isinstance(e, str) for e in data["environments"])
+        and isinstance(files, Mapping)
+    ):
+        raise BenchmarkError(f"{path}: needs version, seed and environments (a list of folders)")
+    version = data["version"]
+    if version not in RULES:
+        raise BenchmarkError(
+            f"{path}: version {version!r} is not a benchmark version; choose one of {', '.join(RULES)}"
+        )
+    name = data.get("name") or root.resolve().name
+    label = version if _is_shipped(root) else f"{version}+{name}"
+    problems = data.get("problems") or f"problems-{version}.json"
+    return Manifest(
+        path,
+        root,
+        version,
+        label,
+        data["seed"],
+        list(data["environments"]),
+        str(files.get("floorplan", "floorplan.yaml")),
+        str(files.get("scenarios", "scenarios.yaml")),
+        root / problems,
+    )
+
+
+def find_manifest(version: str | None = None, data: str | Path | None = None) -> Manifest:
+    """The manifest of benchmark ``version`` in the data folder ``data`` (default: shipped).
+
+    A folder's manifests are ``benchmark.yaml`` and ``benchmark-*.yaml``; without
+    ``version`` it is ``benchmark.yaml`` (for the shipped data, :data:`DEFAULT_VERSION`).
+    """
+    root = Path(data) if data is not None else data_dir()
+    if not root.is_dir():
+        raise BenchmarkError(f"{root}: no such data folder")
+    if version is None and data is None:
+        version = DEFAULT_VERSION
+    if version is None:
+        return _read_manifest(root / MANIFEST)
+    if version not in RULES:
+        raise BenchmarkError(f"unknown benchmark version {version!r}; choose one of {', '.join(RULES)}")
+    found = [_read_manifest(p) for p in _manifest_files(root)]
+    for m in found:
+        if m.version == version:
+            return m
+    have = ", ".join(f"{m.version} ({m.path.name})" for m in found) or "none"
+    raise BenchmarkError(f"{root}: no manifest of benchmark {version}; it has: {have}")
+
+
+def default_path(version: str | None = None, data: str | Path | None = None) -> Path:
+    """Where the built problem set of ``version`` lives, e.g. ``data/problems-v2.json``."""
+    return find_manifest(version, data).problems
 
 
 @dataclass(frozen=True)
@@ -93,6 +203,8 @@ class ProblemSet:
     seed: int
     environments: dict[str, Environment]
     problems: list[BenchProblem]
+    rules: str = "v1"
+    """The benchmark version whose rules the set was built under (``version`` is its label)."""
 
     def pairs(self) -> list[list[BenchProblem]]:
         """The five instruction variants of each (scenario, pair), in order."""
@@ -109,36 +221,45 @@ class ProblemSet:
 # -- reading the data files ----------------------------------------------------------------
 
 
-def _manifest(root: Path) -> dict[str, Any]:
-    data = read_data(root / "benchmark.yaml")
-    if not (
-        isinstance(data, Mapping)
-        and isinstance(data.get("version"), str)
-        and isinstance(data.get("seed"), int)
-        and isinstance(data.get("environments"), list)
-    ):
-        raise BenchmarkError(f"{root / 'benchmark.yaml'}: needs version, seed and environments")
-    return dict(data)
+def load_environment(
+    name: str, root: Path | None = None, manifest: Manifest | None = None
+) -> Environment:
+    """An environment from ``<root>/<name>/`` (floor plan, catalogue, scenarios), without pairs.
 
-
-def load_environment(name: str, root: Path | None = None) -> Environment:
-    """An environment from ``<root>/<name>/`` (floor plan, catalogue, scenarios), without pairs."""
-    folder = (root or data_dir()) / name
-    fp_path = folder / "floorplan.yaml"
+    The file names come from ``manifest`` (default: the shipped default version's).
+    """
+    manifest = manifest or find_manifest(None, root)
+    folder = manifest.root / name
+    if not folder.is_dir():
+        raise BenchmarkError(f"{manifest.path}: environment {name!r} has no folder {folder}")
+    fp_path = folder / manifest.floorplan
     fp = load_floorplan(fp_path)
     env_id = fp["id"]
     tmap = map_from_data(fp["map"], source=str(fp_path))
-    catalogue = load_catalogue(folder / "situations.yaml", env_id)
-    sc_path = folder / "scenarios.yaml"
+    catalogue = _catalogue(folder / "situations.yaml", env_id)
+    sc_path = folder / manifest.scenarios
     scenarios = parse_scenarios(read_data(sc_path), env_id, name, tmap, catalogue, str(sc_path))
     return Environment(env_id, name, tmap, fp, catalogue, scenarios)
 
 
-def _load_all(root: Path | None) -> tuple[dict[str, Any], dict[str, Environment]]:
-    root = root or data_dir()
-    manifest = _manifest(root)
-    envs = {name: load_environment(name, root) for name in manifest["environments"]}
-    return manifest, envs
+def _base(env_id: str) -> str:
+    """An environment id without its version: ``supermarket-v2`` → ``supermarket``."""
+    head, sep, tail = env_id.rpartition("-v")
+    return head if sep and tail.isdigit() else env_id
+
+
+def _catalogue(path: Path, env_id: str) -> dict[str, Situation]:
+    """The situation catalogue, shared by every version of the environment (its ``env`` may
+    name any version: ``supermarket-v1`` serves ``supermarket-v2`` too)."""
+    data = read_data(path)
+    named = data.get("env") if isinstance(data, Mapping) else None
+    if isinstance(named, str) and _base(named) == _base(env_id):
+        env_id = named
+    return parse_catalogue(data, env_id, str(path))
+
+
+def _load_all(manifest: Manifest) -> dict[str, Environment]:
+    return {name: load_environment(name, manifest.root, manifest) for name in manifest.environments}
 
 
 # -- choosing pairs ------------------------------------------------------------------------
@@ -160,13 +281,21 @@ def _groups(scenarios: list[Scenario]) -> list[list[Scenario]]:
 
 
 def choose_pairs(
-    group: list[Scenario], places: list[Place], seed: int
+    group: list[Scenario],
+    places: list[Place],
+    seed: int,
+    rules: str = "v1",
+    bands: Counter | None = None,
+    caps: Mapping[str, int] | None = None,
 ) -> list[tuple[Place, Place]]:
     """Ten endpoint pairs meeting every condition of every scenario in ``group``.
 
     All ordered pairs are shuffled with a generator seeded by ``seed`` and the group's first
     scenario id, then taken in that order while they pass; a pair whose reverse was taken
-    is skipped. Raises :class:`BenchmarkError` naming the scenario and the conditions that
+    is skipped. Under rules v2 a pair must also put ρ of every scenario of the group in a
+    band (:func:`~cors.benchmark.conditions.rho_band`) whose count in ``bands`` (the
+    environment's, per ρ set and band, shared by its groups) is still below the set's cap in
+    ``caps``. Raises :class:`BenchmarkError` naming the scenario and the conditions that
     failed most often when fewer than ten pairs pass.
     """
     lead = group[0]
@@ -177,6 +306,8 @@ def choose_pairs(
     chosen: list[tuple[Place, Place]] = []
     taken: set[frozenset] = set()
     why: Counter[str] = Counter()
+    bands = Counter() if bands is None else bands
+    caps = caps or {}
     for s, g in candidates:
         if frozenset((s, g)) in taken:
             continue
@@ -187,6 +318,8 @@ def choose_pairs(
                 why.update(f"s{scn.number}: {p}" for p in result.problems)
                 ok = False
                 break
+        if ok and rules != "v1":
+            ok = _bands_fit(group, s, g, bands, caps, why)
         if ok:
             chosen.append((s, g))
             taken.add(frozenset((s, g)))
@@ -200,12 +333,39 @@ def choose_pairs(
     )
 
 
+def _bands_fit(
+    group: list[Scenario], s: Place, g: Place, bands: Counter, caps: Mapping[str, int], why: Counter
+) -> bool:
+    """Whether the pair's ρ bands still have room for every scenario of ``group`` (counts them)."""
+    got: Counter = Counter()
+    for scn in group:
+        which = rho_set(scn)
+        if which is None:
+            continue
+        value = rho(scn, s, g)
+        band = None if value is None else rho_band(value)
+        if band is None:
+            why[f"s{scn.number}: ρ between the bands"] += 1
+            return False
+        got[which, band] += 1
+        if bands[which, band] + got[which, band] > caps.get(which, 0):
+            why[f"s{scn.number}: the environment's {which} ρ band {band!r} is full"] += 1
+            return False
+    bands.update(got)
+    return True
+
+
+def band_caps(scenarios: list[Scenario]) -> dict[str, int]:
+    """Per ρ set, how many of an environment's pairs one band may hold (rules v2)."""
+    count = Counter(rho_set(s) for s in scenarios)
+    return {k: int(RHO_BAND_SHARE * PAIRS_PER_SCENARIO * count[k]) for k in RHO_SETS}
+
+
 # -- assembling ----------------------------------------------------------------------------
 
 
 def _assemble(
-    version: str,
-    seed: int,
+    manifest: Manifest,
     envs: dict[str, Environment],
     pairs: Mapping[str, list[tuple[Place, Place]]],
     *,
@@ -263,42 +423,115 @@ def _assemble(
                         )
                     )
         out_envs[name] = replace(env, scenarios=scenarios)
-    return ProblemSet(version, seed, out_envs, problems)
+        if check and manifest.version != "v1":
+            spread = rho_spread_problems(env.id, scenarios)
+            if spread:
+                raise BenchmarkError("; ".join(spread))
+    return ProblemSet(manifest.label, manifest.seed, out_envs, problems, manifest.version)
 
 
-def build_problem_set(root: str | Path | None = None) -> ProblemSet:
-    """Build the problem set from the data files, checking every condition of every pair."""
-    manifest, envs = _load_all(Path(root) if root else None)
+def rho_values(scenarios: list[Scenario]) -> dict[str, list[tuple[str, int, float]]]:
+    """Per ρ set, (scenario id, pair index, ρ) of every pair of ``scenarios`` that has a ρ."""
+    out: dict[str, list[tuple[str, int, float]]] = {k: [] for k in RHO_SETS}
+    for scn in scenarios:
+        which = rho_set(scn)
+        if which is None:
+            continue
+        for i, (s, g) in enumerate(scn.pairs):
+            value = rho(scn, s, g)
+            if value is not None:
+                out[which].append((scn.id, i, value))
+    return out
+
+
+def rho_spread_problems(env_id: str, scenarios: list[Scenario]) -> list[str]:
+    """How an environment's pairs break the v2 spread of ρ; each names the scenario and pairs
+    furthest off (empty when the spread holds)."""
+    out = []
+    for which, rows in rho_values(scenarios).items():
+        found = spread_problems([v for _, _, v in rows], f"{env_id} {which}")
+        if found:
+            off = sorted(rows, key=lambda r: abs(r[2] - 2.5))[-3:]
+            named = ", ".join(f"{sid} pair p{i:02d} (ρ {v:.2f})" for sid, i, v in off)
+            out += [f"{p} (furthest off: {named})" for p in found]
+    return out
+
+
+def rho_summary(ps: ProblemSet) -> dict[str, dict[str, dict[str, float] | None]]:
+    """Per environment, the p10 / p50 / p90 of ρ in each set (``info --json``'s ``rho``)."""
+    from cors.benchmark.conditions import percentile
+
+    out = {}
+    for name, env in ps.environments.items():
+        per = {}
+        for which, rows in rho_values(env.scenarios).items():
+            values = [v for _, _, v in rows]
+            per[which] = (
+                {f"p{q}": round(percentile(values, q), 3) for q in (10, 50, 90)} if values else None
+            )
+        out[name] = per
+    return out
+
+
+def build_problem_set(
+    root: str | Path | None = None, version: str | None = None
+) -> ProblemSet:
+    """Build the problem set of ``version`` from the data folder ``root`` (default: shipped),
+    checking every condition of every pair under that version's rules."""
+    manifest = find_manifest(version, root)
+    envs = _load_all(manifest)
     pairs: dict[str, list[tuple[Place, Place]]] = {}
     for env in envs.values():
+        bands: Counter = Counter()
+        caps = band_caps(env.scenarios)
         for group in _groups(env.scenarios):
-            chosen = choose_pairs(group, env.map.places, manifest["seed"])
+            chosen = choose_pairs(
+                group, env.map.places, manifest.seed, manifest.version, bands, caps
+            )
             for scn in group:
                 pairs[scn.id] = chosen
-    return _assemble(manifest["version"], manifest["seed"], envs, pairs)
+    return _assemble(manifest, envs, pairs)
 
 
-def load_problem_set(path: str | Path | None = None, *, check: bool = False) -> ProblemSet:
-    """Read a built problem set (default: the shipped one) and rebuild it from the data files.
+def load_problem_set(
+    path: str | Path | None = None,
+    *,
+    version: str | None = None,
+    data: str | Path | None = None,
+    check: bool = False,
+) -> ProblemSet:
+    """Read a built problem set and rebuild it from the data files it was built from.
 
-    The pairs come from the file; everything else from the data files. Raises
-    :class:`BenchmarkError` if the file does not match the data (run ``cors bench build``).
-    ``check`` re-verifies every condition of every pair first (slower; names the failing
-    scenario and pair).
+    The one place every command resolves ``--benchmark VERSION`` / ``--data DIR`` (and
+    ``--problems FILE``) to a problem set: the manifest of ``version`` in ``data`` (default:
+    the shipped data, version :data:`DEFAULT_VERSION`) names the data files, ``path``
+    (default: the manifest's problem file) gives the pairs. Raises :class:`BenchmarkError`
+    if the file does not match the data (run ``cors bench build``). ``check`` re-verifies
+    every condition of every pair first (slower; names the failing scenario and pair).
     """
-    path = Path(path) if path else default_path()
+    manifest = find_manifest(version, data)
+    path = Path(path) if path else manifest.problems
+    build = "cors bench build" + (f" --data {manifest.root}" if data is not None else "")
+    build += f" --benchmark {manifest.version}" if version else ""
     try:
         text = path.read_text("utf-8")
-        data = json.loads(text)
+        loaded = json.loads(text)
     except FileNotFoundError:
-        raise BenchmarkError(f"{path}: no such file; run 'cors bench build' to create it") from None
+        raise BenchmarkError(f"{path}: no such file; run '{build}' to create it") from None
     except (OSError, ValueError) as exc:
         raise BenchmarkError(f"{path}: cannot read the problem set ({exc})") from None
-    return _from_text(text, data, str(path), check)
+    return _from_text(text, loaded, str(path), manifest, check, build)
 
 
-def _from_text(text: str, data: Any, source: str, check: bool) -> ProblemSet:
-    manifest, envs = _load_all(None)
+def _from_text(
+    text: str, data: Any, source: str, manifest: Manifest, check: bool, build: str
+) -> ProblemSet:
+    if isinstance(data, Mapping) and data.get("version") not in (None, manifest.label):
+        raise BenchmarkError(
+            f"{source}: a problem set of benchmark {data.get('version')!r}, not "
+            f"{manifest.label!r}; choose it with --benchmark (and --data) or run '{build}'"
+        )
+    envs = _load_all(manifest)
     try:
         pairs = {
             scn["id"]: [tuple(p) for p in scn["pairs"]]
@@ -311,17 +544,15 @@ def _from_text(text: str, data: Any, source: str, check: bool) -> ProblemSet:
         ) from None
     missing = [s.id for e in envs.values() for s in e.scenarios if s.id not in pairs]
     if missing:
-        raise BenchmarkError(
-            f"{source}: no pairs for scenario {missing[0]}; run 'cors bench build'"
-        )
+        raise BenchmarkError(f"{source}: no pairs for scenario {missing[0]}; run '{build}'")
     # The conditions were checked when the file was built; comparing the rebuilt text with the
     # file catches any change to the data since, at a fraction of the cost of rechecking.
     pairs = {k: [(str(s), str(g)) for s, g in v] for k, v in pairs.items()}
-    built = _assemble(manifest["version"], manifest["seed"], envs, pairs, check=check)
+    built = _assemble(manifest, envs, pairs, check=check)
     if built.to_json() != text:
         raise BenchmarkError(
             f"{source}: the problem set does not match the data files it was built from; "
-            "run 'cors bench build' to rebuild it"
+            f"run '{build}' to rebuild it"
         )
     return built
 
@@ -400,12 +631,17 @@ def _to_data(ps: ProblemSet) -> dict[str, Any]:
 
 
 __all__ = [
+    "DEFAULT_VERSION",
+    "RULES",
     "BenchProblem",
+    "Manifest",
     "Environment",
     "Instruction",
     "ProblemSet",
     "build_problem_set",
     "default_path",
+    "find_manifest",
     "load_environment",
     "load_problem_set",
+    "rho_summary",
 ]
