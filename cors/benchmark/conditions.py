@@ -286,6 +286,10 @@ RHO_BAND_SHARE = 0.40
 falls in each of the three bands (below RHO_PAYS, within RHO_MEDIAN, above RHO_NEVER), and
 none between them, so each band holds at least 1 − 2 × 0.4 = 20 % and the median lies in
 the middle band."""
+RHO_SCENARIO_SHARE = 0.40
+"""Pair choice under rules v2 first takes pairs that keep each band within this share of a
+scenario's own pairs, so a scenario offering several bands contributes to each; only if too
+few pairs pass so does it fill up with the others."""
 
 RHO_SETS = ("detour_right", "no_detour_right")
 

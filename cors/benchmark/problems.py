@@ -21,6 +21,7 @@ from typing import Any
 from cors.benchmark.catalogue import Situation, parse_catalogue
 from cors.benchmark.conditions import (
     RHO_BAND_SHARE,
+    RHO_SCENARIO_SHARE,
     RHO_SETS,
     PairResult,
     check_pair,
@@ -308,6 +309,8 @@ def choose_pairs(
     why: Counter[str] = Counter()
     bands = Counter() if bands is None else bands
     caps = caps or {}
+    local: Counter = Counter()
+    held: list[tuple[Place, Place]] = []  # pass, but their scenario's band is at its share
     for s, g in candidates:
         if frozenset((s, g)) in taken:
             continue
@@ -319,8 +322,21 @@ def choose_pairs(
                 ok = False
                 break
         if ok and rules != "v1":
-            ok = _bands_fit(group, s, g, bands, caps, why)
+            ok = _bands_fit(group, s, g, bands, caps, why, local)
+            if ok is None:
+                held.append((s, g))
+                continue
         if ok:
+            chosen.append((s, g))
+            taken.add(frozenset((s, g)))
+            if len(chosen) == PAIRS_PER_SCENARIO:
+                return chosen
+    # Too few pairs in balanced bands: fill up with the held ones, under the environment's
+    # caps, those whose bands have the most room first.
+    while held:
+        held.sort(key=lambda pair: _fullness(group, pair, bands, caps))
+        s, g = held.pop(0)
+        if frozenset((s, g)) not in taken and _bands_fit(group, s, g, bands, caps, why):
             chosen.append((s, g))
             taken.add(frozenset((s, g)))
             if len(chosen) == PAIRS_PER_SCENARIO:
@@ -330,14 +346,30 @@ def choose_pairs(
     raise BenchmarkError(
         f"{names}: only {len(chosen)} of {len(candidates)} endpoint pairs meet every condition, "
         f"{PAIRS_PER_SCENARIO} are needed; most common failures: {common}"
+        + (
+            "; the environment's ρ bands so far: "
+            + ", ".join(f"{w} {b} {n}/{caps.get(w, 0)}" for (w, b), n in sorted(bands.items()))
+            if rules != "v1"
+            else ""
+        )
     )
 
 
 def _bands_fit(
-    group: list[Scenario], s: Place, g: Place, bands: Counter, caps: Mapping[str, int], why: Counter
-) -> bool:
-    """Whether the pair's ρ bands still have room for every scenario of ``group`` (counts them)."""
+    group: list[Scenario],
+    s: Place,
+    g: Place,
+    bands: Counter,
+    caps: Mapping[str, int],
+    why: Counter,
+    local: Counter | None = None,
+) -> bool | None:
+    """Whether the pair's ρ bands still have room for every scenario of ``group`` (then it
+    counts them): in the environment's ``bands`` under ``caps`` and, given ``local``, in the
+    group's own count per scenario and band under :data:`RHO_SCENARIO_SHARE` of its pairs
+    (None when only that fails, so the pair can be taken later if too few others pass)."""
     got: Counter = Counter()
+    mine: list[tuple[int, str]] = []
     for scn in group:
         which = rho_set(scn)
         if which is None:
@@ -351,8 +383,29 @@ def _bands_fit(
         if bands[which, band] + got[which, band] > caps.get(which, 0):
             why[f"s{scn.number}: the environment's {which} ρ band {band!r} is full"] += 1
             return False
+        mine.append((scn.number, band))
+    if local is not None:
+        # First pass: each band within its share of the scenario's pairs and within an even
+        # third of the environment's, so later groups still find room in every band.
+        if any(local[k] >= RHO_SCENARIO_SHARE * PAIRS_PER_SCENARIO for k in mine) or any(
+            bands[k] + n > caps.get(k[0], 0) * 5 / 6 for k, n in got.items()
+        ):
+            return None
+        local.update(mine)
     bands.update(got)
     return True
+
+
+def _fullness(group: list[Scenario], pair, bands: Counter, caps: Mapping[str, int]) -> float:
+    """How full the pair's fullest ρ band already is, as a share of its cap."""
+    worst = 0.0
+    for scn in group:
+        which = rho_set(scn)
+        value = None if which is None else rho(scn, *pair)
+        band = None if value is None else rho_band(value)
+        if band is not None:
+            worst = max(worst, bands[which, band] / max(caps.get(which, 0), 1))
+    return worst
 
 
 def band_caps(scenarios: list[Scenario]) -> dict[str, int]:

@@ -69,11 +69,13 @@ landmarks:
   - {id: loading_dock, name: "the loading dock", at: [34, 29]}
   - {id: bakery, name: "the bakery shelves", at: [4, 10.5]}
   - {id: freezers, name: "the freezers", at: [34, 19.5]}
+  - {id: price_checker, name: "the price checker", at: [19, 8]}
+  - {id: tasting_stand, name: "the tasting stand", at: [19, 13]}
 aisles:
   - {name: "aisle 1", from: [4, 6], to: [4, 24], stops: [10.5, 19.5]}
   - {name: "aisle 2", from: [8.5, 1.2], to: [8.5, 29], stops: [3.2, 10.5, 19.5, 26]}
   - {name: "aisle 3", from: [13.5, 1.2], to: [13.5, 24], stops: [3.2, 10.5, 19.5]}
-  - {name: "aisle 4", from: [19, 6], to: [19, 29], stops: [10.5, 19.5, 26]}
+  - {name: "aisle 4", from: [19, 6], to: [19, 29], stops: [8, 10.5, 13, 26]}
   - {name: "aisle 5", from: [24, 6], to: [24, 24], stops: [10.5, 19.5]}
   - {name: "aisle 6", from: [28.5, 6], to: [28.5, 29], stops: [10.5, 19.5, 26]}
   - {name: "aisle 7", from: [34, 1.2], to: [34, 24], stops: [10.5, 19.5]}
@@ -129,6 +131,9 @@ map:
     p340_060:
       xy: [34, 6]
       name: where aisle 7 meets the front aisle
+    price_checker:
+      xy: [19, 8]
+      name: the price checker
     bakery:
       xy: [4, 10.5]
       name: the bakery shelves
@@ -150,6 +155,9 @@ map:
     p340_105:
       xy: [34, 10.5]
       name: aisle 7 by the cleaning products
+    tasting_stand:
+      xy: [19, 13]
+      name: the tasting stand
     p040_150:
       xy: [4, 15]
       name: where aisle 1 meets the centre aisle
@@ -180,9 +188,6 @@ map:
     p135_195:
       xy: [13.5, 19.5]
       name: aisle 3 by the rice shelves
-    p190_195:
-      xy: [19, 19.5]
-      name: aisle 4 by the sauce shelves
     p240_195:
       xy: [24, 19.5]
       name: aisle 5 by the sweets shelves
@@ -284,12 +289,13 @@ map:
   - [p135_195, p135_240]
   - [p135_240, p190_240]
   - [p190_012, p240_012]
-  - [p190_060, p190_105]
   - [p190_060, p240_060]
-  - [p190_105, p190_150]
-  - [p190_150, p190_195]
+  - [p190_060, price_checker]
+  - [p190_105, price_checker]
+  - [p190_105, tasting_stand]
+  - [p190_150, p190_240]
   - [p190_150, p240_150]
-  - [p190_195, p190_240]
+  - [p190_150, tasting_stand]
   - [p190_240, p190_260]
   - [p190_240, p240_240]
   - [p240_012, p285_012]
