@@ -355,6 +355,17 @@ def choose_pairs(
     )
 
 
+_RHO_MEMO: dict[tuple[int, Place, Place], float | None] = {}
+
+
+def _rho(scn: Scenario, s: Place, g: Place) -> float | None:
+    """:func:`rho`, remembered per scenario object and pair (pair choice asks repeatedly)."""
+    key = (id(scn), s, g)
+    if key not in _RHO_MEMO:
+        _RHO_MEMO[key] = rho(scn, s, g)
+    return _RHO_MEMO[key]
+
+
 def _bands_fit(
     group: list[Scenario],
     s: Place,
@@ -374,7 +385,7 @@ def _bands_fit(
         which = rho_set(scn)
         if which is None:
             continue
-        value = rho(scn, s, g)
+        value = _rho(scn, s, g)
         band = None if value is None else rho_band(value)
         if band is None:
             why[f"s{scn.number}: ρ between the bands"] += 1
@@ -401,7 +412,7 @@ def _fullness(group: list[Scenario], pair, bands: Counter, caps: Mapping[str, in
     worst = 0.0
     for scn in group:
         which = rho_set(scn)
-        value = None if which is None else rho(scn, *pair)
+        value = None if which is None else _rho(scn, *pair)
         band = None if value is None else rho_band(value)
         if band is not None:
             worst = max(worst, bands[which, band] / max(caps.get(which, 0), 1))
@@ -534,15 +545,18 @@ def build_problem_set(
     manifest = find_manifest(version, root)
     envs = _load_all(manifest)
     pairs: dict[str, list[tuple[Place, Place]]] = {}
-    for env in envs.values():
-        bands: Counter = Counter()
-        caps = band_caps(env.scenarios)
-        for group in _groups(env.scenarios):
-            chosen = choose_pairs(
-                group, env.map.places, manifest.seed, manifest.version, bands, caps
-            )
-            for scn in group:
-                pairs[scn.id] = chosen
+    try:
+        for env in envs.values():
+            bands: Counter = Counter()
+            caps = band_caps(env.scenarios)
+            for group in _groups(env.scenarios):
+                chosen = choose_pairs(
+                    group, env.map.places, manifest.seed, manifest.version, bands, caps
+                )
+                for scn in group:
+                    pairs[scn.id] = chosen
+    finally:
+        _RHO_MEMO.clear()
     return _assemble(manifest, envs, pairs)
 
 
