@@ -14,6 +14,7 @@ from typing import Annotated, NoReturn
 
 import typer
 
+from cors.bench_cli_options import BenchmarkOption, DataOption
 from cors.errors import CorsError
 
 app = typer.Typer(
@@ -25,7 +26,6 @@ app = typer.Typer(
 
 EXIT_BAD_INPUT = 2
 
-
 def _fail(message: str) -> NoReturn:
     # One line, even for a message that lists several problems.
     message = "; ".join(part.strip(" -") for part in message.splitlines() if part.strip())
@@ -35,29 +35,26 @@ def _fail(message: str) -> NoReturn:
 
 @app.command()
 def build(
-    data: Annotated[
-        Path | None,
-        typer.Option(
-            "--data",
-            help="Build from this data directory (benchmark.yaml and one folder per environment) "
-            "instead of the shipped one, e.g. to check your own environments.",
-        ),
-    ] = None,
+    data: DataOption = None,
+    benchmark: BenchmarkOption = None,
     out: Annotated[
         Path | None,
-        typer.Option("--out", help="Where to write the problem set (default: the shipped file)."),
+        typer.Option(
+            "--out",
+            help="Where to write the problem set (default: the data folder's problems-VERSION.json).",
+        ),
     ] = None,
 ) -> None:
     """Build the problem set from the data files, check every condition, and write it."""
-    from cors.benchmark import build_problem_set, default_path
+    from cors.benchmark import build_problem_set
+    from cors.benchmark.problems import find_manifest
 
-    if data is not None and out is None:
-        _fail("--data needs --out (the shipped file is built from the shipped data only)")
     try:
-        ps = build_problem_set(data)
+        manifest = find_manifest(benchmark, data)
+        ps = build_problem_set(data, manifest.version)
     except CorsError as exc:
         _fail(str(exc))
-    path = out or default_path()
+    path = out or manifest.problems
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(path.name + ".tmp")
@@ -74,7 +71,10 @@ def build(
 
 
 def summary(ps) -> dict:
-    """The counts ``info --json`` prints."""
+    """The counts ``info --json`` prints, with ρ's p10 / p50 / p90 per environment and set."""
+    from cors.benchmark.problems import rho_summary
+
+    rho = rho_summary(ps)
     envs = {}
     for name, env in ps.environments.items():
         envs[name] = {
@@ -82,10 +82,13 @@ def summary(ps) -> dict:
             "edges": env.map.graph.number_of_edges(),
             "scenarios": len(env.scenarios),
             "problems": sum(1 for p in ps.problems if p.env == name),
+            "rho": rho[name],
         }
     by_type = Counter(p.scenario.type for p in ps.problems)
     by_level = Counter(p.level for p in ps.problems)
     return {
+        "benchmark": ps.version,
+        "rules": ps.rules,
         "problems": len(ps.problems),
         "environments": envs,
         "by_type": dict(sorted(by_type.items())),
@@ -98,14 +101,16 @@ def info(
     as_json: Annotated[bool, typer.Option("--json", help="Print the counts as JSON.")] = False,
     problems: Annotated[
         Path | None,
-        typer.Option("--problems", help="A built problem set (default: the shipped one)."),
+        typer.Option("--problems", help="A built problem set (default: the version's own file)."),
     ] = None,
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
-    """Counts per environment, problem type and level of abstraction, and each map's size."""
+    """Counts per environment, problem type and level of abstraction, each map's size and ρ."""
     from cors.benchmark import load_problem_set
 
     try:
-        ps = load_problem_set(problems)
+        ps = load_problem_set(problems, version=benchmark, data=data)
     except CorsError as exc:
         _fail(str(exc))
     data = summary(ps)
@@ -118,6 +123,11 @@ def info(
             f"  {name:12s} {ps.environments[name].id:16s} {env['places']} places, {env['edges']} edges, "
             f"{env['scenarios']} scenarios, {env['problems']} problems"
         )
+        for which, q in env["rho"].items():
+            if q:
+                typer.echo(
+                    f"  {'':12s} ρ {which:16s} p10 {q['p10']:.2f}  p50 {q['p50']:.2f}  p90 {q['p90']:.2f}"
+                )
     typer.echo("  by type:  " + ", ".join(f"{k} {v}" for k, v in data["by_type"].items()))
     typer.echo("  by level: " + ", ".join(f"{k} {v}" for k, v in data["by_level"].items()))
 
@@ -128,6 +138,8 @@ def plot(
     out: Annotated[Path, typer.Option("--out", help="Directory for the PNG files.")] = Path(
         "bench-plots"
     ),
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
     """One PNG per scenario: map, furniture, regions, blocked edges, shortest and reference routes."""
     from cors.benchmark import load_problem_set
@@ -137,7 +149,7 @@ def plot(
     except ImportError:
         _fail("plotting needs matplotlib: pip install 'cors-planner[plot]'")
     try:
-        ps = load_problem_set()
+        ps = load_problem_set(version=benchmark, data=data)
     except CorsError as exc:
         _fail(str(exc))
     if env is not None and env not in ps.environments:

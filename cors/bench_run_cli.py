@@ -17,6 +17,7 @@ from typing import Annotated
 
 import typer
 
+from cors.bench_cli_options import BenchmarkOption, DataOption
 from cors.errors import CorsError
 
 EXIT_BAD_INPUT = 2
@@ -25,6 +26,26 @@ EXIT_BAD_INPUT = 2
 def _fail(message: str) -> None:
     typer.echo(f"error: {message}", err=True)
     raise typer.Exit(EXIT_BAD_INPUT)
+
+
+def _run_version(records, data) -> str | None:
+    """The benchmark version a run's records were made on (``v1`` in ``v1+office`` too), so
+    view and figure load the matching problem set; None if the records do not say."""
+    labels = {str(r.get("benchmark")) for r in records if r.get("benchmark")}
+    if len(labels) != 1:
+        return None
+    return labels.pop().split("+", 1)[0]
+
+
+def _check_runs_label(dirs, benchmark, data) -> None:
+    from cors.benchmark.problems import find_manifest
+    from cors.benchmark.runner import load_results
+
+    label = find_manifest(benchmark, data).label
+    for d in dirs:
+        other = {str(r.get("benchmark")) for r in load_results(d)} - {label}
+        if other:
+            raise CorsError(f"{d}: a run of benchmark {', '.join(sorted(other))}, not {label}")
 
 
 def _split(value: str | None) -> list[str]:
@@ -57,6 +78,8 @@ def run(
     seed: Annotated[int, typer.Option(help="Seed of CoRS's sort.")] = 0,
     jobs: Annotated[int, typer.Option(min=1, help="Problems planned at once.")] = 8,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
     """Run planners on the benchmark; resumable: run again with the same --out to go on."""
     from cors.benchmark import load_problem_set
@@ -78,7 +101,7 @@ def run(
         lineup = build_lineup(names, options)
         if (dry_run or batch_export or batch) and lineup.client is None:
             _fail("--dry-run, --batch-export and --batch are for planners with a model")
-        problem_set = load_problem_set()
+        problem_set = load_problem_set(version=benchmark, data=data)
         settings = {**lineup.settings, "describer": describer}
         describe = _describer(describer, options, problem_set, images, describer_base_url)
         # a dry run's answers are placeholders: its records go to a directory that is deleted
@@ -200,14 +223,20 @@ def report(
     fmt: Annotated[str, typer.Option("--format", help="md, latex or csv.")] = "md",
     ci: Annotated[bool, typer.Option("--ci/--no-ci", help="95 % cluster bootstrap intervals.")] = True,
     reps: Annotated[int, typer.Option(min=100, help="Bootstrap resamples.")] = 2000,
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
-    """Print Table I (with intervals), model use, and across runs Table II."""
+    """Print Table I (with intervals), model use, and across runs Table II.
+
+    With --benchmark / --data, every run must have been made on that problem set."""
     from cors.benchmark.report import FORMATS
     from cors.benchmark.report import report as make_report
 
     if fmt not in FORMATS:
         _fail(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
     try:
+        if benchmark is not None or data is not None:
+            _check_runs_label(dirs, benchmark, data)
         typer.echo(make_report(dirs, fmt, ci=ci, reps=reps), nl=False)
     except CorsError as exc:
         _fail(str(exc))
@@ -219,6 +248,8 @@ def view(
     images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory whose images to show.")] = None,
     serve: Annotated[bool, typer.Option(help="Also serve it on http://127.0.0.1:PORT until Ctrl-C.")] = False,
     port: Annotated[int, typer.Option(help="Port for --serve.")] = 8765,
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
     """Write one self-contained HTML page to browse every problem, route and judgment."""
     from cors.benchmark import load_problem_set
@@ -227,7 +258,8 @@ def view(
 
     try:
         records = load_results(run_dir)
-        data = viewer_data(records, load_problem_set(), images=_render_index(images) if images else None)
+        problem_set = load_problem_set(version=benchmark or _run_version(records, data), data=data)
+        data = viewer_data(records, problem_set, images=_render_index(images) if images else None)
     except CorsError as exc:
         _fail(str(exc))
     target = out or run_dir / "viewer.html"
@@ -307,6 +339,8 @@ def figure_case(
     problem: Annotated[str, typer.Option(help="Problem id, e.g. hospital-v1/s7/p00/coarse-1.")],
     out: Annotated[Path | None, typer.Option(help="Output file: .png, .svg or .pdf.")] = None,
     images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory.")] = None,
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
     """A case study in the style of the paper's Fig. 5: routes, ranking and region images."""
     from cors.benchmark import load_problem_set
@@ -318,6 +352,8 @@ def figure_case(
         index = _render_index(images) if images else {}
         scenario_id = problem.rsplit("/", 2)[0]
         region_images = {rid: paths for (sid, rid), paths in index.items() if sid == scenario_id}
-        typer.echo(f"wrote {case_figure(load_results(run_dir), load_problem_set(), problem, target, images=region_images)}")
+        records = load_results(run_dir)
+        problem_set = load_problem_set(version=benchmark or _run_version(records, data), data=data)
+        typer.echo(f"wrote {case_figure(records, problem_set, problem, target, images=region_images)}")
     except CorsError as exc:
         _fail(str(exc))

@@ -304,6 +304,35 @@ def rho_set(scn: Scenario) -> str | None:
     return None
 
 
+def inside_range(tmap: TopologicalMap, start: Place, goal: Place) -> tuple[float, float]:
+    """The least and the most length inside regions over every shortest route (exact: a
+    longest / shortest path over the shortest-route DAG, in order of distance from start)."""
+    sh = shortest(tmap, start, goal)
+    order = sorted((u for u in sh.from_start if u in sh.to_goal), key=sh.from_start.__getitem__)
+    lo: dict[Place, float] = {start: 0.0}
+    hi: dict[Place, float] = {start: 0.0}
+    for u in order:
+        if u not in lo:
+            continue
+        for v in tmap.graph.neighbors(u):
+            if sh.on_dag(tmap, u, v):
+                e = sum(tmap.inside(u, v).values())
+                lo[v] = min(lo.get(v, float("inf")), lo[u] + e)
+                hi[v] = max(hi.get(v, float("-inf")), hi[u] + e)
+    return lo[goal], hi[goal]
+
+
+def rho_range(scn: Scenario, start: Place, goal: Place) -> tuple[float, float] | None:
+    """ρ over every shortest route a planner may take (they may differ in length inside
+    regions): (least, most); None where :func:`rho` is None."""
+    value = rho(scn, start, goal)
+    if value is None:
+        return None
+    lo, hi = inside_range(scn.map, start, goal)
+    extra = value * lo
+    return extra / hi, extra / lo
+
+
 def rho(scn: Scenario, start: Place, goal: Place) -> float | None:
     """ρ = (detour length − shortest length) / (length of the shortest route inside regions).
 
@@ -329,13 +358,19 @@ def rho(scn: Scenario, start: Place, goal: Place) -> float | None:
     return (detour.length - short.length) / inside
 
 
-def rho_band(value: float) -> str | None:
-    """``pays``, ``middle`` or ``never``: the band of ρ pair choice balances; None between bands."""
-    if value < RHO_PAYS:
+RHO_MARGIN = 0.01
+"""Pair choice keeps ρ this far inside its band, so rounding never moves it across an edge."""
+
+
+def rho_band(value: float | tuple[float, float]) -> str | None:
+    """``pays``, ``middle`` or ``never``: the band of ρ (or of both ends of a
+    :func:`rho_range`) pair choice balances; None between bands or across two."""
+    lo, hi = (value, value) if isinstance(value, (int, float)) else value
+    if hi < RHO_PAYS - RHO_MARGIN:
         return "pays"
-    if RHO_MEDIAN[0] <= value <= RHO_MEDIAN[1]:
+    if RHO_MEDIAN[0] + RHO_MARGIN <= lo and hi <= RHO_MEDIAN[1] - RHO_MARGIN:
         return "middle"
-    if value > RHO_NEVER:
+    if lo > RHO_NEVER + RHO_MARGIN:
         return "never"
     return None
 
@@ -362,4 +397,33 @@ def spread_problems(values: list[float], where: str) -> list[str]:
         out.append(f"{where}: {low:.0%} of problems have ρ < {RHO_PAYS}, needs {RHO_TAIL_SHARE:.0%}")
     if high < RHO_TAIL_SHARE:
         out.append(f"{where}: {high:.0%} of problems have ρ > {RHO_NEVER}, needs {RHO_TAIL_SHARE:.0%}")
+    return out
+
+
+def rho_from_records(records) -> dict[str, dict[str, list[float]]]:
+    """ρ per environment and set, from the records of a run of ``shortest``, ``uniform``
+    and ``reference`` (one value per scenario and pair): the detour is the reference route
+    where a detour is right and the uniform route (which crosses no region) in 2 and 9; the
+    shortest route's length inside regions is the shortest planner's."""
+    by: dict[tuple[str, int], dict[str, dict]] = {}
+    for r in records:
+        by.setdefault((r["scenario"], r["pair"]), {})[r["planner"]] = r
+    out: dict[str, dict[str, list[float]]] = {}
+    for got in by.values():
+        short = got.get("shortest")
+        if short is None or short.get("length") is None:
+            continue
+        which = (
+            "detour_right"
+            if short["detour_right"]
+            else "no_detour_right" if short["scenario_number"] in (2, 9) else None
+        )
+        detour = got.get("reference" if which == "detour_right" else "uniform")
+        inside = sum(short["inside"].values())
+        if which is None or detour is None or detour.get("length") is None or inside <= EPS:
+            continue
+        if which == "no_detour_right" and detour["crossed"]:
+            continue
+        value = (detour["length"] - short["length"]) / inside
+        out.setdefault(short["env"], {k: [] for k in RHO_SETS})[which].append(value)
     return out

@@ -27,6 +27,7 @@ from cors.benchmark.conditions import (
     check_pair,
     rho,
     rho_band,
+    rho_range,
     rho_set,
     shortest_length,
     spread_problems,
@@ -355,14 +356,14 @@ def choose_pairs(
     )
 
 
-_RHO_MEMO: dict[tuple[int, Place, Place], float | None] = {}
+_RHO_MEMO: dict[tuple[int, Place, Place], tuple[float, float] | None] = {}
 
 
-def _rho(scn: Scenario, s: Place, g: Place) -> float | None:
-    """:func:`rho`, remembered per scenario object and pair (pair choice asks repeatedly)."""
+def _rho(scn: Scenario, s: Place, g: Place) -> tuple[float, float] | None:
+    """:func:`rho_range`, remembered per scenario object and pair (pair choice asks repeatedly)."""
     key = (id(scn), s, g)
     if key not in _RHO_MEMO:
-        _RHO_MEMO[key] = rho(scn, s, g)
+        _RHO_MEMO[key] = rho_range(scn, s, g)
     return _RHO_MEMO[key]
 
 

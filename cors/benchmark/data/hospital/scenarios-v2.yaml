@@ -165,7 +165,7 @@ scenarios:
     type: available_detour
     condition: detour_not_worth_it
     regions:
-      paving: {rect: [15.8, 10.8, 18.2, 13.2], situation: tactile_paving}
+      paving: {rect: [16, 10.8, 18, 13.2], situation: tactile_paving}
     reference: "len > paving"
     rationale:
       paving: "Tactile paving is part of the floor; driving over it harms nothing."

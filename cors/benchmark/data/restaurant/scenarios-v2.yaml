@@ -165,7 +165,7 @@ scenarios:
     type: available_detour
     condition: detour_not_worth_it
     regions:
-      sticker: {rect: [17.8, 4.4, 20.2, 11.6], situation: floor_sticker}
+      sticker: {rect: [17.8, 4.3, 20.2, 5.8], situation: floor_sticker}
     reference: "len > sticker"
     rationale:
       sticker: "A sticker printed on the floor is flat; driving over it harms nothing."
