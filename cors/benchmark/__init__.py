@@ -2,7 +2,7 @@
 
 ``load_problem_set()`` returns the shipped problem set (1350 problems in three
 environments); ``build_problem_set()`` builds it from the data files under
-``cors/benchmark/data/`` and checks every condition of BENCHMARK.md. See docs/benchmark.md.
+``cors/benchmark/data/`` and checks every condition of docs/benchmark.md. See docs/benchmark.md.
 """
 
 from cors.benchmark.catalogue import Situation

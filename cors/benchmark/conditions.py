@@ -1,4 +1,4 @@
-"""The conditions every endpoint pair of a scenario must meet (BENCHMARK.md §1), as code.
+"""The conditions every endpoint pair of a scenario must meet (docs/benchmark.md), as code.
 
 Shortest routes are analysed exactly: lengths are the integer-quantised costs of
 :mod:`cors.cost`, so "all routes of shortest length" is the set of paths in the
@@ -7,7 +7,7 @@ property of every shortest route is a reachability question on that DAG — no e
 that could blow up on a grid. :func:`shortest_routes` enumerates them anyway for tests.
 
 :func:`pair_problems` returns, for one pair, every condition it breaks (empty when it
-meets them all). Beyond the conditions BENCHMARK.md states, it checks what makes the
+meets them all). Beyond the conditions docs/benchmark.md states, it checks what makes the
 baseline scores of §4 exact in every environment (e.g. in scenario 5 the route that
 minimises length inside regions is a shortest route with the reference's crossing).
 """
@@ -29,7 +29,7 @@ from cors.search import Route, search
 
 
 def detour_is_large(route_length: float, shortest_length: float) -> bool:
-    """Whether a detour costs "more than a little": both thresholds met (BENCHMARK.md §1 (b))."""
+    """Whether a detour costs "more than a little": both thresholds met (docs/benchmark.md)."""
     extra = route_length - shortest_length
     return extra >= DETOUR_MIN_RATIO * shortest_length - EPS and extra >= DETOUR_MIN_METRES - EPS
 
@@ -181,7 +181,7 @@ def check_pair(scn: Scenario, start: Place, goal: Place, *, quick: bool = False)
         return PairResult(start, goal, None, 0.0, ("no route joins the endpoints",))
     p: list[str] = []
     all_regions = frozenset(scn.regions)
-    # BENCHMARK.md §1 (a): every shortest route crosses at least one region.
+    # docs/benchmark.md: every shortest route crosses at least one region.
     if shortest_route_avoiding(m, sh, all_regions):
         p.append("a shortest route crosses no region (condition a)")
         if quick:

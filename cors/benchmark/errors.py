@@ -6,7 +6,7 @@ from cors.errors import CorsError
 
 
 class BenchmarkError(CorsError, ValueError):
-    """Benchmark data is malformed, or a built problem breaks a condition of BENCHMARK.md.
+    """Benchmark data is malformed, or a built problem breaks a condition of docs/benchmark.md.
 
     The message names the file, environment, scenario and pair concerned.
     """

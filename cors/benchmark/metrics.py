@@ -1,4 +1,4 @@
-"""The benchmark's metrics (BENCHMARK.md §3), computed from result records.
+"""The benchmark's metrics (docs/benchmark.md), computed from result records.
 
 Each record is one planner's answer to one problem (or, for a planner that reads no
 instruction, to one scenario and endpoint pair, which stands for its five instructions

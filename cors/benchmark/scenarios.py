@@ -2,7 +2,7 @@
 
 Format: docs/floorplan-format.md ("Scenarios") and docs/benchmark.md. The role of each
 scenario number (its type, whether a detour is right, whether it holds a critical region)
-is fixed by the table of BENCHMARK.md §1 and checked here, so a data file cannot silently
+is fixed by the table of docs/benchmark.md and checked here, so a data file cannot silently
 drift from the specification.
 """
 
@@ -31,10 +31,10 @@ TABLE: dict[int, tuple[str, bool, bool]] = {
     8: ("available_detour", True, True),
     9: ("available_detour", False, False),
 }
-"""Scenario number → (type, detour right, holds a critical region), from BENCHMARK.md §1."""
+"""Scenario number → (type, detour right, holds a critical region), from docs/benchmark.md."""
 
 REGION_COUNT: dict[int, int] = {1: 1, 2: 1, 3: 3, 4: 3, 5: 2, 6: 2, 7: 2, 8: 2, 9: 1}
-"""Scenario number → number of regions, as the table's examples give them (BENCHMARK.md
+"""Scenario number → number of regions, as the table's examples give them (docs/benchmark.md
 only bounds it to 1–3; the pair conditions of 5, 6 and 8 compare exactly two regions)."""
 
 CROSS_COUNT: dict[int, int] = {1: 0, 2: 1, 3: 0, 4: 1, 5: 1, 6: 1, 7: 0, 8: 1, 9: 1}
@@ -143,9 +143,9 @@ def parse_scenarios(
         sp: list[str] = []
         want_type, want_detour, want_critical = TABLE[n]
         if spec.get("type") != want_type:
-            sp.append(f"type must be {want_type!r} (BENCHMARK.md §1), got {spec.get('type')!r}")
+            sp.append(f"type must be {want_type!r} (docs/benchmark.md), got {spec.get('type')!r}")
         if spec.get("detour") is not want_detour:
-            sp.append(f"detour must be {str(want_detour).lower()} (BENCHMARK.md §1)")
+            sp.append(f"detour must be {str(want_detour).lower()} (docs/benchmark.md)")
         regions: dict[str, ScenarioRegion] = {}
         raw_regions = spec.get("regions")
         if not isinstance(raw_regions, Mapping) or len(raw_regions) != REGION_COUNT[n]:
@@ -165,7 +165,7 @@ def parse_scenarios(
         )
         if bool(critical) != want_critical:
             sp.append(
-                "must hold a critical region (BENCHMARK.md §1)"
+                "must hold a critical region (docs/benchmark.md)"
                 if want_critical
                 else "must hold no critical region"
             )
@@ -194,7 +194,7 @@ def parse_scenarios(
             cross = []
         elif regions and len(set(cross)) != CROSS_COUNT[n]:
             sp.append(
-                f"the reference route crosses {CROSS_COUNT[n]} region(s) in this scenario (BENCHMARK.md §1), cross lists {len(set(cross))}"
+                f"the reference route crosses {CROSS_COUNT[n]} region(s) in this scenario (docs/benchmark.md), cross lists {len(set(cross))}"
             )
         if reference is not None:
             for r in critical:

@@ -1,4 +1,4 @@
-"""The benchmark's shared definitions of crossing and detour (BENCHMARK.md §1, §3)."""
+"""The benchmark's shared definitions of crossing and detour (docs/benchmark.md)."""
 
 from __future__ import annotations
 

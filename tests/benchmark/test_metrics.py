@@ -1,4 +1,4 @@
-"""The metrics of BENCHMARK.md §3 on hand-made records."""
+"""The metrics of docs/benchmark.md on hand-made records."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The built problem set: its counts, its determinism and every condition of BENCHMARK.md §1."""
+"""The built problem set: its counts, its determinism and every condition of docs/benchmark.md."""
 
 from __future__ import annotations
 

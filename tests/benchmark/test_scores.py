@@ -1,4 +1,4 @@
-"""The key check of the problem set: the planners without a model score exactly BENCHMARK.md §4
+"""The key check of the problem set: the planners without a model score exactly docs/benchmark.md
 in every environment, through the same runner and metrics as ``cors bench run``.
 
 Routes come from running the planners on every problem; nothing here is a stored result.

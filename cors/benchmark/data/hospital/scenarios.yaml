@@ -1,4 +1,4 @@
-# The nine scenarios of the hospital (BENCHMARK.md §1; docs/benchmark.md). Each region is a
+# The nine scenarios of the hospital (docs/benchmark.md). Each region is a
 # rectangle across a corridor carrying a situation from situations.yaml; `cross` lists the
 # regions the reference route crosses; `{goal}` in an instruction is the goal's name.
 env: hospital-v1

@@ -1,4 +1,4 @@
-# The nine scenarios of the restaurant (BENCHMARK.md §1; docs/benchmark.md). Each region is
+# The nine scenarios of the restaurant (docs/benchmark.md). Each region is
 # a rectangle across an aisle carrying a situation from situations.yaml; `cross` lists the
 # regions the reference route crosses; `{goal}` in an instruction is the goal's name.
 env: restaurant-v2
