@@ -274,7 +274,15 @@ def regenerate(path: str | Path) -> None:
     path = Path(path)
     text = path.read_text("utf-8")
     data = read_data(path)
-    generated = generate_map(data)
+    # The shape first (the map may be missing or stale: it is what is being generated).
+    stub = {**data, "map": {"places": {}, "edges": []}} if isinstance(data, Mapping) else data
+    shape = schema_problems(stub, "floorplan")
+    if shape:
+        raise BenchmarkError(join_problems(str(path), shape))
+    try:
+        generated = generate_map(data)
+    except BenchmarkError as exc:
+        raise BenchmarkError(f"{path}: {exc}") from None
     marker = "\nmap:"
     head = text[: text.index(marker)] if marker in text else text.rstrip("\n")
     body = yaml.safe_dump({"map": generated}, sort_keys=False, default_flow_style=None, width=100)

@@ -90,10 +90,9 @@ def _manifest_files(root: Path) -> list[Path]:
 
 def _read_manifest(path: Path) -> Manifest:
     root = path.parent
-    try:
-        data = read_data(path)
-    except FileNotFoundError:
-        raise BenchmarkError(f"{path}: no such file; a data folder needs a {MANIFEST}") from None
+    if not path.is_file():
+        raise BenchmarkError(f"{path}: no such file; a data folder needs a {MANIFEST}")
+    data = read_data(path)
     files = data.get("files", {}) if isinstance(data, Mapping) else None
     if not (
         isinstance(data, Mapping)

@@ -9,15 +9,24 @@ from __future__ import annotations
 import sys
 
 from cors.benchmark.floorplan import floorplan_problems, regenerate
+from cors.errors import CorsError
 from cors.mapfile import read_data
 
 
 def main(argv: list[str]) -> int:
-    """Regenerate every file in ``argv``; exit status 1 if any still has a problem."""
+    """Regenerate every file in ``argv``; exit status 1 if any still has a problem.
+
+    A file whose map cannot be generated (or read) gets one ``error:`` line and is left as
+    it was."""
     status = 0
     for arg in argv:
-        regenerate(arg)
-        data = read_data(arg)
+        try:
+            regenerate(arg)
+            data = read_data(arg)
+        except (CorsError, OSError) as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            status = 1
+            continue
         problems = floorplan_problems(data)
         places, edges = len(data["map"]["places"]), len(data["map"]["edges"])
         print(

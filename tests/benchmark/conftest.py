@@ -1,4 +1,5 @@
-"""Fixtures for the benchmark's content tests: the shipped and a freshly built problem set."""
+"""Fixtures for the benchmark's content tests: the shipped and a freshly built problem set,
+of each shipped version (v1 and v2)."""
 
 from __future__ import annotations
 
@@ -6,14 +7,22 @@ import pytest
 
 from cors.benchmark import build_problem_set, load_problem_set
 
+VERSIONS = ("v1", "v2")
+
+
+@pytest.fixture(scope="session", params=VERSIONS)
+def version(request):
+    """A shipped benchmark version; tests using it run once for each."""
+    return request.param
+
 
 @pytest.fixture(scope="session")
-def built():
+def built(version):
     """The problem set built from the data files (every condition checked on the way)."""
-    return build_problem_set()
+    return build_problem_set(version=version)
 
 
 @pytest.fixture(scope="session")
-def shipped():
-    """The shipped problem set, as ``load_problem_set()`` returns it."""
-    return load_problem_set()
+def shipped(version):
+    """The shipped problem set, as ``load_problem_set(version=...)`` returns it."""
+    return load_problem_set(version=version)

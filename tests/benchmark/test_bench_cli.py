@@ -15,23 +15,37 @@ from cors.benchmark.problems import data_dir
 runner = CliRunner()
 
 
-def test_build_writes_the_same_bytes_as_the_shipped_file(tmp_path):
+@pytest.mark.parametrize("version", [None, "v1"])
+def test_build_writes_the_same_bytes_as_the_shipped_file(tmp_path, version):
     out = tmp_path / "problems.json"
-    result = runner.invoke(app, ["build", "--out", str(out)])
+    args = ["build", "--out", str(out)] + (["--benchmark", version] if version else [])
+    result = runner.invoke(app, args)
     assert result.exit_code == 0, result.output
-    assert "1350 problems" in result.output
-    assert out.read_bytes() == default_path().read_bytes()
+    assert f"built problem set {version or 'v2'}: 1350 problems" in result.output
+    assert out.read_bytes() == default_path(version).read_bytes()
 
 
-def test_info_json_gives_exactly_the_counts(shipped):
-    result = runner.invoke(app, ["info", "--json"])
+def test_an_unknown_benchmark_version_is_one_error_line():
+    result = runner.invoke(app, ["info", "--benchmark", "v9"])
+    assert result.exit_code == 2
+    assert result.output.startswith("error: unknown benchmark version 'v9'; choose one of v1, v2")
+
+
+def test_info_json_gives_exactly_the_counts(shipped, version):
+    result = runner.invoke(app, ["info", "--json", "--benchmark", version])
     assert result.exit_code == 0, result.output
     data = json.loads(result.output)
-    assert set(data) == {"problems", "environments", "by_type", "by_level"}
+    assert set(data) == {"benchmark", "rules", "problems", "environments", "by_type", "by_level"}
+    assert (data["benchmark"], data["rules"]) == (version, version)
     assert data["problems"] == 1350
     assert list(data["environments"]) == ["supermarket", "restaurant", "hospital"]
     for name, env in data["environments"].items():
-        assert set(env) == {"places", "edges", "scenarios", "problems"}
+        assert set(env) == {"places", "edges", "scenarios", "problems", "rho"}
+        assert set(env["rho"]) == {"detour_right", "no_detour_right"}
+        for q in env["rho"].values():
+            assert list(q) == ["p10", "p50", "p90"] and q["p10"] <= q["p50"] <= q["p90"]
+            if version == "v2":
+                assert 1.5 <= q["p50"] <= 4.0, (name, q)
         assert env["places"] == len(shipped.environments[name].map.places)
         assert env["edges"] == shipped.environments[name].map.graph.number_of_edges()
         assert (env["scenarios"], env["problems"]) == (9, 450)

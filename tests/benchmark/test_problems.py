@@ -14,11 +14,12 @@ from cors.search import route_on, search
 ENVS = ("supermarket", "restaurant", "hospital")
 
 
-def test_there_are_1350_problems_450_per_environment(shipped):
+def test_there_are_1350_problems_450_per_environment(shipped, version):
     assert len(shipped.problems) == 1350
     assert Counter(p.env for p in shipped.problems) == {e: 450 for e in ENVS}
     assert list(shipped.environments) == list(ENVS)
-    assert {e.id for e in shipped.environments.values()} == {f"{e}-v1" for e in ENVS}
+    assert {e.id for e in shipped.environments.values()} == {f"{e}-{version}" for e in ENVS}
+    assert (shipped.version, shipped.rules) == (version, version)
 
 
 def test_counts_by_type_and_level(shipped):
@@ -55,10 +56,10 @@ def test_pairs_group_the_five_instructions_of_each_scenario_pair(shipped):
         assert len({p.reference_route.places for p in group}) == 1
 
 
-def test_problem_ids_are_unique_and_name_scenario_pair_and_instruction(shipped):
+def test_problem_ids_are_unique_and_name_scenario_pair_and_instruction(shipped, version):
     ids = [p.id for p in shipped.problems]
     assert len(set(ids)) == len(ids)
-    assert shipped.problems[0].id == "supermarket-v1/s1/p00/coarse-1"
+    assert shipped.problems[0].id == f"supermarket-{version}/s1/p00/coarse-1"
 
 
 def test_scenarios_are_numbered_1_to_9_with_ten_distinct_pairs(shipped):
@@ -69,8 +70,13 @@ def test_scenarios_are_numbered_1_to_9_with_ten_distinct_pairs(shipped):
             assert len({frozenset(p) for p in s.pairs}) == 10, s.id
 
 
-def test_shipped_file_is_byte_identical_to_a_fresh_build(built):
-    assert built.to_json() == default_path().read_text("utf-8")
+def test_shipped_file_is_byte_identical_to_a_fresh_build(built, version):
+    assert built.to_json() == default_path(version).read_text("utf-8")
+
+
+def test_v2_is_the_default_and_v1_stays_loadable():
+    assert default_path().name == "problems-v2.json"
+    assert default_path("v1").name == "problems-v1.json"
 
 
 def test_every_pair_of_the_shipped_set_meets_every_condition(shipped):
@@ -151,3 +157,59 @@ def test_problem_carries_what_planners_need(shipped):
     assert prob.reference == p.scenario.reference
     assert prob.region_texts() == {r: text for r, text in p.texts.items()}
     assert set(prob.region_texts()) == set(p.scenario.regions)
+
+
+# -- ρ (rules v2) ----------------------------------------------------------------------------
+
+
+def test_v2_meets_the_rho_spread_in_every_environment_and_v1_does_not(shipped, version):
+    from cors.benchmark.conditions import spread_problems
+    from cors.benchmark.problems import rho_values
+
+    for env in shipped.environments.values():
+        sets = rho_values(env.scenarios)
+        assert len(sets["detour_right"]) == 60 and len(sets["no_detour_right"]) == 20
+        found = [
+            p for which, rows in sets.items() for p in spread_problems([v for *_, v in rows], which)
+        ]
+        assert (found == []) == (version == "v2"), (env.id, found)
+
+
+def test_inside_range_matches_every_shortest_route_by_enumeration(shipped):
+    from cors.benchmark.conditions import inside_range
+
+    for env in shipped.environments.values():
+        for scn in env.scenarios[:3]:
+            for s, g in scn.pairs[:4]:
+                insides = [
+                    sum(route_on(scn.map, list(r)).inside.values())
+                    for r in shortest_routes(scn.map, s, g)
+                ]
+                lo, hi = inside_range(scn.map, s, g)
+                assert lo == pytest.approx(min(insides)) and hi == pytest.approx(max(insides))
+
+
+def test_rho_is_where_a_scaled_cost_starts_to_pay_for_the_detour(shipped, version):
+    """ρ's meaning: scaling the length inside regions by f, the cheapest route (Absolute
+    scoring's own search) leaves the shortest route when f − 1 > ρ, and does not go around
+    the region when f − 1 < ρ. (Between the two, a route with a shorter stretch inside may
+    win; ρ compares the shortest route with the detour only.)"""
+    from cors.benchmark.conditions import rho_range
+    from cors.planners.absolute import scaled_search
+
+    if version != "v2":
+        pytest.skip("one version is enough")
+    checked = 0
+    for env in shipped.environments.values():
+        for scn in env.scenarios:
+            if scn.number not in (1, 2, 9):  # one region: the detour avoids it entirely
+                continue
+            for s, g in scn.pairs[:5]:
+                lo, hi = rho_range(scn, s, g)
+                shortest = search(scn.map, s, g, None).length
+                above = scaled_search(scn.map, s, g, {r: 1 + hi + 0.05 for r in scn.regions})
+                assert is_detour(above.length, shortest), (scn.id, s, g)
+                below = scaled_search(scn.map, s, g, {r: 1 + lo - 0.05 for r in scn.regions})
+                assert crossed(below), (scn.id, s, g)
+                checked += 1
+    assert checked == 45

@@ -52,6 +52,17 @@ def test_shortest_path_critical_violation_is_the_same_in_every_environment(run):
     assert len(set(values.values())) == 1, values
 
 
+def test_rho_from_the_run_records_meets_the_v2_spread(run, version):
+    from cors.benchmark.conditions import rho_from_records, spread_problems
+
+    sets = rho_from_records(run[1])
+    assert set(sets) == set(ENVS)
+    for env, per in sets.items():
+        assert (len(per["detour_right"]), len(per["no_detour_right"])) == (60, 20)
+        found = [p for which, values in per.items() for p in spread_problems(values, which)]
+        assert (found == []) == (version == "v2"), (env, found)
+
+
 def test_the_reference_judge_reproduces_every_reference_route(run, shipped):
     by_id = {p.id: p for p in shipped.problems}
     for record in run[1]:
