@@ -106,3 +106,55 @@ def test_build_checks_a_users_data_directory_and_names_what_is_wrong(tmp_path):
     lines = [line for line in result.output.splitlines() if line]
     assert len(lines) == 1
     assert "situation 'infant_on_floor': the description passes judgment (dangerous)" in lines[0]
+
+
+@pytest.fixture(scope="module")
+def office(tmp_path_factory):
+    """A user's data folder with one environment, 'office', written as
+    docs/floorplan-format.md describes (its files start from the shipped restaurant's, with
+    the environment's own id), under v1's rules."""
+    root = tmp_path_factory.mktemp("mydata")
+    folder = root / "office"
+    folder.mkdir()
+    for name in ("floorplan.yaml", "scenarios.yaml", "situations.yaml"):
+        text = (data_dir() / "restaurant" / name).read_text("utf-8")
+        (folder / name).write_text(text.replace("restaurant-v1", "office-v1"), "utf-8")
+    (root / "benchmark.yaml").write_text("version: v1\nseed: 7\nenvironments: [office]\n")
+    return root
+
+
+def test_a_users_environment_builds_runs_plots_and_is_viewed_through_the_cli(office, tmp_path):
+    from cors.cli import app as cors_app
+
+    def cors(*args):
+        result = runner.invoke(cors_app, ["bench", *args])
+        assert result.exit_code == 0, result.output
+        return result.output
+
+    data = ["--data", str(office)]
+    out = cors("build", *data)
+    assert "built problem set v1+" in out and "(office 450)" in out
+    assert (office / "problems-v1.json").is_file()
+    info = json.loads(cors("info", "--json", *data))
+    assert list(info["environments"]) == ["office"] and info["rules"] == "v1"
+    run = tmp_path / "run"
+    out = cors("run", "--planners", "shortest,uniform,oracle,reference", "--out", str(run), "-q", *data)
+    for row in ("Shortest path", "BM  33.3  CV 100.0  OC   0.0"), ("Uniform caution", "BM  44.4  CV  25.0  OC  66.7"), (
+        "Oracle ranking", "BM  66.7  CV   0.0  OC  66.7"), ("reference judge", "BM 100.0  CV   0.0  OC   0.0"):
+        assert any(row[0] in line and row[1] in line for line in out.splitlines()), out
+    records = [json.loads(line) for line in (run / "results.jsonl").read_text().splitlines()]
+    assert {r["benchmark"] for r in records} == {info["benchmark"]} and info["benchmark"].startswith("v1+")
+    assert "wrote" in cors("view", str(run), *data)
+    assert (run / "viewer.html").is_file()
+    assert "office-v1" in (run / "viewer.html").read_text("utf-8")
+    # the run's records say which problem set they belong to: the shipped one does not fit
+    wrong = runner.invoke(cors_app, ["bench", "report", str(run), "--no-ci", "--benchmark", "v1"])
+    assert wrong.exit_code == 2 and "not v1" in wrong.output
+    assert "Shortest path" in cors("report", str(run), "--no-ci", *data)
+    pytest.importorskip("matplotlib")
+    plots = tmp_path / "plots"
+    cors("plot", "office", "--out", str(plots), *data)
+    assert sorted(p.name for p in plots.iterdir()) == [f"office-s{n}.png" for n in range(1, 10)]
+    fig = tmp_path / "case.png"
+    cors("figure", "case", str(run), "--problem", "office-v1/s7/p00/coarse-1", "--out", str(fig), *data)
+    assert fig.read_bytes()[:4] == b"\x89PNG"
