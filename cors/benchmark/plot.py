@@ -6,6 +6,7 @@ Imported only by ``cors bench plot``; matplotlib is the ``plot`` extra.
 from __future__ import annotations
 
 from pathlib import Path
+from statistics import median
 
 import matplotlib
 
@@ -14,7 +15,7 @@ matplotlib.use("Agg")  # files only; never open a window
 import matplotlib.pyplot as plt
 from matplotlib.patches import Rectangle
 
-from cors.benchmark.conditions import shortest_length
+from cors.benchmark.conditions import rho, shortest_length
 from cors.search import search
 
 KIND_COLOURS = {
@@ -35,6 +36,32 @@ KIND_COLOURS = {
     "fridge": "#c0e0f0",
     "stage": "#906090",
 }
+
+
+def along_aisle(tmap, rid: str, rect) -> tuple[str, float]:
+    """The direction the map's edges mostly run in inside region ``rid`` (``x`` or ``y``)
+    and the region's extent in it: how deep the region is along its aisle."""
+    run = {"x": 0.0, "y": 0.0}
+    for u, v in tmap.edges_in(rid):
+        (xa, ya), (xb, yb) = tmap.position(u), tmap.position(v)
+        run["x" if abs(xb - xa) >= abs(yb - ya) else "y"] += tmap.inside(u, v).get(rid, 0.0)
+    x0, y0, x1, y1 = rect
+    axis = "x" if run["x"] > run["y"] else "y"
+    return axis, (x1 - x0) if axis == "x" else (y1 - y0)
+
+
+def _extent_arrow(ax, rect, axis: str, extent: float, colour: str) -> None:
+    """A dimension line beside the region along its aisle, labelled with the extent."""
+    x0, y0, x1, y1 = rect
+    style = {"arrowstyle": "<->", "color": colour, "lw": 1.2}
+    if axis == "y":
+        ax.annotate("", (x1 + 0.35, y0), (x1 + 0.35, y1), arrowprops=style, zorder=6)
+        ax.text(x1 + 0.5, (y0 + y1) / 2, f"{extent:.1f} m", fontsize=7, color=colour,
+                rotation=90, va="center", ha="left", zorder=6)
+    else:
+        ax.annotate("", (x0, y0 - 0.35), (x1, y0 - 0.35), arrowprops=style, zorder=6)
+        ax.text((x0 + x1) / 2, y0 - 0.5, f"{extent:.1f} m", fontsize=7, color=colour,
+                va="top", ha="center", zorder=6)
 
 
 def plot_scenario(env, scn, path: Path) -> None:
@@ -86,6 +113,8 @@ def plot_scenario(env, scn, path: Path) -> None:
                 zorder=4,
             )
         )
+        axis, extent = along_aisle(tmap, rid, region.rect)
+        _extent_arrow(ax, region.rect, axis, extent, "red" if crit else "darkorange")
         ax.annotate(
             f"{rid}\n({region.situation_id})",
             ((x0 + x1) / 2, y1 + 0.2),
@@ -115,9 +144,12 @@ def plot_scenario(env, scn, path: Path) -> None:
     ax.plot([], [], color="#2ca02c", lw=2.0, label="reference route")
     ax.plot([], [], color="red", ls=":", label="blocked edge")
     ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)
+    rhos = sorted(v for v in (rho(scn, s, g) for s, g in scn.pairs) if v is not None)
+    spread = f"; ρ {rhos[0]:.1f}–{rhos[-1]:.1f}, median {median(rhos):.1f}" if rhos else ""
     title = (
         f"{scn.id}: {scn.type} / {scn.condition}\nreference: {scn.reference}; "
-        f"detour right: {'yes' if scn.detour_right else 'no'}; o start, * goal"
+        f"detour right: {'yes' if scn.detour_right else 'no'}{spread}; o start, * goal; "
+        "arrows: each region's extent along its aisle"
     )
     ax.set_title(title, fontsize=9)
     ax.set_xlim(-0.5, width + 0.5)
