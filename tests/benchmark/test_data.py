@@ -27,9 +27,12 @@ from cors.mapfile import read_data
 ENVS = ("supermarket", "restaurant", "hospital")
 
 
-@pytest.fixture(scope="module", params=ENVS)
+@pytest.fixture(scope="module", params=[(v, e) for v in ("v1", "v2") for e in ENVS], ids=str)
 def env(request):
-    return load_environment(request.param)
+    from cors.benchmark.problems import find_manifest
+
+    version, name = request.param
+    return load_environment(name, manifest=find_manifest(version))
 
 
 def test_floor_plan_has_no_problems(env):
@@ -200,7 +203,21 @@ def test_the_shipped_data_files_fit_their_shipped_schemas(name):
     from cors.mapfile import read_data, schema_problems
 
     for env in ("supermarket", "restaurant", "hospital"):
-        assert schema_problems(read_data(data_dir() / env / f"{name}.yaml"), name) == []
+        for suffix in ("", "-v2") if name != "situations" else ("",):
+            path = data_dir() / env / f"{name}{suffix}.yaml"
+            assert schema_problems(read_data(path), name) == [], path
+
+
+def test_regen_reports_a_map_it_cannot_generate_in_one_line(tmp_path, capsys):
+    from cors.benchmark.regen import main
+
+    path = tmp_path / "floorplan.yaml"
+    text = (data_dir() / "supermarket" / "floorplan-v2.yaml").read_text("utf-8")
+    path.write_text(text.replace('name: "the price checker"', 'name: "the tasting stand"'))
+    assert main([str(path)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"error: {path}: places 'price_checker' and")
+    assert path.read_text("utf-8").startswith(text[:200])  # left as it was
 
 
 def test_a_malformed_data_file_is_named_by_its_path():
