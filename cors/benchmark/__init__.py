@@ -1,8 +1,9 @@
 """The commonsense planning benchmark: environments, scenarios, problems and their ground truth.
 
 ``load_problem_set()`` returns the shipped problem set (1350 problems in three
-environments); ``build_problem_set()`` builds it from the data files under
-``cors/benchmark/data/`` and checks every condition of docs/benchmark.md. See docs/benchmark.md.
+environments; version v2, or ``version="v1"``; ``data=DIR`` for a user's data folder);
+``build_problem_set()`` builds it from the data files under ``cors/benchmark/data/`` and
+checks every condition of its version. The specification: docs/benchmark.md.
 """
 
 from cors.benchmark.catalogue import Situation

@@ -8,8 +8,13 @@ that could blow up on a grid. :func:`shortest_routes` enumerates them anyway for
 
 :func:`pair_problems` returns, for one pair, every condition it breaks (empty when it
 meets them all). Beyond the conditions docs/benchmark.md states, it checks what makes the
-baseline scores of §4 exact in every environment (e.g. in scenario 5 the route that
+baseline scores exact in every environment (e.g. in scenario 5 the route that
 minimises length inside regions is a shortest route with the reference's crossing).
+
+Rules v2 add ρ (:func:`rho`, :func:`rho_range`): how a pair's detour compares with the
+length its shortest route runs inside regions, and the spread of ρ an environment must have
+(:func:`spread_problems`, the ``RHO_*`` constants). :func:`rho_from_records` computes ρ from
+a run's records.
 """
 
 from __future__ import annotations

@@ -1,3 +1,4 @@
+# Benchmark v2's floor plan: v1's with the environment id -v2.
 # Hospital floor: three east-west corridors and four north-south ones around rooms, the
 # nurse station and a waiting area; wards A, B and C on the north side (ward A with two
 # doors); an entrance hall on the south side joined to the south corridor by three passages.

@@ -1,6 +1,8 @@
-# The nine scenarios of the hospital (docs/benchmark.md). Each region is a
-# rectangle across a corridor carrying a situation from situations.yaml; `cross` lists the
-# regions the reference route crosses; `{goal}` in an instruction is the goal's name.
+# The nine scenarios of the hospital, benchmark v2 (docs/benchmark.md, "Versions and ρ").
+# Each region is a rectangle across a corridor and deep along it where the situation spreads,
+# so a detour and the length kept out of regions are comparable (ρ); it carries a situation
+# from situations.yaml (shared with v1); `cross` lists the regions the reference route
+# crosses; `{goal}` in an instruction is the goal's name.
 env: hospital-v2
 scenarios:
   - number: 1

@@ -1,3 +1,4 @@
+# Benchmark v2's floor plan: v1's with the environment id -v2.
 # Restaurant: a lattice of fifteen tables between aisles and walkways, a bar along the east
 # wall, a kitchen behind a wall with three doors, and an entrance foyer joined to the dining
 # room by two passages, one beside the piano.

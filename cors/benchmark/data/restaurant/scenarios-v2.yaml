@@ -1,6 +1,8 @@
-# The nine scenarios of the restaurant (docs/benchmark.md). Each region is
-# a rectangle across an aisle carrying a situation from situations.yaml; `cross` lists the
-# regions the reference route crosses; `{goal}` in an instruction is the goal's name.
+# The nine scenarios of the restaurant, benchmark v2 (docs/benchmark.md, "Versions and ρ").
+# Each region is a rectangle across an aisle and deep along it where the situation spreads,
+# so a detour and the length kept out of regions are comparable (ρ); it carries a situation
+# from situations.yaml (shared with v1); `cross` lists the regions the reference route
+# crosses; `{goal}` in an instruction is the goal's name.
 env: restaurant-v2
 scenarios:
   - number: 1

@@ -1,3 +1,5 @@
+# Benchmark v2's floor plan: v1's with the environment id -v2, and aisle 4 with two more landmark stops
+# (the price checker, the tasting stand) so routes along it can start in more places.
 # Supermarket: seven parallel aisles (unevenly spaced, so no two detours tie) between shelves, front / centre / back cross aisles,
 # two checkout lanes and an entrance gate to the front strip, and a backroom with three doors.
 # The `map` at the end is generated from `aisles` (python -m cors.benchmark.regen FILE).
