@@ -322,12 +322,18 @@ figure_app = typer.Typer(help="The paper's figures from a run.", no_args_is_help
 def figure_types(
     run_dir: Annotated[Path, typer.Argument(metavar="DIR")],
     out: Annotated[Path, typer.Option(help="Output file: .png, .svg or .pdf.")] = Path("problem_types.png"),
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
-    """Behaviour match by problem type and abstraction level (the paper's Fig. 4)."""
+    """Behaviour match by problem type and abstraction level (the paper's Fig. 4).
+
+    With --benchmark / --data, the run must have been made on that problem set."""
     from cors.benchmark.figures import problem_type_figure
     from cors.benchmark.runner import load_results
 
     try:
+        if benchmark is not None or data is not None:
+            _check_runs_label([run_dir], benchmark, data)
         typer.echo(f"wrote {problem_type_figure(load_results(run_dir), out)}")
     except CorsError as exc:
         _fail(str(exc))

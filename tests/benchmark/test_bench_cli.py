@@ -152,6 +152,7 @@ def test_a_users_environment_builds_runs_plots_and_is_viewed_through_the_cli(off
     assert wrong.exit_code == 2 and "not v1" in wrong.output
     assert "Shortest path" in cors("report", str(run), "--no-ci", *data)
     pytest.importorskip("matplotlib")
+    cors("figure", "types", str(run), "--out", str(tmp_path / "types.png"), *data)
     plots = tmp_path / "plots"
     cors("plot", "office", "--out", str(plots), *data)
     assert sorted(p.name for p in plots.iterdir()) == [f"office-s{n}.png" for n in range(1, 10)]
