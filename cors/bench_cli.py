@@ -41,7 +41,8 @@ def build(
         Path | None,
         typer.Option(
             "--out",
-            help="Where to write the problem set (default: the data folder's problems-VERSION.json).",
+            help="Where to write the problem set "
+            "(default: the data folder's problems-VERSION.json).",
         ),
     ] = None,
 ) -> None:
@@ -125,9 +126,8 @@ def info(
         )
         for which, q in env["rho"].items():
             if q:
-                typer.echo(
-                    f"  {'':12s} ρ {which:16s} p10 {q['p10']:.2f}  p50 {q['p50']:.2f}  p90 {q['p90']:.2f}"
-                )
+                quantiles = "  ".join(f"{k} {v:.2f}" for k, v in q.items())
+                typer.echo(f"  {'':12s} ρ {which:16s} {quantiles}")
     typer.echo("  by type:  " + ", ".join(f"{k} {v}" for k, v in data["by_type"].items()))
     typer.echo("  by level: " + ", ".join(f"{k} {v}" for k, v in data["by_level"].items()))
 

@@ -360,6 +360,7 @@ def figure_case(
         region_images = {rid: paths for (sid, rid), paths in index.items() if sid == scenario_id}
         records = load_results(run_dir)
         problem_set = load_problem_set(version=benchmark or _run_version(records, data), data=data)
-        typer.echo(f"wrote {case_figure(records, problem_set, problem, target, images=region_images)}")
+        written = case_figure(records, problem_set, problem, target, images=region_images)
+        typer.echo(f"wrote {written}")
     except CorsError as exc:
         _fail(str(exc))

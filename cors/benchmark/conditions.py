@@ -399,9 +399,13 @@ def spread_problems(values: list[float], where: str) -> list[str]:
     if not RHO_MEDIAN[0] <= median <= RHO_MEDIAN[1]:
         out.append(f"{where}: median ρ is {median:.2f}, needs {RHO_MEDIAN[0]}–{RHO_MEDIAN[1]}")
     if low < RHO_TAIL_SHARE:
-        out.append(f"{where}: {low:.0%} of problems have ρ < {RHO_PAYS}, needs {RHO_TAIL_SHARE:.0%}")
+        out.append(
+            f"{where}: {low:.0%} of problems have ρ < {RHO_PAYS}, needs {RHO_TAIL_SHARE:.0%}"
+        )
     if high < RHO_TAIL_SHARE:
-        out.append(f"{where}: {high:.0%} of problems have ρ > {RHO_NEVER}, needs {RHO_TAIL_SHARE:.0%}")
+        out.append(
+            f"{where}: {high:.0%} of problems have ρ > {RHO_NEVER}, needs {RHO_TAIL_SHARE:.0%}"
+        )
     return out
 
 
