@@ -19,6 +19,7 @@ a run's records.
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
@@ -39,13 +40,28 @@ def detour_is_large(route_length: float, shortest_length: float) -> bool:
     return extra >= DETOUR_MIN_RATIO * shortest_length - EPS and extra >= DETOUR_MIN_METRES - EPS
 
 
+_QUANTA: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+"""Per map graph, every directed edge's length in quanta (pair checks ask millions of times)."""
+
+
+def _quanta(tmap: TopologicalMap) -> dict[tuple[Place, Place], int]:
+    table = _QUANTA.get(tmap.graph)
+    if table is None:
+        table = {}
+        for u, v in tmap.graph.edges():
+            table[u, v] = table[v, u] = round(tmap.length(u, v) / QUANTUM)
+        _QUANTA[tmap.graph] = table
+    return table
+
+
 def _q(tmap: TopologicalMap, u: Place, v: Place) -> int:
     """The edge's length in integer quanta: sums of these are exact, so ties stay ties."""
-    return round(tmap.length(u, v) / QUANTUM)
+    return _quanta(tmap)[u, v]
 
 
 def _weights(tmap: TopologicalMap):
-    return lambda u, v, _d: _q(tmap, u, v)
+    table = _quanta(tmap)
+    return lambda u, v, _d: table[u, v]
 
 
 def shortest_length(tmap: TopologicalMap, start: Place, goal: Place) -> Route:
@@ -67,7 +83,7 @@ class Shortest:
 
     def on_dag(self, tmap: TopologicalMap, u: Place, v: Place) -> bool:
         """Whether the directed edge ``u → v`` lies on some shortest route."""
-        q = _q(tmap, u, v)
+        q = _quanta(tmap)[u, v]
         fu, tv = self.from_start.get(u), self.to_goal.get(v)
         return fu is not None and tv is not None and fu + q + tv == self.length_q
 
