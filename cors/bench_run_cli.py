@@ -37,6 +37,16 @@ def _run_version(records, data) -> str | None:
     return labels.pop().split("+", 1)[0]
 
 
+def _check_records_fit(records, problem_set, run_dir) -> None:
+    """Refuse to show a run against a problem set it was not made on."""
+    other = {str(r.get("benchmark")) for r in records} - {problem_set.version}
+    if other:
+        raise CorsError(
+            f"{run_dir}: a run of benchmark {', '.join(sorted(other))}, not {problem_set.version}; "
+            "choose its problem set with --benchmark (and --data)"
+        )
+
+
 def _check_runs_label(dirs, benchmark, data) -> None:
     from cors.benchmark.problems import find_manifest
     from cors.benchmark.runner import load_results
@@ -259,6 +269,7 @@ def view(
     try:
         records = load_results(run_dir)
         problem_set = load_problem_set(version=benchmark or _run_version(records, data), data=data)
+        _check_records_fit(records, problem_set, run_dir)
         data = viewer_data(records, problem_set, images=_render_index(images) if images else None)
     except CorsError as exc:
         _fail(str(exc))
@@ -360,6 +371,7 @@ def figure_case(
         region_images = {rid: paths for (sid, rid), paths in index.items() if sid == scenario_id}
         records = load_results(run_dir)
         problem_set = load_problem_set(version=benchmark or _run_version(records, data), data=data)
+        _check_records_fit(records, problem_set, run_dir)
         written = case_figure(records, problem_set, problem, target, images=region_images)
         typer.echo(f"wrote {written}")
     except CorsError as exc:

@@ -148,8 +148,9 @@ def test_a_users_environment_builds_runs_plots_and_is_viewed_through_the_cli(off
     assert (run / "viewer.html").is_file()
     assert "office-v1" in (run / "viewer.html").read_text("utf-8")
     # the run's records say which problem set they belong to: the shipped one does not fit
-    wrong = runner.invoke(cors_app, ["bench", "report", str(run), "--no-ci", "--benchmark", "v1"])
-    assert wrong.exit_code == 2 and "not v1" in wrong.output
+    for command in (["report", str(run), "--no-ci"], ["view", str(run)]):
+        wrong = runner.invoke(cors_app, ["bench", *command, "--benchmark", "v1"])
+        assert wrong.exit_code == 2 and "not v1" in wrong.output, wrong.output
     assert "Shortest path" in cors("report", str(run), "--no-ci", *data)
     pytest.importorskip("matplotlib")
     cors("figure", "types", str(run), "--out", str(tmp_path / "types.png"), *data)
