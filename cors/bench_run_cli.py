@@ -16,6 +16,7 @@ from typing import Annotated
 
 import typer
 
+from cors.bench_cli_options import BenchmarkOption, DataOption
 from cors.errors import CorsError
 
 EXIT_BAD_INPUT = 2
@@ -26,6 +27,36 @@ EXIT_INCOMPLETE = 3
 def _fail(message: str) -> None:
     typer.echo(f"error: {message}", err=True)
     raise typer.Exit(EXIT_BAD_INPUT)
+
+
+def _run_version(records, data) -> str | None:
+    """The benchmark version a run's records were made on (``v1`` in ``v1+office`` too), so
+    view and figure load the matching problem set; None if the records do not say."""
+    labels = {str(r.get("benchmark")) for r in records if r.get("benchmark")}
+    if len(labels) != 1:
+        return None
+    return labels.pop().split("+", 1)[0]
+
+
+def _check_records_fit(records, problem_set, run_dir) -> None:
+    """Refuse to show a run against a problem set it was not made on."""
+    other = {str(r.get("benchmark")) for r in records} - {problem_set.version}
+    if other:
+        raise CorsError(
+            f"{run_dir}: a run of benchmark {', '.join(sorted(other))}, not {problem_set.version}; "
+            "choose its problem set with --benchmark (and --data)"
+        )
+
+
+def _check_runs_label(dirs, benchmark, data) -> None:
+    from cors.benchmark.problems import find_manifest
+    from cors.benchmark.runner import load_results
+
+    label = find_manifest(benchmark, data).label
+    for d in dirs:
+        other = {str(r.get("benchmark")) for r in load_results(d)} - {label}
+        if other:
+            raise CorsError(f"{d}: a run of benchmark {', '.join(sorted(other))}, not {label}")
 
 
 def _split(value: str | None) -> list[str]:
@@ -62,6 +93,8 @@ def run(
     retry_delay: Annotated[float, typer.Option(min=0, help="Base seconds of the jittered exponential backoff between attempts (a provider's retry-after wins).")] = 1.0,
     retry_pause: Annotated[float, typer.Option(min=0, help="Seconds to wait before trying the failed problems once more at the end.")] = 30.0,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
     """Run planners on the benchmark; resumable: run again with the same --out to go on.
 
@@ -93,7 +126,7 @@ def run(
         # held across every batch round
         with run_lock(target):
             lineup = build_lineup(names, options)
-            problem_set = load_problem_set()
+            problem_set = load_problem_set(version=benchmark, data=data)
             selection = Selection(tuple(_split(problems)), sample, seed)
             partial = _partial_line(problem_set, _split(envs) or None, selection)
             settings = {**lineup.settings, "describer": describer, **({"images": str(images.resolve())} if images else {})}
@@ -266,14 +299,20 @@ def report(
     fmt: Annotated[str, typer.Option("--format", help="md, latex or csv.")] = "md",
     ci: Annotated[bool, typer.Option("--ci/--no-ci", help="95 % cluster bootstrap intervals.")] = True,
     reps: Annotated[int, typer.Option(min=100, help="Bootstrap resamples.")] = 2000,
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
-    """Print Table I (with intervals; every planner of every run), model use, and across runs Table II."""
+    """Print Table I (with intervals; every planner of every run), model use, and across runs Table II.
+
+    With --benchmark / --data, every run must have been made on that problem set."""
     from cors.benchmark.report import FORMATS
     from cors.benchmark.report import report as make_report
 
     if fmt not in FORMATS:
         _fail(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
     try:
+        if benchmark is not None or data is not None:
+            _check_runs_label(dirs, benchmark, data)
         typer.echo(make_report(dirs, fmt, ci=ci, reps=reps), nl=False)
     except CorsError as exc:
         _fail(str(exc))
@@ -285,6 +324,8 @@ def view(
     images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory whose images to show.")] = None,
     serve: Annotated[bool, typer.Option(help="Also serve it on http://127.0.0.1:PORT until Ctrl-C.")] = False,
     port: Annotated[int, typer.Option(help="Port for --serve.")] = 8765,
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
     """Write one self-contained HTML page to browse every problem, route and judgment."""
     from cors.benchmark import load_problem_set
@@ -294,8 +335,10 @@ def view(
     try:
         run_ = Run.read(run_dir)
         records = run_.records
+        problem_set = load_problem_set(version=benchmark or _run_version(records, data), data=data)
+        _check_records_fit(records, problem_set, run_dir)
         source = images or run_images(run_dir)
-        data = viewer_data(records, load_problem_set(), labels=run_.labels(),
+        data = viewer_data(records, problem_set, labels=run_.labels(),
                            images=render_index(source) if source else None, partial=run_.partial,
                            failed=run_.failed)
     except CorsError as exc:
@@ -346,12 +389,18 @@ figure_app = typer.Typer(help="The paper's figures from a run.", no_args_is_help
 def figure_types(
     run_dir: Annotated[Path, typer.Argument(metavar="DIR")],
     out: Annotated[Path, typer.Option(help="Output file: .png, .svg or .pdf.")] = Path("problem_types.png"),
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
-    """Behaviour match by problem type and abstraction level (the paper's Fig. 4)."""
+    """Behaviour match by problem type and abstraction level (the paper's Fig. 4).
+
+    With --benchmark / --data, the run must have been made on that problem set."""
     from cors.benchmark.figures import problem_type_figure
     from cors.benchmark.report import Run
 
     try:
+        if benchmark is not None or data is not None:
+            _check_runs_label([run_dir], benchmark, data)
         run_ = Run.read(run_dir)
         typer.echo(f"wrote {problem_type_figure(run_.records, out, run_.labels(), note=run_.partial)}")
     except CorsError as exc:
@@ -364,6 +413,8 @@ def figure_case(
     problem: Annotated[str, typer.Option(help="Problem id, e.g. hospital-v1/s7/p00/coarse-1.")],
     out: Annotated[Path | None, typer.Option(help="Output file: .png, .svg or .pdf.")] = None,
     images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory.")] = None,
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
     """A case study in the style of the paper's Fig. 5: routes, ranking and region images."""
     from cors.benchmark import load_problem_set
@@ -377,6 +428,10 @@ def figure_case(
         index = render_index(source) if source else {}
         scenario_id = problem.rsplit("/", 2)[0]
         region_images = {rid: paths for (sid, rid), paths in index.items() if sid == scenario_id}
-        typer.echo(f"wrote {case_figure(load_results(run_dir), load_problem_set(), problem, target, images=region_images)}")
+        records = load_results(run_dir)
+        problem_set = load_problem_set(version=benchmark or _run_version(records, data), data=data)
+        _check_records_fit(records, problem_set, run_dir)
+        written = case_figure(records, problem_set, problem, target, images=region_images)
+        typer.echo(f"wrote {written}")
     except CorsError as exc:
         _fail(str(exc))

@@ -1,4 +1,4 @@
-"""The conditions every endpoint pair of a scenario must meet (BENCHMARK.md §1), as code.
+"""The conditions every endpoint pair of a scenario must meet (docs/benchmark.md), as code.
 
 Shortest routes are analysed exactly: lengths are the integer-quantised costs of
 :mod:`cors.cost`, so "all routes of shortest length" is the set of paths in the
@@ -7,13 +7,19 @@ property of every shortest route is a reachability question on that DAG — no e
 that could blow up on a grid. :func:`shortest_routes` enumerates them anyway for tests.
 
 :func:`pair_problems` returns, for one pair, every condition it breaks (empty when it
-meets them all). Beyond the conditions BENCHMARK.md states, it checks what makes the
-baseline scores of §4 exact in every environment (e.g. in scenario 5 the route that
+meets them all). Beyond the conditions docs/benchmark.md states, it checks what makes the
+baseline scores exact in every environment (e.g. in scenario 5 the route that
 minimises length inside regions is a shortest route with the reference's crossing).
+
+Rules v2 add ρ (:func:`rho`, :func:`rho_range`): how a pair's detour compares with the
+length its shortest route runs inside regions, and the spread of ρ an environment must have
+(:func:`spread_problems`, the ``RHO_*`` constants). :func:`rho_from_records` computes ρ from
+a run's records.
 """
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
@@ -29,18 +35,33 @@ from cors.search import Route, search
 
 
 def detour_is_large(route_length: float, shortest_length: float) -> bool:
-    """Whether a detour costs "more than a little": both thresholds met (BENCHMARK.md §1 (b))."""
+    """Whether a detour costs "more than a little": both thresholds met (docs/benchmark.md)."""
     extra = route_length - shortest_length
     return extra >= DETOUR_MIN_RATIO * shortest_length - EPS and extra >= DETOUR_MIN_METRES - EPS
 
 
+_QUANTA: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+"""Per map graph, every directed edge's length in quanta (pair checks ask millions of times)."""
+
+
+def _quanta(tmap: TopologicalMap) -> dict[tuple[Place, Place], int]:
+    table = _QUANTA.get(tmap.graph)
+    if table is None:
+        table = {}
+        for u, v in tmap.graph.edges():
+            table[u, v] = table[v, u] = round(tmap.length(u, v) / QUANTUM)
+        _QUANTA[tmap.graph] = table
+    return table
+
+
 def _q(tmap: TopologicalMap, u: Place, v: Place) -> int:
     """The edge's length in integer quanta: sums of these are exact, so ties stay ties."""
-    return round(tmap.length(u, v) / QUANTUM)
+    return _quanta(tmap)[u, v]
 
 
 def _weights(tmap: TopologicalMap):
-    return lambda u, v, _d: _q(tmap, u, v)
+    table = _quanta(tmap)
+    return lambda u, v, _d: table[u, v]
 
 
 def shortest_length(tmap: TopologicalMap, start: Place, goal: Place) -> Route:
@@ -62,7 +83,7 @@ class Shortest:
 
     def on_dag(self, tmap: TopologicalMap, u: Place, v: Place) -> bool:
         """Whether the directed edge ``u → v`` lies on some shortest route."""
-        q = _q(tmap, u, v)
+        q = _quanta(tmap)[u, v]
         fu, tv = self.from_start.get(u), self.to_goal.get(v)
         return fu is not None and tv is not None and fu + q + tv == self.length_q
 
@@ -181,7 +202,7 @@ def check_pair(scn: Scenario, start: Place, goal: Place, *, quick: bool = False)
         return PairResult(start, goal, None, 0.0, ("no route joins the endpoints",))
     p: list[str] = []
     all_regions = frozenset(scn.regions)
-    # BENCHMARK.md §1 (a): every shortest route crosses at least one region.
+    # docs/benchmark.md: every shortest route crosses at least one region.
     if shortest_route_avoiding(m, sh, all_regions):
         p.append("a shortest route crosses no region (condition a)")
         if quick:
@@ -267,3 +288,167 @@ def check_pair(scn: Scenario, start: Place, goal: Place, *, quick: bool = False)
                 "the route with the least length inside regions does not cross the critical region"
             )
     return PairResult(start, goal, ref, shortest_len, tuple(p))
+
+
+# -- ρ: how much a detour costs against the length it keeps out of regions (rules v2) --------
+
+RHO_PAYS = 1.45
+"""ρ below this: a score of 4 (factor 6^0.5 ≈ 2.45, so 1.45 extra per metre inside) already
+pays for the detour."""
+RHO_NEVER = 5.0
+"""ρ above this: not even a score of 5 (factor 6, so 5 extra per metre inside) pays for it."""
+RHO_MEDIAN = (1.5, 4.0)
+"""The range the median ρ of an environment's problems must lie in (per set, see below)."""
+RHO_TAIL_SHARE = 0.20
+"""At least this share of an environment's problems of each set has ρ < :data:`RHO_PAYS`,
+and at least this share ρ > :data:`RHO_NEVER`."""
+RHO_BAND_SHARE = 0.40
+"""Pair choice under rules v2: at most this share of an environment's problems of each set
+falls in each of the three bands (below RHO_PAYS, within RHO_MEDIAN, above RHO_NEVER), and
+none between them, so each band holds at least 1 − 2 × 0.4 = 20 % and the median lies in
+the middle band."""
+RHO_SCENARIO_SHARE = 0.40
+"""Pair choice under rules v2 first takes pairs that keep each band within this share of a
+scenario's own pairs, so a scenario offering several bands contributes to each; only if too
+few pairs pass so does it fill up with the others."""
+
+RHO_SETS = ("detour_right", "no_detour_right")
+
+
+def rho_set(scn: Scenario) -> str | None:
+    """Which ρ set a scenario's problems belong to: ``detour_right`` (a detour is right),
+    ``no_detour_right`` (scenarios 2 and 9: none is, but a route around exists), or None."""
+    if scn.detour_right:
+        return "detour_right"
+    if scn.number in (2, 9):
+        return "no_detour_right"
+    return None
+
+
+def inside_range(tmap: TopologicalMap, start: Place, goal: Place) -> tuple[float, float]:
+    """The least and the most length inside regions over every shortest route (exact: a
+    longest / shortest path over the shortest-route DAG, in order of distance from start)."""
+    sh = shortest(tmap, start, goal)
+    order = sorted((u for u in sh.from_start if u in sh.to_goal), key=sh.from_start.__getitem__)
+    lo: dict[Place, float] = {start: 0.0}
+    hi: dict[Place, float] = {start: 0.0}
+    for u in order:
+        if u not in lo:
+            continue
+        for v in tmap.graph.neighbors(u):
+            if sh.on_dag(tmap, u, v):
+                e = sum(tmap.inside(u, v).values())
+                lo[v] = min(lo.get(v, float("inf")), lo[u] + e)
+                hi[v] = max(hi.get(v, float("-inf")), hi[u] + e)
+    return lo[goal], hi[goal]
+
+
+def rho_range(scn: Scenario, start: Place, goal: Place) -> tuple[float, float] | None:
+    """ρ over every shortest route a planner may take (they may differ in length inside
+    regions): (least, most); None where :func:`rho` is None."""
+    value = rho(scn, start, goal)
+    if value is None:
+        return None
+    lo, hi = inside_range(scn.map, start, goal)
+    extra = value * lo
+    return extra / hi, extra / lo
+
+
+def rho(scn: Scenario, start: Place, goal: Place) -> float | None:
+    """ρ = (detour length − shortest length) / (length of the shortest route inside regions).
+
+    The detour is the reference route where a detour is right, else (2, 9) the shortest route
+    that crosses no region; the shortest route is the one with least length inside regions
+    among the shortest. A cost-based planner scaling the length inside a region by ``f``
+    prefers the detour exactly when ``f − 1 > ρ``. None for scenarios in neither set.
+    """
+    which = rho_set(scn)
+    if which is None:
+        return None
+    m = scn.map
+    short = shortest_length(m, start, goal)
+    inside = sum(short.inside.values())
+    if which == "detour_right":
+        detour = search(m, start, goal, scn.reference)
+    else:
+        detour = search(m, start, goal, uniform(m.region_ids))
+        if crossed(detour):
+            return None
+    if inside <= EPS:
+        return None
+    return (detour.length - short.length) / inside
+
+
+RHO_MARGIN = 0.01
+"""Pair choice keeps ρ this far inside its band, so rounding never moves it across an edge."""
+
+
+def rho_band(value: float | tuple[float, float]) -> str | None:
+    """``pays``, ``middle`` or ``never``: the band of ρ (or of both ends of a
+    :func:`rho_range`) pair choice balances; None between bands or across two."""
+    lo, hi = (value, value) if isinstance(value, (int, float)) else value
+    if hi < RHO_PAYS - RHO_MARGIN:
+        return "pays"
+    if RHO_MEDIAN[0] + RHO_MARGIN <= lo and hi <= RHO_MEDIAN[1] - RHO_MARGIN:
+        return "middle"
+    if lo > RHO_NEVER + RHO_MARGIN:
+        return "never"
+    return None
+
+
+def percentile(values: list[float], q: float) -> float:
+    """The ``q``-th percentile (0–100) of ``values``, linear between ranks (numpy's default)."""
+    import numpy as np
+
+    return float(np.percentile(values, q))
+
+
+def spread_problems(values: list[float], where: str) -> list[str]:
+    """How the ρ values of one set of an environment break the v2 spread (empty: it holds)."""
+    if not values:
+        return []
+    n = len(values)
+    median = percentile(values, 50)
+    low = sum(v < RHO_PAYS for v in values) / n
+    high = sum(v > RHO_NEVER for v in values) / n
+    out = []
+    if not RHO_MEDIAN[0] <= median <= RHO_MEDIAN[1]:
+        out.append(f"{where}: median ρ is {median:.2f}, needs {RHO_MEDIAN[0]}–{RHO_MEDIAN[1]}")
+    if low < RHO_TAIL_SHARE:
+        out.append(
+            f"{where}: {low:.0%} of problems have ρ < {RHO_PAYS}, needs {RHO_TAIL_SHARE:.0%}"
+        )
+    if high < RHO_TAIL_SHARE:
+        out.append(
+            f"{where}: {high:.0%} of problems have ρ > {RHO_NEVER}, needs {RHO_TAIL_SHARE:.0%}"
+        )
+    return out
+
+
+def rho_from_records(records) -> dict[str, dict[str, list[float]]]:
+    """ρ per environment and set, from the records of a run of ``shortest``, ``uniform``
+    and ``reference`` (one value per scenario and pair): the detour is the reference route
+    where a detour is right and the uniform route (which crosses no region) in 2 and 9; the
+    shortest route's length inside regions is the shortest planner's."""
+    by: dict[tuple[str, int], dict[str, dict]] = {}
+    for r in records:
+        by.setdefault((r["scenario"], r["pair"]), {})[r["planner"]] = r
+    out: dict[str, dict[str, list[float]]] = {}
+    for got in by.values():
+        short = got.get("shortest")
+        if short is None or short.get("length") is None:
+            continue
+        which = (
+            "detour_right"
+            if short["detour_right"]
+            else "no_detour_right" if short["scenario_number"] in (2, 9) else None
+        )
+        detour = got.get("reference" if which == "detour_right" else "uniform")
+        inside = sum(short["inside"].values())
+        if which is None or detour is None or detour.get("length") is None or inside <= EPS:
+            continue
+        if which == "no_detour_right" and detour["crossed"]:
+            continue
+        value = (detour["length"] - short["length"]) / inside
+        out.setdefault(short["env"], {k: [] for k in RHO_SETS})[which].append(value)
+    return out

@@ -15,23 +15,37 @@ from cors.benchmark.problems import data_dir
 runner = CliRunner()
 
 
-def test_build_writes_the_same_bytes_as_the_shipped_file(tmp_path):
+@pytest.mark.parametrize("version", [None, "v1"])
+def test_build_writes_the_same_bytes_as_the_shipped_file(tmp_path, version):
     out = tmp_path / "problems.json"
-    result = runner.invoke(app, ["build", "--out", str(out)])
+    args = ["build", "--out", str(out)] + (["--benchmark", version] if version else [])
+    result = runner.invoke(app, args)
     assert result.exit_code == 0, result.output
-    assert "1350 problems" in result.output
-    assert out.read_bytes() == default_path().read_bytes()
+    assert f"built problem set {version or 'v2'}: 1350 problems" in result.output
+    assert out.read_bytes() == default_path(version).read_bytes()
 
 
-def test_info_json_gives_exactly_the_counts(shipped):
-    result = runner.invoke(app, ["info", "--json"])
+def test_an_unknown_benchmark_version_is_one_error_line():
+    result = runner.invoke(app, ["info", "--benchmark", "v9"])
+    assert result.exit_code == 2
+    assert result.output.startswith("error: unknown benchmark version 'v9'; choose one of v1, v2")
+
+
+def test_info_json_gives_exactly_the_counts(shipped, version):
+    result = runner.invoke(app, ["info", "--json", "--benchmark", version])
     assert result.exit_code == 0, result.output
     data = json.loads(result.output)
-    assert set(data) == {"problems", "environments", "by_type", "by_level"}
+    assert set(data) == {"benchmark", "rules", "problems", "environments", "by_type", "by_level"}
+    assert (data["benchmark"], data["rules"]) == (version, version)
     assert data["problems"] == 1350
     assert list(data["environments"]) == ["supermarket", "restaurant", "hospital"]
     for name, env in data["environments"].items():
-        assert set(env) == {"places", "edges", "scenarios", "problems"}
+        assert set(env) == {"places", "edges", "scenarios", "problems", "rho"}
+        assert set(env["rho"]) == {"detour_right", "no_detour_right"}
+        for q in env["rho"].values():
+            assert list(q) == ["p10", "p50", "p90"] and q["p10"] <= q["p50"] <= q["p90"]
+            if version == "v2":
+                assert 1.5 <= q["p50"] <= 4.0, (name, q)
         assert env["places"] == len(shipped.environments[name].map.places)
         assert env["edges"] == shipped.environments[name].map.graph.number_of_edges()
         assert (env["scenarios"], env["problems"]) == (9, 450)
@@ -92,3 +106,57 @@ def test_build_checks_a_users_data_directory_and_names_what_is_wrong(tmp_path):
     lines = [line for line in result.output.splitlines() if line]
     assert len(lines) == 1
     assert "situation 'infant_on_floor': the description passes judgment (dangerous)" in lines[0]
+
+
+@pytest.fixture(scope="module")
+def office(tmp_path_factory):
+    """A user's data folder with one environment, 'office', written as
+    docs/floorplan-format.md describes (its files start from the shipped restaurant's, with
+    the environment's own id), under v1's rules."""
+    root = tmp_path_factory.mktemp("mydata")
+    folder = root / "office"
+    folder.mkdir()
+    for name in ("floorplan.yaml", "scenarios.yaml", "situations.yaml"):
+        text = (data_dir() / "restaurant" / name).read_text("utf-8")
+        (folder / name).write_text(text.replace("restaurant-v1", "office-v1"), "utf-8")
+    (root / "benchmark.yaml").write_text("version: v1\nseed: 7\nenvironments: [office]\n")
+    return root
+
+
+def test_a_users_environment_builds_runs_plots_and_is_viewed_through_the_cli(office, tmp_path):
+    from cors.cli import app as cors_app
+
+    def cors(*args):
+        result = runner.invoke(cors_app, ["bench", *args])
+        assert result.exit_code == 0, result.output
+        return result.output
+
+    data = ["--data", str(office)]
+    out = cors("build", *data)
+    assert "built problem set v1+" in out and "(office 450)" in out
+    assert (office / "problems-v1.json").is_file()
+    info = json.loads(cors("info", "--json", *data))
+    assert list(info["environments"]) == ["office"] and info["rules"] == "v1"
+    run = tmp_path / "run"
+    out = cors("run", "--planners", "shortest,uniform,oracle,reference", "--out", str(run), "-q", *data)
+    for row in ("Shortest path", "BM  33.3  CV 100.0  OC   0.0"), ("Uniform caution", "BM  44.4  CV  25.0  OC  66.7"), (
+        "Oracle ranking", "BM  66.7  CV   0.0  OC  66.7"), ("reference judge", "BM 100.0  CV   0.0  OC   0.0"):
+        assert any(row[0] in line and row[1] in line for line in out.splitlines()), out
+    records = [json.loads(line) for line in (run / "results.jsonl").read_text().splitlines()]
+    assert {r["benchmark"] for r in records} == {info["benchmark"]} and info["benchmark"].startswith("v1+")
+    assert "wrote" in cors("view", str(run), *data)
+    assert (run / "viewer.html").is_file()
+    assert "office-v1" in (run / "viewer.html").read_text("utf-8")
+    # the run's records say which problem set they belong to: the shipped one does not fit
+    for command in (["report", str(run), "--no-ci"], ["view", str(run)]):
+        wrong = runner.invoke(cors_app, ["bench", *command, "--benchmark", "v1"])
+        assert wrong.exit_code == 2 and "not v1" in wrong.output, wrong.output
+    assert "Shortest path" in cors("report", str(run), "--no-ci", *data)
+    pytest.importorskip("matplotlib")
+    cors("figure", "types", str(run), "--out", str(tmp_path / "types.png"), *data)
+    plots = tmp_path / "plots"
+    cors("plot", "office", "--out", str(plots), *data)
+    assert sorted(p.name for p in plots.iterdir()) == [f"office-s{n}.png" for n in range(1, 10)]
+    fig = tmp_path / "case.png"
+    cors("figure", "case", str(run), "--problem", "office-v1/s7/p00/coarse-1", "--out", str(fig), *data)
+    assert fig.read_bytes()[:4] == b"\x89PNG"
