@@ -88,12 +88,19 @@ def _regions(env: str):
     return Scene.from_floorplan(source.floorplan), source.jobs + source.whole_catalogue().jobs
 
 
-@pytest.mark.parametrize(("env", "sid"), SITUATIONS)
+# only the situations whose description quotes a text (collected, not skipped: a skip in CI
+# would hide a situation that lost its quote)
+QUOTING = [(env, sid) for env, sid in SITUATIONS if quoted_texts(_catalogue(env)[sid].description)]
+
+
+def test_some_situations_quote_printed_text():
+    assert len(QUOTING) >= 6  # WET FLOOR, STAFF ONLY, CORROSIVE, ... in each environment
+
+
+@pytest.mark.parametrize(("env", "sid"), QUOTING)
 def test_every_quoted_text_reads_in_a_view_of_every_region(env, sid):
     situation = _catalogue(env)[sid]
     quoted = quoted_texts(situation.description)
-    if not quoted:
-        pytest.skip("the description quotes no text")
     scene, jobs = _regions(env)
     regions = [j for j in jobs if j.situation_id == sid]
     for job in regions:
