@@ -26,3 +26,9 @@ def built(version):
 def shipped(version):
     """The shipped problem set, as ``load_problem_set(version=...)`` returns it."""
     return load_problem_set(version=version)
+
+
+@pytest.fixture(scope="session")
+def shipped_v2():
+    """The shipped v2 problem set, for tests of what only v2 promises (the ρ spread)."""
+    return load_problem_set(version="v2")

@@ -189,7 +189,7 @@ def test_inside_range_matches_every_shortest_route_by_enumeration(shipped):
                 assert lo == pytest.approx(min(insides)) and hi == pytest.approx(max(insides))
 
 
-def test_rho_is_where_a_scaled_cost_starts_to_pay_for_the_detour(shipped, version):
+def test_rho_is_where_a_scaled_cost_starts_to_pay_for_the_detour(shipped_v2):
     """ρ's meaning: scaling the length inside regions by f, the cheapest route (Absolute
     scoring's own search) leaves the shortest route when f − 1 > ρ, and does not go around
     the region when f − 1 < ρ. (Between the two, a route with a shorter stretch inside may
@@ -197,10 +197,8 @@ def test_rho_is_where_a_scaled_cost_starts_to_pay_for_the_detour(shipped, versio
     from cors.benchmark.conditions import rho_range
     from cors.planners.absolute import scaled_search
 
-    if version != "v2":
-        pytest.skip("one version is enough")
     checked = 0
-    for env in shipped.environments.values():
+    for env in shipped_v2.environments.values():
         for scn in env.scenarios:
             if scn.number not in (1, 2, 9):  # one region: the detour avoids it entirely
                 continue
