@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from cors.bench_cli_options import BenchmarkOption, DataOption
 from cors.errors import CorsError, install_hint
 
 if TYPE_CHECKING:  # Pillow-dependent modules: imported inside the command, after its check
@@ -38,7 +39,7 @@ def render(
         str,
         typer.Argument(
             metavar="ENV_OR_FLOORPLAN",
-            help="A benchmark environment (supermarket, restaurant, hospital) or a floorplan.yaml.",
+            help="A benchmark environment (supermarket, restaurant, hospital; with --data, one of that folder's) or a floorplan.yaml.",
         ),
     ],
     out: Annotated[
@@ -139,6 +140,8 @@ def render(
     repaint_connections: Annotated[
         int, typer.Option(min=1, help="Repaint requests in flight at once.")
     ] = 4,
+    benchmark: BenchmarkOption = None,
+    data: DataOption = None,
 ) -> None:
     """Write every region's observation images and an index.json under --out."""
     try:
@@ -166,8 +169,8 @@ def render(
                     f"{env} is a floor plan: also pass --situations FILE with its situations and scenarios"
                 )
             source = from_files(path, situations)
-        elif env in BENCHMARK_ENVS or "-v" in env:
-            source = from_benchmark(env)
+        elif env in BENCHMARK_ENVS or "-v" in env or data is not None or benchmark is not None:
+            source = from_benchmark(env, version=benchmark, data=data)
         else:
             _fail(
                 f"{env!r} is neither a file nor a benchmark environment ({', '.join(BENCHMARK_ENVS)})"

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cors.errors import MapError, clip
+from cors.errors import CorsError, MapError, clip
 from cors.mapfile import read_data
 from cors.maps import MAX_COORD, _hashable
 from cors.sim.batch import RegionJob
@@ -70,8 +70,9 @@ class RenderSet:
         return RenderSet(self.env_id, self.floorplan, jobs, self.catalogue, self.descriptions)
 
 
-def from_benchmark(name: str) -> RenderSet:
-    """The regions of every scenario of a benchmark environment (``cors.benchmark``)."""
+def from_benchmark(name: str, *, version: str | None = None, data: str | Path | None = None) -> RenderSet:
+    """The regions of every scenario of a benchmark environment (``cors.benchmark``): of the
+    shipped problem set (``version``, default the newest) or of a user's ``data`` folder."""
     try:
         from cors.benchmark import load_problem_set  # the benchmark is optional here
     except ImportError as exc:
@@ -79,7 +80,10 @@ def from_benchmark(name: str) -> RenderSet:
             f"environment {name!r} needs the benchmark package (cors.benchmark), which is not "
             f"importable ({exc}); pass a floorplan.yaml and --situations instead"
         ) from None
-    problem_set = load_problem_set()
+    try:
+        problem_set = load_problem_set(version=version, data=data)
+    except CorsError as exc:
+        raise SceneError(str(exc)) from None
     envs = problem_set.environments
     key = name if name in envs else next((k for k in envs if k.split("-v")[0] == name), None)
     if key is None:

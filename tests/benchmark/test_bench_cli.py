@@ -160,3 +160,12 @@ def test_a_users_environment_builds_runs_plots_and_is_viewed_through_the_cli(off
     fig = tmp_path / "case.png"
     cors("figure", "case", str(run), "--problem", "office-v1/s7/p00/coarse-1", "--out", str(fig), *data)
     assert fig.read_bytes()[:4] == b"\x89PNG"
+    # and the simulator draws its regions (one scenario, to keep the test short)
+    pytest.importorskip("PIL")
+    renders = tmp_path / "renders"
+    result = runner.invoke(cors_app, ["render", "office", "--scenario", "office-v1/s1", "--out", str(renders), *data])
+    assert result.exit_code == 0, result.output
+    index = json.loads((renders / "index.json").read_text("utf-8"))
+    assert list(index["scenarios"]) == ["office-v1/s1"]
+    files = [f["file"] for r in index["scenarios"]["office-v1/s1"].values() for f in r["images"]]
+    assert files and all((renders / f).read_bytes()[:4] == b"\x89PNG" for f in files)
