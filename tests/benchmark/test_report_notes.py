@@ -96,7 +96,7 @@ def test_the_commands_say_how_many_problems_failed(tmp_path):
 
     cli = CliRunner()
     out = tmp_path / "run"
-    ran = cli.invoke(app, ["bench", "run", "--planners", "shortest,reference", "--problems", "restaurant-v1/s1/*",
+    ran = cli.invoke(app, ["bench", "run", "--planners", "shortest,reference", "--problems", "restaurant-v2/s1/*",
                            "-q", "--out", str(out)])
     assert ran.exit_code == 0, ran.output
     failed = fail_one(out, "reference")

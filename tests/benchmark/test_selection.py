@@ -48,14 +48,15 @@ def test_each_stratum_gets_its_share_rounded_and_the_total_is_the_rounded_fracti
 
 
 def test_globs_keep_the_matching_problem_ids(shipped):
-    chosen = Selection(("supermarket-v1/s1/*", "*/coarse-1")).choose(shipped.problems)
+    chosen = Selection(("supermarket-*/s1/*", "*/coarse-1")).choose(shipped.problems)
     assert {p.id for p in chosen} == {
-        p.id for p in shipped.problems if p.id.startswith("supermarket-v1/s1/") or p.id.endswith("/coarse-1")
+        p.id for p in shipped.problems
+        if (p.env == "supermarket" and p.scenario.number == 1) or p.id.endswith("/coarse-1")
     }
 
 
 def test_a_sample_with_globs_is_drawn_from_the_matching_problems(shipped):
-    chosen = Selection(("hospital-v1/*",), 0.2, seed=3).choose(shipped.problems)
+    chosen = Selection(("hospital-*",), 0.2, seed=3).choose(shipped.problems)
     assert len(chosen) == 90 and {p.env for p in chosen} == {"hospital"}
     assert Counter(p.level for p in chosen) == {"coarse": 18, "base": 54, "detailed": 18}
 
@@ -95,13 +96,13 @@ def test_a_sampled_run_solves_the_sample_records_it_and_the_report_says_it_is_pa
 
 def test_going_on_with_another_selection_is_refused(tmp_path):
     out = tmp_path / "run"
-    assert bench_run(out, "--problems", "hospital-v1/s2/*").exit_code == 0
-    again = bench_run(out, "--problems", "hospital-v1/s2/*")
+    assert bench_run(out, "--problems", "hospital-v2/s2/*").exit_code == 0
+    again = bench_run(out, "--problems", "hospital-v2/s2/*")
     assert again.exit_code == 0 and "0 records written" in again.stdout
-    for other in (["--problems", "hospital-v1/s3/*"], ["--sample", "0.1"], []):
+    for other in (["--problems", "hospital-v2/s3/*"], ["--sample", "0.1"], []):
         refused = bench_run(out, *other)
         assert refused.exit_code == 2
-        assert refused.stderr.startswith("error: ") and "was run on problems hospital-v1/s2/*" in refused.stderr
+        assert refused.stderr.startswith("error: ") and "was run on problems hospital-v2/s2/*" in refused.stderr
     full = tmp_path / "full"
     assert bench_run(full, "--envs", "hospital").exit_code == 0
     refused = bench_run(full, "--envs", "hospital", "--sample", "0.5")

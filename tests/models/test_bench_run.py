@@ -50,7 +50,7 @@ def scenario_subset(monkeypatch, env: str, per_type: int = 1):
             ids.append(p.scenario.id)
     keep = {sid for ids in chosen.values() for sid in ids}
     subset = dataclasses.replace(full, problems=[p for p in full.problems if p.scenario.id in keep])
-    monkeypatch.setattr(cors.benchmark, "load_problem_set", lambda: subset)
+    monkeypatch.setattr(cors.benchmark, "load_problem_set", lambda *args, **kwargs: subset)
     return len(subset.problems)
 
 
@@ -281,7 +281,7 @@ def few_problems(monkeypatch):
 
     full = load_problem_set()
     subset = dataclasses.replace(full, problems=[p for p in full.problems if p.env == "supermarket"][::10])
-    monkeypatch.setattr(cors.benchmark, "load_problem_set", lambda: subset)
+    monkeypatch.setattr(cors.benchmark, "load_problem_set", lambda *args, **kwargs: subset)
     return subset
 
 

@@ -21,7 +21,7 @@ from tests.models.fake_server import Reply
 from tests.models.test_bench_run import _answer_batch
 
 runner = CliRunner()
-SLICE = "restaurant-v1/s1/p0[01]/*"  # one scenario, two endpoint pairs: ten problems
+SLICE = "restaurant-v2/s1/p0[01]/*"  # one scenario, two endpoint pairs: ten problems
 PNG = b"\x89PNG\r\n\x1a\n"
 
 
@@ -163,12 +163,12 @@ def test_a_live_run_reports_the_describers_calls_and_keeps_its_images_for_the_vi
     assert "describer: " in result.stdout and "model: " in result.stdout  # each client's calls and cost
     # the run keeps the images the describer saw; the viewer shows them beside the texts
     index = json.loads((tmp_path / "run" / "images" / "index.json").read_text())
-    assert set(index["scenarios"]) == {"restaurant-v1/s1"}
+    assert set(index["scenarios"]) == {"restaurant-v2/s1"}
     viewed = runner.invoke(app, ["bench", "view", str(tmp_path / "run")])
     assert viewed.exit_code == 0 and "partial: 10 of 1350 problems" in viewed.stdout, viewed.output
     html = (tmp_path / "run" / "viewer.html").read_text()
     shown = html.count("data:image/png;base64,")
-    assert shown == sum(len(r["images"]) for r in index["scenarios"]["restaurant-v1/s1"].values()) > 0
+    assert shown == sum(len(r["images"]) for r in index["scenarios"]["restaurant-v2/s1"].values()) > 0
 
 
 def test_images_that_cannot_be_kept_are_a_one_line_error(tmp_path):
@@ -177,4 +177,4 @@ def test_images_that_cannot_be_kept_are_a_one_line_error(tmp_path):
     blocker = tmp_path / "images"
     blocker.write_text("a file where the images folder would go")
     with pytest.raises(DescriberError, match="cannot keep the rendered images in"):
-        save_region_images(blocker, "restaurant-v1/s1", {"wet": [PNG]})
+        save_region_images(blocker, "restaurant-v2/s1", {"wet": [PNG]})
