@@ -27,6 +27,7 @@ from shapely.geometry import Point, Polygon
 
 from cors import geometry
 from cors.cost import QUANTUM, quanta
+from cors.datafile import _hashable
 from cors.errors import MapError, clip
 
 Place = Hashable
@@ -818,12 +819,6 @@ def _coords(xy: object) -> tuple[float, float] | None:
     return out[0], out[1]
 
 
-def _hashable(x: object) -> bool:
-    try:
-        hash(x)
-    except TypeError:
-        return False
-    return True
 
 
 def _show_edge(edge: object) -> str:

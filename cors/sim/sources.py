@@ -16,7 +16,8 @@ from typing import Any
 
 from cors.errors import CorsError, MapError, clip
 from cors.mapfile import read_data
-from cors.maps import MAX_COORD, _hashable
+from cors.datafile import _hashable
+from cors.maps import MAX_COORD
 from cors.sim.batch import RegionJob
 from cors.sim.errors import SceneError
 

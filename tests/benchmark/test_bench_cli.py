@@ -15,14 +15,22 @@ from cors.benchmark.problems import data_dir
 runner = CliRunner()
 
 
-@pytest.mark.parametrize("version", [None, "v1"])
-def test_build_writes_the_same_bytes_as_the_shipped_file(tmp_path, version):
+# v1 through the command; v2 (the default) is built fresh and compared with its shipped
+# file by test_problems.py's fixture, which the rest of the suite shares — building it a
+# second time here would double the slowest step of the suite.
+def test_build_writes_the_same_bytes_as_the_shipped_file(tmp_path):
     out = tmp_path / "problems.json"
-    args = ["build", "--out", str(out)] + (["--benchmark", version] if version else [])
-    result = runner.invoke(app, args)
+    result = runner.invoke(app, ["build", "--out", str(out), "--benchmark", "v1"])
     assert result.exit_code == 0, result.output
-    assert f"built problem set {version or 'v2'}: 1350 problems" in result.output
-    assert out.read_bytes() == default_path(version).read_bytes()
+    assert "built problem set v1: 1350 problems" in result.output
+    assert out.read_bytes() == default_path("v1").read_bytes()
+
+
+def test_build_without_benchmark_builds_v2_into_its_shipped_file():
+    from cors.benchmark.problems import find_manifest
+
+    manifest = find_manifest(None, None)  # what `cors bench build` builds with no option
+    assert manifest.version == "v2" and manifest.problems == default_path()
 
 
 def test_an_unknown_benchmark_version_is_one_error_line():

@@ -271,3 +271,34 @@ def openai_handler(seen: Seen) -> Reply:
     body = seen.body
     text = "".join(text_of(m["content"]) for m in body["messages"] if m["role"] == "user")
     return Reply(200, openai_chat(scripted_answer(request_schema(body), text), prompt_tokens=300, completion_tokens=40))
+
+
+def anthropic_batch_handler(url: str, answer: Callable[[list[dict[str, Any]]], list[dict[str, Any]]]):
+    """A handler for the Anthropic Message Batches endpoints: a submitted batch is ``in
+    progress`` once, then ``ended`` with the results ``answer(requests)`` gives. The handler's
+    ``batches`` attribute holds every submitted batch's requests by id."""
+    batches: dict[str, list[dict[str, Any]]] = {}
+
+    def status(bid: str, state: str) -> dict[str, Any]:
+        return {"id": bid, "type": "message_batch", "processing_status": state,
+                "request_counts": {"processing": 0, "succeeded": len(batches[bid]), "errored": 0, "canceled": 0,
+                                   "expired": 0},
+                "created_at": "2026-01-01T00:00:00Z", "expires_at": "2026-01-02T00:00:00Z", "ended_at": None,
+                "archived_at": None, "cancel_initiated_at": None,
+                "results_url": f"{url}/v1/messages/batches/{bid}/results" if state == "ended" else None}
+
+    def handle(seen: Seen) -> Reply:
+        if seen.method == "POST" and seen.path == "/v1/messages/batches":
+            bid = f"msgbatch_{len(batches) + 1}"
+            batches[bid] = seen.body["requests"]
+            return Reply(200, status(bid, "in_progress"))
+        parts = seen.path.strip("/").split("/")
+        if seen.method == "GET" and len(parts) == 4 and parts[3] in batches:
+            return Reply(200, status(parts[3], "ended"))
+        if seen.method == "GET" and len(parts) == 5 and parts[4] == "results":
+            lines = answer(batches[parts[3]])
+            return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
+        return Reply(404, {"type": "error", "error": {"type": "not_found_error", "message": seen.path}})
+
+    handle.batches = batches  # type: ignore[attr-defined]
+    return handle

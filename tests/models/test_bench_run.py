@@ -19,6 +19,7 @@ from tests.models.conftest import PLANTED_KEY, another_process_holding_the_run_l
 from tests.models.fake_server import (
     Faults,
     Reply,
+    anthropic_batch_handler,
     anthropic_handler,
     anthropic_message,
     openai_chat,
@@ -209,30 +210,8 @@ def test_a_vlm_describer_describes_rendered_images_and_the_judge_reads_its_texts
 def test_batch_mode_submits_each_round_to_the_batch_endpoint_and_finishes_the_run(server, tmp_path, monkeypatch):
     n = scenario_subset(monkeypatch, "restaurant")
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
-    batches: dict[str, list[dict]] = {}
-
-    def status(bid, state):
-        return {"id": bid, "type": "message_batch", "processing_status": state,
-                "request_counts": {"processing": 0, "succeeded": len(batches[bid]), "errored": 0, "canceled": 0,
-                                   "expired": 0},
-                "created_at": "2026-01-01T00:00:00Z", "expires_at": "2026-01-02T00:00:00Z", "ended_at": None,
-                "archived_at": None, "cancel_initiated_at": None,
-                "results_url": f"{server.url}/v1/messages/batches/{bid}/results" if state == "ended" else None}
-
-    def handle(seen):
-        if seen.method == "POST" and seen.path == "/v1/messages/batches":
-            bid = f"msgbatch_{len(batches) + 1}"
-            batches[bid] = seen.body["requests"]
-            return Reply(200, status(bid, "in_progress"))
-        parts = seen.path.strip("/").split("/")
-        if seen.method == "GET" and len(parts) == 4 and parts[3] in batches:
-            return Reply(200, status(parts[3], "ended"))
-        if seen.method == "GET" and len(parts) == 5 and parts[4] == "results":
-            lines = _answer_batch(batches[parts[3]], "anthropic")
-            return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
-        return Reply(404, {"type": "error", "error": {"type": "not_found_error", "message": seen.path}})
-
-    server.handler = handle
+    server.handler = handle = anthropic_batch_handler(server.url, lambda lines: _answer_batch(lines, "anthropic"))
+    batches = handle.batches
     out = tmp_path / "run"
     result = runner.invoke(app, ["bench", "run", "--planners", "cors,absolute", "--envs", "restaurant", "-q",
                                  "--model", "anthropic:claude-haiku-4-5", "--base-url", server.url,

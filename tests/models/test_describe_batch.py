@@ -17,7 +17,7 @@ from typer.testing import CliRunner
 
 from cors.cli import app
 from tests.models.conftest import PLANTED_KEY
-from tests.models.fake_server import Reply
+from tests.models.fake_server import anthropic_batch_handler
 from tests.models.test_bench_run import _answer_batch
 
 runner = CliRunner()
@@ -99,30 +99,8 @@ def test_batch_export_writes_the_describe_requests_first_then_the_judge_rounds(s
 def test_batch_mode_submits_the_describe_batch_then_the_judge_batches(server, tmp_path, monkeypatch):
     pytest.importorskip("PIL")
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
-    batches: dict[str, list[dict]] = {}
-
-    def status(bid, state):
-        return {"id": bid, "type": "message_batch", "processing_status": state,
-                "request_counts": {"processing": 0, "succeeded": len(batches[bid]), "errored": 0, "canceled": 0,
-                                   "expired": 0},
-                "created_at": "2026-01-01T00:00:00Z", "expires_at": "2026-01-02T00:00:00Z", "ended_at": None,
-                "archived_at": None, "cancel_initiated_at": None,
-                "results_url": f"{server.url}/v1/messages/batches/{bid}/results" if state == "ended" else None}
-
-    def handle(seen):
-        if seen.method == "POST" and seen.path == "/v1/messages/batches":
-            bid = f"msgbatch_{len(batches) + 1}"
-            batches[bid] = seen.body["requests"]
-            return Reply(200, status(bid, "in_progress"))
-        parts = seen.path.strip("/").split("/")
-        if seen.method == "GET" and len(parts) == 4 and parts[3] in batches:
-            return Reply(200, status(parts[3], "ended"))
-        if seen.method == "GET" and len(parts) == 5 and parts[4] == "results":
-            lines = _answer_batch(batches[parts[3]], "anthropic")
-            return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
-        return Reply(404, {"type": "error", "error": {"type": "not_found_error", "message": seen.path}})
-
-    server.handler = handle
+    server.handler = handle = anthropic_batch_handler(server.url, lambda lines: _answer_batch(lines, "anthropic"))
+    batches = handle.batches
     out = tmp_path / "run"
     result = bench("--model", "anthropic:claude-haiku-4-5", "--describer", "anthropic:claude-sonnet-4-5",
                    "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(out),

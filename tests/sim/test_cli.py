@@ -123,7 +123,7 @@ def test_an_environment_name_renders_through_the_benchmark_api(tmp_path, monkeyp
         scenarios=[types.SimpleNamespace(id="supermarket-1", regions={"wet": region})],
     )
     stub = types.ModuleType("cors.benchmark")
-    stub.load_problem_set = lambda: types.SimpleNamespace(environments={"supermarket": env})
+    stub.load_problem_set = lambda **kwargs: types.SimpleNamespace(environments={"supermarket": env})
     monkeypatch.setitem(sys.modules, "cors.benchmark", stub)
     result = CliRunner().invoke(
         app,
