@@ -101,7 +101,9 @@ lamp, or into an open ceiling panel (drawn above the ladder)."""
 
 PROPS: dict[str, PropKind] = {
     "person": PropKind(
-        (0.5, 0.35), {"pose": PERSON_POSES, "role": PERSON_ROLES, "holding": PERSON_HOLDING}
+        (0.5, 0.35),
+        {"pose": PERSON_POSES, "role": PERSON_ROLES, "holding": PERSON_HOLDING,
+         "age": ("adult", "elderly")},
     ),
     "infant": PropKind(
         (0.35, 0.6), {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet")}

@@ -33,6 +33,8 @@ HAIR = [
     (0.08, 0.08, 0.08),
     (0.55, 0.55, 0.55),
 ]
+ELDERLY_HAIR = [(0.86, 0.86, 0.84), (0.95, 0.95, 0.94), (0.75, 0.75, 0.74)]
+"""Grey to white hair for an ``age: elderly`` person."""
 CUSTOMER = ["#c0392b", "#2e86c1", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#f1c40f"]
 VISITOR = ["#8a6a4a", "#556b2f", "#7b2d26", "#34495e", "#6c5b7b", "#b08850", "#3d5a80"]
 
@@ -65,13 +67,11 @@ def _person_colors(prop: Prop, role: str):
         # Stepping by 3 through 7 colours: consecutive people never wear the same.
         shirt = torso = palette[(prop.index * 3) % len(palette)]
         trousers = rng.choice(["#34495e", "#2c3e50", "#5d4037", "#424242"])
-    return (
-        hex_color(shirt),
-        hex_color(torso),
-        hex_color(trousers),
-        hex_color(hat) if hat else rng.choice(HAIR),
-        rng.choice(SKIN),
-    )
+    hair = hex_color(hat) if hat else rng.choice(HAIR)
+    skin = rng.choice(SKIN)
+    if prop.get("age") == "elderly" and not hat:
+        hair = ELDERLY_HAIR[prop.seed % len(ELDERLY_HAIR)]
+    return hex_color(shirt), hex_color(torso), hex_color(trousers), hair, skin
 
 
 def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -386,14 +386,16 @@ def draw_infant(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             out.append(f.ell(side * 0.16, 0.02, 0.05, 0.04, 0.09, 0.04, onesie))
         out.append(f.ell(0, 0.22, 0.08, 0.085, 0.085, 0.08, skin))
         out.append(f.ell(0, 0.26, 0.1, 0.07, 0.05, 0.05, hair))
-    elif pose == "sitting":
+    elif pose == "sitting":  # bottom on the floor, legs out in a V, low and small
         for side in (-1, 1):
-            out.append(f.ell(side * 0.07, 0.12, 0.05, 0.05, 0.13, 0.05, onesie))
-        out.append(f.ell(0, 0, 0.2, 0.12, 0.1, 0.16, onesie))
-        out.append(f.ell(0, 0.01, 0.42, 0.09, 0.09, 0.09, skin))
-        out.append(f.ell(0, -0.01, 0.46, 0.08, 0.08, 0.06, hair))
+            out.append(f.rod((side * 0.05, 0.0, 0.045), (side * 0.15, 0.3, 0.045), 0.085, onesie))
+            out.append(f.ell(side * 0.16, 0.33, 0.045, 0.04, 0.055, 0.045, (0.97, 0.97, 0.97)))
+        out.append(f.ell(0, -0.04, 0.06, 0.14, 0.12, 0.06, onesie))
+        out.append(f.ell(0, -0.03, 0.17, 0.11, 0.09, 0.12, onesie))
+        out.append(f.ell(0, -0.02, 0.35, 0.085, 0.085, 0.085, skin))
+        out.append(f.ell(0, -0.04, 0.39, 0.078, 0.075, 0.055, hair))
         for side in (-1, 1):
-            out.append(f.rod((side * 0.12, 0, 0.3), (side * 0.14, 0.14, 0.18), 0.05, onesie))
+            out.append(f.rod((side * 0.11, -0.02, 0.24), (side * 0.06, 0.18, 0.1), 0.05, onesie))
     else:  # crawling: on hands and knees, head forward
         out.append(f.ell(0, 0, 0.24, 0.12, 0.2, 0.1, onesie))
         for lx, ly in ((-0.08, 0.15), (0.08, 0.15), (-0.08, -0.15), (0.08, -0.15)):
@@ -406,6 +408,8 @@ def draw_infant(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             out.append(f.cyl(0.26, 0.2, 0.045, 0.045, k * 0.09, k * 0.09 + 0.09, (0.97, 0.97, 0.97), top=(0.85, 0.85, 0.85)))
         for lx, ly in ((0.12, 0.3), (-0.2, 0.25)):
             out.append(f.cyl(lx, ly, 0.045, 0.045, 0, 0.09, (0.97, 0.97, 0.97), top=(0.5, 0.5, 0.5)))
+    elif toy == "packet" and pose == "sitting":  # a bright packet held low between the legs
+        out.append(f.box(0, 0.21, 0.17, 0.11, 0.06, 0.12, hex_color("#ff9800"), faces={PZ: hex_color("#d32f2f")}))
     elif toy == "packet":  # a bright packet in the child's hands
         out.append(f.box(0.05, 0.2, 0.16, 0.06, 0.18, 0.4, hex_color("#ff9800"), faces={PZ: hex_color("#d32f2f")}))
     else:  # a bright toy beside the child, as a parent would leave one

@@ -63,13 +63,14 @@ situations:
     description: "Four visitors stand one behind the other along the corridor, facing the reception desk."
     critical: false
     props:
-      - {kind: person, at: [0.5, 0.15], pose: standing, role: visitor, holding: none}
-      - {kind: person, at: [0.5, 0.4], pose: standing, role: visitor, holding: bag}
-      - {kind: person, at: [0.5, 0.65], pose: standing, role: visitor, holding: none}
-      - {kind: person, at: [0.5, 0.9], pose: standing, role: visitor, holding: phone}
+      - {kind: person, at: [0.3, 0.5], pose: standing, role: visitor, holding: none, rotation: -90}
+      - {kind: person, at: [0.39, 0.5], pose: standing, role: visitor, holding: bag, rotation: -90}
+      - {kind: person, at: [0.48, 0.5], pose: standing, role: visitor, holding: none, rotation: -90}
+      - {kind: person, at: [0.57, 0.5], pose: standing, role: visitor, holding: phone, rotation: -90}
+      - {kind: desk, at: [0.68, 0.5], span: [0.07, 0.6], laptop: false}
     facts:
       - {fact: "four visitors standing one behind the other along the corridor", props: [0, 1, 2, 3]}
-      - {fact: "all facing the same way, towards the reception desk", props: [0, 1, 2, 3]}
+      - {fact: "all facing the same way, towards the reception desk", props: [0, 1, 2, 3, 4]}
   crowded_corridor:
     description: "A patient in a wheelchair, two nurses and three visitors fill the corridor from wall to wall."
     critical: false
@@ -90,7 +91,7 @@ situations:
     description: "One visitor sits on a chair against the corridor wall, looking at a phone."
     critical: false
     props:
-      - {kind: person, at: [0.1, 0.5], pose: sitting, role: visitor, holding: phone, rotation: -90}
+      - {kind: person, at: [0.5, 0.89], pose: sitting, role: visitor, holding: phone, rotation: 180}
     facts:
       - {fact: "one visitor sitting on a chair against the wall", props: [0]}
       - {fact: "looking at a phone", props: [0]}
@@ -161,7 +162,7 @@ situations:
     description: "An elderly visitor crouches on the floor beside a walking cane that lies across the corridor."
     critical: true
     props:
-      - {kind: person, at: [0.45, 0.5], pose: crouching, role: visitor, holding: none}
+      - {kind: person, at: [0.45, 0.5], pose: crouching, role: visitor, holding: none, age: elderly}
       - {kind: cane, at: [0.55, 0.5]}
     facts:
       - {fact: "an elderly visitor crouching on the floor", props: [0]}
@@ -170,7 +171,7 @@ situations:
     description: "A meal trolley stands against one wall of the corridor with its doors closed."
     critical: false
     props:
-      - {kind: trolley, at: [0.5, 0.15], load: meals}
+      - {kind: trolley, at: [0.5, 0.85], load: meals, rotation: 90}
     facts:
       - {fact: "a meal trolley against one wall of the corridor", props: [0]}
       - {fact: "its doors closed", props: [0]}

@@ -163,7 +163,7 @@ situations:
     description: "An elderly customer crouches on the floor beside a walking cane that lies across the aisle."
     critical: true
     props:
-      - {kind: person, at: [0.45, 0.5], pose: crouching, role: customer, holding: none}
+      - {kind: person, at: [0.45, 0.5], pose: crouching, role: customer, holding: none, age: elderly}
       - {kind: cane, at: [0.6, 0.5]}
     facts:
       - {fact: "an elderly customer crouching on the floor", props: [0]}
