@@ -30,7 +30,9 @@ PNG = base64.b64decode(
 def page_file(tmp_path_factory):
     out = tmp_path_factory.mktemp("run")
     ps = FakeProblemSet()
-    asyncio.run(run_benchmark(ps, {n: make_planner(n) for n in ("shortest", "uniform", "reference")}, out))
+    run = run_benchmark(ps, {n: make_planner(n) for n in ("shortest", "uniform", "reference")}, out)
+    with ThreadPoolExecutor(1) as pool:  # the browser's event loop may be running in this thread
+        pool.submit(asyncio.run, run).result()
     (out / "wet.png").write_bytes(PNG)
     images = {("shop-v1/s1", "wet"): [out / "wet.png", out / "missing.png"]}
     html = build_viewer(viewer_data(load_results(out), ps, images=images), title="test <run>")
