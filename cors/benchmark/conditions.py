@@ -48,20 +48,39 @@ def _quanta(tmap: TopologicalMap) -> dict[tuple[Place, Place], int]:
     table = _QUANTA.get(tmap.graph)
     if table is None:
         table = {}
+        directed = tmap.graph.is_directed()
         for u, v in tmap.graph.edges():
-            table[u, v] = table[v, u] = round(tmap.length(u, v) / QUANTUM)
+            table[u, v] = round(tmap.length(u, v) / QUANTUM)
+            if not directed:
+                table[v, u] = table[u, v]
         _QUANTA[tmap.graph] = table
     return table
+
+
+_DISTANCES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+"""Per map graph, exact distances from (and to) each place asked so far: the pair search
+asks for the same few dozen places tens of thousands of times."""
+
+
+def _distances(tmap: TopologicalMap, place: Place, *, to: bool = False) -> dict[Place, int]:
+    """Shortest distances in quanta from ``place`` (``to``: to ``place``, against the edges)."""
+    memo = _DISTANCES.setdefault(tmap.graph, {})
+    key = (place, to)
+    if key not in memo:
+        table = _quanta(tmap)
+        graph = tmap.graph
+        if to and graph.is_directed():
+            graph = graph.reverse(copy=False)
+            weight = lambda a, b, _d: table[b, a]  # noqa: E731 - the forward edge b → a
+        else:
+            weight = lambda a, b, _d: table[a, b]  # noqa: E731
+        memo[key] = nx.single_source_dijkstra_path_length(graph, place, weight=weight)
+    return memo[key]
 
 
 def _q(tmap: TopologicalMap, u: Place, v: Place) -> int:
     """The edge's length in integer quanta: sums of these are exact, so ties stay ties."""
     return _quanta(tmap)[u, v]
-
-
-def _weights(tmap: TopologicalMap):
-    table = _quanta(tmap)
-    return lambda u, v, _d: table[u, v]
 
 
 def shortest_length(tmap: TopologicalMap, start: Place, goal: Place) -> Route:
@@ -90,10 +109,10 @@ class Shortest:
 
 def shortest(tmap: TopologicalMap, start: Place, goal: Place) -> Shortest:
     """The exact shortest-route structure between ``start`` and ``goal``; :class:`NoRoute` if none."""
-    ds = nx.single_source_dijkstra_path_length(tmap.graph, start, weight=_weights(tmap))
+    ds = _distances(tmap, start)
     if goal not in ds:
         raise NoRoute(start, goal)
-    dg = nx.single_source_dijkstra_path_length(tmap.graph, goal, weight=_weights(tmap))
+    dg = _distances(tmap, goal, to=True)
     return Shortest(start, goal, ds, dg, ds[goal])
 
 
