@@ -3,23 +3,15 @@
 
 from __future__ import annotations
 
-from collections import defaultdict
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 from cors.benchmark.markers import GOAL, GOAL_LABEL, START, START_LABEL
+from cors.benchmark.metrics import LEVELS, TYPE_LABELS, TYPES, type_level_scores
 from cors.benchmark.report import LABELS, ordered_planners
 from cors.errors import CorsError, install_hint
 
-TYPES = ("unstated_care", "situational_urgency", "robot_duty", "available_detour")
-TYPE_LABELS = {
-    "unstated_care": "Unstated care",
-    "situational_urgency": "Situational urgency",
-    "robot_duty": "Robot duty",
-    "available_detour": "Available detour",
-}
-LEVELS = ("coarse", "base", "detailed")
 MARKERS = "osD^v<>P*X"
 COLORS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf")
 
@@ -39,34 +31,6 @@ def _pyplot():
             f"figures need matplotlib: {install_hint('plot')}"
         ) from None
     return plt
-
-
-def type_level_scores(records: Sequence[Mapping[str, Any]]) -> dict[str, dict[tuple[str, str], dict[str, float]]]:
-    """Behaviour match (per cent) per planner, problem type and level, pooled over environments.
-
-    For ``base`` the value is the mean of the three phrasings, with their min and max; a
-    planner that reads no instruction has one value per type, shown at every level.
-    """
-    acc: dict[str, dict[tuple[str, str, int], list[int]]] = defaultdict(lambda: defaultdict(lambda: [0, 0]))
-    for r in records:
-        levels = [(r["level"], r["phrasing"])] if r.get("level") else [
-            ("coarse", 1), ("base", 1), ("base", 2), ("base", 3), ("detailed", 1)
-        ]
-        for level, phrasing in levels:
-            cell = acc[r["planner"]][(r["type"], level, phrasing or 0)]
-            cell[0] += bool(r["outcome"]["behavior_match"])
-            cell[1] += 1
-    out: dict[str, dict[tuple[str, str], dict[str, float]]] = {}
-    for planner, cells in acc.items():
-        out[planner] = {}
-        for t in TYPES:
-            for level in LEVELS:
-                values = [100.0 * c[0] / c[1] for (tt, lv, _), c in sorted(cells.items()) if tt == t and lv == level and c[1]]
-                if values:
-                    out[planner][(t, level)] = {
-                        "mean": sum(values) / len(values), "min": min(values), "max": max(values)
-                    }
-    return out
 
 
 def problem_type_figure(records: Sequence[Mapping[str, Any]], out: str | Path,

@@ -126,3 +126,43 @@ def summarise(records: Iterable[Mapping[str, Any]]) -> dict[str, Any]:
         planners[name] = {env: scores(envs[env]) for env in sorted(envs)}
         planners[name]["all"] = scores([r for env in sorted(envs) for r in envs[env]])
     return {"planners": planners}
+
+
+# -- behaviour match by problem type and instruction level (the paper's Fig. 4) ----------
+
+TYPES = ("unstated_care", "situational_urgency", "robot_duty", "available_detour")
+TYPE_LABELS = {
+    "unstated_care": "Unstated care",
+    "situational_urgency": "Situational urgency",
+    "robot_duty": "Robot duty",
+    "available_detour": "Available detour",
+}
+LEVELS = ("coarse", "base", "detailed")
+
+
+def type_level_scores(records: Sequence[Mapping[str, Any]]) -> dict[str, dict[tuple[str, str], dict[str, float]]]:
+    """Behaviour match (per cent) per planner, problem type and level, pooled over environments.
+
+    For ``base`` the value is the mean of the three phrasings, with their min and max; a
+    planner that reads no instruction has one value per type, shown at every level.
+    """
+    acc: dict[str, dict[tuple[str, str, int], list[int]]] = defaultdict(lambda: defaultdict(lambda: [0, 0]))
+    for r in records:
+        levels = [(r["level"], r["phrasing"])] if r.get("level") else [
+            ("coarse", 1), ("base", 1), ("base", 2), ("base", 3), ("detailed", 1)
+        ]
+        for level, phrasing in levels:
+            cell = acc[r["planner"]][(r["type"], level, phrasing or 0)]
+            cell[0] += bool(r["outcome"]["behavior_match"])
+            cell[1] += 1
+    out: dict[str, dict[tuple[str, str], dict[str, float]]] = {}
+    for planner, cells in acc.items():
+        out[planner] = {}
+        for t in TYPES:
+            for level in LEVELS:
+                values = [100.0 * c[0] / c[1] for (tt, lv, _), c in sorted(cells.items()) if tt == t and lv == level and c[1]]
+                if values:
+                    out[planner][(t, level)] = {
+                        "mean": sum(values) / len(values), "min": min(values), "max": max(values)
+                    }
+    return out

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from cors.benchmark.bootstrap import Interval, cluster_interval, outcome_fraction, pairs_fraction
-from cors.benchmark.metrics import scores
+from cors.benchmark.metrics import LEVELS, TYPE_LABELS, TYPES, scores, type_level_scores
 from cors.benchmark.runner import ERROR, RESULTS, RUN, RunError, load_results
 from cors.benchmark.selection import partial_note
 
@@ -205,7 +205,6 @@ def model_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] 
 def type_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] | None = None) -> Table:
     """Behaviour match by problem type and level, pooled over environments (Fig. 4 as a
     table); at base the mean of the three phrasings."""
-    from cors.benchmark.figures import LEVELS, TYPE_LABELS, TYPES, type_level_scores
 
     names = {**LABELS, **(labels or {})}
     data = type_level_scores(records)

@@ -15,7 +15,7 @@ import random
 import numpy as np
 from PIL import Image, ImageDraw
 
-from cors.sim import things
+import cors.sim.things as things
 from cors.sim.people import draw_infant, draw_person
 from cors.sim.primitives import (
     NX,

@@ -8,7 +8,8 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from cors.benchmark.figures import FigureError, case_figure, problem_type_figure, type_level_scores  # noqa: E402
+from cors.benchmark.figures import FigureError, case_figure, problem_type_figure  # noqa: E402
+from cors.benchmark.metrics import type_level_scores  # noqa: E402
 from cors.benchmark.runner import load_results, run_benchmark  # noqa: E402
 from cors.planners import make_planner  # noqa: E402
 from tests.benchmark.fake import FakeProblemSet  # noqa: E402
