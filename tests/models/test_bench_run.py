@@ -33,14 +33,25 @@ runner = CliRunner()
 PLANNERS = "cors,absolute,direct,candidates"
 
 
-def scenario_subset(monkeypatch, env: str, per_type: int = 1):
-    """Make ``cors bench run`` see only the first ``per_type`` scenarios of each problem type
-    of ``env`` (whole scenarios: every pair and instruction of each, so that questions are
-    shared through the cache as in a full run). The full environment runs in
-    benchmarks/fault_soak.py; here it would only repeat the same paths."""
-    import dataclasses
+def only_problems(monkeypatch, ids) -> None:
+    """Make every ``cors bench run`` of this test a partial run on ``ids`` (its ``--problems``),
+    through the real problem set and selection; the other commands are left as they are."""
+    globs = ",".join(ids)
+    plain = runner.invoke
 
-    import cors.benchmark
+    def invoke(cli, args, *rest, **kw):
+        if list(args[:2]) == ["bench", "run"]:
+            args = [*args, "--problems", globs]
+        return plain(cli, args, *rest, **kw)
+
+    monkeypatch.setattr(runner, "invoke", invoke)
+
+
+def scenario_subset(monkeypatch, env: str, per_type: int = 1):
+    """Run only the first ``per_type`` scenarios of each problem type of ``env`` (whole
+    scenarios: every pair and instruction of each, so that questions are shared through the
+    cache as in a full run); the number of problems. The full environment runs in
+    benchmarks/fault_soak.py; here it would only repeat the same paths."""
     from cors.benchmark import load_problem_set
 
     full = load_problem_set()
@@ -49,10 +60,9 @@ def scenario_subset(monkeypatch, env: str, per_type: int = 1):
         ids = chosen.setdefault(p.scenario.type, [])
         if p.env == env and p.scenario.id not in ids and len(ids) < per_type:
             ids.append(p.scenario.id)
-    keep = {sid for ids in chosen.values() for sid in ids}
-    subset = dataclasses.replace(full, problems=[p for p in full.problems if p.scenario.id in keep])
-    monkeypatch.setattr(cors.benchmark, "load_problem_set", lambda *args, **kwargs: subset)
-    return len(subset.problems)
+    keep = [sid for ids in chosen.values() for sid in ids]
+    only_problems(monkeypatch, [f"{sid}/*" for sid in keep])
+    return sum(p.scenario.id in keep for p in full.problems)
 
 
 @pytest.fixture
@@ -192,14 +202,15 @@ def test_a_vlm_describer_describes_rendered_images_and_the_judge_reads_its_texts
                                  "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(out)])
     assert result.exit_code == 0, result.output
     describes = [r for r in server.requests if "description" in r.body["output_config"]["format"]["schema"]["properties"]]
-    import cors.benchmark
+    from cors.benchmark import load_problem_set
 
-    scenarios = {p.scenario.id: p.scenario for p in cors.benchmark.load_problem_set().problems}  # the subset's
+    records = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
+    ran = {r["scenario"] for r in records}
+    scenarios = {p.scenario.id: p.scenario for p in load_problem_set().problems if p.scenario.id in ran}
     regions = sum(len(s.regions) for s in scenarios.values())
     # each region is described once for all its problems; scenarios that share an
     # arrangement show the same images, so they share the request through the cache
     assert 0 < len(describes) <= regions
-    records = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
     assert len(records) == n
     assert all(r["describer"] == "anthropic:claude-sonnet-4-5" for r in records)
     assert all(set(r["texts"].values()) <= {f"scripted view of {n} images" for n in (1, 2, 3)} for r in records)
@@ -253,14 +264,10 @@ def unusable_entries(cache_path, schemas) -> list[dict]:
 @pytest.fixture
 def few_problems(monkeypatch):
     """``cors bench run`` on every 10th supermarket problem (45), to keep the fault tests fast."""
-    import dataclasses
-
-    import cors.benchmark
     from cors.benchmark import load_problem_set
 
-    full = load_problem_set()
-    subset = dataclasses.replace(full, problems=[p for p in full.problems if p.env == "supermarket"][::10])
-    monkeypatch.setattr(cors.benchmark, "load_problem_set", lambda *args, **kwargs: subset)
+    subset = [p for p in load_problem_set().problems if p.env == "supermarket"][::10]
+    only_problems(monkeypatch, [p.id for p in subset])
     return subset
 
 
