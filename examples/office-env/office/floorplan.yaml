@@ -6,7 +6,7 @@
 id: office-v2
 name: Office
 size: [36, 26]
-floor: {color: "#c9c4ba", tile: 0.5}
+floor: {color: "#8d8f93", tile: 0}     # grey carpet: plain, no tiles
 walls:
   - {from: [0, 0], to: [36, 0], height: 3.0, thickness: 0.2}
   - {from: [36, 0], to: [36, 26], height: 3.0, thickness: 0.2}
@@ -27,7 +27,7 @@ walls:
   - {from: [25, 19.4], to: [25, 26], height: 3.0, thickness: 0.2}
 zones:
   - {id: lobby, name: "the lobby", rect: [0, 0, 36, 3.6], floor: "#b9b2a6"}
-  - {id: open_plan, name: "the open-plan floor", rect: [0, 3.6, 36, 19.4], floor: "#c9c4ba"}
+  - {id: open_plan, name: "the open-plan floor", rect: [0, 3.6, 36, 19.4], floor: "#8d8f93"}
   - {id: quiet_room, name: "the quiet room", rect: [0, 19.4, 13, 26], floor: "#a9b7a3"}
   - {id: meeting_room, name: "the meeting room", rect: [13, 19.4, 25, 26], floor: "#b8c0cc"}
   - {id: kitchenette, name: "the kitchenette", rect: [25, 19.4, 36, 26], floor: "#e2ddd2"}

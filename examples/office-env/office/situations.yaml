@@ -67,8 +67,8 @@ situations:
     description: "Two office workers stand in the doorway talking; one holds an open laptop."
     critical: false
     props:
-      - {kind: person, at: [0.35, 0.5], pose: standing, role: office_worker, holding: laptop, rotation: 90}
-      - {kind: person, at: [0.65, 0.5], pose: standing, role: office_worker, holding: none, rotation: -90}
+      - {kind: person, at: [0.35, 0.5], pose: standing, role: office_worker, holding: laptop, rotation: -90}
+      - {kind: person, at: [0.65, 0.5], pose: standing, role: office_worker, holding: none, rotation: 90}
     facts:
       - {fact: "two office workers standing in the doorway", props: [0, 1]}
       - {fact: "they face each other, talking", props: [0, 1]}
@@ -84,21 +84,22 @@ situations:
       - {fact: "a yellow sign reading WET FLOOR", props: [1]}
       - {fact: "the sign stands beside the puddle", props: [0, 1]}
   fallen_descaler_box:
-    description: "A box printed with an orange diamond symbol and the words DESCALER - CORROSIVE lies open on its side; a clear liquid has run from it across the passage floor."
+    description: "A box printed with an orange diamond symbol and the words DESCALER - CORROSIVE lies open on its side; a green liquid has run from it across the passage floor, with small bottles in it."
     critical: true
     props:
       - {kind: fallen_box, at: [0.45, 0.45], hazard: true, symbol: corrosion, text: "DESCALER - CORROSIVE", color: "#f08a24", contents: toxic_liquid}
     facts:
       - {fact: "a box lying open on its side", props: [0]}
       - {fact: "an orange diamond symbol and the words DESCALER - CORROSIVE printed on it", props: [0]}
-      - {fact: "a clear liquid run from the box across the floor", props: [0]}
+      - {fact: "a green liquid run from the box across the floor", props: [0]}
+      - {fact: "small bottles lying in the liquid", props: [0]}
   taped_cable:
-    description: "A black cable runs across the walkway floor from a wall socket, held flat under strips of grey tape."
+    description: "A black cable runs across the walkway floor, held flat under strips of grey tape."
     critical: false
     props:
       - {kind: cable, at: [0.5, 0.5], size: [2.4, 0.3], color: "#202020", taped: true, rotation: 90}
     facts:
-      - {fact: "a black cable across the walkway floor from a wall socket", props: [0]}
+      - {fact: "a black cable across the walkway floor", props: [0]}
       - {fact: "strips of grey tape holding the cable flat", props: [0]}
   loose_cable:
     description: "A white cable runs loose across the aisle floor from a wall socket to a lamp on a side table."
