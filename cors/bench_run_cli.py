@@ -44,8 +44,15 @@ def _check_records_fit(records, problem_set, run_dir) -> None:
     if other:
         raise CorsError(
             f"{run_dir}: a run of benchmark {', '.join(sorted(other))}, not {problem_set.version}; "
-            "choose its problem set with --benchmark (and --data)"
+            + _which_problem_set(other)
         )
+
+
+def _which_problem_set(labels: set[str]) -> str:
+    """What to give so that a command reads the problem set a run's records were made on."""
+    if any("+" in label for label in labels):  # VERSION+NAME: built from a user's data folder
+        return "give the data folder it was built from with --data DIR"
+    return f"choose it with --benchmark {', '.join(sorted(labels))}"
 
 
 def _check_runs_label(dirs, benchmark, data) -> None:
@@ -56,7 +63,10 @@ def _check_runs_label(dirs, benchmark, data) -> None:
     for d in dirs:
         other = {str(r.get("benchmark")) for r in load_results(d)} - {label}
         if other:
-            raise CorsError(f"{d}: a run of benchmark {', '.join(sorted(other))}, not {label}")
+            raise CorsError(
+                f"{d}: a run of benchmark {', '.join(sorted(other))}, not {label}; "
+                + _which_problem_set(other)
+            )
 
 
 def _split(value: str | None) -> list[str]:
