@@ -236,11 +236,25 @@ def load_environment(
     fp_path = folder / manifest.floorplan
     fp = load_floorplan(fp_path)
     env_id = fp["id"]
+    _check_id_version(env_id, manifest, fp_path)
     tmap = map_from_data(fp["map"], source=str(fp_path))
     catalogue = _catalogue(folder / "situations.yaml", env_id)
     sc_path = folder / manifest.scenarios
     scenarios = parse_scenarios(read_data(sc_path), env_id, name, tmap, catalogue, str(sc_path))
     return Environment(env_id, name, tmap, fp, catalogue, scenarios)
+
+
+def _check_id_version(env_id: str, manifest: Manifest, path: Path) -> None:
+    """An environment id that names a version (``office-v1``) names the manifest's, so that
+    problem ids never say one version while the build applied another's rules."""
+    base = _base(env_id)
+    named = env_id[len(base) + 1 :] if base != env_id else None
+    if named is not None and named != manifest.version:
+        raise BenchmarkError(
+            f"{path}: id {env_id!r} names version {named}, but {manifest.path.name} builds "
+            f"{manifest.version}; name it {base + '-' + manifest.version!r} (and the `env` of its "
+            "scenarios file the same)"
+        )
 
 
 def _base(env_id: str) -> str:

@@ -217,3 +217,16 @@ def test_plot_render_view_and_figure_write_images_and_html_that_parse(tutorial):
     parser.feed(html)
     parser.close()
     assert parser.tags > 0 and "office-v2/s7/p00/coarse-1" in html and "supermarket-v2" not in html
+
+
+def test_an_environment_id_naming_another_version_is_one_error_line_saying_what_to_name_it(tmp_path):
+    root = tmp_path / "office-env"
+    shutil.copytree(EXAMPLES / "office-env", root)
+    (root / "problems-v2.json").unlink(missing_ok=True)
+    floorplan = root / "office" / "floorplan.yaml"
+    floorplan.write_text(floorplan.read_text("utf-8").replace("id: office-v2", "id: office-v1"), "utf-8")
+    result = CliRunner().invoke(app, ["bench", "build", "--data", str(root), "--out", str(tmp_path / "p.json")])
+    assert result.exit_code == 2
+    lines = [line for line in result.output.splitlines() if line]
+    assert lines == [f"error: {floorplan}: id 'office-v1' names version v1, but benchmark.yaml builds v2; "
+                     "name it 'office-v2' (and the `env` of its scenarios file the same)"]
