@@ -15,7 +15,7 @@ from typing import Annotated, NoReturn
 import typer
 
 from cors.bench_cli_options import BenchmarkOption, DataOption
-from cors.errors import CorsError, install_hint
+from cors.errors import CorsError, install_hint, one_line
 
 app = typer.Typer(
     help="The commonsense planning benchmark: build, inspect and plot the problem set.",
@@ -28,8 +28,7 @@ EXIT_BAD_INPUT = 2
 
 def _fail(message: str) -> NoReturn:
     # One line, even for a message that lists several problems.
-    message = "; ".join(part.strip(" -") for part in message.splitlines() if part.strip())
-    typer.echo(f"error: {message}", err=True)
+    typer.echo(f"error: {one_line(message)}", err=True)
     raise typer.Exit(EXIT_BAD_INPUT)
 
 

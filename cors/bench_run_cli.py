@@ -17,7 +17,7 @@ from typing import Annotated
 import typer
 
 from cors.bench_cli_options import BenchmarkOption, DataOption
-from cors.errors import CorsError
+from cors.errors import CorsError, one_line
 
 EXIT_BAD_INPUT = 2
 EXIT_INCOMPLETE = 3
@@ -25,7 +25,7 @@ EXIT_INCOMPLETE = 3
 
 
 def _fail(message: str) -> None:
-    typer.echo(f"error: {message}", err=True)
+    typer.echo(f"error: {one_line(message)}", err=True)
     raise typer.Exit(EXIT_BAD_INPUT)
 
 

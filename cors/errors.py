@@ -53,6 +53,16 @@ def clip_text(text: str, limit: int = MAX_QUOTE) -> str:
     return f"{text[:limit]}… ({len(text)} characters)"
 
 
+def one_line(message: str) -> str:
+    """A message that lists several problems on several lines, as one line for a CLI's
+    ``error:``: ``N problems: first; second``."""
+    parts = [part.strip(" -") for part in message.splitlines() if part.strip()]
+    return "".join(
+        p + ("" if i == len(parts) - 1 else " " if p.endswith(":") else "; ")
+        for i, p in enumerate(parts)
+    )
+
+
 class CorsError(Exception):
     """Base class of every error CoRS raises on purpose."""
 

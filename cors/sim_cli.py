@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from cors.bench_cli_options import BenchmarkOption, DataOption
-from cors.errors import CorsError, install_hint
+from cors.errors import CorsError, install_hint, one_line
 
 if TYPE_CHECKING:  # Pillow-dependent modules: imported inside the command, after its check
     from cors.sim.batch import RegionJob
@@ -260,7 +260,7 @@ def _repaint(
 
 
 def _fail(message: str) -> None:
-    typer.echo(f"error: {message}", err=True)
+    typer.echo(f"error: {one_line(message)}", err=True)
     raise typer.Exit(2)
 
 

@@ -247,7 +247,8 @@ def _instructions(spec: Any, problems: list[str]) -> list[Instruction]:
     for i, (text, word) in enumerate(zip(base, BASE_WORDS, strict=True)):
         if not (isinstance(text, str) and text.rstrip(".!") == f"{stem} {word}"):
             problems.append(
-                f"instructions: base phrasing {i + 1} must be the coarse one with {word!r} added: {stem} {word}."
+                f"instructions: base phrasing {i + 1} must be the coarse one with {word!r} added "
+                f"({stem + ' ' + word + '.'!r}), not {text!r}"
             )
     out = [Instruction("coarse", 1, coarse)]
     out += [Instruction("base", i + 1, t) for i, t in enumerate(base)]

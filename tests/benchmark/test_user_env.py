@@ -230,3 +230,23 @@ def test_an_environment_id_naming_another_version_is_one_error_line_saying_what_
     lines = [line for line in result.output.splitlines() if line]
     assert lines == [f"error: {floorplan}: id 'office-v1' names version v1, but benchmark.yaml builds v2; "
                      "name it 'office-v2' (and the `env` of its scenarios file the same)"]
+
+
+@pytest.mark.parametrize("command", [
+    ["bench", "info"], ["bench", "run", "--planners", "shortest", "--out", "RUN"],
+    ["render", "office", "--scenario", "office-v2/s1", "--out", "RUN"],
+])
+def test_a_coarse_instruction_edited_alone_is_one_line_saying_what_each_base_phrasing_must_be(tmp_path, command):
+    root = tmp_path / "office-env"
+    shutil.copytree(EXAMPLES / "office-env", root)
+    scenarios = root / "office" / "scenarios.yaml"
+    text = scenarios.read_text("utf-8").replace('coarse: "Take this parcel to {goal}."',
+                                                'coarse: "Take this small parcel to {goal}."')
+    scenarios.write_text(text, "utf-8")
+    argv = [str(tmp_path / "run") if a == "RUN" else a for a in command]
+    result = CliRunner().invoke(app, [*argv, "--data", str(root)])
+    assert result.exit_code == 2
+    lines = [line for line in result.output.splitlines() if line]
+    assert len(lines) == 1 and lines[0].startswith(f"error: {scenarios}: 6 problems: scenario 1: "), lines
+    assert ("base phrasing 1 must be the coarse one with 'safely' added "
+            "('Take this small parcel to {goal} safely.'), not 'Take this parcel to {goal} safely.'") in lines[0]
