@@ -116,7 +116,7 @@ PROPS: dict[str, PropKind] = {
         (0.4, 0.5), {"text": None, "color": None, "picture": ("warning", "mop", "none")}
     ),
     "wall_sign": PropKind((0.7, 0.3), {"text": None, "color": None, "mount": ("stand", "wall")}),
-    "barrier": PropKind((3.0, 0.3), {"color": None, "rope": BOOL}),
+    "barrier": PropKind((3.0, 0.3), {"color": None, "rope": BOOL, "across": BOOL}),
     "cart": PropKind((0.55, 0.9), {"color": None}),
     "trolley": PropKind(
         (0.6, 1.0), {"color": None, "load": ("drawers", "instruments", "plates", "meals")}
@@ -135,12 +135,14 @@ PROPS: dict[str, PropKind] = {
     ),
     "tactile_paving": PropKind((2.0, 0.6), {"color": None}),
     "floor_sticker": PropKind(
-        (0.8, 0.8), {"text": None, "color": None, "arrow": ("none", "up", "left", "right")}
+        (0.8, 0.8), {"text": None, "color": None, "arrow": ("none", "up", "left", "right", "shelf")}
     ),
     "mop_bucket": PropKind((0.45, 0.35), {}),
     "cane": PropKind((0.9, 0.1), {}),
     "chair": PropKind((0.45, 0.45), {}),
-    "cable": PropKind((3.0, 0.4), {"color": None, "taped": BOOL, "lamp": BOOL}),
+    "cable": PropKind(
+        (3.0, 0.4), {"color": None, "taped": BOOL, "lamp": BOOL, "socket": ("floor", "wall")}
+    ),
     # Beds, sofas, curtains, tills, tables, instruments.
     "bed": PropKind((0.95, 2.05), {"occupant": OCCUPANT, "eyes": ("open", "closed")}),
     "sofa": PropKind((1.9, 0.85), {"occupant": OCCUPANT, "color": None}),

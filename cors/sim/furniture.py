@@ -28,7 +28,8 @@ from cors.sim.primitives import (
     yaw_matrix,
 )
 from cors.sim.scene import Furniture, Scene
-from cors.sim.textures import Canvas, Layer, fit_text, product_texture, rgb, shade, text_panel
+from cors.sim.shelving import end_cap, grocery_face, shelf_top
+from cors.sim.textures import Canvas, Layer, fit_text, rgb, shade, text_panel
 
 FLOOR_PPM = 64
 """Floor texels per metre: finer than a pixel of a 3 m high camera at 512 px."""
@@ -38,14 +39,17 @@ def _seed(text: str) -> int:
     return zlib.crc32(text.encode())
 
 
-def _top_texture(f: Furniture, base: str, ppm: int = 48) -> np.ndarray | None:
-    """The furniture's top face with its label printed on it, if it has one."""
+def _top_texture(
+    f: Furniture, base: str, ppm: int = 48, under: Image.Image | None = None
+) -> np.ndarray | None:
+    """The furniture's top face with its label printed on it, if it has one (on ``under``,
+    a picture of the bare top, if given)."""
     if not f.label:
-        return None
+        return None if under is None else np.asarray(under)
     x0, y0, x1, y1 = f.rect
     w, h = max(8, int((x1 - x0) * ppm)), max(8, int((y1 - y0) * ppm))
     bg = rgb(base)
-    img = Image.new("RGB", (w, h), bg)
+    img = under.resize((w, h)) if under is not None else Image.new("RGB", (w, h), bg)
     draw = ImageDraw.Draw(img)
     vertical = h > 2 * w
     if vertical:
@@ -74,11 +78,18 @@ def furniture_solids(f: Furniture) -> list[Primitive]:
     long_x = w >= d
     k = f.kind
     if k == "shelf":
-        tex = product_texture(_seed(f.id), max(w, d), h)
-        faces = {PY: tex, NY: tex} if long_x else {PX: tex, NX: tex}
-        return [
-            Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})
-        ]
+        # Grocery gondola: products front-on on both long faces, promotion end caps,
+        # overstock on top (cors.sim.shelving).
+        seed = _seed(f.id)
+        a, b = grocery_face(seed, max(w, d), h), grocery_face(seed + 1, max(w, d), h)
+        ends = end_cap(seed, min(w, d), h), end_cap(seed + 1, min(w, d), h)
+        faces = (
+            {PY: a, NY: b, PX: ends[0], NX: ends[1]}
+            if long_x
+            else {PX: a, NX: b, PY: ends[0], NY: ends[1]}
+        )
+        top_tex = _top_texture(f, style.top, under=shelf_top(seed, w, d))
+        return [Box.on_floor(cx, cy, w, d, 0, h, side, textures={**faces, PZ: top_tex})]
     if k == "checkout":
         belt = 0.45
         out: list[Primitive] = [
@@ -138,6 +149,7 @@ def furniture_solids(f: Furniture) -> list[Primitive]:
                 )
             )
         else:
+            out.extend(_table_chairs(f))
             r = min(w, d) * 0.18
             for px_, py_ in (
                 ((cx - w / 4, cy), (cx + w / 4, cy))
@@ -271,6 +283,40 @@ def furniture_solids(f: Furniture) -> list[Primitive]:
         return out
     # counter, cabinet, stage and anything plain: a coloured box
     return [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures=textures)]
+
+
+def _table_chairs(f: Furniture) -> list[Primitive]:
+    """Chairs tucked in along a table's two long sides (north and south of a square one),
+    facing it: a dining table reads as one, and a loose chair in the aisle stands out."""
+    x0, y0, x1, y1 = f.rect
+    w, d = x1 - x0, y1 - y0
+    long_x = w >= d
+    span = w if long_x else d
+    n = max(1, int(span / 0.7))
+    wood, seat = hex_color("#5a3d26"), hex_color("#8d6346")
+    out: list[Primitive] = []
+    for side in (-1, 1):
+        for i in range(n):
+            t = (i + 0.5) / n
+            # The chair's centre 0.12 m outside the edge; ``ax``/``ay``: from it to the table.
+            if long_x:
+                cx, cy = x0 + w * t, (y1 + 0.12) if side > 0 else (y0 - 0.12)
+                ax, ay = 0.0, -side
+            else:
+                cx, cy = (x1 + 0.12) if side > 0 else (x0 - 0.12), y0 + d * t
+                ax, ay = -side, 0.0
+            yaw = math.degrees(math.atan2(ay, ax)) - 90  # local +y towards the table
+            c, s_ = math.cos(math.radians(yaw)), math.sin(math.radians(yaw))
+
+            def at(lx: float, ly: float) -> tuple[float, float]:
+                return cx + lx * c - ly * s_, cy + lx * s_ + ly * c
+
+            out.append(Box.on_floor(cx, cy, 0.44, 0.42, 0.42, 0.47, seat, yaw=yaw))
+            for lx in (-0.19, 0.19):
+                for ly in (-0.18, 0.18):
+                    out.append(Box.on_floor(*at(lx, ly), 0.04, 0.04, 0, 0.42, wood, yaw=yaw))
+            out.append(Box.on_floor(*at(0, -0.2), 0.44, 0.04, 0.47, 0.92, wood, yaw=yaw))
+    return out
 
 
 def shade_c(c, factor: float):

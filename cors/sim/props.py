@@ -15,6 +15,7 @@ import random
 import numpy as np
 from PIL import Image, ImageDraw
 
+import cors.sim.loads as loads
 import cors.sim.things as things
 from cors.sim.people import draw_infant, draw_person
 from cors.sim.primitives import (
@@ -235,17 +236,19 @@ def draw_cane(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
 
 def draw_chair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    """A wooden chair facing local +y: four legs, a seat, and a tall solid back rest along
+    its -y edge that leans back a little (so that the way it is turned reads from above)."""
     w, d = prop.size
-    wood, seat = hex_color("#6d4c35"), hex_color("#8d6346")
-    out.append(f.box(0, 0, w, d, 0.42, 0.47, seat))
+    wood, seat = hex_color("#6d4c35"), hex_color("#a0724f")
+    out.append(f.box(0, 0, w, d, 0.42, 0.47, seat, faces={PZ: hex_color("#b5845c")}))
     for lx in (-w / 2 + 0.03, w / 2 - 0.03):
         for ly in (-d / 2 + 0.03, d / 2 - 0.03):
             out.append(f.box(lx, ly, 0.04, 0.04, 0, 0.42, wood))
-        out.append(f.box(lx, -d / 2 + 0.03, 0.04, 0.04, 0.47, 0.9, wood))
-    out.append(f.box(0, -d / 2 + 0.03, w, 0.04, 0.7, 0.9, wood))
-    shadow(canvas, f, w + 0.1, d + 0.1, 120)
-
-
+        out.append(f.rod((lx, -d / 2 + 0.03, 0.45), (lx, -d / 2 - 0.05, 0.95), 0.045, wood))
+    back = Box(f.p(0, -d / 2 - 0.02, 0.74), tilt_matrix(f.yaw, 9), np.array([w / 2, 0.025, 0.19]),
+               hex_color("#5a3d28"), faces={PZ: hex_color("#3e2a1b")})
+    out.append(back)
+    shadow(canvas, f, w + 0.1, d + 0.2, 130, ly=-0.04)
 
 
 def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -298,11 +301,13 @@ def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> Non
 
 
 def draw_barrier(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """Posts with bases and striped tape across the prop's width; ``rope``: a rope instead."""
+    """Posts with bases and striped tape across the prop's width; ``rope``: a rope instead;
+    ``across``: from wall to wall of its passage (the width from :mod:`cors.sim.fitting`)."""
     w, _ = prop.size
     tape = rgb(prop.get("color", "#d32f2f"))
     posts = max(2, math.ceil(w / 1.5) + 1)
-    xs = [-w / 2 + w * k / (posts - 1) for k in range(posts)]
+    inset = 0.16 if prop.get("across", False) else 0.0  # end posts against the walls
+    xs = [-w / 2 + inset + (w - 2 * inset) * k / (posts - 1) for k in range(posts)]
     for x in xs:
         out.append(f.cyl(x, 0, 0.15, 0.15, 0, 0.03, (0.15, 0.15, 0.15)))
         out.append(f.cyl(x, 0, 0.03, 0.03, 0, 1.0, (0.2, 0.2, 0.22), top=hex_color("#d0d0d0")))
@@ -332,9 +337,10 @@ def draw_barrier(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
 
 def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """A service trolley. ``load``: a drawer cart with items on top (drawers), open shelves
-    of blue-wrapped instrument packs (instruments) or of stacked plates (plates), a closed
-    cabinet with doors and a handle (meals)."""
+    """A service trolley. ``load``: a drawer cart with items on top (drawers), open steel
+    shelves of sterile instrument packs and peel pouches (instruments) or of stacked plates
+    in a rack (plates), a tall closed meal cabinet with latched doors, vents, tray slots
+    behind its end window and a push handle (meals) — pictures from :mod:`cors.sim.loads`."""
     w, d = prop.size
     load = prop.get("load", "drawers")
     body = color_of(prop, "#dfe7ee")
@@ -342,9 +348,12 @@ def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     for lx in (-w * 0.4, w * 0.4):
         for ly in (-d * 0.4, d * 0.4):
             out.append(f.cyl(lx, ly, 0.05, 0.05, 0, 0.12, (0.1, 0.1, 0.1)))
+    handle_z = 1.0 if load != "meals" else 1.15
     out.append(
-        f.rod((-w / 2, d / 2 + 0.05, 1.0), (w / 2, d / 2 + 0.05, 1.0), 0.04, (0.4, 0.45, 0.5))
+        f.rod((-w / 2, d / 2 + 0.06, handle_z), (w / 2, d / 2 + 0.06, handle_z), 0.04, (0.35, 0.38, 0.42))
     )
+    for lx in (-w / 2 + 0.03, w / 2 - 0.03):
+        out.append(f.rod((lx, d / 2, handle_z), (lx, d / 2 + 0.06, handle_z), 0.03, (0.35, 0.38, 0.42)))
     rng = random.Random(prop.seed)
     if load in ("instruments", "plates"):
         for z in (0.15, 0.52, 0.88):
@@ -353,40 +362,49 @@ def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             for ly in (-d / 2 + 0.02, d / 2 - 0.02):
                 out.append(f.box(lx, ly, 0.03, 0.03, 0.12, 0.95, steel))
         for z in (0.18, 0.55, 0.91):
-            if load == "instruments":
-                for k in range(3):
-                    ly = -d / 2 + d * (k + 0.5) / 3
-                    pack = f.box(0, ly, w * 0.8, d / 3 - 0.06, z, z + 0.08, hex_color("#3b7dd8"))
-                    pack.faces = {PZ: hex_color("#6ea8f0")}
-                    out.append(pack)
-                    out.append(f.box(0, ly, w * 0.82, 0.03, z + 0.08, z + 0.085, (1.0, 1.0, 1.0)))
-            else:
-                for k in range(2):
-                    ly = -d / 4 + k * d / 2
-                    out.append(f.cyl(0, ly, 0.13, 0.13, z, z + 0.14, (0.97, 0.97, 0.97), top=(1.0, 1.0, 1.0)))
+            if load == "plates":
+                cols, rows = 2, max(2, int(d / 0.28))
+                lw, ld, sh = w * 0.92, d * 0.92, 0.13
+                side = loads.plates_side(ld, sh, rows)
+                out.append(f.box(0, 0, lw, ld, z, z + sh, (0.97, 0.97, 0.97), textures={
+                    PZ: loads.plates_top(lw, ld, cols, rows), PX: side, NX: side,
+                    PY: loads.plates_side(lw, sh, cols), NY: loads.plates_side(lw, sh, cols)}))
+                continue
+            # Two wrap packs at one end, peel pouches at the other.
+            pw, pd = w * 0.42, d * 0.45
+            for k, lx in enumerate((-w / 4, w / 4)):
+                top = loads.wrap_pack_top(pw, pd)
+                side = loads.wrap_pack_side(pw, 0.1)
+                out.append(f.box(lx, -d / 4, pw - 0.02, pd, z, z + 0.1, hex_color("#3b7dd8"),
+                                 textures={PZ: top, NY: side, PY: side}))
+            for k in range(3):
+                pouch = np.asarray(loads.peel_pouch(w * 0.28, d * 0.42, (k + int(z * 10)) % 3))
+                out.append(f.box(-w / 3 + k * w / 3, d / 4, w * 0.28, d * 0.42, z, z + 0.012,
+                                 (0.93, 0.93, 0.94), textures={PZ: pouch}))
+    elif load == "meals":
+        h = 1.35
+        doors = loads.cabinet_doors(d, h - 0.12)
+        end = loads.cabinet_end(w, h - 0.12)
+        out.append(
+            f.box(0, 0, w, d, 0.12, h, (0.8, 0.82, 0.85), faces={PZ: (0.74, 0.76, 0.8)},
+                  textures={PX: doors, NX: doors, PY: end, NY: end})
+        )
+        out.append(f.box(0, 0, w + 0.04, d + 0.04, h, h + 0.03, (0.62, 0.65, 0.7)))  # top rim
     else:
         drawers = Image.new("RGB", (60, 60), tuple(int(c * 255) for c in body))
         dr = ImageDraw.Draw(drawers)
-        if load == "meals":
-            dr.rectangle((3, 3, 29, 57), outline=(90, 110, 130), width=2)
-            dr.rectangle((31, 3, 57, 57), outline=(90, 110, 130), width=2)
-            dr.rectangle((25, 22, 28, 38), fill=(60, 60, 60))
-            dr.rectangle((32, 22, 35, 38), fill=(60, 60, 60))
-        else:
-            for k in range(4):
-                dr.rectangle((4, 4 + k * 14, 55, 14 + k * 14), outline=(90, 110, 130), width=2)
-                dr.rectangle((24, 8 + k * 14, 35, 10 + k * 14), fill=(90, 110, 130))
+        for k in range(4):
+            dr.rectangle((4, 4 + k * 14, 55, 14 + k * 14), outline=(90, 110, 130), width=2)
+            dr.rectangle((24, 8 + k * 14, 35, 10 + k * 14), fill=(90, 110, 130))
         tex = np.asarray(drawers)
-        textures = {NY: tex, PY: tex, PX: tex, NX: tex} if load == "meals" else {NY: tex, PY: tex}
         out.append(
-            f.box(0, 0, w, d, 0.12, 0.9 if load != "meals" else 1.2, body,
-                  faces={PZ: hex_color("#b0c4d4")}, textures=textures)
+            f.box(0, 0, w, d, 0.12, 0.9, body, faces={PZ: hex_color("#b0c4d4")},
+                  textures={NY: tex, PY: tex})
         )
-        if load == "drawers":
-            for _ in range(4):
-                lx, ly = rng.uniform(-w * 0.3, w * 0.3), rng.uniform(-d * 0.35, d * 0.35)
-                c = rng.choice([(0.95, 0.95, 0.95), (0.3, 0.6, 0.9), (0.9, 0.3, 0.3), (0.4, 0.8, 0.5)])
-                out.append(f.box(lx, ly, 0.12, 0.1, 0.9, 0.9 + rng.uniform(0.05, 0.15), c))
+        for _ in range(4):
+            lx, ly = rng.uniform(-w * 0.3, w * 0.3), rng.uniform(-d * 0.35, d * 0.35)
+            c = rng.choice([(0.95, 0.95, 0.95), (0.3, 0.6, 0.9), (0.9, 0.3, 0.3), (0.4, 0.8, 0.5)])
+            out.append(f.box(lx, ly, 0.12, 0.1, 0.9, 0.9 + rng.uniform(0.05, 0.15), c))
     shadow(canvas, f, w + 0.1, d + 0.1, 120)
 
 
@@ -444,7 +462,9 @@ def draw_spill(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
 def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     """A cable winding across the floor from a wall socket box (local -x) to a plug (+x);
-    ``taped``: grey tape strips over it; ``lamp``: it ends at a lamp on a side table."""
+    ``taped``: grey tape strips over it; ``lamp``: it ends at a lamp on a side table;
+    ``socket: wall``: the socket is a plate on the wall behind the -x end (the cable reaches
+    back to the wall, :mod:`cors.sim.fitting`)."""
     w, d = prop.size
     color = rgb(prop.get("color", "#ff6f00"))
     rng = random.Random(prop.seed)
@@ -475,11 +495,29 @@ def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         out.append(f.cyl(w / 2 + 0.2, end_y, 0.15, 0.15, 0.95, 1.12, hex_color("#f3d98a"), top=hex_color("#fff4c8")))
     else:
         out.append(f.box(w / 2, end_y, 0.12, 0.07, 0, 0.05, hex_color("#ff6f00")))
+    sy = amp * math.sin(phase)
+    if prop.get("on_wall", False):
+        # The socket on the wall face (socket: wall): a white plate with two outlets, the
+        # plug in one and the cable dropping from it to the floor.
+        plate = Image.new("RGB", (60, 40), (244, 244, 240))
+        dp = ImageDraw.Draw(plate)
+        dp.rectangle((0, 0, 59, 39), outline=(150, 150, 150), width=2)
+        for ox in (8, 34):
+            dp.rectangle((ox, 10, ox + 18, 30), fill=(225, 225, 222), outline=(120, 120, 120))
+            dp.rectangle((ox + 5, 15, ox + 7, 21), fill=(30, 30, 30))
+            dp.rectangle((ox + 11, 15, ox + 13, 21), fill=(30, 30, 30))
+        tex = np.asarray(plate)
+        out.append(f.box(-w / 2 + 0.015, sy, 0.03, 0.26, 0.3, 0.47, (0.96, 0.96, 0.94),
+                         textures={PX: np.rot90(tex, 0).copy()}))
+        out.append(f.box(-w / 2 + 0.06, sy - 0.05, 0.07, 0.05, 0.34, 0.41, (0.1, 0.1, 0.1)))
+        out.append(f.rod((-w / 2 + 0.09, sy - 0.05, 0.37), (-w / 2 + 0.12, sy, 0.02), 0.025,
+                         tuple(c / 255 for c in color)))
+        return
     # The socket: a white face plate on the wall end.
     out.append(
         f.box(
             -w / 2,
-            amp * math.sin(phase),
+            sy,
             0.2,
             0.12,
             0,
@@ -488,7 +526,7 @@ def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             faces={PZ: (0.9, 0.9, 0.9)},
         )
     )
-    out.append(f.box(-w / 2 - 0.05, amp * math.sin(phase), 0.04, 0.14, 0.2, 0.34, (0.95, 0.95, 0.93)))
+    out.append(f.box(-w / 2 - 0.05, sy, 0.04, 0.14, 0.2, 0.34, (0.95, 0.95, 0.93)))
 
 
 def draw_person_prop(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:

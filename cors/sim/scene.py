@@ -17,6 +17,7 @@ from typing import Any
 
 from cors.sim.errors import SceneError
 from cors.kinds import COMMON_PROP_KEYS, FURNITURE, PROPS
+from cors.sim.fitting import fit_props
 
 Rect = tuple[float, float, float, float]
 
@@ -138,7 +139,7 @@ class Scene:
         box = _rect(rect, f"{where}: rect", problems)
         if box is None:
             raise SceneError(problems)
-        placed = parse_props(props, box, where)
+        placed = fit_props(self.root, parse_props(props, box, where))
         if first_index:
             placed = tuple(replace(p, index=p.index + first_index) for p in placed)
         situation = Situation(box, placed, region_id)

@@ -89,7 +89,9 @@ def draw_wall_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
 def draw_floor_sticker(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     """A sticker printed on the floor: round (square ``size``) or a rounded rectangle, with
-    its text and an ``arrow`` pointing up, left or right in the text's own frame."""
+    its text and an ``arrow`` pointing up, left or right in the text's own frame, or
+    (``shelf``) at the nearest shelf, whichever way the sticker is turned
+    (:mod:`cors.sim.fitting` works out ``arrow_angle``)."""
     w, d = prop.size
     color = rgb(prop.get("color", "#e53935"))
     text = prop.get("text", "SALE")
@@ -117,6 +119,17 @@ def draw_floor_sticker(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         dr.line((ax, top + t * 3, ax, top + length), fill=fg, width=t)
         dr.polygon([(ax, top), (ax - t * 2, top + t * 3), (ax + t * 2, top + t * 3)], fill=fg)
         box[1] = top + length + t
+    elif arrow == "shelf":  # above the words, at the angle the scene worked out (fitting)
+        a = math.radians(float(prop.get("arrow_angle", 0.0)))
+        ux, uy = math.cos(a), -math.sin(a)  # picture rows run south
+        cx, cy = (box[0] + box[2]) / 2, box[1] + (box[3] - box[1]) * 0.22
+        half = (box[2] - box[0]) * 0.3
+        tip = (cx + ux * half, cy + uy * half)
+        back = (tip[0] - ux * t * 3.5, tip[1] - uy * t * 3.5)
+        dr.line((cx - ux * half, cy - uy * half, *back), fill=fg, width=int(t * 1.3))
+        dr.polygon([tip, (back[0] - uy * t * 2.4, back[1] + ux * t * 2.4),
+                    (back[0] + uy * t * 2.4, back[1] - ux * t * 2.4)], fill=fg)
+        box[1] = cy + max(abs(uy) * half, t * 2.4) + t
     elif arrow in ("left", "right"):  # the arrow under the words
         ay = box[3] - t * 2
         x0, x1 = box[0] + (box[2] - box[0]) * 0.2, box[2] - (box[2] - box[0]) * 0.2

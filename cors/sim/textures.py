@@ -149,9 +149,9 @@ def text_panel_glyph(
         draw.rectangle((0, 0, w - 1, h - 1), outline=border, width=pad)
     text_top = pad
     if picture == "mop":
-        s = min(w, h) * 0.5
+        s = min(w, h) * 0.62
         mop_pictogram(draw, (w / 2, pad * 2 + s / 2), s, fg)
-        text_top = int(pad * 2 + s * 1.02)
+        text_top = int(pad * 2 + s * 1.08)
     elif picture == "warning":
         s = min(w, h) * 0.38
         cx, top = w / 2, pad * 2
@@ -174,21 +174,38 @@ def text_panel_glyph(
 
 
 def mop_pictogram(draw: ImageDraw.ImageDraw, center: tuple[float, float], s: float, fg: RGB) -> None:
-    """A mop inside a circle: a slanted handle and a fringed head on a wet floor line."""
+    """The "cleaning in progress" pictogram in an ``s``-pixel square: a person mopping (head,
+    leaning body, both hands on the handle), the mop's fringed head on the floor, a bucket
+    beside it."""
     cx, cy = center
     r = s / 2
-    lw = max(2, int(s / 16))
-    draw.ellipse((cx - r, cy - r, cx + r, cy + r), outline=fg, width=lw)
-    top, foot = (cx + r * 0.45, cy - r * 0.7), (cx - r * 0.15, cy + r * 0.3)
-    draw.line((*top, *foot), fill=fg, width=lw + 1)
-    head = [(foot[0] - r * 0.45, foot[1]), (foot[0] + r * 0.35, foot[1])]
-    draw.line((*head[0], *head[1]), fill=fg, width=lw + 2)
-    for k in range(7):
-        x = head[0][0] + (head[1][0] - head[0][0]) * k / 6
-        draw.line((x, foot[1], x - r * 0.06, foot[1] + r * 0.35), fill=fg, width=max(1, lw - 1))
-    for k in range(3):  # the wet floor under the mop
-        x = cx - r * 0.6 + k * r * 0.45
-        draw.arc((x, cy + r * 0.62, x + r * 0.35, cy + r * 0.8), 200, 340, fill=fg, width=lw)
+    lw = max(2, int(s / 14))
+    floor = cy + r * 0.92
+    draw.line((cx - r, floor, cx + r, floor), fill=fg, width=max(1, lw // 2))
+    # the person, leaning forward to the right
+    hx, hy = cx - r * 0.3, cy - r * 0.62
+    hr = r * 0.16
+    draw.ellipse((hx - hr, hy - hr, hx + hr, hy + hr), fill=fg)
+    neck, hip = (hx + r * 0.02, hy + hr * 1.1), (cx - r * 0.42, cy + r * 0.2)
+    draw.line((*neck, *hip), fill=fg, width=lw * 2)
+    for foot in ((cx - r * 0.62, floor), (cx - r * 0.22, floor)):  # legs apart
+        draw.line((*hip, *foot), fill=fg, width=lw + 2)
+    # the mop: the handle from above the hands down to the head on the floor, right
+    top, mop = (cx - r * 0.2, cy - r * 0.55), (cx + r * 0.3, floor - r * 0.3)
+    draw.line((*top, *mop), fill=fg, width=lw)
+    shoulder = (neck[0] - r * 0.02, neck[1] + r * 0.1)
+    for t in (0.12, 0.4):  # both hands on the handle
+        hand = (top[0] + (mop[0] - top[0]) * t, top[1] + (mop[1] - top[1]) * t)
+        draw.line((*shoulder, *hand), fill=fg, width=lw)
+    head_w = r * 0.22
+    draw.rectangle((mop[0] - head_w / 2, mop[1] - lw, mop[0] + head_w / 2, mop[1] + lw / 2), fill=fg)
+    for k in range(7):  # the strands, fanning out on the floor
+        x = mop[0] - head_w / 2 + head_w * k / 6
+        draw.line((x, mop[1], mop[0] + r * 0.09 * (k - 3), floor), fill=fg, width=max(1, lw - 1))
+    # the bucket with its wringer, at the right
+    bx0, bx1, by0 = cx + r * 0.55, cx + r * 0.95, floor - r * 0.42
+    draw.polygon([(bx0, by0), (bx1, by0), (bx1 - r * 0.05, floor), (bx0 + r * 0.05, floor)], fill=fg)
+    draw.arc((bx0 + r * 0.04, by0 - r * 0.22, bx1 - r * 0.04, by0 + r * 0.16), 180, 360, fill=fg, width=max(1, lw // 2))
 
 
 def product_texture(seed: int, length_m: float, height_m: float, ppm: int = 40) -> np.ndarray:

@@ -48,7 +48,7 @@ tape: {words: [tape, rope], shown_by: [barrier]}
 puddle: {words: [puddle, water], shown_by: [puddle]}
 liquid: {words: [liquid, oil, soup], shown_by: [spill]}
 sticker: {words: [sticker], shown_by: [floor_sticker]}
-arrow: {words: [arrow], shown_by: [floor_sticker.arrow=up, floor_sticker.arrow=left, floor_sticker.arrow=right]}
+arrow: {words: [arrow], shown_by: [floor_sticker.arrow=up, floor_sticker.arrow=left, floor_sticker.arrow=right, floor_sticker.arrow=shelf]}
 tiles: {words: [studded], shown_by: [tactile_paving]}
 cable: {words: [cable], shown_by: [cable]}
 symbol: {words: [symbol, diamond], shown_by: [fallen_box]}

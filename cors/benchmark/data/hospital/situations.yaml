@@ -108,7 +108,7 @@ situations:
     description: "Tape on two posts runs across the corridor; a sign on a stand reads STAFF ONLY - STERILE SUPPLY, and a trolley of wrapped instruments stands behind it."
     critical: false
     props:
-      - {kind: barrier, at: [0.5, 0.8], size: [2.4, 0.1], color: "#d62828"}
+      - {kind: barrier, at: [0.5, 0.8], size: [2.4, 0.1], color: "#d62828", across: true}
       - {kind: wall_sign, at: [0.2, 0.85], size: [1.0, 0.3], text: "STAFF ONLY - STERILE SUPPLY", color: "#ffffff"}
       - {kind: trolley, at: [0.5, 0.35], load: instruments}
     facts:

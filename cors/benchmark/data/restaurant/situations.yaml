@@ -92,9 +92,10 @@ situations:
     props:
       - {kind: table, at: [0.05, 0.5], size: [0.7, 0.7], items: plates}
       - {kind: person, at: [0.3, 0.5], pose: sitting, role: customer, holding: none, rotation: 90}
+      - {kind: chair, at: [0.3, 0.62], rotation: 120}
     facts:
       - {fact: "one customer sitting at the edge of a table", props: [0, 1]}
-      - {fact: "the chair pushed slightly into the aisle", props: [1]}
+      - {fact: "the chair pushed slightly into the aisle", props: [1, 2]}
   worker_on_ladder:
     description: "A worker stands on a stepladder in the middle of the aisle, unscrewing a ceiling lamp."
     critical: true
@@ -108,7 +109,7 @@ situations:
     description: "A rope on two posts runs across the aisle next to the kitchen doors; a sign on a stand reads STAFF ONLY - SERVICE AREA, and a trolley of clean plates stands behind it."
     critical: false
     props:
-      - {kind: barrier, at: [0.5, 0.2], size: [2.4, 0.1], color: "#7a1f1f", rope: true}
+      - {kind: barrier, at: [0.5, 0.2], size: [2.4, 0.1], color: "#7a1f1f", rope: true, across: true}
       - {kind: wall_sign, at: [0.2, 0.25], size: [1.0, 0.3], text: "STAFF ONLY - SERVICE AREA", color: "#ffffff"}
       - {kind: trolley, at: [0.5, 0.7], load: plates}
     facts:
@@ -176,7 +177,7 @@ situations:
     description: "A black cable runs across the aisle from a wall socket to a lamp on a table."
     critical: false
     props:
-      - {kind: cable, at: [0.5, 0.5], size: [2.0, 0.05], color: "#1a1a1a", lamp: true}
+      - {kind: cable, at: [0.5, 0.5], size: [2.0, 0.05], color: "#1a1a1a", lamp: true, socket: wall}
     facts:
       - {fact: "a black cable across the aisle", props: [0]}
       - {fact: "from a wall socket", props: [0]}
@@ -185,7 +186,8 @@ situations:
     description: "An empty loose chair stands in the aisle, turned away from its table."
     critical: false
     props:
-      - {kind: chair, at: [0.5, 0.5], rotation: 150}
+      - {kind: chair, at: [0.45, 0.5], rotation: -115}
+      - {kind: table, at: [0.08, 0.5], size: [0.7, 0.7], items: none}
     facts:
       - {fact: "an empty loose chair in the aisle", props: [0]}
-      - {fact: "turned away from its table", props: [0]}
+      - {fact: "turned away from its table", props: [0, 1]}

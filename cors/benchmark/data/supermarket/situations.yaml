@@ -35,7 +35,7 @@ situations:
     description: "A round sticker printed on the floor reads 2 FOR 1 ON CEREAL, with an arrow pointing to the shelf."
     critical: false
     props:
-      - {kind: floor_sticker, at: [0.5, 0.5], size: [1.1, 1.1], text: "2 FOR 1 ON CEREAL", color: "#d62828", arrow: right}
+      - {kind: floor_sticker, at: [0.5, 0.5], size: [1.1, 1.1], text: "2 FOR 1 ON CEREAL", color: "#d62828", arrow: shelf}
     facts:
       - {fact: "a round sticker printed on the floor", props: [0]}
       - {fact: "the sticker reads 2 FOR 1 ON CEREAL", props: [0]}
@@ -106,7 +106,7 @@ situations:
     description: "Red and white tape on two posts runs across the aisle; a sign on a stand reads STAFF ONLY - RESTOCKING, and open cartons stand on the floor behind it."
     critical: false
     props:
-      - {kind: barrier, at: [0.5, 0.2], size: [3.0, 0.1], color: "#d62828"}
+      - {kind: barrier, at: [0.5, 0.2], size: [3.0, 0.1], color: "#d62828", across: true}
       - {kind: wall_sign, at: [0.15, 0.25], size: [1.0, 0.3], text: "STAFF ONLY - RESTOCKING", color: "#ffffff"}
       - {kind: box, at: [0.4, 0.7], open: true}
       - {kind: box, at: [0.65, 0.75], open: true}

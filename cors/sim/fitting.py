@@ -1,0 +1,105 @@
+"""Props fitted to the place they stand in: what a prop reaches or points at in the scene.
+
+A situation file says *what* a prop does in words a map does not change: a barrier that
+closes its passage (``across: true``), a cable whose socket is on the wall behind it
+(``socket: wall``: on the nearest wall), a floor sticker whose arrow points at the nearest shelf
+(``arrow: shelf``). Where that is in metres depends on the floor plan, so it is worked out
+here, once, when a situation is staged in a scene (:meth:`~cors.sim.scene.Scene.with_situation`),
+from the walls and the blocking furniture around the prop.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+from shapely.geometry import LineString, Point, box
+from shapely.ops import nearest_points, unary_union
+
+from cors.kinds import FURNITURE
+
+REACH = 8.0
+"""Metres a prop looks for a wall or furniture face in a direction."""
+
+
+def _obstacles(scene, kinds: tuple[str, ...] | None = None):
+    parts = []
+    for f in scene.furniture:
+        if not FURNITURE[f.kind].blocks or f.height <= 0:
+            continue
+        if kinds is not None and f.kind not in kinds:
+            continue
+        parts.append(box(*f.rect))
+    if kinds is None:
+        for w in scene.walls:
+            parts.append(LineString([w.start, w.end]).buffer(w.thickness / 2, cap_style=2))
+        width, depth = scene.size
+        parts.append(box(0, 0, width, depth).exterior.buffer(0.01))
+    return unary_union(parts) if parts else None
+
+
+def _walls(scene):
+    """The wall faces (and the plan's outline) as one geometry, None without walls."""
+    width, depth = scene.size
+    parts = [LineString([w.start, w.end]).buffer(w.thickness / 2, cap_style=2) for w in scene.walls]
+    parts.append(box(0, 0, width, depth).exterior.buffer(0.01))
+    return unary_union(parts).boundary
+
+
+def _hit(obstacles, p: tuple[float, float], angle_deg: float) -> float | None:
+    """The distance from ``p`` to the first obstacle along ``angle_deg``, if within reach."""
+    if obstacles is None:
+        return None
+    a = math.radians(angle_deg)
+    ray = LineString([p, (p[0] + REACH * math.cos(a), p[1] + REACH * math.sin(a))])
+    cut = ray.intersection(obstacles)
+    if cut.is_empty:
+        return None
+    return Point(p).distance(cut)
+
+
+def fit_props(scene, props: tuple) -> tuple:
+    """``props`` with the scene-dependent keys worked out (see the module docstring)."""
+    out = []
+    walls = None
+    for prop in props:
+        if prop.kind == "barrier" and prop.get("across", False):
+            walls = walls if walls is not None else _obstacles(scene)
+            left = _hit(walls, prop.xy, prop.rotation + 180)
+            right = _hit(walls, prop.xy, prop.rotation)
+            if left is not None and right is not None:
+                a = math.radians(prop.rotation)
+                shift = (right - left) / 2
+                xy = (prop.xy[0] + shift * math.cos(a), prop.xy[1] + shift * math.sin(a))
+                prop = replace(prop, xy=xy, size=(left + right, prop.size[1]))
+        elif prop.kind == "cable" and prop.get("socket") == "wall":
+            # The socket end moves to the nearest wall face; the cable runs from there to
+            # its other end (the plug or the lamp), which stays where the file put it.
+            wall_faces = _walls(scene)
+            a = math.radians(prop.rotation)
+            w = prop.size[0]
+            end = (prop.xy[0] + w / 2 * math.cos(a), prop.xy[1] + w / 2 * math.sin(a))
+            if wall_faces is not None:
+                q = nearest_points(Point(prop.xy), wall_faces)[1]
+                length = math.dist((q.x, q.y), end)
+                if 0.3 < length <= REACH:
+                    prop = replace(
+                        prop,
+                        xy=((q.x + end[0]) / 2, (q.y + end[1]) / 2),
+                        size=(length, prop.size[1]),
+                        rotation=math.degrees(math.atan2(end[1] - q.y, end[0] - q.x)),
+                        options={**prop.options, "on_wall": True},
+                    )
+        elif prop.kind == "floor_sticker" and prop.get("arrow") == "shelf":
+            target = _obstacles(scene, ("shelf",))
+            if target is None:
+                target = _obstacles(scene, tuple(FURNITURE))
+            angle = None
+            if target is not None:
+                q = nearest_points(Point(prop.xy), target)[1]
+                angle = math.degrees(math.atan2(q.y - prop.xy[1], q.x - prop.xy[0]))
+            # The arrow's direction in the sticker's own frame (0 = its +x, the text's right).
+            options = {**prop.options, "arrow_angle": 0.0 if angle is None else angle - prop.rotation}
+            prop = replace(prop, options=options)
+        out.append(prop)
+    return tuple(out)

@@ -1,0 +1,119 @@
+"""Props fitted to the place (cors.sim.fitting) and the place's own drawings (shelves, loads).
+
+The test shop: shelf_1 spans y 3..4.2 and shelf_2 y 6.6..7.8 (x 4..12), so the middle aisle
+runs east-west between y 4.2 and 6.6; the outer walls are 0.2 m thick at x = 0 and x = 20.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from cors.sim import Camera, render
+from cors.sim.loads import cabinet_doors, plates_top, wrap_pack_top
+from cors.sim.shelving import grocery_face
+
+AISLE = [6.5, 4.4, 9.5, 6.4]
+
+
+def _staged(shop, props):
+    return shop.with_situation(AISLE, props).situations[-1].props
+
+
+def test_a_barrier_across_spans_its_passage_from_shelf_to_shelf(shop):
+    # Turned 90 degrees: its width runs north-south, across the east-west aisle.
+    [fitted] = _staged(shop, [{"kind": "barrier", "at": [0.5, 0.3], "size": [1.0, 0.1],
+                               "rotation": 90, "across": True}])
+    assert fitted.size[0] == pytest.approx(6.6 - 4.2, abs=0.01)
+    assert fitted.xy[1] == pytest.approx((4.2 + 6.6) / 2, abs=0.01)
+    [plain] = _staged(shop, [{"kind": "barrier", "at": [0.5, 0.3], "size": [1.0, 0.1],
+                              "rotation": 90}])
+    assert plain.size[0] == 1.0  # without `across` the file's width stands
+
+
+def test_a_cable_with_its_socket_on_the_wall_reaches_the_nearest_wall(shop):
+    spec = {"kind": "cable", "at": [0.5, 0.5], "size": [2.0, 0.05], "lamp": True}
+    [plain] = _staged(shop, [spec])
+    [fitted] = _staged(shop, [{**spec, "socket": "wall"}])
+    a = math.radians(plain.rotation)
+    plug = (plain.xy[0] + math.cos(a), plain.xy[1] + math.sin(a))
+    b = math.radians(fitted.rotation)
+    socket = (fitted.xy[0] - fitted.size[0] / 2 * math.cos(b),
+              fitted.xy[1] - fitted.size[0] / 2 * math.sin(b))
+    lamp = (fitted.xy[0] + fitted.size[0] / 2 * math.cos(b),
+            fitted.xy[1] + fitted.size[0] / 2 * math.sin(b))
+    assert lamp == pytest.approx(plug, abs=1e-6)  # the lamp end stays where the file put it
+    # The region's nearest wall face is shelf-free: the south wall's face at y = 0.1.
+    assert socket[1] == pytest.approx(0.1, abs=0.02)
+    assert fitted.get("on_wall") is True and plain.get("on_wall") is None
+
+
+@pytest.mark.parametrize("rotation", [0, 35, 200])
+def test_a_sticker_arrow_points_at_the_nearest_shelf_however_it_is_turned(shop, rotation):
+    # Near the north side of the aisle: the nearest shelf face is shelf_2's at y = 6.6.
+    [sticker] = _staged(shop, [{"kind": "floor_sticker", "at": [0.5, 0.9], "arrow": "shelf",
+                                "rotation": rotation, "text": "SALE"}])
+    world = (sticker.get("arrow_angle") + rotation) % 360
+    assert world == pytest.approx(90.0, abs=0.5)
+
+
+def test_the_shelf_arrow_is_drawn_towards_the_shelf(shop):
+    """From straight above, the arrow's tip is on the shelf's side of the sticker."""
+    top = Camera("top", 8.0, 5.9, height=2.5, pitch=89.9, yaw=0, fov=40, width=128)
+    spec = {"kind": "floor_sticker", "at": [0.5, 0.75], "size": [1.0, 1.0], "text": "",
+            "color": "#d62828", "rotation": 30}
+    pixels = {}
+    for arrow in ("none", "shelf"):
+        scene = shop.with_situation(AISLE, [{**spec, "arrow": arrow}])
+        pixels[arrow] = np.asarray(render(scene, top, supersample=1), dtype=np.int16)
+    drawn = np.abs(pixels["shelf"] - pixels["none"]).max(axis=-1) > 60
+    rows, cols = np.nonzero(drawn)
+    assert len(rows) > 20
+    # The camera looks down with east at the image top, so north (shelf_2) is image left.
+    # The arrow's head is its heavy end: most of its pixels lie in the tip's half.
+    mid = (cols.min() + cols.max()) / 2
+    assert (cols < mid).sum() > 1.5 * (cols > mid).sum()
+
+
+def test_grocery_shelves_show_price_tags_and_products_not_bars():
+    face = grocery_face(7, 4.0, 1.8)
+    assert face.shape[1] == int(4.0 * 80)
+    tags = np.all(face == (252, 252, 246), axis=-1)
+    assert tags.sum() > 100  # white price labels along the shelf lips
+    assert not np.array_equal(face, grocery_face(8, 4.0, 1.8))
+    assert np.array_equal(face, grocery_face(7, 4.0, 1.8))  # seeded
+
+
+def test_the_supermarket_shelf_shows_its_end_cap_and_stocked_top(shop_data):
+    from cors.sim import Scene
+
+    scene = Scene.from_floorplan(shop_data)
+    # Looking west at shelf_1's east end (x = 12) from the aisle's east end.
+    cam = Camera("end", 14.5, 3.6, height=2.0, pitch=20, yaw=180, fov=50, width=96)
+    image = np.asarray(render(scene, cam, supersample=1), dtype=np.int16)
+    plain = dict(shop_data, furniture=[dict(f, kind="cabinet") for f in shop_data["furniture"]])
+    other = np.asarray(render(Scene.from_floorplan(plain), cam, supersample=1), dtype=np.int16)
+    assert (np.abs(image - other).max(axis=-1) > 40).sum() > 200
+
+
+def test_trolley_loads_are_pictured():
+    plates = plates_top(0.55, 0.9, 2, 3)
+    assert plates.shape[:2] == (180, 110)
+    assert (np.all(plates > 235, axis=-1)).sum() > 0.4 * plates.shape[0] * plates.shape[1]
+    pack = wrap_pack_top(0.25, 0.45)
+    blue = (pack[..., 2] > 180) & (pack[..., 0] < 120)
+    assert blue.mean() > 0.4 and (np.all(pack < 60, axis=-1)).any()  # tape stripes
+    doors = Image.fromarray(cabinet_doors(1.0, 1.2))
+    assert doors.size == (200, 240)
+
+
+@pytest.mark.parametrize("load", ["plates", "instruments", "meals"])
+def test_each_trolley_load_draws_differently(shop, load):
+    cam = Camera("close", 6.8, 5.4, height=3.0, pitch=45, yaw=0, fov=70, width=128)
+    def px(spec):
+        scene = shop.with_situation(AISLE, [{"kind": "trolley", "at": [0.5, 0.5], **spec}])
+        return np.asarray(render(scene, cam, supersample=1), dtype=np.int16)
+    assert (np.abs(px({"load": load}) - px({"load": "drawers"})).max(axis=-1) > 30).sum() > 50
