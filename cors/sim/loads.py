@@ -61,10 +61,10 @@ def plates_side(w_m: float, h_m: float, cols: int) -> np.ndarray:
 def _tape(dr: ImageDraw.ImageDraw, x0: float, y0: float, x1: float, y1: float) -> None:
     """Autoclave indicator tape: white with dark diagonal stripes."""
     dr.rectangle((x0, y0, x1, y1), fill=(245, 245, 235))
-    step = max(4, int((y1 - y0) * 1.2))
-    x = x0
+    step = max(4, int(min(y1 - y0, x1 - x0) * 0.45))
+    x = x0 + step / 2
     while x < x1:
-        dr.line((x, y1, min(x1, x + (y1 - y0)), y0), fill=(40, 40, 40), width=max(1, step // 3))
+        dr.line((x, y1, x + step * 0.6, y0), fill=(40, 40, 40), width=max(1, step // 4))
         x += step
 
 
