@@ -507,10 +507,11 @@ def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             dp.rectangle((ox + 5, 15, ox + 7, 21), fill=(30, 30, 30))
             dp.rectangle((ox + 11, 15, ox + 13, 21), fill=(30, 30, 30))
         tex = np.asarray(plate)
-        out.append(f.box(-w / 2 + 0.015, sy, 0.03, 0.26, 0.3, 0.47, (0.96, 0.96, 0.94),
-                         textures={PX: np.rot90(tex, 0).copy()}))
-        out.append(f.box(-w / 2 + 0.06, sy - 0.05, 0.07, 0.05, 0.34, 0.41, (0.1, 0.1, 0.1)))
-        out.append(f.rod((-w / 2 + 0.09, sy - 0.05, 0.37), (-w / 2 + 0.12, sy, 0.02), 0.025,
+        # 1.5 times a real plate's size, so that it shows from the aisle's cameras.
+        out.append(f.box(-w / 2 + 0.015, sy, 0.03, 0.36, 0.28, 0.52, (0.96, 0.96, 0.94),
+                         textures={PX: tex}))
+        out.append(f.box(-w / 2 + 0.07, sy - 0.08, 0.08, 0.06, 0.36, 0.44, (0.1, 0.1, 0.1)))
+        out.append(f.rod((-w / 2 + 0.1, sy - 0.08, 0.4), (-w / 2 + 0.14, sy, 0.02), 0.025,
                          tuple(c / 255 for c in color)))
         return
     # The socket: a white face plate on the wall end.
