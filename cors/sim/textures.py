@@ -208,40 +208,6 @@ def mop_pictogram(draw: ImageDraw.ImageDraw, center: tuple[float, float], s: flo
     draw.arc((bx0 + r * 0.04, by0 - r * 0.22, bx1 - r * 0.04, by0 + r * 0.16), 180, 360, fill=fg, width=max(1, lw // 2))
 
 
-def product_texture(seed: int, length_m: float, height_m: float, ppm: int = 40) -> np.ndarray:
-    """The long face of a shelf: levels of brightly packed products."""
-    rng = random.Random(seed)
-    w, h = max(8, int(length_m * ppm)), max(8, int(height_m * ppm))
-    img = Image.new("RGB", (w, h), (70, 74, 80))
-    draw = ImageDraw.Draw(img)
-    levels = max(2, int(height_m / 0.4))
-    palette = [
-        (200, 40, 40),
-        (40, 120, 200),
-        (240, 200, 40),
-        (60, 160, 70),
-        (240, 130, 30),
-        (150, 60, 160),
-        (230, 230, 225),
-        (120, 80, 50),
-        (30, 170, 170),
-    ]
-    for k in range(levels):
-        y1 = h - k * h / levels - 3
-        y0 = y1 - h / levels + 6
-        draw.rectangle((0, y1, w, y1 + 3), fill=(190, 192, 196))
-        x = 1.0
-        block = rng.choice(palette)
-        while x < w:
-            if rng.random() < 0.25:
-                block = rng.choice(palette)
-            pw = rng.uniform(0.06, 0.14) * ppm
-            top = y0 + rng.uniform(0, 0.3) * (y1 - y0)
-            draw.rectangle((x, top, x + pw - 1, y1), fill=shade(block, rng.uniform(0.85, 1.1)))
-            x += pw
-    return np.asarray(img)
-
-
 @dataclass
 class Layer:
     """A plan-view picture of the floor over ``rect``: colour, coverage and wetness."""
