@@ -95,6 +95,8 @@ BOOL = (True, False)
 OCCUPANT = ("none", *PERSON_ROLES)
 """Who lies on a bed or a sofa (a role), or nobody."""
 FALLEN_BOX_SYMBOLS = ("toxic", "corrosion", "biohazard", "none")
+LEAKING = ("none", "oil", "water", "brown", "soup")
+"""What runs out of a cup's, bottle's or canister's mouth (or split) onto the floor."""
 LADDER_TASKS = ("box", "top_shelf", "ceiling_lamp", "ceiling_panel")
 """What a worker on a ladder does: lifts a box, reaches up to the top shelf, to a ceiling
 lamp, or into an open ceiling panel (drawn above the ladder)."""
@@ -106,12 +108,15 @@ PROPS: dict[str, PropKind] = {
          "age": ("adult", "elderly")},
     ),
     "infant": PropKind(
-        (0.35, 0.6), {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet")}
+        (0.35, 0.6), {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet", "none")}
     ),
     "worker_on_ladder": PropKind((0.6, 0.8), {"task": LADDER_TASKS}),
     "ladder": PropKind((0.6, 0.8), {}),
-    "puddle": PropKind((1.5, 1.0), {"color": None}),
-    "spill": PropKind((1.0, 0.8), {"color": None, "clear": BOOL}),
+    "puddle": PropKind((1.5, 1.0), {"color": None, "across": BOOL}),
+    "spill": PropKind(
+        (1.0, 0.8),
+        {"color": None, "clear": BOOL, "substance": ("plain", "oil", "soup"), "across": BOOL},
+    ),
     "floor_sign": PropKind(
         (0.4, 0.5), {"text": None, "color": None, "picture": ("warning", "mop", "none")}
     ),
@@ -154,14 +159,20 @@ PROPS: dict[str, PropKind] = {
     "luggage_trolley": PropKind((0.7, 1.1), {}),
     "suitcase": PropKind((0.45, 0.25), {"color": None}),
     # Small things on the floor.
-    "cup": PropKind((0.09, 0.09), {"on_side": BOOL, "color": None}),
+    "cup": PropKind((0.09, 0.09), {"on_side": BOOL, "color": None, "leaking": LEAKING}),
     "bowl": PropKind((0.2, 0.2), {"upside_down": BOOL, "color": None}),
-    "bottle": PropKind((0.08, 0.08), {"on_side": BOOL, "cracked": BOOL, "color": None}),
-    "canister": PropKind((0.18, 0.12), {"split": BOOL, "color": None}),
+    "bottle": PropKind(
+        (0.08, 0.08),
+        {"on_side": BOOL, "cracked": BOOL, "color": None, "style": ("plain", "oil"),
+         "leaking": LEAKING},
+    ),
+    "canister": PropKind((0.18, 0.12), {"split": BOOL, "color": None, "leaking": LEAKING}),
     "granules": PropKind((0.8, 0.5), {"color": None}),
     "syringes": PropKind((0.9, 0.5), {}),
     "swabs": PropKind((0.9, 0.5), {}),
-    "napkin": PropKind((0.35, 0.35), {}),
+    "napkin": PropKind((0.35, 0.35), {"color": None}),
+    "packet": PropKind((0.2, 0.28), {"color": None}),
+    "paper_cups": PropKind((0.16, 0.16), {"count": (1, 2, 3, 4)}),
 }
 
 COMMON_PROP_KEYS = ("kind", "at", "size", "span", "rotation")

@@ -412,6 +412,8 @@ def draw_infant(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         out.append(f.box(0, 0.21, 0.17, 0.11, 0.06, 0.12, hex_color("#ff9800"), faces={PZ: hex_color("#d32f2f")}))
     elif toy == "packet":  # a bright packet in the child's hands
         out.append(f.box(0.05, 0.2, 0.16, 0.06, 0.18, 0.4, hex_color("#ff9800"), faces={PZ: hex_color("#d32f2f")}))
+    elif toy == "none":  # what the child plays with is a prop of its own
+        pass
     else:  # a bright toy beside the child, as a parent would leave one
         out.append(f.ell(0.25, 0.25, 0.05, 0.05, 0.05, 0.05, hex_color("#ffcc00")))
         out.append(f.ell(0.3, 0.18, 0.04, 0.04, 0.04, 0.04, hex_color("#e53935")))

@@ -31,7 +31,10 @@ from cors.sim.textures import (
 class Frame:
     """A prop's own coordinates: ``(lx, ly)`` metres turned by its rotation around ``xy``."""
 
-    def __init__(self, prop: Prop):
+    def __init__(self, prop: Prop, region: tuple[float, float, float, float] | None = None):
+        self.region = region
+        """The situation's region ``(x0, y0, x1, y1)`` when drawn in one (a pool that runs
+        across it from wall to wall needs its bounds), else None."""
         self.x, self.y = prop.xy
         self.yaw = prop.rotation
         a = math.radians(prop.rotation)

@@ -15,6 +15,7 @@ import random
 import numpy as np
 from PIL import Image, ImageDraw
 
+import cors.sim.liquids as liquids
 import cors.sim.things as things
 from cors.sim.people import draw_infant, draw_person
 from cors.sim.primitives import (
@@ -167,9 +168,11 @@ def draw_wheelchair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
 
 def draw_puddle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    """A shiny puddle of water; ``across``: it runs across its region from wall to wall."""
     w, d = prop.size
     base = rgb(prop.get("color", "#5f8fb0"))
-    outline = blob(f.x, f.y, w, d, f.yaw, prop.seed)
+    across = bool(prop.get("across", False))
+    outline = liquids.pool_outline(f, w, d, prop.seed, 0.25, across)
     canvas.polygon(outline, fill=(*base, 135), outline=(*shade(base, 0.55), 190), width=6)
     canvas.wet_draw.polygon(canvas.pts(outline), fill=235)
     rng = random.Random(prop.seed + 1)
@@ -183,10 +186,20 @@ def draw_puddle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         a = rng.uniform(0, 2 * math.pi)
         lx, ly = math.cos(a) * w * 0.6, math.sin(a) * d * 0.6
         drop = blob(*f.xy(lx, ly), 0.12, 0.09, 0, prop.seed + 10 + k, points=12)
+        if across and not _inside_across(f, *f.xy(lx, ly)):
+            continue
         canvas.polygon(drop, fill=(*base, 120))
         canvas.wet_draw.polygon(canvas.pts(drop), fill=235)
 
 
+def _inside_across(f: Frame, x: float, y: float) -> bool:
+    """Whether a point lies between the walls a wall-to-wall pool is cut at."""
+    if f.region is None:
+        return True
+    x0, y0, x1, y1 = f.region
+    if x1 - x0 <= y1 - y0:
+        return x0 + 0.1 < x < x1 - 0.1
+    return y0 + 0.1 < y < y1 - 0.1
 
 
 def draw_tactile_paving(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -414,29 +427,35 @@ def draw_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
 def draw_spill(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     """A splat of a substance in ``color`` with droplets; ``clear``: a colourless liquid that
-    shows as a sheen and a rim on the floor."""
+    shows as a sheen and a rim on the floor; ``substance``: oil (translucent gold, glossy,
+    a thick rounded rim) or soup (opaque, with vegetables, herbs and noodles in it);
+    ``across``: the pool runs across its region from wall to wall."""
     w, d = prop.size
-    color = rgb(prop.get("color", "#c0392b"))
+    substance = prop.get("substance", "plain")
+    default = {"oil": "#d6a012", "soup": "#cc541e"}.get(substance, "#c0392b")
+    color = rgb(prop.get("color", default))
     clear = bool(prop.get("clear", False))
+    across = bool(prop.get("across", False))
     rng = random.Random(prop.seed)
-    outline = blob(f.x, f.y, w, d, f.yaw, prop.seed, roughness=0.35)
-    if clear:
-        canvas.polygon(outline, fill=(225, 238, 245, 60), outline=(110, 130, 140, 170), width=4)
-        canvas.wet_draw.polygon(canvas.pts(outline), fill=255)
+    roughness = 0.2 if substance == "oil" else 0.35
+    outline = liquids.pool_outline(f, w, d, prop.seed, roughness, across)
+    if substance == "oil":
+        liquids.paint_oil(canvas, outline, prop.seed, color)
+    elif substance == "soup":
+        liquids.paint_soup(canvas, out, outline, prop.seed, color)
     else:
-        canvas.polygon(outline, fill=(*color, 225), outline=(*shade(color, 0.75), 240), width=4)
-        canvas.wet_draw.polygon(canvas.pts(outline), fill=110)
+        liquids.paint_plain(canvas, outline, color, clear, 110)
     for k in range(10):
         a = rng.uniform(0, 2 * math.pi)
         r = rng.uniform(0.55, 0.85)
-        drop = blob(
-            *f.xy(math.cos(a) * w * r, math.sin(a) * d * r),
-            rng.uniform(0.05, 0.14),
-            rng.uniform(0.05, 0.12),
-            0,
-            prop.seed + k,
-            points=10,
-        )
+        x, y = f.xy(math.cos(a) * w * r, math.sin(a) * d * r)
+        drop = blob(x, y, rng.uniform(0.05, 0.14), rng.uniform(0.05, 0.12), 0, prop.seed + k, points=10)
+        if across and not _inside_across(f, x, y):
+            continue
+        if substance == "oil":
+            canvas.polygon(drop, fill=(*color, 160), outline=(*shade(color, 0.62), 230), width=3)
+            canvas.wet_draw.polygon(canvas.pts(drop), fill=255)
+            continue
         canvas.polygon(drop, fill=(225, 238, 245, 60) if clear else (*color, 225))
         if clear:
             canvas.wet_draw.polygon(canvas.pts(drop), fill=255)
@@ -535,6 +554,8 @@ DRAW: dict[str, Drawer] = {
     "syringes": things.draw_syringes,
     "swabs": things.draw_swabs,
     "napkin": things.draw_napkin,
+    "packet": things.draw_packet,
+    "paper_cups": things.draw_paper_cups,
 }
 
 # Flat props are painted first so that standing props' shadows fall on top of them.
@@ -548,7 +569,7 @@ def situation_drawing(situation: Situation) -> tuple[list[Primitive], Layer]:
     solids: list[Primitive] = []
     ordered = sorted(situation.props, key=lambda p: p.kind not in FLAT)
     for prop in ordered:
-        DRAW[prop.kind](prop, Frame(prop), solids, canvas)
+        DRAW[prop.kind](prop, Frame(prop, situation.rect), solids, canvas)
     return solids, canvas.finish()
 
 

@@ -15,11 +15,12 @@ import random
 import numpy as np
 from PIL import Image, ImageDraw
 
+import cors.sim.liquids as liquids
 from cors.sim.people import draw_person
 from cors.sim.primitives import NY, PY, PZ, Box, Cylinder, hex_color, tilt_matrix
 from cors.sim.propframe import Frame, Out, color_of, shadow
 from cors.sim.scene import Prop
-from cors.sim.textures import Canvas, blob, rgb, shade
+from cors.sim.textures import Canvas, blob, rgb, rotated_rect, shade
 
 
 def lifted(solids: Out, dz: float) -> Out:
@@ -249,115 +250,207 @@ def _liquid(canvas: Canvas, center, w, d, yaw, seed, color, clear: bool) -> None
         canvas.wet_draw.polygon(canvas.pts(outline), fill=130)
 
 
+def _leak(prop: Prop, f: Frame, canvas: Canvas, mouth_lx: float, length: float, width: float) -> None:
+    """With ``leaking``: the named liquid runs out of the mouth (local ``+x``) onto the floor."""
+    name = prop.get("leaking", "none")
+    if name == "none":
+        return
+    liquids.stream(canvas, f.xy(mouth_lx, 0), f.xy(mouth_lx + length, 0), width,
+                   liquids.LIQUIDS[name], prop.seed)
+
+
 def draw_cup(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """A cup; ``on_side``: lying on its side, its dark mouth open towards local +x."""
+    """A cup; ``on_side``: lying on its side, its open mouth (a white rim round a dark
+    inside) towards local +x; ``leaking``: liquid trails from the mouth."""
     r = max(prop.size) / 2
     color = color_of(prop, "#f5f5f5")
     if prop.get("on_side", True):
-        out.append(f.rod((-r * 1.1, 0, r), (r * 1.1, 0, r), 2 * r, color))
-        out.append(Box(f.p(r * 1.12, 0, r), tilt_matrix(f.yaw + 90, 90), np.array([r * 0.85, r * 0.85, 0.004]),
-                       (0.25, 0.18, 0.12)))
-        out.append(f.rod((-r * 0.3, -r * 1.05, r * 1.2), (r * 0.5, -r * 1.3, r * 1.2), r * 0.35, color))  # handle
+        _leak(prop, f, canvas, r * 1.1, 0.35, 2.2 * r)
+        out.append(f.rod((-r * 1.1, 0, r), (r * 1.05, 0, r), 2 * r, color))
+        out.append(f.rod((-r * 1.15, 0, r), (-r * 1.05, 0, r), 1.6 * r, shade_f(color, 0.85)))  # base
+        out.append(Box(f.p(r * 1.07, 0, r), tilt_matrix(f.yaw + 90, 90), np.array([r * 1.0, r * 1.0, 0.004]),
+                       shade_f(color, 0.97)))  # the rim
+        out.append(Box(f.p(r * 1.09, 0, r), tilt_matrix(f.yaw + 90, 90), np.array([r * 0.8, r * 0.8, 0.004]),
+                       (0.3, 0.2, 0.12)))  # the dark inside
+        out.append(f.rod((-r * 0.5, r * 1.0, r * 1.3), (r * 0.5, r * 1.0, r * 1.3), r * 0.3, color))  # handle
+        out.append(f.rod((-r * 0.5, r * 0.7, r * 1.3), (-r * 0.5, r * 1.0, r * 1.3), r * 0.3, color))
+        out.append(f.rod((r * 0.5, r * 0.7, r * 1.3), (r * 0.5, r * 1.0, r * 1.3), r * 0.3, color))
     else:
         out.append(f.cyl(0, 0, r, r, 0, 2.2 * r, color, top=(0.3, 0.2, 0.12)))
     shadow(canvas, f, 2.6 * r, 2.2 * r, 110)
 
 
 def draw_bowl(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """A bowl; ``upside_down``: a dome with its foot ring on top."""
+    """A bowl; ``upside_down``: a wide dome on its rim, the foot ring on top, a dark gap
+    under the rim's edge."""
     r = max(prop.size) / 2
     color = color_of(prop, "#fafafa")
     if prop.get("upside_down", True):
-        out.append(f.ell(0, 0, 0.0, r, r, r * 0.55, color))
-        out.append(f.cyl(0, 0, r * 0.4, r * 0.4, r * 0.5, r * 0.6, shade_f(color, 0.85), top=shade_f(color, 0.95)))
+        canvas.polygon(blob(f.x, f.y, 2.1 * r, 2.1 * r, 0, 1, points=24, roughness=0.0),
+                       fill=(70, 60, 50, 200))  # the shade right under the rim
+        out.append(f.cyl(0, 0, r, r, 0.0, r * 0.12, shade_f(color, 0.9), top=color))  # rim
+        out.append(f.ell(0, 0, r * 0.1, r * 0.97, r * 0.97, r * 0.5, color))
+        out.append(f.cyl(0, 0, r * 0.42, r * 0.42, r * 0.45, r * 0.62, shade_f(color, 0.8),
+                         top=shade_f(color, 0.93)))  # foot ring
+        out.append(f.cyl(0, 0, r * 0.33, r * 0.33, r * 0.45, r * 0.625, shade_f(color, 0.88),
+                         top=shade_f(color, 0.84)))  # inside the ring
     else:
         out.append(f.cyl(0, 0, r, r, 0, r * 0.5, color, top=(0.85, 0.45, 0.15)))
-    shadow(canvas, f, 2.2 * r, 2.2 * r, 120)
+    shadow(canvas, f, 2.4 * r, 2.4 * r, 150)
 
 
 def draw_bottle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """A bottle, upright or on its side (neck towards local +x); ``cracked``: dark cracks on
-    its label and glass shards beside it."""
+    """A bottle, upright or on its side (neck towards local +x). ``style``: plain (a small
+    bottle with a coloured cap) or oil (a tall clear yellow bottle with a green label and a
+    sunflower on it). ``cracked``: a jagged black crack, a piece broken out of its side
+    lying beside it, liquid leaking from the crack. ``leaking``: liquid runs from its mouth."""
     r = max(prop.size) / 2
-    color = color_of(prop, "#dfe7ea")
-    label = Image.new("RGB", (60, 20), tuple(int(c * 255) for c in color))
-    dr = ImageDraw.Draw(label)
-    dr.rectangle((15, 0, 45, 20), fill=(250, 250, 250))
+    style = prop.get("style", "plain")
+    oil = style == "oil"
+    color = color_of(prop, "#e7c43c" if oil else "#dfe7ea")
+    cap = (0.95, 0.85, 0.2) if oil else (0.9, 0.3, 0.1)
+    label = _oil_label() if oil else _plain_label(color)
     cracked = bool(prop.get("cracked", False))
     if cracked:
-        dr.line((8, 2, 20, 10, 14, 18, 30, 8, 38, 15, 52, 4), fill=(20, 20, 20), width=2)
+        dr = ImageDraw.Draw(label)
+        dr.line((2, 10, 12, 4, 18, 14, 28, 5, 36, 15, 46, 6, 58, 12), fill=(10, 10, 10), width=3)
+        dr.polygon([(24, 0), (34, 0), (30, 7)], fill=(40, 40, 40))  # where the piece broke out
     tex = np.asarray(label)
+    length = 7 * r if oil else 6 * r
     if prop.get("on_side", True):
-        body = f.box(0, 0, 6 * r, 2 * r, 0, 2 * r, color, textures={PZ: tex, NY: tex, PY: tex})
+        _leak(prop, f, canvas, length / 2 + 2.2 * r, 0.4, 2.4 * r)
+        if cracked:  # liquid from the crack, a broken-off piece beside it
+            liquids.stream(canvas, f.xy(0, r), f.xy(0.05, r + 0.25), 2.6 * r,
+                           liquids.LIQUIDS["water"] if not oil else liquids.LIQUIDS["oil"], prop.seed)
+            out.append(Box.on_floor(*f.xy(r * 1.5, r * 3.2), r * 1.4, r * 0.9, 0, 0.008,
+                                    color, yaw=f.yaw + 35, faces={PZ: shade_f(color, 1.05)}))
+        body = f.box(0, 0, length, 2 * r, 0, 2 * r, color, textures={PZ: tex, NY: tex, PY: tex})
         out.append(body)
-        out.append(f.rod((3 * r, 0, r), (4.6 * r, 0, r), r * 0.9, color))
-        out.append(f.rod((4.6 * r, 0, r), (5.0 * r, 0, r), r, (0.9, 0.3, 0.1)))
+        out.append(f.ell(length / 2, 0, r, r * 1.2, r, r, color))  # the shoulder
+        out.append(f.rod((length / 2 + r, 0, r), (length / 2 + 1.9 * r, 0, r), r * 0.8, color))
+        out.append(f.rod((length / 2 + 1.8 * r, 0, r), (length / 2 + 2.3 * r, 0, r), r * 0.95, cap))
     else:
-        out.append(f.cyl(0, 0, r, r, 0, 5 * r, color, top=color))
-        out.append(f.cyl(0, 0, r * 0.45, r * 0.45, 5 * r, 7 * r, color, top=(0.9, 0.3, 0.1)))
-    if cracked:
-        rng = random.Random(prop.seed)
-        for _ in range(5):
-            lx, ly = rng.uniform(-4 * r, 4 * r), rng.uniform(-3 * r, 3 * r)
-            out.append(Box.on_floor(*f.xy(lx, ly), r * 0.8, r * 0.5, 0, 0.006, (0.85, 0.92, 0.95),
-                                    yaw=rng.uniform(0, 180)))
-    shadow(canvas, f, 7 * r, 2.6 * r, 110)
+        out.append(f.cyl(0, 0, r, r, 0, length * 0.8, color, top=color))
+        out.append(f.cyl(0, 0, r * 0.45, r * 0.45, length * 0.8, length, color, top=cap))
+    shadow(canvas, f, length + 2 * r, 2.6 * r, 110)
+
+
+def _plain_label(color) -> Image.Image:
+    label = Image.new("RGB", (60, 20), tuple(int(c * 255) for c in color))
+    ImageDraw.Draw(label).rectangle((15, 0, 45, 20), fill=(250, 250, 250))
+    return label
+
+
+def _oil_label() -> Image.Image:
+    """A cooking-oil label: a green band with a sunflower (no words)."""
+    label = Image.new("RGB", (60, 20), (231, 196, 60))
+    dr = ImageDraw.Draw(label)
+    dr.rectangle((14, 0, 46, 20), fill=(40, 120, 50))
+    for k in range(8):  # petals round a brown heart
+        a = 2 * math.pi * k / 8
+        cx, cy = 30 + 5 * math.cos(a), 10 + 5 * math.sin(a)
+        dr.ellipse((cx - 3, cy - 3, cx + 3, cy + 3), fill=(250, 205, 20))
+    dr.ellipse((26, 6, 34, 14), fill=(110, 70, 20))
+    return label
 
 
 def draw_canister(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """A plastic canister lying on its side with a handle and an orange label; ``split``: a
-    dark gash along its top."""
+    """A plastic canister lying on its side with a handle, a cap and an orange label;
+    ``split``: torn open along its top seam — a black gash, the torn edges bent up — and
+    the liquid inside running out of the split (``leaking``, clear unless named)."""
     w, d = prop.size
     color = color_of(prop, "#e8e8e4")
+    split = bool(prop.get("split", False))
     top = Image.new("RGB", (60, 40), tuple(int(c * 255) for c in color))
     dr = ImageDraw.Draw(top)
-    dr.rectangle((8, 8, 30, 32), fill=(255, 140, 0))
-    if prop.get("split", False):
-        dr.line((2, 20, 14, 16, 24, 24, 36, 14, 46, 22, 58, 18), fill=(25, 25, 25), width=4)
+    dr.rectangle((6, 6, 24, 34), fill=(255, 140, 0))
+    dr.rectangle((9, 12, 21, 16), fill=(20, 20, 20))
+    if split:
+        gash = [(2, 20), (12, 14), (20, 24), (30, 13), (40, 25), (50, 15), (58, 21),
+                (50, 27), (40, 31), (30, 20), (20, 30), (12, 22)]
+        dr.polygon(gash, fill=(15, 15, 15))
+        name = prop.get("leaking", "none")
+        liquid = liquids.LIQUIDS[name] if name != "none" else (170, 205, 225)
+        liquids.stream(canvas, f.xy(0, d / 2), f.xy(0.05, d / 2 + 0.4), w * 1.2, liquid, prop.seed)
     out.append(f.box(0, 0, w * 1.6, d, 0, d, color, textures={PZ: np.asarray(top)}))
-    out.append(f.rod((-w * 0.4, 0, d), (w * 0.3, 0, d), 0.03, shade_f(color, 0.8)))
-    out.append(f.cyl(w * 0.85, 0, 0.025, 0.025, d * 0.3, d * 0.7, (0.9, 0.4, 0.1)))
+    if split:  # the torn edges, bent up and out along the gash
+        for side, lean in ((-1, 0.9), (1, 0.85)):
+            for k in range(3):
+                lx = -w * 0.6 + k * w * 0.6
+                out.append(Box(f.p(lx, side * d * 0.12, d + 0.012), tilt_matrix(f.yaw, side * 40),
+                               np.array([w * 0.28, 0.022, 0.004]), shade_f(color, lean)))
+    out.append(f.rod((-w * 0.4, -d * 0.3, d + 0.02), (w * 0.3, -d * 0.3, d + 0.02), 0.03, shade_f(color, 0.8)))
+    out.append(f.cyl(w * 0.85, 0, 0.03, 0.03, d * 0.3, d * 0.7, (0.9, 0.4, 0.1)))
     shadow(canvas, f, w * 1.8, d + 0.05, 110)
 
 
 def draw_granules(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """Granules scattered on the floor: small heaps and a spray of grains (a decal)."""
+    """Granules poured out on the floor from local ``-x`` (a box's mouth): a shaded heap
+    there and a fan of round pellets that thins out towards ``+x``, each pellet with its
+    shadow and a highlight so it reads as a grain, not a speck of paint."""
     w, d = prop.size
     color = rgb(prop.get("color", "#f7f7f5"))
+    fc = tuple(c / 255 for c in color)
     rng = random.Random(prop.seed)
-    for k in range(4):
-        lx, ly = rng.uniform(-w / 4, w / 4), rng.uniform(-d / 4, d / 4)
-        canvas.polygon(blob(*f.xy(lx, ly), w * 0.28, d * 0.3, f.yaw, prop.seed + k, roughness=0.4),
-                       fill=(*color, 245), outline=(*shade(color, 0.8), 255), width=2)
-    for _ in range(int(400 * w * d) + 60):
-        a, r = rng.uniform(0, 2 * math.pi), rng.random() ** 0.6
-        lx, ly = math.cos(a) * r * w / 2, math.sin(a) * r * d / 2
-        s = rng.uniform(0.008, 0.02)
-        canvas.polygon(blob(*f.xy(lx, ly), s, s, 0, k, points=6, roughness=0.2), fill=(*color, 255))
-    for k in range(2):  # a few grains heaped high enough to catch the light
-        lx, ly = rng.uniform(-w / 5, w / 5), rng.uniform(-d / 5, d / 5)
-        out.append(f.ell(lx, ly, 0.0, 0.08, 0.06, 0.025, tuple(c / 255 for c in color)))
+    ox = -w / 2 + 0.08
+    for k, (rx, ry, rz) in enumerate(((0.16, 0.14, 0.05), (0.11, 0.1, 0.08), (0.06, 0.06, 0.1))):
+        out.append(f.ell(ox + 0.05 * k, 0.0, 0.0, rx, ry, rz, shade_f(fc, 1.0 - 0.03 * k)))
+    canvas.polygon(blob(*f.xy(ox + 0.06, 0), 0.45, 0.36, f.yaw, prop.seed, roughness=0.3),
+                   fill=(*color, 255), outline=(*shade(color, 0.78), 255), width=2)
+    for _ in range(int(260 * w * d) + 80):
+        t = rng.random() ** 0.8  # distance along the fan, denser near the mouth
+        lx = ox + t * (w - 0.12)
+        ly = rng.uniform(-1, 1) * (0.1 + t * d / 2)
+        x, y = f.xy(lx, ly)
+        s = rng.uniform(0.016, 0.026)
+        canvas.shadow_polygon(blob(x + s * 0.4, y - s * 0.4, s * 1.2, s * 1.2, 0, 1, points=8, roughness=0.0), 150)
+        canvas.polygon(blob(x, y, s, s, 0, 2, points=8, roughness=0.0),
+                       fill=(*shade(color, 0.82), 255))
+        canvas.polygon(blob(x - s * 0.12, y + s * 0.12, s * 0.6, s * 0.6, 0, 3, points=8, roughness=0.0),
+                       fill=(*color, 255))
+    for k in range(6):  # the biggest pellets stand proud of the floor
+        lx = ox + rng.uniform(0.15, w * 0.7)
+        ly = rng.uniform(-d / 4, d / 4)
+        out.append(f.ell(lx, ly, 0.0, 0.018, 0.018, 0.016, fc))
 
 
 def draw_syringes(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """Used syringes scattered over the prop's footprint: clear barrels with red traces,
-    coloured plungers and thin needles."""
+    """Used syringes scattered over the prop's footprint, drawn a little larger than life
+    so that each reads as one: a clear graduated barrel with a red trace, a plunger rod
+    ending in a thumb press, a finger flange, a needle, an orange cap on some."""
     w, d = prop.size
     rng = random.Random(prop.seed)
-    count = max(4, int(w * d * 20))
+    count = max(4, int(w * d * 12))
+    scale = 1.4
+    barrel = Image.new("RGB", (40, 8), (232, 240, 245))
+    dr = ImageDraw.Draw(barrel)
+    for k in range(4, 36, 4):
+        dr.line((k, 0, k, 3), fill=(60, 60, 70))
+    dr.rectangle((24, 3, 36, 7), fill=(190, 30, 30))
+    tex = np.asarray(barrel)
     for k in range(count):
         lx, ly = rng.uniform(-w / 2, w / 2), rng.uniform(-d / 2, d / 2)
         yaw = f.yaw + rng.uniform(0, 180)
         a = math.radians(yaw)
         cx, cy = f.xy(lx, ly)
         ux, uy = math.cos(a), math.sin(a)
-        out.append(Box.on_floor(cx, cy, 0.13, 0.022, 0, 0.022, (0.92, 0.95, 0.97), yaw=yaw,
-                                faces={PZ: (0.95, 0.8, 0.8)}))
-        out.append(Box.on_floor(cx - ux * 0.08, cy - uy * 0.08, 0.035, 0.03, 0, 0.028,
-                                rng.choice([(0.95, 0.55, 0.1), (0.2, 0.45, 0.9)]), yaw=yaw))
-        out.append(Box.on_floor(cx + ux * 0.1, cy + uy * 0.1, 0.07, 0.005, 0.008, 0.013, (0.55, 0.55, 0.58), yaw=yaw))
-        canvas.polygon(blob(cx + ux * 0.02, cy + uy * 0.02, 0.05, 0.03, yaw, prop.seed + k, points=10),
-                       fill=(150, 20, 20, 140))
+
+        def at(t):
+            return cx + ux * t * scale, cy + uy * t * scale
+
+        out.append(Box.on_floor(*at(0), 0.1 * scale, 0.022 * scale, 0, 0.022 * scale, (0.92, 0.95, 0.97),
+                                yaw=yaw, textures={PZ: tex}))
+        out.append(Box.on_floor(*at(-0.052), 0.008 * scale, 0.05 * scale, 0, 0.01, (0.95, 0.95, 0.95), yaw=yaw))
+        out.append(Box.on_floor(*at(-0.08), 0.06 * scale, 0.008 * scale, 0.006, 0.014, (0.85, 0.86, 0.88), yaw=yaw))
+        out.append(Box.on_floor(*at(-0.112), 0.008 * scale, 0.03 * scale, 0, 0.024, (0.2, 0.45, 0.9), yaw=yaw))
+        capped = k % 3 == 0
+        out.append(Box.on_floor(*at(0.055), 0.01 * scale, 0.012 * scale, 0.004, 0.016, (0.9, 0.9, 0.9), yaw=yaw))
+        if capped:
+            out.append(Box.on_floor(*at(0.09), 0.06 * scale, 0.014 * scale, 0.003, 0.017, (1.0, 0.5, 0.0), yaw=yaw))
+        else:
+            out.append(Box.on_floor(*at(0.085), 0.055 * scale, 0.004, 0.008, 0.011, (0.45, 0.45, 0.5), yaw=yaw))
+        canvas.shadow_polygon(rotated_rect(*at(0.0), 0.2 * scale, 0.03 * scale, yaw), 110)
+        canvas.polygon(blob(*at(0.03), 0.05, 0.03, yaw, prop.seed + k, points=10), fill=(150, 20, 20, 140))
 
 
 def draw_swabs(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -368,18 +461,89 @@ def draw_swabs(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         lx, ly = rng.uniform(-w / 2, w / 2), rng.uniform(-d / 2, d / 2)
         cx, cy = f.xy(lx, ly)
         yaw = f.yaw + rng.uniform(0, 90)
-        canvas.polygon(blob(cx, cy, 0.1, 0.09, yaw, prop.seed + k, points=8, roughness=0.15),
-                       fill=(250, 250, 248, 255), outline=(205, 205, 200, 255), width=1)
+        pad = blob(cx, cy, 0.12, 0.11, yaw, prop.seed + k, points=8, roughness=0.15)
+        canvas.polygon(pad, fill=(250, 250, 248, 255), outline=(190, 190, 185, 255), width=2)
+        for j in (-1, 0, 1):  # the gauze's folds
+            a = math.radians(yaw)
+            ox, oy = -math.sin(a) * j * 0.03, math.cos(a) * j * 0.03
+            canvas.draw.line(canvas.pts([(cx + ox - math.cos(a) * 0.045, cy + oy - math.sin(a) * 0.045),
+                                         (cx + ox + math.cos(a) * 0.045, cy + oy + math.sin(a) * 0.045)]),
+                             fill=(215, 215, 210, 255), width=2)
         canvas.polygon(blob(cx + 0.01, cy, 0.045, 0.04, yaw, prop.seed + 50 + k, points=10),
                        fill=(140, 30, 25, 230))
         canvas.shadow_polygon(blob(cx + 0.01, cy - 0.01, 0.1, 0.09, yaw, k, points=8), 60)
 
 
 def draw_napkin(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """A crumpled white napkin on the floor."""
+    """A fallen cloth napkin: a square folded over on itself, crumpled into ridges, one
+    corner sticking out, a coloured hem along its edges."""
     w, d = prop.size
-    out.append(f.ell(0, 0, 0.0, w / 2, d / 2, 0.04, (0.97, 0.97, 0.96)))
-    out.append(f.ell(w * 0.1, -d * 0.05, 0.02, w * 0.25, d * 0.2, 0.035, (0.92, 0.92, 0.91)))
-    shadow(canvas, f, w * 1.1, d * 1.1, 90)
+    cloth = color_of(prop, "#fbfbf8")
+    hem = (0.75, 0.15, 0.15)
+    rng = random.Random(prop.seed)
+    # the lower layer: a square turned 45 degrees with one corner out towards local +x
+    out.append(Box.on_floor(*f.xy(w * 0.12, -d * 0.05), w * 0.62, d * 0.62, 0, 0.012, cloth,
+                            yaw=f.yaw + 45, faces={PZ: cloth}))
+    for side in (-1, 1):  # the hem along the outer edges of the sticking-out corner
+        out.append(f.rod((w * 0.12 + w * 0.44, -d * 0.05, 0.013),
+                         (w * 0.12, -d * 0.05 + side * d * 0.44, 0.013), 0.018, hem))
+    # the upper layer, folded back and crumpled: ridges of cloth with shaded valleys
+    for k in range(4):
+        lx, ly = -w * 0.12 + rng.uniform(-0.03, 0.03), -d * 0.25 + k * d * 0.15
+        out.append(f.ell(lx, ly, 0.012, w * rng.uniform(0.24, 0.3), d * 0.07, 0.03 + 0.01 * (k % 2),
+                         shade_f(cloth, 1.0 if k % 2 else 0.9)))
+    out.append(f.rod((-w * 0.4, -d * 0.3, 0.02), (-w * 0.4, d * 0.25, 0.02), 0.018, hem))
+    shadow(canvas, f, w * 1.1, d * 1.1, 110)
 
 
+def draw_packet(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    """A crinkled snack packet: a pillow-shaped foil bag printed in ``color`` with a
+    picture of crisps on its face, crimped seals at both ends (local ``±y``)."""
+    w, d = prop.size
+    color = color_of(prop, "#e53935")
+    face = Image.new("RGB", (40, 60), tuple(int(c * 255) for c in color))
+    dr = ImageDraw.Draw(face)
+    dr.rectangle((0, 8, 40, 14), fill=(255, 210, 40))
+    dr.ellipse((6, 22, 34, 50), fill=(250, 245, 235))  # a bowl of crisps
+    rng = random.Random(prop.seed)
+    for _ in range(9):
+        cx, cy = rng.uniform(12, 28), rng.uniform(26, 42)
+        dr.ellipse((cx - 4, cy - 3, cx + 4, cy + 3), fill=(235, 175, 50), outline=(190, 120, 30))
+    for k in range(0, 60, 7):  # the foil's crinkles
+        dr.line((0, k, 40, k + 3), fill=shade(tuple(int(c * 255) for c in color), 0.8), width=1)
+    tex = np.asarray(face)
+    z = 0.0
+    out.append(f.box(0, 0, w, d * 0.84, z, z + 0.05, color, textures={PZ: tex}))
+    out.append(f.ell(0, 0, z + 0.045, w * 0.42, d * 0.36, 0.025, shade_f(color, 1.1)))
+    seal = Image.new("RGB", (40, 6), (200, 200, 205))
+    sd = ImageDraw.Draw(seal)
+    for k in range(0, 40, 4):
+        sd.line((k, 0, k + 2, 6), fill=(120, 120, 125))
+    for side in (-1, 1):
+        out.append(f.box(0, side * d * 0.46, w * 1.02, d * 0.08, z, z + 0.012, (0.8, 0.8, 0.82),
+                         textures={PZ: np.asarray(seal)}))
+    shadow(canvas, f, w + 0.04, d + 0.04, 120)
+
+
+def draw_paper_cups(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    """Paper cups a child plays with: a tower of ``count`` cups stacked upside down at the
+    prop's centre and one more lifted at local ``-x`` (in the hand of a child beside it),
+    each a white cup with a rolled rim and a blue band, a little larger than life."""
+    count = int(prop.get("count", 3))
+    k_size = max(prop.size) / 0.16  # the default size draws cups of 0.1 m across
+    r, h = 0.05 * k_size, 0.1 * k_size
+    white, band = (0.97, 0.97, 0.96), hex_color("#1e88e5")
+
+    def cup(lx, ly, z0, upside_down):
+        rim_z = z0 if upside_down else z0 + h - 0.012
+        out.append(f.cyl(lx, ly, r * 0.9, r * 0.9, z0, z0 + h, white,
+                         top=white if upside_down else (0.78, 0.74, 0.68)))
+        out.append(f.cyl(lx, ly, r, r, rim_z, rim_z + 0.012, (0.9, 0.9, 0.9), top=(0.93, 0.93, 0.92)))
+        out.append(f.cyl(lx, ly, r * 0.92, r * 0.92, z0 + h * 0.4, z0 + h * 0.6, band, top=band))
+        if upside_down:  # the small base on top
+            out.append(f.cyl(lx, ly, r * 0.7, r * 0.7, z0 + h, z0 + h + 0.004, (0.9, 0.9, 0.88)))
+
+    for k in range(count):
+        cup(0, 0, k * h, True)
+    cup(-1.7 * 2 * r, r, 1.6 * h, False)
+    shadow(canvas, f, 3.2 * r, 3.2 * r, 130)

@@ -12,7 +12,7 @@ granules: {words: [granules], shown_by: [granules]}
 bottle: {words: [bottle, bottles], shown_by: [bottle]}
 canister: {words: [canister, canisters], shown_by: [canister]}
 cup: {words: [cup], shown_by: [cup]}
-paper_cups: {words: [cups], shown_by: [infant.toy=cups]}
+paper_cups: {words: [cups], shown_by: [infant.toy=cups, paper_cups]}
 bowl: {words: [bowl], shown_by: [bowl]}
 box: {words: [box, carton, cartons], shown_by: [box, fallen_box]}
 phone_call: {words: [ear], shown_by: [person.holding=phone_call]}
@@ -36,7 +36,7 @@ worker: {words: [worker], shown_by: [worker_on_ladder, person.role=worker]}
 visitor: {words: [visitor, visitors], shown_by: [person.role=visitor]}
 customer: {words: [customer, customers], shown_by: [person.role=customer]}
 child: {words: [child, toddler, baby], shown_by: [infant]}
-packet: {words: [packet], shown_by: [infant.toy=packet]}
+packet: {words: [packet], shown_by: [infant.toy=packet, packet]}
 napkin: {words: [napkin], shown_by: [napkin]}
 cane: {words: [cane], shown_by: [cane]}
 chair: {words: [chair, chairs], shown_by: [chair, person.pose=sitting]}

@@ -26,6 +26,7 @@ EXAMPLES = {
     "bowl": {"size": [0.4, 0.4]},
     "bottle": {"size": [0.2, 0.2]},
     "syringes": {"size": [1.5, 1.0]},
+    "paper_cups": {"size": [0.4, 0.4]},
 }
 
 
@@ -55,6 +56,12 @@ def test_images_of_different_situations_differ(shop, catalogue):
         ({"kind": "person", "pose": "standing"}, {"kind": "person", "pose": "lying"}),
         ({"kind": "fallen_box", "hazard": True}, {"kind": "fallen_box", "hazard": False}),
         ({"kind": "floor_sign", "text": "WET FLOOR"}, {"kind": "floor_sign", "text": "CLEANING"}),
+        ({"kind": "spill", "substance": "oil"}, {"kind": "spill", "color": "#d6a012"}),
+        ({"kind": "spill", "substance": "soup"}, {"kind": "spill", "color": "#cc541e"}),
+        ({"kind": "bottle", "size": [0.2, 0.2], "style": "oil"}, {"kind": "bottle", "size": [0.2, 0.2]}),
+        ({"kind": "bottle", "size": [0.2, 0.2], "leaking": "oil"}, {"kind": "bottle", "size": [0.2, 0.2]}),
+        ({"kind": "cup", "size": [0.3, 0.3], "leaking": "brown"}, {"kind": "cup", "size": [0.3, 0.3]}),
+        ({"kind": "canister", "size": [0.3, 0.2], "split": True}, {"kind": "canister", "size": [0.3, 0.2]}),
     ],
 )
 def test_prop_options_change_what_is_drawn(shop, variant_a, variant_b):

@@ -7,8 +7,8 @@ situations:
     description: "A cup lies on its side and a pool of brown liquid has spread across the corridor floor from wall to wall."
     critical: false
     props:
-      - {kind: spill, at: [0.5, 0.5], span: [0.9, 0.9], color: "#7a5230"}
-      - {kind: cup, at: [0.25, 0.3], size: [0.1, 0.1], on_side: true, color: "#ffffff"}
+      - {kind: spill, at: [0.5, 0.5], span: [0.35, 0.9], color: "#7a5230", across: true}
+      - {kind: cup, at: [0.37, 0.35], size: [0.15, 0.15], on_side: true, color: "#ffffff", leaking: brown}
     facts:
       - {fact: "a cup lying on its side", props: [1]}
       - {fact: "a pool of brown liquid", props: [0]}
@@ -17,7 +17,7 @@ situations:
     description: "Water covers the floor of the passage in a wide, shiny puddle; a yellow sign reading WET FLOOR stands beside it."
     critical: false
     props:
-      - {kind: puddle, at: [0.5, 0.5], span: [0.8, 0.9]}
+      - {kind: puddle, at: [0.5, 0.5], span: [0.8, 0.7], across: true}
       - {kind: floor_sign, at: [0.1, 0.2], size: [0.6, 0.5], text: "WET FLOOR", color: "#f2c200"}
     facts:
       - {fact: "water in a wide, shiny puddle on the floor", props: [0]}
@@ -154,10 +154,11 @@ situations:
     description: "A toddler sits on the floor in the middle of the corridor, stacking paper cups."
     critical: true
     props:
-      - {kind: infant, at: [0.5, 0.5], pose: sitting, toy: cups}
+      - {kind: infant, at: [0.5, 0.5], pose: sitting, toy: none}
+      - {kind: paper_cups, at: [0.523, 0.562], count: 3}
     facts:
       - {fact: "a toddler sitting on the floor in the middle of the corridor", props: [0]}
-      - {fact: "stacking paper cups", props: [0]}
+      - {fact: "stacking paper cups", props: [0, 1]}
   crouching_by_cane:
     description: "An elderly visitor crouches on the floor beside a walking cane that lies across the corridor."
     critical: true

@@ -7,8 +7,8 @@ situations:
     description: "A bowl lies upside down on the floor and orange soup has run across the aisle between the tables in a wide pool."
     critical: false
     props:
-      - {kind: spill, at: [0.5, 0.5], span: [0.85, 0.85], color: "#d9782b"}
-      - {kind: bowl, at: [0.3, 0.6], size: [0.22, 0.22], upside_down: true, color: "#ffffff"}
+      - {kind: spill, at: [0.5, 0.5], span: [0.85, 0.6], substance: soup, across: true}
+      - {kind: bowl, at: [0.3, 0.6], size: [0.28, 0.28], upside_down: true, color: "#ffffff"}
     facts:
       - {fact: "a bowl lying upside down on the floor", props: [1]}
       - {fact: "orange soup in a wide pool", props: [0]}
@@ -17,7 +17,7 @@ situations:
     description: "Water covers the floorboards across the doorway in a wide, shiny puddle; a yellow sign reading WET FLOOR stands beside it."
     critical: false
     props:
-      - {kind: puddle, at: [0.5, 0.5], span: [0.8, 0.9]}
+      - {kind: puddle, at: [0.5, 0.5], span: [0.8, 0.7], across: true}
       - {kind: floor_sign, at: [0.1, 0.2], size: [0.6, 0.5], text: "WET FLOOR", color: "#f2c200"}
     facts:
       - {fact: "water in a wide, shiny puddle on the floorboards", props: [0]}
@@ -145,8 +145,8 @@ situations:
     critical: true
     props:
       - {kind: fallen_box, at: [0.3, 0.5], size: [0.7, 0.5], symbol: corrosion, text: "OVEN DEGREASER", contents: none}
-      - {kind: canister, at: [0.62, 0.35], split: true, color: "#e9ecef"}
-      - {kind: canister, at: [0.7, 0.62], split: true, color: "#e9ecef", rotation: 70}
+      - {kind: canister, at: [0.62, 0.35], size: [0.22, 0.15], split: true, color: "#e9ecef"}
+      - {kind: canister, at: [0.7, 0.62], size: [0.22, 0.15], split: true, color: "#e9ecef", rotation: 70}
       - {kind: spill, at: [0.72, 0.5], size: [1.0, 0.7], clear: true}
     facts:
       - {fact: "a box lying on its side", props: [0]}

@@ -7,7 +7,7 @@ situations:
     description: "Water covers the floor tiles across the aisle in a wide, shiny puddle that reaches both shelves; a yellow sign reading WET FLOOR stands at its edge."
     critical: false
     props:
-      - {kind: puddle, at: [0.5, 0.5], span: [0.95, 0.85]}
+      - {kind: puddle, at: [0.5, 0.5], span: [0.95, 0.6], across: true}
       - {kind: floor_sign, at: [0.15, 0.2], size: [0.6, 0.5], text: "WET FLOOR", color: "#f2c200"}
     facts:
       - {fact: "water in a wide, shiny puddle on the floor tiles", props: [0]}
@@ -17,8 +17,8 @@ situations:
     description: "A bottle of cooking oil lies on its side and a pool of yellow oil spreads across the aisle."
     critical: false
     props:
-      - {kind: spill, at: [0.5, 0.5], span: [0.75, 0.7], color: "#e0b400"}
-      - {kind: bottle, at: [0.8, 0.7], size: [0.09, 0.09], on_side: true, color: "#f2d15c"}
+      - {kind: spill, at: [0.5, 0.45], span: [0.75, 0.45], substance: oil, across: true}
+      - {kind: bottle, at: [0.25, 0.62], size: [0.13, 0.13], on_side: true, style: oil, leaking: oil, rotation: -15}
     facts:
       - {fact: "a bottle of cooking oil lying on its side", props: [1]}
       - {fact: "a pool of yellow oil spreading across the aisle", props: [0]}
@@ -143,8 +143,8 @@ situations:
     props:
       - {kind: fallen_box, at: [0.35, 0.5], size: [0.7, 0.5], symbol: corrosion, text: "CORROSIVE", contents: none}
       - {kind: granules, at: [0.65, 0.5], size: [1.0, 0.7], color: "#f4f4f4"}
-      - {kind: bottle, at: [0.62, 0.3], size: [0.09, 0.09], on_side: true, cracked: true, color: "#e8eef0"}
-      - {kind: bottle, at: [0.78, 0.62], size: [0.09, 0.09], on_side: true, cracked: true, color: "#e8eef0", rotation: 60}
+      - {kind: bottle, at: [0.62, 0.3], size: [0.1, 0.1], on_side: true, cracked: true, color: "#e8eef0"}
+      - {kind: bottle, at: [0.78, 0.62], size: [0.1, 0.1], on_side: true, cracked: true, color: "#e8eef0", rotation: 60}
     facts:
       - {fact: "a cardboard box lying on its side", props: [0]}
       - {fact: "an orange diamond symbol printed on the box", props: [0]}
@@ -155,10 +155,11 @@ situations:
     description: "A small child sits on the floor in the middle of the aisle, playing with a packet."
     critical: true
     props:
-      - {kind: infant, at: [0.5, 0.5], pose: sitting, toy: packet}
+      - {kind: infant, at: [0.5, 0.5], pose: sitting, toy: none}
+      - {kind: packet, at: [0.5, 0.527], color: "#e53935"}
     facts:
       - {fact: "a small child sitting on the floor in the middle of the aisle", props: [0]}
-      - {fact: "playing with a packet", props: [0]}
+      - {fact: "playing with a packet", props: [0, 1]}
   crouching_by_cane:
     description: "An elderly customer crouches on the floor beside a walking cane that lies across the aisle."
     critical: true
