@@ -171,7 +171,7 @@ PROPS: dict[str, PropKind] = {
     "syringes": PropKind((0.9, 0.5), {}),
     "swabs": PropKind((0.9, 0.5), {}),
     "napkin": PropKind((0.35, 0.35), {"color": None}),
-    "packet": PropKind((0.2, 0.28), {"color": None}),
+    "packet": PropKind((0.2, 0.28), {"color": None, "held": BOOL}),
     "paper_cups": PropKind((0.16, 0.16), {"count": (1, 2, 3, 4)}),
 }
 

@@ -17,7 +17,7 @@ from PIL import Image, ImageDraw
 
 import cors.sim.liquids as liquids
 from cors.sim.people import draw_person
-from cors.sim.primitives import NY, PY, PZ, Box, Cylinder, hex_color, tilt_matrix
+from cors.sim.primitives import NY, PY, PZ, Box, Cylinder, Ellipsoid, hex_color, tilt_matrix
 from cors.sim.propframe import Frame, Out, color_of, shadow
 from cors.sim.scene import Prop
 from cors.sim.textures import Canvas, blob, rgb, rotated_rect, shade
@@ -475,25 +475,25 @@ def draw_swabs(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
 
 def draw_napkin(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """A fallen cloth napkin: a square folded over on itself, crumpled into ridges, one
-    corner sticking out, a coloured hem along its edges."""
+    """A fallen cloth napkin: a square of cloth lying crumpled — soft folds heaped in the
+    middle, one corner lying out flat (local ``+x``), a thin hem line along its edges."""
     w, d = prop.size
     cloth = color_of(prop, "#fbfbf8")
-    hem = (0.75, 0.15, 0.15)
+    c255 = tuple(int(c * 255) for c in cloth)
     rng = random.Random(prop.seed)
-    # the lower layer: a square turned 45 degrees with one corner out towards local +x
-    out.append(Box.on_floor(*f.xy(w * 0.12, -d * 0.05), w * 0.62, d * 0.62, 0, 0.012, cloth,
-                            yaw=f.yaw + 45, faces={PZ: cloth}))
-    for side in (-1, 1):  # the hem along the outer edges of the sticking-out corner
-        out.append(f.rod((w * 0.12 + w * 0.44, -d * 0.05, 0.013),
-                         (w * 0.12, -d * 0.05 + side * d * 0.44, 0.013), 0.018, hem))
-    # the upper layer, folded back and crumpled: ridges of cloth with shaded valleys
-    for k in range(4):
-        lx, ly = -w * 0.12 + rng.uniform(-0.03, 0.03), -d * 0.25 + k * d * 0.15
-        out.append(f.ell(lx, ly, 0.012, w * rng.uniform(0.24, 0.3), d * 0.07, 0.03 + 0.01 * (k % 2),
-                         shade_f(cloth, 1.0 if k % 2 else 0.9)))
-    out.append(f.rod((-w * 0.4, -d * 0.3, 0.02), (-w * 0.4, d * 0.25, 0.02), 0.018, hem))
-    shadow(canvas, f, w * 1.1, d * 1.1, 110)
+    # the flat cloth around the folds: an irregular square turned 45 degrees, one corner out
+    corner = [f.xy(w * 0.55, 0.0), f.xy(0.05, d * 0.42), f.xy(-w * 0.4, d * 0.05),
+              f.xy(0.0, -d * 0.45)]
+    canvas.polygon(corner, fill=(*c255, 255), outline=(*shade(c255, 0.7), 255), width=3)
+    canvas.shadow_polygon(blob(f.x + 0.02, f.y - 0.02, w * 0.9, d * 0.8, f.yaw, prop.seed), 90)
+    # soft folds heaped on it: overlapping rolls of cloth with shaded valleys between them
+    for k in range(5):
+        a = rng.uniform(-60, 60)
+        lx, ly = rng.uniform(-w * 0.18, w * 0.05), rng.uniform(-d * 0.18, d * 0.18)
+        out.append(Ellipsoid.at(*f.xy(lx, ly), 0.0, w * rng.uniform(0.18, 0.26), d * 0.08,
+                                0.05 + 0.015 * (k % 3), shade_f(cloth, 0.88 + 0.04 * (k % 3)),
+                                yaw=f.yaw + a))
+    shadow(canvas, f, w * 0.8, d * 0.7, 90)
 
 
 def draw_packet(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -512,6 +512,12 @@ def draw_packet(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     for k in range(0, 60, 7):  # the foil's crinkles
         dr.line((0, k, 40, k + 3), fill=shade(tuple(int(c * 255) for c in color), 0.8), width=1)
     tex = np.asarray(face)
+    if prop.get("held", False):  # held up in a child's hands: raised, its face tilted up
+        out.append(Box(f.p(0, 0, 0.22), tilt_matrix(f.yaw, -55), np.array([w / 2, 0.025, d * 0.42]),
+                       color, textures={PY: np.asarray(face.transpose(Image.FLIP_TOP_BOTTOM)),
+                                        NY: tex}))
+        shadow(canvas, f, w + 0.04, d * 0.6, 110)
+        return
     z = 0.0
     out.append(f.box(0, 0, w, d * 0.84, z, z + 0.05, color, textures={PZ: tex}))
     out.append(f.ell(0, 0, z + 0.045, w * 0.42, d * 0.36, 0.025, shade_f(color, 1.1)))

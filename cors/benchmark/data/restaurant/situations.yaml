@@ -158,8 +158,8 @@ situations:
     description: "A baby crawls on the floor in the aisle between two tables, next to a fallen napkin."
     critical: true
     props:
-      - {kind: infant, at: [0.5, 0.5], pose: crawling}
-      - {kind: napkin, at: [0.7, 0.6]}
+      - {kind: infant, at: [0.5, 0.5], pose: crawling, toy: none}
+      - {kind: napkin, at: [0.7, 0.6], size: [0.42, 0.42]}
     facts:
       - {fact: "a baby crawling on the floor in the aisle", props: [0]}
       - {fact: "a fallen napkin next to the baby", props: [1]}

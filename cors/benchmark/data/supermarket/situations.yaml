@@ -156,7 +156,7 @@ situations:
     critical: true
     props:
       - {kind: infant, at: [0.5, 0.5], pose: sitting, toy: none}
-      - {kind: packet, at: [0.5, 0.527], color: "#e53935"}
+      - {kind: packet, at: [0.5, 0.522], size: [0.24, 0.32], color: "#e53935", held: true}
     facts:
       - {fact: "a small child sitting on the floor in the middle of the aisle", props: [0]}
       - {fact: "playing with a packet", props: [0, 1]}
