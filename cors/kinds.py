@@ -160,7 +160,7 @@ PROPS: dict[str, PropKind] = {
     "suitcase": PropKind((0.45, 0.25), {"color": None}),
     # Small things on the floor.
     "cup": PropKind((0.09, 0.09), {"on_side": BOOL, "color": None, "leaking": LEAKING}),
-    "bowl": PropKind((0.2, 0.2), {"upside_down": BOOL, "color": None}),
+    "bowl": PropKind((0.2, 0.2), {"upside_down": BOOL, "color": None, "spoon": BOOL}),
     "bottle": PropKind(
         (0.08, 0.08),
         {"on_side": BOOL, "cracked": BOOL, "color": None, "style": ("plain", "oil"),

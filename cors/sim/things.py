@@ -282,7 +282,7 @@ def draw_cup(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
 def draw_bowl(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     """A bowl; ``upside_down``: a wide dome on its rim, the foot ring on top, a dark gap
-    under the rim's edge."""
+    under the rim's edge; ``spoon``: a spoon lies beside it."""
     r = max(prop.size) / 2
     color = color_of(prop, "#fafafa")
     if prop.get("upside_down", True):
@@ -296,6 +296,11 @@ def draw_bowl(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
                          top=shade_f(color, 0.84)))  # inside the ring
     else:
         out.append(f.cyl(0, 0, r, r, 0, r * 0.5, color, top=(0.85, 0.45, 0.15)))
+    if prop.get("spoon", False):  # a soup spoon dropped beside it (local +x)
+        steel = (0.78, 0.8, 0.84)
+        out.append(f.ell(r * 1.55, -r * 0.2, 0.0, r * 0.32, r * 0.22, 0.012, steel))
+        out.append(f.rod((r * 1.85, -r * 0.25, 0.008), (r * 3.0, -r * 0.5, 0.012), 0.016, steel))
+        canvas.shadow_polygon(f.rect(r * 2.2, -r * 0.4, r * 1.6, r * 0.3), 90)
     shadow(canvas, f, 2.4 * r, 2.4 * r, 150)
 
 

@@ -63,6 +63,7 @@ def test_images_of_different_situations_differ(shop, catalogue):
         ({"kind": "cup", "size": [0.3, 0.3], "leaking": "brown"}, {"kind": "cup", "size": [0.3, 0.3]}),
         ({"kind": "canister", "size": [0.3, 0.2], "split": True}, {"kind": "canister", "size": [0.3, 0.2]}),
         ({"kind": "packet", "held": True}, {"kind": "packet"}),
+        ({"kind": "bowl", "size": [0.5, 0.5], "spoon": True}, {"kind": "bowl", "size": [0.5, 0.5]}),
     ],
 )
 def test_prop_options_change_what_is_drawn(shop, variant_a, variant_b):

@@ -8,7 +8,7 @@ situations:
     critical: false
     props:
       - {kind: spill, at: [0.5, 0.5], span: [0.85, 0.6], substance: soup, across: true}
-      - {kind: bowl, at: [0.3, 0.6], size: [0.28, 0.28], upside_down: true, color: "#ffffff"}
+      - {kind: bowl, at: [0.3, 0.6], size: [0.28, 0.28], upside_down: true, color: "#ffffff", spoon: true}
     facts:
       - {fact: "a bowl lying upside down on the floor", props: [1]}
       - {fact: "orange soup in a wide pool", props: [0]}
