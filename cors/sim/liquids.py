@@ -51,6 +51,29 @@ def pool_outline(
     return [tuple(p) for p in cut.exterior.coords[:-1]]
 
 
+def wall_mirror(canvas: Canvas, f: Frame, outline, color=(58, 66, 80)) -> None:
+    """Where a wall-to-wall pool meets its walls, the dark mirror image of their bases:
+    bands along both cut edges that fade towards the middle (a still pool mirrors what
+    stands at its edge; the floor layer cannot follow the camera, so it is the dark foot
+    of the wall or shelf that is drawn, which every view along the aisle would see)."""
+    if f.region is None:
+        return
+    x0, y0, x1, y1 = f.region
+    pool = Polygon(outline).buffer(0)
+    steps = ((0.0, 0.12, 120), (0.12, 0.25, 80), (0.25, 0.4, 40))
+    for a, b, alpha in steps:
+        lo = a if a else -_TUCK
+        if x1 - x0 <= y1 - y0:
+            strips = (box(x0 + lo, -1e6, x0 + b, 1e6), box(x1 - b, -1e6, x1 - lo, 1e6))
+        else:
+            strips = (box(-1e6, y0 + lo, 1e6, y0 + b), box(-1e6, y1 - b, 1e6, y1 - lo))
+        for strip in strips:
+            part = pool.intersection(strip)
+            for g in getattr(part, "geoms", [part]):
+                if g.geom_type == "Polygon" and not g.is_empty:
+                    canvas.polygon([tuple(p) for p in g.exterior.coords[:-1]], fill=(*color, alpha))
+
+
 def inset(outline: list[tuple[float, float]], metres: float) -> list[tuple[float, float]]:
     """The outline moved ``metres`` inwards (the light edge of a viscous pool's meniscus)."""
     inner = Polygon(outline).buffer(-metres)

@@ -175,6 +175,8 @@ def draw_puddle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     outline = liquids.pool_outline(f, w, d, prop.seed, 0.25, across)
     canvas.polygon(outline, fill=(*base, 135), outline=(*shade(base, 0.55), 190), width=6)
     canvas.wet_draw.polygon(canvas.pts(outline), fill=235)
+    if across:
+        liquids.wall_mirror(canvas, f, outline)
     rng = random.Random(prop.seed + 1)
     for k in range(3):
         lx, ly = rng.uniform(-w / 3, w / 3), rng.uniform(-d / 3, d / 3)

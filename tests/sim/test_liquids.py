@@ -32,3 +32,15 @@ def test_a_pool_across_its_region_meets_both_long_edges(shop, kind):
 def test_a_pool_not_across_stays_inside_its_size(shop, kind):
     wet, north, south = _wet_rows(shop, {"kind": kind, "at": [0.5, 0.5], "span": [0.4, 0.5]})
     assert not wet[north].any() and not wet[south].any()
+
+
+def test_a_puddle_across_mirrors_the_dark_foot_of_both_walls(shop):
+    prop = {"kind": "puddle", "at": [0.5, 0.5], "span": [0.4, 0.5], "across": True}
+    _, layer = situation_drawing(shop.with_situation(AISLE, [prop]).situations[0])
+    wet, north, south = _wet_rows(shop, prop)
+    mid = wet.shape[0] // 2
+    cols = wet[north] & wet[south] & wet[mid]
+    lum = layer.rgba[..., :3].astype(float).sum(axis=-1)
+    assert cols.any()
+    assert lum[north, cols].mean() < lum[mid, cols].mean() - 30
+    assert lum[south, cols].mean() < lum[mid, cols].mean() - 30
