@@ -161,9 +161,13 @@ def stream(canvas: Canvas, start, end, width: float, color, seed: int) -> None:
         left.append((cx - uy * half, cy + ux * half))
         right.append((cx + uy * half, cy - ux * half))
     band = left + right[::-1]
-    fill = (*color, 150) if color == LIQUIDS["oil"] else (*color, 60 if color == LIQUIDS["water"] else 235)
-    canvas.polygon(band, fill=fill, outline=(*shade(color, 0.62), 220), width=3)
-    canvas.wet_draw.polygon(canvas.pts(band), fill=255)
+    end = blob(ex, ey, width * 1.5, width * 1.5, 0, seed, points=14, roughness=0.15)
+    clear = color == LIQUIDS["water"]
+    fill = (*color, 150 if color == LIQUIDS["oil"] else 90 if clear else 235)
+    edge = (110, 130, 140, 170) if clear else (*shade(color, 0.62), 220)
+    for shape in (end, band):  # a rounded tongue where it spreads, the band into it
+        canvas.polygon(shape, fill=fill, outline=edge, width=3)
+        canvas.wet_draw.polygon(canvas.pts(shape), fill=255)
 
 
 def _glints(canvas: Canvas, outline, seed: int) -> None:

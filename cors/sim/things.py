@@ -375,7 +375,7 @@ def draw_canister(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
                 (50, 27), (40, 31), (30, 20), (20, 30), (12, 22)]
         dr.polygon(gash, fill=(15, 15, 15))
         name = prop.get("leaking", "none")
-        liquid = liquids.LIQUIDS[name] if name != "none" else (170, 205, 225)
+        liquid = liquids.LIQUIDS[name if name != "none" else "water"]
         liquids.stream(canvas, f.xy(0, d / 2), f.xy(0.05, d / 2 + 0.4), w * 1.2, liquid, prop.seed)
     out.append(f.box(0, 0, w * 1.6, d, 0, d, color, textures={PZ: np.asarray(top)}))
     if split:  # the torn edges, bent up and out along the gash
