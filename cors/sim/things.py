@@ -266,7 +266,8 @@ def draw_cup(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     color = color_of(prop, "#f5f5f5")
     if prop.get("on_side", True):
         _leak(prop, f, canvas, r * 1.1, 0.35, 2.2 * r)
-        out.append(f.rod((-r * 1.1, 0, r), (r * 1.05, 0, r), 2 * r, color))
+        out.append(f.rod((-r * 1.1, 0, r), (r * 1.05, 0, r), 1.7 * r, color))
+        out.append(Ellipsoid(f.p(0, 0, r), tilt_matrix(f.yaw, 0), np.array([r * 1.12, r, r]), color))
         out.append(f.rod((-r * 1.15, 0, r), (-r * 1.05, 0, r), 1.6 * r, shade_f(color, 0.85)))  # base
         out.append(Box(f.p(r * 1.07, 0, r), tilt_matrix(f.yaw + 90, 90), np.array([r * 1.0, r * 1.0, 0.004]),
                        shade_f(color, 0.97)))  # the rim

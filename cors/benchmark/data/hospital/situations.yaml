@@ -8,7 +8,7 @@ situations:
     critical: false
     props:
       - {kind: spill, at: [0.5, 0.5], span: [0.35, 0.9], color: "#7a5230", across: true}
-      - {kind: cup, at: [0.37, 0.35], size: [0.15, 0.15], on_side: true, color: "#ffffff", leaking: brown}
+      - {kind: cup, at: [0.3, 0.4], size: [0.15, 0.15], on_side: true, color: "#ffffff", leaking: brown, rotation: 30}
     facts:
       - {fact: "a cup lying on its side", props: [1]}
       - {fact: "a pool of brown liquid", props: [0]}
