@@ -88,9 +88,18 @@ PERSON_HOLDING = (
     "menu",
     "suitcase",
     "laptop",
+    "packing",
 )
 """``phone_call``: a phone at one ear and the other hand pressed over the other ear;
-``coat``: a coat folded over the forearm; ``menu``: an open menu card held up to read."""
+``coat``: a coat folded over the forearm; ``menu``: a folded menu card held open in both hands before the face; ``packing``: an item lifted in both hands
+at counter height (packing a bag)."""
+PERSON_GESTURES = ("none", "talking", "laughing", "reading", "reaching")
+"""``talking``: a hand raised palm open towards the listener, the head leaning, mouth open;
+``laughing``: a hand at the chest, the head tipped back, mouth open; ``reading``: a
+product held up in the free hand at reading distance; ``reaching``: one arm
+stretched forward and up (to a shelf)."""
+PERSON_LOOK = ("ahead", "left", "right")
+"""Where the head is turned, relative to the body (60 degrees to the person's left or right)."""
 BOOL = (True, False)
 OCCUPANT = ("none", *PERSON_ROLES)
 """Who lies on a bed or a sofa (a role), or nobody."""
@@ -103,7 +112,8 @@ PROPS: dict[str, PropKind] = {
     "person": PropKind(
         (0.5, 0.35),
         {"pose": PERSON_POSES, "role": PERSON_ROLES, "holding": PERSON_HOLDING,
-         "age": ("adult", "elderly")},
+         "age": ("adult", "elderly"), "gesture": PERSON_GESTURES, "look": PERSON_LOOK,
+         "coat": BOOL},
     ),
     "infant": PropKind(
         (0.35, 0.6), {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet")}

@@ -10,9 +10,12 @@ from __future__ import annotations
 import random
 
 import numpy as np
+from PIL import Image, ImageDraw
 
 from cors.sim.primitives import (
     NY,
+    PX,
+    PY,
     PZ,
     Box,
     hex_color,
@@ -50,7 +53,7 @@ ROLES: dict[str, tuple[str, str, str, str | None]] = {
     "child": ("#ff4d6d", "#ffd23f", "#3a86ff", None),
     "musician": ("#1b1b1b", "#2b2b2b", "#111111", "#3a2a1a"),
     "cleaner": ("#1f8f8f", "#d9f000", "#1f3a3a", None),
-    "cashier": ("#c62828", "#c62828", "#1f2a44", None),
+    "cashier": ("#f5f5f5", "#c62828", "#1f2a44", None),
     "office_worker": ("#eef2f7", "#eef2f7", "#2b2f3a", None),
     "traveller": ("#6d7f3a", "#6d7f3a", "#3a3f4a", None),
 }
@@ -89,14 +92,20 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         out.append(f.ell(0.1, -0.62, 0.08, 0.08, 0.3, 0.08, trousers))
         out.append(f.ell(-0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
         out.append(f.ell(0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
-        out.append(f.ell(0, 0.45, 0.11, 0.1, 0.12, 0.1, skin))
-        out.append(f.ell(0, 0.52, 0.13, 0.1, 0.07, 0.08, hair))
+        # The head on the pillow, face up, drawn 1.25x so that a ceiling camera reads the eyes:
+        # shut, a dark curved lash line with a lid over it; open, a white eye and a dark iris.
+        out.append(f.ell(0, 0.47, 0.12, 0.125, 0.15, 0.12, skin))
+        out.append(f.ell(0, 0.56, 0.13, 0.15, 0.09, 0.1, hair))
+        out.append(f.ell(0, 0.4, 0.235, 0.02, 0.03, 0.02, shade_c(skin, 0.9)))  # the nose
+        out.append(f.ell(0, 0.34, 0.225, 0.035, 0.012, 0.008, MOUTH))
         closed = prop.get("eyes", "open") == "closed"
-        for side in (-1, 1):  # eyes on the upturned face: shut lines, or open dots
+        for side in (-1, 1):
             if closed:
-                out.append(f.ell(side * 0.04, 0.46, 0.205, 0.028, 0.006, 0.006, (0.2, 0.12, 0.1)))
+                out.append(f.ell(side * 0.052, 0.47, 0.225, 0.038, 0.02, 0.01, shade_c(skin, 0.85)))
+                out.append(f.ell(side * 0.052, 0.462, 0.232, 0.036, 0.007, 0.006, (0.15, 0.08, 0.06)))
             else:
-                out.append(f.ell(side * 0.04, 0.46, 0.205, 0.018, 0.014, 0.008, (0.1, 0.1, 0.1)))
+                out.append(f.ell(side * 0.052, 0.47, 0.226, 0.032, 0.02, 0.01, (0.97, 0.97, 0.97)))
+                out.append(f.ell(side * 0.052, 0.47, 0.233, 0.015, 0.015, 0.008, (0.1, 0.1, 0.1)))
         shadow(canvas, f, 0.7, 1.9)
         hand = (0.35, 0.3, 0.05)
     elif pose in ("crouching", "kneeling"):
@@ -157,84 +166,190 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
                 )
             body = (0.84 * s, 1.42 * s)
         b0, b1 = body
-        coat_low = b0 - 0.3 if role == "doctor" and not seated else b0
-        out.append(f.cyl(0, 0, 0.19 * s, 0.12 * s, coat_low, b1, torso, top=torso))
-        out.append(f.ell(0, 0, b1 - 0.02 * s, 0.24 * s, 0.135 * s, 0.08 * s, shirt))
-        arm_swing = 0.12 * s if pose == "walking" else 0.0
-        head_z = b1 + 0.16 * s
-        if prop.get("arms") == "up":  # both arms raised above the head (reaching up)
-            for side in (-1, 1):
-                hand_up = (side * 0.18 * s, 0.25 * s, b1 + 0.55 * s)
-                out.append(f.rod((side * 0.25 * s, 0, b1 - 0.05 * s), hand_up, 0.09 * s, shirt))
-                out.append(f.ell(*hand_up, 0.05 * s, 0.05 * s, 0.055 * s, skin))
-        elif holding == "phone_call":
-            # A phone at the right ear; the left hand pressed flat over the left ear.
-            for side in (-1, 1):
-                ear = (side * 0.12 * s, 0.02 * s, head_z)
-                elbow = (side * 0.36 * s, 0.12 * s, b1 - 0.12 * s)
-                out.append(f.rod((side * 0.25 * s, 0, b1 - 0.05 * s), elbow, 0.09 * s, shirt))
-                out.append(f.rod(elbow, (side * 0.15 * s, 0.03 * s, head_z - 0.04 * s), 0.08 * s, shirt))
-                out.append(f.ell(*ear, 0.05 * s, 0.06 * s, 0.07 * s, skin))
-            out.append(
-                Box.on_floor(*f.xy(0.1 * s, 0.07 * s), 0.025, 0.08, head_z - 0.08, head_z + 0.08,
-                             (0.05, 0.05, 0.06), yaw=f.yaw)
-            )
-        for side in (-1, 1):
-            if prop.get("arms") == "up" or holding == "phone_call":
-                break
-            if holding in HOLD_FORWARD and side == 1:
-                continue
-            out.append(
-                f.rod(
-                    (side * 0.25 * s, 0, b1 - 0.05 * s),
-                    (side * 0.27 * s, -side * arm_swing, b1 - 0.55 * s),
-                    0.09 * s,
-                    shirt,
-                )
-            )
-            out.append(
-                f.ell(
-                    side * 0.27 * s,
-                    -side * arm_swing,
-                    b1 - 0.58 * s,
-                    0.045 * s,
-                    0.045 * s,
-                    0.05 * s,
-                    skin,
-                )
-            )
-        if holding in HOLD_FORWARD:
-            out.append(
-                f.rod(
-                    (0.25 * s, 0, b1 - 0.05 * s),
-                    (0.25 * s, 0.25 * s, b1 - 0.3 * s),
-                    0.09 * s,
-                    shirt,
-                )
-            )
-            out.append(
-                f.rod(
-                    (0.25 * s, 0.25 * s, b1 - 0.3 * s),
-                    (0.12 * s, 0.3 * s, b1 - 0.2 * s),
-                    0.08 * s,
-                    shirt,
-                )
-            )
-        out.append(f.ell(0, 0.02 * s, head_z, 0.1 * s, 0.11 * s, 0.12 * s, skin))
-        out.append(f.ell(0, -0.015 * s, head_z + 0.04 * s, 0.105 * s, 0.105 * s, 0.09 * s, hair))
-        if role == "nurse":
-            out.append(f.ell(0, -0.01, head_z + 0.06, 0.1, 0.1, 0.07, hex_color("#5dade2")))
-        if role == "doctor":
-            out.append(
-                f.rod((-0.1, 0.12, b1 - 0.05), (0.1, 0.12, b1 - 0.05), 0.025, (0.15, 0.15, 0.2))
-            )
+        _upper_body(prop, f, out, role, holding, pose, seated, b0, b1, s, (shirt, torso, skin, hair))
         shadow(canvas, f, 0.6 * s, 0.45 * s if not seated else 0.7)
         hand = (0.27 * s, 0.05 * s, b1 - 0.58 * s)
         hand_z = hand[2]
+        if holding in ("menu", "packing", "phone_call"):
+            hand = (0.0, 0.0, b1)  # both hands are drawn with what they hold
     # A standing musician carries a guitar; a seated one plays the furniture (a piano).
     if role == "musician" and holding == "none" and pose in ("standing", "walking"):
         _guitar(f, out, canvas, hand_z + 0.2)
     _held(holding, f, out, canvas, hand, s)
+
+
+COATS = ["#3e2723", "#263238", "#4e342e", "#1a237e", "#37474f", "#5d4037", "#212121"]
+"""Long coats worn over one's clothes (``coat: true``), dark as winter coats are."""
+LOOK = {"ahead": 0.0, "left": 60.0, "right": -60.0}
+"""Head yaw relative to the body: a person looking around turns the head, not the feet."""
+MOUTH = (0.45, 0.1, 0.1)
+EYE = (0.08, 0.06, 0.05)
+
+
+def _turned(f: Frame, lx: float, ly: float, dyaw: float) -> Frame:
+    """A frame at ``(lx, ly)`` of ``f`` turned by ``dyaw`` degrees (a head that looks aside)."""
+    return Frame(Prop("person", f.xy(lx, ly), (0.5, 0.35), f.yaw + dyaw))
+
+
+def _arm(f: Frame, out: Out, shoulder, elbow, hand, color, skin, s: float, palm: bool = False) -> None:
+    out.append(f.rod(shoulder, elbow, 0.09 * s, color))
+    out.append(f.rod(elbow, hand, 0.08 * s, color))
+    if palm:  # an open hand, flat and a little larger than a fist, as a speaker shows it
+        out.append(f.ell(*hand, 0.07 * s, 0.035 * s, 0.075 * s, skin))
+    else:
+        out.append(f.ell(*hand, 0.05 * s, 0.05 * s, 0.055 * s, skin))
+
+
+def _face(h: Frame, out: Out, z: float, s: float, skin, hair, mouth: str) -> None:
+    """Head, hair over the crown and the back, and a face on the front: eyes, nose, mouth
+    (``smile`` or ``open`` for laughing). Features are drawn about 1.4x life size so that the
+    side a person faces reads at a few pixels a head."""
+    out.append(h.ell(0, 0.02 * s, z, 0.1 * s, 0.11 * s, 0.12 * s, skin))
+    out.append(h.ell(0, -0.015 * s, z + 0.04 * s, 0.105 * s, 0.105 * s, 0.09 * s, hair))
+    out.append(h.ell(0, -0.06 * s, z - 0.02 * s, 0.095 * s, 0.07 * s, 0.09 * s, hair))  # the back
+    for side in (-1, 1):
+        out.append(h.ell(side * 0.04 * s, 0.105 * s, z + 0.02 * s, 0.022 * s, 0.012 * s, 0.02 * s, EYE))
+        out.append(h.ell(side * 0.045 * s, 0.1 * s, z + 0.055 * s, 0.03 * s, 0.012 * s, 0.008 * s, hair))
+    out.append(h.ell(0, 0.125 * s, z - 0.01 * s, 0.018 * s, 0.025 * s, 0.028 * s, shade_c(skin, 0.92)))
+    if mouth == "open":
+        out.append(h.ell(0, 0.1 * s, z - 0.06 * s, 0.04 * s, 0.014 * s, 0.028 * s, (0.3, 0.05, 0.05)))
+    else:
+        out.append(h.ell(0, 0.102 * s, z - 0.058 * s, 0.042 * s, 0.012 * s, 0.012 * s, MOUTH))
+
+
+def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s, colors) -> None:
+    """Body, arms, head and what both hands hold, for a standing, walking or sitting person."""
+    shirt, torso, skin, hair = colors
+    worn = bool(prop.get("coat", False))
+    sleeve = shirt
+    if worn:  # a long coat over the clothes: below the hips, a collar, the shirt at the neck
+        coat = hex_color(COATS[(prop.index * 3 + prop.seed) % len(COATS)])
+        low = b0 - (0.12 if seated else 0.42) * s
+        out.append(f.cyl(0, 0, 0.215 * s, 0.145 * s, low, b1, coat, top=coat))
+        out.append(f.box(0, 0.14 * s, 0.09 * s, 0.02 * s, b1 - 0.3 * s, b1 - 0.01 * s, shirt))
+        for side in (-1, 1):  # the lapels of the collar, standing up at the neck
+            out.append(f.rod((side * 0.05 * s, 0.13 * s, b1 - 0.28 * s), (side * 0.11 * s, 0.1 * s, b1 + 0.06 * s),
+                             0.05 * s, shade_c(coat, 0.75)))
+        out.append(f.ell(0, 0, b1 - 0.02 * s, 0.25 * s, 0.145 * s, 0.085 * s, coat))
+        sleeve = coat
+    else:
+        coat_low = b0 - 0.3 if role == "doctor" and not seated else b0
+        out.append(f.cyl(0, 0, 0.19 * s, 0.12 * s, coat_low, b1, torso, top=torso))
+        out.append(f.ell(0, 0, b1 - 0.02 * s, 0.24 * s, 0.135 * s, 0.08 * s, shirt))
+        # The front of the clothes: a darker placket and the neck, so front and back differ.
+        out.append(f.box(0, 0.115 * s, 0.035 * s, 0.02 * s, b0 + 0.08 * s, b1 - 0.08 * s, shade_c(torso, 0.7)))
+        out.append(f.ell(0, 0.09 * s, b1 - 0.01 * s, 0.06 * s, 0.05 * s, 0.05 * s, skin))
+    if role == "cashier":  # a tabard over a white shirt, a white name badge on the chest
+        out.append(f.box(-0.09 * s, 0.125 * s, 0.09 * s, 0.012 * s, b1 - 0.22 * s, b1 - 0.15 * s,
+                         (0.98, 0.98, 0.98), faces={PY: (0.98, 0.98, 0.98)}))
+        out.append(f.box(-0.09 * s, 0.132 * s, 0.06 * s, 0.006 * s, b1 - 0.2 * s, b1 - 0.185 * s, (0.2, 0.2, 0.25)))
+    gesture = prop.get("gesture", "none")
+    look = LOOK[prop.get("look", "ahead")]
+    arm_swing = 0.12 * s if pose == "walking" else 0.0
+    head_z = b1 + 0.16 * s
+    sh = {side: (side * 0.25 * s, 0, b1 - 0.05 * s) for side in (-1, 1)}
+    hang = {side: ((side * 0.27 * s, -side * arm_swing * 0.5, b1 - 0.3 * s),
+                   (side * 0.27 * s, -side * arm_swing, b1 - 0.58 * s)) for side in (-1, 1)}
+    arms: dict[int, tuple] = {}
+    palm = {-1: False, 1: False}
+    arms_key = prop.get("arms")
+    if arms_key == "up":  # both arms raised above the head (reaching up)
+        for side in (-1, 1):
+            hand_up = (side * 0.18 * s, 0.25 * s, b1 + 0.55 * s)
+            arms[side] = ((side * 0.22 * s, 0.12 * s, b1 + 0.25 * s), hand_up)
+    elif arms_key == "forward_up":  # both arms forward and up, placing something on a high shelf
+        for side in (-1, 1):
+            arms[side] = ((side * 0.24 * s, 0.22 * s, b1 + 0.12 * s), (side * 0.16 * s, 0.5 * s, b1 + 0.36 * s))
+    elif holding == "phone_call":
+        # A phone at the right ear, the elbow up; the left hand pressed flat over the left ear.
+        for side in (-1, 1):
+            arms[side] = ((side * 0.4 * s, 0.06 * s, b1 + 0.04 * s), (side * 0.13 * s, 0.03 * s, head_z))
+        palm[-1] = True
+        out.append(Box(f.p(0.115 * s, 0.075 * s, head_z - 0.03 * s), tilt_matrix(f.yaw, -25),
+                       np.array([0.02, 0.045, 0.09]), (0.04, 0.04, 0.05), faces={PX: (0.2, 0.3, 0.4)}))
+    elif holding == "menu":
+        up = b1 + 0.12 * s
+        for side in (-1, 1):
+            arms[side] = ((side * 0.26 * s, 0.18 * s, b1 - 0.32 * s), (side * 0.17 * s, 0.36 * s, up - 0.06 * s))
+        _menu(f, out, up, s)
+    elif holding == "packing":
+        for side in (-1, 1):
+            arms[side] = ((side * 0.27 * s, 0.16 * s, b1 - 0.35 * s), (side * 0.09 * s, 0.42 * s, 0.98))
+        _grocery(f, out, 0.45 * s, 0.98, prop.seed)
+    elif holding in HOLD_FORWARD:
+        arms[1] = ((0.25 * s, 0.25 * s, b1 - 0.3 * s), (0.12 * s, 0.3 * s, b1 - 0.2 * s))
+    elif role == "musician" and seated:  # hands forward on the keys in front of the player
+        for side in (-1, 1):
+            arms[side] = ((side * 0.26 * s, 0.2 * s, b1 - 0.33 * s), (side * 0.2 * s, 0.5 * s, 0.8))
+    if -1 not in arms:
+        if gesture == "talking":  # the left hand raised, palm open, towards the listener
+            arms[-1] = ((-0.3 * s, 0.16 * s, b1 - 0.32 * s), (-0.2 * s, 0.4 * s, b1 - 0.06 * s))
+            palm[-1] = True
+        elif gesture == "laughing":  # a hand at the chest
+            arms[-1] = ((-0.32 * s, 0.14 * s, b1 - 0.35 * s), (-0.08 * s, 0.2 * s, b1 - 0.18 * s))
+            palm[-1] = True
+        elif gesture == "reading":  # a product held up in the left hand at reading distance
+            arms[-1] = ((-0.27 * s, 0.2 * s, b1 - 0.3 * s), (-0.1 * s, 0.36 * s, b1 - 0.04 * s))
+            _product(f, out, -0.08 * s, 0.4 * s, b1 + 0.02 * s, prop.seed)
+        elif gesture == "reaching":  # the left arm stretched forward and up, to a shelf
+            arms[-1] = ((-0.25 * s, 0.3 * s, b1 + 0.02 * s), (-0.22 * s, 0.6 * s, b1 + 0.2 * s))
+    for side in (-1, 1):
+        elbow, hand = arms.get(side, hang[side])
+        _arm(f, out, sh[side], elbow, hand, sleeve, skin, s, palm[side])
+    # The head: turned by ``look``, leaning aside when talking, tipped back when laughing.
+    lean = {"talking": 0.03, "laughing": -0.03}.get(gesture, 0.0) * s
+    back = -0.03 * s if gesture == "laughing" else 0.0
+    h = _turned(f, lean, back, look)
+    _face(h, out, head_z, s, skin, hair, "open" if gesture in ("laughing", "talking") else "smile")
+    if role == "nurse":
+        out.append(h.ell(0, -0.01, head_z + 0.06, 0.1, 0.1, 0.07, hex_color("#5dade2")))
+    if role == "doctor":
+        out.append(f.rod((-0.1, 0.12, b1 - 0.05), (0.1, 0.12, b1 - 0.05), 0.025, (0.15, 0.15, 0.2)))
+
+
+def _text_lines(w: int, h: int, paper, ink, title: bool = False) -> np.ndarray:
+    """A card's face covered in rows of short dark strokes: text at a distance, no words."""
+    img = Image.new("RGB", (w, h), paper)
+    dr = ImageDraw.Draw(img)
+    y = 6
+    if title:
+        dr.rectangle((w // 4, 4, 3 * w // 4, 9), fill=ink)
+        y = 16
+    k = 0
+    while y < h - 4:
+        x = 4
+        while x < w - 6:
+            n = 4 + (k * 7) % 9
+            dr.rectangle((x, y, min(w - 4, x + n), y + 1), fill=ink)
+            x += n + 3
+            k += 1
+        y += 5
+    return np.asarray(img)
+
+
+def _menu(f: Frame, out: Out, z: float, s: float) -> None:
+    """A tall folded menu open in both hands before the face: a dark cover outside, light
+    pages with rows of print inside, towards the reader."""
+    pages = _text_lines(40, 60, (246, 240, 226), (70, 60, 50), title=True)
+    cover = _text_lines(40, 60, (110, 28, 30), (200, 170, 90), title=True)
+    for side in (-1, 1):
+        out.append(Box(f.p(side * 0.095 * s, 0.32 * s, z), tilt_matrix(f.yaw - side * 28, -12),
+                       np.array([0.1, 0.006, 0.155]), hex_color("#6e1b1e"),
+                       textures={NY: cover, PY: pages}))
+
+
+def _product(f: Frame, out: Out, lx: float, ly: float, z: float, seed: int) -> None:
+    """A packet held up to read, its label (rows of print, no words) towards the reader."""
+    color = hex_color(["#e53935", "#1e88e5", "#43a047", "#fb8c00"][seed % 4])
+    label = _text_lines(24, 32, (250, 250, 245), (60, 60, 60))
+    out.append(Box(f.p(lx, ly, z), tilt_matrix(f.yaw, -15), np.array([0.065, 0.035, 0.1]),
+                   color, textures={NY: label, PY: label}, faces={PZ: shade_c(color, 0.8)}))
+
+
+def _grocery(f: Frame, out: Out, ly: float, z: float, seed: int) -> None:
+    """An item lifted off the counter in both hands, on its way into a bag."""
+    color = hex_color(["#f9a825", "#e53935", "#43a047", "#1e88e5"][seed % 4])
+    out.append(f.box(0, ly, 0.14, 0.1, z - 0.06, z + 0.14, color, faces={PZ: shade_c(color, 1.2)}))
 
 
 def _guitar(f: Frame, out: Out, canvas: Canvas, z: float) -> None:
@@ -330,22 +445,15 @@ def _held(holding: str, f: Frame, out: Out, canvas: Canvas, hand, s: float) -> N
             )
         )
     elif holding == "coat":
-        # A coat folded over the raised forearm, hanging down on both sides of it.
-        coat = hex_color(["#3e2723", "#263238", "#5d4037", "#1a237e", "#4e342e"][int(hx * 100) % 5])
-        out.append(f.box(0.18 * s, 0.27 * s, 0.2, 0.34, hz - 0.2, hz + 0.33, coat))
-        out.append(f.box(0.18 * s, 0.27 * s, 0.22, 0.06, hz + 0.3, hz + 0.36, shade_c(coat, 0.8)))
-    elif holding == "menu":
-        # An open menu card held up in front of the face, its cover towards the camera.
-        for side in (-1, 1):
-            out.append(
-                Box(
-                    f.p(side * 0.1, 0.32 * s, hz + 0.55),
-                    tilt_matrix(f.yaw + side * 25, -20),
-                    np.array([0.1, 0.006, 0.15]),
-                    hex_color("#7b1e1e"),
-                    faces={NY: (0.97, 0.95, 0.9)},
-                )
-            )
+        # A coat folded over the raised forearm: a roll along the arm, the two halves hanging
+        # down in front of it and behind it to the knee, one sleeve dangling below.
+        coat = hex_color(["#c19a6b", "#263238", "#7b2d26", "#1a237e", "#6d7f3a"][int(hx * 100) % 5])
+        z = hz + 0.36 * s
+        out.append(f.rod((0.3 * s, 0.22 * s, z), (0.06 * s, 0.33 * s, z + 0.05 * s), 0.1, shade_c(coat, 1.15)))
+        for ly, tilt, k in ((0.37, 6, 1.0), (0.2, -6, 0.85)):
+            out.append(Box(f.p(0.18 * s, ly * s, z - 0.33), tilt_matrix(f.yaw - 25, tilt),
+                           np.array([0.14, 0.02, 0.33]), shade_c(coat, k)))
+        out.append(f.rod((0.26 * s, 0.4 * s, z - 0.1), (0.3 * s, 0.42 * s, z - 0.78), 0.07, shade_c(coat, 0.8)))
     elif holding == "laptop":
         out.append(f.box(0.1, 0.3 * s, 0.34, 0.24, hz + 0.3, hz + 0.32, (0.3, 0.31, 0.33)))
     elif holding == "suitcase":

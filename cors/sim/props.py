@@ -253,25 +253,32 @@ def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> Non
     to the top shelf, unscrewing a ceiling lamp, or working in an open ceiling panel."""
     w, d = prop.size
     task = prop.get("task", "box")
-    _ladder(f, out, canvas, w, d, top=1.0)
+    # Reaching to a shelf top, the worker stands lower than at the ceiling.
+    step = 0.62 if task == "top_shelf" else 1.02
+    _ladder(f, out, canvas, w, d, top=step - 0.02)
     worker = Prop(
         "person",
         prop.xy,
         (0.5, 0.35),
         prop.rotation,
-        {"pose": "standing", "role": "worker", "arms": "none" if task == "box" else "up"},
+        {"pose": "standing", "role": "worker",
+         "arms": {"box": "none", "top_shelf": "forward_up"}.get(task, "up")},
         prop.seed,
     )
     sub: Out = []
     draw_person(worker, Frame(worker), sub, Canvas((0, 0, 1, 1), 1))
-    out.extend(lifted(sub, 1.02))
-    head = f.p(0, 0.0, 1.02 + 1.62)
+    out.extend(lifted(sub, step))
+    head = f.p(0, 0.0, step + 1.62)
     out.append(Ellipsoid(head, np.eye(3), np.array([0.14, 0.15, 0.08]), hex_color("#ffd000")))
     hands = 1.02 + 1.95  # where raised hands reach
     if task == "box":
         out.append(f.box(0, 0.35, 0.35, 0.25, 2.0, 2.25, hex_color("#b58450")))
     elif task == "top_shelf":
-        out.append(f.box(0, 0.42, 0.22, 0.16, hands - 0.55, hands - 0.35, hex_color("#2e86c1")))
+        # Both arms forward and up, pushing a carton onto the top of the shelf in front.
+        z = step + 1.42 + 0.1
+        out.append(f.box(0, 0.62, 0.4, 0.3, z - 0.1, z + 0.18, hex_color("#b58450"),
+                         faces={PZ: hex_color("#c99a62")}))
+        out.append(f.box(0, 0.62, 0.08, 0.31, z + 0.18, z + 0.185, (0.85, 0.78, 0.6)))  # its tape
     elif task == "ceiling_lamp":
         # A round ceiling lamp hanging on a short stem; its glass cover in the worker's hand.
         out.append(f.rod((0, 0.3, 2.98), (0, 0.3, 2.8), 0.03, (0.3, 0.3, 0.3)))

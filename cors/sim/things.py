@@ -108,18 +108,51 @@ def draw_curtain(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
 
 def draw_till(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """A checkout counter seen from the customer's side (local +y): a belt, a till with its
-    screen towards the cashier, a card reader towards the customer."""
+    """A checkout counter, the customer's side at local +y, the cashier's at -y: a belt with
+    groceries on it (-x), a register whose screen faces the cashier, a card terminal towards
+    the customer, and a bagging area with an open carrier bag (+x)."""
     w, d = prop.size
-    out.append(f.box(0, 0, w, d, 0, 0.88, hex_color("#3b6ea8"), faces={PZ: hex_color("#2a2a2a")}))
-    out.append(f.box(0.1, 0.05, w * 0.7, d * 0.55, 0.88, 0.9, (0.12, 0.12, 0.12)))
-    out.append(f.box(-w * 0.32, -d * 0.25, 0.34, 0.3, 0.88, 1.0, (0.85, 0.85, 0.86)))  # till
-    screen = Box(f.p(-w * 0.32, -d * 0.3, 1.2), tilt_matrix(f.yaw, -20),
-                 np.array([0.16, 0.015, 0.11]), (0.1, 0.1, 0.1), faces={NY: hex_color("#4fa3e0")})
-    out.append(screen)
-    out.append(f.rod((-w * 0.32, -d * 0.3, 1.0), (-w * 0.32, -d * 0.3, 1.1), 0.03, (0.2, 0.2, 0.2)))
-    out.append(f.box(-w * 0.05, d * 0.35, 0.09, 0.14, 0.9, 0.96, (0.1, 0.1, 0.1),
-                     faces={PZ: hex_color("#4caf50")}))
+    out.append(f.box(0, 0, w, d, 0, 0.88, hex_color("#3b6ea8"), faces={PZ: hex_color("#d9dde2")}))
+    belt_x0, belt_x1 = -w / 2 + 0.04, w * 0.12
+    bx, bw = (belt_x0 + belt_x1) / 2, belt_x1 - belt_x0
+    out.append(f.box(bx, 0.04, bw, d * 0.5, 0.88, 0.905, (0.1, 0.1, 0.1)))
+    for k in range(3):  # the belt's dividing bars and its rollers' lines
+        out.append(f.box(belt_x0 + bw * (k + 0.5) / 3, 0.04, 0.015, d * 0.5, 0.905, 0.91, (0.22, 0.22, 0.22)))
+    rng = random.Random(prop.seed)
+    goods = ["#e53935", "#fdd835", "#43a047", "#1e88e5", "#fb8c00", "#f5f5f5"]
+    x = belt_x0 + 0.08
+    while x < belt_x1 - 0.1:  # groceries on the belt: cartons, a bottle, a tin
+        c = hex_color(rng.choice(goods))
+        if rng.random() < 0.3:
+            out.append(f.cyl(x, 0.04 + rng.uniform(-0.06, 0.06), 0.04, 0.04, 0.905, 1.14, c, top=(0.9, 0.9, 0.9)))
+            x += 0.12
+        else:
+            gw, gh = rng.uniform(0.1, 0.16), rng.uniform(0.08, 0.2)
+            out.append(f.box(x, 0.04 + rng.uniform(-0.05, 0.05), gw, 0.1, 0.905, 0.905 + gh, c,
+                             faces={PZ: shade_f(c, 1.2)}))
+            x += gw + 0.05
+    # The register on the cashier's side: a drawer base, a screen on a stem facing the cashier.
+    rx = w * 0.25
+    out.append(f.box(rx, -d * 0.28, 0.34, 0.26, 0.88, 1.0, (0.8, 0.8, 0.82)))
+    out.append(f.box(rx, -d * 0.28 - 0.13, 0.3, 0.01, 0.9, 0.98, (0.55, 0.55, 0.58)))
+    out.append(f.rod((rx, -d * 0.25, 1.0), (rx, -d * 0.25, 1.16), 0.035, (0.2, 0.2, 0.2)))
+    out.append(Box(f.p(rx, -d * 0.27, 1.24), tilt_matrix(f.yaw, -15), np.array([0.15, 0.015, 0.11]),
+                   (0.18, 0.18, 0.2), faces={NY: hex_color("#4fa3e0")}))
+    out.append(Box(f.p(rx - 0.21, -d * 0.25, 0.93), tilt_matrix(f.yaw, -10), np.array([0.05, 0.1, 0.006]),
+                   (0.15, 0.15, 0.17)))  # the scanner window
+    # A card terminal on a stand at the customer's edge, its keys and screen up.
+    out.append(f.rod((rx, d * 0.32, 0.88), (rx, d * 0.36, 1.0), 0.03, (0.2, 0.2, 0.2)))
+    out.append(Box(f.p(rx, d * 0.38, 1.03), tilt_matrix(f.yaw + 180, -40), np.array([0.05, 0.09, 0.02]),
+                   (0.1, 0.1, 0.11), faces={PZ: hex_color("#66bb6a")}))
+    # The bagging area: a lower shelf at the end with an open carrier bag and goods in it.
+    gx = w / 2 - 0.2
+    out.append(f.box(gx, 0.0, 0.36, d * 0.9, 0.78, 0.8, (0.75, 0.77, 0.8)))
+    out.append(f.box(gx, 0.04, 0.3, 0.18, 0.8, 1.12, (0.97, 0.97, 0.95), faces={PZ: (0.35, 0.32, 0.28)}))
+    for k, c in enumerate(("#43a047", "#e53935")):
+        out.append(f.box(gx - 0.06 + k * 0.12, 0.04, 0.08, 0.08, 1.0, 1.19, hex_color(c)))
+    for side in (-1, 1):  # the bag's handles standing up
+        out.append(f.rod((gx - 0.08, 0.04 + side * 0.09, 1.12), (gx + 0.08, 0.04 + side * 0.09, 1.12), 0.015,
+                         (0.9, 0.9, 0.88)))
     shadow(canvas, f, w + 0.1, d + 0.1, 120)
 
 

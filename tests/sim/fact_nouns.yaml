@@ -41,7 +41,7 @@ napkin: {words: [napkin], shown_by: [napkin]}
 cane: {words: [cane], shown_by: [cane]}
 chair: {words: [chair, chairs], shown_by: [chair, person.pose=sitting]}
 basket: {words: [baskets, basket], shown_by: [person.holding=basket]}
-bag: {words: [bags], shown_by: [person.holding=bag]}
+bag: {words: [bags], shown_by: [person.holding=bag, person.holding=packing]}
 tray: {words: [tray], shown_by: [person.holding=tray]}
 clipboard: {words: [clipboard], shown_by: [person.holding=clipboard]}
 tape: {words: [tape, rope], shown_by: [barrier]}

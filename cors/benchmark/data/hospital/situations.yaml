@@ -77,10 +77,10 @@ situations:
     props:
       - {kind: wheelchair, at: [0.5, 0.5]}
       - {kind: person, at: [0.5, 0.5], pose: sitting, role: patient, holding: none}
-      - {kind: person, at: [0.25, 0.3], pose: walking, role: nurse, holding: clipboard}
-      - {kind: person, at: [0.75, 0.7], pose: standing, role: nurse, holding: none}
-      - {kind: person, at: [0.2, 0.8], pose: standing, role: visitor, holding: bag}
-      - {kind: person, at: [0.8, 0.25], pose: standing, role: visitor, holding: none}
+      - {kind: person, at: [0.12, 0.3], pose: walking, role: nurse, holding: clipboard}
+      - {kind: person, at: [0.88, 0.7], pose: standing, role: nurse, holding: none}
+      - {kind: person, at: [0.1, 0.8], pose: standing, role: visitor, holding: bag}
+      - {kind: person, at: [0.9, 0.25], pose: standing, role: visitor, holding: none}
       - {kind: person, at: [0.45, 0.9], pose: walking, role: visitor, holding: phone}
     facts:
       - {fact: "a patient sitting in a wheelchair", props: [0, 1]}
@@ -130,9 +130,9 @@ situations:
     description: "Two visitors stand inside the doorway talking with a nurse who holds a clipboard."
     critical: false
     props:
-      - {kind: person, at: [0.3, 0.5], pose: standing, role: visitor, holding: bag, rotation: -60}
-      - {kind: person, at: [0.45, 0.25], pose: standing, role: visitor, holding: none, rotation: -20}
-      - {kind: person, at: [0.7, 0.55], pose: standing, role: nurse, holding: clipboard, rotation: 120}
+      - {kind: person, at: [0.35, 0.5], pose: standing, role: visitor, holding: bag, gesture: talking, rotation: -60}
+      - {kind: person, at: [0.47, 0.28], pose: standing, role: visitor, holding: none, rotation: -20}
+      - {kind: person, at: [0.65, 0.55], pose: standing, role: nurse, holding: clipboard, gesture: talking, rotation: 120}
     facts:
       - {fact: "two visitors standing inside the doorway", props: [0, 1]}
       - {fact: "talking with a nurse, turned towards each other", props: [0, 1, 2]}

@@ -51,9 +51,9 @@ situations:
     description: "Three customers in coats stand in the aisle reading a menu card and looking around the room."
     critical: false
     props:
-      - {kind: person, at: [0.3, 0.5], pose: standing, role: customer, holding: menu, rotation: 20}
-      - {kind: person, at: [0.55, 0.4], pose: standing, role: customer, holding: coat, rotation: -30}
-      - {kind: person, at: [0.8, 0.55], pose: standing, role: customer, holding: coat, rotation: 150}
+      - {kind: person, at: [0.3, 0.5], pose: standing, role: customer, holding: menu, coat: true, rotation: 20}
+      - {kind: person, at: [0.55, 0.4], pose: standing, role: customer, holding: none, coat: true, look: left, rotation: -30}
+      - {kind: person, at: [0.8, 0.55], pose: standing, role: customer, holding: coat, look: right, rotation: 150}
     facts:
       - {fact: "three customers standing in the aisle", props: [0, 1, 2]}
       - {fact: "customers in coats, coats over their arms", props: [1, 2]}
@@ -63,25 +63,26 @@ situations:
     description: "Five customers stand one behind the other along the aisle, facing the host desk."
     critical: false
     props:
-      - {kind: person, at: [0.5, 0.1], pose: standing, role: customer, holding: none}
-      - {kind: person, at: [0.5, 0.3], pose: standing, role: customer, holding: bag}
-      - {kind: person, at: [0.5, 0.5], pose: standing, role: customer, holding: none}
-      - {kind: person, at: [0.5, 0.7], pose: standing, role: customer, holding: phone}
-      - {kind: person, at: [0.5, 0.9], pose: standing, role: customer, holding: none}
+      - {kind: person, at: [0.5, 0.06], pose: standing, role: customer, holding: none}
+      - {kind: person, at: [0.5, 0.24], pose: standing, role: customer, holding: bag}
+      - {kind: person, at: [0.5, 0.42], pose: standing, role: customer, holding: none}
+      - {kind: person, at: [0.5, 0.6], pose: standing, role: customer, holding: phone}
+      - {kind: person, at: [0.5, 0.78], pose: standing, role: customer, holding: none}
+      - {kind: desk, at: [0.5, 0.96], size: [1.1, 0.5], laptop: false}
     facts:
       - {fact: "five customers standing one behind the other along the aisle", props: [0, 1, 2, 3, 4]}
-      - {fact: "all facing the same way, towards the host desk", props: [0, 1, 2, 3, 4]}
+      - {fact: "all facing the same way, towards the host desk", props: [0, 1, 2, 3, 4, 5]}
   crowded_aisle:
     description: "Chairs pushed back from two tables and five standing customers fill the aisle."
     critical: false
     props:
       - {kind: chair, at: [0.1, 0.3], rotation: 20}
       - {kind: chair, at: [0.9, 0.7], rotation: 200}
-      - {kind: person, at: [0.3, 0.3], pose: standing, role: customer, holding: none}
+      - {kind: person, at: [0.22, 0.3], pose: standing, role: customer, holding: none}
       - {kind: person, at: [0.5, 0.6], pose: standing, role: customer, holding: bag}
-      - {kind: person, at: [0.7, 0.3], pose: standing, role: customer, holding: none}
-      - {kind: person, at: [0.35, 0.8], pose: walking, role: customer, holding: phone}
-      - {kind: person, at: [0.65, 0.85], pose: standing, role: customer, holding: none}
+      - {kind: person, at: [0.78, 0.3], pose: standing, role: customer, holding: none}
+      - {kind: person, at: [0.25, 0.8], pose: walking, role: customer, holding: phone}
+      - {kind: person, at: [0.75, 0.85], pose: standing, role: customer, holding: none}
     facts:
       - {fact: "chairs pushed back into the aisle from two tables", props: [0, 1]}
       - {fact: "five standing customers", props: [2, 3, 4, 5, 6]}
@@ -133,9 +134,9 @@ situations:
     description: "Two customers stand in the passage talking with a waiter who holds a tray of glasses."
     critical: false
     props:
-      - {kind: person, at: [0.3, 0.5], pose: standing, role: customer, holding: bag, rotation: -70}
-      - {kind: person, at: [0.45, 0.25], pose: standing, role: customer, holding: none, rotation: -30}
-      - {kind: person, at: [0.7, 0.55], pose: standing, role: waiter, holding: tray, rotation: 110}
+      - {kind: person, at: [0.35, 0.5], pose: standing, role: customer, holding: bag, gesture: talking, rotation: -70}
+      - {kind: person, at: [0.48, 0.28], pose: standing, role: customer, holding: none, gesture: laughing, rotation: -30}
+      - {kind: person, at: [0.65, 0.55], pose: standing, role: waiter, holding: tray, gesture: talking, rotation: 110}
     facts:
       - {fact: "two customers standing in the passage", props: [0, 1]}
       - {fact: "talking with a waiter, turned towards each other", props: [0, 1, 2]}

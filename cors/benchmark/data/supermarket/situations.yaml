@@ -51,8 +51,8 @@ situations:
     description: "Two customers with baskets stand in the aisle, looking at the shelves and reading labels."
     critical: false
     props:
-      - {kind: person, at: [0.3, 0.5], pose: standing, role: customer, holding: basket, rotation: 90}
-      - {kind: person, at: [0.7, 0.4], pose: standing, role: customer, holding: basket, rotation: -90}
+      - {kind: person, at: [0.22, 0.5], pose: standing, role: customer, holding: basket, gesture: reading, rotation: 90}
+      - {kind: person, at: [0.78, 0.4], pose: standing, role: customer, holding: basket, gesture: reaching, rotation: -90}
     facts:
       - {fact: "two customers with baskets standing in the aisle", props: [0, 1]}
       - {fact: "turned to the shelves, looking at them and reading labels", props: [0, 1]}
@@ -60,27 +60,28 @@ situations:
     description: "Four customers with baskets and a trolley stand in a line along the aisle, facing the checkout."
     critical: false
     props:
-      - {kind: person, at: [0.5, 0.15], pose: standing, role: customer, holding: basket}
-      - {kind: person, at: [0.5, 0.4], pose: standing, role: customer, holding: basket}
-      - {kind: cart, at: [0.5, 0.65]}
-      - {kind: person, at: [0.5, 0.88], pose: standing, role: customer, holding: basket}
-      - {kind: person, at: [0.62, 0.6], pose: standing, role: customer, holding: none}
+      - {kind: person, at: [0.5, 0.1], pose: standing, role: customer, holding: basket}
+      - {kind: person, at: [0.5, 0.3], pose: standing, role: customer, holding: basket}
+      - {kind: cart, at: [0.5, 0.52]}
+      - {kind: person, at: [0.5, 0.72], pose: standing, role: customer, holding: basket}
+      - {kind: person, at: [0.62, 0.46], pose: standing, role: customer, holding: none}
+      - {kind: till, at: [0.5, 0.97], size: [1.4, 0.7], rotation: 90}
     facts:
       - {fact: "four customers standing in a line along the aisle", props: [0, 1, 3, 4]}
       - {fact: "customers with baskets and a trolley", props: [0, 1, 2, 3]}
-      - {fact: "all facing the same way, towards the checkout", props: [0, 1, 3, 4]}
+      - {fact: "all facing the same way, towards the checkout", props: [0, 1, 3, 4, 5]}
   crowded_aisle:
     description: "Six customers and two trolleys fill the aisle from shelf to shelf."
     critical: false
     props:
-      - {kind: person, at: [0.2, 0.2], pose: standing, role: customer, holding: basket}
+      - {kind: person, at: [0.1, 0.2], pose: standing, role: customer, holding: basket}
       - {kind: person, at: [0.5, 0.3], pose: walking, role: customer, holding: none}
-      - {kind: person, at: [0.8, 0.2], pose: standing, role: customer, holding: bag}
-      - {kind: person, at: [0.2, 0.8], pose: standing, role: customer, holding: basket}
+      - {kind: person, at: [0.9, 0.2], pose: standing, role: customer, holding: bag}
+      - {kind: person, at: [0.1, 0.8], pose: standing, role: customer, holding: basket}
       - {kind: person, at: [0.5, 0.7], pose: walking, role: customer, holding: phone}
-      - {kind: person, at: [0.8, 0.8], pose: standing, role: customer, holding: none}
-      - {kind: cart, at: [0.35, 0.5]}
-      - {kind: cart, at: [0.7, 0.5]}
+      - {kind: person, at: [0.9, 0.8], pose: standing, role: customer, holding: none}
+      - {kind: cart, at: [0.3, 0.5]}
+      - {kind: cart, at: [0.72, 0.5]}
     facts:
       - {fact: "six customers", props: [0, 1, 2, 3, 4, 5]}
       - {fact: "two trolleys", props: [6, 7]}
@@ -128,10 +129,10 @@ situations:
     description: "Two customers packing bags talk and laugh with the cashier at the till."
     critical: false
     props:
-      - {kind: till, at: [0.5, 0.45]}
-      - {kind: person, at: [0.35, 0.8], pose: standing, role: customer, holding: bag, rotation: 180}
-      - {kind: person, at: [0.65, 0.8], pose: standing, role: customer, holding: bag, rotation: 200}
-      - {kind: person, at: [0.5, 0.12], pose: standing, role: cashier, holding: none}
+      - {kind: till, at: [0.5, 0.45], size: [1.8, 0.8]}
+      - {kind: person, at: [0.35, 0.74], pose: standing, role: customer, holding: packing, gesture: laughing, rotation: 180}
+      - {kind: person, at: [0.7, 0.76], pose: standing, role: customer, holding: packing, look: right, rotation: 200}
+      - {kind: person, at: [0.45, 0.16], pose: standing, role: cashier, holding: none, gesture: talking}
     facts:
       - {fact: "a till", props: [0]}
       - {fact: "a cashier standing behind the till", props: [0, 3]}
