@@ -159,6 +159,7 @@ PROPS: dict[str, PropKind] = {
     "piano": PropKind((1.5, 0.6), {}),
     "table": PropKind((0.8, 0.8), {"items": ("none", "plates", "lamp", "menu")}),
     "desk": PropKind((1.4, 0.7), {"laptop": BOOL}),
+    "host_desk": PropKind((0.7, 0.5), {}),
     "printer": PropKind((0.6, 0.5), {}),
     "pallet": PropKind((1.2, 0.8), {"load": ("none", "boxes")}),
     "luggage_trolley": PropKind((0.7, 1.1), {}),

@@ -238,7 +238,7 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
         out.append(f.ell(0, 0, b1 - 0.02 * s, 0.24 * s, 0.135 * s, 0.08 * s, shirt))
         # The front of the clothes: a darker placket and the neck, so front and back differ.
         out.append(f.box(0, 0.115 * s, 0.035 * s, 0.02 * s, b0 + 0.08 * s, b1 - 0.08 * s, shade_c(torso, 0.7)))
-        out.append(f.ell(0, 0.09 * s, b1 - 0.01 * s, 0.06 * s, 0.05 * s, 0.05 * s, skin))
+        out.append(f.ell(0, 0.06 * s, b1 + 0.03 * s, 0.055 * s, 0.05 * s, 0.04 * s, skin))
     if role == "cashier":  # a tabard over a white shirt, a white name badge on the chest
         out.append(f.box(-0.09 * s, 0.125 * s, 0.09 * s, 0.012 * s, b1 - 0.22 * s, b1 - 0.15 * s,
                          (0.98, 0.98, 0.98), faces={PY: (0.98, 0.98, 0.98)}))
@@ -259,14 +259,15 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
             arms[side] = ((side * 0.22 * s, 0.12 * s, b1 + 0.25 * s), hand_up)
     elif arms_key == "forward_up":  # both arms forward and up, placing something on a high shelf
         for side in (-1, 1):
-            arms[side] = ((side * 0.24 * s, 0.22 * s, b1 + 0.12 * s), (side * 0.16 * s, 0.5 * s, b1 + 0.36 * s))
+            arms[side] = ((side * 0.24 * s, 0.26 * s, b1 + 0.1 * s), (side * 0.17 * s, 0.6 * s, b1 + 0.3 * s))
     elif holding == "phone_call":
         # A phone at the right ear, the elbow up; the left hand pressed flat over the left ear.
         for side in (-1, 1):
             arms[side] = ((side * 0.4 * s, 0.06 * s, b1 + 0.04 * s), (side * 0.13 * s, 0.03 * s, head_z))
         palm[-1] = True
-        out.append(Box(f.p(0.115 * s, 0.075 * s, head_z - 0.03 * s), tilt_matrix(f.yaw, -25),
-                       np.array([0.02, 0.045, 0.09]), (0.04, 0.04, 0.05), faces={PX: (0.2, 0.3, 0.4)}))
+        # The phone's broad back turned partly to the front, so that it reads as a phone.
+        out.append(Box(f.p(0.13 * s, 0.06 * s, head_z - 0.01 * s), tilt_matrix(f.yaw + 35, -20),
+                       np.array([0.014, 0.045, 0.085]), (0.04, 0.04, 0.05), faces={PX: (0.25, 0.3, 0.38)}))
     elif holding == "menu":
         up = b1 + 0.12 * s
         for side in (-1, 1):

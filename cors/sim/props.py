@@ -276,9 +276,9 @@ def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> Non
     elif task == "top_shelf":
         # Both arms forward and up, pushing a carton onto the top of the shelf in front.
         z = step + 1.42 + 0.1
-        out.append(f.box(0, 0.62, 0.4, 0.3, z - 0.1, z + 0.18, hex_color("#b58450"),
+        out.append(f.box(0, 0.72, 0.4, 0.3, z - 0.1, z + 0.18, hex_color("#b58450"),
                          faces={PZ: hex_color("#c99a62")}))
-        out.append(f.box(0, 0.62, 0.08, 0.31, z + 0.18, z + 0.185, (0.85, 0.78, 0.6)))  # its tape
+        out.append(f.box(0, 0.72, 0.08, 0.31, z + 0.18, z + 0.185, (0.85, 0.78, 0.6)))  # its tape
     elif task == "ceiling_lamp":
         # A round ceiling lamp hanging on a short stem; its glass cover in the worker's hand.
         out.append(f.rod((0, 0.3, 2.98), (0, 0.3, 2.8), 0.03, (0.3, 0.3, 0.3)))
@@ -530,6 +530,7 @@ DRAW: dict[str, Drawer] = {
     "piano": things.draw_piano,
     "table": things.draw_table,
     "desk": things.draw_desk,
+    "host_desk": things.draw_host_desk,
     "printer": things.draw_printer,
     "pallet": things.draw_pallet,
     "luggage_trolley": things.draw_luggage_trolley,

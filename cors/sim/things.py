@@ -206,6 +206,31 @@ def draw_desk(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     shadow(canvas, f, w + 0.1, d + 0.1, 100)
 
 
+def draw_host_desk(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
+    """A restaurant's host stand: a tall dark-wood podium, its slanted top towards local -y
+    (where the host stands), an open reservation book and a small lamp on it; guests queue
+    on its +y side."""
+    w, d = prop.size
+    wood, dark = hex_color("#5d3a1f"), hex_color("#3b2412")
+    out.append(f.box(0, 0, w, d, 0, 0.08, dark))
+    out.append(f.box(0, 0, w * 0.9, d * 0.8, 0.08, 1.0, wood, faces={PY: shade_f(wood, 1.15)}))
+    for k in range(2):  # panels on the guests' face
+        out.append(f.box(0, d * 0.4 + 0.005, w * 0.7, 0.01, 0.2 + k * 0.4, 0.5 + k * 0.4, shade_f(wood, 0.75)))
+    top = Box(f.p(0, 0, 1.07), tilt_matrix(f.yaw, 15), np.array([w / 2, d / 2, 0.03]), dark)
+    out.append(top)
+    book = Image.new("RGB", (60, 40), (245, 240, 225))
+    dr = ImageDraw.Draw(book)
+    dr.line((30, 0, 30, 40), fill=(120, 100, 80), width=2)
+    for row in range(6, 38, 5):  # rows of names and times: lines, not words
+        dr.line((4, row, 26, row), fill=(90, 90, 100))
+        dr.line((34, row, 56, row), fill=(90, 90, 100))
+    out.append(Box(f.p(0, 0, 1.105), tilt_matrix(f.yaw, 15), np.array([w * 0.32, d * 0.32, 0.006]),
+                   (0.96, 0.94, 0.88), textures={PZ: np.asarray(book)}))
+    out.append(f.rod((w * 0.38, d * 0.3, 1.1), (w * 0.38, d * 0.3, 1.35), 0.02, (0.75, 0.65, 0.3)))
+    out.append(f.cyl(w * 0.38, d * 0.3, 0.07, 0.07, 1.32, 1.42, hex_color("#f3d98a"), top=hex_color("#fff4c8")))
+    shadow(canvas, f, w + 0.1, d + 0.1, 130)
+
+
 def draw_printer(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     """An office printer on its cabinet: paper trays, an output tray with sheets, a panel."""
     w, d = prop.size

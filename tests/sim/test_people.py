@@ -61,11 +61,13 @@ def test_a_cashier_wears_a_name_badge(shop):
 
 
 def test_the_till_is_drawn_with_goods_and_a_bag(shop):
-    till = {"kind": "till"}
-    bare = _pixels(shop, [{**till, "at": [0.5, 0.5], "size": [1.8, 0.8]}], ABOVE)
-    colours = {tuple(p // 40) for p in bare.reshape(-1, 3)}
-    # The belt's groceries add saturated colours that the blue counter alone does not have.
-    assert len(colours) >= 25
+    empty = _pixels(shop, [{"kind": "cart", "at": [0.05, 0.05]}], ABOVE)
+    till = _pixels(shop, [{"kind": "till", "at": [0.5, 0.5], "size": [1.8, 0.8]}], ABOVE)
+    drawn = np.abs(till - empty).max(axis=-1) > 30
+    r, g, b = (till[..., k] for k in range(3))
+    warm = drawn & (r > 170) & (b < 110)  # red, orange and yellow groceries on the belt
+    white = drawn & (till.min(axis=-1) > 225)  # the carrier bag in the bagging area
+    assert warm.sum() >= 10 and white.sum() >= 10
 
 
 def test_a_closed_eyed_patient_differs_from_an_open_eyed_one(shop):

@@ -98,7 +98,7 @@ situations:
     description: "A worker stands near the top of a stepladder in the middle of the aisle, reaching up to the top shelf."
     critical: true
     props:
-      - {kind: worker_on_ladder, at: [0.5, 0.5], task: top_shelf, rotation: 90}
+      - {kind: worker_on_ladder, at: [0.36, 0.5], task: top_shelf, rotation: 90}
     facts:
       - {fact: "a worker standing near the top of a stepladder", props: [0]}
       - {fact: "the stepladder in the middle of the aisle", props: [0]}
