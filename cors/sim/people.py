@@ -127,8 +127,8 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
                     shirt,
                 )
             )
-        out.append(f.ell(0, 0.2 * s, hip + 0.66 * s, 0.1 * s, 0.11 * s, 0.11 * s, skin))
-        out.append(f.ell(0, 0.16 * s, hip + 0.71 * s, 0.105 * s, 0.1 * s, 0.08 * s, hair))
+        # The head bent forward over the hands, its face towards the floor in front.
+        _face(_turned(f, 0, 0.18 * s, 0), out, hip + 0.67 * s, s, skin, hair, "smile")
         shadow(canvas, f, 0.6 * s, 0.7 * s)
         hand = (0.2 * s, 0.45 * s, hip * 0.5)
     else:

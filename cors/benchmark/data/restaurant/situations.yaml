@@ -68,7 +68,7 @@ situations:
       - {kind: person, at: [0.5, 0.42], pose: standing, role: customer, holding: none}
       - {kind: person, at: [0.5, 0.6], pose: standing, role: customer, holding: phone}
       - {kind: person, at: [0.5, 0.78], pose: standing, role: customer, holding: none}
-      - {kind: host_desk, at: [0.5, 0.96], rotation: 180}
+      - {kind: host_desk, at: [0.58, 0.96], rotation: 180}
     facts:
       - {fact: "five customers standing one behind the other along the aisle", props: [0, 1, 2, 3, 4]}
       - {fact: "all facing the same way, towards the host desk", props: [0, 1, 2, 3, 4, 5]}

@@ -65,7 +65,7 @@ situations:
       - {kind: cart, at: [0.5, 0.52]}
       - {kind: person, at: [0.5, 0.72], pose: standing, role: customer, holding: basket}
       - {kind: person, at: [0.62, 0.46], pose: standing, role: customer, holding: none}
-      - {kind: till, at: [0.5, 0.97], size: [1.4, 0.7], rotation: 90}
+      - {kind: till, at: [0.66, 0.94], size: [1.4, 0.7], rotation: 90}
     facts:
       - {fact: "four customers standing in a line along the aisle", props: [0, 1, 3, 4]}
       - {fact: "customers with baskets and a trolley", props: [0, 1, 2, 3]}
