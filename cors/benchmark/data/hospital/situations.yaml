@@ -77,11 +77,11 @@ situations:
     props:
       - {kind: wheelchair, at: [0.5, 0.5]}
       - {kind: person, at: [0.5, 0.5], pose: sitting, role: patient, holding: none}
-      - {kind: person, at: [0.12, 0.3], pose: walking, role: nurse, holding: clipboard}
-      - {kind: person, at: [0.88, 0.7], pose: standing, role: nurse, holding: none}
-      - {kind: person, at: [0.1, 0.8], pose: standing, role: visitor, holding: bag}
-      - {kind: person, at: [0.9, 0.25], pose: standing, role: visitor, holding: none}
-      - {kind: person, at: [0.45, 0.9], pose: walking, role: visitor, holding: phone}
+      - {kind: person, at: [0.12, 0.42], pose: walking, role: nurse, holding: clipboard}
+      - {kind: person, at: [0.88, 0.58], pose: standing, role: nurse, holding: none}
+      - {kind: person, at: [0.14, 0.6], pose: standing, role: visitor, holding: bag}
+      - {kind: person, at: [0.86, 0.4], pose: standing, role: visitor, holding: none}
+      - {kind: person, at: [0.5, 0.64], pose: walking, role: visitor, holding: phone}
     facts:
       - {fact: "a patient sitting in a wheelchair", props: [0, 1]}
       - {fact: "two nurses", props: [2, 3]}
