@@ -91,6 +91,12 @@ def zoom_to_read(face: TextFace, camera: Camera, min_fov: float = 12.0) -> Camer
     return zoomed if read(face, zoomed).readable else None
 
 
+TURN_LIMITS: dict[str, float] = {"fallen_box": 60.0}
+"""How far (degrees) a text prop of these kinds may be turned to read. A fallen box's open
+end points at what spilled out of it (other props of the situation): turned further, the
+box would lie with its open end away from its own contents."""
+
+
 def turn_to_read(
     props: Sequence[Mapping[str, Any]],
     faces_of,
@@ -109,7 +115,8 @@ def turn_to_read(
         key = "rotation"
         base = float(prop.get(key, 0.0) or 0.0)
         best: tuple[float, dict[str, Any]] | None = None
-        for step in sorted(range(-165, 181, 15), key=abs):
+        limit = TURN_LIMITS.get(str(prop.get("kind", "")), 180.0)
+        for step in sorted((s for s in range(-165, 181, 15) if abs(s) <= limit), key=abs):
             trial = {**prop, key: base + step}
             readings = [best_reading(f, cameras, 0.0) for f in faces_of(trial, i)]
             px = max((r.glyph_px for r in readings if r), default=0.0)
