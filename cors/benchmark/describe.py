@@ -118,6 +118,9 @@ class Describer:
         self.save_dir = save_dir  # where rendered images are kept (the run's images/), if anywhere
         self.name = name or judge.name
         self._texts: dict[str, asyncio.Future[dict[str, str]]] = {}
+        # a scenario's images, rendered once per run: a deferred scenario is asked again in
+        # every batch round, and rendering is the cost of asking
+        self._images: dict[str, dict[str, list[bytes]]] = {}
 
     @property
     def client(self) -> Any:
@@ -140,13 +143,9 @@ class Describer:
         from cors.llm_judge import JudgeError
 
         scenario = bench_problem.scenario
-        if self.images_dir is not None:
-            images = images_from_render_dir(self.images_dir, scenario.id)
-        else:
-            environment = self.problem_set.environments[bench_problem.env]
-            images = await asyncio.to_thread(render_region_images, environment, scenario)
-            if self.save_dir is not None:
-                save_region_images(self.save_dir, scenario.id, images)
+        images = self._images.get(scenario.id)
+        if images is None:
+            images = self._images[scenario.id] = await self._images_of(bench_problem)
         regions = list(images)
         # every region is asked before any outcome counts, so a batch round collects them all
         answers = await asyncio.gather(*(self.judge.describe(images[r]) for r in regions), return_exceptions=True)
@@ -161,6 +160,16 @@ class Describer:
             if isinstance(answer, BaseException):
                 raise answer
         return {rid: answer.value for rid, answer in zip(regions, answers)}
+
+    async def _images_of(self, bench_problem: Any) -> dict[str, list[bytes]]:
+        scenario = bench_problem.scenario
+        if self.images_dir is not None:
+            return images_from_render_dir(self.images_dir, scenario.id)
+        environment = self.problem_set.environments[bench_problem.env]
+        images = await asyncio.to_thread(render_region_images, environment, scenario)
+        if self.save_dir is not None:
+            save_region_images(self.save_dir, scenario.id, images)
+        return images
 
     async def __call__(self, bench_problem: Any, problem: Problem) -> Problem:
         texts = await self.texts_of(bench_problem)

@@ -44,3 +44,18 @@ def another_process_holding_the_run_lock(out):
     finally:
         holder.stdin.close()
         holder.wait(timeout=30)
+
+
+@pytest.fixture(scope="session")
+def restaurant_s1_images(tmp_path_factory):
+    """A ``cors render`` directory of restaurant-v2/s1 (the describer tests' slice), rendered
+    once per test process for the tests whose claim is about batches, not about rendering
+    (the runs that render in-process are test_a_live_run_... and test_a_vlm_describer_...)."""
+    from typer.testing import CliRunner
+
+    from cors.cli import app
+
+    out = tmp_path_factory.mktemp("renders")
+    result = CliRunner().invoke(app, ["render", "restaurant", "--scenario", "restaurant-v2/s1", "--out", str(out), "--jobs", "1"])
+    assert result.exit_code == 0, result.output
+    return out

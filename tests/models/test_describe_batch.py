@@ -54,11 +54,17 @@ def bench(*args):
     [("anthropic:claude-haiku-4-5", "anthropic:claude-sonnet-4-5", "anthropic"),
      ("openai:gpt-4o-mini", "openai:gpt-4o", "openai")],
 )
-def test_batch_export_writes_the_describe_requests_first_then_the_judge_rounds(server, tmp_path, judge, vlm, provider):
+def test_batch_export_writes_the_describe_requests_first_then_the_judge_rounds(
+    server, tmp_path, judge, vlm, provider, restaurant_s1_images
+):
+    """Every round is a new ``cors bench run``, as a user runs them; the describer reads the
+    images of a ``cors render`` directory (``--images``, rendered once for the session), since
+    rendering them again in each of the rounds proves nothing the in-process renders below
+    do not (a live run, a batch-mode run and a dry run each render the slice)."""
     pytest.importorskip("PIL")
     cache, out, batches = tmp_path / "c.sqlite", tmp_path / "run", tmp_path / "batches"
     common = ["--model", judge, "--describer", vlm, "--base-url", server.url, "--cache", str(cache),
-              "--out", str(out), "--batch-export", str(batches)]
+              "--out", str(out), "--batch-export", str(batches), "--images", str(restaurant_s1_images)]
     describe_file, judge_file = batches / f"batch-describe-{provider}.jsonl", batches / f"batch-{provider}.jsonl"
 
     first = bench(*common)
@@ -156,3 +162,37 @@ def test_images_that_cannot_be_kept_are_a_one_line_error(tmp_path):
     blocker.write_text("a file where the images folder would go")
     with pytest.raises(DescriberError, match="cannot keep the rendered images in"):
         save_region_images(blocker, "restaurant-v2/s1", {"wet": [PNG]})
+
+
+def test_a_deferred_scenario_is_asked_again_with_the_images_it_was_first_given(restaurant_s1_images, tmp_path):
+    """Across batch rounds the describer takes a scenario's images once: the second round
+    asks again from them even though the render directory is gone by then."""
+    import asyncio
+    import shutil
+    from types import SimpleNamespace
+
+    from cors.benchmark.describe import Describer
+    from cors.models.errors import Deferred
+
+    images = tmp_path / "renders"
+    shutil.copytree(restaurant_s1_images, images)
+    asked: list[list[bytes]] = []
+
+    class ScriptedJudge:  # defers every request of the first round, then answers
+        name = "scripted"
+        model = SimpleNamespace(dry_run=False)
+
+        async def describe(self, pngs):
+            asked.append(pngs)
+            if len(asked) == 1:
+                raise Deferred("set aside for a batch")
+            return SimpleNamespace(value="scripted description")
+
+    describer = Describer(ScriptedJudge(), problem_set=None, images_dir=images)
+    problem = SimpleNamespace(scenario=SimpleNamespace(id="restaurant-v2/s1"), env="restaurant")
+    with pytest.raises(Deferred):
+        asyncio.run(describer.texts_of(problem))
+    shutil.rmtree(images)
+    texts = asyncio.run(describer.texts_of(problem))
+    assert texts and set(texts.values()) == {"scripted description"}
+    assert asked[-1] == asked[0] and asked[0][0].startswith(PNG)
