@@ -146,12 +146,20 @@ class CandidateSelection:
         self.judge = judge
         self.m = m
         self.name = name
+        # The candidates of each (map, start, goal), built once: the problems of a pair share
+        # them (one per instruction), and the Hausdorff distances are the cost. The map is
+        # kept with its routes, so that its id is never another map's.
+        self._built: dict[tuple[int, Place, Place], tuple[TopologicalMap, tuple[Route, ...]]] = {}
 
     def candidates(self, problem: Problem) -> list[Route]:
         """The routes this planner shows for ``problem`` (from geometry alone; no model).
 
         Raises :class:`~cors.errors.NoRoute` when the goal cannot be reached."""
-        return candidate_routes(problem.map, problem.start, problem.goal, self.m)
+        key = (id(problem.map), problem.start, problem.goal)
+        if key not in self._built:
+            routes = candidate_routes(problem.map, problem.start, problem.goal, self.m)
+            self._built[key] = (problem.map, tuple(routes))
+        return list(self._built[key][1])
 
     async def plan(self, problem: Problem) -> PlanResult:
         problem.check()
