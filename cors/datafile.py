@@ -121,6 +121,40 @@ _UniqueKeyLoader.add_constructor(
 )
 
 
+if getattr(yaml, "__with_libyaml__", False):
+
+    class _FastUniqueKeyLoader(yaml.CSafeLoader):
+        """:class:`_UniqueKeyLoader` over libyaml's parser (several times faster; libyaml
+        refuses nesting beyond its own limit, and the depth is checked on the composed
+        nodes). Only a file it reads without complaint is taken from it: any problem is
+        reported by :class:`_UniqueKeyLoader`, so every message is the same either way."""
+
+        def get_single_node(self):  # noqa: ANN201 - PyYAML's signature
+            node = super().get_single_node()
+            if node is not None:
+                _check_expansion(node)
+            return node
+
+    _FastUniqueKeyLoader.add_constructor(
+        yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping
+    )
+else:  # pragma: no cover - PyYAML built without libyaml
+    _FastUniqueKeyLoader = None
+
+
+def _load_yaml(text: str) -> Any:
+    """``text`` parsed by the fast loader where it reads it without complaint, else by
+    :class:`_UniqueKeyLoader` (which then raises the problem, as it always did)."""
+    if _FastUniqueKeyLoader is not None:
+        try:
+            data = yaml.load(text, Loader=_FastUniqueKeyLoader)  # noqa: S506 - a CSafeLoader subclass
+            if _value_problem(data) is None:
+                return data
+        except (yaml.YAMLError, MapError, RecursionError, ValueError):
+            pass
+    return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+
+
 def _json_pairs(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for key, value in pairs:
@@ -153,7 +187,7 @@ def read_data(path: str | Path) -> Any:
         if path.suffix.lower() in (".json", ".geojson"):
             data = json.loads(text, object_pairs_hook=_json_pairs)
         else:
-            data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+            data = _load_yaml(text)
         problem = _value_problem(data)
     except MapError as exc:
         raise MapError(exc.problems, source) from None

@@ -8,16 +8,25 @@ holding a copy of ``examples/``: ``bash`` blocks line by line (``\\`` continues 
 in an installed environment); a command that names a hosted model (``--model`` with a
 provider) needs a key and is skipped. Nothing else is skipped, so an example that drifts from
 the code fails this test.
+
+A ``cors`` command runs with the words the README gives it, in the test's process (the
+``cors`` console script's ``main``, as ``cors`` runs it) rather than in a new interpreter
+each: importing the package again for each of a dozen commands was most of this test's time.
+The simulator's command, which starts worker processes of its own, runs as ``python -m
+cors.cli`` in a new interpreter, and so do the ``python`` blocks.
 """
 
 from __future__ import annotations
 
+import contextlib
+import io
 import os
 import re
 import shlex
 import shutil
 import subprocess
 import sys
+import traceback
 from pathlib import Path
 
 import pytest
@@ -65,11 +74,35 @@ def workdir(tmp_path: Path) -> Path:
 
 
 def run_cors(argv: list[str], cwd: Path) -> subprocess.CompletedProcess[str]:
+    """``argv`` run in a new interpreter, as ``python -m cors.cli ARGS``."""
     env = dict(os.environ, PYTHONPATH=str(ROOT), NO_COLOR="1", COLUMNS="120")
     return subprocess.run(
         [sys.executable, "-m", "cors.cli", *argv[1:]],
         cwd=cwd, env=env, capture_output=True, text=True, timeout=300,
     )
+
+
+def run_cors_here(argv: list[str], cwd: Path, monkeypatch) -> subprocess.CompletedProcess[str]:
+    """``argv`` run in this process through the console script's ``main`` (its one-line
+    errors and exit codes included), in ``cwd``; the same result as :func:`run_cors`."""
+    from cors.cli import main
+
+    monkeypatch.chdir(cwd)
+    monkeypatch.setattr(sys, "argv", list(argv))
+    monkeypatch.setenv("NO_COLOR", "1")
+    monkeypatch.setenv("COLUMNS", "120")
+    out, err = io.StringIO(), io.StringIO()
+    code: int | str | None = 0
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            main()
+        except SystemExit as exc:
+            code = exc.code
+        except BaseException:  # noqa: BLE001 - reported as the traceback a user would see
+            traceback.print_exc()
+            code = 1
+    code = 0 if code is None else code if isinstance(code, int) else 1
+    return subprocess.CompletedProcess(argv, code, out.getvalue(), err.getvalue())
 
 
 def test_readme_has_runnable_examples():
@@ -84,7 +117,7 @@ GROUPS["the rest"] = lambda argv: not GROUPS["simulator"](argv)
 
 
 @pytest.mark.parametrize("group", list(GROUPS))
-def test_every_readme_example_runs_as_copied(workdir: Path, group: str):
+def test_every_readme_example_runs_as_copied(workdir: Path, group: str, monkeypatch):
     takes = GROUPS[group]
     ran = 0
     for lang, body in blocks(README.read_text()):
@@ -104,7 +137,7 @@ def test_every_readme_example_runs_as_copied(workdir: Path, group: str):
                 if argv[0] in SETUP or needs_key(argv) or not takes(argv):
                     continue
                 assert argv[0] == "cors", f"README command not understood: {shlex.join(argv)}"
-                proc = run_cors(argv, workdir)
+                proc = run_cors(argv, workdir) if group == "simulator" else run_cors_here(argv, workdir, monkeypatch)
                 assert proc.returncode == 0, (
                     f"README command failed ({proc.returncode}): {shlex.join(argv)}\n"
                     f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}"

@@ -110,8 +110,12 @@ def floorplan_problems(data: Any) -> list[str]:
     return problems
 
 
+# libyaml's emitter where PyYAML has it: the text is only compared with another made the same way
+_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
+
 def _canonical(map_data: Any) -> Any:
-    return yaml.safe_dump(map_data, sort_keys=True)
+    return yaml.dump(map_data, Dumper=_DUMPER, sort_keys=True)
 
 
 def obstacles(data: Mapping[str, Any]):

@@ -183,8 +183,13 @@ def test_batch_export_and_import_round_trip_a_whole_run(server, tmp_path, spec, 
 
 
 def test_a_vlm_describer_describes_rendered_images_and_the_judge_reads_its_texts(server, tmp_path, monkeypatch):
+    """The describer renders in the run (no ``--images``) and describes each region once for
+    all the problems that show it: one scenario, all its 50 problems (rendering is the cost,
+    and what more scenarios add is more of the same images; the batch rounds over rendered
+    images are tests/models/test_describe_batch.py's)."""
     pytest.importorskip("PIL")
-    n = scenario_subset(monkeypatch, "supermarket")  # rendering is the cost: four scenarios' regions
+    only_problems(monkeypatch, ["supermarket-v2/s1/*"])
+    n = 50
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
 
     def handler(seen):
