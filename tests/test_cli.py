@@ -101,8 +101,8 @@ def test_a_file_that_cannot_be_written_is_one_line_not_a_traceback(tmp_path):
         return subprocess.run([sys.executable, "-c", "from cors.cli import main; main()", *args],
                               capture_output=True, text=True)
 
-    run_dir = tmp_path / "run"
-    assert cors("bench", "run", "--planners", "shortest", "--envs", "hospital", "-q", "--out", str(run_dir)).returncode == 0
+    run_dir = tmp_path / "run"  # made in this process: only the failing write is the console script's
+    assert run("bench", "run", "--planners", "shortest", "--envs", "hospital", "-q", "--out", str(run_dir)).exit_code == 0
     blocker = tmp_path / "afile"
     blocker.write_text("")
     out = cors("bench", "view", str(run_dir), "--out", str(blocker / "x.html"))

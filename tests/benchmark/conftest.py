@@ -1,5 +1,5 @@
-"""Fixtures for the benchmark's content tests: the shipped and a freshly built problem set,
-of each shipped version (v1 and v2)."""
+"""Fixtures for the benchmark's content tests: the shipped problem set of each shipped version
+(v1 and v2), and v2 freshly built."""
 
 from __future__ import annotations
 
@@ -17,9 +17,9 @@ def version(request):
 
 
 @pytest.fixture(scope="session")
-def built(version):
-    """The problem set built from the data files (every condition checked on the way)."""
-    return build_problem_set(version=version)
+def built_v2():
+    """The v2 problem set built from the data files (every condition checked on the way)."""
+    return build_problem_set(version="v2")
 
 
 @pytest.fixture(scope="session")

@@ -70,8 +70,10 @@ def test_scenarios_are_numbered_1_to_9_with_ten_distinct_pairs(shipped):
             assert len({frozenset(p) for p in s.pairs}) == 10, s.id
 
 
-def test_shipped_file_is_byte_identical_to_a_fresh_build(built, version):
-    assert built.to_json() == default_path(version).read_text("utf-8")
+def test_shipped_file_is_byte_identical_to_a_fresh_build(built_v2):
+    """v2's file, built by the library; v1's is built once too, by the command
+    (test_bench_cli.py::test_build_writes_the_same_bytes_as_the_shipped_file)."""
+    assert built_v2.to_json() == default_path("v2").read_text("utf-8")
 
 
 def test_v2_is_the_default_and_v1_stays_loadable():
