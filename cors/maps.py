@@ -624,12 +624,13 @@ class TopologicalMap:
 
     def _edge_id(self, u: Place, v: Place) -> int:
         """The edge traversable from ``u`` to ``v``; KeyError if there is none."""
-        iu, iv = self._index[u], self._index[v]
-        a, b = self._indptr[iu], self._indptr[iu + 1]
-        hit = np.flatnonzero(self._arc_dst[a:b] == iv)
-        if not len(hit):
-            raise KeyError((u, v))
-        return int(self._arc_eid[a + hit[0]])
+        iv = self._index[v]
+        # the first of u's arcs to v, scanned in Python: a place has a handful of arcs, and a
+        # NumPy call per look-up cost more than the scan (the benchmark build makes ~10^6)
+        for dst, e in self._arcs[self._index[u]]:
+            if dst == iv:
+                return e
+        raise KeyError((u, v))
 
     def _edge(self, u: Place, v: Place) -> int:
         try:
