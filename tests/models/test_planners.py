@@ -16,7 +16,7 @@ from typing import Any
 
 import networkx as nx
 import pytest
-from hypothesis import HealthCheck, event, given, settings
+from hypothesis import HealthCheck, event, example, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import box
 
@@ -450,6 +450,7 @@ def test_the_hausdorff_distance_is_between_the_routes_as_drawn():
 @settings(max_examples=40, deadline=None)
 @given(st.lists(st.tuples(st.integers(-8, 8), st.integers(-8, 8)), min_size=2, max_size=5, unique=True),
        st.lists(st.tuples(st.integers(-8, 8), st.integers(-8, 8)), min_size=2, max_size=5, unique=True))
+@example([(0, 0), (-1, 6), (8, 0)], [(-6, 2), (-4, -5), (1, -4)])
 def test_hausdorff_agrees_with_a_dense_brute_force_within_its_sampling_bound(xs, ys):
     pts = {f"a{i}": p for i, p in enumerate(xs)} | {f"b{i}": p for i, p in enumerate(ys)}
     a, b = [f"a{i}" for i in range(len(xs))], [f"b{i}" for i in range(len(ys))]
@@ -472,8 +473,11 @@ def test_hausdorff_agrees_with_a_dense_brute_force_within_its_sampling_bound(xs,
         return best
 
     brute = max(max(to_polyline(p, ys) for p in da), max(to_polyline(p, xs) for p in db))
+    # the dense samples are themselves up to half their spacing below the exact distance
+    # (the @example: 8.1355 from GEOS, 8.1307 from the samples)
+    spacing = max(math.dist(p, q) for ps in (xs, ys) for p, q in zip(ps, ps[1:])) / 400
     got = hausdorff(tmap, a, b)
-    assert got <= brute + 1e-9
+    assert got <= brute + spacing / 2 + 1e-9
     assert got >= brute - 0.125 - 1e-9  # below by at most step / 2
 
 
