@@ -40,8 +40,15 @@ class RenderSet:
         return list(dict.fromkeys(j.scenario_id for j in self.jobs))
 
     def only(self, scenario: str | None) -> RenderSet:
+        """The regions of one scenario, named by its id (``supermarket-v2/s1``) or, when that
+        names one scenario of the set, by its last part (``s1``)."""
         if scenario is None:
             return self
+        ids = self.scenario_ids()
+        if scenario not in ids:
+            short = [i for i in ids if i.rsplit("/", 1)[-1] == scenario]
+            if len(short) == 1:
+                scenario = short[0]
         jobs = tuple(j for j in self.jobs if j.scenario_id == scenario)
         if not jobs:
             raise SceneError(

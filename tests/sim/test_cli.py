@@ -218,3 +218,12 @@ def test_without_pillow_render_says_which_extra_to_install(tmp_path, monkeypatch
     result = CliRunner().invoke(app, [*ARGS, "--out", str(tmp_path)])
     assert result.exit_code == 2
     assert "rendering needs Pillow: pip install 'cors-planner[sim]' (from a checkout: pip install '.[sim]')" in result.output
+
+
+def test_a_scenario_is_named_by_its_id_or_by_its_last_part():
+    from cors.sim.sources import from_benchmark
+
+    shipped = from_benchmark("supermarket")
+    assert shipped.only("s2").scenario_ids() == ["supermarket-v2/s2"]
+    assert shipped.only("supermarket-v2/s2").scenario_ids() == ["supermarket-v2/s2"]
+    assert shipped.only(None).scenario_ids() == shipped.scenario_ids()
