@@ -236,9 +236,14 @@ def test_an_environment_id_naming_another_version_is_one_error_line_saying_what_
     ["bench", "info"], ["bench", "run", "--planners", "shortest", "--out", "RUN"],
     ["render", "office", "--scenario", "office-v2/s1", "--out", "RUN"],
 ])
-def test_a_coarse_instruction_edited_alone_is_one_line_saying_what_each_base_phrasing_must_be(tmp_path, command):
+def test_a_coarse_instruction_edited_alone_is_one_line_saying_what_each_base_phrasing_must_be(
+    tmp_path, command, tutorial
+):
+    # The folder as the tutorial built it (its problem set is not in the repository), then
+    # one coarse instruction edited after the build.
     root = tmp_path / "office-env"
-    shutil.copytree(EXAMPLES / "office-env", root)
+    shutil.copytree(tutorial[1] / FOLDER, root)
+    assert (root / "problems-v2.json").is_file()
     scenarios = root / "office" / "scenarios.yaml"
     text = scenarios.read_text("utf-8").replace('coarse: "Take this parcel to {goal}."',
                                                 'coarse: "Take this small parcel to {goal}."')
