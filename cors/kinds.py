@@ -188,6 +188,11 @@ PROPS: dict[str, PropKind] = {
     "paper_cups": PropKind((0.16, 0.16), {"count": (1, 2, 3, 4)}),
 }
 
-COMMON_PROP_KEYS = ("kind", "at", "size", "span", "rotation")
-"""``span: [fx, fy]`` sizes a prop as fractions of its region's width and depth (a pool
-that fills a long region), instead of ``size`` in metres."""
+PLACEMENT_KEYS = ("kind", "at", "size", "span", "rotation")
+"""The keys that place a prop; ``span: [fx, fy]`` sizes a prop as fractions of its
+region's width and depth (a pool that fills a long region), instead of ``size`` in metres."""
+COMMON_PROP_KEYS = (*PLACEMENT_KEYS, "detail")
+"""Every prop's keys: its placement, and ``detail`` (``true``, or a point ``[fx, fy]`` of
+its footprint, fractions of its width and depth in its own frame: ``[0.5, 0.86]`` is a
+bed's pillow), which marks a small thing the situation is judged by; when the detail
+props are too small in every view, a zoomed view frames them (:mod:`cors.sim.detail`)."""

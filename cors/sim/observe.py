@@ -18,12 +18,14 @@ from PIL import Image
 from cors.sim.camera import Camera, CameraRig, place_cameras, region_cameras
 from dataclasses import replace
 
+from cors.sim.detail import DETAIL_FRACTION, best_detail_camera, detail_points, span
+
 from cors.sim.look import Look, bystanders
 from cors.sim.legibility import best_reading, read, turn_to_read, zoom_to_read
 from cors.sim.props import prop_points, text_faces
 from cors.sim.render import SUPERSAMPLE, render
 from cors.sim.scene import Rect, Scene
-from cors.sim.visibility import MIN_VISIBLE, View, views_of
+from cors.sim.visibility import MIN_VISIBLE, View, occluders, views_of
 
 
 @dataclass(frozen=True)
@@ -78,7 +80,9 @@ def plan_region(
 ) -> tuple[list[View], list[dict[str, Any]]]:
     """The views of a region with ``props`` staged in it, and the props as they will be
     drawn: a sign, sticker or label whose text reads in none of the views is turned until
-    it reads in one (:func:`~cors.sim.legibility.turn_to_read`)."""
+    it reads in one (:func:`~cors.sim.legibility.turn_to_read`); a text still too small
+    gets a zoomed view, and so do the ``detail`` props when they are too small in every
+    view (:mod:`cors.sim.detail`)."""
     staged = scene.root.with_situation(rect, props, region_id=region_id)
     tops, keypoints = prop_points(staged.situations[-1])
     views = region_views(
@@ -92,7 +96,8 @@ def plan_region(
         keypoints=keypoints,
     )
     drawn = legible_props(scene, rect, props, views, region_id=region_id)
-    return _zoom_for_text(scene, rect, drawn, views, max_views, region_id), drawn
+    zoomed = _zoom_for_text(scene, rect, drawn, views, max_views, region_id)
+    return _zoom_for_detail(scene, rect, drawn, views, zoomed, max_views, region_id), drawn
 
 
 def observe_region(
@@ -149,6 +154,52 @@ def _zoom_for_text(scene, rect, drawn, views, max_views, region_id) -> list[View
                 done.add(face.prop)
                 break
     return out
+
+
+def _zoom_for_detail(scene, rect, drawn, views, out, max_views, region_id) -> list[View]:
+    """``out`` (``views`` plus their text zooms) with one zoomed view of the situation's
+    detail props added when together they span less than :data:`DETAIL_FRACTION` of the
+    image in every view. At ``max_views`` it takes the place of the last view that is
+    neither the best view nor a text zoom; when only text zooms could make room, a zoom
+    that frames the detail props and the texts together replaces the last text zoom if
+    every text then still reads, else the text zooms stay and no detail view is added."""
+    if not out:
+        return out
+    staged = scene.root.with_situation(rect, drawn, region_id=region_id).situations[-1]
+    points = detail_points(staged)
+    if not len(points) or any(span(v.camera, points) >= DETAIL_FRACTION for v in out):
+        return out
+    boxes = occluders(scene.root)
+    n_text = len(out) - sum(1 for v in out if any(v is w for w in views))
+    plain = [v for v in views if any(v is w for w in out)]
+    cameras = [v.camera for v in views]
+    zoomed = best_detail_camera(cameras, points, boxes)
+    if zoomed is None:
+        return out
+    view = next(v for v in views if v.camera.place == zoomed.place)
+    detail = replace(view, camera=zoomed)
+    if len(out) < max_views:
+        return [*out, detail]
+    if len(plain) > 1:  # the last plain view (not the best) makes room
+        last = plain[-1]
+        return [v for v in out if v is not last] + [detail]
+    if not n_text:
+        return out
+    texts = text_faces(staged)
+    corners = [  # a text's ends: about 0.6 of a capital's height per letter
+        np.asarray(f.center) + sx * 0.3 * len(f.text) * f.glyph_m * np.asarray(f.right)
+        for f in texts for sx in (-1, 1)
+    ]
+    both = best_detail_camera(cameras, np.vstack([points, np.array(corners)]), boxes)
+    if both is None:
+        return out
+    trial = [*out[:-1], replace(out[-1], camera=both)]
+    for p in {f.prop for f in texts}:
+        mine = [f for f in texts if f.prop == p]
+        reads = any(best_reading(f, [v.camera for v in out]) for f in mine)
+        if reads and not any(best_reading(f, [v.camera for v in trial]) for f in mine):
+            return out  # the text view is needed: it stays
+    return trial
 
 
 def legible_props(

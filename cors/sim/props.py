@@ -629,19 +629,27 @@ def prop_points(situation: Situation) -> tuple[list[tuple[float, float, float]],
     tops = []
     corners = []
     for prop in situation.props:
-        solids: list[Primitive] = []
-        DRAW[prop.kind](prop, Frame(prop), solids, Canvas((0, 0, 1, 1), 1))
-        if solids:
-            pts = np.vstack([s.corners() for s in solids])
-            lo, hi = pts.min(axis=0), pts.max(axis=0)
-            if hi[2] > 1.2:
-                tops.append((prop.xy[0], prop.xy[1], float(hi[2])))
-            corners += [
-                (x, y, z) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (0.0, hi[2])
-            ]
-        else:  # a flat prop: its footprint on the floor
-            corners += [(x, y, 0.0) for x, y in Frame(prop).rect(0, 0, *prop.size)]
+        box = prop_corners(prop)
+        top = float(box[:, 2].max())
+        if top > 1.2:
+            tops.append((prop.xy[0], prop.xy[1], top))
+        corners += [tuple(c) for c in box]
     return tops, np.array(corners, dtype=float).reshape(-1, 3)
+
+
+def prop_corners(prop: Prop) -> np.ndarray:
+    """The corners of the prop's bounding box (world, ``(8, 3)``), or of its footprint on
+    the floor (``(4, 3)``) for a flat prop."""
+    solids: list[Primitive] = []
+    DRAW[prop.kind](prop, Frame(prop), solids, Canvas((0, 0, 1, 1), 1))
+    if solids:
+        pts = np.vstack([s.corners() for s in solids])
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        return np.array(
+            [(x, y, z) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (0.0, hi[2])],
+            dtype=float,
+        )
+    return np.array([(x, y, 0.0) for x, y in Frame(prop).rect(0, 0, *prop.size)], dtype=float)
 
 
 def text_faces(situation: Situation) -> list[TextFace]:

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from cors.sim.errors import SceneError
-from cors.kinds import COMMON_PROP_KEYS, FURNITURE, PROPS
+from cors.kinds import COMMON_PROP_KEYS, FURNITURE, PLACEMENT_KEYS, PROPS
 from cors.sim.fitting import fit_props
 
 Rect = tuple[float, float, float, float]
@@ -192,6 +192,19 @@ def parse_props(
                 problems.append(f"{at_where}: color must be '#rrggbb', got {value!r}")
             elif key == "text" and not isinstance(value, str):
                 problems.append(f"{at_where}: text must be a string, got {value!r}")
+        detail = spec.get("detail", False)
+        if not (
+            isinstance(detail, bool)
+            or (
+                isinstance(detail, (list, tuple))
+                and len(detail) == 2
+                and all(_finite(v) and 0 <= v <= 1 for v in detail)
+            )
+        ):
+            problems.append(
+                f"{at_where}: detail must be true, false or a point [fx, fy] of the prop "
+                f"(fractions 0..1 of its width and depth), got {detail!r}"
+            )
         at = _pair(spec.get("at"), f"{at_where}: at", problems)
         if at is not None and not all(-0.5 <= c <= 1.5 for c in at):
             problems.append(
@@ -219,7 +232,7 @@ def parse_props(
         if at is None:
             continue
         xy = (x0 + at[0] * (x1 - x0), y0 + at[1] * (y1 - y0))
-        options = {k: v for k, v in spec.items() if k not in COMMON_PROP_KEYS}
+        options = {k: v for k, v in spec.items() if k not in PLACEMENT_KEYS}
         seed = (i * 7919 + int(xy[0] * 1000) * 31 + int(xy[1] * 1000)) & 0x7FFFFFFF
         out.append(Prop(kind, xy, tuple(size), float(rotation), options, seed, i))
     if problems:

@@ -114,6 +114,15 @@ def _blocked(box: Occluder, origin: np.ndarray, points: np.ndarray) -> np.ndarra
     return (lo <= hi) & (hi > 0) & (lo < 1)
 
 
+def unblocked(origin: np.ndarray, points: np.ndarray, boxes: list[Occluder]) -> np.ndarray:
+    """Whether the line of sight from ``origin`` to each point ``(k, 3)`` passes through
+    none of the boxes."""
+    clear = np.ones(len(points), bool)
+    for box in boxes:
+        clear &= ~_blocked(box, origin, points)
+    return clear
+
+
 def view_of(
     camera: Camera, rect: Rect, boxes: list[Occluder], keypoints: np.ndarray | None = None
 ) -> View:
