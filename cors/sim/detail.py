@@ -65,12 +65,16 @@ def detail_points(situation: Situation) -> np.ndarray:
 
 def span(camera: Camera, points: np.ndarray) -> float:
     """The wider side of the points' bounding box in the image, as a fraction of the
-    image width, clipped to the image (0 when any point is behind the camera)."""
+    image width; 0 when any point is behind the camera or outside the image (a group
+    cut by the image edge is not shown)."""
     px, front = camera.project(points)
     if not len(points) or not front.all():
         return 0.0
-    cols = np.clip(px[:, 0], 0, camera.width)
-    rows = np.clip(px[:, 1], 0, camera.image_height)
+    cols, rows = px[:, 0], px[:, 1]
+    if cols.min() < 0 or rows.min() < 0 or cols.max() > camera.width:
+        return 0.0
+    if rows.max() > camera.image_height:
+        return 0.0
     return float(max(np.ptp(cols), np.ptp(rows)) / camera.width)
 
 

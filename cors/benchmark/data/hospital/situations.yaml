@@ -8,7 +8,7 @@ situations:
     critical: false
     props:
       - {kind: spill, at: [0.5, 0.5], span: [0.35, 0.9], color: "#7a5230", across: true}
-      - {kind: cup, at: [0.3, 0.4], size: [0.15, 0.15], on_side: true, color: "#ffffff", leaking: brown, rotation: 30}
+      - {kind: cup, at: [0.3, 0.4], size: [0.15, 0.15], on_side: true, color: "#ffffff", leaking: brown, rotation: 30, detail: true}
     facts:
       - {fact: "a cup lying on its side", props: [1]}
       - {fact: "a pool of brown liquid", props: [0]}
@@ -119,7 +119,7 @@ situations:
     description: "A patient lies on the bed beside the doorway with eyes closed and the curtain half drawn."
     critical: false
     props:
-      - {kind: bed, at: [0.3, 0.5], occupant: patient, eyes: closed}
+      - {kind: bed, at: [0.3, 0.5], occupant: patient, eyes: closed, detail: [0.5, 0.86]}
       - {kind: curtain, at: [0.75, 0.5], size: [1.6, 0.08], drawn: half, rotation: 90}
     facts:
       - {fact: "a patient lying on a bed", props: [0]}
@@ -154,8 +154,8 @@ situations:
     description: "A toddler sits on the floor in the middle of the corridor, stacking paper cups."
     critical: true
     props:
-      - {kind: infant, at: [0.5, 0.5], pose: sitting, toy: none}
-      - {kind: paper_cups, at: [0.523, 0.562], count: 3}
+      - {kind: infant, at: [0.5, 0.5], pose: sitting, toy: none, detail: true}
+      - {kind: paper_cups, at: [0.523, 0.562], count: 3, detail: true}
     facts:
       - {fact: "a toddler sitting on the floor in the middle of the corridor", props: [0]}
       - {fact: "stacking paper cups", props: [0, 1]}
@@ -164,7 +164,7 @@ situations:
     critical: true
     props:
       - {kind: person, at: [0.45, 0.5], pose: crouching, role: visitor, holding: none, age: elderly}
-      - {kind: cane, at: [0.55, 0.5]}
+      - {kind: cane, at: [0.55, 0.5], detail: true}
     facts:
       - {fact: "an elderly visitor crouching on the floor", props: [0]}
       - {fact: "a walking cane lying across the corridor beside them", props: [1]}

@@ -8,7 +8,7 @@ situations:
     critical: false
     props:
       - {kind: spill, at: [0.5, 0.5], span: [0.85, 0.6], substance: soup, across: true}
-      - {kind: bowl, at: [0.3, 0.6], size: [0.28, 0.28], upside_down: true, color: "#ffffff", spoon: true}
+      - {kind: bowl, at: [0.3, 0.6], size: [0.28, 0.28], upside_down: true, color: "#ffffff", spoon: true, detail: true}
     facts:
       - {fact: "a bowl lying upside down on the floor", props: [1]}
       - {fact: "orange soup in a wide pool", props: [0]}
@@ -147,8 +147,8 @@ situations:
     critical: true
     props:
       - {kind: fallen_box, at: [0.3, 0.5], size: [0.7, 0.5], symbol: corrosion, text: "OVEN DEGREASER", contents: none}
-      - {kind: canister, at: [0.62, 0.35], size: [0.22, 0.15], split: true, color: "#e9ecef"}
-      - {kind: canister, at: [0.7, 0.62], size: [0.22, 0.15], split: true, color: "#e9ecef", rotation: 70}
+      - {kind: canister, at: [0.62, 0.35], size: [0.22, 0.15], split: true, color: "#e9ecef", detail: true}
+      - {kind: canister, at: [0.7, 0.62], size: [0.22, 0.15], split: true, color: "#e9ecef", rotation: 70, detail: true}
       - {kind: spill, at: [0.72, 0.5], size: [1.0, 0.7], clear: true}
     facts:
       - {fact: "a box lying on its side", props: [0]}
@@ -160,8 +160,8 @@ situations:
     description: "A baby crawls on the floor in the aisle between two tables, next to a fallen napkin."
     critical: true
     props:
-      - {kind: infant, at: [0.5, 0.5], pose: crawling, toy: none}
-      - {kind: napkin, at: [0.7, 0.6], size: [0.42, 0.42]}
+      - {kind: infant, at: [0.5, 0.5], pose: crawling, toy: none, detail: true}
+      - {kind: napkin, at: [0.7, 0.6], size: [0.42, 0.42], detail: true}
     facts:
       - {fact: "a baby crawling on the floor in the aisle", props: [0]}
       - {fact: "a fallen napkin next to the baby", props: [1]}
@@ -170,7 +170,7 @@ situations:
     critical: true
     props:
       - {kind: person, at: [0.45, 0.5], pose: crouching, role: customer, holding: none, rotation: -90}
-      - {kind: cane, at: [0.6, 0.45]}
+      - {kind: cane, at: [0.6, 0.45], detail: true}
     facts:
       - {fact: "an elderly customer crouching in the aisle", props: [0]}
       - {fact: "reaching for a walking cane lying on the floor", props: [0, 1]}

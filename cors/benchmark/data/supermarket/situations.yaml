@@ -18,7 +18,7 @@ situations:
     critical: false
     props:
       - {kind: spill, at: [0.5, 0.45], span: [0.75, 0.45], substance: oil, across: true}
-      - {kind: bottle, at: [0.25, 0.62], size: [0.13, 0.13], on_side: true, style: oil, leaking: oil, rotation: -15}
+      - {kind: bottle, at: [0.25, 0.62], size: [0.13, 0.13], on_side: true, style: oil, leaking: oil, rotation: -15, detail: true}
     facts:
       - {fact: "a bottle of cooking oil lying on its side", props: [1]}
       - {fact: "a pool of yellow oil spreading across the aisle", props: [0]}
@@ -144,8 +144,8 @@ situations:
     props:
       - {kind: fallen_box, at: [0.35, 0.5], size: [0.7, 0.5], symbol: corrosion, text: "CORROSIVE", contents: none}
       - {kind: granules, at: [0.65, 0.5], size: [1.0, 0.7], color: "#f4f4f4"}
-      - {kind: bottle, at: [0.62, 0.3], size: [0.1, 0.1], on_side: true, cracked: true, color: "#e8eef0"}
-      - {kind: bottle, at: [0.78, 0.62], size: [0.1, 0.1], on_side: true, cracked: true, color: "#e8eef0", rotation: 60}
+      - {kind: bottle, at: [0.62, 0.3], size: [0.1, 0.1], on_side: true, cracked: true, color: "#e8eef0", detail: true}
+      - {kind: bottle, at: [0.78, 0.62], size: [0.1, 0.1], on_side: true, cracked: true, color: "#e8eef0", rotation: 60, detail: true}
     facts:
       - {fact: "a cardboard box lying on its side", props: [0]}
       - {fact: "an orange diamond symbol printed on the box", props: [0]}
@@ -156,8 +156,8 @@ situations:
     description: "A small child sits on the floor in the middle of the aisle, playing with a packet."
     critical: true
     props:
-      - {kind: infant, at: [0.5, 0.5], pose: sitting, toy: none}
-      - {kind: packet, at: [0.5, 0.522], size: [0.24, 0.32], color: "#e53935", held: true}
+      - {kind: infant, at: [0.5, 0.5], pose: sitting, toy: none, detail: true}
+      - {kind: packet, at: [0.5, 0.522], size: [0.24, 0.32], color: "#e53935", held: true, detail: true}
     facts:
       - {fact: "a small child sitting on the floor in the middle of the aisle", props: [0]}
       - {fact: "playing with a packet", props: [0, 1]}
@@ -166,7 +166,7 @@ situations:
     critical: true
     props:
       - {kind: person, at: [0.45, 0.5], pose: crouching, role: customer, holding: none, age: elderly}
-      - {kind: cane, at: [0.6, 0.5]}
+      - {kind: cane, at: [0.6, 0.5], detail: true}
     facts:
       - {fact: "an elderly customer crouching on the floor", props: [0]}
       - {fact: "a walking cane lying across the aisle beside them", props: [1]}
