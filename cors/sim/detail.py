@@ -3,9 +3,9 @@
 A ceiling camera 3 m up sees a 20 cm bowl as some 20 pixels: too small to say that it lies
 upside down. A prop marked ``detail: true`` (or ``detail: [fx, fy]``, a point of the prop's
 footprint such as a bed's head end) is one of the small things the situation is judged by.
-When the detail props of a situation, taken together, span less than
-:data:`DETAIL_FRACTION` of the image width in every view, one view is added that frames
-them: the camera that sees them largest with a clear line of sight, turned towards them and
+When a detail prop of a situation spans less than :data:`DETAIL_FRACTION` of the image
+width in every view, one view is added that frames the detail props that are too small,
+together: the camera that sees them largest with a clear line of sight, turned towards them and
 zoomed in (a narrower field of view, as a pan-tilt-zoom camera does, never below
 :data:`MIN_FOV`) until their bounding box, grown about its centre so that it fills
 :data:`DETAIL_FILL` of the frame, just fits the image: the props fill about 40 % of the
@@ -28,8 +28,8 @@ from cors.sim.scene import Situation
 from cors.sim.visibility import Occluder, unblocked
 
 DETAIL_FRACTION = 0.125
-"""The detail props are too small when their group's bounding box in the image is less
-than this fraction of the image width across (its wider side) in every view: 64 pixels of
+"""A detail prop is too small when its bounding box in the image is less than this
+fraction of the image width across (its wider side) in every view: 64 pixels of
 a 512-pixel image, some 3 mm a pixel on a 20 cm bowl, enough to see which way up it lies."""
 DETAIL_FILL = 0.4
 """The fraction of the zoomed image across that the detail props are framed to fill."""
@@ -43,6 +43,23 @@ standing person's head."""
 
 def detail_points(situation: Situation) -> np.ndarray:
     """The corners of the situation's detail props (``(k, 3)``, world), empty without any."""
+    parts = detail_parts(situation)
+    return np.vstack(parts) if parts else np.zeros((0, 3))
+
+
+def too_small(cameras: Sequence[Camera], situation: Situation) -> np.ndarray:
+    """The corners (``(k, 3)``) of the detail props of the situation that span less than
+    :data:`DETAIL_FRACTION` in every one of ``cameras`` (or are cut by the image edge in
+    each): those the zoom frames; empty when every detail prop shows large in a view."""
+    parts = [
+        part for part in detail_parts(situation)
+        if all(span(c, part) < DETAIL_FRACTION for c in cameras)
+    ]
+    return np.vstack(parts) if parts else np.zeros((0, 3))
+
+
+def detail_parts(situation: Situation) -> list[np.ndarray]:
+    """The corners of each detail prop of the situation (``(k, 3)`` each, world)."""
     out = []
     for prop in situation.props:
         mark = prop.get("detail", False)
@@ -60,7 +77,7 @@ def detail_points(situation: Situation) -> np.ndarray:
                     dtype=float,
                 )
             )
-    return np.vstack(out) if out else np.zeros((0, 3))
+    return out
 
 
 def span(camera: Camera, points: np.ndarray) -> float:

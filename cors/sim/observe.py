@@ -18,7 +18,7 @@ from PIL import Image
 from cors.sim.camera import Camera, CameraRig, place_cameras, region_cameras
 from dataclasses import replace
 
-from cors.sim.detail import DETAIL_FRACTION, best_detail_camera, detail_points, span
+from cors.sim.detail import best_detail_camera, too_small
 
 from cors.sim.look import Look, bystanders
 from cors.sim.legibility import best_reading, read, turn_to_read, zoom_to_read
@@ -157,17 +157,16 @@ def _zoom_for_text(scene, rect, drawn, views, max_views, region_id) -> list[View
 
 
 def _zoom_for_detail(scene, rect, drawn, views, out, max_views, region_id) -> list[View]:
-    """``out`` (``views`` plus their text zooms) with one zoomed view of the situation's
-    detail props added when together they span less than :data:`DETAIL_FRACTION` of the
-    image in every view. At ``max_views`` it takes the place of the last view that is
+    """``out`` (``views`` plus their text zooms) with one zoomed view added that frames the
+    situation's detail props too small in every view (:func:`~cors.sim.detail.too_small`). At ``max_views`` it takes the place of the last view that is
     neither the best view nor a text zoom; when only text zooms could make room, a zoom
     that frames the detail props and the texts together replaces the last text zoom if
     every text then still reads, else the text zooms stay and no detail view is added."""
     if not out:
         return out
     staged = scene.root.with_situation(rect, drawn, region_id=region_id).situations[-1]
-    points = detail_points(staged)
-    if not len(points) or any(span(v.camera, points) >= DETAIL_FRACTION for v in out):
+    points = too_small([v.camera for v in out], staged)
+    if not len(points):
         return out
     boxes = occluders(scene.root)
     n_text = len(out) - sum(1 for v in out if any(v is w for w in views))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from cors.sim import SceneError
-from cors.sim.detail import DETAIL_FRACTION, detail_points, span
+from cors.sim.detail import DETAIL_FRACTION, detail_parts, detail_points, span
 from cors.sim.legibility import best_reading
 from cors.sim.observe import observe_region, plan_region
 from cors.sim.props import text_faces
@@ -53,6 +53,14 @@ def test_without_detail_or_with_a_large_detail_the_views_are_unchanged(shop):
     views, spans, _ = _spans(shop, [{**pool, "detail": True}])
     assert views == plan_region(shop, AISLE, [pool])[0]
     assert max(spans) >= DETAIL_FRACTION
+
+
+def test_a_small_detail_beside_a_large_one_still_gets_the_zoom(shop):
+    pool = {"kind": "spill", "at": [0.5, 0.5], "span": [0.9, 0.9], "detail": True}
+    views, spans, staged = _spans(shop, [pool, {**BOWL, "at": [0.4, 0.5]}])
+    bowl = detail_parts(staged)[1]
+    assert len(views) == 3
+    assert span(views[-1].camera, bowl) > max(span(v.camera, bowl) for v in views[:-1])
 
 
 def test_at_max_views_the_zoom_replaces_the_last_view_not_the_best(shop):
