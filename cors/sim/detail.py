@@ -27,16 +27,17 @@ from cors.sim.props import prop_corners
 from cors.sim.scene import Situation
 from cors.sim.visibility import Occluder, unblocked
 
-DETAIL_FRACTION = 0.125
+DETAIL_FRACTION = 0.15
 """A detail prop is too small when its bounding box in the image is less than this
-fraction of the image width across (its wider side) in every view: 64 pixels of
-a 512-pixel image, some 3 mm a pixel on a 20 cm bowl, enough to see which way up it lies."""
+fraction of the image width across (its wider side) in every view: 77 pixels of
+a 512-pixel image, under 3 mm a pixel on a 20 cm bowl, enough to see which way up it lies
+(a lying 10 cm bottle at 65 pixels was not seen to be cracked)."""
 DETAIL_FILL = 0.4
 """The fraction of the zoomed image across that the detail props are framed to fill."""
 MIN_FOV = 12.0
 """The narrowest field of view of a zoom (degrees), as for a zoom that reads a text."""
-POINT_SIZE = 0.4
-"""A detail given as a point of a prop (``detail: [fx, fy]``) is a cube this wide (metres)
+POINT_SIZE = 0.25
+"""A detail given as a point of a prop (``detail: [fx, fy]``) is a cube this wide (metres, a head)
 over that point, its top at the prop's top: a bed's pillow and the patient's face on it, a
 standing person's head."""
 
