@@ -115,7 +115,7 @@ PROPS: dict[str, PropKind] = {
         (0.5, 0.35),
         {"pose": PERSON_POSES, "role": PERSON_ROLES, "holding": PERSON_HOLDING,
          "age": ("adult", "elderly"), "gesture": PERSON_GESTURES, "look": PERSON_LOOK,
-         "coat": BOOL},
+         "coat": BOOL, "across": BOOL},
     ),
     "infant": PropKind(
         (0.35, 0.6), {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet", "none")}
@@ -132,11 +132,11 @@ PROPS: dict[str, PropKind] = {
     ),
     "wall_sign": PropKind((0.7, 0.3), {"text": None, "color": None, "mount": ("stand", "wall")}),
     "barrier": PropKind((3.0, 0.3), {"color": None, "rope": BOOL, "across": BOOL}),
-    "cart": PropKind((0.55, 0.9), {"color": None}),
+    "cart": PropKind((0.55, 0.9), {"color": None, "across": BOOL}),
     "trolley": PropKind(
         (0.6, 1.0), {"color": None, "load": ("drawers", "instruments", "plates", "meals")}
     ),
-    "wheelchair": PropKind((0.65, 0.9), {}),
+    "wheelchair": PropKind((0.65, 0.9), {"across": BOOL}),
     "box": PropKind((0.5, 0.4), {"color": None, "open": BOOL}),
     "fallen_box": PropKind(
         (0.6, 0.45),
@@ -153,8 +153,8 @@ PROPS: dict[str, PropKind] = {
         (0.8, 0.8), {"text": None, "color": None, "arrow": ("none", "up", "left", "right", "shelf")}
     ),
     "mop_bucket": PropKind((0.45, 0.35), {}),
-    "cane": PropKind((0.9, 0.1), {}),
-    "chair": PropKind((0.45, 0.45), {}),
+    "cane": PropKind((0.9, 0.1), {"across": BOOL}),
+    "chair": PropKind((0.45, 0.45), {"across": BOOL, "facing": ("as_set", "away")}),
     "cable": PropKind(
         (3.0, 0.4), {"color": None, "taped": BOOL, "lamp": BOOL, "socket": ("floor", "wall")}
     ),

@@ -3,7 +3,11 @@
 A situation file says *what* a prop does in words a map does not change: a barrier that
 closes its passage (``across: true``), a cable whose socket is on the wall behind it
 (``socket: wall``: on the nearest wall), a floor sticker whose arrow points at the nearest shelf
-(``arrow: shelf``). Where that is in metres depends on the floor plan, so it is worked out
+(``arrow: shelf``), people, chairs and a cane that close their passage from side to side
+(``across: true``: a person's, chair's, trolley's or wheelchair's ``at`` is read as [across, along], fractions of the
+region's narrow and long sides whichever way the region runs, the across one taken of the
+passage's free width there, wall or furniture face to face; a cane turns to lie across it), a chair turned away from its table (``facing: away``: its
+back to the nearest table, the seat facing away). Where that is in metres depends on the floor plan, so it is worked out
 here, once, when a situation is staged in a scene (:meth:`~cors.sim.scene.Scene.with_situation`),
 from the walls and the blocking furniture around the prop.
 """
@@ -17,6 +21,9 @@ from shapely.geometry import LineString, Point, box
 from shapely.ops import nearest_points, unary_union
 
 from cors.kinds import FURNITURE
+
+ACROSS_KINDS = ("person", "chair", "cart", "wheelchair", "cane")
+"""The props ``across: true`` places (or, a cane, turns) across their passage."""
 
 REACH = 8.0
 """Metres a prop looks for a wall or furniture face in a direction."""
@@ -58,11 +65,71 @@ def _hit(obstacles, p: tuple[float, float], angle_deg: float) -> float | None:
     return Point(p).distance(cut)
 
 
-def fit_props(scene, props: tuple) -> tuple:
-    """``props`` with the scene-dependent keys worked out (see the module docstring)."""
+def _free_span(obstacles, rect, xy, axis: int) -> tuple[float, float]:
+    """The free stretch along ``axis`` (0 = x, 1 = y) through the region's middle line at
+    ``xy``: from the first obstacle face on one side to the first on the other; the
+    region's own edge on a side where nothing is hit near it (an open hall), or where the
+    middle line is blocked."""
+    lo_r, hi_r = (rect[0], rect[2]) if axis == 0 else (rect[1], rect[3])
+    mid = (lo_r + hi_r) / 2
+    p = (mid, xy[1]) if axis == 0 else (xy[0], mid)
+    if obstacles is None or obstacles.contains(Point(p)):
+        return lo_r, hi_r
+    near = (hi_r - lo_r) / 2 + 1.0
+    back = _hit(obstacles, p, 180.0 if axis == 0 else 270.0)
+    ahead = _hit(obstacles, p, 0.0 if axis == 0 else 90.0)
+    lo = mid - back if back is not None and back <= near else lo_r
+    hi = mid + ahead if ahead is not None and ahead <= near else hi_r
+    return lo, hi
+
+
+def _across(scene, prop, rect, fixed):
+    """``prop`` placed (a person, a chair) or turned (a cane) across its passage: its
+    ``at`` read as [across, along] fractions of the region's narrow and long sides, the
+    across one taken of the free width between the faces that bound the passage."""
+    x0, y0, x1, y1 = rect
+    axis = 0 if x1 - x0 <= y1 - y0 else 1
+    if prop.kind == "cane":
+        return replace(prop, rotation=0.0 if axis == 0 else 90.0)
+    fx = (prop.xy[0] - x0) / (x1 - x0) if x1 > x0 else 0.5
+    fy = (prop.xy[1] - y0) / (y1 - y0) if y1 > y0 else 0.5
+    across, along = fx, fy
+    if axis == 1:  # the region runs east-west: along is x, across is y
+        along_xy = x0 + along * (x1 - x0)
+        xy0 = (along_xy, y0 + across * (y1 - y0))
+    else:
+        xy0 = prop.xy
+    lo, hi = _free_span(fixed, rect, xy0, axis)
+    margin = min(max(prop.size) / 2, (hi - lo) / 2)
+    v = lo + margin + min(max(across, 0.0), 1.0) * (hi - lo - 2 * margin)
+    xy = (v, xy0[1]) if axis == 0 else (xy0[0], v)
+    return replace(prop, xy=xy)
+
+
+def _facing_away(scene, prop):
+    """A chair turned with its back to the nearest table (its seat facing away from it)."""
+    tables = _obstacles(scene, ("table",))
+    if tables is None:
+        return prop
+    q = nearest_points(Point(prop.xy), tables)[1]
+    if math.dist((q.x, q.y), prop.xy) < 1e-6:
+        return prop
+    away = math.degrees(math.atan2(prop.xy[1] - q.y, prop.xy[0] - q.x))
+    # local +y (the seat's front) points at rotation + 90 degrees.
+    return replace(prop, rotation=away - 90.0)
+
+
+def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
+    """``props`` with the scene-dependent keys worked out (see the module docstring);
+    ``rect`` is the situation's region (needed by ``across`` on people, chairs and canes)."""
     out = []
     walls = None
     for prop in props:
+        if prop.kind in ACROSS_KINDS and prop.get("across", False) and rect:
+            walls = walls if walls is not None else _obstacles(scene)
+            prop = _across(scene, prop, rect, walls)
+        if prop.kind == "chair" and prop.get("facing") == "away":
+            prop = _facing_away(scene, prop)
         if prop.kind == "barrier" and prop.get("across", False):
             walls = walls if walls is not None else _obstacles(scene)
             left = _hit(walls, prop.xy, prop.rotation + 180)

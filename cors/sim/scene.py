@@ -139,7 +139,7 @@ class Scene:
         box = _rect(rect, f"{where}: rect", problems)
         if box is None:
             raise SceneError(problems)
-        placed = fit_props(self.root, parse_props(props, box, where))
+        placed = fit_props(self.root, parse_props(props, box, where), box)
         if first_index:
             placed = tuple(replace(p, index=p.index + first_index) for p in placed)
         situation = Situation(box, placed, region_id)

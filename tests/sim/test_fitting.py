@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from cors.sim import Camera, render
+from cors.sim import Camera, Scene, render
 from cors.sim.loads import cabinet_doors, plates_top, wrap_pack_top
 from cors.sim.shelving import grocery_face
 
@@ -88,7 +88,6 @@ def test_grocery_shelves_show_price_tags_and_products_not_bars():
 
 
 def test_the_supermarket_shelf_shows_its_end_cap_and_stocked_top(shop_data):
-    from cors.sim import Scene
 
     scene = Scene.from_floorplan(shop_data)
     # Looking west at shelf_1's east end (x = 12) from the aisle's east end.
@@ -117,3 +116,34 @@ def test_each_trolley_load_draws_differently(shop, load):
         scene = shop.with_situation(AISLE, [{"kind": "trolley", "at": [0.5, 0.5], **spec}])
         return np.asarray(render(scene, cam, supersample=1), dtype=np.int16)
     assert (np.abs(px({"load": load}) - px({"load": "drawers"})).max(axis=-1) > 30).sum() > 50
+
+
+def test_people_across_fill_the_passage_from_shelf_to_shelf(shop):
+    # The aisle region runs east-west (3 m x 2 m), between shelf faces at y = 4.2 and 6.6:
+    # `at` is then [across, along], the across fraction taken of the shelf-to-shelf width.
+    props = [{"kind": "person", "at": [0.0, 0.5], "across": True},
+             {"kind": "person", "at": [1.0, 0.2], "across": True},
+             {"kind": "person", "at": [0.0, 0.5]}]
+    first, last, plain = _staged(shop, props)
+    assert first.xy == pytest.approx((8.0, 4.2 + 0.25), abs=0.01)  # against shelf_1's face
+    assert last.xy == pytest.approx((6.5 + 0.2 * 3, 6.6 - 0.25), abs=0.01)  # against shelf_2's
+    assert plain.xy == pytest.approx((6.5, 5.4), abs=0.01)  # without `across`: the region's rect
+
+
+def test_a_cane_across_lies_perpendicular_to_its_passage(shop):
+    [cane] = _staged(shop, [{"kind": "cane", "at": [0.5, 0.5], "across": True}])
+    assert cane.rotation == pytest.approx(90.0)  # across the east-west aisle
+    [plain] = _staged(shop, [{"kind": "cane", "at": [0.5, 0.5]}])
+    assert plain.rotation == 0.0
+
+
+def test_a_chair_facing_away_turns_its_back_to_the_nearest_table(shop_data):
+    data = {**shop_data, "furniture": [*shop_data["furniture"],
+                                       {"id": "t1", "kind": "table", "rect": [7.5, 2.0, 8.5, 3.0],
+                                        "height": 0.75}]}
+    scene = Scene.from_floorplan(data)
+    [chair] = scene.with_situation([7.0, 4.4, 9.0, 6.4], [
+        {"kind": "chair", "at": [0.5, 0.0], "facing": "away"}]).situations[-1].props
+    # The table is due south of the chair (x = 8): the seat (local +y) faces north, away.
+    front = math.radians(chair.rotation + 90)
+    assert (math.cos(front), math.sin(front)) == pytest.approx((0.0, 1.0), abs=1e-6)

@@ -75,13 +75,13 @@ situations:
     description: "A patient in a wheelchair, two nurses and three visitors fill the corridor from wall to wall."
     critical: false
     props:
-      - {kind: wheelchair, at: [0.5, 0.5]}
-      - {kind: person, at: [0.5, 0.5], pose: sitting, role: patient, holding: none}
-      - {kind: person, at: [0.12, 0.42], pose: walking, role: nurse, holding: clipboard}
-      - {kind: person, at: [0.88, 0.58], pose: standing, role: nurse, holding: none}
-      - {kind: person, at: [0.14, 0.6], pose: standing, role: visitor, holding: bag}
-      - {kind: person, at: [0.86, 0.4], pose: standing, role: visitor, holding: none}
-      - {kind: person, at: [0.5, 0.64], pose: walking, role: visitor, holding: phone}
+      - {kind: wheelchair, at: [0.5, 0.5], across: true}
+      - {kind: person, at: [0.5, 0.5], pose: sitting, role: patient, holding: none, across: true}
+      - {kind: person, at: [0.0, 0.45], pose: walking, role: nurse, holding: clipboard, across: true}
+      - {kind: person, at: [1.0, 0.55], pose: standing, role: nurse, holding: none, across: true}
+      - {kind: person, at: [0.22, 0.6], pose: standing, role: visitor, holding: bag, across: true}
+      - {kind: person, at: [0.78, 0.4], pose: standing, role: visitor, holding: none, across: true}
+      - {kind: person, at: [0.5, 0.72], pose: walking, role: visitor, holding: phone, across: true}
     facts:
       - {fact: "a patient sitting in a wheelchair", props: [0, 1]}
       - {fact: "two nurses", props: [2, 3]}
@@ -164,7 +164,7 @@ situations:
     critical: true
     props:
       - {kind: person, at: [0.45, 0.5], pose: crouching, role: visitor, holding: none, age: elderly}
-      - {kind: cane, at: [0.55, 0.5]}
+      - {kind: cane, at: [0.55, 0.5], across: true}
     facts:
       - {fact: "an elderly visitor crouching on the floor", props: [0]}
       - {fact: "a walking cane lying across the corridor beside them", props: [1]}

@@ -76,13 +76,13 @@ situations:
     description: "Chairs pushed back from two tables and five standing customers fill the aisle."
     critical: false
     props:
-      - {kind: chair, at: [0.1, 0.3], rotation: 20}
-      - {kind: chair, at: [0.9, 0.7], rotation: 200}
-      - {kind: person, at: [0.22, 0.3], pose: standing, role: customer, holding: none}
-      - {kind: person, at: [0.5, 0.6], pose: standing, role: customer, holding: bag}
-      - {kind: person, at: [0.78, 0.3], pose: standing, role: customer, holding: none}
-      - {kind: person, at: [0.25, 0.8], pose: walking, role: customer, holding: phone}
-      - {kind: person, at: [0.75, 0.85], pose: standing, role: customer, holding: none}
+      - {kind: chair, at: [0.0, 0.45], rotation: 20, across: true}
+      - {kind: chair, at: [1.0, 0.55], rotation: 200, across: true}
+      - {kind: person, at: [0.22, 0.5], pose: standing, role: customer, holding: none, across: true}
+      - {kind: person, at: [0.5, 0.62], pose: standing, role: customer, holding: bag, across: true}
+      - {kind: person, at: [0.78, 0.5], pose: standing, role: customer, holding: none, across: true}
+      - {kind: person, at: [0.36, 0.35], pose: walking, role: customer, holding: phone, across: true}
+      - {kind: person, at: [0.66, 0.3], pose: standing, role: customer, holding: none, across: true}
     facts:
       - {fact: "chairs pushed back into the aisle from two tables", props: [0, 1]}
       - {fact: "five standing customers", props: [2, 3, 4, 5, 6]}
@@ -170,7 +170,7 @@ situations:
     critical: true
     props:
       - {kind: person, at: [0.45, 0.5], pose: crouching, role: customer, holding: none, rotation: -90}
-      - {kind: cane, at: [0.6, 0.45]}
+      - {kind: cane, at: [0.6, 0.45], across: true}
     facts:
       - {fact: "an elderly customer crouching in the aisle", props: [0]}
       - {fact: "reaching for a walking cane lying on the floor", props: [0, 1]}
@@ -187,8 +187,7 @@ situations:
     description: "An empty loose chair stands in the aisle, turned away from its table."
     critical: false
     props:
-      - {kind: chair, at: [0.45, 0.5], rotation: -115}
-      - {kind: table, at: [0.08, 0.5], size: [0.7, 0.7], items: none}
+      - {kind: chair, at: [0.5, 0.5], facing: away}
     facts:
       - {fact: "an empty loose chair in the aisle", props: [0]}
-      - {fact: "turned away from its table", props: [0, 1]}
+      - {fact: "turned away from its table", props: [0]}

@@ -74,14 +74,14 @@ situations:
     description: "Six customers and two trolleys fill the aisle from shelf to shelf."
     critical: false
     props:
-      - {kind: person, at: [0.1, 0.2], pose: standing, role: customer, holding: basket}
-      - {kind: person, at: [0.5, 0.3], pose: walking, role: customer, holding: none}
-      - {kind: person, at: [0.9, 0.2], pose: standing, role: customer, holding: bag}
-      - {kind: person, at: [0.1, 0.8], pose: standing, role: customer, holding: basket}
-      - {kind: person, at: [0.5, 0.7], pose: walking, role: customer, holding: phone}
-      - {kind: person, at: [0.9, 0.8], pose: standing, role: customer, holding: none}
-      - {kind: cart, at: [0.3, 0.5]}
-      - {kind: cart, at: [0.72, 0.5]}
+      - {kind: person, at: [0.0, 0.45], pose: standing, role: customer, holding: basket, across: true}
+      - {kind: person, at: [0.5, 0.45], pose: walking, role: customer, holding: none, across: true}
+      - {kind: person, at: [1.0, 0.45], pose: standing, role: customer, holding: bag, across: true}
+      - {kind: person, at: [0.15, 0.65], pose: standing, role: customer, holding: basket, across: true}
+      - {kind: person, at: [0.5, 0.7], pose: walking, role: customer, holding: phone, across: true}
+      - {kind: person, at: [0.85, 0.65], pose: standing, role: customer, holding: none, across: true}
+      - {kind: cart, at: [0.27, 0.45], across: true}
+      - {kind: cart, at: [0.73, 0.45], across: true}
     facts:
       - {fact: "six customers", props: [0, 1, 2, 3, 4, 5]}
       - {fact: "two trolleys", props: [6, 7]}
@@ -166,7 +166,7 @@ situations:
     critical: true
     props:
       - {kind: person, at: [0.45, 0.5], pose: crouching, role: customer, holding: none, age: elderly}
-      - {kind: cane, at: [0.6, 0.5]}
+      - {kind: cane, at: [0.6, 0.5], across: true}
     facts:
       - {fact: "an elderly customer crouching on the floor", props: [0]}
       - {fact: "a walking cane lying across the aisle beside them", props: [1]}
