@@ -115,7 +115,7 @@ PROPS: dict[str, PropKind] = {
         (0.5, 0.35),
         {"pose": PERSON_POSES, "role": PERSON_ROLES, "holding": PERSON_HOLDING,
          "age": ("adult", "elderly"), "gesture": PERSON_GESTURES, "look": PERSON_LOOK,
-         "coat": BOOL, "across": BOOL},
+         "coat": BOOL, "across": BOOL, "face": None},
     ),
     "infant": PropKind(
         (0.35, 0.6), {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet", "none")}
@@ -159,7 +159,9 @@ PROPS: dict[str, PropKind] = {
         (3.0, 0.4), {"color": None, "taped": BOOL, "lamp": BOOL, "socket": ("floor", "wall")}
     ),
     # Beds, sofas, curtains, tills, tables, instruments.
-    "bed": PropKind((0.95, 2.05), {"occupant": OCCUPANT, "eyes": ("open", "closed")}),
+    "bed": PropKind(
+        (0.95, 2.05), {"occupant": OCCUPANT, "eyes": ("open", "closed"), "beside": ("none", "door")}
+    ),
     "sofa": PropKind((1.9, 0.85), {"occupant": OCCUPANT, "color": None}),
     "curtain": PropKind((2.0, 0.08), {"drawn": ("open", "half", "closed"), "color": None}),
     "till": PropKind((1.0, 0.6), {}),

@@ -2,12 +2,15 @@
 
 A situation file says *what* a prop does in words a map does not change: a barrier that
 closes its passage (``across: true``), a cable whose socket is on the wall behind it
-(``socket: wall``: on the nearest wall), a floor sticker whose arrow points at the nearest shelf
+(``socket: wall``: on the nearest wall), a wall sign hung on the nearest wall face
+(``mount: wall``), a floor sticker whose arrow points at the nearest shelf
 (``arrow: shelf``), people, chairs and a cane that close their passage from side to side
 (``across: true``: a person's, chair's, trolley's or wheelchair's ``at`` is read as [across, along], fractions of the
 region's narrow and long sides whichever way the region runs, the across one taken of the
 passage's free width there, wall or furniture face to face; a cane turns to lie across it), a chair turned away from its table (``facing: away``: its
-back to the nearest table, the seat facing away). Where that is in metres depends on the floor plan, so it is worked out
+back to the nearest table, the seat facing away), a person turned squarely to another prop of the situation
+(``face: N``, the prop's index in the list), a bed beside the nearest door opening
+inside its room (``beside: door``). Where that is in metres depends on the floor plan, so it is worked out
 here, once, when a situation is staged in a scene (:meth:`~cors.sim.scene.Scene.with_situation`),
 from the walls and the blocking furniture around the prop.
 """
@@ -119,6 +122,28 @@ def _facing_away(scene, prop):
     return replace(prop, rotation=away - 90.0)
 
 
+def _beside_door(scene, prop):
+    """A bed moved beside the nearest door opening, inside the room its ``at`` is in: its
+    head against the wall just past the door's nearer end, the foot into the room."""
+    doors = [f for f in scene.furniture if f.kind == "door"]
+    if not doors:
+        return prop
+    x, y = prop.xy
+    door = min(doors, key=lambda f: Point(x, y).distance(box(*f.rect)))
+    x0, y0, x1, y1 = door.rect
+    w, d = prop.size
+    gap = 0.15
+    if x1 - x0 >= y1 - y0:  # the door lies in an east-west wall
+        wall, side = (y0 + y1) / 2, 1.0 if y >= (y0 + y1) / 2 else -1.0
+        bx = x0 - gap - w / 2 if abs(x - x0) <= abs(x - x1) else x1 + gap + w / 2
+        xy, rotation = (bx, wall + side * (0.1 + d / 2)), 0.0
+    else:  # a north-south wall: the bed turned to run east-west
+        wall, side = (x0 + x1) / 2, 1.0 if x >= (x0 + x1) / 2 else -1.0
+        by = y0 - gap - w / 2 if abs(y - y0) <= abs(y - y1) else y1 + gap + w / 2
+        xy, rotation = (wall + side * (0.1 + d / 2), by), 90.0
+    return replace(prop, xy=xy, rotation=rotation)
+
+
 def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
     """``props`` with the scene-dependent keys worked out (see the module docstring);
     ``rect`` is the situation's region (needed by ``across`` on people, chairs and canes)."""
@@ -130,6 +155,8 @@ def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
             prop = _across(scene, prop, rect, walls)
         if prop.kind == "chair" and prop.get("facing") == "away":
             prop = _facing_away(scene, prop)
+        if prop.kind == "bed" and prop.get("beside") == "door":
+            prop = _beside_door(scene, prop)
         if prop.kind == "barrier" and prop.get("across", False):
             walls = walls if walls is not None else _obstacles(scene)
             left = _hit(walls, prop.xy, prop.rotation + 180)
@@ -157,6 +184,19 @@ def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
                         rotation=math.degrees(math.atan2(end[1] - q.y, end[0] - q.x)),
                         options={**prop.options, "on_wall": True},
                     )
+        elif prop.kind == "wall_sign" and prop.get("mount") == "wall":
+            # The board hangs on the nearest wall face, its front turned out into the room.
+            wall_faces = _walls(scene)
+            q = nearest_points(Point(prop.xy), wall_faces)[1]
+            gap = math.dist((q.x, q.y), prop.xy)
+            if 1e-6 < gap <= REACH:
+                ox, oy = (prop.xy[0] - q.x) / gap, (prop.xy[1] - q.y) / gap
+                prop = replace(
+                    prop,
+                    xy=(q.x + 0.03 * ox, q.y + 0.03 * oy),
+                    rotation=math.degrees(math.atan2(oy, ox)) + 90.0,
+                    options={**prop.options, "on_wall": True},
+                )
         elif prop.kind == "floor_sticker" and prop.get("arrow") == "shelf":
             target = _obstacles(scene, ("shelf",))
             if target is None:
@@ -169,4 +209,12 @@ def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
             options = {**prop.options, "arrow_angle": 0.0 if angle is None else angle - prop.rotation}
             prop = replace(prop, options=options)
         out.append(prop)
+    # Last, once every prop stands where it will be drawn: people turned to face another.
+    for i, prop in enumerate(out):
+        target = prop.get("face") if prop.kind == "person" else None
+        if isinstance(target, int) and not isinstance(target, bool) and 0 <= target < len(out):
+            tx, ty = out[target].xy
+            if math.dist((tx, ty), prop.xy) > 1e-6:
+                angle = math.degrees(math.atan2(ty - prop.xy[1], tx - prop.xy[0]))
+                out[i] = replace(prop, rotation=angle - 90.0)  # local +y is where one faces
     return tuple(out)

@@ -162,8 +162,10 @@ def legible_props(
     """``props`` with every text prop turned, if needed, so that its text reads in a view."""
 
     def faces_of(prop, i):
-        # Only the one prop is drawn; its index is kept, as the faces name it by index.
-        staged = scene.root.with_situation(rect, [prop], region_id=region_id).situations[-1]
+        # Only the one prop is drawn; its index is kept, as the faces name it by index (and
+        # `face`, which names another prop by index, is left out).
+        alone = {k: v for k, v in prop.items() if k != "face"}
+        staged = scene.root.with_situation(rect, [alone], region_id=region_id).situations[-1]
         return [replace(f, prop=i) for f in text_faces(staged)]
 
     return turn_to_read(props, faces_of, [v.camera for v in views])

@@ -190,6 +190,14 @@ def parse_props(
                 )
             elif key == "color" and not (isinstance(value, str) and _HEX.match(value)):
                 problems.append(f"{at_where}: color must be '#rrggbb', got {value!r}")
+            elif key == "face" and not (
+                isinstance(value, int) and not isinstance(value, bool)
+                and 0 <= value < len(props) and value != i
+            ):
+                problems.append(
+                    f"{at_where}: face must be the index of another prop of the situation "
+                    f"(0..{len(props) - 1}), got {value!r}"
+                )
             elif key == "text" and not isinstance(value, str):
                 problems.append(f"{at_where}: text must be a string, got {value!r}")
         at = _pair(spec.get("at"), f"{at_where}: at", problems)

@@ -61,9 +61,10 @@ def draw_wall_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     rows = int(ph * TEX_PPM)
     face, glyph = text_panel_glyph(text, (int(w * TEX_PPM), rows), rgb(color), border=(30, 60, 130))
     if prop.get("mount", "stand") == "wall":
-        # A board on the wall at eye height, leaning out a little at the top.
+        # A board on the wall above head height (hung there by cors.sim.fitting), leaning
+        # out a little at the top so that an overhead camera reads it.
         board = Box(
-            f.p(0, 0, 1.55), tilt_matrix(f.yaw, 12), np.array([w / 2, 0.015, ph / 2]),
+            f.p(0, 0, 2.05 if prop.get("on_wall") else 1.55), tilt_matrix(f.yaw, 12), np.array([w / 2, 0.015, ph / 2]),
             hex_color(color), textures={NY: face},
         )
         out.append(board)

@@ -101,10 +101,22 @@ def draw_curtain(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     for k in range(0, pleats.width, 9):
         dr.rectangle((k, 0, k + 3, 40), fill=shade(color, 0.78))
     tex = np.asarray(pleats)
-    out.append(
-        f.box(-w / 2 + cw / 2, 0, cw, 0.06, 0.35, 2.2, tuple(c / 255 for c in color),
-              textures={NY: tex, PY: tex})
-    )
+    cloth = tuple(c / 255 for c in color)
+    if frac >= 1.0:
+        out.append(f.box(-w / 2 + cw / 2, 0, cw, 0.06, 0.35, 2.2, cloth, textures={NY: tex, PY: tex}))
+    else:
+        # Drawn back: the cloth bunched in deep folds on its part of the rail (panels
+        # turned in and out like an accordion), the rail's rest bare with its empty rings.
+        n = max(3, int(cw / 0.12))
+        pw = cw / n
+        for k in range(n):
+            cx, cy = f.xy(-w / 2 + pw * (k + 0.5), 0)
+            turn = 40 if k % 2 else -40
+            tone = cloth if k % 2 else tuple(c * 0.8 for c in cloth)
+            out.append(Box.on_floor(cx, cy, pw / math.cos(math.radians(40)), 0.03, 0.35, 2.2,
+                                    tone, yaw=f.yaw + turn))
+        for k in range(int((w - cw) / 0.15)):
+            out.append(f.cyl(-w / 2 + cw + 0.08 + 0.15 * k, 0, 0.02, 0.02, 2.18, 2.24, (0.6, 0.62, 0.66)))
     shadow(canvas, f, cw, 0.3, 60, lx=-w / 2 + cw / 2)
 
 

@@ -13,6 +13,7 @@ import pytest
 from PIL import Image
 
 from cors.sim import Camera, Scene, render
+from cors.sim.scene import SceneError
 from cors.sim.loads import cabinet_doors, plates_top, wrap_pack_top
 from cors.sim.shelving import grocery_face
 
@@ -147,3 +148,43 @@ def test_a_chair_facing_away_turns_its_back_to_the_nearest_table(shop_data):
     # The table is due south of the chair (x = 8): the seat (local +y) faces north, away.
     front = math.radians(chair.rotation + 90)
     assert (math.cos(front), math.sin(front)) == pytest.approx((0.0, 1.0), abs=1e-6)
+
+
+def test_a_person_with_face_turns_squarely_to_that_prop(shop):
+    props = [{"kind": "piano", "at": [0.0, 0.5]},
+             {"kind": "person", "at": [1.0, 0.0], "pose": "sitting", "face": 0, "rotation": 33}]
+    piano, listener = _staged(shop, props)
+    front = math.radians(listener.rotation + 90)
+    to_piano = math.atan2(piano.xy[1] - listener.xy[1], piano.xy[0] - listener.xy[0])
+    assert (math.cos(front), math.sin(front)) == pytest.approx(
+        (math.cos(to_piano), math.sin(to_piano)), abs=1e-6)
+
+
+def test_a_wall_sign_on_the_wall_hangs_on_the_nearest_wall_facing_out(shop):
+    # Near the aisle's south edge: the nearest wall face is the south wall's at y = 0.1
+    # (shelves are furniture, not walls).
+    [sign] = _staged(shop, [{"kind": "wall_sign", "at": [0.5, 0.0], "mount": "wall", "text": "X"}])
+    assert sign.xy[1] == pytest.approx(0.1 + 0.03, abs=0.02)
+    assert sign.get("on_wall") is True
+    # The board's text face (local -y) points north, out into the room.
+    assert math.sin(math.radians(sign.rotation - 90)) == pytest.approx(1.0, abs=1e-6)
+
+
+@pytest.mark.parametrize("face", [1, 5, True, "piano"])
+def test_face_must_name_another_prop(shop, face):
+    with pytest.raises(SceneError, match="face must be the index of another prop"):
+        _staged(shop, [{"kind": "piano", "at": [0, 0]},
+                       {"kind": "person", "at": [1, 1], "face": face}])
+
+
+def test_a_bed_beside_the_door_stands_next_to_the_opening_inside_the_room(shop):
+    # door_1 is an opening in a north-south wall at x = 15..15.15, y = 8.6..9.6; the
+    # region lies east of it, in the backroom.
+    [bed] = shop.with_situation([15.2, 8.6, 17.0, 9.6], [
+        {"kind": "bed", "at": [0.3, 0.2], "beside": "door"}]).situations[-1].props
+    assert bed.rotation == 90.0  # its length runs east-west, its head at the wall
+    assert bed.xy[0] == pytest.approx(15.075 + 0.1 + 2.05 / 2, abs=1e-6)  # inside, east
+    assert bed.xy[1] + 0.95 / 2 < 8.6  # wholly beside the opening, not across it
+    [plain] = shop.with_situation([15.2, 8.6, 17.0, 9.6], [
+        {"kind": "bed", "at": [0.3, 0.2]}]).situations[-1].props
+    assert 8.6 < plain.xy[1] < 9.6

@@ -51,9 +51,9 @@ situations:
     description: "Three visitors with coats over their arms stand in the corridor, reading the signs on the walls."
     critical: false
     props:
-      - {kind: person, at: [0.3, 0.5], pose: standing, role: visitor, holding: coat, rotation: 180}
-      - {kind: person, at: [0.55, 0.4], pose: standing, role: visitor, holding: coat, rotation: 180}
-      - {kind: person, at: [0.8, 0.55], pose: standing, role: visitor, holding: coat, rotation: 180}
+      - {kind: person, at: [0.3, 0.5], pose: standing, role: visitor, holding: coat, face: 3}
+      - {kind: person, at: [0.55, 0.4], pose: standing, role: visitor, holding: coat, face: 3}
+      - {kind: person, at: [0.8, 0.55], pose: standing, role: visitor, holding: coat, face: 3}
       - {kind: wall_sign, at: [0.45, 0.02], size: [0.9, 0.1], mount: wall, text: "WARDS 1-4 | X-RAY", color: "#1f4e8c"}
     facts:
       - {fact: "three visitors standing in the corridor", props: [0, 1, 2]}
@@ -119,8 +119,8 @@ situations:
     description: "A patient lies on the bed beside the doorway with eyes closed and the curtain half drawn."
     critical: false
     props:
-      - {kind: bed, at: [0.3, 0.5], occupant: patient, eyes: closed}
-      - {kind: curtain, at: [0.75, 0.5], size: [1.6, 0.08], drawn: half, rotation: 90}
+      - {kind: bed, at: [0.3, 0.5], occupant: patient, eyes: closed, beside: door}
+      - {kind: curtain, at: [0.12, 0.5], size: [1.6, 0.08], drawn: half, rotation: 90}
     facts:
       - {fact: "a patient lying on a bed", props: [0]}
       - {fact: "eyes closed", props: [0]}

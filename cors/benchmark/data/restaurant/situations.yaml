@@ -124,9 +124,9 @@ situations:
       - {kind: piano, at: [0.12, 0.5], size: [1.4, 0.6], rotation: -90}
       - {kind: person, at: [0.32, 0.5], pose: sitting, role: musician, holding: none, rotation: 90}
       - {kind: table, at: [0.75, 0.2], size: [0.6, 0.6], items: plates}
-      - {kind: person, at: [0.62, 0.2], pose: sitting, role: customer, holding: none, rotation: 100}
+      - {kind: person, at: [0.62, 0.2], pose: sitting, role: customer, holding: none, face: 0}
       - {kind: table, at: [0.75, 0.8], size: [0.6, 0.6], items: plates}
-      - {kind: person, at: [0.62, 0.8], pose: sitting, role: customer, holding: none, rotation: 80}
+      - {kind: person, at: [0.62, 0.8], pose: sitting, role: customer, holding: none, face: 0}
     facts:
       - {fact: "a musician sitting at the piano, playing", props: [0, 1]}
       - {fact: "customers sitting at the nearest tables", props: [2, 3, 4, 5]}
