@@ -91,7 +91,7 @@ PERSON_HOLDING = (
     "packing",
 )
 """``phone_call``: a phone at one ear and the other hand pressed over the other ear;
-``coat``: a coat folded over the forearm; ``menu``: a folded menu card held open in both hands before the face; ``packing``: an item lifted in both hands
+``coat``: a coat folded over the forearm bent across the waist, hanging down against the body; ``menu``: a folded menu card held open in both hands before the face; ``packing``: an item lifted in both hands
 at counter height (packing a bag)."""
 PERSON_GESTURES = ("none", "talking", "laughing", "reading", "reaching")
 """``talking``: a hand raised palm open towards the listener, the head leaning, mouth open;

@@ -7,6 +7,7 @@ vary by their place in the situation's list.
 
 from __future__ import annotations
 
+import math
 import random
 
 import numpy as np
@@ -57,7 +58,7 @@ ROLES: dict[str, tuple[str, str, str, str | None]] = {
     "office_worker": ("#eef2f7", "#eef2f7", "#2b2f3a", None),
     "traveller": ("#6d7f3a", "#6d7f3a", "#3a3f4a", None),
 }
-HOLD_FORWARD = ("tray", "phone", "clipboard", "menu", "laptop", "coat")
+HOLD_FORWARD = ("tray", "phone", "clipboard", "menu", "laptop")
 """What a person holds in front with the right forearm raised."""
 
 
@@ -277,6 +278,9 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
         for side in (-1, 1):
             arms[side] = ((side * 0.27 * s, 0.16 * s, b1 - 0.35 * s), (side * 0.09 * s, 0.42 * s, 0.98))
         _grocery(f, out, 0.45 * s, 0.98, prop.seed)
+    elif holding == "coat":
+        # The right forearm bent across the waist, close to the body, a coat folded over it.
+        arms[1] = ((0.25 * s, 0.0, b1 - 0.33 * s), (0.02 * s, 0.19 * s, b1 - 0.36 * s))
     elif holding in HOLD_FORWARD:
         arms[1] = ((0.25 * s, 0.25 * s, b1 - 0.3 * s), (0.12 * s, 0.3 * s, b1 - 0.2 * s))
     elif role == "musician" and seated:  # hands forward on the keys in front of the player
@@ -446,15 +450,28 @@ def _held(holding: str, f: Frame, out: Out, canvas: Canvas, hand, s: float) -> N
             )
         )
     elif holding == "coat":
-        # A coat folded over the raised forearm: a roll along the arm, the two halves hanging
-        # down in front of it and behind it to the knee, one sleeve dangling below.
+        # A coat folded over the forearm bent across the waist: a thick roll along the
+        # forearm, the two halves hanging straight down both sides of it against the body
+        # to the knee, a sleeve dangling from the outer half, a row of buttons on it.
         coat = hex_color(["#c19a6b", "#263238", "#7b2d26", "#1a237e", "#6d7f3a"][int(hx * 100) % 5])
-        z = hz + 0.36 * s
-        out.append(f.rod((0.3 * s, 0.22 * s, z), (0.06 * s, 0.33 * s, z + 0.05 * s), 0.1, shade_c(coat, 1.15)))
-        for ly, tilt, k in ((0.37, 6, 1.0), (0.2, -6, 0.85)):
-            out.append(Box(f.p(0.18 * s, ly * s, z - 0.33), tilt_matrix(f.yaw - 25, tilt),
-                           np.array([0.14, 0.02, 0.33]), shade_c(coat, k)))
-        out.append(f.rod((0.26 * s, 0.4 * s, z - 0.1), (0.3 * s, 0.42 * s, z - 0.78), 0.07, shade_c(coat, 0.8)))
+        z = hz + 0.27 * s  # just above the forearm (the hand is at b1 - 0.36 s)
+        a, b = (0.27 * s, 0.02 * s), (0.0, 0.22 * s)
+        out.append(f.rod((*a, z), (*b, z), 0.11, shade_c(coat, 1.15)))
+        turn = math.degrees(math.atan2(b[1] - a[1], b[0] - a[0]))
+        nx, ny = -(b[1] - a[1]), b[0] - a[0]
+        norm = math.hypot(nx, ny)
+        nx, ny = nx / norm, ny / norm
+        mx, my = (a[0] + b[0]) / 2, (a[1] + b[1]) / 2
+        for side, k, low in ((1, 1.0, 0.66), (-1, 0.8, 0.6)):
+            cx, cy = mx + side * 0.045 * nx, my + side * 0.045 * ny
+            out.append(Box(f.p(cx, cy, z - low / 2), tilt_matrix(f.yaw + turn - 90, side * 3),
+                           np.array([0.17, 0.018, low / 2]), shade_c(coat, k)))
+        ox, oy = mx + 0.07 * nx, my + 0.07 * ny
+        for j in range(3):  # buttons down the outer half's front edge
+            out.append(f.cyl(ox + 0.1 * (b[0] - a[0]), oy + 0.1 * (b[1] - a[1]), 0.016, 0.016,
+                             z - 0.18 - 0.14 * j, z - 0.165 - 0.14 * j, (0.12, 0.1, 0.08)))
+        out.append(f.rod((a[0] + 0.06 * nx, a[1] + 0.06 * ny, z - 0.05),
+                         (a[0] + 0.09 * nx, a[1] + 0.09 * ny, z - 0.8), 0.07, shade_c(coat, 0.75)))
     elif holding == "laptop":
         out.append(f.box(0.1, 0.3 * s, 0.34, 0.24, hz + 0.3, hz + 0.32, (0.3, 0.31, 0.33)))
     elif holding == "suitcase":

@@ -75,3 +75,17 @@ def test_a_closed_eyed_patient_differs_from_an_open_eyed_one(shop):
     a = {"kind": "bed", "occupant": "patient", "eyes": "closed"}
     b = {**a, "eyes": "open"}
     assert _differ(shop, {**a, "rotation": 0}, {**b, "rotation": 0}, above) >= 4
+
+
+def test_a_coat_over_the_arm_hangs_down_against_the_body(shop):
+    """A coat folded over the forearm hangs down to the knee beside the body, not held out."""
+    base = {"kind": "person", "role": "customer", "at": [0.5, 0.5], "rotation": 180}
+    plain = _pixels(shop, [base])
+    coat = _pixels(shop, [{**base, "holding": "coat"}])
+    changed = np.argwhere(np.abs(coat - plain).max(axis=-1) > 30)
+    body = np.argwhere(np.abs(plain - _pixels(shop, [{"kind": "cart", "at": [0.05, 0.05]}])).max(axis=-1) > 30)
+    top, bottom = body[:, 0].min(), body[:, 0].max()
+    assert len(changed) >= 20
+    # It reaches down past the middle of the figure (the knee), and stays within its width.
+    assert changed[:, 0].max() > top + 0.6 * (bottom - top)
+    assert body[:, 1].min() - 3 <= changed[:, 1].min() and changed[:, 1].max() <= body[:, 1].max() + 3

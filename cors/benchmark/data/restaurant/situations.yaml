@@ -52,8 +52,8 @@ situations:
     critical: false
     props:
       - {kind: person, at: [0.3, 0.5], pose: standing, role: customer, holding: menu, coat: true, rotation: 20}
-      - {kind: person, at: [0.55, 0.4], pose: standing, role: customer, holding: none, coat: true, look: left, rotation: -30}
-      - {kind: person, at: [0.8, 0.55], pose: standing, role: customer, holding: coat, look: right, rotation: 150}
+      - {kind: person, at: [0.55, 0.4], pose: standing, role: customer, holding: none, coat: true, look: left, rotation: -115}
+      - {kind: person, at: [0.8, 0.55], pose: standing, role: customer, holding: coat, look: right, rotation: 105}
     facts:
       - {fact: "three customers standing in the aisle", props: [0, 1, 2]}
       - {fact: "customers in coats, coats over their arms", props: [1, 2]}
