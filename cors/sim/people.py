@@ -265,7 +265,14 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
         # A phone at the right ear, the elbow up; the left hand pressed flat over the left ear.
         for side in (-1, 1):
             arms[side] = ((side * 0.4 * s, 0.06 * s, b1 + 0.04 * s), (side * 0.13 * s, 0.03 * s, head_z))
-        palm[-1] = True
+        arms[-1] = ((-0.42 * s, 0.02 * s, b1 + 0.1 * s), (-0.14 * s, 0.0, head_z - 0.07 * s))
+        # The left palm flat against the side of the head, covering the ear, its fingers
+        # spread up over the hair: a broad thin hand, not a fist beside the head.
+        hx_, hz_ = -0.122 * s, head_z + 0.005 * s
+        out.append(f.ell(hx_, 0.01 * s, hz_, 0.02 * s, 0.07 * s, 0.08 * s, skin))
+        for k in (-1, 0, 1):  # the fingers spread up over the side of the head
+            out.append(f.rod((hx_, 0.01 * s + k * 0.035 * s, hz_ + 0.05 * s),
+                             (hx_ + 0.01 * s, 0.01 * s + k * 0.05 * s, hz_ + 0.12 * s), 0.022 * s, skin))
         # The phone's broad back turned partly to the front, so that it reads as a phone.
         out.append(Box(f.p(0.13 * s, 0.06 * s, head_z - 0.01 * s), tilt_matrix(f.yaw + 35, -20),
                        np.array([0.014, 0.045, 0.085]), (0.04, 0.04, 0.05), faces={PX: (0.25, 0.3, 0.38)}))

@@ -123,7 +123,7 @@ def draw_curtain(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 def draw_till(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     """A checkout counter, the customer's side at local +y, the cashier's at -y: a belt with
     groceries on it (-x), a register whose screen faces the cashier, a card terminal towards
-    the customer, and a bagging area with an open carrier bag (+x)."""
+    the customer, and a bagging area with two open carrier bags (+x)."""
     w, d = prop.size
     out.append(f.box(0, 0, w, d, 0, 0.88, hex_color("#3b6ea8"), faces={PZ: hex_color("#d9dde2")}))
     belt_x0, belt_x1 = -w / 2 + 0.04, w * 0.12
@@ -157,15 +157,20 @@ def draw_till(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     out.append(f.rod((rx, d * 0.32, 0.88), (rx, d * 0.36, 1.0), 0.03, (0.2, 0.2, 0.2)))
     out.append(Box(f.p(rx, d * 0.38, 1.03), tilt_matrix(f.yaw + 180, -40), np.array([0.05, 0.09, 0.02]),
                    (0.1, 0.1, 0.11), faces={PZ: hex_color("#66bb6a")}))
-    # The bagging area: a lower shelf at the end with an open carrier bag and goods in it.
+    # The bagging area: a lower shelf at the end with two open carrier bags on it, goods
+    # standing up out of their open mouths, their handle loops up.
     gx = w / 2 - 0.2
     out.append(f.box(gx, 0.0, 0.36, d * 0.9, 0.78, 0.8, (0.75, 0.77, 0.8)))
-    out.append(f.box(gx, 0.04, 0.3, 0.18, 0.8, 1.12, (0.97, 0.97, 0.95), faces={PZ: (0.35, 0.32, 0.28)}))
-    for k, c in enumerate(("#43a047", "#e53935")):
-        out.append(f.box(gx - 0.06 + k * 0.12, 0.04, 0.08, 0.08, 1.0, 1.19, hex_color(c)))
-    for side in (-1, 1):  # the bag's handles standing up
-        out.append(f.rod((gx - 0.08, 0.04 + side * 0.09, 1.12), (gx + 0.08, 0.04 + side * 0.09, 1.12), 0.015,
-                         (0.9, 0.9, 0.88)))
+    white = (0.97, 0.97, 0.95)
+    for j, (by, goods) in enumerate(((-d * 0.2, ("#43a047", "#e53935")), (d * 0.2, ("#fdd835", "#1e88e5")))):
+        out.append(f.box(gx, by, 0.26, 0.17, 0.8, 1.1, white, faces={PZ: (0.3, 0.27, 0.24)}))
+        out.append(f.box(gx, by, 0.28, 0.19, 1.08, 1.1, (0.88, 0.88, 0.86), faces={PZ: (0.3, 0.27, 0.24)}))
+        for k, c in enumerate(goods):
+            out.append(f.box(gx - 0.06 + k * 0.12, by, 0.08, 0.08, 1.0, 1.19 - 0.04 * j, hex_color(c)))
+        for side in (-1, 1):  # a handle loop on each long rim, up from both ends
+            y = by + side * 0.08
+            out.append(f.rod((gx - 0.1, y, 1.1), (gx, y, 1.24), 0.014, (0.9, 0.9, 0.88)))
+            out.append(f.rod((gx + 0.1, y, 1.1), (gx, y, 1.24), 0.014, (0.9, 0.9, 0.88)))
     shadow(canvas, f, w + 0.1, d + 0.1, 120)
 
 

@@ -89,3 +89,4 @@ def test_a_coat_over_the_arm_hangs_down_against_the_body(shop):
     # It reaches down past the middle of the figure (the knee), and stays within its width.
     assert changed[:, 0].max() > top + 0.6 * (bottom - top)
     assert body[:, 1].min() - 3 <= changed[:, 1].min() and changed[:, 1].max() <= body[:, 1].max() + 3
+

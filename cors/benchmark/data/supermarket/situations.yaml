@@ -131,7 +131,7 @@ situations:
     props:
       - {kind: till, at: [0.5, 0.45], size: [1.8, 0.8]}
       - {kind: person, at: [0.35, 0.74], pose: standing, role: customer, holding: packing, gesture: laughing, rotation: 180}
-      - {kind: person, at: [0.7, 0.76], pose: standing, role: customer, holding: packing, look: right, rotation: 200}
+      - {kind: person, at: [0.78, 0.62], pose: standing, role: customer, holding: packing, look: right, rotation: 180}
       - {kind: person, at: [0.45, 0.16], pose: standing, role: cashier, holding: none, gesture: talking}
     facts:
       - {fact: "a till", props: [0]}
