@@ -361,8 +361,9 @@ def draw_barrier(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     """A service trolley. ``load``: a drawer cart with items on top (drawers), open steel
     shelves of sterile instrument packs and peel pouches (instruments) or of stacked plates
-    in a rack (plates), a tall closed meal cabinet with latched doors, vents, tray slots
-    behind its end window and a push handle (meals) — pictures from :mod:`cors.sim.loads`."""
+    in a rack (plates), a tall closed meal cabinet with latched doors (a latch bar across
+    their seam), vents, tray slots behind its end window, covered plates on top and a push
+    handle (meals) — pictures from :mod:`cors.sim.loads`."""
     w, d = prop.size
     load = prop.get("load", "drawers")
     body = color_of(prop, "#dfe7ee")
@@ -412,6 +413,16 @@ def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
                   textures={PX: doors, NX: doors, PY: end, NY: end})
         )
         out.append(f.box(0, 0, w + 0.04, d + 0.04, h, h + 0.03, (0.62, 0.65, 0.7)))  # top rim
+        # Shut: a swing latch bar across the seam of both doors on each long side, and on the
+        # top a tray of meals under domed plate covers (what the cabinet carries).
+        for side in (-1, 1):
+            out.append(f.box(side * (w / 2 + 0.015), 0, 0.03, d * 0.34, 0.74, 0.78, (0.2, 0.21, 0.23)))
+        out.append(f.box(0, 0, w * 0.85, d * 0.7, h + 0.03, h + 0.05, hex_color("#c8b27a")))
+        for k in range(3):
+            ly = -d * 0.22 + k * d * 0.22
+            out.append(f.cyl(0, ly, 0.11, 0.11, h + 0.05, h + 0.06, (0.97, 0.97, 0.96)))
+            out.append(f.ell(0, ly, h + 0.06, 0.09, 0.09, 0.06, (0.86, 0.87, 0.9)))
+            out.append(f.cyl(0, ly, 0.015, 0.015, h + 0.11, h + 0.13, (0.3, 0.3, 0.32)))
     else:
         drawers = Image.new("RGB", (60, 60), tuple(int(c * 255) for c in body))
         dr = ImageDraw.Draw(drawers)

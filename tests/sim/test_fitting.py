@@ -188,3 +188,12 @@ def test_a_bed_beside_the_door_stands_next_to_the_opening_inside_the_room(shop):
     [plain] = shop.with_situation([15.2, 8.6, 17.0, 9.6], [
         {"kind": "bed", "at": [0.3, 0.2]}]).situations[-1].props
     assert 8.6 < plain.xy[1] < 9.6
+
+
+def test_a_meal_trolley_carries_covered_plates_on_its_top(shop):
+    above = Camera("above", 8.0, 4.6, height=3.0, pitch=75, yaw=90, fov=30, width=160)
+    trolley = {"kind": "trolley", "at": [0.5, 0.5], "load": "meals"}
+    img = np.asarray(render(shop.with_situation(AISLE, [trolley]), above, supersample=1), dtype=np.int16)
+    r, g, b = (img[..., k] for k in range(3))
+    tray = (r > 170) & (g > 150) & (b < 150) & (r - b > 50)  # the tan tray under the covers
+    assert tray.sum() >= 10
