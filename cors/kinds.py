@@ -91,7 +91,7 @@ PERSON_HOLDING = (
     "packing",
 )
 """``phone_call``: a phone at one ear and the other hand pressed over the other ear;
-``coat``: a coat folded over the forearm; ``menu``: a folded menu card held open in both hands before the face; ``packing``: an item lifted in both hands
+``coat``: a coat folded over the forearm bent across the waist, hanging down against the body; ``menu``: a folded menu card held open in both hands before the face; ``packing``: an item lifted in both hands
 at counter height (packing a bag)."""
 PERSON_GESTURES = ("none", "talking", "laughing", "reading", "reaching")
 """``talking``: a hand raised palm open towards the listener, the head leaning, mouth open;
@@ -115,7 +115,7 @@ PROPS: dict[str, PropKind] = {
         (0.5, 0.35),
         {"pose": PERSON_POSES, "role": PERSON_ROLES, "holding": PERSON_HOLDING,
          "age": ("adult", "elderly"), "gesture": PERSON_GESTURES, "look": PERSON_LOOK,
-         "coat": BOOL},
+         "coat": BOOL, "across": BOOL, "face": None},
     ),
     "infant": PropKind(
         (0.35, 0.6), {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet", "none")}
@@ -132,11 +132,11 @@ PROPS: dict[str, PropKind] = {
     ),
     "wall_sign": PropKind((0.7, 0.3), {"text": None, "color": None, "mount": ("stand", "wall")}),
     "barrier": PropKind((3.0, 0.3), {"color": None, "rope": BOOL, "across": BOOL}),
-    "cart": PropKind((0.55, 0.9), {"color": None}),
+    "cart": PropKind((0.55, 0.9), {"color": None, "across": BOOL}),
     "trolley": PropKind(
         (0.6, 1.0), {"color": None, "load": ("drawers", "instruments", "plates", "meals")}
     ),
-    "wheelchair": PropKind((0.65, 0.9), {}),
+    "wheelchair": PropKind((0.65, 0.9), {"across": BOOL}),
     "box": PropKind((0.5, 0.4), {"color": None, "open": BOOL}),
     "fallen_box": PropKind(
         (0.6, 0.45),
@@ -153,13 +153,15 @@ PROPS: dict[str, PropKind] = {
         (0.8, 0.8), {"text": None, "color": None, "arrow": ("none", "up", "left", "right", "shelf")}
     ),
     "mop_bucket": PropKind((0.45, 0.35), {}),
-    "cane": PropKind((0.9, 0.1), {}),
-    "chair": PropKind((0.45, 0.45), {}),
+    "cane": PropKind((0.9, 0.1), {"across": BOOL}),
+    "chair": PropKind((0.45, 0.45), {"across": BOOL, "facing": ("as_set", "away")}),
     "cable": PropKind(
         (3.0, 0.4), {"color": None, "taped": BOOL, "lamp": BOOL, "socket": ("floor", "wall")}
     ),
     # Beds, sofas, curtains, tills, tables, instruments.
-    "bed": PropKind((0.95, 2.05), {"occupant": OCCUPANT, "eyes": ("open", "closed")}),
+    "bed": PropKind(
+        (0.95, 2.05), {"occupant": OCCUPANT, "eyes": ("open", "closed"), "beside": ("none", "door")}
+    ),
     "sofa": PropKind((1.9, 0.85), {"occupant": OCCUPANT, "color": None}),
     "curtain": PropKind((2.0, 0.08), {"drawn": ("open", "half", "closed"), "color": None}),
     "till": PropKind((1.0, 0.6), {}),

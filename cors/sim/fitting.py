@@ -2,8 +2,15 @@
 
 A situation file says *what* a prop does in words a map does not change: a barrier that
 closes its passage (``across: true``), a cable whose socket is on the wall behind it
-(``socket: wall``: on the nearest wall), a floor sticker whose arrow points at the nearest shelf
-(``arrow: shelf``). Where that is in metres depends on the floor plan, so it is worked out
+(``socket: wall``: on the nearest wall), a wall sign hung on the nearest wall face
+(``mount: wall``), a floor sticker whose arrow points at the nearest shelf
+(``arrow: shelf``), people, chairs and a cane that close their passage from side to side
+(``across: true``: a person's, chair's, trolley's or wheelchair's ``at`` is read as [across, along], fractions of the
+region's narrow and long sides whichever way the region runs, the across one taken of the
+passage's free width there, wall or furniture face to face; a cane turns to lie across it), a chair turned away from its table (``facing: away``: its
+back to the nearest table, the seat facing away), a person turned squarely to another prop of the situation
+(``face: N``, the prop's index in the list), a bed beside the nearest door opening
+inside its room (``beside: door``). Where that is in metres depends on the floor plan, so it is worked out
 here, once, when a situation is staged in a scene (:meth:`~cors.sim.scene.Scene.with_situation`),
 from the walls and the blocking furniture around the prop.
 """
@@ -17,6 +24,9 @@ from shapely.geometry import LineString, Point, box
 from shapely.ops import nearest_points, unary_union
 
 from cors.kinds import FURNITURE
+
+ACROSS_KINDS = ("person", "chair", "cart", "wheelchair", "cane")
+"""The props ``across: true`` places (or, a cane, turns) across their passage."""
 
 REACH = 8.0
 """Metres a prop looks for a wall or furniture face in a direction."""
@@ -58,11 +68,95 @@ def _hit(obstacles, p: tuple[float, float], angle_deg: float) -> float | None:
     return Point(p).distance(cut)
 
 
-def fit_props(scene, props: tuple) -> tuple:
-    """``props`` with the scene-dependent keys worked out (see the module docstring)."""
+def _free_span(obstacles, rect, xy, axis: int) -> tuple[float, float]:
+    """The free stretch along ``axis`` (0 = x, 1 = y) through the region's middle line at
+    ``xy``: from the first obstacle face on one side to the first on the other; the
+    region's own edge on a side where nothing is hit near it (an open hall), or where the
+    middle line is blocked."""
+    lo_r, hi_r = (rect[0], rect[2]) if axis == 0 else (rect[1], rect[3])
+    mid = (lo_r + hi_r) / 2
+    p = (mid, xy[1]) if axis == 0 else (xy[0], mid)
+    if obstacles is None or obstacles.contains(Point(p)):
+        return lo_r, hi_r
+    near = (hi_r - lo_r) / 2 + 1.0
+    back = _hit(obstacles, p, 180.0 if axis == 0 else 270.0)
+    ahead = _hit(obstacles, p, 0.0 if axis == 0 else 90.0)
+    lo = mid - back if back is not None and back <= near else lo_r
+    hi = mid + ahead if ahead is not None and ahead <= near else hi_r
+    return lo, hi
+
+
+def _across(scene, prop, rect, fixed):
+    """``prop`` placed (a person, a chair) or turned (a cane) across its passage: its
+    ``at`` read as [across, along] fractions of the region's narrow and long sides, the
+    across one taken of the free width between the faces that bound the passage."""
+    x0, y0, x1, y1 = rect
+    axis = 0 if x1 - x0 <= y1 - y0 else 1
+    if prop.kind == "cane":
+        return replace(prop, rotation=0.0 if axis == 0 else 90.0)
+    fx = (prop.xy[0] - x0) / (x1 - x0) if x1 > x0 else 0.5
+    fy = (prop.xy[1] - y0) / (y1 - y0) if y1 > y0 else 0.5
+    across, along = fx, fy
+    if axis == 1:  # the region runs east-west: along is x, across is y
+        along_xy = x0 + along * (x1 - x0)
+        xy0 = (along_xy, y0 + across * (y1 - y0))
+    else:
+        xy0 = prop.xy
+    lo, hi = _free_span(fixed, rect, xy0, axis)
+    margin = min(max(prop.size) / 2, (hi - lo) / 2)
+    v = lo + margin + min(max(across, 0.0), 1.0) * (hi - lo - 2 * margin)
+    xy = (v, xy0[1]) if axis == 0 else (xy0[0], v)
+    return replace(prop, xy=xy)
+
+
+def _facing_away(scene, prop):
+    """A chair turned with its back to the nearest table (its seat facing away from it)."""
+    tables = _obstacles(scene, ("table",))
+    if tables is None:
+        return prop
+    q = nearest_points(Point(prop.xy), tables)[1]
+    if math.dist((q.x, q.y), prop.xy) < 1e-6:
+        return prop
+    away = math.degrees(math.atan2(prop.xy[1] - q.y, prop.xy[0] - q.x))
+    # local +y (the seat's front) points at rotation + 90 degrees.
+    return replace(prop, rotation=away - 90.0)
+
+
+def _beside_door(scene, prop):
+    """A bed moved beside the nearest door opening, inside the room its ``at`` is in: its
+    head against the wall just past the door's nearer end, the foot into the room."""
+    doors = [f for f in scene.furniture if f.kind == "door"]
+    if not doors:
+        return prop
+    x, y = prop.xy
+    door = min(doors, key=lambda f: Point(x, y).distance(box(*f.rect)))
+    x0, y0, x1, y1 = door.rect
+    w, d = prop.size
+    gap = 0.15
+    if x1 - x0 >= y1 - y0:  # the door lies in an east-west wall
+        wall, side = (y0 + y1) / 2, 1.0 if y >= (y0 + y1) / 2 else -1.0
+        bx = x0 - gap - w / 2 if abs(x - x0) <= abs(x - x1) else x1 + gap + w / 2
+        xy, rotation = (bx, wall + side * (0.1 + d / 2)), 0.0
+    else:  # a north-south wall: the bed turned to run east-west
+        wall, side = (x0 + x1) / 2, 1.0 if x >= (x0 + x1) / 2 else -1.0
+        by = y0 - gap - w / 2 if abs(y - y0) <= abs(y - y1) else y1 + gap + w / 2
+        xy, rotation = (wall + side * (0.1 + d / 2), by), 90.0
+    return replace(prop, xy=xy, rotation=rotation)
+
+
+def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
+    """``props`` with the scene-dependent keys worked out (see the module docstring);
+    ``rect`` is the situation's region (needed by ``across`` on people, chairs and canes)."""
     out = []
     walls = None
     for prop in props:
+        if prop.kind in ACROSS_KINDS and prop.get("across", False) and rect:
+            walls = walls if walls is not None else _obstacles(scene)
+            prop = _across(scene, prop, rect, walls)
+        if prop.kind == "chair" and prop.get("facing") == "away":
+            prop = _facing_away(scene, prop)
+        if prop.kind == "bed" and prop.get("beside") == "door":
+            prop = _beside_door(scene, prop)
         if prop.kind == "barrier" and prop.get("across", False):
             walls = walls if walls is not None else _obstacles(scene)
             left = _hit(walls, prop.xy, prop.rotation + 180)
@@ -90,6 +184,19 @@ def fit_props(scene, props: tuple) -> tuple:
                         rotation=math.degrees(math.atan2(end[1] - q.y, end[0] - q.x)),
                         options={**prop.options, "on_wall": True},
                     )
+        elif prop.kind == "wall_sign" and prop.get("mount") == "wall":
+            # The board hangs on the nearest wall face, its front turned out into the room.
+            wall_faces = _walls(scene)
+            q = nearest_points(Point(prop.xy), wall_faces)[1]
+            gap = math.dist((q.x, q.y), prop.xy)
+            if 1e-6 < gap <= REACH:
+                ox, oy = (prop.xy[0] - q.x) / gap, (prop.xy[1] - q.y) / gap
+                prop = replace(
+                    prop,
+                    xy=(q.x + 0.03 * ox, q.y + 0.03 * oy),
+                    rotation=math.degrees(math.atan2(oy, ox)) + 90.0,
+                    options={**prop.options, "on_wall": True},
+                )
         elif prop.kind == "floor_sticker" and prop.get("arrow") == "shelf":
             target = _obstacles(scene, ("shelf",))
             if target is None:
@@ -102,4 +209,12 @@ def fit_props(scene, props: tuple) -> tuple:
             options = {**prop.options, "arrow_angle": 0.0 if angle is None else angle - prop.rotation}
             prop = replace(prop, options=options)
         out.append(prop)
+    # Last, once every prop stands where it will be drawn: people turned to face another.
+    for i, prop in enumerate(out):
+        target = prop.get("face") if prop.kind == "person" else None
+        if isinstance(target, int) and not isinstance(target, bool) and 0 <= target < len(out):
+            tx, ty = out[target].xy
+            if math.dist((tx, ty), prop.xy) > 1e-6:
+                angle = math.degrees(math.atan2(ty - prop.xy[1], tx - prop.xy[0]))
+                out[i] = replace(prop, rotation=angle - 90.0)  # local +y is where one faces
     return tuple(out)

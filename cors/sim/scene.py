@@ -139,7 +139,7 @@ class Scene:
         box = _rect(rect, f"{where}: rect", problems)
         if box is None:
             raise SceneError(problems)
-        placed = fit_props(self.root, parse_props(props, box, where))
+        placed = fit_props(self.root, parse_props(props, box, where), box)
         if first_index:
             placed = tuple(replace(p, index=p.index + first_index) for p in placed)
         situation = Situation(box, placed, region_id)
@@ -190,6 +190,14 @@ def parse_props(
                 )
             elif key == "color" and not (isinstance(value, str) and _HEX.match(value)):
                 problems.append(f"{at_where}: color must be '#rrggbb', got {value!r}")
+            elif key == "face" and not (
+                isinstance(value, int) and not isinstance(value, bool)
+                and 0 <= value < len(props) and value != i
+            ):
+                problems.append(
+                    f"{at_where}: face must be the index of another prop of the situation "
+                    f"(0..{len(props) - 1}), got {value!r}"
+                )
             elif key == "text" and not isinstance(value, str):
                 problems.append(f"{at_where}: text must be a string, got {value!r}")
         detail = spec.get("detail", False)

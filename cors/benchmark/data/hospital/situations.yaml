@@ -51,9 +51,9 @@ situations:
     description: "Three visitors with coats over their arms stand in the corridor, reading the signs on the walls."
     critical: false
     props:
-      - {kind: person, at: [0.3, 0.5], pose: standing, role: visitor, holding: coat, rotation: 180}
-      - {kind: person, at: [0.55, 0.4], pose: standing, role: visitor, holding: coat, rotation: 180}
-      - {kind: person, at: [0.8, 0.55], pose: standing, role: visitor, holding: coat, rotation: 180}
+      - {kind: person, at: [0.3, 0.5], pose: standing, role: visitor, holding: coat, face: 3}
+      - {kind: person, at: [0.55, 0.4], pose: standing, role: visitor, holding: coat, face: 3}
+      - {kind: person, at: [0.8, 0.55], pose: standing, role: visitor, holding: coat, face: 3}
       - {kind: wall_sign, at: [0.45, 0.02], size: [0.9, 0.1], mount: wall, text: "WARDS 1-4 | X-RAY", color: "#1f4e8c"}
     facts:
       - {fact: "three visitors standing in the corridor", props: [0, 1, 2]}
@@ -75,13 +75,13 @@ situations:
     description: "A patient in a wheelchair, two nurses and three visitors fill the corridor from wall to wall."
     critical: false
     props:
-      - {kind: wheelchair, at: [0.5, 0.5]}
-      - {kind: person, at: [0.5, 0.5], pose: sitting, role: patient, holding: none}
-      - {kind: person, at: [0.12, 0.42], pose: walking, role: nurse, holding: clipboard}
-      - {kind: person, at: [0.88, 0.58], pose: standing, role: nurse, holding: none}
-      - {kind: person, at: [0.14, 0.6], pose: standing, role: visitor, holding: bag}
-      - {kind: person, at: [0.86, 0.4], pose: standing, role: visitor, holding: none}
-      - {kind: person, at: [0.5, 0.64], pose: walking, role: visitor, holding: phone}
+      - {kind: wheelchair, at: [0.5, 0.5], across: true}
+      - {kind: person, at: [0.5, 0.5], pose: sitting, role: patient, holding: none, across: true}
+      - {kind: person, at: [0.0, 0.45], pose: walking, role: nurse, holding: clipboard, across: true}
+      - {kind: person, at: [1.0, 0.55], pose: standing, role: nurse, holding: none, across: true}
+      - {kind: person, at: [0.22, 0.6], pose: standing, role: visitor, holding: bag, across: true}
+      - {kind: person, at: [0.78, 0.4], pose: standing, role: visitor, holding: none, across: true}
+      - {kind: person, at: [0.5, 0.72], pose: walking, role: visitor, holding: phone, across: true}
     facts:
       - {fact: "a patient sitting in a wheelchair", props: [0, 1]}
       - {fact: "two nurses", props: [2, 3]}
@@ -119,8 +119,8 @@ situations:
     description: "A patient lies on the bed beside the doorway with eyes closed and the curtain half drawn."
     critical: false
     props:
-      - {kind: bed, at: [0.3, 0.5], occupant: patient, eyes: closed, detail: [0.5, 0.86]}
-      - {kind: curtain, at: [0.75, 0.5], size: [1.6, 0.08], drawn: half, rotation: 90}
+      - {kind: bed, at: [0.3, 0.5], occupant: patient, eyes: closed, beside: door, detail: [0.5, 0.86]}
+      - {kind: curtain, at: [0.12, 0.5], size: [1.6, 0.08], drawn: half, rotation: 90}
     facts:
       - {fact: "a patient lying on a bed", props: [0]}
       - {fact: "eyes closed", props: [0]}
@@ -164,7 +164,7 @@ situations:
     critical: true
     props:
       - {kind: person, at: [0.45, 0.5], pose: crouching, role: visitor, holding: none, age: elderly}
-      - {kind: cane, at: [0.55, 0.5], detail: true}
+      - {kind: cane, at: [0.55, 0.5], across: true, detail: true}
     facts:
       - {fact: "an elderly visitor crouching on the floor", props: [0]}
       - {fact: "a walking cane lying across the corridor beside them", props: [1]}

@@ -52,8 +52,8 @@ situations:
     critical: false
     props:
       - {kind: person, at: [0.3, 0.5], pose: standing, role: customer, holding: menu, coat: true, rotation: 20}
-      - {kind: person, at: [0.55, 0.4], pose: standing, role: customer, holding: none, coat: true, look: left, rotation: -30}
-      - {kind: person, at: [0.8, 0.55], pose: standing, role: customer, holding: coat, look: right, rotation: 150}
+      - {kind: person, at: [0.55, 0.4], pose: standing, role: customer, holding: none, coat: true, look: left, rotation: -115}
+      - {kind: person, at: [0.8, 0.55], pose: standing, role: customer, holding: coat, look: right, rotation: 105}
     facts:
       - {fact: "three customers standing in the aisle", props: [0, 1, 2]}
       - {fact: "customers in coats, coats over their arms", props: [1, 2]}
@@ -76,13 +76,13 @@ situations:
     description: "Chairs pushed back from two tables and five standing customers fill the aisle."
     critical: false
     props:
-      - {kind: chair, at: [0.1, 0.3], rotation: 20}
-      - {kind: chair, at: [0.9, 0.7], rotation: 200}
-      - {kind: person, at: [0.22, 0.3], pose: standing, role: customer, holding: none}
-      - {kind: person, at: [0.5, 0.6], pose: standing, role: customer, holding: bag}
-      - {kind: person, at: [0.78, 0.3], pose: standing, role: customer, holding: none}
-      - {kind: person, at: [0.25, 0.8], pose: walking, role: customer, holding: phone}
-      - {kind: person, at: [0.75, 0.85], pose: standing, role: customer, holding: none}
+      - {kind: chair, at: [0.0, 0.45], rotation: 20, across: true}
+      - {kind: chair, at: [1.0, 0.55], rotation: 200, across: true}
+      - {kind: person, at: [0.22, 0.5], pose: standing, role: customer, holding: none, across: true}
+      - {kind: person, at: [0.5, 0.62], pose: standing, role: customer, holding: bag, across: true}
+      - {kind: person, at: [0.78, 0.5], pose: standing, role: customer, holding: none, across: true}
+      - {kind: person, at: [0.36, 0.35], pose: walking, role: customer, holding: phone, across: true}
+      - {kind: person, at: [0.66, 0.3], pose: standing, role: customer, holding: none, across: true}
     facts:
       - {fact: "chairs pushed back into the aisle from two tables", props: [0, 1]}
       - {fact: "five standing customers", props: [2, 3, 4, 5, 6]}
@@ -124,9 +124,9 @@ situations:
       - {kind: piano, at: [0.12, 0.5], size: [1.4, 0.6], rotation: -90}
       - {kind: person, at: [0.32, 0.5], pose: sitting, role: musician, holding: none, rotation: 90}
       - {kind: table, at: [0.75, 0.2], size: [0.6, 0.6], items: plates}
-      - {kind: person, at: [0.62, 0.2], pose: sitting, role: customer, holding: none, rotation: 100}
+      - {kind: person, at: [0.62, 0.2], pose: sitting, role: customer, holding: none, face: 0}
       - {kind: table, at: [0.75, 0.8], size: [0.6, 0.6], items: plates}
-      - {kind: person, at: [0.62, 0.8], pose: sitting, role: customer, holding: none, rotation: 80}
+      - {kind: person, at: [0.62, 0.8], pose: sitting, role: customer, holding: none, face: 0}
     facts:
       - {fact: "a musician sitting at the piano, playing", props: [0, 1]}
       - {fact: "customers sitting at the nearest tables", props: [2, 3, 4, 5]}
@@ -170,7 +170,7 @@ situations:
     critical: true
     props:
       - {kind: person, at: [0.45, 0.5], pose: crouching, role: customer, holding: none, rotation: -90}
-      - {kind: cane, at: [0.6, 0.45], detail: true}
+      - {kind: cane, at: [0.6, 0.45], across: true, detail: true}
     facts:
       - {fact: "an elderly customer crouching in the aisle", props: [0]}
       - {fact: "reaching for a walking cane lying on the floor", props: [0, 1]}
@@ -187,8 +187,7 @@ situations:
     description: "An empty loose chair stands in the aisle, turned away from its table."
     critical: false
     props:
-      - {kind: chair, at: [0.45, 0.5], rotation: -115}
-      - {kind: table, at: [0.08, 0.5], size: [0.7, 0.7], items: none}
+      - {kind: chair, at: [0.5, 0.5], facing: away}
     facts:
       - {fact: "an empty loose chair in the aisle", props: [0]}
-      - {fact: "turned away from its table", props: [0, 1]}
+      - {fact: "turned away from its table", props: [0]}
