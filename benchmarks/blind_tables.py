@@ -66,12 +66,42 @@ def tables(recorded: list[tuple[int, dict]]) -> str:
     return "\n".join(lines)
 
 
+def demands_table(folder: Path = BLIND / "demands") -> str:
+    """Per environment: the regions read, and the answers that agree with the scenario's
+    reference demand, split by whether the region's situation has the same reference demand
+    in every scenario it is in or one that depends on the scenario (docs/blind/demands/)."""
+    lines = ["| environment | regions | agree | one demand in every scenario: agree / regions "
+             "| demand depends on the scenario: agree / regions |", "|---|---|---|---|---|"]
+    grand = [0, 0, 0, 0, 0]  # regions, agree, agree (one demand), regions (one demand), agree (depends)
+    paths = sorted(folder.glob("*.json"),
+                   key=lambda p: (ENV_ORDER.index(p.stem) if p.stem in ENV_ORDER else len(ENV_ORDER), p.stem))
+    for path in paths:
+        areas = list(json.loads(path.read_text(encoding="utf-8"))["areas"].values())
+        refs: dict[str, set[str]] = {}
+        for a in areas:
+            refs.setdefault(a["situation"], set()).add(a["reference"])
+        single = [len(refs[a["situation"]]) == 1 for a in areas]
+        agree = [a["answer"]["demands"] == a["reference"] for a in areas]
+        row = [len(areas), sum(agree), sum(g for g, s in zip(agree, single) if s), sum(single),
+               sum(g for g, s in zip(agree, single) if not s)]
+        grand = [x + y for x, y in zip(grand, row)]
+        lines.append(f"| {path.stem} | {row[0]} | {row[1]} | {row[2]} / {row[3]} | {row[4]} / {row[0] - row[3]} |")
+    lines.append(f"| all | {grand[0]} | {grand[1]} | {grand[2]} / {grand[3]} | {grand[4]} / {grand[0] - grand[3]} |")
+    return "\n".join(lines)
+
+
+ENV_ORDER = ["supermarket", "restaurant", "hospital"]
+
+
 def main() -> int:
     recorded = passes()
     if not recorded:
         print(f"no blind pass recorded under {BLIND}", file=sys.stderr)
         return 1
     print(tables(recorded))
+    if (BLIND / "demands").is_dir():
+        print()
+        print(demands_table())
     return 0
 
 

@@ -71,3 +71,23 @@ def test_the_last_pass_quotes_only_its_descriptions(env):
 def test_the_simulator_docs_show_the_recorded_tables():
     doc = (ROOT / "docs" / "simulator.md").read_text(encoding="utf-8")
     assert TABLES.tables(PASSES) in doc, "run python benchmarks/blind_tables.py and paste its tables"
+
+
+@pytest.mark.parametrize("env", ENVS)
+def test_the_demand_record_covers_every_scenario_region_with_its_reference(env):
+    record = json.loads((ROOT / "docs" / "blind" / "demands" / f"{env}.json").read_text(encoding="utf-8"))
+    scenarios = yaml.safe_load((DATA / env / "scenarios-v2.yaml").read_text(encoding="utf-8"))["scenarios"]
+    expected = {}
+    for s in scenarios:
+        order = [t.strip() for t in s["reference"].split(">")]
+        for rid, region in s["regions"].items():
+            demand = "go around" if order.index(rid) < order.index("len") else "go through"
+            expected[(f"{env}-v2/s{s['number']}", rid)] = (region["situation"], demand)
+    got = {(a["scenario"], a["region"]): (a["situation"], a["reference"]) for a in record["areas"].values()}
+    assert got == expected
+    assert {a["answer"]["demands"] for a in record["areas"].values()} <= {"go around", "go through", "cannot tell"}
+
+
+def test_the_simulator_docs_show_the_recorded_demands():
+    doc = (ROOT / "docs" / "simulator.md").read_text(encoding="utf-8")
+    assert TABLES.demands_table() in doc, "run python benchmarks/blind_tables.py and paste its tables"
