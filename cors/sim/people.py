@@ -39,7 +39,9 @@ HAIR = [
 ]
 ELDERLY_HAIR = [(0.86, 0.86, 0.84), (0.95, 0.95, 0.94), (0.75, 0.75, 0.74)]
 """Grey to white hair for an ``age: elderly`` person."""
-CUSTOMER = ["#c0392b", "#2e86c1", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#f1c40f"]
+# A customer in the cashier's red was read blind as the cashier: the public's first colour is
+# raspberry, not red.
+CUSTOMER = ["#c2185b", "#2e86c1", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#f1c40f"]
 VISITOR = ["#8a6a4a", "#556b2f", "#7b2d26", "#34495e", "#6c5b7b", "#b08850", "#3d5a80"]
 
 # role -> (shirt, torso / vest, trousers, hat or None)

@@ -119,7 +119,7 @@ situations:
     description: "A customer stands at the checkout with a phone to one ear and a hand pressed over the other ear."
     critical: false
     props:
-      - {kind: person, at: [0.5, 0.5], pose: standing, role: customer, holding: phone_call}
+      - {kind: person, at: [0.5, 0.5], pose: standing, role: customer, holding: phone_call, detail: [0.5, 0.5]}
       - {kind: till, at: [0.5, 0.1], rotation: 0}
     facts:
       - {fact: "a customer standing at the checkout", props: [0, 1]}
