@@ -35,6 +35,8 @@ from cors.benchmark.conditions import (
 from cors.benchmark.errors import BenchmarkError
 from cors.benchmark.floorplan import load_floorplan
 from cors.benchmark.scenarios import Instruction, Scenario, parse_scenarios
+from cors.datafile import MAX_FILE_BYTES
+from cors.errors import clip_text
 from cors.mapfile import map_from_data, read_data
 from cors.maps import Place, TopologicalMap
 from cors.planners.base import Problem
@@ -595,12 +597,20 @@ def load_problem_set(
     build = "cors bench build" + (f" --data {manifest.root}" if data is not None else "")
     build += f" --benchmark {manifest.version}" if version else ""
     try:
-        text = path.read_text("utf-8")
+        with path.open("rb") as f:
+            raw = f.read(MAX_FILE_BYTES + 1)
+        if len(raw) > MAX_FILE_BYTES:
+            raise BenchmarkError(
+                f"{path}: larger than {MAX_FILE_BYTES // 2**20} MiB, not a problem set; run '{build}'"
+            )
+        text = raw.decode("utf-8")
         loaded = json.loads(text)
     except FileNotFoundError:
         raise BenchmarkError(f"{path}: no such file; run '{build}' to create it") from None
+    except RecursionError:
+        raise BenchmarkError(f"{path}: values nest too deeply, not a problem set; run '{build}'") from None
     except (OSError, ValueError) as exc:
-        raise BenchmarkError(f"{path}: cannot read the problem set ({exc})") from None
+        raise BenchmarkError(f"{path}: cannot read the problem set ({clip_text(str(exc))})") from None
     return _from_text(text, loaded, str(path), manifest, check, build)
 
 

@@ -72,6 +72,20 @@ def test_a_missing_file_says_how_to_make_it(tmp_path):
         load_problem_set(tmp_path / "nope.json")
 
 
+def test_a_huge_or_deeply_nested_problem_file_is_one_message_not_a_crash(tmp_path, monkeypatch):
+    import cors.benchmark.problems as problems
+
+    deep = tmp_path / "deep.json"
+    deep.write_text("[" * 200_000 + "]" * 200_000)
+    with pytest.raises(BenchmarkError, match="nest too deeply"):
+        load_problem_set(deep)
+    big = tmp_path / "big.json"
+    big.write_text('{"pairs": []}' + " " * 4096)
+    monkeypatch.setattr(problems, "MAX_FILE_BYTES", 1024)  # the limit, scaled down for the test
+    with pytest.raises(BenchmarkError, match="larger than 0 MiB"):
+        load_problem_set(big)
+
+
 def test_a_scenario_with_the_wrong_number_of_regions_is_rejected(data_copy):
     def edit(scenarios):
         del scenarios[4]["regions"]["call"]
