@@ -56,6 +56,9 @@ class PropKind:
     size: tuple[float, float]
     keys: dict[str, tuple[str, ...] | None]
     """Per-kind keys: a tuple of allowed values, or None for free text/colour."""
+    max_turn: float = 180.0
+    """How far (degrees, either way) the simulator may turn a prop of this kind so that its
+    printed text reads in a view (:func:`cors.sim.legibility.turn_to_read`)."""
 
 
 PERSON_POSES = ("standing", "walking", "crouching", "sitting", "lying", "kneeling")
@@ -147,6 +150,9 @@ PROPS: dict[str, PropKind] = {
             "color": None,
             "contents": ("products", "toxic_liquid", "none"),
         },
+        # Its open end points at what spilled out of it (other props): turned further, the
+        # box would lie with its open end away from its own contents.
+        max_turn=60.0,
     ),
     "tactile_paving": PropKind((2.0, 0.6), {"color": None}),
     "floor_sticker": PropKind(

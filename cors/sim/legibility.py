@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from cors.kinds import PROPS
 from cors.sim.camera import Camera
 from cors.sim.textures import TextFace
 
@@ -91,12 +92,6 @@ def zoom_to_read(face: TextFace, camera: Camera, min_fov: float = 12.0) -> Camer
     return zoomed if read(face, zoomed).readable else None
 
 
-TURN_LIMITS: dict[str, float] = {"fallen_box": 60.0}
-"""How far (degrees) a text prop of these kinds may be turned to read. A fallen box's open
-end points at what spilled out of it (other props of the situation): turned further, the
-box would lie with its open end away from its own contents."""
-
-
 def turn_to_read(
     props: Sequence[Mapping[str, Any]],
     faces_of,
@@ -115,7 +110,8 @@ def turn_to_read(
         key = "rotation"
         base = float(prop.get(key, 0.0) or 0.0)
         best: tuple[float, dict[str, Any]] | None = None
-        limit = TURN_LIMITS.get(str(prop.get("kind", "")), 180.0)
+        kind = PROPS.get(str(prop.get("kind", "")))
+        limit = kind.max_turn if kind else 180.0
         for step in sorted((s for s in range(-165, 181, 15) if abs(s) <= limit), key=abs):
             trial = {**prop, key: base + step}
             readings = [best_reading(f, cameras, 0.0) for f in faces_of(trial, i)]
