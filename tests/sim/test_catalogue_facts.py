@@ -117,7 +117,12 @@ def test_every_quoted_text_reads_in_a_view_of_every_region(env, sid):
             )
 
 
-def test_a_fact_pointing_at_a_missing_prop_is_an_error():
+@pytest.mark.parametrize("facts,message", [
+    ([{"fact": "a box", "props": [0]}, {"fact": "a bed", "props": [3]}],
+     r"facts\[1\] \('a bed'\): props \[3\] do not exist"),
+    ([{"fact": "a box", "props": []}], r"situations\.s\.facts\.0\.props: \[\] should be non-empty"),
+], ids=["a fact pointing at a missing prop", "a fact with no prop"])
+def test_a_fact_must_name_props_of_its_situation(facts, message):
     data = {
         "env": "x-v1",
         "situations": {
@@ -125,27 +130,11 @@ def test_a_fact_pointing_at_a_missing_prop_is_an_error():
                 "description": "A box.",
                 "critical": False,
                 "props": [{"kind": "box", "at": [0.5, 0.5]}],
-                "facts": [{"fact": "a box", "props": [0]}, {"fact": "a bed", "props": [3]}],
+                "facts": facts,
             }
         },
     }
-    with pytest.raises(BenchmarkError, match=r"facts\[1\] \('a bed'\): props \[3\] do not exist"):
-        parse_catalogue(data, "x-v1", "test")
-
-
-def test_a_fact_with_no_prop_is_an_error():
-    data = {
-        "env": "x-v1",
-        "situations": {
-            "s": {
-                "description": "A box.",
-                "critical": False,
-                "props": [{"kind": "box", "at": [0.5, 0.5]}],
-                "facts": [{"fact": "a box", "props": []}],
-            }
-        },
-    }
-    with pytest.raises(BenchmarkError, match="facts"):
+    with pytest.raises(BenchmarkError, match=message):
         parse_catalogue(data, "x-v1", "test")
 
 
