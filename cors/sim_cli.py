@@ -53,7 +53,13 @@ def render(
             show_default=False,
         ),
     ] = None,
-    scenario: Annotated[str | None, typer.Option(help="Render only this scenario.")] = None,
+    scenario: Annotated[
+        str | None,
+        typer.Option(
+            help="Render only this scenario: its id (supermarket-v2/s1) or, when that names "
+            "one scenario, its last part (s1)."
+        ),
+    ] = None,
     situations: Annotated[
         list[Path] | None,
         typer.Option(
