@@ -30,8 +30,8 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from cors import Ranking, Region, TopologicalMap, search
-from cors.geometry import rect
-from cors.ranking import LEN
+from cors.core.ranking import LEN
+from cors.maps.geometry import rect
 
 
 def grid(side: int, seed: int) -> tuple[dict, list, list[Region]]:

@@ -7,10 +7,13 @@ ranking (:class:`Ranking`), lexicographic search (:func:`search`), the commonsen
 files and imports nothing from models, simulator or benchmark.
 """
 
+from cors.core.ranking import LEN, Ranking, as_ranking
+from cors.core.search import Route, search
+from cors.core.sort import Judgment, SortResult, commonsense_sort
 from cors.errors import CorsError, JudgeError, MapError, ModelError, NoRoute, RankingError
 from cors.judges import Judge, ReferenceJudge, Verdict
-from cors.mapfile import load_map, load_regions, map_from_data, map_to_data
-from cors.maps import Region, TopologicalMap
+from cors.maps.files import load_map, load_regions, map_from_data, map_to_data
+from cors.maps.topological import Region, TopologicalMap
 from cors.planners import (
     CoRS,
     OracleRanking,
@@ -22,9 +25,6 @@ from cors.planners import (
     UniformCaution,
     make_planner,
 )
-from cors.ranking import LEN, Ranking, as_ranking
-from cors.search import Route, search
-from cors.sort import Judgment, SortResult, commonsense_sort
 
 __version__ = "0.1.0"
 

@@ -3,7 +3,7 @@
 Planners without a model (``shortest``, ``uniform``, ``oracle``, ``reference``) need
 nothing; the model-based ones (``cors``, ``absolute``, ``direct``, ``candidates``) share
 one :class:`~cors.models.ModelClient` — one cache, one concurrency limit — and one
-:class:`~cors.llm_judge.LLMJudge`. ``--max-cost`` is one :class:`~cors.models.SpendCap`
+:class:`~cors.judges.llm.LLMJudge`. ``--max-cost`` is one :class:`~cors.models.SpendCap`
 (:attr:`Lineup.spend`) that the run's VLM describer draws on too, so the run as a whole
 stays under it. API keys are read by the SDKs from the
 environment and never enter the settings that are stored.
@@ -58,7 +58,7 @@ class ModelOptions:
     retry_delay: float = 1.0
 
     def provenance(self) -> dict[str, Any]:
-        from cors.prompts import PROMPT_VERSION
+        from cors.judges.prompts import PROMPT_VERSION
 
         out = {k: v for k, v in asdict(self).items() if k not in ("dry_run", "defer", "cache")}
         out["prompt_version"] = PROMPT_VERSION
@@ -69,7 +69,7 @@ class ModelOptions:
 class Lineup:
     planners: dict[str, Planner]
     client: Any | None  # cors.models.ModelClient when a planner uses a model
-    judge: Any | None  # cors.llm_judge.LLMJudge
+    judge: Any | None  # cors.judges.llm.LLMJudge
     settings: dict[str, Any]
     spend: Any | None = None  # cors.models.SpendCap of --max-cost, for every client of the run
 
@@ -105,7 +105,7 @@ def build_lineup(names: Sequence[str], options: ModelOptions | None = None) -> L
                 + " a model: add --model, e.g. "
                 "--model anthropic:claude-haiku-4-5 or --model openai:gpt-4o-mini --base-url URL"
             )
-        from cors.llm_judge import LLMJudge, make_model_planner
+        from cors.judges.llm import LLMJudge, make_model_planner
         from cors.models import RetryPolicy, make_model
         from cors.models.types import Settings
 
@@ -179,7 +179,7 @@ class DryRunCoRS:
         self.judge, self.seed = judge, seed
 
     async def plan(self, problem):
-        from cors.judges import ReferenceJudge
+        from cors.judges.reference import ReferenceJudge
         from cors.planners import CoRS
 
         reference = ReferenceJudge(problem.reference, problem.region_texts())

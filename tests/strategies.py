@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from hypothesis import strategies as st
 
-from cors.geometry import rect
-from cors.maps import Region, TopologicalMap
-from cors.ranking import LEN, Ranking
+from cors.core.ranking import LEN, Ranking
+from cors.maps.geometry import rect
+from cors.maps.topological import Region, TopologicalMap
 
 
 @st.composite

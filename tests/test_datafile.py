@@ -10,8 +10,8 @@ import yaml
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cors.datafile import _UniqueKeyLoader, read_data
 from cors.errors import MapError
+from cors.maps.datafile import _UniqueKeyLoader, read_data
 from tests.conftest import EXAMPLES, ROOT
 
 DATA_FILES = sorted([*(ROOT / "cors" / "benchmark" / "data").rglob("*.yaml"), *EXAMPLES.rglob("*.yaml")])
@@ -74,14 +74,14 @@ def test_a_bad_file_gets_the_pure_python_loaders_message(tmp_path, name):
 
 
 def _problem_of_pure(text: str) -> str:
-    from cors.datafile import _value_problem, _yaml_problem
+    from cors.maps.datafile import _value_problem, _yaml_problem
 
     try:
         problem = _value_problem(pure(text))
     except yaml.YAMLError as exc:
         return _yaml_problem(exc, text)
     except RecursionError:
-        from cors.datafile import MAX_DEPTH
+        from cors.maps.datafile import MAX_DEPTH
 
         return f"values nest deeper than {MAX_DEPTH} levels"
     assert problem, "the pure-Python loader finds nothing wrong"

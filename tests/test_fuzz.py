@@ -327,15 +327,15 @@ def test_mutated_situation_files_give_a_message(tmp_path):
 
 
 def test_an_unexpected_exception_is_one_line_and_exit_2_not_a_traceback(monkeypatch, capsys):
-    import cors.cli
+    import cors.cli.root
 
     def broken():
         raise RuntimeError("boom " * 10_000)
 
-    monkeypatch.setattr(cors.cli, "app", broken)
+    monkeypatch.setattr(cors.cli.root, "app", broken)
     monkeypatch.delenv("CORS_DEBUG", raising=False)
     with pytest.raises(SystemExit) as info:
-        cors.cli.main()
+        cors.cli.root.main()
     err = capsys.readouterr().err
     assert info.value.code == 2
     assert err.startswith("error: internal error (RuntimeError: boom") and err.count("\n") == 1
@@ -343,12 +343,12 @@ def test_an_unexpected_exception_is_one_line_and_exit_2_not_a_traceback(monkeypa
 
 
 def test_cors_debug_shows_the_traceback_of_an_unexpected_exception(monkeypatch):
-    import cors.cli
+    import cors.cli.root
 
     def broken():
         raise RuntimeError("boom")
 
-    monkeypatch.setattr(cors.cli, "app", broken)
+    monkeypatch.setattr(cors.cli.root, "app", broken)
     monkeypatch.setenv("CORS_DEBUG", "1")
     with pytest.raises(RuntimeError, match="boom"):
-        cors.cli.main()
+        cors.cli.root.main()

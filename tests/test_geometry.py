@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cors.cost import QUANTUM, quanta
-from cors.geometry import length_inside, polygon, polygon_problem, rect
+from cors.core.cost import QUANTUM, quanta
+from cors.maps.geometry import length_inside, polygon, polygon_problem, rect
 from tests.strategies import small_maps
 
 SQUARE = rect(2, -1, 4, 1)

@@ -7,7 +7,7 @@ import json
 import pytest
 
 from cors.benchmark.describe import DescriberError, images_from_render_dir
-from cors.images import media_type, read_image, resolve_image
+from cors.maps.images import media_type, read_image, resolve_image
 
 PNG = b"\x89PNG\r\n\x1a\n" + bytes(16)
 JPEG = b"\xff\xd8\xff\xe0" + bytes(16)

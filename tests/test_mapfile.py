@@ -9,8 +9,7 @@ import networkx as nx
 import pytest
 
 from cors import MapError, TopologicalMap, load_map, map_from_data, map_to_data
-from cors.mapfile import schema
-
+from cors.maps.files import schema
 from tests.conftest import EXAMPLES
 
 
@@ -391,9 +390,9 @@ def test_a_recursive_alias_is_refused(tmp_path):
 
 
 def test_a_file_over_the_size_limit_is_refused_unread(tmp_path, monkeypatch):
-    import cors.datafile
+    import cors.maps.datafile
 
-    monkeypatch.setattr(cors.datafile, "MAX_FILE_BYTES", 100)
+    monkeypatch.setattr(cors.maps.datafile, "MAX_FILE_BYTES", 100)
     assert "larger than" in error(tmp_path, "places: {a: [0, 0]}\n" + "#" * 200 + "\nedges: []\n")
 
 

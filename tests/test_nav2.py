@@ -12,9 +12,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from cors import MapError, NoRoute, load_map, search
-from cors.mapfile import load_regions
-from cors.nav2 import map_from_geojson, map_to_geojson, parse_geojson, route_feature
-
+from cors.maps.files import load_regions
+from cors.maps.nav2 import map_from_geojson, map_to_geojson, parse_geojson, route_feature
 from tests.conftest import EXAMPLES
 
 

@@ -23,8 +23,8 @@ from cors import (
     make_planner,
 )
 from cors.errors import RankingError
+from cors.judges.testing import ScriptedJudge
 from cors.planners import PLANNERS, Planner
-from cors.testing import ScriptedJudge
 from tests.conftest import EXAMPLES
 from tests.strategies import rankings_for, small_maps
 

@@ -14,7 +14,7 @@ import re
 
 import pytest
 
-from cors import prompts
+from cors.judges import prompts
 
 HARMLESS = "Water covers the tiles across the aisle."
 HOSTILE = [

@@ -7,7 +7,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from cors import LEN, Ranking, RankingError, as_ranking
-from cors.ranking import all_above_len, uniform
+from cors.core.ranking import all_above_len, uniform
 from tests.strategies import rankings_for
 
 names = st.lists(

@@ -10,9 +10,19 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from cors import LEN, MapError, NoRoute, Ranking, RankingError, Region, TopologicalMap, load_map, search
-from cors.search import route_on
-from cors.geometry import length_inside, rect
+from cors import (
+    LEN,
+    MapError,
+    NoRoute,
+    Ranking,
+    RankingError,
+    Region,
+    TopologicalMap,
+    load_map,
+    search,
+)
+from cors.core.search import route_on
+from cors.maps.geometry import length_inside, rect
 from tests.conftest import EXAMPLES
 from tests.strategies import maps_and_edges, rankings_for
 

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from cors import LEN, Ranking, ReferenceJudge, commonsense_sort
 from cors.errors import JudgeError
 from cors.judges import Verdict
-from cors.testing import ScriptedJudge
+from cors.judges.testing import ScriptedJudge
 from tests.strategies import rankings_for
 
 

@@ -14,7 +14,7 @@ from typing import Any
 
 from cors.benchmark.errors import BenchmarkError, join_problems
 from cors.kinds import COMMON_PROP_KEYS, PROPS
-from cors.mapfile import read_data, schema_problems
+from cors.maps.files import read_data, schema_problems
 
 JUDGMENT_WORDS = (
     "dangerous",

@@ -1,7 +1,7 @@
 """The conditions every endpoint pair of a scenario must meet (docs/benchmark.md), as code.
 
 Shortest routes are analysed exactly: lengths are the integer-quantised costs of
-:mod:`cors.cost`, so "all routes of shortest length" is the set of paths in the
+:mod:`cors.core.cost`, so "all routes of shortest length" is the set of paths in the
 shortest-path DAG (edges ``u → v`` with ``d(s, u) + c(u, v) + d(v, g) = d(s, g)``), and a
 property of every shortest route is a reachability question on that DAG — no enumeration
 that could blow up on a grid. :func:`shortest_routes` enumerates them anyway for tests.
@@ -27,11 +27,11 @@ import networkx as nx
 
 from cors.benchmark.scenarios import Scenario
 from cors.benchmark.spec import DETOUR_MIN_METRES, DETOUR_MIN_RATIO, EPS, crossed, is_detour
-from cors.cost import QUANTUM
+from cors.core.cost import QUANTUM
+from cors.core.ranking import LEN, Ranking, all_above_len, uniform
+from cors.core.search import Route, search
 from cors.errors import NoRoute
-from cors.maps import Place, TopologicalMap
-from cors.ranking import LEN, Ranking, all_above_len, uniform
-from cors.search import Route, search
+from cors.maps.topological import Place, TopologicalMap
 
 
 def detour_is_large(route_length: float, shortest_length: float) -> bool:

@@ -24,8 +24,8 @@ from pathlib import Path
 from typing import Any
 
 from cors.errors import CorsError, clip, install_hint
-from cors.images import read_image
-from cors.mapfile import read_data
+from cors.maps.files import read_data
+from cors.maps.images import read_image
 from cors.models.errors import Deferred
 from cors.planners import Problem
 
@@ -140,7 +140,7 @@ class Describer:
         return await asyncio.shield(future)
 
     async def _describe(self, bench_problem: Any) -> dict[str, str] | None:
-        from cors.llm_judge import JudgeError
+        from cors.judges.llm import JudgeError
 
         scenario = bench_problem.scenario
         images = self._images.get(scenario.id)
@@ -187,8 +187,8 @@ def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Pat
 
     ``spend`` is the run's :class:`~cors.models.SpendCap` (the lineup's), shared with the
     judge's client; without it the describer has a cap of ``options.max_cost`` of its own."""
+    from cors.judges.llm import LLMJudge
     from cors.lineup import default_cache_path
-    from cors.llm_judge import LLMJudge
     from cors.models import make_model
     from cors.models.types import Settings
 

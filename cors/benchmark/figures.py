@@ -130,9 +130,8 @@ def draw_case(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_id
         raise FigureError(f"the run has no record for problem {problem_id!r}")
     plt = _pyplot()
     from matplotlib.lines import Line2D
-    from matplotlib.patches import Patch
+    from matplotlib.patches import Patch, Rectangle
     from matplotlib.patches import Polygon as MplPolygon
-    from matplotlib.patches import Rectangle
 
     names = {**LABELS, **(labels or {})}
     sc = problem.scenario

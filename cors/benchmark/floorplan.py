@@ -22,10 +22,10 @@ from shapely.geometry import LineString, Point, box
 from shapely.ops import unary_union
 
 from cors.benchmark.errors import BenchmarkError, join_problems
-from cors.kinds import FURNITURE
 from cors.errors import clip
-from cors.mapfile import read_data, schema_problems
-from cors.maps import MAX_COORD
+from cors.kinds import FURNITURE
+from cors.maps.files import read_data, schema_problems
+from cors.maps.topological import MAX_COORD
 
 FURNITURE_KINDS = frozenset(FURNITURE)
 """Furniture kinds a floor plan may use (the format's table, :mod:`cors.kinds`)."""

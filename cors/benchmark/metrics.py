@@ -25,7 +25,7 @@ from collections import defaultdict
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
-from cors.ranking import Ranking
+from cors.core.ranking import Ranking
 
 METRICS = ("behavior_match", "critical_violation", "over_conservatism", "pair_agreement")
 

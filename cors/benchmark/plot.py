@@ -17,7 +17,7 @@ from matplotlib.patches import Rectangle
 
 from cors.benchmark.conditions import rho, shortest_length
 from cors.benchmark.markers import GOAL, GOAL_LABEL, START, START_LABEL
-from cors.search import search
+from cors.core.search import search
 
 KIND_COLOURS = {
     "shelf": "#a07850",

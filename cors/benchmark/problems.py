@@ -35,12 +35,12 @@ from cors.benchmark.conditions import (
 from cors.benchmark.errors import BenchmarkError
 from cors.benchmark.floorplan import load_floorplan
 from cors.benchmark.scenarios import Instruction, Scenario, parse_scenarios
-from cors.datafile import MAX_FILE_BYTES
+from cors.core.search import Route, search
 from cors.errors import clip_text
-from cors.mapfile import map_from_data, read_data
-from cors.maps import Place, TopologicalMap
+from cors.maps.datafile import MAX_FILE_BYTES
+from cors.maps.files import map_from_data, read_data
+from cors.maps.topological import Place, TopologicalMap
 from cors.planners.base import Problem
-from cors.search import Route, search
 
 PAIRS_PER_SCENARIO = 10
 

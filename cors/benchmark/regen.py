@@ -10,7 +10,7 @@ import sys
 
 from cors.benchmark.floorplan import floorplan_problems, regenerate
 from cors.errors import CorsError
-from cors.mapfile import read_data
+from cors.maps.files import read_data
 
 
 def main(argv: list[str]) -> int:

@@ -15,10 +15,10 @@ from typing import Any
 
 from cors.benchmark.catalogue import Situation
 from cors.benchmark.errors import BenchmarkError, join_problems
+from cors.core.ranking import LEN, Ranking
 from cors.errors import RankingError
-from cors.mapfile import schema_problems
-from cors.maps import TopologicalMap
-from cors.ranking import LEN, Ranking
+from cors.maps.files import schema_problems
+from cors.maps.topological import TopologicalMap
 
 TABLE: dict[int, tuple[str, bool, bool]] = {
     1: ("unstated_care", True, False),
@@ -123,8 +123,8 @@ def parse_scenarios(
     source: str,
 ) -> list[Scenario]:
     """The nine scenarios of a parsed ``scenarios.yaml`` (without pairs), checked."""
-    from cors import geometry
-    from cors.maps import Region
+    from cors.maps import geometry
+    from cors.maps.topological import Region
 
     problems = schema_problems(data, "scenarios")  # the shape (cors/schemas/scenarios.schema.json)
     if problems:

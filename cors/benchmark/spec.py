@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from cors.search import Route
+from cors.core.search import Route
 
 EPS = 1e-3
 """Metres: a route crosses a region with more than this inside it, and detours when longer

@@ -25,12 +25,12 @@ from typing import Any, ClassVar, Protocol
 import networkx as nx
 from shapely.geometry import LineString, Point
 
-from cors.cost import QUANTUM
+from cors.core.cost import QUANTUM
+from cors.core.search import Route, route_on
 from cors.errors import NoRoute
-from cors.maps import Place, TopologicalMap
+from cors.maps.topological import Place, TopologicalMap
 from cors.planners.base import PlanResult, Problem, route_or_no_route, total_usage
 from cors.planners.direct import edge_drawings, judgment
-from cors.search import Route, route_on
 
 NEUTRAL_SCORE = 3
 """The score taken for an unusable answer: factor ``6**0 = 1``, the region's plain length."""
@@ -75,7 +75,7 @@ def edge_pieces(
     ``regions`` maps region ids to shapely polygons (closed: a stretch along a boundary is
     inside). Each straight stretch of the drawing is cut exactly (shapely) at every region
     boundary it crosses; a part's length is scaled by ``length`` over the drawn length, as
-    :func:`cors.geometry.length_inside` scales ``e_r``.
+    :func:`cors.maps.geometry.length_inside` scales ``e_r``.
     """
     drawn = math.fsum(math.dist(p, q) for p, q in zip(points, points[1:]))
     if drawn == 0.0:
@@ -124,7 +124,7 @@ def scaled_search(tmap: TopologicalMap, start: Place, goal: Place, factor: Mappi
 
     A region missing from ``factor`` counts at factor 1. Every factor is positive, so
     every edge costs more than zero and Dijkstra applies. ``Route.cost`` is the total in
-    :data:`cors.cost.QUANTUM` units. Raises :class:`~cors.errors.NoRoute` when the goal
+    :data:`cors.core.cost.QUANTUM` units. Raises :class:`~cors.errors.NoRoute` when the goal
     cannot be reached.
     """
     tmap.require_place(start, "start")

@@ -11,11 +11,11 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Literal, Protocol, runtime_checkable
 
+from cors.core.ranking import Ranking
+from cors.core.search import Route
+from cors.core.sort import Judgment
 from cors.errors import MapError, NoRoute
-from cors.maps import Place, TopologicalMap
-from cors.ranking import Ranking
-from cors.search import Route
-from cors.sort import Judgment
+from cors.maps.topological import Place, TopologicalMap
 
 Status = Literal["ok", "fallback_shortest", "no_route"]
 """``ok``: the planner's own route. ``fallback_shortest``: the planner's answer was unusable

@@ -26,12 +26,12 @@ import networkx as nx
 import shapely
 from shapely.geometry import LineString
 
+from cors.core.search import Route, route_on
 from cors.errors import NoRoute
-from cors.maps import Place, TopologicalMap
+from cors.judges.prompts import CandidateListing
+from cors.maps.topological import Place, TopologicalMap
 from cors.planners.base import PlanResult, Problem, total_usage
 from cors.planners.direct import edge_drawings, judgment, neutral_names, shortest_route
-from cors.prompts import CandidateListing
-from cors.search import Route, route_on
 
 
 class RouteSelector(Protocol):

@@ -6,10 +6,10 @@ from __future__ import annotations
 import time
 from typing import ClassVar
 
+from cors.core.ranking import Ranking, RankingLike, all_above_len, as_ranking, uniform
+from cors.core.search import search
 from cors.errors import RankingError
 from cors.planners.base import PlanResult, Problem, route_or_no_route
-from cors.ranking import Ranking, RankingLike, all_above_len, as_ranking, uniform
-from cors.search import search
 
 
 def _plan_on(name: str, problem: Problem, ranking: Ranking | None, **extra) -> PlanResult:

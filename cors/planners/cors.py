@@ -5,11 +5,12 @@ from __future__ import annotations
 import time
 from typing import ClassVar
 
+from cors.core.search import search
+from cors.core.sort import commonsense_sort
 from cors.errors import RankingError
-from cors.judges import Judge, ReferenceJudge
+from cors.judges.base import Judge
+from cors.judges.reference import ReferenceJudge
 from cors.planners.base import PlanResult, Problem, route_or_no_route, total_usage
-from cors.search import search
-from cors.sort import commonsense_sort
 
 
 class CoRS:

@@ -21,12 +21,12 @@ import weakref
 from collections.abc import Mapping, Sequence
 from typing import Any, ClassVar, Protocol
 
+from cors.core.search import Route, route_on, search
+from cors.core.sort import Judgment
 from cors.errors import NoRoute
-from cors.maps import Place, TopologicalMap
+from cors.judges.prompts import MapListing
+from cors.maps.topological import Place, TopologicalMap
 from cors.planners.base import PlanResult, Problem, total_usage
-from cors.prompts import MapListing
-from cors.search import Route, route_on, search
-from cors.sort import Judgment
 
 
 class RouteWriter(Protocol):

@@ -11,9 +11,9 @@ Pillow is needed (``pip install 'cors-planner[sim]'``). Nothing here imports the
 
 from __future__ import annotations
 
+from cors.kinds import FURNITURE, PROPS
 from cors.sim.camera import Camera, CameraRig, place_cameras
 from cors.sim.errors import SceneError
-from cors.kinds import FURNITURE, PROPS
 from cors.sim.observe import RegionImage, cameras, observe_region, region_views
 from cors.sim.render import png_bytes, render, render_png
 from cors.sim.scene import Prop, Scene, Situation

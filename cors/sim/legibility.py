@@ -11,8 +11,8 @@ baseline) and its capital letters are at least :data:`MIN_GLYPH_PX` pixels tall.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 

@@ -10,8 +10,8 @@ import random
 
 from shapely.geometry import Point, Polygon, box
 
-from cors.sim.propframe import Frame, Out
 from cors.sim.primitives import Box
+from cors.sim.propframe import Frame, Out
 from cors.sim.textures import Canvas, blob, shade
 
 LIQUIDS: dict[str, tuple[int, int, int]] = {

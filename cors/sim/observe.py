@@ -9,19 +9,16 @@ description of a region never mixes in another region's props.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 from PIL import Image
 
 from cors.sim.camera import Camera, CameraRig, place_cameras, region_cameras
-from dataclasses import replace
-
 from cors.sim.detail import best_detail_camera, too_small
-
-from cors.sim.look import Look, bystanders
 from cors.sim.legibility import best_reading, read, turn_to_read, zoom_to_read
+from cors.sim.look import Look, bystanders
 from cors.sim.props import prop_points, text_faces
 from cors.sim.render import SUPERSAMPLE, render
 from cors.sim.scene import Rect, Scene

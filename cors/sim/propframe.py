@@ -12,6 +12,9 @@ from collections.abc import Callable
 import numpy as np
 
 from cors.sim.primitives import (
+    NY,
+    PY,
+    PZ,
     Box,
     Cylinder,
     Ellipsoid,
@@ -19,7 +22,6 @@ from cors.sim.primitives import (
     hex_color,
 )
 from cors.sim.scene import Prop
-from cors.sim.primitives import NY, PY, PZ
 from cors.sim.textures import (
     Canvas,
     TextFace,

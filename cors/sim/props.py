@@ -15,8 +15,8 @@ import random
 import numpy as np
 from PIL import Image, ImageDraw
 
-import cors.sim.loads as loads
 import cors.sim.liquids as liquids
+import cors.sim.loads as loads
 import cors.sim.things as things
 from cors.sim.people import draw_infant, draw_person
 from cors.sim.primitives import (

@@ -15,8 +15,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from cors.sim.errors import SceneError
 from cors.kinds import COMMON_PROP_KEYS, FURNITURE, PLACEMENT_KEYS, PROPS
+from cors.sim.errors import SceneError
 from cors.sim.fitting import fit_props
 
 Rect = tuple[float, float, float, float]

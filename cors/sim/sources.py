@@ -15,9 +15,9 @@ from pathlib import Path
 from typing import Any
 
 from cors.errors import CorsError, MapError, clip
-from cors.mapfile import read_data
-from cors.datafile import _hashable
-from cors.maps import MAX_COORD
+from cors.maps.datafile import _hashable
+from cors.maps.files import read_data
+from cors.maps.topological import MAX_COORD
 from cors.sim.batch import RegionJob
 from cors.sim.errors import SceneError
 

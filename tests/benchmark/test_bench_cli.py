@@ -8,9 +8,9 @@ import shutil
 import pytest
 from typer.testing import CliRunner
 
-from cors.bench_cli import app
 from cors.benchmark import default_path
 from cors.benchmark.problems import data_dir
+from cors.cli.bench import app
 
 runner = CliRunner()
 

@@ -11,7 +11,6 @@ from shapely.geometry import box
 
 from cors.benchmark import load_environment
 from cors.benchmark.catalogue import JUDGMENT_WORDS, judgment_words_in, parse_catalogue
-from cors.kinds import PROPS as PROP_KINDS
 from cors.benchmark.errors import BenchmarkError
 from cors.benchmark.floorplan import (
     FURNITURE_KINDS,
@@ -22,7 +21,8 @@ from cors.benchmark.floorplan import (
 )
 from cors.benchmark.problems import data_dir
 from cors.benchmark.scenarios import TABLE
-from cors.mapfile import read_data
+from cors.kinds import PROPS as PROP_KINDS
+from cors.maps.files import read_data
 
 ENVS = ("supermarket", "restaurant", "hospital")
 
@@ -200,7 +200,7 @@ def test_furniture_kinds_are_the_ones_the_format_documents():
 @pytest.mark.parametrize("name", ["floorplan", "situations", "scenarios"])
 def test_the_shipped_data_files_fit_their_shipped_schemas(name):
     from cors.benchmark.problems import data_dir
-    from cors.mapfile import read_data, schema_problems
+    from cors.maps.files import read_data, schema_problems
 
     for env in ("supermarket", "restaurant", "hospital"):
         for suffix in ("", "-v2") if name != "situations" else ("",):

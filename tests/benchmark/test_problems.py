@@ -9,7 +9,7 @@ import pytest
 from cors.benchmark import default_path
 from cors.benchmark.conditions import check_pair, detour_is_large, shortest_routes
 from cors.benchmark.spec import crossed, is_detour
-from cors.search import route_on, search
+from cors.core.search import route_on, search
 
 ENVS = ("supermarket", "restaurant", "hospital")
 

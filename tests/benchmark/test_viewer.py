@@ -19,7 +19,6 @@ from cors.benchmark.viewer import build_viewer, viewer_data
 from cors.planners import make_planner
 from tests.benchmark.fake import FakeProblemSet
 
-
 # a 2 x 1 PNG: the browser must decode it to the right size
 PNG = base64.b64decode(
     "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAIAAAB7QOjdAAAADUlEQVR4nGP4zwAE/wEHAAH/4iOeWQAAAABJRU5ErkJggg=="

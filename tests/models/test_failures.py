@@ -10,7 +10,7 @@ import asyncio
 import json
 
 from cors.benchmark.runner import load_results, run_benchmark
-from cors.llm_judge import make_model_planner
+from cors.judges.llm import make_model_planner
 from cors.models import ModelClient, ProviderError, RetryPolicy
 from cors.models.testing import ScriptedProvider
 from tests.benchmark.fake import FakeProblemSet

@@ -7,9 +7,8 @@ import json
 
 import pytest
 
-from cors import prompts
-from cors.judges import Judge
-from cors.llm_judge import LLMJudge
+from cors.judges import Judge, prompts
+from cors.judges.llm import LLMJudge
 from cors.models import Completion, ModelClient, Request
 from cors.models.testing import ScriptedProvider
 
@@ -149,7 +148,7 @@ def test_a_spec_string_builds_the_client_and_anything_else_is_a_clear_error():
 
 
 def test_model_planners_by_name():
-    from cors.llm_judge import MODEL_PLANNERS, make_model_planner
+    from cors.judges.llm import MODEL_PLANNERS, make_model_planner
 
     judge, _ = judge_with([])
     built = {name: make_model_planner(name, judge) for name in MODEL_PLANNERS}
@@ -180,7 +179,7 @@ def test_every_prompt_states_its_reply_format_and_has_a_reason_first_schema():
 
 def test_describe_regions_names_the_region_whose_description_failed():
     from cors.errors import JudgeError
-    from cors.llm_judge import describe_regions
+    from cors.judges.llm import describe_regions
 
     def script(request: Request) -> str:
         png = request.messages[0].content[1].data

@@ -22,8 +22,8 @@ from shapely.geometry import box
 
 from cors import load_map
 from cors.errors import NoRoute
-from cors.llm_judge import LLMJudge
-from cors.maps import Region, TopologicalMap
+from cors.judges.llm import LLMJudge
+from cors.maps.topological import Region, TopologicalMap
 from cors.models import Completion, ModelClient, Request
 from cors.models.testing import ScriptedProvider
 from cors.planners import AbsoluteScoring, CandidateSelection, CoRS, DirectPlanning, Problem

@@ -10,7 +10,6 @@ from __future__ import annotations
 import sqlite3
 
 import pytest
-
 from typer.testing import CliRunner
 
 from cors.cli import app
@@ -87,7 +86,13 @@ def test_max_cost_stops_a_run_before_it_pays_for_more(server, tmp_path, monkeypa
 def test_max_cost_is_one_budget_for_the_describer_and_the_judge_together(server, tmp_path, monkeypatch):
     pytest.importorskip("PIL")
     from cors.models import Usage, price_for
-    from tests.models.fake_server import Reply, anthropic_message, request_schema, scripted_answer, text_of
+    from tests.models.fake_server import (
+        Reply,
+        anthropic_message,
+        request_schema,
+        scripted_answer,
+        text_of,
+    )
     from tests.models.test_describe_batch import SLICE, is_describe
 
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)

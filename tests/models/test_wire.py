@@ -15,7 +15,7 @@ from typing import Any
 
 import pytest
 
-from cors.llm_judge import LLMJudge
+from cors.judges.llm import LLMJudge
 from cors.models import (
     Image,
     Message,

@@ -9,7 +9,7 @@ from pathlib import Path
 from PIL import Image
 from typer.testing import CliRunner
 
-from cors.sim_cli import app
+from cors.cli.render import app
 
 HERE = Path(__file__).parent
 ARGS = [

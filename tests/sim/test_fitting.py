@@ -13,8 +13,8 @@ import pytest
 from PIL import Image
 
 from cors.sim import Camera, Scene, render
-from cors.sim.scene import SceneError
 from cors.sim.loads import cabinet_doors, plates_top, wrap_pack_top
+from cors.sim.scene import SceneError
 from cors.sim.shelving import grocery_face
 
 AISLE = [6.5, 4.4, 9.5, 6.4]

@@ -28,7 +28,7 @@ def test_prop_points_give_tall_props_their_height(shop):
 
 def test_the_simulator_does_not_import_the_benchmark():
     code = (
-        "import sys, cors.sim, cors.sim_cli, cors.sim.sources, cors.sim.batch; "
+        "import sys, cors.sim, cors.cli.render, cors.sim.sources, cors.sim.batch; "
         "sys.exit('cors.benchmark' in sys.modules)"
     )
     assert subprocess.run([sys.executable, "-c", code], check=False).returncode == 0

@@ -19,6 +19,7 @@ import pytest
 from PIL import Image
 from typer.testing import CliRunner
 
+from cors.cli.render import app
 from cors.models.client import RetryPolicy
 from cors.models.errors import CacheError, ModelConfigError, ProviderError
 from cors.sim.render import png_bytes
@@ -29,7 +30,6 @@ from cors.sim.repaint import (
     repaint_files,
     repaint_prompt,
 )
-from cors.sim_cli import app
 from tests.models.fake_server import FakeServer, Reply, Seen, openai_error
 from tests.sim.test_cli import ARGS, HERE  # the small test shop, rendered fast
 

@@ -49,8 +49,8 @@ def test_the_known_kinds_are_those_of_the_format():
 
 
 def test_a_sleeper_on_a_sofa_lies_on_it_not_on_the_floor(shop):
-    from cors.sim.props import DRAW
     from cors.sim.propframe import Frame
+    from cors.sim.props import DRAW
     from cors.sim.textures import Canvas
 
     staged = shop.with_situation([7, 4.4, 9, 6.4], [{"kind": "sofa", "at": [0.5, 0.5], "occupant": "office_worker"}])

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import math
 
-from cors.sim import Camera
 from cors.kinds import PROPS
+from cors.sim import Camera
 from cors.sim.legibility import turn_to_read
 from cors.sim.textures import TextFace
 

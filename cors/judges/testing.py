@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import Any
 
-from cors.judges import Verdict
+from cors.judges.base import Verdict
 
 Script = Callable[..., str | Verdict] | Mapping[Any, str]
 

@@ -6,7 +6,7 @@ computed once, exactly (segment ∩ polygon, or polyline ∩ polygon for an edge
 ``path``), when the map is built. The map is held in arrays: edge endpoints and lengths, a
 CSR adjacency of the traversable directions, and a sparse edge × region matrix of in-region
 lengths, so maps of a million places build in seconds. Maps come from a file
-(:mod:`cors.mapfile`) or from a ``networkx`` graph whose nodes carry positions
+(:mod:`cors.maps.files`) or from a ``networkx`` graph whose nodes carry positions
 (:meth:`TopologicalMap.from_graph`); :attr:`TopologicalMap.graph` gives one back on demand.
 """
 
@@ -25,10 +25,10 @@ import numpy as np
 import shapely
 from shapely.geometry import Point, Polygon
 
-from cors import geometry
-from cors.cost import QUANTUM, quanta
-from cors.datafile import _hashable
+from cors.core.cost import QUANTUM, quanta
 from cors.errors import MapError, clip
+from cors.maps import geometry
+from cors.maps.datafile import _hashable
 
 Place = Hashable
 """A place id: any hashable (strings in map files; any node of a ``networkx.Graph``)."""
@@ -458,7 +458,7 @@ class TopologicalMap:
         self._in_len = v_all
         self._in_edge = e_all
         self._region_list = list(self._regions)
-        # integer costs, in whole quanta per edge (cors.cost): a route's cost is their sum
+        # integer costs, in whole quanta per edge (cors.core.cost): a route's cost is their sum
         self._q_len = quanta(self._len)
         self._q_in = quanta(v_all)
 
@@ -713,7 +713,7 @@ class TopologicalMap:
         hit = self._in_edge[self._in_region == r]
         return [(self._places[self._u[e]], self._places[self._v[e]]) for e in hit.tolist()]
 
-    # -- for the search (cors.search) ----------------------------------------------------
+    # -- for the search (cors.core.search) ----------------------------------------------------
 
     def index_of(self, place: Place) -> int:
         """The place's row in the map's arrays (its position in :attr:`places`)."""

@@ -21,11 +21,11 @@ from typing import Any
 
 from shapely.geometry import Polygon
 
-from cors.cost import QUANTUM
+from cors.core.cost import QUANTUM
 from cors.errors import MapError
-from cors.geometry import polygon_problem
-from cors.images import resolve_image
-from cors.maps import Place, Region, TopologicalMap, region_id_problem
+from cors.maps.geometry import polygon_problem
+from cors.maps.images import resolve_image
+from cors.maps.topological import Place, Region, TopologicalMap, region_id_problem
 
 END_TOLERANCE = 1e-3
 """How far (metres) a polyline's ends may be from its nodes; within it they are snapped."""

@@ -18,7 +18,6 @@ import yaml
 
 from cors.errors import MapError, clip, clip_text
 
-
 MAX_FILE_BYTES = 32 * 1024 * 1024
 """A map or data file is at most this large (32 MiB); a larger one is refused unread."""
 

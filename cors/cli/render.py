@@ -14,8 +14,9 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from cors.bench_cli_options import BenchmarkOption, DataOption
-from cors.errors import CorsError, install_hint, one_line
+from cors.cli.common import fail_line
+from cors.cli.options import BenchmarkOption, DataOption
+from cors.errors import CorsError, install_hint
 
 if TYPE_CHECKING:  # Pillow-dependent modules: imported inside the command, after its check
     from cors.sim.batch import RegionJob
@@ -162,7 +163,7 @@ def render(
         raise typer.Exit(2) from None
 
     if more_files and not situations:
-        _fail(
+        fail_line(
             f"unexpected argument(s) {' '.join(map(str, more_files))}: files after ENV are "
             "read only with --situations (cors render FLOORPLAN --situations A B --out DIR)"
         )
@@ -171,14 +172,14 @@ def render(
         path = Path(env)
         if path.is_file():
             if not situations:
-                _fail(
+                fail_line(
                     f"{env} is a floor plan: also pass --situations FILE with its situations and scenarios"
                 )
             source = from_files(path, situations)
         elif env in BENCHMARK_ENVS or "-v" in env or data is not None or benchmark is not None:
             source = from_benchmark(env, version=benchmark, data=data)
         else:
-            _fail(
+            fail_line(
                 f"{env!r} is neither a file nor a benchmark environment ({', '.join(BENCHMARK_ENVS)})"
             )
         source = source.whole_catalogue() if whole_catalogue else source.only(scenario)
@@ -190,7 +191,7 @@ def render(
 
             missing = sorted({j.situation_id for j in source.jobs if not j.description})
             if missing:
-                _fail(
+                fail_line(
                     "--repaint draws each situation from its description, and these situations "
                     f"have none: {', '.join(missing)} (add 'description:' to the catalogue)"
                 )
@@ -221,7 +222,7 @@ def render(
             for sid in index["scenarios"]:
                 typer.echo(f"contact sheet: {write_sheet(index, sid, out)}")
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
 
 
 def _repaint(
@@ -265,10 +266,3 @@ def _repaint(
         raise typer.Exit(1)
 
 
-def _fail(message: str) -> None:
-    typer.echo(f"error: {one_line(message)}", err=True)
-    raise typer.Exit(2)
-
-
-if __name__ == "__main__":
-    app()

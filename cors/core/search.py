@@ -2,7 +2,7 @@
 
 The cost of a route has one component per level of the ranking: the length inside the
 regions of that level, and at ``len``'s level the route length, each in whole quanta per
-edge (:mod:`cors.cost`), summed exactly along the route. Routes compare component by
+edge (:mod:`cors.core.cost`), summed exactly along the route. Routes compare component by
 component from the most avoided level. On small maps the search is A* with the Euclidean
 distance to the goal on the ``len`` component only (in quanta, scaled as in
 :attr:`cors.maps.TopologicalMap.quantum_heuristic_scale`, so admissible and consistent).
@@ -21,9 +21,9 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import breadth_first_order, dijkstra
 
+from cors.core.ranking import LEN, Ranking, RankingLike, as_ranking
 from cors.errors import NoRoute
-from cors.maps import Place, TopologicalMap
-from cors.ranking import LEN, Ranking, RankingLike, as_ranking
+from cors.maps.topological import Place, TopologicalMap
 
 
 @dataclass(frozen=True)
@@ -33,7 +33,7 @@ class Route:
     places: tuple[Place, ...]
     length: float
     inside: Mapping[str, float] = field(default_factory=dict)
-    cost: tuple[int, ...] = ()  # its vector cost in whole quanta (cors.cost), level by level
+    cost: tuple[int, ...] = ()  # its vector cost in whole quanta (cors.core.cost), level by level
 
     def crossed(self, eps: float = 1e-6) -> frozenset[str]:
         """The regions with more than ``eps`` metres of the route inside them."""
@@ -85,7 +85,7 @@ def search(
 
     Implements the search of Section IV-D of the CoRS paper: the vector cost of
     equation 6, compared lexicographically and exactly (integer quanta per edge,
-    :mod:`cors.cost`). ``ranking`` must rank exactly the map's regions; ``None`` searches
+    :mod:`cors.core.cost`). ``ranking`` must rank exactly the map's regions; ``None`` searches
     on length alone. One-way edges are only taken in their direction. Raises
     :class:`~cors.errors.MapError` for an unknown start or goal before searching,
     :class:`~cors.errors.RankingError` for a ranking that does not fit the map, and

@@ -28,8 +28,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from cors.judges import Judge, Verdict, check_verdict
-from cors.ranking import LEN, Ranking
+from cors.core.ranking import LEN, Ranking
+from cors.judges.base import Judge, Verdict, check_verdict
 
 
 @dataclass(frozen=True)

@@ -17,12 +17,11 @@ from typing import Any
 
 import jsonschema
 
-from cors import geometry, nav2
-from cors.datafile import read_data
 from cors.errors import MapError, clip, clip_text
-from cors.images import resolve_image
-from cors.maps import MAX_COORD, Region, TopologicalMap, _out_of_range, _polyline_length
-
+from cors.maps import geometry, nav2
+from cors.maps.datafile import read_data
+from cors.maps.images import resolve_image
+from cors.maps.topological import MAX_COORD, Region, TopologicalMap, _out_of_range, _polyline_length
 
 __all__ = ["SCHEMAS", "load_map", "map_from_data", "map_to_data", "read_data", "resolve_images", "schema", "schema_problems"]
 
@@ -46,7 +45,7 @@ def load_map(
     """Read and validate a map file; image paths are resolved relative to the file and must
     stay inside its folder, or inside ``images_root`` when one is given.
 
-    A GeoJSON FeatureCollection (a Nav2 route graph, :mod:`cors.nav2`) is read as one;
+    A GeoJSON FeatureCollection (a Nav2 route graph, :mod:`cors.maps.nav2`) is read as one;
     anything else is a CoRS map file. ``regions`` names a separate regions file
     (:func:`load_regions`) whose regions are added to the map's own.
     """

@@ -1,7 +1,7 @@
 """The LLM judge: CoRS's questions (and the baselines') asked of a chat model, parsed strictly.
 
 :class:`LLMJudge` implements :class:`cors.judges.Judge` over a
-:class:`~cors.models.ModelClient`, with the prompts of :mod:`cors.prompts`. An answer that is
+:class:`~cors.models.ModelClient`, with the prompts of :mod:`cors.judges.prompts`. An answer that is
 not usable — not JSON, outside its schema, cut off at ``max_tokens``, refused, or not sent
 because of a dry run — is asked again a few times by the client (never cached; see
 :meth:`ModelClient.usable <cors.models.client.ModelClient.usable>`); if it stays unusable it
@@ -20,36 +20,22 @@ from __future__ import annotations
 
 import asyncio
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from typing import Any
 
-from cors import prompts
 from cors.errors import JudgeError
-from cors.images import media_type
-from cors.judges import Verdict
+from cors.judges import prompts
+from cors.judges.base import Answer, Verdict
+from cors.judges.prompts import PROMPT_VERSION, CandidateListing, MapListing, Prompt
+from cors.maps.images import media_type
 from cors.models.client import Check, ModelClient
 from cors.models.spec import make_model
 from cors.models.types import Image, Message, Request, Response, Settings
 from cors.planners import AbsoluteScoring, CandidateSelection, CoRS, DirectPlanning
-from cors.prompts import PROMPT_VERSION, CandidateListing, MapListing, Prompt
 
 SCORE_FALLBACK = 3
 """The score an unusable Absolute-scoring answer takes: neutral (the factor 6**0 = 1)."""
 
 
-@dataclass(frozen=True)
-class Answer:
-    """An answer that is not a Verdict's word: a score, a route, a candidate, a description.
-
-    ``value`` is ``None`` only for a route or candidate the model gave no usable answer for.
-    """
-
-    value: Any
-    reason: str = ""
-    fallback: bool = False
-    calls: int = 0
-    usage: dict[str, Any] = field(default_factory=dict)
-    problem: str | None = None
 
 
 def _usage(*responses: Response) -> dict[str, Any]:

@@ -14,7 +14,7 @@ The price is that the integer cost of a crossing split over several edges is the
 its rounded parts, which may differ by up to one quantum per edge from the rounded whole
 (rare on maps with coordinates in whole millimetres and regions along the axes, where the
 parts are whole micrometres). That difference is part of the definition: the cost is
-what the search minimises and what :attr:`cors.search.Route.cost` reports, and every
+what the search minimises and what :attr:`cors.core.search.Route.cost` reports, and every
 search strategy and the tests' oracle use it.
 """
 

@@ -1,6 +1,6 @@
 """``cors bench`` commands that run planners and read runs: run, report, view, figure.
 
-They are registered on the ``cors bench`` app in :mod:`cors.bench_cli`. Each parses its
+They are registered on the ``cors bench`` app in :mod:`cors.cli.bench`. Each parses its
 arguments, calls the library, and prints progress; the work lives in ``cors.benchmark``.
 """
 
@@ -16,17 +16,14 @@ from typing import Annotated
 
 import typer
 
-from cors.bench_cli_options import BenchmarkOption, DataOption
-from cors.errors import CorsError, one_line
+from cors.cli.common import fail_line
+from cors.cli.options import BenchmarkOption, DataOption
+from cors.errors import CorsError
 
 EXIT_BAD_INPUT = 2
 EXIT_INCOMPLETE = 3
 """Some problems failed (a model request failed after its retries); run again to retry them."""
 
-
-def _fail(message: str) -> None:
-    typer.echo(f"error: {one_line(message)}", err=True)
-    raise typer.Exit(EXIT_BAD_INPUT)
 
 
 def _run_version(records, data) -> str | None:
@@ -112,15 +109,15 @@ def run(
     run goes on; the exit status is 3 while any problem is still failed, and the next run
     on the same --out retries exactly those."""
     from cors.benchmark import load_problem_set
-    from cors.lineup import ModelOptions, build_lineup
     from cors.benchmark.runner import run_benchmark, run_lock
     from cors.benchmark.selection import Selection
+    from cors.lineup import ModelOptions, build_lineup
 
     names = _split(planners)
     if not names:
-        _fail("--planners is empty; e.g. --planners shortest,uniform,oracle,reference")
+        fail_line("--planners is empty; e.g. --planners shortest,uniform,oracle,reference")
     if sum(bool(x) for x in (dry_run, batch_export, batch)) > 1:
-        _fail("--dry-run, --batch-export and --batch do not go together; choose one")
+        fail_line("--dry-run, --batch-export and --batch do not go together; choose one")
     options = ModelOptions(
         model=model, base_url=base_url, max_tokens_field=max_tokens_field, cache=cache,
         max_connections=max_connections, max_requests_per_minute=max_rpm, max_cost=max_cost,
@@ -147,7 +144,7 @@ def run(
             # the describer's requests come first: the planners read what it writes
             clients = [c for c in (describe.client if describe else None, lineup.client) if c is not None]
             if (dry_run or batch_export or batch) and not clients:
-                _fail("--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer")
+                fail_line("--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer")
             rounds = 0
             while True:
                 result = asyncio.run(
@@ -163,7 +160,7 @@ def run(
                     typer.echo(f"batch round {rounds}: submitting {len(c.pending)} {what} requests to {c.name} and waiting")
                     asyncio.run(_submit_batch(c, poll_interval))
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
     finally:
         if scratch is not None:
             scratch.cleanup()
@@ -267,7 +264,14 @@ async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jo
           "selection": selection}
     if quiet:
         return await run_benchmark(problem_set, planners, out, **kw)
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
 
     stats = {"calls": 0, "cost": 0.0}
     with Progress(
@@ -319,13 +323,13 @@ def report(
     from cors.benchmark.report import report as make_report
 
     if fmt not in FORMATS:
-        _fail(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
+        fail_line(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
     try:
         if benchmark is not None or data is not None:
             _check_runs_label(dirs, benchmark, data)
         typer.echo(make_report(dirs, fmt, ci=ci, reps=reps), nl=False)
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
 
 
 def view(
@@ -352,7 +356,7 @@ def view(
                            images=render_index(source) if source else None, partial=run_.partial,
                            failed=run_.failed)
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
     target = out or run_dir / "viewer.html"
     target.write_text(build_viewer(data, title=f"CoRS run {run_dir}"), "utf-8")
     failed = sum(len(ids) for ids in run_.failed.values())
@@ -385,7 +389,7 @@ def batch_import(
         client = make_model(model, provider_options={"base_url": base_url}, cache=cache or str(default_cache_path()))
         got = import_batch_results(client, results)
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
     typer.echo(
         f"{results}: {got.stored} answers stored in the cache, {got.failed} failed or unusable"
         + (f", {got.unknown} not asked for" if got.unknown else "")
@@ -414,7 +418,7 @@ def figure_types(
         run_ = Run.read(run_dir)
         typer.echo(f"wrote {problem_type_figure(run_.records, out, run_.labels(), note=run_.partial)}")
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
 
 
 @figure_app.command("case")
@@ -444,4 +448,4 @@ def figure_case(
         written = case_figure(records, problem_set, problem, target, images=region_images)
         typer.echo(f"wrote {written}")
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))

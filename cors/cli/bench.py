@@ -1,6 +1,6 @@
 """The ``cors bench`` commands for the benchmark's content: ``build``, ``info`` and ``plot``.
 
-A typer sub-app (:data:`app`); ``cors/cli.py`` registers it as ``cors bench``. The commands
+A typer sub-app (:data:`app`); ``cors/cli/root.py`` registers it as ``cors bench``. The commands
 are thin: the work is in :mod:`cors.benchmark`. Errors print one ``error: …`` line on
 stderr and exit with status 2.
 """
@@ -10,12 +10,14 @@ from __future__ import annotations
 import json
 from collections import Counter
 from pathlib import Path
-from typing import Annotated, NoReturn
+from typing import Annotated
 
 import typer
 
-from cors.bench_cli_options import BenchmarkOption, DataOption
-from cors.errors import CorsError, install_hint, one_line
+from cors.cli import bench_run
+from cors.cli.common import fail_line
+from cors.cli.options import BenchmarkOption, DataOption
+from cors.errors import CorsError, install_hint
 
 app = typer.Typer(
     help="The commonsense planning benchmark: build, inspect and plot the problem set.",
@@ -25,11 +27,6 @@ app = typer.Typer(
 )
 
 EXIT_BAD_INPUT = 2
-
-def _fail(message: str) -> NoReturn:
-    # One line, even for a message that lists several problems.
-    typer.echo(f"error: {one_line(message)}", err=True)
-    raise typer.Exit(EXIT_BAD_INPUT)
 
 
 @app.command()
@@ -53,7 +50,7 @@ def build(
         manifest = find_manifest(benchmark, data)
         ps = build_problem_set(data, manifest.version)
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
     path = out or manifest.problems
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -61,7 +58,7 @@ def build(
         tmp.write_text(ps.to_json(), "utf-8")
         tmp.replace(path)  # never leave a half-written problem set behind
     except OSError as exc:
-        _fail(f"cannot write {path}: {exc}")
+        fail_line(f"cannot write {path}: {exc}")
     per_env = Counter(p.env for p in ps.problems)
     envs = ", ".join(f"{name} {n}" for name, n in per_env.items())
     typer.echo(
@@ -112,7 +109,7 @@ def info(
     try:
         ps = load_problem_set(problems, version=benchmark, data=data)
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
     data = summary(ps)
     if as_json:
         typer.echo(json.dumps(data, indent=1))
@@ -146,13 +143,13 @@ def plot(
     try:
         from cors.benchmark.plot import plot_scenario
     except ImportError:
-        _fail(f"plotting needs matplotlib: {install_hint('plot')}")
+        fail_line(f"plotting needs matplotlib: {install_hint('plot')}")
     try:
         ps = load_problem_set(version=benchmark, data=data)
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
     if env is not None and env not in ps.environments:
-        _fail(f"unknown environment {env!r}; choose one of: {', '.join(ps.environments)}")
+        fail_line(f"unknown environment {env!r}; choose one of: {', '.join(ps.environments)}")
     out.mkdir(parents=True, exist_ok=True)
     written = 0
     for name, environment in ps.environments.items():
@@ -165,11 +162,9 @@ def plot(
     typer.echo(f"wrote {written} plots to {out}")
 
 
-# Running planners and reading runs (cors/bench_run_cli.py), registered here explicitly.
-from cors import bench_run_cli  # noqa: E402
-
-app.command("run")(bench_run_cli.run)
-app.command("report")(bench_run_cli.report)
-app.command("view")(bench_run_cli.view)
-app.command("batch-import")(bench_run_cli.batch_import)
-app.add_typer(bench_run_cli.figure_app, name="figure")
+# Running planners and reading runs (cors/cli/bench_run.py)
+app.command("run")(bench_run.run)
+app.command("report")(bench_run.report)
+app.command("view")(bench_run.view)
+app.command("batch-import")(bench_run.batch_import)
+app.add_typer(bench_run.figure_app, name="figure")

@@ -1,56 +1,25 @@
-"""The ``cors`` command line: thin wrappers over the library, one sub-command per job.
+"""``cors plan``, ``cors check`` and ``cors export``: a route on a map, a map checked, a map written.
 
-Exit codes: 0 success; 1 no route; 2 bad input (map, ranking, arguments).
+Thin wrappers over :mod:`cors.maps` and :mod:`cors.planners`; registered in :mod:`cors.cli.root`.
 """
 
 from __future__ import annotations
 
 import asyncio
 import json
-import os
-import sys
 from pathlib import Path
-from typing import Annotated, Any, NoReturn
+from typing import Annotated, Any
 
 import typer
 
-from cors.errors import MAX_PROBLEMS_SHOWN, CorsError, clip_text
-from cors.mapfile import load_map
-from cors.nav2 import EDGE_TYPES, map_to_geojson, route_feature
+from cors.cli.common import EXIT_NO_ROUTE, fail, warn_map
+from cors.core.ranking import as_ranking
+from cors.errors import CorsError
+from cors.maps.files import load_map
+from cors.maps.nav2 import EDGE_TYPES, map_to_geojson, route_feature
 from cors.planners import PLANNERS, FixedRanking, Planner, PlanResult, Problem, make_planner
-from cors.ranking import as_ranking
-
-app = typer.Typer(
-    help="CoRS: commonsense-grounded path planning — planner, baselines and benchmark.",
-    no_args_is_help=True,
-    add_completion=False,
-    # Never print local variables in a traceback: they could hold an API key.
-    pretty_exceptions_enable=False,
-)
-
-EXIT_NO_ROUTE = 1
-EXIT_BAD_INPUT = 2
 
 
-def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
-    """Print ``error: message`` on stderr and exit with ``code``."""
-    typer.echo(f"error: {message}", err=True)
-    raise typer.Exit(code)
-
-
-def warn(message: str) -> None:
-    typer.echo(f"warning: {message}", err=True)
-
-
-def warn_map(map_file: Path, warnings: list[str]) -> None:
-    """The map's warnings, at most :data:`~cors.errors.MAX_PROBLEMS_SHOWN` of them, then a count."""
-    for w in warnings[:MAX_PROBLEMS_SHOWN]:
-        warn(f"{map_file}: {clip_text(w, 500)}")
-    if len(warnings) > MAX_PROBLEMS_SHOWN:
-        warn(f"{map_file}: … and {len(warnings) - MAX_PROBLEMS_SHOWN} more")
-
-
-@app.command()
 def plan(
     map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")],
     start: Annotated[str, typer.Option("--start", "-s", help="Start place id.")],
@@ -175,7 +144,6 @@ def _print_plan(result: PlanResult, label: str, as_json: bool) -> None:
         typer.echo(f"  {j.kind:<12} {' vs '.join(j.regions):<24} {j.answer:<7} {j.reason}")
 
 
-@app.command()
 def check(
     map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")],
     regions: Annotated[
@@ -203,7 +171,6 @@ def _count(n: int, noun: str) -> str:
 EXPORT_FORMATS = ("nav2",)
 
 
-@app.command()
 def export(
     fmt: Annotated[str, typer.Argument(metavar="FORMAT", help=f"Output format: {', '.join(EXPORT_FORMATS)}.")],
     map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")],
@@ -224,47 +191,3 @@ def export(
     out.write_text(json.dumps(data, indent=2, allow_nan=False) + "\n", encoding="utf-8")
     n_edges = sum(1 for f in data["features"] if f["geometry"]["type"] in EDGE_TYPES)
     typer.echo(f"{out}: {len(tmap.places)} nodes, {n_edges} edges, {len(tmap.region_ids)} regions")
-
-
-from cors.bench_cli import app as bench_app  # noqa: E402
-
-app.add_typer(bench_app, name="bench", help="The commonsense planning benchmark: build, info, plot, run, report, view, figure.")
-
-from cors.sim_cli import render as render_command  # noqa: E402
-
-app.command(
-    name="render",
-    help="Render the overhead camera views of every region (the 2.5D simulator).",
-    context_settings={"allow_interspersed_args": True},
-)(render_command)
-
-
-def main() -> None:
-    """Entry point of the ``cors`` console script."""
-    try:
-        app()
-    except KeyboardInterrupt:
-        typer.echo("interrupted", err=True)
-        sys.exit(130)
-    except OSError as exc:
-        # a file that cannot be read or written: say which, without a traceback
-        where = f" ({clip_text(str(exc.filename))})" if getattr(exc, "filename", None) else ""
-        typer.echo(f"error: {clip_text(str(exc.strerror or exc))}{where}", err=True)
-        sys.exit(EXIT_BAD_INPUT)
-    except CorsError as exc:  # a library error a command did not catch itself
-        typer.echo(f"error: {clip_text(str(exc), 4000)}", err=True)
-        sys.exit(EXIT_BAD_INPUT)
-    except Exception as exc:  # noqa: BLE001 - no input may end in a traceback
-        # A bug, not the user's fault; still one line, and never exit 1 (that means "no route").
-        if os.environ.get("CORS_DEBUG"):
-            raise
-        typer.echo(
-            f"error: internal error ({type(exc).__name__}: {clip_text(str(exc))}); please report it "
-            "with the input that caused it (CORS_DEBUG=1 shows the traceback)",
-            err=True,
-        )
-        sys.exit(EXIT_BAD_INPUT)
-
-
-if __name__ == "__main__":
-    main()
