@@ -20,6 +20,7 @@ from cors.benchmark import load_problem_set
 from cors.benchmark.spec import crossed, is_detour
 from cors.errors import NoRoute
 from cors.planners import CandidateSelection
+from cors.planners.registry import planner_spec
 
 
 def main() -> None:
@@ -51,7 +52,7 @@ def main() -> None:
         cells = [f"{env} {100 * hits[env] / total[env]:5.1f} %" for env in envs]
         pooled = 100 * sum(hits.values()) / sum(total.values())
         mean = sum(shown.values()) / sum(total.values())
-        print(f"{planner.label} (m = {m}): best behaviour match  " + "  ".join(cells)
+        print(f"{planner_spec(planner.name).label} (m = {m}): best behaviour match  " + "  ".join(cells)
               + f"  all {pooled:5.1f} %  ({mean:.2f} candidates per problem, {seconds:.1f} s)")
 
 

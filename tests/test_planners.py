@@ -24,7 +24,7 @@ from cors import (
 )
 from cors.errors import RankingError
 from cors.judges.testing import ScriptedJudge
-from cors.planners import PLANNERS, Planner
+from cors.planners import Planner, planner_names
 from tests.conftest import EXAMPLES
 from tests.strategies import rankings_for, small_maps
 
@@ -38,11 +38,14 @@ def corridor_problem(**kw):
 
 
 def test_every_named_planner_meets_the_interface():
-    for name in PLANNERS:
-        planner = make_planner(name)
+    judge = ScriptedJudge()
+    for name in planner_names():
+        planner = make_planner(name, judge)
         assert isinstance(planner, Planner) and planner.name == name
     with pytest.raises(ValueError, match="unknown planner 'nope'; choose one of: shortest"):
         make_planner("nope")
+    with pytest.raises(ValueError, match="the cors planner needs a judge"):
+        make_planner("cors")
 
 
 def test_shortest_path_ignores_regions():

@@ -188,8 +188,8 @@ def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Pat
     ``spend`` is the run's :class:`~cors.models.SpendCap` (the lineup's), shared with the
     judge's client; without it the describer has a cap of ``options.max_cost`` of its own."""
     from cors.judges.llm import LLMJudge
-    from cors.lineup import default_cache_path
     from cors.models import make_model
+    from cors.models.options import default_cache_path
     from cors.models.types import Settings
 
     cache = options.cache or str(default_cache_path())

@@ -9,8 +9,9 @@ from typing import Any
 
 from cors.benchmark.markers import GOAL, GOAL_LABEL, START, START_LABEL
 from cors.benchmark.metrics import LEVELS, TYPE_LABELS, TYPES, type_level_scores
-from cors.benchmark.report import LABELS, ordered_planners
+from cors.benchmark.report import ordered_planners
 from cors.errors import CorsError, install_hint
+from cors.planners import registry
 
 MARKERS = "osD^v<>P*X"
 COLORS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf")
@@ -42,7 +43,7 @@ def problem_type_figure(records: Sequence[Mapping[str, Any]], out: str | Path,
         raise FigureError("no records to draw")
     plt = _pyplot()
     data = type_level_scores(records)
-    names = {**LABELS, **(labels or {})}
+    names = {**registry.labels(), **(labels or {})}
     planners = ordered_planners(list(data))
     types = [t for t in TYPES if any((t, lv) in data[p] for p in planners for lv in LEVELS)]
     fig, axes = plt.subplots(1, len(types), figsize=(3.2 * len(types), 3.2), sharey=True, squeeze=False)
@@ -133,7 +134,7 @@ def draw_case(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_id
     from matplotlib.patches import Patch, Rectangle
     from matplotlib.patches import Polygon as MplPolygon
 
-    names = {**LABELS, **(labels or {})}
+    names = {**registry.labels(), **(labels or {})}
     sc = problem.scenario
     tmap = sc.map
     regions = list(tmap.regions.items())

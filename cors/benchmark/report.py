@@ -21,18 +21,8 @@ from cors.benchmark.bootstrap import Interval, cluster_interval, outcome_fractio
 from cors.benchmark.metrics import LEVELS, TYPE_LABELS, TYPES, scores, type_level_scores
 from cors.benchmark.runner import ERROR, RESULTS, RUN, RunError, load_results
 from cors.benchmark.selection import partial_note
+from cors.planners import registry
 
-PLANNER_ORDER = ("shortest", "uniform", "oracle", "direct", "candidates", "absolute", "cors", "reference")
-LABELS = {
-    "shortest": "Shortest path",
-    "uniform": "Uniform caution",
-    "oracle": "Oracle ranking",
-    "direct": "Direct planning",
-    "candidates": "Candidate selection",
-    "absolute": "Absolute scoring",
-    "cors": "CoRS",
-    "reference": "CoRS, reference judge (upper bound)",
-}
 ENV_LABELS = {"supermarket": "Supermarket", "restaurant": "Restaurant", "hospital": "Hospital"}
 ENV_ORDER = ("supermarket", "restaurant", "hospital")
 FORMATS = ("md", "latex", "csv")
@@ -78,17 +68,15 @@ class Table:
 
 
 def ordered_planners(names: Sequence[str]) -> list[str]:
-    """The paper's planner order; a row of run ``i`` (``name#i``, see :func:`merge_runs`)
-    goes with its planner, by run."""
+    """The registry's row order (the paper's); a row of run ``i`` (``name#i``, see
+    :func:`merge_runs`) goes with its planner, by run."""
 
-    def key(name: str) -> tuple[int, str, int]:
+    def split(name: str) -> tuple[str, int]:
         base, _, run = name.rpartition("#")
-        if not (base and run.isdigit()):
-            base, run = name, "0"
-        rank = PLANNER_ORDER.index(base) if base in PLANNER_ORDER else len(PLANNER_ORDER)
-        return (rank, base if rank == len(PLANNER_ORDER) else "", int(run))
+        return (base, int(run)) if base and run.isdigit() else (name, 0)
 
-    return sorted(dict.fromkeys(names), key=key)
+    rank = {base: i for i, base in enumerate(registry.ordered(split(n)[0] for n in names))}
+    return sorted(dict.fromkeys(names), key=lambda n: (rank[split(n)[0]], split(n)[1]))
 
 
 def envs_in(records: Sequence[Mapping[str, Any]]) -> list[str]:
@@ -121,7 +109,7 @@ def table_one(
     ``failed`` is a sentence for the note saying how many problems of each planner failed
     (:func:`failed_note`), since those rows are over fewer problems."""
     envs = envs_in(records)
-    names = {**LABELS, **(labels or {})}
+    names = {**registry.labels(), **(labels or {})}
     metrics = ["behavior_match", "critical_violation", "over_conservatism"]
     header = ["Planner"] + [
         f"{RATES[m][0]} {RATES[m][1]} — {ENV_LABELS.get(e, e)}" for m in metrics for e in envs
@@ -155,7 +143,7 @@ def failure_counts(runs: Sequence[Run]) -> list[dict[str, Any]]:
     """One row per run and planner with failed problems: how many failed, of how many given."""
     rows = []
     for run in runs:
-        names = {**LABELS, **run.labels()}
+        names = {**registry.labels(), **run.labels()}
         done = _group(run.records, "planner")
         for planner in ordered_planners(list(run.failed)):
             k = len(run.failed[planner])
@@ -177,7 +165,7 @@ def failed_note(runs: Sequence[Run]) -> str:
 
 def model_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] | None = None) -> Table | None:
     """Model use per planner: calls, tokens, cost, fallbacks and invalid routes (only where used)."""
-    names = {**LABELS, **(labels or {})}
+    names = {**registry.labels(), **(labels or {})}
     by_planner = _group(records, "planner")
     rows, flat = [], []
     for planner in ordered_planners(list(by_planner)):
@@ -206,7 +194,7 @@ def type_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] |
     """Behaviour match by problem type and level, pooled over environments (Fig. 4 as a
     table); at base the mean of the three phrasings."""
 
-    names = {**LABELS, **(labels or {})}
+    names = {**registry.labels(), **(labels or {})}
     data = type_level_scores(records)
     types = [t for t in TYPES if any((t, lv) in data[p] for p in data for lv in LEVELS)]
     header = ["Planner"] + [f"{TYPE_LABELS[t]} — {lv}" for t in types for lv in LEVELS]
@@ -244,7 +232,7 @@ def ablation_table(runs: Sequence[tuple[str, Sequence[Mapping[str, Any]]]], plan
     if len(rows) < 2:
         return None
     header = ("Run", "Behavior match ↑", "Pair agreement ↑", "Over-conservatism ↓")
-    return Table(f"Table II: ablation of {LABELS.get(planner, planner)} over all environments",
+    return Table(f"Table II: ablation of {registry.labels().get(planner, planner)} over all environments",
                  header, tuple(rows), "All values in %.", tuple(flat))
 
 
@@ -420,7 +408,7 @@ class Run:
 
     def labels(self) -> dict[str, str]:
         planners = self.info.get("planners", {}) or {}
-        return {k: v.get("label") for k, v in planners.items() if v.get("label") and k not in LABELS}
+        return {k: v.get("label") for k, v in planners.items() if v.get("label") and k not in registry.REGISTRY}
 
 
 def row_label(planner: str, records: Sequence[Mapping[str, Any]], info: Mapping[str, Any],
@@ -450,7 +438,7 @@ def merge_runs(runs: Sequence[Run]) -> tuple[list[dict[str, Any]], dict[str, str
     labels: dict[str, str] = {}
     seen: dict[str, frozenset[str]] = {}
     for i, run in enumerate(runs):
-        names = {**LABELS, **run.labels()}
+        names = {**registry.labels(), **run.labels()}
         by_planner = _group(run.records, "planner")
         for planner in ordered_planners(list(by_planner)):
             recs = by_planner[planner]

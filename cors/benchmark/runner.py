@@ -42,13 +42,13 @@ from cors.benchmark.spec import crossed, is_detour
 from cors.errors import CorsError, JudgeError
 from cors.models.errors import Deferred, ProviderError, QuotaExceeded
 from cors.models.redact import redact_urls, redact_value
-from cors.planners import Planner, PlanResult, Problem
+from cors.planners import Planner, PlanResult, Problem, Status, registry
 
 RESULTS = "results.jsonl"
 SUMMARY = "summary.json"
 RUN = "run.json"
 LOCK = "run.lock"
-ERROR = "error"
+ERROR = Status.ERROR.value
 """The status of a record whose problem failed (a model request failed after its retries)."""
 RETRY_PAUSE = 30.0
 """Seconds a run waits before trying its failed problems once more."""
@@ -232,7 +232,7 @@ def make_record(
         "phrasing": p.phrasing if planner.reads_instruction else None,
         "start": p.start,
         "goal": p.goal,
-        "status": result.status,
+        "status": str(result.status),
         "route": None if route is None else list(route.places),
         "length": None if route is None else round(route.length, 6),
         "inside": {} if route is None else {r: round(m, 6) for r, m in sorted(route.inside.items())},
@@ -388,6 +388,7 @@ async def _run(
     done = {key for key, r in current_records(existing).items() if r.get("status") != ERROR}
     tasks = plan_tasks(problem_set, planners, envs, selection)
     todo = [t for t in tasks if (t.planner, t.record_id) not in done]
+    labels = registry.labels()
     write_json(
         out / RUN,
         {
@@ -396,7 +397,7 @@ async def _run(
             "python": platform.python_version(),
             "planners": {
                 name: {
-                    "label": getattr(p, "label", name),
+                    "label": labels.get(name, name),
                     "uses_model": p.uses_model,
                     "reads_instruction": p.reads_instruction,
                 }

@@ -23,9 +23,10 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from cors.benchmark.report import LABELS, ordered_planners
+from cors.benchmark.report import ordered_planners
 from cors.benchmark.runner import RUN
 from cors.errors import CorsError
+from cors.planners import registry
 
 
 def _polygon(shape) -> list[list[float]]:
@@ -153,7 +154,7 @@ def viewer_data(
             "cost": (trace.get("usage") or {}).get("cost"),
             **({"texts": r["texts"], "describer": r.get("describer")} if r.get("texts") else {}),
         }
-    names = {**LABELS, **(labels or {})}
+    names = {**registry.labels(), **(labels or {})}
     return {
         "partial": partial,
         "failed": failed,

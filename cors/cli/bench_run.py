@@ -19,6 +19,7 @@ import typer
 from cors.cli.common import fail_line
 from cors.cli.options import BenchmarkOption, DataOption
 from cors.errors import CorsError
+from cors.planners.registry import help_line
 
 EXIT_BAD_INPUT = 2
 EXIT_INCOMPLETE = 3
@@ -71,10 +72,10 @@ def _split(value: str | None) -> list[str]:
 
 
 def run(
-    planners: Annotated[str, typer.Option(help="Comma-separated planners: shortest, uniform, oracle, reference (no model); cors, absolute, direct, candidates (need --model).")],
+    planners: Annotated[str, typer.Option(help=f"Comma-separated planners: {help_line()}.")],
     out: Annotated[Path, typer.Option(help="Run directory: results.jsonl, summary.json, run.json.")],
     envs: Annotated[str | None, typer.Option(help="Comma-separated environments (default: all).")] = None,
-    problems: Annotated[str | None, typer.Option(help="Only problems whose ids match these comma-separated globs, e.g. 'supermarket-v1/s1/*'.")] = None,
+    problems: Annotated[str | None, typer.Option(help="Only problems whose ids match these comma-separated globs, e.g. 'supermarket-v2/s1/*'.")] = None,
     sample: Annotated[float | None, typer.Option(help="Only this fraction of the problems, stratified by environment, scenario and level (seeded by --seed), e.g. 0.1.")] = None,
     model: Annotated[str | None, typer.Option(help="Judging model, e.g. anthropic:claude-haiku-4-5 or openai:MODEL.")] = None,
     base_url: Annotated[str | None, typer.Option(help="Provider base URL (else ANTHROPIC_BASE_URL / OPENAI_BASE_URL).")] = None,
@@ -111,7 +112,8 @@ def run(
     from cors.benchmark import load_problem_set
     from cors.benchmark.runner import run_benchmark, run_lock
     from cors.benchmark.selection import Selection
-    from cors.lineup import ModelOptions, build_lineup
+    from cors.judges.lineup import build_lineup
+    from cors.models.options import ModelOptions
 
     names = _split(planners)
     if not names:
@@ -294,15 +296,17 @@ async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jo
 
 
 def _summary_lines(summary) -> str:
-    from cors.benchmark.report import LABELS, ordered_planners
+    from cors.benchmark.report import ordered_planners
+    from cors.planners.registry import labels
 
+    names = labels()
     lines = []
     for planner in ordered_planners(list(summary["planners"])):
         s = summary["planners"][planner]["all"]
         def fmt(x):
             return "–" if x is None else f"{x:.1f}"
         lines.append(
-            f"  {LABELS.get(planner, planner):<40} BM {fmt(s['behavior_match']):>5}  CV {fmt(s['critical_violation']):>5}"
+            f"  {names.get(planner, planner):<40} BM {fmt(s['behavior_match']):>5}  CV {fmt(s['critical_violation']):>5}"
             f"  OC {fmt(s['over_conservatism']):>5}  n={s['n']}"
         )
     return "\n".join(lines)
@@ -382,8 +386,8 @@ def batch_import(
     base_url: Annotated[str | None, typer.Option(help="Provider base URL, as for the run.")] = None,
 ) -> None:
     """Load a provider's batch results into the model cache; then run 'cors bench run' again."""
-    from cors.lineup import default_cache_path
     from cors.models import import_batch_results, make_model
+    from cors.models.options import default_cache_path
 
     try:
         client = make_model(model, provider_options={"base_url": base_url}, cache=cache or str(default_cache_path()))

@@ -17,7 +17,8 @@ from cors.core.ranking import as_ranking
 from cors.errors import CorsError
 from cors.maps.files import load_map
 from cors.maps.nav2 import EDGE_TYPES, map_to_geojson, route_feature
-from cors.planners import PLANNERS, FixedRanking, Planner, PlanResult, Problem, make_planner
+from cors.planners import FixedRanking, Planner, PlanResult, Problem
+from cors.planners.registry import help_line, planner_names, planner_spec
 
 
 def plan(
@@ -31,13 +32,15 @@ def plan(
     planner: Annotated[
         str | None,
         typer.Option(
-            help=f"Planner by name: {', '.join(PLANNERS)}; with --model also "
-            "cors, absolute, direct, candidates (default: shortest)."
+            help=f"Planner by name: {help_line()} (default: shortest)."
         ),
     ] = None,
     instruction: Annotated[str, typer.Option(help="The instruction, for planners that read it.")] = "",
     model: Annotated[
-        str | None, typer.Option(help="Model for cors/absolute/direct/candidates, e.g. anthropic:claude-haiku-4-5.")
+        str | None,
+        typer.Option(
+            help=f"Model for {'/'.join(planner_names(needs_model=True))}, e.g. anthropic:claude-haiku-4-5."
+        ),
     ] = None,
     base_url: Annotated[str | None, typer.Option(help="The model provider's base URL.")] = None,
     cache: Annotated[str | None, typer.Option(help="Model answer cache (default ~/.cache/cors/models.sqlite).")] = None,
@@ -55,35 +58,44 @@ def plan(
     problem's reference ranking. CoRS and the other model-based planners read each
     region's text and the --instruction, and ask the --model.
     """
-    from cors.lineup import MODEL_PLANNER_NAMES, ModelOptions, build_lineup
-
     if as_json and as_geojson:
         fail("--json and --geojson do not go together; give one of them")
+    model_planners = planner_names(needs_model=True)
     try:
         tmap = load_map(map_file, regions=regions)
         warn_map(map_file, tmap.warnings)
         reference = None
         if planner is None:
             if model is not None:
-                fail("--model needs a --planner that uses it: cors, absolute, direct or candidates")
-            chosen: Planner = FixedRanking(ranking) if ranking is not None else make_planner("shortest")
-        elif planner in MODEL_PLANNER_NAMES:
-            if ranking is not None:
-                fail(f"--ranking and --planner {planner} do not go together; the {planner} planner ranks by itself")
-            options = ModelOptions(model=model, base_url=base_url, cache=cache)
-            chosen = build_lineup([planner], options).planners[planner]
+                fail(f"--model needs a --planner that uses it: {', '.join(model_planners)}")
+            chosen: Planner = FixedRanking(ranking) if ranking is not None else planner_spec("shortest").make()
+            label = "given ranking" if ranking is not None else planner_spec("shortest").label
         else:
             try:
-                chosen = make_planner(planner)
+                spec = planner_spec(planner)
             except ValueError as exc:
-                fail(f"{exc}, or with --model: {', '.join(MODEL_PLANNER_NAMES)}")
-            if chosen.needs_reference:
-                if ranking is None:
-                    fail(f"the {planner} planner needs the reference ranking: add --ranking SPEC")
-                reference = as_ranking(ranking)
-                reference.check_regions(tmap.region_ids)
-            elif ranking is not None:
-                fail(f"--ranking and --planner {planner} do not go together; give one of them")
+                fail(str(exc))
+            label = spec.label
+            if spec.needs_model:
+                if ranking is not None:
+                    fail(f"--ranking and --planner {planner} do not go together; the {planner} planner ranks by itself")
+                from cors.judges.lineup import build_lineup
+                from cors.models.options import ModelOptions
+
+                lineup = build_lineup([planner], ModelOptions(model=model, base_url=base_url, cache=cache))
+                chosen = lineup.planners[planner]
+                label = f"{spec.label} ({lineup.judge.name})"
+            else:
+                if model is not None:
+                    fail(f"the {planner} planner asks no model; --model is for {', '.join(model_planners)}")
+                chosen = spec.make()
+                if chosen.needs_reference:
+                    if ranking is None:
+                        fail(f"the {planner} planner needs the reference ranking: add --ranking SPEC")
+                    reference = as_ranking(ranking)
+                    reference.check_regions(tmap.region_ids)
+                elif ranking is not None:
+                    fail(f"--ranking and --planner {planner} do not go together; give one of them")
         problem = Problem(tmap, start, goal, instruction, reference=reference)
         result = asyncio.run(chosen.plan(problem))
     except CorsError as exc:
@@ -91,7 +103,7 @@ def plan(
     if as_geojson:
         typer.echo(json.dumps(route_feature(tmap, result.route and result.route.places, _plan_summary(result))))
     else:
-        _print_plan(result, getattr(chosen, "label", chosen.name), as_json)
+        _print_plan(result, label, as_json)
     if result.status == "no_route":
         typer.echo(f"error: no route from {start!r} to {goal!r} on {map_file}", err=True)
         raise typer.Exit(EXIT_NO_ROUTE)
@@ -103,7 +115,7 @@ def _plan_summary(result: PlanResult) -> dict[str, Any]:
         "length": None if route is None else round(route.length, 6),
         "inside": {} if route is None else {r: round(m, 6) for r, m in sorted(route.inside.items())},
         "ranking": None if result.ranking is None else result.ranking.to_json(),
-        "status": result.status,
+        "status": str(result.status),
         "planner": result.planner,
     }
 

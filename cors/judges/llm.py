@@ -30,7 +30,6 @@ from cors.maps.images import media_type
 from cors.models.client import Check, ModelClient
 from cors.models.spec import make_model
 from cors.models.types import Image, Message, Request, Response, Settings
-from cors.planners import AbsoluteScoring, CandidateSelection, CoRS, DirectPlanning
 
 SCORE_FALLBACK = 3
 """The score an unusable Absolute-scoring answer takes: neutral (the factor 6**0 = 1)."""
@@ -199,27 +198,3 @@ async def describe_regions(
 
     answers = await asyncio.gather(*(one(r) for r in regions))
     return dict(zip(regions, answers))
-
-
-MODEL_PLANNERS: dict[str, tuple[Any, str]] = {
-    "cors": (CoRS, "CoRS: WorthDetour and Compare into a commonsense ranking, then search"),
-    "absolute": (AbsoluteScoring, "Absolute scoring: each region scored 1-5, length scaled by 6**z"),
-    "direct": (DirectPlanning, "Direct planning: the model writes the route"),
-    "candidates": (CandidateSelection, "Candidate selection: the model picks one of m routes"),
-}
-"""The planners that take a judge, by name, with a one-line description (see
-:func:`make_model_planner`)."""
-
-
-def make_model_planner(name: str, judge: LLMJudge | ModelClient | str, **options: Any) -> Any:
-    """A model-driven planner by name over ``judge`` (an :class:`LLMJudge`, a client or a spec).
-
-    ``options`` go to the planner (``seed`` for ``cors``, ``m`` for ``candidates``).
-    ``ValueError`` listing the names for an unknown one.
-    """
-    if name not in MODEL_PLANNERS:
-        raise ValueError(f"unknown model planner {name!r}; choose one of: {', '.join(MODEL_PLANNERS)}")
-    if not isinstance(judge, LLMJudge):
-        judge = LLMJudge(judge)
-    factory, _ = MODEL_PLANNERS[name]
-    return factory(judge, **options)

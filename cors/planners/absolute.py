@@ -17,10 +17,9 @@ from __future__ import annotations
 
 import asyncio
 import math
-import time
 import weakref
 from collections.abc import Mapping, Sequence
-from typing import Any, ClassVar, Protocol
+from typing import Any, Protocol
 
 import networkx as nx
 from shapely.geometry import LineString, Point
@@ -28,8 +27,9 @@ from shapely.geometry import LineString, Point
 from cors.core.cost import QUANTUM
 from cors.core.search import Route, route_on
 from cors.errors import NoRoute
+from cors.judges.base import Answer
 from cors.maps.topological import Place, TopologicalMap
-from cors.planners.base import PlanResult, Problem, route_or_no_route, total_usage
+from cors.planners.base import BasePlanner, PlanResult, Problem, route_or_no_route, total_usage
 from cors.planners.direct import edge_drawings, judgment
 
 NEUTRAL_SCORE = 3
@@ -37,9 +37,9 @@ NEUTRAL_SCORE = 3
 
 
 class ScoreJudge(Protocol):
-    """What Absolute scoring asks: ``await judge.score(instruction, text)`` with ``.value`` 1–5."""
+    """What Absolute scoring asks: ``await judge.score(instruction, text)``, its ``value`` 1–5."""
 
-    async def score(self, instruction: str, text: str) -> Any: ...
+    async def score(self, instruction: str, text: str) -> Answer: ...
 
 
 def score_factor(score: int) -> float:
@@ -151,31 +151,26 @@ def _valid_score(value: Any) -> int | None:
     return value
 
 
-class AbsoluteScoring:
+class AbsoluteScoring(BasePlanner):
     """Score every region 1–5 with the judge (concurrently), search on the scaled lengths."""
 
-    uses_model: ClassVar[bool] = True
-    reads_instruction: ClassVar[bool] = True
-    needs_reference: ClassVar[bool] = False
-
-    label = "Absolute scoring"
+    uses_model = True
+    reads_instruction = True
 
     def __init__(self, judge: ScoreJudge, *, name: str = "absolute"):
         self.judge = judge
         self.name = name
 
-    async def plan(self, problem: Problem) -> PlanResult:
-        problem.check()
+    async def _plan(self, problem: Problem) -> PlanResult:
         texts = problem.region_texts()
-        t0 = time.perf_counter()
         regions = list(texts)
         answers = await asyncio.gather(*(self.judge.score(problem.instruction, texts[r]) for r in regions))
         scores: dict[str, int] = {}
         judgments = []
         fallbacks = 0
         for region, got in zip(regions, answers):
-            score = _valid_score(getattr(got, "value", None))
-            fell_back = score is None or bool(getattr(got, "fallback", False))
+            score = _valid_score(got.value)
+            fell_back = score is None or got.fallback
             scores[region] = NEUTRAL_SCORE if score is None else score
             fallbacks += fell_back
             judgments.append(judgment("score", (region,), str(scores[region]), got, fallback=fell_back))
@@ -185,13 +180,12 @@ class AbsoluteScoring:
         )
         return PlanResult(
             self.name,
-            status,  # type: ignore[arg-type]
+            status,
             route,
             judgments=tuple(judgments),
             rounds=1 if regions else 0,
             calls=sum(j.calls for j in judgments),
             fallbacks=fallbacks,
-            seconds=time.perf_counter() - t0,
             usage=total_usage(j.usage for j in judgments),
             notes={"scores": scores},
         )

@@ -7,9 +7,11 @@ planner by name: capabilities are declared (``uses_model``, ``reads_instruction`
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
-from typing import Any, ClassVar, Literal, Protocol, runtime_checkable
+from dataclasses import dataclass, field, replace
+from enum import StrEnum
+from typing import Any, ClassVar, Protocol, runtime_checkable
 
 from cors.core.ranking import Ranking
 from cors.core.search import Route
@@ -17,10 +19,20 @@ from cors.core.sort import Judgment
 from cors.errors import MapError, NoRoute
 from cors.maps.topological import Place, TopologicalMap
 
-Status = Literal["ok", "fallback_shortest", "no_route"]
-"""``ok``: the planner's own route. ``fallback_shortest``: the planner's answer was unusable
-(an invalid model route) and the shortest path was taken instead. ``no_route``: the goal
-cannot be reached on the map."""
+
+class Status(StrEnum):
+    """How a plan ended. A ``str``, so it compares and serialises as its value (``"ok"``).
+
+    ``ok``: the planner's own route. ``fallback_shortest``: the planner's answer was unusable
+    (an invalid model route) and the shortest path was taken instead. ``no_route``: the goal
+    cannot be reached on the map. ``error``: the problem failed (a model request failed
+    after its retries); only the benchmark runner records it, with no route and no metric.
+    """
+
+    OK = "ok"
+    FALLBACK_SHORTEST = "fallback_shortest"
+    NO_ROUTE = "no_route"
+    ERROR = "error"
 
 
 @dataclass(frozen=True)
@@ -70,7 +82,7 @@ class PlanResult:
 
     planner: str
     status: Status
-    route: Route | None
+    route: Route | None = None
     ranking: Ranking | None = None
     judgments: tuple[Judgment, ...] = ()
     rounds: int = 0
@@ -85,7 +97,7 @@ class PlanResult:
         route = self.route
         return {
             "planner": self.planner,
-            "status": self.status,
+            "status": str(self.status),
             "route": None if route is None else list(route.places),
             "length": None if route is None else route.length,
             "inside": {} if route is None else dict(route.inside),
@@ -102,11 +114,11 @@ class PlanResult:
 
 
 def route_or_no_route(find: Callable[[], Route]) -> tuple[Route | None, Status]:
-    """``(route, "ok")`` from ``find()``, or ``(None, "no_route")`` when it raises NoRoute."""
+    """``(route, OK)`` from ``find()``, or ``(None, NO_ROUTE)`` when it raises NoRoute."""
     try:
-        return find(), "ok"
+        return find(), Status.OK
     except NoRoute:
-        return None, "no_route"
+        return None, Status.NO_ROUTE
 
 
 def total_usage(usages: Iterable[Mapping[str, Any]]) -> dict[str, Any]:
@@ -138,3 +150,27 @@ class Planner(Protocol):
     needs_reference: ClassVar[bool]
 
     async def plan(self, problem: Problem) -> PlanResult: ...
+
+
+class BasePlanner:
+    """What every shipped planner shares: the problem check, the timing, the result's name.
+
+    A subclass sets its capabilities and implements :meth:`_plan`, which returns the
+    :class:`PlanResult` without ``planner`` and ``seconds``; :meth:`plan` checks the
+    problem first (:class:`MapError` for a start or goal not on the map) and fills them in.
+    ``seconds`` is the planner's own time, the model's waits included.
+    """
+
+    name: str = ""
+    uses_model: ClassVar[bool] = False
+    reads_instruction: ClassVar[bool] = False
+    needs_reference: ClassVar[bool] = False
+
+    async def plan(self, problem: Problem) -> PlanResult:
+        problem.check()
+        t0 = time.perf_counter()
+        result = await self._plan(problem)
+        return replace(result, planner=self.name, seconds=time.perf_counter() - t0)
+
+    async def _plan(self, problem: Problem) -> PlanResult:
+        raise NotImplementedError

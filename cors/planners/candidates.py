@@ -18,9 +18,8 @@ crosses. An answer that names no candidate falls back to the shortest route (sta
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Mapping, Sequence
-from typing import Any, ClassVar, Protocol
+from typing import Any, Protocol
 
 import networkx as nx
 import shapely
@@ -28,19 +27,20 @@ from shapely.geometry import LineString
 
 from cors.core.search import Route, route_on
 from cors.errors import NoRoute
+from cors.judges.base import Answer
 from cors.judges.prompts import CandidateListing
 from cors.maps.topological import Place, TopologicalMap
-from cors.planners.base import PlanResult, Problem, total_usage
+from cors.planners.base import BasePlanner, PlanResult, Problem, Status, total_usage
 from cors.planners.direct import edge_drawings, judgment, neutral_names, shortest_route
 
 
 class RouteSelector(Protocol):
     """What Candidate selection asks: ``await judge.select_route(instruction, texts, candidates)``,
-    ``.value`` the 1-based number of a candidate."""
+    its ``value`` the 1-based number of a candidate."""
 
     async def select_route(
         self, instruction: str, texts: Sequence[str], candidates: Sequence[CandidateListing]
-    ) -> Any: ...
+    ) -> Answer: ...
 
 
 HAUSDORFF_STEP = 0.25
@@ -131,14 +131,11 @@ def _listing(
     return CandidateListing([names[p] for p in route.places], route.length, crossed)
 
 
-class CandidateSelection:
+class CandidateSelection(BasePlanner):
     """Build ``m`` candidates from geometry, ask the judge to pick one, check the answer."""
 
-    uses_model: ClassVar[bool] = True
-    reads_instruction: ClassVar[bool] = True
-    needs_reference: ClassVar[bool] = False
-
-    label = "Candidate selection"
+    uses_model = True
+    reads_instruction = True
 
     def __init__(self, judge: RouteSelector, *, m: int = 3, name: str = "candidates"):
         if m < 1:
@@ -161,41 +158,38 @@ class CandidateSelection:
             self._built[key] = (problem.map, tuple(routes))
         return list(self._built[key][1])
 
-    async def plan(self, problem: Problem) -> PlanResult:
-        problem.check()
+    async def _plan(self, problem: Problem) -> PlanResult:
         texts = problem.region_texts()
-        t0 = time.perf_counter()
         try:
             candidates = self.candidates(problem)
         except NoRoute:
-            return PlanResult(self.name, "no_route", None, seconds=time.perf_counter() - t0)
+            return PlanResult(self.name, Status.NO_ROUTE, None)
         names = neutral_names(problem.map)
         regions = list(texts)
         notes: dict[str, Any] = {"candidates": [list(c.places) for c in candidates]}
         if len(candidates) == 1:
             # Nothing to choose: asking would pay for an answer that cannot change the route.
             notes["chosen"] = 1
-            return PlanResult(self.name, "ok", candidates[0], seconds=time.perf_counter() - t0, notes=notes)
+            return PlanResult(self.name, Status.OK, candidates[0], notes=notes)
         listings = [_listing(c, names, regions) for c in candidates]
         got = await self.judge.select_route(problem.instruction, [texts[r] for r in regions], listings)
-        value = getattr(got, "value", None)
+        value = got.value
         valid = not isinstance(value, bool) and isinstance(value, int) and 1 <= value <= len(candidates)
         if valid:
-            route, status = candidates[value - 1], "ok"
+            route, status = candidates[value - 1], Status.OK
             notes["chosen"] = value
         else:
-            route, status = candidates[0], "fallback_shortest"
+            route, status = candidates[0], Status.FALLBACK_SHORTEST
             notes["invalid_answer"] = repr(value)
         record = judgment("select_route", tuple(regions), value, got, fallback=not valid)
         return PlanResult(
             self.name,
-            status,  # type: ignore[arg-type]
+            status,
             route,
             judgments=(record,),
             usage=total_usage([record.usage]),
             rounds=1,
             calls=record.calls,
             fallbacks=int(not valid),
-            seconds=time.perf_counter() - t0,
             notes=notes,
         )

@@ -16,23 +16,24 @@ fallback, trace entries) live here too.
 from __future__ import annotations
 
 import json
-import time
 import weakref
 from collections.abc import Mapping, Sequence
-from typing import Any, ClassVar, Protocol
+from typing import Any, Protocol
 
 from cors.core.search import Route, route_on, search
 from cors.core.sort import Judgment
 from cors.errors import NoRoute
+from cors.judges.base import Answer
 from cors.judges.prompts import MapListing
 from cors.maps.topological import Place, TopologicalMap
-from cors.planners.base import PlanResult, Problem, total_usage
+from cors.planners.base import BasePlanner, PlanResult, Problem, Status, total_usage
 
 
 class RouteWriter(Protocol):
-    """What Direct planning asks: ``await judge.write_route(instruction, listing)``, ``.value`` a list of names."""
+    """What Direct planning asks: ``await judge.write_route(instruction, listing)``, its
+    ``value`` a list of place names."""
 
-    async def write_route(self, instruction: str, listing: MapListing) -> Any: ...
+    async def write_route(self, instruction: str, listing: MapListing) -> Answer: ...
 
 
 def neutral_names(tmap: TopologicalMap) -> dict[Place, str]:
@@ -79,8 +80,10 @@ def edge_drawings(tmap: TopologicalMap) -> dict[tuple[Place, Place], tuple[tuple
     return cached
 
 
-def judgment(kind: str, regions: tuple[str, ...], answer: Any, got: Any, *, fallback: bool | None = None) -> Judgment:
-    """A trace entry for one model answer (``got`` has reason, fallback, calls, usage).
+def judgment(
+    kind: str, regions: tuple[str, ...], answer: Any, got: Answer, *, fallback: bool | None = None
+) -> Judgment:
+    """A trace entry for one model answer: what was taken (``answer``) and what the judge said.
 
     ``fallback`` overrides the answer's own flag (the planner found it unusable itself)."""
     shown = answer if isinstance(answer, str) else json.dumps(answer, default=str)
@@ -88,11 +91,11 @@ def judgment(kind: str, regions: tuple[str, ...], answer: Any, got: Any, *, fall
         kind,
         regions,
         shown,
-        str(getattr(got, "reason", "")),
-        bool(getattr(got, "fallback", False)) if fallback is None else fallback,
-        int(getattr(got, "calls", 0) or 0),
+        got.reason,
+        got.fallback if fallback is None else fallback,
+        got.calls,
         1,
-        dict(getattr(got, "usage", {}) or {}),
+        dict(got.usage),
     )
 
 
@@ -146,47 +149,39 @@ def check_route(
     return places, None
 
 
-class DirectPlanning:
+class DirectPlanning(BasePlanner):
     """Ask the judge to write the route; check it on the map; fall back to the shortest path."""
 
-    uses_model: ClassVar[bool] = True
-    reads_instruction: ClassVar[bool] = True
-    needs_reference: ClassVar[bool] = False
-
-    label = "Direct planning"
+    uses_model = True
+    reads_instruction = True
 
     def __init__(self, judge: RouteWriter, *, name: str = "direct"):
         self.judge = judge
         self.name = name
 
-    async def plan(self, problem: Problem) -> PlanResult:
-        problem.check()
+    async def _plan(self, problem: Problem) -> PlanResult:
         texts = problem.region_texts()
-        t0 = time.perf_counter()
         tmap = problem.map
         names = neutral_names(tmap)
         listing = map_listing(tmap, problem.start, problem.goal, names, texts)
         got = await self.judge.write_route(problem.instruction, listing)
-        places, problem_text = check_route(getattr(got, "value", None), tmap, problem.start, problem.goal, names)
+        places, problem_text = check_route(got.value, tmap, problem.start, problem.goal, names)
         notes: dict[str, Any] = {}
         if places is not None:
-            route, status = route_on(tmap, places), "ok"
+            route, status = route_on(tmap, places), Status.OK
         else:
             route = shortest_or_none(problem)
-            status = "fallback_shortest" if route is not None else "no_route"
+            status = Status.FALLBACK_SHORTEST if route is not None else Status.NO_ROUTE
             notes = {"invalid_route": problem_text}
-        record = judgment(
-            "direct_plan", tuple(texts), getattr(got, "value", None), got, fallback=places is None
-        )
+        record = judgment("direct_plan", tuple(texts), got.value, got, fallback=places is None)
         return PlanResult(
             self.name,
-            status,  # type: ignore[arg-type]
+            status,
             route,
             judgments=(record,),
             usage=total_usage([record.usage]),
             rounds=1,
             calls=record.calls,
             fallbacks=int(places is None),
-            seconds=time.perf_counter() - t0,
             notes=notes,
         )

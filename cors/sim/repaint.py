@@ -76,7 +76,7 @@ def repaint_prompt(description: str) -> str:
 
 def default_cache_dir() -> Path:
     """Beside the model-answer cache: ``<model cache dir>/repaint`` (``$CORS_CACHE`` moves both)."""
-    from cors.lineup import default_cache_path  # the planner line-up is heavy; only when needed
+    from cors.models.options import default_cache_path
 
     return default_cache_path().parent / "repaint"
 

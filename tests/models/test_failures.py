@@ -10,7 +10,8 @@ import asyncio
 import json
 
 from cors.benchmark.runner import load_results, run_benchmark
-from cors.judges.llm import make_model_planner
+from cors.judges.llm import LLMJudge
+from cors.planners import make_planner
 from cors.models import ModelClient, ProviderError, RetryPolicy
 from cors.models.testing import ScriptedProvider
 from tests.benchmark.fake import FakeProblemSet
@@ -40,7 +41,7 @@ def test_when_the_retry_budget_is_spent_the_problem_fails_and_the_run_goes_on(tm
     sleeps = Sleeps()
     client = ModelClient(ScriptedProvider(reply), sleep=sleeps,
                          retry=RetryPolicy(max_attempts=5, budget_floor=2, budget_ratio=0.0))
-    planner = make_model_planner("absolute", client)
+    planner = make_planner("absolute", LLMJudge(client))
     result = asyncio.run(run_benchmark(ps, {"absolute": planner}, tmp_path, retry_pause=0.0))
     records = load_results(tmp_path, errors=True)
     errors = [r for r in records if r["status"] == "error"]

@@ -148,15 +148,18 @@ def test_a_spec_string_builds_the_client_and_anything_else_is_a_clear_error():
 
 
 def test_model_planners_by_name():
-    from cors.judges.llm import MODEL_PLANNERS, make_model_planner
+    from cors.planners import make_planner, planner_names
 
     judge, _ = judge_with([])
-    built = {name: make_model_planner(name, judge) for name in MODEL_PLANNERS}
-    assert {name: p.name for name, p in built.items()} == {n: n for n in MODEL_PLANNERS}
+    names = planner_names(needs_model=True)
+    assert names == ["direct", "candidates", "absolute", "cors"]
+    built = {name: make_planner(name, judge) for name in names}
+    assert {name: p.name for name, p in built.items()} == {n: n for n in names}
     assert all(p.uses_model and p.reads_instruction and not p.needs_reference for p in built.values())
-    assert make_model_planner("candidates", judge, m=4).m == 4
-    with pytest.raises(ValueError, match="unknown model planner 'gpt'; choose one of: cors, absolute"):
-        make_model_planner("gpt", judge)
+    assert all(p.judge is judge for p in built.values())
+    assert make_planner("candidates", judge, m=4).m == 4
+    with pytest.raises(ValueError, match="unknown planner 'gpt'; choose one of: shortest"):
+        make_planner("gpt", judge)
 
 
 def test_every_prompt_states_its_reply_format_and_has_a_reason_first_schema():
