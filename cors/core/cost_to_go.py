@@ -49,33 +49,35 @@ class CostToGo:
         self.levels, self.len_level, level = levels_of(tmap, ranking)
         arrays = _arrays(tmap)
         n = len(arrays.places)
-        src, dst, eid = arrays.arc_src, arrays.arc_dst, arrays.arc_eid
+        # the arcs by their head: the reversed graph's rows, so no level sorts them again
+        by_dst = np.argsort(arrays.arc_dst, kind="stable")
+        src, dst = arrays.arc_src[by_dst].astype(np.int64), arrays.arc_dst[by_dst].astype(np.int64)
+        eid = arrays.arc_eid[by_dst]
         t = tmap.index_of(goal)
         reach = np.zeros(n, dtype=bool)
         if len(src):
-            back = _csr(dst, src, np.ones(len(src)), n)
-            reach[breadth_first_order(back, t, directed=True, return_predecessors=False)] = True
+            reach[breadth_first_order(_reversed(src, dst, np.ones(len(src)), n), t, directed=True,
+                                      return_predecessors=False)] = True
         else:
             reach[t] = True
         dist = np.zeros((self.levels, n))
         dist[:, ~reach] = np.inf
-        allowed = reach[src] & reach[dst]
+        keep = np.flatnonzero(reach[src] & reach[dst])  # the allowed arcs, as indices into by_dst
+        src, dst, eid = src[keep], dst[keep], eid[keep]
         for k, cost in enumerate(level_costs(tmap, self.levels, self.len_level, level)):
             w = None if cost is None else cost[eid]
-            if w is None or not w[allowed].any():
+            if w is None or not w.any():
                 continue  # nothing to pay at this level on any arc still allowed
-            sel = np.flatnonzero(allowed)
-            d = dijkstra(_csr(dst[sel], src[sel], w[sel], n), directed=True, indices=t)
+            d = _level_distance(src, dst, w, reach, t, n)
             dist[k] = d
-            allowed &= np.isfinite(d[dst]) & (w + d[dst] == d[src])
+            tight = np.flatnonzero(w + d[dst] == d[src])
+            src, dst, eid, keep = src[tight], dst[tight], eid[tight], keep[tight]
         self._dist = dist
-        # the first allowed arc of each place (arcs are sorted by their tail)
-        first = np.full(n, -1, dtype=np.int64)
-        sel = np.flatnonzero(allowed)
-        tails, at = np.unique(src[sel], return_index=True)
-        first[tails] = sel[at]
+        # each place's first allowed arc in the map's adjacency order (by tail, then edge)
+        order = np.lexsort((by_dst[keep], src))
+        tails, at = np.unique(src[order], return_index=True)
         self._next = np.full(n, -1, dtype=np.int64)
-        self._next[tails] = dst[sel[at]]
+        self._next[tails] = dst[order][at]
         self._places = arrays.places
 
     def reaches(self, place: Place) -> bool:
@@ -129,12 +131,54 @@ class CostToGo:
         return f"CostToGo(goal={self.goal!r}, {self.levels} levels, {len(self._places)} places)"
 
 
-def _csr(tails: np.ndarray, heads: np.ndarray, weights: np.ndarray, n: int) -> csr_matrix:
-    """Arcs ``tails → heads`` as a CSR matrix, explicit zero weights kept as arcs."""
-    order = np.argsort(tails, kind="stable")
+def _level_distance(src: np.ndarray, dst: np.ndarray, w: np.ndarray, reach: np.ndarray,
+                    t: int, n: int) -> np.ndarray:
+    """Every place's least cost at one level to the goal ``t`` over the arcs ``src → dst``
+    (the allowed ones, sorted by ``dst``), with costs ``w``.
+
+    Most places reach the goal at no cost at a level (a region is avoided, or lies below
+    ``len`` and off their way): those are found by one breadth-first search over the
+    zero-cost arcs, and Dijkstra runs only over the rest, from a single source standing for
+    every zero-cost place (an arc into one costs its own weight). On a level where every
+    arc costs something (``len``'s) that is the whole map.
+    """
+    zero = w == 0
+    free = np.zeros(n, dtype=bool)
+    free[breadth_first_order(_reversed(src[zero], dst[zero], w[zero], n), t, directed=True,
+                             return_predecessors=False)] = True
+    rest = reach & ~free
+    d = np.where(reach, 0.0, np.inf)
+    if not rest.any():
+        return d
+    out = rest[src]
+    inner, exits = out & rest[dst], out & free[dst]
+    m = int(rest.sum())
+    ids = np.full(n, -1, dtype=np.int64)
+    ids[rest] = np.arange(1, m + 1)  # node 0 stands for every zero-cost place
+    best_exit = np.full(n, np.inf)
+    np.minimum.at(best_exit, src[exits], w[exits])  # one arc per place: csgraph would add duplicates
+    leaving = np.flatnonzero(np.isfinite(best_exit))
+    small = _reversed(
+        np.concatenate([ids[leaving], ids[src[inner]]]),
+        np.concatenate([np.zeros(len(leaving), dtype=np.int64), ids[dst[inner]]]),
+        np.concatenate([best_exit[leaving], w[inner]]),
+        m + 1,
+        presorted=False,
+    )
+    d[rest] = dijkstra(small, directed=True, indices=0)[1:]
+    return d
+
+
+def _reversed(src: np.ndarray, dst: np.ndarray, weights: np.ndarray, n: int, *,
+              presorted: bool = True) -> csr_matrix:
+    """The arcs ``src → dst`` turned around (rows are heads), as CSR; explicit zero weights
+    are kept as arcs. ``presorted``: the arcs are sorted by ``dst`` already."""
+    if not presorted:
+        order = np.argsort(dst, kind="stable")
+        src, dst, weights = src[order], dst[order], weights[order]
     indptr = np.zeros(n + 1, dtype=np.int64)
-    np.cumsum(np.bincount(tails, minlength=n), out=indptr[1:])
-    return csr_matrix((weights[order], heads[order], indptr), shape=(n, n))
+    np.cumsum(np.bincount(dst, minlength=n), out=indptr[1:])
+    return csr_matrix((weights, src, indptr), shape=(n, n))
 
 
 def vector(tmap: TopologicalMap, ranking: RankingLike | None, length: float,
