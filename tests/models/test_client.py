@@ -137,6 +137,29 @@ def test_an_unusable_answer_is_asked_again_and_only_the_usable_one_is_cached(tmp
     assert run(again.generate(req())).cached  # the usable answer is what was stored
 
 
+@pytest.mark.parametrize(
+    "bad",
+    ["not json", '{"reason": "r", "answer": "z"}', Completion('{"reason": "cut', "max_tokens")],
+    ids=["not-json", "off-schema", "truncated"],
+)
+def test_an_answer_that_stays_unusable_leaves_the_cache_empty(tmp_path, bad):
+    # Every ask gets the same unusable answer, so no usable one can overwrite a stored bad
+    # entry: the cache must hold nothing at all, not merely answer the next run correctly.
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    provider = ScriptedProvider([bad] * 3)
+    response = run(ModelClient(provider, cache=cache).generate(req()))
+    assert response.answer is None and len(provider.requests) == 3
+    assert len(cache) == 0
+
+
+def test_an_answer_the_callers_check_keeps_rejecting_leaves_the_cache_empty(tmp_path):
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    provider = ScriptedProvider([GOOD] * 3)
+    response = run(ModelClient(provider, cache=cache).generate(req(), check=lambda _a: "never good enough"))
+    assert response.answer is None and response.parse_error == "never good enough"
+    assert len(provider.requests) == 3 and len(cache) == 0
+
+
 def test_an_answer_that_stays_unusable_is_a_fallback_for_this_run_only(tmp_path):
     path = tmp_path / "c.sqlite"
     first = run(ModelClient(ScriptedProvider(["nope"] * 3), cache=path).generate(req()))

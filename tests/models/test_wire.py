@@ -23,6 +23,7 @@ from cors.models import (
     ProviderError,
     QuotaExceeded,
     Request,
+    ResponseCache,
     RetryPolicy,
     Settings,
     export_batch,
@@ -270,6 +271,22 @@ def test_an_unusable_answer_is_asked_again_and_never_cached(server, backend, kin
     assert (verdict.fallback, verdict.calls, verdict.usage["unusable"]) == (False, 2, 1)
     again = run(LLMJudge(client_for(backend, server, cache=cache)).worth_detour("Go.", "Water on the floor."))
     assert again.calls == 0 and again.answer == verdict.answer and len(server.requests) == 2
+
+
+@pytest.mark.parametrize("kind", ["malformed", "truncated", "off_schema"])
+def test_an_answer_that_stays_unusable_over_the_wire_leaves_the_cache_empty(server, backend, kind, tmp_path):
+    # Three unusable answers in a row and no good one after them: nothing may be stored,
+    # since no later answer would overwrite a bad entry.
+    bad = {
+        "malformed": backend.ok("I think it is worth a detour."),
+        "truncated": backend.truncated('{"reason": "the floor is'),
+        "off_schema": backend.ok('{"reason": "r", "answer": "maybe"}'),
+    }[kind]
+    server.queue(*[Reply(200, bad)] * 3)
+    cache = tmp_path / "cache.sqlite"
+    verdict = run(LLMJudge(client_for(backend, server, cache=cache)).worth_detour("Go.", "Water on the floor."))
+    assert verdict.fallback and len(server.requests) == 3
+    assert len(ResponseCache(cache)) == 0
 
 
 def _schema_of(body) -> dict:
