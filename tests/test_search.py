@@ -183,6 +183,32 @@ def test_a_split_crossing_costs_the_sum_of_its_rounded_parts(method):
     assert split.places == ("s", "a", "m", "b", "g") and split.cost[1] == 1000002
 
 
+def worse_label_first_map():
+    """A map on which A* reaches ``a`` first along a label one quantum worse at the top level.
+
+    s → p costs nothing at the top level, so p is settled before q (1 m of wet on s → q);
+    p → a puts 1.000001 m of spill on the label at a, and only then does q → a bring the
+    label that is better by exactly one micrometre there, though 6 m longer.
+    """
+    places = {"s": (0, 0), "p": (1, 0), "a": (3, 0), "g": (4, 0), "q": (0, -3)}
+    edges = [("s", "p"), ("p", "a"), ("a", "g"), ("s", "q"), ("q", "a", {"path": [(0, -3), (3, -3), (3, 0)]})]
+    regions = [Region("spill", rect(1.5, -0.5, 2.500001, 0.5)), Region("wet", rect(-0.5, -2.0, 0.5, -1.0))]
+    return TopologicalMap(places, edges, regions), edges
+
+
+def test_a_label_better_by_one_quantum_replaces_the_worse_label_that_came_first():
+    tmap, edges = worse_label_first_map()
+    ranking = Ranking.parse("spill = wet > len")
+    assert brute_cost(tmap, edges, ["s", "p", "a", "g"], ranking) == (1_000_001, 4_000_000)
+    best = brute_best(tmap, edges, "s", "g", ranking)
+    assert best == (1_000_000, 10_000_000)
+    astar = search(tmap, "s", "g", ranking, method="astar")
+    # exactly the optimum, as the level search and the enumeration have it: costs compare
+    # exactly, so no tolerance lets the earlier, worse label stand
+    assert astar.cost == search(tmap, "s", "g", ranking, method="levels").cost == best
+    assert astar.places == ("s", "q", "a", "g")
+
+
 @pytest.mark.parametrize("method", ["astar", "levels"])
 def test_an_edge_in_two_tied_regions_counts_both(method):
     # s-g lies in a and in b for 1 m each (2 m at their level); s-m-g crosses c for 1.5 m
