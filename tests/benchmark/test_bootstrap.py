@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import random
+
+import numpy as np
+
 from cors.benchmark.bootstrap import cluster_interval, outcome_fraction, pairs_fraction
 
 
@@ -10,7 +14,7 @@ def records(pattern, scenarios=9, pairs=10, per_pair=5, env="e"):
     for s in range(scenarios):
         for p in range(pairs):
             for i in range(per_pair):
-                out.append({"env": env, "scenario": f"s{s}", "pair": p,
+                out.append({"id": f"{env}/s{s}/p{p:02d}/i{i}", "env": env, "scenario": f"s{s}", "pair": p,
                             "outcome": {"behavior_match": pattern(s, p, i)}})
     return out
 
@@ -37,6 +41,34 @@ def test_outcomes_that_vary_only_between_scenarios_give_a_wider_interval_than_wi
     lo1, hi1 = cluster_interval(by_scenario, BM)
     lo2, hi2 = cluster_interval(within_pairs, BM)
     assert hi1 - lo1 > 2 * (hi2 - lo2)
+
+
+def pairs_bootstrap(pattern, scenarios=9, pairs=10, reps=2000, seed=7):
+    """The 95 % interval of the two-stage bootstrap, written out independently of the
+    module: scenarios with replacement, then endpoint pairs with replacement in each."""
+    rng = random.Random(seed)
+    rates = []
+    for _ in range(reps):
+        drawn = [(s, rng.randrange(pairs)) for s in (rng.randrange(scenarios) for _ in range(scenarios))
+                 for _ in range(pairs)]
+        rates.append(sum(bool(pattern(s, p, 0)) for s, p in drawn) / len(drawn))
+    lo, hi = np.quantile(rates, [0.025, 0.975])
+    return 100 * lo, 100 * hi
+
+
+def test_outcomes_that_vary_only_between_pairs_are_resampled_by_pair_not_by_problem():
+    # Every scenario has 4 of its 10 pairs matching, and the five problems of a pair agree:
+    # the spread comes from the pairs alone. A pair is one cluster, however many problems it
+    # has, so five problems a pair give exactly the interval of one problem a pair (the same
+    # draws); resampling the 50 problems of a scenario instead would narrow it (to about
+    # 35-45 from 30-50).
+    def pattern(s, p, _i):
+        return (s + p) % 5 < 2
+
+    five = cluster_interval(records(pattern, per_pair=5), BM)
+    assert five == cluster_interval(records(pattern, per_pair=1), BM)
+    lo, hi = pairs_bootstrap(pattern)
+    assert abs(five[0] - lo) <= 2.5 and abs(five[1] - hi) <= 2.5, (five, (lo, hi))
 
 
 def test_no_applicable_record_gives_none():
