@@ -162,3 +162,27 @@ def test_the_spread_check_names_environment_set_and_the_pairs_furthest_off():
     assert found and all(p.startswith("supermarket-v1 ") for p in found)
     assert any("median ρ is" in p and "needs 1.5–4.0" in p for p in found)
     assert all(re.search(r"furthest off: supermarket-v1/s\d pair p\d\d \(ρ [\d.]+\)", p) for p in found)
+
+
+def test_a_build_whose_rho_spread_is_short_is_refused_naming_the_spread(tmp_path, monkeypatch):
+    """v1's supermarket built under v2's rules with v1's pairs: every pair meets its
+    scenario's conditions, but ρ does not spread. Pair choice's ρ bands normally keep such
+    pairs out, so the spread check of the build is the guard behind them; with pair choice
+    that knows no bands (v1's pairs), the build must still be refused."""
+    import cors.benchmark.problems as problems
+
+    root = tmp_path / "data"
+    shutil.copytree(data_dir() / "supermarket", root / "supermarket")
+    (root / "benchmark.yaml").write_text("version: v2\nseed: 2026\nenvironments: [supermarket]\n")
+    for name in ("floorplan.yaml", "scenarios.yaml", "situations.yaml"):
+        path = root / "supermarket" / name
+        path.write_text(path.read_text().replace("supermarket-v1", "supermarket-v2"))
+    v1 = json.loads(default_path("v1").read_text())["environments"]["supermarket"]["scenarios"]
+    pairs = {s["id"].replace("-v1/", "-v2/"): [tuple(p) for p in s["pairs"]] for s in v1}
+    monkeypatch.setattr(problems, "choose_pairs", lambda group, *_a, **_k: pairs[group[0].id])
+    with pytest.raises(BenchmarkError) as refused:
+        build_problem_set(root)
+    message = str(refused.value)
+    assert re.match(r"supermarket-v2 detour_right: median ρ is [\d.]+, needs 1\.5–4\.0 "
+                    r"\(furthest off: supermarket-v2/s\d pair p\d\d \(ρ [\d.]+\)", message), message
+    assert "supermarket-v2 detour_right: 0% of problems have ρ < 1.45, needs 20%" in message
