@@ -163,8 +163,9 @@ def test_every_question_that_waits_on_no_other_is_asked_at_once():
 
     batches, result = asyncio.run(run())
     first = batches[0]
-    # round one: every WorthDetour, and every comparison of the first partition
-    assert sum(q[0] == "worth_detour" for q in first) == len(texts)
+    # round one: every WorthDetour and nothing else (len is the first pivot, and partitioning
+    # around it needs only those answers); the comparisons come in the rounds after it
+    assert sorted(first) == sorted(("worth_detour", t) for t in texts.values())
     assert all(q[0] == "compare" for batch in batches[1:] for q in batch)
     assert len(batches) == result.rounds
     assert [set(g) for g in result.ranking.groups] == [set(g) for g in truth.groups]
@@ -188,8 +189,9 @@ def test_judgments_record_question_answer_and_round():
     truth = Ranking.parse("r0 > len > r1")
     texts = {"r0": "text of region 0", "r1": "text of region 1"}
     result = sort(texts, ReferenceJudge(truth, texts, {"r0": "wet and slippery"}))
-    kinds = {j.kind for j in result.judgments}
-    assert kinds <= {"worth_detour", "compare"}
+    # r0 and r1 lie on opposite sides of len: their WorthDetour answers are all it takes
+    asked = [(j.kind, j.regions) for j in result.judgments]
+    assert asked == [("worth_detour", ("r0",)), ("worth_detour", ("r1",))]
     wd = next(j for j in result.judgments if j.regions == ("r0",))
     assert wd.answer == "detour" and "wet and slippery" in wd.reason and wd.round == 1
     assert result.calls == 0 and result.fallbacks == 0
