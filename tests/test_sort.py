@@ -173,6 +173,46 @@ def test_every_question_that_waits_on_no_other_is_asked_at_once():
     assert result.rounds < sum(len(b) for b in batches)
 
 
+class StaggeredJudge:
+    """Answers from a reference ranking, each after a delay that shrinks with every question
+    asked: within a round, the later questions are answered first. The delay is counted in
+    turns of the event loop, not in seconds, so the order of the answers does not depend on
+    the machine's load."""
+
+    is_reference = False
+    name = "staggered"
+
+    def __init__(self, truth: Ranking, texts):
+        self.ref = ReferenceJudge(truth, texts)
+        self.region = {t: r for r, t in texts.items()}
+        self.asked: list[tuple] = []
+        self.answered: list[tuple] = []
+
+    async def _stagger(self, question):
+        self.asked.append(question)
+        for _ in range(10 * (100 - len(self.asked))):
+            await asyncio.sleep(0)
+        self.answered.append(question)
+
+    async def worth_detour(self, instruction, text):
+        await self._stagger(("worth_detour", self.region[text]))
+        return await self.ref.worth_detour(instruction, text)
+
+    async def compare(self, instruction, a, b):
+        await self._stagger(("compare", self.region[a], self.region[b]))
+        return await self.ref.compare(instruction, a, b)
+
+
+def test_judgments_are_recorded_in_the_order_the_questions_were_asked_not_answered():
+    truth = Ranking.parse("r0 > r1 > r2 > r3 > len > r4 > r5 > r6")
+    texts = {r: f"text of region {r[1:]}" for r in truth.regions}
+    judge = StaggeredJudge(truth, texts)
+    result = sort(texts, judge, seed=2)
+    assert judge.answered != judge.asked  # the answers did arrive out of order
+    assert [(j.kind, *j.regions) for j in result.judgments] == judge.asked
+    assert result.ranking == truth
+
+
 def test_rounds_grow_like_the_depth_not_the_number_of_comparisons():
     rng = random.Random(0)
     n = 32
