@@ -382,6 +382,19 @@ def test_candidates_are_chosen_farthest_apart():
     assert [c.places for c in candidate_routes(tmap, "s", "g", 3)][2] == ("s", "b", "g")
 
 
+def test_among_candidates_equally_far_apart_the_shorter_is_chosen():
+    # Via b (listed first) and via a both peak exactly 2 m from the shortest route s -> g, so
+    # their Hausdorff distances tie; the route via a is the shorter (5.66 m against 5.84 m).
+    places = {"s": (0, 0), "g": (4, 0), "b": (1, -2), "a": (2, 2)}
+    edges = [("s", "g"), ("s", "b"), ("b", "g"), ("s", "a"), ("a", "g")]
+    tmap = TopologicalMap(places, edges)
+    via_a, via_b = ("s", "a", "g"), ("s", "b", "g")
+    assert hausdorff(tmap, via_a, ("s", "g")) == hausdorff(tmap, via_b, ("s", "g")) == 2.0
+    assert tmap.length("s", "a") + tmap.length("a", "g") < tmap.length("s", "b") + tmap.length("b", "g")
+    assert [c.places for c in candidate_routes(tmap, "s", "g", 2)] == [("s", "g"), via_a]
+    assert [c.places for c in candidate_routes(tmap, "s", "g", 3)] == [("s", "g"), via_a, via_b]
+
+
 def test_a_single_candidate_is_taken_without_a_call():
     tmap = TopologicalMap({"s": (0, 0), "g": (1, 0)}, [("s", "g")], [Region("r", box(0.2, -1, 0.4, 1), "A mat.")])
     judge, provider = scripted_judge([])
