@@ -294,22 +294,10 @@ class _Arcs:
         return used
 
 
-def _astar(tmap, start, goal, n, len_at, level, heuristic) -> tuple[list[int], list[int]] | None:
-    arcs, quanta, q_len = tmap._arcs, tmap._edge_quanta, tmap._q_len
-    s, t = tmap.index_of(start), tmap.index_of(goal)
-    scale = tmap.quantum_heuristic_scale if heuristic else 0.0
-    gx, gy = tmap._xy[t].tolist() if len(tmap._xy) else (0.0, 0.0)
-    xy = tmap._xy
+def _edge_costs(tmap: TopologicalMap, n: int, len_at: int, level: list[int | None]):
+    """``cost(e)``: edge ``e``'s integer cost vector under the levels, computed once per edge."""
+    quanta, q_len = tmap._edge_quanta, tmap._q_len
     use_regions = any(lv is not None for lv in level)
-    hcache: dict[int, int] = {}
-
-    def h(i: int) -> int:
-        x = hcache.get(i)
-        if x is None:
-            px, py = xy[i].tolist()
-            x = hcache[i] = math.floor(scale * math.hypot(px - gx, py - gy))
-        return x
-
     edge_cost: dict[int, tuple[int, ...]] = {}
 
     def cost(e: int) -> tuple[int, ...]:
@@ -324,6 +312,87 @@ def _astar(tmap, start, goal, n, len_at, level, heuristic) -> tuple[list[int], l
                         vec[lv] += q
             c = edge_cost[e] = tuple(vec)
         return c
+
+    return cost
+
+
+def first_optimal_route(
+    tmap: TopologicalMap, start: Place, goal: Place, ranking: RankingLike | None = None
+) -> Route:
+    """The lexicographically cheapest route, as :func:`search`, and of the routes of exactly
+    that cost the **first in the map's order of places**: where two of them part, the one
+    that goes on to the place listed earlier in :attr:`TopologicalMap.places`.
+
+    :func:`search` breaks such ties by the order the edges were given; this choice depends
+    only on the places (and their order), the edges and the regions, so the same map with
+    its edges listed in another order gives the same route. Two exact Dijkstra passes over
+    the integer cost vectors (from the start, and to the goal against the edges), in pure
+    Python: meant for the small maps a model is shown, not for the level search's sizes.
+    Every edge costs at least one quantum of length, so the walk along optimal edges ends.
+    Raises as :func:`search` does.
+    """
+    tmap.require_place(start, "start")
+    tmap.require_place(goal, "goal")
+    n, len_at, level = levels_of(tmap, ranking)
+    cost = _edge_costs(tmap, n, len_at, level)
+    s, t = tmap.index_of(start), tmap.index_of(goal)
+    arcs = tmap._arcs
+    back: list[list[tuple[int, int]]] = [[] for _ in arcs]
+    for u, row in enumerate(arcs):
+        for v, e in row:
+            back[v].append((u, e))
+    from_start = _vector_dijkstra(s, arcs, cost, n)
+    if t not in from_start:
+        raise NoRoute(start, goal)
+    to_goal = _vector_dijkstra(t, back, cost, n)
+    best = from_start[t]
+    nodes, edges = [s], []
+    while nodes[-1] != t:
+        u = nodes[-1]
+        v, e = min(
+            (v, e)
+            for v, e in arcs[u]
+            if v in to_goal
+            and tuple(a + b + c for a, b, c in zip(from_start[u], cost(e), to_goal[v])) == best
+        )
+        nodes.append(v)
+        edges.append(e)
+    return _route(tmap, nodes, edges, n, len_at, level)
+
+
+def _vector_dijkstra(root: int, arcs, cost, n: int) -> dict[int, tuple[int, ...]]:
+    """Exact least cost vectors from ``root`` along ``arcs`` (per place: ``(head, edge)``)."""
+    dist = {root: (0,) * n}
+    heap = [(dist[root], root)]
+    while heap:
+        d, u = heapq.heappop(heap)
+        if d > dist[u]:
+            continue  # a stale entry
+        for v, e in arcs[u]:
+            dv = tuple(a + b for a, b in zip(d, cost(e)))
+            old = dist.get(v)
+            if old is None or dv < old:
+                dist[v] = dv
+                heapq.heappush(heap, (dv, v))
+    return dist
+
+
+def _astar(tmap, start, goal, n, len_at, level, heuristic) -> tuple[list[int], list[int]] | None:
+    arcs = tmap._arcs
+    s, t = tmap.index_of(start), tmap.index_of(goal)
+    scale = tmap.quantum_heuristic_scale if heuristic else 0.0
+    gx, gy = tmap._xy[t].tolist() if len(tmap._xy) else (0.0, 0.0)
+    xy = tmap._xy
+    hcache: dict[int, int] = {}
+
+    def h(i: int) -> int:
+        x = hcache.get(i)
+        if x is None:
+            px, py = xy[i].tolist()
+            x = hcache[i] = math.floor(scale * math.hypot(px - gx, py - gy))
+        return x
+
+    cost = _edge_costs(tmap, n, len_at, level)
 
     def f_key(g: tuple[int, ...], i: int) -> tuple[int, ...]:
         if scale == 0.0:

@@ -11,7 +11,7 @@ from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from cors import LEN, MapError, NoRoute, Ranking, RankingError, Region, TopologicalMap, load_map, search
-from cors.search import route_on
+from cors.search import first_optimal_route, route_on
 from cors.geometry import length_inside, rect
 from tests.conftest import EXAMPLES
 from tests.strategies import maps_and_edges, rankings_for
@@ -135,6 +135,29 @@ def test_the_heuristic_changes_nothing_but_speed(problem):
     tmap, _, start, goal, ranking = problem
     assume(nx.has_path(tmap.graph, start, goal))
     assert search(tmap, start, goal, ranking).cost == search(tmap, start, goal, ranking, heuristic=False).cost
+
+
+@given(problems(grid=True, directed=True))
+def test_first_optimal_route_is_the_first_optimal_route_in_place_order_whatever_the_edge_order(problem):
+    tmap, edges, start, goal, ranking = problem
+    best = brute_best(tmap, edges, start, goal, ranking)
+    maps = [TopologicalMap({p: tmap.position(p) for p in tmap.places}, es, list(tmap.regions.values()))
+            for es in (edges, edges[::-1])]
+    if best is None:
+        for m in maps:
+            with pytest.raises(NoRoute):
+                first_optimal_route(m, start, goal, ranking)
+        return
+    arcs, _ = arcs_of(tmap, edges)
+    graph = nx.DiGraph(list(arcs))
+    graph.add_nodes_from(tmap.places)
+    paths = [[start]] if start == goal else list(nx.all_simple_paths(graph, start, goal))
+    order = {p: i for i, p in enumerate(tmap.places)}
+    first = min((p for p in paths if brute_cost(tmap, edges, p, ranking) == best),
+                key=lambda path: [order[p] for p in path])
+    for m in maps:
+        route = first_optimal_route(m, start, goal, ranking)
+        assert list(route.places) == first and route.cost == best
 
 
 def round_off_map(sticker_on_split: bool) -> TopologicalMap:

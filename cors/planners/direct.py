@@ -6,11 +6,12 @@ length, each region's text and the edges it covers, the start and the goal; on a
 one-way edges each place lists only the places the robot may go to from it. A route that
 is absent from the map (an unknown place, a step between places that share no edge, a
 one-way edge taken the wrong way) or that does not run from the start to the goal is
-invalid: the planner then takes the shortest path, with status ``fallback_shortest``, and
-the problem counts as an invalid route.
+invalid: the planner then takes the shortest path (:func:`fallback_route`: among equally
+short routes the one least inside regions, then the first in the map's order of places),
+with status ``fallback_shortest``, and the problem counts as an invalid route.
 
-The helpers the model-driven baselines share (neutral place names, the shortest-path
-fallback, trace entries) live here too.
+The helpers the model-driven baselines share (neutral place names, the shortest route,
+trace entries) live here too.
 """
 
 from __future__ import annotations
@@ -25,7 +26,8 @@ from cors.errors import NoRoute
 from cors.maps import Place, TopologicalMap
 from cors.planners.base import PlanResult, Problem, total_usage
 from cors.prompts import MapListing
-from cors.search import Route, route_on, search
+from cors.ranking import LEN, Ranking
+from cors.search import Route, first_optimal_route, route_on, search
 from cors.sort import Judgment
 
 
@@ -42,14 +44,29 @@ def neutral_names(tmap: TopologicalMap) -> dict[Place, str]:
 
 def shortest_route(tmap: TopologicalMap, start: Place, goal: Place) -> Route:
     """The shortest route by length alone (:class:`NoRoute` if none): the route the
-    Shortest path planner returns, so that a fallback is exactly that baseline."""
+    Shortest path planner returns, so that Candidate selection's first candidate (and its
+    fallback) is exactly that baseline."""
     return search(tmap, start, goal)
 
 
-def shortest_or_none(problem: Problem) -> Route | None:
-    """The shortest route (see :func:`shortest_route`), or ``None`` when the goal cannot be reached."""
+def fallback_route(tmap: TopologicalMap, start: Place, goal: Place) -> Route:
+    """Direct planning's shortest-path fallback (:class:`NoRoute` if there is no route).
+
+    The shortest route; among equally short ones, the one least inside regions (the lengths
+    inside each region summed, as one level of tied regions below ``len``); among those, the
+    first in the map's order of places (:func:`~cors.search.first_optimal_route`). So the
+    fallback depends neither on how a search breaks ties nor on the order the edges were
+    given. Its :attr:`~cors.search.Route.cost` is ``(length, length inside regions)`` in
+    quanta (``(length,)`` on a map without regions).
+    """
+    ranking = Ranking(((LEN,), tuple(tmap.region_ids))) if tmap.region_ids else None
+    return first_optimal_route(tmap, start, goal, ranking)
+
+
+def fallback_or_none(problem: Problem) -> Route | None:
+    """:func:`fallback_route` for the problem, or ``None`` when the goal cannot be reached."""
     try:
-        return shortest_route(problem.map, problem.start, problem.goal)
+        return fallback_route(problem.map, problem.start, problem.goal)
     except NoRoute:
         return None
 
@@ -172,7 +189,7 @@ class DirectPlanning:
         if places is not None:
             route, status = route_on(tmap, places), "ok"
         else:
-            route = shortest_or_none(problem)
+            route = fallback_or_none(problem)
             status = "fallback_shortest" if route is not None else "no_route"
             notes = {"invalid_route": problem_text}
         record = judgment(

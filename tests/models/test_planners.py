@@ -20,7 +20,7 @@ from hypothesis import HealthCheck, event, example, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import box
 
-from cors import load_map
+from cors import load_map, search
 from cors.errors import NoRoute
 from cors.llm_judge import LLMJudge
 from cors.maps import Region, TopologicalMap
@@ -345,6 +345,36 @@ def test_direct_planning_falls_back_to_the_shortest_path_on_an_invalid_route(rou
     result = run(DirectPlanning(judge).plan(corridor_problem()))
     assert result.status == "fallback_shortest" and why in result.notes["invalid_route"]
     assert result.route.places == ("entrance", "aisle", "backroom") and result.fallbacks == 1
+
+
+def v_map(regions, edges_up_first: bool) -> Problem:
+    """s to g over a or over b, equally short (2.83 m); the edges listed either way round."""
+    places = {"s": (0, 0), "g": (2, 0), "a": (1, 1), "b": (1, -1)}
+    up, down = [("s", "a"), ("a", "g")], [("s", "b"), ("b", "g")]
+    edges = up + down if edges_up_first else down + up
+    return Problem(TopologicalMap(places, edges, regions), "s", "g", "Go.")
+
+
+@pytest.mark.parametrize(
+    "regions, expected",
+    [
+        # a mat on the way over a: the route least inside regions goes over b
+        ([Region("mat", box(0.8, 0.5, 1.2, 1.5), "A mat.")], ("s", "b", "g")),
+        # as much inside a region either way: the first in the map's order of places (a before b)
+        ([Region("mat", box(0.8, 0.5, 1.2, 1.5), "A mat."), Region("rug", box(0.8, -1.5, 1.2, -0.5), "A rug.")],
+         ("s", "a", "g")),
+    ],
+    ids=["least-inside", "place-order"],
+)
+def test_direct_planning_falls_back_to_one_route_however_the_edges_are_listed(regions, expected):
+    # docs/models.md: among equally short routes the one least inside regions, then the first
+    # in the map's order of places. A search by length alone takes whichever edge comes first.
+    problems = [v_map(regions, up_first) for up_first in (True, False)]
+    assert len({search(p.map, "s", "g").places for p in problems}) == 2  # the order alone decides there
+    for problem in problems:
+        judge, _ = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n0", "n1"]}))
+        result = run(DirectPlanning(judge).plan(problem))
+        assert result.status == "fallback_shortest" and result.route.places == expected
 
 
 def test_direct_planning_counts_an_unparseable_answer_as_invalid():
