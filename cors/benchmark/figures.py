@@ -56,8 +56,9 @@ def problem_type_figure(records: Sequence[Mapping[str, Any]], out: str | Path,
                     continue
                 xs.append(i - 0.3 + width * (k + 0.5))
                 ys.append(cell["mean"])
-                lo.append(cell["mean"] - cell["min"])
-                hi.append(cell["max"] - cell["mean"])
+                # the bar runs from the lowest phrasing to the highest, around the mean
+                lo.append(max(0.0, cell["mean"] - cell["min"]))
+                hi.append(max(0.0, cell["max"] - cell["mean"]))
             ax.errorbar(xs, ys, yerr=[lo, hi], fmt=MARKERS[k % len(MARKERS)], color=COLORS[k % len(COLORS)],
                         capsize=2, markersize=5, linewidth=1, label=names.get(planner, planner))
         ax.set_title(TYPE_LABELS.get(t, t), fontsize=10)

@@ -21,6 +21,7 @@ A rate over no problems is ``None``, never 0.
 
 from __future__ import annotations
 
+import math
 from collections import defaultdict
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
@@ -143,7 +144,8 @@ LEVELS = ("coarse", "base", "detailed")
 def type_level_scores(records: Sequence[Mapping[str, Any]]) -> dict[str, dict[tuple[str, str], dict[str, float]]]:
     """Behaviour match (per cent) per planner, problem type and level, pooled over environments.
 
-    For ``base`` the value is the mean of the three phrasings, with their min and max; a
+    For ``base`` the value is the mean of the three phrasings, with their min and max
+    (``min <= mean <= max`` always: equal phrasings have their own value as the mean); a
     planner that reads no instruction has one value per type, shown at every level.
     """
     acc: dict[str, dict[tuple[str, str, int], list[int]]] = defaultdict(lambda: defaultdict(lambda: [0, 0]))
@@ -162,7 +164,8 @@ def type_level_scores(records: Sequence[Mapping[str, Any]]) -> dict[str, dict[tu
             for level in LEVELS:
                 values = [100.0 * c[0] / c[1] for (tt, lv, _), c in sorted(cells.items()) if tt == t and lv == level and c[1]]
                 if values:
-                    out[planner][(t, level)] = {
-                        "mean": sum(values) / len(values), "min": min(values), "max": max(values)
-                    }
+                    lo, hi = min(values), max(values)
+                    # in [min, max] though the float mean of equal values may land an ulp above
+                    mean = min(max(math.fsum(values) / len(values), lo), hi)
+                    out[planner][(t, level)] = {"mean": mean, "min": lo, "max": hi}
     return out
