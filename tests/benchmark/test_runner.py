@@ -47,7 +47,10 @@ def test_records_carry_route_metric_inputs_trace_and_timings(tmp_path):
     assert rec["reference"] == {"crossed": ["sticker"], "detour": True, "length": 36.0, "ranking": "wet > len > sticker"}
     assert rec["outcome"]["behavior_match"] is True
     assert rec["trace"]["upper_bound"] is True and rec["trace"]["ranking"] == [["wet"], ["len"], ["sticker"]]
-    assert rec["trace"]["judgments"] and rec["seconds"] >= 0
+    assert rec["trace"]["judgments"]
+    # the planner's own time: measured (a sort and a search take more than the microsecond
+    # it is rounded to) and within the record's wall time, which also holds building the problem
+    assert 0 < rec["seconds"] <= rec["wall_seconds"]
 
 
 def test_the_summary_scores_each_planner_per_environment(tmp_path):
