@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import zlib
 
 import pytest
 
@@ -126,8 +127,6 @@ class UnevenJudge:
     name = "uneven script of the test"
 
     async def worth_detour(self, instruction, text):
-        import zlib
-
         answer = ("detour", "cross", "none")[zlib.crc32(f"{instruction}|{text}".encode()) % 3]
         return Verdict(answer, "scripted by the test")
 
