@@ -145,6 +145,24 @@ def test_the_cache_key_changes_with_the_image_text_size_and_prompt_version(
     assert r.key(RENDERED, DESCRIPTION) != key
 
 
+def test_the_cache_keys_are_those_earlier_versions_wrote(tmp_path):
+    # Pinned digests: a change here means every repaint already paid for misses the cache.
+    r = Repainter("openai:gpt-image-1", base_url="http://127.0.0.1:9/v1", cache=tmp_path)
+    image = b"\x89PNG\r\n\x1a\nnot decoded by key()"
+    assert r.key(image, DESCRIPTION) == (
+        "dacca90de549e070b586ea78d048b2f755bd39fbdc9917805e7956422b5c3614"
+    )
+    assert r.key(image, "A puddle.", size="1536x1024") == (
+        "071aa95f806060963c0d8d30da163a26db92033e995e82dc8d0a2c6e91285c82"
+    )
+    high = Repainter(
+        "openai:gpt-image-1", base_url="http://127.0.0.1:9/v1", cache=tmp_path, quality="high"
+    )
+    assert high.key(image, DESCRIPTION) == (
+        "431a923448c4af4f08c762d414193fb46b09aa24a082722aa61bbf478aa66032"
+    )
+
+
 def test_a_429_is_retried_after_the_time_the_server_asks(server, tmp_path):
     server.queue(
         Reply(429, openai_error("rate_limit_exceeded", "slow down"), headers={"retry-after": "7"}),
