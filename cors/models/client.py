@@ -29,7 +29,7 @@ import weakref
 from collections.abc import Awaitable, Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import jsonschema
 
@@ -44,6 +44,8 @@ from cors.models.errors import (
 from cors.models.pricing import Price, price_for, with_cost
 from cors.models.spend import SpendCap
 from cors.models.types import Completion, Request, Response, Usage
+
+T = TypeVar("T")
 
 Check = Callable[[Any], "str | None"]
 """A caller's test of a parsed answer: ``None`` to accept it, or why it is not usable."""
@@ -364,22 +366,35 @@ class ModelClient:
         return Completion(completion.text, completion.stop_reason, usage, completion.model), verdict, attempts, rejected
 
     async def _call(self, request: Request, state: _LoopState) -> tuple[Completion, int]:
-        """One call: the spend cap, the concurrency limit, the attempts, and its cost."""
+        """One chat call: sent under the spend cap and the limits, then its cost counted."""
         reserve = self.estimate_cost(request) or 0.0
-        if self.spend is not None:
-            self.spend.reserve(reserve, self.name)
-        try:
-            async with state.semaphore:
-                completion, attempts = await self._attempts(request)
-        finally:
-            if self.spend is not None:
-                self.spend.release(reserve)
+        completion, attempts = await self._guarded(
+            lambda: self.provider.generate(request), reserve, state, "answer"
+        )
         completion = Completion(
             completion.text, completion.stop_reason, with_cost(completion.usage, self.price), completion.model
         )
         self.stats.calls += 1
         self.record_usage(completion.usage)
         return completion, attempts
+
+    async def _guarded(
+        self, send: Callable[[], Awaitable[T]], reserve: float, state: _LoopState, noun: str
+    ) -> tuple[T, int]:
+        """``send()`` with ``reserve`` USD held against the spend cap, inside the concurrency
+        limit, through the attempts of :meth:`_attempts`; what it returned and the attempts made.
+
+        Every call the client sends goes through here, so each kind of call is capped,
+        limited, paced and retried in the same way.
+        """
+        if self.spend is not None:
+            self.spend.reserve(reserve, self.name)
+        try:
+            async with state.semaphore:
+                return await self._attempts(send, noun)
+        finally:
+            if self.spend is not None:
+                self.spend.release(reserve)
 
     async def _pace(self) -> None:
         """Wait so that attempts start at most ``max_requests_per_minute`` a minute."""
@@ -391,17 +406,24 @@ class ModelClient:
         if start > now:
             await self._sleep(start - now)
 
-    async def _attempts(self, request: Request) -> tuple[Completion, int]:
+    async def _attempts(self, send: Callable[[], Awaitable[T]], noun: str) -> tuple[T, int]:
+        """Call ``send()`` until it succeeds, at most ``retry.max_attempts`` times, each under
+        ``timeout`` seconds; what it returned and how many attempts it took.
+
+        The one retry loop of the client: the pace, the backoff (or exactly the provider's
+        ``retry-after``), ``max_retry_after`` and the retry budget all live here. ``noun``
+        names what a timed-out attempt did not get ("no answer within …", "no image within …").
+        """
         self.stats.requests += 1
         for attempt in range(self.retry.max_attempts):
             await self._pace()
             self.stats.attempts += 1
             try:
-                return await asyncio.wait_for(self.provider.generate(request), self.timeout), attempt + 1
+                return await asyncio.wait_for(send(), self.timeout), attempt + 1
             except (TimeoutError, ModelTimeout) as exc:
                 error: ProviderError = (
                     exc if isinstance(exc, ModelTimeout)
-                    else ModelTimeout(f"{self.name}: no answer within {self.timeout:g} s")
+                    else ModelTimeout(f"{self.name}: no {noun} within {self.timeout:g} s")
                 )
             except ProviderError as exc:
                 error = exc
