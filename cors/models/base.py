@@ -6,14 +6,17 @@ does not cache, retry, limit concurrency, time out or count cost: :class:`ModelC
 does that once, around every provider.
 
 A provider that supports batch files also implements ``batch_line(request, custom_id)``
-and ``parse_batch_result(line)`` (see :mod:`cors.models.batch`).
+and ``parse_batch_result(line)`` (see :mod:`cors.models.batch`). A provider that can edit
+images also implements :class:`ImageEditor` (``async edit_image(request) -> ImageEdit``);
+:meth:`ModelClient.edit_image <cors.models.client.ModelClient.edit_image>` wraps it with
+the same retries, limits, spend cap and cost as ``generate``.
 """
 
 from __future__ import annotations
 
 from typing import Protocol, runtime_checkable
 
-from cors.models.types import Completion, Request
+from cors.models.types import Completion, ImageEdit, ImageEditRequest, Request
 
 
 @runtime_checkable
@@ -25,3 +28,19 @@ class Provider(Protocol):
     base_url: str | None
 
     async def generate(self, request: Request) -> Completion: ...
+
+
+@runtime_checkable
+class ImageEditor(Protocol):
+    """An optional second capability of a provider: one image edit behind one method.
+
+    Like ``generate``, ``edit_image`` sends one request and raises
+    :class:`~cors.models.errors.ProviderError` (``retryable``, ``retry_after`` set, secrets
+    scrubbed); it does not retry, limit, time out or price: the client does.
+    """
+
+    provider: str
+    model: str
+    base_url: str | None
+
+    async def edit_image(self, request: ImageEditRequest) -> ImageEdit: ...

@@ -17,11 +17,17 @@ caller's ``check``. An unusable answer is asked again up to ``retry.unusable_ret
 (each one counted in :attr:`Response.rejected` and ``stats.unusable``) and never stored; a
 cache entry that is not usable (written by an older version, or by a batch import that
 could not see the schema) is ignored.
+
+An image edit (:meth:`ModelClient.edit_image`, for a provider that is also an
+:class:`~cors.models.base.ImageEditor`) goes through the same spend cap, concurrency limit,
+rate limit, attempts and cost accounting; it is not cached (the caller keeps the images it
+wants, e.g. :class:`cors.sim.repaint.RepaintCache`), not shared in flight and never deferred.
 """
 
 from __future__ import annotations
 
 import asyncio
+import dataclasses
 import json
 import random
 import time
@@ -33,7 +39,7 @@ from typing import Any, TypeVar
 
 import jsonschema
 
-from cors.models.base import Provider
+from cors.models.base import ImageEditor, Provider
 from cors.models.cache import ResponseCache, request_key
 from cors.models.errors import (
     Deferred,
@@ -41,9 +47,16 @@ from cors.models.errors import (
     ModelTimeout,
     ProviderError,
 )
-from cors.models.pricing import Price, price_for, with_cost
+from cors.models.pricing import (
+    ImagePrice,
+    Price,
+    image_price_for,
+    price_for,
+    with_cost,
+    with_image_cost,
+)
 from cors.models.spend import SpendCap
-from cors.models.types import Completion, Request, Response, Usage
+from cors.models.types import Completion, ImageEdit, ImageEditRequest, Request, Response, Usage
 
 T = TypeVar("T")
 
@@ -154,9 +167,10 @@ class ModelClient:
     :attr:`pending` (for a batch file) and raises :class:`Deferred`; ``dry_run`` keeps it
     too but answers with an empty placeholder, so a run goes on and can be counted.
     ``spend_cap`` (USD, or a :class:`SpendCap` shared with other clients so that together they
-    stay under it) needs a known price for the model. ``max_requests_per_minute`` paces
-    the start of attempts (retries included). ``sleep`` is the function that
-    waits between attempts (tests pass a recorder).
+    stay under it) needs a known price for the model: ``prices`` (per token, chat) and
+    ``image_prices`` (per image, image edits) add to the built-in tables.
+    ``max_requests_per_minute`` paces the start of attempts (retries included). ``sleep`` is
+    the function that waits between attempts (tests pass a recorder).
     """
 
     def __init__(
@@ -169,6 +183,7 @@ class ModelClient:
         retry: RetryPolicy | None = None,
         timeout: float = 120.0,
         prices: Mapping[str, Price] | None = None,
+        image_prices: Mapping[str, ImagePrice] | None = None,
         spend_cap: float | SpendCap | None = None,
         dry_run: bool = False,
         defer: bool = False,
@@ -189,11 +204,9 @@ class ModelClient:
         self.retry = retry or RetryPolicy()
         self.timeout = timeout
         self.price = price_for(provider.model, prices)
-        if spend_cap is not None and self.price is None:
-            raise ModelConfigError(
-                f"a spend cap needs the price of {provider.model!r}; pass prices="
-                f"{{{provider.model!r}: Price(input, output)}} (USD per million tokens)"
-            )
+        self.image_price = image_price_for(provider.model, image_prices)
+        if spend_cap is not None and self.price is None and self.image_price is None:
+            raise ModelConfigError(self._no_price(provider.model, image=True))
         self.spend = spend_cap if isinstance(spend_cap, SpendCap) or spend_cap is None else SpendCap(spend_cap)
         self.dry_run = dry_run
         self.defer = defer
@@ -229,6 +242,14 @@ class ModelClient:
         images = sum(1 for m in request.messages for p in m.content if not isinstance(p, str))
         tokens_in = int(chars / CHARS_PER_TOKEN_ESTIMATE) + images * IMAGE_TOKENS_ESTIMATE
         return self.price.cost(Usage(tokens_in, request.settings.max_tokens))
+
+    def estimate_image_cost(self, request: ImageEditRequest) -> float | None:
+        """An upper-side estimate of one image edit's cost: the image at the request's quality
+        and size (the dearest one when the model chooses), and the estimated input tokens."""
+        if self.image_price is None:
+            return None
+        tokens_in = int(len(request.prompt) / CHARS_PER_TOKEN_ESTIMATE) + IMAGE_TOKENS_ESTIMATE
+        return self.image_price.cost(request.quality, request.size, tokens_in)
 
     @property
     def spent(self) -> float:
@@ -367,6 +388,8 @@ class ModelClient:
 
     async def _call(self, request: Request, state: _LoopState) -> tuple[Completion, int]:
         """One chat call: sent under the spend cap and the limits, then its cost counted."""
+        if self.spend is not None and self.price is None:  # the cap was allowed for images only
+            raise ModelConfigError(self._no_price(self.provider.model))
         reserve = self.estimate_cost(request) or 0.0
         completion, attempts = await self._guarded(
             lambda: self.provider.generate(request), reserve, state, "answer"
@@ -377,6 +400,53 @@ class ModelClient:
         self.stats.calls += 1
         self.record_usage(completion.usage)
         return completion, attempts
+
+    async def edit_image(self, request: ImageEditRequest) -> ImageEdit:
+        """Edit one image with the provider's image model: the image and what it cost.
+
+        The edit goes through the same spend cap (checked before sending, with the request's
+        worst-case cost), concurrency limit, rate limit, attempts and retry budget as
+        :meth:`generate`, and its cost is counted in :attr:`stats` and the cap. It is not
+        cached: the caller keeps the images it wants. Raises :class:`ModelConfigError` for a
+        provider that cannot edit images, and for a dry-run or batch-collecting client.
+        """
+        editor = self.provider
+        if not isinstance(editor, ImageEditor):
+            raise ModelConfigError(
+                f"{self.name} cannot edit images: the {self.provider.provider!r} provider has no "
+                "edit_image method (an OpenAI image model has, e.g. openai:gpt-image-1)"
+            )
+        if self.dry_run or self.defer:
+            raise ModelConfigError(
+                f"{self.name}: an image edit is sent at once; a dry run or a batch collects chat "
+                "requests only"
+            )
+        if self.spend is not None and self.image_price is None:
+            raise ModelConfigError(self._no_price(self.provider.model, chat=False, image=True))
+        reserve = self.estimate_image_cost(request) or 0.0
+        edit, _ = await self._guarded(
+            lambda: editor.edit_image(request), reserve, self._loop_state(), "image"
+        )
+        usage = with_image_cost(edit.usage, self.image_price, edit.quality, edit.size)
+        edit = dataclasses.replace(edit, usage=usage)
+        self.stats.calls += 1
+        self.record_usage(usage)
+        return edit
+
+    @staticmethod
+    def _no_price(model: str, *, chat: bool = True, image: bool = False) -> str:
+        """Why a spend cap cannot be kept for ``model``, and what to pass for which calls."""
+        given = []
+        if chat:
+            given.append(
+                f"prices={{{model!r}: Price(input, output)}} (USD per million tokens)"
+            )
+        if image:
+            given.append(
+                f"image_prices={{{model!r}: ImagePrice({{(quality, size): USD per image}}, "
+                "input=USD per million input tokens)} for image edits"
+            )
+        return f"a spend cap needs the price of {model!r}; pass " + " or ".join(given)
 
     async def _guarded(
         self, send: Callable[[], Awaitable[T]], reserve: float, state: _LoopState, noun: str

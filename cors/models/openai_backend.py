@@ -1,7 +1,9 @@
 """The OpenAI-compatible backend (``openai:<model>``), through the official ``openai`` SDK.
 
 Any server that speaks ``POST /v1/chat/completions`` works: OpenAI, OpenRouter, vLLM,
-Ollama, llama.cpp, LM Studio. Images go as ``data:`` URIs, an answer schema as
+Ollama, llama.cpp, LM Studio. An image-edit model (``openai:gpt-image-1``) is reached through
+the same provider's second method, :meth:`OpenAIProvider.edit_image` (``POST
+/v1/images/edits``). Images go as ``data:`` URIs, an answer schema as
 ``response_format`` of type ``json_schema``. The name of the max-tokens field differs
 between servers: ``max_completion_tokens`` (OpenAI's current name, the default against
 OpenAI itself) or ``max_tokens`` (the default against any other base URL). The key comes
@@ -11,6 +13,8 @@ from ``api_key=`` or ``OPENAI_API_KEY``; a local server given by ``base_url`` ne
 from __future__ import annotations
 
 import asyncio
+import base64
+import binascii
 import json
 import os
 import weakref
@@ -27,7 +31,15 @@ from cors.models.errors import (
     status_error,
 )
 from cors.models.redact import redact_url
-from cors.models.types import Completion, Image, Request, StopReason, Usage
+from cors.models.types import (
+    Completion,
+    Image,
+    ImageEdit,
+    ImageEditRequest,
+    Request,
+    StopReason,
+    Usage,
+)
 
 DEFAULT_BASE_URL = "https://api.openai.com/v1"
 SDK_TIMEOUT = 3600.0
@@ -47,7 +59,7 @@ def _sdk() -> Any:
 
 
 class OpenAIProvider:
-    """A chat model on an OpenAI-compatible server."""
+    """A chat model on an OpenAI-compatible server, or an image-edit model (:meth:`edit_image`)."""
 
     provider = "openai"
 
@@ -81,6 +93,13 @@ class OpenAIProvider:
 
     def __repr__(self) -> str:  # never shows the key
         return f"OpenAIProvider({self.model!r}, base_url={redact_url(self.base_url)!r})"
+
+    def check_key(self) -> None:
+        """Raise :class:`ModelConfigError`, saying what to set, if a call would have no key.
+
+        For a caller that wants to fail before slow work (rendering), not at the first call.
+        """
+        self._key()
 
     def _key(self) -> str:
         key = self._api_key or os.environ.get("OPENAI_API_KEY")
@@ -172,6 +191,55 @@ class OpenAIProvider:
         return completion_from_chat(response["body"])
 
 
+    async def edit_image(self, request: ImageEditRequest) -> ImageEdit:
+        """One image edit (``POST /v1/images/edits``): the image the server sent back, decoded.
+
+        ``quality`` is sent only when the request has one. Errors are those of
+        :meth:`generate` (scrubbed, ``retryable`` and ``retry_after`` set); an answer without a
+        base64 image is a :class:`ProviderError` that is not retried.
+        """
+        name = f"openai:{self.model}"
+        options: dict[str, Any] = {
+            "model": self.model,
+            "prompt": request.prompt,
+            "size": request.size,
+        }
+        if request.quality is not None:
+            options["quality"] = request.quality
+        sdk = _sdk()
+        client = self._client()
+        try:
+            # A file tuple with a name and type: servers check the upload's media type.
+            response = await self._call(
+                f"the image edit of {self.model} at {self.base_url}",
+                client.images.edit,
+                image=("view.png", request.image, "image/png"),
+                **options,
+            )
+        except sdk.APIError as exc:  # e.g. a body that is not the JSON of an images response
+            raise ProviderError(
+                scrub(f"{name}: unusable answer from {self.base_url} ({exc})", *self._secrets())
+            ) from None
+        data = response.data or []
+        b64 = data[0].b64_json if data else None
+        if not b64:
+            raise ProviderError(f"{name}: the answer holds no base64 image (data[0].b64_json)")
+        try:
+            image = base64.b64decode(b64, validate=True)
+        except (binascii.Error, ValueError):
+            raise ProviderError(
+                f"{name}: the answer's data[0].b64_json is not valid base64"
+            ) from None
+        # getattr: an older server (or SDK) may leave out usage, model, size and quality.
+        usage = getattr(response, "usage", None)
+        return ImageEdit(
+            image,
+            Usage(_tokens(usage, "input_tokens"), _tokens(usage, "output_tokens")),
+            getattr(response, "model", None) or self.model,
+            getattr(response, "size", None) or request.size,
+            getattr(response, "quality", None) or request.quality,
+        )
+
     async def _call(self, what: str, fn: Any, *args: Any, **kwargs: Any) -> Any:
         sdk = _sdk()
         try:
@@ -204,6 +272,11 @@ class OpenAIProvider:
             return []
         content = await self._call("downloading batch results", client.files.content, batch.output_file_id)
         return [json.loads(line) for line in content.text.splitlines() if line.strip()]
+
+
+def _tokens(usage: Any, name: str) -> int:
+    value = getattr(usage, name, None)
+    return value if isinstance(value, int) else 0
 
 
 def _part(part: str | Image) -> dict[str, Any]:

@@ -1,4 +1,5 @@
-"""The values that cross the model interface: messages, settings, requests, responses, usage.
+"""The values that cross the model interface: messages, settings, requests, responses, usage,
+and the request and result of an image edit.
 
 Every value is a frozen dataclass, so a request can be hashed into a cache key and a
 response stored as JSON without pickles.
@@ -229,3 +230,55 @@ class Response:
     def ok(self) -> bool:
         """A complete answer that parsed (or any complete text, without a schema)."""
         return self.stop_reason == "end" and self.parse_error is None and bool(self.text)
+
+
+@dataclass(frozen=True)
+class ImageEditRequest:
+    """What is asked of an image-edit model: one PNG image, the instruction, size and quality.
+
+    The model is the client's (``openai:gpt-image-1``), as for a chat :class:`Request`.
+    ``size`` is as the image API takes it (``1024x1024``); ``quality`` (``low``, ``medium``,
+    ``high``) is sent only when given, else the model picks its default.
+    """
+
+    image: bytes
+    prompt: str
+    size: str = "1024x1024"
+    quality: str | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.image, bytes) or not self.image:
+            raise TypeError("ImageEditRequest.image must be non-empty bytes (a PNG file)")
+        if not isinstance(self.prompt, str) or not self.prompt.strip():
+            raise ValueError("an image edit needs a prompt; it is empty")
+        if not isinstance(self.size, str) or not self.size:
+            raise ValueError(f"an image edit needs a size such as '1024x1024', got {self.size!r}")
+
+    def __repr__(self) -> str:  # the bytes would flood logs, a long prompt nearly so
+        prompt = self.prompt if len(self.prompt) <= 40 else self.prompt[:40] + "…"
+        return (
+            f"ImageEditRequest({len(self.image)} bytes, prompt={prompt!r}, size={self.size!r}, "
+            f"quality={self.quality!r})"
+        )
+
+
+@dataclass(frozen=True)
+class ImageEdit:
+    """What an image edit returns: the image bytes, their usage and cost, and what made them.
+
+    ``image`` is what the server sent (PNG unless it ignores the format: a caller that keeps
+    images checks them). ``model``, ``size`` and ``quality`` are as the server reports them,
+    else as asked; the cost is priced by the reported size and quality.
+    """
+
+    image: bytes
+    usage: Usage = field(default_factory=Usage)
+    model: str = ""
+    size: str | None = None
+    quality: str | None = None
+
+    def __repr__(self) -> str:  # the bytes would flood logs
+        return (
+            f"ImageEdit({len(self.image)} bytes, model={self.model!r}, size={self.size!r}, "
+            f"quality={self.quality!r}, usage={self.usage!r})"
+        )

@@ -12,6 +12,7 @@ answers that are not JSON, in each provider's own wire format.
 
 from __future__ import annotations
 
+import base64
 import hashlib
 import json
 import random
@@ -20,6 +21,8 @@ import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from email.parser import BytesParser
+from email.policy import HTTP
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
 
@@ -226,6 +229,31 @@ def openai_chat(text: str | None, *, finish_reason: str = "stop", refusal: str |
                      "message": {"role": "assistant", "content": text, "refusal": refusal}}],
         "usage": {"prompt_tokens": prompt_tokens, "completion_tokens": completion_tokens,
                   "total_tokens": prompt_tokens + completion_tokens},
+    }
+
+
+def openai_images(image: bytes, *, input_tokens: int = 50, output_tokens: int = 4000,
+                  **reported: str) -> dict[str, Any]:
+    """The body of ``POST /v1/images/edits`` holding ``image`` (the test's bytes, base64);
+    ``reported`` adds what a server may say of the image (``size``, ``quality``, ``model``)."""
+    return {
+        "created": 0,
+        "data": [{"b64_json": base64.b64encode(image).decode()}],
+        "usage": {"input_tokens": input_tokens, "output_tokens": output_tokens,
+                  "total_tokens": input_tokens + output_tokens,
+                  "input_tokens_details": {"image_tokens": input_tokens - 10, "text_tokens": 10}},
+        **reported,
+    }
+
+
+def form_fields(seen: Seen) -> dict[str, bytes]:
+    """The fields of a multipart/form-data request (an image upload), by name."""
+    message = BytesParser(policy=HTTP).parsebytes(
+        b"content-type: " + seen.headers["content-type"].encode() + b"\r\n\r\n" + seen.raw
+    )
+    return {
+        part.get_param("name", header="content-disposition"): part.get_payload(decode=True)
+        for part in message.iter_parts()
     }
 
 
