@@ -6,11 +6,12 @@ It is off by default: nothing in the simulator or the benchmark calls it unless 
 (``cors render ... --repaint openai:gpt-image-1``), and the benchmark's images are the plain
 renders. Needs ``pip install 'cors-planner[repaint]'`` (the ``openai`` SDK and Pillow).
 
-The model layer's conventions hold here too: the SDK is imported lazily with an install
-hint, the key comes from ``OPENAI_API_KEY`` (or ``api_key=``) and never enters a cache key,
-a file name or a message, errors are :class:`~cors.models.errors.ProviderError` with
-``retryable`` set, the SDK's own retries are off and :class:`~cors.models.RetryPolicy`
-paces ours (exactly the ``retry-after`` a provider asks for).
+This module is the drawing side only: the prompt, which images, the cache of answers, the
+files written and the report. The call itself is the model layer's
+(:meth:`cors.models.ModelClient.edit_image`): its retries (exactly the ``retry-after`` a
+provider asks for), spend cap, cost, timeouts and secret handling, the SDK imported lazily
+with an install hint. The key comes from ``OPENAI_API_KEY`` (or ``api_key=``) and never
+enters a cache key, a file name or a message.
 
 Every answer is kept in a :class:`RepaintCache`: one PNG file per request under a cache
 directory, named by the SHA-256 of the canonical JSON of provider, model, base URL, size,
@@ -21,12 +22,9 @@ decode as PNG images are stored; a second identical run sends nothing.
 from __future__ import annotations
 
 import asyncio
-import base64
-import binascii
 import hashlib
 import io
 import os
-import random
 import tempfile
 from collections.abc import Awaitable, Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -34,9 +32,19 @@ from pathlib import Path
 from typing import Any
 
 from cors.errors import install_hint
+from cors.models import (
+    CacheError,
+    ImageEditRequest,
+    ImagePrice,
+    ModelClient,
+    ModelConfigError,
+    ProviderError,
+    RetryPolicy,
+    SpendCap,
+    Usage,
+)
 from cors.models.cache import canonical_json
-from cors.models.client import RetryPolicy
-from cors.models.errors import CacheError, ModelConfigError, ModelTimeout, ProviderError, scrub
+from cors.models.redact import redact_url
 
 REPAINT_PROMPT_VERSION = "cors-repaint-1"
 """Enters every repaint's cache key: change it whenever :data:`REPAINT_PROMPT` changes."""
@@ -59,12 +67,6 @@ DEFAULT_TIMEOUT = 300.0
 """Seconds per attempt: an image edit takes far longer than a chat answer."""
 
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
-
-
-def _openai_sdk() -> Any:
-    from cors.models.openai_backend import _sdk
-
-    return _sdk()
 
 
 def repaint_prompt(description: str) -> str:
@@ -150,17 +152,20 @@ class RepaintCache:
         return f"RepaintCache({str(self.directory)!r})"
 
 
-@dataclass
+@dataclass(frozen=True)
 class RepaintStats:
-    """Running totals of one :class:`Repainter` (mutable accounting, not a value)."""
+    """What one :class:`Repainter` has done so far (a snapshot): its model client's calls,
+    attempts, retries and usage, its cache hits, and the repaints that failed."""
 
     calls: int = 0
+    """Edits answered by the model (each one paid for, kept or not)."""
     attempts: int = 0
     retries: int = 0
     cache_hits: int = 0
     failures: int = 0
-    usage: dict[str, int] = field(default_factory=dict)
-    """Token counts the provider reported (``input_tokens``, ``output_tokens``), summed."""
+    """Repaints that raised: the call failed, or its answer was not a PNG (not kept)."""
+    usage: Usage = field(default_factory=Usage)
+    """Tokens the provider reported, summed, and their cost (``None`` when unknown)."""
 
 
 class Repainter:
@@ -169,8 +174,11 @@ class Repainter:
     ``spec`` is ``openai:<model>`` (e.g. ``openai:gpt-image-1``); ``base_url`` (else
     ``OPENAI_BASE_URL``) points at any server that speaks ``POST /v1/images/edits``.
     ``cache`` is a directory (default :func:`default_cache_dir`) or a :class:`RepaintCache`.
-    ``quality`` is sent only when given (the model's default otherwise). ``sleep`` is the
-    function that waits between attempts (tests pass a recorder).
+    ``quality`` is sent only when given (the model's default otherwise). ``retry``,
+    ``timeout`` (seconds per attempt), ``spend_cap`` (USD, or a shared
+    :class:`~cors.models.SpendCap`), ``image_prices`` and ``sleep`` (the function that waits
+    between attempts; tests pass a recorder) go to the :class:`~cors.models.ModelClient`
+    that sends the edits, :attr:`client`.
     """
 
     def __init__(
@@ -183,6 +191,8 @@ class Repainter:
         quality: str | None = None,
         retry: RetryPolicy | None = None,
         timeout: float = DEFAULT_TIMEOUT,
+        spend_cap: float | SpendCap | None = None,
+        image_prices: Mapping[str, ImagePrice] | None = None,
         sleep: Callable[[float], Awaitable[Any]] = asyncio.sleep,
         seed: int | None = None,
         http_client: Any = None,
@@ -199,40 +209,57 @@ class Repainter:
             )
         if not model:
             raise ModelConfigError(f"repaint model spec {spec!r} names no model after '{backend}:'")
-        if timeout <= 0:
-            raise ModelConfigError(f"timeout must be positive, got {timeout}")
         try:
             import PIL  # noqa: F401  (checked now: every answer is decoded before it is kept)
         except ImportError:
             raise ModelConfigError(f"repainting needs Pillow: {INSTALL_HINT}") from None
-        from cors.models.openai_backend import OpenAIProvider
+        from cors.models.openai_backend import OpenAIProvider  # imports the SDK, or says how
 
-        # The chat backend already owns the SDK import (with its install hint), the key and
-        # base-URL rules and the mapping of SDK errors to ours (scrubbed, retryable, quota,
-        # retry-after); the image edit borrows its client rather than repeating all of that.
-        self._openai = OpenAIProvider(
+        provider = OpenAIProvider(
             model, api_key=api_key, base_url=base_url, http_client=http_client
         )
-        self._openai._key()  # no key: fail now, before anything is rendered or sent
+        provider.check_key()  # no key: fail now, before anything is rendered or sent
+        self.client = ModelClient(
+            provider,
+            retry=retry,
+            timeout=timeout,
+            spend_cap=spend_cap,
+            image_prices=image_prices,
+            sleep=sleep,
+            seed=seed,
+        )
         self.provider = backend
         self.model = model
-        self.base_url = self._openai.base_url
+        self.base_url = provider.base_url
         self.quality = quality
         self.cache = (
             cache if isinstance(cache, RepaintCache) else RepaintCache(cache or default_cache_dir())
         )
-        self.retry = retry or RetryPolicy()
-        self.timeout = timeout
-        self.stats = RepaintStats()
-        self._sleep = sleep
-        self._rng = random.Random(seed)
+        self._cache_hits = 0
+        self._rejected = 0
 
     @property
     def name(self) -> str:
         return f"{self.provider}:{self.model}"
 
-    def __repr__(self) -> str:  # never shows the key
-        return f"Repainter({self.name!r}, base_url={self.base_url!r}, cache={self.cache!r})"
+    @property
+    def stats(self) -> RepaintStats:
+        """The counts so far: the client's calls, attempts and retries, and the cache's hits."""
+        client = self.client.stats
+        return RepaintStats(
+            calls=client.calls,
+            attempts=client.attempts,
+            retries=client.retries,
+            cache_hits=self._cache_hits,
+            failures=client.failures + self._rejected,
+            usage=client.usage,
+        )
+
+    def __repr__(self) -> str:  # never shows the key, nor a credential in the base URL
+        return (
+            f"Repainter({self.name!r}, base_url={redact_url(self.base_url)!r}, "
+            f"cache={self.cache!r})"
+        )
 
     def key(self, image_png: bytes, description: str, *, size: str = DEFAULT_SIZE) -> str:
         """The cache key of one repaint: everything that shapes the answer, never the key."""
@@ -256,88 +283,21 @@ class Repainter:
         key = self.key(image_png, description, size=size)
         hit = self.cache.get(key)
         if hit is not None:
-            self.stats.cache_hits += 1
+            self._cache_hits += 1
             return hit
-        png = await self._attempts(image_png, repaint_prompt(description), size)
-        self.stats.calls += 1
-        self.cache.put(key, png)
-        return png
-
-    async def _attempts(self, image_png: bytes, prompt: str, size: str) -> bytes:
-        for attempt in range(self.retry.max_attempts):
-            self.stats.attempts += 1
-            try:
-                return await asyncio.wait_for(self._edit(image_png, prompt, size), self.timeout)
-            except TimeoutError:
-                error: ProviderError = ModelTimeout(
-                    f"{self.name}: no image within {self.timeout:g} s"
-                )
-            except ProviderError as exc:
-                error = exc
-            too_long = (
-                error.retry_after is not None and error.retry_after > self.retry.max_retry_after
-            )
-            if not error.retryable or too_long or attempt + 1 == self.retry.max_attempts:
-                self.stats.failures += 1
-                if error.retryable and too_long:
-                    error.args = (
-                        (
-                            f"{error} (the provider asks to wait {error.retry_after:g} s, more "
-                            f"than max_retry_after={self.retry.max_retry_after:g} s; not retried)"
-                        ),
-                    )
-                elif error.retryable:
-                    error.args = (f"{error} (gave up after {attempt + 1} attempts)",)
-                raise error
-            self.stats.retries += 1
-            await self._sleep(self.retry.delay(attempt, error.retry_after, self._rng))
-        raise AssertionError("unreachable: the loop returns or raises")
-
-    async def _edit(self, image_png: bytes, prompt: str, size: str) -> bytes:
-        client = self._openai._client()
-        options: dict[str, Any] = {"model": self.model, "prompt": prompt, "size": size}
-        if self.quality is not None:
-            options["quality"] = self.quality
-        sdk = _openai_sdk()
-        try:
-            # A file tuple with a name and type: servers check the upload's media type.
-            response = await self._openai._call(
-                f"the image edit of {self.model} at {self.base_url}",
-                client.images.edit,
-                image=("view.png", image_png, "image/png"),
-                **options,
-            )
-        except sdk.APIError as exc:  # e.g. a body that is not the JSON of an images response
-            raise ProviderError(
-                scrub(
-                    f"{self.name}: unusable answer from {self.base_url} ({exc})",
-                    *self._openai._secrets(),
-                )
-            ) from None
-        self._count_usage(getattr(response, "usage", None))
-        data = getattr(response, "data", None) or []
-        b64 = getattr(data[0], "b64_json", None) if data else None
-        if not b64:
-            raise ProviderError(f"{self.name}: the answer holds no base64 image (data[0].b64_json)")
-        try:
-            png = base64.b64decode(b64, validate=True)
-        except (binascii.Error, ValueError):
-            raise ProviderError(
-                f"{self.name}: the answer's data[0].b64_json is not valid base64"
-            ) from None
+        request = ImageEditRequest(
+            image_png, repaint_prompt(description), size=size, quality=self.quality
+        )
+        png = (await self.client.edit_image(request)).image
         try:
             check_png(png, f"{self.name}'s answer")
         except ValueError as exc:
-            # Not retried: a server that sends something else is unlikely to change its mind,
-            # and every attempt is paid for.
+            # Not asked again: a server that sends something else is unlikely to change its
+            # mind, and every answer is paid for.
+            self._rejected += 1
             raise ProviderError(f"{exc}; it is not kept") from None
+        self.cache.put(key, png)
         return png
-
-    def _count_usage(self, usage: Any) -> None:
-        for name in ("input_tokens", "output_tokens"):
-            value = getattr(usage, name, None)
-            if isinstance(value, int):
-                self.stats.usage[name] = self.stats.usage.get(name, 0) + value
 
 
 @dataclass(frozen=True)

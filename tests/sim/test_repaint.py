@@ -9,6 +9,7 @@ import asyncio
 import base64
 import io
 import json
+import logging
 import sys
 from email.parser import BytesParser
 from email.policy import HTTP
@@ -230,6 +231,45 @@ def test_the_api_key_is_sent_but_never_written_or_shown(server, tmp_path, monkey
         assert PLANTED_KEY not in path.name
         if path.is_file():
             assert PLANTED_KEY.encode() not in path.read_bytes(), path
+
+
+def test_the_api_key_is_in_no_log_line_of_a_repaint(server, tmp_path, monkeypatch, caplog):
+    monkeypatch.setenv("OPENAI_API_KEY", PLANTED_KEY)
+    caplog.set_level(logging.DEBUG)  # the SDK's and the HTTP library's debug logs too
+    server.queue(
+        Reply(401, openai_error("invalid_api_key", f"Incorrect API key provided: {PLANTED_KEY}")),
+        _images_reply(PAINTED),
+    )
+    r = _repainter(server, tmp_path)
+    with pytest.raises(ProviderError):
+        asyncio.run(r.repaint(RENDERED, DESCRIPTION))
+    asyncio.run(r.repaint(RENDERED, DESCRIPTION))
+    assert "images/edits" in caplog.text  # the logs were captured, and they name the call
+    assert PLANTED_KEY not in caplog.text
+
+
+def test_the_spend_cap_refuses_a_repaint_before_anything_is_sent(server, tmp_path):
+    from cors.models import SpendLimitReached
+
+    server.queue(_images_reply(PAINTED))
+    # gpt-image-1 lists a high-quality square image at $0.167: over a $0.10 cap.
+    r = _repainter(server, tmp_path, quality="high", spend_cap=0.10)
+    with pytest.raises(SpendLimitReached, match="spend cap"):
+        asyncio.run(r.repaint(RENDERED, DESCRIPTION))
+    assert server.requests == []
+    assert len(r.cache) == 0
+
+
+def test_a_repaint_is_priced_and_an_unusable_answer_is_paid_for_and_a_failure(server, tmp_path):
+    server.queue(_images_reply(b"GIF89a not a png at all"))
+    r = _repainter(server, tmp_path, quality="low")
+    with pytest.raises(ProviderError, match="is not a PNG image.*; it is not kept"):
+        asyncio.run(r.repaint(RENDERED, DESCRIPTION))
+    stats = r.stats
+    assert (stats.calls, stats.failures, len(r.cache)) == (1, 1, 0)
+    # The listed price of a low-quality square image, and 50 input tokens at $10 a million.
+    assert stats.usage.cost == pytest.approx(0.011 + 50 * 10.0 / 1_000_000)
+    assert (stats.usage.input_tokens, stats.usage.output_tokens) == (50, 4000)
 
 
 def test_without_a_key_against_openai_itself_it_says_what_to_set(tmp_path):
