@@ -414,7 +414,7 @@ class ModelClient:
         if not isinstance(editor, ImageEditor):
             raise ModelConfigError(
                 f"{self.name} cannot edit images: the {self.provider.provider!r} provider has no "
-                "edit_image method (an OpenAI image model has, e.g. openai:gpt-image-1)"
+                "edit_image method; image edits need an OpenAI image model, e.g. openai:gpt-image-1"
             )
         if self.dry_run or self.defer:
             raise ModelConfigError(
