@@ -59,7 +59,8 @@ def rankings() -> dict[str, Ranking]:
 def scalar_graph(tmap: TopologicalMap) -> csr_matrix:
     """The map's two-way edges by length as a SciPy CSR matrix (places by their index)."""
     n = len(tmap.places)
-    u, v, d = tmap._u, tmap._v, tmap._len  # the map's own arrays: the very same graph
+    a = tmap.arrays  # the map's own arrays: the very same graph
+    u, v, d = a.edge_u, a.edge_v, a.length
     return csr_matrix((np.concatenate([d, d]), (np.concatenate([u, v]), np.concatenate([v, u]))), shape=(n, n))
 
 

@@ -334,3 +334,33 @@ def test_large_maps_are_searched_by_levels_with_the_same_costs_as_astar():
         astar = search(tmap, start, goal, ranking, method="astar")
         assert auto.cost == astar.cost
         assert all(tmap.has_edge(u, v) for u, v in auto.edges)
+
+
+# -- the map's arrays, as the search reads them ----------------------------------------------
+
+
+def test_the_maps_arrays_are_read_only():
+    tmap = load_map(EXAMPLES / "corridor.yaml")
+    arrays = tmap.arrays
+    names = ("xy", "edge_u", "length", "q_len", "arc_src", "arc_ptr", "in_ptr", "in_len", "q_in")
+    for name in names:
+        with pytest.raises(ValueError, match="read-only"):
+            getattr(arrays, name)[0] = 0
+    with pytest.raises(AttributeError):
+        arrays.length = arrays.length * 2  # type: ignore[misc]
+
+
+@given(maps_and_edges(directed=True))
+def test_the_maps_arrays_describe_the_same_graph_as_its_methods(problem):
+    tmap, _ = problem
+    a = tmap.arrays
+    assert list(a.places) == tmap.places and list(a.region_ids) == tmap.region_ids
+    edges = zip(a.edge_u.tolist(), a.edge_v.tolist(), a.length.tolist())
+    assert [(a.places[u], a.places[v], d) for u, v, d in edges] == list(tmap.edges())
+    for i, u in enumerate(a.places):
+        assert [a.places[v] for v, _ in a.arcs[i]] == tmap.successors(u)
+        for v, e in a.arcs[i]:
+            assert a.length[e] == tmap.length(u, a.places[v])
+            entries = range(a.in_ptr[e], a.in_ptr[e + 1])
+            inside = {a.region_ids[a.in_region[k]]: a.in_len[k] for k in entries}
+            assert inside == dict(tmap.inside(u, a.places[v]))

@@ -23,7 +23,7 @@ from scipy.sparse.csgraph import breadth_first_order, dijkstra
 
 from cors.core.ranking import LEN, Ranking, RankingLike, as_ranking
 from cors.errors import NoRoute
-from cors.maps.topological import Place, TopologicalMap
+from cors.maps.topological import MapArrays, Place, TopologicalMap
 
 
 @dataclass(frozen=True)
@@ -103,22 +103,25 @@ def search(
     tmap.require_place(start, "start")
     tmap.require_place(goal, "goal")
     n, len_at, level = levels_of(tmap, ranking)
-    if method == "levels" or (method == "auto" and len(tmap._places) >= LEVELS_FROM):
+    arrays = tmap.arrays
+    if method == "levels" or (method == "auto" and len(arrays.places) >= LEVELS_FROM):
         found = _by_levels(tmap, start, goal, n, len_at, level)
     else:
         found = _astar(tmap, start, goal, n, len_at, level, heuristic)
     if found is None:
         raise NoRoute(start, goal)
-    return _route(tmap, *found, n, len_at, level)
+    return _route(arrays, *found, n, len_at, level)
 
 
-def _route(tmap: TopologicalMap, nodes: list[int], edges: list[int], n: int, len_at: int, level) -> Route:
+def _route(
+    arrays: MapArrays, nodes: list[int], edges: list[int], n: int, len_at: int, level
+) -> Route:
     """The :class:`Route` through place indices ``nodes`` along edges ``edges`` (as route_on)."""
-    regions = tmap._region_list
-    ptr, reg, lens, q_in = tmap._in_ptr, tmap._in_region, tmap._in_len, tmap._q_in
+    regions = arrays.region_ids
+    ptr, reg, lens, q_in = arrays.in_ptr, arrays.in_region, arrays.in_len, arrays.q_in
     inside: dict[str, list[float]] = {}
     vec = [0] * n
-    vec[len_at] = int(tmap._q_len[edges].sum()) if edges else 0
+    vec[len_at] = int(arrays.q_len[edges].sum()) if edges else 0
     for e in edges:
         a, b = int(ptr[e]), int(ptr[e + 1])
         for r, m, q in zip(reg[a:b].tolist(), lens[a:b].tolist(), q_in[a:b].tolist()):
@@ -126,8 +129,8 @@ def _route(tmap: TopologicalMap, nodes: list[int], edges: list[int], n: int, len
             if level[r] is not None:
                 vec[level[r]] += q
     return Route(
-        tuple(tmap._places[i] for i in nodes),
-        math.fsum(tmap._len[edges].tolist()),
+        tuple(arrays.places[i] for i in nodes),
+        math.fsum(arrays.length[edges].tolist()),
         {r: math.fsum(ms) for r, ms in inside.items()},
         tuple(vec),
     )
@@ -137,17 +140,21 @@ LEVELS_FROM = 2000
 """Maps with at least this many places are searched level by level (:func:`_by_levels`)."""
 
 
-def _level_costs(tmap: TopologicalMap, n: int, len_at: int, level: list[int | None]) -> list[np.ndarray | None]:
+def _level_costs(
+    arrays: MapArrays, n: int, len_at: int, level: list[int | None]
+) -> list[np.ndarray | None]:
     """Per level, every edge's cost in quanta (float64, exact below 2**53), or None if all zero."""
-    m = len(tmap._u)
+    m = len(arrays.edge_u)
     lv = np.array([-1 if x is None else x for x in level], dtype=np.int64)
-    entry_level = lv[tmap._in_region] if len(lv) else np.zeros(0, dtype=np.int64)
+    entry_level = lv[arrays.in_region] if len(lv) else np.zeros(0, dtype=np.int64)
     out: list[np.ndarray | None] = []
     for k in range(n):
         sel = entry_level == k
-        c = np.bincount(tmap._in_edge[sel], weights=tmap._q_in[sel], minlength=m) if sel.any() else None
+        c = None
+        if sel.any():
+            c = np.bincount(arrays.in_edge[sel], weights=arrays.q_in[sel], minlength=m)
         if k == len_at:
-            c = tmap._q_len.astype(np.float64) if c is None else c + tmap._q_len
+            c = arrays.q_len.astype(np.float64) if c is None else c + arrays.q_len
         out.append(c)
     return out
 
@@ -176,9 +183,10 @@ def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
     s, t = tmap.index_of(start), tmap.index_of(goal)
     if s == t:
         return [s], []
-    costs = _level_costs(tmap, n, len_at, level)
-    g = _Arcs(tmap._arc_src, tmap._arc_dst, tmap._arc_eid, tmap._arc_by_dst, len(tmap._places))
-    nodes = np.arange(len(tmap._places), dtype=np.int64)  # current node -> place index
+    arrays = tmap.arrays
+    costs = _level_costs(arrays, n, len_at, level)
+    g = _Arcs(arrays.arc_src, arrays.arc_dst, arrays.arc_eid, arrays.arc_by_dst, len(arrays.places))
+    nodes = np.arange(len(arrays.places), dtype=np.int64)  # current node -> place index
     ls, lt = s, t
     k = 0
     while k < n:
@@ -295,11 +303,12 @@ class _Arcs:
 
 
 def _astar(tmap, start, goal, n, len_at, level, heuristic) -> tuple[list[int], list[int]] | None:
-    arcs, quanta, q_len = tmap._arcs, tmap._edge_quanta, tmap._q_len
+    arrays = tmap.arrays
+    arcs, quanta, q_len = arrays.arcs, arrays.edge_quanta, arrays.q_len
     s, t = tmap.index_of(start), tmap.index_of(goal)
     scale = tmap.quantum_heuristic_scale if heuristic else 0.0
-    gx, gy = tmap._xy[t].tolist() if len(tmap._xy) else (0.0, 0.0)
-    xy = tmap._xy
+    xy = arrays.xy
+    gx, gy = xy[t].tolist() if len(xy) else (0.0, 0.0)
     use_regions = any(lv is not None for lv in level)
     hcache: dict[int, int] = {}
 

@@ -108,9 +108,9 @@ def _construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bo
     for key_node, _ in node.value:
         key = loader.construct_object(key_node, deep=deep)
         line = key_node.start_mark.line + 1
-        if _hashable(key) and key in seen:
+        if is_hashable(key) and key in seen:
             raise MapError(f"line {line}: duplicate key {clip(key)} (first at line {seen[key]})")
-        if _hashable(key):
+        if is_hashable(key):
             seen[key] = line
     return loader.construct_mapping(node, deep=deep)
 
@@ -250,9 +250,13 @@ def _value_problem(data: Any) -> str | None:
     return None
 
 
-def _hashable(x: object) -> bool:
+def is_hashable(x: object) -> bool:
+    """Whether ``x`` can be a dict key (parsed data may hold lists where a key is expected)."""
     try:
         hash(x)
     except TypeError:
         return False
     return True
+
+
+_hashable = is_hashable  # the old name, still imported by cors.sim.sources

@@ -21,7 +21,7 @@ from cors.errors import MapError, clip, clip_text
 from cors.maps import geometry, nav2
 from cors.maps.datafile import read_data
 from cors.maps.images import resolve_image
-from cors.maps.topological import MAX_COORD, Region, TopologicalMap, _out_of_range, _polyline_length
+from cors.maps.topological import MAX_COORD, Region, TopologicalMap, out_of_range, polyline_length
 
 __all__ = ["SCHEMAS", "load_map", "map_from_data", "map_to_data", "read_data", "resolve_images", "schema", "schema_problems"]
 
@@ -173,7 +173,7 @@ def resolve_images(
 def _region_shape(rid: str, spec: Mapping[str, Any], problems: list[str]) -> Any:
     """The region's polygon, or None with a problem when a corner is out of range."""
     corners = [spec["rect"][0:2], spec["rect"][2:4]] if "rect" in spec else spec["polygon"]
-    if any(_out_of_range(c, MAX_COORD) for xy in corners for c in xy):
+    if any(out_of_range(c, MAX_COORD) for xy in corners for c in xy):
         problems.append(f"regions.{clip_text(rid, 40)}: corners must be within ±{MAX_COORD:g} m")
         return None
     return geometry.rect(*spec["rect"]) if "rect" in spec else geometry.polygon(spec["polygon"])
@@ -187,14 +187,15 @@ def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:
         name = tmap.name(p)
         places[str(p)] = {"xy": xy, "name": name} if name else xy
     edges = []
+    oneway = tmap.arrays.oneway
     for e, (u, v, length) in enumerate(tmap.edges()):
-        given = dict(tmap._given_attrs(e))
+        given = dict(tmap.edge_given(e))
         if "path" in given:
             given["path"] = [[_num(x), _num(y)] for x, y in given["path"]]
-            natural = _polyline_length(given["path"])
+            natural = polyline_length(given["path"])
         else:
             natural = math.dist(tmap.position(u), tmap.position(v))
-        if tmap._oneway[e] and not tmap.all_oneway:
+        if oneway[e] and not tmap.all_oneway:
             given["oneway"] = True
         edge: list[Any] = [str(u), str(v)]
         if abs(length - natural) > 1e-9:

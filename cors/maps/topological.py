@@ -28,7 +28,7 @@ from shapely.geometry import Point, Polygon
 from cors.core.cost import QUANTUM, quanta
 from cors.errors import MapError, clip
 from cors.maps import geometry
-from cors.maps.datafile import _hashable
+from cors.maps.datafile import is_hashable
 
 Place = Hashable
 """A place id: any hashable (strings in map files; any node of a ``networkx.Graph``)."""
@@ -58,6 +58,78 @@ class Region:
     text: str | None = None
     images: tuple[str, ...] = ()
     meta: Mapping[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, eq=False)
+class MapArrays:
+    """The map as read-only arrays, for the search (:mod:`cors.core.search`) and tools that
+    need the whole graph at once; :attr:`TopologicalMap.arrays` gives it.
+
+    Indices: place ``i`` is ``places[i]`` (:meth:`TopologicalMap.index_of`); edge ``e`` is the
+    ``e``-th of :meth:`TopologicalMap.edges`; region ``r`` is ``region_ids[r]``. An *arc* is
+    one direction in which an edge can be driven: a one-way edge has one, a two-way edge two.
+    Every array is read-only (``writeable`` is False) and is the map's own, not a copy.
+    """
+
+    places: tuple[Place, ...]
+    """Place ids by index."""
+    xy: np.ndarray
+    """``(places, 2)`` float64: each place's position in metres."""
+    edge_u: np.ndarray
+    """``(edges,)`` int64: each edge's first place, as written."""
+    edge_v: np.ndarray
+    """``(edges,)`` int64: each edge's second place, as written."""
+    length: np.ndarray
+    """``(edges,)`` float64: ``d(u, v)`` in metres."""
+    chord: np.ndarray
+    """``(edges,)`` float64: the straight distance between each edge's places, in metres."""
+    oneway: np.ndarray
+    """``(edges,)`` bool: traversable from ``edge_u`` to ``edge_v`` only."""
+    q_len: np.ndarray
+    """``(edges,)`` int64: each edge's length in whole quanta (:mod:`cors.core.cost`)."""
+    arc_src: np.ndarray
+    """``(arcs,)``: each arc's tail place, sorted (then by edge); int32 unless the map is huge."""
+    arc_dst: np.ndarray
+    """``(arcs,)``: each arc's head place."""
+    arc_eid: np.ndarray
+    """``(arcs,)``: each arc's edge."""
+    arc_by_dst: np.ndarray
+    """``(arcs,)``: the arcs in the order of their heads (a stable sort of ``arc_dst``)."""
+    arc_ptr: np.ndarray
+    """``(places + 1,)`` int64: place ``i``'s arcs are ``arc_ptr[i]:arc_ptr[i + 1]`` (CSR)."""
+    in_ptr: np.ndarray
+    """``(edges + 1,)`` int64: edge ``e``'s in-region entries are ``in_ptr[e]:in_ptr[e + 1]``."""
+    in_edge: np.ndarray
+    """``(entries,)`` int64: the edge of each in-region entry (sorted, then by region)."""
+    in_region: np.ndarray
+    """``(entries,)`` int64: the region of each entry."""
+    in_len: np.ndarray
+    """``(entries,)`` float64: ``e_r`` in metres (only entries above zero are kept)."""
+    q_in: np.ndarray
+    """``(entries,)`` int64: ``e_r`` in whole quanta."""
+    region_ids: tuple[str, ...]
+    """Region ids by index."""
+
+    def __post_init__(self) -> None:
+        for value in vars(self).values():
+            if isinstance(value, np.ndarray):
+                value.setflags(write=False)
+
+    @cached_property
+    def arcs(self) -> tuple[tuple[tuple[int, int], ...], ...]:
+        """Per place: its arcs as ``(head, edge)`` in the order the edges were given (made on
+        first use: A* on small maps and edge look-ups read it, the level search does not)."""
+        dst, eid, ptr = self.arc_dst.tolist(), self.arc_eid.tolist(), self.arc_ptr.tolist()
+        rows = range(len(self.places))
+        return tuple(tuple(zip(dst[ptr[i] : ptr[i + 1]], eid[ptr[i] : ptr[i + 1]])) for i in rows)
+
+    @cached_property
+    def edge_quanta(self) -> tuple[tuple[tuple[int, int], ...], ...]:
+        """Per edge: ``((region, e_r in quanta), ...)`` for the regions it crosses (on first
+        use)."""
+        ptr, reg, q = self.in_ptr.tolist(), self.in_region.tolist(), self.q_in.tolist()
+        rows = range(len(self.edge_u))
+        return tuple(tuple(zip(reg[ptr[e] : ptr[e + 1]], q[ptr[e] : ptr[e + 1]])) for e in rows)
 
 
 def region_id_problem(rid: object) -> str | None:
@@ -90,7 +162,7 @@ def place_id_problem(pid: object) -> str | None:
     return None
 
 
-def _out_of_range(x: object, limit: float) -> bool:
+def out_of_range(x: object, limit: float) -> bool:
     """True for a number (not a bool) that is not within ±limit (inf and nan are not)."""
     if isinstance(x, bool) or not isinstance(x, numbers.Real):
         return False  # not a number at all: the caller's own check reports it
@@ -121,18 +193,18 @@ def bounds_problems(
         bad = place_id_problem(pid)
         if bad:
             problems.append(bad)
-        if _numbers(xy) and any(_out_of_range(c, MAX_COORD) for c in _numbers(xy)):
+        if _numbers(xy) and any(out_of_range(c, MAX_COORD) for c in _numbers(xy)):
             problems.append(
                 f"place {clip(pid, 40)}: coordinates must be within ±{MAX_COORD:g} m, got {clip(xy, 80)}"
             )
     for i, edge in enumerate(edges):
-        if isinstance(edge, (list, tuple)) and len(edge) == 3 and _out_of_range(edge[2], MAX_LENGTH):
+        if isinstance(edge, (list, tuple)) and len(edge) == 3 and out_of_range(edge[2], MAX_LENGTH):
             problems.append(
                 f"edge {i} {clip(edge, 80)}: length must be within {MAX_LENGTH:g} m, got {clip(edge[2], 40)}"
             )
     for region in regions:
         bounds = getattr(region.shape, "bounds", None)
-        if bounds and any(_out_of_range(c, MAX_COORD) for c in bounds):
+        if bounds and any(out_of_range(c, MAX_COORD) for c in bounds):
             problems.append(
                 f"region {clip(region.id, 40)}: corners must be within ±{MAX_COORD:g} m, got bounds {clip(bounds, 80)}"
             )
@@ -222,7 +294,7 @@ class TopologicalMap:
             except TypeError:
                 iu = iv = None
             if iu is None or iv is None:
-                missing = [p for p in (u, v) if not _hashable(p) or p not in places]
+                missing = [p for p in (u, v) if not is_hashable(p) or p not in places]
                 if missing:
                     edge_problems.append(
                         (i, f"edge {i} {_show_edge(edge)}: unknown place " + " and ".join(repr(p) for p in missing))
@@ -252,7 +324,7 @@ class TopologicalMap:
                     )
                     continue
             elif path is not None:
-                length = _polyline_length(path)
+                length = polyline_length(path)
                 if length < QUANTUM:
                     edge_problems.append(
                         (i, f"edge {i} {_show_edge(edge)}: length must be positive (at least {QUANTUM:g} m), got {length:g}")
@@ -406,7 +478,7 @@ class TopologicalMap:
                 [owner[straight]] + [np.full(len(b) - 1, e, dtype=np.int64) for e, b in zip(sorted(paths), bent)]
             )
             for e, path in paths.items():
-                natural[e] = _polyline_length(path)
+                natural[e] = polyline_length(path)
         lo, hi = np.minimum(start, end), np.maximum(start, end)
         edges_out, regions_out, values_out = [], [], []
         self.warnings: list[str] = []
@@ -615,7 +687,7 @@ class TopologicalMap:
         return self._place_meta.get(place, {})
 
     def has_place(self, place: object) -> bool:
-        return _hashable(place) and place in self._index
+        return is_hashable(place) and place in self._index
 
     def require_place(self, place: object, role: str = "place") -> None:
         """Raise :class:`MapError` naming ``role`` (start, goal) if ``place`` is not on the map."""
@@ -627,7 +699,7 @@ class TopologicalMap:
         iv = self._index[v]
         # the first of u's arcs to v, scanned in Python: a place has a handful of arcs, and a
         # NumPy call per look-up cost more than the scan (the benchmark build makes ~10^6)
-        for dst, e in self._arcs[self._index[u]]:
+        for dst, e in self.arrays.arcs[self._index[u]]:
             if dst == iv:
                 return e
         raise KeyError((u, v))
@@ -681,7 +753,9 @@ class TopologicalMap:
             "meta": dict(given.get("meta", {})),
         }
 
-    def _given_attrs(self, e: int) -> Mapping[str, Any]:
+    def edge_given(self, e: int) -> Mapping[str, Any]:
+        """What was given for edge ``e`` (the ``e``-th of :meth:`edges`) besides its places and
+        length: ``oneway``, ``path``, ``id``, ``meta``, those that were given. Do not modify."""
         return self._attrs.get(e, {})
 
     def length(self, u: Place, v: Place) -> float:
@@ -720,16 +794,29 @@ class TopologicalMap:
         return self._index[place]
 
     @cached_property
-    def _arcs(self) -> list[list[tuple[int, int]]]:
-        """Per place index: ``(successor index, edge)`` in the order the edges were given."""
-        dst, eid, ptr = self._arc_dst.tolist(), self._arc_eid.tolist(), self._indptr.tolist()
-        return [list(zip(dst[ptr[i] : ptr[i + 1]], eid[ptr[i] : ptr[i + 1]])) for i in range(len(self._places))]
-
-    @cached_property
-    def _edge_quanta(self) -> list[tuple[tuple[int, int], ...]]:
-        """Per edge: ``((region index, e_r in quanta), ...)`` for the regions it crosses."""
-        ptr, reg, q = self._in_ptr.tolist(), self._in_region.tolist(), self._q_in.tolist()
-        return [tuple(zip(reg[ptr[e] : ptr[e + 1]], q[ptr[e] : ptr[e + 1]])) for e in range(len(self._u))]
+    def arrays(self) -> MapArrays:
+        """The map's arrays, read-only (:class:`MapArrays`), made on first use."""
+        return MapArrays(
+            places=tuple(self._places),
+            xy=self._xy,
+            edge_u=self._u,
+            edge_v=self._v,
+            length=self._len,
+            chord=self._chord,
+            oneway=self._oneway,
+            q_len=self._q_len,
+            arc_src=self._arc_src,
+            arc_dst=self._arc_dst,
+            arc_eid=self._arc_eid,
+            arc_by_dst=self._arc_by_dst,
+            arc_ptr=self._indptr,
+            in_ptr=self._in_ptr,
+            in_edge=self._in_edge,
+            in_region=self._in_region,
+            in_len=self._in_len,
+            q_in=self._q_in,
+            region_ids=tuple(self._region_list),
+        )
 
     @cached_property
     def quantum_heuristic_scale(self) -> float:
@@ -792,7 +879,8 @@ def _attrs_problem(given: Mapping[str, Any], pu: tuple[float, float], pv: tuple[
     return None
 
 
-def _polyline_length(path: Sequence[Sequence[float]]) -> float:
+def polyline_length(path: Sequence[Sequence[float]]) -> float:
+    """The length of a polyline ``[[x, y], ...]`` in metres (a correctly rounded sum)."""
     pts = [_coords(p) for p in path]
     return math.fsum(math.dist(a, b) for a, b in zip(pts, pts[1:]))  # type: ignore[arg-type]
 
