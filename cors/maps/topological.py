@@ -18,7 +18,7 @@ import re
 from collections.abc import Hashable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any
+from typing import Any, NamedTuple
 
 import networkx as nx
 import numpy as np
@@ -245,6 +245,26 @@ class TopologicalMap:
         self._names = dict(names or {})
         self._place_meta = dict(place_meta or {})
         self._all_oneway = bool(directed)
+        place_problems = self._read_places(places)
+        self._places: list[Place] = list(self._pos)
+        self._index: dict[Place, int] = {p: i for i, p in enumerate(self._places)}
+        read = self._read_edges(edges, places)
+        self._set_edges(read)
+        region_problems = self._read_regions(regions)
+        if place_problems or read.problems or region_problems:
+            # places, then edges in the order given, then regions (as the input is read)
+            edge_msgs = [m for _, m in sorted(read.problems, key=lambda p: p[0])]
+            raise MapError(place_problems + edge_msgs + region_problems, source)
+        self.directed = bool(self._oneway.any())
+        self._build_adjacency()
+        self._build_inside()
+        self.heuristic_scale = self._heuristic_scale()
+
+    # -- construction helpers ------------------------------------------------------------
+
+    def _read_places(self, places: Mapping[Place, Sequence[float]]) -> list[str]:
+        """Set every good place's position (``_pos``); a problem for each bad one."""
+        problems = []
         self._pos: dict[Place, tuple[float, float]] = {}
         for pid, xy in places.items():
             if type(xy) is tuple and len(xy) == 2:  # the common case, fast
@@ -257,19 +277,13 @@ class TopologicalMap:
                 problems.append(f"place {pid!r}: position must be two finite numbers [x, y], got {xy!r}")
                 continue
             self._pos[pid] = pos
-        place_problems = list(problems)
-        self._places: list[Place] = list(self._pos)
-        self._index: dict[Place, int] = {p: i for i, p in enumerate(self._places)}
+        return problems
 
-        edge_problems: list[tuple[int, str]] = []
-        nums: list[int] = []  # per kept edge: its number in the input
-        raws: list[Any] = []  # per kept edge: the input item (for messages)
-        us: list[int] = []
-        vs: list[int] = []
-        explicit: dict[int, float] = {}  # kept edge -> its set length (or its path's length)
-        oneway_at: list[int] = []
-        attrs: dict[int, dict[str, Any]] = {}  # kept edge -> the attrs given (but length)
-        index, pos = self._index, self._pos
+    def _read_edges(self, edges: list[Any], places: Mapping[Place, Any]) -> _EdgesRead:
+        """Every edge kept (its places' indices, its set length and attrs), or its problem."""
+        read = _EdgesRead()
+        index = self._index
+        nums, raws, us, vs = read.nums, read.raws, read.us, read.vs
         for i, edge in enumerate(edges):
             kind = type(edge)
             if (kind is tuple or kind is list) and len(edge) == 2:  # the common case, fast
@@ -284,103 +298,91 @@ class TopologicalMap:
                     us.append(iu)
                     vs.append(iv)
                     continue
-            parsed = _parse_edge(edge)
-            if isinstance(parsed, str):
-                edge_problems.append((i, f"edge {i} {_show_edge(edge)}: {parsed}"))
-                continue
-            u, v, length, given = parsed
-            try:
-                iu, iv = index.get(u), index.get(v)
-            except TypeError:
-                iu = iv = None
-            if iu is None or iv is None:
-                missing = [p for p in (u, v) if not is_hashable(p) or p not in places]
-                if missing:
-                    edge_problems.append(
-                        (i, f"edge {i} {_show_edge(edge)}: unknown place " + " and ".join(repr(p) for p in missing))
-                    )
-                    continue
-            if u == v:
-                edge_problems.append((i, f"edge {i} {_show_edge(edge)}: joins place {u!r} to itself"))
-                continue
-            if iu is None or iv is None:
-                continue  # its place is already reported
-            if given:
-                bad = _attrs_problem(given, pos[u], pos[v], length is not None)
-                if bad:
-                    edge_problems.append((i, f"edge {i} {_show_edge(edge)}: {bad}"))
-                    continue
-                if length is None and "length" in given:
-                    length = given["length"]
-            path = given.get("path") if given else None
-            if length is not None:
-                if isinstance(length, bool) or not isinstance(length, numbers.Real) or not math.isfinite(length):
-                    edge_problems.append((i, f"edge {i} {_show_edge(edge)}: length must be a finite number, got {length!r}"))
-                    continue
-                length = float(length)
-                if length < QUANTUM:
-                    edge_problems.append(
-                        (i, f"edge {i} {_show_edge(edge)}: length must be positive (at least {QUANTUM:g} m), got {length:g}")
-                    )
-                    continue
-            elif path is not None:
-                length = polyline_length(path)
-                if length < QUANTUM:
-                    edge_problems.append(
-                        (i, f"edge {i} {_show_edge(edge)}: length must be positive (at least {QUANTUM:g} m), got {length:g}")
-                    )
-                    continue
-            k = len(us)
-            if length is not None:
-                explicit[k] = length
-            if given:
-                kept = {key: val for key, val in given.items() if key != "length"}
-                if "path" in kept:
-                    kept["path"] = tuple(_coords(p) for p in kept["path"])
-                if kept:
-                    attrs[k] = kept
-                if given.get("oneway", False):
-                    oneway_at.append(k)
-            nums.append(i)
-            raws.append(edge)
-            us.append(iu)
-            vs.append(iv)
+            self._read_edge(i, edge, places, read)
+        return read
 
+    def _read_edge(self, i: int, edge: Any, places: Mapping[Place, Any], read: _EdgesRead) -> None:
+        """Read an edge the fast path does not take: keep it in ``read``, or add its problem."""
+        parsed = _parse_edge(edge)
+        if isinstance(parsed, str):
+            read.problems.append((i, f"edge {i} {_show_edge(edge)}: {parsed}"))
+            return
+        u, v, length, given = parsed
+        ends = self._edge_ends(u, v, places)
+        if isinstance(ends, str):
+            read.problems.append((i, f"edge {i} {_show_edge(edge)}: {ends}"))
+            return
+        if ends is None:
+            return  # its place is already reported
+        if given:
+            bad = _attrs_problem(given, self._pos[u], self._pos[v], length is not None)
+            if bad:
+                read.problems.append((i, f"edge {i} {_show_edge(edge)}: {bad}"))
+                return
+            if length is None and "length" in given:
+                length = given["length"]
+        length = _set_length(length, given.get("path") if given else None)
+        if isinstance(length, str):
+            read.problems.append((i, f"edge {i} {_show_edge(edge)}: {length}"))
+            return
+        read.keep(i, edge, ends, length, given)
+
+    def _edge_ends(
+        self, u: Any, v: Any, places: Mapping[Place, Any]
+    ) -> tuple[int, int] | str | None:
+        """The indices of an edge's places; why they are bad; or None if a place is bad (and
+        so already reported)."""
+        try:
+            iu, iv = self._index.get(u), self._index.get(v)
+        except TypeError:
+            iu = iv = None
+        if iu is None or iv is None:
+            missing = [p for p in (u, v) if not is_hashable(p) or p not in places]
+            if missing:
+                return "unknown place " + " and ".join(repr(p) for p in missing)
+        if u == v:
+            return f"joins place {u!r} to itself"
+        if iu is None or iv is None:
+            return None
+        return iu, iv
+
+    def _set_edges(self, read: _EdgesRead) -> None:
+        """The edge arrays from the edges read; edges of zero length and duplicates are problems."""
         # lengths: the distance between the places unless set (math.dist, exactly as before)
-        xy_list = [pos[p] for p in self._places]
+        xy_list = [self._pos[p] for p in self._places]
+        us, vs = read.us, read.vs
         chords = list(map(math.dist, map(xy_list.__getitem__, us), map(xy_list.__getitem__, vs)))
         self._chord = np.asarray(chords, dtype=np.float64)
         lengths = self._chord.copy()
-        if explicit:
-            lengths[list(explicit)] = list(explicit.values())
+        if read.explicit:
+            lengths[list(read.explicit)] = list(read.explicit.values())
         short = np.flatnonzero(lengths < QUANTUM)
         if len(short):
             for k in short.tolist():
-                i = nums[k]
-                edge_problems.append(
+                i = read.nums[k]
+                read.problems.append(
                     (
                         i,
-                        f"edge {i} {_show_edge(raws[k])}: length must be positive (at least {QUANTUM:g} m), "
-                        f"got {lengths[k]:g} (the two places are at the same position)",
+                        f"edge {i} {_show_edge(read.raws[k])}: length must be positive "
+                        f"(at least {QUANTUM:g} m), got {lengths[k]:g} (the two places are at the "
+                        "same position)",
                     )
                 )
             ok = np.ones(len(us), dtype=bool)
             ok[short] = False
-            keep = np.flatnonzero(ok).tolist()
-            nums, raws = [nums[k] for k in keep], [raws[k] for k in keep]
-            us, vs = [us[k] for k in keep], [vs[k] for k in keep]
+            read.keep_only(ok)
             lengths, self._chord = lengths[ok], self._chord[ok]
-            renumber = {k: j for j, k in enumerate(keep)}
-            attrs = {renumber[k]: a for k, a in attrs.items() if k in renumber}
-            oneway_at = [renumber[k] for k in oneway_at if k in renumber]
-        self._u = np.asarray(us, dtype=np.int64)
-        self._v = np.asarray(vs, dtype=np.int64)
+        self._u = np.asarray(read.us, dtype=np.int64)
+        self._v = np.asarray(read.vs, dtype=np.int64)
         self._len = lengths
-        self._oneway = np.full(len(us), self._all_oneway, dtype=bool)
-        self._oneway[oneway_at] = True
-        self._attrs = attrs
-        self._duplicates(nums, raws, edge_problems)
+        self._oneway = np.full(len(read.us), self._all_oneway, dtype=bool)
+        self._oneway[read.oneway_at] = True
+        self._attrs = read.attrs
+        self._duplicates(read.nums, read.raws, read.problems)
 
+    def _read_regions(self, regions: list[Region]) -> list[str]:
+        """Keep every good region (``_regions``); a problem for each bad one."""
+        problems = []
         self._regions: dict[str, Region] = {}
         for region in regions:
             bad = region_id_problem(region.id)
@@ -395,18 +397,7 @@ class TopologicalMap:
                 problems.append(f"region {region.id!r}: {shape_problem}")
                 continue
             self._regions[region.id] = region
-
-        if problems or edge_problems:
-            # places, then edges in the order given, then regions (as the input is read)
-            edge_msgs = [m for _, m in sorted(edge_problems, key=lambda p: p[0])]
-            raise MapError(place_problems + edge_msgs + problems[len(place_problems):], source)
-
-        self.directed = bool(self._oneway.any())
-        self._build_adjacency()
-        self._build_inside()
-        self.heuristic_scale = self._heuristic_scale()
-
-    # -- construction helpers ------------------------------------------------------------
+        return problems
 
     def _duplicates(self, nums: list[int], raws: list[Any], edge_problems: list[tuple[int, str]]) -> None:
         """Report duplicate edges: the same direction twice, or a two-way edge and another."""
@@ -462,51 +453,12 @@ class TopologicalMap:
         (vectorised, shapely 2); an edge with a ``path`` is measured segment by segment.
         """
         m = len(self._u)
-        xy = np.array([self._pos[p] for p in self._places], dtype=np.float64).reshape(-1, 2)
-        self._xy = xy
-        # one row per straight segment: a straight edge is one, a polyline several
-        paths = {e: a["path"] for e, a in self._attrs.items() if "path" in a}
-        start, end, owner = xy[self._u], xy[self._v], np.arange(m, dtype=np.int64)
-        natural = self._chord.copy()
-        if paths:
-            straight = np.ones(m, dtype=bool)
-            straight[list(paths)] = False
-            bent = [np.asarray(paths[e], dtype=np.float64) for e in sorted(paths)]
-            start = np.concatenate([start[straight]] + [b[:-1] for b in bent])
-            end = np.concatenate([end[straight]] + [b[1:] for b in bent])
-            owner = np.concatenate(
-                [owner[straight]] + [np.full(len(b) - 1, e, dtype=np.int64) for e, b in zip(sorted(paths), bent)]
-            )
-            for e, path in paths.items():
-                natural[e] = polyline_length(path)
-        lo, hi = np.minimum(start, end), np.maximum(start, end)
+        self._xy = np.array([self._pos[p] for p in self._places], dtype=np.float64).reshape(-1, 2)
+        segments = self._segments()
         edges_out, regions_out, values_out = [], [], []
         self.warnings: list[str] = []
         for r, (rid, region) in enumerate(self._regions.items()):
-            x0, y0, x1, y1 = region.shape.bounds
-            near = np.flatnonzero((hi[:, 0] >= x0) & (lo[:, 0] <= x1) & (hi[:, 1] >= y0) & (lo[:, 1] <= y1))
-            lines = shapely.linestrings(np.stack([start[near], end[near]], axis=1))
-            part = shapely.length(lines)
-            # a segment the region covers is its own intersection with it; cut the others
-            shapely.prepare(region.shape)
-            cut = np.flatnonzero(~shapely.covers(region.shape, lines))
-            part[cut] = shapely.length(shapely.intersection(lines[cut], region.shape))
-            point = np.flatnonzero(np.all(start[near] == end[near], axis=1))
-            for k in point.tolist():  # a segment whose ends coincide
-                part[k] = 0.0
-            if len(paths):
-                edges_near, inv = np.unique(owner[near], return_inverse=True)
-                inside = np.bincount(inv, weights=part, minlength=len(edges_near))
-            else:
-                edges_near, inside = owner[near], part
-            s, length = natural[edges_near], self._len[edges_near]
-            inside = np.minimum(inside, s)
-            with np.errstate(invalid="ignore", divide="ignore"):
-                scaled = np.where(length != s, length * (inside / s), inside)
-            inside = np.where(inside > 0.0, scaled, 0.0)
-            for k in np.flatnonzero(s == 0.0).tolist():  # an edge whose ends coincide
-                e = int(edges_near[k])
-                inside[k] = self._len[e] if region.shape.covers(Point(xy[self._u[e]])) else 0.0
+            edges_near, inside = self._inside_region(region, segments)
             hit = inside > 0.0
             if not hit.any():
                 self.warnings.append(f"region {rid!r} touches no edge; no route can cross it")
@@ -533,6 +485,55 @@ class TopologicalMap:
         # integer costs, in whole quanta per edge (cors.core.cost): a route's cost is their sum
         self._q_len = quanta(self._len)
         self._q_in = quanta(v_all)
+
+    def _segments(self) -> _Segments:
+        """One row per straight segment of the edges: a straight edge is one, a polyline several."""
+        m, xy = len(self._u), self._xy
+        paths = {e: a["path"] for e, a in self._attrs.items() if "path" in a}
+        start, end, owner = xy[self._u], xy[self._v], np.arange(m, dtype=np.int64)
+        natural = self._chord.copy()
+        if paths:
+            straight = np.ones(m, dtype=bool)
+            straight[list(paths)] = False
+            bent = [np.asarray(paths[e], dtype=np.float64) for e in sorted(paths)]
+            start = np.concatenate([start[straight]] + [b[:-1] for b in bent])
+            end = np.concatenate([end[straight]] + [b[1:] for b in bent])
+            owners = [np.full(len(b) - 1, e, dtype=np.int64) for e, b in zip(sorted(paths), bent)]
+            owner = np.concatenate([owner[straight], *owners])
+            for e, path in paths.items():
+                natural[e] = polyline_length(path)
+        lo, hi = np.minimum(start, end), np.maximum(start, end)
+        return _Segments(start, end, lo, hi, owner, natural, bool(paths))
+
+    def _inside_region(self, region: Region, seg: _Segments) -> tuple[np.ndarray, np.ndarray]:
+        """``(edges near the region, e_r of each)``: zero for those that only come near it."""
+        x0, y0, x1, y1 = region.shape.bounds
+        lo, hi = seg.lo, seg.hi
+        meets = (hi[:, 0] >= x0) & (lo[:, 0] <= x1) & (hi[:, 1] >= y0) & (lo[:, 1] <= y1)
+        near = np.flatnonzero(meets)
+        lines = shapely.linestrings(np.stack([seg.start[near], seg.end[near]], axis=1))
+        part = shapely.length(lines)
+        # a segment the region covers is its own intersection with it; cut the others
+        shapely.prepare(region.shape)
+        cut = np.flatnonzero(~shapely.covers(region.shape, lines))
+        part[cut] = shapely.length(shapely.intersection(lines[cut], region.shape))
+        point = np.flatnonzero(np.all(seg.start[near] == seg.end[near], axis=1))
+        for k in point.tolist():  # a segment whose ends coincide
+            part[k] = 0.0
+        if seg.bent:
+            edges_near, inv = np.unique(seg.owner[near], return_inverse=True)
+            inside = np.bincount(inv, weights=part, minlength=len(edges_near))
+        else:
+            edges_near, inside = seg.owner[near], part
+        s, length = seg.natural[edges_near], self._len[edges_near]
+        inside = np.minimum(inside, s)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            scaled = np.where(length != s, length * (inside / s), inside)
+        inside = np.where(inside > 0.0, scaled, 0.0)
+        for k in np.flatnonzero(s == 0.0).tolist():  # an edge whose ends coincide
+            e = int(edges_near[k])
+            inside[k] = self._len[e] if region.shape.covers(Point(self._xy[self._u[e]])) else 0.0
+        return edges_near, inside
 
     def _heuristic_scale(self) -> float:
         """The factor ``s`` that keeps ``h(u) = s * |u - goal|`` admissible and consistent.
@@ -836,6 +837,86 @@ class TopologicalMap:
             f"TopologicalMap({len(self._places)} places, {len(self._u)} edges, "
             f"{len(self._regions)} regions)"
         )
+
+
+class _Segments(NamedTuple):
+    """The straight segments of a map's edges, one row each (see ``_segments``)."""
+
+    start: np.ndarray  # (segments, 2) float64
+    end: np.ndarray
+    lo: np.ndarray  # the corners of each segment's bounding box
+    hi: np.ndarray
+    owner: np.ndarray  # (segments,) int64: the edge of each segment
+    natural: np.ndarray  # (edges,) float64: each edge's straight or polyline length
+    bent: bool  # whether any edge is a polyline (more segments than edges)
+
+
+@dataclass
+class _EdgesRead:
+    """The edges kept while a map is read, one item per kept edge in each list, and the
+    problems found (``(number in the input, message)``)."""
+
+    nums: list[int] = field(default_factory=list)  # its number in the input
+    raws: list[Any] = field(default_factory=list)  # the input item (for messages)
+    us: list[int] = field(default_factory=list)
+    vs: list[int] = field(default_factory=list)
+    explicit: dict[int, float] = field(default_factory=dict)  # its set length (or its path's)
+    oneway_at: list[int] = field(default_factory=list)
+    attrs: dict[int, dict[str, Any]] = field(default_factory=dict)  # the attrs given (but length)
+    problems: list[tuple[int, str]] = field(default_factory=list)
+
+    def keep(
+        self,
+        i: int,
+        edge: Any,
+        ends: tuple[int, int],
+        length: float | None,
+        given: Mapping[str, Any] | None,
+    ) -> None:
+        """Keep input edge ``i`` between place indices ``ends``."""
+        k = len(self.us)
+        if length is not None:
+            self.explicit[k] = length
+        if given:
+            kept = {key: val for key, val in given.items() if key != "length"}
+            if "path" in kept:
+                kept["path"] = tuple(_coords(p) for p in kept["path"])
+            if kept:
+                self.attrs[k] = kept
+            if given.get("oneway", False):
+                self.oneway_at.append(k)
+        self.nums.append(i)
+        self.raws.append(edge)
+        self.us.append(ends[0])
+        self.vs.append(ends[1])
+
+    def keep_only(self, ok: np.ndarray) -> None:
+        """Drop the kept edges where ``ok`` is False, renumbering the rest."""
+        keep = np.flatnonzero(ok).tolist()
+        self.nums, self.raws = [self.nums[k] for k in keep], [self.raws[k] for k in keep]
+        self.us, self.vs = [self.us[k] for k in keep], [self.vs[k] for k in keep]
+        renumber = {k: j for j, k in enumerate(keep)}
+        self.attrs = {renumber[k]: a for k, a in self.attrs.items() if k in renumber}
+        self.oneway_at = [renumber[k] for k in self.oneway_at if k in renumber]
+        self.explicit = {renumber[k]: x for k, x in self.explicit.items() if k in renumber}
+
+
+def _set_length(length: Any, path: Sequence[Any] | None) -> float | None | str:
+    """An edge's set length (or its path's length), None for neither, or why it is bad."""
+    if length is not None:
+        not_number = isinstance(length, bool) or not isinstance(length, numbers.Real)
+        if not_number or not math.isfinite(length):
+            return f"length must be a finite number, got {length!r}"
+        length = float(length)
+        if length < QUANTUM:
+            return f"length must be positive (at least {QUANTUM:g} m), got {length:g}"
+        return length
+    if path is not None:
+        length = polyline_length(path)
+        if length < QUANTUM:
+            return f"length must be positive (at least {QUANTUM:g} m), got {length:g}"
+        return length
+    return None
 
 
 def _parse_edge(edge: object) -> tuple[Any, Any, Any, Mapping[str, Any] | None] | str:
