@@ -69,121 +69,176 @@ def parse_geojson(
     (a straight line when the geometry has no coordinates) and keeps its ``properties``
     as edge metadata. A self-loop is dropped with a warning.
     """
-    features = _features(data, source)
-    out = Nav2Graph()
-    problems: list[str] = []
-    by_node_id: dict[int, tuple[Place, int]] = {}
-    edge_features: list[tuple[int, Mapping[str, Any], Mapping[str, Any]]] = []
-    seen_places: dict[Place, int] = {}
-    reported: set[int] = set()  # node ids of nodes already reported as bad
-    for i, feature in enumerate(features):
+    reader = _GraphReader(base_dir, images_root)
+    for i, feature in enumerate(_features(data, source)):
+        reader.feature(i, feature)
+    reader.edges()
+    if reader.problems:
+        raise MapError(reader.problems, source)
+    return reader.out
+
+
+class _GraphReader:
+    """Reads a route graph's features into a :class:`Nav2Graph`: nodes and regions as they
+    come, edges once every node is known; every problem is kept, one line each."""
+
+    def __init__(self, base_dir: str | Path | None, images_root: str | Path | None):
+        self.base_dir, self.images_root = base_dir, images_root
+        self.out = Nav2Graph()
+        self.problems: list[str] = []
+        self.by_node_id: dict[int, tuple[Place, int]] = {}  # node id -> (place, feature)
+        self.seen_places: dict[Place, int] = {}  # place -> feature
+        self.reported: set[int] = set()  # node ids of nodes already reported as bad
+        self.edge_features: list[tuple[int, Mapping[str, Any], Mapping[str, Any]]] = []
+        self.edge_ids: dict[int, int] = {}  # edge id -> feature
+        self.arcs: dict[tuple[int, int], int] = {}  # (startid, endid) -> feature
+
+    def feature(self, i: int, feature: Any) -> None:
+        """Read feature ``i``: a node or a region now, an edge later (:meth:`edges`)."""
         geometry, props, problem = _parts(feature)
         if problem:
-            problems.append(f"feature {i}: {problem}")
-            continue
+            self.problems.append(f"feature {i}: {problem}")
+            return
         kind = geometry.get("type") if geometry is not None else None
         if kind == "Point":
-            where = _where(i, "node", props)
-            nid = props.get("id")
-            if not _is_id(nid):
-                problems.append(f"{where}: 'id' must be a non-negative integer, got {nid!r}")
-                continue
-            if nid in by_node_id:
-                problems.append(f"{where}: duplicate node id {nid} (first in feature {by_node_id[nid][1]})")
-                continue
-            reported.add(nid)
-            pid = props.get("place", str(nid))
-            if not isinstance(pid, str) or not pid:
-                problems.append(f"{where}: 'place' must be a non-empty string, got {pid!r}")
-                continue
-            if pid in seen_places:
-                problems.append(f"{where}: duplicate place id {pid!r} (first in feature {seen_places[pid]})")
-                continue
-            xy = _point(geometry.get("coordinates"))
-            if xy is None:
-                problems.append(
-                    f"{where}: coordinates must be two finite numbers [x, y], got {geometry.get('coordinates')!r}"
-                )
-                continue
-            reported.discard(nid)
-            by_node_id[nid] = (pid, i)
-            seen_places[pid] = i
-            out.places[pid] = xy
-            if isinstance(props.get("name"), str):
-                out.names[pid] = props["name"]
-            out.place_meta[pid] = {"nav2": dict(props)}
+            self.node(i, geometry, props)
         elif kind in EDGE_TYPES:
-            edge_features.append((i, geometry, props))
+            self.edge_features.append((i, geometry, props))
         elif kind == "Polygon":
-            region, problem = _region(geometry, props, base_dir, images_root)
+            region, problem = _region(geometry, props, self.base_dir, self.images_root)
             if problem:
-                problems.append(f"{_where(i, 'region', props, key='region')}: {problem}")
+                self.problems.append(f"{_where(i, 'region', props, key='region')}: {problem}")
             else:
-                out.regions.append(region)
+                self.out.regions.append(region)
         else:
-            out.warnings.append(f"feature {i}: a {kind} geometry is not part of a route graph; ignored")
+            self.out.warnings.append(
+                f"feature {i}: a {kind} geometry is not part of a route graph; ignored"
+            )
 
-    edge_ids: dict[int, int] = {}
-    arcs: dict[tuple[int, int], int] = {}
-    for i, geometry, props in edge_features:
+    def node(self, i: int, geometry: Mapping[str, Any], props: Mapping[str, Any]) -> None:
+        """Read a ``Point`` feature: a node, and so a place."""
+        where = _where(i, "node", props)
+        nid = props.get("id")
+        if not _is_id(nid):
+            self.problems.append(f"{where}: 'id' must be a non-negative integer, got {nid!r}")
+            return
+        if nid in self.by_node_id:
+            first = self.by_node_id[nid][1]
+            self.problems.append(f"{where}: duplicate node id {nid} (first in feature {first})")
+            return
+        self.reported.add(nid)
+        pid = props.get("place", str(nid))
+        if not isinstance(pid, str) or not pid:
+            self.problems.append(f"{where}: 'place' must be a non-empty string, got {pid!r}")
+            return
+        if pid in self.seen_places:
+            first = self.seen_places[pid]
+            self.problems.append(f"{where}: duplicate place id {pid!r} (first in feature {first})")
+            return
+        xy = _point(geometry.get("coordinates"))
+        if xy is None:
+            self.problems.append(
+                f"{where}: coordinates must be two finite numbers [x, y], "
+                f"got {geometry.get('coordinates')!r}"
+            )
+            return
+        self.reported.discard(nid)
+        self.by_node_id[nid] = (pid, i)
+        self.seen_places[pid] = i
+        self.out.places[pid] = xy
+        if isinstance(props.get("name"), str):
+            self.out.names[pid] = props["name"]
+        self.out.place_meta[pid] = {"nav2": dict(props)}
+
+    def edges(self) -> None:
+        """Read the edge features, now that every node is known."""
+        for i, geometry, props in self.edge_features:
+            self.edge(i, geometry, props)
+
+    def edge(self, i: int, geometry: Mapping[str, Any], props: Mapping[str, Any]) -> None:
+        """Read a ``MultiLineString`` or ``LineString`` feature: an edge from startid to endid."""
         where = _where(i, "edge", props)
         eid = props.get("id")
         if not _is_id(eid):
-            problems.append(f"{where}: 'id' must be a non-negative integer, got {eid!r}")
-            continue
-        if eid in edge_ids:
-            problems.append(f"{where}: duplicate edge id {eid} (first in feature {edge_ids[eid]})")
-            continue
-        edge_ids[eid] = i
+            self.problems.append(f"{where}: 'id' must be a non-negative integer, got {eid!r}")
+            return
+        if eid in self.edge_ids:
+            first = self.edge_ids[eid]
+            self.problems.append(f"{where}: duplicate edge id {eid} (first in feature {first})")
+            return
+        self.edge_ids[eid] = i
+        ends = self.ends(where, props)
+        if ends is None:
+            return
+        start, end = ends
+        if start == end:
+            self.out.warnings.append(
+                f"{where}: self-loop at node {start} dropped (a route never returns to a place)"
+            )
+            return
+        u, v = self.by_node_id[start][0], self.by_node_id[end][0]
+        path, problem = _polyline(geometry, self.out.places[u], self.out.places[v], start, end)
+        if problem:
+            self.problems.append(f"{where}: {problem}")
+            return
+        if (start, end) in self.arcs:
+            first = self.arcs[start, end]
+            self.problems.append(
+                f"{where}: a second edge from node {start} to node {end} "
+                f"(the first is feature {first})"
+            )
+            return
+        chord = (self.out.places[u], self.out.places[v])
+        if _path_length(path or chord) < QUANTUM and "length" not in props:
+            self.problems.append(
+                f"{where}: the edge has zero length "
+                f"(nodes {start} and {end} are at the same position)"
+            )
+            return
+        self.arcs[start, end] = i
+        attrs, problem = _edge_attrs(eid, geometry, props, path)
+        if problem:
+            self.problems.append(f"{where}: {problem}")
+            return
+        self.out.edges.append([u, v, attrs])
+
+    def ends(self, where: str, props: Mapping[str, Any]) -> tuple[int, int] | None:
+        """The node ids an edge joins, or None with its problems added."""
         ends = []
         for key in ("startid", "endid"):
             nid = props.get(key)
             if key not in props:
-                problems.append(f"{where}: no '{key}'")
+                self.problems.append(f"{where}: no '{key}'")
             elif not _is_id(nid):
-                problems.append(f"{where}: '{key}' must be a non-negative integer, got {nid!r}")
-            elif nid in reported:
+                self.problems.append(
+                    f"{where}: '{key}' must be a non-negative integer, got {nid!r}"
+                )
+            elif nid in self.reported:
                 pass  # its node is already reported
-            elif nid not in by_node_id:
-                problems.append(f"{where}: {key} {nid} is not the id of a node")
+            elif nid not in self.by_node_id:
+                self.problems.append(f"{where}: {key} {nid} is not the id of a node")
             else:
                 ends.append(nid)
-        if len(ends) != 2:
-            continue
-        start, end = ends
-        if start == end:
-            out.warnings.append(
-                f"{where}: self-loop at node {start} dropped (a route never returns to a place)"
-            )
-            continue
-        u, v = by_node_id[start][0], by_node_id[end][0]
-        path, problem = _polyline(geometry, out.places[u], out.places[v], start, end)
-        if problem:
-            problems.append(f"{where}: {problem}")
-            continue
-        if (start, end) in arcs:
-            problems.append(f"{where}: a second edge from node {start} to node {end} (the first is feature {arcs[start, end]})")
-            continue
-        if _path_length(path or (out.places[u], out.places[v])) < QUANTUM and "length" not in props:
-            problems.append(f"{where}: the edge has zero length (nodes {start} and {end} are at the same position)")
-            continue
-        arcs[start, end] = i
-        attrs: dict[str, Any] = {"oneway": True, "id": eid, "meta": _edge_meta(geometry, props)}
-        if path is not None:
-            attrs["path"] = path
-        if "length" in props:
-            length = props["length"]
-            if isinstance(length, bool) or not isinstance(length, numbers.Real) or not math.isfinite(length):
-                problems.append(f"{where}: 'length' must be a finite number, got {length!r}")
-                continue
-            if length < QUANTUM:
-                problems.append(f"{where}: 'length' must be positive (at least {QUANTUM:g} m), got {length!r}")
-                continue
-            attrs["length"] = float(length)
-        out.edges.append([u, v, attrs])
-    if problems:
-        raise MapError(problems, source)
-    return out
+        return (ends[0], ends[1]) if len(ends) == 2 else None
+
+
+def _edge_attrs(
+    eid: int, geometry: Mapping[str, Any], props: Mapping[str, Any], path: list[Any] | None
+) -> tuple[dict[str, Any], str | None]:
+    """An edge's attrs for :class:`TopologicalMap` (its id, metadata, polyline, set length),
+    or why its ``length`` is bad."""
+    attrs: dict[str, Any] = {"oneway": True, "id": eid, "meta": _edge_meta(geometry, props)}
+    if path is not None:
+        attrs["path"] = path
+    if "length" in props:
+        length = props["length"]
+        not_number = isinstance(length, bool) or not isinstance(length, numbers.Real)
+        if not_number or not math.isfinite(length):
+            return attrs, f"'length' must be a finite number, got {length!r}"
+        if length < QUANTUM:
+            return attrs, f"'length' must be positive (at least {QUANTUM:g} m), got {length!r}"
+        attrs["length"] = float(length)
+    return attrs, None
 
 
 def map_from_geojson(
