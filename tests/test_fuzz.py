@@ -187,6 +187,26 @@ def test_mutated_map_files_give_a_message_or_a_result(tmp_path, example):
         invoke(["plan", str(path), "-s", places[0], "-g", places[-1], "--planner", "uniform"], what)
 
 
+NAV2_GRAPH = ROOT / "tests" / "data" / "nav2" / "patterns.geojson"
+NAV2_CASES = 40
+
+
+def test_mutated_nav2_graphs_give_a_message_or_a_result(tmp_path):
+    # the Nav2 reader mends much (geometry, ids, parallel edges): whatever it is given, it
+    # must answer with a map, warnings or one error, never a traceback
+    data = json.loads(NAV2_GRAPH.read_text("utf-8"))
+    rng = random.Random(f"{SEED}-nav2")
+    for i in range(NAV2_CASES):
+        mutated = data
+        for _ in range(rng.randint(1, 3)):
+            mutated = mutate_data(mutated, rng)
+        path = tmp_path / f"case{i}.geojson"
+        path.write_text(json.dumps(mutated, allow_nan=True), "utf-8")
+        what = f"nav2 case {i} ({path})"
+        invoke(["check", str(path)], what)
+        invoke(["plan", str(path), "-s", "5", "-g", "0", "--ranking", "wet > len", "--geojson"], what)
+
+
 PLACES = "places: {a: [0, 0], b: [1, 0], c: [2, 0]}\n"
 
 

@@ -5,16 +5,26 @@ from __future__ import annotations
 import copy
 import json
 import math
+from itertools import pairwise
+from pathlib import Path
 
 import networkx as nx
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from cors import MapError, NoRoute, load_map, search
 from cors.maps.files import load_regions
-from cors.maps.nav2 import map_from_geojson, map_to_geojson, parse_geojson, route_feature
+from cors.maps.nav2 import (
+    is_virtual,
+    map_from_geojson,
+    map_to_geojson,
+    nav2_route,
+    parse_geojson,
+    route_feature,
+)
 from tests.conftest import EXAMPLES
+from tests.strategies import nav2_graphs
 
 
 def node(nid, x, y, **props):
@@ -200,35 +210,267 @@ def test_the_ranking_reads_in_region_lengths_along_polylines(sample):
     assert route.inside["ramp"] == pytest.approx(2 * math.hypot(1, 0.4))
 
 
-@st.composite
-def directed_graphs(draw):
-    n = draw(st.integers(2, 7))
-    xy = draw(st.lists(st.tuples(st.integers(0, 20), st.integers(0, 20)), min_size=n, max_size=n, unique=True))
-    pairs = [(u, v) for u in range(n) for v in range(n) if u != v]
-    chosen = draw(st.lists(st.sampled_from(pairs), unique=True, max_size=len(pairs)))
-    bends = draw(st.lists(st.tuples(st.integers(-5, 25), st.integers(-5, 25)), min_size=len(chosen), max_size=len(chosen)))
-    features = [node(i, float(x), float(y)) for i, (x, y) in enumerate(xy)]
-    for k, ((u, v), bend) in enumerate(zip(chosen, bends)):
-        features.append(edge(100 + k, u, v, xy[u], bend, xy[v]))
-    return {"type": "FeatureCollection", "features": features}, xy, chosen, bends
+def multidigraph(edges):
+    """The oracle: Nav2's graph as a networkx MultiDiGraph, every edge feature one edge."""
+    graph = nx.MultiDiGraph()
+    for start, end, length in edges:
+        graph.add_edge(str(start), str(end), weight=length)
+    return graph
 
 
-@given(directed_graphs(), st.data())
-def test_shortest_routes_on_random_nav2_graphs_match_networkx_digraph(graph, data):
-    collection, xy, chosen, bends = graph
-    tmap = map_from_geojson(collection)
-    reference = nx.DiGraph()
-    reference.add_nodes_from(str(i) for i in range(len(xy)))
-    for (u, v), bend in zip(chosen, bends):
-        reference.add_edge(str(u), str(v), weight=math.dist(xy[u], bend) + math.dist(bend, xy[v]))
-    start, goal = data.draw(st.sampled_from(list(reference.nodes))), data.draw(st.sampled_from(list(reference.nodes)))
-    if not nx.has_path(reference, start, goal):
-        with pytest.raises(NoRoute):
-            search(tmap, start, goal)
+def feature_ends(collection):
+    """{feature index: (startid, endid, id)} of every edge feature."""
+    return {
+        i: (f["properties"]["startid"], f["properties"]["endid"], f["properties"]["id"])
+        for i, f in enumerate(collection["features"])
+        if f["geometry"]["type"] in ("LineString", "MultiLineString")
+    }
+
+
+@given(nav2_graphs(), st.data())
+def test_routes_on_graphs_made_by_nav2s_rules_are_shortest_and_follow_edge_directions(graph, data):
+    collection, edges = graph
+    tmap = map_from_geojson(collection)  # every graph Nav2 loads, loads
+    reference = multidigraph(edges)
+    nodes = sorted({str(f["properties"]["id"]) for f in collection["features"] if f["geometry"]["type"] == "Point"})
+    start, goal = data.draw(st.sampled_from(nodes)), data.draw(st.sampled_from(nodes))
+    if start not in reference or goal not in reference or not nx.has_path(reference, start, goal):
+        if start != goal:
+            with pytest.raises(NoRoute):
+                search(tmap, start, goal)
         return
     route = search(tmap, start, goal)
-    assert all(reference.has_edge(u, v) for u, v in route.edges)  # never against a direction
+    named = nav2_route(tmap, route.places)
+    assert named.places[0] == start and named.places[-1] == goal
+    assert all(not is_virtual(tmap, p) for p in named.places)
+    ends = feature_ends(collection)
+    for (a, b), eid, feature in zip(pairwise(named.nodes), named.edges, named.features):
+        assert ends[feature] == (a, b, eid)  # an edge feature from a to b: never against it
     assert route.length == pytest.approx(nx.dijkstra_path_length(reference, start, goal))
+
+
+@given(nav2_graphs())
+def test_graphs_made_by_nav2s_rules_export_every_edge_and_load_back_to_the_same_routes(graph):
+    collection, _ = graph
+    ends = sorted((a, b, eid) for a, b, eid in feature_ends(collection).values() if a != b)
+    assume(ends)  # a graph of self-loops alone exports without edges, which Nav2 refuses
+    tmap = map_from_geojson(collection)
+    written = map_to_geojson(tmap)
+    assert sorted(feature_ends(written).values()) == ends  # every edge feature, ids as read
+    again = map_from_geojson(written)
+    assert map_to_geojson(again) == written
+    nodes = [p for p in tmap.places if not is_virtual(tmap, p)]
+    for start in nodes:
+        for goal in nodes:
+            assert shortest(again, start, goal) == pytest.approx(shortest(tmap, start, goal))
+
+
+def shortest(tmap, start, goal):
+    try:
+        return search(tmap, start, goal).length
+    except NoRoute:
+        return None
+
+
+# -- what Nav2 reads is read here: one warning line per kind, never an error -------------
+
+PATTERNS = Path(__file__).parent / "data" / "nav2" / "patterns.geojson"
+"""A hand-made graph with each pattern of Nav2's own graphs that Nav2 loads: a LineString
+nested as a MultiLineString's (feature 8), polylines 2 m off their nodes (11, 12), edge ids
+used twice for different nodes (10020, 10021; node 6 lies where node 1 does), and two edges
+from 4 to 5 along one line (19, 20) and from 5 to 4 along two (21, 22, the second round a
+wet patch)."""
+
+
+def warnings_of(data):
+    return map_from_geojson(data).warnings
+
+
+def with_edges(*edges):
+    """SAMPLE's nodes with these edges alone."""
+    nodes = [f for f in SAMPLE["features"] if f["geometry"]["type"] == "Point"]
+    return {"type": "FeatureCollection", "features": [*copy.deepcopy(nodes), *edges]}
+
+
+def test_each_kind_of_pattern_is_one_warning_line_with_its_count_first_feature_and_remedy():
+    tmap = load_map(PATTERNS)
+    assert tmap.warnings == [
+        (
+            "a geometry that is not a polyline in 1 edge feature, feature 8 (edge id 10001): a "
+            "LineString's coordinates nested one level too deep, as a MultiLineString's; each is "
+            "taken as the straight line between its nodes"
+        ),
+        (
+            "a polyline that does not run from its start node to its end node in 2 edge features "
+            "(gaps up to 2 m), the first feature 11 (edge id 10004): it starts at [10.0, 12.0] but "
+            "node 2 is at [10.0, 10.0] (2 m); the nodes' points are added at its ends (and its lines "
+            "joined), so its length and region overlaps run node to node"
+        ),
+        (
+            "an edge id used before in 2 edge features, the first feature 16 (edge id 10020): first "
+            "used in feature 15; each is kept as its own edge, and a route names its edges by "
+            "feature (edge_features) as well as by id"
+        ),
+        (
+            "a second edge from one node to another along the same line in 1 edge feature, feature "
+            "20 (edge id 10031): from node 4 to node 5 as feature 19; each is kept as one edge with "
+            "the first (an export writes both)"
+        ),
+        (
+            "a second edge from one node to another along a different line in 1 edge feature, "
+            "feature 22 (edge id 10033): from node 5 to node 4 as feature 21; each stays choosable: "
+            "it is split at a virtual place at its midpoint, which routes and exports do not show"
+        ),
+    ]
+
+
+def test_a_linestring_nested_as_a_multilinestrings_is_the_straight_line_between_its_nodes():
+    tmap = load_map(PATTERNS)
+    assert tmap.length("1", "0") == 10.0 and tmap.edge_attrs("1", "0")["path"] is None
+    assert search(tmap, "1", "0").places == ("1", "0")
+
+
+@pytest.mark.parametrize(
+    "geometry, reason",
+    [
+        ({"type": "MultiLineString", "coordinates": [[10, 0], [10, 10]]},
+         "a MultiLineString's coordinates nested one level too shallow, as a LineString's"),
+        ({"type": "LineString", "coordinates": [[10, 0]]}, "the line has fewer than two points"),
+        ({"type": "MultiLineString", "coordinates": [[[10, 0], [10, 5]], [[10, 5]]]},
+         "line 1 has fewer than two points"),
+        ({"type": "MultiLineString", "coordinates": [[[10, 0], [float("inf"), 5], [10, 10]]]},
+         "coordinates must be finite numbers [x, y], got [Infinity, 5]"),
+        ({"type": "LineString", "coordinates": []}, "a LineString needs coordinates [[x, y], ...], got []"),
+        ({"type": "LineString", "coordinates": [[10, 0], "up"]},
+         'coordinates must be finite numbers [x, y], got "up"'),
+    ],
+)
+def test_a_geometry_that_is_not_a_polyline_is_the_straight_line_with_its_reason(geometry, reason):
+    tmap = map_from_geojson(with_edges({"type": "Feature", "geometry": geometry,
+                                        "properties": {"id": 12, "startid": 1, "endid": 2}}))
+    assert tmap.length("1", "2") == 10.0
+    [warning] = tmap.warnings
+    assert f"feature 5 (edge id 12): {reason}; each is taken as the straight line" in warning
+
+
+def test_polylines_away_from_their_nodes_are_joined_to_them_in_one_warning():
+    # eighteen edges of a ladder, each polyline running 2 m beside its nodes (as in a
+    # bringup graph of Nav2's whose polylines end up to 2 m from their nodes)
+    nodes = [node(k, 0.0, 10.0 * k) for k in range(10)] + [node(10 + k, 10.0, 10.0 * k) for k in range(9)]
+    edges = [edge(100 + k, k, k + 1, (2, 10 * k), (2, 10 * k + 10)) for k in range(9)]
+    edges += [edge(200 + k, k, 10 + k, (0, 10 * k + 2), (10, 10 * k + 2)) for k in range(9)]
+    tmap = map_from_geojson({"type": "FeatureCollection", "features": nodes + edges})
+    [warning] = tmap.warnings
+    assert warning.startswith("a polyline that does not run from its start node to its end node in "
+                              "18 edge features (gaps up to 2 m), the first feature 19 (edge id 100): "
+                              "it starts at [2.0, 0.0] but node 0 is at [0.0, 0.0] (2 m)")
+    assert tmap.length("0", "1") == pytest.approx(14.0)  # 2 m out, 10 m along, 2 m back
+    assert tmap.edge_attrs("0", "1")["path"] == [[0, 0], [2, 0], [2, 10], [0, 10]]
+    assert search(tmap, "0", "9").length == pytest.approx(9 * 14.0)
+
+
+def test_the_lines_of_a_multilinestring_that_do_not_meet_are_joined_in_order():
+    geometry = {"type": "MultiLineString", "coordinates": [[[10, 0], [10, 4]], [[10, 6], [10, 10]]]}
+    tmap = map_from_geojson(with_edges({"type": "Feature", "geometry": geometry,
+                                        "properties": {"id": 12, "startid": 1, "endid": 2}}))
+    assert tmap.edge_attrs("1", "2")["path"] == [[10, 0], [10, 4], [10, 6], [10, 10]]
+    assert "line 1 starts 2 m from where line 0 ends" in tmap.warnings[0]
+
+
+def test_edges_that_share_an_id_are_distinct_edges_and_routes_name_them_by_feature():
+    tmap = load_map(PATTERNS)
+    assert tmap.edge_attrs("4", "1")["id"] == tmap.edge_attrs("4", "6")["id"] == 10021
+    one, other = nav2_route(tmap, ("4", "1")), nav2_route(tmap, ("4", "6"))
+    assert one.edges == other.edges == (10021,)
+    assert one.features == (17,) and other.features == (18,)
+
+
+def test_a_second_edge_along_the_same_line_is_one_edge_and_an_export_writes_both():
+    tmap = load_map(PATTERNS)
+    assert tmap.successors("4").count("5") == 1
+    assert nav2_route(tmap, ("4", "5")).edges == (10030,)  # the first feature names the edge
+    written = [f["properties"]["id"] for f in map_to_geojson(tmap)["features"]
+               if f["properties"].get("startid") == 4 and f["properties"].get("endid") == 5]
+    assert written == [10030, 10031]
+
+
+def test_a_second_edge_along_another_line_stays_choosable():
+    tmap = load_map(PATTERNS)
+    straight, detour = search(tmap, "5", "4"), search(tmap, "5", "4", "wet > len")
+    assert straight.places == ("5", "4") and straight.inside == {"wet": pytest.approx(2.0)}
+    assert detour.length == pytest.approx(2 * math.hypot(5, 5)) and detour.inside == {}
+    named = nav2_route(tmap, detour.places)
+    assert named.places == ("5", "4") and named.nodes == (5, 4)
+    assert named.edges == (10033,) and named.features == (22,)
+
+
+def test_a_virtual_place_is_the_midpoint_of_the_split_polyline_and_marked_so():
+    tmap = load_map(PATTERNS)
+    [virtual] = [p for p in tmap.places if is_virtual(tmap, p)]
+    assert tmap.position(virtual) == (25.0, 5.0)  # half way along (20, 10) - (25, 5) - (20, 0)
+    assert tmap.place_meta(virtual)["nav2_virtual"] == {"feature": 22, "id": 10033, "inserted": False}
+
+
+def test_a_route_feature_through_a_split_edge_shows_neither_its_place_nor_its_point():
+    data = with_edges(
+        edge(20, 1, 2, (10, 0), (10, 10)),
+        edge(21, 1, 2, (10, 0), (14, 0), (14, 10), (10, 10)),
+        polygon("wet", [(9, 4), (11, 4), (11, 6), (9, 6), (9, 4)]),
+    )
+    tmap = map_from_geojson(data)
+    route = search(tmap, "1", "2", "wet > len")
+    assert len(route.places) == 3  # through the virtual place at (14, 5), added to the polyline
+    feature = route_feature(tmap, route.places, {})
+    assert feature["geometry"]["coordinates"] == [[10, 0], [14, 0], [14, 10], [10, 10]]
+    assert feature["properties"]["places"] == ["1", "2"] and feature["properties"]["edges"] == [21]
+
+
+def test_the_export_of_a_graph_with_a_split_edge_writes_it_as_read():
+    data = with_edges(edge(20, 1, 2, (10, 0), (10, 10)), edge(21, 1, 2, (10, 0), (14, 0), (14, 10), (10, 10)))
+    tmap = map_from_geojson(data)
+    written = map_to_geojson(tmap)
+    assert [f for f in written["features"] if f["geometry"]["type"] == "MultiLineString"] == data["features"][5:]
+    assert sum(f["geometry"]["type"] == "Point" for f in written["features"]) == 5  # no virtual node
+
+
+def test_an_edge_between_nodes_at_one_position_takes_the_least_length():
+    data = copy.deepcopy(SAMPLE)
+    data["features"].insert(5, node(7, 20.0, 0.0))
+    data["features"].append(edge(98, 4, 7, (20, 0), (20, 0)))
+    tmap = map_from_geojson(data)
+    assert tmap.length("4", "7") == 1e-6
+    assert ("an edge between two nodes at one position in 1 edge feature, feature 17 (edge id 98): "
+            "nodes 4 and 7 are both at [20.0, 0.0]; each is given the least length, 1e-06 m") in tmap.warnings
+    assert "length" not in map_to_geojson(tmap)["features"][-3]["properties"]
+
+
+def test_a_node_id_used_again_is_the_last_node_with_it_as_in_nav2():
+    data = copy.deepcopy(SAMPLE)
+    data["features"].insert(5, node(4, 20.0, 5.0))  # a second node 4, 5 m from the first
+    tmap = map_from_geojson(data)
+    assert tmap.position("4") == (20.0, 5.0) and len(tmap.places) == 5
+    assert tmap.warnings[0] == (
+        "a node id used again by a later node in 1 node feature, feature 4 (node id 4): used again "
+        "in feature 5; Nav2 takes an id for its last node, so each earlier node is dropped (no edge "
+        "reaches it)"
+    )
+
+
+def test_a_third_coordinate_is_ignored_with_a_warning():
+    data = broken(1, lambda f: f["geometry"].update(coordinates=[10.0, 0.0, 0.3]))
+    tmap = map_from_geojson(data)
+    assert tmap.position("1") == (10.0, 0.0)
+    assert tmap.warnings[0].startswith("a third coordinate (a height) in 1 feature, feature 1 (node id 1)")
+
+
+def test_export_keeps_every_nodes_and_edges_properties_as_read():
+    source = json.loads(PATTERNS.read_text())
+    written = map_to_geojson(load_map(PATTERNS))
+    def props(data):
+        return sorted(json.dumps(f["properties"], sort_keys=True) for f in data["features"])
+    assert props(written) == props(source)  # metadata, operations, cost, overridable, frame, ids
+    again = map_from_geojson(written)
+    assert map_to_geojson(again) == written
 
 
 # -- writing and round trips -----------------------------------------------------------
@@ -361,13 +603,6 @@ def test_an_unknown_node_is_named():
     assert problems(data) == ["feature 7 (edge id 12): endid 99 is not the id of a node"]
 
 
-def test_a_polyline_whose_end_is_off_its_node_is_named():
-    data = broken(7, lambda f: f["geometry"].update(coordinates=[[[10, 0], [10, 9.5]]]))
-    [msg] = problems(data)
-    assert msg.startswith("feature 7 (edge id 12): the polyline ends at [10.0, 9.5] but node 2 is at [10.0, 10.0]")
-    assert "at most 0.001 m" in msg
-
-
 def test_ends_within_the_tolerance_are_snapped_to_the_nodes():
     data = broken(7, lambda f: f["geometry"].update(coordinates=[[[10, 0.0004], [10, 10]]]))
     graph = parse_geojson(data)
@@ -375,24 +610,23 @@ def test_ends_within_the_tolerance_are_snapped_to_the_nodes():
     assert path[0] == (10.0, 0.0)
 
 
-def test_non_finite_coordinates_are_named(tmp_path):
+def test_non_finite_node_coordinates_are_named(tmp_path):
     path = tmp_path / "nan.geojson"
     path.write_text(json.dumps(broken(2, lambda f: f["geometry"].update(coordinates=[float("nan"), 0]))))
     with pytest.raises(MapError) as info:
         load_map(path)
     # one line for the node; its edges are not reported again as edges to an unknown node
     assert info.value.problems == ["feature 2 (node id 2): coordinates must be two finite numbers [x, y], got [nan, 0]"]
-    data = broken(8, lambda f: f["geometry"].update(coordinates=[[[10, 10], [float("inf"), 12], [0, 10]]]))
-    assert problems(data) == ["feature 8 (edge id 13): coordinates must be finite numbers [x, y], got [inf, 12]"]
 
 
-def test_a_duplicate_node_id_and_a_bad_id_are_named():
-    data = copy.deepcopy(SAMPLE)
-    data["features"][3]["properties"]["id"] = 2
-    data["features"][4]["properties"]["id"] = "four"
-    found = problems(data)
-    assert "feature 3 (node id 2): duplicate node id 2 (first in feature 2)" in found
-    assert "feature 4 (node id 'four'): 'id' must be a non-negative integer, got 'four'" in found
+def test_a_bad_node_id_is_named():
+    data = broken(4, lambda f: f["properties"].update(id="four"))
+    assert "feature 4 (node id 'four'): 'id' must be a non-negative integer, got 'four'" in problems(data)
+
+
+def test_an_edge_id_that_is_not_an_integer_is_named():
+    data = broken(7, lambda f: f["properties"].update(id="twelve"))
+    assert problems(data) == ["feature 7 (edge id 'twelve'): 'id' must be a non-negative integer, got 'twelve'"]
 
 
 def test_a_file_that_is_not_a_feature_collection_is_named():
@@ -400,17 +634,17 @@ def test_a_file_that_is_not_a_feature_collection_is_named():
         parse_geojson({"type": "Feature"})
 
 
-def test_a_second_edge_in_the_same_direction_is_named():
-    data = copy.deepcopy(SAMPLE)
-    data["features"].insert(10, edge(99, 1, 2, (10, 0), (10, 10)))
-    assert problems(data) == ["feature 10 (edge id 99): a second edge from node 1 to node 2 (the first is feature 7)"]
-
-
-def test_an_edge_between_nodes_at_one_position_is_named():
-    data = copy.deepcopy(SAMPLE)
-    data["features"].insert(5, node(7, 20.0, 0.0))
-    data["features"].append(edge(98, 4, 7, (20, 0), (20, 0)))
-    assert problems(data) == ["feature 17 (edge id 98): the edge has zero length (nodes 4 and 7 are at the same position)"]
+def test_a_file_without_nodes_or_without_edges_is_one_line():
+    points = [f for f in SAMPLE["features"] if f["geometry"]["type"] == "Point"]
+    lines = [f for f in SAMPLE["features"] if f["geometry"]["type"] == "MultiLineString"]
+    no_edges = {"type": "FeatureCollection", "features": points}
+    assert problems(no_edges) == [
+        "the file has no edge (a LineString or MultiLineString feature); a route graph needs nodes and edges"
+    ]
+    no_nodes = {"type": "FeatureCollection", "features": lines}
+    assert problems(no_nodes) == [
+        "the file has no node (a Point feature); a route graph needs nodes and edges"
+    ]
 
 
 def test_a_bad_region_is_named_by_its_feature():
