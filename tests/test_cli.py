@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 from typer.testing import CliRunner
 
@@ -154,7 +155,7 @@ def test_export_nav2_writes_a_graph_that_plans_like_the_map(tmp_path):
     assert "6 nodes, 12 edges, 2 regions" in result.stdout
     plan = run("plan", str(out), "-s", "entrance", "-g", "backroom", "--ranking", "wet > len > sticker", "--json")
     assert json.loads(plan.stdout)["route"] == ["entrance", "front_left", "front_mid", "front_right", "backroom"]
-    assert run("check", str(out)).stdout.strip().endswith("6 places, 12 edges, 2 regions")
+    assert run("check", str(out)).stdout.strip().endswith("6 nodes, 12 edges (0 one-way), 2 regions")
 
 
 def test_export_an_unknown_format_and_a_bad_graph_are_one_line_errors(tmp_path):
@@ -166,6 +167,49 @@ def test_export_an_unknown_format_and_a_bad_graph_are_one_line_errors(tmp_path):
          "properties": {"id": 1, "startid": 0, "endid": 5}},
     ]}))
     one_line_error(run("check", str(bad)), 2, "feature 1 (edge id 1): endid 5 is not the id of a node")
+
+
+NAV2_PATTERNS = str(Path(__file__).parent / "data" / "nav2" / "patterns.geojson")
+
+
+def test_check_summarises_a_nav2_graph_and_warns_once_per_pattern():
+    result = run("check", NAV2_PATTERNS)
+    assert result.exit_code == 0, result.output
+    assert result.stdout.strip() == (
+        f"{NAV2_PATTERNS}: ok — a Nav2 route graph: 7 nodes, 19 edges (1 one-way), 1 region"
+    )
+    warnings = result.stderr.strip().splitlines()
+    assert len(warnings) == 5 and all(w.startswith(f"warning: {NAV2_PATTERNS}: ") for w in warnings)
+
+
+def test_plan_through_a_split_parallel_edge_shows_nav2_nodes_and_edges_only():
+    args = ("plan", NAV2_PATTERNS, "-s", "5", "-g", "4", "--ranking", "wet > len")
+    text = run(*args)
+    assert text.exit_code == 0, text.output
+    assert "route    5 → 4\n" in text.stdout
+    assert json.loads(run(*args, "--json").stdout)["route"] == ["5", "4"]
+    feature = json.loads(run(*args, "--geojson").stdout)
+    assert feature["geometry"]["coordinates"] == [[20, 10], [25, 5], [20, 0]]
+    props = feature["properties"]
+    assert (props["places"], props["nodes"], props["edges"], props["edge_features"]) == (
+        ["5", "4"], [5, 4], [10033], [22]
+    )
+
+
+def test_a_nav2_graph_naming_a_missing_node_is_one_error_line(tmp_path):
+    data = json.loads(Path(NAV2_PATTERNS).read_text())
+    data["features"][9]["properties"]["endid"] = 77
+    path = tmp_path / "missing.geojson"
+    path.write_text(json.dumps(data))
+    one_line_error(run("plan", str(path), "-s", "0", "-g", "2"), 2, "feature 9 (edge id 10002): endid 77 is not the id of a node")
+
+
+def test_export_nav2_of_a_nav2_graph_writes_no_virtual_node(tmp_path):
+    out = tmp_path / "again.geojson"
+    result = run("export", "nav2", NAV2_PATTERNS, "--out", str(out))
+    assert result.exit_code == 0, result.output
+    assert "7 nodes, 19 edges, 1 region" in result.stdout  # every feature, 10030 and 10031 too
+    assert run("check", str(out)).stdout.strip().endswith("7 nodes, 19 edges (1 one-way), 1 region")
 
 
 def test_plan_takes_regions_from_a_separate_file(tmp_path):

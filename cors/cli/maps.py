@@ -16,7 +16,7 @@ from cors.cli.common import EXIT_NO_ROUTE, fail, warn_map
 from cors.core.ranking import as_ranking
 from cors.errors import CorsError
 from cors.maps.files import load_map
-from cors.maps.nav2 import EDGE_TYPES, map_to_geojson, route_feature
+from cors.maps.nav2 import EDGE_TYPES, graph_counts, map_to_geojson, nav2_route, route_feature
 from cors.planners import PLANNERS, FixedRanking, Planner, PlanResult, Problem, make_planner
 
 
@@ -91,7 +91,8 @@ def plan(
     if as_geojson:
         typer.echo(json.dumps(route_feature(tmap, result.route and result.route.places, _plan_summary(result))))
     else:
-        _print_plan(result, getattr(chosen, "label", chosen.name), as_json)
+        shown = None if result.route is None else nav2_route(tmap, result.route.places).places
+        _print_plan(result, shown, getattr(chosen, "label", chosen.name), as_json)
     if result.status == "no_route":
         typer.echo(f"error: no route from {start!r} to {goal!r} on {map_file}", err=True)
         raise typer.Exit(EXIT_NO_ROUTE)
@@ -108,10 +109,14 @@ def _plan_summary(result: PlanResult) -> dict[str, Any]:
     }
 
 
-def _print_plan(result: PlanResult, label: str, as_json: bool) -> None:
+def _print_plan(
+    result: PlanResult, shown: tuple[Any, ...] | None, label: str, as_json: bool
+) -> None:
+    """Print a plan: ``shown`` are the route's places as a user sees them (no virtual places)."""
     route = result.route
     if as_json:
-        out: dict[str, Any] = {"route": None if route is None else list(route.places), **_plan_summary(result)}
+        out: dict[str, Any] = {"route": None if shown is None else list(shown)}
+        out.update(_plan_summary(result))
         if result.upper_bound:
             out["upper_bound"] = True
         if result.judgments:
@@ -120,11 +125,11 @@ def _print_plan(result: PlanResult, label: str, as_json: bool) -> None:
             out["usage"] = dict(result.usage)
         typer.echo(json.dumps(out))
         return
-    if route is None:
+    if route is None or shown is None:
         return
     rows = [
         ("planner", label),
-        ("route", " → ".join(str(p) for p in route.places)),
+        ("route", " → ".join(str(p) for p in shown)),
         ("length", f"{route.length:.2f} m"),
         (
             "inside",
@@ -156,6 +161,15 @@ def check(
     except CorsError as exc:
         fail(str(exc))
     warn_map(map_file, tmap.warnings)
+    nav2 = graph_counts(tmap)
+    if nav2 is not None:  # counted as Nav2 counts them, virtual places left out
+        counts = ", ".join((
+            _count(nav2.nodes, "node"),
+            f"{_count(nav2.edges, 'edge')} ({nav2.oneway} one-way)",
+            _count(nav2.regions, "region"),
+        ))
+        typer.echo(f"{map_file}: ok — a Nav2 route graph: {counts}")
+        return
     n_edges = tmap.number_of_edges()
     counts = ", ".join(
         _count(n, what)
@@ -189,5 +203,8 @@ def export(
     warn_map(map_file, tmap.warnings)
     data = map_to_geojson(tmap, base_dir=out.resolve().parent)
     out.write_text(json.dumps(data, indent=2, allow_nan=False) + "\n", encoding="utf-8")
-    n_edges = sum(1 for f in data["features"] if f["geometry"]["type"] in EDGE_TYPES)
-    typer.echo(f"{out}: {len(tmap.places)} nodes, {n_edges} edges, {len(tmap.region_ids)} regions")
+    kinds = [f["geometry"]["type"] for f in data["features"]]
+    n_nodes, n_edges = kinds.count("Point"), sum(kinds.count(kind) for kind in EDGE_TYPES)
+    n_regions = len(tmap.region_ids)
+    counts = (_count(n_nodes, "node"), _count(n_edges, "edge"), _count(n_regions, "region"))
+    typer.echo(f"{out}: {', '.join(counts)}")
