@@ -198,23 +198,7 @@ def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
         zero = w == 0
         forward = g.reached(ls, zero) if zero.any() else None
         if forward is not None and forward[lt]:
-            # zero at this level; and at the next ones while the goal stays reachable at zero
-            masks = [zero]  # masks[i]: the allowed arcs that cost nothing at levels k .. k + i
-            for c in costs[k + 1 :]:
-                more = masks[-1] if c is None else masks[-1] & (c[g.eid] == 0)
-                if not more.any():
-                    break
-                masks.append(more)
-            reach = {0: forward}
-            lo, hi = 0, len(masks) - 1  # masks[lo] reaches the goal; find the last that does
-            while lo < hi:
-                mid = hi if len(reach) == 1 else (lo + hi + 1) // 2  # the furthest first
-                reach[mid] = g.reached(ls, masks[mid])
-                if reach[mid][lt]:
-                    lo = mid
-                else:
-                    hi = mid - 1
-            keep, k = masks[lo], k + lo + 1
+            keep, k = _zero_levels(g, costs, k, zero, forward, ls, lt)
         else:
             dist = dijkstra(g.csr(w), directed=True, indices=ls)
             if not np.isfinite(dist[lt]):
@@ -246,6 +230,36 @@ def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
             row += 1
         edges.append(int(eid[row]))
     return nodes[path].tolist(), edges
+
+
+def _zero_levels(
+    g: _Arcs,
+    costs: list[np.ndarray | None],
+    k: int,
+    zero: np.ndarray,
+    forward: np.ndarray,
+    ls: int,
+    lt: int,
+) -> tuple[np.ndarray, int]:
+    """The allowed arcs that cost nothing at level ``k`` (``zero``, on which the goal is
+    reached: ``forward``) and at as many next levels as keep the goal reachable at zero
+    cost, and the level after those."""
+    masks = [zero]  # masks[i]: the allowed arcs that cost nothing at levels k .. k + i
+    for c in costs[k + 1 :]:
+        more = masks[-1] if c is None else masks[-1] & (c[g.eid] == 0)
+        if not more.any():
+            break
+        masks.append(more)
+    reach = {0: forward}
+    lo, hi = 0, len(masks) - 1  # masks[lo] reaches the goal; find the last that does
+    while lo < hi:
+        mid = hi if len(reach) == 1 else (lo + hi + 1) // 2  # the furthest first
+        reach[mid] = g.reached(ls, masks[mid])
+        if reach[mid][lt]:
+            lo = mid
+        else:
+            hi = mid - 1
+    return masks[lo], k + lo + 1
 
 
 class _Arcs:
