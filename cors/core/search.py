@@ -140,7 +140,7 @@ LEVELS_FROM = 2000
 """Maps with at least this many places are searched level by level (:func:`_by_levels`)."""
 
 
-def _level_costs(
+def level_costs(
     arrays: MapArrays, n: int, len_at: int, level: list[int | None]
 ) -> list[np.ndarray | None]:
     """Per level, every edge's cost in quanta (float64, exact below 2**53), or None if all zero."""
@@ -184,7 +184,7 @@ def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
     if s == t:
         return [s], []
     arrays = tmap.arrays
-    costs = _level_costs(arrays, n, len_at, level)
+    costs = level_costs(arrays, n, len_at, level)
     g = _Arcs(arrays.arc_src, arrays.arc_dst, arrays.arc_eid, arrays.arc_by_dst, len(arrays.places))
     nodes = np.arange(len(arrays.places), dtype=np.int64)  # current node -> place index
     ls, lt = s, t
@@ -380,7 +380,7 @@ def first_optimal_route(
         )
         nodes.append(v)
         edges.append(e)
-    return _route(tmap, nodes, edges, n, len_at, level)
+    return _route(tmap.arrays, nodes, edges, n, len_at, level)
 
 
 def _vector_dijkstra(root: int, arcs, cost, n: int) -> dict[int, tuple[int, ...]]:
