@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import heapq
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from itertools import count
 
@@ -316,7 +316,9 @@ class _Arcs:
         return used
 
 
-def _edge_costs(tmap: TopologicalMap, n: int, len_at: int, level: list[int | None]):
+def edge_costs(
+    tmap: TopologicalMap, n: int, len_at: int, level: list[int | None]
+) -> Callable[[int], tuple[int, ...]]:
     """``cost(e)``: edge ``e``'s integer cost vector under the levels, computed once per edge."""
     arrays = tmap.arrays
     quanta, q_len = arrays.edge_quanta, arrays.q_len
@@ -357,7 +359,7 @@ def first_optimal_route(
     tmap.require_place(start, "start")
     tmap.require_place(goal, "goal")
     n, len_at, level = levels_of(tmap, ranking)
-    cost = _edge_costs(tmap, n, len_at, level)
+    cost = edge_costs(tmap, n, len_at, level)
     s, t = tmap.index_of(start), tmap.index_of(goal)
     arcs = tmap.arrays.arcs
     back: list[list[tuple[int, int]]] = [[] for _ in arcs]
@@ -415,7 +417,7 @@ def _astar(tmap, start, goal, n, len_at, level, heuristic) -> tuple[list[int], l
             x = hcache[i] = math.floor(scale * math.hypot(px - gx, py - gy))
         return x
 
-    cost = _edge_costs(tmap, n, len_at, level)
+    cost = edge_costs(tmap, n, len_at, level)
 
     def f_key(g: tuple[int, ...], i: int) -> tuple[int, ...]:
         if scale == 0.0:

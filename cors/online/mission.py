@@ -7,9 +7,10 @@ that appears or changes (a text, images for the describer, or a new polygon), a 
 clears, and where the robot is now. With a judge the ranking is updated incrementally
 (:mod:`cors.online.reranking`); ``scratch=True`` sorts every region again at each change
 instead (to measure what the increments save). With a planner instead of a judge, the
-planner plans again on each change. Routes come from :class:`~cors.core.cost_to_go.CostToGo`,
-so a position that is not a place (a point on an edge) plans too, and an update that changes
-nothing but the position asks nothing and costs a walk along next steps.
+planner plans again on each change. Routes come from :class:`~cors.core.replan.GoalSearch`
+(lexicographic A* guided by every place's exact distance to the goal, found once per map), so
+a position that is not a place (a point on an edge) plans from both of its edge's ends, and
+an update that changes nothing but the position asks nothing.
 
 No web code and no I/O: usable from Python, a ROS node, the service (:mod:`cors.serve`)
 or a test. :meth:`Mission.state` is the mission as JSON and :meth:`Mission.restore` takes it
@@ -26,8 +27,8 @@ from typing import Any
 
 from shapely.geometry import Polygon, mapping, shape
 
-from cors.core.cost_to_go import CostToGo, vector
 from cors.core.ranking import Ranking
+from cors.core.replan import GoalSearch, vector
 from cors.core.search import Route
 from cors.core.sort import Judgment, commonsense_sort
 from cors.errors import CorsError, MapError, NoRoute
@@ -120,7 +121,7 @@ class Mission:
     _texts: dict[str, str] = field(default_factory=dict)
     _current: TopologicalMap | None = None
     _incremental: IncrementalRanking | None = None
-    _ctg: CostToGo | None = None
+    _search: GoalSearch | None = None
 
     def __post_init__(self) -> None:
         if (self.judge is None) == (self.planner is None):
@@ -280,11 +281,10 @@ class Mission:
         if self.planner is not None:
             route, status = await self._plan_with_planner(changed_any or first)
         else:
-            if changed_any or self._ctg is None:
-                self._ctg = None
-                tmap, ranking = self.current_map, self.ranking
-                self._ctg = await asyncio.to_thread(CostToGo, tmap, self.goal, ranking)
-            route, status = self._route_from(self.position)
+            tmap = self.current_map
+            if self._search is None or self._search.map is not tmap:
+                self._search = await asyncio.to_thread(GoalSearch, tmap, self.goal)
+            route, status = await asyncio.to_thread(self._route_from, self.position)
         self.route = route
         self.seq += 1
         changed = not first and _places_after(route) != before
@@ -295,21 +295,20 @@ class Mission:
         return update
 
     def _route_from(self, at: Any) -> tuple[Route | None, Status]:
-        ctg = self._ctg
-        assert ctg is not None
-        tmap = self.current_map
+        goal_search = self._search
+        assert goal_search is not None
+        tmap = goal_search.map
         try:
             if isinstance(at, Position):
                 ways = ways_on(tmap, at)
-                costs = [(w.place, vector(tmap, self.ranking, w.length, w.inside)) for w in ways]
-                place, total = ctg.best_entry(costs)
-                way = next(w for w in ways if w.place == place)
-                rest = ctg.route_from(place)
+                entries = [(w.place, vector(tmap, self.ranking, w.length, w.inside)) for w in ways]
+                k, rest = goal_search.route_from(entries, self.ranking)
+                way = ways[k]
                 inside = dict(rest.inside)
                 for r, m in way.inside.items():
                     inside[r] = inside.get(r, 0.0) + m
-                return Route((at, *rest.places), way.length + rest.length, inside, total), Status.OK
-            return ctg.route_from(at), Status.OK
+                return Route((at, *rest.places), way.length + rest.length, inside, rest.cost), Status.OK
+            return goal_search.route(at, self.ranking), Status.OK
         except NoRoute:
             return None, Status.NO_ROUTE
 
@@ -383,8 +382,8 @@ class Mission:
         """After :meth:`restore`: the route from where the robot was, planned again with no
         question asked (the ranking is the one restored)."""
         if self.judge is not None:
-            self._ctg = await asyncio.to_thread(CostToGo, self.current_map, self.goal, self.ranking)
-            self.route, _ = self._route_from(self.position)
+            self._search = await asyncio.to_thread(GoalSearch, self.current_map, self.goal)
+            self.route, _ = await asyncio.to_thread(self._route_from, self.position)
         elif self.seq:
             self.route, _ = await self._plan_with_planner(True)
         return self.route
