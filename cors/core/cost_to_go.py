@@ -22,16 +22,14 @@ is taken.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from types import SimpleNamespace
 
 import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import breadth_first_order, dijkstra
 
-from cors.core.ranking import RankingLike
 from cors.core.cost import QUANTUM
-from cors.core.search import Route, levels_of, route_on
-from cors.core.search import _level_costs as level_costs  # TODO(maps arrays): public view
+from cors.core.ranking import RankingLike
+from cors.core.search import Route, level_costs, levels_of, route_on
 from cors.errors import NoRoute
 from cors.maps.topological import Place, TopologicalMap
 
@@ -47,7 +45,7 @@ class CostToGo:
         tmap.require_place(goal, "goal")
         self.map, self.goal = tmap, goal
         self.levels, self.len_level, level = levels_of(tmap, ranking)
-        arrays = _arrays(tmap)
+        arrays = tmap.arrays
         n = len(arrays.places)
         # the arcs by their head: the reversed graph's rows, so no level sorts them again
         by_dst = np.argsort(arrays.arc_dst, kind="stable")
@@ -56,15 +54,21 @@ class CostToGo:
         t = tmap.index_of(goal)
         reach = np.zeros(n, dtype=bool)
         if len(src):
-            reach[breadth_first_order(_reversed(src, dst, np.ones(len(src)), n), t, directed=True,
-                                      return_predecessors=False)] = True
+            reach[
+                breadth_first_order(
+                    _reversed(src, dst, np.ones(len(src)), n),
+                    t,
+                    directed=True,
+                    return_predecessors=False,
+                )
+            ] = True
         else:
             reach[t] = True
         dist = np.zeros((self.levels, n))
         dist[:, ~reach] = np.inf
         keep = np.flatnonzero(reach[src] & reach[dst])  # the allowed arcs, as indices into by_dst
         src, dst, eid = src[keep], dst[keep], eid[keep]
-        for k, cost in enumerate(level_costs(tmap, self.levels, self.len_level, level)):
+        for k, cost in enumerate(level_costs(tmap.arrays, self.levels, self.len_level, level)):
             w = None if cost is None else cost[eid]
             if w is None or not w.any():
                 continue  # nothing to pay at this level on any arc still allowed
@@ -109,7 +113,9 @@ class CostToGo:
         route = route_on(self.map, self.places_from(place))
         return Route(route.places, route.length, route.inside, self.cost(place))
 
-    def best_entry(self, entries: Sequence[tuple[Place, tuple[int, ...]]]) -> tuple[Place, tuple[int, ...]]:
+    def best_entry(
+        self, entries: Sequence[tuple[Place, tuple[int, ...]]]
+    ) -> tuple[Place, tuple[int, ...]]:
         """Of ``(place, cost to reach it)`` pairs, the one whose total to the goal is least.
 
         For a start that is not a place (a point on an edge): its ways onto the map, each
@@ -131,8 +137,9 @@ class CostToGo:
         return f"CostToGo(goal={self.goal!r}, {self.levels} levels, {len(self._places)} places)"
 
 
-def _level_distance(src: np.ndarray, dst: np.ndarray, w: np.ndarray, reach: np.ndarray,
-                    t: int, n: int) -> np.ndarray:
+def _level_distance(
+    src: np.ndarray, dst: np.ndarray, w: np.ndarray, reach: np.ndarray, t: int, n: int
+) -> np.ndarray:
     """Every place's least cost at one level to the goal ``t`` over the arcs ``src → dst``
     (the allowed ones, sorted by ``dst``), with costs ``w``.
 
@@ -144,8 +151,11 @@ def _level_distance(src: np.ndarray, dst: np.ndarray, w: np.ndarray, reach: np.n
     """
     zero = w == 0
     free = np.zeros(n, dtype=bool)
-    free[breadth_first_order(_reversed(src[zero], dst[zero], w[zero], n), t, directed=True,
-                             return_predecessors=False)] = True
+    free[
+        breadth_first_order(
+            _reversed(src[zero], dst[zero], w[zero], n), t, directed=True, return_predecessors=False
+        )
+    ] = True
     rest = reach & ~free
     d = np.where(reach, 0.0, np.inf)
     if not rest.any():
@@ -156,7 +166,9 @@ def _level_distance(src: np.ndarray, dst: np.ndarray, w: np.ndarray, reach: np.n
     ids = np.full(n, -1, dtype=np.int64)
     ids[rest] = np.arange(1, m + 1)  # node 0 stands for every zero-cost place
     best_exit = np.full(n, np.inf)
-    np.minimum.at(best_exit, src[exits], w[exits])  # one arc per place: csgraph would add duplicates
+    np.minimum.at(
+        best_exit, src[exits], w[exits]
+    )  # one arc per place: csgraph would add duplicates
     leaving = np.flatnonzero(np.isfinite(best_exit))
     small = _reversed(
         np.concatenate([ids[leaving], ids[src[inner]]]),
@@ -169,8 +181,9 @@ def _level_distance(src: np.ndarray, dst: np.ndarray, w: np.ndarray, reach: np.n
     return d
 
 
-def _reversed(src: np.ndarray, dst: np.ndarray, weights: np.ndarray, n: int, *,
-              presorted: bool = True) -> csr_matrix:
+def _reversed(
+    src: np.ndarray, dst: np.ndarray, weights: np.ndarray, n: int, *, presorted: bool = True
+) -> csr_matrix:
     """The arcs ``src → dst`` turned around (rows are heads), as CSR; explicit zero weights
     are kept as arcs. ``presorted``: the arcs are sorted by ``dst`` already."""
     if not presorted:
@@ -181,8 +194,9 @@ def _reversed(src: np.ndarray, dst: np.ndarray, weights: np.ndarray, n: int, *,
     return csr_matrix((weights, src, indptr), shape=(n, n))
 
 
-def vector(tmap: TopologicalMap, ranking: RankingLike | None, length: float,
-           inside: dict[str, float]) -> tuple[int, ...]:
+def vector(
+    tmap: TopologicalMap, ranking: RankingLike | None, length: float, inside: dict[str, float]
+) -> tuple[int, ...]:
     """The vector cost, in whole quanta, of a piece of route with ``length`` metres and
     ``inside`` metres in each region (a part of an edge, from a point on it)."""
     n, len_at, level = levels_of(tmap, ranking)
@@ -194,11 +208,6 @@ def vector(tmap: TopologicalMap, ranking: RankingLike | None, length: float,
         if lv is not None:
             out[lv] += round(metres / QUANTUM)
     return tuple(out)
-
-
-def _arrays(tmap: TopologicalMap) -> SimpleNamespace:
-    return SimpleNamespace(places=tmap.places, arc_src=tmap._arc_src, arc_dst=tmap._arc_dst,
-                           arc_eid=tmap._arc_eid)
 
 
 __all__ = ["CostToGo", "vector"]

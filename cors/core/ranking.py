@@ -42,9 +42,7 @@ class Ranking:
                 seen.add(item)
             if LEN in group and len(group) > 1:
                 others = " = ".join(i for i in group if i != LEN)
-                raise RankingError(
-                    f"'len' must stand alone in its group, not tied with {others}"
-                )
+                raise RankingError(f"'len' must stand alone in its group, not tied with {others}")
         if LEN not in seen:
             raise RankingError(
                 "the ranking has no 'len': say where the route length stands, e.g. 'wet > len'"
@@ -120,7 +118,9 @@ class Ranking:
         if missing:
             problems.append("leaves out region " + ", ".join(repr(r) for r in missing))
         if unknown:
-            problems.append("names " + ", ".join(repr(r) for r in unknown) + ", not a region of the map")
+            problems.append(
+                "names " + ", ".join(repr(r) for r in unknown) + ", not a region of the map"
+            )
         if problems:
             known = ", ".join(repr(r) for r in regions) or "none"
             raise RankingError(
@@ -150,4 +150,3 @@ def all_above_len(reference: Ranking) -> Ranking:
     """``reference``'s order of regions with ``len`` moved below all of them (Oracle ranking)."""
     groups = tuple(tuple(i for i in g if i != LEN) for g in reference.groups)
     return Ranking(tuple(g for g in groups if g) + ((LEN,),))
-

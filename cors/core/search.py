@@ -15,7 +15,7 @@ import heapq
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from itertools import count
+from itertools import count, pairwise
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -41,7 +41,7 @@ class Route:
 
     @property
     def edges(self) -> list[tuple[Place, Place]]:
-        return list(zip(self.places, self.places[1:]))
+        return list(pairwise(self.places))
 
 
 def route_on(tmap: TopologicalMap, places: list[Place] | tuple[Place, ...]) -> Route:
@@ -52,7 +52,7 @@ def route_on(tmap: TopologicalMap, places: list[Place] | tuple[Place, ...]) -> R
     """
     length: list[float] = []
     inside: dict[str, list[float]] = {}
-    for u, v in zip(places, places[1:]):
+    for u, v in pairwise(places):
         length.append(tmap.length(u, v))
         for r, m in tmap.inside(u, v).items():
             inside.setdefault(r, []).append(m)
@@ -63,7 +63,9 @@ def route_on(tmap: TopologicalMap, places: list[Place] | tuple[Place, ...]) -> R
     )
 
 
-def levels_of(tmap: TopologicalMap, ranking: RankingLike | None) -> tuple[int, int, list[int | None]]:
+def levels_of(
+    tmap: TopologicalMap, ranking: RankingLike | None
+) -> tuple[int, int, list[int | None]]:
     """``(number of levels, len's level, level of each map region or None)`` for ``ranking``."""
     if ranking is None:
         return 1, 0, [None] * len(tmap.region_ids)
@@ -114,7 +116,12 @@ def search(
 
 
 def _route(
-    arrays: MapArrays, nodes: list[int], edges: list[int], n: int, len_at: int, level
+    arrays: MapArrays,
+    nodes: list[int],
+    edges: list[int],
+    n: int,
+    len_at: int,
+    level: list[int | None],
 ) -> Route:
     """The :class:`Route` through place indices ``nodes`` along edges ``edges`` (as route_on)."""
     regions = arrays.region_ids
@@ -124,7 +131,7 @@ def _route(
     vec[len_at] = int(arrays.q_len[edges].sum()) if edges else 0
     for e in edges:
         a, b = int(ptr[e]), int(ptr[e + 1])
-        for r, m, q in zip(reg[a:b].tolist(), lens[a:b].tolist(), q_in[a:b].tolist()):
+        for r, m, q in zip(reg[a:b].tolist(), lens[a:b].tolist(), q_in[a:b].tolist(), strict=True):
             inside.setdefault(regions[r], []).append(m)
             if level[r] is not None:
                 vec[level[r]] += q
@@ -140,7 +147,7 @@ LEVELS_FROM = 2000
 """Maps with at least this many places are searched level by level (:func:`_by_levels`)."""
 
 
-def _level_costs(
+def level_costs(
     arrays: MapArrays, n: int, len_at: int, level: list[int | None]
 ) -> list[np.ndarray | None]:
     """Per level, every edge's cost in quanta (float64, exact below 2**53), or None if all zero."""
@@ -159,7 +166,9 @@ def _level_costs(
     return out
 
 
-def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
+def _by_levels(
+    tmap: TopologicalMap, start: Place, goal: Place, n: int, len_at: int, level: list[int | None]
+) -> tuple[list[int], list[int]] | None:
     """Exact lexicographic search, one level after another, with SciPy's compiled graph routines.
 
     It keeps a set of *allowed* arcs, at first every arc, such that every start-to-goal walk
@@ -184,7 +193,7 @@ def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
     if s == t:
         return [s], []
     arrays = tmap.arrays
-    costs = _level_costs(arrays, n, len_at, level)
+    costs = level_costs(arrays, n, len_at, level)
     g = _Arcs(arrays.arc_src, arrays.arc_dst, arrays.arc_eid, arrays.arc_by_dst, len(arrays.places))
     nodes = np.arange(len(arrays.places), dtype=np.int64)  # current node -> place index
     ls, lt = s, t
@@ -225,7 +234,7 @@ def _by_levels(tmap, start, goal, n, len_at, level) -> list[Place] | None:
     rows = np.searchsorted(g.src, path[:-1]).tolist()
     dst, eid = g.dst, g.eid
     edges = []
-    for row, head in zip(rows, path[1:]):
+    for row, head in zip(rows, path[1:], strict=True):
         while dst[row] != head:
             row += 1
         edges.append(int(eid[row]))
@@ -274,7 +283,12 @@ class _Arcs:
         np.cumsum(np.bincount(heads, minlength=self.size), out=indptr[1:])
         return indptr
 
-    def csr(self, weights: np.ndarray | None = None, sel: np.ndarray | None = None, reverse: bool = False) -> csr_matrix:
+    def csr(
+        self,
+        weights: np.ndarray | None = None,
+        sel: np.ndarray | None = None,
+        reverse: bool = False,
+    ) -> csr_matrix:
         """The (selected) arcs as a CSR matrix, explicit zero weights kept as arcs;
         ``reverse`` turns every arc around."""
         if reverse:
@@ -290,8 +304,11 @@ class _Arcs:
             data = weights if order is None else weights[order]
         return csr_matrix((data, heads, self._indptr(tails)), shape=(self.size, self.size))
 
-    def reached(self, root: int, sel: np.ndarray | None = None, reverse: bool = False) -> np.ndarray:
-        """Which nodes ``root`` reaches along the (selected) arcs, or reaches ``root`` if ``reverse``."""
+    def reached(
+        self, root: int, sel: np.ndarray | None = None, reverse: bool = False
+    ) -> np.ndarray:
+        """Which nodes ``root`` reaches along the (selected) arcs, or reaches ``root`` if
+        ``reverse``."""
         seen = np.zeros(self.size, dtype=bool)
         graph = self.csr(None, sel, reverse)
         seen[breadth_first_order(graph, root, directed=True, return_predecessors=False)] = True
@@ -376,11 +393,12 @@ def first_optimal_route(
             (v, e)
             for v, e in arcs[u]
             if v in to_goal
-            and tuple(a + b + c for a, b, c in zip(from_start[u], cost(e), to_goal[v])) == best
+            and tuple(a + b + c for a, b, c in zip(from_start[u], cost(e), to_goal[v], strict=True))
+            == best
         )
         nodes.append(v)
         edges.append(e)
-    return _route(tmap, nodes, edges, n, len_at, level)
+    return _route(tmap.arrays, nodes, edges, n, len_at, level)
 
 
 def _vector_dijkstra(root: int, arcs, cost, n: int) -> dict[int, tuple[int, ...]]:
@@ -392,7 +410,7 @@ def _vector_dijkstra(root: int, arcs, cost, n: int) -> dict[int, tuple[int, ...]
         if d > dist[u]:
             continue  # a stale entry
         for v, e in arcs[u]:
-            dv = tuple(a + b for a, b in zip(d, cost(e)))
+            dv = tuple(a + b for a, b in zip(d, cost(e), strict=True))
             old = dist.get(v)
             if old is None or dv < old:
                 dist[v] = dv
@@ -400,7 +418,15 @@ def _vector_dijkstra(root: int, arcs, cost, n: int) -> dict[int, tuple[int, ...]
     return dist
 
 
-def _astar(tmap, start, goal, n, len_at, level, heuristic) -> tuple[list[int], list[int]] | None:
+def _astar(
+    tmap: TopologicalMap,
+    start: Place,
+    goal: Place,
+    n: int,
+    len_at: int,
+    level: list[int | None],
+    heuristic: bool,
+) -> tuple[list[int], list[int]] | None:
     arrays = tmap.arrays
     arcs, xy = arrays.arcs, arrays.xy
     s, t = tmap.index_of(start), tmap.index_of(goal)
@@ -435,16 +461,18 @@ def _astar(tmap, start, goal, n, len_at, level, heuristic) -> tuple[list[int], l
             continue  # a stale entry: u was reached more cheaply since
         if u == t:
             path, edges = [u], []
-            while parent[path[-1]] is not None:
-                p, e = parent[path[-1]]  # type: ignore[misc]
+            step = parent[u]
+            while step is not None:
+                p, e = step
                 path.append(p)
                 edges.append(e)
+                step = parent[p]
             path.reverse()
             edges.reverse()
             return path, edges
         for v, e in arcs[u]:
             c = cost(e)
-            gv = tuple(a + b for a, b in zip(g, c))
+            gv = tuple(a + b for a, b in zip(g, c, strict=True))
             old = best.get(v)
             if old is None or gv < old:
                 best[v] = gv

@@ -99,7 +99,9 @@ async def commonsense_sort(
     pair: dict[tuple[str, str], int] = {}  # (x, y) -> +1 if x above y, -1 below, 0 tie
 
     async def ask_worth(region: str, rnd: int) -> None:
-        verdict = check_verdict("worth_detour", await judge.worth_detour(instruction, texts[region]))
+        verdict = check_verdict(
+            "worth_detour", await judge.worth_detour(instruction, texts[region])
+        )
         worth[region] = verdict.answer
         record(slots[(region,)], "worth_detour", (region,), verdict, rnd)
 
@@ -158,11 +160,13 @@ async def commonsense_sort(
                 new_order.append((done, items))
                 continue
             pivot = pivots[i]
-            higher, tied, lower = [], [pivot], []
+            higher: list[str] = []
+            tied = [pivot]
+            lower: list[str] = []
             for x in items:
                 if x != pivot:
-                    r = pair[(x, pivot)]
-                    (higher if r > 0 else lower if r < 0 else tied).append(x)
+                    sign = pair[(x, pivot)]
+                    (higher if sign > 0 else lower if sign < 0 else tied).append(x)
             for part, finished in ((higher, False), (tied, True), (lower, False)):
                 if part:
                     new_order.append((finished or len(part) == 1, part))
