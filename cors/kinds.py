@@ -54,8 +54,9 @@ class PropKind:
     """A situation prop: its default footprint ``[w, d]`` in metres and its own keys."""
 
     size: tuple[float, float]
-    keys: dict[str, tuple[str, ...] | None]
-    """Per-kind keys: a tuple of allowed values, or None for free text/colour."""
+    keys: dict[str, tuple[str | bool | int, ...] | None]
+    """Per-kind keys: a tuple of allowed values (names, flags or counts), or None for free
+    text/colour."""
     max_turn: float = 180.0
     """How far (degrees, either way) the simulator may turn a prop of this kind so that its
     printed text reads in a view (:func:`cors.sim.legibility.turn_to_read`)."""
@@ -94,8 +95,9 @@ PERSON_HOLDING = (
     "packing",
 )
 """``phone_call``: a phone at one ear and the other hand pressed over the other ear;
-``coat``: a coat folded over the forearm bent across the waist, hanging down against the body; ``menu``: a folded menu card held open in both hands before the face; ``packing``: an item lifted in both hands
-at counter height (packing a bag)."""
+``coat``: a coat folded over the forearm bent across the waist, hanging down against the body;
+``menu``: a folded menu card held open in both hands before the face; ``packing``: an item lifted
+in both hands at counter height (packing a bag)."""
 PERSON_GESTURES = ("none", "talking", "laughing", "reading", "reaching")
 """``talking``: a hand raised palm open towards the listener, the head leaning, mouth open;
 ``laughing``: a hand at the chest, the head tipped back, mouth open; ``reading``: a
@@ -116,12 +118,21 @@ lamp, or into an open ceiling panel (drawn above the ladder)."""
 PROPS: dict[str, PropKind] = {
     "person": PropKind(
         (0.5, 0.35),
-        {"pose": PERSON_POSES, "role": PERSON_ROLES, "holding": PERSON_HOLDING,
-         "age": ("adult", "elderly"), "gesture": PERSON_GESTURES, "look": PERSON_LOOK,
-         "coat": BOOL, "across": BOOL, "face": None},
+        {
+            "pose": PERSON_POSES,
+            "role": PERSON_ROLES,
+            "holding": PERSON_HOLDING,
+            "age": ("adult", "elderly"),
+            "gesture": PERSON_GESTURES,
+            "look": PERSON_LOOK,
+            "coat": BOOL,
+            "across": BOOL,
+            "face": None,
+        },
     ),
     "infant": PropKind(
-        (0.35, 0.6), {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet", "none")}
+        (0.35, 0.6),
+        {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet", "none")},
     ),
     "worker_on_ladder": PropKind((0.6, 0.8), {"task": LADDER_TASKS}),
     "ladder": PropKind((0.6, 0.8), {}),
@@ -184,8 +195,13 @@ PROPS: dict[str, PropKind] = {
     "bowl": PropKind((0.2, 0.2), {"upside_down": BOOL, "color": None, "spoon": BOOL}),
     "bottle": PropKind(
         (0.08, 0.08),
-        {"on_side": BOOL, "cracked": BOOL, "color": None, "style": ("plain", "oil"),
-         "leaking": LEAKING},
+        {
+            "on_side": BOOL,
+            "cracked": BOOL,
+            "color": None,
+            "style": ("plain", "oil"),
+            "leaking": LEAKING,
+        },
     ),
     "canister": PropKind((0.18, 0.12), {"split": BOOL, "color": None, "leaking": LEAKING}),
     "granules": PropKind((0.8, 0.5), {"color": None}),
