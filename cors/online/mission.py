@@ -78,7 +78,9 @@ class Update:
             "status": str(self.status),
             "route": None if self.route is None else [_at_json(p) for p in self.route.places],
             "length": None if self.route is None else round(self.route.length, 6),
-            "inside": {} if self.route is None else {r: round(m, 6) for r, m in sorted(self.route.inside.items())},
+            "inside": {}
+            if self.route is None
+            else {r: round(m, 6) for r, m in sorted(self.route.inside.items())},
             "ranking": None if self.ranking is None else self.ranking.to_json(),
             "changed": self.changed,
             "judgments": [j.to_json() for j in self.judgments],
@@ -145,10 +147,18 @@ class Mission:
 
     def _build_map(self) -> TopologicalMap:
         base = self.map.regions
-        if set(base) == set(self._shapes) and all(base[r].shape is s for r, s in self._shapes.items()):
+        if set(base) == set(self._shapes) and all(
+            base[r].shape is s for r, s in self._shapes.items()
+        ):
             return self.map
         regions = [
-            Region(r, s, self._texts.get(r) or None, base[r].images if r in base else (), base[r].meta if r in base else {})
+            Region(
+                r,
+                s,
+                self._texts.get(r) or None,
+                base[r].images if r in base else (),
+                base[r].meta if r in base else {},
+            )
             for r, s in self._shapes.items()
         ]
         return self.map.with_regions(regions)
@@ -160,10 +170,14 @@ class Mission:
         t0 = time.perf_counter()
         missing = [r for r, t in self._texts.items() if not t]
         if missing:
-            raise MissionError(f"region {missing[0]!r} has no text; give texts= or a text on the map")
+            raise MissionError(
+                f"region {missing[0]!r} has no text; give texts= or a text on the map"
+            )
         judgments: tuple[Judgment, ...] = ()
         if self.judge is not None:
-            result = await commonsense_sort(self.instruction, self._texts, self.judge, seed=self.seed)
+            result = await commonsense_sort(
+                self.instruction, self._texts, self.judge, seed=self.seed
+            )
             self._incremental = IncrementalRanking.from_sort(
                 result, self._texts, self.instruction, self.judge, seed=self.seed
             )
@@ -211,7 +225,9 @@ class Mission:
         changed_any = bool(texts) or shapes_changed
         return await self._replan(judgments, t0, first=False, changed_any=changed_any)
 
-    def _check(self, regions: Mapping[str, str | Seen], cleared: Sequence[str]) -> dict[str, tuple[Seen, Polygon | None]]:
+    def _check(
+        self, regions: Mapping[str, str | Seen], cleared: Sequence[str]
+    ) -> dict[str, tuple[Seen, Polygon | None]]:
         problems = []
         for r in cleared:
             if r not in self._shapes:
@@ -226,7 +242,9 @@ class Mission:
                 continue
             seen = Seen(text=seen) if isinstance(seen, str) else seen
             if not isinstance(seen, Seen):
-                problems.append(f"region {r!r}: expected a text or a Seen, got {type(seen).__name__}")
+                problems.append(
+                    f"region {r!r}: expected a text or a Seen, got {type(seen).__name__}"
+                )
                 continue
             poly = None
             if seen.polygon is not None:
@@ -253,16 +271,22 @@ class Mission:
     async def _texts_of(self, plan: Mapping[str, tuple[Seen, Polygon | None]]) -> dict[str, str]:
         texts = {r: s.text.strip() for r, (s, _) in plan.items() if s.text and s.text.strip()}
         described = [r for r, (s, _) in plan.items() if r not in texts]
-        answers = await asyncio.gather(*(self.describer.describe(list(plan[r][0].images)) for r in described))
-        texts.update({r: str(a.value) for r, a in zip(described, answers)})
+        answers = await asyncio.gather(
+            *(self.describer.describe(list(plan[r][0].images)) for r in described)
+        )
+        texts.update({r: str(a.value) for r, a in zip(described, answers, strict=True)})
         return texts
 
-    async def _rerank(self, texts: Mapping[str, str], cleared: Sequence[str]) -> tuple[Judgment, ...]:
+    async def _rerank(
+        self, texts: Mapping[str, str], cleared: Sequence[str]
+    ) -> tuple[Judgment, ...]:
         assert self._incremental is not None
         if self.scratch:
             if not texts and not cleared:
                 return ()
-            result = await commonsense_sort(self.instruction, self._texts, self.judge, seed=self.seed)
+            result = await commonsense_sort(
+                self.instruction, self._texts, self.judge, seed=self.seed
+            )
             self._incremental = IncrementalRanking.from_sort(
                 result, self._texts, self.instruction, self.judge, seed=self.seed
             )
@@ -274,8 +298,9 @@ class Mission:
         self.ranking = self._incremental.ranking
         return judgments
 
-    async def _replan(self, judgments: tuple[Judgment, ...], t0: float, *, first: bool,
-                      changed_any: bool = True) -> Update:
+    async def _replan(
+        self, judgments: tuple[Judgment, ...], t0: float, *, first: bool, changed_any: bool = True
+    ) -> Update:
         before = self._remaining()
         if self.planner is not None:
             route, status = await self._plan_with_planner(changed_any or first)
@@ -288,10 +313,24 @@ class Mission:
         self.route = route
         self.seq += 1
         changed = not first and _places_after(route) != before
-        update = Update(self.seq, self.position, route, self.ranking, changed, judgments,
-                        time.perf_counter() - t0, status)
-        self.history.append({"seq": self.seq, "at": _at_json(self.position), "changed": changed,
-                             "route": None if route is None else [_at_json(p) for p in route.places]})
+        update = Update(
+            self.seq,
+            self.position,
+            route,
+            self.ranking,
+            changed,
+            judgments,
+            time.perf_counter() - t0,
+            status,
+        )
+        self.history.append(
+            {
+                "seq": self.seq,
+                "at": _at_json(self.position),
+                "changed": changed,
+                "route": None if route is None else [_at_json(p) for p in route.places],
+            }
+        )
         return update
 
     def _route_from(self, at: Any) -> tuple[Route | None, Status]:
@@ -323,7 +362,9 @@ class Mission:
             from cors.core.search import route_on
 
             return route_on(self.current_map, self.route.places[i:]), Status.OK
-        problem = Problem(self.current_map, at, self.goal, self.instruction, texts=dict(self._texts))
+        problem = Problem(
+            self.current_map, at, self.goal, self.instruction, texts=dict(self._texts)
+        )
         result = await self.planner.plan(problem)
         self.ranking = result.ranking
         return result.route, result.status
@@ -339,7 +380,7 @@ class Mission:
         if isinstance(at, Position):
             for key in (at.v, at.u):
                 if key in places:
-                    return tuple(places[places.index(key):])
+                    return tuple(places[places.index(key) :])
         return tuple(places[1:])
 
     # -- persistence -----------------------------------------------------------------------
@@ -355,21 +396,42 @@ class Mission:
             "scratch": self.scratch,
             "seq": self.seq,
             "position": _at_json(self.position),
-            "regions": {r: {"text": self._texts.get(r, ""), "polygon": mapping(s)["coordinates"][0]}
-                        for r, s in self._shapes.items()},
+            "regions": {
+                r: {"text": self._texts.get(r, ""), "polygon": mapping(s)["coordinates"][0]}
+                for r, s in self._shapes.items()
+            },
             "ranking": None if self.ranking is None else self.ranking.to_json(),
             "incremental": None if self._incremental is None else self._incremental.state(),
             "history": list(self.history),
         }
 
     @classmethod
-    def restore(cls, state: Mapping[str, Any], tmap: TopologicalMap, *, judge: Any = None,
-                planner: Planner | None = None, describer: Any = None) -> Mission:
+    def restore(
+        cls,
+        state: Mapping[str, Any],
+        tmap: TopologicalMap,
+        *,
+        judge: Any = None,
+        planner: Planner | None = None,
+        describer: Any = None,
+    ) -> Mission:
         """The mission :meth:`state` wrote, on the same map, with its judge or planner."""
-        m = cls(tmap, state["start"], state["goal"], state["instruction"], judge=judge, planner=planner,
-                seed=int(state["seed"]), scratch=bool(state.get("scratch")), describer=describer,
-                id=str(state.get("id", "")))
-        m._shapes = {r: shape({"type": "Polygon", "coordinates": [v["polygon"]]}) for r, v in state["regions"].items()}
+        m = cls(
+            tmap,
+            state["start"],
+            state["goal"],
+            state["instruction"],
+            judge=judge,
+            planner=planner,
+            seed=int(state["seed"]),
+            scratch=bool(state.get("scratch")),
+            describer=describer,
+            id=str(state.get("id", "")),
+        )
+        m._shapes = {
+            r: shape({"type": "Polygon", "coordinates": [v["polygon"]]})
+            for r, v in state["regions"].items()
+        }
         m._texts = {r: v["text"] for r, v in state["regions"].items()}
         m.seq = int(state["seq"])
         m.history = list(state.get("history", []))

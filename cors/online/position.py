@@ -15,6 +15,7 @@ import math
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
+from itertools import pairwise
 from numbers import Real
 
 import numpy as np
@@ -71,7 +72,7 @@ class _Segments:
             self.edges.append((u, v))
             self.drawings.append(drawing)
             run = 0.0
-            for p, q in zip(drawing, drawing[1:]):
+            for p, q in pairwise(drawing):
                 starts.append(p)
                 ends.append(q)
                 owners.append(k)
@@ -87,7 +88,9 @@ class _Segments:
         p = np.array([x, y])
         d = self.b - self.a
         norm = np.einsum("ij,ij->i", d, d)
-        t = np.where(norm > 0, np.einsum("ij,ij->i", p - self.a, d) / np.where(norm > 0, norm, 1), 0.0)
+        t = np.where(
+            norm > 0, np.einsum("ij,ij->i", p - self.a, d) / np.where(norm > 0, norm, 1), 0.0
+        )
         t = np.clip(t, 0.0, 1.0)
         foot = self.a + d * t[:, None]
         dist = np.hypot(foot[:, 0] - x, foot[:, 1] - y)
@@ -114,7 +117,9 @@ def locate(tmap: TopologicalMap, at: object) -> Place | Position:
         return at
     xy = _point(at)
     if xy is None:
-        raise MapError(f"position {at!r} is neither a place on the map nor a point [x, y]", tmap.source)
+        raise MapError(
+            f"position {at!r} is neither a place on the map nor a point [x, y]", tmap.source
+        )
     seg = _segments(tmap)
     if not len(seg.owner):
         raise MapError("the map has no edge to place a position on", tmap.source)
@@ -142,8 +147,13 @@ def ways_on(tmap: TopologicalMap, pos: Position) -> list[Way]:
     return ways
 
 
-def _way(tmap: TopologicalMap, place: Place, points: Sequence[tuple[float, float]], scale: float,
-         regions: Sequence[str]) -> Way:
+def _way(
+    tmap: TopologicalMap,
+    place: Place,
+    points: Sequence[tuple[float, float]],
+    scale: float,
+    regions: Sequence[str],
+) -> Way:
     line = LineString(points)
     inside = {}
     for r in regions:
@@ -153,11 +163,13 @@ def _way(tmap: TopologicalMap, place: Place, points: Sequence[tuple[float, float
     return Way(place, line.length * scale, inside)
 
 
-def _cut(drawing: Sequence[tuple[float, float]], start: float, end: float) -> list[tuple[float, float]]:
+def _cut(
+    drawing: Sequence[tuple[float, float]], start: float, end: float
+) -> list[tuple[float, float]]:
     """The part of the polyline ``drawing`` from ``start`` to ``end`` metres along it."""
     out: list[tuple[float, float]] = []
     run = 0.0
-    for p, q in zip(drawing, drawing[1:]):
+    for p, q in pairwise(drawing):
         seg = math.dist(p, q)
         lo, hi = max(start, run), min(end, run + seg)
         if hi >= lo and seg > 0:
@@ -167,11 +179,12 @@ def _cut(drawing: Sequence[tuple[float, float]], start: float, end: float) -> li
                 out.append(a)
             out.append(b)
         run += seg
-    return out if len(out) > 1 else (out * 2 if out else [tuple(drawing[0])] * 2)
+    first = (drawing[0][0], drawing[0][1])
+    return out if len(out) > 1 else (out * 2 if out else [first] * 2)
 
 
 def _drawn_length(drawing: Sequence[tuple[float, float]]) -> float:
-    return math.fsum(math.dist(p, q) for p, q in zip(drawing, drawing[1:]))
+    return math.fsum(math.dist(p, q) for p, q in pairwise(drawing))
 
 
 def _point(at: object) -> tuple[float, float] | None:

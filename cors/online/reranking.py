@@ -54,8 +54,15 @@ class IncrementalRanking:
     below: list[list[str]] = field(default_factory=list)
 
     @classmethod
-    def from_sort(cls, result: SortResult, texts: Mapping[str, str], instruction: str, judge: Judge,
-                  *, seed: int = 0) -> IncrementalRanking:
+    def from_sort(
+        cls,
+        result: SortResult,
+        texts: Mapping[str, str],
+        instruction: str,
+        judge: Judge,
+        *,
+        seed: int = 0,
+    ) -> IncrementalRanking:
         """The ranking a full sort returned, with its WorthDetour answers, to go on from."""
         worth = {j.regions[0]: j.answer for j in result.judgments if j.kind == "worth_detour"}
         groups = [list(g) for g in result.ranking.groups]
@@ -84,7 +91,9 @@ class IncrementalRanking:
                         side.remove(group)
                     return
 
-    async def update(self, texts: Mapping[str, str], *, round_offset: int = 0) -> tuple[Judgment, ...]:
+    async def update(
+        self, texts: Mapping[str, str], *, round_offset: int = 0
+    ) -> tuple[Judgment, ...]:
         """Place every region of ``texts`` (new, or with a new text) and return the judgments.
 
         A region already ranked with the same text is left where it is and asks nothing. The
@@ -105,7 +114,7 @@ class IncrementalRanking:
             *(self.judge.worth_detour(self.instruction, t) for t in changed.values())
         )
         judgments = []
-        for (region, text), verdict in zip(changed.items(), verdicts):
+        for region, verdict in zip(changed, verdicts, strict=True):
             verdict = check_verdict("worth_detour", verdict)
             judgments.append(_judgment("worth_detour", (region,), verdict, first))
             self.worth[region] = verdict.answer
@@ -124,11 +133,19 @@ class IncrementalRanking:
         while lo < hi:
             mid = (lo + hi) // 2
             group = side[mid]
-            pivot = sorted(group)[_draw(self.seed, "pivot", region, text, *sorted(group)) % len(group)]
-            a, b = (region, pivot) if _draw(self.seed, "order", *sorted((region, pivot))) % 2 else (pivot, region)
+            pivot = sorted(group)[
+                _draw(self.seed, "pivot", region, text, *sorted(group)) % len(group)
+            ]
+            a, b = (
+                (region, pivot)
+                if _draw(self.seed, "order", *sorted((region, pivot))) % 2
+                else (pivot, region)
+            )
             text_a = text if a == region else self.texts[a]
             text_b = text if b == region else self.texts[b]
-            verdict = check_verdict("compare", await self.judge.compare(self.instruction, text_a, text_b))
+            verdict = check_verdict(
+                "compare", await self.judge.compare(self.instruction, text_a, text_b)
+            )
             asked.append(_judgment("compare", (a, b), verdict, rnd + 1 + len(asked)))
             sign = {"a": 1, "b": -1, "tie": 0}[verdict.answer] * (1 if a == region else -1)
             if sign > 0:  # avoided more than the group at mid: it goes before it
@@ -157,8 +174,13 @@ class IncrementalRanking:
     @classmethod
     def from_state(cls, state: Mapping[str, Any], judge: Judge) -> IncrementalRanking:
         return cls(
-            state["instruction"], judge, int(state["seed"]), dict(state["texts"]), dict(state["worth"]),
-            [list(g) for g in state["above"]], [list(g) for g in state["below"]],
+            state["instruction"],
+            judge,
+            int(state["seed"]),
+            dict(state["texts"]),
+            dict(state["worth"]),
+            [list(g) for g in state["above"]],
+            [list(g) for g in state["below"]],
         )
 
 
