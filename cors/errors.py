@@ -42,7 +42,11 @@ def clip(value: object, limit: int = MAX_QUOTE) -> str:
     try:
         text = _REPR.repr(value)
     except ValueError:  # an integer too long to print (Python's int_max_str_digits)
-        text = f"<an integer of {value.bit_length()} bits>" if isinstance(value, int) else "<unprintable>"
+        text = (
+            f"<an integer of {value.bit_length()} bits>"
+            if isinstance(value, int)
+            else "<unprintable>"
+        )
     return clip_text(text, limit)
 
 

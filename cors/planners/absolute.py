@@ -19,6 +19,7 @@ import asyncio
 import math
 import weakref
 from collections.abc import Mapping, Sequence
+from itertools import pairwise
 from typing import Any, Protocol
 
 import networkx as nx
@@ -51,7 +52,9 @@ Pieces = tuple[tuple[frozenset[str], float], ...]
 """An edge cut into parts by region boundaries: (regions containing the part, metres), one
 entry per distinct set of regions (the empty set for the part outside every region)."""
 
-_PIECES: weakref.WeakKeyDictionary[TopologicalMap, dict[tuple[Place, Place], Pieces]] = weakref.WeakKeyDictionary()
+_PIECES: weakref.WeakKeyDictionary[TopologicalMap, dict[tuple[Place, Place], Pieces]] = (
+    weakref.WeakKeyDictionary()
+)
 
 
 def _intervals(line: LineString, shape: Any) -> list[tuple[float, float]]:
@@ -77,19 +80,21 @@ def edge_pieces(
     boundary it crosses; a part's length is scaled by ``length`` over the drawn length, as
     :func:`cors.maps.geometry.length_inside` scales ``e_r``.
     """
-    drawn = math.fsum(math.dist(p, q) for p, q in zip(points, points[1:]))
+    drawn = math.fsum(math.dist(p, q) for p, q in pairwise(points))
     if drawn == 0.0:
         inside = frozenset(r for r, shape in regions.items() if shape.covers(Point(points[0])))
         return ((inside, length),)
     scale = length / drawn
     total: dict[frozenset[str], float] = {}
-    for p, q in zip(points, points[1:]):
+    for p, q in pairwise(points):
         if p == q:
             continue
         line = LineString([p, q])
         spans = {r: _intervals(line, shape) for r, shape in regions.items()}
-        cuts = sorted({0.0, line.length} | {t for iv in spans.values() for span in iv for t in span})
-        for t0, t1 in zip(cuts, cuts[1:]):
+        cuts = sorted(
+            {0.0, line.length} | {t for iv in spans.values() for span in iv for t in span}
+        )
+        for t0, t1 in pairwise(cuts):
             if t1 <= t0:
                 continue
             mid = (t0 + t1) / 2
@@ -115,11 +120,14 @@ def map_pieces(tmap: TopologicalMap) -> dict[tuple[Place, Place], Pieces]:
 def scaled_cost(pieces: Pieces, factor: Mapping[str, float]) -> float:
     """An edge's cost: each part's length times the largest factor of its regions (1 for none)."""
     return math.fsum(
-        length * (max(factor.get(r, 1.0) for r in regions) if regions else 1.0) for regions, length in pieces
+        length * (max(factor.get(r, 1.0) for r in regions) if regions else 1.0)
+        for regions, length in pieces
     )
 
 
-def scaled_search(tmap: TopologicalMap, start: Place, goal: Place, factor: Mapping[str, float]) -> Route:
+def scaled_search(
+    tmap: TopologicalMap, start: Place, goal: Place, factor: Mapping[str, float]
+) -> Route:
     """The route of least scaled cost (:func:`scaled_cost`) from ``start`` to ``goal``.
 
     A region missing from ``factor`` counts at factor 1. Every factor is positive, so
@@ -130,7 +138,11 @@ def scaled_search(tmap: TopologicalMap, start: Place, goal: Place, factor: Mappi
     tmap.require_place(start, "start")
     tmap.require_place(goal, "goal")
     pieces = map_pieces(tmap)
-    bad = {r: f for r, f in factor.items() if not (isinstance(f, (int, float)) and math.isfinite(f) and f > 0)}
+    bad = {
+        r: f
+        for r, f in factor.items()
+        if not (isinstance(f, (int, float)) and math.isfinite(f) and f > 0)
+    }
     if bad:
         raise ValueError(f"factors must be positive finite numbers, got {bad}")
 
@@ -164,16 +176,20 @@ class AbsoluteScoring(BasePlanner):
     async def _plan(self, problem: Problem) -> PlanResult:
         texts = problem.region_texts()
         regions = list(texts)
-        answers = await asyncio.gather(*(self.judge.score(problem.instruction, texts[r]) for r in regions))
+        answers = await asyncio.gather(
+            *(self.judge.score(problem.instruction, texts[r]) for r in regions)
+        )
         scores: dict[str, int] = {}
         judgments = []
         fallbacks = 0
-        for region, got in zip(regions, answers):
+        for region, got in zip(regions, answers, strict=True):
             score = _valid_score(got.value)
             fell_back = score is None or got.fallback
             scores[region] = NEUTRAL_SCORE if score is None else score
             fallbacks += fell_back
-            judgments.append(judgment("score", (region,), str(scores[region]), got, fallback=fell_back))
+            judgments.append(
+                judgment("score", (region,), str(scores[region]), got, fallback=fell_back)
+            )
         factors = {r: score_factor(s) for r, s in scores.items()}
         route, status = route_or_no_route(
             lambda: scaled_search(problem.map, problem.start, problem.goal, factors)

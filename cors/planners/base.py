@@ -70,10 +70,13 @@ class Problem:
             texts = {r: reg.text for r, reg in self.map.regions.items() if reg.text}
         if missing:
             raise MapError(
-                [f"region {r!r} has no text; a planner that reads regions needs one" for r in missing],
+                [
+                    f"region {r!r} has no text; a planner that reads regions needs one"
+                    for r in missing
+                ],
                 self.map.source,
             )
-        return texts  # type: ignore[return-value]
+        return texts
 
 
 @dataclass(frozen=True)

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from itertools import pairwise
 from typing import Any, Protocol
 
 import networkx as nx
@@ -48,15 +49,18 @@ HAUSDORFF_STEP = 0.25
 
 
 def route_line(tmap: TopologicalMap, places: Sequence[Place]) -> LineString:
-    """A route as drawn: its edges' drawings (``path`` where given) joined (a point for one place)."""
+    """A route as drawn: its edges' drawings (``path`` where given) joined (a point for one
+    place)."""
     drawings = edge_drawings(tmap)
     points = [tmap.position(places[0])]
-    for u, v in zip(places, places[1:]):
+    for u, v in pairwise(places):
         points += drawings[(u, v)][1:]
     return LineString(points if len(points) > 1 else points * 2)
 
 
-def hausdorff(tmap: TopologicalMap, a: Sequence[Place], b: Sequence[Place], *, step: float = HAUSDORFF_STEP) -> float:
+def hausdorff(
+    tmap: TopologicalMap, a: Sequence[Place], b: Sequence[Place], *, step: float = HAUSDORFF_STEP
+) -> float:
     """The Hausdorff distance between two routes as drawn (polylines), in metres.
 
     Each route is sampled every ``step`` metres at most and the distance from every sample
@@ -97,7 +101,9 @@ def candidate_routes(tmap: TopologicalMap, start: Place, goal: Place, m: int = 3
     _, from_start = nx.single_source_dijkstra(graph, start, weight="length")
     # the shortest route from each place to the goal: backwards from the goal, against the
     # direction of one-way edges
-    _, from_goal = nx.single_source_dijkstra(graph.reverse(copy=False) if graph.is_directed() else graph, goal, weight="length")
+    _, from_goal = nx.single_source_dijkstra(
+        graph.reverse(copy=False) if graph.is_directed() else graph, goal, weight="length"
+    )
     pool: list[tuple[Place, ...]] = []
     seen = {shortest.places}
     for p in tmap.places:
@@ -124,10 +130,10 @@ def candidate_routes(tmap: TopologicalMap, start: Place, goal: Place, m: int = 3
     return [shortest] + [route_on(tmap, places) for places in chosen[1:]]
 
 
-def _listing(
-    route: Route, names: Mapping[Place, str], regions: Sequence[str]
-) -> CandidateListing:
-    crossed = [(i, route.inside[r]) for i, r in enumerate(regions) if route.inside.get(r, 0.0) > 1e-6]
+def _listing(route: Route, names: Mapping[Place, str], regions: Sequence[str]) -> CandidateListing:
+    crossed = [
+        (i, route.inside[r]) for i, r in enumerate(regions) if route.inside.get(r, 0.0) > 1e-6
+    ]
     return CandidateListing([names[p] for p in route.places], route.length, crossed)
 
 
@@ -172,9 +178,13 @@ class CandidateSelection(BasePlanner):
             notes["chosen"] = 1
             return PlanResult(self.name, Status.OK, candidates[0], notes=notes)
         listings = [_listing(c, names, regions) for c in candidates]
-        got = await self.judge.select_route(problem.instruction, [texts[r] for r in regions], listings)
+        got = await self.judge.select_route(
+            problem.instruction, [texts[r] for r in regions], listings
+        )
         value = got.value
-        valid = not isinstance(value, bool) and isinstance(value, int) and 1 <= value <= len(candidates)
+        valid = (
+            not isinstance(value, bool) and isinstance(value, int) and 1 <= value <= len(candidates)
+        )
         if valid:
             route, status = candidates[value - 1], Status.OK
             notes["chosen"] = value

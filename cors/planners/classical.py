@@ -11,7 +11,9 @@ from cors.planners.base import BasePlanner, PlanResult, Problem, route_or_no_rou
 
 def plan_on(problem: Problem, ranking: Ranking | None) -> PlanResult:
     """The route for ``ranking`` (``None``: length alone), or status ``no_route``."""
-    route, status = route_or_no_route(lambda: search(problem.map, problem.start, problem.goal, ranking))
+    route, status = route_or_no_route(
+        lambda: search(problem.map, problem.start, problem.goal, ranking)
+    )
     return PlanResult("", status, route, ranking)
 
 

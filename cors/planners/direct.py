@@ -19,12 +19,13 @@ from __future__ import annotations
 import json
 import weakref
 from collections.abc import Mapping, Sequence
+from itertools import pairwise
 from typing import Any, Protocol
 
+from cors.core.ranking import LEN, Ranking
 from cors.core.search import Route, first_optimal_route, route_on, search
 from cors.core.sort import Judgment
 from cors.errors import NoRoute
-from cors.core.ranking import LEN, Ranking
 from cors.judges.base import Answer
 from cors.judges.prompts import MapListing
 from cors.maps.topological import Place, TopologicalMap
@@ -72,12 +73,14 @@ def fallback_or_none(problem: Problem) -> Route | None:
         return None
 
 
-_DRAWINGS: weakref.WeakKeyDictionary[TopologicalMap, dict[tuple[Place, Place], tuple[tuple[float, float], ...]]] = (
-    weakref.WeakKeyDictionary()
-)
+_DRAWINGS: weakref.WeakKeyDictionary[
+    TopologicalMap, dict[tuple[Place, Place], tuple[tuple[float, float], ...]]
+] = weakref.WeakKeyDictionary()
 
 
-def edge_drawings(tmap: TopologicalMap) -> dict[tuple[Place, Place], tuple[tuple[float, float], ...]]:
+def edge_drawings(
+    tmap: TopologicalMap,
+) -> dict[tuple[Place, Place], tuple[tuple[float, float], ...]]:
     """Every way an edge can be taken, ``(u, v)``, with its drawing from ``u`` to ``v``.
 
     The drawing is the edge's ``path`` where it has one (reversed for a two-way edge taken
@@ -89,7 +92,9 @@ def edge_drawings(tmap: TopologicalMap) -> dict[tuple[Place, Place], tuple[tuple
         cached = {}
         for u, v, _ in tmap.edges():
             path = tmap.edge_attrs(u, v)["path"]
-            cached[(u, v)] = tuple(map(tuple, path)) if path else (tmap.position(u), tmap.position(v))
+            cached[(u, v)] = (
+                tuple(map(tuple, path)) if path else (tmap.position(u), tmap.position(v))
+            )
         for u, v, _ in tmap.edges():
             if not tmap.is_oneway(u, v):
                 cached.setdefault((v, u), tuple(reversed(cached[(u, v)])))
@@ -117,7 +122,11 @@ def judgment(
 
 
 def map_listing(
-    tmap: TopologicalMap, start: Place, goal: Place, names: Mapping[Place, str], texts: Mapping[str, str]
+    tmap: TopologicalMap,
+    start: Place,
+    goal: Place,
+    names: Mapping[Place, str],
+    texts: Mapping[str, str],
 ) -> MapListing:
     """The map as Direct planning shows it, in neutral ``names``, with each region's text.
 
@@ -127,7 +136,10 @@ def map_listing(
     order = {p: i for i, p in enumerate(tmap.places)}
     number = {names[p]: i for p, i in order.items()}
     adjacency = {
-        names[u]: [(names[v], tmap.length(u, v)) for v in sorted(set(tmap.successors(u)), key=order.__getitem__)]
+        names[u]: [
+            (names[v], tmap.length(u, v))
+            for v in sorted(set(tmap.successors(u)), key=order.__getitem__)
+        ]
         for u in tmap.places
     }
     regions = []
@@ -158,10 +170,14 @@ def check_route(
         return None, f"the route starts at {names[places[0]]}, not at the start {names[start]}"
     if places[-1] != goal:
         return None, f"the route ends at {names[places[-1]]} and misses the goal {names[goal]}"
-    for u, v in zip(places, places[1:]):
+    for u, v in pairwise(places):
         if not tmap.has_edge(u, v):
             if tmap.has_edge(v, u):
-                return None, f"the edge between {names[u]} and {names[v]} is one-way, from {names[v]} to {names[u]}"
+                return (
+                    None,
+                    f"the edge between {names[u]} and {names[v]} is one-way, "
+                    f"from {names[v]} to {names[u]}",
+                )
             return None, f"{names[u]} and {names[v]} share no edge on the map"
     return places, None
 
@@ -184,6 +200,7 @@ class DirectPlanning(BasePlanner):
         got = await self.judge.write_route(problem.instruction, listing)
         places, problem_text = check_route(got.value, tmap, problem.start, problem.goal, names)
         notes: dict[str, Any] = {}
+        route: Route | None
         if places is not None:
             route, status = route_on(tmap, places), Status.OK
         else:

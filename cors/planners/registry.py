@@ -52,7 +52,9 @@ class PlannerSpec:
     summary: str = ""
     dry_run: Factory | None = None
 
-    def make(self, judge: Any = None, *, seed: int = 0, dry_run: bool = False, **options: Any) -> Planner:
+    def make(
+        self, judge: Any = None, *, seed: int = 0, dry_run: bool = False, **options: Any
+    ) -> Planner:
         """The planner, over ``judge`` when it needs one (``ValueError`` if it is missing)."""
         if self.needs_model and judge is None:
             raise ValueError(f"the {self.name} planner needs a judge (a model); none was given")
@@ -80,7 +82,9 @@ def planner_spec(name: str) -> PlannerSpec:
     try:
         return REGISTRY[name]
     except KeyError:
-        raise ValueError(f"unknown planner {name!r}; choose one of: {', '.join(planner_names())}") from None
+        raise ValueError(
+            f"unknown planner {name!r}; choose one of: {', '.join(planner_names())}"
+        ) from None
 
 
 def planner_names(*, needs_model: bool | None = None) -> list[str]:
@@ -96,7 +100,9 @@ def labels() -> dict[str, str]:
 def ordered(names: Iterable[str]) -> list[str]:
     """``names`` in row order: registered planners by their ``order``, others after, by name."""
     order = {s.name: i for i, s in enumerate(_by_order())}
-    return sorted(dict.fromkeys(names), key=lambda n: (order.get(n, len(order)), n if n not in order else ""))
+    return sorted(
+        dict.fromkeys(names), key=lambda n: (order.get(n, len(order)), n if n not in order else "")
+    )
 
 
 def make_planner(name: str, judge: Any = None, *, seed: int = 0, **options: Any) -> Planner:
@@ -138,30 +144,87 @@ def load_entry_points() -> list[str]:
                 register(spec)
                 added.append(spec.name)
         except Exception as exc:  # noqa: BLE001 - another package's bug must not break cors
-            print(f"warning: planner entry point {ep.name!r} ({ep.value}) not loaded: {exc}", file=sys.stderr)
+            print(
+                f"warning: planner entry point {ep.name!r} ({ep.value}) not loaded: {exc}",
+                file=sys.stderr,
+            )
     return added
 
 
 for _spec in (
-    PlannerSpec("shortest", "Shortest path", 10, False, False,
-                lambda judge, seed=0: ShortestPath(), "length alone"),
-    PlannerSpec("uniform", "Uniform caution", 20, False, False,
-                lambda judge, seed=0: UniformCaution(), "every region one level above len, no text read"),
-    PlannerSpec("oracle", "Oracle ranking", 30, False, False,
-                lambda judge, seed=0: OracleRanking(), "the reference order, every region above len"),
-    PlannerSpec("direct", "Direct planning", 40, True, True,
-                lambda judge, seed=0: DirectPlanning(judge), "the model writes the route"),
-    PlannerSpec("candidates", "Candidate selection", 50, True, True,
-                lambda judge, seed=0, m=3: CandidateSelection(judge, m=m), "the model picks one of m routes"),
-    PlannerSpec("absolute", "Absolute scoring", 60, True, True,
-                lambda judge, seed=0: AbsoluteScoring(judge), "each region scored 1-5, length scaled by 6**z"),
-    PlannerSpec("cors", "CoRS", 70, True, True,
-                lambda judge, seed=0: CoRS(judge, seed=seed),
-                "WorthDetour and Compare into a commonsense ranking, then search",
-                dry_run=lambda judge, seed=0: DryRunCoRS(judge, seed=seed)),
-    PlannerSpec("reference", "CoRS, reference judge (upper bound)", 80, False, True,
-                lambda judge, seed=0: ReferenceCoRS(),
-                "CoRS with the reference judge (upper bound: ground-truth answers)"),
+    PlannerSpec(
+        "shortest",
+        "Shortest path",
+        10,
+        False,
+        False,
+        lambda judge, seed=0: ShortestPath(),
+        "length alone",
+    ),
+    PlannerSpec(
+        "uniform",
+        "Uniform caution",
+        20,
+        False,
+        False,
+        lambda judge, seed=0: UniformCaution(),
+        "every region one level above len, no text read",
+    ),
+    PlannerSpec(
+        "oracle",
+        "Oracle ranking",
+        30,
+        False,
+        False,
+        lambda judge, seed=0: OracleRanking(),
+        "the reference order, every region above len",
+    ),
+    PlannerSpec(
+        "direct",
+        "Direct planning",
+        40,
+        True,
+        True,
+        lambda judge, seed=0: DirectPlanning(judge),
+        "the model writes the route",
+    ),
+    PlannerSpec(
+        "candidates",
+        "Candidate selection",
+        50,
+        True,
+        True,
+        lambda judge, seed=0, m=3: CandidateSelection(judge, m=m),
+        "the model picks one of m routes",
+    ),
+    PlannerSpec(
+        "absolute",
+        "Absolute scoring",
+        60,
+        True,
+        True,
+        lambda judge, seed=0: AbsoluteScoring(judge),
+        "each region scored 1-5, length scaled by 6**z",
+    ),
+    PlannerSpec(
+        "cors",
+        "CoRS",
+        70,
+        True,
+        True,
+        lambda judge, seed=0: CoRS(judge, seed=seed),
+        "WorthDetour and Compare into a commonsense ranking, then search",
+        dry_run=lambda judge, seed=0: DryRunCoRS(judge, seed=seed),
+    ),
+    PlannerSpec(
+        "reference",
+        "CoRS, reference judge (upper bound)",
+        80,
+        False,
+        True,
+        lambda judge, seed=0: ReferenceCoRS(),
+        "CoRS with the reference judge (upper bound: ground-truth answers)",
+    ),
 ):
     register(_spec)
 load_entry_points()
