@@ -49,7 +49,8 @@ def build_lineup(names: Sequence[str], options: Any = None) -> Lineup:
     unknown = [n for n in names if n not in planner_names()]
     if unknown:
         raise LineupError(
-            f"unknown planner {', '.join(map(repr, unknown))}; choose from {', '.join(planner_names())}"
+            f"unknown planner {', '.join(map(repr, unknown))}; "
+            f"choose from {', '.join(planner_names())}"
         )
     if len(set(names)) != len(names):
         raise LineupError("a planner is named twice in --planners")

@@ -35,8 +35,6 @@ SCORE_FALLBACK = 3
 """The score an unusable Absolute-scoring answer takes: neutral (the factor 6**0 = 1)."""
 
 
-
-
 def _usage(*responses: Response) -> dict[str, Any]:
     total = {"input_tokens": 0, "output_tokens": 0, "cache_read_tokens": 0, "cache_write_tokens": 0}
     cost: float | None = 0.0
@@ -48,7 +46,10 @@ def _usage(*responses: Response) -> dict[str, Any]:
     out["cached"] = all(r.cached for r in responses)
     out["attempts"] = sum(r.attempts for r in responses)
     # answers that were not usable: each asked again, never cached; the last counts if it stays so
-    out["unusable"] = sum(len(r.rejected) + (r.parse_error is not None and r.stop_reason != "dry_run") for r in responses)
+    out["unusable"] = sum(
+        len(r.rejected) + (r.parse_error is not None and r.stop_reason != "dry_run")
+        for r in responses
+    )
     return out
 
 
@@ -81,7 +82,8 @@ class LLMJudge:
             model = make_model(model)  # a spec such as "anthropic:claude-haiku-4-5", default client
         if not isinstance(model, ModelClient):
             raise TypeError(
-                f"LLMJudge needs a ModelClient or a model spec such as 'anthropic:claude-haiku-4-5', "
+                "LLMJudge needs a ModelClient or a model spec such as "
+                "'anthropic:claude-haiku-4-5', "
                 f"got {type(model).__name__}"
             )
         self.model = model
@@ -115,7 +117,9 @@ class LLMJudge:
             return Verdict("none", self._reason(r), True, r.calls, _usage(r))
         return Verdict(r.answer["answer"], self._reason(r), False, r.calls, _usage(r))
 
-    async def _compare_once(self, instruction: str, text_a: str, text_b: str) -> tuple[str | None, Response]:
+    async def _compare_once(
+        self, instruction: str, text_a: str, text_b: str
+    ) -> tuple[str | None, Response]:
         r = await self._ask(prompts.compare(instruction, text_a, text_b))
         if r.answer is None:
             return None, r
@@ -128,7 +132,8 @@ class LLMJudge:
                 return Verdict("tie", self._reason(r), True, r.calls, _usage(r))
             return Verdict(answer, self._reason(r), False, r.calls, _usage(r))
         (first, r1), (second, r2) = await asyncio.gather(
-            self._compare_once(instruction, text_a, text_b), self._compare_once(instruction, text_b, text_a)
+            self._compare_once(instruction, text_a, text_b),
+            self._compare_once(instruction, text_b, text_a),
         )
         calls, usage = r1.calls + r2.calls, _usage(r1, r2)
         if first is None or second is None:
@@ -139,7 +144,8 @@ class LLMJudge:
             return Verdict(first, self._reason(r1), False, calls, usage)
         return Verdict(
             "tie",
-            f"the two orders disagreed ({first} as shown, {swapped} swapped): {self._reason(r1)} | {self._reason(r2)}",
+            f"the two orders disagreed ({first} as shown, {swapped} swapped): "
+            f"{self._reason(r1)} | {self._reason(r2)}",
             False,
             calls,
             usage,
@@ -169,14 +175,19 @@ class LLMJudge:
         return Answer(int(r.answer["answer"]), self._reason(r), False, r.calls, _usage(r))
 
     async def describe(self, images: Sequence[bytes | Image]) -> Answer:
-        """Describe: a neutral text of what a region's images show. :class:`JudgeError` if unusable."""
+        """Describe: a neutral text of what a region's images show. :class:`JudgeError` if
+        unusable."""
         # bytes are labelled by their signature: a JPEG read from a map's folder is sent as one
-        parts = tuple(i if isinstance(i, Image) else Image(i, media_type(i) or "image/png") for i in images)
+        parts = tuple(
+            i if isinstance(i, Image) else Image(i, media_type(i) or "image/png") for i in images
+        )
         if not parts:
             raise JudgeError("describe needs at least one image of the region")
         r = await self._ask(prompts.describe(len(parts)), *parts, check=_has_description)
         if r.answer is None or not str(r.answer.get("description", "")).strip():
-            raise JudgeError(f"{self.model.name} gave no usable description: {r.parse_error or 'it is empty'}")
+            raise JudgeError(
+                f"{self.model.name} gave no usable description: {r.parse_error or 'it is empty'}"
+            )
         return Answer(str(r.answer["description"]).strip(), "", False, r.calls, _usage(r))
 
 
@@ -197,4 +208,4 @@ async def describe_regions(
             raise JudgeError(f"region {region!r}: {exc}") from None
 
     answers = await asyncio.gather(*(one(r) for r in regions))
-    return dict(zip(regions, answers))
+    return dict(zip(regions, answers, strict=True))
