@@ -3,9 +3,10 @@
 Images go as base64 image blocks; an answer schema as structured output
 (``output_config.format`` of type ``json_schema``); a thinking budget as extended thinking
 (``thinking: {"type": "enabled", "budget_tokens": …}``). A temperature is sent only when
-set (current models take none; a server that refuses it answers 400, not retried). The key comes from ``api_key=`` or
-``ANTHROPIC_API_KEY``, the address from ``base_url=`` or ``ANTHROPIC_BASE_URL``. The SDK's
-own retries are off: :class:`~cors.models.client.ModelClient` retries.
+set (current models take none; a server that refuses it answers 400, not retried). The key
+comes from ``api_key=`` or ``ANTHROPIC_API_KEY``, the address from ``base_url=`` or
+``ANTHROPIC_BASE_URL``. The SDK's own retries are off:
+:class:`~cors.models.client.ModelClient` retries.
 """
 
 from __future__ import annotations
@@ -45,7 +46,9 @@ def _sdk() -> Any:
     try:
         import anthropic
     except ImportError:
-        raise ModelConfigError(f"the Anthropic backend needs the anthropic SDK: {INSTALL_HINT}") from None
+        raise ModelConfigError(
+            f"the Anthropic backend needs the anthropic SDK: {INSTALL_HINT}"
+        ) from None
     return anthropic
 
 
@@ -63,9 +66,13 @@ class AnthropicProvider:
         http_client: Any = None,
     ):
         if not model:
-            raise ModelConfigError("the Anthropic backend needs a model name, e.g. anthropic:claude-haiku-4-5")
+            raise ModelConfigError(
+                "the Anthropic backend needs a model name, e.g. anthropic:claude-haiku-4-5"
+            )
         self.model = model
-        self.base_url = (base_url or os.environ.get("ANTHROPIC_BASE_URL") or DEFAULT_BASE_URL).rstrip("/")
+        self.base_url = (
+            base_url or os.environ.get("ANTHROPIC_BASE_URL") or DEFAULT_BASE_URL
+        ).rstrip("/")
         self._api_key = api_key
         self._http_client = http_client
         self._client_loop: weakref.ref[asyncio.AbstractEventLoop] | None = None
@@ -84,7 +91,11 @@ class AnthropicProvider:
     def _client(self) -> Any:
         # One SDK client per event loop: its connection pool belongs to the loop that opened it.
         loop = asyncio.get_running_loop()
-        client = self._client_obj if self._client_loop is not None and self._client_loop() is loop else None
+        client = (
+            self._client_obj
+            if self._client_loop is not None and self._client_loop() is loop
+            else None
+        )
         if client is None:
             sdk = _sdk()
             client = sdk.AsyncAnthropic(
@@ -106,14 +117,17 @@ class AnthropicProvider:
             "model": self.model,
             "max_tokens": s.max_tokens,
             "messages": [
-                {"role": m.role, "content": [_block(p) for p in m.content]} for m in request.messages
+                {"role": m.role, "content": [_block(p) for p in m.content]}
+                for m in request.messages
             ],
         }
         if request.system:
             body["system"] = request.system
         if s.thinking_budget is not None:
             if s.temperature is not None:
-                raise ModelConfigError("Anthropic extended thinking takes no temperature; leave it unset")
+                raise ModelConfigError(
+                    "Anthropic extended thinking takes no temperature; leave it unset"
+                )
             if not 1024 <= s.thinking_budget < s.max_tokens:
                 raise ModelConfigError(
                     f"Anthropic thinking_budget must be at least 1024 and below max_tokens "
@@ -123,7 +137,9 @@ class AnthropicProvider:
         elif s.temperature is not None:
             body["temperature"] = s.temperature
         if request.schema is not None:
-            body["output_config"] = {"format": {"type": "json_schema", "schema": dict(request.schema)}}
+            body["output_config"] = {
+                "format": {"type": "json_schema", "schema": dict(request.schema)}
+            }
         return body
 
     async def generate(self, request: Request) -> Completion:
@@ -141,7 +157,11 @@ class AnthropicProvider:
             raise ModelTimeout(f"anthropic:{self.model}: the request timed out") from None
         except sdk.APIConnectionError as exc:
             raise ProviderError(
-                scrub(f"anthropic:{self.model}: connection failed ({exc})", self._api_key, os.environ.get("ANTHROPIC_API_KEY")),
+                scrub(
+                    f"anthropic:{self.model}: connection failed ({exc})",
+                    self._api_key,
+                    os.environ.get("ANTHROPIC_API_KEY"),
+                ),
                 retryable=True,
             ) from None
         return completion_from_message(message.model_dump())
@@ -150,10 +170,21 @@ class AnthropicProvider:
         status = exc.status_code
         detail = getattr(exc, "api_message", None) or getattr(exc, "type", None) or str(exc)
         message = scrub(
-            f"anthropic:{self.model}: HTTP {status}: {detail}", self._api_key, os.environ.get("ANTHROPIC_API_KEY")
+            f"anthropic:{self.model}: HTTP {status}: {detail}",
+            self._api_key,
+            os.environ.get("ANTHROPIC_API_KEY"),
         )
-        kinds = (getattr(exc, "type", None), getattr(exc, "error_code", None), getattr(exc, "api_message", None))
-        quota = status in (402, 429) and is_quota_error(*kinds) or status == 400 and is_quota_error(kinds[2])
+        kinds = (
+            getattr(exc, "type", None),
+            getattr(exc, "error_code", None),
+            getattr(exc, "api_message", None),
+        )
+        quota = (
+            status in (402, 429)
+            and is_quota_error(*kinds)
+            or status == 400
+            and is_quota_error(kinds[2])
+        )
         return status_error(message, status, exc.response.headers, quota=quota)
 
     def batch_line(self, request: Request, custom_id: str) -> dict[str, Any]:
@@ -167,7 +198,6 @@ class AnthropicProvider:
             return None
         return completion_from_message(result["message"])
 
-
     async def _call(self, what: str, fn: Any, *args: Any, **kwargs: Any) -> Any:
         sdk = _sdk()
         try:
@@ -176,7 +206,11 @@ class AnthropicProvider:
             raise self._status_error(exc) from None
         except sdk.APIConnectionError as exc:
             raise ProviderError(
-                scrub(f"anthropic: {what} failed ({exc})", self._api_key, os.environ.get("ANTHROPIC_API_KEY")),
+                scrub(
+                    f"anthropic: {what} failed ({exc})",
+                    self._api_key,
+                    os.environ.get("ANTHROPIC_API_KEY"),
+                ),
                 retryable=True,
             ) from None
 
@@ -202,12 +236,17 @@ class AnthropicProvider:
 def _block(part: str | Image) -> dict[str, Any]:
     if isinstance(part, str):
         return {"type": "text", "text": part}
-    return {"type": "image", "source": {"type": "base64", "media_type": part.media_type, "data": part.base64()}}
+    return {
+        "type": "image",
+        "source": {"type": "base64", "media_type": part.media_type, "data": part.base64()},
+    }
 
 
 def completion_from_message(message: Mapping[str, Any]) -> Completion:
     """A :class:`Completion` from a Messages API response body (thinking blocks left out)."""
-    text = "".join(b.get("text", "") for b in message.get("content") or [] if b.get("type") == "text")
+    text = "".join(
+        b.get("text", "") for b in message.get("content") or [] if b.get("type") == "text"
+    )
     usage = message.get("usage") or {}
     return Completion(
         text,

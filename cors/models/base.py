@@ -25,7 +25,11 @@ class Provider(Protocol):
 
     provider: str
     model: str
-    base_url: str | None
+
+    @property
+    def base_url(self) -> str | None:
+        """Where requests go; read-only here, so a backend that always has one may say ``str``."""
+        ...
 
     async def generate(self, request: Request) -> Completion: ...
 
@@ -41,6 +45,10 @@ class ImageEditor(Protocol):
 
     provider: str
     model: str
-    base_url: str | None
+
+    @property
+    def base_url(self) -> str | None:
+        """Where requests go; read-only here, so a backend that always has one may say ``str``."""
+        ...
 
     async def edit_image(self, request: ImageEditRequest) -> ImageEdit: ...

@@ -91,23 +91,32 @@ def import_batch_results(
             line = json.loads(raw)
             line["custom_id"]
         except (ValueError, KeyError, TypeError):
-            raise ModelError(f"{path}:{number}: not a batch result line (JSON with a custom_id)") from None
+            raise ModelError(
+                f"{path}:{number}: not a batch result line (JSON with a custom_id)"
+            ) from None
         lines.append(line)
     wanted = None if requests is None else {client.key(r): r for r in requests}
     return _store(client, provider, lines, wanted)
 
 
 def _store(
-    client: ModelClient, provider, lines: Iterable[dict], wanted: dict[str, Request] | None, batch_id: str = ""
+    client: ModelClient,
+    provider,
+    lines: Iterable[dict],
+    wanted: dict[str, Request] | None,
+    batch_id: str = "",
 ) -> BatchImport:
     """Store the answers of ``lines``. With the ``wanted`` requests known, only usable answers
     are stored (an unusable one is counted in ``client.rejected``, to be asked again); without
     them only complete ones, and the client ignores any that do not fit their schema."""
+    cache = client.cache
+    if cache is None:  # the callers refuse a client without one first
+        raise ModelConfigError("storing batch results needs a client with a cache")
     stored = failed = unknown = not_storable = 0
     for line in lines:
         custom_id = line.get("custom_id")
-        if wanted is not None and custom_id not in wanted:
-            unknown += 1
+        if not isinstance(custom_id, str) or (wanted is not None and custom_id not in wanted):
+            unknown += 1  # a line with no (string) id is nobody's answer
             continue
         try:
             completion = provider.parse_batch_result(line)
@@ -126,7 +135,7 @@ def _store(
                 client.rejected.setdefault(custom_id, []).append(problem)
                 not_storable += 1
                 continue
-        if client.cache.put(custom_id, client.provider.provider, client.provider.model, completion):
+        if cache.put(custom_id, client.provider.provider, client.provider.model, completion):
             stored += 1
         else:
             not_storable += 1
@@ -153,7 +162,9 @@ async def run_batch(
     if client.cache is None:
         raise ModelConfigError("a batch needs a client with a cache to keep its answers")
     if client.dry_run:
-        raise ModelConfigError("a dry run submits no batch; export the requests with export_batch instead")
+        raise ModelConfigError(
+            "a dry run submits no batch; export the requests with export_batch instead"
+        )
     pending: dict[str, Request] = {}
     for request in requests:
         key = client.key(request)
@@ -163,7 +174,9 @@ async def run_batch(
         return BatchImport(0, 0, 0)
     if client.spend is not None:
         worst = sum(client.estimate_cost(r) or 0.0 for r in pending.values()) * BATCH_DISCOUNT
-        client.spend.check(worst, client.name, f"a batch of {len(pending)} requests (nothing was submitted)")
+        client.spend.check(
+            worst, client.name, f"a batch of {len(pending)} requests (nothing was submitted)"
+        )
     lines = [provider.batch_line(r, key) for key, r in pending.items()]
     batch_id = await provider.submit_batch(lines)
     waited = 0.0
@@ -173,7 +186,8 @@ async def run_batch(
             break
         if waited >= max_wait:
             raise ModelError(
-                f"batch {batch_id} is still {status} after {waited:g} s; download its results later "
+                f"batch {batch_id} is still {status} after {waited:g} s; "
+                "download its results later "
                 "and load them with import_batch_results"
             )
         await client._sleep(poll_interval)
@@ -184,7 +198,13 @@ async def run_batch(
 def _discounted(completion: Completion, client: ModelClient) -> Completion:
     usage = with_cost(completion.usage, client.price)
     cost = None if usage.cost is None else usage.cost * BATCH_DISCOUNT
-    usage = Usage(usage.input_tokens, usage.output_tokens, usage.cache_read_tokens, usage.cache_write_tokens, cost)
+    usage = Usage(
+        usage.input_tokens,
+        usage.output_tokens,
+        usage.cache_read_tokens,
+        usage.cache_write_tokens,
+        cost,
+    )
     return Completion(completion.text, completion.stop_reason, usage, completion.model)
 
 

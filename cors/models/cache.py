@@ -24,7 +24,9 @@ from cors.models.types import Completion, Request
 
 def canonical_json(value: Any) -> str:
     """JSON with sorted keys and no whitespace: equal values give equal text."""
-    return json.dumps(value, sort_keys=True, separators=(",", ":"), ensure_ascii=False, allow_nan=False)
+    return json.dumps(
+        value, sort_keys=True, separators=(",", ":"), ensure_ascii=False, allow_nan=False
+    )
 
 
 def request_key(provider: str, model: str, base_url: str | None, request: Request) -> str:
@@ -70,7 +72,9 @@ class ResponseCache:
         """The stored completion for ``key``, or ``None``."""
         try:
             with self._lock:
-                row = self._db.execute("SELECT response FROM responses WHERE key = ?", (key,)).fetchone()
+                row = self._db.execute(
+                    "SELECT response FROM responses WHERE key = ?", (key,)
+                ).fetchone()
         except sqlite3.Error as exc:
             raise CacheError(f"cannot read the response cache {self.path}: {exc}") from exc
         if row is None:
@@ -97,7 +101,13 @@ class ResponseCache:
                 self._db.execute(
                     "INSERT OR REPLACE INTO responses (key, provider, model, created, response) "
                     "VALUES (?, ?, ?, ?, ?)",
-                    (key, provider, model, time.time(), json.dumps(completion.to_json(), ensure_ascii=False)),
+                    (
+                        key,
+                        provider,
+                        model,
+                        time.time(),
+                        json.dumps(completion.to_json(), ensure_ascii=False),
+                    ),
                 )
                 self._db.commit()
         except sqlite3.Error as exc:
@@ -107,7 +117,10 @@ class ResponseCache:
     def __contains__(self, key: str) -> bool:
         try:
             with self._lock:
-                return self._db.execute("SELECT 1 FROM responses WHERE key = ?", (key,)).fetchone() is not None
+                return (
+                    self._db.execute("SELECT 1 FROM responses WHERE key = ?", (key,)).fetchone()
+                    is not None
+                )
         except sqlite3.Error as exc:
             raise CacheError(f"cannot read the response cache {self.path}: {exc}") from exc
 

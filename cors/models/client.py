@@ -5,8 +5,8 @@ response cache (a hit sends nothing), the dry run (counts the call and its estim
 sends nothing), single flight (identical requests in flight at once are sent once), the
 spend cap (refuses a call whose worst case could pass it; a :class:`~cors.models.spend.SpendCap`
 shared by several clients is one budget for all of them), the concurrency limit, the rate
-limit (``max_requests_per_minute``), then up to ``retry.max_attempts`` attempts, each under ``timeout``
-seconds, with exponential backoff and full jitter between them — or exactly the
+limit (``max_requests_per_minute``), then up to ``retry.max_attempts`` attempts, each under
+``timeout`` seconds, with exponential backoff and full jitter between them — or exactly the
 ``retry-after`` the provider asked for — while the client's retry budget lasts. SDK-level
 retries are off in every backend (``max_retries=0``) so that attempts are never multiplied.
 
@@ -93,9 +93,14 @@ class RetryPolicy:
         if self.max_attempts < 1:
             raise ValueError(f"max_attempts must be at least 1, got {self.max_attempts}")
         if self.base_delay < 0 or self.max_delay < 0:
-            raise ValueError(f"backoff delays must not be negative, got {self.base_delay}, {self.max_delay}")
+            raise ValueError(
+                f"backoff delays must not be negative, got {self.base_delay}, {self.max_delay}"
+            )
         if self.budget_ratio < 0 or self.budget_floor < 0:
-            raise ValueError(f"the retry budget must not be negative, got {self.budget_floor} + {self.budget_ratio}×")
+            raise ValueError(
+                "the retry budget must not be negative, "
+                f"got {self.budget_floor} + {self.budget_ratio}×"
+            )
         if self.unusable_retries < 0:
             raise ValueError(f"unusable_retries must not be negative, got {self.unusable_retries}")
 
@@ -195,7 +200,9 @@ class ModelClient:
         if max_connections < 1:
             raise ModelConfigError(f"max_connections must be at least 1, got {max_connections}")
         if max_requests_per_minute is not None and max_requests_per_minute <= 0:
-            raise ModelConfigError(f"max_requests_per_minute must be positive, got {max_requests_per_minute}")
+            raise ModelConfigError(
+                f"max_requests_per_minute must be positive, got {max_requests_per_minute}"
+            )
         if timeout <= 0:
             raise ModelConfigError(f"timeout must be positive, got {timeout}")
         self.provider = provider
@@ -207,11 +214,17 @@ class ModelClient:
         self.image_price = image_price_for(provider.model, image_prices)
         if spend_cap is not None and self.price is None and self.image_price is None:
             raise ModelConfigError(self._no_price(provider.model, image=True))
-        self.spend = spend_cap if isinstance(spend_cap, SpendCap) or spend_cap is None else SpendCap(spend_cap)
+        self.spend = (
+            spend_cap
+            if isinstance(spend_cap, SpendCap) or spend_cap is None
+            else SpendCap(spend_cap)
+        )
         self.dry_run = dry_run
         self.defer = defer
         if defer and self.cache is None:
-            raise ModelConfigError("collecting requests for a batch needs a cache to keep the answers in")
+            raise ModelConfigError(
+                "collecting requests for a batch needs a cache to keep the answers in"
+            )
         self.stats = Stats()
         self.pending: dict[str, Request] = {}
         """Requests a dry run would have sent, by cache key (e.g. to export as a batch file)."""
@@ -221,7 +234,9 @@ class ModelClient:
         self._rng = random.Random(seed)
         self.max_requests_per_minute = max_requests_per_minute
         self._next_start = 0.0
-        self._loops: weakref.WeakKeyDictionary[asyncio.AbstractEventLoop, _LoopState] = weakref.WeakKeyDictionary()
+        self._loops: weakref.WeakKeyDictionary[asyncio.AbstractEventLoop, _LoopState] = (
+            weakref.WeakKeyDictionary()
+        )
 
     @property
     def name(self) -> str:
@@ -230,7 +245,9 @@ class ModelClient:
 
     def key(self, request: Request) -> str:
         """The cache key of ``request`` for this client's provider, model and base URL."""
-        return request_key(self.provider.provider, self.provider.model, self.provider.base_url, request)
+        return request_key(
+            self.provider.provider, self.provider.model, self.provider.base_url, request
+        )
 
     def estimate_cost(self, request: Request) -> float | None:
         """An upper-side estimate of one call's cost: estimated input plus ``max_tokens`` output."""
@@ -318,20 +335,29 @@ class ModelClient:
                 answer, problem = self.usable(request, hit, check)
                 if problem is None:
                     self.stats.cache_hits += 1
-                    return self._response(hit, (answer, None), key, t0, cached=True, calls=0, attempts=0)
+                    return self._response(
+                        hit, (answer, None), key, t0, cached=True, calls=0, attempts=0
+                    )
                 self.stats.stale_ignored += 1
         if self.defer and len(self.rejected.get(key, ())) > self.retry.unusable_retries:
-            # batched often enough with no usable answer: this run takes the fallback, the next asks again
+            # batched often enough with no usable answer: this run takes the fallback,
+            # the next asks again
             *earlier, last = self.rejected[key]
-            return Response("", "other", Usage(cost=0.0), 0.0, None, last, True, 0, 0, "", key, tuple(earlier))
+            return Response(
+                "", "other", Usage(cost=0.0), 0.0, None, last, True, 0, 0, "", key, tuple(earlier)
+            )
         if self.defer:
             self.pending.setdefault(key, request)
-            raise Deferred(f"{self.name}: no cached answer yet; the request is set aside for a batch")
+            raise Deferred(
+                f"{self.name}: no cached answer yet; the request is set aside for a batch"
+            )
         if self.dry_run:
             self.pending.setdefault(key, request)
             self.stats.dry_run_calls += 1
             self.stats.estimated_cost += self.estimate_cost(request) or 0.0
-            return Response("", "dry_run", Usage(cost=0.0), 0.0, None, "dry run: nothing was sent", key=key)
+            return Response(
+                "", "dry_run", Usage(cost=0.0), 0.0, None, "dry run: nothing was sent", key=key
+            )
         state = self._loop_state()
         pending = state.inflight.get(key)
         if pending is not None:
@@ -340,10 +366,19 @@ class ModelClient:
             except asyncio.CancelledError:
                 if not pending.cancelled():
                     raise  # this waiter itself was cancelled
-                return await self.generate(request, check=check)  # the sender was cancelled: send it ourselves
+                return await self.generate(
+                    request, check=check
+                )  # the sender was cancelled: send it ourselves
             self.stats.shared += 1
-            return self._response(completion, self.usable(request, completion, check), key, t0,
-                                  cached=True, calls=0, attempts=0)
+            return self._response(
+                completion,
+                self.usable(request, completion, check),
+                key,
+                t0,
+                cached=True,
+                calls=0,
+                attempts=0,
+            )
         future: asyncio.Future[Completion] = asyncio.get_running_loop().create_future()
         state.inflight[key] = future
         try:
@@ -359,8 +394,16 @@ class ModelClient:
             future.set_result(completion)
         finally:
             del state.inflight[key]
-        return self._response(completion, verdict, key, t0, cached=False, calls=1 + len(rejected),
-                              attempts=attempts, rejected=tuple(rejected))
+        return self._response(
+            completion,
+            verdict,
+            key,
+            t0,
+            cached=False,
+            calls=1 + len(rejected),
+            attempts=attempts,
+            rejected=tuple(rejected),
+        )
 
     async def _send(
         self, request: Request, key: str, state: _LoopState, check: Check | None
@@ -384,7 +427,12 @@ class ModelClient:
             if len(rejected) > self.retry.unusable_retries:
                 rejected.pop()  # the last one is the answer returned, not a rejected one
                 break
-        return Completion(completion.text, completion.stop_reason, usage, completion.model), verdict, attempts, rejected
+        return (
+            Completion(completion.text, completion.stop_reason, usage, completion.model),
+            verdict,
+            attempts,
+            rejected,
+        )
 
     async def _call(self, request: Request, state: _LoopState) -> tuple[Completion, int]:
         """One chat call: sent under the spend cap and the limits, then its cost counted."""
@@ -395,7 +443,10 @@ class ModelClient:
             lambda: self.provider.generate(request), reserve, state, "answer"
         )
         completion = Completion(
-            completion.text, completion.stop_reason, with_cost(completion.usage, self.price), completion.model
+            completion.text,
+            completion.stop_reason,
+            with_cost(completion.usage, self.price),
+            completion.model,
         )
         self.stats.calls += 1
         self.record_usage(completion.usage)
@@ -438,9 +489,7 @@ class ModelClient:
         """Why a spend cap cannot be kept for ``model``, and what to pass for which calls."""
         given = []
         if chat:
-            given.append(
-                f"prices={{{model!r}: Price(input, output)}} (USD per million tokens)"
-            )
+            given.append(f"prices={{{model!r}: Price(input, output)}} (USD per million tokens)")
         if image:
             given.append(
                 f"image_prices={{{model!r}: ImagePrice({{(quality, size): USD per image}}, "
@@ -492,12 +541,17 @@ class ModelClient:
                 return await asyncio.wait_for(send(), self.timeout), attempt + 1
             except (TimeoutError, ModelTimeout) as exc:
                 error: ProviderError = (
-                    exc if isinstance(exc, ModelTimeout)
+                    exc
+                    if isinstance(exc, ModelTimeout)
                     else ModelTimeout(f"{self.name}: no {noun} within {self.timeout:g} s")
                 )
             except ProviderError as exc:
                 error = exc
-            if error.retryable and error.retry_after is not None and error.retry_after > self.retry.max_retry_after:
+            if (
+                error.retryable
+                and error.retry_after is not None
+                and error.retry_after > self.retry.max_retry_after
+            ):
                 self.stats.failures += 1
                 error.args = (
                     (
@@ -516,8 +570,9 @@ class ModelClient:
                 self.stats.budget_exhausted += 1
                 error.args = (
                     (
-                        f"{error} (not retried: the run's retry budget of {self.retry.budget_floor} + "
-                        f"{self.retry.budget_ratio:g} per request is spent, {self.stats.retries} retries so far)"
+                        f"{error} (not retried: the run's retry budget of "
+                        f"{self.retry.budget_floor} + {self.retry.budget_ratio:g} per request "
+                        f"is spent, {self.stats.retries} retries so far)"
                     ),
                 )
                 raise error
@@ -526,14 +581,32 @@ class ModelClient:
         raise AssertionError("unreachable: the loop returns or raises")
 
     def _response(
-        self, c: Completion, verdict: tuple[Any, str | None], key: str, t0: float, *,
-        cached: bool, calls: int, attempts: int, rejected: tuple[str, ...] = (),
+        self,
+        c: Completion,
+        verdict: tuple[Any, str | None],
+        key: str,
+        t0: float,
+        *,
+        cached: bool,
+        calls: int,
+        attempts: int,
+        rejected: tuple[str, ...] = (),
     ) -> Response:
         answer, problem = verdict
         usage = c.usage if not cached else Usage(cost=0.0)
         return Response(
-            c.text, c.stop_reason, usage, time.perf_counter() - t0, answer, problem,
-            cached, calls, attempts, c.model, key, rejected,
+            c.text,
+            c.stop_reason,
+            usage,
+            time.perf_counter() - t0,
+            answer,
+            problem,
+            cached,
+            calls,
+            attempts,
+            c.model,
+            key,
+            rejected,
         )
 
     def __repr__(self) -> str:
@@ -566,9 +639,13 @@ def parse_answer(c: Completion, schema: Mapping[str, Any]) -> tuple[Any, str | N
         text = text[first_newline + 1 : -3].strip()
     try:
         value = json.loads(text)
-    except ValueError as exc:
+    except json.JSONDecodeError as exc:
         return None, f"the answer is not JSON ({exc.msg} at character {exc.pos})"
-    error = jsonschema.exceptions.best_match(jsonschema.Draft202012Validator(dict(schema)).iter_errors(value))
+    except ValueError as exc:  # JSON that Python cannot hold, such as an over-long integer
+        return None, f"the answer is not usable JSON ({exc})"
+    error = jsonschema.exceptions.best_match(
+        jsonschema.Draft202012Validator(dict(schema)).iter_errors(value)
+    )
     if error is not None:
         where = "/".join(str(p) for p in error.absolute_path) or "the answer"
         return None, f"{where} does not fit the answer schema: {error.message}"

@@ -134,5 +134,8 @@ def status_error(message: str, status: int, headers: object, *, quota: bool) -> 
     if quota:
         return QuotaExceeded(message + " (a spend or credit limit; not retried)", status=status)
     return ProviderError(
-        message, status=status, retryable=status in RETRYABLE_STATUS, retry_after=parse_retry_after(headers)
+        message,
+        status=status,
+        retryable=status in RETRYABLE_STATUS,
+        retry_after=parse_retry_after(headers),
     )

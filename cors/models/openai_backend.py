@@ -47,14 +47,20 @@ INSTALL_HINT = install_hint("openai")
 # Sent as the key to a local server that checks none (vLLM and Ollama accept any).
 NO_KEY = "no-key"
 
-_STOP: Mapping[str, StopReason] = {"stop": "end", "length": "max_tokens", "content_filter": "refusal"}
+_STOP: Mapping[str, StopReason] = {
+    "stop": "end",
+    "length": "max_tokens",
+    "content_filter": "refusal",
+}
 
 
 def _sdk() -> Any:
     try:
         import openai
     except ImportError:
-        raise ModelConfigError(f"the OpenAI-compatible backend needs the openai SDK: {INSTALL_HINT}") from None
+        raise ModelConfigError(
+            f"the OpenAI-compatible backend needs the openai SDK: {INSTALL_HINT}"
+        ) from None
     return openai
 
 
@@ -82,7 +88,8 @@ class OpenAIProvider:
             max_tokens_field = "max_tokens" if self._local else "max_completion_tokens"
         if max_tokens_field not in ("max_tokens", "max_completion_tokens"):
             raise ModelConfigError(
-                f"max_tokens_field must be 'max_tokens' or 'max_completion_tokens', got {max_tokens_field!r}"
+                "max_tokens_field must be 'max_tokens' or 'max_completion_tokens', "
+                f"got {max_tokens_field!r}"
             )
         self.max_tokens_field = max_tokens_field
         self._api_key = api_key
@@ -114,7 +121,11 @@ class OpenAIProvider:
 
     def _client(self) -> Any:
         loop = asyncio.get_running_loop()
-        client = self._client_obj if self._client_loop is not None and self._client_loop() is loop else None
+        client = (
+            self._client_obj
+            if self._client_loop is not None and self._client_loop() is loop
+            else None
+        )
         if client is None:
             client = _sdk().AsyncOpenAI(
                 api_key=self._key(),
@@ -131,20 +142,29 @@ class OpenAIProvider:
         s = request.settings
         if s.thinking_budget is not None:
             raise ModelConfigError(
-                "the OpenAI-compatible backend takes no thinking budget; leave thinking_budget unset"
+                "the OpenAI-compatible backend takes no thinking budget; "
+                "leave thinking_budget unset"
             )
         messages: list[dict[str, Any]] = []
         if request.system:
             messages.append({"role": "system", "content": request.system})
         for m in request.messages:
             messages.append({"role": m.role, "content": [_part(p) for p in m.content]})
-        body: dict[str, Any] = {"model": self.model, "messages": messages, self.max_tokens_field: s.max_tokens}
+        body: dict[str, Any] = {
+            "model": self.model,
+            "messages": messages,
+            self.max_tokens_field: s.max_tokens,
+        }
         if s.temperature is not None:
             body["temperature"] = s.temperature
         if request.schema is not None:
             body["response_format"] = {
                 "type": "json_schema",
-                "json_schema": {"name": request.schema_name, "schema": dict(request.schema), "strict": True},
+                "json_schema": {
+                    "name": request.schema_name,
+                    "schema": dict(request.schema),
+                    "strict": True,
+                },
             }
         return body
 
@@ -160,7 +180,10 @@ class OpenAIProvider:
             raise ModelTimeout(f"openai:{self.model}: the request timed out") from None
         except sdk.APIConnectionError as exc:
             raise ProviderError(
-                scrub(f"openai:{self.model}: connection to {self.base_url} failed ({exc})", *self._secrets()),
+                scrub(
+                    f"openai:{self.model}: connection to {self.base_url} failed ({exc})",
+                    *self._secrets(),
+                ),
                 retryable=True,
             ) from None
         return completion_from_chat(response.model_dump())
@@ -171,17 +194,26 @@ class OpenAIProvider:
     def _status_error(self, exc: Any) -> ProviderError:
         status = exc.status_code
         body = exc.body if isinstance(exc.body, Mapping) else {}
-        error = body.get("error") if isinstance(body.get("error"), Mapping) else body
+        inner = body.get("error")
+        error: Mapping[str, Any] = inner if isinstance(inner, Mapping) else body
         detail = error.get("message") or getattr(exc, "code", None) or str(exc)
         message = scrub(f"openai:{self.model}: HTTP {status}: {detail}", *self._secrets())
         quota = status in (402, 429) and is_quota_error(
-            getattr(exc, "code", None), getattr(exc, "type", None), error.get("code"), error.get("type")
+            getattr(exc, "code", None),
+            getattr(exc, "type", None),
+            error.get("code"),
+            error.get("type"),
         )
         return status_error(message, status, exc.response.headers, quota=quota)
 
     def batch_line(self, request: Request, custom_id: str) -> dict[str, Any]:
         """One line of an OpenAI Batch API input file."""
-        return {"custom_id": custom_id, "method": "POST", "url": "/v1/chat/completions", "body": self.body(request)}
+        return {
+            "custom_id": custom_id,
+            "method": "POST",
+            "url": "/v1/chat/completions",
+            "body": self.body(request),
+        }
 
     def parse_batch_result(self, line: Mapping[str, Any]) -> Completion | None:
         """The completion in one line of a batch output file (``None`` unless it succeeded)."""
@@ -189,7 +221,6 @@ class OpenAIProvider:
         if line.get("error") or response.get("status_code") != 200:
             return None
         return completion_from_chat(response["body"])
-
 
     async def edit_image(self, request: ImageEditRequest) -> ImageEdit:
         """One image edit (``POST /v1/images/edits``): the image the server sent back, decoded.
@@ -247,16 +278,29 @@ class OpenAIProvider:
         except sdk.APIStatusError as exc:
             raise self._status_error(exc) from None
         except sdk.APIConnectionError as exc:
-            raise ProviderError(scrub(f"openai: {what} failed ({exc})", *self._secrets()), retryable=True) from None
+            raise ProviderError(
+                scrub(f"openai: {what} failed ({exc})", *self._secrets()), retryable=True
+            ) from None
 
     async def submit_batch(self, lines: list[dict[str, Any]]) -> str:
         """Upload the batch lines as a file and create a batch on it; the batch's id."""
         client = self._client()
-        data = "".join(json.dumps(line, ensure_ascii=False) + "\n" for line in lines).encode("utf-8")
-        file = await self._call("uploading a batch file", client.files.create,
-                                file=("cors-batch.jsonl", data), purpose="batch")
-        batch = await self._call("creating a batch", client.batches.create, input_file_id=file.id,
-                                 endpoint="/v1/chat/completions", completion_window="24h")
+        data = "".join(json.dumps(line, ensure_ascii=False) + "\n" for line in lines).encode(
+            "utf-8"
+        )
+        file = await self._call(
+            "uploading a batch file",
+            client.files.create,
+            file=("cors-batch.jsonl", data),
+            purpose="batch",
+        )
+        batch = await self._call(
+            "creating a batch",
+            client.batches.create,
+            input_file_id=file.id,
+            endpoint="/v1/chat/completions",
+            completion_window="24h",
+        )
         return batch.id
 
     async def poll_batch(self, batch_id: str) -> tuple[bool, str]:
@@ -270,7 +314,9 @@ class OpenAIProvider:
         batch = await self._call("polling a batch", client.batches.retrieve, batch_id)
         if not batch.output_file_id:
             return []
-        content = await self._call("downloading batch results", client.files.content, batch.output_file_id)
+        content = await self._call(
+            "downloading batch results", client.files.content, batch.output_file_id
+        )
         return [json.loads(line) for line in content.text.splitlines() if line.strip()]
 
 
@@ -282,7 +328,10 @@ def _tokens(usage: Any, name: str) -> int:
 def _part(part: str | Image) -> dict[str, Any]:
     if isinstance(part, str):
         return {"type": "text", "text": part}
-    return {"type": "image_url", "image_url": {"url": f"data:{part.media_type};base64,{part.base64()}"}}
+    return {
+        "type": "image_url",
+        "image_url": {"url": f"data:{part.media_type};base64,{part.base64()}"},
+    }
 
 
 def completion_from_chat(body: Mapping[str, Any]) -> Completion:
@@ -291,13 +340,22 @@ def completion_from_chat(body: Mapping[str, Any]) -> Completion:
     choice = choices[0] if choices else {}
     message = choice.get("message") or {}
     text = message.get("content") or ""
-    stop: StopReason = "refusal" if message.get("refusal") else _STOP.get(choice.get("finish_reason") or "", "other")
+    stop: StopReason = (
+        "refusal"
+        if message.get("refusal")
+        else _STOP.get(choice.get("finish_reason") or "", "other")
+    )
     usage = body.get("usage") or {}
     details = usage.get("prompt_tokens_details") or {}
     cached = int(details.get("cached_tokens") or 0)
     return Completion(
         text,
         stop,
-        Usage(int(usage.get("prompt_tokens") or 0) - cached, int(usage.get("completion_tokens") or 0), cached, 0),
+        Usage(
+            int(usage.get("prompt_tokens") or 0) - cached,
+            int(usage.get("completion_tokens") or 0),
+            cached,
+            0,
+        ),
         str(body.get("model") or ""),
     )

@@ -56,7 +56,11 @@ class ModelOptions:
     def settings(self) -> Settings:
         """The sampling settings of every request; :class:`ModelConfigError` naming a bad one."""
         try:
-            return Settings(max_tokens=self.max_tokens, temperature=self.temperature, thinking_budget=self.thinking)
+            return Settings(
+                max_tokens=self.max_tokens,
+                temperature=self.temperature,
+                thinking_budget=self.thinking,
+            )
         except ValueError as exc:
             raise ModelConfigError(str(exc)) from None
 
@@ -65,14 +69,21 @@ class ModelOptions:
         :class:`ModelConfigError` naming it."""
         return None if self.max_cost is None else SpendCap(self.max_cost)
 
-    def open_client(self, spend: SpendCap | None = None, *, base_url: str | None = None,
-                    model: str | None = None) -> ModelClient:
+    def open_client(
+        self,
+        spend: SpendCap | None = None,
+        *,
+        base_url: str | None = None,
+        model: str | None = None,
+    ) -> ModelClient:
         """The :class:`ModelClient` of these settings: its cache (created where missing),
         limits, retries and ``spend`` cap. ``model`` and ``base_url`` replace the options'
         own (a describer's)."""
         spec = model or self.model
         if not spec:
-            raise ModelConfigError("no model given: add --model, e.g. --model anthropic:claude-haiku-4-5")
+            raise ModelConfigError(
+                "no model given: add --model, e.g. --model anthropic:claude-haiku-4-5"
+            )
         provider_options: dict[str, Any] = {"base_url": base_url or self.base_url}
         if self.max_tokens_field:
             provider_options["max_tokens_field"] = self.max_tokens_field

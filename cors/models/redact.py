@@ -16,7 +16,9 @@ from urllib.parse import parse_qsl, urlencode, urlsplit, urlunsplit
 REDACTED = "***"
 
 # Query parameter names that carry credentials (compared lower-case, without - and _).
-_SECRET_NAMES = re.compile(r"(key|token|secret|password|passwd|pwd|auth|credential|signature|sig|session)")
+_SECRET_NAMES = re.compile(
+    r"(key|token|secret|password|passwd|pwd|auth|credential|signature|sig|session)"
+)
 # A value that looks generated rather than chosen: long, and letters mixed with digits.
 _KEYLIKE_VALUE = re.compile(r"^(?=.*[A-Za-z])(?=.*\d)[A-Za-z0-9_\-.~+/=]{16,}$")
 _URL = re.compile(r"\b[a-zA-Z][a-zA-Z0-9+.\-]*://[^\s'\"<>()\[\]{}]+")
@@ -40,7 +42,9 @@ def redact_url(url: str) -> str:
         return url
     netloc = parts.netloc
     if "@" in netloc:
-        netloc = (f"[{host}]" if host and ":" in host else host or "") + (f":{port}" if port else "")
+        netloc = (f"[{host}]" if host and ":" in host else host or "") + (
+            f":{port}" if port else ""
+        )
     query = parts.query
     if query:
         pairs = parse_qsl(query, keep_blank_values=True)

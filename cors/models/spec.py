@@ -1,4 +1,5 @@
-"""Model specs: ``"anthropic:claude-haiku-4-5"`` or ``"openai:gpt-4o-mini"`` into a provider or client."""
+"""Model specs: ``"anthropic:claude-haiku-4-5"`` or ``"openai:gpt-4o-mini"`` into a provider or
+client."""
 
 from __future__ import annotations
 
@@ -45,17 +46,22 @@ def parse_model_spec(spec: str, **options: Any) -> Provider:
     backend, _, model = spec.partition(":")
     backend, model = backend.strip().lower(), model.strip()
     if backend not in BACKENDS:
-        raise ModelConfigError(f"unknown model backend {backend!r} in {spec!r}; choose one of: {', '.join(BACKENDS)}")
+        raise ModelConfigError(
+            f"unknown model backend {backend!r} in {spec!r}; choose one of: {', '.join(BACKENDS)}"
+        )
     if not model:
         raise ModelConfigError(f"model spec {spec!r} names no model after '{backend}:'")
     unknown = sorted(set(options) - _OPTIONS[backend])
     if unknown:
         raise ModelConfigError(
-            f"the {backend} backend takes no option {', '.join(unknown)}; it takes {', '.join(sorted(_OPTIONS[backend]))}"
+            f"the {backend} backend takes no option {', '.join(unknown)}; "
+            f"it takes {', '.join(sorted(_OPTIONS[backend]))}"
         )
     return BACKENDS[backend](model, **{k: v for k, v in options.items() if v is not None})
 
 
-def make_model(spec: str, *, provider_options: dict[str, Any] | None = None, **client_options: Any) -> ModelClient:
+def make_model(
+    spec: str, *, provider_options: dict[str, Any] | None = None, **client_options: Any
+) -> ModelClient:
     """A :class:`ModelClient` around the provider of ``spec`` (cache, retries, cost: see it)."""
     return ModelClient(parse_model_spec(spec, **(provider_options or {})), **client_options)

@@ -21,7 +21,9 @@ class SpendCap:
 
     def __init__(self, limit: float):
         if not limit >= 0:
-            raise ModelConfigError(f"the spend cap must be a non-negative amount of USD, got {limit!r}")
+            raise ModelConfigError(
+                f"the spend cap must be a non-negative amount of USD, got {limit!r}"
+            )
         self.limit = float(limit)
         self.spent = 0.0
         self.reserved = 0.0
@@ -30,7 +32,8 @@ class SpendCap:
         """Raise :class:`SpendLimitReached` if ``amount`` more could take the spend past the cap."""
         if self.spent + self.reserved + amount > self.limit:
             raise SpendLimitReached(
-                f"spend cap ${self.limit:.4f} reached for {who}: spent ${self.spent:.4f} (by every client "
+                f"spend cap ${self.limit:.4f} reached for {who}: "
+                f"spent ${self.spent:.4f} (by every client "
                 f"sharing this cap), ${self.reserved:.4f} in flight, and {what} may cost up to "
                 f"${amount:.4f}; raise the cap or resume later (cached answers are kept)"
             )

@@ -27,7 +27,12 @@ class ScriptedProvider:
     provider = "scripted"
     base_url = None
 
-    def __init__(self, script: Iterable[ScriptItem] | Callable[[Request], ScriptItem], *, model: str = "scripted"):
+    def __init__(
+        self,
+        script: Iterable[ScriptItem] | Callable[[Request], ScriptItem],
+        *,
+        model: str = "scripted",
+    ):
         self.model = model
         self.requests: list[Request] = []
         self._fn: Callable[[Request], ScriptItem] | None = script if callable(script) else None

@@ -52,7 +52,9 @@ class Message:
         content = (self.content,) if isinstance(self.content, (str, Image)) else tuple(self.content)
         for part in content:
             if not isinstance(part, (str, Image)):
-                raise TypeError(f"a message part must be text or an Image, got {type(part).__name__}")
+                raise TypeError(
+                    f"a message part must be text or an Image, got {type(part).__name__}"
+                )
         object.__setattr__(self, "content", content)
 
     @classmethod
@@ -77,14 +79,20 @@ class Settings:
     thinking_budget: int | None = None
 
     def __post_init__(self) -> None:
-        if isinstance(self.max_tokens, bool) or not isinstance(self.max_tokens, int) or self.max_tokens < 1:
+        if (
+            isinstance(self.max_tokens, bool)
+            or not isinstance(self.max_tokens, int)
+            or self.max_tokens < 1
+        ):
             raise ValueError(f"max_tokens must be a positive integer, got {self.max_tokens!r}")
         if self.temperature is not None and not (0.0 <= float(self.temperature) <= 2.0):
             raise ValueError(f"temperature must be between 0 and 2, got {self.temperature!r}")
         if self.thinking_budget is not None and (
             not isinstance(self.thinking_budget, int) or self.thinking_budget < 1
         ):
-            raise ValueError(f"thinking_budget must be a positive integer, got {self.thinking_budget!r}")
+            raise ValueError(
+                f"thinking_budget must be a positive integer, got {self.thinking_budget!r}"
+            )
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -126,7 +134,9 @@ class Request:
                 {
                     "role": m.role,
                     "content": [
-                        {"text": p} if isinstance(p, str) else {"image": p.base64(), "media_type": p.media_type}
+                        {"text": p}
+                        if isinstance(p, str)
+                        else {"image": p.base64(), "media_type": p.media_type}
                         for p in m.content
                     ],
                 }
@@ -198,7 +208,12 @@ class Completion:
 
     @classmethod
     def from_json(cls, data: Mapping[str, Any]) -> Completion:
-        return cls(str(data["text"]), data["stop_reason"], Usage.from_json(data["usage"]), str(data.get("model", "")))
+        return cls(
+            str(data["text"]),
+            data["stop_reason"],
+            Usage.from_json(data["usage"]),
+            str(data.get("model", "")),
+        )
 
 
 @dataclass(frozen=True)

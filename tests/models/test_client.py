@@ -458,6 +458,12 @@ def test_parsing_is_strict(text, ok):
     assert (answer is not None, problem is None) == (ok, ok)
 
 
+def test_json_python_cannot_hold_is_an_unusable_answer_not_a_crash():
+    # json.loads raises a plain ValueError (no msg or pos) for an integer past Python's limit
+    answer, problem = parse_answer(Completion('{"reason": ' + "1" * 5000 + "}", "end"), SCHEMA)
+    assert answer is None and problem.startswith("the answer is not usable JSON")
+
+
 # -- specs -------------------------------------------------------------------------------------------------
 
 
