@@ -78,18 +78,23 @@ def _check_expansion(root: yaml.Node) -> None:
         if key in size:
             continue
         if key in active:
-            raise MapError(f"line {node.start_mark.line + 1}: a YAML alias makes a value contain itself")
+            raise MapError(
+                f"line {node.start_mark.line + 1}: a YAML alias makes a value contain itself"
+            )
         active.add(key)
         stack.append((node, True))
         for child in children:
             if id(child) in active:
-                raise MapError(f"line {child.start_mark.line + 1}: a YAML alias makes a value contain itself")
+                raise MapError(
+                    f"line {child.start_mark.line + 1}: a YAML alias makes a value contain itself"
+                )
             if id(child) not in size:
                 stack.append((child, False))
     repeated = size[id(root)] - len(size)
     if repeated > MAX_ALIAS_VALUES:
         raise MapError(
-            f"YAML aliases repeat {repeated} values (at most {MAX_ALIAS_VALUES}); write the values out"
+            f"YAML aliases repeat {repeated} values (at most {MAX_ALIAS_VALUES}); "
+            "write the values out"
         )
     if depth[id(root)] > MAX_DEPTH:
         raise MapError(f"values nest deeper than {MAX_DEPTH} levels (through YAML aliases)")
@@ -115,11 +120,11 @@ def _construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bo
     return loader.construct_mapping(node, deep=deep)
 
 
-_UniqueKeyLoader.add_constructor(
-    yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping
-)
+_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
+_FAST_LOADER: type[Any] | None
+"""The libyaml loader where PyYAML has libyaml, else None."""
 if getattr(yaml, "__with_libyaml__", False):
 
     class _FastUniqueKeyLoader(yaml.CSafeLoader):
@@ -137,16 +142,17 @@ if getattr(yaml, "__with_libyaml__", False):
     _FastUniqueKeyLoader.add_constructor(
         yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping
     )
+    _FAST_LOADER = _FastUniqueKeyLoader
 else:  # pragma: no cover - PyYAML built without libyaml
-    _FastUniqueKeyLoader = None
+    _FAST_LOADER = None
 
 
 def _load_yaml(text: str) -> Any:
     """``text`` parsed by the fast loader where it reads it without complaint, else by
     :class:`_UniqueKeyLoader` (which then raises the problem, as it always did)."""
-    if _FastUniqueKeyLoader is not None:
+    if _FAST_LOADER is not None:
         try:
-            data = yaml.load(text, Loader=_FastUniqueKeyLoader)  # noqa: S506 - a CSafeLoader subclass
+            data = yaml.load(text, Loader=_FAST_LOADER)  # noqa: S506 - a CSafeLoader subclass
             if _value_problem(data) is None:
                 return data
         except (yaml.YAMLError, MapError, RecursionError, ValueError):

@@ -21,9 +21,25 @@ from cors.errors import MapError, clip, clip_text
 from cors.maps import geometry, nav2
 from cors.maps.datafile import read_data
 from cors.maps.images import resolve_image
-from cors.maps.topological import MAX_COORD, Region, TopologicalMap, out_of_range, polyline_length
+from cors.maps.topological import (
+    MAX_COORD,
+    Place,
+    Region,
+    TopologicalMap,
+    out_of_range,
+    polyline_length,
+)
 
-__all__ = ["SCHEMAS", "load_map", "map_from_data", "map_to_data", "read_data", "resolve_images", "schema", "schema_problems"]
+__all__ = [
+    "SCHEMAS",
+    "load_map",
+    "map_from_data",
+    "map_to_data",
+    "read_data",
+    "resolve_images",
+    "schema",
+    "schema_problems",
+]
 
 SCHEMAS = ("map", "floorplan", "situations", "scenarios")
 """The JSON Schemas shipped in ``cors/schemas/``: map files, and an environment's files."""
@@ -61,7 +77,10 @@ def load_map(
         return tmap
     twice = [r.id for r in extra if r.id in tmap.regions]
     if twice:
-        raise MapError([f"region {clip(rid, 80)} is both in the map and in {regions}" for rid in twice], str(path))
+        raise MapError(
+            [f"region {clip(rid, 80)} is both in the map and in {regions}" for rid in twice],
+            str(path),
+        )
     return tmap.with_regions([*tmap.regions.values(), *extra])
 
 
@@ -72,13 +91,19 @@ def load_regions(path: str | Path, *, images_root: str | Path | None = None) -> 
     source = str(path)
     data = read_data(path)
     if nav2.is_geojson(data):
-        return nav2.regions_from_geojson(data, source=source, base_dir=path.parent, images_root=images_root)
+        return nav2.regions_from_geojson(
+            data, source=source, base_dir=path.parent, images_root=images_root
+        )
     if not isinstance(data, Mapping) or "regions" not in data:
-        raise MapError("a regions file is a GeoJSON FeatureCollection or has a 'regions:' part", source)
+        raise MapError(
+            "a regions file is a GeoJSON FeatureCollection or has a 'regions:' part", source
+        )
     # the regions part is validated and built as the regions of a map with one place
     probe = {"places": {"_": [0, 0]}, "edges": [], "regions": data["regions"]}
     return list(
-        map_from_data(probe, source=source, base_dir=path.parent, images_root=images_root).regions.values()
+        map_from_data(
+            probe, source=source, base_dir=path.parent, images_root=images_root
+        ).regions.values()
     )
 
 
@@ -114,25 +139,27 @@ def map_from_data(
     Image paths are relative to ``base_dir`` (the current directory if None) and must stay
     inside ``images_root``, which defaults to ``base_dir`` (:func:`resolve_images`)."""
     if data is None:
-        raise MapError("the file is empty; a map needs 'places' and 'edges' (see docs/map-format.md)", source)
+        raise MapError(
+            "the file is empty; a map needs 'places' and 'edges' (see docs/map-format.md)", source
+        )
     problems = schema_problems(data)
     if problems:
         raise MapError(problems, source)
     assert isinstance(data, Mapping)  # guaranteed by the schema check above
 
-    places: dict[str, tuple[float, float]] = {}
-    names: dict[str, str] = {}
+    places: dict[Place, tuple[float, float]] = {}
+    names: dict[Place, str] = {}
     for raw_id, spec in data["places"].items():
         pid = str(raw_id)
         if pid in places:
             problems.append(f"places.{pid}: duplicate place id (written both as text and a number)")
             continue
         if isinstance(spec, Mapping):
-            places[pid] = tuple(spec["xy"])  # type: ignore[assignment]
+            places[pid] = tuple(spec["xy"])
             if "name" in spec:
                 names[pid] = spec["name"]
         else:
-            places[pid] = tuple(spec)  # type: ignore[assignment]
+            places[pid] = tuple(spec)
 
     edges = [[str(e[0]), str(e[1]), *e[2:]] for e in data["edges"]]
     directed = bool(data.get("directed", False))
@@ -210,7 +237,9 @@ def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:
         if region.shape.equals(geometry.rect(x0, y0, x1, y1)):
             spec["rect"] = [_num(x0), _num(y0), _num(x1), _num(y1)]
         else:
-            spec["polygon"] = [[_num(x), _num(y)] for x, y in list(region.shape.exterior.coords)[:-1]]
+            spec["polygon"] = [
+                [_num(x), _num(y)] for x, y in list(region.shape.exterior.coords)[:-1]
+            ]
         if region.text is not None:
             spec["text"] = region.text
         if region.images:
@@ -226,4 +255,3 @@ def map_to_data(tmap: TopologicalMap) -> dict[str, Any]:
 
 def _num(x: float) -> float | int:
     return int(x) if float(x).is_integer() else round(float(x), 6)
-

@@ -43,14 +43,20 @@ def resolve_image(
     except (OSError, RuntimeError) as exc:  # a symlink loop
         return None, f"image {clip(name, 80)} cannot be resolved ({exc.__class__.__name__})"
     if not real.is_relative_to(root):
-        return None, f"image {clip(name, 80)} leads outside the images folder {clip_text(str(root), 120)}"
+        return (
+            None,
+            f"image {clip(name, 80)} leads outside the images folder {clip_text(str(root), 120)}",
+        )
     if not real.is_file():
         return None, f"no image file {clip(name, 80)} (looked for {clip_text(str(path), 160)})"
     try:
         with real.open("rb") as f:
             head = f.read(8)
     except OSError as exc:
-        return None, f"image {clip(name, 80)} cannot be read ({exc.strerror or exc.__class__.__name__})"
+        return (
+            None,
+            f"image {clip(name, 80)} cannot be read ({exc.strerror or exc.__class__.__name__})",
+        )
     if media_type(head) is None:
         return None, f"image {clip(name, 80)} is not a PNG or JPEG file (by its first bytes)"
     return path, None

@@ -25,7 +25,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from itertools import pairwise
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeGuard
 
 from shapely.geometry import Polygon
 
@@ -217,6 +217,7 @@ class _GraphReader:
             if problem:
                 self.problems.append(f"{_where(i, 'region', props, key='region')}: {problem}")
             else:
+                assert region is not None  # _region gives a region or a problem
                 self.out.regions.append(region)
         else:
             self.out.warnings.append(
@@ -431,7 +432,7 @@ def _same_edge(a: _Edge, b: _Edge) -> bool:
     if _path_length(a.line) < 2 * QUANTUM or _path_length(b.line) < 2 * QUANTUM:
         return True  # a line too short to be split in two is taken as the same line
     return len(a.line) == len(b.line) and all(
-        math.dist(p, q) <= END_TOLERANCE for p, q in zip(a.line, b.line)
+        math.dist(p, q) <= END_TOLERANCE for p, q in zip(a.line, b.line, strict=True)
     )
 
 
@@ -494,7 +495,8 @@ def _line(
     parts, problem = _line_parts(kind, coords)
     if problem:
         return _Line(malformed=problem)
-    line, path = _Line(), []
+    line = _Line()
+    path: list[tuple[float, float]] = []
     for k, part in enumerate(parts):
         points = []
         for xy in part:
@@ -578,7 +580,9 @@ def map_from_geojson(
     own = {r.id for r in graph.regions}
     twice = [r.id for r in regions if r.id in own]
     if twice:
-        raise MapError([f"region {rid!r} is both in the map and in the regions file" for rid in twice], source)
+        raise MapError(
+            [f"region {rid!r} is both in the map and in the regions file" for rid in twice], source
+        )
     tmap = TopologicalMap(
         graph.places,
         graph.edges,
@@ -612,11 +616,11 @@ def regions_from_geojson(
         if problem:
             problems.append(f"{_where(i, 'region', props or {}, key='region')}: {problem}")
         else:
+            assert region is not None  # _region gives a region or a problem
             regions.append(region)
     if problems:
         raise MapError(problems, source)
     return regions
-
 
 
 # -- writing --------------------------------------------------------------------------------
@@ -636,7 +640,7 @@ def map_to_geojson(tmap: TopologicalMap, *, base_dir: str | Path | None = None) 
     node_ids = _node_ids(tmap)
     features = [_node_feature(tmap, p, nid) for p, nid in node_ids.items()]
     edges = nav2_edges(tmap)
-    for edge, eid in zip(edges, _edge_ids(edges, node_ids)):
+    for edge, eid in zip(edges, _edge_ids(edges, node_ids), strict=True):
         props = dict(edge.props)
         props.update({"id": eid, "startid": node_ids[edge.u], "endid": node_ids[edge.v]})
         if edge.length is not None:
@@ -648,7 +652,10 @@ def map_to_geojson(tmap: TopologicalMap, *, base_dir: str | Path | None = None) 
     for rid, region in tmap.regions.items():
         features.append(_region_feature(rid, region, base_dir))
     return {
-        "type": "FeatureCollection", "name": DEFAULT_NAME, "crs": DEFAULT_CRS, "features": features
+        "type": "FeatureCollection",
+        "name": DEFAULT_NAME,
+        "crs": DEFAULT_CRS,
+        "features": features,
     }
 
 
@@ -734,12 +741,12 @@ def _edge_ids(edges: list[Nav2Edge], node_ids: Mapping[Place, int]) -> list[int]
     kept = [edge.nav2_id for edge in edges]
     taken = set(node_ids.values()) | {eid for eid in kept if eid is not None}
     counts: dict[Any, int] = {}
-    for edge, nav2_id in zip(edges, kept):
+    for edge, nav2_id in zip(edges, kept, strict=True):
         if nav2_id is None:
             counts[edge.id] = counts.get(edge.id, 0) + 1
     next_id = max(taken, default=-1) + 1
     out = []
-    for edge, nav2_id in zip(edges, kept):
+    for edge, nav2_id in zip(edges, kept, strict=True):
         eid = edge.id if nav2_id is None else nav2_id
         if nav2_id is None and (not _is_id(eid) or counts[eid] > 1 or eid in taken):
             while next_id in taken or next_id in counts:
@@ -753,7 +760,7 @@ def _edge_ids(edges: list[Nav2Edge], node_ids: Mapping[Place, int]) -> list[int]
 def _node_feature(tmap: TopologicalMap, place: Place, nid: int) -> dict[str, Any]:
     """A place as a ``Point`` feature: its Nav2 properties (or ``frame: map``), id and name."""
     own = _nav2_props(tmap, place)
-    props = dict(own) if own else {"frame": "map"}
+    props: dict[str, Any] = dict(own) if own else {"frame": "map"}
     props["id"] = nid
     if "place" in props or str(nid) != str(place):
         props["place"] = str(place)
@@ -866,7 +873,9 @@ def route_feature(
 
 def _features(data: Any, source: str | None) -> list[Any]:
     if not is_geojson(data):
-        raise MapError("a Nav2 route graph is a GeoJSON object with \"type\": \"FeatureCollection\"", source)
+        raise MapError(
+            'a Nav2 route graph is a GeoJSON object with "type": "FeatureCollection"', source
+        )
     features = data.get("features")
     if not isinstance(features, list):
         raise MapError("'features' must be a list of GeoJSON features", source)
@@ -896,7 +905,7 @@ def _where(i: int, what: str, props: Mapping[str, Any], key: str = "id") -> str:
     return f"feature {i} ({what}{' id' if key == 'id' else ''} {props[key]!r})"
 
 
-def _is_id(x: object) -> bool:
+def _is_id(x: object) -> TypeGuard[int]:
     return isinstance(x, int) and not isinstance(x, bool) and x >= 0
 
 
@@ -904,7 +913,9 @@ def _point(xy: object) -> tuple[float, float] | None:
     """Two finite numbers ``[x, y]`` (a region's corner), or None."""
     if not isinstance(xy, (list, tuple)) or len(xy) != 2:
         return None
-    if any(isinstance(c, bool) or not isinstance(c, numbers.Real) or not math.isfinite(c) for c in xy):
+    if any(
+        isinstance(c, bool) or not isinstance(c, numbers.Real) or not math.isfinite(c) for c in xy
+    ):
         return None
     return float(xy[0]), float(xy[1])
 
@@ -923,7 +934,11 @@ def _position(xy: object) -> tuple[tuple[float, float] | None, bool]:
 
 def _edge_geometry(meta: Any, path: list[list[float]]) -> dict[str, Any]:
     """The geometry of an edge feature: its type as read, its polyline (none if read without)."""
-    kind = meta.get("nav2_geometry", "MultiLineString") if isinstance(meta, Mapping) else "MultiLineString"
+    kind = (
+        meta.get("nav2_geometry", "MultiLineString")
+        if isinstance(meta, Mapping)
+        else "MultiLineString"
+    )
     if kind is None and len(path) == 2:
         return {"type": "MultiLineString"}
     if kind == "LineString":
@@ -965,7 +980,11 @@ def _region(
         return None, f"'images' must be a list of paths, got {images!r}"
     resolved = []
     # images stay inside the graph file's folder (or images_root) and are PNG/JPEG by bytes
-    root = images_root if images_root is not None else (base_dir if base_dir is not None else Path.cwd())
+    root = (
+        images_root
+        if images_root is not None
+        else (base_dir if base_dir is not None else Path.cwd())
+    )
     for image in images:
         image_path, bad = resolve_image(image, root, base_dir)
         if bad:
@@ -987,13 +1006,18 @@ def _region_feature(rid: str, region: Region, base_dir: str | Path | None) -> di
         props["text"] = region.text
     if region.images:
         props["images"] = [
-            os.path.relpath(image, base_dir) if base_dir is not None and os.path.isabs(image) else image
+            os.path.relpath(image, base_dir)
+            if base_dir is not None and os.path.isabs(image)
+            else image
             for image in region.images
         ]
     props.update(region.meta)
     return {
         "type": "Feature",
-        "geometry": {"type": "Polygon", "coordinates": [[[x, y] for x, y in ring.coords] for ring in rings]},
+        "geometry": {
+            "type": "Polygon",
+            "coordinates": [[[x, y] for x, y in ring.coords] for ring in rings],
+        },
         "properties": props,
     }
 
@@ -1016,7 +1040,12 @@ def _node_ids(tmap: TopologicalMap) -> dict[Place, int]:
             ids[p] = nid
             taken.add(nid)
     for p in places:
-        if p not in ids and str(p).isdigit() and str(int(str(p))) == str(p) and int(str(p)) not in taken:
+        if (
+            p not in ids
+            and str(p).isdigit()
+            and str(int(str(p))) == str(p)
+            and int(str(p)) not in taken
+        ):
             ids[p] = int(str(p))
             taken.add(ids[p])
     free = 0

@@ -18,7 +18,8 @@ import re
 from collections.abc import Hashable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any, NamedTuple
+from itertools import pairwise
+from typing import Any, NamedTuple, cast
 
 import networkx as nx
 import numpy as np
@@ -121,7 +122,10 @@ class MapArrays:
         first use: A* on small maps and edge look-ups read it, the level search does not)."""
         dst, eid, ptr = self.arc_dst.tolist(), self.arc_eid.tolist(), self.arc_ptr.tolist()
         rows = range(len(self.places))
-        return tuple(tuple(zip(dst[ptr[i] : ptr[i + 1]], eid[ptr[i] : ptr[i + 1]])) for i in rows)
+        return tuple(
+            tuple(zip(dst[ptr[i] : ptr[i + 1]], eid[ptr[i] : ptr[i + 1]], strict=True))
+            for i in rows
+        )
 
     @cached_property
     def edge_quanta(self) -> tuple[tuple[tuple[int, int], ...], ...]:
@@ -129,7 +133,9 @@ class MapArrays:
         use)."""
         ptr, reg, q = self.in_ptr.tolist(), self.in_region.tolist(), self.q_in.tolist()
         rows = range(len(self.edge_u))
-        return tuple(tuple(zip(reg[ptr[e] : ptr[e + 1]], q[ptr[e] : ptr[e + 1]])) for e in rows)
+        return tuple(
+            tuple(zip(reg[ptr[e] : ptr[e + 1]], q[ptr[e] : ptr[e + 1]], strict=True)) for e in rows
+        )
 
 
 def region_id_problem(rid: object) -> str | None:
@@ -166,7 +172,7 @@ def out_of_range(x: object, limit: float) -> bool:
     """True for a number (not a bool) that is not within ±limit (inf and nan are not)."""
     if isinstance(x, bool) or not isinstance(x, numbers.Real):
         return False  # not a number at all: the caller's own check reports it
-    return not abs(x) <= limit  # written so that nan is out of range
+    return not abs(cast(float, x)) <= limit  # written so that nan is out of range; any Real
 
 
 def _numbers(xy: object) -> list[Any]:
@@ -174,7 +180,7 @@ def _numbers(xy: object) -> list[Any]:
     if isinstance(xy, (str, bytes, Mapping)) or not isinstance(xy, Iterable):
         return []
     try:
-        return list(xy)  # type: ignore[call-overload]
+        return list(xy)
     except TypeError:
         return []
 
@@ -195,18 +201,21 @@ def bounds_problems(
             problems.append(bad)
         if _numbers(xy) and any(out_of_range(c, MAX_COORD) for c in _numbers(xy)):
             problems.append(
-                f"place {clip(pid, 40)}: coordinates must be within ±{MAX_COORD:g} m, got {clip(xy, 80)}"
+                f"place {clip(pid, 40)}: coordinates must be within ±{MAX_COORD:g} m, "
+                f"got {clip(xy, 80)}"
             )
     for i, edge in enumerate(edges):
         if isinstance(edge, (list, tuple)) and len(edge) == 3 and out_of_range(edge[2], MAX_LENGTH):
             problems.append(
-                f"edge {i} {clip(edge, 80)}: length must be within {MAX_LENGTH:g} m, got {clip(edge[2], 40)}"
+                f"edge {i} {clip(edge, 80)}: length must be within {MAX_LENGTH:g} m, "
+                f"got {clip(edge[2], 40)}"
             )
     for region in regions:
         bounds = getattr(region.shape, "bounds", None)
         if bounds and any(out_of_range(c, MAX_COORD) for c in bounds):
             problems.append(
-                f"region {clip(region.id, 40)}: corners must be within ±{MAX_COORD:g} m, got bounds {clip(bounds, 80)}"
+                f"region {clip(region.id, 40)}: corners must be within ±{MAX_COORD:g} m, "
+                f"got bounds {clip(bounds, 80)}"
             )
     return problems
 
@@ -274,7 +283,9 @@ class TopologicalMap:
                     continue
             pos = _coords(xy)
             if pos is None:
-                problems.append(f"place {pid!r}: position must be two finite numbers [x, y], got {xy!r}")
+                problems.append(
+                    f"place {pid!r}: position must be two finite numbers [x, y], got {xy!r}"
+                )
                 continue
             self._pos[pid] = pos
         return problems
@@ -291,13 +302,14 @@ class TopologicalMap:
                 try:
                     iu, iv = index[u], index[v]
                 except (KeyError, TypeError):
-                    iu = iv = None
-                if iu is not None and iu != iv:
-                    nums.append(i)
-                    raws.append(edge)
-                    us.append(iu)
-                    vs.append(iv)
-                    continue
+                    pass  # an unknown or unhashable place: _read_edge names it
+                else:
+                    if iu != iv:
+                        nums.append(i)
+                        raws.append(edge)
+                        us.append(iu)
+                        vs.append(iv)
+                        continue
             self._read_edge(i, edge, places, read)
         return read
 
@@ -399,7 +411,9 @@ class TopologicalMap:
             self._regions[region.id] = region
         return problems
 
-    def _duplicates(self, nums: list[int], raws: list[Any], edge_problems: list[tuple[int, str]]) -> None:
+    def _duplicates(
+        self, nums: list[int], raws: list[Any], edge_problems: list[tuple[int, str]]
+    ) -> None:
         """Report duplicate edges: the same direction twice, or a two-way edge and another."""
         if len(self._u) < 2:
             return None
@@ -418,14 +432,17 @@ class TopologicalMap:
             kept: list[int] = []
             for e in members:
                 clash = any(
-                    not (self._oneway[e] and self._oneway[k] and self._u[e] != self._u[k]) for k in kept
+                    not (self._oneway[e] and self._oneway[k] and self._u[e] != self._u[k])
+                    for k in kept
                 )
                 if clash:
                     u, v = self._places[self._u[e]], self._places[self._v[e]]
                     i = nums[e]
                     one = self._oneway[e] and all(self._oneway[k] for k in kept)
                     what = f"from {u!r} to {v!r}" if one else f"between {u!r} and {v!r}"
-                    edge_problems.append((i, f"edge {i} {_show_edge(raws[e])}: duplicate edge {what}"))
+                    edge_problems.append(
+                        (i, f"edge {i} {_show_edge(raws[e])}: duplicate edge {what}")
+                    )
                 else:
                     kept.append(e)
         return None
@@ -438,11 +455,15 @@ class TopologicalMap:
         dst = np.concatenate([self._v, self._u[two]])
         eid = np.concatenate([np.arange(m, dtype=np.int64), two])
         order = np.lexsort((eid, src))
-        small = np.int32 if max(n, len(src)) < 2**31 - 1 else np.int64  # SciPy's csgraph is fastest on int32
+        small = (
+            np.int32 if max(n, len(src)) < 2**31 - 1 else np.int64
+        )  # SciPy's csgraph is fastest on int32
         self._arc_src = src[order].astype(small)
         self._arc_dst = dst[order].astype(small)
         self._arc_eid = eid[order].astype(small)
-        self._arc_by_dst = np.argsort(self._arc_dst, kind="stable").astype(small)  # the arcs by head
+        self._arc_by_dst = np.argsort(self._arc_dst, kind="stable").astype(
+            small
+        )  # the arcs by head
         self._indptr = np.zeros(n + 1, dtype=np.int64)
         np.cumsum(np.bincount(src, minlength=n), out=self._indptr[1:])
 
@@ -498,7 +519,10 @@ class TopologicalMap:
             bent = [np.asarray(paths[e], dtype=np.float64) for e in sorted(paths)]
             start = np.concatenate([start[straight]] + [b[:-1] for b in bent])
             end = np.concatenate([end[straight]] + [b[1:] for b in bent])
-            owners = [np.full(len(b) - 1, e, dtype=np.int64) for e, b in zip(sorted(paths), bent)]
+            owners = [
+                np.full(len(b) - 1, e, dtype=np.int64)
+                for e, b in zip(sorted(paths), bent, strict=True)
+            ]
             owner = np.concatenate([owner[straight], *owners])
             for e, path in paths.items():
                 natural[e] = polyline_length(path)
@@ -575,7 +599,7 @@ class TopologicalMap:
             raise MapError(f"place {shown}: node has no {pos!r} attribute", source)
         places = {n: d[pos] for n, d in graph.nodes(data=True)}
         names = {n: d["name"] for n, d in graph.nodes(data=True) if isinstance(d.get("name"), str)}
-        edges = []
+        edges: list[tuple[Any, ...]] = []
         for u, v, d in graph.edges(data=True):
             if length is not None and length in d:
                 edges.append((u, v, d[length]))
@@ -599,7 +623,11 @@ class TopologicalMap:
             if drop is not None and drop[e]:
                 continue
             given = self._attrs.get(e)
-            edge: tuple[Any, ...] = (self._places[self._u[e]], self._places[self._v[e]], float(self._len[e]))
+            edge: tuple[Any, ...] = (
+                self._places[self._u[e]],
+                self._places[self._v[e]],
+                float(self._len[e]),
+            )
             extra = dict(given) if given else {}
             if self._oneway[e] and not self._all_oneway:
                 extra["oneway"] = True
@@ -610,8 +638,13 @@ class TopologicalMap:
 
     def _copy(self, edges: list[tuple[Any, ...]], regions: Iterable[Region]) -> TopologicalMap:
         return TopologicalMap(
-            self._pos, edges, regions, names=self._names, source=self.source,
-            directed=self._all_oneway, place_meta=self._place_meta,
+            self._pos,
+            edges,
+            regions,
+            names=self._names,
+            source=self.source,
+            directed=self._all_oneway,
+            place_meta=self._place_meta,
         )
 
     def without_edges(self, blocked: Iterable[tuple[Place, Place]]) -> TopologicalMap:
@@ -621,7 +654,13 @@ class TopologicalMap:
         the first to the second (on a two-way map, the edge between them).
         """
         blocked = list(blocked)
-        unknown = [e for e in blocked if not (len(e) == 2 and self.has_place(e[0]) and self.has_place(e[1]) and self.has_edge(*e))]
+        unknown = [
+            e
+            for e in blocked
+            if not (
+                len(e) == 2 and self.has_place(e[0]) and self.has_place(e[1]) and self.has_edge(*e)
+            )
+        ]
         if unknown:
             raise MapError(
                 [f"blocked edge {_show_edge(e)}: no such edge on the map" for e in unknown],
@@ -724,12 +763,14 @@ class TopologicalMap:
     def successors(self, u: Place) -> list[Place]:
         """The places reachable from ``u`` along one edge, in the order the edges were given."""
         i = self._index[u]
-        return [self._places[j] for j in self._arc_dst[self._indptr[i] : self._indptr[i + 1]].tolist()]
+        return [
+            self._places[j] for j in self._arc_dst[self._indptr[i] : self._indptr[i + 1]].tolist()
+        ]
 
     def edges(self) -> Iterator[tuple[Place, Place, float]]:
         """Every edge once, as written: ``(u, v, length)``."""
         places = self._places
-        for u, v, d in zip(self._u.tolist(), self._v.tolist(), self._len.tolist()):
+        for u, v, d in zip(self._u.tolist(), self._v.tolist(), self._len.tolist(), strict=True):
             yield places[u], places[v], d
 
     def number_of_edges(self) -> int:
@@ -768,7 +809,10 @@ class TopologicalMap:
         if a == b:
             return {}
         regions = self._region_list
-        return {regions[r]: m for r, m in zip(self._in_region[a:b].tolist(), self._in_len[a:b].tolist())}
+        return {
+            regions[r]: m
+            for r, m in zip(self._in_region[a:b].tolist(), self._in_len[a:b].tolist(), strict=True)
+        }
 
     def inside(self, u: Place, v: Place) -> Mapping[str, float]:
         """``{r: e_r(u, v)}`` for every region the edge passes through (zero ones left out)."""
@@ -933,7 +977,9 @@ def _parse_edge(edge: object) -> tuple[Any, Any, Any, Mapping[str, Any] | None] 
     return edge[0], edge[1], (rest[0] if rest else None), given
 
 
-def _attrs_problem(given: Mapping[str, Any], pu: tuple[float, float], pv: tuple[float, float], positional: bool) -> str | None:
+def _attrs_problem(
+    given: Mapping[str, Any], pu: tuple[float, float], pv: tuple[float, float], positional: bool
+) -> str | None:
     unknown = [k for k in given if k not in EDGE_KEYS]
     if unknown:
         return f"unknown edge attribute {unknown[0]!r} (known: {', '.join(EDGE_KEYS)})"
@@ -941,7 +987,9 @@ def _attrs_problem(given: Mapping[str, Any], pu: tuple[float, float], pv: tuple[
         return "length is given twice (as the third item and in attrs)"
     if "oneway" in given and not isinstance(given["oneway"], bool):
         return f"oneway must be true or false, got {given['oneway']!r}"
-    if "id" in given and not (given["id"] is None or isinstance(given["id"], (str, int, float, bool))):
+    if "id" in given and not (
+        given["id"] is None or isinstance(given["id"], (str, int, float, bool))
+    ):
         return f"id must be a string, number, boolean or null, got {given['id']!r}"
     if "meta" in given and not isinstance(given["meta"], Mapping):
         return f"meta must be a mapping, got {given['meta']!r}"
@@ -953,30 +1001,47 @@ def _attrs_problem(given: Mapping[str, Any], pu: tuple[float, float], pv: tuple[
         bad = [k for k, p in enumerate(points) if p is None]
         if bad:
             return f"path point {bad[0]} must be two finite numbers [x, y], got {path[bad[0]]!r}"
-        if math.dist(points[0], pu) > PATH_TOLERANCE:
-            return f"path must start at the first place's position {list(pu)}, starts at {list(points[0])}"
-        if math.dist(points[-1], pv) > PATH_TOLERANCE:
-            return f"path must end at the second place's position {list(pv)}, ends at {list(points[-1])}"
+        first, last = points[0], points[-1]
+        assert first is not None and last is not None  # no point is bad
+        if math.dist(first, pu) > PATH_TOLERANCE:
+            return (
+                f"path must start at the first place's position {list(pu)}, starts at {list(first)}"
+            )
+        if math.dist(last, pv) > PATH_TOLERANCE:
+            return f"path must end at the second place's position {list(pv)}, ends at {list(last)}"
     return None
 
 
 def polyline_length(path: Sequence[Sequence[float]]) -> float:
-    """The length of a polyline ``[[x, y], ...]`` in metres (a correctly rounded sum)."""
-    pts = [_coords(p) for p in path]
-    return math.fsum(math.dist(a, b) for a, b in zip(pts, pts[1:]))  # type: ignore[arg-type]
+    """The length of a polyline ``[[x, y], ...]`` in metres (a correctly rounded sum); its
+    points were checked (``_attrs_problem``)."""
+    pts = [_point(p) for p in path]
+    return math.fsum(math.dist(a, b) for a, b in pairwise(pts))
+
+
+def _point(xy: object) -> tuple[float, float]:
+    """A checked point as two floats; a TypeError (as math.dist gave) if it is none."""
+    point = _coords(xy)
+    if point is None:
+        raise TypeError(f"a path point must be two finite numbers [x, y], got {xy!r}")
+    return point
 
 
 def _coords(xy: object) -> tuple[float, float] | None:
-    kind = type(xy)
-    if (kind is tuple or kind is list) and len(xy) == 2:  # the common case, fast
-        x, y = xy  # type: ignore[misc]
+    if isinstance(xy, (tuple, list)) and len(xy) == 2:  # the common case, fast
+        x, y = xy
         kx, ky = type(x), type(y)
-        if (kx is float or kx is int) and (ky is float or ky is int) and math.isfinite(x) and math.isfinite(y):
+        if (
+            (kx is float or kx is int)
+            and (ky is float or ky is int)
+            and math.isfinite(x)
+            and math.isfinite(y)
+        ):
             return float(x), float(y)
     if isinstance(xy, (str, bytes)) or not isinstance(xy, Sequence | Iterable):
         return None
     try:
-        values = list(xy)  # type: ignore[arg-type]
+        values = list(xy)
     except TypeError:
         return None
     if len(values) != 2:
@@ -987,8 +1052,6 @@ def _coords(xy: object) -> tuple[float, float] | None:
             return None
         out.append(float(c))
     return out[0], out[1]
-
-
 
 
 def _show_edge(edge: object) -> str:
