@@ -15,8 +15,9 @@ keys go to the place nearer the goal.
 A start need not be a place: a point on an edge enters the map at the edge's ends, each at
 its own cost (:func:`cors.online.position.ways_on`), and the search starts from all of
 them at once. Where the map is large and the ranking keeps the route far from the shortest
-one, A* would settle most of the map in Python; past a budget of settled places (:func:`default_budget`) it stops and
-the level search (one compiled Dijkstra per level) answers instead, with the same cost.
+one, A* would settle most of the map in Python; past a budget of settled places
+(:func:`default_budget`) it stops and the level search (one compiled Dijkstra per level)
+answers instead, with the same cost.
 """
 
 from __future__ import annotations
@@ -37,6 +38,7 @@ from cors.maps.topological import Place, TopologicalMap
 
 Entry = tuple[Place, tuple[int, ...]]
 """A way onto the map: a place, and the vector cost of getting there (zeros for a place)."""
+
 
 def default_budget(places: int) -> int:
     """Places A* may settle before the level search answers instead: a twentieth of the map
@@ -96,7 +98,9 @@ class GoalSearch:
         for place, cost in entries:
             tmap.require_place(place, "start")
             if len(cost) != n:
-                raise ValueError(f"entry {place!r}: a cost of {len(cost)} levels, the ranking has {n}")
+                raise ValueError(
+                    f"entry {place!r}: a cost of {len(cost)} levels, the ranking has {n}"
+                )
         found = self._astar(entries, n, len_at, level)
         if found is None:  # the budget ran out: the level search, entry by entry
             found = self._by_levels(entries, ranking)
@@ -140,7 +144,7 @@ class GoalSearch:
             for v, e in arcs[u]:
                 if self._reach[v]:
                     c = cost(e)
-                    push(v, tuple(a + b for a, b in zip(g, c)), (u, e))
+                    push(v, tuple(a + b for a, b in zip(g, c, strict=True)), (u, e))
         raise NoRoute(entries[0][0], self.goal)
 
     def _walk_back(self, parent, t: int, total: tuple[int, ...]):
@@ -160,7 +164,7 @@ class GoalSearch:
             if not self.reaches(place):
                 continue
             route = search(self.map, place, self.goal, ranking, method="levels")
-            total = tuple(a + b for a, b in zip(g0, route.cost))
+            total = tuple(a + b for a, b in zip(g0, route.cost, strict=True))
             if best is None or total < best[2]:
                 best = (k, list(route.places), total)
         if best is None:

@@ -346,7 +346,9 @@ class Mission:
                 inside = dict(rest.inside)
                 for r, m in way.inside.items():
                     inside[r] = inside.get(r, 0.0) + m
-                return Route((at, *rest.places), way.length + rest.length, inside, rest.cost), Status.OK
+                return Route(
+                    (at, *rest.places), way.length + rest.length, inside, rest.cost
+                ), Status.OK
             return goal_search.route(at, self.ranking), Status.OK
         except NoRoute:
             return None, Status.NO_ROUTE
