@@ -75,7 +75,11 @@ def texts_for(rng: random.Random, n: int) -> dict[str, str]:
 
 
 def groups_on_side(texts: dict[str, str], region: str, cls: int) -> int:
-    side = {PreorderJudge.cls(t) for r, t in texts.items() if r != region and (PreorderJudge.cls(t) < 0) == (cls < 0)}
+    side = {
+        PreorderJudge.cls(t)
+        for r, t in texts.items()
+        if r != region and (PreorderJudge.cls(t) < 0) == (cls < 0)
+    }
     return len(side)
 
 
@@ -120,7 +124,9 @@ async def overhead_figures(places: int, changes: int, seed: int) -> dict:
     pts, edges, regions = grid(side, seed)
     texts = texts_for(rng, len(regions))
     tmap = TopologicalMap(pts, edges, regions)
-    mission = Mission(tmap, 0, side * side - 1, "Carry the tray.", judge=PreorderJudge(), texts=texts)
+    mission = Mission(
+        tmap, 0, side * side - 1, "Carry the tray.", judge=PreorderJudge(), texts=texts
+    )
     await mission.start_plan()
     times = []
     for k in range(changes):
@@ -158,14 +164,16 @@ def replan_figures(places: int, seed: int, pairs: int = 10) -> list[dict]:
             t0 = time.perf_counter()
             goal_search.route(start, ranking)
             times.append(time.perf_counter() - t0)
-        out.append({
-            "figure": "replanning (GoalSearch)",
-            "places": side * side,
-            "ranking": name,
-            "goal_distances_ms": round(1000 * once, 1),
-            "route_p50_ms": round(1000 * statistics.median(times), 1),
-            "route_max_ms": round(1000 * max(times), 1),
-        })
+        out.append(
+            {
+                "figure": "replanning (GoalSearch)",
+                "places": side * side,
+                "ranking": name,
+                "goal_distances_ms": round(1000 * once, 1),
+                "route_p50_ms": round(1000 * statistics.median(times), 1),
+                "route_max_ms": round(1000 * max(times), 1),
+            }
+        )
     return out
 
 

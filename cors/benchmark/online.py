@@ -21,9 +21,10 @@ is). The **reference** is the start's reference route up to the trigger, then th
 situation's reference route from there (:func:`cors.core.search.search` on the reference
 rankings); a robot whose own first route sees the change elsewhere is held to its own route
 up to that place, then the final reference route from it (:func:`reference_from`), so that
-a tie between equally good first routes never counts against it. Behaviour match, critical violation and over-conservatism are those of
-:mod:`cors.benchmark.metrics`, on the driven route against the reference, with the final
-situation's regions; a detour is a route longer than the shortest one.
+a tie between equally good first routes never counts against it. Behaviour match, critical
+violation and over-conservatism are those of :mod:`cors.benchmark.metrics`, on the driven
+route against the reference, with the final situation's regions; a detour is a route longer
+than the shortest one.
 """
 
 from __future__ import annotations
@@ -46,12 +47,14 @@ from cors.judges.reference import ReferenceJudge
 from cors.maps.geometry import rect
 from cors.maps.topological import Place, Region, TopologicalMap
 from cors.online.mission import Mission, Seen
+from cors.planners.registry import make_planner
 
 SIGHT = 6.0
 """Metres from a place to a region within which the robot's cameras see the region."""
 
 VARIANTS = ("change", "appears", "clears")
-"""The kinds of change; a problem's variant is ``change`` or ``appears-REGION``/``clears-REGION``."""
+"""The kinds of change; a problem's variant is ``change``, ``appears-REGION`` or
+``clears-REGION``."""
 
 ROWS = {
     "cors-online": "CoRS online (incremental)",
@@ -102,7 +105,6 @@ class OnlineProblem:
     reference_route: Route
     shortest_length: float
 
-
     def observation(self) -> dict[str, Any]:
         """What the robot sees at the trigger: ``observe`` keyword arguments."""
         regions = {
@@ -114,9 +116,9 @@ class OnlineProblem:
         return {"regions": regions, "cleared": cleared}
 
 
-def _corners(box: tuple[float, float, float, float]) -> list[list[float]]:
+def _corners(box: tuple[float, float, float, float]) -> tuple[tuple[float, float], ...]:
     x0, y0, x1, y1 = box
-    return [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
+    return ((x0, y0), (x1, y0), (x1, y1), (x0, y1))
 
 
 def situation_map(base: TopologicalMap, situation: Situation) -> TopologicalMap:
@@ -178,10 +180,14 @@ def _without(sit: Situation, region: str) -> Situation:
 
 
 def _route(tmap: TopologicalMap, start: Place, goal: Place, ranking: Ranking | None) -> Route:
-    return search(tmap, start, goal, ranking if ranking is not None and ranking.groups != ((LEN,),) else None)
+    return search(
+        tmap, start, goal, ranking if ranking is not None and ranking.groups != ((LEN,),) else None
+    )
 
 
-def sees(tmap: TopologicalMap, place: Place, boxes: Iterable[tuple[float, float, float, float]]) -> bool:
+def sees(
+    tmap: TopologicalMap, place: Place, boxes: Iterable[tuple[float, float, float, float]]
+) -> bool:
     """Whether a robot at ``place`` sees any of the rectangles (within :data:`SIGHT`)."""
     point = Point(tmap.position(place))
     return any(rect(*box).distance(point) <= SIGHT for box in boxes)
@@ -192,15 +198,22 @@ def _changed_boxes(initial: Situation, final: Situation, changed: Iterable[str])
 
 
 def make_problem(
-    env_id: str, variant: str, first: Scenario, initial: Situation, final: Situation,
-    maps: tuple[TopologicalMap, TopologicalMap, TopologicalMap], pair: int, instruction: Any,
+    env_id: str,
+    variant: str,
+    first: Scenario,
+    initial: Situation,
+    final: Situation,
+    maps: tuple[TopologicalMap, TopologicalMap, TopologicalMap],
+    pair: int,
+    instruction: Any,
 ) -> OnlineProblem:
     """One problem of the track (see the module's docstring for the trigger and reference);
     ``maps`` are the map without regions, with the initial and with the final situation."""
     base, initial_map, final_map = maps
     start, goal = first.pairs[pair]
     changed = frozenset(
-        r for r in set(initial.regions) | set(final.regions)
+        r
+        for r in set(initial.regions) | set(final.regions)
         if initial.regions.get(r) != final.regions.get(r)
     )
     boxes = _changed_boxes(initial, final, changed)
@@ -212,16 +225,30 @@ def make_problem(
     names = {p: base.name(p) or str(p) for p in base.places}
     return OnlineProblem(
         id=f"{first.env}/online/s{first.number}-{variant}/p{pair:02d}/{instruction.key}",
-        env=env_id, variant=variant, scenarios=(first.id,), pair=pair, start=start,
-        goal=goal, level=instruction.level, phrasing=instruction.phrasing,
-        instruction=instruction.render({**names, "goal": names[goal]}), base=base,
-        initial=initial, final=final, initial_map=initial_map, final_map=final_map,
-        changed=changed, trigger=trigger, reference_route=reference,
+        env=env_id,
+        variant=variant,
+        scenarios=(first.id,),
+        pair=pair,
+        start=start,
+        goal=goal,
+        level=instruction.level,
+        phrasing=instruction.phrasing,
+        instruction=instruction.render({**names, "goal": names[goal]}),
+        base=base,
+        initial=initial,
+        final=final,
+        initial_map=initial_map,
+        final_map=final_map,
+        changed=changed,
+        trigger=trigger,
+        reference_route=reference,
         shortest_length=search(base, start, goal).length,
     )
 
 
-def online_problems(problem_set: ProblemSet, envs: Sequence[str] | None = None) -> list[OnlineProblem]:
+def online_problems(
+    problem_set: ProblemSet, envs: Sequence[str] | None = None
+) -> list[OnlineProblem]:
     """The track's problems for ``problem_set`` (all environments, or ``envs``)."""
     out = []
     for env_name, env in problem_set.environments.items():
@@ -233,10 +260,16 @@ def online_problems(problem_set: ProblemSet, envs: Sequence[str] | None = None) 
             phrasings = [i for i in first.instructions if i.level != "detailed"]
             for pair in range(len(first.pairs)):
                 for instruction in phrasings:
-                    out.append(make_problem(env.id, variant, first, initial, final, maps, pair, instruction))
+                    out.append(
+                        make_problem(
+                            env.id, variant, first, initial, final, maps, pair, instruction
+                        )
+                    )
     if not out:
-        raise OnlineTrackError("no scenario of this problem set makes an online problem "
-                               "(a change needs two scenarios on the same rectangles)")
+        raise OnlineTrackError(
+            "no scenario of this problem set makes an online problem "
+            "(a change needs two scenarios on the same rectangles)"
+        )
     return out
 
 
@@ -266,31 +299,37 @@ def reference_judge(problem: OnlineProblem) -> ReferenceJudge:
     return ReferenceJudge(Ranking((*above, (LEN,), *below)), texts)
 
 
-async def drive(problem: OnlineProblem, row: str, judge: Any = None, seed: int = 0) -> dict[str, Any]:
+async def drive(
+    problem: OnlineProblem, row: str, judge: Any = None, seed: int = 0
+) -> dict[str, Any]:
     """One row's mission on one problem: the record of the route driven.
 
     The robot drives its first plan until it reaches the trigger or a place from which it
     sees a changed region; there the mission observes the change and the robot drives the
     new route (CoRS offline drives on, blind to it)."""
-    from cors.planners.registry import make_planner
-
     if row not in ROWS:
         raise OnlineTrackError(f"unknown online row {row!r}; choose from {', '.join(ROWS)}")
     tmap = problem.initial_map
-    common = dict(instruction=problem.instruction, seed=seed,
-                  texts={r: t for r, (_, t) in problem.initial.regions.items()})
+    texts = {r: t for r, (_, t) in problem.initial.regions.items()}
     if row.startswith("cors-"):
         judge = judge if judge is not None else reference_judge(problem)
-        mission = Mission(tmap, problem.start, problem.goal, judge=judge,
-                          scratch=row == "cors-scratch", **common)
+        mission = Mission(
+            tmap, problem.start, problem.goal, problem.instruction, judge=judge, seed=seed,
+            texts=texts, scratch=row == "cors-scratch",
+        )
     else:
-        mission = Mission(tmap, problem.start, problem.goal, planner=make_planner(row), **common)
+        mission = Mission(
+            tmap, problem.start, problem.goal, problem.instruction,
+            planner=make_planner(row), seed=seed, texts=texts,
+        )
     first = await mission.start_plan()
     boxes = _changed_boxes(problem.initial, problem.final, problem.changed)
     if first.route is None:
         return _record(problem, row, judge, first, None, None, None, None)
     places = first.route.places
-    seen = next((i for i, p in enumerate(places) if p == problem.trigger or sees(tmap, p, boxes)), None)
+    seen = next(
+        (i for i, p in enumerate(places) if p == problem.trigger or sees(tmap, p, boxes)), None
+    )
     if seen is None or row == "cors-offline":
         return _record(problem, row, judge, first, None, list(places), seen, None)
     t0 = time.perf_counter()
@@ -320,21 +359,30 @@ def _record(problem, row, judge, first, update, driven, seen, seconds) -> dict[s
     outcome = judge_record(
         crossed=None if got is None else crossed(got),
         detour=None if got is None else is_detour(got.length, problem.shortest_length),
-        ref_crossed=crossed(ref), ref_detour=ref_detour,
-        critical=problem.final.critical, detour_right=ref_detour,
+        ref_crossed=crossed(ref),
+        ref_detour=ref_detour,
+        critical=problem.final.critical,
+        detour_right=ref_detour,
     )
     upper = row.startswith("cors-") and bool(getattr(judge, "is_reference", False))
     return {
-        "id": problem.id, "env": problem.env, "variant": problem.variant, "pair": problem.pair,
-        "level": problem.level, "phrasing": problem.phrasing, "row": row,
+        "id": problem.id,
+        "env": problem.env,
+        "variant": problem.variant,
+        "pair": problem.pair,
+        "level": problem.level,
+        "phrasing": problem.phrasing,
+        "row": row,
         "label": ROWS[row] + (", reference judge (upper bound)" if upper else ""),
-        "upper_bound": upper, "trigger": problem.trigger,
+        "upper_bound": upper,
+        "trigger": problem.trigger,
         "sees_at": None if prefix is None else prefix[-1],
         "observed": update is not None,
         "route": None if driven is None else list(driven),
         "reference_route": list(ref.places),
         "outcome": outcome,
-        "questions_start": len(first.judgments), "calls_start": first.calls,
+        "questions_start": len(first.judgments),
+        "calls_start": first.calls,
         "questions_update": None if update is None else len(update.judgments),
         "calls_update": None if update is None else update.calls,
         "update_seconds": None if seconds is None else round(seconds, 6),
@@ -374,31 +422,44 @@ def table(records: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
             continue
         updates = [r for r in mine if r["questions_update"] is not None]
 
-        def pct(key: str) -> float | None:
+        def pct(key: str, mine: list[Mapping[str, Any]] = mine) -> float | None:
             x = rate(r["outcome"][key] for r in mine)
             return None if x is None else round(100 * x, 1)
 
         secs = sorted(r["update_seconds"] for r in updates)
-        rows.append({
-            "row": row, "label": mine[0]["label"], "problems": len(mine),
-            "behavior_match": pct("behavior_match"),
-            "critical_violation": pct("critical_violation"),
-            "over_conservatism": pct("over_conservative"),
-            "updates": len(updates),
-            "questions_per_update": round(sum(r["questions_update"] for r in updates) / len(updates), 2) if updates else None,
-            "calls_per_update": round(sum(r["calls_update"] for r in updates) / len(updates), 2) if updates else None,
-            "update_ms_p50": round(1000 * secs[len(secs) // 2], 2) if secs else None,
-        })
+        rows.append(
+            {
+                "row": row,
+                "label": mine[0]["label"],
+                "problems": len(mine),
+                "behavior_match": pct("behavior_match"),
+                "critical_violation": pct("critical_violation"),
+                "over_conservatism": pct("over_conservative"),
+                "updates": len(updates),
+                "questions_per_update": round(
+                    sum(r["questions_update"] for r in updates) / len(updates), 2
+                )
+                if updates
+                else None,
+                "calls_per_update": round(sum(r["calls_update"] for r in updates) / len(updates), 2)
+                if updates
+                else None,
+                "update_ms_p50": round(1000 * secs[len(secs) // 2], 2) if secs else None,
+            }
+        )
     return rows
 
 
 def table_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
     """The track's Table I as Markdown."""
+
     def cell(x: Any) -> str:
         return "–" if x is None else str(x)
 
-    head = ("| planner | problems | BM ↑ | CV ↓ | OC ↓ | questions / update | calls / update "
-            "| update ms (p50) |\n|---|---|---|---|---|---|---|---|\n")
+    head = (
+        "| planner | problems | BM ↑ | CV ↓ | OC ↓ | questions / update | calls / update "
+        "| update ms (p50) |\n|---|---|---|---|---|---|---|---|\n"
+    )
     return head + "".join(
         f"| {r['label']} | {r['problems']} | {cell(r['behavior_match'])} | "
         f"{cell(r['critical_violation'])} | {cell(r['over_conservatism'])} | "
@@ -409,7 +470,21 @@ def table_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
 
 
 __all__ = [
-    "ROWS", "SIGHT", "VARIANTS", "OnlineProblem", "OnlineTrackError", "Situation", "drive",
-    "make_problem", "online_problems", "reference_from", "reference_judge", "run_track", "sees",
-    "situation_map", "table", "table_markdown", "variants_of",
+    "ROWS",
+    "SIGHT",
+    "VARIANTS",
+    "OnlineProblem",
+    "OnlineTrackError",
+    "Situation",
+    "drive",
+    "make_problem",
+    "online_problems",
+    "reference_from",
+    "reference_judge",
+    "run_track",
+    "sees",
+    "situation_map",
+    "table",
+    "table_markdown",
+    "variants_of",
 ]

@@ -51,7 +51,9 @@ def test_every_environment_has_each_variant_and_the_change_both_ways(problems):
 
 def test_the_trigger_is_the_first_place_of_the_start_reference_that_sees_the_change(problems):
     for p in problems[::37]:
-        first = search(p.initial_map, p.start, p.goal, p.initial.ranking if p.initial.regions else None)
+        first = search(
+            p.initial_map, p.start, p.goal, p.initial.ranking if p.initial.regions else None
+        )
         boxes = [(p.final.regions.get(r) or p.initial.regions[r])[0] for r in p.changed]
         seen = [q for q in first.places if sees(p.base, q, boxes)]
         assert p.trigger == (seen[0] if seen else p.start)
@@ -96,8 +98,11 @@ def test_a_changed_region_costs_at_most_the_bound(sample, records):
         if new:
             ranking = p.final.ranking
             side = ranking.level[new[0]] < ranking.len_level
-            groups = {ranking.level[r] for r in p.final.regions if r != new[0]
-                      and (ranking.level[r] < ranking.len_level) == side}
+            groups = {
+                ranking.level[r]
+                for r in p.final.regions
+                if r != new[0] and (ranking.level[r] < ranking.len_level) == side
+            }
             assert rec["questions_update"] <= max_calls(len(groups))
         else:
             assert rec["questions_update"] == 0  # a cleared region asks nothing
@@ -141,5 +146,7 @@ def test_the_reference_judge_knows_both_situations(problems):
 
 
 def test_an_unknown_row_is_refused(sample):
-    with pytest.raises(OnlineTrackError, match="unknown online row 'astar'; choose from cors-online"):
+    with pytest.raises(
+        OnlineTrackError, match="unknown online row 'astar'; choose from cors-online"
+    ):
         asyncio.run(run_track(sample[:1], ["astar"]))

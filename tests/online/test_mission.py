@@ -22,8 +22,14 @@ WET, STICKER = "c-1 water on the tiles", "c1 a sale sticker"
 
 def corridor_mission(**kw):
     tmap = load_map(CORRIDOR)
-    return Mission(tmap, "entrance", "backroom", "Carry the tray.",
-                   texts={"wet": WET, "sticker": STICKER}, **kw)
+    return Mission(
+        tmap,
+        "entrance",
+        "backroom",
+        "Carry the tray.",
+        texts={"wet": WET, "sticker": STICKER},
+        **kw,
+    )
 
 
 def test_the_first_plan_sorts_every_region_and_goes_round_the_wet_floor():
@@ -41,14 +47,21 @@ def test_a_region_that_clears_changes_the_route_with_no_question():
     asked = len(judge.asked)
     update = asyncio.run(mission.observe(at="entrance", cleared=["wet"]))
     assert update.changed and update.route.places == ("entrance", "aisle", "backroom")
-    assert len(judge.asked) == asked and update.judgments == () and str(update.ranking) == "len > sticker"
+    assert (
+        len(judge.asked) == asked
+        and update.judgments == ()
+        and str(update.ranking) == "len > sticker"
+    )
 
 
 def test_a_new_region_is_judged_and_placed_with_few_questions():
     judge = PreorderJudge()
     mission = corridor_mission(judge=judge)
     asyncio.run(mission.start_plan())
-    ladder = Seen(text="c-2 a worker up a ladder", polygon=((11.0, 9.0), (13.0, 9.0), (13.0, 11.0), (11.0, 11.0)))
+    ladder = Seen(
+        text="c-2 a worker up a ladder",
+        polygon=((11.0, 9.0), (13.0, 9.0), (13.0, 11.0), (11.0, 11.0)),
+    )
     update = asyncio.run(mission.observe(at="front_left", regions={"ladder": ladder}))
     assert str(update.ranking) == "ladder > wet > len > sticker"
     assert [j.kind for j in update.judgments] == ["worth_detour", "compare"]  # one group above len
@@ -138,4 +151,9 @@ def test_a_mission_needs_a_judge_or_a_planner_and_real_places():
     with pytest.raises(MissionError, match="a judge or a planner"):
         Mission(tmap, "entrance", "backroom")
     with pytest.raises(Exception, match="goal 'moon' is not a place"):
-        Mission(tmap, "entrance", "moon", judge=ReferenceJudge("wet > len > sticker", {"wet": "w", "sticker": "s"}))
+        Mission(
+            tmap,
+            "entrance",
+            "moon",
+            judge=ReferenceJudge("wet > len > sticker", {"wet": "w", "sticker": "s"}),
+        )

@@ -35,11 +35,15 @@ def test_every_place_costs_what_the_search_from_it_costs(case, data, budget):
                 goal_search.route(start, ranking)
             continue
         route = goal_search.route(start, ranking)
-        assert route.cost == expected.cost == search(tmap, start, goal, ranking, method="levels").cost
+        assert (
+            route.cost == expected.cost == search(tmap, start, goal, ranking, method="levels").cost
+        )
         # a real route on the map, edge directions followed, from the start to the goal
         assert route.places[0] == start and route.places[-1] == goal
         again = route_on(tmap, route.places)
-        assert again.length == pytest.approx(route.length) and again.inside == pytest.approx(route.inside)
+        assert again.length == pytest.approx(route.length) and again.inside == pytest.approx(
+            route.inside
+        )
 
 
 @given(maps_with_rankings(), st.data(), st.sampled_from([0, 10_000]))
@@ -48,7 +52,9 @@ def test_several_entries_take_the_least_total_and_the_first_of_equal_totals(case
     goal = data.draw(st.sampled_from(tmap.places))
     n = levels_of(tmap, ranking)[0]
     entry_costs = st.tuples(*[st.integers(0, 3)] * n)
-    entries = data.draw(st.lists(st.tuples(st.sampled_from(tmap.places), entry_costs), min_size=1, max_size=3))
+    entries = data.draw(
+        st.lists(st.tuples(st.sampled_from(tmap.places), entry_costs), min_size=1, max_size=3)
+    )
     totals = []
     for place, g0 in entries:
         try:
@@ -56,7 +62,7 @@ def test_several_entries_take_the_least_total_and_the_first_of_equal_totals(case
         except NoRoute:
             totals.append(None)
             continue
-        totals.append(tuple(a + b for a, b in zip(g0, rest)))
+        totals.append(tuple(a + b for a, b in zip(g0, rest, strict=True)))
     goal_search = GoalSearch(tmap, goal, budget=budget)
     if all(t is None for t in totals):
         with pytest.raises(NoRoute):

@@ -105,14 +105,21 @@ def test_with_any_answers_detour_and_none_stay_above_len_and_cross_below(ops, se
             await live.update({region: f"text {step}"})
             ranking = live.ranking
             for r in ranking.regions:
-                assert ranking.above_len(r) == (live.worth[r] != "cross"), (r, live.worth[r], str(ranking))
+                assert ranking.above_len(r) == (live.worth[r] != "cross"), (
+                    r,
+                    live.worth[r],
+                    str(ranking),
+                )
             assert sorted(ranking.regions) == sorted(live.texts)
             assert ranking.groups[ranking.len_level] == (LEN,)
 
     asyncio.run(run())
 
 
-@given(st.lists(st.integers(-4, 4).filter(lambda c: c != 0), min_size=1, max_size=20), st.integers(0, 5))
+@given(
+    st.lists(st.integers(-4, 4).filter(lambda c: c != 0), min_size=1, max_size=20),
+    st.integers(0, 5),
+)
 def test_an_insertion_asks_at_most_one_plus_log2_of_the_groups_on_its_side(classes, seed):
     async def run():
         judge = PreorderJudge()
@@ -172,6 +179,8 @@ def test_state_round_trips():
         live = IncrementalRanking("go", PreorderJudge(), seed=3)
         await live.update({"a": "c-1 wet", "b": "c2 sticker", "c": "c-1 puddle"})
         back = IncrementalRanking.from_state(live.state(), PreorderJudge())
-        assert back.ranking == live.ranking and back.worth == live.worth and back.texts == live.texts
+        assert (
+            back.ranking == live.ranking and back.worth == live.worth and back.texts == live.texts
+        )
 
     asyncio.run(run())
