@@ -103,6 +103,7 @@ def run(
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
+    track: Annotated[str, typer.Option(help="'paper' (the benchmark's problems) or 'online' (situations that change on the way; --planners are the track's rows: cors-online, cors-scratch, cors-offline, shortest, uniform; see docs/online.md).")] = "paper",
 ) -> None:
     """Run planners on the benchmark; resumable: run again with the same --out to go on.
 
@@ -118,6 +119,8 @@ def run(
     names = _split(planners)
     if not names:
         fail_line("--planners is empty; e.g. --planners shortest,uniform,oracle,reference")
+    if track not in ("paper", "online"):
+        fail_line(f"--track must be 'paper' or 'online', got {track!r}")
     if sum(bool(x) for x in (dry_run, batch_export, batch)) > 1:
         fail_line("--dry-run, --batch-export and --batch do not go together; choose one")
     options = ModelOptions(
@@ -127,6 +130,14 @@ def run(
         both_orders=both_orders, dry_run=dry_run, defer=bool(batch_export or batch), seed=seed,
         retry_delay=retry_delay,
     )
+    if track == "online":
+        if dry_run or batch_export or batch or problems or images:
+            fail_line("--track online takes no --dry-run, --batch, --batch-export, --problems or --images")
+        from cors.cli.bench_online import run_online_track
+
+        run_online_track(rows=names, out=out, envs=_split(envs) if envs else None, sample=sample,
+                         options=options, quiet=quiet, benchmark=benchmark, data=data)
+        return
     # a dry run's answers are placeholders: its records go to a directory that is deleted
     scratch = tempfile.TemporaryDirectory(prefix="cors-dry-run-") if dry_run else None
     target = Path(scratch.name) if scratch else out

@@ -19,6 +19,7 @@ from collections.abc import Hashable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from itertools import pairwise
+from types import MappingProxyType
 from typing import Any, NamedTuple, cast
 
 import networkx as nx
@@ -794,6 +795,11 @@ class TopologicalMap:
             "id": given.get("id"),
             "meta": dict(given.get("meta", {})),
         }
+
+    def edges_given(self) -> Mapping[int, Mapping[str, Any]]:
+        """The edges with something given besides their places and length, by index: what
+        :meth:`edge_given` returns for each (read-only)."""
+        return MappingProxyType(self._attrs)
 
     def edge_given(self, e: int) -> Mapping[str, Any]:
         """What was given for edge ``e`` (the ``e``-th of :meth:`edges`) besides its places and

@@ -23,7 +23,6 @@ from shapely.geometry import LineString
 
 from cors.errors import MapError
 from cors.maps.topological import Place, TopologicalMap
-from cors.planners.direct import edge_drawings
 
 AT_PLACE = 1e-3
 """Metres. A point this close to a place along its edge is at the place."""
@@ -60,43 +59,66 @@ class Way:
 
 
 class _Segments:
-    """Every edge's drawing as straight segments, for the nearest-edge query (numpy)."""
+    """Every edge's drawing as straight segments, for the nearest-edge query (numpy).
+
+    Built from the map's arrays: a straight edge is one segment between its places, an edge
+    with a ``path`` one segment per step of it, in the order the edges were given."""
 
     def __init__(self, tmap: TopologicalMap):
-        starts, ends, owners, before = [], [], [], []
-        self.edges: list[tuple[Place, Place]] = []
-        self.drawings: list[tuple[tuple[float, float], ...]] = []
-        drawings = edge_drawings(tmap)
-        for k, (u, v, _) in enumerate(tmap.edges()):
-            drawing = drawings[(u, v)]
-            self.edges.append((u, v))
-            self.drawings.append(drawing)
-            run = 0.0
-            for p, q in pairwise(drawing):
-                starts.append(p)
-                ends.append(q)
-                owners.append(k)
-                before.append(run)
-                run += math.dist(p, q)
-        self.a = np.asarray(starts, dtype=np.float64).reshape(-1, 2)
-        self.b = np.asarray(ends, dtype=np.float64).reshape(-1, 2)
-        self.owner = np.asarray(owners, dtype=np.int64)
-        self.before = np.asarray(before, dtype=np.float64)
+        arrays = tmap.arrays
+        self.places, self.xy = arrays.places, arrays.xy
+        self.u, self.v = arrays.edge_u, arrays.edge_v
+        m = len(self.u)
+        self.paths = {
+            e: tuple((float(x), float(y)) for x, y in given["path"])
+            for e, given in tmap.edges_given().items()
+            if given.get("path")
+        }
+        counts = np.ones(m, dtype=np.int64)
+        for e, path in self.paths.items():
+            counts[e] = len(path) - 1
+        ptr = np.zeros(m + 1, dtype=np.int64)
+        np.cumsum(counts, out=ptr[1:])
+        total = int(ptr[-1])
+        self.a, self.b = np.empty((total, 2)), np.empty((total, 2))
+        self.before = np.zeros(total)
+        straight = np.ones(m, dtype=bool)
+        straight[list(self.paths)] = False
+        at = ptr[:-1][straight]
+        self.a[at], self.b[at] = self.xy[self.u[straight]], self.xy[self.v[straight]]
+        for e, path in self.paths.items():
+            pts = np.asarray(path, dtype=np.float64)
+            lo, hi = int(ptr[e]), int(ptr[e + 1])
+            self.a[lo:hi], self.b[lo:hi] = pts[:-1], pts[1:]
+            steps = np.hypot(*(pts[1:] - pts[:-1]).T)
+            self.before[lo:hi] = np.concatenate(([0.0], np.cumsum(steps)[:-1]))
+        self.owner = np.repeat(np.arange(m, dtype=np.int64), counts)
+        self.d = self.b - self.a
+        self.norm = np.einsum("ij,ij->i", self.d, self.d)
+
+    def edge(self, k: int) -> tuple[Place, Place]:
+        return self.places[int(self.u[k])], self.places[int(self.v[k])]
+
+    def drawing(self, k: int) -> tuple[tuple[float, float], ...]:
+        """Edge ``k``'s drawing from its first place to its second, as written."""
+        path = self.paths.get(k)
+        if path is not None:
+            return path
+        (ux, uy), (vx, vy) = self.xy[self.u[k]].tolist(), self.xy[self.v[k]].tolist()
+        return ((ux, uy), (vx, vy))
 
     def nearest(self, x: float, y: float) -> tuple[int, float, tuple[float, float], float]:
         """``(edge, metres along its drawing, the point on it, distance)`` for the nearest."""
-        p = np.array([x, y])
-        d = self.b - self.a
-        norm = np.einsum("ij,ij->i", d, d)
-        t = np.where(
-            norm > 0, np.einsum("ij,ij->i", p - self.a, d) / np.where(norm > 0, norm, 1), 0.0
-        )
+        d, norm = self.d, self.norm
+        safe = np.where(norm > 0, norm, 1.0)
+        dot = (x - self.a[:, 0]) * d[:, 0] + (y - self.a[:, 1]) * d[:, 1]
+        t = np.where(norm > 0, dot / safe, 0.0)
         t = np.clip(t, 0.0, 1.0)
-        foot = self.a + d * t[:, None]
-        dist = np.hypot(foot[:, 0] - x, foot[:, 1] - y)
+        fx, fy = self.a[:, 0] + d[:, 0] * t, self.a[:, 1] + d[:, 1] * t
+        dist = np.hypot(fx - x, fy - y)
         i = int(np.argmin(dist))  # the first of equals: edges in the order given
         along = float(self.before[i] + t[i] * math.sqrt(norm[i]))
-        return int(self.owner[i]), along, (float(foot[i, 0]), float(foot[i, 1])), float(dist[i])
+        return int(self.owner[i]), along, (float(fx[i]), float(fy[i])), float(dist[i])
 
 
 _SEGMENTS: weakref.WeakKeyDictionary[TopologicalMap, _Segments] = weakref.WeakKeyDictionary()
@@ -124,8 +146,8 @@ def locate(tmap: TopologicalMap, at: object) -> Place | Position:
     if not len(seg.owner):
         raise MapError("the map has no edge to place a position on", tmap.source)
     k, along, (fx, fy), off = seg.nearest(*xy)
-    u, v = seg.edges[k]
-    drawn = _drawn_length(seg.drawings[k])
+    u, v = seg.edge(k)
+    drawn = _drawn_length(seg.drawing(k))
     if along <= AT_PLACE:
         return u
     if drawn - along <= AT_PLACE:
@@ -135,7 +157,12 @@ def locate(tmap: TopologicalMap, at: object) -> Place | Position:
 
 def ways_on(tmap: TopologicalMap, pos: Position) -> list[Way]:
     """The ways from ``pos`` onto the map: to ``v``, and to ``u`` unless the edge is one-way."""
-    drawing = edge_drawings(tmap)[(pos.u, pos.v)]
+    path = tmap.edge_attrs(pos.u, pos.v)["path"]  # as written: a position's u, v are
+    drawing = (
+        tuple((float(x), float(y)) for x, y in path)
+        if path
+        else (tmap.position(pos.u), tmap.position(pos.v))
+    )
     drawn = _drawn_length(drawing)
     scale = tmap.length(pos.u, pos.v) / drawn if drawn > 0 else 1.0
     to_v = _cut(drawing, pos.offset, drawn)

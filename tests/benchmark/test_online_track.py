@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import asyncio
+import json
 from collections import Counter
 
 import pytest
@@ -150,3 +151,24 @@ def test_an_unknown_row_is_refused(sample):
         OnlineTrackError, match="unknown online row 'astar'; choose from cors-online"
     ):
         asyncio.run(run_track(sample[:1], ["astar"]))
+
+
+def test_bench_run_track_online_writes_records_and_its_table(tmp_path):
+    from typer.testing import CliRunner
+
+    from cors.cli import app
+
+    out = tmp_path / "online"
+    args = ["bench", "run", "--track", "online", "--planners", "cors-online,cors-offline",
+            "--envs", "hospital-v2", "--sample", "0.05", "--out", str(out), "-q"]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 0, result.output
+    lines = (out / "online-results.jsonl").read_text().splitlines()
+    assert lines and {json.loads(x)["env"] for x in lines} == {"hospital-v2"}
+    table_md = (out / "online-table.md").read_text()
+    assert "| CoRS online (incremental), reference judge (upper bound) |" in table_md
+    assert table_md in result.output
+    bad = CliRunner().invoke(app, ["bench", "run", "--track", "online", "--planners", "direct",
+                                   "--out", str(out)])
+    assert bad.exit_code == 2
+    assert "'direct' is not a row of the online track; choose from cors-online" in bad.output

@@ -157,3 +157,23 @@ def test_a_mission_needs_a_judge_or_a_planner_and_real_places():
             "moon",
             judge=ReferenceJudge("wet > len > sticker", {"wet": "w", "sticker": "s"}),
         )
+
+
+def test_a_point_snaps_to_the_nearest_drawing_and_its_offset_runs_along_a_path():
+    from shapely.geometry import LineString, Point
+
+    from cors import TopologicalMap
+
+    path = [[0.0, 0.0], [0.0, 4.0], [6.0, 4.0]]  # an L-shaped edge a -> b
+    tmap = TopologicalMap(
+        {"a": (0.0, 0.0), "b": (6.0, 4.0), "c": (6.0, -3.0)},
+        [("a", "b", {"path": path}), ("b", "c"), ("c", "a")],
+    )
+    for xy in [(0.5, 3.0), (2.0, 4.6), (5.0, 3.5), (3.0, -1.0), (6.4, 1.0)]:
+        pos = locate(tmap, xy)
+        lines = {("a", "b"): LineString(path), ("b", "c"): LineString([(6, 4), (6, -3)]),
+                 ("c", "a"): LineString([(6, -3), (0, 0)])}
+        nearest = min(lines, key=lambda k: lines[k].distance(Point(xy)))
+        assert (pos.u, pos.v) == nearest
+        assert pos.offset == pytest.approx(lines[nearest].project(Point(xy)))
+        assert pos.off == pytest.approx(lines[nearest].distance(Point(xy)))
