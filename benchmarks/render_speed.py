@@ -18,7 +18,8 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
 from cors.sim.batch import RegionJob, render_jobs
-from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files
+from cors.benchmark.renders import BENCHMARK_ENVS, from_benchmark
+from cors.sim.sources import from_files
 
 
 def workloads(data: Path | None = None) -> list[tuple[str, dict, list[RegionJob]]]:

@@ -157,7 +157,8 @@ def render(
         from cors.sim.camera import CameraRig
         from cors.sim.look import PLAIN, Look
         from cors.sim.render import SUPERSAMPLE
-        from cors.sim.sources import BENCHMARK_ENVS, from_benchmark, from_files
+        from cors.benchmark.renders import BENCHMARK_ENVS, from_benchmark
+        from cors.sim.sources import from_files
     except ImportError as exc:
         typer.echo(f"error: rendering needs Pillow: {install_hint('sim')} ({exc})", err=True)
         raise typer.Exit(2) from None

@@ -265,4 +265,3 @@ def is_hashable(x: object) -> bool:
     return True
 
 
-_hashable = is_hashable  # the old name, still imported by cors.sim.sources

@@ -1,7 +1,7 @@
-"""Where the regions to render come from: the benchmark's problem set, or plain files.
+"""Where the regions to render come from: plain files, as a :class:`RenderSet`.
 
-The benchmark is imported only when an environment is asked for by name, so that the
-simulator works (and its tests run) without it. The file form is a floor plan plus a
+The benchmark's environments become a render set in :mod:`cors.benchmark.renders` (the
+simulator imports nothing from the benchmark). The file form is a floor plan plus a
 situations file holding a catalogue (``situations:``, as in docs/floorplan-format.md) and
 ``scenarios:``, each ``{id, regions: {region_id: {rect, situation}}}``; catalogue and
 scenarios may also come in two files.
@@ -14,14 +14,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cors.errors import CorsError, MapError, clip
-from cors.maps.datafile import _hashable
+from cors.errors import MapError, clip
+from cors.maps.datafile import is_hashable
 from cors.maps.files import read_data
 from cors.maps.topological import MAX_COORD
 from cors.sim.batch import RegionJob
 from cors.sim.errors import SceneError
-
-BENCHMARK_ENVS = ("supermarket", "restaurant", "hospital")
 
 
 @dataclass(frozen=True)
@@ -78,50 +76,6 @@ class RenderSet:
         return RenderSet(self.env_id, self.floorplan, jobs, self.catalogue, self.descriptions)
 
 
-def from_benchmark(name: str, *, version: str | None = None, data: str | Path | None = None) -> RenderSet:
-    """The regions of every scenario of a benchmark environment (``cors.benchmark``): of the
-    shipped problem set (``version``, default the newest) or of a user's ``data`` folder."""
-    try:
-        from cors.benchmark import load_problem_set  # the benchmark is optional here
-    except ImportError as exc:
-        raise SceneError(
-            f"environment {name!r} needs the benchmark package (cors.benchmark), which is not "
-            f"importable ({exc}); pass a floorplan.yaml and --situations instead"
-        ) from None
-    try:
-        problem_set = load_problem_set(version=version, data=data)
-    except CorsError as exc:
-        raise SceneError(str(exc)) from None
-    envs = problem_set.environments
-    key = name if name in envs else next((k for k in envs if k.split("-v")[0] == name), None)
-    if key is None:
-        raise SceneError(f"no environment {name!r}; environments: {', '.join(envs)}")
-    env = envs[key]
-    jobs = []
-    for scenario in env.scenarios:
-        for rid, region in scenario.regions.items():
-            sid = region.situation_id
-            if sid not in env.catalogue:
-                raise SceneError(
-                    f"scenario {scenario.id!r} region {rid!r}: no situation {sid!r} in the catalogue"
-                )
-            jobs.append(
-                RegionJob(
-                    str(scenario.id),
-                    str(rid),
-                    str(sid),
-                    tuple(region.rect),
-                    tuple(env.catalogue[sid].props),
-                    str(env.catalogue[sid].description),
-                )
-            )
-    catalogue = {str(sid): tuple(s.props) for sid, s in env.catalogue.items()}
-    descriptions = {str(sid): str(s.description) for sid, s in env.catalogue.items()}
-    return RenderSet(
-        str(env.floorplan.get("id", key)), env.floorplan, tuple(jobs), catalogue, descriptions
-    )
-
-
 def _scenario_id(spec: Any, i: int) -> str:
     """A scenario's ``id``, else ``s<number>`` (the benchmark's files number them), else its index."""
     if isinstance(spec, Mapping) and spec.get("id") is not None:
@@ -166,7 +120,7 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
                 if isinstance(spec, Mapping)
                 else None
             )
-            if not _hashable(situation) or situation not in catalogue:
+            if not is_hashable(situation) or situation not in catalogue:
                 problems.append(
                     f"scenario {clip(sid, 40)} region {clip(rid, 40)}: no situation {clip(situation, 80)} in the catalogue"
                 )

@@ -23,7 +23,7 @@ from cors.sim import Scene
 from cors.sim.legibility import MIN_GLYPH_PX, best_reading, read
 from cors.sim.observe import plan_region
 from cors.sim.props import text_faces
-from cors.sim.sources import BENCHMARK_ENVS, from_benchmark
+from cors.benchmark.renders import BENCHMARK_ENVS, from_benchmark
 
 NOUNS = yaml.safe_load((Path(__file__).parent / "fact_nouns.yaml").read_text("utf-8"))
 QUOTED = re.compile(r"\b[A-Z0-9][A-Z0-9 \-]*[A-Z0-9]\b")

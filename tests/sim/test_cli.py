@@ -71,13 +71,6 @@ def test_a_floor_plan_without_situations_is_a_clear_error(tmp_path):
     assert "--situations" in result.output
 
 
-def test_an_environment_name_without_the_benchmark_is_a_clear_error(tmp_path, monkeypatch):
-    monkeypatch.setitem(sys.modules, "cors.benchmark", None)  # makes the import fail
-    result = CliRunner().invoke(app, ["supermarket", "--out", str(tmp_path)])
-    assert result.exit_code == 2
-    assert "cors.benchmark" in result.output
-
-
 def test_a_region_no_camera_sees_fails_naming_it(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text(
@@ -104,7 +97,7 @@ def test_a_region_no_camera_sees_fails_naming_it(tmp_path):
 
 
 def test_an_environment_name_renders_through_the_benchmark_api(tmp_path, monkeypatch):
-    """With cors.benchmark importable, ENV names go through load_problem_set()."""
+    """ENV names go through the benchmark's load_problem_set() (cors.benchmark.renders)."""
     import types
 
     import yaml
@@ -122,9 +115,10 @@ def test_an_environment_name_renders_through_the_benchmark_api(tmp_path, monkeyp
         catalogue=situations,
         scenarios=[types.SimpleNamespace(id="supermarket-1", regions={"wet": region})],
     )
-    stub = types.ModuleType("cors.benchmark")
-    stub.load_problem_set = lambda **kwargs: types.SimpleNamespace(environments={"supermarket": env})
-    monkeypatch.setitem(sys.modules, "cors.benchmark", stub)
+    monkeypatch.setattr(
+        "cors.benchmark.renders.load_problem_set",
+        lambda **kwargs: types.SimpleNamespace(environments={"supermarket": env}),
+    )
     result = CliRunner().invoke(
         app,
         [
@@ -210,7 +204,6 @@ def test_files_after_the_argument_without_situations_are_a_clear_error(tmp_path)
 
 
 def test_without_pillow_render_says_which_extra_to_install(tmp_path, monkeypatch):
-    import sys
 
     for name in [m for m in sys.modules if m == "PIL" or m.startswith(("PIL.", "cors.sim."))]:
         monkeypatch.delitem(sys.modules, name)
@@ -221,7 +214,7 @@ def test_without_pillow_render_says_which_extra_to_install(tmp_path, monkeypatch
 
 
 def test_a_scenario_is_named_by_its_id_or_by_its_last_part():
-    from cors.sim.sources import from_benchmark
+    from cors.benchmark.renders import from_benchmark
 
     shipped = from_benchmark("supermarket")
     assert shipped.only("s2").scenario_ids() == ["supermarket-v2/s2"]
