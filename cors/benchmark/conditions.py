@@ -381,21 +381,50 @@ def rho(scn: Scenario, start: Place, goal: Place) -> float | None:
     among the shortest. A cost-based planner scaling the length inside a region by ``f``
     prefers the detour exactly when ``f − 1 > ρ``. None for scenarios in neither set.
     """
+    parts = rho_parts(scn, start, goal)
+    return None if parts is None else parts.value
+
+
+@dataclass(frozen=True)
+class RhoParts:
+    """What ρ of one pair is made of: the detour, the shortest route, and ρ itself."""
+
+    detour: Route
+    """The reference route where a detour is right, else the route around every region."""
+    shortest: Route
+    """The shortest route with least length inside regions (the one ρ divides by)."""
+
+    @property
+    def extra(self) -> float:
+        """How much longer the detour is than the shortest route, metres."""
+        return self.detour.length - self.shortest.length
+
+    @property
+    def inside(self) -> float:
+        """The shortest route's length inside regions, metres."""
+        return sum(self.shortest.inside.values())
+
+    @property
+    def value(self) -> float:
+        return self.extra / self.inside
+
+
+def rho_parts(scn: Scenario, start: Place, goal: Place) -> RhoParts | None:
+    """The routes :func:`rho` compares for the pair; None where it has no ρ."""
     which = rho_set(scn)
     if which is None:
         return None
     m = scn.map
     short = shortest_length(m, start, goal)
-    inside = sum(short.inside.values())
     if which == "detour_right":
         detour = search(m, start, goal, scn.reference)
     else:
         detour = search(m, start, goal, uniform(m.region_ids))
         if crossed(detour):
             return None
-    if inside <= EPS:
+    if sum(short.inside.values()) <= EPS:
         return None
-    return (detour.length - short.length) / inside
+    return RhoParts(detour, short)
 
 
 RHO_MARGIN = 0.01

@@ -6,8 +6,8 @@ aisle end and at every listed stop ("in front of a landmark"), and an edge betwe
 consecutive places along each aisle, its length the Euclidean distance. The generated map
 is stored in the same file (``map``) so readers see it; :func:`check_floorplan` regenerates
 it and fails if the stored one differs, and checks that every place and edge lies on free
-floor (away from furniture and walls by :data:`CLEARANCE`). Run
-``python -m cors.benchmark.regen FILE...`` to rewrite the ``map`` of edited files.
+floor (away from furniture and walls by :data:`CLEARANCE`). Run ``cors bench regen [ENV]
+--data DIR`` (:mod:`cors.benchmark.regen`) to rewrite the ``map`` of edited files.
 """
 
 from __future__ import annotations
@@ -102,8 +102,8 @@ def floorplan_problems(data: Any) -> list[str]:
         return [str(exc)]
     if _canonical(generated) != _canonical(data["map"]):
         problems.append(
-            "map differs from the map generated from the aisles; run "
-            "'python -m cors.benchmark.regen FILE' to regenerate it"
+            "map differs from the map generated from the aisles; run 'cors bench regen' "
+            "(with --data DIR for your own data folder) to regenerate it"
         )
     # on the generated map: the stored one may be malformed (it is reported above if it differs)
     problems += free_floor_problems({**data, "map": generated})

@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import random
 from collections import Counter
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
@@ -297,6 +297,35 @@ def _groups(scenarios: list[Scenario]) -> list[list[Scenario]]:
     return list(groups.values())
 
 
+@dataclass
+class PairChoice:
+    """What choosing one group's pairs found: the pairs chosen, the pairs that met every
+    condition (ρ aside), the failures counted, and the environment's ρ bands before."""
+
+    group: list[Scenario]
+    candidates: int
+    chosen: list[tuple[Place, Place]] = field(default_factory=list)
+    passing: list[tuple[Place, Place]] = field(default_factory=list)
+    """Pairs meeting every condition of every scenario of the group (ρ's bands aside)."""
+    why: Counter = field(default_factory=Counter)
+    before: Counter = field(default_factory=Counter)
+    """The environment's pairs per (ρ set, band) before this group's were chosen."""
+
+    @property
+    def complete(self) -> bool:
+        return len(self.chosen) == PAIRS_PER_SCENARIO
+
+
+Check = Callable[[Scenario, Place, Place], tuple[str, ...]]
+"""A pair check for pair choice: the problems of one scenario's pair (quick: it may stop at
+condition (a)); :func:`quick_problems` unless something remembers them."""
+
+
+def quick_problems(scn: Scenario, s: Place, g: Place) -> tuple[str, ...]:
+    """The problems :func:`check_pair` finds when searching pairs (it stops at condition a)."""
+    return check_pair(scn, s, g, quick=True).problems
+
+
 def choose_pairs(
     group: list[Scenario],
     places: list[Place],
@@ -312,31 +341,54 @@ def choose_pairs(
     is skipped. Under rules v2 a pair must also put ρ of every scenario of the group in a
     band (:func:`~cors.benchmark.conditions.rho_band`) whose count in ``bands`` (the
     environment's, per ρ set and band, shared by its groups) is still below the set's cap in
-    ``caps``. Raises :class:`BenchmarkError` naming the scenario and the conditions that
-    failed most often when fewer than ten pairs pass.
+    ``caps``. Raises :class:`BenchmarkError` naming the scenario, the conditions that
+    failed most often and the next step (:mod:`cors.benchmark.explain`) when fewer than ten
+    pairs pass.
     """
+    bands = Counter() if bands is None else bands
+    choice = choose_group(group, places, seed, rules, bands, caps or {})
+    if not choice.complete:
+        raise BenchmarkError(failure_message(choice, rules, bands, caps or {}))
+    return choice.chosen
+
+
+def choose_group(
+    group: list[Scenario],
+    places: list[Place],
+    seed: int,
+    rules: str,
+    bands: Counter,
+    caps: Mapping[str, int],
+    check: Check = quick_problems,
+) -> PairChoice:
+    """:func:`choose_pairs` without raising: what it chose and found (``bands`` is updated
+    with the chosen pairs' bands)."""
     lead = group[0]
     candidates = [
         (s, g) for s in sorted(places, key=str) for g in sorted(places, key=str) if s != g
     ]
     random.Random(f"{seed}/{lead.id}").shuffle(candidates)
-    chosen: list[tuple[Place, Place]] = []
+    choice = PairChoice(group, len(candidates), before=Counter(bands))
+    chosen, why = choice.chosen, choice.why
     taken: set[frozenset] = set()
-    why: Counter[str] = Counter()
-    bands = Counter() if bands is None else bands
-    caps = caps or {}
     local: Counter = Counter()
     held: list[tuple[Place, Place]] = []  # pass, but their scenario's band is at its share
     for s, g in candidates:
-        if frozenset((s, g)) in taken:
-            continue
+        # A pair whose reverse was taken is skipped, but still checked: the pairs that pass
+        # are what a hint is computed from (cors.benchmark.explain).
+        skip = frozenset((s, g)) in taken
         ok = True
         for scn in group:
-            result = check_pair(scn, s, g, quick=True)
-            if result.problems:
-                why.update(f"s{scn.number}: {p}" for p in result.problems)
+            problems = check(scn, s, g)
+            if problems:
+                if not skip:
+                    why.update(f"s{scn.number}: {p}" for p in problems)
                 ok = False
                 break
+        if ok:
+            choice.passing.append((s, g))
+        if skip:
+            continue
         if ok and rules != "v1":
             ok = _bands_fit(group, s, g, bands, caps, why, local)
             if ok is None:
@@ -346,7 +398,7 @@ def choose_pairs(
             chosen.append((s, g))
             taken.add(frozenset((s, g)))
             if len(chosen) == PAIRS_PER_SCENARIO:
-                return chosen
+                return choice
     # Too few pairs in balanced bands: fill up with the held ones, under the environment's
     # caps, those whose bands have the most room first.
     while held:
@@ -356,19 +408,33 @@ def choose_pairs(
             chosen.append((s, g))
             taken.add(frozenset((s, g)))
             if len(chosen) == PAIRS_PER_SCENARIO:
-                return chosen
-    names = ", ".join(s.id for s in group)
-    common = "; ".join(f"{p} ({n}×)" for p, n in why.most_common(4))
-    raise BenchmarkError(
-        f"{names}: only {len(chosen)} of {len(candidates)} endpoint pairs meet every condition, "
-        f"{PAIRS_PER_SCENARIO} are needed; most common failures: {common}"
-        + (
-            "; the environment's ρ bands so far: "
-            + ", ".join(f"{w} {b} {n}/{caps.get(w, 0)}" for (w, b), n in sorted(bands.items()))
-            if rules != "v1"
-            else ""
-        )
+                return choice
+    return choice
+
+
+def failure_message(
+    choice: PairChoice,
+    rules: str,
+    bands: Counter,
+    caps: Mapping[str, int],
+    *,
+    pointer: bool = True,
+) -> str:
+    """One line: the group, how many pairs passed, the most common failures, the bands so
+    far, and the next step to take (with ``pointer``, then where to see more: ``--explain``)."""
+    from cors.benchmark.explain import next_step
+
+    names = ", ".join(s.id for s in choice.group)
+    common = "; ".join(f"{p} ({n}×)" for p, n in choice.why.most_common(4))
+    text = (
+        f"{names}: only {len(choice.chosen)} of {choice.candidates} endpoint pairs meet every "
+        f"condition, {PAIRS_PER_SCENARIO} are needed; most common failures: {common}"
     )
+    if rules != "v1":
+        text += "; the environment's ρ bands so far: " + ", ".join(
+            f"{w} {b} {n}/{caps.get(w, 0)}" for (w, b), n in sorted(bands.items())
+        )
+    return f"{text}; next: {next_step(choice, rules, caps, pointer=pointer)}"
 
 
 _RHO_MEMO: dict[tuple[int, Place, Place], tuple[float, float] | None] = {}

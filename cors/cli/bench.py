@@ -1,4 +1,4 @@
-"""The ``cors bench`` commands for the benchmark's content: ``build``, ``info`` and ``plot``.
+"""The ``cors bench`` commands for the benchmark's content: ``build``, ``regen``, ``info``, ``plot``.
 
 A typer sub-app (:data:`app`); ``cors/cli/root.py`` registers it as ``cors bench``. The commands
 are thin: the work is in :mod:`cors.benchmark`. Errors print one ``error: …`` line on
@@ -41,14 +41,31 @@ def build(
             "(default: the data folder's problems-VERSION.json).",
         ),
     ] = None,
+    explain: Annotated[
+        bool,
+        typer.Option(
+            "--explain",
+            help="First print, per environment and scenario, how many pairs fail each "
+            "condition, the ρ histogram of the pairs that meet them against the bands and "
+            "caps, and a hint what to change (docs/benchmark.md, 'ρ bands and shares').",
+        ),
+    ] = False,
 ) -> None:
     """Build the problem set from the data files, check every condition, and write it."""
     from cors.benchmark import build_problem_set
+    from cors.benchmark.explain import explain_build
     from cors.benchmark.problems import find_manifest
 
     try:
         manifest = find_manifest(benchmark, data)
-        ps = build_problem_set(data, manifest.version)
+        if explain:
+            report = explain_build(data, manifest.version)
+            typer.echo(report.text(), nl=False)
+            if report.error is not None:
+                fail_line(report.error)
+            ps = report.problem_set
+        else:
+            ps = build_problem_set(data, manifest.version)
     except CorsError as exc:
         fail_line(str(exc))
     path = out or manifest.problems
@@ -65,6 +82,29 @@ def build(
         f"built problem set {ps.version}: {len(ps.problems)} problems ({envs}), "
         f"{len(ps.pairs())} scenario-pairs, every condition met; wrote {path}"
     )
+
+
+@app.command()
+def regen(
+    env: Annotated[
+        str | None, typer.Argument(help="Environment whose floor plan to regenerate (default: all).")
+    ] = None,
+    data: DataOption = None,
+    benchmark: BenchmarkOption = None,
+) -> None:
+    """Generate the map of each environment's floor plan from its aisles, write it into the
+    file and check it (free floor, unique place names)."""
+    from cors.benchmark.regen import describe, regenerate_data
+
+    try:
+        results = regenerate_data(data, benchmark, env)
+    except (CorsError, OSError) as exc:
+        fail_line(str(exc))
+    for result in results:
+        typer.echo(describe(result))
+    failing = [r for r in results if r.problems]
+    if failing:
+        fail_line("; ".join(f"{r.path}: {'; '.join(r.problems)}" for r in failing))
 
 
 def summary(ps) -> dict:
