@@ -163,13 +163,54 @@ def test_every_question_that_waits_on_no_other_is_asked_at_once():
 
     batches, result = asyncio.run(run())
     first = batches[0]
-    # round one: every WorthDetour, and every comparison of the first partition
-    assert sum(q[0] == "worth_detour" for q in first) == len(texts)
+    # round one: every WorthDetour and nothing else (len is the first pivot, and partitioning
+    # around it needs only those answers); the comparisons come in the rounds after it
+    assert sorted(first) == sorted(("worth_detour", t) for t in texts.values())
     assert all(q[0] == "compare" for batch in batches[1:] for q in batch)
     assert len(batches) == result.rounds
     assert [set(g) for g in result.ranking.groups] == [set(g) for g in truth.groups]
     # latency follows the depth of the sort, not the number of questions
     assert result.rounds < sum(len(b) for b in batches)
+
+
+class StaggeredJudge:
+    """Answers from a reference ranking, each after a delay that shrinks with every question
+    asked: within a round, the later questions are answered first. The delay is counted in
+    turns of the event loop, not in seconds, so the order of the answers does not depend on
+    the machine's load."""
+
+    is_reference = False
+    name = "staggered"
+
+    def __init__(self, truth: Ranking, texts):
+        self.ref = ReferenceJudge(truth, texts)
+        self.region = {t: r for r, t in texts.items()}
+        self.asked: list[tuple] = []
+        self.answered: list[tuple] = []
+
+    async def _stagger(self, question):
+        self.asked.append(question)
+        for _ in range(10 * (100 - len(self.asked))):
+            await asyncio.sleep(0)
+        self.answered.append(question)
+
+    async def worth_detour(self, instruction, text):
+        await self._stagger(("worth_detour", self.region[text]))
+        return await self.ref.worth_detour(instruction, text)
+
+    async def compare(self, instruction, a, b):
+        await self._stagger(("compare", self.region[a], self.region[b]))
+        return await self.ref.compare(instruction, a, b)
+
+
+def test_judgments_are_recorded_in_the_order_the_questions_were_asked_not_answered():
+    truth = Ranking.parse("r0 > r1 > r2 > r3 > len > r4 > r5 > r6")
+    texts = {r: f"text of region {r[1:]}" for r in truth.regions}
+    judge = StaggeredJudge(truth, texts)
+    result = sort(texts, judge, seed=2)
+    assert judge.answered != judge.asked  # the answers did arrive out of order
+    assert [(j.kind, *j.regions) for j in result.judgments] == judge.asked
+    assert result.ranking == truth
 
 
 def test_rounds_grow_like_the_depth_not_the_number_of_comparisons():
@@ -188,8 +229,9 @@ def test_judgments_record_question_answer_and_round():
     truth = Ranking.parse("r0 > len > r1")
     texts = {"r0": "text of region 0", "r1": "text of region 1"}
     result = sort(texts, ReferenceJudge(truth, texts, {"r0": "wet and slippery"}))
-    kinds = {j.kind for j in result.judgments}
-    assert kinds <= {"worth_detour", "compare"}
+    # r0 and r1 lie on opposite sides of len: their WorthDetour answers are all it takes
+    asked = [(j.kind, j.regions) for j in result.judgments]
+    assert asked == [("worth_detour", ("r0",)), ("worth_detour", ("r1",))]
     wd = next(j for j in result.judgments if j.regions == ("r0",))
     assert wd.answer == "detour" and "wet and slippery" in wd.reason and wd.round == 1
     assert result.calls == 0 and result.fallbacks == 0
