@@ -30,6 +30,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from itertools import pairwise, product
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from cors.benchmark.conditions import (
     RHO_MARGIN,
@@ -49,11 +50,17 @@ from cors.benchmark.scenarios import Scenario
 from cors.benchmark.spec import DETOUR_MIN_METRES, DETOUR_MIN_RATIO
 from cors.maps.topological import Place
 
+if TYPE_CHECKING:
+    from cors.benchmark.problems import PairChoice, ProblemSet
+
 BAND_NAMES = ("pays", "middle", "never")
+
+MIDDLE: tuple[float, float] = (RHO_MEDIAN[0] + RHO_MARGIN, RHO_MEDIAN[1] - RHO_MARGIN)
+"""The middle band's closed ends as pair choice applies them."""
 
 LIMITS: dict[str, tuple[float | None, float | None]] = {
     "pays": (None, RHO_PAYS - RHO_MARGIN),
-    "middle": (RHO_MEDIAN[0] + RHO_MARGIN, RHO_MEDIAN[1] - RHO_MARGIN),
+    "middle": MIDDLE,
     "never": (RHO_NEVER + RHO_MARGIN, None),
 }
 """Each band's edges as pair choice applies them (:func:`~cors.benchmark.conditions.rho_band`:
@@ -166,6 +173,12 @@ def _scale(c: Candidate, band: str) -> tuple[float, str] | None:
     if lo_edge is not None and c.lo < lo_edge:
         return (lo_edge + AIM) / c.lo, "up"
     return None  # within the band's edges but refused (a span across its edge): no factor
+
+
+def _factor(c: Candidate, band: str) -> float:
+    """:func:`_scale`'s factor for a pair known to reach ``band`` (1 when it cannot)."""
+    found = _scale(c, band)
+    return 1.0 if found is None else found[0]
 
 
 def _assign(scns, cands, pairs, room: Counter, need: int) -> dict[int, tuple]:
@@ -283,8 +296,8 @@ def region_change(scns, cands, pairs, room: Counter, need: int) -> RegionChange 
                 others = [r.rect for q, r in s.regions.items() if q != rid]
                 for p in pairs:
                     segs = routes[s.id, p]
-                    fixed[s.id, p] = sum(_clip(g, r) for g in segs for r in others)
-                    near[s.id, p] = [g for g in segs if _clip(g, reach) > 0]
+                    fixed[s.id, p] = sum(clip_length(g, r) for g in segs for r in others)
+                    near[s.id, p] = [g for g in segs if clip_length(g, reach) > 0]
             length = reg.rect[axis + 2] - reg.rect[axis]
             for sign in (1, -1):
                 top = MAX_CHANGE if sign > 0 else length - MIN_DEPTH
@@ -296,7 +309,7 @@ def region_change(scns, cands, pairs, room: Counter, need: int) -> RegionChange 
                     values = dict(base)
                     for s in holders:
                         for p in pairs:
-                            inside = fixed[s.id, p] + sum(_clip(g, new) for g in near[s.id, p])
+                            inside = fixed[s.id, p] + sum(clip_length(g, new) for g in near[s.id, p])
                             c = cands[s.id][p]
                             if inside <= 1e-6:
                                 values[s.id, p] = (math.inf, math.inf)  # then no ρ: no band
@@ -321,7 +334,7 @@ def _segments(scn: Scenario, places) -> list[Segment]:
     return [(*a, *b) for a, b in pairwise(pos)]
 
 
-def _clip(seg: Segment, rect) -> float:
+def clip_length(seg: Segment, rect) -> float:
     """The length of a straight segment inside an axis-aligned rectangle, boundary included
     (Liang–Barsky clipping: the hint tries hundreds of rectangles per pair)."""
     x0, y0, x1, y1 = seg
@@ -390,6 +403,7 @@ def _detour_text(scn: Scenario, worst: Candidate, band: str, direction: str, cou
     what = "the detour" if scn.detour_right else "the route around the regions"
     pair = f"the {_nth(count)}, {_name(worst.pair)}, is {worst.parts.extra:.2f} m longer now"
     if direction == "down":
+        assert hi_edge is not None  # ρ falls only to a band's upper edge
         most = (hi_edge - AIM) * worst.parts.inside
         floor = max(DETOUR_MIN_METRES, DETOUR_MIN_RATIO * worst.parts.shortest.length)
         if scn.detour_right and most < floor:
@@ -401,6 +415,7 @@ def _detour_text(scn: Scenario, worst: Candidate, band: str, direction: str, cou
             f"make {what} cheaper: at most {most:.2f} m longer than the shortest route for "
             f"{count} pairs ({pair}, with {worst.parts.inside:.2f} m inside regions)"
         )
+    assert lo_edge is not None  # ρ rises only to a band's lower edge
     least = (lo_edge + AIM) * worst.parts.extra / worst.lo
     return (
         f"make {what} dearer: at least {least:.2f} m longer than the shortest route for "
@@ -424,7 +439,7 @@ def group_hints(choice, caps) -> list[Hint]:
         return []
     cands = {s.id: {c.pair: c for c in candidates(s, choice.passing)} for s in scns}
     pairs = [p for p in choice.passing if all(p in cands[s.id] for s in scns)]
-    room = Counter(
+    room: Counter = Counter(
         {(w, b): max(0, caps.get(w, 0) - choice.before[w, b]) for w in RHO_SETS for b in BAND_NAMES}
     )
     given = _assign(scns, cands, pairs, room, need)
@@ -449,7 +464,7 @@ def group_hints(choice, caps) -> list[Hint]:
             direction = "down" if change.grows else "up"
         if moves:
             (band, way), moved = max(moves.items(), key=lambda kv: len(kv[1]))
-            worst = max(moved, key=lambda c: abs(math.log(_scale(c, band)[0])))
+            worst = max(moved, key=lambda c: abs(math.log(_factor(c, band))))
             steps.append(_detour_text(scn, worst, band, way, len(moved)))
             direction, count = direction or way, len(moved)
         if len(given) < need and not steps:
@@ -460,9 +475,9 @@ def group_hints(choice, caps) -> list[Hint]:
         if not steps:
             continue
         lead = {"down": "ρ too high: ", "up": "ρ too low: "}.get(direction, "")
-        if direction == "down" and all(c.lo > LIMITS["middle"][1] for c in mine):
+        if direction == "down" and all(c.lo > MIDDLE[1] for c in mine):
             lead += f"every candidate pair has ρ ≥ {min(c.lo for c in mine):.2f}; "
-        elif direction == "up" and all(c.hi < LIMITS["middle"][0] for c in mine):
+        elif direction == "up" and all(c.hi < MIDDLE[0] for c in mine):
             lead += f"every candidate pair has ρ ≤ {max(c.hi for c in mine):.2f}; "
         text = f"s{scn.number}: {lead}{head}: " + "; or ".join(steps)
         region = change if change is not None and change.scenarios[0] is scn else None
@@ -530,7 +545,7 @@ class ScenarioReport:
 class GroupReport:
     """One group of scenarios sharing pairs: what pair choice found, per scenario."""
 
-    choice: object  # problems.PairChoice
+    choice: PairChoice
     scenarios: list[ScenarioReport]
     passing: list[tuple[Place, Place]] = field(default_factory=list)
     """Every pair meeting every condition of the group (ρ aside)."""
@@ -557,7 +572,7 @@ class Explanation:
 
     rules: str
     envs: list[EnvReport]
-    problem_set: object | None
+    problem_set: ProblemSet | None
     error: str | None
 
     def text(self) -> str:
@@ -575,7 +590,7 @@ def explain_build(root: str | Path | None = None, version: str | None = None) ->
     from cors.benchmark import problems as pb
 
     manifest = pb.find_manifest(version, root)
-    envs = pb._load_all(manifest)
+    envs = pb.load_environments(manifest)
     memo: dict[tuple[str, Place, Place], tuple[str, ...]] = {}
 
     def check(scn: Scenario, s: Place, g: Place) -> tuple[str, ...]:
@@ -593,9 +608,9 @@ def explain_build(root: str | Path | None = None, version: str | None = None) ->
             report = EnvReport(env.id, len(env.map.places), caps, totals)
             places = sorted(env.map.places, key=str)
             all_pairs = [(s, g) for s in places for g in places if s != g]
-            for group in pb._groups(env.scenarios):
-                failures = {scn.id: Counter() for scn in group}
-                passing = []  # every pair, not only those a passing group's choice looked at
+            for group in pb.pair_groups(env.scenarios):
+                failures: dict[str, Counter[str]] = {scn.id: Counter() for scn in group}
+                passing: list[tuple[Place, Place]] = []  # every pair, not only those a passing group's choice looked at
                 for s, g in all_pairs:
                     ok = True
                     for scn in group:
@@ -625,11 +640,11 @@ def explain_build(root: str | Path | None = None, version: str | None = None) ->
                 report.groups.append(grp)
             reports.append(report)
     finally:
-        pb._RHO_MEMO.clear()
+        pb.forget_rho()
     built = None
     if error is None:
         try:
-            built = pb._assemble(manifest, envs, pairs)
+            built = pb.assemble(manifest, envs, pairs)
         except BenchmarkError as exc:
             error = str(exc)
     return Explanation(manifest.version, reports, built, error)
@@ -710,11 +725,11 @@ def _scenario_text(sr: ScenarioReport, choice, env: EnvReport, rules: str) -> li
         + ", ".join(f"{k} {n}" for k, n in bc.items())
         + (f" ({spans} of the refused span a band edge over their shortest routes)" if spans else "")
     )
-    chosen = Counter()
+    chosen: Counter[str] = Counter()
     by_pair = {c.pair: c for c in cands}
     for pair in sr.chosen:
         c = by_pair.get(pair)
-        chosen[c.band if c else "?"] += 1
+        chosen[(c.band or "refused") if c else "?"] += 1
     lines.append(
         f"      chosen {len(sr.chosen)}: "
         + (", ".join(f"{b} {chosen[b]}" for b in (*BAND_NAMES, "refused") if chosen[b]) or "none")

@@ -275,14 +275,15 @@ def _catalogue(path: Path, env_id: str) -> dict[str, Situation]:
     return parse_catalogue(data, env_id, str(path))
 
 
-def _load_all(manifest: Manifest) -> dict[str, Environment]:
+def load_environments(manifest: Manifest) -> dict[str, Environment]:
+    """Every environment of the manifest, loaded and checked, in its order."""
     return {name: load_environment(name, manifest.root, manifest) for name in manifest.environments}
 
 
 # -- choosing pairs ------------------------------------------------------------------------
 
 
-def _groups(scenarios: list[Scenario]) -> list[list[Scenario]]:
+def pair_groups(scenarios: list[Scenario]) -> list[list[Scenario]]:
     """Scenarios grouped by shared endpoint pairs (``pairs_with``), each led by its first."""
     by_number = {s.number: s for s in scenarios}
     root: dict[int, int] = {}
@@ -377,7 +378,7 @@ def choose_group(
         # A pair whose reverse was taken is skipped, but still checked: the pairs that pass
         # are what a hint is computed from (cors.benchmark.explain).
         skip = frozenset((s, g)) in taken
-        ok = True
+        ok: bool | None = True
         for scn in group:
             problems = check(scn, s, g)
             if problems:
@@ -438,6 +439,11 @@ def failure_message(
 
 
 _RHO_MEMO: dict[tuple[int, Place, Place], tuple[float, float] | None] = {}
+
+
+def forget_rho() -> None:
+    """Drop the ρ values pair choice remembered (a build does when it ends)."""
+    _RHO_MEMO.clear()
 
 
 def _rho(scn: Scenario, s: Place, g: Place) -> tuple[float, float] | None:
@@ -510,7 +516,7 @@ def band_caps(scenarios: list[Scenario]) -> dict[str, int]:
 # -- assembling ----------------------------------------------------------------------------
 
 
-def _assemble(
+def assemble(
     manifest: Manifest,
     envs: dict[str, Environment],
     pairs: Mapping[str, list[tuple[Place, Place]]],
@@ -625,21 +631,21 @@ def build_problem_set(
     """Build the problem set of ``version`` from the data folder ``root`` (default: shipped),
     checking every condition of every pair under that version's rules."""
     manifest = find_manifest(version, root)
-    envs = _load_all(manifest)
+    envs = load_environments(manifest)
     pairs: dict[str, list[tuple[Place, Place]]] = {}
     try:
         for env in envs.values():
             bands: Counter = Counter()
             caps = band_caps(env.scenarios)
-            for group in _groups(env.scenarios):
+            for group in pair_groups(env.scenarios):
                 chosen = choose_pairs(
                     group, env.map.places, manifest.seed, manifest.version, bands, caps
                 )
                 for scn in group:
                     pairs[scn.id] = chosen
     finally:
-        _RHO_MEMO.clear()
-    return _assemble(manifest, envs, pairs)
+        forget_rho()
+    return assemble(manifest, envs, pairs)
 
 
 def load_problem_set(
@@ -688,7 +694,7 @@ def _from_text(
             f"{source}: a problem set of benchmark {data.get('version')!r}, not "
             f"{manifest.label!r}; choose it with --benchmark (and --data) or run '{build}'"
         )
-    envs = _load_all(manifest)
+    envs = load_environments(manifest)
     try:
         pairs = {
             scn["id"]: [tuple(p) for p in scn["pairs"]]
@@ -705,7 +711,7 @@ def _from_text(
     # The conditions were checked when the file was built; comparing the rebuilt text with the
     # file catches any change to the data since, at a fraction of the cost of rechecking.
     pairs = {k: [(str(s), str(g)) for s, g in v] for k, v in pairs.items()}
-    built = _assemble(manifest, envs, pairs, check=check)
+    built = assemble(manifest, envs, pairs, check=check)
     if built.to_json() != text:
         raise BenchmarkError(
             f"{source}: the problem set does not match the data files it was built from; "
@@ -791,9 +797,9 @@ __all__ = [
     "DEFAULT_VERSION",
     "RULES",
     "BenchProblem",
-    "Manifest",
     "Environment",
     "Instruction",
+    "Manifest",
     "ProblemSet",
     "build_problem_set",
     "default_path",

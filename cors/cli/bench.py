@@ -61,8 +61,8 @@ def build(
         if explain:
             report = explain_build(data, manifest.version)
             typer.echo(report.text(), nl=False)
-            if report.error is not None:
-                fail_line(report.error)
+            if report.problem_set is None:
+                fail_line(report.error or "the build failed")
             ps = report.problem_set
         else:
             ps = build_problem_set(data, manifest.version)

@@ -16,9 +16,9 @@ import yaml
 from typer.testing import CliRunner
 
 from cors.benchmark.conditions import rho_band
-from cors.benchmark.explain import BINS, LIMITS, _clip, bin_of
+from cors.benchmark.explain import BINS, LIMITS, bin_of, clip_length
 from cors.cli import app
-from tests.conftest import EXAMPLES
+from tests.conftest import EXAMPLES, ROOT
 
 HINT = re.compile(
     r"s(?P<n>\d): ρ too (?:high|low): .*?make region '(?P<rid>[^']+)'"
@@ -142,6 +142,28 @@ def test_the_histogram_bins_follow_the_bands_open_and_closed_ends():
     assert LIMITS == {"pays": (None, 1.44), "middle": (1.51, 3.99), "never": (5.01, None)}
 
 
+def test_the_docs_state_every_band_and_gap_as_pair_choice_applies_them():
+    # docs/benchmark.md's table, row by row, against rho_band on each side of every edge.
+    text = (ROOT / "docs" / "benchmark.md").read_text("utf-8")
+    section = text.split("### ρ bands and shares", 1)[1].split("\n## ", 1)[0]
+    rows = re.findall(r"^\| ([^|]*ρ [^|]*?) \| (?:\*\*(\w+)\*\*|refused)", section, re.MULTILINE)
+    assert len(rows) == 5, rows
+    for cond, band in rows:
+        nums = [float(x) for x in re.findall(r"\d+\.\d+", cond)]
+        lo_ok, hi_ok = (("≤" in cond.split("ρ")[0]), ("≤" in cond.split("ρ")[1]))
+        if cond.startswith("ρ <"):
+            inside, outside = [nums[0] - 1e-6], [nums[0]]
+        elif cond.startswith("ρ >"):
+            inside, outside = [nums[0] + 1e-6], [nums[0]]
+        else:
+            lo, hi = nums
+            inside = [lo if lo_ok else lo + 1e-6, hi if hi_ok else hi - 1e-6]
+            outside = [lo - 1e-6 if lo_ok else lo, hi + 1e-6 if hi_ok else hi]
+        assert all(rho_band(v) == (band or None) for v in inside), cond
+        assert all(rho_band(v) != (band or None) for v in outside), cond
+    assert "is a preference, not a rule" in section and "**The cap is a rule.**" in section
+
+
 @pytest.mark.parametrize(
     ("seg", "rect", "length"),
     [
@@ -153,4 +175,4 @@ def test_the_histogram_bins_follow_the_bands_open_and_closed_ends():
     ],
 )
 def test_a_segment_is_clipped_to_its_length_inside_a_rectangle(seg, rect, length):
-    assert math.isclose(_clip(seg, rect), length)
+    assert math.isclose(clip_length(seg, rect), length)
