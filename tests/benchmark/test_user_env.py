@@ -31,7 +31,6 @@ pytest.importorskip("PIL")
 
 from PIL import Image  # noqa: E402
 
-from cors.benchmark import regen  # noqa: E402
 from cors.cli import app  # noqa: E402
 
 TUTORIAL = ROOT / "docs" / "your-environment.md"
@@ -73,18 +72,17 @@ def tutorial(tmp_path_factory):
     runner, outputs, cwd = CliRunner(), {}, os.getcwd()
     os.chdir(home)
     try:
+        floorplan = Path(FOLDER) / "office" / "floorplan.yaml"
         for argv in tutorial_commands():
-            if argv[:3] == ["python", "-m", "cors.benchmark.regen"]:
-                before = Path(argv[3]).read_text("utf-8")
-                assert regen.main(argv[3:]) == 0
-                outputs["regen"] = (before, Path(argv[3]).read_text("utf-8"))
-                continue
             assert argv[0] == "cors", argv
             args = argv[1:] + (RENDER_SPEED if argv[1] == "render" else [])
+            before = floorplan.read_text("utf-8")
             result = runner.invoke(app, args)
             assert result.exit_code == 0, (argv, result.output)
             key = " ".join(argv[1:3]) if argv[1] == "bench" else argv[1]
             outputs[key] = result.output
+            if key == "bench regen":
+                outputs["regen"] = (before, floorplan.read_text("utf-8"))
     finally:
         os.chdir(cwd)
     return outputs, home
@@ -92,7 +90,7 @@ def tutorial(tmp_path_factory):
 
 def test_the_tutorial_runs_every_command_a_user_needs():
     names = {" ".join(a[1:3]) if a[1] == "bench" else a[1] for a in tutorial_commands() if a[0] == "cors"}
-    assert names == {"bench build", "bench info", "bench run", "bench report", "bench plot",
+    assert names == {"bench regen", "bench build", "bench info", "bench run", "bench report", "bench plot",
                      "render", "bench view", "bench figure"}
     assert all(FOLDER in a for a in tutorial_commands() if a[0] == "cors")
 
@@ -100,6 +98,7 @@ def test_the_tutorial_runs_every_command_a_user_needs():
 def test_the_stored_map_is_the_generated_one(tutorial):
     before, after = tutorial[0]["regen"]
     assert before == after
+    assert tutorial[0]["bench regen"].endswith("49 places, 57 edges; map unchanged\n")
 
 
 def test_the_office_builds_under_v2_rules_labelled_as_its_own(tutorial):

@@ -2,7 +2,7 @@
 # apart), a south, a middle and a north walkway; a lobby with the reception desk behind a
 # wall with three passages; on the north side a quiet room (two doors), a meeting room and
 # a kitchenette. The `map` at the end is generated from `aisles`
-# (python -m cors.benchmark.regen FILE).
+# (cors bench regen --data DIR).
 id: office-v2
 name: Office
 size: [36, 26]

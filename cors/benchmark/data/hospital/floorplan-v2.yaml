@@ -2,7 +2,7 @@
 # Hospital floor: three east-west corridors and four north-south ones around rooms, the
 # nurse station and a waiting area; wards A, B and C on the north side (ward A with two
 # doors); an entrance hall on the south side joined to the south corridor by three passages.
-# The `map` at the end is generated from `aisles` (python -m cors.benchmark.regen FILE).
+# The `map` at the end is generated from `aisles` (cors bench regen hospital).
 id: hospital-v2
 name: Hospital
 size: [40, 28]

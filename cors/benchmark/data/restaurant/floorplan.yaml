@@ -1,7 +1,7 @@
 # Restaurant: a lattice of fifteen tables between aisles and walkways, a bar along the east
 # wall, a kitchen behind a wall with three doors, and an entrance foyer joined to the dining
 # room by two passages, one beside the piano.
-# The `map` at the end is generated from `aisles` (python -m cors.benchmark.regen FILE).
+# The `map` at the end is generated from `aisles` (cors bench regen restaurant --benchmark v1).
 id: restaurant-v1
 name: Restaurant
 size: [30, 26]

@@ -2,7 +2,7 @@
 # (the price checker, the tasting stand) so routes along it can start in more places.
 # Supermarket: seven parallel aisles (unevenly spaced, so no two detours tie) between shelves, front / centre / back cross aisles,
 # two checkout lanes and an entrance gate to the front strip, and a backroom with three doors.
-# The `map` at the end is generated from `aisles` (python -m cors.benchmark.regen FILE).
+# The `map` at the end is generated from `aisles` (cors bench regen supermarket).
 id: supermarket-v2
 name: Supermarket
 size: [38, 32]

@@ -1,6 +1,6 @@
 # Supermarket: seven parallel aisles (unevenly spaced, so no two detours tie) between shelves, front / centre / back cross aisles,
 # two checkout lanes and an entrance gate to the front strip, and a backroom with three doors.
-# The `map` at the end is generated from `aisles` (python -m cors.benchmark.regen FILE).
+# The `map` at the end is generated from `aisles` (cors bench regen supermarket --benchmark v1).
 id: supermarket-v1
 name: Supermarket
 size: [38, 32]
