@@ -12,14 +12,16 @@ floor (away from furniture and walls by :data:`CLEARANCE`). Run ``cors bench reg
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from itertools import pairwise
 from pathlib import Path
 from typing import Any
 
 import yaml
+from shapely import prepare
 from shapely.geometry import LineString, Point, box
-from shapely.ops import unary_union
+from shapely.ops import nearest_points, unary_union
 
 from cors.benchmark.errors import BenchmarkError, join_problems
 from cors.errors import clip
@@ -39,8 +41,8 @@ CLEARANCE = 0.3
 
 
 NAME_RADIUS = 3.5
-"""Metres. A place on one aisle is named after the nearest labelled furniture or room
-within this distance ("aisle 3 by the pasta shelves")."""
+"""Metres. A place on one aisle is named after the nearest labelled furniture it can see
+(:func:`seen_distance`) or room within this distance ("aisle 3 by the pasta shelves")."""
 
 
 def load_floorplan(path: str | Path) -> dict[str, Any]:
@@ -214,12 +216,13 @@ def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
             )
         landmarks[k] = lm
 
-    # What a stop on one aisle is named after: the nearest labelled furniture, else the
-    # nearest room (zone), within NAME_RADIUS; never a zone the stop lies in ("the sales
-    # floor" says nothing).
+    # What a stop on one aisle is named after: the nearest labelled furniture it can see
+    # (no wall between), else the nearest room (zone), within NAME_RADIUS; never a zone the
+    # stop lies in ("the sales floor" says nothing).
     furniture = [
         (item["label"], box(*item["rect"])) for item in data["furniture"] if item.get("label")
     ]
+    walls = sight_walls(data)
     rooms = [(zone["name"], box(*zone["rect"])) for zone in data["zones"] if zone.get("name")]
     ids: dict[tuple[int, int], str] = {}
     places: dict[str, Any] = {}
@@ -231,7 +234,7 @@ def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
             pid = f"p{round(x * 10):03d}_{round(y * 10):03d}"
             on = names_at[k]
             here = Point(x, y)
-            near = _near(furniture, here, inside_ok=True) or _near(rooms, here, inside_ok=False)
+            near = _seen(furniture, here, walls) or _near(rooms, here, inside_ok=False)
             if len(on) >= 2:
                 name = f"where {on[0]} meets {on[1]}"
             elif near:
@@ -270,6 +273,53 @@ def _near(labelled, here: Point, *, inside_ok: bool) -> list[tuple[float, str]]:
         for label, shape in labelled
         if (inside_ok or not shape.contains(here)) and shape.distance(here) <= NAME_RADIUS
     )
+
+
+SIGHT_STEP = 0.1
+"""Metres: when a wall hides the nearest point of a piece of furniture, its outline is
+looked at in steps of this length for a point the place can see."""
+
+
+def sight_walls(data: Mapping[str, Any]) -> Any:
+    """The walls' centre lines, prepared for the sight test of :func:`sees` (doorways, the
+    gaps between wall segments, let the eye through)."""
+    lines = [LineString([wall["from"], wall["to"]]) for wall in data["walls"]]
+    walls = unary_union(lines) if lines else LineString()
+    prepare(walls)
+    return walls
+
+
+def sees(here: Point, there: Point, walls: Any) -> bool:
+    """Whether the straight line from ``here`` to ``there`` crosses no wall."""
+    return here.equals(there) or not walls.intersects(LineString([here, there]))
+
+
+def seen_distance(shape: Any, here: Point, walls: Any) -> float | None:
+    """The distance from ``here`` to the nearest point of ``shape`` it can see; None when
+    the walls hide all of it (its outline looked at every :data:`SIGHT_STEP` metres)."""
+    nearest = nearest_points(here, shape)[1]
+    if sees(here, nearest, walls):
+        return float(shape.distance(here))
+    outline = shape.exterior
+    steps = max(1, math.ceil(outline.length / SIGHT_STEP))
+    visible = [
+        here.distance(point)
+        for i in range(steps)
+        if sees(here, point := outline.interpolate(i * outline.length / steps), walls)
+    ]
+    return min(visible, default=None)
+
+
+def _seen(labelled, here: Point, walls: Any) -> list[tuple[float, str]]:
+    """Labelled furniture within :data:`NAME_RADIUS` that ``here`` can see, nearest first."""
+    out = []
+    for label, shape in labelled:
+        if shape.distance(here) > NAME_RADIUS:
+            continue
+        d = seen_distance(shape, here, walls)
+        if d is not None and d <= NAME_RADIUS:
+            out.append((d, label))
+    return sorted(out)
 
 
 def _num(x: float) -> float | int:
