@@ -195,14 +195,16 @@ def _assign(scns, cands, pairs, room: Counter, need: int) -> dict[int, tuple]:
             items.append((sum(abs(math.log(o[1])) for o in combo), i, combo))
     items.sort(key=lambda t: (t[0], t[1]))
     given: dict[int, tuple] = {}
+    taken: set[frozenset] = set()  # a pair and its reverse are one pair to pair choice
     used: Counter = Counter()
     for _, i, combo in items:
-        if i in given:
+        if i in given or frozenset(pairs[i]) in taken:
             continue
         use = Counter((rho_set(s), o[0]) for s, o in zip(scns, combo, strict=True))
         if any(used[k] + n > room[k] for k, n in use.items()):
             continue
         given[i] = combo
+        taken.add(frozenset(pairs[i]))
         used.update(use)
         if len(given) == need:
             break
@@ -230,10 +232,14 @@ def _resized(rect, axis: int, delta: float) -> tuple[float, float, float, float]
 
 def _fitting(scns, pairs, values, room: Counter, need: int) -> int:
     """How many pairs, taken in order, fit bands with room in every scenario (at most ``need``):
-    a pair's bands from ``values[scenario id, pair]`` = (lo, hi)."""
+    a pair's bands from ``values[scenario id, pair]`` = (lo, hi). A pair and its reverse
+    count once, as pair choice takes only one of them."""
     used: Counter = Counter()
+    taken: set[frozenset] = set()
     n = 0
     for pair in pairs:
+        if frozenset(pair) in taken:
+            continue
         use: Counter = Counter()
         for s in scns:
             band = rho_band(values[s.id, pair])
@@ -243,6 +249,7 @@ def _fitting(scns, pairs, values, room: Counter, need: int) -> int:
         else:
             if all(used[k] + m <= room[k] for k, m in use.items()):
                 used.update(use)
+                taken.add(frozenset(pair))
                 n += 1
                 if n == need:
                     break
@@ -373,6 +380,10 @@ def _name(pair) -> str:
     return " → ".join(str(p) for p in pair)
 
 
+def _pairs(n: int) -> str:
+    return f"{n} pair" if n == 1 else f"{n} pairs"
+
+
 def _nth(n: int) -> str:
     return f"{n}{'th' if 10 <= n % 100 <= 20 else {1: 'st', 2: 'nd', 3: 'rd'}.get(n % 10, 'th')}"
 
@@ -413,13 +424,13 @@ def _detour_text(scn: Scenario, worst: Candidate, band: str, direction: str, cou
             )
         return (
             f"make {what} cheaper: at most {most:.2f} m longer than the shortest route for "
-            f"{count} pairs ({pair}, with {worst.parts.inside:.2f} m inside regions)"
+            f"{_pairs(count)} ({pair}, with {worst.parts.inside:.2f} m inside regions)"
         )
     assert lo_edge is not None  # ρ rises only to a band's lower edge
     least = (lo_edge + AIM) * worst.parts.extra / worst.lo
     return (
         f"make {what} dearer: at least {least:.2f} m longer than the shortest route for "
-        f"{count} pairs ({pair})"
+        f"{_pairs(count)} ({pair})"
     )
 
 

@@ -125,7 +125,9 @@ def test_the_plain_failure_is_one_line_ending_with_the_next_step_which_builds(tm
     assert lines[0].endswith("; run with --explain for the ρ histogram")
     step = lines[0].split("; next: ", 1)[1]
     assert step.startswith("s7: ρ too high: every candidate pair has ρ ≥ 8.00;")
-    assert "a cheaper detour cannot do it" in step  # condition b wants 2 m more at least
+    # The other way, for the pairs that need the least change: a detour at most 3.99 × the
+    # 1 m inside regions longer (a pair and its reverse count once, as pair choice has it).
+    assert "; or make the detour cheaper: at most 3.99 m longer than the shortest route for 2 pairs" in step
     applied = apply_hint(root, step)
     assert (applied["rid"], applied["also"]) == ("box", "s8")
     result = build(root, tmp_path)
@@ -176,3 +178,18 @@ def test_the_docs_state_every_band_and_gap_as_pair_choice_applies_them():
 )
 def test_a_segment_is_clipped_to_its_length_inside_a_rectangle(seg, rect, length):
     assert math.isclose(clip_length(seg, rect), length)
+
+
+def test_explain_on_a_passing_folder_writes_what_the_plain_build_writes(tmp_path):
+    root = tmp_path / "office-env"
+    shutil.copytree(EXAMPLES / "office-env", root)
+    plain = CliRunner().invoke(app, ["bench", "build", "--data", str(root), "--out", str(tmp_path / "a.json")])
+    explained = build(root, tmp_path, "--explain")
+    assert plain.exit_code == 0 and explained.exit_code == 0, explained.output
+    assert (tmp_path / "a.json").read_bytes() == (tmp_path / "p.json").read_bytes()
+    out = explained.output.splitlines()
+    assert "hint: " not in explained.output  # no group fails
+    groups = [line for line in out if line.startswith("  s") and "pairs chosen" in line]
+    assert [g.split(":")[0] for g in groups] == ["  s1, s2", "  s3, s4", "  s5, s6", "  s7, s8", "  s9"]
+    assert all("10 of 10 pairs chosen (ok)" in g for g in groups)
+    assert out[-1].startswith("built problem set v2+office-env: 450 problems")
