@@ -343,7 +343,7 @@ def choose_pairs(
     band (:func:`~cors.benchmark.conditions.rho_band`) whose count in ``bands`` (the
     environment's, per ρ set and band, shared by its groups) is still below the set's cap in
     ``caps``. Raises :class:`BenchmarkError` naming the scenario, the conditions that
-    failed most often and the next step (:mod:`cors.benchmark.explain`) when fewer than ten
+    failed most often and the next step (:mod:`cors.benchmark.hints`) when fewer than ten
     pairs pass.
     """
     bands = Counter() if bands is None else bands
@@ -376,7 +376,7 @@ def choose_group(
     held: list[tuple[Place, Place]] = []  # pass, but their scenario's band is at its share
     for s, g in candidates:
         # A pair whose reverse was taken is skipped, but still checked: the pairs that pass
-        # are what a hint is computed from (cors.benchmark.explain).
+        # are what a hint is computed from (cors.benchmark.hints).
         skip = frozenset((s, g)) in taken
         ok: bool | None = True
         for scn in group:
@@ -423,7 +423,7 @@ def failure_message(
 ) -> str:
     """One line: the group, how many pairs passed, the most common failures, the bands so
     far, and the next step to take (with ``pointer``, then where to see more: ``--explain``)."""
-    from cors.benchmark.explain import next_step
+    from cors.benchmark.hints import next_step
 
     names = ", ".join(s.id for s in choice.group)
     common = "; ".join(f"{p} ({n}×)" for p, n in choice.why.most_common(4))

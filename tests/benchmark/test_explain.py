@@ -16,7 +16,8 @@ import yaml
 from typer.testing import CliRunner
 
 from cors.benchmark.conditions import rho_band
-from cors.benchmark.explain import BINS, LIMITS, bin_of, clip_length
+from cors.benchmark.explain import BINS, bin_of
+from cors.benchmark.hints import LIMITS, clip_length
 from cors.cli import app
 from tests.conftest import EXAMPLES, ROOT
 
