@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import random
 from collections import Counter
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
@@ -275,14 +275,15 @@ def _catalogue(path: Path, env_id: str) -> dict[str, Situation]:
     return parse_catalogue(data, env_id, str(path))
 
 
-def _load_all(manifest: Manifest) -> dict[str, Environment]:
+def load_environments(manifest: Manifest) -> dict[str, Environment]:
+    """Every environment of the manifest, loaded and checked, in its order."""
     return {name: load_environment(name, manifest.root, manifest) for name in manifest.environments}
 
 
 # -- choosing pairs ------------------------------------------------------------------------
 
 
-def _groups(scenarios: list[Scenario]) -> list[list[Scenario]]:
+def pair_groups(scenarios: list[Scenario]) -> list[list[Scenario]]:
     """Scenarios grouped by shared endpoint pairs (``pairs_with``), each led by its first."""
     by_number = {s.number: s for s in scenarios}
     root: dict[int, int] = {}
@@ -295,6 +296,35 @@ def _groups(scenarios: list[Scenario]) -> list[list[Scenario]]:
     for s in scenarios:
         groups.setdefault(root[s.number], []).append(s)
     return list(groups.values())
+
+
+@dataclass
+class PairChoice:
+    """What choosing one group's pairs found: the pairs chosen, the pairs that met every
+    condition (ρ aside), the failures counted, and the environment's ρ bands before."""
+
+    group: list[Scenario]
+    candidates: int
+    chosen: list[tuple[Place, Place]] = field(default_factory=list)
+    passing: list[tuple[Place, Place]] = field(default_factory=list)
+    """Pairs meeting every condition of every scenario of the group (ρ's bands aside)."""
+    why: Counter = field(default_factory=Counter)
+    before: Counter = field(default_factory=Counter)
+    """The environment's pairs per (ρ set, band) before this group's were chosen."""
+
+    @property
+    def complete(self) -> bool:
+        return len(self.chosen) == PAIRS_PER_SCENARIO
+
+
+Check = Callable[[Scenario, Place, Place], tuple[str, ...]]
+"""A pair check for pair choice: the problems of one scenario's pair (quick: it may stop at
+condition (a)); :func:`quick_problems` unless something remembers them."""
+
+
+def quick_problems(scn: Scenario, s: Place, g: Place) -> tuple[str, ...]:
+    """The problems :func:`check_pair` finds when searching pairs (it stops at condition a)."""
+    return check_pair(scn, s, g, quick=True).problems
 
 
 def choose_pairs(
@@ -312,31 +342,54 @@ def choose_pairs(
     is skipped. Under rules v2 a pair must also put ρ of every scenario of the group in a
     band (:func:`~cors.benchmark.conditions.rho_band`) whose count in ``bands`` (the
     environment's, per ρ set and band, shared by its groups) is still below the set's cap in
-    ``caps``. Raises :class:`BenchmarkError` naming the scenario and the conditions that
-    failed most often when fewer than ten pairs pass.
+    ``caps``. Raises :class:`BenchmarkError` naming the scenario, the conditions that
+    failed most often and the next step (:mod:`cors.benchmark.hints`) when fewer than ten
+    pairs pass.
     """
+    bands = Counter() if bands is None else bands
+    choice = choose_group(group, places, seed, rules, bands, caps or {})
+    if not choice.complete:
+        raise BenchmarkError(failure_message(choice, rules, bands, caps or {}))
+    return choice.chosen
+
+
+def choose_group(
+    group: list[Scenario],
+    places: list[Place],
+    seed: int,
+    rules: str,
+    bands: Counter,
+    caps: Mapping[str, int],
+    check: Check = quick_problems,
+) -> PairChoice:
+    """:func:`choose_pairs` without raising: what it chose and found (``bands`` is updated
+    with the chosen pairs' bands)."""
     lead = group[0]
     candidates = [
         (s, g) for s in sorted(places, key=str) for g in sorted(places, key=str) if s != g
     ]
     random.Random(f"{seed}/{lead.id}").shuffle(candidates)
-    chosen: list[tuple[Place, Place]] = []
+    choice = PairChoice(group, len(candidates), before=Counter(bands))
+    chosen, why = choice.chosen, choice.why
     taken: set[frozenset] = set()
-    why: Counter[str] = Counter()
-    bands = Counter() if bands is None else bands
-    caps = caps or {}
     local: Counter = Counter()
     held: list[tuple[Place, Place]] = []  # pass, but their scenario's band is at its share
     for s, g in candidates:
-        if frozenset((s, g)) in taken:
-            continue
-        ok = True
+        # A pair whose reverse was taken is skipped, but still checked: the pairs that pass
+        # are what a hint is computed from (cors.benchmark.hints).
+        skip = frozenset((s, g)) in taken
+        ok: bool | None = True
         for scn in group:
-            result = check_pair(scn, s, g, quick=True)
-            if result.problems:
-                why.update(f"s{scn.number}: {p}" for p in result.problems)
+            problems = check(scn, s, g)
+            if problems:
+                if not skip:
+                    why.update(f"s{scn.number}: {p}" for p in problems)
                 ok = False
                 break
+        if ok:
+            choice.passing.append((s, g))
+        if skip:
+            continue
         if ok and rules != "v1":
             ok = _bands_fit(group, s, g, bands, caps, why, local)
             if ok is None:
@@ -346,7 +399,7 @@ def choose_pairs(
             chosen.append((s, g))
             taken.add(frozenset((s, g)))
             if len(chosen) == PAIRS_PER_SCENARIO:
-                return chosen
+                return choice
     # Too few pairs in balanced bands: fill up with the held ones, under the environment's
     # caps, those whose bands have the most room first.
     while held:
@@ -356,22 +409,41 @@ def choose_pairs(
             chosen.append((s, g))
             taken.add(frozenset((s, g)))
             if len(chosen) == PAIRS_PER_SCENARIO:
-                return chosen
-    names = ", ".join(s.id for s in group)
-    common = "; ".join(f"{p} ({n}×)" for p, n in why.most_common(4))
-    raise BenchmarkError(
-        f"{names}: only {len(chosen)} of {len(candidates)} endpoint pairs meet every condition, "
-        f"{PAIRS_PER_SCENARIO} are needed; most common failures: {common}"
-        + (
-            "; the environment's ρ bands so far: "
-            + ", ".join(f"{w} {b} {n}/{caps.get(w, 0)}" for (w, b), n in sorted(bands.items()))
-            if rules != "v1"
-            else ""
-        )
+                return choice
+    return choice
+
+
+def failure_message(
+    choice: PairChoice,
+    rules: str,
+    bands: Counter,
+    caps: Mapping[str, int],
+    *,
+    pointer: bool = True,
+) -> str:
+    """One line: the group, how many pairs passed, the most common failures, the bands so
+    far, and the next step to take (with ``pointer``, then where to see more: ``--explain``)."""
+    from cors.benchmark.hints import next_step
+
+    names = ", ".join(s.id for s in choice.group)
+    common = "; ".join(f"{p} ({n}×)" for p, n in choice.why.most_common(4))
+    text = (
+        f"{names}: only {len(choice.chosen)} of {choice.candidates} endpoint pairs meet every "
+        f"condition, {PAIRS_PER_SCENARIO} are needed; most common failures: {common}"
     )
+    if rules != "v1":
+        text += "; the environment's ρ bands so far: " + ", ".join(
+            f"{w} {b} {n}/{caps.get(w, 0)}" for (w, b), n in sorted(bands.items())
+        )
+    return f"{text}; next: {next_step(choice, rules, caps, pointer=pointer)}"
 
 
 _RHO_MEMO: dict[tuple[int, Place, Place], tuple[float, float] | None] = {}
+
+
+def forget_rho() -> None:
+    """Drop the ρ values pair choice remembered (a build does when it ends)."""
+    _RHO_MEMO.clear()
 
 
 def _rho(scn: Scenario, s: Place, g: Place) -> tuple[float, float] | None:
@@ -444,7 +516,7 @@ def band_caps(scenarios: list[Scenario]) -> dict[str, int]:
 # -- assembling ----------------------------------------------------------------------------
 
 
-def _assemble(
+def assemble(
     manifest: Manifest,
     envs: dict[str, Environment],
     pairs: Mapping[str, list[tuple[Place, Place]]],
@@ -559,21 +631,21 @@ def build_problem_set(
     """Build the problem set of ``version`` from the data folder ``root`` (default: shipped),
     checking every condition of every pair under that version's rules."""
     manifest = find_manifest(version, root)
-    envs = _load_all(manifest)
+    envs = load_environments(manifest)
     pairs: dict[str, list[tuple[Place, Place]]] = {}
     try:
         for env in envs.values():
             bands: Counter = Counter()
             caps = band_caps(env.scenarios)
-            for group in _groups(env.scenarios):
+            for group in pair_groups(env.scenarios):
                 chosen = choose_pairs(
                     group, env.map.places, manifest.seed, manifest.version, bands, caps
                 )
                 for scn in group:
                     pairs[scn.id] = chosen
     finally:
-        _RHO_MEMO.clear()
-    return _assemble(manifest, envs, pairs)
+        forget_rho()
+    return assemble(manifest, envs, pairs)
 
 
 def load_problem_set(
@@ -622,7 +694,7 @@ def _from_text(
             f"{source}: a problem set of benchmark {data.get('version')!r}, not "
             f"{manifest.label!r}; choose it with --benchmark (and --data) or run '{build}'"
         )
-    envs = _load_all(manifest)
+    envs = load_environments(manifest)
     try:
         pairs = {
             scn["id"]: [tuple(p) for p in scn["pairs"]]
@@ -639,7 +711,7 @@ def _from_text(
     # The conditions were checked when the file was built; comparing the rebuilt text with the
     # file catches any change to the data since, at a fraction of the cost of rechecking.
     pairs = {k: [(str(s), str(g)) for s, g in v] for k, v in pairs.items()}
-    built = _assemble(manifest, envs, pairs, check=check)
+    built = assemble(manifest, envs, pairs, check=check)
     if built.to_json() != text:
         raise BenchmarkError(
             f"{source}: the problem set does not match the data files it was built from; "
@@ -725,9 +797,9 @@ __all__ = [
     "DEFAULT_VERSION",
     "RULES",
     "BenchProblem",
-    "Manifest",
     "Environment",
     "Instruction",
+    "Manifest",
     "ProblemSet",
     "build_problem_set",
     "default_path",
