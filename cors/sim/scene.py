@@ -255,6 +255,31 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
     size = _pair(data.get("size"), "size", problems)
     if size is not None and min(size) <= 0:
         problems.append(f"size must be positive [width, depth] in metres, got {list(size)}")
+    floor_color, tile = _parse_floor(data, problems)
+    walls = _parse_walls(data, problems)
+    zones = _parse_zones(data, floor_color, problems)
+    furniture = _parse_furniture(data, size, problems)
+    signs = _parse_signs(data, problems)
+    places, edges = _parse_map(data, problems)
+    if problems:
+        raise SceneError(problems, source)
+    assert size is not None  # a None size was reported above
+    return Scene(
+        id=str(data.get("id", "floorplan")),
+        size=size,
+        floor_color=floor_color,
+        tile=float(tile),
+        walls=tuple(walls),
+        zones=tuple(zones),
+        furniture=tuple(furniture),
+        signs=tuple(signs),
+        places=places,
+        edges=tuple(edges),
+    )
+
+
+def _parse_floor(data: Mapping[str, Any], problems: list[str]) -> tuple[str, float]:
+    """The floor's colour and tile edge (0 = plain), defaults where they are wrong."""
     floor = data.get("floor") or {}
     floor_color = floor.get("color", "#d8d2c4") if isinstance(floor, Mapping) else None
     tile = floor.get("tile", 0.6) if isinstance(floor, Mapping) else None
@@ -264,7 +289,11 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
     if not _finite(tile) or tile < 0:
         problems.append(f"floor.tile must be a tile edge in metres (0 = plain), got {tile!r}")
         tile = 0.0
+    return floor_color, tile
 
+
+def _parse_walls(data: Mapping[str, Any], problems: list[str]) -> list[Wall]:
+    """The wall segments; a wall of zero length or size is reported."""
     walls = []
     for i, w in enumerate(_list(data, "walls", problems)):
         where = f"walls[{i}]"
@@ -279,7 +308,11 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
             problems.append(f"{where}: from and to are the same point {list(a)}")
         elif a and b and height and thick:
             walls.append(Wall(a, b, height, thick))
+    return walls
 
+
+def _parse_zones(data: Mapping[str, Any], floor_color: str, problems: list[str]) -> list[Zone]:
+    """The zones (rooms), each with its floor colour (the floor's by default)."""
     zones = []
     for i, z in enumerate(_list(data, "zones", problems)):
         where = f"zones[{i}]" + (f" ({z.get('id')})" if isinstance(z, Mapping) else "")
@@ -293,7 +326,13 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
             continue
         if rect:
             zones.append(Zone(str(z.get("id", i)), rect, color, str(z.get("name", ""))))
+    return zones
 
+
+def _parse_furniture(
+    data: Mapping[str, Any], size: tuple[float, float] | None, problems: list[str]
+) -> list[Furniture]:
+    """The furniture of known kinds, with unique ids, inside the floor of ``size``."""
     furniture = []
     seen: set[str] = set()
     for i, f in enumerate(_list(data, "furniture", problems)):
@@ -328,7 +367,11 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
             continue
         if rect:
             furniture.append(Furniture(fid, kind, rect, float(height), str(f.get("label", ""))))
+    return furniture
 
+
+def _parse_signs(data: Mapping[str, Any], problems: list[str]) -> list[Sign]:
+    """The fixture signs: text boards hung at their height."""
     signs = []
     for i, s in enumerate(_list(data, "signs", problems)):
         where = f"signs[{i}]"
@@ -340,7 +383,13 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
         width = _positive(s.get("width", 2.0), f"{where}.width", problems)
         if at and height and width:
             signs.append(Sign(s["text"], at, height, width))
+    return signs
 
+
+def _parse_map(
+    data: Mapping[str, Any], problems: list[str]
+) -> tuple[dict[str, tuple[float, float]], list[tuple[str, str]]]:
+    """The map's places (one camera each) and its edges (which the cameras look along)."""
     places: dict[str, tuple[float, float]] = {}
     tmap = data.get("map")
     raw_places = tmap.get("places") if isinstance(tmap, Mapping) else None
@@ -364,21 +413,7 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
             problems.append(f"map.edges[{i}]: unknown place {' and '.join(map(repr, missing))}")
         elif u != v:
             edges.append((u, v))
-    if problems:
-        raise SceneError(problems, source)
-    assert size is not None  # a None size was reported above
-    return Scene(
-        id=str(data.get("id", "floorplan")),
-        size=size,
-        floor_color=floor_color,
-        tile=float(tile),
-        walls=tuple(walls),
-        zones=tuple(zones),
-        furniture=tuple(furniture),
-        signs=tuple(signs),
-        places=places,
-        edges=tuple(edges),
-    )
+    return places, edges
 
 
 def _list(data: Mapping[str, Any], key: str, problems: list[str]) -> list[Any]:
