@@ -144,6 +144,37 @@ def _beside_door(scene, prop):
     return replace(prop, xy=xy, rotation=rotation)
 
 
+def _on_wall(scene, prop):
+    """A wall sign hung on a wall face, its front turned out into the room: on the wall
+    behind it when it has a ``rotation`` (its front faces where a person so turned faces,
+    local +y), else on the nearest wall face."""
+    wall_faces = _walls(scene)
+    if prop.turned:
+        front = prop.rotation + 90.0
+        back = _hit(wall_faces, prop.xy, front + 180.0)
+        if back is not None and back > 1e-6:
+            a = math.radians(front + 180.0)
+            q = (prop.xy[0] + back * math.cos(a), prop.xy[1] + back * math.sin(a))
+            return _hung(prop, q, (math.cos(math.radians(front)), math.sin(math.radians(front))))
+    q = nearest_points(Point(prop.xy), wall_faces)[1]
+    gap = math.dist((q.x, q.y), prop.xy)
+    if not 1e-6 < gap <= REACH:
+        return prop
+    return _hung(prop, (q.x, q.y), ((prop.xy[0] - q.x) / gap, (prop.xy[1] - q.y) / gap))
+
+
+def _hung(prop, q: tuple[float, float], out: tuple[float, float]):
+    """``prop`` hung 3 cm off the wall point ``q``, its printed face (local -y) turned along
+    the unit vector ``out`` (into the room)."""
+    ox, oy = out
+    return replace(
+        prop,
+        xy=(q[0] + 0.03 * ox, q[1] + 0.03 * oy),
+        rotation=math.degrees(math.atan2(oy, ox)) + 90.0,
+        options={**prop.options, "on_wall": True},
+    )
+
+
 def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
     """``props`` with the scene-dependent keys worked out (see the module docstring);
     ``rect`` is the situation's region (needed by ``across`` on people, chairs and canes)."""
@@ -185,18 +216,7 @@ def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
                         options={**prop.options, "on_wall": True},
                     )
         elif prop.kind == "wall_sign" and prop.get("mount") == "wall":
-            # The board hangs on the nearest wall face, its front turned out into the room.
-            wall_faces = _walls(scene)
-            q = nearest_points(Point(prop.xy), wall_faces)[1]
-            gap = math.dist((q.x, q.y), prop.xy)
-            if 1e-6 < gap <= REACH:
-                ox, oy = (prop.xy[0] - q.x) / gap, (prop.xy[1] - q.y) / gap
-                prop = replace(
-                    prop,
-                    xy=(q.x + 0.03 * ox, q.y + 0.03 * oy),
-                    rotation=math.degrees(math.atan2(oy, ox)) + 90.0,
-                    options={**prop.options, "on_wall": True},
-                )
+            prop = _on_wall(scene, prop)
         elif prop.kind == "floor_sticker" and prop.get("arrow") == "shelf":
             target = _obstacles(scene, ("shelf",))
             if target is None:

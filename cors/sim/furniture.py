@@ -27,7 +27,7 @@ from cors.sim.primitives import (
     hex_color,
     yaw_matrix,
 )
-from cors.sim.scene import Furniture, Scene
+from cors.sim.scene import Furniture, Scene, Sign
 from cors.sim.shelving import end_cap, grocery_face, shelf_top
 from cors.sim.textures import Canvas, Layer, fit_text, rgb, shade, text_panel
 
@@ -400,40 +400,58 @@ def wall_solids(scene: Scene) -> list[Primitive]:
 
 
 def sign_solids(scene: Scene) -> list[Primitive]:
-    """Fixture signs as upright double-sided boards hung at their height.
+    """Fixture signs as upright double-sided boards hung at their height (every sign's
+    solids, :func:`sign_boards` keeps them apart)."""
+    return [solid for board in sign_boards(scene) for solid in board]
 
-    A board hangs across the aisle that its nearest shelf (or other furniture) runs along,
-    so that cameras looking along the aisle read it; with no furniture nearby it faces
-    north and south.
+
+def sign_boards(scene: Scene) -> list[list[Primitive]]:
+    """Each fixture sign's solids (its board and the rod it hangs from), in the order of
+    ``scene.signs``: a view may leave out a sign that hangs in its way
+    (:func:`cors.sim.visibility.signs_in_the_way`).
+
+    A board turned by its ``rotation`` (0: running east-west, its faces north and south);
+    without one it hangs across the aisle that its nearest shelf (or other furniture) runs
+    along, so that cameras looking along the aisle read it, and with no furniture nearby
+    it faces north and south.
     """
-    out: list[Primitive] = []
+    out: list[list[Primitive]] = []
     for sign in scene.signs:
-        board_h = max(0.3, min(0.5, sign.width * 0.25))
+        board_h = sign_board_height(sign)
         panel = text_panel(
             sign.text,
             (int(sign.width * 120), int(board_h * 120)),
             (24, 70, 140),
             border=(250, 250, 250),
         )
-        yaw = 90.0 if _aisle_runs_east_west(scene, sign.at) else 0.0
-        out.append(
-            Box(
-                np.array([sign.at[0], sign.at[1], sign.height]),
-                yaw_matrix(yaw),
-                np.array([sign.width / 2, 0.02, board_h / 2]),
-                (0.1, 0.27, 0.55),
-                textures={NY: panel, PY: panel},
-            )
+        yaw = sign_yaw(scene, sign)
+        board = Box(
+            np.array([sign.at[0], sign.at[1], sign.height]),
+            yaw_matrix(yaw),
+            np.array([sign.width / 2, 0.02, board_h / 2]),
+            (0.1, 0.27, 0.55),
+            textures={NY: panel, PY: panel},
         )
-        out.append(
-            Box.rod(
-                (sign.at[0], sign.at[1], sign.height + board_h / 2),
-                (sign.at[0], sign.at[1], 3.2),
-                0.03,
-                (0.3, 0.3, 0.3),
-            )
+        rod = Box.rod(
+            (sign.at[0], sign.at[1], sign.height + board_h / 2),
+            (sign.at[0], sign.at[1], 3.2),
+            0.03,
+            (0.3, 0.3, 0.3),
         )
+        out.append([board, rod])
     return out
+
+
+def sign_board_height(sign: Sign) -> float:
+    """How tall a fixture sign's board is (metres): a quarter of its width, 0.3 to 0.5."""
+    return max(0.3, min(0.5, sign.width * 0.25))
+
+
+def sign_yaw(scene: Scene, sign: Sign) -> float:
+    """The yaw of a fixture sign's board: its ``rotation``, else across the nearest aisle."""
+    if sign.rotation is not None:
+        return sign.rotation
+    return 90.0 if _aisle_runs_east_west(scene, sign.at) else 0.0
 
 
 def _aisle_runs_east_west(scene: Scene, at: tuple[float, float]) -> bool:
@@ -504,10 +522,9 @@ def _tiles(canvas: Canvas, rect, tile: float, color) -> None:
 
 
 def base_solids(scene: Scene) -> list[Primitive]:
-    """Every solid of the floor plan."""
+    """Every solid of the floor plan but its fixture signs (:func:`sign_boards`)."""
     out = wall_solids(scene)
     for f in scene.furniture:
         if FURNITURE[f.kind].blocks:
             out.extend(furniture_solids(f))
-    out.extend(sign_solids(scene))
     return out

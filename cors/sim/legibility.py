@@ -107,6 +107,8 @@ def turn_to_read(
         faces = faces_of(prop, i)
         if not faces or any(best_reading(f, cameras) for f in faces):
             continue
+        if prop.get("kind") == "wall_sign" and prop.get("mount") == "wall":
+            continue  # turned, it would hang on another wall (cors.sim.fitting)
         key = "rotation"
         base = float(prop.get(key, 0.0) or 0.0)
         best: tuple[float, dict[str, Any]] | None = None

@@ -25,7 +25,7 @@ from cors.sim.legibility import best_reading, read, turn_to_read, zoom_to_read
 from cors.sim.props import prop_points, text_faces
 from cors.sim.render import SUPERSAMPLE, render
 from cors.sim.scene import Rect, Scene
-from cors.sim.visibility import MIN_VISIBLE, View, occluders, views_of
+from cors.sim.visibility import MIN_VISIBLE, View, occluders, signs_in_the_way, views_of
 
 
 @dataclass(frozen=True)
@@ -126,8 +126,16 @@ def observe_region(
         staged = staged.with_situation(
             small, people, region_id=f"{region_id}:bystander", first_index=len(drawn) + k
         )
+    _, keypoints = prop_points(staged.situations[0])
     return [
-        RegionImage(region_id, v, render(staged, v.camera, supersample=supersample, look=look))
+        RegionImage(
+            region_id,
+            v,
+            render(
+                staged, v.camera, supersample=supersample, look=look,
+                hide_signs=signs_in_the_way(scene.root, v.camera, box, keypoints),
+            ),
+        )
         for v in views
     ]
 

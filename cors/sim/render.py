@@ -10,6 +10,7 @@ anti-aliased edges and readable text. Same inputs give byte-identical PNGs.
 from __future__ import annotations
 
 import io
+from collections.abc import Collection, Iterator
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -17,7 +18,7 @@ import numpy as np
 from PIL import Image
 
 from cors.sim.camera import NEAR, Camera
-from cors.sim.furniture import base_solids, floor_layer
+from cors.sim.furniture import base_solids, floor_layer, sign_boards
 from cors.sim.look import Look, light_field, scene_seed, sensor
 from cors.sim.primitives import Primitive
 from cors.sim.props import situation_drawing
@@ -38,13 +39,27 @@ class Compiled:
     """What the ray caster draws for one scene: solids and floor layers, bottom layer first."""
 
     solids: tuple[Primitive, ...]
+    """The floor plan's walls and furniture."""
     layers: tuple[Layer, ...]
     size: tuple[float, float]
+    signs: tuple[tuple[Primitive, ...], ...] = ()
+    """Each fixture sign's solids, in the order of the scene's signs (a view may hide one)."""
+    props: tuple[Primitive, ...] = ()
+    """The situations' props."""
+
+    def drawn(self, hide_signs: Collection[int] = ()) -> Iterator[Primitive]:
+        """The solids to draw, in the order ties are broken: floor plan, signs, props."""
+        yield from self.solids
+        for i, board in enumerate(self.signs):
+            if i not in hide_signs:
+                yield from board
+        yield from self.props
 
 
 @lru_cache(maxsize=4)
 def _compile_base(scene: Scene) -> Compiled:
-    return Compiled(tuple(base_solids(scene)), (floor_layer(scene),), scene.size)
+    signs = tuple(tuple(board) for board in sign_boards(scene))
+    return Compiled(tuple(base_solids(scene)), (floor_layer(scene),), scene.size, signs)
 
 
 @lru_cache(maxsize=32)
@@ -52,29 +67,43 @@ def compile_scene(scene: Scene) -> Compiled:
     """The solids and layers of a scene; its floor plan is compiled once and shared."""
 
     base = _compile_base(scene.root)
-    solids, layers = list(base.solids), list(base.layers)
+    solids, layers = [], list(base.layers)
     for situation in scene.situations:
         s, layer = situation_drawing(situation)
         solids.extend(s)
         layers.append(layer)
-    return Compiled(tuple(solids), tuple(layers), scene.size)
+    return Compiled(base.solids, tuple(layers), scene.size, base.signs, tuple(solids))
 
 
 def render(
-    scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE, look: Look | None = None
+    scene: Scene,
+    camera: Camera,
+    *,
+    supersample: float = SUPERSAMPLE,
+    look: Look | None = None,
+    hide_signs: Collection[int] = (),
 ) -> Image.Image:
     """The camera's view of the scene as an RGB image; ``look`` adds the light of ceiling
-    lamps, sensor noise and compression (:mod:`cors.sim.look`)."""
-    image = Image.fromarray(render_array(scene, camera, supersample=supersample, look=look))
+    lamps, sensor noise and compression (:mod:`cors.sim.look`); the fixture signs numbered
+    in ``hide_signs`` (indices into ``scene.signs``) are left out."""
+    image = Image.fromarray(
+        render_array(scene, camera, supersample=supersample, look=look, hide_signs=hide_signs)
+    )
     if look is not None:
         image = sensor(image, look, camera, scene_seed(scene.root))
     return image
 
 
 def render_array(
-    scene: Scene, camera: Camera, *, supersample: float = SUPERSAMPLE, look: Look | None = None
+    scene: Scene,
+    camera: Camera,
+    *,
+    supersample: float = SUPERSAMPLE,
+    look: Look | None = None,
+    hide_signs: Collection[int] = (),
 ) -> np.ndarray:
-    """The camera's view as a ``(rows, cols, 3)`` uint8 array (lit by ``look``'s lamps)."""
+    """The camera's view as a ``(rows, cols, 3)`` uint8 array (lit by ``look``'s lamps),
+    without the fixture signs numbered in ``hide_signs``."""
     compiled = compile_scene(scene)
     dirs = camera.rays(supersample)
     rows, cols = dirs.shape[:2]
@@ -88,7 +117,7 @@ def render_array(
     lit = look is not None and look.light > 0
     _floor(compiled, origin, flat, depth, color, look if lit else None, seed)
     depth2, color2 = depth.reshape(rows, cols), color.reshape(rows, cols, 3)
-    for solid in compiled.solids:
+    for solid in compiled.drawn(hide_signs):
         window = _screen_window(camera, solid.corners(), cols / camera.width, rows, cols)
         if window is None:
             continue

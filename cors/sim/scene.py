@@ -63,6 +63,9 @@ class Sign:
     at: tuple[float, float]
     height: float = 2.4
     width: float = 2.0
+    rotation: float | None = None
+    """Degrees about ``z``, counter-clockwise: at 0 the board runs east-west and its faces
+    look north and south. None: across the aisle of the nearest furniture."""
 
 
 @dataclass(frozen=True)
@@ -78,6 +81,9 @@ class Prop:
     """Deterministic per-prop variation (puddle outline, clothes colour)."""
     index: int = 0
     """The prop's place in its situation's list (neighbours get different clothes)."""
+    turned: bool = False
+    """Whether the situation gave the prop a ``rotation`` (a wall sign then hangs on the
+    wall behind it, not on the nearest one)."""
 
     def get(self, key: str, default: Any = None) -> Any:
         return self.options.get(key, default)
@@ -242,7 +248,8 @@ def parse_props(
         xy = (x0 + at[0] * (x1 - x0), y0 + at[1] * (y1 - y0))
         options = {k: v for k, v in spec.items() if k not in PLACEMENT_KEYS}
         seed = (i * 7919 + int(xy[0] * 1000) * 31 + int(xy[1] * 1000)) & 0x7FFFFFFF
-        out.append(Prop(kind, xy, tuple(size), float(rotation), options, seed, i))
+        turned = "rotation" in spec
+        out.append(Prop(kind, xy, tuple(size), float(rotation), options, seed, i, turned))
     if problems:
         raise SceneError(problems)
     return tuple(out)
@@ -376,13 +383,18 @@ def _parse_signs(data: Mapping[str, Any], problems: list[str]) -> list[Sign]:
     for i, s in enumerate(_list(data, "signs", problems)):
         where = f"signs[{i}]"
         if not isinstance(s, Mapping) or not isinstance(s.get("text"), str) or not s.get("text"):
-            problems.append(f"{where}: must be {{text: '...', at: [x, y], height, width}}")
+            problems.append(f"{where}: must be {{text: '...', at: [x, y], height, width, rotation}}")
             continue
         at = _pair(s.get("at"), f"{where}.at", problems)
         height = _positive(s.get("height", 2.4), f"{where}.height", problems)
         width = _positive(s.get("width", 2.0), f"{where}.width", problems)
+        rotation = s.get("rotation")
+        if rotation is not None and not _finite(rotation):
+            problems.append(f"{where}.rotation: must be degrees, got {rotation!r}")
+            continue
         if at and height and width:
-            signs.append(Sign(s["text"], at, height, width))
+            turn = None if rotation is None else float(rotation)
+            signs.append(Sign(s["text"], at, height, width, turn))
     return signs
 
 

@@ -21,6 +21,10 @@ from cors.sim.errors import SceneError
 from cors.sim.primitives import yaw_matrix
 from cors.sim.scene import Rect, Scene
 
+SIGN_CLEARANCE = 1.5
+"""Metres between a camera and a fixture sign's board under which the board, seen from so
+close, would fill the view as a bar: such a sign is left out of that camera's views of
+regions it does not hang in (:func:`signs_in_the_way`)."""
 MIN_VISIBLE = 0.5
 """The fraction of a region's samples a camera must see to count as seeing the region."""
 SAMPLES = 7
@@ -86,6 +90,49 @@ def occluders(scene: Scene) -> list[Occluder]:
             )
         )
     return out
+
+
+def sign_occluders(scene: Scene) -> list[list[Occluder]]:
+    """Each fixture sign's board and the rod it hangs from, as boxes (order of ``scene.signs``)."""
+    from cors.sim.furniture import sign_board_height, sign_yaw  # the drawing's own geometry
+
+    out = []
+    for sign in scene.signs:
+        board_h = sign_board_height(sign)
+        x, y = sign.at
+        top = sign.height + board_h / 2
+        rod_half = max(0.0, 3.2 - top) / 2
+        out.append([
+            Occluder(np.array([x, y, sign.height]), yaw_matrix(sign_yaw(scene, sign)),
+                     np.array([sign.width / 2, 0.02, board_h / 2])),
+            Occluder(np.array([x, y, top + rod_half]), np.eye(3), np.array([0.015, 0.015, rod_half])),
+        ])
+    return out
+
+
+def signs_in_the_way(
+    scene: Scene, camera: Camera, rect: Rect, keypoints: np.ndarray | None = None
+) -> frozenset[int]:
+    """The fixture signs (indices into ``scene.signs``) that a view of the region ``rect``
+    leaves out: those hanging outside the region whose board or rod lies on the camera's
+    line of sight to the region's floor or to its props' ``keypoints``, or whose board is
+    within :data:`SIGN_CLEARANCE` of the camera. A sign above the region is what is seen and
+    stays; one elsewhere would only hide the region, or cross the image as a bar."""
+    targets = region_samples(rect)
+    if keypoints is not None and len(keypoints):
+        targets = np.vstack([targets, keypoints])
+    origin = camera.position
+    x0, y0, x1, y1 = rect
+    hidden = set()
+    for i, (sign, boxes) in enumerate(zip(scene.signs, sign_occluders(scene))):
+        if x0 <= sign.at[0] <= x1 and y0 <= sign.at[1] <= y1:
+            continue
+        board = boxes[0]
+        local = (origin - board.center) @ board.rot
+        near = float(np.linalg.norm(np.maximum(np.abs(local) - board.half, 0.0)))
+        if near < SIGN_CLEARANCE or any(_blocked(b, origin, targets).any() for b in boxes):
+            hidden.add(i)
+    return frozenset(hidden)
 
 
 def region_samples(rect: Rect, n: int = SAMPLES) -> np.ndarray:
