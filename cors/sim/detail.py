@@ -2,7 +2,9 @@
 
 A ceiling camera 3 m up sees a 20 cm bowl as some 20 pixels: too small to say that it lies
 upside down. A prop marked ``detail: true`` (or ``detail: [fx, fy]``, a point of the prop's
-footprint such as a bed's head end) is one of the small things the situation is judged by.
+footprint such as a bed's head end) is one of the small things the situation is judged by;
+of a person, ``detail: true`` marks the upper body, head and hands, whatever the pose
+(:func:`~cors.sim.props.detail_corners`): what a person holds or does shows there.
 When a detail prop of a situation spans less than :data:`DETAIL_FRACTION` of the image
 width in every view, one view is added that frames the detail props that are too small,
 together: the camera that sees them largest with a clear line of sight, turned towards them and
@@ -23,7 +25,7 @@ import numpy as np
 
 from cors.sim.camera import Camera
 from cors.sim.propframe import Frame
-from cors.sim.props import prop_corners
+from cors.sim.props import detail_corners, prop_corners
 from cors.sim.scene import Situation
 from cors.sim.visibility import Occluder, unblocked
 
@@ -32,6 +34,11 @@ DETAIL_FRACTION = 0.15
 fraction of the image width across (its wider side) in every view: 77 pixels of
 a 512-pixel image, under 3 mm a pixel on a 20 cm bowl, enough to see which way up it lies
 (a lying 10 cm bottle at 65 pixels was not seen to be cracked)."""
+PERSON_FRACTION = 0.3
+"""A person marked ``detail: true`` is framed by the upper body (head, shoulders, hands,
+:func:`~cors.sim.props.detail_corners`), which is too small under this fraction of the
+image width: twice :data:`DETAIL_FRACTION`, as what a person does (a phone at the ear,
+a card in the hands) is a fifth of the upper body, about as small as a bowl in it."""
 DETAIL_FILL = 0.4
 """The fraction of the zoomed image across that the detail props are framed to fill."""
 MIN_FOV = 12.0
@@ -53,31 +60,37 @@ def too_small(cameras: Sequence[Camera], situation: Situation) -> np.ndarray:
     :data:`DETAIL_FRACTION` in every one of ``cameras`` (or are cut by the image edge in
     each): those the zoom frames; empty when every detail prop shows large in a view."""
     parts = [
-        part for part in detail_parts(situation)
-        if all(span(c, part) < DETAIL_FRACTION for c in cameras)
+        part for part, enough in _marked(situation)
+        if all(span(c, part) < enough for c in cameras)
     ]
     return np.vstack(parts) if parts else np.zeros((0, 3))
 
 
 def detail_parts(situation: Situation) -> list[np.ndarray]:
     """The corners of each detail prop of the situation (``(k, 3)`` each, world)."""
+    return [part for part, _ in _marked(situation)]
+
+
+def _marked(situation: Situation) -> list[tuple[np.ndarray, float]]:
+    """Each detail prop's corners and the span under which it is too small."""
     out = []
     for prop in situation.props:
         mark = prop.get("detail", False)
-        if mark is True:
-            out.append(prop_corners(prop))
+        if mark is True and prop.kind == "person":  # the upper body, not the tall whole
+            out.append((detail_corners(prop), PERSON_FRACTION))
+        elif mark is True:
+            out.append((detail_corners(prop), DETAIL_FRACTION))
         elif isinstance(mark, (list, tuple)) and len(mark) == 2:
             w, d = prop.size
             cx, cy = Frame(prop).xy((float(mark[0]) - 0.5) * w, (float(mark[1]) - 0.5) * d)
             top = float(prop_corners(prop)[:, 2].max())
             h = POINT_SIZE / 2
-            out.append(
-                np.array(
-                    [(cx + sx * h, cy + sy * h, z) for sx in (-1, 1) for sy in (-1, 1)
-                     for z in (max(0.0, top - POINT_SIZE), top)],
-                    dtype=float,
-                )
+            corners = np.array(
+                [(cx + sx * h, cy + sy * h, z) for sx in (-1, 1) for sy in (-1, 1)
+                 for z in (max(0.0, top - POINT_SIZE), top)],
+                dtype=float,
             )
+            out.append((corners, DETAIL_FRACTION))
     return out
 
 

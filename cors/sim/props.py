@@ -663,6 +663,38 @@ def prop_corners(prop: Prop) -> np.ndarray:
     return np.array([(x, y, 0.0) for x, y in Frame(prop).rect(0, 0, *prop.size)], dtype=float)
 
 
+UPPER_BODY = 0.75
+"""Metres below the top of an upright person's head that a ``detail`` person is framed
+down to: the head, the shoulders and the chest to the waist, where the hands hold things."""
+
+
+def detail_corners(prop: Prop) -> np.ndarray:
+    """The corners of what ``detail: true`` frames of the prop (world, ``(8, 3)``): the prop's
+    bounding box, or a person's upper body, whatever the pose — an upright person's head,
+    shoulders and hands down to :data:`UPPER_BODY` below the top of the head (with what the
+    hands hold up there), a lying person's head, arms and chest (local ``y`` above the
+    waist), a crouching or kneeling person whole (compact already)."""
+    if prop.kind != "person":
+        return prop_corners(prop)
+    solids: list[Primitive] = []
+    DRAW[prop.kind](prop, Frame(prop), solids, Canvas((0, 0, 1, 1), 1))
+    pose = prop.get("pose", "standing")
+    boxes = [s.corners() for s in solids]
+    if pose == "lying":
+        a = math.radians(prop.rotation)
+        along = lambda pts: -(pts[:, 0] - prop.xy[0]) * math.sin(a) + (pts[:, 1] - prop.xy[1]) * math.cos(a)  # noqa: E731
+        boxes = [b for b in boxes if along(b).mean() > -0.05]  # not the belly and legs
+    elif pose not in ("crouching", "kneeling"):
+        top = max(float(b[:, 2].max()) for b in boxes)
+        boxes = [b for b in boxes if b[:, 2].mean() >= top - UPPER_BODY]
+    pts = np.vstack(boxes)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    return np.array(
+        [(x, y, z) for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])],
+        dtype=float,
+    )
+
+
 def text_faces(situation: Situation) -> list[TextFace]:
     """The texts the situation's props print, where and how large (for legibility)."""
     canvas = Canvas((0, 0, 1, 1), DECAL_PPM)

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from cors.sim import SceneError
-from cors.sim.detail import DETAIL_FRACTION, detail_parts, detail_points, span
+from cors.sim.detail import DETAIL_FRACTION, PERSON_FRACTION, detail_parts, detail_points, span
 from cors.sim.legibility import best_reading
 from cors.sim.observe import observe_region, plan_region
-from cors.sim.props import text_faces
+from cors.sim.props import prop_corners, text_faces
 from cors.sim.render import render_png
 
 AISLE = [6.5, 4.4, 9.5, 6.4]
@@ -96,3 +97,23 @@ def test_the_detail_view_is_deterministic(shop):
 def test_a_bad_detail_value_is_one_error_naming_the_prop(shop, bad):
     with pytest.raises(SceneError, match=r"prop 0 \(bowl\): detail must be"):
         plan_region(shop, AISLE, [{**BOWL, "detail": bad}])
+
+
+@pytest.mark.parametrize(
+    ("pose", "holding"), [("standing", "phone_call"), ("sitting", "laptop"), ("lying", "none")]
+)
+def test_detail_on_a_person_zooms_on_the_upper_body_whatever_the_pose(shop, pose, holding):
+    """A whole standing person spans some 30 % of a view, so ``detail: true`` framed by the
+    whole body never zoomed; the upper body is framed, and zoomed in on until it is large."""
+    person = {"kind": "person", "at": [0.5, 0.5], "pose": pose, "holding": holding}
+    plain, _ = plan_region(shop, AISLE, [person])
+    views, spans, staged = _spans(shop, [{**person, "detail": True}])
+    assert len(views) == len(plain) + 1 and views[-1].camera.fov < 35
+    assert spans[-1] >= PERSON_FRACTION
+    upper = detail_parts(staged)[0]
+    whole = prop_corners(staged.props[0])
+    if pose == "lying":  # head, arms and chest: the half of the body towards the head
+        assert np.ptp(upper[:, :2], axis=0).max() < 0.7 * np.ptp(whole[:, :2], axis=0).max()
+    else:  # the head down to the waist, not the legs
+        assert upper[:, 2].min() > 0.3 * whole[:, 2].max()
+        assert upper[:, 2].max() == pytest.approx(whole[:, 2].max())
