@@ -67,222 +67,296 @@ def _top_texture(
     return np.asarray(img)
 
 
-def furniture_solids(f: Furniture) -> list[Primitive]:
-    """The solids that draw one piece of furniture."""
-    style = FURNITURE[f.kind]
-    x0, y0, x1, y1 = f.rect
-    cx, cy, w, d, h = (x0 + x1) / 2, (y0 + y1) / 2, x1 - x0, y1 - y0, f.height
-    side, top = hex_color(style.color), hex_color(style.top)
-    label = _top_texture(f, style.top)
-    textures = {PZ: label} if label is not None else {}
-    long_x = w >= d
-    k = f.kind
-    if k == "shelf":
-        # Grocery gondola: products front-on on both long faces, promotion end caps,
-        # overstock on top (cors.sim.shelving).
-        seed = _seed(f.id)
-        a, b = grocery_face(seed, max(w, d), h), grocery_face(seed + 1, max(w, d), h)
-        ends = end_cap(seed, min(w, d), h), end_cap(seed + 1, min(w, d), h)
-        faces = (
-            {PY: a, NY: b, PX: ends[0], NX: ends[1]}
-            if long_x
-            else {PX: a, NX: b, PY: ends[0], NY: ends[1]}
+class _Shape:
+    """A furniture item's footprint, height and colours, as its drawer needs them."""
+
+    def __init__(self, f: Furniture):
+        style = FURNITURE[f.kind]
+        self.x0, self.y0, self.x1, self.y1 = f.rect
+        self.cx, self.cy = (self.x0 + self.x1) / 2, (self.y0 + self.y1) / 2
+        self.w, self.d, self.h = self.x1 - self.x0, self.y1 - self.y0, f.height
+        self.side, self.top = hex_color(style.color), hex_color(style.top)
+        label = _top_texture(f, style.top)
+        self.textures = {PZ: label} if label is not None else {}
+        self.long_x = self.w >= self.d
+
+
+def _shelf(f: Furniture, g: _Shape) -> list[Primitive]:
+    cx, cy, w, d, h, side, long_x = g.cx, g.cy, g.w, g.d, g.h, g.side, g.long_x
+    # Grocery gondola: products front-on on both long faces, promotion end caps,
+    # overstock on top (cors.sim.shelving).
+    seed = _seed(f.id)
+    a, b = grocery_face(seed, max(w, d), h), grocery_face(seed + 1, max(w, d), h)
+    ends = end_cap(seed, min(w, d), h), end_cap(seed + 1, min(w, d), h)
+    faces = (
+        {PY: a, NY: b, PX: ends[0], NX: ends[1]}
+        if long_x
+        else {PX: a, NX: b, PY: ends[0], NY: ends[1]}
+    )
+    top_tex = _top_texture(f, FURNITURE[f.kind].top, under=shelf_top(seed, w, d))
+    return [Box.on_floor(cx, cy, w, d, 0, h, side, textures={**faces, PZ: top_tex})]
+
+
+def _checkout(f: Furniture, g: _Shape) -> list[Primitive]:
+    x1, y1, cx, cy, w, d, h, side, top = g.x1, g.y1, g.cx, g.cy, g.w, g.d, g.h, g.side, g.top
+    long_x = g.long_x
+    textures = g.textures
+    belt = 0.45
+    out: list[Primitive] = [
+        Box.on_floor(
+            cx, cy, w, d, 0, h, side, faces={PZ: hex_color("#c9ccd1")}, textures=textures
         )
-        top_tex = _top_texture(f, style.top, under=shelf_top(seed, w, d))
-        return [Box.on_floor(cx, cy, w, d, 0, h, side, textures={**faces, PZ: top_tex})]
-    if k == "checkout":
-        belt = 0.45
-        out: list[Primitive] = [
-            Box.on_floor(
-                cx, cy, w, d, 0, h, side, faces={PZ: hex_color("#c9ccd1")}, textures=textures
-            )
-        ]
-        if long_x:
-            out.append(
-                Box.on_floor(cx - w * 0.1, cy, w * 0.7, min(belt, d * 0.6), h, h + 0.02, top)
-            )
-            out.append(
-                Box.on_floor(
-                    x1 - 0.3,
-                    cy,
-                    0.35,
-                    0.3,
-                    h,
-                    h + 0.3,
-                    hex_color("#1e1e1e"),
-                    faces={PZ: hex_color("#3a6ec0")},
-                )
-            )
-        else:
-            out.append(
-                Box.on_floor(cx, cy - d * 0.1, min(belt, w * 0.6), d * 0.7, h, h + 0.02, top)
-            )
-            out.append(
-                Box.on_floor(
-                    cx,
-                    y1 - 0.3,
-                    0.3,
-                    0.35,
-                    h,
-                    h + 0.3,
-                    hex_color("#1e1e1e"),
-                    faces={PZ: hex_color("#3a6ec0")},
-                )
-            )
-        return out
-    if k in ("table", "desk"):
-        out = [Box.on_floor(cx, cy, w, d, h - 0.05, h, top, textures=textures)]
-        for lx in (x0 + 0.06, x1 - 0.06):
-            for ly in (y0 + 0.06, y1 - 0.06):
-                out.append(Box.on_floor(lx, ly, 0.06, 0.06, 0, h - 0.05, side))
-        if k == "desk":
-            mx, my = (cx, y1 - 0.15) if long_x else (x1 - 0.15, cy)
-            out.append(
-                Box.on_floor(
-                    mx,
-                    my,
-                    0.5 if long_x else 0.05,
-                    0.05 if long_x else 0.5,
-                    h,
-                    h + 0.35,
-                    hex_color("#202428"),
-                )
-            )
-        else:
-            out.extend(_table_chairs(f))
-            r = min(w, d) * 0.18
-            for px_, py_ in (
-                ((cx - w / 4, cy), (cx + w / 4, cy))
-                if long_x
-                else ((cx, cy - d / 4), (cx, cy + d / 4))
-            ):
-                out.append(
-                    Cylinder(
-                        px_, py_, r, r, h, h + 0.015, hex_color("#f7f7f4"), top=hex_color("#fbfbf8")
-                    )
-                )
-        return out
-    if k == "chair":
-        seat = min(h, 0.45)
-        out = [Box.on_floor(cx, cy, w, d, seat - 0.05, seat, top)]
+    ]
+    if long_x:
         out.append(
-            Box.on_floor(cx, y1 - 0.03, w, 0.06, seat, h, side)
-            if not long_x or w == d
-            else Box.on_floor(x1 - 0.03, cy, 0.06, d, seat, h, side)
+            Box.on_floor(cx - w * 0.1, cy, w * 0.7, min(belt, d * 0.6), h, h + 0.02, top)
         )
-        return out
-    if k == "bench":
-        out = [Box.on_floor(cx, cy, w, d, h - 0.05, h, top)]
-        n = max(2, int((w if long_x else d) / 0.12))
-        for i in range(1, n):
-            if long_x:
-                out.append(
-                    Box.on_floor(cx, y0 + d * i / n, w, 0.015, h, h + 0.005, shade_c(top, 0.7))
-                )
-            else:
-                out.append(
-                    Box.on_floor(x0 + w * i / n, cy, 0.015, d, h, h + 0.005, shade_c(top, 0.7))
-                )
-        for lx in (x0 + 0.1, x1 - 0.1) if long_x else (cx,):
-            for ly in (cy,) if long_x else (y0 + 0.1, y1 - 0.1):
-                out.append(
-                    Box.on_floor(
-                        lx,
-                        ly,
-                        0.08 if long_x else w * 0.9,
-                        d * 0.9 if long_x else 0.08,
-                        0,
-                        h - 0.05,
-                        side,
-                    )
-                )
-        return out
-    if k == "piano":
-        # An upright piano: the keyboard runs along the south (or west) side of the body.
-        keys = _piano_keys(w if long_x else d)
-        if long_x:
-            body = Box.on_floor(cx, cy + 0.12, w, d - 0.25, 0, h, side, faces={PZ: top})
-            keyboard = Box.on_floor(
-                cx, y0 + 0.12, w * 0.92, 0.24, 0.72, 0.74, (1, 1, 1), textures={PZ: keys}
-            )
-        else:
-            body = Box.on_floor(cx + 0.12, cy, w - 0.25, d, 0, h, side, faces={PZ: top})
-            keyboard = Box.on_floor(
-                x0 + 0.12,
-                cy,
-                0.24,
-                d * 0.92,
-                0.72,
-                0.74,
-                (1, 1, 1),
-                textures={PZ: np.rot90(keys, -1).copy()},
-            )
-        return [body, keyboard, Box.on_floor(cx, cy, w, d, 0, 0.7, side)]
-    if k == "bed":
-        out = [
+        out.append(
             Box.on_floor(
-                cx, cy, w, d, 0, h, hex_color("#9aa4ae"), faces={PZ: top}, textures=textures
+                x1 - 0.3,
+                cy,
+                0.35,
+                0.3,
+                h,
+                h + 0.3,
+                hex_color("#1e1e1e"),
+                faces={PZ: hex_color("#3a6ec0")},
             )
-        ]
-        if long_x:
-            out.append(Box.on_floor(x1 - 0.25, cy, 0.35, d * 0.7, h, h + 0.1, (1, 1, 1)))
-            out.append(
-                Box.on_floor(cx - 0.25, cy, w * 0.6, d * 0.98, h, h + 0.06, hex_color("#7fa7d6"))
+        )
+    else:
+        out.append(
+            Box.on_floor(cx, cy - d * 0.1, min(belt, w * 0.6), d * 0.7, h, h + 0.02, top)
+        )
+        out.append(
+            Box.on_floor(
+                cx,
+                y1 - 0.3,
+                0.3,
+                0.35,
+                h,
+                h + 0.3,
+                hex_color("#1e1e1e"),
+                faces={PZ: hex_color("#3a6ec0")},
             )
-        else:
-            out.append(Box.on_floor(cx, y1 - 0.25, w * 0.7, 0.35, h, h + 0.1, (1, 1, 1)))
-            out.append(
-                Box.on_floor(cx, cy - 0.25, w * 0.98, d * 0.6, h, h + 0.06, hex_color("#7fa7d6"))
+        )
+    return out
+
+
+def _table_desk(f: Furniture, g: _Shape) -> list[Primitive]:
+    x0, y0, x1, y1, cx, cy, w, d, h = g.x0, g.y0, g.x1, g.y1, g.cx, g.cy, g.w, g.d, g.h
+    side, top, long_x, k = g.side, g.top, g.long_x, f.kind
+    textures = g.textures
+    out = [Box.on_floor(cx, cy, w, d, h - 0.05, h, top, textures=textures)]
+    for lx in (x0 + 0.06, x1 - 0.06):
+        for ly in (y0 + 0.06, y1 - 0.06):
+            out.append(Box.on_floor(lx, ly, 0.06, 0.06, 0, h - 0.05, side))
+    if k == "desk":
+        mx, my = (cx, y1 - 0.15) if long_x else (x1 - 0.15, cy)
+        out.append(
+            Box.on_floor(
+                mx,
+                my,
+                0.5 if long_x else 0.05,
+                0.05 if long_x else 0.5,
+                h,
+                h + 0.35,
+                hex_color("#202428"),
             )
-        return out
-    if k == "plant":
-        r = min(w, d) / 2
-        return [
-            Cylinder(cx, cy, r * 0.55, r * 0.55, 0, 0.4, side, top=hex_color("#3a2a1a")),
-            Ellipsoid.at(cx, cy, max(0.6, h * 0.65), r, r, max(0.3, h * 0.35), top),
-            Ellipsoid.at(
-                cx + r * 0.35,
-                cy - r * 0.3,
-                max(0.6, h * 0.7),
-                r * 0.6,
-                r * 0.6,
-                max(0.25, h * 0.3),
-                shade_c(top, 1.25),
-            ),
-        ]
-    if k == "fridge":
-        glass = _fridge_glass(max(w, d), h)
-        faces = {PY: glass, NY: glass} if long_x else {PX: glass, NX: glass}
-        return [
-            Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})
-        ]
-    if k == "lift":
-        doors = _lift_doors(max(w, d), h)
-        faces = {PY: doors, NY: doors} if long_x else {PX: doors, NX: doors}
-        return [
-            Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})
-        ]
-    if k == "bar":
-        out = [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures=textures)]
-        n = max(2, int(max(w, d) / 0.5))
-        for i in range(n):
-            t = (i + 0.5) / n
-            bx, by = (x0 + w * t, cy) if long_x else (cx, y0 + d * t)
+        )
+    else:
+        out.extend(_table_chairs(f))
+        r = min(w, d) * 0.18
+        for px_, py_ in (
+            ((cx - w / 4, cy), (cx + w / 4, cy))
+            if long_x
+            else ((cx, cy - d / 4), (cx, cy + d / 4))
+        ):
             out.append(
                 Cylinder(
-                    bx,
-                    by,
-                    0.04,
-                    0.04,
-                    h,
-                    h + 0.3,
-                    hex_color(["#2f6b2f", "#7a2020", "#c8a040"][i % 3]),
-                    top=hex_color("#d0d0d0"),
+                    px_, py_, r, r, h, h + 0.015, hex_color("#f7f7f4"), top=hex_color("#fbfbf8")
                 )
             )
-        return out
-    # counter, cabinet, stage and anything plain: a coloured box
-    return [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures=textures)]
+    return out
+
+
+def _chair(f: Furniture, g: _Shape) -> list[Primitive]:
+    x1, y1, cx, cy, w, d, h, side, top = g.x1, g.y1, g.cx, g.cy, g.w, g.d, g.h, g.side, g.top
+    long_x = g.long_x
+    seat = min(h, 0.45)
+    out = [Box.on_floor(cx, cy, w, d, seat - 0.05, seat, top)]
+    out.append(
+        Box.on_floor(cx, y1 - 0.03, w, 0.06, seat, h, side)
+        if not long_x or w == d
+        else Box.on_floor(x1 - 0.03, cy, 0.06, d, seat, h, side)
+    )
+    return out
+
+
+def _bench(f: Furniture, g: _Shape) -> list[Primitive]:
+    x0, y0, x1, y1, cx, cy, w, d, h = g.x0, g.y0, g.x1, g.y1, g.cx, g.cy, g.w, g.d, g.h
+    side, top, long_x = g.side, g.top, g.long_x
+    out = [Box.on_floor(cx, cy, w, d, h - 0.05, h, top)]
+    n = max(2, int((w if long_x else d) / 0.12))
+    for i in range(1, n):
+        if long_x:
+            out.append(
+                Box.on_floor(cx, y0 + d * i / n, w, 0.015, h, h + 0.005, shade_c(top, 0.7))
+            )
+        else:
+            out.append(
+                Box.on_floor(x0 + w * i / n, cy, 0.015, d, h, h + 0.005, shade_c(top, 0.7))
+            )
+    for lx in (x0 + 0.1, x1 - 0.1) if long_x else (cx,):
+        for ly in (cy,) if long_x else (y0 + 0.1, y1 - 0.1):
+            out.append(
+                Box.on_floor(
+                    lx,
+                    ly,
+                    0.08 if long_x else w * 0.9,
+                    d * 0.9 if long_x else 0.08,
+                    0,
+                    h - 0.05,
+                    side,
+                )
+            )
+    return out
+
+
+def _piano(f: Furniture, g: _Shape) -> list[Primitive]:
+    x0, y0, cx, cy, w, d, h, side, top = g.x0, g.y0, g.cx, g.cy, g.w, g.d, g.h, g.side, g.top
+    long_x = g.long_x
+    # An upright piano: the keyboard runs along the south (or west) side of the body.
+    keys = _piano_keys(w if long_x else d)
+    if long_x:
+        body = Box.on_floor(cx, cy + 0.12, w, d - 0.25, 0, h, side, faces={PZ: top})
+        keyboard = Box.on_floor(
+            cx, y0 + 0.12, w * 0.92, 0.24, 0.72, 0.74, (1, 1, 1), textures={PZ: keys}
+        )
+    else:
+        body = Box.on_floor(cx + 0.12, cy, w - 0.25, d, 0, h, side, faces={PZ: top})
+        keyboard = Box.on_floor(
+            x0 + 0.12,
+            cy,
+            0.24,
+            d * 0.92,
+            0.72,
+            0.74,
+            (1, 1, 1),
+            textures={PZ: np.rot90(keys, -1).copy()},
+        )
+    return [body, keyboard, Box.on_floor(cx, cy, w, d, 0, 0.7, side)]
+
+
+def _bed(f: Furniture, g: _Shape) -> list[Primitive]:
+    x1, y1, cx, cy, w, d, h, top, long_x = g.x1, g.y1, g.cx, g.cy, g.w, g.d, g.h, g.top, g.long_x
+    textures = g.textures
+    out = [
+        Box.on_floor(
+            cx, cy, w, d, 0, h, hex_color("#9aa4ae"), faces={PZ: top}, textures=textures
+        )
+    ]
+    if long_x:
+        out.append(Box.on_floor(x1 - 0.25, cy, 0.35, d * 0.7, h, h + 0.1, (1, 1, 1)))
+        out.append(
+            Box.on_floor(cx - 0.25, cy, w * 0.6, d * 0.98, h, h + 0.06, hex_color("#7fa7d6"))
+        )
+    else:
+        out.append(Box.on_floor(cx, y1 - 0.25, w * 0.7, 0.35, h, h + 0.1, (1, 1, 1)))
+        out.append(
+            Box.on_floor(cx, cy - 0.25, w * 0.98, d * 0.6, h, h + 0.06, hex_color("#7fa7d6"))
+        )
+    return out
+
+
+def _plant(f: Furniture, g: _Shape) -> list[Primitive]:
+    cx, cy, w, d, h, side, top = g.cx, g.cy, g.w, g.d, g.h, g.side, g.top
+    r = min(w, d) / 2
+    return [
+        Cylinder(cx, cy, r * 0.55, r * 0.55, 0, 0.4, side, top=hex_color("#3a2a1a")),
+        Ellipsoid.at(cx, cy, max(0.6, h * 0.65), r, r, max(0.3, h * 0.35), top),
+        Ellipsoid.at(
+            cx + r * 0.35,
+            cy - r * 0.3,
+            max(0.6, h * 0.7),
+            r * 0.6,
+            r * 0.6,
+            max(0.25, h * 0.3),
+            shade_c(top, 1.25),
+        ),
+    ]
+
+
+def _fridge(f: Furniture, g: _Shape) -> list[Primitive]:
+    cx, cy, w, d, h, side, top, textures = g.cx, g.cy, g.w, g.d, g.h, g.side, g.top, g.textures
+    long_x = g.long_x
+    glass = _fridge_glass(max(w, d), h)
+    faces = {PY: glass, NY: glass} if long_x else {PX: glass, NX: glass}
+    return [
+        Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})
+    ]
+
+
+def _lift(f: Furniture, g: _Shape) -> list[Primitive]:
+    cx, cy, w, d, h, side, top, textures = g.cx, g.cy, g.w, g.d, g.h, g.side, g.top, g.textures
+    long_x = g.long_x
+    doors = _lift_doors(max(w, d), h)
+    faces = {PY: doors, NY: doors} if long_x else {PX: doors, NX: doors}
+    return [
+        Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})
+    ]
+
+
+def _bar(f: Furniture, g: _Shape) -> list[Primitive]:
+    x0, y0, cx, cy, w, d, h, side, top = g.x0, g.y0, g.cx, g.cy, g.w, g.d, g.h, g.side, g.top
+    long_x = g.long_x
+    textures = g.textures
+    out = [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures=textures)]
+    n = max(2, int(max(w, d) / 0.5))
+    for i in range(n):
+        t = (i + 0.5) / n
+        bx, by = (x0 + w * t, cy) if long_x else (cx, y0 + d * t)
+        out.append(
+            Cylinder(
+                bx,
+                by,
+                0.04,
+                0.04,
+                h,
+                h + 0.3,
+                hex_color(["#2f6b2f", "#7a2020", "#c8a040"][i % 3]),
+                top=hex_color("#d0d0d0"),
+            )
+        )
+    return out
+
+
+def _plain(f: Furniture, g: _Shape) -> list[Primitive]:
+    """Counters, cabinets, stages and the other plain kinds: a box in the kind's colours."""
+    return [
+        Box.on_floor(g.cx, g.cy, g.w, g.d, 0, g.h, g.side, faces={PZ: g.top}, textures=g.textures)
+    ]
+
+
+_FURNITURE_DRAW = {
+    "shelf": _shelf,
+    "checkout": _checkout,
+    "table": _table_desk,
+    "desk": _table_desk,
+    "chair": _chair,
+    "bench": _bench,
+    "piano": _piano,
+    "bed": _bed,
+    "plant": _plant,
+    "fridge": _fridge,
+    "lift": _lift,
+    "bar": _bar,
+}
+"""One drawer per kind; any other kind is a plain box in its colours."""
+
+
+def furniture_solids(f: Furniture) -> list[Primitive]:
+    """The solids that draw one piece of furniture."""
+    return _FURNITURE_DRAW.get(f.kind, _plain)(f, _Shape(f))
 
 
 def _table_chairs(f: Furniture) -> list[Primitive]:
