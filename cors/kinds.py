@@ -9,18 +9,33 @@ simulator's dependencies.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+FACING = ("south", "north", "east", "west")
+"""Which way a piece of furniture's front looks (the first is the default)."""
+DOOR_STATES = ("open", "closed", "staff_only")
+"""A door drawn standing in its opening: its leaf swung open against the wall, shut, or
+shut with a STAFF ONLY plate (``sign`` changes the words). Without a ``state`` a door is
+the flat doorway it always was."""
 
 
 @dataclass(frozen=True)
 class FurnitureKind:
-    """How a kind of furniture looks by default and whether it blocks the view."""
+    """How a kind of furniture looks by default, whether it blocks the view, its own keys."""
 
     height: float
     color: str
     top: str
     blocks: bool = True
+    keys: dict[str, tuple[str, ...] | None] = field(default_factory=dict)
+    """Per-kind keys beside :data:`FURNITURE_KEYS`: a tuple of allowed values, or None for
+    free text."""
 
+
+FURNITURE_KEYS = ("id", "kind", "rect", "height", "label")
+"""Every furniture item's keys (``height`` is refused on a flat door, which has none)."""
 
 FURNITURE: dict[str, FurnitureKind] = {
     "shelf": FurnitureKind(1.8, "#8a8f98", "#6d727a"),
@@ -34,7 +49,9 @@ FURNITURE: dict[str, FurnitureKind] = {
     "desk": FurnitureKind(0.75, "#7d6a55", "#cdb89a"),
     "cabinet": FurnitureKind(1.2, "#b9bec4", "#d6dade"),
     "plant": FurnitureKind(1.2, "#6b4226", "#2f7d32"),
-    "door": FurnitureKind(0.0, "#9b6b3f", "#9b6b3f", blocks=False),
+    "door": FurnitureKind(
+        0.0, "#9b6b3f", "#9b6b3f", blocks=False, keys={"state": DOOR_STATES, "sign": None}
+    ),
     "lift": FurnitureKind(2.4, "#a9b0b8", "#7e858c"),
     "bench": FurnitureKind(0.45, "#7b5a3a", "#a37a4e"),
     "fridge": FurnitureKind(2.0, "#e8eef2", "#cfd6dc"),
@@ -43,10 +60,49 @@ FURNITURE: dict[str, FurnitureKind] = {
     "sofa": FurnitureKind(0.85, "#4a5a78", "#5b6d90"),
     "printer": FurnitureKind(1.0, "#d8dadc", "#9ea3a8"),
     "pallet_rack": FurnitureKind(3.0, "#2f5fa8", "#f08a24"),
-    "seats": FurnitureKind(0.8, "#30343a", "#4a5058"),
+    "seats": FurnitureKind(0.8, "#30343a", "#4a5058", keys={"facing": (*FACING, "both")}),
     "gate_desk": FurnitureKind(1.05, "#2b3f5c", "#d9dde2"),
     "partition": FurnitureKind(1.5, "#9aa3ad", "#b7bec6"),
+    # Public places: airports, stations.
+    "gate_podium": FurnitureKind(1.1, "#1f3a5f", "#e3e6ea", keys={"facing": FACING}),
+    "vending_machine": FurnitureKind(1.9, "#b71c1c", "#8e1414", keys={"facing": FACING}),
+    "window": FurnitureKind(2.4, "#a9cde0", "#7d8f9a"),
 }
+
+
+def furniture_problems(item: Mapping[str, Any]) -> list[str]:
+    """Why a furniture item's keys do not fit its kind (its kind known): a key the kind does
+    not take, a value outside its list, a key that a flat door would not show."""
+    kind = item["kind"]
+    own = FURNITURE[kind].keys
+    taken = (*FURNITURE_KEYS, *own)
+    problems = [
+        f"{kind} takes no {key!r}; a {kind} takes {', '.join(taken)}"
+        for key in item if key not in taken
+    ]
+    for key, values in own.items():
+        if key in item and values is not None and item[key] not in values:
+            problems.append(f"{key} must be one of {', '.join(values)}, got {item[key]!r}")
+        elif key in item and values is None and not isinstance(item[key], str):
+            problems.append(f"{key} must be a string, got {item[key]!r}")
+    rect = item.get("rect")
+    facing = item.get("facing")
+    if kind == "seats" and facing in FACING and isinstance(rect, list) and len(rect) == 4:
+        east_west = rect[2] - rect[0] >= rect[3] - rect[1]
+        if (facing in ("east", "west")) == east_west:
+            ways = "north, south" if east_west else "east, west"
+            problems.append(
+                f"seats running {'east-west' if east_west else 'north-south'} face {ways} or "
+                f"both (back to back), not {facing}"
+            )
+    if kind == "door" and "state" not in item:
+        flat = [key for key in ("height", "sign") if key in item]
+        if flat:
+            problems.append(
+                f"a door without a state is drawn flat and shows no {' or '.join(flat)}; "
+                f"give it a state ({', '.join(DOOR_STATES)}) to draw its leaf"
+            )
+    return problems
 
 
 @dataclass(frozen=True)
@@ -56,6 +112,8 @@ class PropKind:
     size: tuple[float, float]
     keys: dict[str, tuple[str, ...] | None]
     """Per-kind keys: a tuple of allowed values, or None for free text/colour."""
+    sized: bool = True
+    """Whether ``size`` and ``span`` change the prop (a person has the size of a person)."""
     max_turn: float = 180.0
     """How far (degrees, either way) the simulator may turn a prop of this kind so that its
     printed text reads in a view (:func:`cors.sim.legibility.turn_to_read`)."""
@@ -76,6 +134,8 @@ PERSON_ROLES = (
     "cashier",
     "office_worker",
     "traveller",
+    "gate_agent",
+    "security",
 )
 PERSON_HOLDING = (
     "none",
@@ -119,9 +179,12 @@ PROPS: dict[str, PropKind] = {
         {"pose": PERSON_POSES, "role": PERSON_ROLES, "holding": PERSON_HOLDING,
          "age": ("adult", "elderly"), "gesture": PERSON_GESTURES, "look": PERSON_LOOK,
          "coat": BOOL, "across": BOOL, "face": None},
+        sized=False,
     ),
     "infant": PropKind(
-        (0.35, 0.6), {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet", "none")}
+        (0.35, 0.6),
+        {"pose": ("sitting", "crawling", "lying"), "toy": ("ball", "cups", "packet", "none")},
+        sized=False,
     ),
     "worker_on_ladder": PropKind((0.6, 0.8), {"task": LADDER_TASKS}),
     "ladder": PropKind((0.6, 0.8), {}),
@@ -194,6 +257,13 @@ PROPS: dict[str, PropKind] = {
     "napkin": PropKind((0.35, 0.35), {"color": None}),
     "packet": PropKind((0.2, 0.28), {"color": None, "held": BOOL}),
     "paper_cups": PropKind((0.16, 0.16), {"count": (1, 2, 3, 4)}),
+    # Public places: airports, stations.
+    "seat_row": PropKind((2.4, 0.7), {"seats": (2, 3, 4, 5, 6), "color": None}),
+    "backpack": PropKind((0.34, 0.24), {"color": None}),
+    "handbag": PropKind((0.32, 0.14), {"color": None}),
+    "security_arch": PropKind((1.0, 0.6), {}),
+    "baggage_scanner": PropKind((0.9, 2.8), {"bags": BOOL}),
+    "departures_screen": PropKind((1.3, 0.25), {"text": None}),
 }
 
 PLACEMENT_KEYS = ("kind", "at", "size", "span", "rotation")
@@ -204,3 +274,11 @@ COMMON_PROP_KEYS = (*PLACEMENT_KEYS, "detail")
 its footprint, fractions of its width and depth in its own frame: ``[0.5, 0.86]`` is a
 bed's pillow), which marks a small thing the situation is judged by; when the detail
 props are too small in every view, a zoomed view frames them (:mod:`cors.sim.detail`)."""
+
+
+def prop_keys(kind: str) -> tuple[str, ...]:
+    """The keys a prop of ``kind`` takes: its placement (without ``size`` and ``span`` for a
+    kind of a fixed size), ``detail`` and its own keys."""
+    pk = PROPS[kind]
+    common = [k for k in COMMON_PROP_KEYS if pk.sized or k not in ("size", "span")]
+    return (*common, *pk.keys)

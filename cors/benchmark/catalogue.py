@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from cors.benchmark.errors import BenchmarkError, join_problems
-from cors.kinds import COMMON_PROP_KEYS, PROPS
+from cors.kinds import PROPS, prop_keys
 from cors.mapfile import read_data, schema_problems
 
 JUDGMENT_WORDS = (
@@ -94,9 +94,13 @@ def prop_problems(where: str, prop: Any) -> list[str]:
         return [f"{where}: unknown prop kind {kind!r}; known kinds: {', '.join(PROPS)}"]
     keys = PROPS[kind].keys
     problems = []
-    extra = set(prop) - set(COMMON_PROP_KEYS) - set(keys)
+    taken = prop_keys(kind)
+    extra = set(prop) - set(taken)
     if extra:
-        problems.append(f"{where} ({kind}): unknown key(s) {', '.join(sorted(extra))}")
+        problems.append(
+            f"{where} ({kind}): unknown key(s) {', '.join(sorted(extra))}; "
+            f"a {kind} takes {', '.join(taken)}"
+        )
     for key, allowed in keys.items():
         if key not in prop or allowed is None:
             continue

@@ -22,7 +22,7 @@ from shapely.geometry import LineString, Point, box
 from shapely.ops import unary_union
 
 from cors.benchmark.errors import BenchmarkError, join_problems
-from cors.kinds import FURNITURE
+from cors.kinds import FURNITURE, furniture_problems
 from cors.errors import clip
 from cors.mapfile import read_data, schema_problems
 from cors.maps import MAX_COORD
@@ -78,6 +78,8 @@ def floorplan_problems(data: Any) -> list[str]:
             problems.append(
                 f"{where}: unknown kind {item['kind']!r}; known kinds: {', '.join(sorted(FURNITURE_KINDS))}"
             )
+        else:
+            problems.extend(f"{where}: {p}" for p in furniture_problems(item))
         if not _is_rect(item["rect"]):
             problems.append(f"{where}: rect must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1")
         if item["kind"] not in NON_BLOCKING and not item.get("height", 0) > 0:

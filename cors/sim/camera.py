@@ -59,11 +59,7 @@ class Camera:
 
     def basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Unit vectors ``(right, up, forward)`` of the camera in world coordinates."""
-        p, w = math.radians(self.pitch), math.radians(self.yaw)
-        forward = np.array([math.cos(p) * math.cos(w), math.cos(p) * math.sin(w), -math.sin(p)])
-        right = np.array([math.sin(w), -math.cos(w), 0.0])
-        up = np.cross(right, forward)
-        return right, up, forward
+        return tuple(v.copy() for v in _basis(self.pitch, self.yaw))  # type: ignore[return-value]
 
     @property
     def focal(self) -> float:
@@ -264,3 +260,13 @@ def region_cameras(
         if cam is not None:
             out[pid] = cam
     return out
+
+
+@lru_cache(maxsize=256)
+def _basis(pitch: float, yaw: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    # Cached: the renderer asks for it once per solid of every view (np.cross is slow).
+    p, w = math.radians(pitch), math.radians(yaw)
+    forward = np.array([math.cos(p) * math.cos(w), math.cos(p) * math.sin(w), -math.sin(p)])
+    right = np.array([math.sin(w), -math.cos(w), 0.0])
+    up = np.cross(right, forward)
+    return right, up, forward

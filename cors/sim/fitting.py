@@ -175,6 +175,65 @@ def _hung(prop, q: tuple[float, float], out: tuple[float, float]):
     )
 
 
+def _rows(scene, props) -> list:
+    """Every row of seats a person may sit or lie on: the situation's ``seat_row`` props
+    and the floor plan's ``seats``, each as a frame facing its front, its length, depth
+    and number of seats."""
+    # Imported here: the drawing modules import the scene, which imports this module.
+    from cors.sim.fixtures import seat_rows
+    from cors.sim.propframe import Frame
+
+    rows = []
+    for p in props:
+        if p.kind == "seat_row":
+            n = int(p.get("seats", max(2, min(6, round(p.size[0] / 0.6)))))
+            rows.append((Frame(p), p.size[0], p.size[1], n))
+    for f in scene.furniture:
+        if f.kind == "seats":
+            rows += [(fr, w, d, max(1, round(w / 0.6))) for fr, w, d in seat_rows(f)]
+    return rows
+
+
+def _local(fr, xy: tuple[float, float]) -> tuple[float, float]:
+    dx, dy = xy[0] - fr.x, xy[1] - fr.y
+    return dx * fr.c + dy * fr.s, -dx * fr.s + dy * fr.c
+
+
+def _seated(scene, props: list) -> list:
+    """Sitting and lying people whose ``at`` falls on a row of seats, put on it: a sitting
+    one on the nearest seat, facing the row's front (on its seat, not a chair of its own);
+    a lying one along the row on its seats, the head towards the row's local ``+x``."""
+    people = [p for p in props if p.kind == "person" and p.get("pose") in ("sitting", "lying")]
+    if not people:
+        return props
+    rows = _rows(scene, props)
+    out = []
+    for prop in props:
+        if prop in people:
+            for fr, w, d, n in rows:
+                lx, ly = _local(fr, prop.xy)
+                if abs(lx) <= w / 2 and abs(ly) <= d / 2 + 0.15:
+                    prop = _on_row(prop, fr, w, n, lx)
+                    break
+        out.append(prop)
+    return out
+
+
+def _on_row(prop, fr, w: float, seats: int, lx: float):
+    from cors.sim.fixtures import SEAT_Z
+
+    options = {**prop.options, "on_seat": SEAT_Z}
+    if prop.get("pose") == "sitting":
+        pitch = w / seats
+        k = min(seats - 1, max(0, int((lx + w / 2) // pitch)))
+        # The person's own frame has its seat 5 cm behind its origin: over the pad's middle.
+        xy = fr.xy(-w / 2 + (k + 0.5) * pitch, 0.1)
+        return replace(prop, xy=xy, rotation=fr.yaw, options=options)
+    half = max(0.0, w / 2 - 0.95)  # a lying person is 1.9 m long: kept on the row
+    xy = fr.xy(max(-half, min(half, lx)), 0.05)
+    return replace(prop, xy=xy, rotation=fr.yaw - 90.0, options=options)
+
+
 def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
     """``props`` with the scene-dependent keys worked out (see the module docstring);
     ``rect`` is the situation's region (needed by ``across`` on people, chairs and canes)."""
@@ -229,6 +288,7 @@ def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
             options = {**prop.options, "arrow_angle": 0.0 if angle is None else angle - prop.rotation}
             prop = replace(prop, options=options)
         out.append(prop)
+    out = _seated(scene, out)
     # Last, once every prop stands where it will be drawn: people turned to face another.
     for i, prop in enumerate(out):
         target = prop.get("face") if prop.kind == "person" else None

@@ -27,6 +27,7 @@ from cors.sim.primitives import (
     hex_color,
     yaw_matrix,
 )
+from cors.sim.fixtures import FIXTURES, door_solids
 from cors.sim.scene import Furniture, Scene, Sign
 from cors.sim.shelving import end_cap, grocery_face, shelf_top
 from cors.sim.textures import Canvas, Layer, fit_text, rgb, shade, text_panel
@@ -337,6 +338,10 @@ def _plain(f: Furniture, g: _Shape) -> list[Primitive]:
     ]
 
 
+def _fixture(f: Furniture, g: _Shape) -> list[Primitive]:
+    return FIXTURES[f.kind](f)
+
+
 _FURNITURE_DRAW = {
     "shelf": _shelf,
     "checkout": _checkout,
@@ -350,8 +355,10 @@ _FURNITURE_DRAW = {
     "fridge": _fridge,
     "lift": _lift,
     "bar": _bar,
+    **{kind: _fixture for kind in FIXTURES},
 }
-"""One drawer per kind; any other kind is a plain box in its colours."""
+"""One drawer per kind (doors, seats and the fixtures of public places:
+:mod:`cors.sim.fixtures`); any other kind is a plain box in its colours."""
 
 
 def furniture_solids(f: Furniture) -> list[Primitive]:
@@ -598,7 +605,10 @@ def _tiles(canvas: Canvas, rect, tile: float, color) -> None:
 def base_solids(scene: Scene) -> list[Primitive]:
     """Every solid of the floor plan but its fixture signs (:func:`sign_boards`)."""
     out = wall_solids(scene)
+    wall_top = max((w.height for w in scene.walls), default=3.0)
     for f in scene.furniture:
-        if FURNITURE[f.kind].blocks:
+        if f.kind == "door":  # with a state, it stands in its opening
+            out.extend(door_solids(f, scene.size, wall_top))
+        elif FURNITURE[f.kind].blocks:
             out.extend(furniture_solids(f))
     return out

@@ -19,6 +19,7 @@ from cors.sim.primitives import (
     PY,
     PZ,
     Box,
+    Cylinder,
     hex_color,
     tilt_matrix,
 )
@@ -59,6 +60,10 @@ ROLES: dict[str, tuple[str, str, str, str | None]] = {
     "cashier": ("#f5f5f5", "#c62828", "#1f2a44", None),
     "office_worker": ("#eef2f7", "#eef2f7", "#2b2f3a", None),
     "traveller": ("#6d7f3a", "#6d7f3a", "#3a3f4a", None),
+    # An airline's gate agent: a navy suit over a white shirt, a red neckerchief, a navy cap.
+    "gate_agent": ("#1c2f5a", "#1c2f5a", "#1c2f5a", "#1c2f5a"),
+    # Security staff: black from head to foot, a white SECURITY band on the back and chest.
+    "security": ("#1b1d21", "#101113", "#101113", "#101113"),
 }
 HOLD_FORWARD = ("tray", "phone", "clipboard", "menu", "laptop")
 """What a person holds in front with the right forearm raised."""
@@ -81,7 +86,23 @@ def _person_colors(prop: Prop, role: str):
 
 
 def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """A person: legs, body in role colours, shoulders, arms, head with hair, what they hold."""
+    """A person: legs, body in role colours, shoulders, arms, head with hair, what they hold;
+    lying on a row of seats (``on_seat``, :mod:`cors.sim.fitting`), raised onto its pads."""
+    if prop.get("pose") == "lying" and prop.get("on_seat"):
+        own: Out = []
+        _draw_person(prop, f, own, canvas)
+        for solid in own:  # raised as a whole (cors.sim.things.lifted does the same)
+            if isinstance(solid, Cylinder):
+                solid.z0 += prop.get("on_seat")
+                solid.z1 += prop.get("on_seat")
+            else:
+                solid.center = solid.center + np.array([0.0, 0.0, prop.get("on_seat")])
+        out.extend(own)
+        return
+    _draw_person(prop, f, out, canvas)
+
+
+def _draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     pose = prop.get("pose", "standing")
     role = prop.get("role", "customer")
     holding = prop.get("holding", "none")
@@ -137,12 +158,8 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     else:
         seated = pose == "sitting"
         if seated:
-            # A seat under a sitting person, so that they do not hover.
-            out.append(f.box(0, -0.05, 0.46, 0.44, 0.4, 0.45, hex_color("#5b6770")))
-            for lx in (-0.2, 0.2):
-                for ly in (-0.24, 0.14):
-                    out.append(f.box(lx, ly, 0.04, 0.04, 0, 0.4, hex_color("#3c444a")))
-            out.append(f.box(0, -0.26, 0.46, 0.05, 0.45, 0.9, hex_color("#5b6770")))
+            if not prop.get("on_seat"):  # on a row of seats (cors.sim.fitting) it sits there
+                _chair(f, out)
             hip = 0.48
             for side in (-1, 1):
                 out.append(f.box(side * 0.1, 0.12, 0.13, 0.42, 0.45, 0.58, trousers))
@@ -179,6 +196,15 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     if role == "musician" and holding == "none" and pose in ("standing", "walking"):
         _guitar(f, out, canvas, hand_z + 0.2)
     _held(holding, f, out, canvas, hand, s)
+
+
+def _chair(f: Frame, out: Out) -> None:
+    """A seat under a sitting person, so that they do not hover."""
+    out.append(f.box(0, -0.05, 0.46, 0.44, 0.4, 0.45, hex_color("#5b6770")))
+    for lx in (-0.2, 0.2):
+        for ly in (-0.24, 0.14):
+            out.append(f.box(lx, ly, 0.04, 0.04, 0, 0.4, hex_color("#3c444a")))
+    out.append(f.box(0, -0.26, 0.46, 0.05, 0.45, 0.9, hex_color("#5b6770")))
 
 
 COATS = ["#3e2723", "#263238", "#4e342e", "#1a237e", "#37474f", "#5d4037", "#212121"]
@@ -242,10 +268,7 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
         # The front of the clothes: a darker placket and the neck, so front and back differ.
         out.append(f.box(0, 0.115 * s, 0.035 * s, 0.02 * s, b0 + 0.08 * s, b1 - 0.08 * s, shade_c(torso, 0.7)))
         out.append(f.ell(0, 0.06 * s, b1 + 0.03 * s, 0.055 * s, 0.05 * s, 0.04 * s, skin))
-    if role == "cashier":  # a tabard over a white shirt, a white name badge on the chest
-        out.append(f.box(-0.09 * s, 0.125 * s, 0.09 * s, 0.012 * s, b1 - 0.22 * s, b1 - 0.15 * s,
-                         (0.98, 0.98, 0.98), faces={PY: (0.98, 0.98, 0.98)}))
-        out.append(f.box(-0.09 * s, 0.132 * s, 0.06 * s, 0.006 * s, b1 - 0.2 * s, b1 - 0.185 * s, (0.2, 0.2, 0.25)))
+    _uniform(f, out, role, b1, s)
     gesture = prop.get("gesture", "none")
     look = LOOK[prop.get("look", "ahead")]
     arm_swing = 0.12 * s if pose == "walking" else 0.0
@@ -315,10 +338,51 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
     back = -0.03 * s if gesture == "laughing" else 0.0
     h = _turned(f, lean, back, look)
     _face(h, out, head_z, s, skin, hair, "open" if gesture in ("laughing", "talking") else "smile")
+    _headwear(f, h, out, role, b1, head_z, s)
+
+
+def _uniform(f: Frame, out: Out, role: str, b1: float, s: float) -> None:
+    """What a role wears on the body over its colours (drawn before the arms)."""
+    if role == "cashier":  # a tabard over a white shirt, a white name badge on the chest
+        out.append(f.box(-0.09 * s, 0.125 * s, 0.09 * s, 0.012 * s, b1 - 0.22 * s, b1 - 0.15 * s,
+                         (0.98, 0.98, 0.98), faces={PY: (0.98, 0.98, 0.98)}))
+        out.append(f.box(-0.09 * s, 0.132 * s, 0.06 * s, 0.006 * s, b1 - 0.2 * s, b1 - 0.185 * s, (0.2, 0.2, 0.25)))
+    elif role == "gate_agent":  # the white shirt at the open collar, a red neckerchief, a badge
+        out.append(f.box(0, 0.118 * s, 0.1 * s, 0.012 * s, b1 - 0.22 * s, b1 - 0.02 * s,
+                         (0.96, 0.96, 0.96)))
+        out.append(f.ell(0, 0.1 * s, b1 - 0.06 * s, 0.07 * s, 0.04 * s, 0.05 * s, hex_color("#d32f2f")))
+        out.append(f.box(0.09 * s, 0.125 * s, 0.06 * s, 0.01 * s, b1 - 0.2 * s, b1 - 0.17 * s,
+                         hex_color("#d4af37")))
+    elif role == "security":  # SECURITY in white across the back and on the chest
+        back, chest = _SECURITY
+        out.append(f.box(0, -0.122 * s, 0.3 * s, 0.01 * s, b1 - 0.24 * s, b1 - 0.12 * s,
+                         (0.95, 0.95, 0.95), textures={NY: back}))
+        out.append(f.box(0.08 * s, 0.122 * s, 0.13 * s, 0.01 * s, b1 - 0.2 * s, b1 - 0.15 * s,
+                         (0.95, 0.95, 0.95), textures={PY: chest}))
+
+
+def _headwear(f: Frame, h: Frame, out: Out, role: str, b1: float, head_z: float, s: float) -> None:
+    """A role's cap or what it wears at the head and neck (drawn after the head)."""
     if role == "nurse":
         out.append(h.ell(0, -0.01, head_z + 0.06, 0.1, 0.1, 0.07, hex_color("#5dade2")))
     if role == "doctor":
         out.append(f.rod((-0.1, 0.12, b1 - 0.05), (0.1, 0.12, b1 - 0.05), 0.025, (0.15, 0.15, 0.2)))
+    if role in ("gate_agent", "security"):  # a peaked cap: crown and a peak over the face
+        band = hex_color("#d4af37") if role == "gate_agent" else (0.95, 0.95, 0.95)
+        cap = hex_color(ROLES[role][3] or "#101113")
+        out.append(h.cyl(0, 0.0, 0.112 * s, 0.118 * s, head_z + 0.06 * s, head_z + 0.14 * s, cap, top=cap))
+        out.append(h.cyl(0, 0.0, 0.114 * s, 0.12 * s, head_z + 0.06 * s, head_z + 0.08 * s, band, top=cap))
+        out.append(h.box(0, 0.12 * s, 0.16 * s, 0.08 * s, head_z + 0.055 * s, head_z + 0.07 * s, cap))
+
+
+def _lettering(text: str, size: tuple[int, int]) -> np.ndarray:
+    img = Image.new("RGB", size, (245, 245, 245))
+    dr = ImageDraw.Draw(img)
+    dr.text((size[0] / 2, size[1] / 2), text, fill=(15, 15, 15), anchor="mm")
+    return np.asarray(img)
+
+
+_SECURITY = (_lettering("SECURITY", (72, 24)), _lettering("SECURITY", (48, 16)))
 
 
 def _text_lines(w: int, h: int, paper, ink, title: bool = False) -> np.ndarray:

@@ -19,6 +19,7 @@ import cors.sim.loads as loads
 import cors.sim.liquids as liquids
 import cors.sim.things as things
 from cors.sim.people import draw_infant, draw_person
+from cors.sim.public import DRAW_PUBLIC
 from cors.sim.primitives import (
     NX,
     NY,
@@ -616,6 +617,7 @@ DRAW: dict[str, Drawer] = {
     "napkin": things.draw_napkin,
     "packet": things.draw_packet,
     "paper_cups": things.draw_paper_cups,
+    **DRAW_PUBLIC,
 }
 
 # Flat props are painted first so that standing props' shadows fall on top of them.

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from cors.sim.errors import SceneError
-from cors.kinds import COMMON_PROP_KEYS, FURNITURE, PLACEMENT_KEYS, PROPS
+from cors.kinds import FURNITURE, PLACEMENT_KEYS, PROPS, furniture_problems, prop_keys
 from cors.sim.fitting import fit_props
 
 Rect = tuple[float, float, float, float]
@@ -53,6 +53,11 @@ class Furniture:
     rect: Rect
     height: float
     label: str = ""
+    options: tuple[tuple[str, Any], ...] = ()
+    """The kind's own keys as given (a door's ``state``, a vending machine's ``facing``)."""
+
+    def get(self, key: str, default: Any = None) -> Any:
+        return dict(self.options).get(key, default)
 
 
 @dataclass(frozen=True)
@@ -180,11 +185,11 @@ def parse_props(
             continue
         at_where = f"{where}: prop {i} ({kind})"
         pk = PROPS[kind]
-        allowed = set(COMMON_PROP_KEYS) | set(pk.keys)
+        allowed = prop_keys(kind)
         for key in spec:
             if key not in allowed:
                 problems.append(
-                    f"{at_where}: unknown key {key!r}; a {kind} takes {', '.join(sorted(allowed))}"
+                    f"{at_where}: unknown key {key!r}; a {kind} takes {', '.join(allowed)}"
                 )
         for key, values in pk.keys.items():
             if key not in spec:
@@ -357,6 +362,7 @@ def _parse_furniture(
                 f"{where}: unknown furniture kind {kind!r}; known kinds: {', '.join(FURNITURE)}"
             )
             continue
+        problems.extend(f"{where}: {p}" for p in furniture_problems(f))
         rect = _rect(f.get("rect"), f"{where}: rect", problems)
         default_height = FURNITURE[kind].height
         height = f.get("height", default_height)
@@ -373,7 +379,9 @@ def _parse_furniture(
             )
             continue
         if rect:
-            furniture.append(Furniture(fid, kind, rect, float(height), str(f.get("label", ""))))
+            own = tuple((k, f[k]) for k in FURNITURE[kind].keys if k in f)
+            label = str(f.get("label", ""))
+            furniture.append(Furniture(fid, kind, rect, float(height), label, own))
     return furniture
 
 

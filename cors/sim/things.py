@@ -438,7 +438,8 @@ def _oil_label() -> Image.Image:
 def draw_canister(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     """A plastic canister lying on its side with a handle, a cap and an orange label;
     ``split``: torn open along its top seam — a black gash, the torn edges bent up — and
-    the liquid inside running out of the split (``leaking``, clear unless named)."""
+    the liquid inside running out of the split (``leaking``, clear unless named); whole
+    and ``leaking``, the liquid runs from its cap."""
     w, d = prop.size
     color = color_of(prop, "#e8e8e4")
     split = bool(prop.get("split", False))
@@ -453,6 +454,8 @@ def draw_canister(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         name = prop.get("leaking", "none")
         liquid = liquids.LIQUIDS[name if name != "none" else "water"]
         liquids.stream(canvas, f.xy(0, d / 2), f.xy(0.05, d / 2 + 0.4), w * 1.2, liquid, prop.seed)
+    else:  # whole: a named liquid runs from the cap (local +x)
+        _leak(prop, f, canvas, w * 0.9, 0.4, d * 1.2)
     out.append(f.box(0, 0, w * 1.6, d, 0, d, color, textures={PZ: np.asarray(top)}))
     if split:  # the torn edges, bent up and out along the gash
         for side, lean in ((-1, 0.9), (1, 0.85)):

@@ -18,6 +18,7 @@ from shapely.geometry import MultiPoint
 
 from cors.sim.camera import Camera
 from cors.sim.errors import SceneError
+from cors.sim.fixtures import closed_leaf
 from cors.sim.primitives import yaw_matrix
 from cors.sim.scene import Rect, Scene
 
@@ -67,8 +68,17 @@ class Occluder:
 
 
 def occluders(scene: Scene) -> list[Occluder]:
-    """The walls and blocking furniture of the scene as boxes."""
+    """The walls, blocking furniture and shut doors of the scene as boxes."""
     out = []
+    shut = [leaf for leaf in map(closed_leaf, scene.furniture) if leaf is not None]
+    for (x0, y0, x1, y1), height in shut:
+        out.append(
+            Occluder(
+                np.array([(x0 + x1) / 2, (y0 + y1) / 2, height / 2]),
+                np.eye(3),
+                np.array([(x1 - x0) / 2, (y1 - y0) / 2, height / 2]),
+            )
+        )
     for f in scene.blockers():
         x0, y0, x1, y1 = f.rect
         out.append(

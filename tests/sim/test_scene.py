@@ -41,11 +41,19 @@ def test_the_known_kinds_are_those_of_the_format():
         "seats",
         "gate_desk",
         "partition",
+        "gate_podium",
+        "vending_machine",
+        "window",
     }
     # An office, a warehouse and an airport gate can be drawn (issue 12).
     assert {"sofa", "printer", "desk", "pallet", "luggage_trolley", "suitcase", "cable"} <= set(PROPS)
     assert "office_worker" in PROPS["person"].keys["role"]
     assert PROPS["cable"].keys["taped"] == (True, False)
+    # A public place too: an airport gate, a station (issue 21).
+    public = {"seat_row", "backpack", "handbag", "security_arch", "baggage_scanner", "departures_screen"}
+    assert public <= set(PROPS)
+    assert {"gate_agent", "security", "cleaner"} <= set(PROPS["person"].keys["role"])
+    assert FURNITURE["door"].keys["state"] == ("open", "closed", "staff_only")
 
 
 def test_a_sleeper_on_a_sofa_lies_on_it_not_on_the_floor(shop):
