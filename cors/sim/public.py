@@ -168,9 +168,9 @@ def _departures_face(text: str, size_px: tuple[int, int]) -> tuple[np.ndarray, i
 
 
 def draw_departures_screen(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
-    """A departures screen on a pedestal: a wide black-framed screen 1.4-2.1 m up, tilted a
-    little down towards its front (local ``+y``) as screens over a concourse are, listing
-    flights (``text``, one flight a line; the first line is the title)."""
+    """A departures screen on a pedestal: a wide black-framed screen from 1.4 m up, its front
+    (local ``+y``) tilted back a little so that ceiling cameras read it, listing flights
+    (``text``, one flight a line; the first line is the title); the post stands behind it."""
     w, d = prop.size
     text = str(prop.get("text", DEPARTURES))
     sh = max(0.45, w * 0.5)
@@ -179,15 +179,15 @@ def draw_departures_screen(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> No
     z = 1.4 + sh / 2
     screen = Box(
         f.p(0, 0, z),
-        tilt_matrix(f.yaw, -12),
+        tilt_matrix(f.yaw, 12),
         np.array([w / 2, 0.04, sh / 2]),
         (0.06, 0.06, 0.07),
         textures={PY: face},
     )
     out.append(screen)
     box_text(canvas, prop, screen, PY, text, glyph, face.shape[0])
-    out.append(f.rod((0, -0.06, 0), (0, -0.06, z), 0.1, (0.35, 0.36, 0.38)))
-    out.append(f.box(0, -0.06, 0.5, max(0.3, d), 0, 0.04, (0.25, 0.26, 0.28)))
+    out.append(f.rod((0, -0.14, 0), (0, -0.14, z), 0.1, (0.35, 0.36, 0.38)))
+    out.append(f.box(0, -0.14, 0.5, max(0.3, d), 0, 0.04, (0.25, 0.26, 0.28)))
     shadow(canvas, f, 0.6, max(0.35, d), 100)
 
 
