@@ -291,3 +291,30 @@ def test_a_flat_doors_keys_that_would_show_nothing_are_refused(item, message):
     door = {"id": "d", "kind": "door", "rect": IN_WALL, **item}
     with pytest.raises(SceneError, match=message):
         Scene.from_floorplan({**ROOM, "furniture": [door]})
+
+
+@pytest.mark.parametrize(
+    ("rect", "facing", "message"),
+    [
+        ([3, 3, 6, 3.7], "east", "seats running east-west face north, south or both"),
+        ([3, 2, 3.7, 5], "north", "seats running north-south face east, west or both"),
+    ],
+)
+def test_seats_cannot_face_along_their_row(rect, facing, message):
+    seats = {"id": "s", "kind": "seats", "rect": rect, "facing": facing}
+    with pytest.raises(SceneError, match=message):
+        Scene.from_floorplan({**ROOM, "furniture": [seats]})
+
+
+def test_the_benchmark_refuses_the_same_keys_naming_the_kind_and_its_keys():
+    from cors.benchmark.catalogue import prop_problems
+    from cors.kinds import furniture_problems
+
+    (problem,) = prop_problems("props[0]", {"kind": "person", "at": [0.5, 0.5], "size": [1, 1]})
+    assert problem.startswith("props[0] (person): unknown key(s) size; a person takes kind, at,")
+    (problem,) = furniture_problems({"id": "v", "kind": "vending_machine", "rect": [0, 0, 1, 1],
+                                     "state": "open"})
+    assert problem == (
+        "vending_machine takes no 'state'; a vending_machine takes id, kind, rect, height, "
+        "label, facing"
+    )
