@@ -80,6 +80,14 @@ def place(shop_data) -> Scene:
 
 
 def _pixels(scene: Scene, region, props, camera) -> np.ndarray:
+    return _rendered(scene, json.dumps([region, props], sort_keys=True), camera)
+
+
+@cache
+def _rendered(scene: Scene, staging: str, camera: Camera) -> np.ndarray:
+    """The scene with the props staged, seen by the camera (each staging rendered once: the
+    drawing without a key is shared by all the keys of a kind)."""
+    region, props = json.loads(staging)
     staged = scene.with_situation(region, props)
     return np.asarray(render(staged, camera, supersample=1), dtype=np.int16)
 
