@@ -10,9 +10,19 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from cors import LEN, MapError, NoRoute, Ranking, RankingError, Region, TopologicalMap, load_map, search
-from cors.search import route_on
-from cors.geometry import length_inside, rect
+from cors import (
+    LEN,
+    MapError,
+    NoRoute,
+    Ranking,
+    RankingError,
+    Region,
+    TopologicalMap,
+    load_map,
+    search,
+)
+from cors.core.search import first_optimal_route, route_on
+from cors.maps.geometry import length_inside, rect
 from tests.conftest import EXAMPLES
 from tests.strategies import maps_and_edges, rankings_for
 
@@ -137,6 +147,29 @@ def test_the_heuristic_changes_nothing_but_speed(problem):
     assert search(tmap, start, goal, ranking).cost == search(tmap, start, goal, ranking, heuristic=False).cost
 
 
+@given(problems(grid=True, directed=True))
+def test_first_optimal_route_is_the_first_optimal_route_in_place_order_whatever_the_edge_order(problem):
+    tmap, edges, start, goal, ranking = problem
+    best = brute_best(tmap, edges, start, goal, ranking)
+    maps = [TopologicalMap({p: tmap.position(p) for p in tmap.places}, es, list(tmap.regions.values()))
+            for es in (edges, edges[::-1])]
+    if best is None:
+        for m in maps:
+            with pytest.raises(NoRoute):
+                first_optimal_route(m, start, goal, ranking)
+        return
+    arcs, _ = arcs_of(tmap, edges)
+    graph = nx.DiGraph(list(arcs))
+    graph.add_nodes_from(tmap.places)
+    paths = [[start]] if start == goal else list(nx.all_simple_paths(graph, start, goal))
+    order = {p: i for i, p in enumerate(tmap.places)}
+    first = min((p for p in paths if brute_cost(tmap, edges, p, ranking) == best),
+                key=lambda path: [order[p] for p in path])
+    for m in maps:
+        route = first_optimal_route(m, start, goal, ranking)
+        assert list(route.places) == first and route.cost == best
+
+
 def round_off_map(sticker_on_split: bool) -> TopologicalMap:
     """Two routes that cross ``wet`` along parallel diagonals: once in three edges, once in one.
 
@@ -181,6 +214,32 @@ def test_a_split_crossing_costs_the_sum_of_its_rounded_parts(method):
     assert around.cost[0] == 1000001
     split = search(tmap, "s", "g", "len > wet", method=method)
     assert split.places == ("s", "a", "m", "b", "g") and split.cost[1] == 1000002
+
+
+def worse_label_first_map():
+    """A map on which A* reaches ``a`` first along a label one quantum worse at the top level.
+
+    s → p costs nothing at the top level, so p is settled before q (1 m of wet on s → q);
+    p → a puts 1.000001 m of spill on the label at a, and only then does q → a bring the
+    label that is better by exactly one micrometre there, though 6 m longer.
+    """
+    places = {"s": (0, 0), "p": (1, 0), "a": (3, 0), "g": (4, 0), "q": (0, -3)}
+    edges = [("s", "p"), ("p", "a"), ("a", "g"), ("s", "q"), ("q", "a", {"path": [(0, -3), (3, -3), (3, 0)]})]
+    regions = [Region("spill", rect(1.5, -0.5, 2.500001, 0.5)), Region("wet", rect(-0.5, -2.0, 0.5, -1.0))]
+    return TopologicalMap(places, edges, regions), edges
+
+
+def test_a_label_better_by_one_quantum_replaces_the_worse_label_that_came_first():
+    tmap, edges = worse_label_first_map()
+    ranking = Ranking.parse("spill = wet > len")
+    assert brute_cost(tmap, edges, ["s", "p", "a", "g"], ranking) == (1_000_001, 4_000_000)
+    best = brute_best(tmap, edges, "s", "g", ranking)
+    assert best == (1_000_000, 10_000_000)
+    astar = search(tmap, "s", "g", ranking, method="astar")
+    # exactly the optimum, as the level search and the enumeration have it: costs compare
+    # exactly, so no tolerance lets the earlier, worse label stand
+    assert astar.cost == search(tmap, "s", "g", ranking, method="levels").cost == best
+    assert astar.places == ("s", "q", "a", "g")
 
 
 @pytest.mark.parametrize("method", ["astar", "levels"])
@@ -324,3 +383,33 @@ def test_large_maps_are_searched_by_levels_with_the_same_costs_as_astar():
         astar = search(tmap, start, goal, ranking, method="astar")
         assert auto.cost == astar.cost
         assert all(tmap.has_edge(u, v) for u, v in auto.edges)
+
+
+# -- the map's arrays, as the search reads them ----------------------------------------------
+
+
+def test_the_maps_arrays_are_read_only():
+    tmap = load_map(EXAMPLES / "corridor.yaml")
+    arrays = tmap.arrays
+    names = ("xy", "edge_u", "length", "q_len", "arc_src", "arc_ptr", "in_ptr", "in_len", "q_in")
+    for name in names:
+        with pytest.raises(ValueError, match="read-only"):
+            getattr(arrays, name)[0] = 0
+    with pytest.raises(AttributeError):
+        arrays.length = arrays.length * 2  # type: ignore[misc]
+
+
+@given(maps_and_edges(directed=True))
+def test_the_maps_arrays_describe_the_same_graph_as_its_methods(problem):
+    tmap, _ = problem
+    a = tmap.arrays
+    assert list(a.places) == tmap.places and list(a.region_ids) == tmap.region_ids
+    edges = zip(a.edge_u.tolist(), a.edge_v.tolist(), a.length.tolist())
+    assert [(a.places[u], a.places[v], d) for u, v, d in edges] == list(tmap.edges())
+    for i, u in enumerate(a.places):
+        assert [a.places[v] for v, _ in a.arcs[i]] == tmap.successors(u)
+        for v, e in a.arcs[i]:
+            assert a.length[e] == tmap.length(u, a.places[v])
+            entries = range(a.in_ptr[e], a.in_ptr[e + 1])
+            inside = {a.region_ids[a.in_region[k]]: a.in_len[k] for k in entries}
+            assert inside == dict(tmap.inside(u, a.places[v]))

@@ -14,7 +14,7 @@ from typing import Any
 
 from cors.benchmark.errors import BenchmarkError, join_problems
 from cors.kinds import PROPS, prop_keys
-from cors.mapfile import read_data, schema_problems
+from cors.maps.files import read_data, schema_problems
 
 JUDGMENT_WORDS = (
     "dangerous",

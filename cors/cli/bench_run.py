@@ -1,6 +1,6 @@
 """``cors bench`` commands that run planners and read runs: run, report, view, figure.
 
-They are registered on the ``cors bench`` app in :mod:`cors.bench_cli`. Each parses its
+They are registered on the ``cors bench`` app in :mod:`cors.cli.bench`. Each parses its
 arguments, calls the library, and prints progress; the work lives in ``cors.benchmark``.
 """
 
@@ -16,17 +16,15 @@ from typing import Annotated
 
 import typer
 
-from cors.bench_cli_options import BenchmarkOption, DataOption
-from cors.errors import CorsError, one_line
+from cors.cli.common import fail_line
+from cors.cli.options import BenchmarkOption, DataOption
+from cors.errors import CorsError
+from cors.planners.registry import help_line
 
 EXIT_BAD_INPUT = 2
 EXIT_INCOMPLETE = 3
 """Some problems failed (a model request failed after its retries); run again to retry them."""
 
-
-def _fail(message: str) -> None:
-    typer.echo(f"error: {one_line(message)}", err=True)
-    raise typer.Exit(EXIT_BAD_INPUT)
 
 
 def _run_version(records, data) -> str | None:
@@ -74,10 +72,10 @@ def _split(value: str | None) -> list[str]:
 
 
 def run(
-    planners: Annotated[str, typer.Option(help="Comma-separated planners: shortest, uniform, oracle, reference (no model); cors, absolute, direct, candidates (need --model).")],
+    planners: Annotated[str, typer.Option(help=f"Comma-separated planners: {help_line()}.")],
     out: Annotated[Path, typer.Option(help="Run directory: results.jsonl, summary.json, run.json.")],
     envs: Annotated[str | None, typer.Option(help="Comma-separated environments (default: all).")] = None,
-    problems: Annotated[str | None, typer.Option(help="Only problems whose ids match these comma-separated globs, e.g. 'supermarket-v1/s1/*'.")] = None,
+    problems: Annotated[str | None, typer.Option(help="Only problems whose ids match these comma-separated globs, e.g. 'supermarket-v2/s1/*'.")] = None,
     sample: Annotated[float | None, typer.Option(help="Only this fraction of the problems, stratified by environment, scenario and level (seeded by --seed), e.g. 0.1.")] = None,
     model: Annotated[str | None, typer.Option(help="Judging model, e.g. anthropic:claude-haiku-4-5 or openai:MODEL.")] = None,
     base_url: Annotated[str | None, typer.Option(help="Provider base URL (else ANTHROPIC_BASE_URL / OPENAI_BASE_URL).")] = None,
@@ -112,15 +110,16 @@ def run(
     run goes on; the exit status is 3 while any problem is still failed, and the next run
     on the same --out retries exactly those."""
     from cors.benchmark import load_problem_set
-    from cors.lineup import ModelOptions, build_lineup
     from cors.benchmark.runner import run_benchmark, run_lock
     from cors.benchmark.selection import Selection
+    from cors.judges.lineup import build_lineup
+    from cors.models.options import ModelOptions
 
     names = _split(planners)
     if not names:
-        _fail("--planners is empty; e.g. --planners shortest,uniform,oracle,reference")
+        fail_line("--planners is empty; e.g. --planners shortest,uniform,oracle,reference")
     if sum(bool(x) for x in (dry_run, batch_export, batch)) > 1:
-        _fail("--dry-run, --batch-export and --batch do not go together; choose one")
+        fail_line("--dry-run, --batch-export and --batch do not go together; choose one")
     options = ModelOptions(
         model=model, base_url=base_url, max_tokens_field=max_tokens_field, cache=cache,
         max_connections=max_connections, max_requests_per_minute=max_rpm, max_cost=max_cost,
@@ -147,7 +146,7 @@ def run(
             # the describer's requests come first: the planners read what it writes
             clients = [c for c in (describe.client if describe else None, lineup.client) if c is not None]
             if (dry_run or batch_export or batch) and not clients:
-                _fail("--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer")
+                fail_line("--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer")
             rounds = 0
             while True:
                 result = asyncio.run(
@@ -163,7 +162,7 @@ def run(
                     typer.echo(f"batch round {rounds}: submitting {len(c.pending)} {what} requests to {c.name} and waiting")
                     asyncio.run(_submit_batch(c, poll_interval))
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
     finally:
         if scratch is not None:
             scratch.cleanup()
@@ -267,7 +266,14 @@ async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jo
           "selection": selection}
     if quiet:
         return await run_benchmark(problem_set, planners, out, **kw)
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
 
     stats = {"calls": 0, "cost": 0.0}
     with Progress(
@@ -290,15 +296,17 @@ async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jo
 
 
 def _summary_lines(summary) -> str:
-    from cors.benchmark.report import LABELS, ordered_planners
+    from cors.benchmark.report import ordered_planners
+    from cors.planners.registry import labels
 
+    names = labels()
     lines = []
     for planner in ordered_planners(list(summary["planners"])):
         s = summary["planners"][planner]["all"]
         def fmt(x):
             return "–" if x is None else f"{x:.1f}"
         lines.append(
-            f"  {LABELS.get(planner, planner):<40} BM {fmt(s['behavior_match']):>5}  CV {fmt(s['critical_violation']):>5}"
+            f"  {names.get(planner, planner):<40} BM {fmt(s['behavior_match']):>5}  CV {fmt(s['critical_violation']):>5}"
             f"  OC {fmt(s['over_conservatism']):>5}  n={s['n']}"
         )
     return "\n".join(lines)
@@ -319,13 +327,13 @@ def report(
     from cors.benchmark.report import report as make_report
 
     if fmt not in FORMATS:
-        _fail(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
+        fail_line(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
     try:
         if benchmark is not None or data is not None:
             _check_runs_label(dirs, benchmark, data)
         typer.echo(make_report(dirs, fmt, ci=ci, reps=reps), nl=False)
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
 
 
 def view(
@@ -352,7 +360,7 @@ def view(
                            images=render_index(source) if source else None, partial=run_.partial,
                            failed=run_.failed)
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
     target = out or run_dir / "viewer.html"
     target.write_text(build_viewer(data, title=f"CoRS run {run_dir}"), "utf-8")
     failed = sum(len(ids) for ids in run_.failed.values())
@@ -378,14 +386,14 @@ def batch_import(
     base_url: Annotated[str | None, typer.Option(help="Provider base URL, as for the run.")] = None,
 ) -> None:
     """Load a provider's batch results into the model cache; then run 'cors bench run' again."""
-    from cors.lineup import default_cache_path
     from cors.models import import_batch_results, make_model
+    from cors.models.options import default_cache_path
 
     try:
         client = make_model(model, provider_options={"base_url": base_url}, cache=cache or str(default_cache_path()))
         got = import_batch_results(client, results)
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
     typer.echo(
         f"{results}: {got.stored} answers stored in the cache, {got.failed} failed or unusable"
         + (f", {got.unknown} not asked for" if got.unknown else "")
@@ -414,7 +422,7 @@ def figure_types(
         run_ = Run.read(run_dir)
         typer.echo(f"wrote {problem_type_figure(run_.records, out, run_.labels(), note=run_.partial)}")
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
 
 
 @figure_app.command("case")
@@ -444,4 +452,4 @@ def figure_case(
         written = case_figure(records, problem_set, problem, target, images=region_images)
         typer.echo(f"wrote {written}")
     except CorsError as exc:
-        _fail(str(exc))
+        fail_line(str(exc))
