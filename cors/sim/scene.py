@@ -260,10 +260,52 @@ def parse_props(
     return tuple(out)
 
 
+FLOORPLAN_KEYS: dict[str, tuple[str, ...]] = {
+    "floor plan": (
+        "id", "name", "size", "floor", "walls", "zones", "furniture", "signs", "landmarks",
+        "aisles", "map",
+    ),
+    "floor": ("color", "tile"),
+    "walls": ("from", "to", "height", "thickness"),
+    "zones": ("id", "name", "rect", "floor"),
+    "signs": ("text", "at", "height", "width", "rotation"),
+    "landmarks": ("id", "name", "at"),
+    "aisles": ("name", "from", "to", "stops"),
+}
+"""The keys each part of a floor plan takes (furniture's are :mod:`cors.kinds`'); any other is
+refused. ``landmarks`` and ``aisles`` name the places of a generated map (the benchmark's)."""
+
+_ONE = {"walls": "wall", "zones": "zone", "signs": "sign", "landmarks": "landmark",
+        "aisles": "an aisle"}
+
+
+def _unknown_keys(data: Mapping[str, Any], problems: list[str]) -> None:
+    """An unknown key anywhere but the furniture and the map: one problem per key, naming
+    where it is and the keys that part takes."""
+
+    def check(item: Any, where: str, section: str, what: str) -> None:
+        if not isinstance(item, Mapping):
+            return
+        allowed = FLOORPLAN_KEYS[section]
+        for key in item:
+            if key not in allowed:
+                problems.append(
+                    f"{where}: unknown key {key!r}; {what} takes {', '.join(allowed)}"
+                )
+
+    check(data, "floor plan", "floor plan", "a floor plan")
+    check(data.get("floor"), "floor", "floor", "the floor")
+    for section, one in _ONE.items():
+        items = data.get(section)
+        for i, item in enumerate(items if isinstance(items, list) else []):
+            check(item, f"{section}[{i}]", section, one if one.startswith("an ") else f"a {one}")
+
+
 def _parse_floorplan(data: Any, source: str | None) -> Scene:
     if not isinstance(data, Mapping):
         raise SceneError(f"a floor plan must be a mapping, got {type(data).__name__}", source)
     problems: list[str] = []
+    _unknown_keys(data, problems)
     size = _pair(data.get("size"), "size", problems)
     if size is not None and min(size) <= 0:
         problems.append(f"size must be positive [width, depth] in metres, got {list(size)}")

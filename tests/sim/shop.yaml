@@ -22,7 +22,7 @@ signs:
   - {text: "BACKROOM", at: [17.5, 8.3], height: 2.4, width: 2.0}
   - {text: "AISLE 1", at: [13.0, 3.6], height: 2.2, width: 1.2}
 landmarks:
-  - {id: backroom, name: "the backroom", place: backroom}
+  - {id: backroom, name: "the backroom", at: [17.5, 10]}
 map:
   places:
     w_south: [2, 1.5]

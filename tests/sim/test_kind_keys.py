@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import copy
 import json
+import re
 from functools import cache
 from pathlib import Path
 
@@ -24,6 +25,7 @@ import pytest
 from cors.kinds import COMMON_PROP_KEYS, FURNITURE, FURNITURE_KEYS, PROPS, prop_keys
 from cors.sim import Camera, Scene, SceneError, render
 from cors.sim.detail import detail_parts
+from cors.sim.scene import FLOORPLAN_KEYS
 
 SCHEMA = Path(__file__).parents[2] / "cors" / "schemas" / "floorplan.schema.json"
 SCHEMA_FURNITURE_KEYS = tuple(
@@ -182,6 +184,9 @@ IN_WALL = [4.0, 4.9, 5.2, 5.1]
 ON_FLOOR = [3.9, 3.2, 5.3, 3.9]
 ROOM_CAMERA = Camera("room", 4.6, 0.8, height=3.0, pitch=28, yaw=90, fov=60, width=96)
 FURNITURE_VALUES = {"label": ("B12", "THE PASTA"), "sign": ("NO ENTRY", "CREW ONLY")}
+ROW_FACINGS = {("seats", "facing"): ("north", "south", "both")}
+"""The seats' facings across their east-west row (along it is refused: see
+:func:`test_seats_cannot_face_along_their_row`)."""
 FURNITURE_CONTEXT = {
     ("door", "height"): {"state": "closed"},
     ("door", "sign"): {"state": "closed"},
@@ -233,7 +238,9 @@ def test_every_furniture_key_changes_the_drawing_or_is_refused(kind, key):
         base = item.get("height", FURNITURE[kind].height) or 2.1
         a, b = {**item, "height": base}, {**item, "height": base * 0.6}
     else:
-        values = FURNITURE_VALUES.get(key) or FURNITURE[kind].keys[key]
+        values = (
+            ROW_FACINGS.get((kind, key)) or FURNITURE_VALUES.get(key) or FURNITURE[kind].keys[key]
+        )
         absent = _room(item)
         same = [v for v in values if _differ(_room({**item, key: v}), absent) < 3]
         assert len(same) <= (0 if FURNITURE[kind].keys.get(key) is None else 1), (
@@ -326,3 +333,122 @@ def test_the_benchmark_refuses_the_same_keys_naming_the_kind_and_its_keys():
         "vending_machine takes no 'state'; a vending_machine takes id, kind, rect, height, "
         "label, facing"
     )
+
+
+# --- the rest of the floor plan: floor, walls, zones, signs, landmarks, aisles -------------
+
+SIGN = {"text": "GATE", "at": [4.6, 3.2], "height": 2.2, "width": 1.2}
+ZONE = {"id": "hall", "name": "the hall", "rect": [1, 1, 9, 4.9], "floor": "#3f6fa0"}
+PLAN_VARIANTS: dict[tuple[str, str], tuple[dict, dict]] = {
+    # Two floor plans that differ in one key only (ROOM plus these sections).
+    ("floor", "color"): ({"floor": {"color": "#d8d2c4"}}, {"floor": {"color": "#5a3e2b"}}),
+    ("floor", "tile"): ({"floor": {"tile": 0.6}}, {"floor": {"tile": 0}}),
+    ("walls", "from"): ({}, {"walls": {4: {"from": [2, 5]}}}),
+    ("walls", "to"): ({}, {"walls": {4: {"to": [3, 5]}}}),
+    ("walls", "height"): ({}, {"walls": {4: {"height": 1.2}, 5: {"height": 1.2}}}),
+    ("walls", "thickness"): ({}, {"walls": {4: {"thickness": 0.8}, 5: {"thickness": 0.8}}}),
+    ("zones", "rect"): ({"zones": [ZONE]}, {"zones": [{**ZONE, "rect": [1, 1, 5, 4.9]}]}),
+    ("zones", "floor"): ({"zones": [ZONE]}, {"zones": [{**ZONE, "floor": "#a03f3f"}]}),
+    ("signs", "text"): ({"signs": [SIGN]}, {"signs": [{**SIGN, "text": "EXIT"}]}),
+    ("signs", "at"): ({"signs": [SIGN]}, {"signs": [{**SIGN, "at": [6.0, 3.2]}]}),
+    ("signs", "height"): ({"signs": [SIGN]}, {"signs": [{**SIGN, "height": 1.5}]}),
+    ("signs", "width"): ({"signs": [SIGN]}, {"signs": [{**SIGN, "width": 2.2}]}),
+    ("signs", "rotation"): ({"signs": [SIGN]}, {"signs": [{**SIGN, "rotation": 60}]}),
+}
+ROOM_NORTH = {"id": "north", "name": "the office", "rect": [4, 5.1, 5.2, 8]}
+LANDMARK = {"id": "gate_b12", "name": "gate B12", "at": [4.6, 2.5]}
+AISLE_OF_ROOM = {"name": "the hall", "from": [0.3, 2.5], "to": [9.7, 2.5], "stops": [4.6]}
+MAP_VARIANTS: dict[tuple[str, str], tuple[dict, dict]] = {
+    # Keys that name or place the generated map's places (the benchmark's, cors bench regen).
+    ("zones", "name"): ({"zones": [ROOM_NORTH]}, {"zones": [{**ROOM_NORTH, "name": "the lounge"}]}),
+    ("landmarks", "id"): ({"landmarks": [LANDMARK]}, {"landmarks": [{**LANDMARK, "id": "b12"}]}),
+    ("landmarks", "name"): (
+        {"landmarks": [LANDMARK]},
+        {"landmarks": [{**LANDMARK, "name": "the B12 gate"}]},
+    ),
+    ("landmarks", "at"): ({"landmarks": [LANDMARK]}, {"landmarks": [{**LANDMARK, "at": [9.7, 2.5]}]}),
+    ("aisles", "name"): ({}, {"aisles": [{**AISLE_OF_ROOM, "name": "the concourse"}]}),
+    ("aisles", "from"): ({}, {"aisles": [{**AISLE_OF_ROOM, "from": [2, 2.5]}]}),
+    ("aisles", "to"): ({}, {"aisles": [{**AISLE_OF_ROOM, "to": [8, 2.5]}]}),
+    ("aisles", "stops"): ({}, {"aisles": [{**AISLE_OF_ROOM, "stops": [3.3, 6]}]}),
+}
+PLAN_PAIRS = [
+    (section, key)
+    for section, keys in FLOORPLAN_KEYS.items()
+    if section != "floor plan"
+    for key in keys
+]
+
+
+def _plan(extra: dict) -> dict:
+    plan = copy.deepcopy(ROOM)
+    for section, value in extra.items():
+        if section == "walls":  # changes to the room's own walls, by index
+            for i, change in value.items():
+                plan["walls"][i].update(change)
+        else:
+            plan[section] = value
+    return plan
+
+
+def test_the_scene_takes_the_keys_the_schema_lists():
+    schema = json.loads(SCHEMA.read_text("utf-8"))
+    assert FLOORPLAN_KEYS["floor plan"] == tuple(schema["properties"])
+    assert FLOORPLAN_KEYS["floor"] == tuple(schema["properties"]["floor"]["properties"])
+    for section in ("walls", "zones", "signs", "landmarks", "aisles"):
+        props = schema["properties"][section]["items"]["properties"]
+        assert FLOORPLAN_KEYS[section] == tuple(props), section
+
+
+@pytest.mark.parametrize(("section", "key"), PLAN_PAIRS, ids=[f"{s}.{k}" for s, k in PLAN_PAIRS])
+def test_every_floorplan_key_changes_the_drawing_or_the_map(section, key):
+    if (section, key) == ("zones", "id"):  # it names the zone where a problem is reported
+        with pytest.raises(SceneError, match=re.escape("zones[0] (hall).floor must be")):
+            Scene.from_floorplan({**ROOM, "zones": [{**ZONE, "floor": "blue"}]})
+        return
+    if (section, key) in MAP_VARIANTS:
+        a, b = MAP_VARIANTS[section, key]
+        assert _map_places(a) != _map_places(b), f"{section}.{key} changes nothing in the map"
+        return
+    a, b = PLAN_VARIANTS[section, key]
+    pa = render(Scene.from_floorplan(_plan(a)), ROOM_CAMERA, supersample=1)
+    pb = render(Scene.from_floorplan(_plan(b)), ROOM_CAMERA, supersample=1)
+    diff = _differ(np.asarray(pa, dtype=np.int16), np.asarray(pb, dtype=np.int16))
+    assert diff >= 3, f"{section}.{key} draws nothing"
+
+
+def _map_places(extra: dict) -> dict:
+    from cors.benchmark.floorplan import generate_map
+
+    data = {"furniture": [], "zones": [], "signs": [], "landmarks": [], **_plan(extra)}
+    data.setdefault("aisles", [AISLE_OF_ROOM])
+    return generate_map(data)["places"]
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        ({"colour": "#ffffff"}, "floor plan: unknown key 'colour'; a floor plan takes id, name,"),
+        ({"floor": {"pattern": "tiles"}}, "floor: unknown key 'pattern'; the floor takes color, tile"),
+        ({"signs": [{**SIGN, "facing": "north"}]},
+         "signs[0]: unknown key 'facing'; a sign takes text, at, height, width, rotation"),
+        ({"zones": [{**ZONE, "tile": 1}]},
+         "zones[0]: unknown key 'tile'; a zone takes id, name, rect, floor"),
+        ({"landmarks": [{**LANDMARK, "rect": [0, 0, 1, 1]}]},
+         "landmarks[0]: unknown key 'rect'; a landmark takes id, name, at"),
+        ({"aisles": [{**AISLE_OF_ROOM, "width": 2}]},
+         "aisles[0]: unknown key 'width'; an aisle takes name, from, to, stops"),
+    ],
+)
+def test_an_unknown_floorplan_key_is_refused_naming_what_takes_which(extra, message):
+    with pytest.raises(SceneError, match=re.escape(message)):
+        Scene.from_floorplan({**ROOM, **extra})
+
+
+def test_an_unknown_wall_key_is_refused():
+    plan = copy.deepcopy(ROOM)
+    plan["walls"][0]["color"] = "#ffffff"
+    with pytest.raises(SceneError, match=re.escape(
+        "walls[0]: unknown key 'color'; a wall takes from, to, height, thickness"
+    )):
+        Scene.from_floorplan(plan)
