@@ -9,6 +9,7 @@ simulator's dependencies.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -266,14 +267,42 @@ PROPS: dict[str, PropKind] = {
     "departures_screen": PropKind((1.3, 0.25), {"text": None}),
 }
 
-PLACEMENT_KEYS = ("kind", "at", "size", "span", "rotation")
+PLACEMENT_KEYS = ("kind", "at", "near", "offset", "size", "span", "rotation")
 """The keys that place a prop; ``span: [fx, fy]`` sizes a prop as fractions of its
-region's width and depth (a pool that fills a long region), instead of ``size`` in metres."""
+region's width and depth (a pool that fills a long region), instead of ``size`` in metres;
+``near: N`` with ``offset: [dx, dy]`` places it ``dx`` metres east and ``dy`` north of the
+centre of an earlier prop N, instead of ``at`` (a group keeps its shape in any region)."""
 COMMON_PROP_KEYS = (*PLACEMENT_KEYS, "detail")
 """Every prop's keys: its placement, and ``detail`` (``true``, or a point ``[fx, fy]`` of
 its footprint, fractions of its width and depth in its own frame: ``[0.5, 0.86]`` is a
 bed's pillow), which marks a small thing the situation is judged by; when the detail
 props are too small in every view, a zoomed view frames them (:mod:`cors.sim.detail`)."""
+
+
+def placement_problem(prop: Mapping[str, Any], i: int) -> str | None:
+    """Why the ``at`` / ``near`` / ``offset`` of prop ``i`` of a situation do not place it
+    (None when they do): one of ``at`` or ``near`` with ``offset``, ``near`` an earlier prop."""
+    by_at, by_near = "at" in prop, "near" in prop or "offset" in prop
+    if by_at and by_near:
+        return "at and near/offset both place the prop; give one"
+    if not by_at and not by_near:
+        return "needs at: [fx, fy] (fractions of the region) or near: N with offset: [dx, dy]"
+    if not by_near:
+        return None
+    near, offset = prop.get("near"), prop.get("offset")
+    if not (isinstance(near, int) and not isinstance(near, bool) and 0 <= near < i):
+        earlier = f"0..{i - 1}" if i else "none: the first prop needs 'at'"
+        return f"near must be the index of an earlier prop ({earlier}), got {near!r}"
+    if not (
+        isinstance(offset, (list, tuple))
+        and len(offset) == 2
+        and all(
+            isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+            for v in offset
+        )
+    ):
+        return f"offset must be [dx, dy], metres east and north of prop {near}, got {offset!r}"
+    return None
 
 
 def prop_keys(kind: str) -> tuple[str, ...]:

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from cors.benchmark.errors import BenchmarkError, join_problems
-from cors.kinds import PROPS, prop_keys
+from cors.kinds import PROPS, placement_problem, prop_keys
 from cors.maps.files import read_data, schema_problems
 
 JUDGMENT_WORDS = (
@@ -128,6 +128,9 @@ def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]
             )
         for i, prop in enumerate(spec["props"]):
             problems += prop_problems(f"{where} props[{i}]", prop)
+            placing = placement_problem(prop, i)
+            if placing is not None:
+                problems.append(f"{where} props[{i}] ({prop['kind']}): {placing}")
         facts = spec.get("facts") or []
         problems += fact_problems(where, facts, len(spec["props"]))
         out[str(sid)] = Situation(

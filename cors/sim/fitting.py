@@ -10,7 +10,7 @@ region's narrow and long sides whichever way the region runs, the across one tak
 passage's free width there, wall or furniture face to face; a cane turns to lie across it), a chair turned away from its table (``facing: away``: its
 back to the nearest table, the seat facing away), a person turned squarely to another prop of the situation
 (``face: N``, the prop's index in the list), a bed beside the nearest door opening
-inside its room (``beside: door``). Where that is in metres depends on the floor plan, so it is worked out
+inside its room (``beside: door``), and a prop placed ``near`` one of those moved with it. Where that is in metres depends on the floor plan, so it is worked out
 here, once, when a situation is staged in a scene (:meth:`~cors.sim.scene.Scene.with_situation`),
 from the walls and the blocking furniture around the prop.
 """
@@ -234,12 +234,23 @@ def _on_row(prop, fr, w: float, seats: int, lx: float):
     return replace(prop, xy=xy, rotation=fr.yaw - 90.0, options=options)
 
 
+def _follow(prop, moved: dict[int, tuple[float, float]]):
+    """A prop placed ``near`` another moved as far as fitting moved that one (a group placed
+    by offsets keeps its shape when its first prop goes to a wall or across a passage)."""
+    if prop.near is None or prop.near not in moved:
+        return prop
+    dx, dy = moved[prop.near]
+    return replace(prop, xy=(prop.xy[0] + dx, prop.xy[1] + dy)) if dx or dy else prop
+
+
 def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
     """``props`` with the scene-dependent keys worked out (see the module docstring);
     ``rect`` is the situation's region (needed by ``across`` on people, chairs and canes)."""
     out = []
     walls = None
+    moved: dict[int, tuple[float, float]] = {}
     for prop in props:
+        start, prop = prop.xy, _follow(prop, moved)
         if prop.kind in ACROSS_KINDS and prop.get("across", False) and rect:
             walls = walls if walls is not None else _obstacles(scene)
             prop = _across(scene, prop, rect, walls)
@@ -287,6 +298,7 @@ def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
             # The arrow's direction in the sticker's own frame (0 = its +x, the text's right).
             options = {**prop.options, "arrow_angle": 0.0 if angle is None else angle - prop.rotation}
             prop = replace(prop, options=options)
+        moved[prop.index] = (prop.xy[0] - start[0], prop.xy[1] - start[1])
         out.append(prop)
     out = _seated(scene, out)
     # Last, once every prop stands where it will be drawn: people turned to face another.

@@ -15,7 +15,14 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from cors.kinds import FURNITURE, PLACEMENT_KEYS, PROPS, furniture_problems, prop_keys
+from cors.kinds import (
+    FURNITURE,
+    PLACEMENT_KEYS,
+    PROPS,
+    furniture_problems,
+    placement_problem,
+    prop_keys,
+)
 from cors.sim.errors import SceneError
 from cors.sim.fitting import fit_props
 
@@ -89,6 +96,9 @@ class Prop:
     turned: bool = False
     """Whether the situation gave the prop a ``rotation`` (a wall sign then hangs on the
     wall behind it, not on the nearest one)."""
+    near: int | None = None
+    """The earlier prop (its index in the situation) this one is placed from (``near`` with
+    ``offset`` in metres): fitting the situation to the scene moves it with that prop."""
 
     def get(self, key: str, default: Any = None) -> Any:
         return self.options.get(key, default)
@@ -171,7 +181,7 @@ def parse_props(
         raise SceneError(f"{where}: a situation needs at least one prop")
     problems: list[str] = []
     out: list[Prop] = []
-    x0, y0, x1, y1 = rect
+    placed: dict[int, tuple[float, float]] = {}
     for i, spec in enumerate(props):
         at_where = f"{where}: prop {i}"
         if not isinstance(spec, Mapping):
@@ -184,80 +194,126 @@ def parse_props(
             )
             continue
         at_where = f"{where}: prop {i} ({kind})"
-        pk = PROPS[kind]
-        allowed = prop_keys(kind)
-        for key in spec:
-            if key not in allowed:
-                problems.append(
-                    f"{at_where}: unknown key {key!r}; a {kind} takes {', '.join(allowed)}"
-                )
-        for key, values in pk.keys.items():
-            if key not in spec:
-                continue
-            value = spec[key]
-            if values is not None and value not in values:
-                problems.append(
-                    f"{at_where}: {key} must be one of {', '.join(map(str, values))}, got {value!r}"
-                )
-            elif key == "color" and not (isinstance(value, str) and _HEX.match(value)):
-                problems.append(f"{at_where}: color must be '#rrggbb', got {value!r}")
-            elif key == "face" and not (
-                isinstance(value, int) and not isinstance(value, bool)
-                and 0 <= value < len(props) and value != i
-            ):
-                problems.append(
-                    f"{at_where}: face must be the index of another prop of the situation "
-                    f"(0..{len(props) - 1}), got {value!r}"
-                )
-            elif key == "text" and not isinstance(value, str):
-                problems.append(f"{at_where}: text must be a string, got {value!r}")
-        detail = spec.get("detail", False)
-        if not (
-            isinstance(detail, bool)
-            or (
-                isinstance(detail, (list, tuple))
-                and len(detail) == 2
-                and all(_finite(v) and 0 <= v <= 1 for v in detail)
-            )
-        ):
+        _option_problems(spec, kind, i, len(props), at_where, problems)
+        size = _prop_size(spec, kind, rect, at_where, problems)
+        rotation = spec.get("rotation", 0.0)
+        if not _finite(rotation):
+            problems.append(f"{at_where}: rotation must be degrees, got {rotation!r}")
+            rotation = 0.0
+        xy = _prop_xy(spec, i, placed, rect, at_where, problems)
+        if xy is None:
+            continue
+        placed[i] = xy
+        options = {k: v for k, v in spec.items() if k not in PLACEMENT_KEYS}
+        seed = (i * 7919 + int(xy[0] * 1000) * 31 + int(xy[1] * 1000)) & 0x7FFFFFFF
+        turned = "rotation" in spec
+        near = spec.get("near")
+        out.append(Prop(kind, xy, size, float(rotation), options, seed, i, turned, near))
+    if problems:
+        raise SceneError(problems)
+    return tuple(out)
+
+
+def _option_problems(
+    spec: Mapping[str, Any], kind: str, i: int, n: int, at_where: str, problems: list[str]
+) -> None:
+    """Unknown keys, and the values of the kind's own keys and of ``detail``."""
+    allowed = prop_keys(kind)
+    for key in spec:
+        if key not in allowed:
+            problems.append(f"{at_where}: unknown key {key!r}; a {kind} takes {', '.join(allowed)}")
+    for key, values in PROPS[kind].keys.items():
+        if key not in spec:
+            continue
+        value = spec[key]
+        if values is not None and value not in values:
             problems.append(
-                f"{at_where}: detail must be true, false or a point [fx, fy] of the prop "
-                f"(fractions 0..1 of its width and depth), got {detail!r}"
+                f"{at_where}: {key} must be one of {', '.join(map(str, values))}, got {value!r}"
             )
+        elif key == "color" and not (isinstance(value, str) and _HEX.match(value)):
+            problems.append(f"{at_where}: color must be '#rrggbb', got {value!r}")
+        elif key == "face" and not (_index(value) and 0 <= value < n and value != i):
+            problems.append(
+                f"{at_where}: face must be the index of another prop of the situation "
+                f"(0..{n - 1}), got {value!r}"
+            )
+        elif key == "text" and not isinstance(value, str):
+            problems.append(f"{at_where}: text must be a string, got {value!r}")
+    detail = spec.get("detail", False)
+    if not (
+        isinstance(detail, bool)
+        or (
+            isinstance(detail, (list, tuple))
+            and len(detail) == 2
+            and all(_finite(v) and 0 <= v <= 1 for v in detail)
+        )
+    ):
+        problems.append(
+            f"{at_where}: detail must be true, false or a point [fx, fy] of the prop "
+            f"(fractions 0..1 of its width and depth), got {detail!r}"
+        )
+
+
+def _index(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _prop_size(
+    spec: Mapping[str, Any], kind: str, rect: Rect, at_where: str, problems: list[str]
+) -> tuple[float, float]:
+    """A prop's footprint: its kind's, its ``size`` in metres, or its ``span`` of the region."""
+    x0, y0, x1, y1 = rect
+    size = PROPS[kind].size
+    if "size" in spec:
+        size = _pair(spec["size"], f"{at_where}: size", problems) or size
+        if min(size) <= 0:
+            problems.append(f"{at_where}: size must be positive metres [w, d], got {spec['size']!r}")
+    if "span" in spec:
+        span = _pair(spec["span"], f"{at_where}: span", problems)
+        if span is not None and not all(0 < v <= 1.5 for v in span):
+            problems.append(
+                f"{at_where}: span is [fx, fy], fractions of the region (0..1.5], "
+                f"got {spec['span']!r}"
+            )
+        elif span is not None:
+            size = (span[0] * (x1 - x0), span[1] * (y1 - y0))
+    return (float(size[0]), float(size[1]))
+
+
+def _prop_xy(
+    spec: Mapping[str, Any],
+    i: int,
+    placed: Mapping[int, tuple[float, float]],
+    rect: Rect,
+    at_where: str,
+    problems: list[str],
+) -> tuple[float, float] | None:
+    """Where a prop stands: ``at`` (fractions of the region), or ``offset`` metres east and
+    north of an earlier prop ``near``; None (a problem reported) where neither is right."""
+    x0, y0, x1, y1 = rect
+    if "at" in spec and "near" not in spec and "offset" not in spec:
         at = _pair(spec.get("at"), f"{at_where}: at", problems)
         if at is not None and not all(-0.5 <= c <= 1.5 for c in at):
             problems.append(
                 f"{at_where}: at {list(at)} is region-relative ([0, 0]..[1, 1]) and lies far outside"
             )
-        size = pk.size
-        if "size" in spec:
-            size = _pair(spec["size"], f"{at_where}: size", problems) or size
-            if min(size) <= 0:
-                problems.append(
-                    f"{at_where}: size must be positive metres [w, d], got {spec['size']!r}"
-                )
-        if "span" in spec:
-            span = _pair(spec["span"], f"{at_where}: span", problems)
-            if span is not None and not all(0 < v <= 1.5 for v in span):
-                problems.append(
-                    f"{at_where}: span is [fx, fy], fractions of the region (0..1.5], got {spec['span']!r}"
-                )
-            elif span is not None:
-                size = (span[0] * (x1 - x0), span[1] * (y1 - y0))
-        rotation = spec.get("rotation", 0.0)
-        if not _finite(rotation):
-            problems.append(f"{at_where}: rotation must be degrees, got {rotation!r}")
-            rotation = 0.0
-        if at is None:
-            continue
-        xy = (x0 + at[0] * (x1 - x0), y0 + at[1] * (y1 - y0))
-        options = {k: v for k, v in spec.items() if k not in PLACEMENT_KEYS}
-        seed = (i * 7919 + int(xy[0] * 1000) * 31 + int(xy[1] * 1000)) & 0x7FFFFFFF
-        turned = "rotation" in spec
-        out.append(Prop(kind, xy, tuple(size), float(rotation), options, seed, i, turned))
-    if problems:
-        raise SceneError(problems)
-    return tuple(out)
+        return None if at is None else (x0 + at[0] * (x1 - x0), y0 + at[1] * (y1 - y0))
+    problem = placement_problem(spec, i)
+    if problem is not None:
+        problems.append(f"{at_where}: {problem}")
+        return None
+    near, d = spec["near"], spec["offset"]
+    if near not in placed:  # its own problem is reported
+        return None
+    xy = (placed[near][0] + d[0], placed[near][1] + d[1])
+    fx, fy = (xy[0] - x0) / (x1 - x0), (xy[1] - y0) / (y1 - y0)
+    if not (-0.5 <= fx <= 1.5 and -0.5 <= fy <= 1.5):
+        problems.append(
+            f"{at_where}: offset {list(d)} from prop {near} puts it at "
+            f"({xy[0]:.2f}, {xy[1]:.2f}), far outside the region {list(rect)}"
+        )
+        return None
+    return xy
 
 
 FLOORPLAN_KEYS: dict[str, tuple[str, ...]] = {

@@ -125,6 +125,10 @@ def test_every_prop_key_changes_the_drawing_or_is_refused(place, kind, key):
         staged = [place.with_situation(region, [p]).situations[0].props[0] for p in (a, b)]
         assert staged[0].xy != staged[1].xy, f"{kind}: {key} changes nothing in the scene"
         return
+    if key in ("near", "offset"):  # placed from another prop: from which, how far
+        pa, pb = (_pixels(place, region, props, camera) for props in _near_variants(base, key))
+        assert _differ(pa, pb) >= 3, f"{kind}: {key} draws the prop in the same place"
+        return
     if key in ("kind", "at", "size", "span", "rotation"):
         a, b = _placement_variants(base, key)
         pa = _pixels(place, region, [a, *others], camera)
@@ -148,6 +152,17 @@ def test_every_prop_key_changes_the_drawing_or_is_refused(place, kind, key):
     assert len(same) <= (0 if PROPS[kind].keys[key] is None else 1), (
         f"{kind}: {key} {same} draw(s) as without {key}"
     )
+
+
+def _near_variants(base: dict, key: str) -> tuple[list[dict], list[dict]]:
+    """Two stagings of the prop placed by ``offset`` from a napkin: ``near`` another napkin,
+    or ``offset`` by another distance."""
+    dot = {"kind": "napkin", "size": [0.05, 0.05]}
+    anchors = [{**dot, "at": [0.1, 0.2]}, {**dot, "at": [0.45, 0.7]}]
+    prop = {k: v for k, v in base.items() if k != "at"}
+    a = {**prop, "near": 0, "offset": [0.6, 0.3]}
+    b = {**a, "near": 1} if key == "near" else {**a, "offset": [0.9, 0.5]}
+    return [*anchors, a], [*anchors, b]
 
 
 def _placement_variants(base: dict, key: str) -> tuple[dict, dict]:
