@@ -79,7 +79,10 @@ def render(
         bool,
         typer.Option(
             "--catalogue",
-            help="Render every situation of the catalogue once (scenario 'catalogue') instead.",
+            help=(
+                "Render every situation of the catalogue once (scenario 'catalogue') instead: "
+                "in a region of a scenario that uses it, else in a region sized for it."
+            ),
         ),
     ] = False,
     max_views: Annotated[

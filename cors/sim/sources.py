@@ -58,24 +58,27 @@ class RenderSet:
 
     def whole_catalogue(self) -> RenderSet:
         """Every situation of the catalogue once, as scenario ``catalogue``: each in a region
-        of a scenario that uses it, or else in the first region of the first scenario."""
-        if not self.jobs:
-            raise SceneError("no scenario region to stage the catalogue in")
-        home = {}
+        of a scenario that uses it, or else in a region sized for it (:mod:`cors.sim.staging`)."""
+        from cors.sim.scene import Scene
+        from cors.sim.staging import staging_rect
+
+        home: dict[str, tuple[float, float, float, float]] = {}
         for job in self.jobs:
             home.setdefault(job.situation_id, job.rect)
-        jobs = tuple(
-            RegionJob(
-                "catalogue",
-                sid,
-                sid,
-                home.get(sid, self.jobs[0].rect),
-                tuple(props),
-                self.descriptions.get(sid, ""),
+        scene = None
+        taken = list(dict.fromkeys(job.rect for job in self.jobs))
+        jobs = []
+        for sid, props in self.catalogue.items():
+            rect = home.get(sid)
+            if rect is None:
+                scene = scene or Scene.from_floorplan(self.floorplan, source=self.env_id)
+                rect = staging_rect(scene, props, taken, f"situation {clip(sid, 40)!r}")
+            jobs.append(
+                RegionJob("catalogue", sid, sid, rect, tuple(props), self.descriptions.get(sid, ""))
             )
-            for sid, props in self.catalogue.items()
-        )
-        return RenderSet(self.env_id, self.floorplan, jobs, self.catalogue, self.descriptions)
+        if not jobs:
+            raise SceneError("the catalogue has no situations to stage")
+        return RenderSet(self.env_id, self.floorplan, tuple(jobs), self.catalogue, self.descriptions)
 
 
 def from_benchmark(name: str, *, version: str | None = None, data: str | Path | None = None) -> RenderSet:
