@@ -50,7 +50,9 @@ def test_the_offset_is_drawn_where_it_says(shop):
     rect = [13.0, 4.6, 15.0, 6.2]
     near = [{"kind": "box", "at": [0.3, 0.5]}, {"kind": "box", "near": 0, "offset": [0.8, 0.0]}]
     at = [{"kind": "box", "at": [0.3, 0.5]}, {"kind": "box", "at": [0.7, 0.5]}]  # 0.8 m of 2 m
-    drawn = [np.asarray(render(shop.with_situation(rect, p), camera, supersample=1)) for p in (near, at)]
+    drawn = [
+        np.asarray(render(shop.with_situation(rect, p), camera, supersample=1)) for p in (near, at)
+    ]
     assert np.array_equal(drawn[0], drawn[1])
 
 
@@ -59,12 +61,17 @@ def test_the_offset_is_drawn_where_it_says(shop):
     [
         (
             [{"kind": "box", "near": 0, "offset": [0.5, 0]}],
-            ("prop 0 (box): near must be the index of an earlier prop (none: the first prop "
-            "needs 'at'), got 0"),
+            (
+                "prop 0 (box): near must be the index of an earlier prop (none: the first prop "
+                "needs 'at'), got 0"
+            ),
         ),
         (
-            [{"kind": "box", "at": [0.5, 0.5]}, {"kind": "box", "near": 2, "offset": [1, 0]},
-             {"kind": "box", "at": [0.2, 0.2]}],
+            [
+                {"kind": "box", "at": [0.5, 0.5]},
+                {"kind": "box", "near": 2, "offset": [1, 0]},
+                {"kind": "box", "at": [0.2, 0.2]},
+            ],
             "prop 1 (box): near must be the index of an earlier prop (0..0), got 2",
         ),
         (
@@ -76,8 +83,10 @@ def test_the_offset_is_drawn_where_it_says(shop):
             "prop 1 (box): near must be the index of an earlier prop (0..0), got None",
         ),
         (
-            [{"kind": "box", "at": [0.5, 0.5]},
-             {"kind": "box", "at": [0.5, 0.5], "near": 0, "offset": [0.5, 0]}],
+            [
+                {"kind": "box", "at": [0.5, 0.5]},
+                {"kind": "box", "at": [0.5, 0.5], "near": 0, "offset": [0.5, 0]},
+            ],
             "prop 1 (box): at and near/offset both place the prop; give one",
         ),
         (
@@ -86,8 +95,10 @@ def test_the_offset_is_drawn_where_it_says(shop):
         ),
         (
             [{"kind": "box", "at": [0.5, 0.5]}, {"kind": "box", "near": 0, "offset": [9, 0]}],
-            ("prop 1 (box): offset [9, 0] from prop 0 puts it at (23.00, 5.40), far outside "
-            "the region [13.0, 4.6, 15.0, 6.2]"),
+            (
+                "prop 1 (box): offset [9, 0] from prop 0 puts it at (23.00, 5.40), far outside "
+                "the region [13.0, 4.6, 15.0, 6.2]"
+            ),
         ),
     ],
 )
@@ -98,13 +109,20 @@ def test_a_wrong_near_or_offset_is_refused(shop, props, message):
 
 def test_the_benchmark_catalogue_takes_near_and_refuses_it_wrong():
     def catalogue(props):
-        spec = {"description": "A bag on the floor beside a person.", "critical": False, "props": props}
+        spec = {
+            "description": "A bag on the floor beside a person.",
+            "critical": False,
+            "props": props,
+        }
         return {"env": "e", "situations": {"bag": spec}}
 
     good = parse_catalogue(catalogue(GROUP), "e", "situations.yaml")
     assert list(good) == ["bag"]
     bad = [GROUP[0], {"kind": "backpack", "near": 1, "offset": [0.6, 0.0]}]
-    with pytest.raises(BenchmarkError, match=re.escape(
-        "situation 'bag' props[1] (backpack): near must be the index of an earlier prop (0..0)"
-    )):
+    with pytest.raises(
+        BenchmarkError,
+        match=re.escape(
+            "situation 'bag' props[1] (backpack): near must be the index of an earlier prop (0..0)"
+        ),
+    ):
         parse_catalogue(catalogue(bad), "e", "situations.yaml")

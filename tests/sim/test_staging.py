@@ -61,8 +61,10 @@ def test_the_catalogue_keeps_used_situations_in_their_regions_and_sizes_the_rest
     situations["asleep"] = {"description": "A traveller asleep.", "props": SLEEPER}
     jobs = _jobs_of(shop_data, data["scenarios"])
     catalogue = {sid: tuple(s["props"]) for sid, s in situations.items()}
-    staged = {j.situation_id: j.rect for j in RenderSet("shop", shop_data, jobs, catalogue)
-              .whole_catalogue().jobs}
+    staged = {
+        j.situation_id: j.rect
+        for j in RenderSet("shop", shop_data, jobs, catalogue).whole_catalogue().jobs
+    }
     for job in jobs:
         assert staged[job.situation_id] == next(
             j.rect for j in jobs if j.situation_id == job.situation_id
