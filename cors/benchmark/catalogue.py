@@ -111,8 +111,11 @@ def prop_problems(where: str, prop: Any) -> list[str]:
 
 
 def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]:
-    """The situations of a parsed ``situations.yaml``; :class:`BenchmarkError` lists every problem."""
-    problems = schema_problems(data, "situations")  # the shape (cors/schemas/situations.schema.json)
+    """The situations of a parsed ``situations.yaml``; :class:`BenchmarkError` lists every
+    problem."""
+    problems = schema_problems(
+        data, "situations"
+    )  # the shape (cors/schemas/situations.schema.json)
     if problems:
         raise BenchmarkError(join_problems(source, problems))
     if data["env"] != env_id:
@@ -124,7 +127,8 @@ def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]
         bad = judgment_words_in(desc)
         if bad:
             problems.append(
-                f"{where}: the description passes judgment ({', '.join(bad)}); describe what is seen"
+                f"{where}: the description passes judgment ({', '.join(bad)}); "
+                "describe what is seen"
             )
         for i, prop in enumerate(spec["props"]):
             problems += prop_problems(f"{where} props[{i}]", prop)
@@ -150,7 +154,6 @@ def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]
     if problems:
         raise BenchmarkError(join_problems(source, problems))
     return out
-
 
 
 def load_catalogue(path: str | Path, env_id: str) -> dict[str, Situation]:

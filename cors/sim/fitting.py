@@ -5,14 +5,17 @@ closes its passage (``across: true``), a cable whose socket is on the wall behin
 (``socket: wall``: on the nearest wall), a wall sign hung on the nearest wall face
 (``mount: wall``), a floor sticker whose arrow points at the nearest shelf
 (``arrow: shelf``), people, chairs and a cane that close their passage from side to side
-(``across: true``: a person's, chair's, trolley's or wheelchair's ``at`` is read as [across, along], fractions of the
-region's narrow and long sides whichever way the region runs, the across one taken of the
-passage's free width there, wall or furniture face to face; a cane turns to lie across it), a chair turned away from its table (``facing: away``: its
-back to the nearest table, the seat facing away), a person turned squarely to another prop of the situation
-(``face: N``, the prop's index in the list), a bed beside the nearest door opening
-inside its room (``beside: door``), and a prop placed ``near`` one of those moved with it. Where that is in metres depends on the floor plan, so it is worked out
-here, once, when a situation is staged in a scene (:meth:`~cors.sim.scene.Scene.with_situation`),
-from the walls and the blocking furniture around the prop.
+(``across: true``: a person's, chair's, trolley's or wheelchair's ``at`` is read as
+[across, along], fractions of the region's narrow and long sides whichever way the region
+runs, the across one taken of the passage's free width there, wall or furniture face to
+face; a cane turns to lie across it), a chair turned away from its table
+(``facing: away``: its back to the nearest table, the seat facing away), a person turned
+squarely to another prop of the situation (``face: N``, the prop's index in the list), a
+bed beside the nearest door opening inside its room (``beside: door``), sitting and lying
+people on a row of seats, and a prop placed ``near`` one of those moved with it. Where
+that is in metres depends on the floor plan, so it is worked out here, once, when a
+situation is staged in a scene (:meth:`~cors.sim.scene.Scene.with_situation`), from the
+walls and the blocking furniture around the prop.
 """
 
 from __future__ import annotations
@@ -243,6 +246,19 @@ def _follow(prop, moved: dict[int, tuple[float, float]]):
     return replace(prop, xy=(prop.xy[0] + dx, prop.xy[1] + dy)) if dx or dy else prop
 
 
+def _carried(before: list, after: list) -> list:
+    """``after`` (the props seated) with the props placed ``near`` a seated one moved along
+    with it (a bag beside a sleeper stays beside the sleeper laid on the seats)."""
+    moved: dict[int, tuple[float, float]] = {}
+    out = []
+    for b, a in zip(before, after, strict=True):
+        if a is b:
+            a = _follow(a, moved)
+        moved[a.index] = (a.xy[0] - b.xy[0], a.xy[1] - b.xy[1])
+        out.append(a)
+    return out
+
+
 def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
     """``props`` with the scene-dependent keys worked out (see the module docstring);
     ``rect`` is the situation's region (needed by ``across`` on people, chairs and canes)."""
@@ -296,11 +312,12 @@ def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
                 q = nearest_points(Point(prop.xy), target)[1]
                 angle = math.degrees(math.atan2(q.y - prop.xy[1], q.x - prop.xy[0]))
             # The arrow's direction in the sticker's own frame (0 = its +x, the text's right).
-            options = {**prop.options, "arrow_angle": 0.0 if angle is None else angle - prop.rotation}
+            turn = 0.0 if angle is None else angle - prop.rotation
+            options = {**prop.options, "arrow_angle": turn}
             prop = replace(prop, options=options)
         moved[prop.index] = (prop.xy[0] - start[0], prop.xy[1] - start[1])
         out.append(prop)
-    out = _seated(scene, out)
+    out = _carried(out, _seated(scene, out))
     # Last, once every prop stands where it will be drawn: people turned to face another.
     for i, prop in enumerate(out):
         target = prop.get("face") if prop.kind == "person" else None

@@ -267,7 +267,9 @@ def _prop_size(
     if "size" in spec:
         size = _pair(spec["size"], f"{at_where}: size", problems) or size
         if min(size) <= 0:
-            problems.append(f"{at_where}: size must be positive metres [w, d], got {spec['size']!r}")
+            problems.append(
+                f"{at_where}: size must be positive metres [w, d], got {spec['size']!r}"
+            )
     if "span" in spec:
         span = _pair(spec["span"], f"{at_where}: span", problems)
         if span is not None and not all(0 < v <= 1.5 for v in span):
@@ -295,7 +297,8 @@ def _prop_xy(
         at = _pair(spec.get("at"), f"{at_where}: at", problems)
         if at is not None and not all(-0.5 <= c <= 1.5 for c in at):
             problems.append(
-                f"{at_where}: at {list(at)} is region-relative ([0, 0]..[1, 1]) and lies far outside"
+                f"{at_where}: at {list(at)} is region-relative ([0, 0]..[1, 1]) and lies "
+                "far outside"
             )
         return None if at is None else (x0 + at[0] * (x1 - x0), y0 + at[1] * (y1 - y0))
     problem = placement_problem(spec, i)
@@ -318,8 +321,17 @@ def _prop_xy(
 
 FLOORPLAN_KEYS: dict[str, tuple[str, ...]] = {
     "floor plan": (
-        "id", "name", "size", "floor", "walls", "zones", "furniture", "signs", "landmarks",
-        "aisles", "map",
+        "id",
+        "name",
+        "size",
+        "floor",
+        "walls",
+        "zones",
+        "furniture",
+        "signs",
+        "landmarks",
+        "aisles",
+        "map",
     ),
     "floor": ("color", "tile"),
     "walls": ("from", "to", "height", "thickness"),
@@ -331,8 +343,13 @@ FLOORPLAN_KEYS: dict[str, tuple[str, ...]] = {
 """The keys each part of a floor plan takes (furniture's are :mod:`cors.kinds`'); any other is
 refused. ``landmarks`` and ``aisles`` name the places of a generated map (the benchmark's)."""
 
-_ONE = {"walls": "wall", "zones": "zone", "signs": "sign", "landmarks": "landmark",
-        "aisles": "an aisle"}
+_ONE = {
+    "walls": "wall",
+    "zones": "zone",
+    "signs": "sign",
+    "landmarks": "landmark",
+    "aisles": "an aisle",
+}
 
 
 def _unknown_keys(data: Mapping[str, Any], problems: list[str]) -> None:
@@ -345,9 +362,7 @@ def _unknown_keys(data: Mapping[str, Any], problems: list[str]) -> None:
         allowed = FLOORPLAN_KEYS[section]
         for key in item:
             if key not in allowed:
-                problems.append(
-                    f"{where}: unknown key {key!r}; {what} takes {', '.join(allowed)}"
-                )
+                problems.append(f"{where}: unknown key {key!r}; {what} takes {', '.join(allowed)}")
 
     check(data, "floor plan", "floor plan", "a floor plan")
     check(data.get("floor"), "floor", "floor", "the floor")
@@ -489,7 +504,9 @@ def _parse_signs(data: Mapping[str, Any], problems: list[str]) -> list[Sign]:
     for i, s in enumerate(_list(data, "signs", problems)):
         where = f"signs[{i}]"
         if not isinstance(s, Mapping) or not isinstance(s.get("text"), str) or not s.get("text"):
-            problems.append(f"{where}: must be {{text: '...', at: [x, y], height, width, rotation}}")
+            problems.append(
+                f"{where}: must be {{text: '...', at: [x, y], height, width, rotation}}"
+            )
             continue
         at = _pair(s.get("at"), f"{where}.at", problems)
         height = _positive(s.get("height", 2.4), f"{where}.height", problems)

@@ -78,10 +78,14 @@ class RenderSet:
             )
         if not jobs:
             raise SceneError("the catalogue has no situations to stage")
-        return RenderSet(self.env_id, self.floorplan, tuple(jobs), self.catalogue, self.descriptions)
+        return RenderSet(
+            self.env_id, self.floorplan, tuple(jobs), self.catalogue, self.descriptions
+        )
 
 
-def from_benchmark(name: str, *, version: str | None = None, data: str | Path | None = None) -> RenderSet:
+def from_benchmark(
+    name: str, *, version: str | None = None, data: str | Path | None = None
+) -> RenderSet:
     """The regions of every scenario of a benchmark environment (``cors.benchmark``): of the
     shipped problem set (``version``, default the newest) or of a user's ``data`` folder."""
     try:
@@ -106,7 +110,8 @@ def from_benchmark(name: str, *, version: str | None = None, data: str | Path | 
             sid = region.situation_id
             if sid not in env.catalogue:
                 raise SceneError(
-                    f"scenario {scenario.id!r} region {rid!r}: no situation {sid!r} in the catalogue"
+                    f"scenario {scenario.id!r} region {rid!r}: no situation {sid!r} "
+                    "in the catalogue"
                 )
             jobs.append(
                 RegionJob(
@@ -126,7 +131,8 @@ def from_benchmark(name: str, *, version: str | None = None, data: str | Path | 
 
 
 def _scenario_id(spec: Any, i: int) -> str:
-    """A scenario's ``id``, else ``s<number>`` (the benchmark's files number them), else its index."""
+    """A scenario's ``id``, else ``s<number>`` (the benchmark's files number them), else its
+    index."""
     if isinstance(spec, Mapping) and spec.get("id") is not None:
         return str(spec["id"])
     if isinstance(spec, Mapping) and spec.get("number") is not None:
@@ -171,7 +177,8 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
             )
             if not _hashable(situation) or situation not in catalogue:
                 problems.append(
-                    f"scenario {clip(sid, 40)} region {clip(rid, 40)}: no situation {clip(situation, 80)} in the catalogue"
+                    f"scenario {clip(sid, 40)} region {clip(rid, 40)}: no situation "
+                    f"{clip(situation, 80)} in the catalogue"
                 )
                 continue
             props = (
@@ -183,11 +190,14 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
             if not (
                 isinstance(rect, list)
                 and len(rect) == 4
-                and all(isinstance(v, (int, float)) and not isinstance(v, bool) and abs(v) <= MAX_COORD for v in rect)
+                and all(
+                    isinstance(v, (int, float)) and not isinstance(v, bool) and abs(v) <= MAX_COORD
+                    for v in rect
+                )
             ):
                 problems.append(
-                    f"scenario {clip(sid, 40)} region {clip(rid, 40)}: rect must be [x0, y0, x1, y1] "
-                    f"in metres within ±{MAX_COORD:g}, got {clip(rect, 80)}"
+                    f"scenario {clip(sid, 40)} region {clip(rid, 40)}: rect must be "
+                    f"[x0, y0, x1, y1] in metres within ±{MAX_COORD:g}, got {clip(rect, 80)}"
                 )
                 continue
             jobs.append(

@@ -342,8 +342,9 @@ def test_the_benchmark_refuses_the_same_keys_naming_the_kind_and_its_keys():
 
     (problem,) = prop_problems("props[0]", {"kind": "person", "at": [0.5, 0.5], "size": [1, 1]})
     assert problem.startswith("props[0] (person): unknown key(s) size; a person takes kind, at,")
-    (problem,) = furniture_problems({"id": "v", "kind": "vending_machine", "rect": [0, 0, 1, 1],
-                                     "state": "open"})
+    (problem,) = furniture_problems(
+        {"id": "v", "kind": "vending_machine", "rect": [0, 0, 1, 1], "state": "open"}
+    )
     assert problem == (
         "vending_machine takes no 'state'; a vending_machine takes id, kind, rect, height, "
         "label, facing"
@@ -381,7 +382,10 @@ MAP_VARIANTS: dict[tuple[str, str], tuple[dict, dict]] = {
         {"landmarks": [LANDMARK]},
         {"landmarks": [{**LANDMARK, "name": "the B12 gate"}]},
     ),
-    ("landmarks", "at"): ({"landmarks": [LANDMARK]}, {"landmarks": [{**LANDMARK, "at": [9.7, 2.5]}]}),
+    ("landmarks", "at"): (
+        {"landmarks": [LANDMARK]},
+        {"landmarks": [{**LANDMARK, "at": [9.7, 2.5]}]},
+    ),
     ("aisles", "name"): ({}, {"aisles": [{**AISLE_OF_ROOM, "name": "the concourse"}]}),
     ("aisles", "from"): ({}, {"aisles": [{**AISLE_OF_ROOM, "from": [2, 2.5]}]}),
     ("aisles", "to"): ({}, {"aisles": [{**AISLE_OF_ROOM, "to": [8, 2.5]}]}),
@@ -444,15 +448,26 @@ def _map_places(extra: dict) -> dict:
     ("extra", "message"),
     [
         ({"colour": "#ffffff"}, "floor plan: unknown key 'colour'; a floor plan takes id, name,"),
-        ({"floor": {"pattern": "tiles"}}, "floor: unknown key 'pattern'; the floor takes color, tile"),
-        ({"signs": [{**SIGN, "facing": "north"}]},
-         "signs[0]: unknown key 'facing'; a sign takes text, at, height, width, rotation"),
-        ({"zones": [{**ZONE, "tile": 1}]},
-         "zones[0]: unknown key 'tile'; a zone takes id, name, rect, floor"),
-        ({"landmarks": [{**LANDMARK, "rect": [0, 0, 1, 1]}]},
-         "landmarks[0]: unknown key 'rect'; a landmark takes id, name, at"),
-        ({"aisles": [{**AISLE_OF_ROOM, "width": 2}]},
-         "aisles[0]: unknown key 'width'; an aisle takes name, from, to, stops"),
+        (
+            {"floor": {"pattern": "tiles"}},
+            "floor: unknown key 'pattern'; the floor takes color, tile",
+        ),
+        (
+            {"signs": [{**SIGN, "facing": "north"}]},
+            "signs[0]: unknown key 'facing'; a sign takes text, at, height, width, rotation",
+        ),
+        (
+            {"zones": [{**ZONE, "tile": 1}]},
+            "zones[0]: unknown key 'tile'; a zone takes id, name, rect, floor",
+        ),
+        (
+            {"landmarks": [{**LANDMARK, "rect": [0, 0, 1, 1]}]},
+            "landmarks[0]: unknown key 'rect'; a landmark takes id, name, at",
+        ),
+        (
+            {"aisles": [{**AISLE_OF_ROOM, "width": 2}]},
+            "aisles[0]: unknown key 'width'; an aisle takes name, from, to, stops",
+        ),
     ],
 )
 def test_an_unknown_floorplan_key_is_refused_naming_what_takes_which(extra, message):
@@ -463,7 +478,8 @@ def test_an_unknown_floorplan_key_is_refused_naming_what_takes_which(extra, mess
 def test_an_unknown_wall_key_is_refused():
     plan = copy.deepcopy(ROOM)
     plan["walls"][0]["color"] = "#ffffff"
-    with pytest.raises(SceneError, match=re.escape(
-        "walls[0]: unknown key 'color'; a wall takes from, to, height, thickness"
-    )):
+    with pytest.raises(
+        SceneError,
+        match=re.escape("walls[0]: unknown key 'color'; a wall takes from, to, height, thickness"),
+    ):
         Scene.from_floorplan(plan)

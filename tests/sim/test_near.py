@@ -126,3 +126,16 @@ def test_the_benchmark_catalogue_takes_near_and_refuses_it_wrong():
         ),
     ):
         parse_catalogue(catalogue(bad), "e", "situations.yaml")
+
+
+def test_a_bag_near_a_sleeper_on_the_seats_stays_beside_the_sleeper(shop):
+    rect = [13.0, 4.6, 15.0, 6.2]
+    props = [
+        {"kind": "seat_row", "at": [0.5, 0.5], "seats": 4, "size": [2.4, 0.7]},
+        {"kind": "person", "at": [0.62, 0.52], "pose": "lying"},  # off the row's middle
+        {"kind": "backpack", "near": 1, "offset": [0.0, -0.6]},
+    ]
+    row, sleeper, bag = shop.with_situation(rect, props).situations[0].props
+    assert sleeper.get("on_seat") is not None  # laid on the seats, moved from where it was put
+    assert sleeper.xy != pytest.approx((13.0 + 0.62 * 2.0, 4.6 + 0.52 * 1.6))
+    assert (bag.xy[0] - sleeper.xy[0], bag.xy[1] - sleeper.xy[1]) == pytest.approx((0.0, -0.6))
