@@ -22,6 +22,11 @@ from cors.sim.batch import RegionJob
 from cors.sim.errors import SceneError
 
 BENCHMARK_ENVS = ("supermarket", "restaurant", "hospital")
+FILE_KEYS = ("env", "situations", "scenarios")
+"""The keys of a situations file (docs/floorplan-format.md); any other is refused."""
+SITUATION_KEYS = ("description", "critical", "props", "facts")
+"""The keys of a catalogue entry (``description`` is read by a repaint, ``critical`` and
+``facts`` by the benchmark); any other is refused."""
 
 
 @dataclass(frozen=True)
@@ -150,6 +155,12 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
             data = read_data(path)
             if not isinstance(data, Mapping):
                 raise SceneError(f"{path}: must be a mapping with 'situations' and/or 'scenarios'")
+            unknown = [clip(k, 40) for k in data if k not in FILE_KEYS]
+            if unknown:
+                raise SceneError(
+                    f"{path}: unknown key(s) {', '.join(unknown)}; a situations file "
+                    f"takes {', '.join(FILE_KEYS)}"
+                )
             found, listed = data.get("situations") or {}, data.get("scenarios") or []
             if not isinstance(found, Mapping) or not isinstance(listed, list):
                 raise SceneError(f"{path}: 'situations' must be a mapping and 'scenarios' a list")
@@ -209,6 +220,17 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
                     tuple(props or ()),
                     _description(catalogue[situation]),
                 )
+            )
+    for sid, spec in catalogue.items():
+        unknown = (
+            [clip(k, 40) for k in spec if k not in SITUATION_KEYS]
+            if isinstance(spec, Mapping)
+            else []
+        )
+        if unknown:
+            problems.append(
+                f"situation {clip(sid, 40)}: unknown key(s) {', '.join(unknown)}; "
+                f"a situation takes {', '.join(SITUATION_KEYS)}"
             )
     if problems:
         raise SceneError(problems)

@@ -227,3 +227,24 @@ def test_a_scenario_is_named_by_its_id_or_by_its_last_part():
     assert shipped.only("s2").scenario_ids() == ["supermarket-v2/s2"]
     assert shipped.only("supermarket-v2/s2").scenario_ids() == ["supermarket-v2/s2"]
     assert shipped.only(None).scenario_ids() == shipped.scenario_ids()
+
+
+def test_an_unknown_key_in_a_situations_file_is_a_clear_error(tmp_path):
+    import yaml
+
+    data = yaml.safe_load((HERE / "situations.yaml").read_text())
+    data["situations"]["wet_floor"]["descripton"] = data["situations"]["wet_floor"]["description"]
+    typo = tmp_path / "typo.yaml"
+    typo.write_text(yaml.safe_dump(data))
+    top = tmp_path / "top.yaml"
+    top.write_text(yaml.safe_dump({**data, "situation": {}}))
+    for path, message in [
+        (typo, "situation 'wet_floor': unknown key(s) 'descripton'; a situation takes description, "
+               "critical, props, facts"),
+        (top, f"{top}: unknown key(s) 'situation'; a situations file takes env, situations, "
+              "scenarios"),
+    ]:
+        args = [str(HERE / "shop.yaml"), "--situations", str(path), "--out", str(tmp_path / "o")]
+        result = CliRunner().invoke(app, args)
+        assert result.exit_code != 0
+        assert message in result.output.replace("\n", " ").replace("  ", " ")
