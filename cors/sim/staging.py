@@ -18,8 +18,8 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from shapely.geometry import LineString, box  # type: ignore[import-untyped]
-from shapely.ops import unary_union  # type: ignore[import-untyped]
+from shapely.geometry import LineString, box
+from shapely.ops import unary_union
 
 from cors.sim.errors import SceneError
 from cors.sim.scene import Scene, parse_props
