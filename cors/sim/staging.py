@@ -96,4 +96,5 @@ def staging_rect(
         )
         if best is None or score < best:
             best, rect = score, (x - w / 2, y - d / 2, x + w / 2, y + d / 2)
-    return tuple(round(v, 3) for v in rect)  # type: ignore[return-value]
+    x0, y0, x1, y1 = rect
+    return (round(x0, 3), round(y0, 3), round(x1, 3), round(y1, 3))
