@@ -25,7 +25,7 @@ from shapely.ops import nearest_points, unary_union
 
 from cors.benchmark.errors import BenchmarkError, join_problems
 from cors.errors import clip
-from cors.kinds import FURNITURE
+from cors.kinds import FURNITURE, furniture_problems
 from cors.maps.files import read_data, schema_problems
 from cors.maps.topological import MAX_COORD
 
@@ -80,6 +80,8 @@ def floorplan_problems(data: Any) -> list[str]:
             problems.append(
                 f"{where}: unknown kind {item['kind']!r}; known kinds: {', '.join(sorted(FURNITURE_KINDS))}"
             )
+        else:
+            problems.extend(f"{where}: {p}" for p in furniture_problems(item))
         if not _is_rect(item["rect"]):
             problems.append(f"{where}: rect must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1")
         if item["kind"] not in NON_BLOCKING and not item.get("height", 0) > 0:

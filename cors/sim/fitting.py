@@ -5,14 +5,17 @@ closes its passage (``across: true``), a cable whose socket is on the wall behin
 (``socket: wall``: on the nearest wall), a wall sign hung on the nearest wall face
 (``mount: wall``), a floor sticker whose arrow points at the nearest shelf
 (``arrow: shelf``), people, chairs and a cane that close their passage from side to side
-(``across: true``: a person's, chair's, trolley's or wheelchair's ``at`` is read as [across, along], fractions of the
-region's narrow and long sides whichever way the region runs, the across one taken of the
-passage's free width there, wall or furniture face to face; a cane turns to lie across it), a chair turned away from its table (``facing: away``: its
-back to the nearest table, the seat facing away), a person turned squarely to another prop of the situation
-(``face: N``, the prop's index in the list), a bed beside the nearest door opening
-inside its room (``beside: door``). Where that is in metres depends on the floor plan, so it is worked out
-here, once, when a situation is staged in a scene (:meth:`~cors.sim.scene.Scene.with_situation`),
-from the walls and the blocking furniture around the prop.
+(``across: true``: a person's, chair's, trolley's or wheelchair's ``at`` is read as
+[across, along], fractions of the region's narrow and long sides whichever way the region
+runs, the across one taken of the passage's free width there, wall or furniture face to
+face; a cane turns to lie across it), a chair turned away from its table
+(``facing: away``: its back to the nearest table, the seat facing away), a person turned
+squarely to another prop of the situation (``face: N``, the prop's index in the list), a
+bed beside the nearest door opening inside its room (``beside: door``), sitting and lying
+people on a row of seats, and a prop placed ``near`` one of those moved with it. Where
+that is in metres depends on the floor plan, so it is worked out here, once, when a
+situation is staged in a scene (:meth:`~cors.sim.scene.Scene.with_situation`), from the
+walls and the blocking furniture around the prop.
 """
 
 from __future__ import annotations
@@ -144,12 +147,126 @@ def _beside_door(scene, prop):
     return replace(prop, xy=xy, rotation=rotation)
 
 
+def _on_wall(scene, prop):
+    """A wall sign hung on a wall face, its front turned out into the room: on the wall
+    behind it when it has a ``rotation`` (its front faces where a person so turned faces,
+    local +y), else on the nearest wall face."""
+    wall_faces = _walls(scene)
+    if prop.turned:
+        front = prop.rotation + 90.0
+        back = _hit(wall_faces, prop.xy, front + 180.0)
+        if back is not None and back > 1e-6:
+            a = math.radians(front + 180.0)
+            q = (prop.xy[0] + back * math.cos(a), prop.xy[1] + back * math.sin(a))
+            return _hung(prop, q, (math.cos(math.radians(front)), math.sin(math.radians(front))))
+    q = nearest_points(Point(prop.xy), wall_faces)[1]
+    gap = math.dist((q.x, q.y), prop.xy)
+    if not 1e-6 < gap <= REACH:
+        return prop
+    return _hung(prop, (q.x, q.y), ((prop.xy[0] - q.x) / gap, (prop.xy[1] - q.y) / gap))
+
+
+def _hung(prop, q: tuple[float, float], out: tuple[float, float]):
+    """``prop`` hung 3 cm off the wall point ``q``, its printed face (local -y) turned along
+    the unit vector ``out`` (into the room)."""
+    ox, oy = out
+    return replace(
+        prop,
+        xy=(q[0] + 0.03 * ox, q[1] + 0.03 * oy),
+        rotation=math.degrees(math.atan2(oy, ox)) + 90.0,
+        options={**prop.options, "on_wall": True},
+    )
+
+
+def _rows(scene, props) -> list:
+    """Every row of seats a person may sit or lie on: the situation's ``seat_row`` props
+    and the floor plan's ``seats``, each as a frame facing its front, its length, depth
+    and number of seats."""
+    # Imported here: the drawing modules import the scene, which imports this module.
+    from cors.sim.fixtures import seat_rows
+    from cors.sim.propframe import Frame
+
+    rows = []
+    for p in props:
+        if p.kind == "seat_row":
+            n = int(p.get("seats", max(2, min(6, round(p.size[0] / 0.6)))))
+            rows.append((Frame(p), p.size[0], p.size[1], n))
+    for f in scene.furniture:
+        if f.kind == "seats":
+            rows += [(fr, w, d, max(1, round(w / 0.6))) for fr, w, d in seat_rows(f)]
+    return rows
+
+
+def _local(fr, xy: tuple[float, float]) -> tuple[float, float]:
+    dx, dy = xy[0] - fr.x, xy[1] - fr.y
+    return dx * fr.c + dy * fr.s, -dx * fr.s + dy * fr.c
+
+
+def _seated(scene, props: list) -> list:
+    """Sitting and lying people whose ``at`` falls on a row of seats, put on it: a sitting
+    one on the nearest seat, facing the row's front (on its seat, not a chair of its own);
+    a lying one along the row on its seats, the head towards the row's local ``+x``."""
+    people = [p for p in props if p.kind == "person" and p.get("pose") in ("sitting", "lying")]
+    if not people:
+        return props
+    rows = _rows(scene, props)
+    out = []
+    for prop in props:
+        if prop in people:
+            for fr, w, d, n in rows:
+                lx, ly = _local(fr, prop.xy)
+                if abs(lx) <= w / 2 and abs(ly) <= d / 2 + 0.15:
+                    prop = _on_row(prop, fr, w, n, lx)
+                    break
+        out.append(prop)
+    return out
+
+
+def _on_row(prop, fr, w: float, seats: int, lx: float):
+    from cors.sim.fixtures import SEAT_Z
+
+    options = {**prop.options, "on_seat": SEAT_Z}
+    if prop.get("pose") == "sitting":
+        pitch = w / seats
+        k = min(seats - 1, max(0, int((lx + w / 2) // pitch)))
+        # The person's own frame has its seat 5 cm behind its origin: over the pad's middle.
+        xy = fr.xy(-w / 2 + (k + 0.5) * pitch, 0.1)
+        return replace(prop, xy=xy, rotation=fr.yaw, options=options)
+    half = max(0.0, w / 2 - 0.95)  # a lying person is 1.9 m long: kept on the row
+    xy = fr.xy(max(-half, min(half, lx)), 0.05)
+    return replace(prop, xy=xy, rotation=fr.yaw - 90.0, options=options)
+
+
+def _follow(prop, moved: dict[int, tuple[float, float]]):
+    """A prop placed ``near`` another moved as far as fitting moved that one (a group placed
+    by offsets keeps its shape when its first prop goes to a wall or across a passage)."""
+    if prop.near is None or prop.near not in moved:
+        return prop
+    dx, dy = moved[prop.near]
+    return replace(prop, xy=(prop.xy[0] + dx, prop.xy[1] + dy)) if dx or dy else prop
+
+
+def _carried(before: list, after: list) -> list:
+    """``after`` (the props seated) with the props placed ``near`` a seated one moved along
+    with it (a bag beside a sleeper stays beside the sleeper laid on the seats)."""
+    moved: dict[int, tuple[float, float]] = {}
+    out = []
+    for b, a in zip(before, after, strict=True):
+        if a is b:
+            a = _follow(a, moved)
+        moved[a.index] = (a.xy[0] - b.xy[0], a.xy[1] - b.xy[1])
+        out.append(a)
+    return out
+
+
 def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
     """``props`` with the scene-dependent keys worked out (see the module docstring);
     ``rect`` is the situation's region (needed by ``across`` on people, chairs and canes)."""
     out = []
     walls = None
+    moved: dict[int, tuple[float, float]] = {}
     for prop in props:
+        start, prop = prop.xy, _follow(prop, moved)
         if prop.kind in ACROSS_KINDS and prop.get("across", False) and rect:
             walls = walls if walls is not None else _obstacles(scene)
             prop = _across(scene, prop, rect, walls)
@@ -185,18 +302,7 @@ def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
                         options={**prop.options, "on_wall": True},
                     )
         elif prop.kind == "wall_sign" and prop.get("mount") == "wall":
-            # The board hangs on the nearest wall face, its front turned out into the room.
-            wall_faces = _walls(scene)
-            q = nearest_points(Point(prop.xy), wall_faces)[1]
-            gap = math.dist((q.x, q.y), prop.xy)
-            if 1e-6 < gap <= REACH:
-                ox, oy = (prop.xy[0] - q.x) / gap, (prop.xy[1] - q.y) / gap
-                prop = replace(
-                    prop,
-                    xy=(q.x + 0.03 * ox, q.y + 0.03 * oy),
-                    rotation=math.degrees(math.atan2(oy, ox)) + 90.0,
-                    options={**prop.options, "on_wall": True},
-                )
+            prop = _on_wall(scene, prop)
         elif prop.kind == "floor_sticker" and prop.get("arrow") == "shelf":
             target = _obstacles(scene, ("shelf",))
             if target is None:
@@ -206,9 +312,12 @@ def fit_props(scene, props: tuple, rect: tuple | None = None) -> tuple:
                 q = nearest_points(Point(prop.xy), target)[1]
                 angle = math.degrees(math.atan2(q.y - prop.xy[1], q.x - prop.xy[0]))
             # The arrow's direction in the sticker's own frame (0 = its +x, the text's right).
-            options = {**prop.options, "arrow_angle": 0.0 if angle is None else angle - prop.rotation}
+            turn = 0.0 if angle is None else angle - prop.rotation
+            options = {**prop.options, "arrow_angle": turn}
             prop = replace(prop, options=options)
+        moved[prop.index] = (prop.xy[0] - start[0], prop.xy[1] - start[1])
         out.append(prop)
+    out = _carried(out, _seated(scene, out))
     # Last, once every prop stands where it will be drawn: people turned to face another.
     for i, prop in enumerate(out):
         target = prop.get("face") if prop.kind == "person" else None

@@ -21,6 +21,12 @@ from cors.maps.topological import MAX_COORD
 from cors.sim.batch import RegionJob
 from cors.sim.errors import SceneError
 
+FILE_KEYS = ("env", "situations", "scenarios")
+"""The keys of a situations file (docs/floorplan-format.md); any other is refused."""
+SITUATION_KEYS = ("description", "critical", "props", "facts")
+"""The keys of a catalogue entry (``description`` is read by a repaint, ``critical`` and
+``facts`` by the benchmark); any other is refused."""
+
 
 @dataclass(frozen=True)
 class RenderSet:
@@ -56,28 +62,34 @@ class RenderSet:
 
     def whole_catalogue(self) -> RenderSet:
         """Every situation of the catalogue once, as scenario ``catalogue``: each in a region
-        of a scenario that uses it, or else in the first region of the first scenario."""
-        if not self.jobs:
-            raise SceneError("no scenario region to stage the catalogue in")
-        home = {}
+        of a scenario that uses it, or else in a region sized for it (:mod:`cors.sim.staging`)."""
+        from cors.sim.scene import Scene
+        from cors.sim.staging import staging_rect
+
+        home: dict[str, tuple[float, float, float, float]] = {}
         for job in self.jobs:
             home.setdefault(job.situation_id, job.rect)
-        jobs = tuple(
-            RegionJob(
-                "catalogue",
-                sid,
-                sid,
-                home.get(sid, self.jobs[0].rect),
-                tuple(props),
-                self.descriptions.get(sid, ""),
+        scene = None
+        taken = list(dict.fromkeys(job.rect for job in self.jobs))
+        jobs = []
+        for sid, props in self.catalogue.items():
+            rect = home.get(sid)
+            if rect is None:
+                scene = scene or Scene.from_floorplan(self.floorplan, source=self.env_id)
+                rect = staging_rect(scene, props, taken, f"situation {clip(sid, 40)!r}")
+            jobs.append(
+                RegionJob("catalogue", sid, sid, rect, tuple(props), self.descriptions.get(sid, ""))
             )
-            for sid, props in self.catalogue.items()
+        if not jobs:
+            raise SceneError("the catalogue has no situations to stage")
+        return RenderSet(
+            self.env_id, self.floorplan, tuple(jobs), self.catalogue, self.descriptions
         )
-        return RenderSet(self.env_id, self.floorplan, jobs, self.catalogue, self.descriptions)
 
 
 def _scenario_id(spec: Any, i: int) -> str:
-    """A scenario's ``id``, else ``s<number>`` (the benchmark's files number them), else its index."""
+    """A scenario's ``id``, else ``s<number>`` (the benchmark's files number them), else its
+    index."""
     if isinstance(spec, Mapping) and spec.get("id") is not None:
         return str(spec["id"])
     if isinstance(spec, Mapping) and spec.get("number") is not None:
@@ -95,6 +107,12 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
             data = read_data(path)
             if not isinstance(data, Mapping):
                 raise SceneError(f"{path}: must be a mapping with 'situations' and/or 'scenarios'")
+            unknown = [clip(k, 40) for k in data if k not in FILE_KEYS]
+            if unknown:
+                raise SceneError(
+                    f"{path}: unknown key(s) {', '.join(unknown)}; a situations file "
+                    f"takes {', '.join(FILE_KEYS)}"
+                )
             found, listed = data.get("situations") or {}, data.get("scenarios") or []
             if not isinstance(found, Mapping) or not isinstance(listed, list):
                 raise SceneError(f"{path}: 'situations' must be a mapping and 'scenarios' a list")
@@ -122,7 +140,8 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
             )
             if not is_hashable(situation) or situation not in catalogue:
                 problems.append(
-                    f"scenario {clip(sid, 40)} region {clip(rid, 40)}: no situation {clip(situation, 80)} in the catalogue"
+                    f"scenario {clip(sid, 40)} region {clip(rid, 40)}: no situation "
+                    f"{clip(situation, 80)} in the catalogue"
                 )
                 continue
             props = (
@@ -134,11 +153,14 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
             if not (
                 isinstance(rect, list)
                 and len(rect) == 4
-                and all(isinstance(v, (int, float)) and not isinstance(v, bool) and abs(v) <= MAX_COORD for v in rect)
+                and all(
+                    isinstance(v, (int, float)) and not isinstance(v, bool) and abs(v) <= MAX_COORD
+                    for v in rect
+                )
             ):
                 problems.append(
-                    f"scenario {clip(sid, 40)} region {clip(rid, 40)}: rect must be [x0, y0, x1, y1] "
-                    f"in metres within ±{MAX_COORD:g}, got {clip(rect, 80)}"
+                    f"scenario {clip(sid, 40)} region {clip(rid, 40)}: rect must be "
+                    f"[x0, y0, x1, y1] in metres within ±{MAX_COORD:g}, got {clip(rect, 80)}"
                 )
                 continue
             jobs.append(
@@ -150,6 +172,17 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
                     tuple(props or ()),
                     _description(catalogue[situation]),
                 )
+            )
+    for sid, spec in catalogue.items():
+        unknown = (
+            [clip(k, 40) for k in spec if k not in SITUATION_KEYS]
+            if isinstance(spec, Mapping)
+            else []
+        )
+        if unknown:
+            problems.append(
+                f"situation {clip(sid, 40)}: unknown key(s) {', '.join(unknown)}; "
+                f"a situation takes {', '.join(SITUATION_KEYS)}"
             )
     if problems:
         raise SceneError(problems)
