@@ -29,6 +29,7 @@ LONG_FIRST = (
     "tests/models/test_bench_run.py::test_a_model_run_completes_records_cost_and_a_rerun_sends_nothing",
     "tests/models/test_bench_run.py::test_batch_export_and_import_round_trip_a_whole_run",
     "tests/benchmark/test_user_env.py",
+    "tests/benchmark/test_airport_env.py",
     "tests/models/test_bench_run.py::test_a_vlm_describer_describes_rendered_images_and_the_judge_reads_its_texts",
     "tests/test_fuzz.py",
     "tests/models/test_describe_batch.py",
