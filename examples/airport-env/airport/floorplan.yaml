@@ -14,8 +14,8 @@ walls:
   - {from: [17, 0], to: [36, 0], height: 3.0, thickness: 0.2}
   - {from: [36, 0], to: [36, 26], height: 3.0, thickness: 0.2}
   - {from: [36, 26], to: [0, 26], height: 3.0, thickness: 0.2}
-  - {from: [0, 26], to: [0, 12.1], height: 3.0, thickness: 0.2}
-  - {from: [0, 10.9], to: [0, 0], height: 3.0, thickness: 0.2}
+  - {from: [0, 26], to: [0, 10.0], height: 3.0, thickness: 0.2}
+  - {from: [0, 8.8], to: [0, 0], height: 3.0, thickness: 0.2}
   # the exit hall's wall, with passages to the gate floor at x = 7, 16 and 27
   - {from: [0, 3.6], to: [6, 3.6], height: 3.0, thickness: 0.2}
   - {from: [8, 3.6], to: [15, 3.6], height: 3.0, thickness: 0.2}
@@ -52,9 +52,10 @@ furniture:
   - {id: seats_ne, kind: seats, rect: [22.4, 11.9, 31.6, 13.1], height: 0.85, label: "the east seats"}
   - {id: seats_ne2, kind: seats, rect: [22.4, 15.2, 31.6, 16.4], height: 0.85}
   - {id: podium_b10, kind: gate_podium, rect: [34.4, 9.8, 35.1, 11.0], height: 1.05, label: "gate B10", facing: west}
+  - {id: charging, kind: cabinet, rect: [34.9, 16.4, 35.6, 17.0], height: 1.1, label: "the charging station"}
   - {id: windows_e, kind: window, rect: [35.9, 5.0, 36.1, 17.0], height: 2.5}
   - {id: windows_w, kind: window, rect: [-0.1, 12.6, 0.1, 18.6], height: 2.5}
-  - {id: staff_door, kind: door, rect: [-0.1, 10.9, 0.1, 12.1], state: staff_only}
+  - {id: staff_door, kind: door, rect: [-0.1, 8.8, 0.1, 10.0], state: staff_only}
   # the exit hall
   - {id: info_desk, kind: gate_desk, rect: [20.0, 0.3, 23.0, 0.7], height: 1.05, label: "the information desk"}
   - {id: hall_seats, kind: seats, rect: [2.0, 0.2, 4.4, 0.7], height: 0.85, label: "the exit hall seats", facing: north}
@@ -221,7 +222,7 @@ map:
       name: where the concourse meets the east aisle
     p340_178:
       xy: [34, 17.8]
-      name: the concourse by the hand dryers
+      name: the concourse by the charging station
     p015_225:
       xy: [1.5, 22.5]
       name: the lounge by the gate floor
