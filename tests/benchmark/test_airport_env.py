@@ -36,7 +36,6 @@ pytest.importorskip("PIL")
 
 from PIL import Image
 
-from cors.benchmark import regen
 from cors.benchmark.conditions import (
     RHO_BAND_SHARE,
     RHO_MEDIAN,
@@ -73,18 +72,18 @@ def airport(tmp_path_factory):
     runner, outputs, cwd = CliRunner(), {}, os.getcwd()
     os.chdir(home)
     try:
+        floorplan = Path(FOLDER) / "airport" / "floorplan.yaml"
         for argv in section_commands():
-            if argv[:3] == ["python", "-m", "cors.benchmark.regen"]:
-                before = Path(argv[3]).read_text("utf-8")
-                assert regen.main(argv[3:]) == 0
-                outputs["regen"] = (before, Path(argv[3]).read_text("utf-8"))
-                continue
             assert argv[0] == "cors" and FOLDER in argv, argv
+            before = floorplan.read_text("utf-8")
             render = argv[1] == "render"
             result = runner.invoke(app, argv[1:] + (CHEAP_RENDER if render else []))
             assert result.exit_code == 0, (argv, result.output)
             key = argv[argv.index("--out") + 1] if render else argv[2]
             outputs[key] = result.output
+            if key == "regen":
+                outputs["regen"] = (before, floorplan.read_text("utf-8"))
+                outputs["regen output"] = result.output
     finally:
         os.chdir(cwd)
     run = home / "runs/airport/results.jsonl"
@@ -100,6 +99,7 @@ def test_the_stored_map_is_the_generated_one_and_it_builds_under_v2_rules(airpor
     root, outputs, records = airport
     before, after = outputs["regen"]
     assert before == after
+    assert outputs["regen output"].endswith("49 places, 57 edges; map unchanged\n")
     assert outputs["build"].startswith(f"built problem set {LABEL}: 450 problems (airport 450)")
     assert "every condition met" in outputs["build"]
     assert "airport-v2" in outputs["info"] and "49 places, 57 edges" in outputs["info"]
@@ -192,8 +192,8 @@ def test_the_tutorial_quotes_the_airports_rows_and_rho(airport):
 
 
 def test_the_section_runs_the_commands_a_user_needs():
-    names = [" ".join(a[1:3]) if a[1] == "bench" else a[1] for a in section_commands() if a[0] == "cors"]
-    assert names == ["bench build", "bench info", "bench run", "render", "render"]
+    names = [" ".join(a[1:3]) if a[1] == "bench" else a[1] for a in section_commands()]
+    assert names == ["bench regen", "bench build", "bench info", "bench run", "render", "render"]
 
 
 def test_every_situation_and_every_scenario_renders_with_its_contact_sheet(airport):
