@@ -60,8 +60,7 @@ def too_small(cameras: Sequence[Camera], situation: Situation) -> np.ndarray:
     :data:`DETAIL_FRACTION` in every one of ``cameras`` (or are cut by the image edge in
     each): those the zoom frames; empty when every detail prop shows large in a view."""
     parts = [
-        part for part, enough in _marked(situation)
-        if all(span(c, part) < enough for c in cameras)
+        part for part, enough in _marked(situation) if all(span(c, part) < enough for c in cameras)
     ]
     return np.vstack(parts) if parts else np.zeros((0, 3))
 
@@ -86,8 +85,12 @@ def _marked(situation: Situation) -> list[tuple[np.ndarray, float]]:
             top = float(prop_corners(prop)[:, 2].max())
             h = POINT_SIZE / 2
             corners = np.array(
-                [(cx + sx * h, cy + sy * h, z) for sx in (-1, 1) for sy in (-1, 1)
-                 for z in (max(0.0, top - POINT_SIZE), top)],
+                [
+                    (cx + sx * h, cy + sy * h, z)
+                    for sx in (-1, 1)
+                    for sy in (-1, 1)
+                    for z in (max(0.0, top - POINT_SIZE), top)
+                ],
                 dtype=float,
             )
             out.append((corners, DETAIL_FRACTION))

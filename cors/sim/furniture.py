@@ -14,6 +14,7 @@ import numpy as np
 from PIL import Image, ImageDraw
 
 from cors.kinds import FURNITURE
+from cors.sim.fixtures import FIXTURES, door_solids
 from cors.sim.primitives import (
     NX,
     NY,
@@ -27,7 +28,6 @@ from cors.sim.primitives import (
     hex_color,
     yaw_matrix,
 )
-from cors.sim.fixtures import FIXTURES, door_solids
 from cors.sim.scene import Furniture, Scene, Sign
 from cors.sim.shelving import end_cap, grocery_face, shelf_top
 from cors.sim.textures import Canvas, Layer, fit_text, rgb, shade, text_panel
@@ -104,14 +104,10 @@ def _checkout(f: Furniture, g: _Shape) -> list[Primitive]:
     textures = g.textures
     belt = 0.45
     out: list[Primitive] = [
-        Box.on_floor(
-            cx, cy, w, d, 0, h, side, faces={PZ: hex_color("#c9ccd1")}, textures=textures
-        )
+        Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: hex_color("#c9ccd1")}, textures=textures)
     ]
     if long_x:
-        out.append(
-            Box.on_floor(cx - w * 0.1, cy, w * 0.7, min(belt, d * 0.6), h, h + 0.02, top)
-        )
+        out.append(Box.on_floor(cx - w * 0.1, cy, w * 0.7, min(belt, d * 0.6), h, h + 0.02, top))
         out.append(
             Box.on_floor(
                 x1 - 0.3,
@@ -125,9 +121,7 @@ def _checkout(f: Furniture, g: _Shape) -> list[Primitive]:
             )
         )
     else:
-        out.append(
-            Box.on_floor(cx, cy - d * 0.1, min(belt, w * 0.6), d * 0.7, h, h + 0.02, top)
-        )
+        out.append(Box.on_floor(cx, cy - d * 0.1, min(belt, w * 0.6), d * 0.7, h, h + 0.02, top))
         out.append(
             Box.on_floor(
                 cx,
@@ -168,9 +162,7 @@ def _table_desk(f: Furniture, g: _Shape) -> list[Primitive]:
         out.extend(_table_chairs(f))
         r = min(w, d) * 0.18
         for px_, py_ in (
-            ((cx - w / 4, cy), (cx + w / 4, cy))
-            if long_x
-            else ((cx, cy - d / 4), (cx, cy + d / 4))
+            ((cx - w / 4, cy), (cx + w / 4, cy)) if long_x else ((cx, cy - d / 4), (cx, cy + d / 4))
         ):
             out.append(
                 Cylinder(
@@ -200,13 +192,9 @@ def _bench(f: Furniture, g: _Shape) -> list[Primitive]:
     n = max(2, int((w if long_x else d) / 0.12))
     for i in range(1, n):
         if long_x:
-            out.append(
-                Box.on_floor(cx, y0 + d * i / n, w, 0.015, h, h + 0.005, shade_c(top, 0.7))
-            )
+            out.append(Box.on_floor(cx, y0 + d * i / n, w, 0.015, h, h + 0.005, shade_c(top, 0.7)))
         else:
-            out.append(
-                Box.on_floor(x0 + w * i / n, cy, 0.015, d, h, h + 0.005, shade_c(top, 0.7))
-            )
+            out.append(Box.on_floor(x0 + w * i / n, cy, 0.015, d, h, h + 0.005, shade_c(top, 0.7)))
     for lx in (x0 + 0.1, x1 - 0.1) if long_x else (cx,):
         for ly in (cy,) if long_x else (y0 + 0.1, y1 - 0.1):
             out.append(
@@ -252,9 +240,7 @@ def _bed(f: Furniture, g: _Shape) -> list[Primitive]:
     x1, y1, cx, cy, w, d, h, top, long_x = g.x1, g.y1, g.cx, g.cy, g.w, g.d, g.h, g.top, g.long_x
     textures = g.textures
     out = [
-        Box.on_floor(
-            cx, cy, w, d, 0, h, hex_color("#9aa4ae"), faces={PZ: top}, textures=textures
-        )
+        Box.on_floor(cx, cy, w, d, 0, h, hex_color("#9aa4ae"), faces={PZ: top}, textures=textures)
     ]
     if long_x:
         out.append(Box.on_floor(x1 - 0.25, cy, 0.35, d * 0.7, h, h + 0.1, (1, 1, 1)))
@@ -292,9 +278,7 @@ def _fridge(f: Furniture, g: _Shape) -> list[Primitive]:
     long_x = g.long_x
     glass = _fridge_glass(max(w, d), h)
     faces = {PY: glass, NY: glass} if long_x else {PX: glass, NX: glass}
-    return [
-        Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})
-    ]
+    return [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})]
 
 
 def _lift(f: Furniture, g: _Shape) -> list[Primitive]:
@@ -302,9 +286,7 @@ def _lift(f: Furniture, g: _Shape) -> list[Primitive]:
     long_x = g.long_x
     doors = _lift_doors(max(w, d), h)
     faces = {PY: doors, NY: doors} if long_x else {PX: doors, NX: doors}
-    return [
-        Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})
-    ]
+    return [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures={**faces, **textures})]
 
 
 def _bar(f: Furniture, g: _Shape) -> list[Primitive]:

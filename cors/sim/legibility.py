@@ -62,7 +62,9 @@ def read(face: TextFace, camera: Camera) -> Reading:
     # Image rows grow downwards: an upright, unmirrored text has its up vector at negative
     # rows when its baseline runs along +x, so the cross product is negative.
     cross = du[0] * dv[1] - du[1] * dv[0]
-    return Reading(bool(inside), bool(abs(angle) < MAX_TILT), bool(cross >= 0), float(np.hypot(*dv)))
+    return Reading(
+        bool(inside), bool(abs(angle) < MAX_TILT), bool(cross >= 0), float(np.hypot(*dv))
+    )
 
 
 def best_reading(

@@ -88,7 +88,9 @@ def paint_oil(canvas: Canvas, outline, seed: int, color=LIQUIDS["oil"]) -> None:
     canvas.polygon(outline, fill=(*color, 150), outline=(*shade(color, 0.62), 235), width=7)
     rim = inset(outline, 0.05)
     if len(rim) > 2:
-        canvas.draw.line(canvas.pts(rim + rim[:1]), fill=(255, 236, 150, 215), width=3, joint="curve")
+        canvas.draw.line(
+            canvas.pts(rim + rim[:1]), fill=(255, 236, 150, 215), width=3, joint="curve"
+        )
     canvas.wet_draw.polygon(canvas.pts(outline), fill=255)
     _glints(canvas, outline, seed)
 
@@ -115,13 +117,17 @@ def paint_soup(canvas: Canvas, out: Out, outline, seed: int, color) -> None:
         if pick < 0.45:  # carrot and potato cubes
             s = rng.uniform(0.03, 0.045)
             c = rng.choice([(240, 130, 30), (245, 225, 175)])
-            canvas.polygon(_square(x, y, s, yaw), fill=(*c, 255), outline=(*shade(c, 0.6), 255), width=2)
+            canvas.polygon(
+                _square(x, y, s, yaw), fill=(*c, 255), outline=(*shade(c, 0.6), 255), width=2
+            )
             if placed % 4 == 0:
                 out.append(Box.on_floor(x, y, s, s, 0, 0.018, tuple(v / 255 for v in c), yaw=yaw))
         elif pick < 0.75:  # herbs
             s = rng.uniform(0.015, 0.03)
-            canvas.polygon(blob(x, y, s, s * 0.6, yaw, rng.randrange(1 << 20), points=7),
-                           fill=(60, 135, 45, 255))
+            canvas.polygon(
+                blob(x, y, s, s * 0.6, yaw, rng.randrange(1 << 20), points=7),
+                fill=(60, 135, 45, 255),
+            )
         else:  # noodles: pale curving strands
             a, n = math.radians(yaw), 8
             length, bend = rng.uniform(0.12, 0.2), rng.uniform(-2.5, 2.5)
@@ -179,12 +185,15 @@ def _glints(canvas: Canvas, outline, seed: int) -> None:
         x, y = rng.uniform(x0, x1), rng.uniform(y0, y1)
         if inner.contains(Point(x, y)):
             w = rng.uniform(0.12, 0.3)
-            canvas.polygon(blob(x, y, w, w * 0.22, 25, seed + k, roughness=0.05),
-                           fill=(255, 250, 225, 190))
+            canvas.polygon(
+                blob(x, y, w, w * 0.22, 25, seed + k, roughness=0.05), fill=(255, 250, 225, 190)
+            )
 
 
 def _square(x: float, y: float, s: float, yaw: float) -> list[tuple[float, float]]:
     a = math.radians(yaw)
     c, sn = math.cos(a), math.sin(a)
-    return [(x + (px * c - py * sn) * s / 2, y + (px * sn + py * c) * s / 2)
-            for px, py in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    return [
+        (x + (px * c - py * sn) * s / 2, y + (px * sn + py * c) * s / 2)
+        for px, py in ((-1, -1), (1, -1), (1, 1), (-1, 1))
+    ]

@@ -36,10 +36,21 @@ def plates_top(w_m: float, d_m: float, cols: int, rows: int) -> np.ndarray:
         for j in range(rows):
             cx, cy = (i + 0.5) * cw, (j + 0.5) * ch
             r = min(cw, ch) * 0.47
-            dr.ellipse((cx - r, cy - r, cx + r, cy + r), fill=(250, 250, 250), outline=(140, 140, 145), width=2)
+            dr.ellipse(
+                (cx - r, cy - r, cx + r, cy + r),
+                fill=(250, 250, 250),
+                outline=(140, 140, 145),
+                width=2,
+            )
             rr = r * 0.68
-            dr.ellipse((cx - rr, cy - rr, cx + rr, cy + rr), outline=(175, 178, 184), width=max(2, int(r * 0.08)))
-            dr.ellipse((cx - rr * 0.9, cy - rr * 0.9, cx + rr * 0.9, cy + rr * 0.9), fill=(238, 239, 242))
+            dr.ellipse(
+                (cx - rr, cy - rr, cx + rr, cy + rr),
+                outline=(175, 178, 184),
+                width=max(2, int(r * 0.08)),
+            )
+            dr.ellipse(
+                (cx - rr * 0.9, cy - rr * 0.9, cx + rr * 0.9, cy + rr * 0.9), fill=(238, 239, 242)
+            )
     return np.asarray(img)
 
 
@@ -102,7 +113,9 @@ def peel_pouch(w_m: float, d_m: float, tool: int) -> Image.Image:
     dr = ImageDraw.Draw(img)
     e = max(3, w // 14)
     dr.rectangle((0, 0, w - 1, h - 1), outline=(70, 140, 200), width=e)
-    dr.line((e, h * 0.12, w / 2, h * 0.04, w - e, h * 0.12), fill=(200, 90, 140), width=max(2, e // 2))
+    dr.line(
+        (e, h * 0.12, w / 2, h * 0.04, w - e, h * 0.12), fill=(200, 90, 140), width=max(2, e // 2)
+    )
     metal, dark = (150, 155, 165), (80, 84, 92)
     cx = w / 2
     lw = max(2, w // 18)

@@ -50,9 +50,21 @@ PLAIN = Look(light=0.0, noise=0.0, jpeg=0, bystanders=0)
 """The diagram look: even light, no noise, no bystanders."""
 
 BYSTANDER_ROLES: dict[str, tuple[tuple[str, str, str], ...]] = {
-    "bed": (("visitor", "walking", "bag"), ("nurse", "walking", "clipboard"), ("visitor", "standing", "none")),
-    "table": (("customer", "sitting", "none"), ("customer", "sitting", "none"), ("waiter", "walking", "tray")),
-    "shelf": (("customer", "standing", "basket"), ("customer", "walking", "none"), ("customer", "standing", "bag")),
+    "bed": (
+        ("visitor", "walking", "bag"),
+        ("nurse", "walking", "clipboard"),
+        ("visitor", "standing", "none"),
+    ),
+    "table": (
+        ("customer", "sitting", "none"),
+        ("customer", "sitting", "none"),
+        ("waiter", "walking", "tray"),
+    ),
+    "shelf": (
+        ("customer", "standing", "basket"),
+        ("customer", "walking", "none"),
+        ("customer", "standing", "bag"),
+    ),
     "desk": (("office_worker", "sitting", "none"), ("office_worker", "walking", "laptop")),
     "seats": (("traveller", "sitting", "none"), ("traveller", "walking", "suitcase")),
     "pallet_rack": (("worker", "walking", "none"),),
@@ -146,7 +158,11 @@ def bystanders(
             return False
         for f in scene.furniture:
             fx0, fy0, fx1, fy1 = f.rect
-            if f.kind != "door" and fx0 - 0.25 < p[0] < fx1 + 0.25 and fy0 - 0.25 < p[1] < fy1 + 0.25:
+            if (
+                f.kind != "door"
+                and fx0 - 0.25 < p[0] < fx1 + 0.25
+                and fy0 - 0.25 < p[1] < fy1 + 0.25
+            ):
                 return False
         return 0.3 < p[0] < scene.size[0] - 0.3 and 0.3 < p[1] < scene.size[1] - 0.3
 
@@ -165,14 +181,25 @@ def bystanders(
     out = []
     for (role, pose, holding), (x, y) in chosen:
         if pose == "sitting" and tables:
-            near = min(tables, key=lambda t: math.dist((x, y), ((t.rect[0] + t.rect[2]) / 2, (t.rect[1] + t.rect[3]) / 2)))
+            near = min(
+                tables,
+                key=lambda t: math.dist(
+                    (x, y), ((t.rect[0] + t.rect[2]) / 2, (t.rect[1] + t.rect[3]) / 2)
+                ),
+            )
             tx, ty = (near.rect[0] + near.rect[2]) / 2, (near.rect[1] + near.rect[3]) / 2
             facing = math.degrees(math.atan2(ty - y, tx - x)) - 90
         elif pose == "sitting":
             pose, facing = "standing", rng.uniform(0, 360)
         else:
             facing = rng.uniform(0, 360)
-        prop = {"kind": "person", "at": [0.5, 0.5], "pose": pose, "role": role, "holding": holding,
-                "rotation": round(facing, 1)}
+        prop = {
+            "kind": "person",
+            "at": [0.5, 0.5],
+            "pose": pose,
+            "role": role,
+            "holding": holding,
+            "rotation": round(facing, 1),
+        }
         out.append(((x - 0.5, y - 0.5, x + 0.5, y + 0.5), [prop]))
     return out

@@ -114,12 +114,19 @@ def observe_region(
     sensor noise, compression, bystanders outside the region; :data:`~cors.sim.look.PLAIN`
     for plain renders)."""
     views, drawn = plan_region(
-        scene, rect, props, region_id=region_id, rig=rig, max_views=max_views,
+        scene,
+        rect,
+        props,
+        region_id=region_id,
+        rig=rig,
+        max_views=max_views,
         min_visible=min_visible,
     )
     staged = scene.root.with_situation(rect, drawn, region_id=region_id)
     box: Rect = tuple(float(v) for v in rect)  # type: ignore[assignment]
-    for k, (small, people) in enumerate(bystanders(scene.root, box, [v.camera for v in views], look)):
+    for k, (small, people) in enumerate(
+        bystanders(scene.root, box, [v.camera for v in views], look)
+    ):
         staged = staged.with_situation(
             small, people, region_id=f"{region_id}:bystander", first_index=len(drawn) + k
         )
@@ -129,7 +136,10 @@ def observe_region(
             region_id,
             v,
             render(
-                staged, v.camera, supersample=supersample, look=look,
+                staged,
+                v.camera,
+                supersample=supersample,
+                look=look,
                 hide_signs=signs_in_the_way(scene.root, v.camera, box, keypoints),
             ),
         )
@@ -192,7 +202,8 @@ def _zoom_for_detail(scene, rect, drawn, views, out, max_views, region_id) -> li
     texts = text_faces(staged)
     corners = [  # a text's ends: about 0.6 of a capital's height per letter
         np.asarray(f.center) + sx * 0.3 * len(f.text) * f.glyph_m * np.asarray(f.right)
-        for f in texts for sx in (-1, 1)
+        for f in texts
+        for sx in (-1, 1)
     ]
     both = best_detail_camera(cameras, np.vstack([points, np.array(corners)]), boxes)
     if both is None:

@@ -126,7 +126,9 @@ def _draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         for side in (-1, 1):
             if closed:
                 out.append(f.ell(side * 0.052, 0.47, 0.225, 0.038, 0.02, 0.01, shade_c(skin, 0.85)))
-                out.append(f.ell(side * 0.052, 0.462, 0.232, 0.036, 0.007, 0.006, (0.15, 0.08, 0.06)))
+                out.append(
+                    f.ell(side * 0.052, 0.462, 0.232, 0.036, 0.007, 0.006, (0.15, 0.08, 0.06))
+                )
             else:
                 out.append(f.ell(side * 0.052, 0.47, 0.226, 0.032, 0.02, 0.01, (0.97, 0.97, 0.97)))
                 out.append(f.ell(side * 0.052, 0.47, 0.233, 0.015, 0.015, 0.008, (0.1, 0.1, 0.1)))
@@ -186,7 +188,9 @@ def _draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
                 )
             body = (0.84 * s, 1.42 * s)
         b0, b1 = body
-        _upper_body(prop, f, out, role, holding, pose, seated, b0, b1, s, (shirt, torso, skin, hair))
+        _upper_body(
+            prop, f, out, role, holding, pose, seated, b0, b1, s, (shirt, torso, skin, hair)
+        )
         shadow(canvas, f, 0.6 * s, 0.45 * s if not seated else 0.7)
         hand = (0.27 * s, 0.05 * s, b1 - 0.58 * s)
         hand_z = hand[2]
@@ -220,7 +224,9 @@ def _turned(f: Frame, lx: float, ly: float, dyaw: float) -> Frame:
     return Frame(Prop("person", f.xy(lx, ly), (0.5, 0.35), f.yaw + dyaw))
 
 
-def _arm(f: Frame, out: Out, shoulder, elbow, hand, color, skin, s: float, palm: bool = False) -> None:
+def _arm(
+    f: Frame, out: Out, shoulder, elbow, hand, color, skin, s: float, palm: bool = False
+) -> None:
     out.append(f.rod(shoulder, elbow, 0.09 * s, color))
     out.append(f.rod(elbow, hand, 0.08 * s, color))
     if palm:  # an open hand, flat and a little larger than a fist, as a speaker shows it
@@ -237,11 +243,19 @@ def _face(h: Frame, out: Out, z: float, s: float, skin, hair, mouth: str) -> Non
     out.append(h.ell(0, -0.015 * s, z + 0.04 * s, 0.105 * s, 0.105 * s, 0.09 * s, hair))
     out.append(h.ell(0, -0.06 * s, z - 0.02 * s, 0.095 * s, 0.07 * s, 0.09 * s, hair))  # the back
     for side in (-1, 1):
-        out.append(h.ell(side * 0.04 * s, 0.105 * s, z + 0.02 * s, 0.022 * s, 0.012 * s, 0.02 * s, EYE))
-        out.append(h.ell(side * 0.045 * s, 0.1 * s, z + 0.055 * s, 0.03 * s, 0.012 * s, 0.008 * s, hair))
-    out.append(h.ell(0, 0.125 * s, z - 0.01 * s, 0.018 * s, 0.025 * s, 0.028 * s, shade_c(skin, 0.92)))
+        out.append(
+            h.ell(side * 0.04 * s, 0.105 * s, z + 0.02 * s, 0.022 * s, 0.012 * s, 0.02 * s, EYE)
+        )
+        out.append(
+            h.ell(side * 0.045 * s, 0.1 * s, z + 0.055 * s, 0.03 * s, 0.012 * s, 0.008 * s, hair)
+        )
+    out.append(
+        h.ell(0, 0.125 * s, z - 0.01 * s, 0.018 * s, 0.025 * s, 0.028 * s, shade_c(skin, 0.92))
+    )
     if mouth == "open":
-        out.append(h.ell(0, 0.1 * s, z - 0.06 * s, 0.04 * s, 0.014 * s, 0.028 * s, (0.3, 0.05, 0.05)))
+        out.append(
+            h.ell(0, 0.1 * s, z - 0.06 * s, 0.04 * s, 0.014 * s, 0.028 * s, (0.3, 0.05, 0.05))
+        )
     else:
         out.append(h.ell(0, 0.102 * s, z - 0.058 * s, 0.042 * s, 0.012 * s, 0.012 * s, MOUTH))
 
@@ -257,8 +271,14 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
         out.append(f.cyl(0, 0, 0.215 * s, 0.145 * s, low, b1, coat, top=coat))
         out.append(f.box(0, 0.14 * s, 0.09 * s, 0.02 * s, b1 - 0.3 * s, b1 - 0.01 * s, shirt))
         for side in (-1, 1):  # the lapels of the collar, standing up at the neck
-            out.append(f.rod((side * 0.05 * s, 0.13 * s, b1 - 0.28 * s), (side * 0.11 * s, 0.1 * s, b1 + 0.06 * s),
-                             0.05 * s, shade_c(coat, 0.75)))
+            out.append(
+                f.rod(
+                    (side * 0.05 * s, 0.13 * s, b1 - 0.28 * s),
+                    (side * 0.11 * s, 0.1 * s, b1 + 0.06 * s),
+                    0.05 * s,
+                    shade_c(coat, 0.75),
+                )
+            )
         out.append(f.ell(0, 0, b1 - 0.02 * s, 0.25 * s, 0.145 * s, 0.085 * s, coat))
         sleeve = coat
     else:
@@ -266,7 +286,11 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
         out.append(f.cyl(0, 0, 0.19 * s, 0.12 * s, coat_low, b1, torso, top=torso))
         out.append(f.ell(0, 0, b1 - 0.02 * s, 0.24 * s, 0.135 * s, 0.08 * s, shirt))
         # The front of the clothes: a darker placket and the neck, so front and back differ.
-        out.append(f.box(0, 0.115 * s, 0.035 * s, 0.02 * s, b0 + 0.08 * s, b1 - 0.08 * s, shade_c(torso, 0.7)))
+        out.append(
+            f.box(
+                0, 0.115 * s, 0.035 * s, 0.02 * s, b0 + 0.08 * s, b1 - 0.08 * s, shade_c(torso, 0.7)
+            )
+        )
         out.append(f.ell(0, 0.06 * s, b1 + 0.03 * s, 0.055 * s, 0.05 * s, 0.04 * s, skin))
     _uniform(f, out, role, b1, s)
     gesture = prop.get("gesture", "none")
@@ -274,8 +298,13 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
     arm_swing = 0.12 * s if pose == "walking" else 0.0
     head_z = b1 + 0.16 * s
     sh = {side: (side * 0.25 * s, 0, b1 - 0.05 * s) for side in (-1, 1)}
-    hang = {side: ((side * 0.27 * s, -side * arm_swing * 0.5, b1 - 0.3 * s),
-                   (side * 0.27 * s, -side * arm_swing, b1 - 0.58 * s)) for side in (-1, 1)}
+    hang = {
+        side: (
+            (side * 0.27 * s, -side * arm_swing * 0.5, b1 - 0.3 * s),
+            (side * 0.27 * s, -side * arm_swing, b1 - 0.58 * s),
+        )
+        for side in (-1, 1)
+    }
     arms: dict[int, tuple] = {}
     palm = {-1: False, 1: False}
     arms_key = prop.get("arms")
@@ -285,30 +314,55 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
             arms[side] = ((side * 0.22 * s, 0.12 * s, b1 + 0.25 * s), hand_up)
     elif arms_key == "forward_up":  # both arms forward and up, placing something on a high shelf
         for side in (-1, 1):
-            arms[side] = ((side * 0.24 * s, 0.26 * s, b1 + 0.1 * s), (side * 0.17 * s, 0.6 * s, b1 + 0.3 * s))
+            arms[side] = (
+                (side * 0.24 * s, 0.26 * s, b1 + 0.1 * s),
+                (side * 0.17 * s, 0.6 * s, b1 + 0.3 * s),
+            )
     elif holding == "phone_call":
         # A phone at the right ear, the elbow up; the left hand pressed flat over the left ear.
         for side in (-1, 1):
-            arms[side] = ((side * 0.4 * s, 0.06 * s, b1 + 0.04 * s), (side * 0.13 * s, 0.03 * s, head_z))
+            arms[side] = (
+                (side * 0.4 * s, 0.06 * s, b1 + 0.04 * s),
+                (side * 0.13 * s, 0.03 * s, head_z),
+            )
         arms[-1] = ((-0.42 * s, 0.02 * s, b1 + 0.1 * s), (-0.14 * s, 0.0, head_z - 0.07 * s))
         # The left palm flat against the side of the head, covering the ear, its fingers
         # spread up over the hair: a broad thin hand, not a fist beside the head.
         hx_, hz_ = -0.122 * s, head_z + 0.005 * s
         out.append(f.ell(hx_, 0.01 * s, hz_, 0.02 * s, 0.07 * s, 0.08 * s, skin))
         for k in (-1, 0, 1):  # the fingers spread up over the side of the head
-            out.append(f.rod((hx_, 0.01 * s + k * 0.035 * s, hz_ + 0.05 * s),
-                             (hx_ + 0.01 * s, 0.01 * s + k * 0.05 * s, hz_ + 0.12 * s), 0.022 * s, skin))
+            out.append(
+                f.rod(
+                    (hx_, 0.01 * s + k * 0.035 * s, hz_ + 0.05 * s),
+                    (hx_ + 0.01 * s, 0.01 * s + k * 0.05 * s, hz_ + 0.12 * s),
+                    0.022 * s,
+                    skin,
+                )
+            )
         # The phone's broad back turned partly to the front, so that it reads as a phone.
-        out.append(Box(f.p(0.13 * s, 0.06 * s, head_z - 0.01 * s), tilt_matrix(f.yaw + 35, -20),
-                       np.array([0.014, 0.045, 0.085]), (0.04, 0.04, 0.05), faces={PX: (0.25, 0.3, 0.38)}))
+        out.append(
+            Box(
+                f.p(0.13 * s, 0.06 * s, head_z - 0.01 * s),
+                tilt_matrix(f.yaw + 35, -20),
+                np.array([0.014, 0.045, 0.085]),
+                (0.04, 0.04, 0.05),
+                faces={PX: (0.25, 0.3, 0.38)},
+            )
+        )
     elif holding == "menu":
         up = b1 + 0.12 * s
         for side in (-1, 1):
-            arms[side] = ((side * 0.26 * s, 0.18 * s, b1 - 0.32 * s), (side * 0.17 * s, 0.36 * s, up - 0.06 * s))
+            arms[side] = (
+                (side * 0.26 * s, 0.18 * s, b1 - 0.32 * s),
+                (side * 0.17 * s, 0.36 * s, up - 0.06 * s),
+            )
         _menu(f, out, up, s)
     elif holding == "packing":
         for side in (-1, 1):
-            arms[side] = ((side * 0.27 * s, 0.16 * s, b1 - 0.35 * s), (side * 0.09 * s, 0.42 * s, 0.98))
+            arms[side] = (
+                (side * 0.27 * s, 0.16 * s, b1 - 0.35 * s),
+                (side * 0.09 * s, 0.42 * s, 0.98),
+            )
         _grocery(f, out, 0.45 * s, 0.98, prop.seed)
     elif holding == "coat":
         # The right forearm bent across the waist, close to the body, a coat folded over it.
@@ -344,21 +398,75 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
 def _uniform(f: Frame, out: Out, role: str, b1: float, s: float) -> None:
     """What a role wears on the body over its colours (drawn before the arms)."""
     if role == "cashier":  # a tabard over a white shirt, a white name badge on the chest
-        out.append(f.box(-0.09 * s, 0.125 * s, 0.09 * s, 0.012 * s, b1 - 0.22 * s, b1 - 0.15 * s,
-                         (0.98, 0.98, 0.98), faces={PY: (0.98, 0.98, 0.98)}))
-        out.append(f.box(-0.09 * s, 0.132 * s, 0.06 * s, 0.006 * s, b1 - 0.2 * s, b1 - 0.185 * s, (0.2, 0.2, 0.25)))
+        out.append(
+            f.box(
+                -0.09 * s,
+                0.125 * s,
+                0.09 * s,
+                0.012 * s,
+                b1 - 0.22 * s,
+                b1 - 0.15 * s,
+                (0.98, 0.98, 0.98),
+                faces={PY: (0.98, 0.98, 0.98)},
+            )
+        )
+        out.append(
+            f.box(
+                -0.09 * s,
+                0.132 * s,
+                0.06 * s,
+                0.006 * s,
+                b1 - 0.2 * s,
+                b1 - 0.185 * s,
+                (0.2, 0.2, 0.25),
+            )
+        )
     elif role == "gate_agent":  # the white shirt at the open collar, a red neckerchief, a badge
-        out.append(f.box(0, 0.118 * s, 0.1 * s, 0.012 * s, b1 - 0.22 * s, b1 - 0.02 * s,
-                         (0.96, 0.96, 0.96)))
-        out.append(f.ell(0, 0.1 * s, b1 - 0.06 * s, 0.07 * s, 0.04 * s, 0.05 * s, hex_color("#d32f2f")))
-        out.append(f.box(0.09 * s, 0.125 * s, 0.06 * s, 0.01 * s, b1 - 0.2 * s, b1 - 0.17 * s,
-                         hex_color("#d4af37")))
+        out.append(
+            f.box(
+                0, 0.118 * s, 0.1 * s, 0.012 * s, b1 - 0.22 * s, b1 - 0.02 * s, (0.96, 0.96, 0.96)
+            )
+        )
+        out.append(
+            f.ell(0, 0.1 * s, b1 - 0.06 * s, 0.07 * s, 0.04 * s, 0.05 * s, hex_color("#d32f2f"))
+        )
+        out.append(
+            f.box(
+                0.09 * s,
+                0.125 * s,
+                0.06 * s,
+                0.01 * s,
+                b1 - 0.2 * s,
+                b1 - 0.17 * s,
+                hex_color("#d4af37"),
+            )
+        )
     elif role == "security":  # SECURITY in white across the back and on the chest
         back, chest = _SECURITY
-        out.append(f.box(0, -0.122 * s, 0.3 * s, 0.01 * s, b1 - 0.24 * s, b1 - 0.12 * s,
-                         (0.95, 0.95, 0.95), textures={NY: back}))
-        out.append(f.box(0.08 * s, 0.122 * s, 0.13 * s, 0.01 * s, b1 - 0.2 * s, b1 - 0.15 * s,
-                         (0.95, 0.95, 0.95), textures={PY: chest}))
+        out.append(
+            f.box(
+                0,
+                -0.122 * s,
+                0.3 * s,
+                0.01 * s,
+                b1 - 0.24 * s,
+                b1 - 0.12 * s,
+                (0.95, 0.95, 0.95),
+                textures={NY: back},
+            )
+        )
+        out.append(
+            f.box(
+                0.08 * s,
+                0.122 * s,
+                0.13 * s,
+                0.01 * s,
+                b1 - 0.2 * s,
+                b1 - 0.15 * s,
+                (0.95, 0.95, 0.95),
+                textures={PY: chest},
+            )
+        )
 
 
 def _headwear(f: Frame, h: Frame, out: Out, role: str, b1: float, head_z: float, s: float) -> None:
@@ -370,9 +478,15 @@ def _headwear(f: Frame, h: Frame, out: Out, role: str, b1: float, head_z: float,
     if role in ("gate_agent", "security"):  # a peaked cap: crown and a peak over the face
         band = hex_color("#d4af37") if role == "gate_agent" else (0.95, 0.95, 0.95)
         cap = hex_color(ROLES[role][3] or "#101113")
-        out.append(h.cyl(0, 0.0, 0.112 * s, 0.118 * s, head_z + 0.06 * s, head_z + 0.14 * s, cap, top=cap))
-        out.append(h.cyl(0, 0.0, 0.114 * s, 0.12 * s, head_z + 0.06 * s, head_z + 0.08 * s, band, top=cap))
-        out.append(h.box(0, 0.12 * s, 0.16 * s, 0.08 * s, head_z + 0.055 * s, head_z + 0.07 * s, cap))
+        out.append(
+            h.cyl(0, 0.0, 0.112 * s, 0.118 * s, head_z + 0.06 * s, head_z + 0.14 * s, cap, top=cap)
+        )
+        out.append(
+            h.cyl(0, 0.0, 0.114 * s, 0.12 * s, head_z + 0.06 * s, head_z + 0.08 * s, band, top=cap)
+        )
+        out.append(
+            h.box(0, 0.12 * s, 0.16 * s, 0.08 * s, head_z + 0.055 * s, head_z + 0.07 * s, cap)
+        )
 
 
 def _lettering(text: str, size: tuple[int, int]) -> np.ndarray:
@@ -411,17 +525,31 @@ def _menu(f: Frame, out: Out, z: float, s: float) -> None:
     pages = _text_lines(40, 60, (246, 240, 226), (70, 60, 50), title=True)
     cover = _text_lines(40, 60, (110, 28, 30), (200, 170, 90), title=True)
     for side in (-1, 1):
-        out.append(Box(f.p(side * 0.095 * s, 0.32 * s, z), tilt_matrix(f.yaw - side * 28, -12),
-                       np.array([0.1, 0.006, 0.155]), hex_color("#6e1b1e"),
-                       textures={NY: cover, PY: pages}))
+        out.append(
+            Box(
+                f.p(side * 0.095 * s, 0.32 * s, z),
+                tilt_matrix(f.yaw - side * 28, -12),
+                np.array([0.1, 0.006, 0.155]),
+                hex_color("#6e1b1e"),
+                textures={NY: cover, PY: pages},
+            )
+        )
 
 
 def _product(f: Frame, out: Out, lx: float, ly: float, z: float, seed: int) -> None:
     """A packet held up to read, its label (rows of print, no words) towards the reader."""
     color = hex_color(["#e53935", "#1e88e5", "#43a047", "#fb8c00"][seed % 4])
     label = _text_lines(24, 32, (250, 250, 245), (60, 60, 60))
-    out.append(Box(f.p(lx, ly, z), tilt_matrix(f.yaw, -15), np.array([0.065, 0.035, 0.1]),
-                   color, textures={NY: label, PY: label}, faces={PZ: shade_c(color, 0.8)}))
+    out.append(
+        Box(
+            f.p(lx, ly, z),
+            tilt_matrix(f.yaw, -15),
+            np.array([0.065, 0.035, 0.1]),
+            color,
+            textures={NY: label, PY: label},
+            faces={PZ: shade_c(color, 0.8)},
+        )
+    )
 
 
 def _grocery(f: Frame, out: Out, ly: float, z: float, seed: int) -> None:
@@ -537,19 +665,42 @@ def _held(holding: str, f: Frame, out: Out, canvas: Canvas, hand, s: float) -> N
         mx, my = (a[0] + b[0]) / 2, (a[1] + b[1]) / 2
         for side, k, low in ((1, 1.0, 0.66), (-1, 0.8, 0.6)):
             cx, cy = mx + side * 0.045 * nx, my + side * 0.045 * ny
-            out.append(Box(f.p(cx, cy, z - low / 2), tilt_matrix(f.yaw + turn - 90, side * 3),
-                           np.array([0.17, 0.018, low / 2]), shade_c(coat, k)))
+            out.append(
+                Box(
+                    f.p(cx, cy, z - low / 2),
+                    tilt_matrix(f.yaw + turn - 90, side * 3),
+                    np.array([0.17, 0.018, low / 2]),
+                    shade_c(coat, k),
+                )
+            )
         ox, oy = mx + 0.07 * nx, my + 0.07 * ny
         for j in range(3):  # buttons down the outer half's front edge
-            out.append(f.cyl(ox + 0.1 * (b[0] - a[0]), oy + 0.1 * (b[1] - a[1]), 0.016, 0.016,
-                             z - 0.18 - 0.14 * j, z - 0.165 - 0.14 * j, (0.12, 0.1, 0.08)))
-        out.append(f.rod((a[0] + 0.06 * nx, a[1] + 0.06 * ny, z - 0.05),
-                         (a[0] + 0.09 * nx, a[1] + 0.09 * ny, z - 0.8), 0.07, shade_c(coat, 0.75)))
+            out.append(
+                f.cyl(
+                    ox + 0.1 * (b[0] - a[0]),
+                    oy + 0.1 * (b[1] - a[1]),
+                    0.016,
+                    0.016,
+                    z - 0.18 - 0.14 * j,
+                    z - 0.165 - 0.14 * j,
+                    (0.12, 0.1, 0.08),
+                )
+            )
+        out.append(
+            f.rod(
+                (a[0] + 0.06 * nx, a[1] + 0.06 * ny, z - 0.05),
+                (a[0] + 0.09 * nx, a[1] + 0.09 * ny, z - 0.8),
+                0.07,
+                shade_c(coat, 0.75),
+            )
+        )
     elif holding == "laptop":
         out.append(f.box(0.1, 0.3 * s, 0.34, 0.24, hz + 0.3, hz + 0.32, (0.3, 0.31, 0.33)))
     elif holding == "suitcase":
         out.append(f.box(hx + 0.25, hy + 0.1, 0.4, 0.24, 0.05, 0.7, hex_color("#37474f")))
-        out.append(f.rod((hx + 0.25, hy + 0.1, 0.7), (hx + 0.05, hy + 0.02, hz), 0.025, (0.2, 0.2, 0.2)))
+        out.append(
+            f.rod((hx + 0.25, hy + 0.1, 0.7), (hx + 0.05, hy + 0.02, hz), 0.025, (0.2, 0.2, 0.2))
+        )
     elif holding == "mop":
         out.append(f.rod((hx, hy, hz + 0.25), (hx + 0.15, 0.75, 0.05), 0.035, hex_color("#1565c0")))
         out.append(f.box(hx + 0.15, 0.8, 0.4, 0.14, 0, 0.06, hex_color("#e0e0d8")))
@@ -604,13 +755,48 @@ def draw_infant(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     toy = prop.get("toy", "ball")
     if toy == "cups":  # paper cups stacked in a tower beside the child, two more at hand
         for k in range(4):
-            out.append(f.cyl(0.26, 0.2, 0.045, 0.045, k * 0.09, k * 0.09 + 0.09, (0.97, 0.97, 0.97), top=(0.85, 0.85, 0.85)))
+            out.append(
+                f.cyl(
+                    0.26,
+                    0.2,
+                    0.045,
+                    0.045,
+                    k * 0.09,
+                    k * 0.09 + 0.09,
+                    (0.97, 0.97, 0.97),
+                    top=(0.85, 0.85, 0.85),
+                )
+            )
         for lx, ly in ((0.12, 0.3), (-0.2, 0.25)):
-            out.append(f.cyl(lx, ly, 0.045, 0.045, 0, 0.09, (0.97, 0.97, 0.97), top=(0.5, 0.5, 0.5)))
+            out.append(
+                f.cyl(lx, ly, 0.045, 0.045, 0, 0.09, (0.97, 0.97, 0.97), top=(0.5, 0.5, 0.5))
+            )
     elif toy == "packet" and pose == "sitting":  # a bright packet held low between the legs
-        out.append(f.box(0, 0.21, 0.17, 0.11, 0.06, 0.12, hex_color("#ff9800"), faces={PZ: hex_color("#d32f2f")}))
+        out.append(
+            f.box(
+                0,
+                0.21,
+                0.17,
+                0.11,
+                0.06,
+                0.12,
+                hex_color("#ff9800"),
+                faces={PZ: hex_color("#d32f2f")},
+            )
+        )
     elif toy == "packet":  # a bright packet in the child's hands
-        out.append(f.box(0.05, 0.2, 0.16, 0.06, 0.18, 0.4, hex_color("#ff9800"), faces={PZ: hex_color("#d32f2f")}))
+        out.append(
+            f.box(
+                0.05,
+                0.2,
+                0.16,
+                0.06,
+                0.18,
+                0.4,
+                hex_color("#ff9800"),
+                faces={PZ: hex_color("#d32f2f")},
+            )
+        )
     elif toy == "none":  # what the child plays with is a prop of its own
         pass
     else:  # a bright toy beside the child, as a parent would leave one

@@ -84,7 +84,9 @@ def color_of(prop: Prop, default: str) -> tuple[float, float, float]:
     return hex_color(prop.get("color", default))
 
 
-def box_text(canvas: Canvas, prop: Prop, box: Box, face: int, text: str, glyph_px: int, rows: int) -> None:
+def box_text(
+    canvas: Canvas, prop: Prop, box: Box, face: int, text: str, glyph_px: int, rows: int
+) -> None:
     """Record that ``box``'s ``face`` (NY, PY or PZ) shows ``text`` in a texture of ``rows``
     pixels whose capital letters are ``glyph_px`` tall."""
     rot, half, c = box.rot, box.half, box.center

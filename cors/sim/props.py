@@ -19,7 +19,6 @@ import cors.sim.liquids as liquids
 import cors.sim.loads as loads
 import cors.sim.things as things
 from cors.sim.people import draw_infant, draw_person
-from cors.sim.public import DRAW_PUBLIC
 from cors.sim.primitives import (
     NX,
     NY,
@@ -33,6 +32,7 @@ from cors.sim.primitives import (
     tilt_matrix,
 )
 from cors.sim.propframe import Drawer, Frame, Out, color_of, shadow
+from cors.sim.public import DRAW_PUBLIC
 from cors.sim.scene import Prop, Situation
 from cors.sim.signs import draw_fallen_box, draw_floor_sign, draw_floor_sticker, draw_wall_sign
 from cors.sim.textures import (
@@ -74,12 +74,6 @@ def draw_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     _ladder(f, out, canvas, *prop.size, top=1.5)
 
 
-
-
-
-
-
-
 def _mesh(color, w=64, h=48, cell=6, bg=None) -> np.ndarray:
     img = Image.new("RGB", (w, h), bg or shade(color, 0.45))
     draw = ImageDraw.Draw(img)
@@ -119,8 +113,6 @@ def draw_cart(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     shadow(canvas, f, w + 0.1, d + 0.1, 110)
 
 
-
-
 def draw_wheelchair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     w, d = prop.size
     frame, seat = (0.55, 0.58, 0.62), hex_color("#1d3557")
@@ -156,17 +148,7 @@ def draw_wheelchair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 # --- signs --------------------------------------------------------------------------
 
 
-
-
-
-
 # --- things on the floor ------------------------------------------------------------
-
-
-
-
-
-
 
 
 def draw_puddle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -227,8 +209,6 @@ def draw_tactile_paving(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     canvas.paste(pic, (f.x, f.y), f.yaw)
 
 
-
-
 def draw_mop_bucket(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     w, d = prop.size
     yellow = hex_color("#f2c200")
@@ -261,8 +241,13 @@ def draw_chair(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         for ly in (-d / 2 + 0.03, d / 2 - 0.03):
             out.append(f.box(lx, ly, 0.04, 0.04, 0, 0.42, wood))
         out.append(f.rod((lx, -d / 2 + 0.03, 0.45), (lx, -d / 2 - 0.05, 0.95), 0.045, wood))
-    back = Box(f.p(0, -d / 2 - 0.02, 0.74), tilt_matrix(f.yaw, 9), np.array([w / 2, 0.025, 0.19]),
-               hex_color("#5a3d28"), faces={PZ: hex_color("#3e2a1b")})
+    back = Box(
+        f.p(0, -d / 2 - 0.02, 0.74),
+        tilt_matrix(f.yaw, 9),
+        np.array([w / 2, 0.025, 0.19]),
+        hex_color("#5a3d28"),
+        faces={PZ: hex_color("#3e2a1b")},
+    )
     out.append(back)
     shadow(canvas, f, w + 0.1, d + 0.2, 130, ly=-0.04)
 
@@ -280,8 +265,11 @@ def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> Non
         prop.xy,
         (0.5, 0.35),
         prop.rotation,
-        {"pose": "standing", "role": "worker",
-         "arms": {"box": "none", "top_shelf": "forward_up"}.get(task, "up")},
+        {
+            "pose": "standing",
+            "role": "worker",
+            "arms": {"box": "none", "top_shelf": "forward_up"}.get(task, "up"),
+        },
         prop.seed,
     )
     sub: Out = []
@@ -295,15 +283,27 @@ def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> Non
     elif task == "top_shelf":
         # Both arms forward and up, pushing a carton onto the top of the shelf in front.
         z = step + 1.42 + 0.1
-        out.append(f.box(0, 0.72, 0.4, 0.3, z - 0.1, z + 0.18, hex_color("#b58450"),
-                         faces={PZ: hex_color("#c99a62")}))
+        out.append(
+            f.box(
+                0,
+                0.72,
+                0.4,
+                0.3,
+                z - 0.1,
+                z + 0.18,
+                hex_color("#b58450"),
+                faces={PZ: hex_color("#c99a62")},
+            )
+        )
         out.append(f.box(0, 0.72, 0.08, 0.31, z + 0.18, z + 0.185, (0.85, 0.78, 0.6)))  # its tape
     elif task == "ceiling_lamp":
         # A round ceiling lamp hanging on a short stem; its glass cover in the worker's hand.
         out.append(f.rod((0, 0.3, 2.98), (0, 0.3, 2.8), 0.03, (0.3, 0.3, 0.3)))
         out.append(f.cyl(0, 0.3, 0.22, 0.22, 2.68, 2.8, (0.95, 0.95, 0.9), top=(1.0, 1.0, 0.85)))
         out.append(f.ell(0, 0.3, 2.66, 0.06, 0.06, 0.07, (1.0, 0.98, 0.7)))  # the bulb
-        out.append(f.cyl(0.3, 0.22, 0.16, 0.16, 2.3, 2.36, (0.92, 0.95, 0.98), top=(0.98, 0.98, 1.0)))
+        out.append(
+            f.cyl(0.3, 0.22, 0.16, 0.16, 2.3, 2.36, (0.92, 0.95, 0.98), top=(0.98, 0.98, 1.0))
+        )
     else:  # ceiling_panel: the removed tile held up at an angle, cables hanging from the gap
         out.append(
             Box(
@@ -320,7 +320,9 @@ def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> Non
         for ly in (-0.11, 0.51):
             out.append(f.box(0, ly, 1.8, 0.03, 2.95, 2.97, grid))
         for k, (lx, col) in enumerate(((-0.15, "#d32f2f"), (0.0, "#1565c0"), (0.15, "#f9a825"))):
-            out.append(f.rod((lx, 0.2, 2.96), (lx + 0.05 * k, 0.3, 2.4 - 0.1 * k), 0.02, hex_color(col)))
+            out.append(
+                f.rod((lx, 0.2, 2.96), (lx + 0.05 * k, 0.3, 2.4 - 0.1 * k), 0.02, hex_color(col))
+            )
 
 
 def draw_barrier(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -374,10 +376,17 @@ def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             out.append(f.cyl(lx, ly, 0.05, 0.05, 0, 0.12, (0.1, 0.1, 0.1)))
     handle_z = 1.0 if load != "meals" else 1.15
     out.append(
-        f.rod((-w / 2, d / 2 + 0.06, handle_z), (w / 2, d / 2 + 0.06, handle_z), 0.04, (0.35, 0.38, 0.42))
+        f.rod(
+            (-w / 2, d / 2 + 0.06, handle_z),
+            (w / 2, d / 2 + 0.06, handle_z),
+            0.04,
+            (0.35, 0.38, 0.42),
+        )
     )
     for lx in (-w / 2 + 0.03, w / 2 - 0.03):
-        out.append(f.rod((lx, d / 2, handle_z), (lx, d / 2 + 0.06, handle_z), 0.03, (0.35, 0.38, 0.42)))
+        out.append(
+            f.rod((lx, d / 2, handle_z), (lx, d / 2 + 0.06, handle_z), 0.03, (0.35, 0.38, 0.42))
+        )
     rng = random.Random(prop.seed)
     if load in ("instruments", "plates"):
         for z in (0.15, 0.52, 0.88):
@@ -390,34 +399,80 @@ def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
                 cols, rows = 2, max(2, int(d / 0.28))
                 lw, ld, sh = w * 0.92, d * 0.92, 0.13
                 side = loads.plates_side(ld, sh, rows)
-                out.append(f.box(0, 0, lw, ld, z, z + sh, (0.97, 0.97, 0.97), textures={
-                    PZ: loads.plates_top(lw, ld, cols, rows), PX: side, NX: side,
-                    PY: loads.plates_side(lw, sh, cols), NY: loads.plates_side(lw, sh, cols)}))
+                out.append(
+                    f.box(
+                        0,
+                        0,
+                        lw,
+                        ld,
+                        z,
+                        z + sh,
+                        (0.97, 0.97, 0.97),
+                        textures={
+                            PZ: loads.plates_top(lw, ld, cols, rows),
+                            PX: side,
+                            NX: side,
+                            PY: loads.plates_side(lw, sh, cols),
+                            NY: loads.plates_side(lw, sh, cols),
+                        },
+                    )
+                )
                 continue
             # Two wrap packs at one end, peel pouches at the other.
             pw, pd = w * 0.42, d * 0.45
             for k, lx in enumerate((-w / 4, w / 4)):
                 top = loads.wrap_pack_top(pw, pd)
                 side = loads.wrap_pack_side(pw, 0.1)
-                out.append(f.box(lx, -d / 4, pw - 0.02, pd, z, z + 0.1, hex_color("#3b7dd8"),
-                                 textures={PZ: top, NY: side, PY: side}))
+                out.append(
+                    f.box(
+                        lx,
+                        -d / 4,
+                        pw - 0.02,
+                        pd,
+                        z,
+                        z + 0.1,
+                        hex_color("#3b7dd8"),
+                        textures={PZ: top, NY: side, PY: side},
+                    )
+                )
             for k in range(3):
                 pouch = np.asarray(loads.peel_pouch(w * 0.28, d * 0.42, (k + int(z * 10)) % 3))
-                out.append(f.box(-w / 3 + k * w / 3, d / 4, w * 0.28, d * 0.42, z, z + 0.012,
-                                 (0.93, 0.93, 0.94), textures={PZ: pouch}))
+                out.append(
+                    f.box(
+                        -w / 3 + k * w / 3,
+                        d / 4,
+                        w * 0.28,
+                        d * 0.42,
+                        z,
+                        z + 0.012,
+                        (0.93, 0.93, 0.94),
+                        textures={PZ: pouch},
+                    )
+                )
     elif load == "meals":
         h = 1.35
         doors = loads.cabinet_doors(d, h - 0.12)
         end = loads.cabinet_end(w, h - 0.12)
         out.append(
-            f.box(0, 0, w, d, 0.12, h, (0.8, 0.82, 0.85), faces={PZ: (0.74, 0.76, 0.8)},
-                  textures={PX: doors, NX: doors, PY: end, NY: end})
+            f.box(
+                0,
+                0,
+                w,
+                d,
+                0.12,
+                h,
+                (0.8, 0.82, 0.85),
+                faces={PZ: (0.74, 0.76, 0.8)},
+                textures={PX: doors, NX: doors, PY: end, NY: end},
+            )
         )
         out.append(f.box(0, 0, w + 0.04, d + 0.04, h, h + 0.03, (0.62, 0.65, 0.7)))  # top rim
         # Shut: a swing latch bar across the seam of both doors on each long side, and on the
         # top a tray of meals under domed plate covers (what the cabinet carries).
         for side in (-1, 1):
-            out.append(f.box(side * (w / 2 + 0.015), 0, 0.03, d * 0.34, 0.74, 0.78, (0.2, 0.21, 0.23)))
+            out.append(
+                f.box(side * (w / 2 + 0.015), 0, 0.03, d * 0.34, 0.74, 0.78, (0.2, 0.21, 0.23))
+            )
         out.append(f.box(0, 0, w * 0.85, d * 0.7, h + 0.03, h + 0.05, hex_color("#c8b27a")))
         for k in range(3):
             ly = -d * 0.22 + k * d * 0.22
@@ -432,8 +487,17 @@ def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             dr.rectangle((24, 8 + k * 14, 35, 10 + k * 14), fill=(90, 110, 130))
         tex = np.asarray(drawers)
         out.append(
-            f.box(0, 0, w, d, 0.12, 0.9, body, faces={PZ: hex_color("#b0c4d4")},
-                  textures={NY: tex, PY: tex})
+            f.box(
+                0,
+                0,
+                w,
+                d,
+                0.12,
+                0.9,
+                body,
+                faces={PZ: hex_color("#b0c4d4")},
+                textures={NY: tex, PY: tex},
+            )
         )
         for _ in range(4):
             lx, ly = rng.uniform(-w * 0.3, w * 0.3), rng.uniform(-d * 0.35, d * 0.35)
@@ -454,11 +518,26 @@ def draw_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         out.append(f.box(0, 0, w, d, 0, 0.4, color, faces={PZ: (0.25, 0.18, 0.1)}))
         flap = tuple(c * 0.85 for c in color)
         for side in (-1, 1):
-            out.append(Box(f.p(side * (w / 2 + 0.06), 0, 0.44), tilt_matrix(f.yaw + 90, side * 60),
-                           np.array([d / 2, 0.005, 0.12]), flap))
+            out.append(
+                Box(
+                    f.p(side * (w / 2 + 0.06), 0, 0.44),
+                    tilt_matrix(f.yaw + 90, side * 60),
+                    np.array([d / 2, 0.005, 0.12]),
+                    flap,
+                )
+            )
         for k in range(3):
-            out.append(f.box(-w / 4 + k * w / 4, 0, 0.08, d * 0.6, 0.3, 0.46,
-                             [(0.85, 0.2, 0.2), (0.2, 0.45, 0.85), (0.95, 0.8, 0.2)][k]))
+            out.append(
+                f.box(
+                    -w / 4 + k * w / 4,
+                    0,
+                    0.08,
+                    d * 0.6,
+                    0.3,
+                    0.46,
+                    [(0.85, 0.2, 0.2), (0.2, 0.45, 0.85), (0.95, 0.8, 0.2)][k],
+                )
+            )
     else:
         out.append(f.box(0, 0, w, d, 0, 0.4, color, textures={PZ: np.asarray(top)}))
     shadow(canvas, f, w + 0.12, d + 0.12, 130)
@@ -488,7 +567,9 @@ def draw_spill(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         a = rng.uniform(0, 2 * math.pi)
         r = rng.uniform(0.55, 0.85)
         x, y = f.xy(math.cos(a) * w * r, math.sin(a) * d * r)
-        drop = blob(x, y, rng.uniform(0.05, 0.14), rng.uniform(0.05, 0.12), 0, prop.seed + k, points=10)
+        drop = blob(
+            x, y, rng.uniform(0.05, 0.14), rng.uniform(0.05, 0.12), 0, prop.seed + k, points=10
+        )
         if across and not _inside_across(f, x, y):
             continue
         if substance == "oil":
@@ -519,20 +600,50 @@ def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     canvas.shadow_draw.line(
         canvas.pts([(x + 0.01, y - 0.01) for x, y in pts]), fill=150, width=width + 2, joint="curve"
     )
-    canvas.draw.line(canvas.pts(pts), fill=(*shade(color, 0.4), 255), width=width + 2, joint="curve")
+    canvas.draw.line(
+        canvas.pts(pts), fill=(*shade(color, 0.4), 255), width=width + 2, joint="curve"
+    )
     canvas.draw.line(canvas.pts(pts), fill=(*color, 255), width=width, joint="curve")
     if prop.get("taped", False):
         for k in range(1, 5):
             lx = -w / 2 + w * k / 5
             ly = amp * math.sin(2 * math.pi * 1.3 * k / 5 + phase)
-            canvas.polygon(f.rect(lx, ly, 0.12, 0.3), fill=(150, 150, 150, 255), outline=(110, 110, 110), width=2)
+            canvas.polygon(
+                f.rect(lx, ly, 0.12, 0.3),
+                fill=(150, 150, 150, 255),
+                outline=(110, 110, 110),
+                width=2,
+            )
     end_y = amp * math.sin(2 * math.pi * 1.3 + phase)
     if prop.get("lamp", False):
-        out.append(f.box(w / 2 + 0.2, end_y, 0.45, 0.45, 0, 0.72, hex_color("#6b4a2e"),
-                         faces={PZ: hex_color("#b07d4f")}))
+        out.append(
+            f.box(
+                w / 2 + 0.2,
+                end_y,
+                0.45,
+                0.45,
+                0,
+                0.72,
+                hex_color("#6b4a2e"),
+                faces={PZ: hex_color("#b07d4f")},
+            )
+        )
         out.append(f.cyl(w / 2 + 0.2, end_y, 0.06, 0.06, 0.72, 0.76, (0.2, 0.2, 0.2)))
-        out.append(f.rod((w / 2 + 0.2, end_y, 0.76), (w / 2 + 0.2, end_y, 1.0), 0.025, (0.2, 0.2, 0.2)))
-        out.append(f.cyl(w / 2 + 0.2, end_y, 0.15, 0.15, 0.95, 1.12, hex_color("#f3d98a"), top=hex_color("#fff4c8")))
+        out.append(
+            f.rod((w / 2 + 0.2, end_y, 0.76), (w / 2 + 0.2, end_y, 1.0), 0.025, (0.2, 0.2, 0.2))
+        )
+        out.append(
+            f.cyl(
+                w / 2 + 0.2,
+                end_y,
+                0.15,
+                0.15,
+                0.95,
+                1.12,
+                hex_color("#f3d98a"),
+                top=hex_color("#fff4c8"),
+            )
+        )
     else:
         out.append(f.box(w / 2, end_y, 0.12, 0.07, 0, 0.05, hex_color("#ff6f00")))
     sy = amp * math.sin(phase)
@@ -548,11 +659,20 @@ def draw_cable(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             dp.rectangle((ox + 11, 15, ox + 13, 21), fill=(30, 30, 30))
         tex = np.asarray(plate)
         # 1.5 times a real plate's size, so that it shows from the aisle's cameras.
-        out.append(f.box(-w / 2 + 0.015, sy, 0.03, 0.36, 0.28, 0.52, (0.96, 0.96, 0.94),
-                         textures={PX: tex}))
+        out.append(
+            f.box(
+                -w / 2 + 0.015, sy, 0.03, 0.36, 0.28, 0.52, (0.96, 0.96, 0.94), textures={PX: tex}
+            )
+        )
         out.append(f.box(-w / 2 + 0.07, sy - 0.08, 0.08, 0.06, 0.36, 0.44, (0.1, 0.1, 0.1)))
-        out.append(f.rod((-w / 2 + 0.1, sy - 0.08, 0.4), (-w / 2 + 0.14, sy, 0.02), 0.025,
-                         tuple(c / 255 for c in color)))
+        out.append(
+            f.rod(
+                (-w / 2 + 0.1, sy - 0.08, 0.4),
+                (-w / 2 + 0.14, sy, 0.02),
+                0.025,
+                tuple(c / 255 for c in color),
+            )
+        )
         return
     # The socket: a white face plate on the wall end.
     out.append(
@@ -684,7 +804,9 @@ def detail_corners(prop: Prop) -> np.ndarray:
     boxes = [s.corners() for s in solids]
     if pose == "lying":
         a = math.radians(prop.rotation)
-        along = lambda pts: -(pts[:, 0] - prop.xy[0]) * math.sin(a) + (pts[:, 1] - prop.xy[1]) * math.cos(a)  # noqa: E731
+        along = lambda pts: (
+            -(pts[:, 0] - prop.xy[0]) * math.sin(a) + (pts[:, 1] - prop.xy[1]) * math.cos(a)
+        )  # noqa: E731
         boxes = [b for b in boxes if along(b).mean() > -0.05]  # not the belly and legs
     elif pose not in ("crouching", "kneeling"):
         top = max(float(b[:, 2].max()) for b in boxes)

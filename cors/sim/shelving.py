@@ -44,7 +44,10 @@ def _can(dr: ImageDraw.ImageDraw, x0, y0, x1, y1, c, rng) -> None:
     dr.rectangle((x0, y0, x1, y0 + rim), fill=(200, 202, 206))
     dr.rectangle((x0, y1 - rim, x1, y1), fill=(170, 172, 176))
     band = y0 + (y1 - y0) * 0.35
-    dr.ellipse((x0 + (x1 - x0) * 0.2, band, x1 - (x1 - x0) * 0.2, band + (x1 - x0) * 0.6), fill=(250, 248, 240))
+    dr.ellipse(
+        (x0 + (x1 - x0) * 0.2, band, x1 - (x1 - x0) * 0.2, band + (x1 - x0) * 0.6),
+        fill=(250, 248, 240),
+    )
     dr.line((x0, y0 + rim, x0, y1 - rim), fill=shade(c, 0.6))
 
 
@@ -52,8 +55,10 @@ def _carton(dr: ImageDraw.ImageDraw, x0, y0, x1, y1, c, rng) -> None:
     dr.rectangle((x0, y0, x1, y1), fill=c, outline=shade(c, 0.6))
     m = (x1 - x0) * 0.15
     dr.rectangle((x0 + m, y0 + (y1 - y0) * 0.3, x1 - m, y1 - (y1 - y0) * 0.2), fill=shade(c, 1.45))
-    dr.ellipse((x0 + m * 1.6, y0 + (y1 - y0) * 0.38, x1 - m * 1.6, y1 - (y1 - y0) * 0.3),
-               fill=rng.choice(PALETTE))
+    dr.ellipse(
+        (x0 + m * 1.6, y0 + (y1 - y0) * 0.38, x1 - m * 1.6, y1 - (y1 - y0) * 0.3),
+        fill=rng.choice(PALETTE),
+    )
     dr.rectangle((x0, y0, x1, y0 + (y1 - y0) * 0.12), fill=shade(c, 0.75))
 
 
@@ -64,11 +69,20 @@ def _bottle(dr: ImageDraw.ImageDraw, x0, y0, x1, y1, c, rng) -> None:
     shoulder = y0 + h * 0.35
     dr.rectangle((cx - neck * 1.1, y0, cx + neck * 1.1, y0 + h * 0.08), fill=rng.choice(PALETTE))
     dr.rectangle((cx - neck, y0 + h * 0.08, cx + neck, shoulder), fill=shade(c, 0.85))
-    dr.polygon([(cx - neck, shoulder - h * 0.08), (cx + neck, shoulder - h * 0.08),
-                (x1, shoulder + h * 0.05), (x0, shoulder + h * 0.05)], fill=shade(c, 0.85))
+    dr.polygon(
+        [
+            (cx - neck, shoulder - h * 0.08),
+            (cx + neck, shoulder - h * 0.08),
+            (x1, shoulder + h * 0.05),
+            (x0, shoulder + h * 0.05),
+        ],
+        fill=shade(c, 0.85),
+    )
     dr.rectangle((x0, shoulder + h * 0.05, x1, y1), fill=shade(c, 0.85))
     dr.rectangle((x0, y0 + h * 0.55, x1, y0 + h * 0.85), fill=(248, 244, 232))
-    dr.rectangle((x0 + w * 0.25, y0 + h * 0.6, x1 - w * 0.25, y0 + h * 0.8), fill=rng.choice(PALETTE))
+    dr.rectangle(
+        (x0 + w * 0.25, y0 + h * 0.6, x1 - w * 0.25, y0 + h * 0.8), fill=rng.choice(PALETTE)
+    )
 
 
 def _packet(dr: ImageDraw.ImageDraw, x0, y0, x1, y1, c, rng) -> None:
@@ -83,8 +97,13 @@ def _packet(dr: ImageDraw.ImageDraw, x0, y0, x1, y1, c, rng) -> None:
 
 def _jar(dr: ImageDraw.ImageDraw, x0, y0, x1, y1, c, rng) -> None:
     w, h = x1 - x0, y1 - y0
-    dr.rectangle((x0 + w * 0.1, y0, x1 - w * 0.1, y0 + h * 0.18), fill=rng.choice([(200, 40, 40), (230, 200, 60), (40, 40, 40)]))
-    dr.rounded_rectangle((x0, y0 + h * 0.18, x1, y1), radius=max(1, int(w * 0.2)), fill=shade(c, 0.7))
+    dr.rectangle(
+        (x0 + w * 0.1, y0, x1 - w * 0.1, y0 + h * 0.18),
+        fill=rng.choice([(200, 40, 40), (230, 200, 60), (40, 40, 40)]),
+    )
+    dr.rounded_rectangle(
+        (x0, y0 + h * 0.18, x1, y1), radius=max(1, int(w * 0.2)), fill=shade(c, 0.7)
+    )
     dr.rectangle((x0, y0 + h * 0.45, x1, y0 + h * 0.8), fill=(245, 240, 225))
 
 
@@ -128,8 +147,10 @@ def grocery_face(seed: int, length_m: float, height_m: float) -> np.ndarray:
                 tag = TAG_SALE if rng.random() < 0.15 else TAG
                 tx = start + 2
                 dr.rectangle((tx, floor - lip + 2, tx + 0.07 * PPM, floor - 2), fill=tag)
-                dr.rectangle((tx + 2, floor - lip * 0.45, tx + 0.05 * PPM, floor - lip * 0.3),
-                             fill=(40, 40, 40))
+                dr.rectangle(
+                    (tx + 2, floor - lip * 0.45, tx + 0.05 * PPM, floor - lip * 0.3),
+                    fill=(40, 40, 40),
+                )
             x += rng.uniform(0.01, 0.04) * PPM
         dr.rectangle((0, floor - lip, w, floor), outline=LIP, width=2)
         dr.line((0, floor, w, floor), fill=(120, 124, 130), width=2)
@@ -185,8 +206,11 @@ def shelf_top(seed: int, w_m: float, d_m: float, ppm: int = 48) -> Image.Image:
                     for j in range(int(dd // (2 * r))):
                         cx = (t + r + 2 * r * i) if along_x else (a0 + r + 2 * r * j)
                         cy = (a0 + r + 2 * r * j) if along_x else (t + r + 2 * r * i)
-                        dr.ellipse((cx - r * 0.9, cy - r * 0.9, cx + r * 0.9, cy + r * 0.9),
-                                   fill=(205, 207, 212), outline=(130, 130, 135))
+                        dr.ellipse(
+                            (cx - r * 0.9, cy - r * 0.9, cx + r * 0.9, cy + r * 0.9),
+                            fill=(205, 207, 212),
+                            outline=(130, 130, 135),
+                        )
             else:
                 dr.rectangle(rect, fill=c, outline=shade(c, 0.6))
             t += size + rng.uniform(0.02, 0.1) * ppm

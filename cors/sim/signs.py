@@ -64,8 +64,11 @@ def draw_wall_sign(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         # A board on the wall above head height (hung there by cors.sim.fitting), leaning
         # out a little at the top so that an overhead camera reads it.
         board = Box(
-            f.p(0, 0, 2.05 if prop.get("on_wall") else 1.55), tilt_matrix(f.yaw, 12), np.array([w / 2, 0.015, ph / 2]),
-            hex_color(color), textures={NY: face},
+            f.p(0, 0, 2.05 if prop.get("on_wall") else 1.55),
+            tilt_matrix(f.yaw, 12),
+            np.array([w / 2, 0.015, ph / 2]),
+            hex_color(color),
+            textures={NY: face},
         )
         out.append(board)
         box_text(canvas, prop, board, NY, text, glyph, rows)
@@ -105,12 +108,17 @@ def draw_floor_sticker(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     border = max(2, pw // 25)
     round_ = abs(w - d) < 0.15 * max(w, d)
     if round_:
-        dr.ellipse((0, 0, pw - 1, ph - 1), fill=(*color, 255), outline=(255, 255, 255, 255), width=border)
+        dr.ellipse(
+            (0, 0, pw - 1, ph - 1), fill=(*color, 255), outline=(255, 255, 255, 255), width=border
+        )
         box = [pw * 0.16, ph * 0.25, pw * 0.84, ph * 0.75]
     else:
         dr.rounded_rectangle(
-            (0, 0, pw - 1, ph - 1), radius=min(pw, ph) // 6, fill=(*color, 255),
-            outline=(255, 255, 255, 255), width=border,
+            (0, 0, pw - 1, ph - 1),
+            radius=min(pw, ph) // 6,
+            fill=(*color, 255),
+            outline=(255, 255, 255, 255),
+            width=border,
         )
         box = [border * 2, border * 2, pw - border * 2, ph - border * 2]
     t = max(3, int(min(pw, ph) * 0.07))
@@ -128,8 +136,14 @@ def draw_floor_sticker(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         tip = (cx + ux * half, cy + uy * half)
         back = (tip[0] - ux * t * 3.5, tip[1] - uy * t * 3.5)
         dr.line((cx - ux * half, cy - uy * half, *back), fill=fg, width=int(t * 1.3))
-        dr.polygon([tip, (back[0] - uy * t * 2.4, back[1] + ux * t * 2.4),
-                    (back[0] + uy * t * 2.4, back[1] - ux * t * 2.4)], fill=fg)
+        dr.polygon(
+            [
+                tip,
+                (back[0] - uy * t * 2.4, back[1] + ux * t * 2.4),
+                (back[0] + uy * t * 2.4, back[1] - ux * t * 2.4),
+            ],
+            fill=fg,
+        )
         box[1] = cy + max(abs(uy) * half, t * 2.4) + t
     elif arrow in ("left", "right"):  # the arrow under the words
         ay = box[3] - t * 2
@@ -166,8 +180,12 @@ def hazard_symbol(kind: str, size: int) -> Image.Image:
         for sx in (-1, 1):
             x = c + sx * r * 0.28
             dr.polygon(
-                [(x - r * 0.1, c - r * 0.55), (x + r * 0.06, c - r * 0.62),
-                 (x + r * 0.12, c - r * 0.3), (x - r * 0.04, c - r * 0.24)],
+                [
+                    (x - r * 0.1, c - r * 0.55),
+                    (x + r * 0.06, c - r * 0.62),
+                    (x + r * 0.12, c - r * 0.3),
+                    (x - r * 0.04, c - r * 0.24),
+                ],
                 fill=dark,
             )
             for k in range(2):
@@ -180,7 +198,9 @@ def hazard_symbol(kind: str, size: int) -> Image.Image:
         dr.rectangle((c + r * 0.1, c + r * 0.18, c + r * 0.5, c + r * 0.3), fill=dark)  # bar
         dr.rectangle((c - r * 0.55, c + r * 0.36, c + r * 0.55, c + r * 0.42), fill=dark)
     else:
-        fit_text(dr, "!", (int(c - r / 3), int(c - r * 0.7), int(c + r / 3), int(c + r * 0.5)), dark)
+        fit_text(
+            dr, "!", (int(c - r / 3), int(c - r * 0.7), int(c + r / 3), int(c + r * 0.5)), dark
+        )
     return img
 
 
@@ -197,7 +217,11 @@ def _biohazard(dr: ImageDraw.ImageDraw, cx: float, cy: float, r: float, color) -
         ox, oy = cx + math.cos(a) * r * 0.6, cy - math.sin(a) * r * 0.6
         rr = r * 0.33
         dr.ellipse((ox - rr, oy - rr, ox + rr, oy + rr), fill=bg)
-    dr.ellipse((cx - r * 0.33, cy - r * 0.33, cx + r * 0.33, cy + r * 0.33), outline=color, width=max(2, int(r * 0.1)))
+    dr.ellipse(
+        (cx - r * 0.33, cy - r * 0.33, cx + r * 0.33, cy + r * 0.33),
+        outline=color,
+        width=max(2, int(r * 0.1)),
+    )
     dr.ellipse((cx - r * 0.12, cy - r * 0.12, cx + r * 0.12, cy + r * 0.12), fill=bg)
 
 
@@ -214,12 +238,19 @@ def _label_face(
         s = int(min(h * 0.95, w * 0.42))
         sym = hazard_symbol(symbol, s)
         img.alpha_composite(sym, (int(w * 0.03), (h - s) // 2))
-        glyph = fit_text(dr, text, (int(w * 0.03) + s, int(h * 0.05), w - int(w * 0.02), int(h * 0.95)), text_color_on(bg))
+        glyph = fit_text(
+            dr,
+            text,
+            (int(w * 0.03) + s, int(h * 0.05), w - int(w * 0.02), int(h * 0.95)),
+            text_color_on(bg),
+        )
     elif symbol != "none":
         s = int(min(w, h) * 0.95)
         img.alpha_composite(hazard_symbol(symbol, s), ((w - s) // 2, (h - s) // 2))
     elif text:
-        glyph = fit_text(dr, text, (int(w * 0.05), int(h * 0.1), int(w * 0.95), int(h * 0.9)), text_color_on(bg))
+        glyph = fit_text(
+            dr, text, (int(w * 0.05), int(h * 0.1), int(w * 0.95), int(h * 0.9)), text_color_on(bg)
+        )
     else:
         dr.rectangle((0, h * 0.45, w, h * 0.55), fill=(205, 180, 140, 255))
     return np.asarray(img.convert("RGB")), glyph, h
@@ -256,9 +287,15 @@ def draw_fallen_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         canvas.wet_draw.polygon(canvas.pts(outline), fill=200)
         for _ in range(3):
             bx, by = f.xy(w / 2 + rng.uniform(0.2, 0.9), rng.uniform(-0.4, 0.4))
-            out.append(Cylinder(bx, by, 0.05, 0.05, 0, 0.2, (0.92, 0.92, 0.9), top=(1.0, 0.55, 0.0)))
+            out.append(
+                Cylinder(bx, by, 0.05, 0.05, 0, 0.2, (0.92, 0.92, 0.9), top=(1.0, 0.55, 0.0))
+            )
     elif contents == "products":
         for _ in range(9):
             lx, ly = w / 2 + rng.uniform(0.1, 0.9), rng.uniform(-0.5, 0.5)
-            c = rng.choice([(0.85, 0.2, 0.2), (0.2, 0.45, 0.85), (0.95, 0.8, 0.2), (0.3, 0.7, 0.35)])
-            out.append(Box.on_floor(*f.xy(lx, ly), 0.14, 0.09, 0, 0.06, c, yaw=f.yaw + rng.uniform(0, 180)))
+            c = rng.choice(
+                [(0.85, 0.2, 0.2), (0.2, 0.45, 0.85), (0.95, 0.8, 0.2), (0.3, 0.7, 0.35)]
+            )
+            out.append(
+                Box.on_floor(*f.xy(lx, ly), 0.14, 0.09, 0, 0.06, c, yaw=f.yaw + rng.uniform(0, 180))
+            )

@@ -124,7 +124,9 @@ def text_panel(
     picture: str = "",
 ) -> np.ndarray:
     """A sign face: ``text`` on ``bg``, optionally under a warning triangle or a mop picture."""
-    return text_panel_glyph(text, size_px, bg, fg=fg, border=border, warning=warning, picture=picture)[0]
+    return text_panel_glyph(
+        text, size_px, bg, fg=fg, border=border, warning=warning, picture=picture
+    )[0]
 
 
 def text_panel_glyph(
@@ -173,7 +175,9 @@ def text_panel_glyph(
     return np.asarray(img), glyph
 
 
-def mop_pictogram(draw: ImageDraw.ImageDraw, center: tuple[float, float], s: float, fg: RGB) -> None:
+def mop_pictogram(
+    draw: ImageDraw.ImageDraw, center: tuple[float, float], s: float, fg: RGB
+) -> None:
     """The "cleaning in progress" pictogram in an ``s``-pixel square: a person mopping (head,
     leaning body, both hands on the handle), the mop's fringed head on the floor, a bucket
     beside it."""
@@ -198,14 +202,24 @@ def mop_pictogram(draw: ImageDraw.ImageDraw, center: tuple[float, float], s: flo
         hand = (top[0] + (mop[0] - top[0]) * t, top[1] + (mop[1] - top[1]) * t)
         draw.line((*shoulder, *hand), fill=fg, width=lw)
     head_w = r * 0.22
-    draw.rectangle((mop[0] - head_w / 2, mop[1] - lw, mop[0] + head_w / 2, mop[1] + lw / 2), fill=fg)
+    draw.rectangle(
+        (mop[0] - head_w / 2, mop[1] - lw, mop[0] + head_w / 2, mop[1] + lw / 2), fill=fg
+    )
     for k in range(7):  # the strands, fanning out on the floor
         x = mop[0] - head_w / 2 + head_w * k / 6
         draw.line((x, mop[1], mop[0] + r * 0.09 * (k - 3), floor), fill=fg, width=max(1, lw - 1))
     # the bucket with its wringer, at the right
     bx0, bx1, by0 = cx + r * 0.55, cx + r * 0.95, floor - r * 0.42
-    draw.polygon([(bx0, by0), (bx1, by0), (bx1 - r * 0.05, floor), (bx0 + r * 0.05, floor)], fill=fg)
-    draw.arc((bx0 + r * 0.04, by0 - r * 0.22, bx1 - r * 0.04, by0 + r * 0.16), 180, 360, fill=fg, width=max(1, lw // 2))
+    draw.polygon(
+        [(bx0, by0), (bx1, by0), (bx1 - r * 0.05, floor), (bx0 + r * 0.05, floor)], fill=fg
+    )
+    draw.arc(
+        (bx0 + r * 0.04, by0 - r * 0.22, bx1 - r * 0.04, by0 + r * 0.16),
+        180,
+        360,
+        fill=fg,
+        width=max(1, lw // 2),
+    )
 
 
 @dataclass

@@ -39,8 +39,13 @@ def _occupant(prop: Prop, out: Out, canvas: Canvas, xy, rotation: float, z: floa
     if role == "none":
         return
     person = Prop(
-        "person", xy, (0.5, 0.35), rotation,
-        {"pose": "lying", "role": role, "eyes": prop.get("eyes", "closed")}, prop.seed, prop.index,
+        "person",
+        xy,
+        (0.5, 0.35),
+        rotation,
+        {"pose": "lying", "role": role, "eyes": prop.get("eyes", "closed")},
+        prop.seed,
+        prop.index,
     )
     sub: Out = []
     draw_person(person, Frame(person), sub, Canvas((0, 0, 1, 1), 1))
@@ -103,7 +108,9 @@ def draw_curtain(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     tex = np.asarray(pleats)
     cloth = tuple(c / 255 for c in color)
     if frac >= 1.0:
-        out.append(f.box(-w / 2 + cw / 2, 0, cw, 0.06, 0.35, 2.2, cloth, textures={NY: tex, PY: tex}))
+        out.append(
+            f.box(-w / 2 + cw / 2, 0, cw, 0.06, 0.35, 2.2, cloth, textures={NY: tex, PY: tex})
+        )
     else:
         # Drawn back: the cloth bunched in deep folds on its part of the rail (panels
         # turned in and out like an accordion), the rail's rest bare with its empty rings.
@@ -113,10 +120,15 @@ def draw_curtain(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             cx, cy = f.xy(-w / 2 + pw * (k + 0.5), 0)
             turn = 40 if k % 2 else -40
             tone = cloth if k % 2 else tuple(c * 0.8 for c in cloth)
-            out.append(Box.on_floor(cx, cy, pw / math.cos(math.radians(40)), 0.03, 0.35, 2.2,
-                                    tone, yaw=f.yaw + turn))
+            out.append(
+                Box.on_floor(
+                    cx, cy, pw / math.cos(math.radians(40)), 0.03, 0.35, 2.2, tone, yaw=f.yaw + turn
+                )
+            )
         for k in range(int((w - cw) / 0.15)):
-            out.append(f.cyl(-w / 2 + cw + 0.08 + 0.15 * k, 0, 0.02, 0.02, 2.18, 2.24, (0.6, 0.62, 0.66)))
+            out.append(
+                f.cyl(-w / 2 + cw + 0.08 + 0.15 * k, 0, 0.02, 0.02, 2.18, 2.24, (0.6, 0.62, 0.66))
+            )
     shadow(canvas, f, cw, 0.3, 60, lx=-w / 2 + cw / 2)
 
 
@@ -130,43 +142,94 @@ def draw_till(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     bx, bw = (belt_x0 + belt_x1) / 2, belt_x1 - belt_x0
     out.append(f.box(bx, 0.04, bw, d * 0.5, 0.88, 0.905, (0.1, 0.1, 0.1)))
     for k in range(3):  # the belt's dividing bars and its rollers' lines
-        out.append(f.box(belt_x0 + bw * (k + 0.5) / 3, 0.04, 0.015, d * 0.5, 0.905, 0.91, (0.22, 0.22, 0.22)))
+        out.append(
+            f.box(
+                belt_x0 + bw * (k + 0.5) / 3, 0.04, 0.015, d * 0.5, 0.905, 0.91, (0.22, 0.22, 0.22)
+            )
+        )
     rng = random.Random(prop.seed)
     goods = ["#e53935", "#fdd835", "#43a047", "#1e88e5", "#fb8c00", "#f5f5f5"]
     x = belt_x0 + 0.08
     while x < belt_x1 - 0.1:  # groceries on the belt: cartons, a bottle, a tin
         c = hex_color(rng.choice(goods))
         if rng.random() < 0.3:
-            out.append(f.cyl(x, 0.04 + rng.uniform(-0.06, 0.06), 0.04, 0.04, 0.905, 1.14, c, top=(0.9, 0.9, 0.9)))
+            out.append(
+                f.cyl(
+                    x,
+                    0.04 + rng.uniform(-0.06, 0.06),
+                    0.04,
+                    0.04,
+                    0.905,
+                    1.14,
+                    c,
+                    top=(0.9, 0.9, 0.9),
+                )
+            )
             x += 0.12
         else:
             gw, gh = rng.uniform(0.1, 0.16), rng.uniform(0.08, 0.2)
-            out.append(f.box(x, 0.04 + rng.uniform(-0.05, 0.05), gw, 0.1, 0.905, 0.905 + gh, c,
-                             faces={PZ: shade_f(c, 1.2)}))
+            out.append(
+                f.box(
+                    x,
+                    0.04 + rng.uniform(-0.05, 0.05),
+                    gw,
+                    0.1,
+                    0.905,
+                    0.905 + gh,
+                    c,
+                    faces={PZ: shade_f(c, 1.2)},
+                )
+            )
             x += gw + 0.05
     # The register on the cashier's side: a drawer base, a screen on a stem facing the cashier.
     rx = w * 0.25
     out.append(f.box(rx, -d * 0.28, 0.34, 0.26, 0.88, 1.0, (0.8, 0.8, 0.82)))
     out.append(f.box(rx, -d * 0.28 - 0.13, 0.3, 0.01, 0.9, 0.98, (0.55, 0.55, 0.58)))
     out.append(f.rod((rx, -d * 0.25, 1.0), (rx, -d * 0.25, 1.16), 0.035, (0.2, 0.2, 0.2)))
-    out.append(Box(f.p(rx, -d * 0.27, 1.24), tilt_matrix(f.yaw, -15), np.array([0.15, 0.015, 0.11]),
-                   (0.18, 0.18, 0.2), faces={NY: hex_color("#4fa3e0")}))
-    out.append(Box(f.p(rx - 0.21, -d * 0.25, 0.93), tilt_matrix(f.yaw, -10), np.array([0.05, 0.1, 0.006]),
-                   (0.15, 0.15, 0.17)))  # the scanner window
+    out.append(
+        Box(
+            f.p(rx, -d * 0.27, 1.24),
+            tilt_matrix(f.yaw, -15),
+            np.array([0.15, 0.015, 0.11]),
+            (0.18, 0.18, 0.2),
+            faces={NY: hex_color("#4fa3e0")},
+        )
+    )
+    out.append(
+        Box(
+            f.p(rx - 0.21, -d * 0.25, 0.93),
+            tilt_matrix(f.yaw, -10),
+            np.array([0.05, 0.1, 0.006]),
+            (0.15, 0.15, 0.17),
+        )
+    )  # the scanner window
     # A card terminal on a stand at the customer's edge, its keys and screen up.
     out.append(f.rod((rx, d * 0.32, 0.88), (rx, d * 0.36, 1.0), 0.03, (0.2, 0.2, 0.2)))
-    out.append(Box(f.p(rx, d * 0.38, 1.03), tilt_matrix(f.yaw + 180, -40), np.array([0.05, 0.09, 0.02]),
-                   (0.1, 0.1, 0.11), faces={PZ: hex_color("#66bb6a")}))
+    out.append(
+        Box(
+            f.p(rx, d * 0.38, 1.03),
+            tilt_matrix(f.yaw + 180, -40),
+            np.array([0.05, 0.09, 0.02]),
+            (0.1, 0.1, 0.11),
+            faces={PZ: hex_color("#66bb6a")},
+        )
+    )
     # The bagging area: a lower shelf at the end with two open carrier bags on it, goods
     # standing up out of their open mouths, their handle loops up.
     gx = w / 2 - 0.2
     out.append(f.box(gx, 0.0, 0.36, d * 0.9, 0.78, 0.8, (0.75, 0.77, 0.8)))
     white = (0.97, 0.97, 0.95)
-    for j, (by, goods) in enumerate(((-d * 0.2, ("#43a047", "#e53935")), (d * 0.2, ("#fdd835", "#1e88e5")))):
+    for j, (by, goods) in enumerate(
+        ((-d * 0.2, ("#43a047", "#e53935")), (d * 0.2, ("#fdd835", "#1e88e5")))
+    ):
         out.append(f.box(gx, by, 0.26, 0.17, 0.8, 1.1, white, faces={PZ: (0.3, 0.27, 0.24)}))
-        out.append(f.box(gx, by, 0.28, 0.19, 1.08, 1.1, (0.88, 0.88, 0.86), faces={PZ: (0.3, 0.27, 0.24)}))
+        out.append(
+            f.box(gx, by, 0.28, 0.19, 1.08, 1.1, (0.88, 0.88, 0.86), faces={PZ: (0.3, 0.27, 0.24)})
+        )
         for k, c in enumerate(goods):
-            out.append(f.box(gx - 0.06 + k * 0.12, by, 0.08, 0.08, 1.0, 1.19 - 0.04 * j, hex_color(c)))
+            out.append(
+                f.box(gx - 0.06 + k * 0.12, by, 0.08, 0.08, 1.0, 1.19 - 0.04 * j, hex_color(c))
+            )
         for side in (-1, 1):  # a handle loop on each long rim, up from both ends
             y = by + side * 0.08
             out.append(f.rod((gx - 0.1, y, 1.1), (gx, y, 1.24), 0.014, (0.9, 0.9, 0.88)))
@@ -185,9 +248,17 @@ def draw_piano(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         dr.line((k * 2, 0, k * 2, 12), fill=(120, 120, 120))
         if k % 7 not in (2, 6):
             dr.rectangle((k * 2 + 1, 0, k * 2 + 2, 7), fill=(10, 10, 10))
-    out.append(f.box(0, d * 0.3, w * 0.92, d * 0.3, 0.7, 0.76, black, textures={PZ: np.asarray(keys)}))
-    out.append(Box(f.p(0, d * 0.15, 0.95), tilt_matrix(f.yaw, -15), np.array([0.3, 0.01, 0.12]),
-                   (0.95, 0.95, 0.92)))
+    out.append(
+        f.box(0, d * 0.3, w * 0.92, d * 0.3, 0.7, 0.76, black, textures={PZ: np.asarray(keys)})
+    )
+    out.append(
+        Box(
+            f.p(0, d * 0.15, 0.95),
+            tilt_matrix(f.yaw, -15),
+            np.array([0.3, 0.01, 0.12]),
+            (0.95, 0.95, 0.92),
+        )
+    )
     shadow(canvas, f, w + 0.1, d + 0.1, 130)
 
 
@@ -195,19 +266,32 @@ def draw_table(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     """A dining table with a cloth; ``items``: plates and glasses, a lamp, or a menu card."""
     w, d = prop.size
     items = prop.get("items", "plates")
-    out.append(f.box(0, 0, w, d, 0.72, 0.76, hex_color("#f1ede4"), faces={PZ: hex_color("#f7f3ea")}))
+    out.append(
+        f.box(0, 0, w, d, 0.72, 0.76, hex_color("#f1ede4"), faces={PZ: hex_color("#f7f3ea")})
+    )
     out.append(f.cyl(0, 0, 0.05, 0.05, 0, 0.72, (0.2, 0.15, 0.1)))
     out.append(f.cyl(0, 0, 0.25, 0.25, 0, 0.03, (0.2, 0.15, 0.1)))
     if items == "plates":
         for lx, ly in ((-w * 0.25, -d * 0.25), (w * 0.25, d * 0.25)):
-            out.append(f.cyl(lx, ly, 0.12, 0.12, 0.76, 0.78, (0.98, 0.98, 0.98), top=(0.92, 0.92, 0.9)))
+            out.append(
+                f.cyl(lx, ly, 0.12, 0.12, 0.76, 0.78, (0.98, 0.98, 0.98), top=(0.92, 0.92, 0.9))
+            )
             out.append(f.cyl(lx + 0.12, ly - 0.08, 0.03, 0.03, 0.76, 0.88, (0.8, 0.88, 0.92)))
     elif items == "lamp":
         out.append(f.cyl(0, 0, 0.06, 0.06, 0.76, 0.8, (0.2, 0.2, 0.2)))
         out.append(f.rod((0, 0, 0.8), (0, 0, 1.05), 0.025, (0.2, 0.2, 0.2)))
-        out.append(f.cyl(0, 0, 0.14, 0.14, 1.0, 1.16, hex_color("#f3d98a"), top=hex_color("#fff4c8")))
+        out.append(
+            f.cyl(0, 0, 0.14, 0.14, 1.0, 1.16, hex_color("#f3d98a"), top=hex_color("#fff4c8"))
+        )
     elif items == "menu":
-        out.append(Box(f.p(0, 0, 0.86), tilt_matrix(f.yaw, 10), np.array([0.08, 0.01, 0.1]), (0.5, 0.1, 0.1)))
+        out.append(
+            Box(
+                f.p(0, 0, 0.86),
+                tilt_matrix(f.yaw, 10),
+                np.array([0.08, 0.01, 0.1]),
+                (0.5, 0.1, 0.1),
+            )
+        )
     shadow(canvas, f, w + 0.1, d + 0.1, 100)
 
 
@@ -218,9 +302,20 @@ def draw_desk(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     for lx in (-w / 2 + 0.04, w / 2 - 0.04):
         out.append(f.box(lx, 0, 0.04, d * 0.9, 0, 0.72, (0.3, 0.3, 0.32)))
     if prop.get("laptop", True):
-        out.append(f.box(0, -0.05, 0.34, 0.24, 0.75, 0.77, (0.25, 0.26, 0.28), faces={PZ: (0.15, 0.15, 0.16)}))
-        out.append(Box(f.p(0, 0.09, 0.88), tilt_matrix(f.yaw, 15), np.array([0.17, 0.008, 0.11]),
-                       (0.25, 0.26, 0.28), faces={NY: hex_color("#5aa9e6")}))
+        out.append(
+            f.box(
+                0, -0.05, 0.34, 0.24, 0.75, 0.77, (0.25, 0.26, 0.28), faces={PZ: (0.15, 0.15, 0.16)}
+            )
+        )
+        out.append(
+            Box(
+                f.p(0, 0.09, 0.88),
+                tilt_matrix(f.yaw, 15),
+                np.array([0.17, 0.008, 0.11]),
+                (0.25, 0.26, 0.28),
+                faces={NY: hex_color("#5aa9e6")},
+            )
+        )
     shadow(canvas, f, w + 0.1, d + 0.1, 100)
 
 
@@ -233,7 +328,11 @@ def draw_host_desk(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     out.append(f.box(0, 0, w, d, 0, 0.08, dark))
     out.append(f.box(0, 0, w * 0.9, d * 0.8, 0.08, 1.0, wood, faces={PY: shade_f(wood, 1.15)}))
     for k in range(2):  # panels on the guests' face
-        out.append(f.box(0, d * 0.4 + 0.005, w * 0.7, 0.01, 0.2 + k * 0.4, 0.5 + k * 0.4, shade_f(wood, 0.75)))
+        out.append(
+            f.box(
+                0, d * 0.4 + 0.005, w * 0.7, 0.01, 0.2 + k * 0.4, 0.5 + k * 0.4, shade_f(wood, 0.75)
+            )
+        )
     top = Box(f.p(0, 0, 1.07), tilt_matrix(f.yaw, 15), np.array([w / 2, d / 2, 0.03]), dark)
     out.append(top)
     book = Image.new("RGB", (60, 40), (245, 240, 225))
@@ -242,10 +341,28 @@ def draw_host_desk(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     for row in range(6, 38, 5):  # rows of names and times: lines, not words
         dr.line((4, row, 26, row), fill=(90, 90, 100))
         dr.line((34, row, 56, row), fill=(90, 90, 100))
-    out.append(Box(f.p(0, 0, 1.105), tilt_matrix(f.yaw, 15), np.array([w * 0.32, d * 0.32, 0.006]),
-                   (0.96, 0.94, 0.88), textures={PZ: np.asarray(book)}))
+    out.append(
+        Box(
+            f.p(0, 0, 1.105),
+            tilt_matrix(f.yaw, 15),
+            np.array([w * 0.32, d * 0.32, 0.006]),
+            (0.96, 0.94, 0.88),
+            textures={PZ: np.asarray(book)},
+        )
+    )
     out.append(f.rod((w * 0.38, d * 0.3, 1.1), (w * 0.38, d * 0.3, 1.35), 0.02, (0.75, 0.65, 0.3)))
-    out.append(f.cyl(w * 0.38, d * 0.3, 0.07, 0.07, 1.32, 1.42, hex_color("#f3d98a"), top=hex_color("#fff4c8")))
+    out.append(
+        f.cyl(
+            w * 0.38,
+            d * 0.3,
+            0.07,
+            0.07,
+            1.32,
+            1.42,
+            hex_color("#f3d98a"),
+            top=hex_color("#fff4c8"),
+        )
+    )
     shadow(canvas, f, w + 0.1, d + 0.1, 130)
 
 
@@ -255,12 +372,21 @@ def draw_printer(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     grey, dark = (0.85, 0.86, 0.87), (0.35, 0.37, 0.4)
     out.append(f.box(0, 0, w, d, 0.05, 0.6, dark))
     for k in range(2):
-        out.append(f.box(0, d / 2, w * 0.9, 0.01, 0.12 + k * 0.22, 0.3 + k * 0.22, shade_f(dark, 1.3)))
+        out.append(
+            f.box(0, d / 2, w * 0.9, 0.01, 0.12 + k * 0.22, 0.3 + k * 0.22, shade_f(dark, 1.3))
+        )
     out.append(f.box(0, 0, w, d, 0.6, 1.0, grey))
     out.append(f.box(0, 0.02, w * 0.7, d * 0.6, 1.0, 1.01, (0.2, 0.2, 0.22)))
     out.append(f.box(0, 0.02, 0.21, 0.297, 1.01, 1.02, (0.99, 0.99, 0.99)))
-    out.append(Box(f.p(w * 0.3, d * 0.4, 1.02), tilt_matrix(f.yaw, -30), np.array([0.08, 0.01, 0.05]),
-                   (0.2, 0.2, 0.2), faces={PY: hex_color("#6fcf97")}))
+    out.append(
+        Box(
+            f.p(w * 0.3, d * 0.4, 1.02),
+            tilt_matrix(f.yaw, -30),
+            np.array([0.08, 0.01, 0.05]),
+            (0.2, 0.2, 0.2),
+            faces={PY: hex_color("#6fcf97")},
+        )
+    )
     shadow(canvas, f, w + 0.1, d + 0.1, 120)
 
 
@@ -278,8 +404,17 @@ def draw_pallet(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             for i in range(3):
                 for j in range(2):
                     c = shade_f(hex_color("#b58450"), rng.uniform(0.85, 1.05))
-                    out.append(f.box(-w / 3 + i * w / 3, -d / 4 + j * d / 2, w / 3 - 0.02, d / 2 - 0.02,
-                                     0.14 + layer * 0.35, 0.48 + layer * 0.35, c))
+                    out.append(
+                        f.box(
+                            -w / 3 + i * w / 3,
+                            -d / 4 + j * d / 2,
+                            w / 3 - 0.02,
+                            d / 2 - 0.02,
+                            0.14 + layer * 0.35,
+                            0.48 + layer * 0.35,
+                            c,
+                        )
+                    )
     shadow(canvas, f, w + 0.1, d + 0.1, 130)
 
 
@@ -292,7 +427,9 @@ def draw_luggage_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None
         for ly in (-d * 0.4, d * 0.4):
             out.append(f.cyl(lx, ly, 0.06, 0.06, 0, 0.18, (0.1, 0.1, 0.1)))
         out.append(f.rod((lx, -d / 2, 0.2), (lx, -d / 2 - 0.1, 1.05), 0.035, metal))
-    out.append(f.rod((-w / 2, -d / 2 - 0.1, 1.05), (w / 2, -d / 2 - 0.1, 1.05), 0.04, hex_color("#c62828")))
+    out.append(
+        f.rod((-w / 2, -d / 2 - 0.1, 1.05), (w / 2, -d / 2 - 0.1, 1.05), 0.04, hex_color("#c62828"))
+    )
     out.append(f.box(0, d * 0.1, w * 0.85, d * 0.6, 0.22, 0.5, hex_color("#1e3a5f")))
     out.append(f.box(0, d * 0.05, w * 0.75, d * 0.5, 0.5, 0.72, hex_color("#8e2430")))
     out.append(f.ell(0, d * 0.05, 0.8, w * 0.3, d * 0.18, 0.08, hex_color("#2f2f2f")))
@@ -304,7 +441,9 @@ def draw_suitcase(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     color = color_of(prop, "#37474f")
     out.append(f.box(0, 0, w, d, 0.05, 0.7, color))
     for k in range(3):
-        out.append(f.box(-w / 2 + w * (k + 1) / 4, d / 2, 0.02, 0.01, 0.08, 0.67, shade_f(color, 0.7)))
+        out.append(
+            f.box(-w / 2 + w * (k + 1) / 4, d / 2, 0.02, 0.01, 0.08, 0.67, shade_f(color, 0.7))
+        )
     out.append(f.rod((-0.08, 0, 0.7), (-0.08, 0, 0.95), 0.02, (0.2, 0.2, 0.2)))
     out.append(f.rod((0.08, 0, 0.7), (0.08, 0, 0.95), 0.02, (0.2, 0.2, 0.2)))
     out.append(f.rod((-0.09, 0, 0.95), (0.09, 0, 0.95), 0.03, (0.15, 0.15, 0.15)))
@@ -325,13 +464,21 @@ def _liquid(canvas: Canvas, center, w, d, yaw, seed, color, clear: bool) -> None
         canvas.wet_draw.polygon(canvas.pts(outline), fill=130)
 
 
-def _leak(prop: Prop, f: Frame, canvas: Canvas, mouth_lx: float, length: float, width: float) -> None:
+def _leak(
+    prop: Prop, f: Frame, canvas: Canvas, mouth_lx: float, length: float, width: float
+) -> None:
     """With ``leaking``: the named liquid runs out of the mouth (local ``+x``) onto the floor."""
     name = prop.get("leaking", "none")
     if name == "none":
         return
-    liquids.stream(canvas, f.xy(mouth_lx, 0), f.xy(mouth_lx + length, 0), width,
-                   liquids.LIQUIDS[name], prop.seed)
+    liquids.stream(
+        canvas,
+        f.xy(mouth_lx, 0),
+        f.xy(mouth_lx + length, 0),
+        width,
+        liquids.LIQUIDS[name],
+        prop.seed,
+    )
 
 
 def draw_cup(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -342,14 +489,34 @@ def draw_cup(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     if prop.get("on_side", True):
         _leak(prop, f, canvas, r * 1.1, 0.35, 2.2 * r)
         out.append(f.rod((-r * 1.1, 0, r), (r * 1.05, 0, r), 1.7 * r, color))
-        out.append(Ellipsoid(f.p(0, 0, r), tilt_matrix(f.yaw, 0), np.array([r * 1.12, r, r]), color))
-        out.append(f.rod((-r * 1.15, 0, r), (-r * 1.05, 0, r), 1.6 * r, shade_f(color, 0.85)))  # base
-        out.append(Box(f.p(r * 1.07, 0, r), tilt_matrix(f.yaw + 90, 90), np.array([r * 1.0, r * 1.0, 0.004]),
-                       shade_f(color, 0.97)))  # the rim
-        out.append(Box(f.p(r * 1.09, 0, r), tilt_matrix(f.yaw + 90, 90), np.array([r * 0.8, r * 0.8, 0.004]),
-                       (0.3, 0.2, 0.12)))  # the dark inside
-        out.append(f.rod((-r * 0.5, r * 1.0, r * 1.3), (r * 0.5, r * 1.0, r * 1.3), r * 0.3, color))  # handle
-        out.append(f.rod((-r * 0.5, r * 0.7, r * 1.3), (-r * 0.5, r * 1.0, r * 1.3), r * 0.3, color))
+        out.append(
+            Ellipsoid(f.p(0, 0, r), tilt_matrix(f.yaw, 0), np.array([r * 1.12, r, r]), color)
+        )
+        out.append(
+            f.rod((-r * 1.15, 0, r), (-r * 1.05, 0, r), 1.6 * r, shade_f(color, 0.85))
+        )  # base
+        out.append(
+            Box(
+                f.p(r * 1.07, 0, r),
+                tilt_matrix(f.yaw + 90, 90),
+                np.array([r * 1.0, r * 1.0, 0.004]),
+                shade_f(color, 0.97),
+            )
+        )  # the rim
+        out.append(
+            Box(
+                f.p(r * 1.09, 0, r),
+                tilt_matrix(f.yaw + 90, 90),
+                np.array([r * 0.8, r * 0.8, 0.004]),
+                (0.3, 0.2, 0.12),
+            )
+        )  # the dark inside
+        out.append(
+            f.rod((-r * 0.5, r * 1.0, r * 1.3), (r * 0.5, r * 1.0, r * 1.3), r * 0.3, color)
+        )  # handle
+        out.append(
+            f.rod((-r * 0.5, r * 0.7, r * 1.3), (-r * 0.5, r * 1.0, r * 1.3), r * 0.3, color)
+        )
         out.append(f.rod((r * 0.5, r * 0.7, r * 1.3), (r * 0.5, r * 1.0, r * 1.3), r * 0.3, color))
     else:
         out.append(f.cyl(0, 0, r, r, 0, 2.2 * r, color, top=(0.3, 0.2, 0.12)))
@@ -362,14 +529,35 @@ def draw_bowl(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     r = max(prop.size) / 2
     color = color_of(prop, "#fafafa")
     if prop.get("upside_down", True):
-        canvas.polygon(blob(f.x, f.y, 2.1 * r, 2.1 * r, 0, 1, points=24, roughness=0.0),
-                       fill=(70, 60, 50, 200))  # the shade right under the rim
+        canvas.polygon(
+            blob(f.x, f.y, 2.1 * r, 2.1 * r, 0, 1, points=24, roughness=0.0), fill=(70, 60, 50, 200)
+        )  # the shade right under the rim
         out.append(f.cyl(0, 0, r, r, 0.0, r * 0.12, shade_f(color, 0.9), top=color))  # rim
         out.append(f.ell(0, 0, r * 0.1, r * 0.97, r * 0.97, r * 0.5, color))
-        out.append(f.cyl(0, 0, r * 0.42, r * 0.42, r * 0.45, r * 0.62, shade_f(color, 0.8),
-                         top=shade_f(color, 0.93)))  # foot ring
-        out.append(f.cyl(0, 0, r * 0.33, r * 0.33, r * 0.45, r * 0.625, shade_f(color, 0.88),
-                         top=shade_f(color, 0.84)))  # inside the ring
+        out.append(
+            f.cyl(
+                0,
+                0,
+                r * 0.42,
+                r * 0.42,
+                r * 0.45,
+                r * 0.62,
+                shade_f(color, 0.8),
+                top=shade_f(color, 0.93),
+            )
+        )  # foot ring
+        out.append(
+            f.cyl(
+                0,
+                0,
+                r * 0.33,
+                r * 0.33,
+                r * 0.45,
+                r * 0.625,
+                shade_f(color, 0.88),
+                top=shade_f(color, 0.84),
+            )
+        )  # inside the ring
     else:
         out.append(f.cyl(0, 0, r, r, 0, r * 0.5, color, top=(0.85, 0.45, 0.15)))
     if prop.get("spoon", False):  # a soup spoon dropped beside it (local +x)
@@ -401,10 +589,26 @@ def draw_bottle(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     if prop.get("on_side", True):
         _leak(prop, f, canvas, length / 2 + 2.2 * r, 0.4, 2.4 * r)
         if cracked:  # liquid from the crack, a broken-off piece beside it
-            liquids.stream(canvas, f.xy(0, r), f.xy(0.05, r + 0.25), 2.6 * r,
-                           liquids.LIQUIDS["water"] if not oil else liquids.LIQUIDS["oil"], prop.seed)
-            out.append(Box.on_floor(*f.xy(r * 1.5, r * 3.2), r * 1.4, r * 0.9, 0, 0.008,
-                                    color, yaw=f.yaw + 35, faces={PZ: shade_f(color, 1.05)}))
+            liquids.stream(
+                canvas,
+                f.xy(0, r),
+                f.xy(0.05, r + 0.25),
+                2.6 * r,
+                liquids.LIQUIDS["water"] if not oil else liquids.LIQUIDS["oil"],
+                prop.seed,
+            )
+            out.append(
+                Box.on_floor(
+                    *f.xy(r * 1.5, r * 3.2),
+                    r * 1.4,
+                    r * 0.9,
+                    0,
+                    0.008,
+                    color,
+                    yaw=f.yaw + 35,
+                    faces={PZ: shade_f(color, 1.05)},
+                )
+            )
         body = f.box(0, 0, length, 2 * r, 0, 2 * r, color, textures={PZ: tex, NY: tex, PY: tex})
         out.append(body)
         out.append(f.ell(length / 2, 0, r, r * 1.2, r, r, color))  # the shoulder
@@ -448,8 +652,20 @@ def draw_canister(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     dr.rectangle((6, 6, 24, 34), fill=(255, 140, 0))
     dr.rectangle((9, 12, 21, 16), fill=(20, 20, 20))
     if split:
-        gash = [(2, 20), (12, 14), (20, 24), (30, 13), (40, 25), (50, 15), (58, 21),
-                (50, 27), (40, 31), (30, 20), (20, 30), (12, 22)]
+        gash = [
+            (2, 20),
+            (12, 14),
+            (20, 24),
+            (30, 13),
+            (40, 25),
+            (50, 15),
+            (58, 21),
+            (50, 27),
+            (40, 31),
+            (30, 20),
+            (20, 30),
+            (12, 22),
+        ]
         dr.polygon(gash, fill=(15, 15, 15))
         name = prop.get("leaking", "none")
         liquid = liquids.LIQUIDS[name if name != "none" else "water"]
@@ -461,9 +677,19 @@ def draw_canister(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         for side, lean in ((-1, 0.9), (1, 0.85)):
             for k in range(3):
                 lx = -w * 0.6 + k * w * 0.6
-                out.append(Box(f.p(lx, side * d * 0.12, d + 0.012), tilt_matrix(f.yaw, side * 40),
-                               np.array([w * 0.28, 0.022, 0.004]), shade_f(color, lean)))
-    out.append(f.rod((-w * 0.4, -d * 0.3, d + 0.02), (w * 0.3, -d * 0.3, d + 0.02), 0.03, shade_f(color, 0.8)))
+                out.append(
+                    Box(
+                        f.p(lx, side * d * 0.12, d + 0.012),
+                        tilt_matrix(f.yaw, side * 40),
+                        np.array([w * 0.28, 0.022, 0.004]),
+                        shade_f(color, lean),
+                    )
+                )
+    out.append(
+        f.rod(
+            (-w * 0.4, -d * 0.3, d + 0.02), (w * 0.3, -d * 0.3, d + 0.02), 0.03, shade_f(color, 0.8)
+        )
+    )
     out.append(f.cyl(w * 0.85, 0, 0.03, 0.03, d * 0.3, d * 0.7, (0.9, 0.4, 0.1)))
     shadow(canvas, f, w * 1.8, d + 0.05, 110)
 
@@ -479,19 +705,28 @@ def draw_granules(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     ox = -w / 2 + 0.08
     for k, (rx, ry, rz) in enumerate(((0.16, 0.14, 0.05), (0.11, 0.1, 0.08), (0.06, 0.06, 0.1))):
         out.append(f.ell(ox + 0.05 * k, 0.0, 0.0, rx, ry, rz, shade_f(fc, 1.0 - 0.03 * k)))
-    canvas.polygon(blob(*f.xy(ox + 0.06, 0), 0.45, 0.36, f.yaw, prop.seed, roughness=0.3),
-                   fill=(*color, 255), outline=(*shade(color, 0.78), 255), width=2)
+    canvas.polygon(
+        blob(*f.xy(ox + 0.06, 0), 0.45, 0.36, f.yaw, prop.seed, roughness=0.3),
+        fill=(*color, 255),
+        outline=(*shade(color, 0.78), 255),
+        width=2,
+    )
     for _ in range(int(260 * w * d) + 80):
         t = rng.random() ** 0.8  # distance along the fan, denser near the mouth
         lx = ox + t * (w - 0.12)
         ly = rng.uniform(-1, 1) * (0.1 + t * d / 2)
         x, y = f.xy(lx, ly)
         s = rng.uniform(0.016, 0.026)
-        canvas.shadow_polygon(blob(x + s * 0.4, y - s * 0.4, s * 1.2, s * 1.2, 0, 1, points=8, roughness=0.0), 150)
-        canvas.polygon(blob(x, y, s, s, 0, 2, points=8, roughness=0.0),
-                       fill=(*shade(color, 0.82), 255))
-        canvas.polygon(blob(x - s * 0.12, y + s * 0.12, s * 0.6, s * 0.6, 0, 3, points=8, roughness=0.0),
-                       fill=(*color, 255))
+        canvas.shadow_polygon(
+            blob(x + s * 0.4, y - s * 0.4, s * 1.2, s * 1.2, 0, 1, points=8, roughness=0.0), 150
+        )
+        canvas.polygon(
+            blob(x, y, s, s, 0, 2, points=8, roughness=0.0), fill=(*shade(color, 0.82), 255)
+        )
+        canvas.polygon(
+            blob(x - s * 0.12, y + s * 0.12, s * 0.6, s * 0.6, 0, 3, points=8, roughness=0.0),
+            fill=(*color, 255),
+        )
     for k in range(6):  # the biggest pellets stand proud of the floor
         lx = ox + rng.uniform(0.15, w * 0.7)
         ly = rng.uniform(-d / 4, d / 4)
@@ -522,19 +757,55 @@ def draw_syringes(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         def at(t):
             return cx + ux * t * scale, cy + uy * t * scale
 
-        out.append(Box.on_floor(*at(0), 0.1 * scale, 0.022 * scale, 0, 0.022 * scale, (0.92, 0.95, 0.97),
-                                yaw=yaw, textures={PZ: tex}))
-        out.append(Box.on_floor(*at(-0.052), 0.008 * scale, 0.05 * scale, 0, 0.01, (0.95, 0.95, 0.95), yaw=yaw))
-        out.append(Box.on_floor(*at(-0.08), 0.06 * scale, 0.008 * scale, 0.006, 0.014, (0.85, 0.86, 0.88), yaw=yaw))
-        out.append(Box.on_floor(*at(-0.112), 0.008 * scale, 0.03 * scale, 0, 0.024, (0.2, 0.45, 0.9), yaw=yaw))
+        out.append(
+            Box.on_floor(
+                *at(0),
+                0.1 * scale,
+                0.022 * scale,
+                0,
+                0.022 * scale,
+                (0.92, 0.95, 0.97),
+                yaw=yaw,
+                textures={PZ: tex},
+            )
+        )
+        out.append(
+            Box.on_floor(
+                *at(-0.052), 0.008 * scale, 0.05 * scale, 0, 0.01, (0.95, 0.95, 0.95), yaw=yaw
+            )
+        )
+        out.append(
+            Box.on_floor(
+                *at(-0.08), 0.06 * scale, 0.008 * scale, 0.006, 0.014, (0.85, 0.86, 0.88), yaw=yaw
+            )
+        )
+        out.append(
+            Box.on_floor(
+                *at(-0.112), 0.008 * scale, 0.03 * scale, 0, 0.024, (0.2, 0.45, 0.9), yaw=yaw
+            )
+        )
         capped = k % 3 == 0
-        out.append(Box.on_floor(*at(0.055), 0.01 * scale, 0.012 * scale, 0.004, 0.016, (0.9, 0.9, 0.9), yaw=yaw))
+        out.append(
+            Box.on_floor(
+                *at(0.055), 0.01 * scale, 0.012 * scale, 0.004, 0.016, (0.9, 0.9, 0.9), yaw=yaw
+            )
+        )
         if capped:
-            out.append(Box.on_floor(*at(0.09), 0.06 * scale, 0.014 * scale, 0.003, 0.017, (1.0, 0.5, 0.0), yaw=yaw))
+            out.append(
+                Box.on_floor(
+                    *at(0.09), 0.06 * scale, 0.014 * scale, 0.003, 0.017, (1.0, 0.5, 0.0), yaw=yaw
+                )
+            )
         else:
-            out.append(Box.on_floor(*at(0.085), 0.055 * scale, 0.004, 0.008, 0.011, (0.45, 0.45, 0.5), yaw=yaw))
+            out.append(
+                Box.on_floor(
+                    *at(0.085), 0.055 * scale, 0.004, 0.008, 0.011, (0.45, 0.45, 0.5), yaw=yaw
+                )
+            )
         canvas.shadow_polygon(rotated_rect(*at(0.0), 0.2 * scale, 0.03 * scale, yaw), 110)
-        canvas.polygon(blob(*at(0.03), 0.05, 0.03, yaw, prop.seed + k, points=10), fill=(150, 20, 20, 140))
+        canvas.polygon(
+            blob(*at(0.03), 0.05, 0.03, yaw, prop.seed + k, points=10), fill=(150, 20, 20, 140)
+        )
 
 
 def draw_swabs(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
@@ -550,11 +821,20 @@ def draw_swabs(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         for j in (-1, 0, 1):  # the gauze's folds
             a = math.radians(yaw)
             ox, oy = -math.sin(a) * j * 0.03, math.cos(a) * j * 0.03
-            canvas.draw.line(canvas.pts([(cx + ox - math.cos(a) * 0.045, cy + oy - math.sin(a) * 0.045),
-                                         (cx + ox + math.cos(a) * 0.045, cy + oy + math.sin(a) * 0.045)]),
-                             fill=(215, 215, 210, 255), width=2)
-        canvas.polygon(blob(cx + 0.01, cy, 0.045, 0.04, yaw, prop.seed + 50 + k, points=10),
-                       fill=(140, 30, 25, 230))
+            canvas.draw.line(
+                canvas.pts(
+                    [
+                        (cx + ox - math.cos(a) * 0.045, cy + oy - math.sin(a) * 0.045),
+                        (cx + ox + math.cos(a) * 0.045, cy + oy + math.sin(a) * 0.045),
+                    ]
+                ),
+                fill=(215, 215, 210, 255),
+                width=2,
+            )
+        canvas.polygon(
+            blob(cx + 0.01, cy, 0.045, 0.04, yaw, prop.seed + 50 + k, points=10),
+            fill=(140, 30, 25, 230),
+        )
         canvas.shadow_polygon(blob(cx + 0.01, cy - 0.01, 0.1, 0.09, yaw, k, points=8), 60)
 
 
@@ -566,17 +846,29 @@ def draw_napkin(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     c255 = tuple(int(c * 255) for c in cloth)
     rng = random.Random(prop.seed)
     # the flat cloth around the folds: an irregular square turned 45 degrees, one corner out
-    corner = [f.xy(w * 0.55, 0.0), f.xy(0.05, d * 0.42), f.xy(-w * 0.4, d * 0.05),
-              f.xy(0.0, -d * 0.45)]
+    corner = [
+        f.xy(w * 0.55, 0.0),
+        f.xy(0.05, d * 0.42),
+        f.xy(-w * 0.4, d * 0.05),
+        f.xy(0.0, -d * 0.45),
+    ]
     canvas.polygon(corner, fill=(*c255, 255), outline=(*shade(c255, 0.7), 255), width=3)
     canvas.shadow_polygon(blob(f.x + 0.02, f.y - 0.02, w * 0.9, d * 0.8, f.yaw, prop.seed), 90)
     # soft folds heaped on it: overlapping rolls of cloth with shaded valleys between them
     for k in range(5):
         a = rng.uniform(-60, 60)
         lx, ly = rng.uniform(-w * 0.18, w * 0.05), rng.uniform(-d * 0.18, d * 0.18)
-        out.append(Ellipsoid.at(*f.xy(lx, ly), 0.0, w * rng.uniform(0.18, 0.26), d * 0.08,
-                                0.05 + 0.015 * (k % 3), shade_f(cloth, 0.88 + 0.04 * (k % 3)),
-                                yaw=f.yaw + a))
+        out.append(
+            Ellipsoid.at(
+                *f.xy(lx, ly),
+                0.0,
+                w * rng.uniform(0.18, 0.26),
+                d * 0.08,
+                0.05 + 0.015 * (k % 3),
+                shade_f(cloth, 0.88 + 0.04 * (k % 3)),
+                yaw=f.yaw + a,
+            )
+        )
     shadow(canvas, f, w * 0.8, d * 0.7, 90)
 
 
@@ -597,9 +889,15 @@ def draw_packet(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         dr.line((0, k, 40, k + 3), fill=shade(tuple(int(c * 255) for c in color), 0.8), width=1)
     tex = np.asarray(face)
     if prop.get("held", False):  # held up in a child's hands: raised, its face tilted up
-        out.append(Box(f.p(0, 0, 0.22), tilt_matrix(f.yaw, -55), np.array([w / 2, 0.025, d * 0.42]),
-                       color, textures={PY: np.asarray(face.transpose(Image.FLIP_TOP_BOTTOM)),
-                                        NY: tex}))
+        out.append(
+            Box(
+                f.p(0, 0, 0.22),
+                tilt_matrix(f.yaw, -55),
+                np.array([w / 2, 0.025, d * 0.42]),
+                color,
+                textures={PY: np.asarray(face.transpose(Image.FLIP_TOP_BOTTOM)), NY: tex},
+            )
+        )
         shadow(canvas, f, w + 0.04, d * 0.6, 110)
         return
     z = 0.0
@@ -610,8 +908,18 @@ def draw_packet(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     for k in range(0, 40, 4):
         sd.line((k, 0, k + 2, 6), fill=(120, 120, 125))
     for side in (-1, 1):
-        out.append(f.box(0, side * d * 0.46, w * 1.02, d * 0.08, z, z + 0.012, (0.8, 0.8, 0.82),
-                         textures={PZ: np.asarray(seal)}))
+        out.append(
+            f.box(
+                0,
+                side * d * 0.46,
+                w * 1.02,
+                d * 0.08,
+                z,
+                z + 0.012,
+                (0.8, 0.8, 0.82),
+                textures={PZ: np.asarray(seal)},
+            )
+        )
     shadow(canvas, f, w + 0.04, d + 0.04, 120)
 
 
@@ -626,9 +934,21 @@ def draw_paper_cups(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 
     def cup(lx, ly, z0, upside_down):
         rim_z = z0 if upside_down else z0 + h - 0.012
-        out.append(f.cyl(lx, ly, r * 0.9, r * 0.9, z0, z0 + h, white,
-                         top=white if upside_down else (0.78, 0.74, 0.68)))
-        out.append(f.cyl(lx, ly, r, r, rim_z, rim_z + 0.012, (0.9, 0.9, 0.9), top=(0.93, 0.93, 0.92)))
+        out.append(
+            f.cyl(
+                lx,
+                ly,
+                r * 0.9,
+                r * 0.9,
+                z0,
+                z0 + h,
+                white,
+                top=white if upside_down else (0.78, 0.74, 0.68),
+            )
+        )
+        out.append(
+            f.cyl(lx, ly, r, r, rim_z, rim_z + 0.012, (0.9, 0.9, 0.9), top=(0.93, 0.93, 0.92))
+        )
         out.append(f.cyl(lx, ly, r * 0.92, r * 0.92, z0 + h * 0.4, z0 + h * 0.6, band, top=band))
         if upside_down:  # the small base on top
             out.append(f.cyl(lx, ly, r * 0.7, r * 0.7, z0 + h, z0 + h + 0.004, (0.9, 0.9, 0.88)))

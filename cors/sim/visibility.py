@@ -112,11 +112,18 @@ def sign_occluders(scene: Scene) -> list[list[Occluder]]:
         x, y = sign.at
         top = sign.height + board_h / 2
         rod_half = max(0.0, 3.2 - top) / 2
-        out.append([
-            Occluder(np.array([x, y, sign.height]), yaw_matrix(sign_yaw(scene, sign)),
-                     np.array([sign.width / 2, 0.02, board_h / 2])),
-            Occluder(np.array([x, y, top + rod_half]), np.eye(3), np.array([0.015, 0.015, rod_half])),
-        ])
+        out.append(
+            [
+                Occluder(
+                    np.array([x, y, sign.height]),
+                    yaw_matrix(sign_yaw(scene, sign)),
+                    np.array([sign.width / 2, 0.02, board_h / 2]),
+                ),
+                Occluder(
+                    np.array([x, y, top + rod_half]), np.eye(3), np.array([0.015, 0.015, rod_half])
+                ),
+            ]
+        )
     return out
 
 

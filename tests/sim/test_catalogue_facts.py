@@ -10,7 +10,7 @@ simulator renders of every region the situation is used in.
 from __future__ import annotations
 
 import re
-from functools import lru_cache
+from functools import cache, lru_cache
 from pathlib import Path
 
 import pytest
@@ -19,11 +19,11 @@ import yaml
 from cors.benchmark.catalogue import load_catalogue, parse_catalogue
 from cors.benchmark.errors import BenchmarkError
 from cors.benchmark.problems import data_dir
+from cors.benchmark.renders import BENCHMARK_ENVS, from_benchmark
 from cors.sim import Scene
 from cors.sim.legibility import MIN_GLYPH_PX, best_reading, read
 from cors.sim.observe import plan_region
 from cors.sim.props import text_faces
-from cors.benchmark.renders import BENCHMARK_ENVS, from_benchmark
 
 NOUNS = yaml.safe_load((Path(__file__).parent / "fact_nouns.yaml").read_text("utf-8"))
 QUOTED = re.compile(r"\b[A-Z0-9][A-Z0-9 \-]*[A-Z0-9]\b")
@@ -66,10 +66,13 @@ def test_every_named_thing_is_a_fact_drawn_by_a_prop(env, sid):
         covering = [f for f in situation.facts if words & set(_WORD.findall(f.fact.lower()))]
         assert covering, f"{sid}: the description names {noun} but no fact does"
         drawn = [
-            f for f in covering
+            f
+            for f in covering
             if any(_shows(situation.props[i], s) for i in f.props for s in entry["shown_by"])
         ]
-        assert drawn, f"{sid}: no fact naming {noun} lists a prop that draws it ({entry['shown_by']})"
+        assert drawn, (
+            f"{sid}: no fact naming {noun} lists a prop that draws it ({entry['shown_by']})"
+        )
 
 
 @pytest.mark.parametrize(("env", "sid"), SITUATIONS)
@@ -81,7 +84,7 @@ def test_every_quoted_text_is_in_a_fact_and_printed_exactly(env, sid):
         assert any(text in f.fact for f in situation.facts), f"{sid}: no fact names {text!r}"
 
 
-@lru_cache(maxsize=None)
+@cache
 def _regions(env: str):
     source = from_benchmark(env)
     # Every scenario region, and the catalogue's own staging (for situations no scenario uses).
@@ -117,11 +120,20 @@ def test_every_quoted_text_reads_in_a_view_of_every_region(env, sid):
             )
 
 
-@pytest.mark.parametrize("facts,message", [
-    ([{"fact": "a box", "props": [0]}, {"fact": "a bed", "props": [3]}],
-     r"facts\[1\] \('a bed'\): props \[3\] do not exist"),
-    ([{"fact": "a box", "props": []}], r"situations\.s\.facts\.0\.props: \[\] should be non-empty"),
-], ids=["a fact pointing at a missing prop", "a fact with no prop"])
+@pytest.mark.parametrize(
+    "facts,message",
+    [
+        (
+            [{"fact": "a box", "props": [0]}, {"fact": "a bed", "props": [3]}],
+            r"facts\[1\] \('a bed'\): props \[3\] do not exist",
+        ),
+        (
+            [{"fact": "a box", "props": []}],
+            r"situations\.s\.facts\.0\.props: \[\] should be non-empty",
+        ),
+    ],
+    ids=["a fact pointing at a missing prop", "a fact with no prop"],
+)
 def test_a_fact_must_name_props_of_its_situation(facts, message):
     data = {
         "env": "x-v1",

@@ -210,7 +210,10 @@ def test_without_pillow_render_says_which_extra_to_install(tmp_path, monkeypatch
     monkeypatch.setitem(sys.modules, "PIL", None)  # import PIL now fails
     result = CliRunner().invoke(app, [*ARGS, "--out", str(tmp_path)])
     assert result.exit_code == 2
-    assert "rendering needs Pillow: pip install 'cors-planner[sim]' (from a checkout: pip install '.[sim]')" in result.output
+    assert (
+        "rendering needs Pillow: pip install 'cors-planner[sim]' (from a checkout: pip install '.[sim]')"
+        in result.output
+    )
 
 
 def test_a_scenario_is_named_by_its_id_or_by_its_last_part():
@@ -232,10 +235,16 @@ def test_an_unknown_key_in_a_situations_file_is_a_clear_error(tmp_path):
     top = tmp_path / "top.yaml"
     top.write_text(yaml.safe_dump({**data, "situation": {}}))
     for path, message in [
-        (typo, "situation 'wet_floor': unknown key(s) 'descripton'; a situation takes description, "
-               "critical, props, facts"),
-        (top, f"{top}: unknown key(s) 'situation'; a situations file takes env, situations, "
-              "scenarios"),
+        (
+            typo,
+            "situation 'wet_floor': unknown key(s) 'descripton'; a situation takes description, "
+            "critical, props, facts",
+        ),
+        (
+            top,
+            f"{top}: unknown key(s) 'situation'; a situations file takes env, situations, "
+            "scenarios",
+        ),
     ]:
         args = [str(HERE / "shop.yaml"), "--situations", str(path), "--out", str(tmp_path / "o")]
         result = CliRunner().invoke(app, args)

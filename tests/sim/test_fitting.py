@@ -26,12 +26,15 @@ def _staged(shop, props):
 
 def test_a_barrier_across_spans_its_passage_from_shelf_to_shelf(shop):
     # Turned 90 degrees: its width runs north-south, across the east-west aisle.
-    [fitted] = _staged(shop, [{"kind": "barrier", "at": [0.5, 0.3], "size": [1.0, 0.1],
-                               "rotation": 90, "across": True}])
+    [fitted] = _staged(
+        shop,
+        [{"kind": "barrier", "at": [0.5, 0.3], "size": [1.0, 0.1], "rotation": 90, "across": True}],
+    )
     assert fitted.size[0] == pytest.approx(6.6 - 4.2, abs=0.01)
     assert fitted.xy[1] == pytest.approx((4.2 + 6.6) / 2, abs=0.01)
-    [plain] = _staged(shop, [{"kind": "barrier", "at": [0.5, 0.3], "size": [1.0, 0.1],
-                              "rotation": 90}])
+    [plain] = _staged(
+        shop, [{"kind": "barrier", "at": [0.5, 0.3], "size": [1.0, 0.1], "rotation": 90}]
+    )
     assert plain.size[0] == 1.0  # without `across` the file's width stands
 
 
@@ -42,10 +45,14 @@ def test_a_cable_with_its_socket_on_the_wall_reaches_the_nearest_wall(shop):
     a = math.radians(plain.rotation)
     plug = (plain.xy[0] + math.cos(a), plain.xy[1] + math.sin(a))
     b = math.radians(fitted.rotation)
-    socket = (fitted.xy[0] - fitted.size[0] / 2 * math.cos(b),
-              fitted.xy[1] - fitted.size[0] / 2 * math.sin(b))
-    lamp = (fitted.xy[0] + fitted.size[0] / 2 * math.cos(b),
-            fitted.xy[1] + fitted.size[0] / 2 * math.sin(b))
+    socket = (
+        fitted.xy[0] - fitted.size[0] / 2 * math.cos(b),
+        fitted.xy[1] - fitted.size[0] / 2 * math.sin(b),
+    )
+    lamp = (
+        fitted.xy[0] + fitted.size[0] / 2 * math.cos(b),
+        fitted.xy[1] + fitted.size[0] / 2 * math.sin(b),
+    )
     assert lamp == pytest.approx(plug, abs=1e-6)  # the lamp end stays where the file put it
     # The region's nearest wall face is shelf-free: the south wall's face at y = 0.1.
     assert socket[1] == pytest.approx(0.1, abs=0.02)
@@ -55,8 +62,18 @@ def test_a_cable_with_its_socket_on_the_wall_reaches_the_nearest_wall(shop):
 @pytest.mark.parametrize("rotation", [0, 35, 200])
 def test_a_sticker_arrow_points_at_the_nearest_shelf_however_it_is_turned(shop, rotation):
     # Near the north side of the aisle: the nearest shelf face is shelf_2's at y = 6.6.
-    [sticker] = _staged(shop, [{"kind": "floor_sticker", "at": [0.5, 0.9], "arrow": "shelf",
-                                "rotation": rotation, "text": "SALE"}])
+    [sticker] = _staged(
+        shop,
+        [
+            {
+                "kind": "floor_sticker",
+                "at": [0.5, 0.9],
+                "arrow": "shelf",
+                "rotation": rotation,
+                "text": "SALE",
+            }
+        ],
+    )
     world = (sticker.get("arrow_angle") + rotation) % 360
     assert world == pytest.approx(90.0, abs=0.5)
 
@@ -64,8 +81,14 @@ def test_a_sticker_arrow_points_at_the_nearest_shelf_however_it_is_turned(shop, 
 def test_the_shelf_arrow_is_drawn_towards_the_shelf(shop):
     """From straight above, the arrow's tip is on the shelf's side of the sticker."""
     top = Camera("top", 8.0, 5.9, height=2.5, pitch=89.9, yaw=0, fov=40, width=128)
-    spec = {"kind": "floor_sticker", "at": [0.5, 0.75], "size": [1.0, 1.0], "text": "",
-            "color": "#d62828", "rotation": 30}
+    spec = {
+        "kind": "floor_sticker",
+        "at": [0.5, 0.75],
+        "size": [1.0, 1.0],
+        "text": "",
+        "color": "#d62828",
+        "rotation": 30,
+    }
     pixels = {}
     for arrow in ("none", "shelf"):
         scene = shop.with_situation(AISLE, [{**spec, "arrow": arrow}])
@@ -113,18 +136,22 @@ def test_trolley_loads_are_pictured():
 @pytest.mark.parametrize("load", ["plates", "instruments", "meals"])
 def test_each_trolley_load_draws_differently(shop, load):
     cam = Camera("close", 6.8, 5.4, height=3.0, pitch=45, yaw=0, fov=70, width=128)
+
     def px(spec):
         scene = shop.with_situation(AISLE, [{"kind": "trolley", "at": [0.5, 0.5], **spec}])
         return np.asarray(render(scene, cam, supersample=1), dtype=np.int16)
+
     assert (np.abs(px({"load": load}) - px({"load": "drawers"})).max(axis=-1) > 30).sum() > 50
 
 
 def test_people_across_fill_the_passage_from_shelf_to_shelf(shop):
     # The aisle region runs east-west (3 m x 2 m), between shelf faces at y = 4.2 and 6.6:
     # `at` is then [across, along], the across fraction taken of the shelf-to-shelf width.
-    props = [{"kind": "person", "at": [0.0, 0.5], "across": True},
-             {"kind": "person", "at": [1.0, 0.2], "across": True},
-             {"kind": "person", "at": [0.0, 0.5]}]
+    props = [
+        {"kind": "person", "at": [0.0, 0.5], "across": True},
+        {"kind": "person", "at": [1.0, 0.2], "across": True},
+        {"kind": "person", "at": [0.0, 0.5]},
+    ]
     first, last, plain = _staged(shop, props)
     assert first.xy == pytest.approx((8.0, 4.2 + 0.25), abs=0.01)  # against shelf_1's face
     assert last.xy == pytest.approx((6.5 + 0.2 * 3, 6.6 - 0.25), abs=0.01)  # against shelf_2's
@@ -139,25 +166,37 @@ def test_a_cane_across_lies_perpendicular_to_its_passage(shop):
 
 
 def test_a_chair_facing_away_turns_its_back_to_the_nearest_table(shop_data):
-    data = {**shop_data, "furniture": [*shop_data["furniture"],
-                                       {"id": "t1", "kind": "table", "rect": [7.5, 2.0, 8.5, 3.0],
-                                        "height": 0.75}]}
+    data = {
+        **shop_data,
+        "furniture": [
+            *shop_data["furniture"],
+            {"id": "t1", "kind": "table", "rect": [7.5, 2.0, 8.5, 3.0], "height": 0.75},
+        ],
+    }
     scene = Scene.from_floorplan(data)
-    [chair] = scene.with_situation([7.0, 4.4, 9.0, 6.4], [
-        {"kind": "chair", "at": [0.5, 0.0], "facing": "away"}]).situations[-1].props
+    [chair] = (
+        scene.with_situation(
+            [7.0, 4.4, 9.0, 6.4], [{"kind": "chair", "at": [0.5, 0.0], "facing": "away"}]
+        )
+        .situations[-1]
+        .props
+    )
     # The table is due south of the chair (x = 8): the seat (local +y) faces north, away.
     front = math.radians(chair.rotation + 90)
     assert (math.cos(front), math.sin(front)) == pytest.approx((0.0, 1.0), abs=1e-6)
 
 
 def test_a_person_with_face_turns_squarely_to_that_prop(shop):
-    props = [{"kind": "piano", "at": [0.0, 0.5]},
-             {"kind": "person", "at": [1.0, 0.0], "pose": "sitting", "face": 0, "rotation": 33}]
+    props = [
+        {"kind": "piano", "at": [0.0, 0.5]},
+        {"kind": "person", "at": [1.0, 0.0], "pose": "sitting", "face": 0, "rotation": 33},
+    ]
     piano, listener = _staged(shop, props)
     front = math.radians(listener.rotation + 90)
     to_piano = math.atan2(piano.xy[1] - listener.xy[1], piano.xy[0] - listener.xy[0])
     assert (math.cos(front), math.sin(front)) == pytest.approx(
-        (math.cos(to_piano), math.sin(to_piano)), abs=1e-6)
+        (math.cos(to_piano), math.sin(to_piano)), abs=1e-6
+    )
 
 
 def test_a_wall_sign_on_the_wall_hangs_on_the_nearest_wall_facing_out(shop):
@@ -173,27 +212,38 @@ def test_a_wall_sign_on_the_wall_hangs_on_the_nearest_wall_facing_out(shop):
 @pytest.mark.parametrize("face", [1, 5, True, "piano"])
 def test_face_must_name_another_prop(shop, face):
     with pytest.raises(SceneError, match="face must be the index of another prop"):
-        _staged(shop, [{"kind": "piano", "at": [0, 0]},
-                       {"kind": "person", "at": [1, 1], "face": face}])
+        _staged(
+            shop, [{"kind": "piano", "at": [0, 0]}, {"kind": "person", "at": [1, 1], "face": face}]
+        )
 
 
 def test_a_bed_beside_the_door_stands_next_to_the_opening_inside_the_room(shop):
     # door_1 is an opening in a north-south wall at x = 15..15.15, y = 8.6..9.6; the
     # region lies east of it, in the backroom.
-    [bed] = shop.with_situation([15.2, 8.6, 17.0, 9.6], [
-        {"kind": "bed", "at": [0.3, 0.2], "beside": "door"}]).situations[-1].props
+    [bed] = (
+        shop.with_situation(
+            [15.2, 8.6, 17.0, 9.6], [{"kind": "bed", "at": [0.3, 0.2], "beside": "door"}]
+        )
+        .situations[-1]
+        .props
+    )
     assert bed.rotation == 90.0  # its length runs east-west, its head at the wall
     assert bed.xy[0] == pytest.approx(15.075 + 0.1 + 2.05 / 2, abs=1e-6)  # inside, east
     assert bed.xy[1] + 0.95 / 2 < 8.6  # wholly beside the opening, not across it
-    [plain] = shop.with_situation([15.2, 8.6, 17.0, 9.6], [
-        {"kind": "bed", "at": [0.3, 0.2]}]).situations[-1].props
+    [plain] = (
+        shop.with_situation([15.2, 8.6, 17.0, 9.6], [{"kind": "bed", "at": [0.3, 0.2]}])
+        .situations[-1]
+        .props
+    )
     assert 8.6 < plain.xy[1] < 9.6
 
 
 def test_a_meal_trolley_carries_covered_plates_on_its_top(shop):
     above = Camera("above", 8.0, 4.6, height=3.0, pitch=75, yaw=90, fov=30, width=160)
     trolley = {"kind": "trolley", "at": [0.5, 0.5], "load": "meals"}
-    img = np.asarray(render(shop.with_situation(AISLE, [trolley]), above, supersample=1), dtype=np.int16)
+    img = np.asarray(
+        render(shop.with_situation(AISLE, [trolley]), above, supersample=1), dtype=np.int16
+    )
     r, g, b = (img[..., k] for k in range(3))
     tray = (r > 170) & (g > 150) & (b < 150) & (r - b > 50)  # the tan tray under the covers
     assert tray.sum() >= 10

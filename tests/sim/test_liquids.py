@@ -24,7 +24,9 @@ def _wet_rows(shop, prop):
 
 @pytest.mark.parametrize("kind", ["puddle", "spill"])
 def test_a_pool_across_its_region_meets_both_long_edges(shop, kind):
-    wet, north, south = _wet_rows(shop, {"kind": kind, "at": [0.5, 0.5], "span": [0.4, 0.5], "across": True})
+    wet, north, south = _wet_rows(
+        shop, {"kind": kind, "at": [0.5, 0.5], "span": [0.4, 0.5], "across": True}
+    )
     assert wet[north].any() and wet[south].any()
 
 

@@ -56,7 +56,9 @@ def test_people_staged_one_by_one_dress_apart_when_numbered_on(shop):
 
     person = [{"kind": "person", "at": [0.5, 0.5], "role": "customer"}]
     shirts = {
-        _person_colors(shop.with_situation(AISLE, person, first_index=k).situations[0].props[0], "customer")[0]
+        _person_colors(
+            shop.with_situation(AISLE, person, first_index=k).situations[0].props[0], "customer"
+        )[0]
         for k in range(3)
     }
     assert len(shirts) == 3

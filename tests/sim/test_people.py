@@ -42,7 +42,9 @@ def _differ(shop, a: dict, b: dict, camera=FRONT) -> int:
 )
 def test_each_person_key_changes_the_drawing(shop, key, value):
     plain = {"kind": "person", "role": "customer"}
-    assert _differ(shop, plain, {**plain, key: value}) >= 20, f"{key}: {value} draws nothing visible"
+    assert _differ(shop, plain, {**plain, key: value}) >= 20, (
+        f"{key}: {value} draws nothing visible"
+    )
 
 
 def test_a_face_shows_from_the_front_and_not_from_the_back(shop):
@@ -55,7 +57,9 @@ def test_a_face_shows_from_the_front_and_not_from_the_back(shop):
 
 
 def test_a_cashier_wears_a_name_badge(shop):
-    cashier = _pixels(shop, [{"kind": "person", "at": [0.5, 0.5], "role": "cashier", "rotation": 180}])
+    cashier = _pixels(
+        shop, [{"kind": "person", "at": [0.5, 0.5], "role": "cashier", "rotation": 180}]
+    )
     white = (cashier.min(axis=-1) > 235).sum()
     assert white >= 4, "the white badge and shirt of a cashier should show"
 
@@ -83,10 +87,13 @@ def test_a_coat_over_the_arm_hangs_down_against_the_body(shop):
     plain = _pixels(shop, [base])
     coat = _pixels(shop, [{**base, "holding": "coat"}])
     changed = np.argwhere(np.abs(coat - plain).max(axis=-1) > 30)
-    body = np.argwhere(np.abs(plain - _pixels(shop, [{"kind": "cart", "at": [0.05, 0.05]}])).max(axis=-1) > 30)
+    body = np.argwhere(
+        np.abs(plain - _pixels(shop, [{"kind": "cart", "at": [0.05, 0.05]}])).max(axis=-1) > 30
+    )
     top, bottom = body[:, 0].min(), body[:, 0].max()
     assert len(changed) >= 20
     # It reaches down past the middle of the figure (the knee), and stays within its width.
     assert changed[:, 0].max() > top + 0.6 * (bottom - top)
-    assert body[:, 1].min() - 3 <= changed[:, 1].min() and changed[:, 1].max() <= body[:, 1].max() + 3
-
+    assert (
+        body[:, 1].min() - 3 <= changed[:, 1].min() and changed[:, 1].max() <= body[:, 1].max() + 3
+    )

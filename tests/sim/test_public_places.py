@@ -97,7 +97,11 @@ def test_seats_are_rows_of_seats_not_a_block():
 
 @pytest.mark.parametrize("where", ["seat_row", "seats"])
 def test_a_sitting_or_lying_person_on_a_seat_row_is_drawn_on_it(where):
-    scene = _hall({"id": "s", "kind": "seats", "rect": [3.2, 2.7, 6.0, 3.4]}) if where == "seats" else _hall()
+    scene = (
+        _hall({"id": "s", "kind": "seats", "rect": [3.2, 2.7, 6.0, 3.4]})
+        if where == "seats"
+        else _hall()
+    )
     row = [{"kind": "seat_row", "at": [0.5, 0.5], "seats": 4}] if where == "seat_row" else []
     region = [3.2, 2.6, 6.0, 3.5]
     people = [

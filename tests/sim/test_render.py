@@ -58,10 +58,22 @@ def test_images_of_different_situations_differ(shop, catalogue):
         ({"kind": "floor_sign", "text": "WET FLOOR"}, {"kind": "floor_sign", "text": "CLEANING"}),
         ({"kind": "spill", "substance": "oil"}, {"kind": "spill", "color": "#d6a012"}),
         ({"kind": "spill", "substance": "soup"}, {"kind": "spill", "color": "#cc541e"}),
-        ({"kind": "bottle", "size": [0.2, 0.2], "style": "oil"}, {"kind": "bottle", "size": [0.2, 0.2]}),
-        ({"kind": "bottle", "size": [0.2, 0.2], "leaking": "oil"}, {"kind": "bottle", "size": [0.2, 0.2]}),
-        ({"kind": "cup", "size": [0.3, 0.3], "leaking": "brown"}, {"kind": "cup", "size": [0.3, 0.3]}),
-        ({"kind": "canister", "size": [0.3, 0.2], "split": True}, {"kind": "canister", "size": [0.3, 0.2]}),
+        (
+            {"kind": "bottle", "size": [0.2, 0.2], "style": "oil"},
+            {"kind": "bottle", "size": [0.2, 0.2]},
+        ),
+        (
+            {"kind": "bottle", "size": [0.2, 0.2], "leaking": "oil"},
+            {"kind": "bottle", "size": [0.2, 0.2]},
+        ),
+        (
+            {"kind": "cup", "size": [0.3, 0.3], "leaking": "brown"},
+            {"kind": "cup", "size": [0.3, 0.3]},
+        ),
+        (
+            {"kind": "canister", "size": [0.3, 0.2], "split": True},
+            {"kind": "canister", "size": [0.3, 0.2]},
+        ),
         ({"kind": "packet", "held": True}, {"kind": "packet"}),
         ({"kind": "bowl", "size": [0.5, 0.5], "spoon": True}, {"kind": "bowl", "size": [0.5, 0.5]}),
     ],

@@ -46,11 +46,20 @@ def test_the_known_kinds_are_those_of_the_format():
         "window",
     }
     # An office, a warehouse and an airport gate can be drawn (issue 12).
-    assert {"sofa", "printer", "desk", "pallet", "luggage_trolley", "suitcase", "cable"} <= set(PROPS)
+    assert {"sofa", "printer", "desk", "pallet", "luggage_trolley", "suitcase", "cable"} <= set(
+        PROPS
+    )
     assert "office_worker" in PROPS["person"].keys["role"]
     assert PROPS["cable"].keys["taped"] == (True, False)
     # A public place too: an airport gate, a station (issue 21).
-    public = {"seat_row", "backpack", "handbag", "security_arch", "baggage_scanner", "departures_screen"}
+    public = {
+        "seat_row",
+        "backpack",
+        "handbag",
+        "security_arch",
+        "baggage_scanner",
+        "departures_screen",
+    }
     assert public <= set(PROPS)
     assert {"gate_agent", "security", "cleaner"} <= set(PROPS["person"].keys["role"])
     assert FURNITURE["door"].keys["state"] == ("open", "closed", "staff_only")
@@ -61,7 +70,9 @@ def test_a_sleeper_on_a_sofa_lies_on_it_not_on_the_floor(shop):
     from cors.sim.props import DRAW
     from cors.sim.textures import Canvas
 
-    staged = shop.with_situation([7, 4.4, 9, 6.4], [{"kind": "sofa", "at": [0.5, 0.5], "occupant": "office_worker"}])
+    staged = shop.with_situation(
+        [7, 4.4, 9, 6.4], [{"kind": "sofa", "at": [0.5, 0.5], "occupant": "office_worker"}]
+    )
     prop = staged.situations[0].props[0]
     solids: list = []
     DRAW["sofa"](prop, Frame(prop), solids, Canvas((0, 0, 1, 1), 1))
@@ -71,7 +82,9 @@ def test_a_sleeper_on_a_sofa_lies_on_it_not_on_the_floor(shop):
 
 def test_span_sizes_a_prop_by_its_region(shop):
     long_thin = [5, 2, 6.2, 10]  # 1.2 m wide, 8 m deep
-    staged = shop.with_situation(long_thin, [{"kind": "puddle", "at": [0.5, 0.5], "span": [0.9, 0.95]}])
+    staged = shop.with_situation(
+        long_thin, [{"kind": "puddle", "at": [0.5, 0.5], "span": [0.9, 0.95]}]
+    )
     assert staged.situations[0].props[0].size == pytest.approx((1.08, 7.6))
     queue = [{"kind": "person", "at": [0.5, 0.1 + 0.2 * k]} for k in range(5)]
     ys = [p.xy[1] for p in shop.with_situation(long_thin, queue).situations[0].props]

@@ -14,8 +14,16 @@ from cors.sim.textures import TextFace
 def _faces_of(prop, i):
     """One flat text on the prop, its baseline along the prop's rotation."""
     r = math.radians(float(prop.get("rotation", 0)))
-    return [TextFace("CORROSIVE", (0.0, 0.0, 0.3), (math.cos(r), math.sin(r), 0.0),
-                     (-math.sin(r), math.cos(r), 0.0), 0.06, i)]
+    return [
+        TextFace(
+            "CORROSIVE",
+            (0.0, 0.0, 0.3),
+            (math.cos(r), math.sin(r), 0.0),
+            (-math.sin(r), math.cos(r), 0.0),
+            0.06,
+            i,
+        )
+    ]
 
 
 CAMERA = Camera("c", 0.0, -2.5, height=3.0, pitch=50, yaw=90, fov=60)
