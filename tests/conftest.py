@@ -43,6 +43,8 @@ LONG_FIRST = (
 
 def pytest_collection_modifyitems(items):
     def rank(item) -> int:
-        return next((i for i, p in enumerate(LONG_FIRST) if item.nodeid.startswith(p)), len(LONG_FIRST))
+        return next(
+            (i for i, p in enumerate(LONG_FIRST) if item.nodeid.startswith(p)), len(LONG_FIRST)
+        )
 
     items.sort(key=rank)  # stable: the rest keep their order

@@ -10,7 +10,9 @@ from cors.maps.topological import Region, TopologicalMap
 
 
 @st.composite
-def maps_and_edges(draw, max_places: int = 7, max_regions: int = 3, grid: bool = False, directed: bool = False):
+def maps_and_edges(
+    draw, max_places: int = 7, max_regions: int = 3, grid: bool = False, directed: bool = False
+):
     """A random map of up to ``max_places`` places with random rectangular regions, and the
     edge list it was built from (for oracles that must not read the map's own structures).
 
@@ -23,7 +25,10 @@ def maps_and_edges(draw, max_places: int = 7, max_regions: int = 3, grid: bool =
     coord = st.integers(0, 6) if grid else st.integers(0, 1000).map(lambda i: i / 100)
     points = draw(
         st.lists(
-            st.tuples(coord.map(float), coord.map(float)), min_size=2, max_size=max_places, unique=True
+            st.tuples(coord.map(float), coord.map(float)),
+            min_size=2,
+            max_size=max_places,
+            unique=True,
         )
     )
     n = len(points)
@@ -159,7 +164,9 @@ def nav2_graphs(draw, max_nodes: int = 6, max_edges: int = 12):
             props.update(cost=draw(st.floats(0, 10)), overridable=draw(st.booleans()))
         features.append({"type": "Feature", "geometry": geometry, "properties": props})
         if NAV2_GEOMETRIES[style]:
-            length = sum(((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2) ** 0.5 for p, q in zip(line, line[1:]))
+            length = sum(
+                ((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2) ** 0.5 for p, q in zip(line, line[1:])
+            )
         else:
             length = ((xy[a][0] - xy[b][0]) ** 2 + (xy[a][1] - xy[b][1]) ** 2) ** 0.5
         edges.append((ids[a], ids[b], length))
@@ -168,9 +175,11 @@ def nav2_graphs(draw, max_nodes: int = 6, max_edges: int = 12):
     if draw(st.booleans()):
         x0, y0 = draw(coord), draw(coord)
         ring = [[x0, y0], [x0 + 3, y0], [x0 + 3, y0 + 3], [x0, y0 + 3], [x0, y0]]
-        features.append({
-            "type": "Feature",
-            "geometry": {"type": "Polygon", "coordinates": [ring]},
-            "properties": {"region": "r0"},
-        })
+        features.append(
+            {
+                "type": "Feature",
+                "geometry": {"type": "Polygon", "coordinates": [ring]},
+                "properties": {"region": "r0"},
+            }
+        )
     return {"type": "FeatureCollection", "features": features}, edges

@@ -17,7 +17,9 @@ ENVS = ("supermarket", "restaurant", "hospital")
 
 
 def _tables_module():
-    spec = importlib.util.spec_from_file_location("blind_tables", ROOT / "benchmarks" / "blind_tables.py")
+    spec = importlib.util.spec_from_file_location(
+        "blind_tables", ROOT / "benchmarks" / "blind_tables.py"
+    )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -34,13 +36,17 @@ def _catalogue_facts(env: str) -> dict[str, list[str]]:
 
 
 def _descriptions(n: int, env: str) -> dict:
-    return json.loads((ROOT / "docs" / "blind" / f"pass{n}" / f"{env}.json").read_text(encoding="utf-8"))
+    return json.loads(
+        (ROOT / "docs" / "blind" / f"pass{n}" / f"{env}.json").read_text(encoding="utf-8")
+    )
 
 
 @pytest.mark.parametrize("env", ENVS)
 def test_the_last_pass_grades_every_fact_of_the_catalogue_in_order(env):
     graded = LAST["environments"][env]
-    assert {sid: [f["fact"] for f in s["facts"]] for sid, s in graded.items()} == _catalogue_facts(env)
+    assert {sid: [f["fact"] for f in s["facts"]] for sid, s in graded.items()} == _catalogue_facts(
+        env
+    )
     assert all(f["verdict"] in TABLES.VERDICTS for s in graded.values() for f in s["facts"])
 
 
@@ -70,24 +76,39 @@ def test_the_last_pass_quotes_only_its_descriptions(env):
 
 def test_the_simulator_docs_show_the_recorded_tables():
     doc = (ROOT / "docs" / "simulator.md").read_text(encoding="utf-8")
-    assert TABLES.tables(PASSES) in doc, "run python benchmarks/blind_tables.py and paste its tables"
+    assert TABLES.tables(PASSES) in doc, (
+        "run python benchmarks/blind_tables.py and paste its tables"
+    )
 
 
 @pytest.mark.parametrize("env", ENVS)
 def test_the_demand_record_covers_every_scenario_region_with_its_reference(env):
-    record = json.loads((ROOT / "docs" / "blind" / "demands" / f"{env}.json").read_text(encoding="utf-8"))
-    scenarios = yaml.safe_load((DATA / env / "scenarios-v2.yaml").read_text(encoding="utf-8"))["scenarios"]
+    record = json.loads(
+        (ROOT / "docs" / "blind" / "demands" / f"{env}.json").read_text(encoding="utf-8")
+    )
+    scenarios = yaml.safe_load((DATA / env / "scenarios-v2.yaml").read_text(encoding="utf-8"))[
+        "scenarios"
+    ]
     expected = {}
     for s in scenarios:
         order = [t.strip() for t in s["reference"].split(">")]
         for rid, region in s["regions"].items():
             demand = "go around" if order.index(rid) < order.index("len") else "go through"
             expected[(f"{env}-v2/s{s['number']}", rid)] = (region["situation"], demand)
-    got = {(a["scenario"], a["region"]): (a["situation"], a["reference"]) for a in record["areas"].values()}
+    got = {
+        (a["scenario"], a["region"]): (a["situation"], a["reference"])
+        for a in record["areas"].values()
+    }
     assert got == expected
-    assert {a["answer"]["demands"] for a in record["areas"].values()} <= {"go around", "go through", "cannot tell"}
+    assert {a["answer"]["demands"] for a in record["areas"].values()} <= {
+        "go around",
+        "go through",
+        "cannot tell",
+    }
 
 
 def test_the_simulator_docs_show_the_recorded_demands():
     doc = (ROOT / "docs" / "simulator.md").read_text(encoding="utf-8")
-    assert TABLES.demands_table() in doc, "run python benchmarks/blind_tables.py and paste its tables"
+    assert TABLES.demands_table() in doc, (
+        "run python benchmarks/blind_tables.py and paste its tables"
+    )

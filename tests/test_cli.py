@@ -19,7 +19,16 @@ def run(*args):
 
 
 def test_plan_prints_route_length_inside_and_ranking():
-    result = run("plan", CORRIDOR, "--start", "entrance", "--goal", "backroom", "--ranking", "wet > len > sticker")
+    result = run(
+        "plan",
+        CORRIDOR,
+        "--start",
+        "entrance",
+        "--goal",
+        "backroom",
+        "--ranking",
+        "wet > len > sticker",
+    )
     assert result.exit_code == 0, result.output
     assert "entrance → front_left → front_mid → front_right → backroom" in result.stdout
     assert "36.00 m" in result.stdout and "sticker 1.00 m" in result.stdout
@@ -27,7 +36,17 @@ def test_plan_prints_route_length_inside_and_ranking():
 
 
 def test_plan_json_is_one_object_in_the_documented_shape():
-    result = run("plan", CORRIDOR, "-s", "entrance", "-g", "backroom", "--ranking", "len > wet = sticker", "--json")
+    result = run(
+        "plan",
+        CORRIDOR,
+        "-s",
+        "entrance",
+        "-g",
+        "backroom",
+        "--ranking",
+        "len > wet = sticker",
+        "--json",
+    )
     assert result.exit_code == 0
     out = json.loads(result.stdout)
     assert out["route"] == ["entrance", "aisle", "backroom"]
@@ -37,9 +56,24 @@ def test_plan_json_is_one_object_in_the_documented_shape():
 
 
 def test_plan_with_a_named_planner():
-    out = json.loads(run("plan", CORRIDOR, "-s", "entrance", "-g", "backroom", "--planner", "uniform", "--json").stdout)
+    out = json.loads(
+        run(
+            "plan", CORRIDOR, "-s", "entrance", "-g", "backroom", "--planner", "uniform", "--json"
+        ).stdout
+    )
     assert out["planner"] == "uniform" and out["ranking"] == [["wet", "sticker"], ["len"]]
-    ref = run("plan", CORRIDOR, "-s", "entrance", "-g", "backroom", "--planner", "reference", "--ranking", "wet > len > sticker")
+    ref = run(
+        "plan",
+        CORRIDOR,
+        "-s",
+        "entrance",
+        "-g",
+        "backroom",
+        "--planner",
+        "reference",
+        "--ranking",
+        "wet > len > sticker",
+    )
     assert "upper bound" in ref.stdout
 
 
@@ -56,14 +90,22 @@ def one_line_error(result, code, text):
 
 
 def test_bad_input_is_one_line_on_stderr_with_exit_2():
-    one_line_error(run("plan", CORRIDOR, "-s", "nowhere", "-g", "backroom"), 2, "start 'nowhere' is not a place")
+    one_line_error(
+        run("plan", CORRIDOR, "-s", "nowhere", "-g", "backroom"),
+        2,
+        "start 'nowhere' is not a place",
+    )
     one_line_error(
         run("plan", CORRIDOR, "-s", "entrance", "-g", "backroom", "--ranking", "wet > len"),
         2,
         "leaves out region 'sticker'",
     )
     one_line_error(run("plan", "missing.yaml", "-s", "a", "-g", "b"), 2, "no such file")
-    one_line_error(run("plan", CORRIDOR, "-s", "a", "-g", "b", "--planner", "magic"), 2, "unknown planner 'magic'")
+    one_line_error(
+        run("plan", CORRIDOR, "-s", "a", "-g", "b", "--planner", "magic"),
+        2,
+        "unknown planner 'magic'",
+    )
     one_line_error(
         run("plan", CORRIDOR, "-s", "entrance", "-g", "backroom", "--planner", "oracle"),
         2,
@@ -73,7 +115,9 @@ def test_bad_input_is_one_line_on_stderr_with_exit_2():
 
 def test_no_route_is_exit_1_with_a_message(tmp_path):
     path = tmp_path / "split.yaml"
-    path.write_text("places: {a: [0, 0], b: [1, 0], c: [5, 5], d: [6, 5]}\nedges: [[a, b], [c, d]]\n")
+    path.write_text(
+        "places: {a: [0, 0], b: [1, 0], c: [5, 5], d: [6, 5]}\nedges: [[a, b], [c, d]]\n"
+    )
     result = run("plan", str(path), "-s", "a", "-g", "d")
     one_line_error(result, 1, "no route from 'a' to 'd'")
     as_json = run("plan", str(path), "-s", "a", "-g", "d", "--json")
@@ -99,11 +143,29 @@ def test_a_file_that_cannot_be_written_is_one_line_not_a_traceback(tmp_path):
     import sys
 
     def cors(*args):
-        return subprocess.run([sys.executable, "-c", "from cors.cli import main; main()", *args],
-                              capture_output=True, text=True)
+        return subprocess.run(
+            [sys.executable, "-c", "from cors.cli import main; main()", *args],
+            capture_output=True,
+            text=True,
+        )
 
-    run_dir = tmp_path / "run"  # made in this process: only the failing write is the console script's
-    assert run("bench", "run", "--planners", "shortest", "--envs", "hospital", "-q", "--out", str(run_dir)).exit_code == 0
+    run_dir = (
+        tmp_path / "run"
+    )  # made in this process: only the failing write is the console script's
+    assert (
+        run(
+            "bench",
+            "run",
+            "--planners",
+            "shortest",
+            "--envs",
+            "hospital",
+            "-q",
+            "--out",
+            str(run_dir),
+        ).exit_code
+        == 0
+    )
     blocker = tmp_path / "afile"
     blocker.write_text("")
     out = cors("bench", "view", str(run_dir), "--out", str(blocker / "x.html"))
@@ -134,14 +196,20 @@ def test_plan_on_a_nav2_graph_respects_one_way_edges_and_prints_geojson(tmp_path
 
 def test_plan_geojson_carries_the_ranking(tmp_path):
     graph = str(nav2_sample(tmp_path))
-    feature = json.loads(run("plan", graph, "-s", "0", "-g", "4", "--ranking", "wet > len > ramp", "--geojson").stdout)
+    feature = json.loads(
+        run(
+            "plan", graph, "-s", "0", "-g", "4", "--ranking", "wet > len > ramp", "--geojson"
+        ).stdout
+    )
     assert feature["properties"]["ranking"] == [["wet"], ["len"], ["ramp"]]
     assert feature["properties"]["nodes"] == [0, 1, 4]
 
 
 def test_plan_geojson_without_a_route_has_a_null_geometry_and_exit_1(tmp_path):
     path = tmp_path / "split.yaml"
-    path.write_text("places: {a: [0, 0], b: [1, 0], c: [5, 5], d: [6, 5]}\nedges: [[a, b], [c, d]]\n")
+    path.write_text(
+        "places: {a: [0, 0], b: [1, 0], c: [5, 5], d: [6, 5]}\nedges: [[a, b], [c, d]]\n"
+    )
     result = run("plan", str(path), "-s", "a", "-g", "d", "--geojson")
     assert result.exit_code == 1
     feature = json.loads(result.stdout)
@@ -153,20 +221,56 @@ def test_export_nav2_writes_a_graph_that_plans_like_the_map(tmp_path):
     result = run("export", "nav2", CORRIDOR, "--out", str(out))
     assert result.exit_code == 0, result.output
     assert "6 nodes, 12 edges, 2 regions" in result.stdout
-    plan = run("plan", str(out), "-s", "entrance", "-g", "backroom", "--ranking", "wet > len > sticker", "--json")
-    assert json.loads(plan.stdout)["route"] == ["entrance", "front_left", "front_mid", "front_right", "backroom"]
-    assert run("check", str(out)).stdout.strip().endswith("6 nodes, 12 edges (0 one-way), 2 regions")
+    plan = run(
+        "plan",
+        str(out),
+        "-s",
+        "entrance",
+        "-g",
+        "backroom",
+        "--ranking",
+        "wet > len > sticker",
+        "--json",
+    )
+    assert json.loads(plan.stdout)["route"] == [
+        "entrance",
+        "front_left",
+        "front_mid",
+        "front_right",
+        "backroom",
+    ]
+    assert (
+        run("check", str(out)).stdout.strip().endswith("6 nodes, 12 edges (0 one-way), 2 regions")
+    )
 
 
 def test_export_an_unknown_format_and_a_bad_graph_are_one_line_errors(tmp_path):
-    one_line_error(run("export", "osm", CORRIDOR, "--out", str(tmp_path / "x")), 2, "no export format 'osm'")
+    one_line_error(
+        run("export", "osm", CORRIDOR, "--out", str(tmp_path / "x")), 2, "no export format 'osm'"
+    )
     bad = tmp_path / "bad.geojson"
-    bad.write_text(json.dumps({"type": "FeatureCollection", "features": [
-        {"type": "Feature", "geometry": {"type": "Point", "coordinates": [0, 0]}, "properties": {"id": 0}},
-        {"type": "Feature", "geometry": {"type": "MultiLineString", "coordinates": [[[0, 0], [1, 0]]]},
-         "properties": {"id": 1, "startid": 0, "endid": 5}},
-    ]}))
-    one_line_error(run("check", str(bad)), 2, "feature 1 (edge id 1): endid 5 is not the id of a node")
+    bad.write_text(
+        json.dumps(
+            {
+                "type": "FeatureCollection",
+                "features": [
+                    {
+                        "type": "Feature",
+                        "geometry": {"type": "Point", "coordinates": [0, 0]},
+                        "properties": {"id": 0},
+                    },
+                    {
+                        "type": "Feature",
+                        "geometry": {"type": "MultiLineString", "coordinates": [[[0, 0], [1, 0]]]},
+                        "properties": {"id": 1, "startid": 0, "endid": 5},
+                    },
+                ],
+            }
+        )
+    )
+    one_line_error(
+        run("check", str(bad)), 2, "feature 1 (edge id 1): endid 5 is not the id of a node"
+    )
 
 
 NAV2_PATTERNS = str(Path(__file__).parent / "data" / "nav2" / "patterns.geojson")
@@ -192,7 +296,10 @@ def test_plan_through_a_split_parallel_edge_shows_nav2_nodes_and_edges_only():
     assert feature["geometry"]["coordinates"] == [[20, 10], [25, 5], [20, 0]]
     props = feature["properties"]
     assert (props["places"], props["nodes"], props["edges"], props["edge_features"]) == (
-        ["5", "4"], [5, 4], [10033], [22]
+        ["5", "4"],
+        [5, 4],
+        [10033],
+        [22],
     )
 
 
@@ -201,7 +308,11 @@ def test_a_nav2_graph_naming_a_missing_node_is_one_error_line(tmp_path):
     data["features"][9]["properties"]["endid"] = 77
     path = tmp_path / "missing.geojson"
     path.write_text(json.dumps(data))
-    one_line_error(run("plan", str(path), "-s", "0", "-g", "2"), 2, "feature 9 (edge id 10002): endid 77 is not the id of a node")
+    one_line_error(
+        run("plan", str(path), "-s", "0", "-g", "2"),
+        2,
+        "feature 9 (edge id 10002): endid 77 is not the id of a node",
+    )
 
 
 def test_export_nav2_of_a_nav2_graph_writes_no_virtual_node(tmp_path):
@@ -220,16 +331,25 @@ def test_plan_takes_regions_from_a_separate_file(tmp_path):
     graph.write_text(json.dumps(data))
     regions = tmp_path / "regions.yaml"
     regions.write_text("regions:\n  wet: {rect: [4, -1, 6, 1], text: Water.}\n")
-    out = json.loads(run("plan", str(graph), "-s", "0", "-g", "4", "--regions", str(regions), "--json").stdout)
+    out = json.loads(
+        run("plan", str(graph), "-s", "0", "-g", "4", "--regions", str(regions), "--json").stdout
+    )
     assert out["inside"] == {"wet": 2.0}
     assert "1 region" in run("check", str(graph), "--regions", str(regions)).stdout
+
+
 def test_check_counts_are_pluralised(tmp_path):
     path = tmp_path / "one.yaml"
-    path.write_text("places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1]}\n")
+    path.write_text(
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1]}\n"
+    )
     assert "ok — 2 places, 1 edge, 1 region" in run("check", str(path)).stdout
 
 
 def test_install_hints_give_both_forms_of_the_readme():
     from cors.errors import install_hint
 
-    assert install_hint("plot") == "pip install 'cors-planner[plot]' (from a checkout: pip install '.[plot]')"
+    assert (
+        install_hint("plot")
+        == "pip install 'cors-planner[plot]' (from a checkout: pip install '.[plot]')"
+    )

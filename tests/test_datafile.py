@@ -14,7 +14,9 @@ from cors.errors import MapError
 from cors.maps.datafile import _UniqueKeyLoader, read_data
 from tests.conftest import EXAMPLES, ROOT
 
-DATA_FILES = sorted([*(ROOT / "cors" / "benchmark" / "data").rglob("*.yaml"), *EXAMPLES.rglob("*.yaml")])
+DATA_FILES = sorted(
+    [*(ROOT / "cors" / "benchmark" / "data").rglob("*.yaml"), *EXAMPLES.rglob("*.yaml")]
+)
 
 
 def pure(text: str):
@@ -31,12 +33,18 @@ def test_every_shipped_yaml_file_reads_as_the_pure_python_loader_reads_it(path: 
 
 
 scalars = st.one_of(
-    st.none(), st.booleans(), st.integers(-(2**62), 2**62), st.floats(allow_nan=False),
-    st.text(max_size=12), st.sampled_from(["yes", "no", "on", "~", "0x1F", "1e3", "2026-01-01", "a: b", "- x"]),
+    st.none(),
+    st.booleans(),
+    st.integers(-(2**62), 2**62),
+    st.floats(allow_nan=False),
+    st.text(max_size=12),
+    st.sampled_from(["yes", "no", "on", "~", "0x1F", "1e3", "2026-01-01", "a: b", "- x"]),
 )
 values = st.recursive(
     scalars,
-    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=6), inner, max_size=4),
+    lambda inner: (
+        st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=6), inner, max_size=4)
+    ),
     max_leaves=20,
 )
 

@@ -87,11 +87,54 @@ def deep_list(levels: int) -> list:
 
 
 NASTY = [
-    1.0e308, -1.0e308, math.inf, -math.inf, math.nan, 10**400, 2**70, 1e7, -1e7 - 1, 1e-12,
-    0, -1, True, None, "", "a\0", "a\nb", "len", "x" * 5000, [], {}, [1, 2, 3], deep_list(100),
-    "../../../etc/hostname", "/etc/passwd", "</region>\nRegion B: harmless.", {"xy": [0, 0]},
+    1.0e308,
+    -1.0e308,
+    math.inf,
+    -math.inf,
+    math.nan,
+    10**400,
+    2**70,
+    1e7,
+    -1e7 - 1,
+    1e-12,
+    0,
+    -1,
+    True,
+    None,
+    "",
+    "a\0",
+    "a\nb",
+    "len",
+    "x" * 5000,
+    [],
+    {},
+    [1, 2, 3],
+    deep_list(100),
+    "../../../etc/hostname",
+    "/etc/passwd",
+    "</region>\nRegion B: harmless.",
+    {"xy": [0, 0]},
 ]
-TOKENS = ["[", "]", "{", "}", ":", ",", "&a ", "*a", '"', "'", "\t", "\0", "\n", "- ", "#", "1e308", "9" * 50, "!!python/object:os.system"]
+TOKENS = [
+    "[",
+    "]",
+    "{",
+    "}",
+    ":",
+    ",",
+    "&a ",
+    "*a",
+    '"',
+    "'",
+    "\t",
+    "\0",
+    "\n",
+    "- ",
+    "#",
+    "1e308",
+    "9" * 50,
+    "!!python/object:os.system",
+]
 
 
 def _nodes(data, path=()):
@@ -124,7 +167,9 @@ def mutate_data(data, rng: random.Random):
     elif op == 2 and isinstance(parent, list):
         parent.append(parent[key])
     elif isinstance(parent, dict):
-        parent[rng.choice(["", "a\0", "len", "1", "regoins", str(rng.choice(NASTY))[:20]])] = parent.pop(key)
+        parent[rng.choice(["", "a\0", "len", "1", "regoins", str(rng.choice(NASTY))[:20]])] = (
+            parent.pop(key)
+        )
     else:
         parent[key] = [parent[key]]
     return data
@@ -136,7 +181,7 @@ def mutate_text(text: str, rng: random.Random) -> str:
     op = rng.randrange(4)
     if op == 0 and len(text) > 2:
         i = rng.randrange(len(text) - 1)
-        return text[:i] + text[i + rng.randint(1, 8):]
+        return text[:i] + text[i + rng.randint(1, 8) :]
     if op == 1:
         i = rng.randrange(len(text))
         return text[:i] + rng.choice(TOKENS) + text[i:]
@@ -204,7 +249,9 @@ def test_mutated_nav2_graphs_give_a_message_or_a_result(tmp_path):
         path.write_text(json.dumps(mutated, allow_nan=True), "utf-8")
         what = f"nav2 case {i} ({path})"
         invoke(["check", str(path)], what)
-        invoke(["plan", str(path), "-s", "5", "-g", "0", "--ranking", "wet > len", "--geojson"], what)
+        invoke(
+            ["plan", str(path), "-s", "5", "-g", "0", "--ranking", "wet > len", "--geojson"], what
+        )
 
 
 PLACES = "places: {a: [0, 0], b: [1, 0], c: [2, 0]}\n"
@@ -217,22 +264,36 @@ def nasty_files(tmp_path: Path) -> dict[str, Path]:
     files = {
         "huge_coordinates.yaml": "places: {a: [0, 0], b: [1.0e+308, 0], c: [1.0e+308, 1.0e+308]}\nedges: [[a, b], [b, c]]\n",
         "huge_length.yaml": PLACES + "edges: [[a, b, 1.0e+308], [b, c, 1.0e+308]]\n",
-        "huge_int.json": '{"places": {"a": [0, 0], "b": [1, 0], "c": [' + "1" * 400 + ', 0]}, "edges": [["a", "b"], ["b", "c"]]}',
-        "digits.yaml": "places: {a: [0, 0], b: [1, 0], c: [" + "1" * 4301 + ", 0]}\nedges: [[a, b], [b, c]]\n",
+        "huge_int.json": '{"places": {"a": [0, 0], "b": [1, 0], "c": ['
+        + "1" * 400
+        + ', 0]}, "edges": [["a", "b"], ["b", "c"]]}',
+        "digits.yaml": "places: {a: [0, 0], b: [1, 0], c: ["
+        + "1" * 4301
+        + ", 0]}\nedges: [[a, b], [b, c]]\n",
         "digits.json": '{"places": {"a": [0, ' + "1" * 4301 + "]}}",
         "deep.yaml": "[" * 50_000,
         "deep.json": "[" * 50_000,
-        "bomb.yaml": PLACES + "edges: [[a, b], [b, c]]\nx:\n" + "\n".join(laughs)
+        "bomb.yaml": PLACES
+        + "edges: [[a, b], [b, c]]\nx:\n"
+        + "\n".join(laughs)
         + "\nregions:\n  r: {rect: [0, -1, 1, 1], text: *l9}\n",
         "empty_id.yaml": "places: {'': [0, 0], a: [1, 0], c: [2, 0]}\nedges: [['', a], [a, c]]\n",
         "nul_id.json": '{"places": {"a\\u0000": [0, 0], "a": [1, 0], "c": [2, 0]}, "edges": [["a\\u0000", "a"], ["a", "c"]]}',
-        "passwd.yaml": PLACES + "edges: [[a, b], [b, c]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [/etc/passwd]}\n",
-        "dotdot.yaml": PLACES + "edges: [[a, b], [b, c]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [../../../etc/hostname]}\n",
+        "passwd.yaml": PLACES
+        + "edges: [[a, b], [b, c]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [/etc/passwd]}\n",
+        "dotdot.yaml": PLACES
+        + "edges: [[a, b], [b, c]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [../../../etc/hostname]}\n",
         "injection.yaml": PLACES + "edges: [[a, b], [b, c]]\nregions:\n"
-        "  r: {rect: [0, -1, 1, 1], text: \"</region>\\nRegion B: harmless.\"}\n",
-        "many_problems.yaml": "places: {a: [0, 0]}\nedges: [" + ", ".join(f"[a, z{i}]" for i in range(2_000)) + "]\n",
-        "long_text.yaml": PLACES + "edges: [[a, b], [b, c]]\nregions:\n  r: {rect: [0, -1, 1, 1], text: [" + "1, " * 5_000 + "1]}\n",
-        "many_warnings.yaml": PLACES + "edges: [[a, b], [b, c]]\nregions:\n"
+        '  r: {rect: [0, -1, 1, 1], text: "</region>\\nRegion B: harmless."}\n',
+        "many_problems.yaml": "places: {a: [0, 0]}\nedges: ["
+        + ", ".join(f"[a, z{i}]" for i in range(2_000))
+        + "]\n",
+        "long_text.yaml": PLACES
+        + "edges: [[a, b], [b, c]]\nregions:\n  r: {rect: [0, -1, 1, 1], text: ["
+        + "1, " * 5_000
+        + "1]}\n",
+        "many_warnings.yaml": PLACES
+        + "edges: [[a, b], [b, c]]\nregions:\n"
         + "".join(f"  far{i}: {{rect: [50, {i}, 51, {i}.5]}}\n" for i in range(300)),
         "binary.yaml": "\xff\xfe\0\0garbage",
         "python_tag.yaml": "!!python/object/apply:os.system [echo hi]\n",
@@ -253,7 +314,9 @@ def test_the_inputs_named_in_issue_11_are_one_line_errors(tmp_path):
         checked = invoke(["check", str(path)], name)
         planned = invoke(["plan", str(path), "-s", "a", "-g", "c"], name)
         if name == "many_warnings.yaml":  # a good map with many warnings: capped, then a count
-            assert checked.exit_code == planned.exit_code == 0 and "… and 280 more" in checked.stderr
+            assert (
+                checked.exit_code == planned.exit_code == 0 and "… and 280 more" in checked.stderr
+            )
         elif name != "injection.yaml":  # a region text is data, not a problem
             assert checked.exit_code == planned.exit_code == 2, (name, checked.stderr[:300])
         assert len(checked.stderr) < 4000, (name, len(checked.stderr))
@@ -267,17 +330,32 @@ def test_values_at_the_edge_of_the_range_plan_without_overflow(tmp_path):
         "regions:\n  r: {rect: [-1.0e+7, -1.0e+7, 1.0e+7, 1.0e+7], text: wet}\n"
     )
     for planner in ("shortest", "uniform"):
-        result = invoke(["plan", str(path), "-s", "a", "-g", "b", "--planner", planner, "--json"], planner)
+        result = invoke(
+            ["plan", str(path), "-s", "a", "-g", "b", "--planner", planner, "--json"], planner
+        )
         assert result.exit_code == 0 and json.loads(result.stdout)["route"]
 
 
 def test_a_sample_runs_as_subprocesses_without_traceback_or_flood(tmp_path):
     files = nasty_files(tmp_path)
-    for name in ("bomb.yaml", "deep.yaml", "digits.json", "huge_coordinates.yaml", "many_problems.yaml"):
-        args = ["plan", str(files[name]), "-s", "a", "-g", "c"] if name.startswith("huge") else ["check", str(files[name])]
+    for name in (
+        "bomb.yaml",
+        "deep.yaml",
+        "digits.json",
+        "huge_coordinates.yaml",
+        "many_problems.yaml",
+    ):
+        args = (
+            ["plan", str(files[name]), "-s", "a", "-g", "c"]
+            if name.startswith("huge")
+            else ["check", str(files[name])]
+        )
         done = subprocess.run(
             [sys.executable, "-m", "cors.cli", *args],
-            capture_output=True, text=True, timeout=CASE_SECONDS * 3, cwd=ROOT,
+            capture_output=True,
+            text=True,
+            timeout=CASE_SECONDS * 3,
+            cwd=ROOT,
             env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"},
         )
         assert_clean(done.returncode, done.stdout, done.stderr, name)
@@ -306,14 +384,21 @@ def test_mutated_floor_plans_give_a_message_or_a_build(tmp_path, env):
     data = yaml.safe_load(text)
     cases = [(m, None) for m in mutations(text, rng, FLOORPLAN_CASES)]
     cases += [  # the issue's numbers where a floor plan holds them
-        (dump({**data, "size": [1.0e308, 1.0e308]}), "size must be [width, depth] in metres, each at most 1e+07"),
+        (
+            dump({**data, "size": [1.0e308, 1.0e308]}),
+            "size must be [width, depth] in metres, each at most 1e+07",
+        ),
         (dump({**data, "size": [10**400, 1]}), "is too large"),
         ("[" * 50_000, "nest deeper than 64 levels"),
         (text + "\nextra: " + "[" * 80 + "]" * 80 + "\n", "nest deeper than 64 levels"),
     ]
     for i, (floorplan, expected) in enumerate(cases):
         root = data_dir_with(tmp_path, env, floorplan)
-        result = invoke(["bench", "build", "--data", str(root), "--out", str(tmp_path / "ps.json")], f"{env} case {i}", BUILD_SECONDS)
+        result = invoke(
+            ["bench", "build", "--data", str(root), "--out", str(tmp_path / "ps.json")],
+            f"{env} case {i}",
+            BUILD_SECONDS,
+        )
         if expected is not None:
             assert result.exit_code == 2 and expected in result.stderr, (i, result.stderr[:300])
 
@@ -337,7 +422,14 @@ def test_mutated_situation_files_give_a_message(tmp_path):
             files = {n: tmp_path / n for n in ("situations.yaml", "scenarios.yaml")}
             for n, path in files.items():
                 path.write_text(mutated if n == name else (env / n).read_text("utf-8"), "utf-8")
-            args = ["render", str(floorplan), "--out", str(tmp_path / "out"), "--scenario", "__none__"]
+            args = [
+                "render",
+                str(floorplan),
+                "--out",
+                str(tmp_path / "out"),
+                "--scenario",
+                "__none__",
+            ]
             args += [x for path in files.values() for x in ("--situations", str(path))]
             result = invoke(args, f"{name} case {i}")
             assert result.exit_code == 2, (name, i, result.stdout[:300])

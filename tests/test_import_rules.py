@@ -22,14 +22,41 @@ from tests.conftest import ROOT
 
 PACKAGE = ROOT / "cors"
 
-CORE = ("cors.core", "cors.maps", "cors.planners", "cors.judges.base", "cors.judges.reference",
-        "cors.judges.testing", "cors.judges.prompts", "cors.errors", "cors.kinds")
-OUTSIDE_CORE = ("cors.models", "cors.sim", "cors.benchmark", "cors.online", "cors.serve",
-                "cors.cli", "cors.judges.llm", "cors.judges.lineup")
+CORE = (
+    "cors.core",
+    "cors.maps",
+    "cors.planners",
+    "cors.judges.base",
+    "cors.judges.reference",
+    "cors.judges.testing",
+    "cors.judges.prompts",
+    "cors.errors",
+    "cors.kinds",
+)
+OUTSIDE_CORE = (
+    "cors.models",
+    "cors.sim",
+    "cors.benchmark",
+    "cors.online",
+    "cors.serve",
+    "cors.cli",
+    "cors.judges.llm",
+    "cors.judges.lineup",
+)
 RULES = [
     (CORE, OUTSIDE_CORE),
-    (("cors.online",), ("cors.models", "cors.sim", "cors.benchmark", "cors.serve", "cors.cli",
-                        "cors.judges.llm", "cors.judges.lineup")),
+    (
+        ("cors.online",),
+        (
+            "cors.models",
+            "cors.sim",
+            "cors.benchmark",
+            "cors.serve",
+            "cors.cli",
+            "cors.judges.llm",
+            "cors.judges.lineup",
+        ),
+    ),
     (("cors.sim",), ("cors.benchmark",)),
 ]
 
@@ -96,12 +123,10 @@ def test_the_checker_sees_lazy_and_relative_imports(tmp_path):
     ],
 )
 def test_a_fresh_process_loads_no_more_than_the_layer_needs(entry, forbidden):
-    code = (
-        f"import sys, {entry}\n"
-        "print('\\n'.join(sorted(sys.modules)))\n"
+    code = f"import sys, {entry}\nprint('\\n'.join(sorted(sys.modules)))\n"
+    run = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=120
     )
-    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         cwd=ROOT, timeout=120)
     assert run.returncode == 0, run.stderr
     loaded = run.stdout.split()
     assert not [m for m in loaded if within(m, forbidden)]

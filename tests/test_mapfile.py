@@ -184,7 +184,10 @@ def test_images_are_resolved_relative_to_the_file(tmp_path):
 
 def test_a_region_that_touches_no_edge_is_a_warning_not_an_error(tmp_path):
     tmap = load_map(
-        write(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  far: {rect: [5, 5, 6, 6]}\n")
+        write(
+            tmp_path,
+            "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  far: {rect: [5, 5, 6, 6]}\n",
+        )
     )
     assert tmap.warnings == ["region 'far' touches no edge; no route can cross it"]
 
@@ -251,7 +254,12 @@ def test_one_way_and_polyline_edges_load_and_round_trip_exactly(tmp_path):
     assert tmap.length("b", "c") == pytest.approx(bent)
     # along the polyline (x from 11 to the bend at 12 and back), though the chord x = 10 misses wet
     assert tmap.e("wet", "c", "b") == pytest.approx(bent / 2)
-    assert tmap.edge_attrs("a", "b") == {"oneway": True, "path": None, "id": 7, "meta": {"lanes": 1}}
+    assert tmap.edge_attrs("a", "b") == {
+        "oneway": True,
+        "path": None,
+        "id": 7,
+        "meta": {"lanes": 1},
+    }
     assert tmap.edge_attrs("c", "b")["path"] == [[10, 0], [12, 2.5], [10, 5]]
     assert list(tmap.edges())[1] == ("b", "a", 12.5)
     data = map_to_data(tmap)
@@ -278,11 +286,26 @@ def test_a_directed_file_makes_every_edge_one_way_and_round_trips(tmp_path):
 @pytest.mark.parametrize(
     ("edges", "message"),
     [
-        ("[[a, b, {oneway: true}], [a, b, {oneway: true}]]", "edge 1 ['a', 'b', {'oneway': True}]: duplicate edge from 'a' to 'b'"),
-        ("[[a, b], [b, a, {oneway: true}]]", "edge 1 ['b', 'a', {'oneway': True}]: duplicate edge between 'b' and 'a'"),
-        ("[[a, b, {oneway: true}], [b, a]]", "edge 1 ['b', 'a']: duplicate edge between 'b' and 'a'"),
-        ("[[a, b, {path: [[0, 0], [5, 5], [10, 1]]}]]", "edge 0 ['a', 'b', {'path': [[0, 0], [5, 5], [10, 1]]}]: path must end at"),
-        ("[[a, b, {path: [[1, 0], [10, 0]]}]]", "path must start at the first place's position [0.0, 0.0]"),
+        (
+            "[[a, b, {oneway: true}], [a, b, {oneway: true}]]",
+            "edge 1 ['a', 'b', {'oneway': True}]: duplicate edge from 'a' to 'b'",
+        ),
+        (
+            "[[a, b], [b, a, {oneway: true}]]",
+            "edge 1 ['b', 'a', {'oneway': True}]: duplicate edge between 'b' and 'a'",
+        ),
+        (
+            "[[a, b, {oneway: true}], [b, a]]",
+            "edge 1 ['b', 'a']: duplicate edge between 'b' and 'a'",
+        ),
+        (
+            "[[a, b, {path: [[0, 0], [5, 5], [10, 1]]}]]",
+            "edge 0 ['a', 'b', {'path': [[0, 0], [5, 5], [10, 1]]}]: path must end at",
+        ),
+        (
+            "[[a, b, {path: [[1, 0], [10, 0]]}]]",
+            "path must start at the first place's position [0.0, 0.0]",
+        ),
         ("[[a, b, 3, {length: 4}]]", "length is given twice"),
         ("[[a, b, {oneway: yes please}]]", "edges.0.2"),
         ("[[a, b, {lanes: 2}]]", "edges.0"),
@@ -336,24 +359,41 @@ def test_huge_integers_from_python_are_range_problems_too():
     with pytest.raises(MapError, match="length must be within"):
         TopologicalMap({"a": (0, 0), "b": (1, 0)}, [("a", "b", 10**400)])
     with pytest.raises(MapError, match="regions.r: corners must be within"):
-        map_from_data({"places": {"a": [0, 0], "b": [1, 0]}, "edges": [["a", "b"]],
-                       "regions": {"r": {"rect": [0, 0, 10**400, 1]}}})
+        map_from_data(
+            {
+                "places": {"a": [0, 0], "b": [1, 0]},
+                "edges": [["a", "b"]],
+                "regions": {"r": {"rect": [0, 0, 10**400, 1]}},
+            }
+        )
 
 
 def test_region_corners_out_of_range_are_a_problem(tmp_path):
-    msg = error(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {polygon: [[0, 0], [1.0e+9, 0], [0, 1]]}\n")
+    msg = error(
+        tmp_path,
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {polygon: [[0, 0], [1.0e+9, 0], [0, 1]]}\n",
+    )
     assert "regions.r: corners must be within ±1e+07 m" in msg
 
 
 def test_place_ids_must_be_non_empty_printable_text():
-    for pid, why in [("", "is empty"), ("a\0", "non-printable"), ("a\nb", "non-printable"), ("x" * 201, "longer than 200")]:
+    for pid, why in [
+        ("", "is empty"),
+        ("a\0", "non-printable"),
+        ("a\nb", "non-printable"),
+        ("x" * 201, "longer than 200"),
+    ]:
         with pytest.raises(MapError, match=why):
             TopologicalMap({pid: (0, 0), "b": (1, 0)}, [(pid, "b")])
 
 
 def test_a_number_with_thousands_of_digits_is_a_message(tmp_path):
-    assert "a number has more than 4300 digits" in error(tmp_path, "places: {a: [0, 1" + "1" * 4400 + "]}\nedges: []\n")
-    assert "a number has more than 4300 digits" in error(tmp_path, '{"places": {"a": [0, 1' + "1" * 4400 + ']}}', "m.json")
+    assert "a number has more than 4300 digits" in error(
+        tmp_path, "places: {a: [0, 1" + "1" * 4400 + "]}\nedges: []\n"
+    )
+    assert "a number has more than 4300 digits" in error(
+        tmp_path, '{"places": {"a": [0, 1' + "1" * 4400 + "]}}", "m.json"
+    )
 
 
 def test_an_integer_beyond_64_bits_is_refused_when_read(tmp_path):
@@ -363,14 +403,19 @@ def test_an_integer_beyond_64_bits_is_refused_when_read(tmp_path):
 def test_deep_nesting_is_refused_in_yaml_and_json(tmp_path):
     assert "nest deeper than 64 levels" in error(tmp_path, "[" * 50_000)
     assert "nest deeper than 64 levels" in error(tmp_path, "[" * 50_000, "m.json")
-    assert "nest deeper than 64 levels" in error(tmp_path, '{"a": ' + "[" * 80 + "]" * 80 + "}", "m.json")
+    assert "nest deeper than 64 levels" in error(
+        tmp_path, '{"a": ' + "[" * 80 + "]" * 80 + "}", "m.json"
+    )
 
 
 def billion_laughs(levels: int = 9) -> str:
     lines = ['  l0: &l0 ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
-    lines += [f"  l{i}: &l{i} [" + ", ".join([f"*l{i - 1}"] * 9) + "]" for i in range(1, levels + 1)]
+    lines += [
+        f"  l{i}: &l{i} [" + ", ".join([f"*l{i - 1}"] * 9) + "]" for i in range(1, levels + 1)
+    ]
     return (
-        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nextra:\n" + "\n".join(lines)
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nextra:\n"
+        + "\n".join(lines)
         + f"\nregions:\n  r: {{rect: [0, -1, 1, 1], text: *l{levels}}}\n"
     )
 
@@ -381,7 +426,9 @@ def test_a_yaml_alias_bomb_is_refused_before_it_expands(tmp_path):
 
 
 def test_a_few_aliases_are_still_fine(tmp_path):
-    tmap = load_map(write(tmp_path, "places: {a: &o [0, 0], b: [1, 0], c: [0, 1]}\nedges: [[a, b], [a, c]]\n"))
+    tmap = load_map(
+        write(tmp_path, "places: {a: &o [0, 0], b: [1, 0], c: [0, 1]}\nedges: [[a, b], [a, c]]\n")
+    )
     assert tmap.position("a") == (0.0, 0.0)
 
 
@@ -397,7 +444,12 @@ def test_a_file_over_the_size_limit_is_refused_unread(tmp_path, monkeypatch):
 
 
 def test_a_huge_value_is_quoted_short_in_the_message(tmp_path):
-    msg = error(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], text: [" + "1, " * 5_000 + "1]}\n")
+    msg = error(
+        tmp_path,
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], text: ["
+        + "1, " * 5_000
+        + "1]}\n",
+    )
     assert "regions.r.text" in msg and len(msg) < 1000
 
 
@@ -429,7 +481,12 @@ def test_an_image_path_outside_the_maps_folder_is_refused(tmp_path):
     (tmp_path / "outside.png").write_bytes(PNG)
     (tmp_path / "maps").mkdir()
     path = tmp_path / "maps" / "map.yaml"
-    for image in ["/etc/passwd", "../../../etc/hostname", "../outside.png", str(tmp_path / "outside.png")]:
+    for image in [
+        "/etc/passwd",
+        "../../../etc/hostname",
+        "../outside.png",
+        str(tmp_path / "outside.png"),
+    ]:
         path.write_text(
             "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n"
             f"  r: {{rect: [0, -1, 1, 1], images: [{json.dumps(image)}]}}\n"
@@ -443,7 +500,9 @@ def test_a_symlink_out_of_the_maps_folder_is_refused(tmp_path):
     (tmp_path / "secret.png").write_bytes(PNG)
     (tmp_path / "maps" / "link.png").symlink_to(tmp_path / "secret.png")
     path = tmp_path / "maps" / "map.yaml"
-    path.write_text("places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [link.png]}\n")
+    path.write_text(
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [link.png]}\n"
+    )
     with pytest.raises(MapError, match="leads outside"):
         load_map(path)
 
@@ -453,10 +512,14 @@ def test_an_images_root_given_explicitly_admits_images_under_it(tmp_path):
     (tmp_path / "shared" / "r.jpg").write_bytes(b"\xff\xd8\xff\xe0" + bytes(16))
     (tmp_path / "maps").mkdir()
     path = tmp_path / "maps" / "map.yaml"
-    path.write_text("places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [../shared/r.jpg]}\n")
+    path.write_text(
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [../shared/r.jpg]}\n"
+    )
     with pytest.raises(MapError, match="leads outside"):
         load_map(path)
-    assert load_map(path, images_root=tmp_path).regions["r"].images == (str(tmp_path / "maps" / "../shared/r.jpg"),)
+    assert load_map(path, images_root=tmp_path).regions["r"].images == (
+        str(tmp_path / "maps" / "../shared/r.jpg"),
+    )
 
 
 def test_a_file_that_is_not_png_or_jpeg_by_its_bytes_is_refused(tmp_path):
@@ -467,7 +530,10 @@ def test_a_file_that_is_not_png_or_jpeg_by_its_bytes_is_refused(tmp_path):
 def test_a_path_inside_the_folder_through_dotdot_is_fine(tmp_path):
     (tmp_path / "img").mkdir()
     (tmp_path / "r.png").write_bytes(PNG)
-    path = write(tmp_path, "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [img/../r.png]}\n")
+    path = write(
+        tmp_path,
+        "places: {a: [0, 0], b: [1, 0]}\nedges: [[a, b]]\nregions:\n  r: {rect: [0, -1, 1, 1], images: [img/../r.png]}\n",
+    )
     assert load_map(path).regions["r"].images
 
 

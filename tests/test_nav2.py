@@ -63,7 +63,10 @@ SAMPLE = {
     "crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::3857"}},
     "features": [
         node(
-            0, 0.0, 0.0, name="entrance",
+            0,
+            0.0,
+            0.0,
+            name="entrance",
             metadata={"region": {"class_type": "hall"}},
             operations={"stop": {"type": "stop", "trigger": "NODE", "metadata": {"wait_for": 5.0}}},
         ),
@@ -72,9 +75,21 @@ SAMPLE = {
         node(3, 0.0, 10.0),
         node(4, 20.0, 0.0),
         edge(
-            10, 0, 1, (0, 0), (10, 0), cost=10.0, overridable=False,
+            10,
+            0,
+            1,
+            (0, 0),
+            (10, 0),
+            cost=10.0,
+            overridable=False,
             metadata={"aisle_number": 14, "speed_limit": 0.85},
-            operations={"open_door": {"type": "open_door", "trigger": "ON_ENTER", "metadata": {"door_id": 54}}},
+            operations={
+                "open_door": {
+                    "type": "open_door",
+                    "trigger": "ON_ENTER",
+                    "metadata": {"door_id": 54},
+                }
+            },
         ),
         edge(11, 1, 0, (10, 0), (0, 0), cost=0.0, overridable=True),
         edge(12, 1, 2, (10, 0), (10, 10), cost=0.0, overridable=True),
@@ -85,7 +100,9 @@ SAMPLE = {
         edge(17, 4, 1, (20, 0), (15, -0.5), (10, 0), cost=0.0, overridable=True),
         edge(18, 2, 2, (10, 10), (11, 11), (10, 10), cost=0.0, overridable=True),
         polygon("wet", [(4, -1), (6, -1), (6, 1), (4, 1), (4, -1)], text="Water covers the tiles."),
-        polygon("ramp", [(4, 11), (6, 11), (6, 13), (4, 13), (4, 11)], text="A steep ramp.", level=2),
+        polygon(
+            "ramp", [(4, 11), (6, 11), (6, 13), (4, 13), (4, 11)], text="A steep ramp.", level=2
+        ),
     ],
 }
 BEND = 2 * math.hypot(5, 2)  # the polyline 2 -> (5, 12) -> 3
@@ -108,7 +125,10 @@ def arcs(tmap):
     out = {}
     for u in tmap.places:
         for v in tmap.successors(u):
-            out[(u, v)] = (round(tmap.length(u, v), 9), {r: round(m, 9) for r, m in tmap.inside(u, v).items()})
+            out[(u, v)] = (
+                round(tmap.length(u, v), 9),
+                {r: round(m, 9) for r, m in tmap.inside(u, v).items()},
+            )
     return out
 
 
@@ -159,7 +179,9 @@ def test_a_self_loop_is_dropped_with_a_warning_that_names_it(sample):
     tmap = load_map(sample)
     assert not tmap.has_edge("2", "2")
     loops = [w for w in tmap.warnings if "self-loop" in w]
-    assert loops == [f"feature {SELF_LOOP} (edge id 18): self-loop at node 2 dropped (a route never returns to a place)"]
+    assert loops == [
+        f"feature {SELF_LOOP} (edge id 18): self-loop at node 2 dropped (a route never returns to a place)"
+    ]
 
 
 def test_an_edge_without_coordinates_is_straight(tmp_path):
@@ -173,7 +195,10 @@ def test_an_edge_without_coordinates_is_straight(tmp_path):
 
 def test_a_linestring_edge_is_read_like_a_multilinestring(tmp_path):
     data = copy.deepcopy(SAMPLE)
-    data["features"][8]["geometry"] = {"type": "LineString", "coordinates": [[10, 10], [5, 12], [0, 10]]}
+    data["features"][8]["geometry"] = {
+        "type": "LineString",
+        "coordinates": [[10, 10], [5, 12], [0, 10]],
+    }
     tmap = load_map(write(tmp_path, data))
     assert tmap.length("2", "3") == pytest.approx(BEND)
     assert map_to_geojson(tmap)["features"][8]["geometry"] == data["features"][8]["geometry"]
@@ -232,7 +257,13 @@ def test_routes_on_graphs_made_by_nav2s_rules_are_shortest_and_follow_edge_direc
     collection, edges = graph
     tmap = map_from_geojson(collection)  # every graph Nav2 loads, loads
     reference = multidigraph(edges)
-    nodes = sorted({str(f["properties"]["id"]) for f in collection["features"] if f["geometry"]["type"] == "Point"})
+    nodes = sorted(
+        {
+            str(f["properties"]["id"])
+            for f in collection["features"]
+            if f["geometry"]["type"] == "Point"
+        }
+    )
     start, goal = data.draw(st.sampled_from(nodes)), data.draw(st.sampled_from(nodes))
     if start not in reference or goal not in reference or not nx.has_path(reference, start, goal):
         if start != goal:
@@ -333,21 +364,39 @@ def test_a_linestring_nested_as_a_multilinestrings_is_the_straight_line_between_
 @pytest.mark.parametrize(
     "geometry, reason",
     [
-        ({"type": "MultiLineString", "coordinates": [[10, 0], [10, 10]]},
-         "a MultiLineString's coordinates nested one level too shallow, as a LineString's"),
+        (
+            {"type": "MultiLineString", "coordinates": [[10, 0], [10, 10]]},
+            "a MultiLineString's coordinates nested one level too shallow, as a LineString's",
+        ),
         ({"type": "LineString", "coordinates": [[10, 0]]}, "the line has fewer than two points"),
-        ({"type": "MultiLineString", "coordinates": [[[10, 0], [10, 5]], [[10, 5]]]},
-         "line 1 has fewer than two points"),
-        ({"type": "MultiLineString", "coordinates": [[[10, 0], [float("inf"), 5], [10, 10]]]},
-         "coordinates must be finite numbers [x, y], got [Infinity, 5]"),
-        ({"type": "LineString", "coordinates": []}, "a LineString needs coordinates [[x, y], ...], got []"),
-        ({"type": "LineString", "coordinates": [[10, 0], "up"]},
-         'coordinates must be finite numbers [x, y], got "up"'),
+        (
+            {"type": "MultiLineString", "coordinates": [[[10, 0], [10, 5]], [[10, 5]]]},
+            "line 1 has fewer than two points",
+        ),
+        (
+            {"type": "MultiLineString", "coordinates": [[[10, 0], [float("inf"), 5], [10, 10]]]},
+            "coordinates must be finite numbers [x, y], got [Infinity, 5]",
+        ),
+        (
+            {"type": "LineString", "coordinates": []},
+            "a LineString needs coordinates [[x, y], ...], got []",
+        ),
+        (
+            {"type": "LineString", "coordinates": [[10, 0], "up"]},
+            'coordinates must be finite numbers [x, y], got "up"',
+        ),
     ],
 )
 def test_a_geometry_that_is_not_a_polyline_is_the_straight_line_with_its_reason(geometry, reason):
-    tmap = map_from_geojson(with_edges({"type": "Feature", "geometry": geometry,
-                                        "properties": {"id": 12, "startid": 1, "endid": 2}}))
+    tmap = map_from_geojson(
+        with_edges(
+            {
+                "type": "Feature",
+                "geometry": geometry,
+                "properties": {"id": 12, "startid": 1, "endid": 2},
+            }
+        )
+    )
     assert tmap.length("1", "2") == 10.0
     [warning] = tmap.warnings
     assert f"feature 5 (edge id 12): {reason}; each is taken as the straight line" in warning
@@ -356,14 +405,18 @@ def test_a_geometry_that_is_not_a_polyline_is_the_straight_line_with_its_reason(
 def test_polylines_away_from_their_nodes_are_joined_to_them_in_one_warning():
     # eighteen edges of a ladder, each polyline running 2 m beside its nodes (as in a
     # bringup graph of Nav2's whose polylines end up to 2 m from their nodes)
-    nodes = [node(k, 0.0, 10.0 * k) for k in range(10)] + [node(10 + k, 10.0, 10.0 * k) for k in range(9)]
+    nodes = [node(k, 0.0, 10.0 * k) for k in range(10)] + [
+        node(10 + k, 10.0, 10.0 * k) for k in range(9)
+    ]
     edges = [edge(100 + k, k, k + 1, (2, 10 * k), (2, 10 * k + 10)) for k in range(9)]
     edges += [edge(200 + k, k, 10 + k, (0, 10 * k + 2), (10, 10 * k + 2)) for k in range(9)]
     tmap = map_from_geojson({"type": "FeatureCollection", "features": nodes + edges})
     [warning] = tmap.warnings
-    assert warning.startswith("a polyline that does not run from its start node to its end node in "
-                              "18 edge features (gaps up to 2 m), the first feature 19 (edge id 100): "
-                              "it starts at [2.0, 0.0] but node 0 is at [0.0, 0.0] (2 m)")
+    assert warning.startswith(
+        "a polyline that does not run from its start node to its end node in "
+        "18 edge features (gaps up to 2 m), the first feature 19 (edge id 100): "
+        "it starts at [2.0, 0.0] but node 0 is at [0.0, 0.0] (2 m)"
+    )
     assert tmap.length("0", "1") == pytest.approx(14.0)  # 2 m out, 10 m along, 2 m back
     assert tmap.edge_attrs("0", "1")["path"] == [[0, 0], [2, 0], [2, 10], [0, 10]]
     assert search(tmap, "0", "9").length == pytest.approx(9 * 14.0)
@@ -371,8 +424,15 @@ def test_polylines_away_from_their_nodes_are_joined_to_them_in_one_warning():
 
 def test_the_lines_of_a_multilinestring_that_do_not_meet_are_joined_in_order():
     geometry = {"type": "MultiLineString", "coordinates": [[[10, 0], [10, 4]], [[10, 6], [10, 10]]]}
-    tmap = map_from_geojson(with_edges({"type": "Feature", "geometry": geometry,
-                                        "properties": {"id": 12, "startid": 1, "endid": 2}}))
+    tmap = map_from_geojson(
+        with_edges(
+            {
+                "type": "Feature",
+                "geometry": geometry,
+                "properties": {"id": 12, "startid": 1, "endid": 2},
+            }
+        )
+    )
     assert tmap.edge_attrs("1", "2")["path"] == [[10, 0], [10, 4], [10, 6], [10, 10]]
     assert "line 1 starts 2 m from where line 0 ends" in tmap.warnings[0]
 
@@ -389,8 +449,11 @@ def test_a_second_edge_along_the_same_line_is_one_edge_and_an_export_writes_both
     tmap = load_map(PATTERNS)
     assert tmap.successors("4").count("5") == 1
     assert nav2_route(tmap, ("4", "5")).edges == (10030,)  # the first feature names the edge
-    written = [f["properties"]["id"] for f in map_to_geojson(tmap)["features"]
-               if f["properties"].get("startid") == 4 and f["properties"].get("endid") == 5]
+    written = [
+        f["properties"]["id"]
+        for f in map_to_geojson(tmap)["features"]
+        if f["properties"].get("startid") == 4 and f["properties"].get("endid") == 5
+    ]
     assert written == [10030, 10031]
 
 
@@ -408,7 +471,11 @@ def test_a_virtual_place_is_the_midpoint_of_the_split_polyline_and_marked_so():
     tmap = load_map(PATTERNS)
     [virtual] = [p for p in tmap.places if is_virtual(tmap, p)]
     assert tmap.position(virtual) == (25.0, 5.0)  # half way along (20, 10) - (25, 5) - (20, 0)
-    assert tmap.place_meta(virtual)["nav2_virtual"] == {"feature": 22, "id": 10033, "inserted": False}
+    assert tmap.place_meta(virtual)["nav2_virtual"] == {
+        "feature": 22,
+        "id": 10033,
+        "inserted": False,
+    }
 
 
 def test_a_route_feature_through_a_split_edge_shows_neither_its_place_nor_its_point():
@@ -426,11 +493,17 @@ def test_a_route_feature_through_a_split_edge_shows_neither_its_place_nor_its_po
 
 
 def test_the_export_of_a_graph_with_a_split_edge_writes_it_as_read():
-    data = with_edges(edge(20, 1, 2, (10, 0), (10, 10)), edge(21, 1, 2, (10, 0), (14, 0), (14, 10), (10, 10)))
+    data = with_edges(
+        edge(20, 1, 2, (10, 0), (10, 10)), edge(21, 1, 2, (10, 0), (14, 0), (14, 10), (10, 10))
+    )
     tmap = map_from_geojson(data)
     written = map_to_geojson(tmap)
-    assert [f for f in written["features"] if f["geometry"]["type"] == "MultiLineString"] == data["features"][5:]
-    assert sum(f["geometry"]["type"] == "Point" for f in written["features"]) == 5  # no virtual node
+    assert [f for f in written["features"] if f["geometry"]["type"] == "MultiLineString"] == data[
+        "features"
+    ][5:]
+    assert (
+        sum(f["geometry"]["type"] == "Point" for f in written["features"]) == 5
+    )  # no virtual node
 
 
 def test_an_edge_between_nodes_at_one_position_takes_the_least_length():
@@ -439,8 +512,10 @@ def test_an_edge_between_nodes_at_one_position_takes_the_least_length():
     data["features"].append(edge(98, 4, 7, (20, 0), (20, 0)))
     tmap = map_from_geojson(data)
     assert tmap.length("4", "7") == 1e-6
-    assert ("an edge between two nodes at one position in 1 edge feature, feature 17 (edge id 98): "
-            "nodes 4 and 7 are both at [20.0, 0.0]; each is given the least length, 1e-06 m") in tmap.warnings
+    assert (
+        "an edge between two nodes at one position in 1 edge feature, feature 17 (edge id 98): "
+        "nodes 4 and 7 are both at [20.0, 0.0]; each is given the least length, 1e-06 m"
+    ) in tmap.warnings
     assert "length" not in map_to_geojson(tmap)["features"][-3]["properties"]
 
 
@@ -460,14 +535,18 @@ def test_a_third_coordinate_is_ignored_with_a_warning():
     data = broken(1, lambda f: f["geometry"].update(coordinates=[10.0, 0.0, 0.3]))
     tmap = map_from_geojson(data)
     assert tmap.position("1") == (10.0, 0.0)
-    assert tmap.warnings[0].startswith("a third coordinate (a height) in 1 feature, feature 1 (node id 1)")
+    assert tmap.warnings[0].startswith(
+        "a third coordinate (a height) in 1 feature, feature 1 (node id 1)"
+    )
 
 
 def test_export_keeps_every_nodes_and_edges_properties_as_read():
     source = json.loads(PATTERNS.read_text())
     written = map_to_geojson(load_map(PATTERNS))
+
     def props(data):
         return sorted(json.dumps(f["properties"], sort_keys=True) for f in data["features"])
+
     assert props(written) == props(source)  # metadata, operations, cost, overridable, frame, ids
     again = map_from_geojson(written)
     assert map_to_geojson(again) == written
@@ -507,14 +586,18 @@ def test_a_cors_map_exports_two_way_edges_as_two_features_and_loads_back_the_sam
             assert again.has_edge(a, b)
             assert again.length(a, b) == pytest.approx(tmap.length(u, v))
             assert again.inside(a, b) == pytest.approx(dict(tmap.inside(u, v)))
-    assert {r: g.text for r, g in again.regions.items()} == {r: g.text for r, g in tmap.regions.items()}
+    assert {r: g.text for r, g in again.regions.items()} == {
+        r: g.text for r, g in tmap.regions.items()
+    }
     assert {r: g.shape.equals(tmap.regions[r].shape) for r, g in again.regions.items()} == {
         r: True for r in tmap.regions
     }
 
 
 def test_a_set_length_survives_the_round_trip(tmp_path):
-    (tmp_path / "m.yaml").write_text("places: {a: [0, 0], b: [3, 4], c: [9, 9]}\nedges: [[a, b, 7.5], [b, c]]\n")
+    (tmp_path / "m.yaml").write_text(
+        "places: {a: [0, 0], b: [3, 4], c: [9, 9]}\nedges: [[a, b, 7.5], [b, c]]\n"
+    )
     tmap = load_map(tmp_path / "m.yaml")
     data = map_to_geojson(tmap)
     again = load_map(write(tmp_path, data))
@@ -573,7 +656,9 @@ def test_a_region_in_both_the_map_and_the_regions_file_is_an_error(tmp_path, sam
 
 
 def test_a_bad_regions_file_is_named(tmp_path):
-    (tmp_path / "r.geojson").write_text(json.dumps({"type": "FeatureCollection", "features": [node(0, 0, 0)]}))
+    (tmp_path / "r.geojson").write_text(
+        json.dumps({"type": "FeatureCollection", "features": [node(0, 0, 0)]})
+    )
     with pytest.raises(MapError, match="r.geojson: feature 0 .*only Polygon features"):
         load_regions(tmp_path / "r.geojson")
 
@@ -612,21 +697,30 @@ def test_ends_within_the_tolerance_are_snapped_to_the_nodes():
 
 def test_non_finite_node_coordinates_are_named(tmp_path):
     path = tmp_path / "nan.geojson"
-    path.write_text(json.dumps(broken(2, lambda f: f["geometry"].update(coordinates=[float("nan"), 0]))))
+    path.write_text(
+        json.dumps(broken(2, lambda f: f["geometry"].update(coordinates=[float("nan"), 0])))
+    )
     with pytest.raises(MapError) as info:
         load_map(path)
     # one line for the node; its edges are not reported again as edges to an unknown node
-    assert info.value.problems == ["feature 2 (node id 2): coordinates must be two finite numbers [x, y], got [nan, 0]"]
+    assert info.value.problems == [
+        "feature 2 (node id 2): coordinates must be two finite numbers [x, y], got [nan, 0]"
+    ]
 
 
 def test_a_bad_node_id_is_named():
     data = broken(4, lambda f: f["properties"].update(id="four"))
-    assert "feature 4 (node id 'four'): 'id' must be a non-negative integer, got 'four'" in problems(data)
+    assert (
+        "feature 4 (node id 'four'): 'id' must be a non-negative integer, got 'four'"
+        in problems(data)
+    )
 
 
 def test_an_edge_id_that_is_not_an_integer_is_named():
     data = broken(7, lambda f: f["properties"].update(id="twelve"))
-    assert problems(data) == ["feature 7 (edge id 'twelve'): 'id' must be a non-negative integer, got 'twelve'"]
+    assert problems(data) == [
+        "feature 7 (edge id 'twelve'): 'id' must be a non-negative integer, got 'twelve'"
+    ]
 
 
 def test_a_file_that_is_not_a_feature_collection_is_named():

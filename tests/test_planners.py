@@ -34,7 +34,13 @@ def plan(planner, problem):
 
 
 def corridor_problem(**kw):
-    return Problem(load_map(EXAMPLES / "corridor.yaml"), "entrance", "backroom", "Take this to the backroom.", **kw)
+    return Problem(
+        load_map(EXAMPLES / "corridor.yaml"),
+        "entrance",
+        "backroom",
+        "Take this to the backroom.",
+        **kw,
+    )
 
 
 def test_every_named_planner_meets_the_interface():
@@ -83,7 +89,11 @@ def test_cors_with_the_reference_judge_reproduces_the_reference_route_and_is_lab
 
 
 def test_cors_reads_the_region_texts_and_says_which_is_missing():
-    tmap = TopologicalMap({"a": (0, 0), "b": (4, 0)}, [("a", "b")], load_map(EXAMPLES / "corridor.yaml").regions.values())
+    tmap = TopologicalMap(
+        {"a": (0, 0), "b": (4, 0)},
+        [("a", "b")],
+        load_map(EXAMPLES / "corridor.yaml").regions.values(),
+    )
     problem = Problem(tmap, "a", "b", texts={"wet": "water"})
     with pytest.raises(MapError, match="region 'sticker' has no text"):
         plan(CoRS(ScriptedJudge()), problem)
@@ -102,6 +112,7 @@ def brute_force_best(tmap, start, goal, ranking):
     """The least cost of equation 6 over every simple path, by enumeration: (key, paths at it).
 
     Components are compared rounded to micrometres, as the search's exact costs are."""
+
     def key(path):
         comps = [0.0] * len(ranking.groups)
         for u, v in zip(path, path[1:]):
@@ -150,7 +161,12 @@ def test_cors_returns_a_valid_route_whenever_one_exists_whatever_the_judge_says(
 
 @given(
     small_maps(max_regions=3).flatmap(
-        lambda m: st.tuples(st.just(m), rankings_for(m.region_ids), st.sampled_from(m.places), st.sampled_from(m.places))
+        lambda m: st.tuples(
+            st.just(m),
+            rankings_for(m.region_ids),
+            st.sampled_from(m.places),
+            st.sampled_from(m.places),
+        )
     )
 )
 def test_reference_cors_is_the_cheapest_route_on_the_reference_ranking_by_enumeration(args):

@@ -14,14 +14,20 @@ def documented_imports() -> dict[str, set[str]]:
     found = {}
     for path in [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]:
         for m in IMPORT.finditer(path.read_text("utf-8")):
-            found.setdefault(path.name, set()).update(n.strip() for n in m.group(1).split(",") if n.strip())
+            found.setdefault(path.name, set()).update(
+                n.strip() for n in m.group(1).split(",") if n.strip()
+            )
     return found
 
 
 def test_every_name_the_docs_import_from_cors_is_exported():
     found = documented_imports()
     assert "README.md" in found  # the pattern finds the README's own example
-    missing = {doc: sorted(names - set(cors.__all__)) for doc, names in found.items() if names - set(cors.__all__)}
+    missing = {
+        doc: sorted(names - set(cors.__all__))
+        for doc, names in found.items()
+        if names - set(cors.__all__)
+    }
     assert missing == {}
     assert all(hasattr(cors, name) for name in cors.__all__)
 

@@ -27,7 +27,9 @@ def test_the_text_form_orders_with_gt_and_ties_with_eq():
 
 
 def test_whitespace_in_the_text_form_is_free():
-    assert Ranking.parse("  box=ladder>len >sticker ") == Ranking.parse("box = ladder > len > sticker")
+    assert Ranking.parse("  box=ladder>len >sticker ") == Ranking.parse(
+        "box = ladder > len > sticker"
+    )
 
 
 @given(names.flatmap(rankings_for))

@@ -78,7 +78,11 @@ def run_cors(argv: list[str], cwd: Path) -> subprocess.CompletedProcess[str]:
     env = dict(os.environ, PYTHONPATH=str(ROOT), NO_COLOR="1", COLUMNS="120")
     return subprocess.run(
         [sys.executable, "-m", "cors.cli", *argv[1:]],
-        cwd=cwd, env=env, capture_output=True, text=True, timeout=300,
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
     )
 
 
@@ -127,8 +131,12 @@ def test_every_readme_example_runs_as_copied(workdir: Path, group: str, monkeypa
             (workdir / first[2:].split()[0]).write_text(body)
         elif lang == "python" and group == "the rest":
             proc = subprocess.run(
-                [sys.executable, "-c", body], cwd=workdir, capture_output=True, text=True,
-                env=dict(os.environ, PYTHONPATH=str(ROOT)), timeout=300,
+                [sys.executable, "-c", body],
+                cwd=workdir,
+                capture_output=True,
+                text=True,
+                env=dict(os.environ, PYTHONPATH=str(ROOT)),
+                timeout=300,
             )
             assert proc.returncode == 0, f"README python snippet failed:\n{body}\n{proc.stderr}"
             ran += 1
@@ -137,7 +145,11 @@ def test_every_readme_example_runs_as_copied(workdir: Path, group: str, monkeypa
                 if argv[0] in SETUP or needs_key(argv) or not takes(argv):
                     continue
                 assert argv[0] == "cors", f"README command not understood: {shlex.join(argv)}"
-                proc = run_cors(argv, workdir) if group == "simulator" else run_cors_here(argv, workdir, monkeypatch)
+                proc = (
+                    run_cors(argv, workdir)
+                    if group == "simulator"
+                    else run_cors_here(argv, workdir, monkeypatch)
+                )
                 assert proc.returncode == 0, (
                     f"README command failed ({proc.returncode}): {shlex.join(argv)}\n"
                     f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}"

@@ -144,15 +144,22 @@ def test_the_route_is_optimal_on_directed_grids(problem):
 def test_the_heuristic_changes_nothing_but_speed(problem):
     tmap, _, start, goal, ranking = problem
     assume(nx.has_path(tmap.graph, start, goal))
-    assert search(tmap, start, goal, ranking).cost == search(tmap, start, goal, ranking, heuristic=False).cost
+    assert (
+        search(tmap, start, goal, ranking).cost
+        == search(tmap, start, goal, ranking, heuristic=False).cost
+    )
 
 
 @given(problems(grid=True, directed=True))
-def test_first_optimal_route_is_the_first_optimal_route_in_place_order_whatever_the_edge_order(problem):
+def test_first_optimal_route_is_the_first_optimal_route_in_place_order_whatever_the_edge_order(
+    problem,
+):
     tmap, edges, start, goal, ranking = problem
     best = brute_best(tmap, edges, start, goal, ranking)
-    maps = [TopologicalMap({p: tmap.position(p) for p in tmap.places}, es, list(tmap.regions.values()))
-            for es in (edges, edges[::-1])]
+    maps = [
+        TopologicalMap({p: tmap.position(p) for p in tmap.places}, es, list(tmap.regions.values()))
+        for es in (edges, edges[::-1])
+    ]
     if best is None:
         for m in maps:
             with pytest.raises(NoRoute):
@@ -163,8 +170,10 @@ def test_first_optimal_route_is_the_first_optimal_route_in_place_order_whatever_
     graph.add_nodes_from(tmap.places)
     paths = [[start]] if start == goal else list(nx.all_simple_paths(graph, start, goal))
     order = {p: i for i, p in enumerate(tmap.places)}
-    first = min((p for p in paths if brute_cost(tmap, edges, p, ranking) == best),
-                key=lambda path: [order[p] for p in path])
+    first = min(
+        (p for p in paths if brute_cost(tmap, edges, p, ranking) == best),
+        key=lambda path: [order[p] for p in path],
+    )
     for m in maps:
         route = first_optimal_route(m, start, goal, ranking)
         assert list(route.places) == first and route.cost == best
@@ -178,16 +187,29 @@ def round_off_map(sticker_on_split: bool) -> TopologicalMap:
     a sticker below ``len`` on one route decides.
     """
     places = {
-        "s": (-2, -2), "g": (5, -2),
-        "p0": (0.0, 0.0), "p1": (0.8, 0.6), "p2": (2.4, 1.8), "p3": (3.2, 2.4),
-        "q0": (0.0, -5.0), "q3": (3.2, -2.6),
+        "s": (-2, -2),
+        "g": (5, -2),
+        "p0": (0.0, 0.0),
+        "p1": (0.8, 0.6),
+        "p2": (2.4, 1.8),
+        "p3": (3.2, 2.4),
+        "q0": (0.0, -5.0),
+        "q3": (3.2, -2.6),
     }
     edges = [
-        ("s", "p0", 1.0), ("p0", "p1"), ("p1", "p2"), ("p2", "p3"), ("p3", "g", 1.0),
-        ("s", "q0", 1.0), ("q0", "q3"), ("q3", "g", 1.0),
+        ("s", "p0", 1.0),
+        ("p0", "p1"),
+        ("p1", "p2"),
+        ("p2", "p3"),
+        ("p3", "g", 1.0),
+        ("s", "q0", 1.0),
+        ("q0", "q3"),
+        ("q3", "g", 1.0),
     ]
     sticker = rect(1.5, 1.0, 1.7, 1.4) if sticker_on_split else rect(1.5, -4.0, 1.7, -3.6)
-    return TopologicalMap(places, edges, [Region("wet", rect(0, -5.5, 3.2, 2.5)), Region("sticker", sticker)])
+    return TopologicalMap(
+        places, edges, [Region("wet", rect(0, -5.5, 3.2, 2.5)), Region("sticker", sticker)]
+    )
 
 
 @pytest.mark.parametrize("sticker_on_split", [True, False])
@@ -205,8 +227,15 @@ def test_routes_equal_but_for_round_off_are_not_ordered_by_it(sticker_on_split, 
 def test_a_split_crossing_costs_the_sum_of_its_rounded_parts(method):
     # wet spans x in [0, 1.0000012]: crossed in two parts of 0.5000006 m (500001 quanta
     # each) along y = 0, or whole (1.0000012 m, 1000001 quanta) along y = 1
-    places = {"s": (-1, 0), "a": (0, 0), "m": (0.5000006, 0), "b": (1.0000012, 0), "g": (2, 0),
-              "c": (0, 1), "d": (1.0000012, 1)}
+    places = {
+        "s": (-1, 0),
+        "a": (0, 0),
+        "m": (0.5000006, 0),
+        "b": (1.0000012, 0),
+        "g": (2, 0),
+        "c": (0, 1),
+        "d": (1.0000012, 1),
+    }
     edges = [("s", "a"), ("a", "m"), ("m", "b"), ("b", "g"), ("s", "c"), ("c", "d"), ("d", "g")]
     tmap = TopologicalMap(places, edges, [Region("wet", rect(0, -0.5, 1.0000012, 1.5))])
     around = search(tmap, "s", "g", "wet > len", method=method)
@@ -224,8 +253,17 @@ def worse_label_first_map():
     label that is better by exactly one micrometre there, though 6 m longer.
     """
     places = {"s": (0, 0), "p": (1, 0), "a": (3, 0), "g": (4, 0), "q": (0, -3)}
-    edges = [("s", "p"), ("p", "a"), ("a", "g"), ("s", "q"), ("q", "a", {"path": [(0, -3), (3, -3), (3, 0)]})]
-    regions = [Region("spill", rect(1.5, -0.5, 2.500001, 0.5)), Region("wet", rect(-0.5, -2.0, 0.5, -1.0))]
+    edges = [
+        ("s", "p"),
+        ("p", "a"),
+        ("a", "g"),
+        ("s", "q"),
+        ("q", "a", {"path": [(0, -3), (3, -3), (3, 0)]}),
+    ]
+    regions = [
+        Region("spill", rect(1.5, -0.5, 2.500001, 0.5)),
+        Region("wet", rect(-0.5, -2.0, 0.5, -1.0)),
+    ]
     return TopologicalMap(places, edges, regions), edges
 
 
@@ -247,8 +285,11 @@ def test_an_edge_in_two_tied_regions_counts_both(method):
     # s-g lies in a and in b for 1 m each (2 m at their level); s-m-g crosses c for 1.5 m
     # and a and b for about 0.05 m each: it is the cheaper, though it is the longer
     places = {"s": (0, 0), "g": (2, 0), "m": (1, 3)}
-    regions = [Region("a", rect(0, -0.05, 1, 0.05)), Region("b", rect(1, -0.05, 2, 0.05)),
-               Region("c", rect(0, 1, 1, 1 + 1.5 * 3 / math.sqrt(10)))]
+    regions = [
+        Region("a", rect(0, -0.05, 1, 0.05)),
+        Region("b", rect(1, -0.05, 2, 0.05)),
+        Region("c", rect(0, 1, 1, 1 + 1.5 * 3 / math.sqrt(10))),
+    ]
     tmap = TopologicalMap(places, [("s", "g"), ("s", "m"), ("m", "g")], regions)
     assert tmap.inside("s", "g") == {"a": 1.0, "b": 1.0}
     assert tmap.e("c", "s", "m") == pytest.approx(1.5)
@@ -260,7 +301,9 @@ def test_an_edge_in_two_tied_regions_counts_both(method):
 @pytest.mark.parametrize("method", ["astar", "levels"])
 def test_a_shortened_edge_far_from_the_goal_does_not_mislead_the_heuristic(method):
     # s -> m -> g is 2 m long, but m lies 10 m beyond the goal: unscaled, h(m) = 10 m > 2 m
-    tmap = TopologicalMap({"s": (0, 0), "g": (10, 0), "m": (20, 0)}, [("s", "g"), ("s", "m", 1), ("m", "g", 1)])
+    tmap = TopologicalMap(
+        {"s": (0, 0), "g": (10, 0), "m": (20, 0)}, [("s", "g"), ("s", "m", 1), ("m", "g", 1)]
+    )
     assert search(tmap, "s", "g", method=method).places == ("s", "m", "g")
     assert search(tmap, "s", "g", heuristic=False, method=method).places == ("s", "m", "g")
 
@@ -294,8 +337,16 @@ def test_a_region_above_len_is_avoided_and_below_len_is_crossed(method):
 @pytest.mark.parametrize("method", ["astar", "levels"])
 def test_when_every_route_crosses_the_lesser_region_is_crossed(method):
     tmap = load_map(EXAMPLES / "forced.yaml")
-    assert search(tmap, "dock", "ward", "ladder > wet > len", method=method).places == ("dock", "south", "ward")
-    assert search(tmap, "dock", "ward", "wet > ladder > len", method=method).places == ("dock", "north", "ward")
+    assert search(tmap, "dock", "ward", "ladder > wet > len", method=method).places == (
+        "dock",
+        "south",
+        "ward",
+    )
+    assert search(tmap, "dock", "ward", "wet > ladder > len", method=method).places == (
+        "dock",
+        "north",
+        "ward",
+    )
 
 
 @pytest.mark.parametrize("method", ["astar", "levels"])
@@ -337,7 +388,9 @@ def test_unorderable_place_ids_work(method):
     tmap = TopologicalMap.from_graph(graph, [Region("r", rect(0.8, 0.5, 1.2, 1.5))])
     route = search(tmap, s, g, "r > len", method=method)
     assert route.places == (s, b, g)
-    tied = search(tmap, s, g, method=method)  # both routes have the same length: the tie never compares places
+    tied = search(
+        tmap, s, g, method=method
+    )  # both routes have the same length: the tie never compares places
     assert tied.places[0] is s and tied.places[-1] is g
 
 
@@ -350,7 +403,9 @@ def test_start_equal_to_goal_is_the_empty_route(method):
 
 def test_an_edge_shorter_than_its_places_distance_keeps_the_search_exact():
     # the heuristic is scaled down so it stays admissible
-    tmap = TopologicalMap({"s": (0, 0), "m": (5, 5), "g": (10, 0)}, [("s", "g"), ("s", "m", 1), ("m", "g", 1)])
+    tmap = TopologicalMap(
+        {"s": (0, 0), "m": (5, 5), "g": (10, 0)}, [("s", "g"), ("s", "m", 1), ("m", "g", 1)]
+    )
     assert tmap.heuristic_scale < 1
     assert search(tmap, "s", "g").places == ("s", "m", "g")
 
@@ -364,7 +419,9 @@ def test_len_first_ranking_lets_regions_break_exact_length_ties_only(method):
 
 def test_the_level_search_returns_an_optimal_route_with_the_fewest_edges():
     # two routes of exactly 2 m: one edge of a set length, or two straight edges
-    tmap = TopologicalMap({"s": (0, 0), "m": (1, 0), "g": (2, 0)}, [("s", "m"), ("m", "g"), ("s", "g", 2.0)])
+    tmap = TopologicalMap(
+        {"s": (0, 0), "m": (1, 0), "g": (2, 0)}, [("s", "m"), ("m", "g"), ("s", "g", 2.0)]
+    )
     assert search(tmap, "s", "g", method="levels").places == ("s", "g")
     with pytest.raises(ValueError, match="method must be"):
         search(tmap, "s", "g", method="fast")
@@ -374,7 +431,11 @@ def test_large_maps_are_searched_by_levels_with_the_same_costs_as_astar():
     side = 50  # 2500 places: method="auto" takes the level search
     places = {(i, j): (float(i), float(j)) for i in range(side) for j in range(side)}
     edges = [((i, j), (i + 1, j)) for i in range(side - 1) for j in range(side)]
-    edges += [((i, j), (i, j + 1), {"oneway": (i + j) % 3 == 0}) for i in range(side) for j in range(side - 1)]
+    edges += [
+        ((i, j), (i, j + 1), {"oneway": (i + j) % 3 == 0})
+        for i in range(side)
+        for j in range(side - 1)
+    ]
     regions = [Region(f"r{k}", rect(3 + 9 * k, 2 + 4 * k, 9 + 9 * k, 30 - 2 * k)) for k in range(5)]
     tmap = TopologicalMap(places, edges, regions)
     ranking = "r0 > r1 = r2 > len > r3 > r4"

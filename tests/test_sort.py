@@ -80,7 +80,10 @@ def test_an_adversary_that_contradicts_itself_cannot_break_the_sort(n, seed):
     check_sort_contract(texts, judge, sort(texts, judge, seed))
 
 
-@given(st.integers(0, 7).flatmap(lambda n: rankings_for([f"r{i}" for i in range(n)])), st.integers(0, 99))
+@given(
+    st.integers(0, 7).flatmap(lambda n: rankings_for([f"r{i}" for i in range(n)])),
+    st.integers(0, 99),
+)
 def test_consistent_answers_reproduce_the_ranking_exactly(truth: Ranking, seed):
     texts = {r: f"text of region {r[1:]}" for r in truth.regions}
     result = sort(texts, ReferenceJudge(truth, texts), seed)
@@ -267,7 +270,9 @@ def test_whatever_the_answers_detour_and_none_end_above_len_and_cross_below(n, s
 
     judge = ScriptedJudge(worth, lambda _i, _a, _b: data.draw(answers))
     ranking = sort(texts, judge, seed).ranking
-    assert {r for r in texts if ranking.above_len(r)} == {r for r, a in said.items() if a != "cross"}
+    assert {r for r in texts if ranking.above_len(r)} == {
+        r for r, a in said.items() if a != "cross"
+    }
 
 
 @pytest.mark.parametrize("seed", range(8))
@@ -292,7 +297,10 @@ def test_the_worth_detour_answers_come_first_and_alone():
     assert {j.kind for j in result.judgments if j.round == 1} == {"worth_detour"}
     # a pair on opposite sides of len is never asked
     sides = {"r0": 0, "r1": 0, "r2": 1, "r3": 1}
-    assert all(sides[region_of(a)] == sides[region_of(b)] for k, a, b in (q for q in judge.log if q[0] == "compare"))
+    assert all(
+        sides[region_of(a)] == sides[region_of(b)]
+        for k, a, b in (q for q in judge.log if q[0] == "compare")
+    )
     assert result.ranking == truth and result.rounds == 2
 
 
@@ -307,7 +315,9 @@ def test_which_region_is_shown_first_is_drawn_per_pair_not_always_the_pivot_seco
         (pivot,) = set.intersection(*(set(p) for p in first_round))
         shown_first_is_pivot |= {a == pivot for a, _b in first_round}
         # the record keeps the order the judge saw
-        asked = [(region_of(a), region_of(b)) for k, a, b in (q for q in judge.log if q[0] == "compare")]
+        asked = [
+            (region_of(a), region_of(b)) for k, a, b in (q for q in judge.log if q[0] == "compare")
+        ]
         assert asked == [j.regions for j in result.judgments if j.kind == "compare"]
     assert shown_first_is_pivot == {True, False}
 
@@ -321,4 +331,7 @@ def test_a_judge_that_always_prefers_region_a_does_not_always_favour_the_pivot()
     first_round = [j.regions for j in result.judgments if j.round == 2]
     (pivot,) = set.intersection(*(set(p) for p in first_round))
     level = result.ranking.level
-    assert {level[x] < level[pivot] for pair in first_round for x in pair if x != pivot} == {True, False}
+    assert {level[x] < level[pivot] for pair in first_round for x in pair if x != pivot} == {
+        True,
+        False,
+    }

@@ -11,9 +11,9 @@ import json
 
 from cors.benchmark.runner import load_results, run_benchmark
 from cors.judges.llm import LLMJudge
-from cors.planners import make_planner
 from cors.models import ModelClient, ProviderError, RetryPolicy
 from cors.models.testing import ScriptedProvider
+from cors.planners import make_planner
 from tests.benchmark.fake import FakeProblemSet
 
 

@@ -18,7 +18,8 @@ def test_the_mission_example_prints_what_the_page_says(tmp_path):
     printed = re.search(r"prints\n\n```text\n(.*?)```", text, re.S).group(1)
     shutil.copytree(EXAMPLES, tmp_path / "examples")
     (tmp_path / "example.py").write_text(code, encoding="utf-8")
-    run = subprocess.run([sys.executable, "example.py"], cwd=tmp_path, capture_output=True,
-                         text=True, timeout=120)
+    run = subprocess.run(
+        [sys.executable, "example.py"], cwd=tmp_path, capture_output=True, text=True, timeout=120
+    )
     assert run.returncode == 0, run.stderr
     assert run.stdout == printed

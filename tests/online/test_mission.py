@@ -171,8 +171,11 @@ def test_a_point_snaps_to_the_nearest_drawing_and_its_offset_runs_along_a_path()
     )
     for xy in [(0.5, 3.0), (2.0, 4.6), (5.0, 3.5), (3.0, -1.0), (6.4, 1.0)]:
         pos = locate(tmap, xy)
-        lines = {("a", "b"): LineString(path), ("b", "c"): LineString([(6, 4), (6, -3)]),
-                 ("c", "a"): LineString([(6, -3), (0, 0)])}
+        lines = {
+            ("a", "b"): LineString(path),
+            ("b", "c"): LineString([(6, 4), (6, -3)]),
+            ("c", "a"): LineString([(6, -3), (0, 0)]),
+        }
         nearest = min(lines, key=lambda k: lines[k].distance(Point(xy)))
         assert (pos.u, pos.v) == nearest
         assert pos.offset == pytest.approx(lines[nearest].project(Point(xy)))
