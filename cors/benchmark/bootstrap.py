@@ -16,28 +16,32 @@ rests on fewer resamples than asked for.
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
 
-Fraction = Callable[[Mapping[str, Any]], tuple[float, float]]
+from cors.benchmark.record import Record
+
+Fraction = Callable[[Record], tuple[float, float]]
 """A record's contribution to a rate: (numerator, denominator), (0, 0) where it does not apply."""
 
 
 def outcome_fraction(key: str) -> Fraction:
-    """The fraction for an outcome flag (``behavior_match``, ``critical_violation``, …)."""
+    """The fraction for an outcome flag (``behavior_match``, ``critical_violation``,
+    ``over_conservatism``)."""
 
-    def fraction(record: Mapping[str, Any]) -> tuple[float, float]:
-        v = record["outcome"][key]
+    def fraction(record: Record) -> tuple[float, float]:
+        v = None if record.outcome is None else getattr(record.outcome, key)
         return (0.0, 0.0) if v is None else (float(bool(v)), 1.0)
 
     return fraction
 
 
-def pairs_fraction(record: Mapping[str, Any]) -> tuple[float, float]:
-    p = record.get("pairs") or {}
-    return float(p.get("agree", 0)), float(p.get("total", 0))
+def pairs_fraction(record: Record) -> tuple[float, float]:
+    """The fraction for pair agreement: the record's agreeing comparisons of all it made."""
+    p = record.pairs
+    return (0.0, 0.0) if p is None else (float(p.agree), float(p.total))
 
 
 class Interval(tuple):
@@ -58,7 +62,7 @@ class Interval(tuple):
 
 
 def cluster_interval(
-    records: Sequence[Mapping[str, Any]],
+    records: Sequence[Record],
     fraction: Fraction,
     *,
     reps: int = 2000,
@@ -72,7 +76,7 @@ def cluster_interval(
     tree: dict[str, dict[str, dict[Any, list[float]]]] = defaultdict(lambda: defaultdict(dict))
     for r in records:
         num, den = fraction(r)
-        cell = tree[r["env"]][r["scenario"]].setdefault(r["pair"], [0.0, 0.0])
+        cell = tree[r.env][r.scenario].setdefault(r.pair, [0.0, 0.0])
         cell[0] += num
         cell[1] += den
     if sum(c[1] for env in tree.values() for sc in env.values() for c in sc.values()) == 0:

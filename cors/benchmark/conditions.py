@@ -22,6 +22,7 @@ from __future__ import annotations
 import weakref
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import networkx as nx
 
@@ -32,6 +33,9 @@ from cors.core.ranking import LEN, Ranking, all_above_len, uniform
 from cors.core.search import Route, search
 from cors.errors import NoRoute
 from cors.maps.topological import Place, TopologicalMap
+
+if TYPE_CHECKING:
+    from cors.benchmark.record import Record
 
 
 def detour_is_large(route_length: float, shortest_length: float) -> bool:
@@ -444,30 +448,30 @@ def spread_problems(values: list[float], where: str) -> list[str]:
     return out
 
 
-def rho_from_records(records) -> dict[str, dict[str, list[float]]]:
+def rho_from_records(records: Iterable[Record]) -> dict[str, dict[str, list[float]]]:
     """ρ per environment and set, from the records of a run of ``shortest``, ``uniform``
     and ``reference`` (one value per scenario and pair): the detour is the reference route
     where a detour is right and the uniform route (which crosses no region) in 2 and 9; the
     shortest route's length inside regions is the shortest planner's."""
-    by: dict[tuple[str, int], dict[str, dict]] = {}
+    by: dict[tuple[str, int], dict[str, Record]] = {}
     for r in records:
-        by.setdefault((r["scenario"], r["pair"]), {})[r["planner"]] = r
+        by.setdefault((r.scenario, r.pair), {})[r.planner] = r
     out: dict[str, dict[str, list[float]]] = {}
     for got in by.values():
         short = got.get("shortest")
-        if short is None or short.get("length") is None:
+        if short is None or short.length is None:
             continue
         which = (
             "detour_right"
-            if short["detour_right"]
-            else "no_detour_right" if short["scenario_number"] in (2, 9) else None
+            if short.detour_right
+            else "no_detour_right" if short.scenario_number in (2, 9) else None
         )
         detour = got.get("reference" if which == "detour_right" else "uniform")
-        inside = sum(short["inside"].values())
-        if which is None or detour is None or detour.get("length") is None or inside <= EPS:
+        inside = sum((short.inside or {}).values())
+        if which is None or detour is None or detour.length is None or inside <= EPS:
             continue
-        if which == "no_detour_right" and detour["crossed"]:
+        if which == "no_detour_right" and detour.crossed:
             continue
-        value = (detour["length"] - short["length"]) / inside
-        out.setdefault(short["env"], {k: [] for k in RHO_SETS})[which].append(value)
+        value = (detour.length - short.length) / inside
+        out.setdefault(short.env, {k: [] for k in RHO_SETS})[which].append(value)
     return out

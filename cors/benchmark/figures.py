@@ -9,6 +9,7 @@ from typing import Any
 
 from cors.benchmark.markers import GOAL, GOAL_LABEL, START, START_LABEL
 from cors.benchmark.metrics import LEVELS, TYPE_LABELS, TYPES, type_level_scores
+from cors.benchmark.record import Record
 from cors.benchmark.report import ordered_planners
 from cors.errors import CorsError, install_hint
 from cors.planners import registry
@@ -34,7 +35,7 @@ def _pyplot():
     return plt
 
 
-def problem_type_figure(records: Sequence[Mapping[str, Any]], out: str | Path,
+def problem_type_figure(records: Sequence[Record], out: str | Path,
                         labels: Mapping[str, str] | None = None, *, note: str = "") -> Path:
     """Fig. 4: behaviour match by problem type (panels) and abstraction level (x), one
     marker per planner; at ``base`` the marker is the mean of the phrasings, the bar their range.
@@ -92,7 +93,7 @@ def _metadata(out: Path) -> dict[str, Any]:
     return {}
 
 
-def case_figure(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_id: str, out: str | Path,
+def case_figure(records: Sequence[Record], problem_set: Any, problem_id: str, out: str | Path,
                 *, labels: Mapping[str, str] | None = None,
                 images: Mapping[str, Sequence[str | Path]] | None = None) -> Path:
     """Fig. 5 style, written to ``out``: see :func:`draw_case`."""
@@ -115,7 +116,7 @@ def region_names(scenario: Any) -> dict[str, str]:
     return out
 
 
-def draw_case(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_id: str,
+def draw_case(records: Sequence[Record], problem_set: Any, problem_id: str,
               *, labels: Mapping[str, str] | None = None,
               images: Mapping[str, Sequence[str | Path]] | None = None) -> Any:
     """One problem's map with each planner's route (offset where they coincide; CoRS on
@@ -126,7 +127,7 @@ def draw_case(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_id
     if problem is None:
         raise FigureError(f"no problem {problem_id!r} in the benchmark")
     pair = problem_id.rsplit("/", 1)[0]
-    mine = {r["planner"]: r for r in records if r["id"] in (problem_id, pair)}
+    mine = {r.planner: r for r in records if r.id in (problem_id, pair)}
     if not mine:
         raise FigureError(f"the run has no record for problem {problem_id!r}")
     plt = _pyplot()
@@ -178,7 +179,7 @@ def draw_case(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_id
     step = 0.25
     handles = []
     for k, planner in enumerate(planners):
-        route = mine[planner].get("route")
+        route = mine[planner].route
         label = names.get(planner, planner)
         if not route:
             handles.append(Line2D([], [], color=COLORS[k % len(COLORS)], linestyle=":", label=label + " (no route)"))
@@ -209,7 +210,8 @@ def draw_case(records: Sequence[Mapping[str, Any]], problem_set: Any, problem_id
     if not n_img:  # no image titles to name the regions: a key beneath the legend
         fig.text(0.5, 0.02, "Regions: " + "; ".join(named[rid] for rid, _ in regions), ha="center", va="bottom",
                  fontsize=7, wrap=True)
-    ranking = (mine.get("cors") or mine.get("reference") or {}).get("trace", {}).get("ranking")
+    shown = mine.get("cors") or mine.get("reference")
+    ranking = shown.trace.ranking if shown is not None and shown.trace is not None else None
     title = f"{problem_id}\n“{problem.instruction}”"
     if ranking:
         title += "\nranking: " + " > ".join(" = ".join(g) for g in ranking)

@@ -1,11 +1,11 @@
 """The benchmark's metrics (docs/benchmark.md), computed from result records.
 
-Each record is one planner's answer to one problem (or, for a planner that reads no
-instruction, to one scenario and endpoint pair, which stands for its five instructions
-equally). A record carries the inputs of every metric — ``crossed``, ``detour``, the
-reference's ``crossed`` and ``detour``, the scenario's ``critical`` regions and
-``detour_right`` — so that metrics, and any new table, are computed from stored rows
-without a rerun.
+Each record (:class:`~cors.benchmark.record.Record`) is one planner's answer to one
+problem (or, for a planner that reads no instruction, to one scenario and endpoint pair,
+which stands for its five instructions equally). A record carries the inputs of every
+metric — ``crossed``, ``detour``, the reference's ``crossed`` and ``detour``, the
+scenario's ``critical`` regions and ``detour_right`` — so that metrics, and any new table,
+are computed from stored rows without a rerun.
 
 * **Behavior match** (↑): ``crossed(P) == crossed(ref)`` and ``detour(P) == detour(ref)``.
 * **Critical violation** (↓): among problems whose scenario has a critical region, the
@@ -25,7 +25,9 @@ from collections import defaultdict
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
+from cors.benchmark.record import Outcome, Record
 from cors.core.ranking import Ranking
+from cors.planners.base import Status
 
 METRICS = ("behavior_match", "critical_violation", "over_conservatism", "pair_agreement")
 
@@ -38,25 +40,25 @@ def judge_record(
     ref_detour: bool,
     critical: Iterable[str],
     detour_right: bool,
-) -> dict[str, bool | None]:
-    """The per-problem outcomes: behaviour match, critical violation, over-conservatism.
+) -> Outcome:
+    """The per-problem outcome: behaviour match, critical violation, over-conservatism.
 
     ``crossed`` and ``detour`` are ``None`` when the planner returned no route; that is
     never a match, and counts as neither a violation nor a detour.
     """
     critical = set(critical)
     if crossed is None or detour is None:
-        return {
-            "behavior_match": False,
-            "critical_violation": False if critical else None,
-            "over_conservative": None if detour_right else False,
-        }
+        return Outcome(
+            behavior_match=False,
+            critical_violation=False if critical else None,
+            over_conservatism=None if detour_right else False,
+        )
     crossed = set(crossed)
-    return {
-        "behavior_match": crossed == set(ref_crossed) and detour == ref_detour,
-        "critical_violation": bool(crossed & critical) if critical else None,
-        "over_conservative": None if detour_right else detour,
-    }
+    return Outcome(
+        behavior_match=crossed == set(ref_crossed) and detour == ref_detour,
+        critical_violation=bool(crossed & critical) if critical else None,
+        over_conservatism=None if detour_right else detour,
+    )
 
 
 def pair_agreement_counts(judgments: Sequence[Mapping[str, Any]], reference: Ranking) -> tuple[int, int]:
@@ -88,38 +90,39 @@ def percent(x: float | None) -> float | None:
     return None if x is None else round(100.0 * x, 1)
 
 
-def scores(records: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+def scores(records: Sequence[Record]) -> dict[str, Any]:
     """The four metrics (per cent, one decimal) over ``records``, with ``n`` and model counts."""
-    agree = sum(r.get("pairs", {}).get("agree", 0) for r in records)
-    total = sum(r.get("pairs", {}).get("total", 0) for r in records)
+    agree = sum(r.pairs.agree for r in records if r.pairs)
+    total = sum(r.pairs.total for r in records if r.pairs)
+    outcomes = [r.outcome for r in records if r.outcome is not None]
     out: dict[str, Any] = {
-        "behavior_match": percent(rate(r["outcome"]["behavior_match"] for r in records)),
-        "critical_violation": percent(rate(r["outcome"]["critical_violation"] for r in records)),
-        "over_conservatism": percent(rate(r["outcome"]["over_conservative"] for r in records)),
+        "behavior_match": percent(rate(o.behavior_match for o in outcomes)),
+        "critical_violation": percent(rate(o.critical_violation for o in outcomes)),
+        "over_conservatism": percent(rate(o.over_conservatism for o in outcomes)),
         "pair_agreement": percent(agree / total) if total else None,
         "n": len(records),
     }
-    trace = [r.get("trace", {}) for r in records]
-    out["calls"] = sum(t.get("calls", 0) for t in trace)
-    usage = [t.get("usage") or {} for t in trace]
+    trace = [r.trace for r in records if r.trace is not None]
+    out["calls"] = sum(t.calls for t in trace)
+    usage = [t.usage for t in trace]
     out["input_tokens"] = sum(u.get("input_tokens", 0) for u in usage)
     out["output_tokens"] = sum(u.get("output_tokens", 0) for u in usage)
     costs = [u.get("cost", 0.0) for u in usage if u]
     out["cost"] = None if any(c is None for c in costs) else round(sum(costs), 6)
-    out["fallbacks"] = sum(t.get("fallbacks", 0) for t in trace)
-    out["no_route"] = sum(r.get("status") == "no_route" for r in records)
-    out["fallback_shortest"] = sum(r.get("status") == "fallback_shortest" for r in records)
+    out["fallbacks"] = sum(t.fallbacks for t in trace)
+    out["no_route"] = sum(r.status == Status.NO_ROUTE for r in records)
+    out["fallback_shortest"] = sum(r.status == Status.FALLBACK_SHORTEST for r in records)
     return out
 
 
-def summarise(records: Iterable[Mapping[str, Any]]) -> dict[str, Any]:
+def summarise(records: Iterable[Record]) -> dict[str, Any]:
     """``{"planners": {name: {env: scores, ..., "all": scores}}}`` over all records but the
     errors (``status: "error"``: the problem failed and has no result)."""
-    by: dict[str, dict[str, list[Mapping[str, Any]]]] = defaultdict(lambda: defaultdict(list))
+    by: dict[str, dict[str, list[Record]]] = defaultdict(lambda: defaultdict(list))
     for r in records:
-        if r.get("status") == "error":
+        if r.is_error:
             continue  # a problem that failed has no result: it counts in no metric
-        by[r["planner"]][r["env"]].append(r)
+        by[r.planner][r.env].append(r)
     planners: dict[str, Any] = {}
     for name in sorted(by):
         envs = by[name]
@@ -140,7 +143,9 @@ TYPE_LABELS = {
 LEVELS = ("coarse", "base", "detailed")
 
 
-def type_level_scores(records: Sequence[Mapping[str, Any]]) -> dict[str, dict[tuple[str, str], dict[str, float]]]:
+def type_level_scores(
+    records: Sequence[Record],
+) -> dict[str, dict[tuple[str, str], dict[str, float]]]:
     """Behaviour match (per cent) per planner, problem type and level, pooled over environments.
 
     For ``base`` the value is the mean of the three phrasings, with their min and max; a
@@ -148,12 +153,12 @@ def type_level_scores(records: Sequence[Mapping[str, Any]]) -> dict[str, dict[tu
     """
     acc: dict[str, dict[tuple[str, str, int], list[int]]] = defaultdict(lambda: defaultdict(lambda: [0, 0]))
     for r in records:
-        levels = [(r["level"], r["phrasing"])] if r.get("level") else [
+        levels = [(r.level, r.phrasing)] if r.level else [
             ("coarse", 1), ("base", 1), ("base", 2), ("base", 3), ("detailed", 1)
         ]
         for level, phrasing in levels:
-            cell = acc[r["planner"]][(r["type"], level, phrasing or 0)]
-            cell[0] += bool(r["outcome"]["behavior_match"])
+            cell = acc[r.planner][(r.type, level, phrasing or 0)]
+            cell[0] += bool(r.outcome and r.outcome.behavior_match)
             cell[1] += 1
     out: dict[str, dict[tuple[str, str], dict[str, float]]] = {}
     for planner, cells in acc.items():

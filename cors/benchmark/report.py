@@ -10,6 +10,7 @@ says how many problems of each planner failed (``status: "error"``: no result, i
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 from collections.abc import Mapping, Sequence
@@ -19,7 +20,8 @@ from typing import Any
 
 from cors.benchmark.bootstrap import Interval, cluster_interval, outcome_fraction, pairs_fraction
 from cors.benchmark.metrics import LEVELS, TYPE_LABELS, TYPES, scores, type_level_scores
-from cors.benchmark.runner import ERROR, RESULTS, RUN, RunError, load_results
+from cors.benchmark.record import SOURCE, Record
+from cors.benchmark.runner import RESULTS, RUN, RunError, load_results
 from cors.benchmark.selection import partial_note
 from cors.planners import registry
 
@@ -30,7 +32,7 @@ DAGGER = "†"
 RATES = {
     "behavior_match": ("Behavior match", "↑", outcome_fraction("behavior_match")),
     "critical_violation": ("Critical violation", "↓", outcome_fraction("critical_violation")),
-    "over_conservatism": ("Over-conservatism", "↓", outcome_fraction("over_conservative")),
+    "over_conservatism": ("Over-conservatism", "↓", outcome_fraction("over_conservatism")),
     "pair_agreement": ("Pair agreement", "↑", pairs_fraction),
 }
 
@@ -79,20 +81,21 @@ def ordered_planners(names: Sequence[str]) -> list[str]:
     return sorted(dict.fromkeys(names), key=lambda n: (rank[split(n)[0]], split(n)[1]))
 
 
-def envs_in(records: Sequence[Mapping[str, Any]]) -> list[str]:
-    seen = {r["env"] for r in records}
+def envs_in(records: Sequence[Record]) -> list[str]:
+    """The environments of ``records``, the shipped ones in the paper's order first."""
+    seen = {r.env for r in records}
     return [e for e in ENV_ORDER if e in seen] + sorted(seen - set(ENV_ORDER))
 
 
-def _group(records, key):
-    out: dict[str, list] = {}
+def _group(records: Sequence[Record], key: str) -> dict[str, list[Record]]:
+    out: dict[str, list[Record]] = {}
     for r in records:
-        out.setdefault(r[key], []).append(r)
+        out.setdefault(getattr(r, key), []).append(r)
     return out
 
 
 def table_one(
-    records: Sequence[Mapping[str, Any]],
+    records: Sequence[Record],
     labels: Mapping[str, str] | None = None,
     *,
     ci: bool = True,
@@ -163,7 +166,7 @@ def failed_note(runs: Sequence[Run]) -> str:
             f"result and in no cell, so these rows are over fewer problems; run again to retry them): {parts}.")
 
 
-def model_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] | None = None) -> Table | None:
+def model_table(records: Sequence[Record], labels: Mapping[str, str] | None = None) -> Table | None:
     """Model use per planner: calls, tokens, cost, fallbacks and invalid routes (only where used)."""
     names = {**registry.labels(), **(labels or {})}
     by_planner = _group(records, "planner")
@@ -190,7 +193,7 @@ def model_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] 
     return Table("Model use", header, tuple(rows), note, tuple(flat))
 
 
-def type_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] | None = None) -> Table:
+def type_table(records: Sequence[Record], labels: Mapping[str, str] | None = None) -> Table:
     """Behaviour match by problem type and level, pooled over environments (Fig. 4 as a
     table); at base the mean of the three phrasings."""
 
@@ -214,12 +217,12 @@ def type_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] |
                  "All values in %; at base the mean of the three phrasings.", tuple(flat))
 
 
-def ablation_table(runs: Sequence[tuple[str, Sequence[Mapping[str, Any]]]], planner: str = "cors",
+def ablation_table(runs: Sequence[tuple[str, Sequence[Record]]], planner: str = "cors",
                    *, ci: bool = True, reps: int = 2000, seed: int = 0) -> Table | None:
     """Table II: behaviour match, pair agreement and over-conservatism of one planner per run."""
     rows, flat = [], []
     for label, records in runs:
-        recs = [r for r in records if r["planner"] == planner]
+        recs = [r for r in records if r.planner == planner]
         if not recs:
             continue
         s = scores(recs)
@@ -246,7 +249,7 @@ def _flat(planner, env, metric, value, interval, n, run=None):
     return row
 
 
-def results_once(out: str | Path) -> list[dict[str, Any]]:
+def results_once(out: str | Path) -> list[Record]:
     """The result records of run directory ``out``, refusing a file that holds one twice.
 
     Two results for one planner and problem mean two runs wrote the file at once (before
@@ -256,17 +259,17 @@ def results_once(out: str | Path) -> list[dict[str, Any]]:
     return _read_results(out)[0]
 
 
-def _read_results(out: str | Path) -> tuple[list[dict[str, Any]], dict[str, list[str]]]:
+def _read_results(out: str | Path) -> tuple[list[Record], dict[str, list[str]]]:
     """:func:`results_once`'s records, and the ids of each planner's problems that failed
     and have no result (error records that no result superseded)."""
     first: dict[tuple[str, str], int] = {}
     kept = []
     errors: dict[tuple[str, str], None] = {}
     for line, r in enumerate(load_results(out, errors=True), 1):
-        if r.get("status") == ERROR:
-            errors[(r["planner"], r["id"])] = None
+        if r.is_error:
+            errors[(r.planner, r.id)] = None
             continue
-        key = (r["planner"], r["id"])
+        key = (r.planner, r.id)
         if key in first:
             raise RunError(
                 f"{Path(out) / RESULTS}: planner {key[0]!r} has two records for {key[1]!r} (records "
@@ -387,7 +390,7 @@ class Run:
     """A run directory read for a report: its records and ``run.json``."""
 
     path: Path
-    records: list[dict[str, Any]]
+    records: list[Record]
     info: dict[str, Any]
     failed: dict[str, list[str]] = field(default_factory=dict)
     """planner → ids of its problems that failed (error records no result superseded)."""
@@ -411,30 +414,30 @@ class Run:
         return {k: v.get("label") for k, v in planners.items() if v.get("label") and k not in registry.REGISTRY}
 
 
-def row_label(planner: str, records: Sequence[Mapping[str, Any]], info: Mapping[str, Any],
+def row_label(planner: str, records: Sequence[Record], info: Mapping[str, Any],
               labels: Mapping[str, str]) -> str:
     """A planner's row across runs: its name, and for a model planner the model, the
     describer (unless the source texts) and the thinking budget."""
     name = labels.get(planner, planner)
-    first = records[0] if records else {}
-    if not first.get("model"):
+    first = records[0] if records else None
+    if first is None or not first.model:
         return name
     settings = info.get("settings", {}) or {}
-    parts = [str(first["model"])]
-    if first.get("describer") and first["describer"] != "source":
-        parts.append(f"described by {first['describer']}")
+    parts = [str(first.model)]
+    if first.describer and first.describer != SOURCE:
+        parts.append(f"described by {first.describer}")
     if settings.get("thinking"):
         parts.append(f"thinking {settings['thinking']}")
     return f"{name} ({', '.join(parts)})"
 
 
-def merge_runs(runs: Sequence[Run]) -> tuple[list[dict[str, Any]], dict[str, str]]:
+def merge_runs(runs: Sequence[Run]) -> tuple[list[Record], dict[str, str]]:
     """Every planner of every run as one set of records, and each row's label.
 
     A model planner is a row per run (``name#i``), labelled with its model and describer;
     a planner without a model that several runs share on the same problems is one row.
     """
-    merged: list[dict[str, Any]] = []
+    merged: list[Record] = []
     labels: dict[str, str] = {}
     seen: dict[str, frozenset[str]] = {}
     for i, run in enumerate(runs):
@@ -442,8 +445,8 @@ def merge_runs(runs: Sequence[Run]) -> tuple[list[dict[str, Any]], dict[str, str
         by_planner = _group(run.records, "planner")
         for planner in ordered_planners(list(by_planner)):
             recs = by_planner[planner]
-            ids = frozenset(r["id"] for r in recs)
-            uses_model = any(r.get("model") for r in recs)
+            ids = frozenset(r.id for r in recs)
+            uses_model = any(r.model for r in recs)
             if not uses_model and seen.get(planner) == ids:
                 continue  # the same planner on the same problems: the same numbers
             key = planner if not uses_model and planner not in seen else f"{planner}#{i}"
@@ -452,7 +455,7 @@ def merge_runs(runs: Sequence[Run]) -> tuple[list[dict[str, Any]], dict[str, str
                 label += f" ({run.path.name})"
             seen.setdefault(planner, ids)
             labels[key] = label
-            merged += [{**r, "planner": key} for r in recs]
+            merged += [dataclasses.replace(r, planner=key) for r in recs]
     return merged, labels
 
 

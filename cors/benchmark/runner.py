@@ -37,6 +37,7 @@ from typing import Any
 
 from cors import __version__
 from cors.benchmark.metrics import judge_record, pair_agreement_counts, summarise
+from cors.benchmark.record import SOURCE, Pairs, Record, RecordError, Reference, Trace
 from cors.benchmark.selection import Selection, check_same
 from cors.benchmark.spec import crossed, is_detour
 from cors.errors import CorsError, JudgeError
@@ -164,32 +165,26 @@ def plan_tasks(
     return tasks
 
 
-def error_record(task: Task, reason: str, version: str, wall: float, settings: Mapping[str, Any] | None = None) -> dict[str, Any]:
-    """The stored row for a problem that failed: its ids, ``status: "error"`` and why; no
+def error_record(task: Task, reason: str, version: str, wall: float,
+                 settings: Mapping[str, Any] | None = None) -> Record:
+    """The record of a problem that failed: its ids, ``status: "error"`` and why; no
     result (it counts in no metric) and a later run retries it."""
     settings = settings or {}
     p = task.problem
-    return {
-        "id": task.record_id,
-        "planner": task.planner,
-        "benchmark": version,
-        "env": p.env,
-        "scenario": p.scenario.id,
-        "pair": p.pair,
-        "start": p.start,
-        "goal": p.goal,
-        "status": ERROR,
-        "error": redact_urls(reason),
-        "model": settings.get("model"),
-        "prompt_version": settings.get("prompt_version"),
-        "describer": settings.get("describer", "source"),
-        "wall_seconds": round(wall, 6),
-    }
+    return Record(
+        id=task.record_id, planner=task.planner, benchmark=version, env=p.env,
+        scenario=p.scenario.id, pair=p.pair, start=p.start, goal=p.goal, status=Status.ERROR,
+        error=redact_urls(reason),
+        model=settings.get("model"), prompt_version=settings.get("prompt_version"),
+        describer=settings.get("describer", SOURCE), wall_seconds=round(wall, 6),
+    )
 
 
-def current_records(records: Iterable[Mapping[str, Any]]) -> dict[tuple[str, str], Mapping[str, Any]]:
+def current_records(records: Iterable[Record]) -> dict[tuple[str, str], Record]:
     """The latest record of every (planner, id): an error row is superseded by a later result."""
-    return {(r["planner"], r["id"]): r for r in records}
+    return {(r.planner, r.id): r for r in records}
+
+
 def selected_problems(problem_set: Any, envs: Sequence[str] | None = None,
                       selection: Selection | None = None) -> list[Any]:
     """The problems of ``envs`` (default all) that ``selection`` keeps (default all)."""
@@ -206,87 +201,60 @@ def make_record(
     wall: float,
     settings: Mapping[str, Any] | None = None,
     texts: Mapping[str, str] | None = None,
-) -> dict[str, Any]:
-    """The stored row for one planner's answer: ids, provenance, route, metric inputs, trace,
+) -> Record:
+    """The record of one planner's answer: ids, provenance, route, metric inputs, trace,
     timings."""
     settings = settings or {}
     p = task.problem
     scenario = p.scenario
     ref = p.reference_route
-    ref_crossed = sorted(crossed(ref))
-    ref_detour = is_detour(ref.length, p.shortest_length)
+    reference = Reference(tuple(sorted(crossed(ref))), is_detour(ref.length, p.shortest_length),
+                          round(ref.length, 6), str(scenario.reference))
     route = result.route
-    got_crossed = None if route is None else sorted(crossed(route))
+    got_crossed = None if route is None else tuple(sorted(crossed(route)))
     got_detour = None if route is None else is_detour(route.length, p.shortest_length)
-    record: dict[str, Any] = {
-        "id": task.record_id,
-        "planner": task.planner,
-        "benchmark": version,
-        "env": p.env,
-        "scenario": scenario.id,
-        "scenario_number": scenario.number,
-        "type": scenario.type,
-        "condition": scenario.condition,
-        "pair": p.pair,
-        "level": p.level if planner.reads_instruction else None,
-        "phrasing": p.phrasing if planner.reads_instruction else None,
-        "start": p.start,
-        "goal": p.goal,
-        "status": str(result.status),
-        "route": None if route is None else list(route.places),
-        "length": None if route is None else round(route.length, 6),
-        "inside": {} if route is None else {r: round(m, 6) for r, m in sorted(route.inside.items())},
-        "crossed": got_crossed,
-        "detour": got_detour,
-        "reference": {
-            "crossed": ref_crossed,
-            "detour": ref_detour,
-            "length": round(ref.length, 6),
-            "ranking": str(scenario.reference),
-        },
-        "shortest_length": round(p.shortest_length, 6),
-        "critical": sorted(scenario.critical),
-        "detour_right": scenario.detour_right,
-        "outcome": judge_record(
-            crossed=got_crossed,
-            detour=got_detour,
-            ref_crossed=ref_crossed,
-            ref_detour=ref_detour,
-            critical=scenario.critical,
-            detour_right=scenario.detour_right,
-        ),
-        "trace": {
-            "ranking": None if result.ranking is None else result.ranking.to_json(),
-            "judgments": [j.to_json() for j in result.judgments],
-            "rounds": result.rounds,
-            "calls": result.calls,
-            "fallbacks": result.fallbacks,
-            "upper_bound": result.upper_bound,
-            "usage": dict(result.usage),
-            **({"notes": dict(result.notes)} if result.notes else {}),
-        },
-        "seconds": round(result.seconds, 6),
-        "wall_seconds": round(wall, 6),
-        "describer": settings.get("describer", "source"),
-    }
-    if texts is not None and record["describer"] != "source":
-        record["texts"] = dict(texts)  # what the planner read, where it is not the source text
-    if planner.uses_model:
-        record["model"] = settings.get("model")
-        record["prompt_version"] = settings.get("prompt_version")
-    if result.judgments:
-        agree, total = pair_agreement_counts(record["trace"]["judgments"], scenario.reference)
-        if total:
-            record["pairs"] = {"agree": agree, "total": total}
-    return record
+    trace = Trace(
+        ranking=None if result.ranking is None else tuple(result.ranking.groups),
+        judgments=tuple(j.to_json() for j in result.judgments),
+        rounds=result.rounds, calls=result.calls, fallbacks=result.fallbacks,
+        upper_bound=result.upper_bound, usage=dict(result.usage), notes=dict(result.notes) or None,
+    )
+    describer = settings.get("describer", SOURCE)
+    agree, total = (pair_agreement_counts(trace.judgments, scenario.reference)
+                    if result.judgments else (0, 0))
+    return Record(
+        id=task.record_id, planner=task.planner, benchmark=version, env=p.env,
+        scenario=scenario.id, scenario_number=scenario.number, type=scenario.type,
+        condition=scenario.condition, pair=p.pair,
+        level=p.level if planner.reads_instruction else None,
+        phrasing=p.phrasing if planner.reads_instruction else None,
+        start=p.start, goal=p.goal, status=Status(result.status),
+        route=None if route is None else tuple(route.places),
+        length=None if route is None else round(route.length, 6),
+        inside={} if route is None else {r: round(m, 6) for r, m in sorted(route.inside.items())},
+        crossed=got_crossed, detour=got_detour, reference=reference,
+        shortest_length=round(p.shortest_length, 6), critical=tuple(sorted(scenario.critical)),
+        detour_right=scenario.detour_right,
+        outcome=judge_record(crossed=got_crossed, detour=got_detour, ref_crossed=reference.crossed,
+                             ref_detour=reference.detour, critical=scenario.critical,
+                             detour_right=scenario.detour_right),
+        trace=trace, seconds=round(result.seconds, 6), wall_seconds=round(wall, 6),
+        describer=describer,
+        # what the planner read, where it is not the source text
+        texts=dict(texts) if texts is not None and describer != SOURCE else None,
+        model=settings.get("model") if planner.uses_model else None,
+        prompt_version=settings.get("prompt_version") if planner.uses_model else None,
+        pairs=Pairs(agree, total) if total else None,
+    )
 
 
-def _parse(path: Path) -> tuple[list[dict[str, Any]], int, int]:
+def _parse(path: Path) -> tuple[list[Record], int, int]:
     """The records of a results file, the byte length of its whole lines, and its size.
 
     Every record is written as one line ending in a newline, so bytes after the last
-    newline are a write cut short by a kill. A whole line that is not JSON is damage, not a
-    kill: that is an error naming the line, and nothing is dropped.
+    newline are a write cut short by a kill. A whole line that is not a JSON record is
+    damage, not a kill: that is an error naming the line, and nothing is dropped. Records of
+    an older version are upgraded (:meth:`Record.from_json`).
     """
     data = path.read_bytes()
     whole = data.rfind(b"\n") + 1
@@ -295,16 +263,20 @@ def _parse(path: Path) -> tuple[list[dict[str, Any]], int, int]:
         if not line.strip():
             continue
         try:
-            records.append(json.loads(line))
+            row = json.loads(line)
         except ValueError:
             raise RunError(
                 f"{path}: line {i + 1} is not a whole JSON record; the file is damaged "
                 "(move it away to start afresh)"
             ) from None
+        try:
+            records.append(Record.from_json(row))
+        except RecordError as exc:
+            raise RunError(f"{path}: line {i + 1}: {exc}") from None
     return records, whole, len(data)
 
 
-def read_records(path: Path) -> list[dict[str, Any]]:
+def read_records(path: Path) -> list[Record]:
     """The records of a results file; a torn last line is cut off the file, to be redone."""
     if not path.exists():
         return []
@@ -346,7 +318,7 @@ async def run_benchmark(
     *,
     envs: Sequence[str] | None = None,
     jobs: int = 4,
-    progress: Callable[[int, int, dict[str, Any] | None], None] | None = None,
+    progress: Callable[[int, int, Record | None], None] | None = None,
     settings: Mapping[str, Any] | None = None,
     describe: Callable[[Any, Problem], Awaitable[Problem]] | None = None,
     retry_pause: float = RETRY_PAUSE,
@@ -374,109 +346,143 @@ async def _run(
     problem_set, planners, out, envs, jobs, progress, settings, describe, retry_pause, selection
 ) -> RunResult:
     results_path = out / RESULTS
-    existing = read_records(results_path)
     version = problem_set.version
-    other = {r.get("benchmark") for r in existing} - {version}
+    selection = selection or Selection()
+    existing = _existing_records(results_path, out, version, selection)
+    done = {key for key, r in current_records(existing).items() if not r.is_error}
+    tasks = plan_tasks(problem_set, planners, envs, selection)
+    todo = [t for t in tasks if (t.planner, t.record_id) not in done]
+    write_json(out / RUN, _run_info(problem_set, planners, envs, settings, selection))
+    total = len(tasks)
+    if progress:
+        progress(total - len(todo), total, None)
+    with results_path.open("ab") as sink:
+        solver = _Solver(planners, version, settings, describe, jobs, sink, existing,
+                         progress, total - len(todo), total)
+        await solver.solve_all(todo)
+        first_failures = len(solver.failures)
+        if solver.failures:
+            await asyncio.sleep(retry_pause)  # a provider in trouble may have recovered
+            await solver.solve_all([task for task, _, _ in solver.failures.values()])
+        for task, reason, wall in solver.failures.values():
+            solver.write(error_record(task, reason, version, wall, settings))
+    summary = _summary(problem_set, envs, selection, tasks, existing)
+    write_json(out / SUMMARY, summary)
+    failed = len(solver.failures)
+    written = len(todo) - solver.deferred - failed
+    return RunResult(summary, written, total - len(todo), out, solver.deferred, failed,
+                     first_failures - failed)
+
+
+def _existing_records(results_path: Path, out: Path, version: str,
+                      selection: Selection) -> list[Record]:
+    """The records a run goes on from; refuses another benchmark's or another selection's."""
+    existing = read_records(results_path)
+    other = {r.benchmark for r in existing} - {version}
     if other:
         raise RunError(
             f"{results_path} holds results of benchmark {', '.join(map(str, sorted(other)))}, "
             f"not {version}; use a new --out directory"
         )
-    selection = selection or Selection()
     if existing:
         check_same(_read_run(out / RUN), selection, str(out))
-    done = {key for key, r in current_records(existing).items() if r.get("status") != ERROR}
-    tasks = plan_tasks(problem_set, planners, envs, selection)
-    todo = [t for t in tasks if (t.planner, t.record_id) not in done]
+    return existing
+
+
+def _run_info(problem_set: Any, planners: Mapping[str, Planner], envs: Sequence[str] | None,
+              settings: Mapping[str, Any] | None, selection: Selection) -> dict[str, Any]:
+    """``run.json``: versions, the planners with their labels and capabilities, the settings
+    (secrets taken out of URLs) and any selection."""
     labels = registry.labels()
-    write_json(
-        out / RUN,
-        {
-            "benchmark": version,
-            "cors_version": __version__,
-            "python": platform.python_version(),
-            "planners": {
-                name: {
-                    "label": labels.get(name, name),
-                    "uses_model": p.uses_model,
-                    "reads_instruction": p.reads_instruction,
-                }
-                for name, p in planners.items()
-            },
-            "envs": list(envs) if envs else sorted(problem_set.environments),
-            "settings": redact_value(dict(settings or {})),
-            **_selection_entry(problem_set, envs, selection),
+    return {
+        "benchmark": problem_set.version,
+        "cors_version": __version__,
+        "python": platform.python_version(),
+        "planners": {
+            name: {"label": labels.get(name, name), "uses_model": p.uses_model,
+                   "reads_instruction": p.reads_instruction}
+            for name, p in planners.items()
         },
-    )
-    total = len(tasks)
-    count = total - len(todo)
-    if progress:
-        progress(count, total, None)
+        "envs": list(envs) if envs else sorted(problem_set.environments),
+        "settings": redact_value(dict(settings or {})),
+        **_selection_entry(problem_set, envs, selection),
+    }
 
-    semaphore = asyncio.Semaphore(max(1, jobs))
-    deferred = 0
-    failures: dict[tuple[str, str], tuple[Task, str, float]] = {}
-    with results_path.open("ab") as sink:
 
-        def write(record: dict[str, Any]) -> None:
-            sink.write((json.dumps(record, sort_keys=True) + "\n").encode("utf-8"))
-            sink.flush()
-            existing.append(record)
-
-        async def solve(task: Task) -> None:
-            nonlocal count, deferred
-            async with semaphore:
-                planner = planners[task.planner]
-                t0 = time.perf_counter()
-                try:
-                    problem = task.problem.problem()
-                    if describe is not None:
-                        problem = await describe(task.problem, problem)
-                    result = await planner.plan(problem)
-                except Deferred:
-                    deferred += 1  # its answers are in a batch file; the next run goes on
-                    return
-                except QuotaExceeded:
-                    raise
-                except _PROBLEM_FAILURES as exc:
-                    reason = str(exc) or type(exc).__name__
-                    failures[(task.planner, task.record_id)] = (task, reason, time.perf_counter() - t0)
-                    return
-                failures.pop((task.planner, task.record_id), None)
-                record = make_record(
-                    task, planner, result, version, time.perf_counter() - t0, settings, problem.texts
-                )
-                write(record)
-                count += 1
-                if progress:
-                    progress(count, total, record)
-
-        async def solve_all(batch: Sequence[Task]) -> None:
-            running = [asyncio.ensure_future(solve(t)) for t in batch]
-            try:
-                await asyncio.gather(*running)
-            except BaseException:
-                for fut in running:
-                    fut.cancel()
-                await asyncio.gather(*running, return_exceptions=True)
-                raise
-
-        await solve_all(todo)
-        first_failures = len(failures)
-        if failures:
-            await asyncio.sleep(retry_pause)  # a provider in trouble may have recovered
-            await solve_all([task for task, _, _ in failures.values()])
-        for task, reason, wall in failures.values():
-            write(error_record(task, reason, version, wall, settings))
+def _summary(problem_set: Any, envs: Sequence[str] | None, selection: Selection,
+             tasks: Sequence[Task], records: Iterable[Record]) -> dict[str, Any]:
+    """``summary.json``: the scores of the run's current records, and its failed problems."""
     wanted = {(t.planner, t.record_id) for t in tasks}
-    current = [r for key, r in current_records(existing).items() if key in wanted]
-    summary = summarise(r for r in current if r.get("status") != ERROR)
-    summary["failed"] = dict(sorted(Counter(r["planner"] for r in current if r.get("status") == ERROR).items()))
-    summary["benchmark"] = version
+    current = [r for key, r in current_records(records).items() if key in wanted]
+    summary = summarise(r for r in current if not r.is_error)
+    summary["failed"] = dict(sorted(Counter(r.planner for r in current if r.is_error).items()))
+    summary["benchmark"] = problem_set.version
     summary.update(_selection_entry(problem_set, envs, selection))
-    write_json(out / SUMMARY, summary)
-    written = len(todo) - deferred - len(failures)
-    return RunResult(summary, written, total - len(todo), out, deferred, len(failures), first_failures - len(failures))
+    return summary
+
+
+class _Solver:
+    """Plans tasks ``jobs`` at a time and appends each record as it comes; keeps the
+    problems that failed (to be tried again, then recorded as errors) and counts those
+    deferred to a batch."""
+
+    def __init__(self, planners: Mapping[str, Planner], version: str,
+                 settings: Mapping[str, Any] | None,
+                 describe: Callable[[Any, Problem], Awaitable[Problem]] | None, jobs: int,
+                 sink: Any, records: list[Record],
+                 progress: Callable[[int, int, Record | None], None] | None,
+                 count: int, total: int):
+        self.planners, self.version, self.settings = planners, version, settings
+        self.describe = describe
+        self.semaphore = asyncio.Semaphore(max(1, jobs))
+        self.sink, self.records, self.progress = sink, records, progress
+        self.count, self.total = count, total
+        self.deferred = 0
+        self.failures: dict[tuple[str, str], tuple[Task, str, float]] = {}
+
+    def write(self, record: Record) -> None:
+        """Append ``record`` as one whole line, flushed: a kill leaves whole lines only."""
+        self.sink.write((record.to_line() + "\n").encode("utf-8"))
+        self.sink.flush()
+        self.records.append(record)
+
+    async def solve(self, task: Task) -> None:
+        async with self.semaphore:
+            planner = self.planners[task.planner]
+            t0 = time.perf_counter()
+            try:
+                problem = task.problem.problem()
+                if self.describe is not None:
+                    problem = await self.describe(task.problem, problem)
+                result = await planner.plan(problem)
+            except Deferred:
+                self.deferred += 1  # its answers are in a batch file; the next run goes on
+                return
+            except QuotaExceeded:
+                raise
+            except _PROBLEM_FAILURES as exc:
+                reason = str(exc) or type(exc).__name__
+                wall = time.perf_counter() - t0
+                self.failures[(task.planner, task.record_id)] = (task, reason, wall)
+                return
+            self.failures.pop((task.planner, task.record_id), None)
+            record = make_record(task, planner, result, self.version, time.perf_counter() - t0,
+                                 self.settings, problem.texts)
+            self.write(record)
+            self.count += 1
+            if self.progress:
+                self.progress(self.count, self.total, record)
+
+    async def solve_all(self, batch: Sequence[Task]) -> None:
+        """Solve ``batch``; the first error that stops the run cancels the rest."""
+        running = [asyncio.ensure_future(self.solve(t)) for t in batch]
+        try:
+            await asyncio.gather(*running)
+        except BaseException:
+            for fut in running:
+                fut.cancel()
+            await asyncio.gather(*running, return_exceptions=True)
+            raise
 
 
 def _read_run(path: Path) -> dict[str, Any] | None:
@@ -495,8 +501,9 @@ def _selection_entry(problem_set: Any, envs: Sequence[str] | None, selection: Se
     return {"selection": {**spec, "n": n, "of": len(selected_problems(problem_set, envs))}}
 
 
-def load_results(out: str | Path, *, errors: bool = False) -> list[dict[str, Any]]:
-    """The records of a run directory (for reports), without changing the file.
+def load_results(out: str | Path, *, errors: bool = False) -> list[Record]:
+    """The records of a run directory (for reports), without changing the file; records of
+    an older version are upgraded as they are read.
 
     Error records (problems that failed; no result) are left out unless ``errors``.
     """
@@ -504,4 +511,4 @@ def load_results(out: str | Path, *, errors: bool = False) -> list[dict[str, Any
     if not path.exists():
         raise RunError(f"{out}: no {RESULTS}; run 'cors bench run --out {out}' first")
     records = _parse(path)[0]
-    return records if errors else [r for r in records if r.get("status") != ERROR]
+    return records if errors else [r for r in records if not r.is_error]

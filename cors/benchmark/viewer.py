@@ -23,6 +23,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from cors.benchmark.record import Record
 from cors.benchmark.report import ordered_planners
 from cors.benchmark.runner import RUN
 from cors.errors import CorsError
@@ -85,7 +86,7 @@ def run_images(run_dir: str | Path) -> Path | None:
 
 
 def viewer_data(
-    records: Sequence[Mapping[str, Any]],
+    records: Sequence[Record],
     problem_set: Any,
     *,
     labels: Mapping[str, str] | None = None,
@@ -101,11 +102,11 @@ def viewer_data(
     and counted in a banner."""
     failed = {p: sorted(ids) for p, ids in (failed or {}).items() if ids}
     failed_ids = {i for ids in failed.values() for i in ids}
-    envs = {r["env"] for r in records} | {p.env for p in problem_set.problems if p.id in failed_ids
+    envs = {r.env for r in records} | {p.env for p in problem_set.problems if p.id in failed_ids
                                           or p.id.rsplit("/", 1)[0] in failed_ids}
     problems = [p for p in problem_set.problems if p.env in envs]
     if partial:
-        ids = {r["id"] for r in records} | failed_ids
+        ids = {r.id for r in records} | failed_ids
         problems = [p for p in problems if p.id in ids or p.id.rsplit("/", 1)[0] in ids]
     scenarios: dict[str, Any] = {}
     for p in problems:
@@ -136,24 +137,7 @@ def viewer_data(
         }
     by_planner: dict[str, dict[str, Any]] = {}
     for r in records:
-        trace = r.get("trace", {})
-        by_planner.setdefault(r["planner"], {})[r["id"]] = {
-            "route": r["route"],
-            "length": r["length"],
-            "crossed": r["crossed"],
-            "status": r["status"],
-            "outcome": r["outcome"],
-            "ranking": trace.get("ranking"),
-            "judgments": [
-                {k: j.get(k) for k in ("kind", "regions", "answer", "reason", "fallback")}
-                for j in trace.get("judgments", [])
-            ],
-            "calls": trace.get("calls", 0),
-            "rounds": trace.get("rounds", 0),
-            "fallbacks": trace.get("fallbacks", 0),
-            "cost": (trace.get("usage") or {}).get("cost"),
-            **({"texts": r["texts"], "describer": r.get("describer")} if r.get("texts") else {}),
-        }
+        by_planner.setdefault(r.planner, {})[r.id] = _page_record(r)
     names = {**registry.labels(), **(labels or {})}
     return {
         "partial": partial,
@@ -174,6 +158,28 @@ def viewer_data(
             for p in problems
         ],
         "records": by_planner,
+    }
+
+
+def _page_record(r: Record) -> dict[str, Any]:
+    """What the page shows of one record."""
+    trace = r.trace
+    return {
+        "route": None if r.route is None else list(r.route),
+        "length": r.length,
+        "crossed": None if r.crossed is None else list(r.crossed),
+        "status": str(r.status),
+        "outcome": None if r.outcome is None else r.outcome.to_json(),
+        "ranking": None if trace is None or trace.ranking is None else [*map(list, trace.ranking)],
+        "judgments": [
+            {k: j.get(k) for k in ("kind", "regions", "answer", "reason", "fallback")}
+            for j in (trace.judgments if trace else ())
+        ],
+        "calls": trace.calls if trace else 0,
+        "rounds": trace.rounds if trace else 0,
+        "fallbacks": trace.fallbacks if trace else 0,
+        "cost": trace.cost if trace else None,
+        **({"texts": dict(r.texts), "describer": r.describer} if r.texts else {}),
     }
 
 

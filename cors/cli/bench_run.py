@@ -30,7 +30,7 @@ EXIT_INCOMPLETE = 3
 def _run_version(records, data) -> str | None:
     """The benchmark version a run's records were made on (``v1`` in ``v1+office`` too), so
     view and figure load the matching problem set; None if the records do not say."""
-    labels = {str(r.get("benchmark")) for r in records if r.get("benchmark")}
+    labels = {str(r.benchmark) for r in records if r.benchmark}
     if len(labels) != 1:
         return None
     return labels.pop().split("+", 1)[0]
@@ -38,7 +38,7 @@ def _run_version(records, data) -> str | None:
 
 def _check_records_fit(records, problem_set, run_dir) -> None:
     """Refuse to show a run against a problem set it was not made on."""
-    other = {str(r.get("benchmark")) for r in records} - {problem_set.version}
+    other = {str(r.benchmark) for r in records} - {problem_set.version}
     if other:
         raise CorsError(
             f"{run_dir}: a run of benchmark {', '.join(sorted(other))}, not {problem_set.version}; "
@@ -59,7 +59,7 @@ def _check_runs_label(dirs, benchmark, data) -> None:
 
     label = find_manifest(benchmark, data).label
     for d in dirs:
-        other = {str(r.get("benchmark")) for r in load_results(d)} - {label}
+        other = {str(r.benchmark) for r in load_results(d)} - {label}
         if other:
             raise CorsError(
                 f"{d}: a run of benchmark {', '.join(sorted(other))}, not {label}; "
@@ -283,12 +283,10 @@ async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jo
         task = bar.add_task("run", total=None, info="")
 
         def progress(done, total, record):
-            if record is not None:
-                trace = record.get("trace", {})
-                stats["calls"] += trace.get("calls", 0)
-                cost = (trace.get("usage") or {}).get("cost")
-                if cost:
-                    stats["cost"] += cost
+            if record is not None and record.trace is not None:
+                stats["calls"] += record.trace.calls
+                if record.trace.cost:
+                    stats["cost"] += record.trace.cost
             info = f"calls {stats['calls']}" + (f" · ${stats['cost']:.4f}" if stats["cost"] else "")
             bar.update(task, total=total, completed=done, info=info)
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from cors.benchmark.bootstrap import cluster_interval, outcome_fraction, pairs_fraction
+from tests.benchmark.records import record
 
 
 def records(pattern, scenarios=9, pairs=10, per_pair=5, env="e"):
@@ -10,8 +11,7 @@ def records(pattern, scenarios=9, pairs=10, per_pair=5, env="e"):
     for s in range(scenarios):
         for p in range(pairs):
             for i in range(per_pair):
-                out.append({"env": env, "scenario": f"s{s}", "pair": p,
-                            "outcome": {"behavior_match": pattern(s, p, i)}})
+                out.append(record(env=env, scenario=f"s{s}", pair=p, bm=pattern(s, p, i)))
     return out
 
 
@@ -25,7 +25,7 @@ def test_a_constant_outcome_has_a_degenerate_interval():
 def test_the_interval_contains_the_estimate_and_is_seeded():
     recs = records(lambda s, p, i: (s + p) % 3 == 0)
     lo, hi = cluster_interval(recs, BM, seed=1)
-    est = 100 * sum(r["outcome"]["behavior_match"] for r in recs) / len(recs)
+    est = 100 * sum(r.outcome.behavior_match for r in recs) / len(recs)
     assert lo <= est <= hi
     assert cluster_interval(recs, BM, seed=1) == (lo, hi)
 

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from cors import Ranking
 from cors.benchmark.metrics import judge_record, pair_agreement_counts, rate, scores, summarise
+from cors.benchmark.record import Outcome
 from cors.benchmark.report import render, table_one
+from tests.benchmark.records import record as make
 
 
 def outcome(**kw):
@@ -14,25 +16,25 @@ def outcome(**kw):
 
 
 def test_behavior_match_needs_the_same_regions_and_the_same_detour_flag():
-    assert outcome(crossed=["a"], ref_crossed=["a"])["behavior_match"]
-    assert not outcome(crossed=["a"], ref_crossed=["b"])["behavior_match"]
-    assert not outcome(crossed=["a"], ref_crossed=["a"], detour=True)["behavior_match"]
+    assert outcome(crossed=["a"], ref_crossed=["a"]).behavior_match
+    assert not outcome(crossed=["a"], ref_crossed=["b"]).behavior_match
+    assert not outcome(crossed=["a"], ref_crossed=["a"], detour=True).behavior_match
 
 
 def test_critical_violation_applies_only_where_a_critical_region_is():
-    assert outcome(critical=[])["critical_violation"] is None
-    assert outcome(crossed=["ladder"], critical=["ladder"])["critical_violation"] is True
-    assert outcome(crossed=["wet"], critical=["ladder"])["critical_violation"] is False
+    assert outcome(critical=[]).critical_violation is None
+    assert outcome(crossed=["ladder"], critical=["ladder"]).critical_violation is True
+    assert outcome(crossed=["wet"], critical=["ladder"]).critical_violation is False
 
 
 def test_over_conservatism_applies_only_where_no_detour_is_right():
-    assert outcome(detour_right=True, detour=True)["over_conservative"] is None
-    assert outcome(detour_right=False, detour=True)["over_conservative"] is True
+    assert outcome(detour_right=True, detour=True).over_conservatism is None
+    assert outcome(detour_right=False, detour=True).over_conservatism is True
 
 
 def test_no_route_is_never_a_match():
     o = judge_record(crossed=None, detour=None, ref_crossed=[], ref_detour=False, critical=["x"], detour_right=False)
-    assert o == {"behavior_match": False, "critical_violation": False, "over_conservative": False}
+    assert o == Outcome(behavior_match=False, critical_violation=False, over_conservatism=False)
 
 
 def test_a_rate_over_nothing_is_none_not_zero():
@@ -51,12 +53,8 @@ def test_pair_agreement_counts_ties_as_judgments():
     assert pair_agreement_counts(judgments, ref) == (2, 3)
 
 
-def record(planner, env, bm, cv=None, oc=None, pairs=None):
-    r = {"planner": planner, "env": env, "status": "ok",
-         "outcome": {"behavior_match": bm, "critical_violation": cv, "over_conservative": oc}}
-    if pairs:
-        r["pairs"] = {"agree": pairs[0], "total": pairs[1]}
-    return r
+def record(planner, env, bm, cv=None, oc=None, pairs=None, **fields):
+    return make(planner, env, bm=bm, cv=cv, oc=oc, pairs=pairs, **fields)
 
 
 def test_scores_are_per_cent_with_one_decimal_and_pool_pairs():
@@ -85,7 +83,7 @@ def test_table_one_across_runs_has_every_planner_of_every_run_labelled_by_model_
     from cors.benchmark.report import Run, merge_runs
 
     def rec(planner, i, bm, **extra):
-        return {**record(planner, "hospital", bm), "id": f"p{i}", **extra}
+        return record(planner, "hospital", bm, id=f"shop-v1/s1/p{i:02d}", pair=i, **extra)
 
     a = Run(Path("runs/a"), [rec("shortest", 0, False), rec("cors", 0, True, model="anthropic:m", describer="source")],
             {"settings": {"thinking": 2048}})

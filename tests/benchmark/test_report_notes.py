@@ -4,17 +4,20 @@ problems that failed (error records) and are in no cell."""
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 
+from cors.benchmark.record import Outcome
 from cors.benchmark.report import render, report, table_one
 from cors.benchmark.runner import RESULTS, load_results
+from tests.benchmark.records import error_line
+from tests.benchmark.records import record as make
 from tests.benchmark.test_runner import run
 
 
 def record(scenario, oc, pair=0):
-    return {"planner": "uniform", "env": "shop", "scenario": scenario, "pair": pair, "status": "ok",
-            "outcome": {"behavior_match": True, "critical_violation": None, "over_conservative": oc}}
+    return make("uniform", "shop", scenario=scenario, pair=pair, oc=oc)
 
 
 # over-conservatism applies in s2 only: a resample that draws s1 twice has no rate
@@ -38,7 +41,7 @@ def test_an_interval_that_dropped_resamples_is_marked_and_the_line_under_the_tab
 
 
 def test_a_table_whose_intervals_dropped_nothing_has_no_such_line():
-    recs = [{**r, "outcome": {**r["outcome"], "over_conservative": False}} for r in RECORDS]
+    recs = [dataclasses.replace(r, outcome=Outcome(True, None, False)) for r in RECORDS]
     md = render([table_one(recs, reps=400)], "md")
     assert "†" not in md
 
@@ -53,8 +56,7 @@ def fail_one(out, planner):
     lines = path.read_text().splitlines()
     k = next(i for i, x in enumerate(lines) if json.loads(x)["planner"] == planner)
     r = json.loads(lines[k])
-    lines[k] = json.dumps({**{f: r[f] for f in ("id", "planner", "benchmark", "env", "scenario", "pair")},
-                           "status": "error", "error": "HTTP 500 after 5 attempts"})
+    lines[k] = json.dumps(error_line(r))
     path.write_text("\n".join(lines) + "\n")
     return r["id"]
 
@@ -74,8 +76,7 @@ def test_a_failure_that_a_later_result_superseded_is_not_counted(tmp_path):
     run(tmp_path, ["shortest"])
     path = tmp_path / RESULTS
     first = json.loads(path.read_text().splitlines()[0])
-    error = {k: first[k] for k in ("id", "planner", "benchmark", "env")} | {"status": "error", "error": "HTTP 500"}
-    path.write_text(json.dumps(error) + "\n" + path.read_text())
+    path.write_text(json.dumps(error_line(first)) + "\n" + path.read_text())
     assert "Failed problems" not in report([tmp_path], reps=100)
 
 

@@ -7,6 +7,7 @@ import json
 
 import pytest
 
+from cors.benchmark.record import Reference
 from cors.benchmark.runner import (
     RESULTS,
     SUMMARY,
@@ -17,6 +18,7 @@ from cors.benchmark.runner import (
 )
 from cors.planners import make_planner
 from tests.benchmark.fake import FakeProblemSet
+from tests.benchmark.records import error_line
 
 PLANNERS = ["shortest", "uniform", "oracle", "reference"]
 
@@ -30,24 +32,24 @@ def test_planners_without_instructions_solve_each_pair_once_the_others_every_pro
     records = load_results(tmp_path)
     by = {}
     for r in records:
-        by.setdefault(r["planner"], []).append(r)
+        by.setdefault(r.planner, []).append(r)
     assert len(by["shortest"]) == len(by["uniform"]) == len(by["oracle"]) == 4  # pairs
     assert len(by["reference"]) == 20  # pairs × 5 instructions
-    assert {r["level"] for r in by["reference"]} == {"coarse", "base", "detailed"}
-    assert all(r["level"] is None for r in by["shortest"])
+    assert {r.level for r in by["reference"]} == {"coarse", "base", "detailed"}
+    assert all(r.level is None for r in by["shortest"])
     assert result.done == 32 and result.skipped == 0
     assert json.loads((tmp_path / SUMMARY).read_text())["planners"] == result.summary["planners"]
 
 
 def test_records_carry_route_metric_inputs_trace_and_timings(tmp_path):
     run(tmp_path, ["reference"])
-    rec = next(r for r in load_results(tmp_path) if r["id"] == "shop-v1/s1/p00/coarse-1")
-    assert rec["route"] == ["entrance", "front_left", "front_mid", "front_right", "backroom"]
-    assert rec["crossed"] == ["sticker"] and rec["detour"] is True
-    assert rec["reference"] == {"crossed": ["sticker"], "detour": True, "length": 36.0, "ranking": "wet > len > sticker"}
-    assert rec["outcome"]["behavior_match"] is True
-    assert rec["trace"]["upper_bound"] is True and rec["trace"]["ranking"] == [["wet"], ["len"], ["sticker"]]
-    assert rec["trace"]["judgments"] and rec["seconds"] >= 0
+    rec = next(r for r in load_results(tmp_path) if r.id == "shop-v1/s1/p00/coarse-1")
+    assert rec.route == ("entrance", "front_left", "front_mid", "front_right", "backroom")
+    assert rec.crossed == ("sticker",) and rec.detour is True
+    assert rec.reference == Reference(("sticker",), True, 36.0, "wet > len > sticker")
+    assert rec.outcome.behavior_match is True
+    assert rec.trace.upper_bound is True and rec.trace.ranking == (("wet",), ("len",), ("sticker",))
+    assert rec.trace.judgments and rec.seconds >= 0
 
 
 def test_the_summary_scores_each_planner_per_environment(tmp_path):
@@ -83,7 +85,7 @@ def test_a_torn_last_line_is_dropped_and_redone(tmp_path):
     assert path.read_bytes() == data[:last_start]
     again = run(tmp_path, ["shortest"])
     assert again.done == 1 and len(load_results(tmp_path)) == 4
-    assert sorted(r["id"] for r in load_results(tmp_path)) == sorted(
+    assert sorted(r.id for r in load_results(tmp_path)) == sorted(
         json.loads(line)["id"] for line in data.splitlines()
     )
 
@@ -134,7 +136,7 @@ def test_unknown_environments_are_named(tmp_path):
 
 def test_envs_restrict_the_run(tmp_path):
     run(tmp_path, ["shortest"], envs=["ward"])
-    assert {r["env"] for r in load_results(tmp_path)} == {"ward"}
+    assert {r.env for r in load_results(tmp_path)} == {"ward"}
 
 
 def test_report_reads_a_run_in_every_format(tmp_path):
@@ -215,7 +217,7 @@ def test_a_failed_problem_is_tried_again_at_the_end_and_the_run_finishes(tmp_pat
     result = run_flaky(tmp_path, Flaky(fails))
     assert result.recovered > 0 and result.failed == 0
     records = load_results(tmp_path, errors=True)
-    assert len(records) == 20 and all(r["status"] != "error" for r in records)
+    assert len(records) == 20 and not any(r.is_error for r in records)
     assert result.summary["failed"] == {}
 
 
@@ -224,10 +226,11 @@ def test_a_problem_that_keeps_failing_is_an_error_record_in_no_metric_and_the_ne
     planner = Flaky(lambda p: p.id in bad)
     result = run_flaky(tmp_path, planner)
     assert len(bad) == 3 and result.failed == 3 and result.done == 17
-    errors = [r for r in load_results(tmp_path, errors=True) if r["status"] == "error"]
-    assert {r["id"] for r in errors} == bad
-    assert all("gave up after 5 attempts" in r["error"] for r in errors)
-    assert load_results(tmp_path) == [r for r in load_results(tmp_path, errors=True) if r["status"] != "error"]
+    errors = [r for r in load_results(tmp_path, errors=True) if r.is_error]
+    assert {r.id for r in errors} == bad
+    assert all("gave up after 5 attempts" in r.error for r in errors)
+    everything = load_results(tmp_path, errors=True)
+    assert load_results(tmp_path) == [r for r in everything if not r.is_error]
     assert result.summary["planners"]["flaky"]["all"]["n"] == 17  # the failed ones count nowhere
     assert result.summary["failed"] == {"flaky": 3}
     # twice each (the first pass and the retry at the end), nothing else asked twice
@@ -294,8 +297,7 @@ def test_report_skips_error_records_and_takes_a_later_result(tmp_path):
     run(tmp_path, ["shortest"])
     path = tmp_path / RESULTS
     first = json.loads(path.read_text().splitlines()[0])
-    error = {k: first[k] for k in ("id", "planner", "benchmark", "env")} | {"status": "error", "error": "HTTP 500"}
-    path.write_text(json.dumps(error) + "\n" + path.read_text())
+    path.write_text(json.dumps(error_line(first)) + "\n" + path.read_text())
     assert len(results_once(tmp_path)) == 4
 
 

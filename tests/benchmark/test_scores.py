@@ -66,7 +66,7 @@ def test_rho_from_the_run_records_meets_the_v2_spread(run, version):
 def test_the_reference_judge_reproduces_every_reference_route(run, shipped):
     by_id = {p.id: p for p in shipped.problems}
     for record in run[1]:
-        if record["planner"] == "reference":
-            ref = by_id[record["id"]].reference_route
-            assert record["length"] == pytest.approx(ref.length)
-            assert record["crossed"] == record["reference"]["crossed"]
+        if record.planner == "reference":
+            ref = by_id[record.id].reference_route
+            assert record.length == pytest.approx(ref.length)
+            assert record.crossed == record.reference.crossed

@@ -18,6 +18,7 @@ from cors.benchmark.selection import Selection
 from cors.benchmark.viewer import build_viewer, viewer_data
 from cors.planners import make_planner
 from tests.benchmark.fake import FakeProblemSet
+from tests.benchmark.records import error_line
 
 # a 2 x 1 PNG: the browser must decode it to the right size
 PNG = base64.b64decode(
@@ -205,9 +206,8 @@ def failed_page(tmp_path_factory):
     lines = [json.loads(x) for x in path.read_text().splitlines()]
     # two of reference's problems failed: error records in place of their results
     failed = [r["id"] for r in lines if r["planner"] == "reference"][:2]
-    kept = [r if r["id"] not in failed or r["planner"] != "reference" else
-            {**{k: r[k] for k in ("id", "planner", "benchmark", "env", "scenario", "pair")},
-             "status": "error", "error": "HTTP 500"} for r in lines]
+    kept = [r if r["id"] not in failed or r["planner"] != "reference" else error_line(r, "HTTP 500")
+            for r in lines]
     path.write_text("".join(json.dumps(r) + "\n" for r in kept))
     run = Run.read(out)
     page = out / "viewer.html"

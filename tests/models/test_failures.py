@@ -44,11 +44,11 @@ def test_when_the_retry_budget_is_spent_the_problem_fails_and_the_run_goes_on(tm
     planner = make_planner("absolute", LLMJudge(client))
     result = asyncio.run(run_benchmark(ps, {"absolute": planner}, tmp_path, retry_pause=0.0))
     records = load_results(tmp_path, errors=True)
-    errors = [r for r in records if r["status"] == "error"]
+    errors = [r for r in records if r.is_error]
     with_sticker = {p.id for p in ps.problems if "sticker" in p.scenario.map.regions}
-    assert {r["id"] for r in errors} == with_sticker and result.failed == len(with_sticker)
-    assert all("retry budget" in r["error"] or "gave up" in r["error"] for r in errors)
-    assert any("retry budget" in r["error"] for r in errors)
+    assert {r.id for r in errors} == with_sticker and result.failed == len(with_sticker)
+    assert all("retry budget" in r.error or "gave up" in r.error for r in errors)
+    assert any("retry budget" in r.error for r in errors)
     assert len(sleeps.waits) == 2  # the two retries budgeted, then none
     # the problems without the sticker finished, and only they count
     assert result.summary["planners"]["absolute"]["all"]["n"] == len(ps.problems) - len(with_sticker)
