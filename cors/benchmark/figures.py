@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -123,18 +124,8 @@ def draw_case(records: Sequence[Record], problem_set: Any, problem_id: str,
     the map's own geometry), start ▲ and goal ★, its regions numbered and named on the map
     (red for critical), the ranking CoRS returned, a legend beneath the map, and each
     region's first image below that; the matplotlib figure."""
-    problem = next((p for p in problem_set.problems if p.id == problem_id), None)
-    if problem is None:
-        raise FigureError(f"no problem {problem_id!r} in the benchmark")
-    pair = problem_id.rsplit("/", 1)[0]
-    mine = {r.planner: r for r in records if r.id in (problem_id, pair)}
-    if not mine:
-        raise FigureError(f"the run has no record for problem {problem_id!r}")
+    problem, mine = _case_records(records, problem_set, problem_id)
     plt = _pyplot()
-    from matplotlib.lines import Line2D
-    from matplotlib.patches import Patch, Rectangle
-    from matplotlib.patches import Polygon as MplPolygon
-
     names = {**registry.labels(), **(labels or {})}
     sc = problem.scenario
     tmap = sc.map
@@ -143,57 +134,135 @@ def draw_case(records: Sequence[Record], problem_set: Any, problem_id: str,
     region_images = {rid: list((images or {}).get(rid, reg.images)) for rid, reg in regions}
     n_img = sum(1 for rid, _ in regions if region_images[rid])
     planners = ordered_planners(list(mine))
-    # heights in inches: title, map, legend, images; the map keeps the plan's aspect ratio
-    xs_all = [tmap.position(p)[0] for p in tmap.places]
-    ys_all = [tmap.position(p)[1] for p in tmap.places]
-    aspect = (max(ys_all) - min(ys_all) + 2) / max(1e-9, max(xs_all) - min(xs_all) + 2)
-    width = 7.0
-    map_h = min(6.0, max(2.5, 0.9 * width * aspect))
-    n_legend = len(planners) + 4
-    legend_h = 0.22 * -(-n_legend // 3) + 0.2 + (0.0 if n_img else 0.25)
-    title_h, img_h = 0.75, (1.9 if n_img else 0.0)
-    height = title_h + map_h + legend_h + img_h + 0.1
-    fig = plt.figure(figsize=(width, height))
-    y_map = (img_h + legend_h + 0.05) / height
-    ax = fig.add_axes((0.05, y_map, 0.9, map_h / height))
-    env = problem_set.environments.get(problem.env)
-    for item in (getattr(env, "floorplan", None) or {}).get("furniture", []) or []:
+    layout = _CaseLayout.of(tmap, len(planners), n_img)
+    fig = plt.figure(figsize=(layout.width, layout.height))
+    ax = fig.add_axes((0.05, layout.y_map, 0.9, layout.map_h / layout.height))
+    blocked = list(getattr(sc, "blocked", []))
+    _draw_floor(ax, problem_set.environments.get(problem.env), tmap, blocked)
+    _draw_regions(ax, regions, sc.critical, named)
+    handles = _draw_routes(ax, tmap, planners, mine, names)
+    handles += _draw_endpoints(ax, tmap, problem, bool(blocked))
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    # the legend sits beneath the map, never on it
+    fig.legend(handles=handles, loc="upper center",
+               bbox_to_anchor=(0.5, layout.y_map - 0.01 / layout.height), ncol=3, fontsize=7,
+               frameon=False)
+    if not n_img:  # no image titles to name the regions: a key beneath the legend
+        fig.text(0.5, 0.02, "Regions: " + "; ".join(named[rid] for rid, _ in regions), ha="center",
+                 va="bottom", fontsize=7, wrap=True)
+    ax.set_title(_case_title(problem_id, problem.instruction, mine), fontsize=8)
+    if n_img:
+        shown = [(rid, region_images[rid][0]) for rid, _ in regions if region_images[rid]]
+        _draw_images(fig, plt, shown, named, layout)
+    return fig
+
+
+def _case_records(records: Sequence[Record], problem_set: Any,
+                  problem_id: str) -> tuple[Any, dict[str, Record]]:
+    """The problem and each planner's record of it (or of its pair); :class:`FigureError` if
+    the benchmark has no such problem or the records none of it."""
+    problem = next((p for p in problem_set.problems if p.id == problem_id), None)
+    if problem is None:
+        raise FigureError(f"no problem {problem_id!r} in the benchmark")
+    pair = problem_id.rsplit("/", 1)[0]
+    mine = {r.planner: r for r in records if r.id in (problem_id, pair)}
+    if not mine:
+        raise FigureError(f"the run has no record for problem {problem_id!r}")
+    return problem, mine
+
+
+@dataclass(frozen=True)
+class _CaseLayout:
+    """Heights in inches: title, map, legend, images; the map keeps the plan's aspect ratio."""
+
+    width: float
+    height: float
+    map_h: float
+    img_h: float
+    y_map: float
+
+    @classmethod
+    def of(cls, tmap: Any, n_planners: int, n_img: int) -> _CaseLayout:
+        xs_all = [tmap.position(p)[0] for p in tmap.places]
+        ys_all = [tmap.position(p)[1] for p in tmap.places]
+        aspect = (max(ys_all) - min(ys_all) + 2) / max(1e-9, max(xs_all) - min(xs_all) + 2)
+        width = 7.0
+        map_h = min(6.0, max(2.5, 0.9 * width * aspect))
+        n_legend = n_planners + 4
+        legend_h = 0.22 * -(-n_legend // 3) + 0.2 + (0.0 if n_img else 0.25)
+        title_h, img_h = 0.75, (1.9 if n_img else 0.0)
+        height = title_h + map_h + legend_h + img_h + 0.1
+        return cls(width, height, map_h, img_h, (img_h + legend_h + 0.05) / height)
+
+
+def _draw_floor(ax: Any, environment: Any, tmap: Any, blocked: Sequence[tuple[Any, Any]]) -> None:
+    """Furniture, the map's edges, and the scenario's blocked edges (dashed red)."""
+    from matplotlib.patches import Rectangle
+
+    for item in (getattr(environment, "floorplan", None) or {}).get("furniture", []) or []:
         x0, y0, x1, y1 = item["rect"]
-        ax.add_patch(Rectangle((min(x0, x1), min(y0, y1)), abs(x1 - x0), abs(y1 - y0), color="#d7d2c8", zorder=0))
+        ax.add_patch(Rectangle((min(x0, x1), min(y0, y1)), abs(x1 - x0), abs(y1 - y0),
+                               color="#d7d2c8", zorder=0))
     for u, v, _ in tmap.edges():
         (x0, y0), (x1, y1) = tmap.position(u), tmap.position(v)
         ax.plot([x0, x1], [y0, y1], color="#c8c8c8", linewidth=0.8, zorder=1)
-    blocked = list(getattr(sc, "blocked", []))
     for u, v in blocked:
         (x0, y0), (x1, y1) = tmap.position(u), tmap.position(v)
         ax.plot([x0, x1], [y0, y1], color="#c62828", linestyle="--", linewidth=1.2, zorder=1)
+
+
+def _draw_regions(ax: Any, regions: Sequence[tuple[str, Any]], critical: Any,
+                  named: Mapping[str, str]) -> None:
+    """Each region (red if critical), numbered and named just above it."""
+    from matplotlib.patches import Polygon as MplPolygon
+
     for rid, reg in regions:
-        crit = rid in sc.critical
+        crit = rid in critical
         ax.add_patch(MplPolygon(list(reg.shape.exterior.coords), closed=True, alpha=0.4, zorder=2,
                                 color="#e53935" if crit else "#ffb300"))
         # the name just above the region, so it hides no route through it
         x0, _, x1, top = reg.shape.bounds
         number, _, _ = named[rid].partition(" ")
-        ax.text((x0 + x1) / 2, top + 0.15, f"{number} {rid}", ha="center", va="bottom", fontsize=7.5,
-                weight="bold", zorder=7, bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8})
+        ax.text((x0 + x1) / 2, top + 0.15, f"{number} {rid}", ha="center", va="bottom",
+                fontsize=7.5, weight="bold", zorder=7,
+                bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8})
+
+
+def _draw_routes(ax: Any, tmap: Any, planners: Sequence[str], mine: Mapping[str, Record],
+                 names: Mapping[str, str]) -> list[Any]:
+    """Each planner's route, offset from the others' (CoRS on the map); the legend handles."""
+    from matplotlib.lines import Line2D
+
     step = 0.25
     handles = []
     for k, planner in enumerate(planners):
         route = mine[planner].route
         label = names.get(planner, planner)
         if not route:
-            handles.append(Line2D([], [], color=COLORS[k % len(COLORS)], linestyle=":", label=label + " (no route)"))
+            handles.append(Line2D([], [], color=COLORS[k % len(COLORS)], linestyle=":",
+                                  label=label + " (no route)"))
             continue
         off = 0.0 if planner == "cors" else step * (k - (len(planners) - 1) / 2)
         xs = [tmap.position(p)[0] + off for p in route]
         ys = [tmap.position(p)[1] + off for p in route]
-        (line,) = ax.plot(xs, ys, color=COLORS[k % len(COLORS)], linewidth=2.2, alpha=0.9, zorder=3, label=label)
+        (line,) = ax.plot(xs, ys, color=COLORS[k % len(COLORS)], linewidth=2.2, alpha=0.9, zorder=3,
+                          label=label)
         handles.append(line)
+    return handles
+
+
+def _draw_endpoints(ax: Any, tmap: Any, problem: Any, blocked: bool) -> list[Any]:
+    """Start ▲ and goal ★ on the map; the legend handles for them and the region colours."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
     sx, sy = tmap.position(problem.start)
     gx, gy = tmap.position(problem.goal)
     ax.plot([sx], [sy], markersize=10, zorder=6, **START)
     ax.plot([gx], [gy], markersize=14, zorder=6, **GOAL)
-    handles += [
+    handles = [
         Line2D([], [], markersize=8, label=f"{START_LABEL} {problem.start}", **START),
         Line2D([], [], markersize=11, label=f"{GOAL_LABEL} {problem.goal}", **GOAL),
         Patch(color="#ffb300", alpha=0.4, label="region"),
@@ -201,29 +270,28 @@ def draw_case(records: Sequence[Record], problem_set: Any, problem_id: str,
     ]
     if blocked:
         handles.append(Line2D([], [], color="#c62828", linestyle="--", label="blocked edge"))
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xticks([])
-    ax.set_yticks([])
-    # the legend sits beneath the map, never on it
-    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, y_map - 0.01 / height), ncol=3,
-               fontsize=7, frameon=False)
-    if not n_img:  # no image titles to name the regions: a key beneath the legend
-        fig.text(0.5, 0.02, "Regions: " + "; ".join(named[rid] for rid, _ in regions), ha="center", va="bottom",
-                 fontsize=7, wrap=True)
+    return handles
+
+
+def _case_title(problem_id: str, instruction: str, mine: Mapping[str, Record]) -> str:
+    """The problem id, its instruction, and the ranking CoRS (else the reference) returned."""
     shown = mine.get("cors") or mine.get("reference")
     ranking = shown.trace.ranking if shown is not None and shown.trace is not None else None
-    title = f"{problem_id}\n“{problem.instruction}”"
+    title = f"{problem_id}\n“{instruction}”"
     if ranking:
         title += "\nranking: " + " > ".join(" = ".join(g) for g in ranking)
-    ax.set_title(title, fontsize=8)
-    if n_img:
-        shown = [(rid, region_images[rid][0]) for rid, _ in regions if region_images[rid]]
-        for j, (rid, path) in enumerate(shown):
-            iax = fig.add_axes((0.05 + j * 0.9 / len(shown), 0.02, 0.9 / len(shown) - 0.02, (img_h - 0.3) / height))
-            try:
-                iax.imshow(plt.imread(str(path)))
-            except (OSError, ValueError, SyntaxError):
-                iax.text(0.5, 0.5, "image unreadable", ha="center", va="center")
-            iax.set_title(named[rid], fontsize=8)
-            iax.axis("off")
-    return fig
+    return title
+
+
+def _draw_images(fig: Any, plt: Any, shown: Sequence[tuple[str, str | Path]],
+                 named: Mapping[str, str], layout: _CaseLayout) -> None:
+    """Each region's first image in a row beneath the legend, titled with its name."""
+    for j, (rid, path) in enumerate(shown):
+        iax = fig.add_axes((0.05 + j * 0.9 / len(shown), 0.02, 0.9 / len(shown) - 0.02,
+                            (layout.img_h - 0.3) / layout.height))
+        try:
+            iax.imshow(plt.imread(str(path)))
+        except (OSError, ValueError, SyntaxError):
+            iax.text(0.5, 0.5, "image unreadable", ha="center", va="center")
+        iax.set_title(named[rid], fontsize=8)
+        iax.axis("off")
