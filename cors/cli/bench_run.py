@@ -6,7 +6,6 @@ arguments, calls the library, and prints progress; the work lives in ``cors.benc
 
 from __future__ import annotations
 
-import asyncio
 import functools
 import http.server
 import tempfile
@@ -110,8 +109,9 @@ def run(
     run goes on; the exit status is 3 while any problem is still failed, and the next run
     on the same --out retries exactly those."""
     from cors.benchmark import load_problem_set
-    from cors.benchmark.runner import run_benchmark, run_lock
+    from cors.benchmark.runner import run_lock
     from cors.benchmark.selection import Selection
+    from cors.benchmark.session import run_session, session_clients
     from cors.judges.lineup import build_lineup
     from cors.models.options import ModelOptions
 
@@ -130,6 +130,7 @@ def run(
     # a dry run's answers are placeholders: its records go to a directory that is deleted
     scratch = tempfile.TemporaryDirectory(prefix="cors-dry-run-") if dry_run else None
     target = Path(scratch.name) if scratch else out
+    bar = _ProgressBar()
     try:
         # one writer per run directory, taken first (a second run stops before any work) and
         # held across every batch round
@@ -138,71 +139,78 @@ def run(
             problem_set = load_problem_set(version=benchmark, data=data)
             selection = Selection(tuple(_split(problems)), sample, seed)
             partial = _partial_line(problem_set, _split(envs) or None, selection)
-            settings = {**lineup.settings, "describer": describer, **({"images": str(images.resolve())} if images else {})}
+            settings = {"describer": describer, **({"images": str(images.resolve())} if images else {})}
             # the images a VLM describer renders are kept in the run (not a dry run's) for the viewer
             keep = None if dry_run or images is not None else out / "images"
             # one --max-cost for the whole run: the describer draws on the lineup's spend cap
             describe = _describer(describer, options, problem_set, images, describer_base_url, keep, lineup.spend)
-            # the describer's requests come first: the planners read what it writes
-            clients = [c for c in (describe.client if describe else None, lineup.client) if c is not None]
-            if (dry_run or batch_export or batch) and not clients:
+            if (dry_run or batch_export or batch) and not session_clients(lineup, describe):
                 fail_line("--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer")
-            rounds = 0
-            while True:
-                result = asyncio.run(
-                    _run_with_progress(run_benchmark, problem_set, lineup.planners, target, _split(envs) or None,
-                                       jobs, quiet, settings, describe, retry_pause, selection)
-                )
-                waiting = [c for c in clients if c.pending]
-                if not batch or not waiting:
-                    break
-                rounds += 1
-                for c in waiting:
-                    what = "describe" if describe is not None and c is describe.client else "judge"
-                    typer.echo(f"batch round {rounds}: submitting {len(c.pending)} {what} requests to {c.name} and waiting")
-                    asyncio.run(_submit_batch(c, poll_interval))
+            session = run_session(
+                problem_set, lineup, target, describe=describe, envs=_split(envs) or None, jobs=jobs,
+                settings=settings, retry_pause=retry_pause, selection=selection, batch=batch,
+                poll_interval=poll_interval, progress=None if quiet else bar, on_batch=bar.batch_event,
+            )
     except CorsError as exc:
+        bar.close()  # the error goes beneath the bar, as it ended
         fail_line(str(exc))
     finally:
+        bar.close()
         if scratch is not None:
             scratch.cleanup()
-    client = lineup.client
     vlm = describe.client if describe is not None else None
     if dry_run:
-        lines = [partial + "dry run: nothing was sent and no result was kept."]
-        for c, what in ((vlm, "describe requests (the planners read the source texts in their place)"),
-                        (client, "model calls")):
-            if c is None:
-                continue
-            estimate = sum(c.estimate_cost(r) or 0.0 for r in c.pending.values())
-            lines.append(
-                f"{c.name}: {len(c.pending)} {what} would be sent ({c.stats.cache_hits} answered by the cache), "
-                f"estimated cost ${estimate:.4f} at most (every answer as long as --max-tokens)."
-            )
-        if client is not None:
-            lines.append("CoRS's later rounds are counted as if the model agreed with the reference ranking.")
-        typer.echo("\n".join(lines))
+        typer.echo(_dry_run_report(partial, vlm, lineup.client))
         return
     if batch_export:
-        from cors.models import export_batch
-
-        batch_export.mkdir(parents=True, exist_ok=True)
-        lines = [partial + f"{result.done} records written; {result.deferred} problems wait on batched requests:"]
-        for c, spec, what, stem in ((vlm, describer, "describe requests (images inline)", "batch-describe"),
-                                    (client, model, "judge requests", "batch")):
-            if c is None:
-                continue
-            # written even when empty, so a file of an earlier round is never submitted again
-            path = batch_export / f"{stem}-{c.provider.provider}.jsonl"
-            n = export_batch(c, c.pending.values(), path)
-            lines.append(
-                f"  {n} {what} written to {path}"
-                + (f"; submit it to the {c.provider.provider} batch API, then: cors bench batch-import RESULTS "
-                   f"--model {spec}{' --cache ' + cache if cache else ''}" if n else "")
-            )
-        lines.append("Run this command again after importing the results.")
-        typer.echo("\n".join(lines))
+        clients = ((vlm, describer), (lineup.client, model))
+        typer.echo(_export_report(partial, session.run, batch_export, clients, cache))
         return
+    _finish_run(partial, out, session.run, vlm, lineup.client)
+
+
+def _dry_run_report(partial: str, vlm, client) -> str:
+    """What a dry run prints: the calls each client would send and their cost at most."""
+    lines = [partial + "dry run: nothing was sent and no result was kept."]
+    for c, what in ((vlm, "describe requests (the planners read the source texts in their place)"),
+                    (client, "model calls")):
+        if c is None:
+            continue
+        estimate = sum(c.estimate_cost(r) or 0.0 for r in c.pending.values())
+        lines.append(
+            f"{c.name}: {len(c.pending)} {what} would be sent ({c.stats.cache_hits} answered by the cache), "
+            f"estimated cost ${estimate:.4f} at most (every answer as long as --max-tokens)."
+        )
+    if client is not None:
+        lines.append("CoRS's later rounds are counted as if the model agreed with the reference ranking.")
+    return "\n".join(lines)
+
+
+def _export_report(partial: str, result, batch_export: Path, clients, cache: str | None) -> str:
+    """Write the batch files of ``--batch-export`` (the describer's, then the judge's) and
+    say what was written and what to do next."""
+    from cors.models import export_batch
+
+    batch_export.mkdir(parents=True, exist_ok=True)
+    lines = [partial + f"{result.done} records written; {result.deferred} problems wait on batched requests:"]
+    for (c, spec), what, stem in zip(clients, ("describe requests (images inline)", "judge requests"),
+                                     ("batch-describe", "batch")):
+        if c is None:
+            continue
+        # written even when empty, so a file of an earlier round is never submitted again
+        path = batch_export / f"{stem}-{c.provider.provider}.jsonl"
+        n = export_batch(c, c.pending.values(), path)
+        lines.append(
+            f"  {n} {what} written to {path}"
+            + (f"; submit it to the {c.provider.provider} batch API, then: cors bench batch-import RESULTS "
+               f"--model {spec}{' --cache ' + cache if cache else ''}" if n else "")
+        )
+    lines.append("Run this command again after importing the results.")
+    return "\n".join(lines)
+
+
+def _finish_run(partial: str, out: Path, result, vlm, client) -> None:
+    """Print what a run did, its calls and scores; exit 3 while problems are still failed."""
     typer.echo(partial + f"{out}: {result.done} records written, {result.skipped} already done")
     for c, what in ((vlm, "describer"), (client, "model")):
         if c is not None:
@@ -224,17 +232,58 @@ def run(
         raise typer.Exit(EXIT_INCOMPLETE)
 
 
-async def _submit_batch(client, poll_interval: float) -> None:
-    from cors.models.batch import run_batch
+class _ProgressBar:
+    """The run's progress bar, a new one each round (``run_session``'s ``progress``), with
+    the round's calls and cost so far; and the batch rounds' lines between them."""
 
-    pending = list(client.pending.values())
-    client.pending.clear()
-    client.defer = False
-    try:
-        report = await run_batch(client, pending, poll_interval=poll_interval)
-    finally:
-        client.defer = True
-    typer.echo(f"  stored {report.stored} answers ({report.failed} failed)")
+    def __init__(self) -> None:
+        self._bar = None
+        self._task = None
+        self._calls, self._cost = 0, 0.0
+
+    def __call__(self, done: int, total: int, record) -> None:
+        if record is None:  # a round starts
+            self._open()
+        elif record.trace is not None:
+            self._calls += record.trace.calls
+            if record.trace.cost:
+                self._cost += record.trace.cost
+        info = f"calls {self._calls}" + (f" · ${self._cost:.4f}" if self._cost else "")
+        self._bar.update(self._task, total=total, completed=done, info=info)
+
+    def _open(self) -> None:
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+
+        self.close()
+        self._calls, self._cost = 0, 0.0
+        self._bar = Progress(
+            TextColumn("[bold]bench run"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+            TimeRemainingColumn(), TextColumn("{task.fields[info]}"), transient=False,
+        )
+        self._bar.start()
+        self._task = self._bar.add_task("run", total=None, info="")
+
+    def close(self) -> None:
+        """Stop the round's bar (its last state stays on the screen)."""
+        if self._bar is not None:
+            self._bar.stop()
+            self._bar = None
+
+    def batch_event(self, event) -> None:
+        """A batch round's line: its submission (the round's bar ends first), then its import."""
+        if event.report is None:
+            self.close()
+            typer.echo(f"batch round {event.round}: submitting {event.requests} {event.what} requests "
+                       f"to {event.client} and waiting")
+        else:
+            typer.echo(f"  stored {event.report.stored} answers ({event.report.failed} failed)")
 
 
 def _describer(describer: str, options, problem_set, images: Path | None, base_url: str | None,
@@ -258,39 +307,6 @@ def _partial_line(problem_set, envs, selection) -> str:
 
     n, of = len(selected_problems(problem_set, envs, selection)), len(selected_problems(problem_set, envs))
     return f"partial run: {n} of {of} problems ({selection.describe()}); fewer records per cell, wider intervals\n"
-
-
-async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jobs, quiet, settings=None, describe=None,
-                             retry_pause=30.0, selection=None):
-    kw = {"envs": envs, "jobs": jobs, "settings": settings, "describe": describe, "retry_pause": retry_pause,
-          "selection": selection}
-    if quiet:
-        return await run_benchmark(problem_set, planners, out, **kw)
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
-
-    stats = {"calls": 0, "cost": 0.0}
-    with Progress(
-        TextColumn("[bold]bench run"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-        TimeRemainingColumn(), TextColumn("{task.fields[info]}"), transient=False,
-    ) as bar:
-        task = bar.add_task("run", total=None, info="")
-
-        def progress(done, total, record):
-            if record is not None and record.trace is not None:
-                stats["calls"] += record.trace.calls
-                if record.trace.cost:
-                    stats["cost"] += record.trace.cost
-            info = f"calls {stats['calls']}" + (f" · ${stats['cost']:.4f}" if stats["cost"] else "")
-            bar.update(task, total=total, completed=done, info=info)
-
-        return await run_benchmark(problem_set, planners, out, progress=progress, **kw)
 
 
 def _summary_lines(summary) -> str:
