@@ -11,10 +11,12 @@ pytest.importorskip("matplotlib")
 
 from cors.benchmark.figures import FigureError, case_figure, problem_type_figure  # noqa: E402
 from cors.benchmark.metrics import TYPES, type_level_scores  # noqa: E402
+from cors.benchmark.record import Record  # noqa: E402
 from cors.benchmark.runner import load_results, run_benchmark  # noqa: E402
 from cors.judges import Verdict  # noqa: E402
 from cors.planners import make_planner  # noqa: E402
 from tests.benchmark.fake import FakeProblemSet  # noqa: E402
+from tests.benchmark.records import record  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -98,11 +100,11 @@ PNG = b"\x89PNG\r\n\x1a\n"
 LEVELS_SHOWN = (("coarse", 1), ("base", 1), ("base", 2), ("base", 3), ("detailed", 1))
 
 
-def equal_phrasings(matches: int, of: int) -> list[dict]:
+def equal_phrasings(matches: int, of: int) -> list[Record]:
     """Records where each base phrasing (and coarse and detailed) has ``matches`` of ``of``."""
     return [
-        {"planner": "candidates", "type": "unstated_care", "level": level, "phrasing": phrasing,
-         "outcome": {"behavior_match": k < matches}}
+        record("candidates", level=level, phrasing=phrasing, bm=k < matches,
+               id=f"shop-v1/s1/p{k:02d}/{level}-{phrasing}")
         for level, phrasing in LEVELS_SHOWN
         for k in range(of)
     ]
