@@ -11,7 +11,7 @@ import http.server
 import tempfile
 import threading
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -19,6 +19,12 @@ from cors.cli.common import fail_line
 from cors.cli.options import BenchmarkOption, DataOption
 from cors.errors import CorsError
 from cors.planners.registry import help_line
+
+if TYPE_CHECKING:
+    from rich.progress import Progress, TaskID
+
+    from cors.benchmark.record import Record
+    from cors.benchmark.session import BatchEvent
 
 EXIT_BAD_INPUT = 2
 EXIT_INCOMPLETE = 3
@@ -237,33 +243,34 @@ class _ProgressBar:
     the round's calls and cost so far; and the batch rounds' lines between them."""
 
     def __init__(self) -> None:
-        self._bar = None
-        self._task = None
+        self._bar: Progress | None = None
+        self._task: TaskID | None = None
         self._calls, self._cost = 0, 0.0
 
-    def __call__(self, done: int, total: int, record) -> None:
-        if record is None:  # a round starts
+    def __call__(self, done: int, total: int, record: Record | None) -> None:
+        if record is None or self._bar is None:  # a round starts
             self._open()
-        elif record.trace is not None:
+        if record is not None and record.trace is not None:
             self._calls += record.trace.calls
             if record.trace.cost:
                 self._cost += record.trace.cost
         info = f"calls {self._calls}" + (f" · ${self._cost:.4f}" if self._cost else "")
+        assert self._bar is not None and self._task is not None
         self._bar.update(self._task, total=total, completed=done, info=info)
 
     def _open(self) -> None:
         from rich.progress import (
             BarColumn,
             MofNCompleteColumn,
-            Progress,
             TextColumn,
             TimeElapsedColumn,
             TimeRemainingColumn,
         )
+        from rich.progress import Progress as Bar
 
         self.close()
         self._calls, self._cost = 0, 0.0
-        self._bar = Progress(
+        self._bar = Bar(
             TextColumn("[bold]bench run"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
             TimeRemainingColumn(), TextColumn("{task.fields[info]}"), transient=False,
         )
@@ -276,7 +283,7 @@ class _ProgressBar:
             self._bar.stop()
             self._bar = None
 
-    def batch_event(self, event) -> None:
+    def batch_event(self, event: BatchEvent) -> None:
         """A batch round's line: its submission (the round's bar ends first), then its import."""
         if event.report is None:
             self.close()
