@@ -59,3 +59,19 @@ def test_a_malformed_render_index_is_a_describer_error(tmp_path):
     (tmp_path / "index.json").write_text('{"scenarios": [1, 2]}')
     with pytest.raises(DescriberError, match="not a render index"):
         images_from_render_dir(tmp_path, "s1")
+
+
+def test_a_folder_of_render_directories_gives_each_scenario_from_the_one_that_lists_it(tmp_path):
+    from cors.benchmark.viewer import render_index
+
+    for env, scenario in (("hospital", "h1"), ("shop", "s1")):
+        d = tmp_path / env
+        d.mkdir()
+        (d / f"{env}.png").write_bytes(PNG)
+        (d / "index.json").write_text(
+            json.dumps({"scenarios": {scenario: {"wet": {"images": [{"file": f"{env}.png"}]}}}}))
+    assert images_from_render_dir(tmp_path, "s1") == {"wet": [PNG]}
+    assert render_index(tmp_path) == {("h1", "wet"): [str(tmp_path / "hospital" / "hospital.png")],
+                                      ("s1", "wet"): [str(tmp_path / "shop" / "shop.png")]}
+    with pytest.raises(DescriberError, match=r"\(in 2 render directories\) has no images of scenario w1"):
+        images_from_render_dir(tmp_path, "w1")

@@ -23,6 +23,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from cors.benchmark.renders import INDEX, render_dirs
 from cors.errors import CorsError, clip, install_hint
 from cors.maps.files import read_data
 from cors.maps.images import read_image
@@ -52,8 +53,21 @@ def render_region_images(environment: Any, scenario: Any) -> dict[str, list[byte
 
 
 def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list[bytes]]:
-    """region id → PNG bytes, from a ``cors render`` output directory's index.json."""
-    index_path = Path(images_dir) / "index.json"
+    """region id → PNG bytes, from a ``cors render`` output directory's index.json, or from
+    the first of the render directories in ``images_dir`` (one per environment, say) that
+    lists the scenario."""
+    dirs = render_dirs(images_dir) or [Path(images_dir)]
+    for d in dirs:
+        regions = _listed_regions(d, scenario_id)
+        if regions:
+            return _region_images(d, regions)
+    where = dirs[0] / INDEX if len(dirs) == 1 else f"{images_dir} (in {len(dirs)} render directories)"
+    raise DescriberError(f"{where} has no images of scenario {scenario_id}; render it with cors render")
+
+
+def _listed_regions(images_dir: Path, scenario_id: str) -> Mapping[str, Any] | None:
+    """The regions a render directory's index lists for ``scenario_id``, or None."""
+    index_path = images_dir / INDEX
     try:
         index = read_data(index_path)
     except CorsError as exc:
@@ -61,8 +75,10 @@ def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list
     if not isinstance(index, Mapping) or not isinstance(index.get("scenarios") or {}, Mapping):
         raise DescriberError(f"{index_path}: not a render index (a mapping with 'scenarios')")
     regions = (index.get("scenarios") or {}).get(scenario_id)
-    if not regions:
-        raise DescriberError(f"{index_path} has no images of scenario {scenario_id}; render it with cors render")
+    return regions if isinstance(regions, Mapping) and regions else None
+
+
+def _region_images(images_dir: Path, regions: Mapping[str, Any]) -> dict[str, list[bytes]]:
     out = {}
     for rid, entry in regions.items():
         listed = entry.get("images", []) if isinstance(entry, Mapping) else []
@@ -70,7 +86,7 @@ def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list
         try:  # only PNG or JPEG files inside the render directory are sent to a model
             out[rid] = [read_image(f, images_dir) for f in files]
         except (ValueError, OSError) as exc:
-            raise DescriberError(f"{index_path}: region {clip(rid, 40)}: {exc}") from None
+            raise DescriberError(f"{images_dir / INDEX}: region {clip(rid, 40)}: {exc}") from None
     return out
 
 

@@ -431,55 +431,158 @@ def row_label(planner: str, records: Sequence[Record], info: Mapping[str, Any],
     return f"{name} ({', '.join(parts)})"
 
 
-def merge_runs(runs: Sequence[Run]) -> tuple[list[Record], dict[str, str]]:
-    """Every planner of every run as one set of records, and each row's label.
+CONFIG_SETTINGS = ("thinking", "temperature", "both_orders", "max_tokens", "seed")
+"""The run settings that make a model planner's runs differ (with its model, prompt version
+and describer, from its records)."""
 
-    A model planner is a row per run (``name#i``), labelled with its model and describer;
-    a planner without a model that several runs share on the same problems is one row.
+
+def configuration(planner: str, records: Sequence[Record], info: Mapping[str, Any]) -> tuple[Any, ...]:
+    """What makes a planner's records of one run comparable with another run's: the planner
+    and the benchmark, and for a model planner its model, prompt version, describer and the
+    :data:`CONFIG_SETTINGS` of ``run.json``."""
+    first = records[0]
+    if not any(r.model for r in records):
+        return (planner, first.benchmark)
+    settings = info.get("settings", {}) or {}
+    return (planner, first.benchmark, first.model, first.prompt_version, first.describer,
+            *(settings.get(k) for k in CONFIG_SETTINGS))
+
+
+@dataclass
+class Row:
+    """One row of the merged tables: a planner's records of one or more runs of one
+    configuration, over problems no two of those runs share."""
+
+    key: str  # ``planner``, or ``planner#i`` (i the first run's index) beside another row
+    planner: str
+    config: tuple[Any, ...]
+    label: str
+    runs: list[Run] = field(default_factory=list)
+    ids: set[str] = field(default_factory=set)
+
+
+@dataclass(frozen=True)
+class Merged:
+    """Several runs as one set of records: each record's ``planner`` is its row's key."""
+
+    records: list[Record]
+    labels: dict[str, str]
+    rows: tuple[Row, ...]
+    failed: dict[str, list[str]]
+    """row key → ids of its problems that failed (as :attr:`Run.failed`)."""
+
+    runs: tuple[Run, ...] = ()
+
+    @property
+    def partial(self) -> str:
+        """A run's "partial: n of N problems", or for several runs each partial one's, named
+        (``""`` when none is partial)."""
+        if len(self.runs) == 1:
+            return self.runs[0].partial
+        return "; ".join(f"{r.path}: {r.partial}" for r in self.runs if r.partial)
+
+
+def read_runs(dirs: Sequence[str | Path]) -> Merged:
+    """Run directories read for a figure or the viewer: one run as it is, several merged
+    (:func:`merge`)."""
+    runs = [Run.read(d) for d in dirs]
+    if len(runs) == 1:
+        return Merged(runs[0].records, runs[0].labels(), (), dict(runs[0].failed), (runs[0],))
+    return merge(runs)
+
+
+def merge(runs: Sequence[Run]) -> Merged:
+    """Every planner of every run, a row per configuration (:func:`configuration`).
+
+    Runs of one configuration over disjoint problems (one run per environment, say) are one
+    row. A planner without a model that an earlier row already ran on the same problems
+    adds nothing (the same numbers); any other overlap is a row of its own, labelled with
+    its run. A model planner's label names its model and describer (:func:`row_label`).
     """
+    rows: list[Row] = []
     merged: list[Record] = []
-    labels: dict[str, str] = {}
-    seen: dict[str, frozenset[str]] = {}
+    failed: dict[str, list[str]] = {}
     for i, run in enumerate(runs):
         names = {**registry.labels(), **run.labels()}
         by_planner = _group(run.records, "planner")
         for planner in ordered_planners(list(by_planner)):
             recs = by_planner[planner]
-            ids = frozenset(r.id for r in recs)
-            uses_model = any(r.model for r in recs)
-            if not uses_model and seen.get(planner) == ids:
-                continue  # the same planner on the same problems: the same numbers
-            key = planner if not uses_model and planner not in seen else f"{planner}#{i}"
-            label = row_label(planner, recs, run.info, names)
-            if not uses_model and key != planner:
-                label += f" ({run.path.name})"
-            seen.setdefault(planner, ids)
-            labels[key] = label
-            merged += [dataclasses.replace(r, planner=key) for r in recs]
-    return merged, labels
+            row = _row_for(rows, planner, recs, run, i, names)
+            if row is None:
+                continue
+            row.runs.append(run)
+            row.ids |= {r.id for r in recs}
+            merged += [dataclasses.replace(r, planner=row.key) for r in recs]
+        for planner, ids in run.failed.items():
+            key = next((r.key for r in rows if r.planner == planner and any(x is run for x in r.runs)), planner)
+            failed.setdefault(key, []).extend(ids)
+    return Merged(merged, {r.key: r.label for r in rows}, tuple(rows), failed, tuple(runs))
+
+
+def _row_for(rows: list[Row], planner: str, recs: Sequence[Record], run: Run, i: int,
+             names: Mapping[str, str]) -> Row | None:
+    """The row ``recs`` join (a new one if none fits), or None when they add nothing."""
+    config = configuration(planner, recs, run.info)
+    ids = {r.id for r in recs}
+    uses_model = any(r.model for r in recs)
+    same = [r for r in rows if r.config == config]
+    if not uses_model and any(r.ids == ids for r in same):
+        return None  # the same planner on the same problems: the same numbers
+    fits = next((r for r in same if r.ids.isdisjoint(ids)), None)
+    if fits is not None:
+        return fits
+    taken = any(r.planner == planner for r in rows)
+    key = planner if not uses_model and not taken else f"{planner}#{i}"
+    label = row_label(planner, recs, run.info, names)
+    if (not uses_model and taken) or label in {r.label for r in rows}:
+        label += f" ({run.path.name})"
+    row = Row(key, planner, config, label)
+    rows.append(row)
+    return row
+
+
+def merge_runs(runs: Sequence[Run]) -> tuple[list[Record], dict[str, str]]:
+    """:func:`merge`'s records and row labels."""
+    merged = merge(runs)
+    return merged.records, merged.labels
 
 
 def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps: int = 2000) -> str:
     """Table I with every planner of every run, behaviour match by type and level, and model
-    use; Table II across runs when there are several. Partial runs say so, with n per cell."""
+    use; Table II across runs when there are several. Runs of one configuration over
+    disjoint problems are one row (:func:`merge`). Partial runs say so, with n per cell."""
     runs = [Run.read(d) for d in dirs]
-    if len(runs) == 1:
-        records, labels = runs[0].records, runs[0].labels()
-    else:
-        records, labels = merge_runs(runs)
-    partial = [r for r in runs if r.partial]
-    note = " ".join(
-        (f"{r.path}: " if len(runs) > 1 else "") + r.partial[0].upper() + r.partial[1:] + "." for r in partial
-    )
-    if partial:
+    merged = merge(runs) if len(runs) > 1 else None
+    records, labels = (merged.records, merged.labels) if merged else (runs[0].records, runs[0].labels())
+    note = " ".join((f"{r.path}: " if len(runs) > 1 else "") + _sentence(r.partial) for r in runs if r.partial)
+    if note:
         note += " Each cell shows its number of records n; intervals are wider than a full run's."
-    main = table_one(records, labels, ci=ci, reps=reps, show_n=bool(partial), partial=note, failed=failed_note(runs))
+    main = table_one(records, labels, ci=ci, reps=reps, show_n=bool(note), partial=note, failed=failed_note(runs))
     tables = [replace(main, csv_rows=main.csv_rows + tuple(failure_counts(runs)))]
     tables.append(type_table(records, labels))
     model = model_table(records, labels)
     if model:
         tables.append(model)
-    ablation = ablation_table([(run_label(r.path), r.records) for r in runs], ci=ci, reps=reps) if len(runs) > 1 else None
+    ablation = ablation_table(ablation_rows(merged), ci=ci, reps=reps) if merged else None
     if ablation:
         tables.append(ablation)
     return render(tables, fmt, ci)
+
+
+def _sentence(text: str) -> str:
+    return text[0].upper() + text[1:] + "."
+
+
+def ablation_rows(merged: Merged, planner: str = "cors") -> list[tuple[str, list[Record]]]:
+    """Table II's rows: each row of ``planner`` in ``merged`` (runs of one configuration
+    together) labelled as :func:`run_label` labels its first run, with the runs' names
+    where two rows would read the same."""
+    rows = [row for row in merged.rows if row.planner == planner]
+    labels = [run_label(row.runs[0].path) for row in rows]
+    out = []
+    for row, label in zip(rows, labels):
+        if labels.count(label) > 1:
+            label += " (" + ", ".join(run.path.name for run in row.runs) + ")"
+        recs = [dataclasses.replace(r, planner=planner) for r in merged.records if r.planner == row.key]
+        out.append((label, recs))
+    return out

@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from cors.benchmark.record import Record
+from cors.benchmark.renders import INDEX, render_dirs
 from cors.benchmark.report import ordered_planners
 from cors.benchmark.runner import RUN
 from cors.errors import CorsError
@@ -55,9 +56,18 @@ def _furniture(problem_set: Any, env: str) -> list[list[Any]]:
 
 
 def render_index(images_dir: str | Path) -> dict[tuple[str, str], list[str]]:
-    """(scenario id, region id) → image paths, from a ``cors render`` ``index.json``."""
-    images_dir = Path(images_dir)
-    index_path = images_dir / "index.json"
+    """(scenario id, region id) → image paths, from a ``cors render`` ``index.json``, or from
+    each render directory in ``images_dir`` (one per environment, say; the first that lists
+    a scenario's region wins)."""
+    out: dict[tuple[str, str], list[str]] = {}
+    for d in render_dirs(images_dir) or [Path(images_dir)]:
+        for key, files in _one_index(d).items():
+            out.setdefault(key, files)
+    return out
+
+
+def _one_index(images_dir: Path) -> dict[tuple[str, str], list[str]]:
+    index_path = images_dir / INDEX
     try:
         index = json.loads(index_path.read_text("utf-8"))
     except (OSError, ValueError) as exc:
@@ -73,14 +83,15 @@ def render_index(images_dir: str | Path) -> dict[tuple[str, str], list[str]]:
 
 
 def run_images(run_dir: str | Path) -> Path | None:
-    """The images of a run: the render directory it described, else its own ``images/``."""
+    """The images of a run: the render directory (or folder of them) it described, else its
+    own ``images/``."""
     run_dir = Path(run_dir)
     try:
         given = json.loads((run_dir / RUN).read_text("utf-8")).get("settings", {}).get("images")
     except (OSError, ValueError, AttributeError):
         given = None
     for candidate in ([Path(given)] if given else []) + [run_dir / "images"]:
-        if (candidate / "index.json").is_file():
+        if render_dirs(candidate):
             return candidate
     return None
 

@@ -11,7 +11,7 @@ import http.server
 import tempfile
 import threading
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -24,6 +24,7 @@ if TYPE_CHECKING:
     from rich.progress import Progress, TaskID
 
     from cors.benchmark.record import Record
+    from cors.benchmark.report import Merged
     from cors.benchmark.session import BatchEvent
 
 EXIT_BAD_INPUT = 2
@@ -87,7 +88,7 @@ def run(
     max_tokens_field: Annotated[str | None, typer.Option(help="openai: max_tokens or max_completion_tokens.")] = None,
     describer: Annotated[str, typer.Option(help="'source' (the catalogue's texts) or a VLM spec that describes the rendered images.")] = "source",
     describer_base_url: Annotated[str | None, typer.Option(help="Base URL for the describer's provider (default: --base-url).")] = None,
-    images: Annotated[Path | None, typer.Option(help="Describe the images of this 'cors render' directory instead of rendering them.")] = None,
+    images: Annotated[Path | None, typer.Option(help="Describe the images of this 'cors render' directory, or of a folder of them (one per environment), instead of rendering them.")] = None,
     cache: Annotated[str | None, typer.Option(help="Model answer cache (SQLite; default $CORS_CACHE or ~/.cache/cors/models.sqlite).")] = None,
     max_connections: Annotated[int, typer.Option(min=1, help="Model requests in flight at once.")] = 8,
     max_rpm: Annotated[float | None, typer.Option(help="At most this many requests a minute.")] = None,
@@ -358,46 +359,69 @@ def report(
 
 
 def view(
-    run_dir: Annotated[Path, typer.Argument(metavar="DIR", help="Run directory.")],
-    out: Annotated[Path | None, typer.Option(help="HTML file to write (default DIR/viewer.html).")] = None,
-    images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory whose images to show.")] = None,
+    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help="Run directories; several are one page, runs of one configuration merged as in the report.")],
+    out: Annotated[Path | None, typer.Option(help="HTML file to write (default the first DIR's viewer.html).")] = None,
+    images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory, or a folder of them (one per environment), whose images to show.")] = None,
     serve: Annotated[bool, typer.Option(help="Also serve it on http://127.0.0.1:PORT until Ctrl-C.")] = False,
     port: Annotated[int, typer.Option(help="Port for --serve.")] = 8765,
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
 ) -> None:
     """Write one self-contained HTML page to browse every problem, route and judgment."""
-    from cors.benchmark import load_problem_set
-    from cors.benchmark.report import Run
-    from cors.benchmark.viewer import build_viewer, render_index, run_images, viewer_data
+    from cors.benchmark.viewer import build_viewer, viewer_data
 
     try:
-        run_ = Run.read(run_dir)
-        records = run_.records
-        problem_set = load_problem_set(version=benchmark or _run_version(records, data), data=data)
-        _check_records_fit(records, problem_set, run_dir)
-        source = images or run_images(run_dir)
-        data = viewer_data(records, problem_set, labels=run_.labels(),
-                           images=render_index(source) if source else None, partial=run_.partial,
-                           failed=run_.failed)
+        runs, problem_set = _runs_and_problem_set(run_dirs, benchmark, data)
+        index = _image_index(images, run_dirs)
+        page = viewer_data(runs.records, problem_set, labels=runs.labels, images=index or None,
+                           partial=runs.partial, failed=runs.failed)
     except CorsError as exc:
         fail_line(str(exc))
-    target = out or run_dir / "viewer.html"
-    target.write_text(build_viewer(data, title=f"CoRS run {run_dir}"), "utf-8")
-    failed = sum(len(ids) for ids in run_.failed.values())
-    typer.echo(f"wrote {target} ({len(data['problems'])} problems, {len(records)} records"
+    target = out or run_dirs[0] / "viewer.html"
+    title = f"CoRS run {run_dirs[0]}" if len(run_dirs) == 1 else "CoRS runs " + ", ".join(map(str, run_dirs))
+    target.write_text(build_viewer(page, title=title), "utf-8")
+    failed = sum(len(ids) for ids in runs.failed.values())
+    typer.echo(f"wrote {target} ({len(page['problems'])} problems, {len(runs.records)} records"
                + (f", {failed} failed" if failed else "")
-               + (f"; {data['partial']}" if data["partial"] else "") + ")")
+               + (f"; {page['partial']}" if page["partial"] else "") + ")")
     if serve:
-        handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(target.parent))
-        with http.server.ThreadingHTTPServer(("127.0.0.1", port), handler) as httpd:
-            typer.echo(f"serving on http://127.0.0.1:{port}/{target.name} — Ctrl-C to stop")
-            thread = threading.Thread(target=httpd.serve_forever, daemon=True)
-            thread.start()
-            try:
-                thread.join()
-            except KeyboardInterrupt:
-                httpd.shutdown()
+        _serve(target, port)
+
+
+def _serve(target: Path, port: int) -> None:
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(target.parent))
+    with http.server.ThreadingHTTPServer(("127.0.0.1", port), handler) as httpd:
+        typer.echo(f"serving on http://127.0.0.1:{port}/{target.name} — Ctrl-C to stop")
+        thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+        thread.start()
+        try:
+            thread.join()
+        except KeyboardInterrupt:
+            httpd.shutdown()
+
+
+def _runs_and_problem_set(run_dirs: list[Path], benchmark: str | None, data: Path | None) -> tuple[Merged, Any]:
+    """The runs read together (:func:`cors.benchmark.report.read_runs`) and the problem set
+    they were made on."""
+    from cors.benchmark import load_problem_set
+    from cors.benchmark.report import read_runs
+
+    runs = read_runs(run_dirs)
+    problem_set = load_problem_set(version=benchmark or _run_version(runs.records, data), data=data)
+    _check_records_fit(runs.records, problem_set, ", ".join(map(str, run_dirs)))
+    return runs, problem_set
+
+
+def _image_index(images: Path | None, run_dirs: list[Path]) -> dict[tuple[str, str], list[str]]:
+    """(scenario, region) → image paths: of ``--images``, else of each run's own images."""
+    from cors.benchmark.viewer import render_index, run_images
+
+    sources = [images] if images else [s for s in map(run_images, run_dirs) if s is not None]
+    index: dict[tuple[str, str], list[str]] = {}
+    for source in sources:
+        for key, paths in render_index(source).items():
+            index.setdefault(key, paths)
+    return index
 
 
 def batch_import(
@@ -426,51 +450,46 @@ figure_app = typer.Typer(help="The paper's figures from a run.", no_args_is_help
 
 @figure_app.command("types")
 def figure_types(
-    run_dir: Annotated[Path, typer.Argument(metavar="DIR")],
+    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help="Run directories; several are drawn together, runs of one configuration merged as in the report.")],
     out: Annotated[Path, typer.Option(help="Output file: .png, .svg or .pdf.")] = Path("problem_types.png"),
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
 ) -> None:
     """Behaviour match by problem type and abstraction level (the paper's Fig. 4).
 
-    With --benchmark / --data, the run must have been made on that problem set."""
+    With --benchmark / --data, the runs must have been made on that problem set."""
     from cors.benchmark.figures import problem_type_figure
-    from cors.benchmark.report import Run
+    from cors.benchmark.report import read_runs
 
     try:
         if benchmark is not None or data is not None:
-            _check_runs_label([run_dir], benchmark, data)
-        run_ = Run.read(run_dir)
-        typer.echo(f"wrote {problem_type_figure(run_.records, out, run_.labels(), note=run_.partial)}")
+            _check_runs_label(run_dirs, benchmark, data)
+        runs = read_runs(run_dirs)
+        typer.echo(f"wrote {problem_type_figure(runs.records, out, runs.labels, note=runs.partial)}")
     except CorsError as exc:
         fail_line(str(exc))
 
 
 @figure_app.command("case")
 def figure_case(
-    run_dir: Annotated[Path, typer.Argument(metavar="DIR")],
-    problem: Annotated[str, typer.Option(help="Problem id, e.g. hospital-v1/s7/p00/coarse-1.")],
+    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help="Run directories; every planner of each is drawn.")],
+    problem: Annotated[str, typer.Option(help="Problem id, e.g. hospital-v2/s7/p00/coarse-1.")],
     out: Annotated[Path | None, typer.Option(help="Output file: .png, .svg or .pdf.")] = None,
-    images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory.")] = None,
+    images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory, or a folder of them (one per environment).")] = None,
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
 ) -> None:
     """A case study in the style of the paper's Fig. 5: routes, ranking and region images."""
-    from cors.benchmark import load_problem_set
     from cors.benchmark.figures import case_figure
-    from cors.benchmark.runner import load_results
-    from cors.benchmark.viewer import render_index, run_images
 
     target = out or Path(problem.replace("/", "_") + ".png")
     try:
-        source = images or run_images(run_dir)
-        index = render_index(source) if source else {}
+        index = _image_index(images, run_dirs)
         scenario_id = problem.rsplit("/", 2)[0]
         region_images = {rid: paths for (sid, rid), paths in index.items() if sid == scenario_id}
-        records = load_results(run_dir)
-        problem_set = load_problem_set(version=benchmark or _run_version(records, data), data=data)
-        _check_records_fit(records, problem_set, run_dir)
-        written = case_figure(records, problem_set, problem, target, images=region_images)
+        runs, problem_set = _runs_and_problem_set(run_dirs, benchmark, data)
+        written = case_figure(runs.records, problem_set, problem, target, labels=runs.labels,
+                              images=region_images)
         typer.echo(f"wrote {written}")
     except CorsError as exc:
         fail_line(str(exc))

@@ -89,11 +89,12 @@ def test_table_one_across_runs_has_every_planner_of_every_run_labelled_by_model_
             {"settings": {"thinking": 2048}})
     b = Run(Path("runs/b"), [rec("shortest", 0, False),
                              rec("cors", 0, False, model="openai:g", describer="openai:v")], {})
-    c = Run(Path("runs/c"), [rec("shortest", 1, True)], {})
+    c = Run(Path("runs/c"), [rec("shortest", 0, True), rec("shortest", 1, True)], {})
     records, labels = merge_runs([a, b, c])
     table = render([table_one(records, labels, ci=False)], "md", ci=False)
     rows = [line.split(" | ")[0].lstrip("| ") for line in table.splitlines() if line.startswith("| ")][1:]
-    # the shortest path on the same problems is one row; on other problems it is the run's own row
+    # the shortest path on the same problems is one row; on problems that overlap others
+    # it is the run's own row
     assert rows == ["Shortest path", "Shortest path (c)", "CoRS (anthropic:m, thinking 2048)",
                     "CoRS (openai:g, described by openai:v)"]
     assert "| CoRS (anthropic:m, thinking 2048) | 100.0 |" in table
