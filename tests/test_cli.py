@@ -233,3 +233,24 @@ def test_install_hints_give_both_forms_of_the_readme():
     from cors.errors import install_hint
 
     assert install_hint("plot") == "pip install 'cors-planner[plot]' (from a checkout: pip install '.[plot]')"
+
+
+def test_version_prints_the_package_version():
+    import tomllib
+
+    from tests.conftest import ROOT
+
+    version = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
+    out = run("--version")
+    assert out.exit_code == 0 and out.stdout == f"cors {version}\n"
+
+
+def test_bench_run_help_gives_problem_ids_of_the_default_benchmark():
+    import re
+
+    from cors.benchmark.problems import find_manifest
+
+    # wide enough that no example is broken across lines
+    text = runner.invoke(app, ["bench", "run", "--help"], env={"COLUMNS": "250"}).stdout
+    examples = re.findall(r"'(\w+-v\d+)/", text)
+    assert examples and set(examples) == {f"supermarket-{find_manifest(None, None).label}"}

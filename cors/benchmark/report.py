@@ -69,16 +69,23 @@ class Table:
     csv_rows: tuple[dict[str, Any], ...] = ()
 
 
+def _split_key(name: str) -> tuple[str, int]:
+    base, _, run = name.rpartition("#")
+    return (base, int(run)) if base and run.isdigit() else (name, 0)
+
+
+def row_planner(key: str) -> str:
+    """The planner of a row key: ``candidates`` for ``candidates#2`` (the row of run 2 beside
+    another row of the planner, see :func:`merge`); what the CSV's ``planner`` column holds,
+    its ``label`` column telling such rows apart."""
+    return _split_key(key)[0]
+
+
 def ordered_planners(names: Sequence[str]) -> list[str]:
     """The registry's row order (the paper's); a row of run ``i`` (``name#i``, see
     :func:`merge_runs`) goes with its planner, by run."""
-
-    def split(name: str) -> tuple[str, int]:
-        base, _, run = name.rpartition("#")
-        return (base, int(run)) if base and run.isdigit() else (name, 0)
-
-    rank = {base: i for i, base in enumerate(registry.ordered(split(n)[0] for n in names))}
-    return sorted(dict.fromkeys(names), key=lambda n: (rank[split(n)[0]], split(n)[1]))
+    rank = {base: i for i, base in enumerate(registry.ordered(_split_key(n)[0] for n in names))}
+    return sorted(dict.fromkeys(names), key=lambda n: (rank[_split_key(n)[0]], _split_key(n)[1]))
 
 
 def envs_in(records: Sequence[Record]) -> list[str]:
@@ -183,8 +190,9 @@ def model_table(records: Sequence[Record], labels: Mapping[str, str] | None = No
             Cell(s["cost"], fmt="{:.4f}"), Cell(s["fallbacks"], fmt="{:d}"), Cell(invalid),
         )
         rows.append((names.get(planner, planner), cells))
-        flat.append({"table": "model", "planner": planner, **{k: s[k] for k in (
-            "calls", "input_tokens", "output_tokens", "cost", "fallbacks", "fallback_shortest", "n")}})
+        flat.append({"table": "model", "planner": row_planner(planner), "label": names.get(planner, planner),
+                     **{k: s[k] for k in ("calls", "input_tokens", "output_tokens", "cost", "fallbacks",
+                                          "fallback_shortest", "n")}})
     if not rows:
         return None
     header = ("Planner", "Calls", "Calls / problem", "Input tokens", "Output tokens", "Cost (USD)",
@@ -209,7 +217,8 @@ def type_table(records: Sequence[Record], labels: Mapping[str, str] | None = Non
                 cell = data[planner].get((t, lv))
                 cells.append(Cell(None if cell is None else round(cell["mean"], 1)))
                 if cell is not None:
-                    flat.append({"table": "types", "planner": planner, "type": t, "level": lv,
+                    flat.append({"table": "types", "planner": row_planner(planner),
+                                 "label": names.get(planner, planner), "type": t, "level": lv,
                                  "metric": "behavior_match", "value": round(cell["mean"], 1),
                                  "min": round(cell["min"], 1), "max": round(cell["max"], 1)})
         rows.append((names.get(planner, planner), tuple(cells)))
@@ -240,7 +249,8 @@ def ablation_table(runs: Sequence[tuple[str, Sequence[Record]]], planner: str = 
 
 
 def _flat(planner, env, metric, value, interval, n, run=None):
-    row = {"table": "main" if run is None else "ablation", "planner": planner, "env": env, "metric": metric,
+    row = {"table": "main" if run is None else "ablation", "planner": row_planner(planner), "env": env,
+           "metric": metric,
            "value": value, "ci_low": None if interval is None else interval[0],
            "ci_high": None if interval is None else interval[1], "n": n,
            "ci_reps": getattr(interval, "reps", None), "ci_dropped": getattr(interval, "dropped", None)}

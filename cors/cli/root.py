@@ -25,6 +25,24 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
+
+
+def _print_version(value: bool) -> None:
+    if value:
+        from cors import __version__
+
+        typer.echo(f"cors {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(False, "--version", is_eager=True, callback=_print_version,
+                                 help="Print the version of cors and exit."),
+) -> None:
+    """CoRS: commonsense-grounded path planning — planner, baselines and benchmark."""
+
+
 app.command()(maps.plan)
 app.command()(maps.check)
 app.command()(maps.export)

@@ -4,12 +4,15 @@ code (``make.py`` says how) and the ``cors bench report`` output it gave."""
 
 from __future__ import annotations
 
+import csv
+import io
 import shutil
 
 import pytest
 from typer.testing import CliRunner
 
 from cors.cli import app
+from cors.planners import registry
 from tests.conftest import ROOT
 
 FIXTURE = ROOT / "tests" / "benchmark" / "records_v1"
@@ -38,3 +41,13 @@ def test_two_version_1_runs_report_the_tables_they_gave(old_runs):
     got = runner.invoke(app, ["bench", "report", "main", "vlm"])
     assert got.exit_code == 0, got.output
     assert got.stdout == (FIXTURE / "report-both.md").read_text("utf-8")
+
+
+def test_two_version_1_runs_report_the_csv_they_gave_with_readable_planner_keys(old_runs):
+    got = runner.invoke(app, ["bench", "report", "main", "vlm", "--format", "csv"])
+    assert got.exit_code == 0, got.output
+    assert got.stdout == (FIXTURE / "report-both.csv").read_text("utf-8")
+    rows = list(csv.DictReader(io.StringIO(got.stdout)))
+    # the planner column names the planner; two rows of one planner differ by their label
+    assert {r["planner"] for r in rows if r["table"] != "ablation"} <= set(registry.REGISTRY)
+    assert {r["label"] for r in rows if r["planner"] == "shortest"} == {"Shortest path", "Shortest path (vlm)"}

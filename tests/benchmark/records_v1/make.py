@@ -11,6 +11,11 @@ never from a model. ``main/`` has every planner on eight problems of three envir
 with Direct planning's requests of two problems failing in a first run and of one still
 failing in a second (error records, one superseded); ``vlm/`` has CoRS and the shortest
 path with a VLM describer on one endpoint pair, reading RENDER_DIR's images.
+
+The CSV reports were changed once by hand since, when the CSV's ``planner`` column came to
+hold the planner (``shortest``, not the row key ``shortest#1``) and every row of the tables
+by type and of model use its row's ``label``; nothing else in them changed, and the markdown
+reports are as that code gave them.
 """
 
 from __future__ import annotations
