@@ -23,7 +23,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from cors.benchmark.renders import INDEX, render_dirs
+from cors.benchmark.render_dirs import INDEX, render_dirs
 from cors.errors import CorsError, clip, install_hint
 from cors.maps.files import read_data
 from cors.maps.images import read_image

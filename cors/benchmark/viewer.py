@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from cors.benchmark.record import Record
-from cors.benchmark.renders import INDEX, render_dirs
+from cors.benchmark.render_dirs import INDEX, render_dirs
 from cors.benchmark.report import ordered_planners
 from cors.benchmark.runner import RUN
 from cors.errors import CorsError

@@ -22,8 +22,14 @@ WET, STICKER = "c-1 water on the tiles", "c1 a sale sticker"
 
 def corridor_mission(**kw):
     tmap = load_map(CORRIDOR)
-    return Mission(tmap, "entrance", "backroom", "Carry the tray.",
-                   texts={"wet": WET, "sticker": STICKER}, **kw)
+    return Mission(
+        tmap,
+        "entrance",
+        "backroom",
+        "Carry the tray.",
+        texts={"wet": WET, "sticker": STICKER},
+        **kw,
+    )
 
 
 def test_the_first_plan_sorts_every_region_and_goes_round_the_wet_floor():
@@ -41,14 +47,21 @@ def test_a_region_that_clears_changes_the_route_with_no_question():
     asked = len(judge.asked)
     update = asyncio.run(mission.observe(at="entrance", cleared=["wet"]))
     assert update.changed and update.route.places == ("entrance", "aisle", "backroom")
-    assert len(judge.asked) == asked and update.judgments == () and str(update.ranking) == "len > sticker"
+    assert (
+        len(judge.asked) == asked
+        and update.judgments == ()
+        and str(update.ranking) == "len > sticker"
+    )
 
 
 def test_a_new_region_is_judged_and_placed_with_few_questions():
     judge = PreorderJudge()
     mission = corridor_mission(judge=judge)
     asyncio.run(mission.start_plan())
-    ladder = Seen(text="c-2 a worker up a ladder", polygon=((11.0, 9.0), (13.0, 9.0), (13.0, 11.0), (11.0, 11.0)))
+    ladder = Seen(
+        text="c-2 a worker up a ladder",
+        polygon=((11.0, 9.0), (13.0, 9.0), (13.0, 11.0), (11.0, 11.0)),
+    )
     update = asyncio.run(mission.observe(at="front_left", regions={"ladder": ladder}))
     assert str(update.ranking) == "ladder > wet > len > sticker"
     assert [j.kind for j in update.judgments] == ["worth_detour", "compare"]  # one group above len
@@ -138,4 +151,29 @@ def test_a_mission_needs_a_judge_or_a_planner_and_real_places():
     with pytest.raises(MissionError, match="a judge or a planner"):
         Mission(tmap, "entrance", "backroom")
     with pytest.raises(Exception, match="goal 'moon' is not a place"):
-        Mission(tmap, "entrance", "moon", judge=ReferenceJudge("wet > len > sticker", {"wet": "w", "sticker": "s"}))
+        Mission(
+            tmap,
+            "entrance",
+            "moon",
+            judge=ReferenceJudge("wet > len > sticker", {"wet": "w", "sticker": "s"}),
+        )
+
+
+def test_a_point_snaps_to_the_nearest_drawing_and_its_offset_runs_along_a_path():
+    from shapely.geometry import LineString, Point
+
+    from cors import TopologicalMap
+
+    path = [[0.0, 0.0], [0.0, 4.0], [6.0, 4.0]]  # an L-shaped edge a -> b
+    tmap = TopologicalMap(
+        {"a": (0.0, 0.0), "b": (6.0, 4.0), "c": (6.0, -3.0)},
+        [("a", "b", {"path": path}), ("b", "c"), ("c", "a")],
+    )
+    for xy in [(0.5, 3.0), (2.0, 4.6), (5.0, 3.5), (3.0, -1.0), (6.4, 1.0)]:
+        pos = locate(tmap, xy)
+        lines = {("a", "b"): LineString(path), ("b", "c"): LineString([(6, 4), (6, -3)]),
+                 ("c", "a"): LineString([(6, -3), (0, 0)])}
+        nearest = min(lines, key=lambda k: lines[k].distance(Point(xy)))
+        assert (pos.u, pos.v) == nearest
+        assert pos.offset == pytest.approx(lines[nearest].project(Point(xy)))
+        assert pos.off == pytest.approx(lines[nearest].distance(Point(xy)))
