@@ -73,5 +73,6 @@ def test_a_folder_of_render_directories_gives_each_scenario_from_the_one_that_li
     assert images_from_render_dir(tmp_path, "s1") == {"wet": [PNG]}
     assert render_index(tmp_path) == {("h1", "wet"): [str(tmp_path / "hospital" / "hospital.png")],
                                       ("s1", "wet"): [str(tmp_path / "shop" / "shop.png")]}
-    with pytest.raises(DescriberError, match=r"\(in 2 render directories\) has no images of scenario w1"):
+    nowhere = r"\(in 2 render directories\) has no images of scenario w1"
+    with pytest.raises(DescriberError, match=nowhere):
         images_from_render_dir(tmp_path, "w1")

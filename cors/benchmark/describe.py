@@ -61,8 +61,10 @@ def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list
         regions = _listed_regions(d, scenario_id)
         if regions:
             return _region_images(d, regions)
-    where = dirs[0] / INDEX if len(dirs) == 1 else f"{images_dir} (in {len(dirs)} render directories)"
-    raise DescriberError(f"{where} has no images of scenario {scenario_id}; render it with cors render")
+    where = (dirs[0] / INDEX if len(dirs) == 1
+             else f"{images_dir} (in {len(dirs)} render directories)")
+    raise DescriberError(
+        f"{where} has no images of scenario {scenario_id}; render it with cors render")
 
 
 def _listed_regions(images_dir: Path, scenario_id: str) -> Mapping[str, Any] | None:

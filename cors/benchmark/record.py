@@ -309,7 +309,8 @@ def record_problems(data: Mapping[str, Any]) -> list[str]:
 
     validator = jsonschema.Draft202012Validator(schema())
     errors = sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.absolute_path)))
-    problems = [f"{'.'.join(map(str, e.absolute_path)) or 'the record'}: {e.message}" for e in errors]
+    problems = [f"{'.'.join(map(str, e.absolute_path)) or 'the record'}: {e.message}"
+                for e in errors]
     return problems or cross_field_problems(Record.from_json(data))
 
 

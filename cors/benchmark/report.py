@@ -190,9 +190,10 @@ def model_table(records: Sequence[Record], labels: Mapping[str, str] | None = No
             Cell(s["cost"], fmt="{:.4f}"), Cell(s["fallbacks"], fmt="{:d}"), Cell(invalid),
         )
         rows.append((names.get(planner, planner), cells))
-        flat.append({"table": "model", "planner": row_planner(planner), "label": names.get(planner, planner),
-                     **{k: s[k] for k in ("calls", "input_tokens", "output_tokens", "cost", "fallbacks",
-                                          "fallback_shortest", "n")}})
+        used = ("calls", "input_tokens", "output_tokens", "cost", "fallbacks",
+                "fallback_shortest", "n")
+        flat.append({"table": "model", "planner": row_planner(planner),
+                     "label": names.get(planner, planner), **{k: s[k] for k in used}})
     if not rows:
         return None
     header = ("Planner", "Calls", "Calls / problem", "Input tokens", "Output tokens", "Cost (USD)",
@@ -249,8 +250,8 @@ def ablation_table(runs: Sequence[tuple[str, Sequence[Record]]], planner: str = 
 
 
 def _flat(planner, env, metric, value, interval, n, run=None):
-    row = {"table": "main" if run is None else "ablation", "planner": row_planner(planner), "env": env,
-           "metric": metric,
+    row = {"table": "main" if run is None else "ablation", "planner": row_planner(planner),
+           "env": env, "metric": metric,
            "value": value, "ci_low": None if interval is None else interval[0],
            "ci_high": None if interval is None else interval[1], "n": n,
            "ci_reps": getattr(interval, "reps", None), "ci_dropped": getattr(interval, "dropped", None)}
@@ -446,7 +447,9 @@ CONFIG_SETTINGS = ("thinking", "temperature", "both_orders", "max_tokens", "seed
 and describer, from its records)."""
 
 
-def configuration(planner: str, records: Sequence[Record], info: Mapping[str, Any]) -> tuple[Any, ...]:
+def configuration(
+    planner: str, records: Sequence[Record], info: Mapping[str, Any]
+) -> tuple[Any, ...]:
     """What makes a planner's records of one run comparable with another run's: the planner
     and the benchmark, and for a model planner its model, prompt version, describer and the
     :data:`CONFIG_SETTINGS` of ``run.json``."""
@@ -524,7 +527,8 @@ def merge(runs: Sequence[Run]) -> Merged:
             row.ids |= {r.id for r in recs}
             merged += [dataclasses.replace(r, planner=row.key) for r in recs]
         for planner, ids in run.failed.items():
-            key = next((r.key for r in rows if r.planner == planner and any(x is run for x in r.runs)), planner)
+            mine = (r.key for r in rows if r.planner == planner and any(x is run for x in r.runs))
+            key = next(mine, planner)
             failed.setdefault(key, []).extend(ids)
     return Merged(merged, {r.key: r.label for r in rows}, tuple(rows), failed, tuple(runs))
 
@@ -563,11 +567,17 @@ def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps
     disjoint problems are one row (:func:`merge`). Partial runs say so, with n per cell."""
     runs = [Run.read(d) for d in dirs]
     merged = merge(runs) if len(runs) > 1 else None
-    records, labels = (merged.records, merged.labels) if merged else (runs[0].records, runs[0].labels())
-    note = " ".join((f"{r.path}: " if len(runs) > 1 else "") + _sentence(r.partial) for r in runs if r.partial)
+    if merged:
+        records, labels = merged.records, merged.labels
+    else:
+        records, labels = runs[0].records, runs[0].labels()
+    named = len(runs) > 1
+    note = " ".join((f"{r.path}: " if named else "") + _sentence(r.partial)
+                    for r in runs if r.partial)
     if note:
         note += " Each cell shows its number of records n; intervals are wider than a full run's."
-    main = table_one(records, labels, ci=ci, reps=reps, show_n=bool(note), partial=note, failed=failed_note(runs))
+    main = table_one(records, labels, ci=ci, reps=reps, show_n=bool(note), partial=note,
+                     failed=failed_note(runs))
     tables = [replace(main, csv_rows=main.csv_rows + tuple(failure_counts(runs)))]
     tables.append(type_table(records, labels))
     model = model_table(records, labels)
@@ -590,9 +600,10 @@ def ablation_rows(merged: Merged, planner: str = "cors") -> list[tuple[str, list
     rows = [row for row in merged.rows if row.planner == planner]
     labels = [run_label(row.runs[0].path) for row in rows]
     out = []
-    for row, label in zip(rows, labels):
+    for row, label in zip(rows, labels, strict=True):
         if labels.count(label) > 1:
             label += " (" + ", ".join(run.path.name for run in row.runs) + ")"
-        recs = [dataclasses.replace(r, planner=planner) for r in merged.records if r.planner == row.key]
+        recs = [dataclasses.replace(r, planner=planner)
+                for r in merged.records if r.planner == row.key]
         out.append((label, recs))
     return out

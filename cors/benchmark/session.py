@@ -122,5 +122,54 @@ async def submit_batch(client: Any, poll_interval: float = 60.0) -> Any:
         client.defer = True
 
 
-__all__ = ["BatchEvent", "Progress", "SessionResult", "run_session", "session_clients",
-           "submit_batch"]
+@dataclass(frozen=True)
+class Pending:
+    """The requests a client holds after a dry run or a collecting (deferred) run: how many,
+    how many the cache answered, and their cost at most (every answer as long as
+    ``max_tokens``)."""
+
+    client: str
+    requests: int
+    cache_hits: int
+    estimate: float
+
+
+def pending(client: Any) -> Pending:
+    """What ``client`` holds (:class:`Pending`), as a dry run reports it."""
+    estimate = sum(client.estimate_cost(r) or 0.0 for r in client.pending.values())
+    return Pending(client.name, len(client.pending), client.stats.cache_hits, estimate)
+
+
+@dataclass(frozen=True)
+class BatchFile:
+    """A batch file :func:`export_batches` wrote: whose requests, for which provider, where."""
+
+    what: str  # "describe" or "judge", as in :class:`BatchEvent`
+    provider: str
+    path: Path
+    requests: int
+
+
+def export_batches(lineup: Any, describe: Any | None, out_dir: str | Path) -> list[BatchFile]:
+    """Write the requests the run's clients hold as provider batch files in ``out_dir``
+    (``batch-describe-PROVIDER.jsonl`` for a VLM describer's, ``batch-PROVIDER.jsonl`` for the
+    judge's), the describer's first. A file is written even when empty, so that a file of an
+    earlier round is never submitted again."""
+    from cors.models import export_batch
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    files = []
+    kinds = ((describe.client if describe else None, "describe", "batch-describe"),
+             (lineup.client, "judge", "batch"))
+    for client, what, stem in kinds:
+        if client is None:
+            continue
+        path = out_dir / f"{stem}-{client.provider.provider}.jsonl"
+        n = export_batch(client, client.pending.values(), path)
+        files.append(BatchFile(what, client.provider.provider, path, n))
+    return files
+
+
+__all__ = ["BatchEvent", "BatchFile", "Pending", "Progress", "SessionResult", "export_batches",
+           "pending", "run_session", "session_clients", "submit_batch"]

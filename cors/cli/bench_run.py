@@ -31,6 +31,9 @@ EXIT_BAD_INPUT = 2
 EXIT_INCOMPLETE = 3
 """Some problems failed (a model request failed after its retries); run again to retry them."""
 
+RENDERS = "a 'cors render' output directory, or of a folder of them (one per environment)"
+RUN_DIRS = "Run directories; several (runs of one configuration merged, as in the report) make"
+
 
 
 def _run_version(records, data) -> str | None:
@@ -88,7 +91,8 @@ def run(
     max_tokens_field: Annotated[str | None, typer.Option(help="openai: max_tokens or max_completion_tokens.")] = None,
     describer: Annotated[str, typer.Option(help="'source' (the catalogue's texts) or a VLM spec that describes the rendered images.")] = "source",
     describer_base_url: Annotated[str | None, typer.Option(help="Base URL for the describer's provider (default: --base-url).")] = None,
-    images: Annotated[Path | None, typer.Option(help="Describe the images of this 'cors render' directory, or of a folder of them (one per environment), instead of rendering them.")] = None,
+    images: Annotated[Path | None, typer.Option(
+        help=f"Describe the images of {RENDERS}, instead of rendering them.")] = None,
     cache: Annotated[str | None, typer.Option(help="Model answer cache (SQLite; default $CORS_CACHE or ~/.cache/cors/models.sqlite).")] = None,
     max_connections: Annotated[int, typer.Option(min=1, help="Model requests in flight at once.")] = 8,
     max_rpm: Annotated[float | None, typer.Option(help="At most this many requests a minute.")] = None,
@@ -157,7 +161,8 @@ def run(
             problem_set = load_problem_set(version=benchmark, data=data)
             selection = Selection(tuple(_split(problems)), sample, seed)
             partial = _partial_line(problem_set, _split(envs) or None, selection)
-            settings = {"describer": describer, **({"images": str(images.resolve())} if images else {})}
+            settings = {"describer": describer,
+                        **({"images": str(images.resolve())} if images else {})}
             # the images a VLM describer renders are kept in the run (not a dry run's) for the viewer
             keep = None if dry_run or images is not None else out / "images"
             # one --max-cost for the whole run: the describer draws on the lineup's spend cap
@@ -165,9 +170,10 @@ def run(
             if (dry_run or batch_export or batch) and not session_clients(lineup, describe):
                 fail_line("--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer")
             session = run_session(
-                problem_set, lineup, target, describe=describe, envs=_split(envs) or None, jobs=jobs,
-                settings=settings, retry_pause=retry_pause, selection=selection, batch=batch,
-                poll_interval=poll_interval, progress=None if quiet else bar, on_batch=bar.batch_event,
+                problem_set, lineup, target, describe=describe, envs=_split(envs) or None,
+                jobs=jobs, settings=settings, retry_pause=retry_pause, selection=selection,
+                batch=batch, poll_interval=poll_interval, progress=None if quiet else bar,
+                on_batch=bar.batch_event,
             )
     except CorsError as exc:
         bar.close()  # the error goes beneath the bar, as it ended
@@ -181,47 +187,51 @@ def run(
         typer.echo(_dry_run_report(partial, vlm, lineup.client))
         return
     if batch_export:
-        clients = ((vlm, describer), (lineup.client, model))
-        typer.echo(_export_report(partial, session.run, batch_export, clients, cache))
+        from cors.benchmark.session import export_batches
+
+        try:
+            files = export_batches(lineup, describe, batch_export)
+        except CorsError as exc:
+            fail_line(str(exc))
+        specs = {"describe": describer, "judge": model or ""}
+        typer.echo(_export_report(partial, session.run, files, specs, cache))
         return
     _finish_run(partial, out, session.run, vlm, lineup.client)
 
 
 def _dry_run_report(partial: str, vlm, client) -> str:
     """What a dry run prints: the calls each client would send and their cost at most."""
+    from cors.benchmark.session import pending
+
     lines = [partial + "dry run: nothing was sent and no result was kept."]
     for c, what in ((vlm, "describe requests (the planners read the source texts in their place)"),
                     (client, "model calls")):
         if c is None:
             continue
-        estimate = sum(c.estimate_cost(r) or 0.0 for r in c.pending.values())
+        p = pending(c)
         lines.append(
-            f"{c.name}: {len(c.pending)} {what} would be sent ({c.stats.cache_hits} answered by the cache), "
-            f"estimated cost ${estimate:.4f} at most (every answer as long as --max-tokens)."
+            f"{p.client}: {p.requests} {what} would be sent "
+            f"({p.cache_hits} answered by the cache), "
+            f"estimated cost ${p.estimate:.4f} at most (every answer as long as --max-tokens)."
         )
     if client is not None:
-        lines.append("CoRS's later rounds are counted as if the model agreed with the reference ranking.")
+        lines.append(
+            "CoRS's later rounds are counted as if the model agreed with the reference ranking.")
     return "\n".join(lines)
 
 
-def _export_report(partial: str, result, batch_export: Path, clients, cache: str | None) -> str:
-    """Write the batch files of ``--batch-export`` (the describer's, then the judge's) and
-    say what was written and what to do next."""
-    from cors.models import export_batch
-
-    batch_export.mkdir(parents=True, exist_ok=True)
-    lines = [partial + f"{result.done} records written; {result.deferred} problems wait on batched requests:"]
-    for (c, spec), what, stem in zip(clients, ("describe requests (images inline)", "judge requests"),
-                                     ("batch-describe", "batch")):
-        if c is None:
-            continue
-        # written even when empty, so a file of an earlier round is never submitted again
-        path = batch_export / f"{stem}-{c.provider.provider}.jsonl"
-        n = export_batch(c, c.pending.values(), path)
+def _export_report(partial: str, result, files, specs: dict[str, str], cache: str | None) -> str:
+    """What ``--batch-export`` prints: the batch files written (the describer's, then the
+    judge's) and what to do next."""
+    lines = [partial + f"{result.done} records written; "
+             f"{result.deferred} problems wait on batched requests:"]
+    for f in files:
+        what = "describe requests (images inline)" if f.what == "describe" else "judge requests"
+        cache_option = f" --cache {cache}" if cache else ""
         lines.append(
-            f"  {n} {what} written to {path}"
-            + (f"; submit it to the {c.provider.provider} batch API, then: cors bench batch-import RESULTS "
-               f"--model {spec}{' --cache ' + cache if cache else ''}" if n else "")
+            f"  {f.requests} {what} written to {f.path}"
+            + (f"; submit it to the {f.provider} batch API, then: cors bench batch-import RESULTS "
+               f"--model {specs[f.what]}{cache_option}" if f.requests else "")
         )
     lines.append("Run this command again after importing the results.")
     return "\n".join(lines)
@@ -299,8 +309,8 @@ class _ProgressBar:
         """A batch round's line: its submission (the round's bar ends first), then its import."""
         if event.report is None:
             self.close()
-            typer.echo(f"batch round {event.round}: submitting {event.requests} {event.what} requests "
-                       f"to {event.client} and waiting")
+            typer.echo(f"batch round {event.round}: submitting {event.requests} {event.what} "
+                       f"requests to {event.client} and waiting")
         else:
             typer.echo(f"  stored {event.report.stored} answers ({event.report.failed} failed)")
 
@@ -370,9 +380,10 @@ def report(
 
 
 def view(
-    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help="Run directories; several are one page, runs of one configuration merged as in the report.")],
-    out: Annotated[Path | None, typer.Option(help="HTML file to write (default the first DIR's viewer.html).")] = None,
-    images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory, or a folder of them (one per environment), whose images to show.")] = None,
+    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help=f"{RUN_DIRS} one page.")],
+    out: Annotated[Path | None, typer.Option(
+        help="HTML file to write (default the first DIR's viewer.html).")] = None,
+    images: Annotated[Path | None, typer.Option(help=f"Show the images of {RENDERS}.")] = None,
     serve: Annotated[bool, typer.Option(help="Also serve it on http://127.0.0.1:PORT until Ctrl-C.")] = False,
     port: Annotated[int, typer.Option(help="Port for --serve.")] = 8765,
     benchmark: BenchmarkOption = None,
@@ -389,7 +400,8 @@ def view(
     except CorsError as exc:
         fail_line(str(exc))
     target = out or run_dirs[0] / "viewer.html"
-    title = f"CoRS run {run_dirs[0]}" if len(run_dirs) == 1 else "CoRS runs " + ", ".join(map(str, run_dirs))
+    names = ", ".join(map(str, run_dirs))
+    title = f"CoRS run {names}" if len(run_dirs) == 1 else f"CoRS runs {names}"
     target.write_text(build_viewer(page, title=title), "utf-8")
     failed = sum(len(ids) for ids in runs.failed.values())
     typer.echo(f"wrote {target} ({len(page['problems'])} problems, {len(runs.records)} records"
@@ -411,7 +423,9 @@ def _serve(target: Path, port: int) -> None:
             httpd.shutdown()
 
 
-def _runs_and_problem_set(run_dirs: list[Path], benchmark: str | None, data: Path | None) -> tuple[Merged, Any]:
+def _runs_and_problem_set(
+    run_dirs: list[Path], benchmark: str | None, data: Path | None
+) -> tuple[Merged, Any]:
     """The runs read together (:func:`cors.benchmark.report.read_runs`) and the problem set
     they were made on."""
     from cors.benchmark import load_problem_set
@@ -461,7 +475,8 @@ figure_app = typer.Typer(help="The paper's figures from a run.", no_args_is_help
 
 @figure_app.command("types")
 def figure_types(
-    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help="Run directories; several are drawn together, runs of one configuration merged as in the report.")],
+    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...",
+                                                   help=f"{RUN_DIRS} one figure.")],
     out: Annotated[Path, typer.Option(help="Output file: .png, .svg or .pdf.")] = Path("problem_types.png"),
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
@@ -476,17 +491,19 @@ def figure_types(
         if benchmark is not None or data is not None:
             _check_runs_label(run_dirs, benchmark, data)
         runs = read_runs(run_dirs)
-        typer.echo(f"wrote {problem_type_figure(runs.records, out, runs.labels, note=runs.partial)}")
+        written = problem_type_figure(runs.records, out, runs.labels, note=runs.partial)
+        typer.echo(f"wrote {written}")
     except CorsError as exc:
         fail_line(str(exc))
 
 
 @figure_app.command("case")
 def figure_case(
-    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help="Run directories; every planner of each is drawn.")],
+    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...",
+                                                   help=f"{RUN_DIRS} one figure.")],
     problem: Annotated[str, typer.Option(help="Problem id, e.g. hospital-v2/s7/p00/coarse-1.")],
     out: Annotated[Path | None, typer.Option(help="Output file: .png, .svg or .pdf.")] = None,
-    images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory, or a folder of them (one per environment).")] = None,
+    images: Annotated[Path | None, typer.Option(help=f"Draw the images of {RENDERS}.")] = None,
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
 ) -> None:

@@ -43,7 +43,8 @@ def runs(tmp_path_factory):
 
 def table_rows(text, title):
     part = text.split(f"### {title}")[1].split("###")[0]
-    return [line.split(" | ")[0].lstrip("| ") for line in part.splitlines() if line.startswith("| ")][1:]
+    lines = [line for line in part.splitlines() if line.startswith("| ")]
+    return [line.split(" | ")[0].lstrip("| ") for line in lines][1:]
 
 
 def test_two_runs_of_one_configuration_over_disjoint_problems_are_one_row(runs):
@@ -55,14 +56,16 @@ def test_two_runs_of_one_configuration_over_disjoint_problems_are_one_row(runs):
     both = load_results(runs["shop"]) + load_results(runs["ward"])
     assert got.stdout.split("### Table I")[1].split("\n\n")[0] in render(
         [table_one(both, {"cors": "CoRS (test:script)"}, ci=False)], "md", ci=False)
-    assert "CoRS (test:script) n=20" in got.stdout  # 3 shop pairs and 1 ward pair, 5 instructions each
+    # 3 shop pairs and 1 ward pair, 5 instructions each
+    assert "CoRS (test:script) n=20" in got.stdout
 
 
 def test_a_run_of_another_model_is_a_row_of_table_one_and_of_table_two(runs):
     dirs = [str(runs[k]) for k in ("shop", "ward", "other")]
     got = cli.invoke(app, ["bench", "report", *dirs, "--no-ci"])
     assert got.exit_code == 0, got.output
-    assert table_rows(got.stdout, "Table I") == ["Shortest path", "CoRS (test:script)", "CoRS (test:other)"]
+    assert table_rows(got.stdout, "Table I") == [
+        "Shortest path", "CoRS (test:script)", "CoRS (test:other)"]
     # Table II: one row per configuration, the shop and ward runs together
     assert table_rows(got.stdout, "Table II") == ["test:script, source", "test:other, source"]
     merged = merge([Run.read(d) for d in dirs])
@@ -75,5 +78,7 @@ def test_runs_of_one_configuration_on_overlapping_problems_stay_apart(runs, tmp_
     assert got.exit_code == 0, got.output
     # the shortest path on the shop's problems adds nothing; CoRS's second run is its own row
     assert table_rows(got.stdout, "Table I") == [
-        "Shortest path", "Shortest path (again)", "CoRS (test:script)", "CoRS (test:script) (again)"]
-    assert table_rows(got.stdout, "Table II") == ["test:script, source (shop)", "test:script, source (again)"]
+        "Shortest path", "Shortest path (again)", "CoRS (test:script)",
+        "CoRS (test:script) (again)"]
+    assert table_rows(got.stdout, "Table II") == [
+        "test:script, source (shop)", "test:script, source (again)"]

@@ -50,4 +50,5 @@ def test_two_version_1_runs_report_the_csv_they_gave_with_readable_planner_keys(
     rows = list(csv.DictReader(io.StringIO(got.stdout)))
     # the planner column names the planner; two rows of one planner differ by their label
     assert {r["planner"] for r in rows if r["table"] != "ablation"} <= set(registry.REGISTRY)
-    assert {r["label"] for r in rows if r["planner"] == "shortest"} == {"Shortest path", "Shortest path (vlm)"}
+    shortest = {r["label"] for r in rows if r["planner"] == "shortest"}
+    assert shortest == {"Shortest path", "Shortest path (vlm)"}

@@ -22,8 +22,9 @@ def two_runs(tmp_path_factory):
     """The shortest path on one pair of the restaurant, and the reference judge's CoRS on
     that pair and one of the hospital, run apart."""
     root = tmp_path_factory.mktemp("apart")
+    both = "restaurant-v2/s1/p00/*,hospital-v2/s7/p00/*"
     for name, planner, problems in (("a", "shortest", "restaurant-v2/s1/p00/*"),
-                                    ("b", "reference", "restaurant-v2/s1/p00/*,hospital-v2/s7/p00/*")):
+                                    ("b", "reference", both)):
         ran = cli.invoke(app, ["bench", "run", "--planners", planner, "--problems", problems, "-q",
                                "--out", str(root / name)])
         assert ran.exit_code == 0, ran.output
@@ -43,7 +44,8 @@ def svg_text(args):
 def test_figure_types_draws_the_planners_of_every_run(two_runs, tmp_path):
     a, b = two_runs
     out = tmp_path / "types.svg"
-    assert svg_text(["bench", "figure", "types", str(a), str(b), "--out", str(out)]) == f"wrote {out}\n"
+    wrote = svg_text(["bench", "figure", "types", str(a), str(b), "--out", str(out)])
+    assert wrote == f"wrote {out}\n"
     svg = out.read_text()
     assert SHORTEST in svg and REFERENCE in svg
     one = tmp_path / "one.svg"

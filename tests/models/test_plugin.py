@@ -76,23 +76,29 @@ def cors(env, *args):
     return done.stdout
 
 
-def test_a_planner_from_an_entry_point_is_in_every_table_the_registry_feeds(plugin_env, server, tmp_path):
+def test_a_planner_from_an_entry_point_is_in_every_table_the_registry_feeds(
+    plugin_env, server, tmp_path
+):
     server.handler = anthropic_handler
     # the command line's choices and help: among the planners that need a model
     help_text = cors(plugin_env, "bench", "run", "--help")
-    assert re.search(r"\(no model\); [\w, ]*\bcareful\b[\w, ]* \(need --model\)", help_text), help_text
+    among = r"\(no model\); [\w, ]*\bcareful\b[\w, ]* \(need --model\)"
+    assert re.search(among, help_text), help_text
     model = ["--model", "anthropic:claude-haiku-4-5", "--base-url", server.url,
              "--cache", str(tmp_path / "cache.sqlite"), "--problems", PROBLEMS, "-q"]
     # the dry run counts its questions: one WorthDetour a region, for each of the 5 problems
     dry = cors(plugin_env, "bench", "run", "--planners", "careful", *model, "--dry-run",
                "--out", str(tmp_path / "dry"))
-    calls = int(re.search(r"anthropic:claude-haiku-4-5: (\d+) model calls would be sent", dry).group(1))
+    counted = re.search(r"anthropic:claude-haiku-4-5: (\d+) model calls would be sent", dry)
+    calls = int(counted.group(1))
     assert calls > 0 and calls % 5 == 0 and server.requests == []
     # a run, then the report: its label, in its place between CoRS and the reference judge
     out = tmp_path / "run"
-    cors(plugin_env, "bench", "run", "--planners", "shortest,reference,careful", *model, "--out", str(out))
+    cors(plugin_env, "bench", "run", "--planners", "shortest,reference,careful", *model,
+         "--out", str(out))
     assert len(server.requests) == calls  # the dry run counted what the run sent
-    table = cors(plugin_env, "bench", "report", str(out), "--no-ci").split("### Table I")[1].split("\n\n")[1]
+    report = cors(plugin_env, "bench", "report", str(out), "--no-ci")
+    table = report.split("### Table I")[1].split("\n\n")[1]
     rows = [line.split(" | ")[0].lstrip("| ") for line in table.splitlines()[2:]]
     assert rows == ["Shortest path", LABEL,
                     "CoRS, reference judge (upper bound)"]
@@ -106,7 +112,7 @@ def test_a_planner_from_an_entry_point_is_in_every_table_the_registry_feeds(plug
 
 def test_without_the_package_the_planner_is_unknown(plugin_env, tmp_path):
     env = {**plugin_env, "PYTHONPATH": str(ROOT)}
-    done = subprocess.run([sys.executable, "-c", "from cors.cli import main; main()", "bench", "run",
-                           "--planners", "careful", "--out", str(tmp_path / "x")],
+    args = ["bench", "run", "--planners", "careful", "--out", str(tmp_path / "x")]
+    done = subprocess.run([sys.executable, "-c", "from cors.cli import main; main()", *args],
                           capture_output=True, text=True, env=env, check=False, timeout=300)
     assert done.returncode == 2 and "unknown planner 'careful'" in done.stderr

@@ -51,7 +51,8 @@ def main(render_dir: str) -> None:
         body = seen.body
         text = "".join(text_of(m["content"]) for m in body["messages"])
         is_route = "route" in body["output_config"]["format"]["schema"]["properties"]
-        if is_route and any(f"The robot's instruction: {instruction[i]}" in text for i in failing["ids"]):
+        asked = (f"The robot's instruction: {instruction[i]}" for i in failing["ids"])
+        if is_route and any(a in text for a in asked):
             return Reply(500, {"type": "error", "error": {"type": "api_error", "message": "down"}})
         return anthropic_handler(seen)
 
@@ -63,15 +64,17 @@ def main(render_dir: str) -> None:
     try:
         for name in ("main", "vlm"):
             shutil.rmtree(HERE / name, ignore_errors=True)
-        main_args = ["bench", "run", "--planners", "shortest,uniform,oracle,reference,cors,absolute,direct,candidates",
+        every = "shortest,uniform,oracle,reference,cors,absolute,direct,candidates"
+        main_args = ["bench", "run", "--planners", every,
                      "--problems", MAIN_PROBLEMS, "--out", str(HERE / "main"), *common]
         first = runner.invoke(app, main_args)
         print(first.output, first.exit_code)
         failing["ids"] = {FAILING[1]}
         second = runner.invoke(app, main_args)
         print(second.output, second.exit_code)
-        vlm = runner.invoke(app, ["bench", "run", "--planners", "shortest,cors", "--problems", VLM_PROBLEMS,
-                                  "--describer", MODEL, "--images", render_dir, "--out", str(HERE / "vlm"), *common])
+        vlm = runner.invoke(app, ["bench", "run", "--planners", "shortest,cors",
+                                  "--problems", VLM_PROBLEMS, "--describer", MODEL,
+                                  "--images", render_dir, "--out", str(HERE / "vlm"), *common])
         print(vlm.output, vlm.exit_code)
     finally:
         server.stop()
