@@ -15,7 +15,14 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-from cors.kinds import COMMON_PROP_KEYS, FURNITURE, PLACEMENT_KEYS, PROPS
+from cors.kinds import (
+    FURNITURE,
+    PLACEMENT_KEYS,
+    PROPS,
+    furniture_problems,
+    placement_problem,
+    prop_keys,
+)
 from cors.sim.errors import SceneError
 from cors.sim.fitting import fit_props
 
@@ -53,6 +60,11 @@ class Furniture:
     rect: Rect
     height: float
     label: str = ""
+    options: tuple[tuple[str, Any], ...] = ()
+    """The kind's own keys as given (a door's ``state``, a vending machine's ``facing``)."""
+
+    def get(self, key: str, default: Any = None) -> Any:
+        return dict(self.options).get(key, default)
 
 
 @dataclass(frozen=True)
@@ -63,6 +75,9 @@ class Sign:
     at: tuple[float, float]
     height: float = 2.4
     width: float = 2.0
+    rotation: float | None = None
+    """Degrees about ``z``, counter-clockwise: at 0 the board runs east-west and its faces
+    look north and south. None: across the aisle of the nearest furniture."""
 
 
 @dataclass(frozen=True)
@@ -78,6 +93,12 @@ class Prop:
     """Deterministic per-prop variation (puddle outline, clothes colour)."""
     index: int = 0
     """The prop's place in its situation's list (neighbours get different clothes)."""
+    turned: bool = False
+    """Whether the situation gave the prop a ``rotation`` (a wall sign then hangs on the
+    wall behind it, not on the nearest one)."""
+    near: int | None = None
+    """The earlier prop (its index in the situation) this one is placed from (``near`` with
+    ``offset`` in metres): fitting the situation to the scene moves it with that prop."""
 
     def get(self, key: str, default: Any = None) -> Any:
         return self.options.get(key, default)
@@ -160,7 +181,7 @@ def parse_props(
         raise SceneError(f"{where}: a situation needs at least one prop")
     problems: list[str] = []
     out: list[Prop] = []
-    x0, y0, x1, y1 = rect
+    placed: dict[int, tuple[float, float]] = {}
     for i, spec in enumerate(props):
         at_where = f"{where}: prop {i}"
         if not isinstance(spec, Mapping):
@@ -173,88 +194,217 @@ def parse_props(
             )
             continue
         at_where = f"{where}: prop {i} ({kind})"
-        pk = PROPS[kind]
-        allowed = set(COMMON_PROP_KEYS) | set(pk.keys)
-        for key in spec:
-            if key not in allowed:
-                problems.append(
-                    f"{at_where}: unknown key {key!r}; a {kind} takes {', '.join(sorted(allowed))}"
-                )
-        for key, values in pk.keys.items():
-            if key not in spec:
-                continue
-            value = spec[key]
-            if values is not None and value not in values:
-                problems.append(
-                    f"{at_where}: {key} must be one of {', '.join(map(str, values))}, got {value!r}"
-                )
-            elif key == "color" and not (isinstance(value, str) and _HEX.match(value)):
-                problems.append(f"{at_where}: color must be '#rrggbb', got {value!r}")
-            elif key == "face" and not (
-                isinstance(value, int) and not isinstance(value, bool)
-                and 0 <= value < len(props) and value != i
-            ):
-                problems.append(
-                    f"{at_where}: face must be the index of another prop of the situation "
-                    f"(0..{len(props) - 1}), got {value!r}"
-                )
-            elif key == "text" and not isinstance(value, str):
-                problems.append(f"{at_where}: text must be a string, got {value!r}")
-        detail = spec.get("detail", False)
-        if not (
-            isinstance(detail, bool)
-            or (
-                isinstance(detail, (list, tuple))
-                and len(detail) == 2
-                and all(_finite(v) and 0 <= v <= 1 for v in detail)
-            )
-        ):
-            problems.append(
-                f"{at_where}: detail must be true, false or a point [fx, fy] of the prop "
-                f"(fractions 0..1 of its width and depth), got {detail!r}"
-            )
-        at = _pair(spec.get("at"), f"{at_where}: at", problems)
-        if at is not None and not all(-0.5 <= c <= 1.5 for c in at):
-            problems.append(
-                f"{at_where}: at {list(at)} is region-relative ([0, 0]..[1, 1]) and lies far outside"
-            )
-        size = pk.size
-        if "size" in spec:
-            size = _pair(spec["size"], f"{at_where}: size", problems) or size
-            if min(size) <= 0:
-                problems.append(
-                    f"{at_where}: size must be positive metres [w, d], got {spec['size']!r}"
-                )
-        if "span" in spec:
-            span = _pair(spec["span"], f"{at_where}: span", problems)
-            if span is not None and not all(0 < v <= 1.5 for v in span):
-                problems.append(
-                    f"{at_where}: span is [fx, fy], fractions of the region (0..1.5], got {spec['span']!r}"
-                )
-            elif span is not None:
-                size = (span[0] * (x1 - x0), span[1] * (y1 - y0))
+        _option_problems(spec, kind, i, len(props), at_where, problems)
+        size = _prop_size(spec, kind, rect, at_where, problems)
         rotation = spec.get("rotation", 0.0)
         if not _finite(rotation):
             problems.append(f"{at_where}: rotation must be degrees, got {rotation!r}")
             rotation = 0.0
-        if at is None:
+        xy = _prop_xy(spec, i, placed, rect, at_where, problems)
+        if xy is None:
             continue
-        xy = (x0 + at[0] * (x1 - x0), y0 + at[1] * (y1 - y0))
+        placed[i] = xy
         options = {k: v for k, v in spec.items() if k not in PLACEMENT_KEYS}
         seed = (i * 7919 + int(xy[0] * 1000) * 31 + int(xy[1] * 1000)) & 0x7FFFFFFF
-        out.append(Prop(kind, xy, tuple(size), float(rotation), options, seed, i))
+        turned = "rotation" in spec
+        near = spec.get("near")
+        out.append(Prop(kind, xy, size, float(rotation), options, seed, i, turned, near))
     if problems:
         raise SceneError(problems)
     return tuple(out)
+
+
+def _option_problems(
+    spec: Mapping[str, Any], kind: str, i: int, n: int, at_where: str, problems: list[str]
+) -> None:
+    """Unknown keys, and the values of the kind's own keys and of ``detail``."""
+    allowed = prop_keys(kind)
+    for key in spec:
+        if key not in allowed:
+            problems.append(f"{at_where}: unknown key {key!r}; a {kind} takes {', '.join(allowed)}")
+    for key, values in PROPS[kind].keys.items():
+        if key not in spec:
+            continue
+        value = spec[key]
+        if values is not None and value not in values:
+            problems.append(
+                f"{at_where}: {key} must be one of {', '.join(map(str, values))}, got {value!r}"
+            )
+        elif key == "color" and not (isinstance(value, str) and _HEX.match(value)):
+            problems.append(f"{at_where}: color must be '#rrggbb', got {value!r}")
+        elif key == "face" and not (_index(value) and 0 <= value < n and value != i):
+            problems.append(
+                f"{at_where}: face must be the index of another prop of the situation "
+                f"(0..{n - 1}), got {value!r}"
+            )
+        elif key == "text" and not isinstance(value, str):
+            problems.append(f"{at_where}: text must be a string, got {value!r}")
+    detail = spec.get("detail", False)
+    if not (
+        isinstance(detail, bool)
+        or (
+            isinstance(detail, (list, tuple))
+            and len(detail) == 2
+            and all(_finite(v) and 0 <= v <= 1 for v in detail)
+        )
+    ):
+        problems.append(
+            f"{at_where}: detail must be true, false or a point [fx, fy] of the prop "
+            f"(fractions 0..1 of its width and depth), got {detail!r}"
+        )
+
+
+def _index(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _prop_size(
+    spec: Mapping[str, Any], kind: str, rect: Rect, at_where: str, problems: list[str]
+) -> tuple[float, float]:
+    """A prop's footprint: its kind's, its ``size`` in metres, or its ``span`` of the region."""
+    x0, y0, x1, y1 = rect
+    size = PROPS[kind].size
+    if "size" in spec:
+        size = _pair(spec["size"], f"{at_where}: size", problems) or size
+        if min(size) <= 0:
+            problems.append(
+                f"{at_where}: size must be positive metres [w, d], got {spec['size']!r}"
+            )
+    if "span" in spec:
+        span = _pair(spec["span"], f"{at_where}: span", problems)
+        if span is not None and not all(0 < v <= 1.5 for v in span):
+            problems.append(
+                f"{at_where}: span is [fx, fy], fractions of the region (0..1.5], "
+                f"got {spec['span']!r}"
+            )
+        elif span is not None:
+            size = (span[0] * (x1 - x0), span[1] * (y1 - y0))
+    return (float(size[0]), float(size[1]))
+
+
+def _prop_xy(
+    spec: Mapping[str, Any],
+    i: int,
+    placed: Mapping[int, tuple[float, float]],
+    rect: Rect,
+    at_where: str,
+    problems: list[str],
+) -> tuple[float, float] | None:
+    """Where a prop stands: ``at`` (fractions of the region), or ``offset`` metres east and
+    north of an earlier prop ``near``; None (a problem reported) where neither is right."""
+    x0, y0, x1, y1 = rect
+    if "at" in spec and "near" not in spec and "offset" not in spec:
+        at = _pair(spec.get("at"), f"{at_where}: at", problems)
+        if at is not None and not all(-0.5 <= c <= 1.5 for c in at):
+            problems.append(
+                f"{at_where}: at {list(at)} is region-relative ([0, 0]..[1, 1]) and lies "
+                "far outside"
+            )
+        return None if at is None else (x0 + at[0] * (x1 - x0), y0 + at[1] * (y1 - y0))
+    problem = placement_problem(spec, i)
+    if problem is not None:
+        problems.append(f"{at_where}: {problem}")
+        return None
+    near, d = spec["near"], spec["offset"]
+    if near not in placed:  # its own problem is reported
+        return None
+    xy = (placed[near][0] + d[0], placed[near][1] + d[1])
+    fx, fy = (xy[0] - x0) / (x1 - x0), (xy[1] - y0) / (y1 - y0)
+    if not (-0.5 <= fx <= 1.5 and -0.5 <= fy <= 1.5):
+        problems.append(
+            f"{at_where}: offset {list(d)} from prop {near} puts it at "
+            f"({xy[0]:.2f}, {xy[1]:.2f}), far outside the region {list(rect)}"
+        )
+        return None
+    return xy
+
+
+FLOORPLAN_KEYS: dict[str, tuple[str, ...]] = {
+    "floor plan": (
+        "id",
+        "name",
+        "size",
+        "floor",
+        "walls",
+        "zones",
+        "furniture",
+        "signs",
+        "landmarks",
+        "aisles",
+        "map",
+    ),
+    "floor": ("color", "tile"),
+    "walls": ("from", "to", "height", "thickness"),
+    "zones": ("id", "name", "rect", "floor"),
+    "signs": ("text", "at", "height", "width", "rotation"),
+    "landmarks": ("id", "name", "at"),
+    "aisles": ("name", "from", "to", "stops"),
+}
+"""The keys each part of a floor plan takes (furniture's are :mod:`cors.kinds`'); any other is
+refused. ``landmarks`` and ``aisles`` name the places of a generated map (the benchmark's)."""
+
+_ONE = {
+    "walls": "wall",
+    "zones": "zone",
+    "signs": "sign",
+    "landmarks": "landmark",
+    "aisles": "an aisle",
+}
+
+
+def _unknown_keys(data: Mapping[str, Any], problems: list[str]) -> None:
+    """An unknown key anywhere but the furniture and the map: one problem per key, naming
+    where it is and the keys that part takes."""
+
+    def check(item: Any, where: str, section: str, what: str) -> None:
+        if not isinstance(item, Mapping):
+            return
+        allowed = FLOORPLAN_KEYS[section]
+        for key in item:
+            if key not in allowed:
+                problems.append(f"{where}: unknown key {key!r}; {what} takes {', '.join(allowed)}")
+
+    check(data, "floor plan", "floor plan", "a floor plan")
+    check(data.get("floor"), "floor", "floor", "the floor")
+    for section, one in _ONE.items():
+        items = data.get(section)
+        for i, item in enumerate(items if isinstance(items, list) else []):
+            check(item, f"{section}[{i}]", section, one if one.startswith("an ") else f"a {one}")
 
 
 def _parse_floorplan(data: Any, source: str | None) -> Scene:
     if not isinstance(data, Mapping):
         raise SceneError(f"a floor plan must be a mapping, got {type(data).__name__}", source)
     problems: list[str] = []
+    _unknown_keys(data, problems)
     size = _pair(data.get("size"), "size", problems)
     if size is not None and min(size) <= 0:
         problems.append(f"size must be positive [width, depth] in metres, got {list(size)}")
+    floor_color, tile = _parse_floor(data, problems)
+    walls = _parse_walls(data, problems)
+    zones = _parse_zones(data, floor_color, problems)
+    furniture = _parse_furniture(data, size, problems)
+    signs = _parse_signs(data, problems)
+    places, edges = _parse_map(data, problems)
+    if problems:
+        raise SceneError(problems, source)
+    assert size is not None  # a None size was reported above
+    return Scene(
+        id=str(data.get("id", "floorplan")),
+        size=size,
+        floor_color=floor_color,
+        tile=float(tile),
+        walls=tuple(walls),
+        zones=tuple(zones),
+        furniture=tuple(furniture),
+        signs=tuple(signs),
+        places=places,
+        edges=tuple(edges),
+    )
+
+
+def _parse_floor(data: Mapping[str, Any], problems: list[str]) -> tuple[str, float]:
+    """The floor's colour and tile edge (0 = plain), defaults where they are wrong."""
     floor = data.get("floor") or {}
     floor_color = floor.get("color", "#d8d2c4") if isinstance(floor, Mapping) else None
     tile = floor.get("tile", 0.6) if isinstance(floor, Mapping) else None
@@ -264,7 +414,11 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
     if not _finite(tile) or tile < 0:
         problems.append(f"floor.tile must be a tile edge in metres (0 = plain), got {tile!r}")
         tile = 0.0
+    return floor_color, tile
 
+
+def _parse_walls(data: Mapping[str, Any], problems: list[str]) -> list[Wall]:
+    """The wall segments; a wall of zero length or size is reported."""
     walls = []
     for i, w in enumerate(_list(data, "walls", problems)):
         where = f"walls[{i}]"
@@ -279,7 +433,11 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
             problems.append(f"{where}: from and to are the same point {list(a)}")
         elif a and b and height and thick:
             walls.append(Wall(a, b, height, thick))
+    return walls
 
+
+def _parse_zones(data: Mapping[str, Any], floor_color: str, problems: list[str]) -> list[Zone]:
+    """The zones (rooms), each with its floor colour (the floor's by default)."""
     zones = []
     for i, z in enumerate(_list(data, "zones", problems)):
         where = f"zones[{i}]" + (f" ({z.get('id')})" if isinstance(z, Mapping) else "")
@@ -293,7 +451,13 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
             continue
         if rect:
             zones.append(Zone(str(z.get("id", i)), rect, color, str(z.get("name", ""))))
+    return zones
 
+
+def _parse_furniture(
+    data: Mapping[str, Any], size: tuple[float, float] | None, problems: list[str]
+) -> list[Furniture]:
+    """The furniture of known kinds, with unique ids, inside the floor of ``size``."""
     furniture = []
     seen: set[str] = set()
     for i, f in enumerate(_list(data, "furniture", problems)):
@@ -311,6 +475,7 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
                 f"{where}: unknown furniture kind {kind!r}; known kinds: {', '.join(FURNITURE)}"
             )
             continue
+        problems.extend(f"{where}: {p}" for p in furniture_problems(f))
         rect = _rect(f.get("rect"), f"{where}: rect", problems)
         default_height = FURNITURE[kind].height
         height = f.get("height", default_height)
@@ -327,20 +492,39 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
             )
             continue
         if rect:
-            furniture.append(Furniture(fid, kind, rect, float(height), str(f.get("label", ""))))
+            own = tuple((k, f[k]) for k in FURNITURE[kind].keys if k in f)
+            label = str(f.get("label", ""))
+            furniture.append(Furniture(fid, kind, rect, float(height), label, own))
+    return furniture
 
+
+def _parse_signs(data: Mapping[str, Any], problems: list[str]) -> list[Sign]:
+    """The fixture signs: text boards hung at their height."""
     signs = []
     for i, s in enumerate(_list(data, "signs", problems)):
         where = f"signs[{i}]"
         if not isinstance(s, Mapping) or not isinstance(s.get("text"), str) or not s.get("text"):
-            problems.append(f"{where}: must be {{text: '...', at: [x, y], height, width}}")
+            problems.append(
+                f"{where}: must be {{text: '...', at: [x, y], height, width, rotation}}"
+            )
             continue
         at = _pair(s.get("at"), f"{where}.at", problems)
         height = _positive(s.get("height", 2.4), f"{where}.height", problems)
         width = _positive(s.get("width", 2.0), f"{where}.width", problems)
+        rotation = s.get("rotation")
+        if rotation is not None and not _finite(rotation):
+            problems.append(f"{where}.rotation: must be degrees, got {rotation!r}")
+            continue
         if at and height and width:
-            signs.append(Sign(s["text"], at, height, width))
+            turn = None if rotation is None else float(rotation)
+            signs.append(Sign(s["text"], at, height, width, turn))
+    return signs
 
+
+def _parse_map(
+    data: Mapping[str, Any], problems: list[str]
+) -> tuple[dict[str, tuple[float, float]], list[tuple[str, str]]]:
+    """The map's places (one camera each) and its edges (which the cameras look along)."""
     places: dict[str, tuple[float, float]] = {}
     tmap = data.get("map")
     raw_places = tmap.get("places") if isinstance(tmap, Mapping) else None
@@ -364,21 +548,7 @@ def _parse_floorplan(data: Any, source: str | None) -> Scene:
             problems.append(f"map.edges[{i}]: unknown place {' and '.join(map(repr, missing))}")
         elif u != v:
             edges.append((u, v))
-    if problems:
-        raise SceneError(problems, source)
-    assert size is not None  # a None size was reported above
-    return Scene(
-        id=str(data.get("id", "floorplan")),
-        size=size,
-        floor_color=floor_color,
-        tile=float(tile),
-        walls=tuple(walls),
-        zones=tuple(zones),
-        furniture=tuple(furniture),
-        signs=tuple(signs),
-        places=places,
-        edges=tuple(edges),
-    )
+    return places, edges
 
 
 def _list(data: Mapping[str, Any], key: str, problems: list[str]) -> list[Any]:
