@@ -10,6 +10,7 @@ says how many problems of each planner failed (``status: "error"``: no result, i
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 from collections.abc import Mapping, Sequence
@@ -19,7 +20,8 @@ from typing import Any
 
 from cors.benchmark.bootstrap import Interval, cluster_interval, outcome_fraction, pairs_fraction
 from cors.benchmark.metrics import LEVELS, TYPE_LABELS, TYPES, scores, type_level_scores
-from cors.benchmark.runner import ERROR, RESULTS, RUN, RunError, load_results
+from cors.benchmark.record import SOURCE, Record
+from cors.benchmark.runner import RESULTS, RUN, RunError, load_results
 from cors.benchmark.selection import partial_note
 from cors.planners import registry
 
@@ -30,7 +32,7 @@ DAGGER = "†"
 RATES = {
     "behavior_match": ("Behavior match", "↑", outcome_fraction("behavior_match")),
     "critical_violation": ("Critical violation", "↓", outcome_fraction("critical_violation")),
-    "over_conservatism": ("Over-conservatism", "↓", outcome_fraction("over_conservative")),
+    "over_conservatism": ("Over-conservatism", "↓", outcome_fraction("over_conservatism")),
     "pair_agreement": ("Pair agreement", "↑", pairs_fraction),
 }
 
@@ -67,32 +69,40 @@ class Table:
     csv_rows: tuple[dict[str, Any], ...] = ()
 
 
+def _split_key(name: str) -> tuple[str, int]:
+    base, _, run = name.rpartition("#")
+    return (base, int(run)) if base and run.isdigit() else (name, 0)
+
+
+def row_planner(key: str) -> str:
+    """The planner of a row key: ``candidates`` for ``candidates#2`` (the row of run 2 beside
+    another row of the planner, see :func:`merge`); what the CSV's ``planner`` column holds,
+    its ``label`` column telling such rows apart."""
+    return _split_key(key)[0]
+
+
 def ordered_planners(names: Sequence[str]) -> list[str]:
     """The registry's row order (the paper's); a row of run ``i`` (``name#i``, see
     :func:`merge_runs`) goes with its planner, by run."""
-
-    def split(name: str) -> tuple[str, int]:
-        base, _, run = name.rpartition("#")
-        return (base, int(run)) if base and run.isdigit() else (name, 0)
-
-    rank = {base: i for i, base in enumerate(registry.ordered(split(n)[0] for n in names))}
-    return sorted(dict.fromkeys(names), key=lambda n: (rank[split(n)[0]], split(n)[1]))
+    rank = {base: i for i, base in enumerate(registry.ordered(_split_key(n)[0] for n in names))}
+    return sorted(dict.fromkeys(names), key=lambda n: (rank[_split_key(n)[0]], _split_key(n)[1]))
 
 
-def envs_in(records: Sequence[Mapping[str, Any]]) -> list[str]:
-    seen = {r["env"] for r in records}
+def envs_in(records: Sequence[Record]) -> list[str]:
+    """The environments of ``records``, the shipped ones in the paper's order first."""
+    seen = {r.env for r in records}
     return [e for e in ENV_ORDER if e in seen] + sorted(seen - set(ENV_ORDER))
 
 
-def _group(records, key):
-    out: dict[str, list] = {}
+def _group(records: Sequence[Record], key: str) -> dict[str, list[Record]]:
+    out: dict[str, list[Record]] = {}
     for r in records:
-        out.setdefault(r[key], []).append(r)
+        out.setdefault(getattr(r, key), []).append(r)
     return out
 
 
 def table_one(
-    records: Sequence[Mapping[str, Any]],
+    records: Sequence[Record],
     labels: Mapping[str, str] | None = None,
     *,
     ci: bool = True,
@@ -163,7 +173,7 @@ def failed_note(runs: Sequence[Run]) -> str:
             f"result and in no cell, so these rows are over fewer problems; run again to retry them): {parts}.")
 
 
-def model_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] | None = None) -> Table | None:
+def model_table(records: Sequence[Record], labels: Mapping[str, str] | None = None) -> Table | None:
     """Model use per planner: calls, tokens, cost, fallbacks and invalid routes (only where used)."""
     names = {**registry.labels(), **(labels or {})}
     by_planner = _group(records, "planner")
@@ -180,8 +190,10 @@ def model_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] 
             Cell(s["cost"], fmt="{:.4f}"), Cell(s["fallbacks"], fmt="{:d}"), Cell(invalid),
         )
         rows.append((names.get(planner, planner), cells))
-        flat.append({"table": "model", "planner": planner, **{k: s[k] for k in (
-            "calls", "input_tokens", "output_tokens", "cost", "fallbacks", "fallback_shortest", "n")}})
+        used = ("calls", "input_tokens", "output_tokens", "cost", "fallbacks",
+                "fallback_shortest", "n")
+        flat.append({"table": "model", "planner": row_planner(planner),
+                     "label": names.get(planner, planner), **{k: s[k] for k in used}})
     if not rows:
         return None
     header = ("Planner", "Calls", "Calls / problem", "Input tokens", "Output tokens", "Cost (USD)",
@@ -190,7 +202,7 @@ def model_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] 
     return Table("Model use", header, tuple(rows), note, tuple(flat))
 
 
-def type_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] | None = None) -> Table:
+def type_table(records: Sequence[Record], labels: Mapping[str, str] | None = None) -> Table:
     """Behaviour match by problem type and level, pooled over environments (Fig. 4 as a
     table); at base the mean of the three phrasings."""
 
@@ -206,7 +218,8 @@ def type_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] |
                 cell = data[planner].get((t, lv))
                 cells.append(Cell(None if cell is None else round(cell["mean"], 1)))
                 if cell is not None:
-                    flat.append({"table": "types", "planner": planner, "type": t, "level": lv,
+                    flat.append({"table": "types", "planner": row_planner(planner),
+                                 "label": names.get(planner, planner), "type": t, "level": lv,
                                  "metric": "behavior_match", "value": round(cell["mean"], 1),
                                  "min": round(cell["min"], 1), "max": round(cell["max"], 1)})
         rows.append((names.get(planner, planner), tuple(cells)))
@@ -214,12 +227,12 @@ def type_table(records: Sequence[Mapping[str, Any]], labels: Mapping[str, str] |
                  "All values in %; at base the mean of the three phrasings.", tuple(flat))
 
 
-def ablation_table(runs: Sequence[tuple[str, Sequence[Mapping[str, Any]]]], planner: str = "cors",
+def ablation_table(runs: Sequence[tuple[str, Sequence[Record]]], planner: str = "cors",
                    *, ci: bool = True, reps: int = 2000, seed: int = 0) -> Table | None:
     """Table II: behaviour match, pair agreement and over-conservatism of one planner per run."""
     rows, flat = [], []
     for label, records in runs:
-        recs = [r for r in records if r["planner"] == planner]
+        recs = [r for r in records if r.planner == planner]
         if not recs:
             continue
         s = scores(recs)
@@ -237,7 +250,8 @@ def ablation_table(runs: Sequence[tuple[str, Sequence[Mapping[str, Any]]]], plan
 
 
 def _flat(planner, env, metric, value, interval, n, run=None):
-    row = {"table": "main" if run is None else "ablation", "planner": planner, "env": env, "metric": metric,
+    row = {"table": "main" if run is None else "ablation", "planner": row_planner(planner),
+           "env": env, "metric": metric,
            "value": value, "ci_low": None if interval is None else interval[0],
            "ci_high": None if interval is None else interval[1], "n": n,
            "ci_reps": getattr(interval, "reps", None), "ci_dropped": getattr(interval, "dropped", None)}
@@ -246,7 +260,7 @@ def _flat(planner, env, metric, value, interval, n, run=None):
     return row
 
 
-def results_once(out: str | Path) -> list[dict[str, Any]]:
+def results_once(out: str | Path) -> list[Record]:
     """The result records of run directory ``out``, refusing a file that holds one twice.
 
     Two results for one planner and problem mean two runs wrote the file at once (before
@@ -256,17 +270,17 @@ def results_once(out: str | Path) -> list[dict[str, Any]]:
     return _read_results(out)[0]
 
 
-def _read_results(out: str | Path) -> tuple[list[dict[str, Any]], dict[str, list[str]]]:
+def _read_results(out: str | Path) -> tuple[list[Record], dict[str, list[str]]]:
     """:func:`results_once`'s records, and the ids of each planner's problems that failed
     and have no result (error records that no result superseded)."""
     first: dict[tuple[str, str], int] = {}
     kept = []
     errors: dict[tuple[str, str], None] = {}
     for line, r in enumerate(load_results(out, errors=True), 1):
-        if r.get("status") == ERROR:
-            errors[(r["planner"], r["id"])] = None
+        if r.is_error:
+            errors[(r.planner, r.id)] = None
             continue
-        key = (r["planner"], r["id"])
+        key = (r.planner, r.id)
         if key in first:
             raise RunError(
                 f"{Path(out) / RESULTS}: planner {key[0]!r} has two records for {key[1]!r} (records "
@@ -387,7 +401,7 @@ class Run:
     """A run directory read for a report: its records and ``run.json``."""
 
     path: Path
-    records: list[dict[str, Any]]
+    records: list[Record]
     info: dict[str, Any]
     failed: dict[str, list[str]] = field(default_factory=dict)
     """planner → ids of its problems that failed (error records no result superseded)."""
@@ -411,72 +425,185 @@ class Run:
         return {k: v.get("label") for k, v in planners.items() if v.get("label") and k not in registry.REGISTRY}
 
 
-def row_label(planner: str, records: Sequence[Mapping[str, Any]], info: Mapping[str, Any],
+def row_label(planner: str, records: Sequence[Record], info: Mapping[str, Any],
               labels: Mapping[str, str]) -> str:
     """A planner's row across runs: its name, and for a model planner the model, the
     describer (unless the source texts) and the thinking budget."""
     name = labels.get(planner, planner)
-    first = records[0] if records else {}
-    if not first.get("model"):
+    first = records[0] if records else None
+    if first is None or not first.model:
         return name
     settings = info.get("settings", {}) or {}
-    parts = [str(first["model"])]
-    if first.get("describer") and first["describer"] != "source":
-        parts.append(f"described by {first['describer']}")
+    parts = [str(first.model)]
+    if first.describer and first.describer != SOURCE:
+        parts.append(f"described by {first.describer}")
     if settings.get("thinking"):
         parts.append(f"thinking {settings['thinking']}")
     return f"{name} ({', '.join(parts)})"
 
 
-def merge_runs(runs: Sequence[Run]) -> tuple[list[dict[str, Any]], dict[str, str]]:
-    """Every planner of every run as one set of records, and each row's label.
+CONFIG_SETTINGS = ("thinking", "temperature", "both_orders", "max_tokens", "seed")
+"""The run settings that make a model planner's runs differ (with its model, prompt version
+and describer, from its records)."""
 
-    A model planner is a row per run (``name#i``), labelled with its model and describer;
-    a planner without a model that several runs share on the same problems is one row.
+
+def configuration(
+    planner: str, records: Sequence[Record], info: Mapping[str, Any]
+) -> tuple[Any, ...]:
+    """What makes a planner's records of one run comparable with another run's: the planner
+    and the benchmark, and for a model planner its model, prompt version, describer and the
+    :data:`CONFIG_SETTINGS` of ``run.json``."""
+    first = records[0]
+    if not any(r.model for r in records):
+        return (planner, first.benchmark)
+    settings = info.get("settings", {}) or {}
+    return (planner, first.benchmark, first.model, first.prompt_version, first.describer,
+            *(settings.get(k) for k in CONFIG_SETTINGS))
+
+
+@dataclass
+class Row:
+    """One row of the merged tables: a planner's records of one or more runs of one
+    configuration, over problems no two of those runs share."""
+
+    key: str  # ``planner``, or ``planner#i`` (i the first run's index) beside another row
+    planner: str
+    config: tuple[Any, ...]
+    label: str
+    runs: list[Run] = field(default_factory=list)
+    ids: set[str] = field(default_factory=set)
+
+
+@dataclass(frozen=True)
+class Merged:
+    """Several runs as one set of records: each record's ``planner`` is its row's key."""
+
+    records: list[Record]
+    labels: dict[str, str]
+    rows: tuple[Row, ...]
+    failed: dict[str, list[str]]
+    """row key → ids of its problems that failed (as :attr:`Run.failed`)."""
+
+    runs: tuple[Run, ...] = ()
+
+    @property
+    def partial(self) -> str:
+        """A run's "partial: n of N problems", or for several runs each partial one's, named
+        (``""`` when none is partial)."""
+        if len(self.runs) == 1:
+            return self.runs[0].partial
+        return "; ".join(f"{r.path}: {r.partial}" for r in self.runs if r.partial)
+
+
+def read_runs(dirs: Sequence[str | Path]) -> Merged:
+    """Run directories read for a figure or the viewer: one run as it is, several merged
+    (:func:`merge`)."""
+    runs = [Run.read(d) for d in dirs]
+    if len(runs) == 1:
+        return Merged(runs[0].records, runs[0].labels(), (), dict(runs[0].failed), (runs[0],))
+    return merge(runs)
+
+
+def merge(runs: Sequence[Run]) -> Merged:
+    """Every planner of every run, a row per configuration (:func:`configuration`).
+
+    Runs of one configuration over disjoint problems (one run per environment, say) are one
+    row. A planner without a model that an earlier row already ran on the same problems
+    adds nothing (the same numbers); any other overlap is a row of its own, labelled with
+    its run. A model planner's label names its model and describer (:func:`row_label`).
     """
-    merged: list[dict[str, Any]] = []
-    labels: dict[str, str] = {}
-    seen: dict[str, frozenset[str]] = {}
+    rows: list[Row] = []
+    merged: list[Record] = []
+    failed: dict[str, list[str]] = {}
     for i, run in enumerate(runs):
         names = {**registry.labels(), **run.labels()}
         by_planner = _group(run.records, "planner")
         for planner in ordered_planners(list(by_planner)):
             recs = by_planner[planner]
-            ids = frozenset(r["id"] for r in recs)
-            uses_model = any(r.get("model") for r in recs)
-            if not uses_model and seen.get(planner) == ids:
-                continue  # the same planner on the same problems: the same numbers
-            key = planner if not uses_model and planner not in seen else f"{planner}#{i}"
-            label = row_label(planner, recs, run.info, names)
-            if not uses_model and key != planner:
-                label += f" ({run.path.name})"
-            seen.setdefault(planner, ids)
-            labels[key] = label
-            merged += [{**r, "planner": key} for r in recs]
-    return merged, labels
+            row = _row_for(rows, planner, recs, run, i, names)
+            if row is None:
+                continue
+            row.runs.append(run)
+            row.ids |= {r.id for r in recs}
+            merged += [dataclasses.replace(r, planner=row.key) for r in recs]
+        for planner, ids in run.failed.items():
+            mine = (r.key for r in rows if r.planner == planner and any(x is run for x in r.runs))
+            key = next(mine, planner)
+            failed.setdefault(key, []).extend(ids)
+    return Merged(merged, {r.key: r.label for r in rows}, tuple(rows), failed, tuple(runs))
+
+
+def _row_for(rows: list[Row], planner: str, recs: Sequence[Record], run: Run, i: int,
+             names: Mapping[str, str]) -> Row | None:
+    """The row ``recs`` join (a new one if none fits), or None when they add nothing."""
+    config = configuration(planner, recs, run.info)
+    ids = {r.id for r in recs}
+    uses_model = any(r.model for r in recs)
+    same = [r for r in rows if r.config == config]
+    if not uses_model and any(r.ids == ids for r in same):
+        return None  # the same planner on the same problems: the same numbers
+    fits = next((r for r in same if r.ids.isdisjoint(ids)), None)
+    if fits is not None:
+        return fits
+    taken = any(r.planner == planner for r in rows)
+    key = planner if not uses_model and not taken else f"{planner}#{i}"
+    label = row_label(planner, recs, run.info, names)
+    if (not uses_model and taken) or label in {r.label for r in rows}:
+        label += f" ({run.path.name})"
+    row = Row(key, planner, config, label)
+    rows.append(row)
+    return row
+
+
+def merge_runs(runs: Sequence[Run]) -> tuple[list[Record], dict[str, str]]:
+    """:func:`merge`'s records and row labels."""
+    merged = merge(runs)
+    return merged.records, merged.labels
 
 
 def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps: int = 2000) -> str:
     """Table I with every planner of every run, behaviour match by type and level, and model
-    use; Table II across runs when there are several. Partial runs say so, with n per cell."""
+    use; Table II across runs when there are several. Runs of one configuration over
+    disjoint problems are one row (:func:`merge`). Partial runs say so, with n per cell."""
     runs = [Run.read(d) for d in dirs]
-    if len(runs) == 1:
-        records, labels = runs[0].records, runs[0].labels()
+    merged = merge(runs) if len(runs) > 1 else None
+    if merged:
+        records, labels = merged.records, merged.labels
     else:
-        records, labels = merge_runs(runs)
-    partial = [r for r in runs if r.partial]
-    note = " ".join(
-        (f"{r.path}: " if len(runs) > 1 else "") + r.partial[0].upper() + r.partial[1:] + "." for r in partial
-    )
-    if partial:
+        records, labels = runs[0].records, runs[0].labels()
+    named = len(runs) > 1
+    note = " ".join((f"{r.path}: " if named else "") + _sentence(r.partial)
+                    for r in runs if r.partial)
+    if note:
         note += " Each cell shows its number of records n; intervals are wider than a full run's."
-    main = table_one(records, labels, ci=ci, reps=reps, show_n=bool(partial), partial=note, failed=failed_note(runs))
+    main = table_one(records, labels, ci=ci, reps=reps, show_n=bool(note), partial=note,
+                     failed=failed_note(runs))
     tables = [replace(main, csv_rows=main.csv_rows + tuple(failure_counts(runs)))]
     tables.append(type_table(records, labels))
     model = model_table(records, labels)
     if model:
         tables.append(model)
-    ablation = ablation_table([(run_label(r.path), r.records) for r in runs], ci=ci, reps=reps) if len(runs) > 1 else None
+    ablation = ablation_table(ablation_rows(merged), ci=ci, reps=reps) if merged else None
     if ablation:
         tables.append(ablation)
     return render(tables, fmt, ci)
+
+
+def _sentence(text: str) -> str:
+    return text[0].upper() + text[1:] + "."
+
+
+def ablation_rows(merged: Merged, planner: str = "cors") -> list[tuple[str, list[Record]]]:
+    """Table II's rows: each row of ``planner`` in ``merged`` (runs of one configuration
+    together) labelled as :func:`run_label` labels its first run, with the runs' names
+    where two rows would read the same."""
+    rows = [row for row in merged.rows if row.planner == planner]
+    labels = [run_label(row.runs[0].path) for row in rows]
+    out = []
+    for row, label in zip(rows, labels, strict=True):
+        if labels.count(label) > 1:
+            label += " (" + ", ".join(run.path.name for run in row.runs) + ")"
+        recs = [dataclasses.replace(r, planner=planner)
+                for r in merged.records if r.planner == row.key]
+        out.append((label, recs))
+    return out

@@ -6,13 +6,12 @@ arguments, calls the library, and prints progress; the work lives in ``cors.benc
 
 from __future__ import annotations
 
-import asyncio
 import functools
 import http.server
 import tempfile
 import threading
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -21,16 +20,26 @@ from cors.cli.options import BenchmarkOption, DataOption
 from cors.errors import CorsError
 from cors.planners.registry import help_line
 
+if TYPE_CHECKING:
+    from rich.progress import Progress, TaskID
+
+    from cors.benchmark.record import Record
+    from cors.benchmark.report import Merged
+    from cors.benchmark.session import BatchEvent
+
 EXIT_BAD_INPUT = 2
 EXIT_INCOMPLETE = 3
 """Some problems failed (a model request failed after its retries); run again to retry them."""
+
+RENDERS = "a 'cors render' output directory, or of a folder of them (one per environment)"
+RUN_DIRS = "Run directories; several (runs of one configuration merged, as in the report) make"
 
 
 
 def _run_version(records, data) -> str | None:
     """The benchmark version a run's records were made on (``v1`` in ``v1+office`` too), so
     view and figure load the matching problem set; None if the records do not say."""
-    labels = {str(r.get("benchmark")) for r in records if r.get("benchmark")}
+    labels = {str(r.benchmark) for r in records if r.benchmark}
     if len(labels) != 1:
         return None
     return labels.pop().split("+", 1)[0]
@@ -38,7 +47,7 @@ def _run_version(records, data) -> str | None:
 
 def _check_records_fit(records, problem_set, run_dir) -> None:
     """Refuse to show a run against a problem set it was not made on."""
-    other = {str(r.get("benchmark")) for r in records} - {problem_set.version}
+    other = {str(r.benchmark) for r in records} - {problem_set.version}
     if other:
         raise CorsError(
             f"{run_dir}: a run of benchmark {', '.join(sorted(other))}, not {problem_set.version}; "
@@ -59,7 +68,7 @@ def _check_runs_label(dirs, benchmark, data) -> None:
 
     label = find_manifest(benchmark, data).label
     for d in dirs:
-        other = {str(r.get("benchmark")) for r in load_results(d)} - {label}
+        other = {str(r.benchmark) for r in load_results(d)} - {label}
         if other:
             raise CorsError(
                 f"{d}: a run of benchmark {', '.join(sorted(other))}, not {label}; "
@@ -82,7 +91,8 @@ def run(
     max_tokens_field: Annotated[str | None, typer.Option(help="openai: max_tokens or max_completion_tokens.")] = None,
     describer: Annotated[str, typer.Option(help="'source' (the catalogue's texts) or a VLM spec that describes the rendered images.")] = "source",
     describer_base_url: Annotated[str | None, typer.Option(help="Base URL for the describer's provider (default: --base-url).")] = None,
-    images: Annotated[Path | None, typer.Option(help="Describe the images of this 'cors render' directory instead of rendering them.")] = None,
+    images: Annotated[Path | None, typer.Option(
+        help=f"Describe the images of {RENDERS}, instead of rendering them.")] = None,
     cache: Annotated[str | None, typer.Option(help="Model answer cache (SQLite; default $CORS_CACHE or ~/.cache/cors/models.sqlite).")] = None,
     max_connections: Annotated[int, typer.Option(min=1, help="Model requests in flight at once.")] = 8,
     max_rpm: Annotated[float | None, typer.Option(help="At most this many requests a minute.")] = None,
@@ -111,8 +121,9 @@ def run(
     run goes on; the exit status is 3 while any problem is still failed, and the next run
     on the same --out retries exactly those."""
     from cors.benchmark import load_problem_set
-    from cors.benchmark.runner import run_benchmark, run_lock
+    from cors.benchmark.runner import run_lock
     from cors.benchmark.selection import Selection
+    from cors.benchmark.session import run_session, session_clients
     from cors.judges.lineup import build_lineup
     from cors.models.options import ModelOptions
 
@@ -141,6 +152,7 @@ def run(
     # a dry run's answers are placeholders: its records go to a directory that is deleted
     scratch = tempfile.TemporaryDirectory(prefix="cors-dry-run-") if dry_run else None
     target = Path(scratch.name) if scratch else out
+    bar = _ProgressBar()
     try:
         # one writer per run directory, taken first (a second run stops before any work) and
         # held across every batch round
@@ -149,71 +161,84 @@ def run(
             problem_set = load_problem_set(version=benchmark, data=data)
             selection = Selection(tuple(_split(problems)), sample, seed)
             partial = _partial_line(problem_set, _split(envs) or None, selection)
-            settings = {**lineup.settings, "describer": describer, **({"images": str(images.resolve())} if images else {})}
+            settings = {"describer": describer,
+                        **({"images": str(images.resolve())} if images else {})}
             # the images a VLM describer renders are kept in the run (not a dry run's) for the viewer
             keep = None if dry_run or images is not None else out / "images"
             # one --max-cost for the whole run: the describer draws on the lineup's spend cap
             describe = _describer(describer, options, problem_set, images, describer_base_url, keep, lineup.spend)
-            # the describer's requests come first: the planners read what it writes
-            clients = [c for c in (describe.client if describe else None, lineup.client) if c is not None]
-            if (dry_run or batch_export or batch) and not clients:
+            if (dry_run or batch_export or batch) and not session_clients(lineup, describe):
                 fail_line("--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer")
-            rounds = 0
-            while True:
-                result = asyncio.run(
-                    _run_with_progress(run_benchmark, problem_set, lineup.planners, target, _split(envs) or None,
-                                       jobs, quiet, settings, describe, retry_pause, selection)
-                )
-                waiting = [c for c in clients if c.pending]
-                if not batch or not waiting:
-                    break
-                rounds += 1
-                for c in waiting:
-                    what = "describe" if describe is not None and c is describe.client else "judge"
-                    typer.echo(f"batch round {rounds}: submitting {len(c.pending)} {what} requests to {c.name} and waiting")
-                    asyncio.run(_submit_batch(c, poll_interval))
+            session = run_session(
+                problem_set, lineup, target, describe=describe, envs=_split(envs) or None,
+                jobs=jobs, settings=settings, retry_pause=retry_pause, selection=selection,
+                batch=batch, poll_interval=poll_interval, progress=None if quiet else bar,
+                on_batch=bar.batch_event,
+            )
     except CorsError as exc:
+        bar.close()  # the error goes beneath the bar, as it ended
         fail_line(str(exc))
     finally:
+        bar.close()
         if scratch is not None:
             scratch.cleanup()
-    client = lineup.client
     vlm = describe.client if describe is not None else None
     if dry_run:
-        lines = [partial + "dry run: nothing was sent and no result was kept."]
-        for c, what in ((vlm, "describe requests (the planners read the source texts in their place)"),
-                        (client, "model calls")):
-            if c is None:
-                continue
-            estimate = sum(c.estimate_cost(r) or 0.0 for r in c.pending.values())
-            lines.append(
-                f"{c.name}: {len(c.pending)} {what} would be sent ({c.stats.cache_hits} answered by the cache), "
-                f"estimated cost ${estimate:.4f} at most (every answer as long as --max-tokens)."
-            )
-        if client is not None:
-            lines.append("CoRS's later rounds are counted as if the model agreed with the reference ranking.")
-        typer.echo("\n".join(lines))
+        typer.echo(_dry_run_report(partial, vlm, lineup.client))
         return
     if batch_export:
-        from cors.models import export_batch
+        from cors.benchmark.session import export_batches
 
-        batch_export.mkdir(parents=True, exist_ok=True)
-        lines = [partial + f"{result.done} records written; {result.deferred} problems wait on batched requests:"]
-        for c, spec, what, stem in ((vlm, describer, "describe requests (images inline)", "batch-describe"),
-                                    (client, model, "judge requests", "batch")):
-            if c is None:
-                continue
-            # written even when empty, so a file of an earlier round is never submitted again
-            path = batch_export / f"{stem}-{c.provider.provider}.jsonl"
-            n = export_batch(c, c.pending.values(), path)
-            lines.append(
-                f"  {n} {what} written to {path}"
-                + (f"; submit it to the {c.provider.provider} batch API, then: cors bench batch-import RESULTS "
-                   f"--model {spec}{' --cache ' + cache if cache else ''}" if n else "")
-            )
-        lines.append("Run this command again after importing the results.")
-        typer.echo("\n".join(lines))
+        try:
+            files = export_batches(lineup, describe, batch_export)
+        except CorsError as exc:
+            fail_line(str(exc))
+        specs = {"describe": describer, "judge": model or ""}
+        typer.echo(_export_report(partial, session.run, files, specs, cache))
         return
+    _finish_run(partial, out, session.run, vlm, lineup.client)
+
+
+def _dry_run_report(partial: str, vlm, client) -> str:
+    """What a dry run prints: the calls each client would send and their cost at most."""
+    from cors.benchmark.session import pending
+
+    lines = [partial + "dry run: nothing was sent and no result was kept."]
+    for c, what in ((vlm, "describe requests (the planners read the source texts in their place)"),
+                    (client, "model calls")):
+        if c is None:
+            continue
+        p = pending(c)
+        lines.append(
+            f"{p.client}: {p.requests} {what} would be sent "
+            f"({p.cache_hits} answered by the cache), "
+            f"estimated cost ${p.estimate:.4f} at most (every answer as long as --max-tokens)."
+        )
+    if client is not None:
+        lines.append(
+            "CoRS's later rounds are counted as if the model agreed with the reference ranking.")
+    return "\n".join(lines)
+
+
+def _export_report(partial: str, result, files, specs: dict[str, str], cache: str | None) -> str:
+    """What ``--batch-export`` prints: the batch files written (the describer's, then the
+    judge's) and what to do next."""
+    lines = [partial + f"{result.done} records written; "
+             f"{result.deferred} problems wait on batched requests:"]
+    for f in files:
+        what = "describe requests (images inline)" if f.what == "describe" else "judge requests"
+        cache_option = f" --cache {cache}" if cache else ""
+        lines.append(
+            f"  {f.requests} {what} written to {f.path}"
+            + (f"; submit it to the {f.provider} batch API, then: cors bench batch-import RESULTS "
+               f"--model {specs[f.what]}{cache_option}" if f.requests else "")
+        )
+    lines.append("Run this command again after importing the results.")
+    return "\n".join(lines)
+
+
+def _finish_run(partial: str, out: Path, result, vlm, client) -> None:
+    """Print what a run did, its calls and scores; exit 3 while problems are still failed."""
     typer.echo(partial + f"{out}: {result.done} records written, {result.skipped} already done")
     for c, what in ((vlm, "describer"), (client, "model")):
         if c is not None:
@@ -235,17 +260,59 @@ def run(
         raise typer.Exit(EXIT_INCOMPLETE)
 
 
-async def _submit_batch(client, poll_interval: float) -> None:
-    from cors.models.batch import run_batch
+class _ProgressBar:
+    """The run's progress bar, a new one each round (``run_session``'s ``progress``), with
+    the round's calls and cost so far; and the batch rounds' lines between them."""
 
-    pending = list(client.pending.values())
-    client.pending.clear()
-    client.defer = False
-    try:
-        report = await run_batch(client, pending, poll_interval=poll_interval)
-    finally:
-        client.defer = True
-    typer.echo(f"  stored {report.stored} answers ({report.failed} failed)")
+    def __init__(self) -> None:
+        self._bar: Progress | None = None
+        self._task: TaskID | None = None
+        self._calls, self._cost = 0, 0.0
+
+    def __call__(self, done: int, total: int, record: Record | None) -> None:
+        if record is None or self._bar is None:  # a round starts
+            self._open()
+        if record is not None and record.trace is not None:
+            self._calls += record.trace.calls
+            if record.trace.cost:
+                self._cost += record.trace.cost
+        info = f"calls {self._calls}" + (f" · ${self._cost:.4f}" if self._cost else "")
+        assert self._bar is not None and self._task is not None
+        self._bar.update(self._task, total=total, completed=done, info=info)
+
+    def _open(self) -> None:
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+        from rich.progress import Progress as Bar
+
+        self.close()
+        self._calls, self._cost = 0, 0.0
+        self._bar = Bar(
+            TextColumn("[bold]bench run"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+            TimeRemainingColumn(), TextColumn("{task.fields[info]}"), transient=False,
+        )
+        self._bar.start()
+        self._task = self._bar.add_task("run", total=None, info="")
+
+    def close(self) -> None:
+        """Stop the round's bar (its last state stays on the screen)."""
+        if self._bar is not None:
+            self._bar.stop()
+            self._bar = None
+
+    def batch_event(self, event: BatchEvent) -> None:
+        """A batch round's line: its submission (the round's bar ends first), then its import."""
+        if event.report is None:
+            self.close()
+            typer.echo(f"batch round {event.round}: submitting {event.requests} {event.what} "
+                       f"requests to {event.client} and waiting")
+        else:
+            typer.echo(f"  stored {event.report.stored} answers ({event.report.failed} failed)")
 
 
 def _describer(describer: str, options, problem_set, images: Path | None, base_url: str | None,
@@ -269,41 +336,6 @@ def _partial_line(problem_set, envs, selection) -> str:
 
     n, of = len(selected_problems(problem_set, envs, selection)), len(selected_problems(problem_set, envs))
     return f"partial run: {n} of {of} problems ({selection.describe()}); fewer records per cell, wider intervals\n"
-
-
-async def _run_with_progress(run_benchmark, problem_set, planners, out, envs, jobs, quiet, settings=None, describe=None,
-                             retry_pause=30.0, selection=None):
-    kw = {"envs": envs, "jobs": jobs, "settings": settings, "describe": describe, "retry_pause": retry_pause,
-          "selection": selection}
-    if quiet:
-        return await run_benchmark(problem_set, planners, out, **kw)
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
-
-    stats = {"calls": 0, "cost": 0.0}
-    with Progress(
-        TextColumn("[bold]bench run"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-        TimeRemainingColumn(), TextColumn("{task.fields[info]}"), transient=False,
-    ) as bar:
-        task = bar.add_task("run", total=None, info="")
-
-        def progress(done, total, record):
-            if record is not None:
-                trace = record.get("trace", {})
-                stats["calls"] += trace.get("calls", 0)
-                cost = (trace.get("usage") or {}).get("cost")
-                if cost:
-                    stats["cost"] += cost
-            info = f"calls {stats['calls']}" + (f" · ${stats['cost']:.4f}" if stats["cost"] else "")
-            bar.update(task, total=total, completed=done, info=info)
-
-        return await run_benchmark(problem_set, planners, out, progress=progress, **kw)
 
 
 def _summary_lines(summary) -> str:
@@ -348,46 +380,73 @@ def report(
 
 
 def view(
-    run_dir: Annotated[Path, typer.Argument(metavar="DIR", help="Run directory.")],
-    out: Annotated[Path | None, typer.Option(help="HTML file to write (default DIR/viewer.html).")] = None,
-    images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory whose images to show.")] = None,
+    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help=f"{RUN_DIRS} one page.")],
+    out: Annotated[Path | None, typer.Option(
+        help="HTML file to write (default the first DIR's viewer.html).")] = None,
+    images: Annotated[Path | None, typer.Option(help=f"Show the images of {RENDERS}.")] = None,
     serve: Annotated[bool, typer.Option(help="Also serve it on http://127.0.0.1:PORT until Ctrl-C.")] = False,
     port: Annotated[int, typer.Option(help="Port for --serve.")] = 8765,
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
 ) -> None:
     """Write one self-contained HTML page to browse every problem, route and judgment."""
-    from cors.benchmark import load_problem_set
-    from cors.benchmark.report import Run
-    from cors.benchmark.viewer import build_viewer, render_index, run_images, viewer_data
+    from cors.benchmark.viewer import build_viewer, viewer_data
 
     try:
-        run_ = Run.read(run_dir)
-        records = run_.records
-        problem_set = load_problem_set(version=benchmark or _run_version(records, data), data=data)
-        _check_records_fit(records, problem_set, run_dir)
-        source = images or run_images(run_dir)
-        data = viewer_data(records, problem_set, labels=run_.labels(),
-                           images=render_index(source) if source else None, partial=run_.partial,
-                           failed=run_.failed)
+        runs, problem_set = _runs_and_problem_set(run_dirs, benchmark, data)
+        index = _image_index(images, run_dirs)
+        page = viewer_data(runs.records, problem_set, labels=runs.labels, images=index or None,
+                           partial=runs.partial, failed=runs.failed)
     except CorsError as exc:
         fail_line(str(exc))
-    target = out or run_dir / "viewer.html"
-    target.write_text(build_viewer(data, title=f"CoRS run {run_dir}"), "utf-8")
-    failed = sum(len(ids) for ids in run_.failed.values())
-    typer.echo(f"wrote {target} ({len(data['problems'])} problems, {len(records)} records"
+    target = out or run_dirs[0] / "viewer.html"
+    names = ", ".join(map(str, run_dirs))
+    title = f"CoRS run {names}" if len(run_dirs) == 1 else f"CoRS runs {names}"
+    target.write_text(build_viewer(page, title=title), "utf-8")
+    failed = sum(len(ids) for ids in runs.failed.values())
+    typer.echo(f"wrote {target} ({len(page['problems'])} problems, {len(runs.records)} records"
                + (f", {failed} failed" if failed else "")
-               + (f"; {data['partial']}" if data["partial"] else "") + ")")
+               + (f"; {page['partial']}" if page["partial"] else "") + ")")
     if serve:
-        handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(target.parent))
-        with http.server.ThreadingHTTPServer(("127.0.0.1", port), handler) as httpd:
-            typer.echo(f"serving on http://127.0.0.1:{port}/{target.name} — Ctrl-C to stop")
-            thread = threading.Thread(target=httpd.serve_forever, daemon=True)
-            thread.start()
-            try:
-                thread.join()
-            except KeyboardInterrupt:
-                httpd.shutdown()
+        _serve(target, port)
+
+
+def _serve(target: Path, port: int) -> None:
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(target.parent))
+    with http.server.ThreadingHTTPServer(("127.0.0.1", port), handler) as httpd:
+        typer.echo(f"serving on http://127.0.0.1:{port}/{target.name} — Ctrl-C to stop")
+        thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+        thread.start()
+        try:
+            thread.join()
+        except KeyboardInterrupt:
+            httpd.shutdown()
+
+
+def _runs_and_problem_set(
+    run_dirs: list[Path], benchmark: str | None, data: Path | None
+) -> tuple[Merged, Any]:
+    """The runs read together (:func:`cors.benchmark.report.read_runs`) and the problem set
+    they were made on."""
+    from cors.benchmark import load_problem_set
+    from cors.benchmark.report import read_runs
+
+    runs = read_runs(run_dirs)
+    problem_set = load_problem_set(version=benchmark or _run_version(runs.records, data), data=data)
+    _check_records_fit(runs.records, problem_set, ", ".join(map(str, run_dirs)))
+    return runs, problem_set
+
+
+def _image_index(images: Path | None, run_dirs: list[Path]) -> dict[tuple[str, str], list[str]]:
+    """(scenario, region) → image paths: of ``--images``, else of each run's own images."""
+    from cors.benchmark.viewer import render_index, run_images
+
+    sources = [images] if images else [s for s in map(run_images, run_dirs) if s is not None]
+    index: dict[tuple[str, str], list[str]] = {}
+    for source in sources:
+        for key, paths in render_index(source).items():
+            index.setdefault(key, paths)
+    return index
 
 
 def batch_import(
@@ -416,51 +475,49 @@ figure_app = typer.Typer(help="The paper's figures from a run.", no_args_is_help
 
 @figure_app.command("types")
 def figure_types(
-    run_dir: Annotated[Path, typer.Argument(metavar="DIR")],
+    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...",
+                                                   help=f"{RUN_DIRS} one figure.")],
     out: Annotated[Path, typer.Option(help="Output file: .png, .svg or .pdf.")] = Path("problem_types.png"),
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
 ) -> None:
     """Behaviour match by problem type and abstraction level (the paper's Fig. 4).
 
-    With --benchmark / --data, the run must have been made on that problem set."""
+    With --benchmark / --data, the runs must have been made on that problem set."""
     from cors.benchmark.figures import problem_type_figure
-    from cors.benchmark.report import Run
+    from cors.benchmark.report import read_runs
 
     try:
         if benchmark is not None or data is not None:
-            _check_runs_label([run_dir], benchmark, data)
-        run_ = Run.read(run_dir)
-        typer.echo(f"wrote {problem_type_figure(run_.records, out, run_.labels(), note=run_.partial)}")
+            _check_runs_label(run_dirs, benchmark, data)
+        runs = read_runs(run_dirs)
+        written = problem_type_figure(runs.records, out, runs.labels, note=runs.partial)
+        typer.echo(f"wrote {written}")
     except CorsError as exc:
         fail_line(str(exc))
 
 
 @figure_app.command("case")
 def figure_case(
-    run_dir: Annotated[Path, typer.Argument(metavar="DIR")],
-    problem: Annotated[str, typer.Option(help="Problem id, e.g. hospital-v1/s7/p00/coarse-1.")],
+    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...",
+                                                   help=f"{RUN_DIRS} one figure.")],
+    problem: Annotated[str, typer.Option(help="Problem id, e.g. hospital-v2/s7/p00/coarse-1.")],
     out: Annotated[Path | None, typer.Option(help="Output file: .png, .svg or .pdf.")] = None,
-    images: Annotated[Path | None, typer.Option(help="A 'cors render' output directory.")] = None,
+    images: Annotated[Path | None, typer.Option(help=f"Draw the images of {RENDERS}.")] = None,
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
 ) -> None:
     """A case study in the style of the paper's Fig. 5: routes, ranking and region images."""
-    from cors.benchmark import load_problem_set
     from cors.benchmark.figures import case_figure
-    from cors.benchmark.runner import load_results
-    from cors.benchmark.viewer import render_index, run_images
 
     target = out or Path(problem.replace("/", "_") + ".png")
     try:
-        source = images or run_images(run_dir)
-        index = render_index(source) if source else {}
+        index = _image_index(images, run_dirs)
         scenario_id = problem.rsplit("/", 2)[0]
         region_images = {rid: paths for (sid, rid), paths in index.items() if sid == scenario_id}
-        records = load_results(run_dir)
-        problem_set = load_problem_set(version=benchmark or _run_version(records, data), data=data)
-        _check_records_fit(records, problem_set, run_dir)
-        written = case_figure(records, problem_set, problem, target, images=region_images)
+        runs, problem_set = _runs_and_problem_set(run_dirs, benchmark, data)
+        written = case_figure(runs.records, problem_set, problem, target, labels=runs.labels,
+                              images=region_images)
         typer.echo(f"wrote {written}")
     except CorsError as exc:
         fail_line(str(exc))
