@@ -380,7 +380,7 @@ def _record(problem, row, judge, first, update, driven, seen, seconds) -> dict[s
         "observed": update is not None,
         "route": None if driven is None else list(driven),
         "reference_route": list(ref.places),
-        "outcome": outcome,
+        "outcome": outcome.to_json(),
         "questions_start": len(first.judgments),
         "calls_start": first.calls,
         "questions_update": None if update is None else len(update.judgments),
@@ -434,7 +434,7 @@ def table(records: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
                 "problems": len(mine),
                 "behavior_match": pct("behavior_match"),
                 "critical_violation": pct("critical_violation"),
-                "over_conservatism": pct("over_conservative"),
+                "over_conservatism": pct("over_conservatism"),
                 "updates": len(updates),
                 "questions_per_update": round(
                     sum(r["questions_update"] for r in updates) / len(updates), 2
