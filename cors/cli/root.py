@@ -15,6 +15,7 @@ from cors.cli import maps
 from cors.cli.bench import app as bench_app
 from cors.cli.common import EXIT_BAD_INPUT
 from cors.cli.render import render as render_command
+from cors.cli.serve import serve as serve_command
 from cors.errors import CorsError, clip_text
 
 app = typer.Typer(
@@ -38,6 +39,10 @@ app.command(
     help="Render the overhead camera views of every region (the 2.5D simulator).",
     context_settings={"allow_interspersed_args": True},
 )(render_command)
+app.command(
+    name="serve",
+    help="Serve CoRS over HTTP/JSON: routes, missions, observations, events (needs the serve extra).",
+)(serve_command)
 
 
 def main() -> None:
