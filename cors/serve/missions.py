@@ -410,9 +410,6 @@ class Missions:
                     data = base64.b64decode(text, validate=True)
                 except (binascii.Error, ValueError):
                     raise HTTPProblem(422, "bad-image", f"region {clip(rid, 40)} image {k + 1} is not base64") from None
-                if len(data) > self.limits.max_image_bytes:
-                    raise HTTPProblem(413, "image-too-large", f"region {clip(rid, 40)} image {k + 1} has "
-                                      f"{len(data)} bytes, more than {self.limits.max_image_bytes} (--max-image-bytes)")
                 if media_type(data) is None:
                     raise HTTPProblem(415, "image-type", f"region {clip(rid, 40)} image {k + 1} is not a PNG or "
                                       "JPEG image (by its first bytes)")
