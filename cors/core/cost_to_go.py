@@ -22,14 +22,13 @@ is taken.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from types import SimpleNamespace
 
 import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import breadth_first_order, dijkstra
 
-from cors.core.ranking import RankingLike
 from cors.core.cost import QUANTUM
+from cors.core.ranking import RankingLike
 from cors.core.search import Route, levels_of, route_on
 from cors.core.search import _level_costs as level_costs  # TODO(maps arrays): public view
 from cors.errors import NoRoute
@@ -47,7 +46,7 @@ class CostToGo:
         tmap.require_place(goal, "goal")
         self.map, self.goal = tmap, goal
         self.levels, self.len_level, level = levels_of(tmap, ranking)
-        arrays = _arrays(tmap)
+        arrays = tmap.arrays
         n = len(arrays.places)
         # the arcs by their head: the reversed graph's rows, so no level sorts them again
         by_dst = np.argsort(arrays.arc_dst, kind="stable")
@@ -64,7 +63,7 @@ class CostToGo:
         dist[:, ~reach] = np.inf
         keep = np.flatnonzero(reach[src] & reach[dst])  # the allowed arcs, as indices into by_dst
         src, dst, eid = src[keep], dst[keep], eid[keep]
-        for k, cost in enumerate(level_costs(tmap, self.levels, self.len_level, level)):
+        for k, cost in enumerate(level_costs(arrays, self.levels, self.len_level, level)):
             w = None if cost is None else cost[eid]
             if w is None or not w.any():
                 continue  # nothing to pay at this level on any arc still allowed
@@ -194,11 +193,6 @@ def vector(tmap: TopologicalMap, ranking: RankingLike | None, length: float,
         if lv is not None:
             out[lv] += round(metres / QUANTUM)
     return tuple(out)
-
-
-def _arrays(tmap: TopologicalMap) -> SimpleNamespace:
-    return SimpleNamespace(places=tmap.places, arc_src=tmap._arc_src, arc_dst=tmap._arc_dst,
-                           arc_eid=tmap._arc_eid)
 
 
 __all__ = ["CostToGo", "vector"]
