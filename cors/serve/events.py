@@ -100,11 +100,15 @@ class Channel:
 
 
 def _end(q: asyncio.Queue[Event | None]) -> None:
-    """End a subscriber's stream: what it has not read is dropped for the end marker (it
-    reconnects with ``Last-Event-ID`` and gets the kept events again)."""
-    while not q.empty():
-        q.get_nowait()
-    q.put_nowait(None)
+    """End a subscriber's stream after what it has not read yet (the ``deleted`` event
+    included); a full queue is emptied for the end marker (its subscriber reconnects with
+    ``Last-Event-ID`` and gets the kept events again)."""
+    try:
+        q.put_nowait(None)
+    except asyncio.QueueFull:
+        while not q.empty():
+            q.get_nowait()
+        q.put_nowait(None)
 
 
 class EventJudge:
