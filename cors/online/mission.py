@@ -137,6 +137,11 @@ class Mission:
     # -- the map and ranking of now ------------------------------------------------------
 
     @property
+    def region_texts(self) -> dict[str, str]:
+        """Each region's text as last observed (what the judge reads), by region id."""
+        return {r: self._texts.get(r, "") for r in self._shapes}
+
+    @property
     def current_map(self) -> TopologicalMap:
         """The map with the regions as last observed (new ones added, cleared ones gone)."""
         if self._current is None:

@@ -157,7 +157,7 @@ class Live:
     def regions_of(self, text: str) -> list[str]:
         found = self.lookup.get(text)
         if found is None:  # a text the mission learnt since (a description, a change)
-            self.lookup = regions_by_text({r: v["text"] for r, v in self.mission.state()["regions"].items()})
+            self.lookup = regions_by_text(self.mission.region_texts)
             found = self.lookup.get(text, [])
         return found
 
@@ -373,15 +373,16 @@ class Missions:
                 self._count("replayed")
                 return {**stored.answer, "replayed": True}, True
             regions, cleared = self._seen(live, obs)
-            before = live.mission.state()
+            before = await asyncio.to_thread(live.mission.state)
             applied = False
             try:
                 update = await live.mission.observe(at=_at(obs.get("at")), regions=regions, cleared=cleared)
                 applied = True
                 answer = {"id": live.id, "key": obs["key"], "replayed": False,
                           "update": update_json(live.served, update)}
-                await asyncio.to_thread(self.journal.add_observation, live.id, obs["key"], digest, update.seq,
-                                        answer, live.mission.state())
+                # the state is read in the worker too (the mission's lock keeps it still meanwhile)
+                await asyncio.to_thread(lambda: self.journal.add_observation(
+                    live.id, obs["key"], digest, update.seq, answer, live.mission.state()))
             except Exception as exc:  # noqa: BLE001 - this observation fails alone
                 # Mission.observe refuses bad input before it changes anything; past that (a
                 # model error half way, the journal) the mission is put back as it was
@@ -438,7 +439,7 @@ class Missions:
                               "text: send each region's text, not images")
         if live.judge is None:
             return
-        texts = {r: v["text"] for r, v in live.mission.state()["regions"].items() if r not in cleared}
+        texts = {r: t for r, t in live.mission.region_texts.items() if r not in cleared}
         texts.update({r: s.text.strip() for r, s in regions.items() if s.text and s.text.strip()})
         try:
             live.judge.inner = self._reference(ranking, texts)
