@@ -11,7 +11,7 @@ import logging
 import os
 import time
 import uuid
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, MutableMapping
 from dataclasses import dataclass, field
 from http.cookies import SimpleCookie
 from pathlib import Path
@@ -58,7 +58,7 @@ class ServeConfig:
     """Seconds between sweeps for idle missions (default: a quarter of the idle time, at most 60)."""
 
 
-def _request_id(scope: dict[str, Any]) -> str:
+def _request_id(scope: MutableMapping[str, Any]) -> str:
     return scope.setdefault("state", {}).setdefault("request_id", uuid.uuid4().hex)
 
 
@@ -230,11 +230,11 @@ def _errors(exc: RequestValidationError) -> list[dict[str, Any]]:
              "type": str(e.get("type", ""))} for e in exc.errors()[:20]]
 
 
-ERRORS = {status: {"description": desc, "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
+ERRORS: dict[int | str, dict[str, Any]] = {status: {"description": desc, "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
           for status, desc in ((401, "no token, or not one of the server's"), (404, "no such mission or map"),
                                (413, "a body, or an image, too large"), (415, "not JSON, or an image not PNG/JPEG"),
                                (422, "the request is not valid"), (429, "too many missions, maps or streams"))}
-MODEL_ERRORS = {status: {"description": desc, "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
+MODEL_ERRORS: dict[int | str, dict[str, Any]] = {status: {"description": desc, "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
                 for status, desc in ((409, "a key reused for another observation, or a mission that cannot run"),
                                      (502, "the model failed (this request only)"),
                                      (503, "the spend cap is reached, or the journal cannot be written"))}

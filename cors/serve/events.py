@@ -78,15 +78,15 @@ class Channel:
         if follow and not self.closed:
             self._subscribers.add(q)
         try:
-            for event in list(self.kept):
-                if event.id > after:
-                    yield event.encode()
-                    after = event.id
+            for old in list(self.kept):
+                if old.id > after:
+                    yield old.encode()
+                    after = old.id
             if not follow or self.closed:
                 return
             while True:
                 try:
-                    event = await asyncio.wait_for(q.get(), heartbeat)
+                    event: Event | None = await asyncio.wait_for(q.get(), heartbeat)
                 except TimeoutError:
                     yield b": keep-alive\n\n"
                     continue
