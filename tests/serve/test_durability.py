@@ -83,7 +83,9 @@ def test_kill_9_then_restart_resumes_every_mission_with_no_observation_lost_or_a
         assert goes_on.json()["update"]["seq"] == 7
 
         # the observation in flight was never acknowledged, so it is not there; sent again, it is applied once
-        assert second.request("GET", f"/v1/missions/{m2['id']}").json()["seq"] == 1
+        back2 = second.request("GET", f"/v1/missions/{m2['id']}").json()
+        assert back2["seq"] == 1 and len(back2["history"]) == 1
+        assert back2["ranking"] == m2["update"]["ranking"] and back2["route"] == m2["update"]["route"]
         applied = second.request("POST", f"/v1/missions/{m2['id']}/observations", json=in_flight)
         assert applied.status_code == 200 and applied.json()["update"]["seq"] == 2 and not applied.json()["replayed"]
         assert second.request("POST", f"/v1/missions/{m2['id']}/observations", json=in_flight).json()["replayed"]
