@@ -120,9 +120,10 @@ class Journal:
                    (row.id, row.owner, _dump(row.spec), _dump(row.state), _dump(row.last), row.created, row.touched))])
 
     def add_observation(self, mission: str, key: str, digest: str, seq: int, answer: dict[str, Any],
-                        state: dict[str, Any]) -> None:
-        """An applied observation, its answer and the mission's new state, together."""
-        now = time.time()
+                        state: dict[str, Any], when: float | None = None) -> None:
+        """An applied observation, its answer and the mission's new state, together; ``when``
+        (default now) is when the mission was last used, the start of its idle time."""
+        now = time.time() if when is None else when
         self._tx([
             ("INSERT INTO observations VALUES (?, ?, ?, ?, ?, ?)", (mission, key, digest, seq, _dump(answer), now)),
             ("UPDATE missions SET state = ?, last = ?, touched = ? WHERE id = ?",

@@ -381,8 +381,9 @@ class Missions:
                 answer = {"id": live.id, "key": obs["key"], "replayed": False,
                           "update": update_json(live.served, update)}
                 # the state is read in the worker too (the mission's lock keeps it still meanwhile)
+                now = self.clock()
                 await asyncio.to_thread(lambda: self.journal.add_observation(
-                    live.id, obs["key"], digest, update.seq, answer, live.mission.state()))
+                    live.id, obs["key"], digest, update.seq, answer, live.mission.state(), now))
             except Exception as exc:  # noqa: BLE001 - this observation fails alone
                 # Mission.observe refuses bad input before it changes anything; past that (a
                 # model error half way, the journal) the mission is put back as it was
@@ -391,7 +392,7 @@ class Missions:
                 self._count("failed")
                 raise problem_of(exc, uses_model=self._uses_model(live.spec)) from None
             live.last = answer["update"]
-            live.touched = live.journaled_touch = self.clock()
+            live.touched = live.journaled_touch = now
         self._count("applied")
         live.channel.publish("route", live.last)
         return answer, False
