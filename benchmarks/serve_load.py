@@ -1,7 +1,7 @@
 """Many robots at once against ``cors serve`` on loopback, over real HTTP.
 
     PYTHONPATH=. python benchmarks/serve_load.py [--missions 50] [--updates 5] [--latency 0.2]
-        [--grid 100] [--kill-after 0.5] [--time-limit 300]
+        [--grid 100] [--mode scratch] [--kill-after 0.5] [--time-limit 300]
 
 Starts the loopback fake model server of the tests (tests/models/fake_server.py: the
 Anthropic wire protocol, answers from a deterministic script, never a model), each answer
@@ -9,7 +9,7 @@ held back ``--latency`` seconds; then ``cors serve`` in its own process with the
 planner on that model; then ``--missions`` concurrent missions, each sending ``--updates``
 observations one after another (the robot a few places further along its route, and one
 region's text new, so that every update asks the model: WorthDetour, then a binary search
-with Compare). A warm-up mission first asks the model about the map's own texts, so the
+with Compare; ``--mode scratch`` sorts every region again instead). A warm-up mission first asks the model about the map's own texts, so the
 missions' first plans come from the cache and the figures are the updates'.
 
 The map is ``examples/corridor.yaml`` (``--grid 0``) or a ``--grid`` × ``--grid`` grid of
@@ -169,6 +169,7 @@ class Tally:
     overheads: list[float] = field(default_factory=list)
     inside: list[float] = field(default_factory=list)
     calls: list[int] = field(default_factory=list)
+    questions: list[int] = field(default_factory=list)
     errors: dict[str, int] = field(default_factory=dict)
     acked: dict[str, list[int]] = field(default_factory=dict)
     replayed: int = 0
@@ -224,6 +225,7 @@ async def robot(i: int, http: httpx.AsyncClient, server: Server, plan: dict, reg
         tally.acked[mid].append(update["seq"])
         tally.latencies.append(seconds)
         tally.calls.append(update["calls"])
+        tally.questions.append(len(update["judgments"]))
         tally.overheads.append(seconds - update["calls"] * args.latency)
         tally.inside.append(update["seconds"] - update["calls"] * args.latency)
         route = update["route"] or route
@@ -317,6 +319,8 @@ def main() -> None:
     parser.add_argument("--updates", type=int, default=5, help="observations per mission")
     parser.add_argument("--latency", type=float, default=0.2, help="seconds the fake model takes per answer")
     parser.add_argument("--grid", type=int, default=0, help="a SIDE x SIDE grid map (0: examples/corridor.yaml)")
+    parser.add_argument("--mode", choices=("incremental", "scratch"), default="incremental",
+                        help="the missions' ranking: updated region by region, or sorted again at each change")
     parser.add_argument("--step", type=int, default=3, help="places the robot moves along its route per update")
     parser.add_argument("--max-connections", type=int, default=64, help="the server's model requests in flight")
     parser.add_argument("--kill-after", type=float, default=0.0,
@@ -346,7 +350,8 @@ def main() -> None:
                       "--retry-delay", "0.05"]
         server = Server(serve_args, free_port(), tmp)
         server.start()
-        plan = {"map": map_id, "start": start, "goal": goal, "planner": "cors", "instruction": INSTRUCTION}
+        plan = {"map": map_id, "start": start, "goal": goal, "planner": "cors", "instruction": INSTRUCTION,
+                "mode": args.mode}
         try:
             tally, wall, report = asyncio.run(load(server, plan, regions, args))
         finally:
@@ -359,7 +364,7 @@ def main() -> None:
 def print_figures(args, map_id: str, tally: Tally, wall: float, report: dict, counts: dict[int, int],
                   peak_kb: int) -> None:
     n = len(tally.latencies)
-    print(f"cors serve under load: {args.missions} missions x {args.updates} updates on map {map_id}, "
+    print(f"cors serve under load: {args.missions} {args.mode} missions x {args.updates} updates on map {map_id}, "
           f"model latency {args.latency * 1000:.0f} ms (loopback fake), {os.cpu_count()} cores")
     if n:
         ms = [1000 * s for s in tally.latencies]
@@ -371,7 +376,9 @@ def print_figures(args, map_id: str, tally: Tally, wall: float, report: dict, co
         inside = [1000 * s for s in tally.inside]
         print(f"    of which in the mission p50 {pct(inside, 50):.1f} ms  p99 {pct(inside, 99):.1f} ms "
               "(ranking, search, the model client; the rest is HTTP, checks and the journal)")
-        print(f"  model calls / update  mean {statistics.mean(tally.calls):.2f}  max {max(tally.calls)}")
+        print(f"  model calls / update  mean {statistics.mean(tally.calls):.2f}  max {max(tally.calls)}  "
+              f"(questions asked: mean {statistics.mean(tally.questions):.2f}  max {max(tally.questions)}; "
+              "the rest answered from the cache)")
     print(f"  model (from /metrics) {report.get('model', '?')}")
     print(f"  errors                {sum(tally.errors.values())} {tally.errors or ''}".rstrip())
     print(f"  lost updates          {report.get('lost')}   applied twice {report.get('twice')}")
