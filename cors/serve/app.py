@@ -55,7 +55,8 @@ class ServeConfig:
     limits: Limits = field(default_factory=Limits)
     backends: Backends = field(default_factory=Backends)
     expiry_interval: float | None = None
-    """Seconds between sweeps for idle missions (default: a quarter of the idle time, at most 60)."""
+    """Seconds between sweeps for idle missions (default: a quarter of the idle time, at
+    most 60)."""
 
 
 def _request_id(scope: MutableMapping[str, Any]) -> str:
@@ -94,22 +95,40 @@ class Observe:
         try:
             await self.app(scope, receive, sending)
         except Exception as exc:
-            log.error("internal error", exc_info=exc if os.environ.get("CORS_DEBUG") else None,
-                      extra={"fields": {"request_id": rid, "error": type(exc).__name__}})
+            log.error(
+                "internal error",
+                exc_info=exc if os.environ.get("CORS_DEBUG") else None,
+                extra={"fields": {"request_id": rid, "error": type(exc).__name__}},
+            )
             if not status["started"]:
                 status["code"] = 500
-                await send_problem(send, 500, "internal", "an internal error; the request changed nothing it "
-                                   "reported, and the server goes on", rid)
+                await send_problem(
+                    send,
+                    500,
+                    "internal",
+                    "an internal error; the request changed nothing it "
+                    "reported, and the server goes on",
+                    rid,
+                )
         finally:
             route = scope.get("route")
             template = getattr(route, "path", None) or "<unmatched>"
             seconds = time.perf_counter() - t0
             self.metrics.request(scope["method"], template, status["code"], seconds)
             owner = scope.get("state", {}).get("owner")
-            log.info("request", extra={"fields": {
-                "request_id": rid, "method": scope["method"], "path": template, "status": status["code"],
-                "ms": round(seconds * 1000, 2), **({"token": owner.name} if owner is not None else {}),
-            }})
+            log.info(
+                "request",
+                extra={
+                    "fields": {
+                        "request_id": rid,
+                        "method": scope["method"],
+                        "path": template,
+                        "status": status["code"],
+                        "ms": round(seconds * 1000, 2),
+                        **({"token": owner.name} if owner is not None else {}),
+                    }
+                },
+            )
 
 
 class Guard:
@@ -132,10 +151,14 @@ class Guard:
         headers = {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in scope["headers"]}
         method = scope["method"]
         if scope["path"] not in PUBLIC:
-            query = parse_qsl(scope.get("query_string", b"").decode("latin-1"), keep_blank_values=True)
+            query = parse_qsl(
+                scope.get("query_string", b"").decode("latin-1"), keep_blank_values=True
+            )
             given = dict(query).get("token")
             if method == "GET" and given is not None:
-                await self._login(scope, send, given, [(k, v) for k, v in query if k != "token"], rid)
+                await self._login(
+                    scope, send, given, [(k, v) for k, v in query if k != "token"], rid
+                )
                 return
             token = bearer(headers.get("authorization"))
             if token is None and method in ("GET", "HEAD"):
@@ -145,9 +168,15 @@ class Guard:
                 token = cookie[COOKIE].value if COOKIE in cookie else None
             owner = self.tokens.owner(token)
             if owner is None:
-                await send_problem(send, 401, "unauthorized", "this server needs a token: send the header "
-                                   "'Authorization: Bearer TOKEN' with a token of its --token-file", rid,
-                                   headers={"WWW-Authenticate": 'Bearer realm="cors"'})
+                await send_problem(
+                    send,
+                    401,
+                    "unauthorized",
+                    "this server needs a token: send the header "
+                    "'Authorization: Bearer TOKEN' with a token of its --token-file",
+                    rid,
+                    headers={"WWW-Authenticate": 'Bearer realm="cors"'},
+                )
                 return
             scope["state"]["owner"] = owner
         if method in ("POST", "PUT", "PATCH"):
@@ -155,22 +184,35 @@ class Guard:
             if body is None:
                 return
             kind = headers.get("content-type", "").split(";")[0].strip().lower()
-            if body and not (kind == "application/json" or (kind.startswith("application/") and kind.endswith("+json"))):
-                await send_problem(send, 415, "content-type", "a request body is JSON: send it with "
-                                   "'Content-Type: application/json'", rid)
+            if body and not (
+                kind == "application/json"
+                or (kind.startswith("application/") and kind.endswith("+json"))
+            ):
+                await send_problem(
+                    send,
+                    415,
+                    "content-type",
+                    "a request body is JSON: send it with 'Content-Type: application/json'",
+                    rid,
+                )
                 return
             receive = _replay(body)
         await self.app(scope, receive, send)
 
-    async def _body(self, scope: dict[str, Any], receive: Any, send: Any, headers: dict[str, str],
-                    rid: str) -> bytes | None:
+    async def _body(
+        self, scope: dict[str, Any], receive: Any, send: Any, headers: dict[str, str], rid: str
+    ) -> bytes | None:
         limit = self.limits.max_body_bytes
         too_big = f"the request body is larger than {limit} bytes (--max-body-bytes)"
         declared = headers.get("content-length")
         if declared is not None and (not declared.isdigit() or int(declared) > limit):
-            await send_problem(send, 413 if declared.isdigit() else 400,
-                               "body-too-large" if declared.isdigit() else "bad-request",
-                               too_big if declared.isdigit() else "the Content-Length header is not a number", rid)
+            await send_problem(
+                send,
+                413 if declared.isdigit() else 400,
+                "body-too-large" if declared.isdigit() else "bad-request",
+                too_big if declared.isdigit() else "the Content-Length header is not a number",
+                rid,
+            )
             return None
         chunks, size = [], 0
         while True:
@@ -186,21 +228,36 @@ class Guard:
             if not message.get("more_body"):
                 return b"".join(chunks)
 
-    async def _login(self, scope: dict[str, Any], send: Any, token: str, rest: list[tuple[str, str]],
-                     rid: str) -> None:
+    async def _login(
+        self, scope: dict[str, Any], send: Any, token: str, rest: list[tuple[str, str]], rid: str
+    ) -> None:
         owner = self.tokens.owner(token)
         if owner is None or not self.tokens.required:
-            await send_problem(send, 401, "unauthorized", "the token of this link is not one of the server's", rid,
-                               headers={"WWW-Authenticate": 'Bearer realm="cors"'})
+            await send_problem(
+                send,
+                401,
+                "unauthorized",
+                "the token of this link is not one of the server's",
+                rid,
+                headers={"WWW-Authenticate": 'Bearer realm="cors"'},
+            )
             return
         scope["state"]["owner"] = owner
         location = scope["path"] + (("?" + urlencode(rest)) if rest else "")
         cookie = f"{COOKIE}={token}; Path=/; HttpOnly; SameSite=Strict"
         if scope.get("scheme") == "https":
             cookie += "; Secure"
-        await send({"type": "http.response.start", "status": 303,
-                    "headers": [(b"location", location.encode("latin-1")), (b"set-cookie", cookie.encode("latin-1")),
-                                (b"content-length", b"0")]})
+        await send(
+            {
+                "type": "http.response.start",
+                "status": 303,
+                "headers": [
+                    (b"location", location.encode("latin-1")),
+                    (b"set-cookie", cookie.encode("latin-1")),
+                    (b"content-length", b"0"),
+                ],
+            }
+        )
         await send({"type": "http.response.body", "body": b""})
 
 
@@ -226,25 +283,46 @@ def _problem_response(request: Request, exc: Problem) -> JSONResponse:
 
 def _errors(exc: RequestValidationError) -> list[dict[str, Any]]:
     """Pydantic's errors without the input they quote (it may be large, or anything)."""
-    return [{"loc": [str(p) for p in e.get("loc", ())][:10], "msg": clip_text(str(e.get("msg", "")), 300),
-             "type": str(e.get("type", ""))} for e in exc.errors()[:20]]
+    return [
+        {
+            "loc": [str(p) for p in e.get("loc", ())][:10],
+            "msg": clip_text(str(e.get("msg", "")), 300),
+            "type": str(e.get("type", "")),
+        }
+        for e in exc.errors()[:20]
+    ]
 
 
-ERRORS: dict[int | str, dict[str, Any]] = {status: {"description": desc, "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
-          for status, desc in ((401, "no token, or not one of the server's"), (404, "no such mission or map"),
-                               (413, "a body, or an image, too large"), (415, "not JSON, or an image not PNG/JPEG"),
-                               (422, "the request is not valid"), (429, "too many missions, maps or streams"))}
-MODEL_ERRORS: dict[int | str, dict[str, Any]] = {status: {"description": desc, "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
-                for status, desc in ((409, "a key reused for another observation, or a mission that cannot run"),
-                                     (502, "the model failed (this request only)"),
-                                     (503, "the spend cap is reached, or the journal cannot be written"))}
+ERRORS: dict[int | str, dict[str, Any]] = {
+    status: {"description": desc, "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
+    for status, desc in (
+        (401, "no token, or not one of the server's"),
+        (404, "no such mission or map"),
+        (413, "a body, or an image, too large"),
+        (415, "not JSON, or an image not PNG/JPEG"),
+        (422, "the request is not valid"),
+        (429, "too many missions, maps or streams"),
+    )
+}
+MODEL_ERRORS: dict[int | str, dict[str, Any]] = {
+    status: {"description": desc, "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
+    for status, desc in (
+        (409, "a key reused for another observation, or a mission that cannot run"),
+        (502, "the model failed (this request only)"),
+        (503, "the spend cap is reached, or the journal cannot be written"),
+    )
+}
 
 
 def create_app(config: ServeConfig) -> FastAPI:
     """The service over ``config``'s maps, journal, tokens, bounds and model."""
     limits = config.limits
     schemas = build(limits, ["cors", *[n for n in planner_names() if n != "cors"]])
-    PlanRequest, Observation, MapDocument = schemas.PlanRequest, schemas.Observation, schemas.MapDocument
+    PlanRequest, Observation, MapDocument = (
+        schemas.PlanRequest,
+        schemas.Observation,
+        schemas.MapDocument,
+    )
     journal = Journal(config.journal)
     maps = MapStore()
     for served in config.maps:
@@ -264,10 +342,21 @@ def create_app(config: ServeConfig) -> FastAPI:
             try:
                 maps.add(await asyncio.to_thread(from_data, ident, owner, data))
             except CorsError as exc:  # a map this version reads no more: its missions wait
-                log.warning("map not loaded", extra={"fields": {"map": ident, "reason": str(exc)[:300]}})
+                log.warning(
+                    "map not loaded", extra={"fields": {"map": ident, "reason": str(exc)[:300]}}
+                )
         resumed, dormant = await missions.resume_all()
-        log.info("serving", extra={"fields": {"maps": len(maps.visible("")), "missions_resumed": resumed,
-                                              "missions_dormant": dormant, "tokens": config.tokens.required}})
+        log.info(
+            "serving",
+            extra={
+                "fields": {
+                    "maps": len(maps.visible("")),
+                    "missions_resumed": resumed,
+                    "missions_dormant": dormant,
+                    "tokens": config.tokens.required,
+                }
+            },
+        )
 
         async def sweep() -> None:
             while True:
@@ -288,7 +377,9 @@ def create_app(config: ServeConfig) -> FastAPI:
     app = FastAPI(
         title="CoRS service",
         version="1",
-        summary="Commonsense-grounded path planning over HTTP: routes, missions, observations, events.",
+        summary=(
+            "Commonsense-grounded path planning over HTTP: routes, missions, observations, events."
+        ),
         lifespan=lifespan,
         responses=ERRORS,
     )
@@ -305,21 +396,31 @@ def create_app(config: ServeConfig) -> FastAPI:
         errors = _errors(exc)
         first = errors[0] if errors else {"loc": [], "msg": "not valid"}
         where = ".".join(p for p in first["loc"] if p != "body") or "the request"
-        detail = f"{where}: {first['msg']}" + (f" (and {len(errors) - 1} more)" if len(errors) > 1 else "")
+        detail = f"{where}: {first['msg']}" + (
+            f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
+        )
         if errors and errors[0]["type"] == "json_invalid":
             detail = "the body is not valid JSON"
         return _problem_response(request, Problem(422, "invalid", detail, extra={"errors": errors}))
 
     @app.exception_handler(Exception)
-    async def on_error(request: Request, exc: Exception) -> JSONResponse:  # what Observe did not catch
-        return _problem_response(request, Problem(500, "internal", "an internal error; the server goes on"))
+    async def on_error(
+        request: Request, exc: Exception
+    ) -> JSONResponse:  # what Observe did not catch
+        return _problem_response(
+            request, Problem(500, "internal", "an internal error; the server goes on")
+        )
 
     @app.exception_handler(StarletteHTTPException)
     async def on_http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
         slug = {404: "not-found", 405: "method-not-allowed"}.get(exc.status_code, "http")
-        detail = {404: f"no such path {clip(request.url.path, 100)}",
-                  405: f"{request.method} is not allowed here"}.get(exc.status_code, str(exc.detail))
-        return _problem_response(request, Problem(exc.status_code, slug, detail, headers=exc.headers))
+        detail = {
+            404: f"no such path {clip(request.url.path, 100)}",
+            405: f"{request.method} is not allowed here",
+        }.get(exc.status_code, str(exc.detail))
+        return _problem_response(
+            request, Problem(exc.status_code, slug, detail, headers=exc.headers)
+        )
 
     def owner_of(request: Request) -> Owner:
         return request.scope["state"]["owner"]
@@ -332,10 +433,15 @@ def create_app(config: ServeConfig) -> FastAPI:
         """Whether the server answers (no token needed)."""
         return {"status": "ok"}
 
-    @app.get("/metrics", tags=["service"], response_class=Response,
-             responses={200: {"content": {CONTENT_TYPE: {"schema": {"type": "string"}}}}})
+    @app.get(
+        "/metrics",
+        tags=["service"],
+        response_class=Response,
+        responses={200: {"content": {CONTENT_TYPE: {"schema": {"type": "string"}}}}},
+    )
     async def get_metrics() -> Response:
-        """Requests, latency, missions, observations, judgments, model calls, cache hits and spend (Prometheus)."""
+        """Requests, latency, missions, observations, judgments, model calls, cache hits and
+        spend (Prometheus text)."""
         return Response(metrics.exposition(), media_type=CONTENT_TYPE)
 
     @app.get("/v1/maps", tags=["maps"])
@@ -352,25 +458,41 @@ def create_app(config: ServeConfig) -> FastAPI:
         return {"map": served.summary(), "geojson": served.geojson()}
 
     @app.put("/v1/maps/{map_id}", tags=["maps"], status_code=201, responses=MODEL_ERRORS)
-    async def put_map(request: Request, response: Response, map_id: MapId,
-                      document: Annotated[MapDocument, Body()]) -> dict[str, Any]:  # type: ignore[valid-type]  # built per app
+    async def put_map(
+        request: Request,
+        response: Response,
+        map_id: MapId,
+        document: Annotated[MapDocument, Body()],  # type: ignore[valid-type]  # built per app
+    ) -> dict[str, Any]:
         """Put a map (a CoRS map or a Nav2 route graph) under ``map_id``, once: the same map
         again changes nothing (200); another one under the same id is a conflict (409)."""
         owner = owner_of(request).id
         data = dump(document)
         served = maps.exact(owner, map_id)
         if maps.exact("", map_id) is not None:
-            raise Problem(409, "map-exists", f"{map_id} is a map of the server (--map); put yours under another id")
+            raise Problem(
+                409,
+                "map-exists",
+                f"{map_id} is a map of the server (--map); put yours under another id",
+            )
         from cors.serve.maps import data_digest
 
         if served is not None:
             if served.digest != data_digest(data):
-                raise Problem(409, "map-exists", f"a different map {map_id} is there already; maps are put once "
-                              "(put this one under a new id)")
+                raise Problem(
+                    409,
+                    "map-exists",
+                    f"a different map {map_id} is there already; maps are put once "
+                    "(put this one under a new id)",
+                )
             response.status_code = 200
             return {"map": served.summary(), "created": False}
         if maps.count(owner) >= limits.max_maps:
-            raise Problem(429, "too-many-maps", f"this token has put {limits.max_maps} maps, the most it may (--max-maps)")
+            raise Problem(
+                429,
+                "too-many-maps",
+                f"this token has put {limits.max_maps} maps, the most it may (--max-maps)",
+            )
         try:
             served = await asyncio.to_thread(from_data, map_id, owner, data)
             await asyncio.to_thread(journal.put_map, owner, map_id, served.digest, data)
@@ -388,7 +510,11 @@ def create_app(config: ServeConfig) -> FastAPI:
         return await missions.plan(owner_of(request).id, dump(req))
 
     @app.post("/v1/missions", tags=["missions"], status_code=201, responses=MODEL_ERRORS)
-    async def create_mission(request: Request, response: Response, req: PlanRequest) -> dict[str, Any]:  # type: ignore[valid-type]  # built per app
+    async def create_mission(
+        request: Request,
+        response: Response,
+        req: PlanRequest,  # type: ignore[valid-type]  # built per app
+    ) -> dict[str, Any]:
         """Start a mission: its id and its first plan."""
         body = await missions.create(owner_of(request).id, dump(req))
         response.headers["Location"] = body["links"]["self"]
@@ -404,31 +530,52 @@ def create_app(config: ServeConfig) -> FastAPI:
         """A mission now: position, route (and as a Nav2 feature), ranking, regions, history."""
         return view(await missions.get(owner_of(request).id, mission_id))
 
-    @app.delete("/v1/missions/{mission_id}", tags=["missions"], status_code=204, response_class=Response)
+    @app.delete(
+        "/v1/missions/{mission_id}", tags=["missions"], status_code=204, response_class=Response
+    )
     async def delete_mission(request: Request, mission_id: MissionId) -> Response:
         """End a mission (its journal entries go too)."""
         await missions.delete(owner_of(request).id, mission_id)
         return Response(status_code=204)
 
     @app.post("/v1/missions/{mission_id}/observations", tags=["missions"], responses=MODEL_ERRORS)
-    async def observe(request: Request, response: Response, mission_id: MissionId,
-                      obs: Observation) -> dict[str, Any]:  # type: ignore[valid-type]  # built per app
+    async def observe(
+        request: Request,
+        response: Response,
+        mission_id: MissionId,
+        obs: Observation,  # type: ignore[valid-type]  # built per app
+    ) -> dict[str, Any]:
         """What the robot sees now; the answer is the update (route, ranking, judgments). Sent
         again with the same key, it is answered from the journal and applied once."""
         answer, replayed = await missions.observe(owner_of(request).id, mission_id, dump(obs))
         response.headers["Idempotent-Replayed"] = "true" if replayed else "false"
         return answer
 
-    @app.get("/v1/missions/{mission_id}/events", tags=["missions"], response_class=StreamingResponse,
-             responses={200: {"content": {"text/event-stream": {"schema": {"type": "string"}}}}})
-    async def events(request: Request, mission_id: MissionId,
-                     follow: Annotated[bool, Query(description="false: the events so far, then the stream ends")] = True,
-                     last_event_id: Annotated[str | None, Header(max_length=20)] = None) -> StreamingResponse:
-        """Server-sent events: ``judgment`` as each arrives, ``route`` at each update, ``deleted``."""
+    @app.get(
+        "/v1/missions/{mission_id}/events",
+        tags=["missions"],
+        response_class=StreamingResponse,
+        responses={200: {"content": {"text/event-stream": {"schema": {"type": "string"}}}}},
+    )
+    async def events(
+        request: Request,
+        mission_id: MissionId,
+        follow: Annotated[
+            bool, Query(description="false: the events so far, then the stream ends")
+        ] = True,
+        last_event_id: Annotated[str | None, Header(max_length=20)] = None,
+    ) -> StreamingResponse:
+        """Server-sent events: ``judgment`` as each arrives, ``route`` at each update,
+        ``deleted`` at the end."""
         live = await missions.get(owner_of(request).id, mission_id)
         if follow and live.channel.subscribers >= limits.max_subscribers:
-            raise Problem(429, "too-many-streams", f"{limits.max_subscribers} event streams are open on this "
-                          "mission, the most there may be", headers={"Retry-After": "5"})
+            raise Problem(
+                429,
+                "too-many-streams",
+                f"{limits.max_subscribers} event streams are open on this "
+                "mission, the most there may be",
+                headers={"Retry-After": "5"},
+            )
         after = int(last_event_id) if last_event_id and last_event_id.isdigit() else 0
 
         async def stream() -> AsyncIterator[bytes]:
@@ -441,11 +588,18 @@ def create_app(config: ServeConfig) -> FastAPI:
             finally:
                 metrics.streams.dec()
 
-        return StreamingResponse(stream(), media_type="text/event-stream",
-                                 headers={"Cache-Control": "no-store", "X-Accel-Buffering": "no"})
+        return StreamingResponse(
+            stream(),
+            media_type="text/event-stream",
+            headers={"Cache-Control": "no-store", "X-Accel-Buffering": "no"},
+        )
 
-    @app.get("/missions/{mission_id}", tags=["pages"], response_class=HTMLResponse,
-             responses={200: {"content": {"text/html": {"schema": {"type": "string"}}}}})
+    @app.get(
+        "/missions/{mission_id}",
+        tags=["pages"],
+        response_class=HTMLResponse,
+        responses={200: {"content": {"text/html": {"schema": {"type": "string"}}}}},
+    )
     async def mission_page(request: Request, mission_id: MissionId) -> HTMLResponse:
         """The live page of a mission: the map, regions, route driven and planned, judgments."""
         live = await missions.get(owner_of(request).id, mission_id)
@@ -453,9 +607,16 @@ def create_app(config: ServeConfig) -> FastAPI:
 
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:
-            doc = get_openapi(title=app.title, version=app.version, summary=app.summary, routes=app.routes)
+            doc = get_openapi(
+                title=app.title, version=app.version, summary=app.summary, routes=app.routes
+            )
             doc.setdefault("components", {})["securitySchemes"] = {
-                "bearer": {"type": "http", "scheme": "bearer", "description": "a token of --token-file"}}
+                "bearer": {
+                    "type": "http",
+                    "scheme": "bearer",
+                    "description": "a token of --token-file",
+                }
+            }
             if config.tokens.required:
                 doc["security"] = [{"bearer": []}]
                 doc["paths"]["/healthz"]["get"]["security"] = []
@@ -463,8 +624,10 @@ def create_app(config: ServeConfig) -> FastAPI:
                 for op in path_item.values():
                     responses = op.get("responses", {})
                     if "422" in responses:  # FastAPI's own 422 shape: ours is problem+json
-                        responses["422"] = {"description": "the request is not valid",
-                                            "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
+                        responses["422"] = {
+                            "description": "the request is not valid",
+                            "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}},
+                        }
             app.openapi_schema = doc
         return app.openapi_schema
 

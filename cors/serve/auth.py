@@ -19,7 +19,8 @@ from pathlib import Path
 from cors.errors import CorsError
 
 MIN_TOKEN = 16
-"""Characters a token needs at least (``python -c "import secrets; print(secrets.token_urlsafe(24))"``)."""
+"""Characters a token needs at least; make one with
+``python -c "import secrets; print(secrets.token_urlsafe(24))"``."""
 
 COOKIE = "cors_token"
 """The cookie the live page's browser keeps the token in (HttpOnly, SameSite=Strict)."""
@@ -58,7 +59,9 @@ class Tokens:
         try:
             text = Path(path).read_text("utf-8")
         except (OSError, UnicodeDecodeError) as exc:
-            raise TokenError(f"cannot read the token file: {getattr(exc, 'strerror', None) or exc}") from None
+            raise TokenError(
+                f"cannot read the token file: {getattr(exc, 'strerror', None) or exc}"
+            ) from None
         named: dict[str, str] = {}
         seen: set[str] = set()
         for n, line in enumerate(text.splitlines(), 1):
@@ -68,9 +71,15 @@ class Tokens:
             name, _, token = line.rpartition(":")
             name = name.strip() or f"token-{n}"
             token = token.strip()
-            if len(token) < MIN_TOKEN or not token.isascii() or not token.isprintable() or " " in token:
+            if (
+                len(token) < MIN_TOKEN
+                or not token.isascii()
+                or not token.isprintable()
+                or " " in token
+            ):
                 raise TokenError(
-                    f"token file line {n}: a token is at least {MIN_TOKEN} printable ASCII characters "
+                    f"token file line {n}: a token is at least {MIN_TOKEN} printable ASCII "
+                    "characters "
                     "without spaces or ':'"
                 )
             if name in named:
@@ -122,4 +131,14 @@ def bearer(header: str | None) -> str | None:
     return value.strip() or None if scheme.lower() == "bearer" else None
 
 
-__all__ = ["ANONYMOUS", "COOKIE", "MIN_TOKEN", "Owner", "TokenError", "Tokens", "bearer", "digest", "is_loopback"]
+__all__ = [
+    "ANONYMOUS",
+    "COOKIE",
+    "MIN_TOKEN",
+    "Owner",
+    "TokenError",
+    "Tokens",
+    "bearer",
+    "digest",
+    "is_loopback",
+]

@@ -28,8 +28,12 @@ class Backends:
     model: str | None = None
 
     @classmethod
-    def open(cls, options: ModelOptions | None = None, describer: str | None = None,
-             describer_base_url: str | None = None) -> Backends:
+    def open(
+        cls,
+        options: ModelOptions | None = None,
+        describer: str | None = None,
+        describer_base_url: str | None = None,
+    ) -> Backends:
         """The judge of ``options.model`` and the VLM ``describer``; errors are
         :class:`~cors.errors.CorsError` naming the bad option."""
         from cors.judges.lineup import build_lineup
@@ -45,13 +49,19 @@ class Backends:
             out.clients.append(("judge", lineup.client))
         if describer:
             base_url = describer_base_url or options.base_url
-            if out.judge is not None and describer == options.model and base_url == options.base_url:
+            if (
+                out.judge is not None
+                and describer == options.model
+                and base_url == options.base_url
+            ):
                 client = out.judge.model
             else:
                 client = replace(options, model=describer).open_client(spend, base_url=base_url)
                 out.clients.append(("describer", client))
             # as on the benchmark's VLM path (cors.benchmark.describe.make_describer)
-            out.describer = LLMJudge(client, settings=Settings(max_tokens=max(options.max_tokens, 512)))
+            out.describer = LLMJudge(
+                client, settings=Settings(max_tokens=max(options.max_tokens, 512))
+            )
         return out
 
 

@@ -70,8 +70,9 @@ class Channel:
             _end(q)
         self._subscribers.clear()
 
-    async def stream(self, after: int = 0, *, follow: bool = True,
-                     heartbeat: float = HEARTBEAT) -> AsyncIterator[bytes]:
+    async def stream(
+        self, after: int = 0, *, follow: bool = True, heartbeat: float = HEARTBEAT
+    ) -> AsyncIterator[bytes]:
         """The kept events after id ``after``, then (``follow``) every new one as it comes,
         with a comment line every ``heartbeat`` seconds while nothing happens."""
         q: asyncio.Queue[Event | None] = asyncio.Queue(QUEUE)
@@ -119,8 +120,14 @@ class EventJudge:
     the judge (scores, routes, descriptions) goes to ``inner`` unpublished.
     """
 
-    def __init__(self, inner: Any, channel: Channel, regions_of: Callable[[str], list[str]],
-                 seq: Callable[[], int], counted: Callable[[str], None] | None = None):
+    def __init__(
+        self,
+        inner: Any,
+        channel: Channel,
+        regions_of: Callable[[str], list[str]],
+        seq: Callable[[], int],
+        counted: Callable[[str], None] | None = None,
+    ):
         self.inner = inner
         self.channel = channel
         self.regions_of = regions_of
@@ -152,15 +159,18 @@ class EventJudge:
         regions = [(self.regions_of(t) or ["?"])[0] for t in texts]
         if self.counted is not None:
             self.counted(kind)
-        self.channel.publish("judgment", {
-            "seq": self.seq(),
-            "kind": kind,
-            "regions": regions,
-            "answer": getattr(verdict, "answer", None),
-            "reason": str(getattr(verdict, "reason", "")),
-            "fallback": bool(getattr(verdict, "fallback", False)),
-            "calls": int(getattr(verdict, "calls", 0) or 0),
-        })
+        self.channel.publish(
+            "judgment",
+            {
+                "seq": self.seq(),
+                "kind": kind,
+                "regions": regions,
+                "answer": getattr(verdict, "answer", None),
+                "reason": str(getattr(verdict, "reason", "")),
+                "fallback": bool(getattr(verdict, "fallback", False)),
+                "calls": int(getattr(verdict, "calls", 0) or 0),
+            },
+        )
 
 
 def regions_by_text(texts: Mapping[str, str]) -> dict[str, list[str]]:

@@ -79,7 +79,9 @@ class Journal:
         self.path = Path(path)
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._db = sqlite3.connect(self.path, check_same_thread=False, isolation_level=None, timeout=30)
+            self._db = sqlite3.connect(
+                self.path, check_same_thread=False, isolation_level=None, timeout=30
+            )
             self._db.execute("PRAGMA journal_mode=WAL")
             # FULL: a committed observation survives a power cut too, not only a killed process
             self._db.execute("PRAGMA synchronous=FULL")
@@ -89,7 +91,10 @@ class Journal:
             if version is None:
                 self._db.execute("INSERT INTO meta VALUES ('schema', ?)", (str(SCHEMA_VERSION),))
             elif int(version[0]) != SCHEMA_VERSION:
-                raise JournalError(f"the journal has schema version {version[0]}, this cors serve reads {SCHEMA_VERSION}")
+                raise JournalError(
+                    f"the journal has schema version {version[0]}, this cors serve reads "
+                    f"{SCHEMA_VERSION}"
+                )
         except sqlite3.Error as exc:
             raise JournalError(f"cannot open the mission journal: {exc}") from None
         self._lock = threading.Lock()
@@ -116,30 +121,70 @@ class Journal:
 
     def add_mission(self, row: MissionRow) -> None:
         """A new mission and its first answer."""
-        self._tx([("INSERT INTO missions VALUES (?, ?, ?, ?, ?, ?, ?)",
-                   (row.id, row.owner, _dump(row.spec), _dump(row.state), _dump(row.last), row.created, row.touched))])
+        self._tx(
+            [
+                (
+                    "INSERT INTO missions VALUES (?, ?, ?, ?, ?, ?, ?)",
+                    (
+                        row.id,
+                        row.owner,
+                        _dump(row.spec),
+                        _dump(row.state),
+                        _dump(row.last),
+                        row.created,
+                        row.touched,
+                    ),
+                )
+            ]
+        )
 
-    def add_observation(self, mission: str, key: str, digest: str, seq: int, answer: dict[str, Any],
-                        state: dict[str, Any], when: float | None = None) -> None:
+    def add_observation(
+        self,
+        mission: str,
+        key: str,
+        digest: str,
+        seq: int,
+        answer: dict[str, Any],
+        state: dict[str, Any],
+        when: float | None = None,
+    ) -> None:
         """An applied observation, its answer and the mission's new state, together; ``when``
         (default now) is when the mission was last used, the start of its idle time."""
         now = time.time() if when is None else when
-        self._tx([
-            ("INSERT INTO observations VALUES (?, ?, ?, ?, ?, ?)", (mission, key, digest, seq, _dump(answer), now)),
-            ("UPDATE missions SET state = ?, last = ?, touched = ? WHERE id = ?",
-             (_dump(state), _dump(answer), now, mission)),
-        ])
+        self._tx(
+            [
+                (
+                    "INSERT INTO observations VALUES (?, ?, ?, ?, ?, ?)",
+                    (mission, key, digest, seq, _dump(answer), now),
+                ),
+                (
+                    "UPDATE missions SET state = ?, last = ?, touched = ? WHERE id = ?",
+                    (_dump(state), _dump(answer), now, mission),
+                ),
+            ]
+        )
 
     def touch(self, mission: str, when: float) -> None:
         self._tx([("UPDATE missions SET touched = ? WHERE id = ?", (when, mission))])
 
     def delete_mission(self, mission: str) -> None:
         """The mission and its observations."""
-        self._tx([("DELETE FROM observations WHERE mission = ?", (mission,)),
-                  ("DELETE FROM missions WHERE id = ?", (mission,))])
+        self._tx(
+            [
+                ("DELETE FROM observations WHERE mission = ?", (mission,)),
+                ("DELETE FROM missions WHERE id = ?", (mission,)),
+            ]
+        )
 
     def put_map(self, owner: str, map_id: str, digest: str, data: Any) -> None:
-        self._tx([("INSERT INTO maps VALUES (?, ?, ?, ?, ?)", (owner, map_id, digest, _dump(data), time.time()))])
+        self._tx(
+            [
+                (
+                    "INSERT INTO maps VALUES (?, ?, ?, ?, ?)",
+                    (owner, map_id, digest, _dump(data), time.time()),
+                )
+            ]
+        )
 
     # -- reading ----------------------------------------------------------------------------
 
@@ -147,7 +192,8 @@ class Journal:
         """The stored answer of the observation ``key`` of ``mission``, if it was applied."""
         with self._lock:
             row = self._db.execute(
-                "SELECT digest, seq, answer FROM observations WHERE mission = ? AND key = ?", (mission, key)
+                "SELECT digest, seq, answer FROM observations WHERE mission = ? AND key = ?",
+                (mission, key),
             ).fetchone()
         return None if row is None else Stored(row[0], int(row[1]), json.loads(row[2]))
 
@@ -162,15 +208,20 @@ class Journal:
     def missions(self) -> Iterator[MissionRow]:
         with self._lock:
             rows = self._db.execute(
-                "SELECT id, owner, spec, state, last, created, touched FROM missions ORDER BY created"
+                "SELECT id, owner, spec, state, last, created, touched FROM missions ORDER BY "
+                "created"
             ).fetchall()
         for r in rows:
-            yield MissionRow(r[0], r[1], json.loads(r[2]), json.loads(r[3]), json.loads(r[4]), r[5], r[6])
+            yield MissionRow(
+                r[0], r[1], json.loads(r[2]), json.loads(r[3]), json.loads(r[4]), r[5], r[6]
+            )
 
     def maps(self) -> list[tuple[str, str, str, Any]]:
         """``(owner, id, digest, data)`` of every map put over HTTP."""
         with self._lock:
-            rows = self._db.execute("SELECT owner, id, digest, data FROM maps ORDER BY created").fetchall()
+            rows = self._db.execute(
+                "SELECT owner, id, digest, data FROM maps ORDER BY created"
+            ).fetchall()
         return [(o, i, d, json.loads(data)) for o, i, d, data in rows]
 
 

@@ -67,8 +67,11 @@ def map_spec(text: str) -> tuple[str, Path]:
     p = Path(path)
     ident = ident or p.stem
     if not MAP_ID.match(ident):
-        raise CorsError(f"--map {clip(text, 80)}: the map id {clip(ident, 80)} must be letters, digits, '.', '_' "
-                        "or '-' (give it as ID=FILE)")
+        raise CorsError(
+            f"--map {clip(text, 80)}: the map id {clip(ident, 80)} must be letters, digits, '.', "
+            "'_' "
+            "or '-' (give it as ID=FILE)"
+        )
     return ident, p
 
 
@@ -85,7 +88,9 @@ def load_file(ident: str, path: Path) -> ServedMap:
 
 
 def data_digest(data: Any) -> str:
-    return hashlib.sha256(json.dumps(data, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+    return hashlib.sha256(
+        json.dumps(data, sort_keys=True, separators=(",", ":")).encode()
+    ).hexdigest()
 
 
 def images_named(data: Any) -> list[str]:
@@ -97,7 +102,11 @@ def images_named(data: Any) -> list[str]:
             if isinstance(props, Mapping) and props.get("images"):
                 found.append(str(props.get("region", f"feature {i}")))
     elif isinstance(data, Mapping) and isinstance(data.get("regions"), Mapping):
-        found = [str(r) for r, spec in data["regions"].items() if isinstance(spec, Mapping) and spec.get("images")]
+        found = [
+            str(r)
+            for r, spec in data["regions"].items()
+            if isinstance(spec, Mapping) and spec.get("images")
+        ]
     return found
 
 
@@ -109,8 +118,11 @@ def from_data(ident: str, owner: str, data: Any) -> ServedMap:
     """A map put over HTTP; :class:`MapError` naming what is wrong with it."""
     named = images_named(data)
     if named:
-        raise MapError(f"region {clip(named[0], 80)} names image files; a map put over HTTP carries no "
-                       "images (send them with an observation)", f"map {ident}")
+        raise MapError(
+            f"region {clip(named[0], 80)} names image files; a map put over HTTP carries no "
+            "images (send them with an observation)",
+            f"map {ident}",
+        )
     source = f"map {ident}"
     if is_geojson(data):
         tmap = map_from_geojson(data, source=source, base_dir=_NO_IMAGES, images_root=_NO_IMAGES)
@@ -139,7 +151,9 @@ class MapStore:
 
     def visible(self, owner: str) -> list[ServedMap]:
         own = [m for (o, _), m in self._maps.items() if o == owner]
-        shared = [m for (o, i), m in self._maps.items() if o == SERVER and (owner, i) not in self._maps]
+        shared = [
+            m for (o, i), m in self._maps.items() if o == SERVER and (owner, i) not in self._maps
+        ]
         return sorted(shared + own, key=lambda m: m.id)
 
     def count(self, owner: str) -> int:

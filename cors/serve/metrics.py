@@ -36,11 +36,21 @@ class _ModelCollector(Collector):
         self._clients = clients
 
     def collect(self) -> Iterable[Metric]:
-        calls = CounterMetricFamily("cors_model_calls", "Model requests sent to the provider", labels=["role", "model"])
-        hits = CounterMetricFamily("cors_model_cache_hits", "Model answers taken from the cache", labels=["role", "model"])
-        retries = CounterMetricFamily("cors_model_retries", "Model attempts retried", labels=["role", "model"])
-        failures = CounterMetricFamily("cors_model_failures", "Model requests that failed", labels=["role", "model"])
-        spend = CounterMetricFamily("cors_model_spend_usd", "What the model calls cost (USD)", labels=["role", "model"])
+        calls = CounterMetricFamily(
+            "cors_model_calls", "Model requests sent to the provider", labels=["role", "model"]
+        )
+        hits = CounterMetricFamily(
+            "cors_model_cache_hits", "Model answers taken from the cache", labels=["role", "model"]
+        )
+        retries = CounterMetricFamily(
+            "cors_model_retries", "Model attempts retried", labels=["role", "model"]
+        )
+        failures = CounterMetricFamily(
+            "cors_model_failures", "Model requests that failed", labels=["role", "model"]
+        )
+        spend = CounterMetricFamily(
+            "cors_model_spend_usd", "What the model calls cost (USD)", labels=["role", "model"]
+        )
         for role, client in self._clients():
             labels = [role, client.name]
             st = client.stats
@@ -65,14 +75,29 @@ class _MissionCollector(Collector):
 class Metrics:
     """The app's metrics; :meth:`exposition` is the ``/metrics`` body."""
 
-    def __init__(self, clients: Callable[[], Iterable[tuple[str, Any]]], missions: Callable[[], int]):
+    def __init__(
+        self, clients: Callable[[], Iterable[tuple[str, Any]]], missions: Callable[[], int]
+    ):
         self.registry = CollectorRegistry(auto_describe=True)
-        self.requests = Counter("cors_http_requests", "HTTP requests", ["method", "route", "status"],
-                                registry=self.registry)
-        self.latency = Histogram("cors_http_request_duration_seconds", "HTTP request latency",
-                                 ["method", "route"], buckets=_BUCKETS, registry=self.registry)
-        self.observations = Counter("cors_observations", "Observations taken", ["outcome"], registry=self.registry)
-        self.judgments = Counter("cors_judgments", "Judgments made for missions", ["kind"], registry=self.registry)
+        self.requests = Counter(
+            "cors_http_requests",
+            "HTTP requests",
+            ["method", "route", "status"],
+            registry=self.registry,
+        )
+        self.latency = Histogram(
+            "cors_http_request_duration_seconds",
+            "HTTP request latency",
+            ["method", "route"],
+            buckets=_BUCKETS,
+            registry=self.registry,
+        )
+        self.observations = Counter(
+            "cors_observations", "Observations taken", ["outcome"], registry=self.registry
+        )
+        self.judgments = Counter(
+            "cors_judgments", "Judgments made for missions", ["kind"], registry=self.registry
+        )
         self.streams = Gauge("cors_event_streams", "Event streams open", registry=self.registry)
         self.registry.register(_ModelCollector(clients))
         self.registry.register(_MissionCollector(missions))

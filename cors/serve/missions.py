@@ -59,8 +59,12 @@ def problem_of(exc: BaseException, *, uses_model: bool) -> HTTPProblem:
         return exc
     detail = safe_detail(str(exc))
     if isinstance(exc, SpendLimitReached):
-        return HTTPProblem(503, "spend-cap", f"the server's spend cap (--max-cost) is reached: {detail}",
-                           headers={"Retry-After": "3600"})
+        return HTTPProblem(
+            503,
+            "spend-cap",
+            f"the server's spend cap (--max-cost) is reached: {detail}",
+            headers={"Retry-After": "3600"},
+        )
     if isinstance(exc, ModelConfigError):
         return HTTPProblem(503, "model-config", f"the server's model is not usable: {detail}")
     if isinstance(exc, ModelError):
@@ -68,8 +72,12 @@ def problem_of(exc: BaseException, *, uses_model: bool) -> HTTPProblem:
     if isinstance(exc, JudgeError) and uses_model:
         return HTTPProblem(502, "model-failed", f"the model gave no usable answer: {detail}")
     if isinstance(exc, JournalError):
-        return HTTPProblem(503, "journal", "the mission journal cannot be written; nothing was applied",
-                           headers={"Retry-After": "5"})
+        return HTTPProblem(
+            503,
+            "journal",
+            "the mission journal cannot be written; nothing was applied",
+            headers={"Retry-After": "5"},
+        )
     if isinstance(exc, CorsError):
         return HTTPProblem(422, "bad-input", detail)
     raise exc
@@ -99,7 +107,9 @@ class WithReference:
         return await self.planner.plan(replace(problem, reference=reference))
 
 
-def feature(served: ServedMap, route: Route | None, properties: Mapping[str, Any]) -> dict[str, Any]:
+def feature(
+    served: ServedMap, route: Route | None, properties: Mapping[str, Any]
+) -> dict[str, Any]:
     """The route as a Nav2 GeoJSON ``Feature`` (a ``LineString``); a route that starts on an
     edge (a :class:`~cors.online.Position`) starts at the point, along the edge's drawing."""
     tmap = served.map
@@ -112,8 +122,11 @@ def feature(served: ServedMap, route: Route | None, properties: Mapping[str, Any
     out = route_feature(tmap, places[1:], {**properties, "from": pos.to_json()})
     line = LineString(edge_drawings(tmap)[(pos.u, pos.v)])
     toward_v = places[1] == pos.v
-    part = (ops.substring(line, pos.offset, line.length) if toward_v
-            else ops.substring(line, 0.0, pos.offset).reverse())
+    part = (
+        ops.substring(line, pos.offset, line.length)
+        if toward_v
+        else ops.substring(line, 0.0, pos.offset).reverse()
+    )
     head = [list(map(float, xy)) for xy in part.coords] if part.length > 0 else [[pos.x, pos.y]]
     out["geometry"]["coordinates"] = head + out["geometry"]["coordinates"][1:]
     return out
@@ -126,14 +139,24 @@ def _at_json(at: Any) -> Any:
 def update_json(served: ServedMap, update: Update) -> dict[str, Any]:
     """An update as the service answers it: :meth:`Update.to_json` and the route as a feature."""
     body = update.to_json()
-    body["feature"] = feature(served, update.route, {"seq": update.seq, "status": body["status"],
-                                                     "length": body["length"], "ranking": body["ranking"]})
+    body["feature"] = feature(
+        served,
+        update.route,
+        {
+            "seq": update.seq,
+            "status": body["status"],
+            "length": body["length"],
+            "ranking": body["ranking"],
+        },
+    )
     return body
 
 
 def request_digest(body: Mapping[str, Any]) -> str:
     """What an idempotency key stands for: the observation's canonical JSON."""
-    return hashlib.sha256(json.dumps(body, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+    return hashlib.sha256(
+        json.dumps(body, sort_keys=True, separators=(",", ":")).encode()
+    ).hexdigest()
 
 
 @dataclass
@@ -186,8 +209,16 @@ class Dormant:
 class Missions:
     """Every mission of the service, by id, with the maps, backends, journal and bounds."""
 
-    def __init__(self, maps: MapStore, backends: Backends, journal: Journal, limits: Limits,
-                 metrics: Any = None, *, clock: Any = time.time):
+    def __init__(
+        self,
+        maps: MapStore,
+        backends: Backends,
+        journal: Journal,
+        limits: Limits,
+        metrics: Any = None,
+        *,
+        clock: Any = time.time,
+    ):
         self.maps = maps
         self.backends = backends
         self.journal = journal
@@ -217,21 +248,41 @@ class Missions:
         else:  # a planner without a model that reads the reference (oracle, or one a package adds)
             needs_ranking = bool(pspec.make().needs_reference)
         if needs_ranking and ranking is None:
-            raise HTTPProblem(422, "needs-ranking", f"the {name} planner needs the reference ranking: add "
-                              "\"ranking\", e.g. \"wet > len > sticker\"")
+            raise HTTPProblem(
+                422,
+                "needs-ranking",
+                f"the {name} planner needs the reference ranking: add "
+                '"ranking", e.g. "wet > len > sticker"',
+            )
         if ranking is not None and not needs_ranking:
-            raise HTTPProblem(422, "bad-input", f"\"ranking\" is for the reference and oracle planners; the {name} "
-                              "planner ranks by itself")
+            raise HTTPProblem(
+                422,
+                "bad-input",
+                f'"ranking" is for the reference and oracle planners; the {name} '
+                "planner ranks by itself",
+            )
         if spec.get("mode", "incremental") != "incremental" and name not in JUDGED:
-            raise HTTPProblem(422, "bad-input", f"\"mode\" is for the {' and '.join(JUDGED)} planners, not {name}")
+            raise HTTPProblem(
+                422, "bad-input", f'"mode" is for the {" and ".join(JUDGED)} planners, not {name}'
+            )
         if pspec.needs_model and self.backends.judge is None:
-            raise HTTPProblem(422, "needs-model", f"the {name} planner needs a model, and this server has none: "
-                              "start cors serve with --model, e.g. --model anthropic:claude-haiku-4-5")
+            raise HTTPProblem(
+                422,
+                "needs-model",
+                f"the {name} planner needs a model, and this server has none: "
+                "start cors serve with --model, e.g. --model anthropic:claude-haiku-4-5",
+            )
         return pspec, ranking
 
-    def _judge_or_planner(self, live_ref: list[Live], spec: Mapping[str, Any], pspec: Any,
-                          ranking: Ranking | None, texts: Mapping[str, str],
-                          channel: Channel) -> tuple[EventJudge | None, Planner | None]:
+    def _judge_or_planner(
+        self,
+        live_ref: list[Live],
+        spec: Mapping[str, Any],
+        pspec: Any,
+        ranking: Ranking | None,
+        texts: Mapping[str, str],
+        channel: Channel,
+    ) -> tuple[EventJudge | None, Planner | None]:
         """The mission's judge (wrapped to publish its verdicts) or its planner."""
         name = spec["planner"]
 
@@ -241,12 +292,18 @@ class Missions:
         def seq() -> int:
             return live_ref[0].mission.seq + 1 if live_ref else 1
 
-        counted = None if self.metrics is None else (lambda kind: self.metrics.judgments.labels(kind).inc())
+        counted = (
+            None
+            if self.metrics is None
+            else (lambda kind: self.metrics.judgments.labels(kind).inc())
+        )
         if name == "cors":
             return EventJudge(self.backends.judge, channel, regions_of, seq, counted), None
         if name == "reference":
             assert ranking is not None
-            return EventJudge(self._reference(ranking, texts), channel, regions_of, seq, counted), None
+            return EventJudge(
+                self._reference(ranking, texts), channel, regions_of, seq, counted
+            ), None
         if pspec.needs_model:
             wrapped = EventJudge(self.backends.judge, channel, regions_of, seq, counted)
             return None, pspec.make(wrapped, seed=int(spec.get("seed", 0)))
@@ -260,14 +317,18 @@ class Missions:
     def _reference(ranking: Ranking, texts: Mapping[str, str]) -> ReferenceJudge:
         missing = [r for r in texts if r not in ranking.level]
         if missing:
-            raise RankingError(f"the ranking {clip(str(ranking), 300)} leaves out region "
-                               + ", ".join(repr(r) for r in missing[:20]))
+            raise RankingError(
+                f"the ranking {clip(str(ranking), 300)} leaves out region "
+                + ", ".join(repr(r) for r in missing[:20])
+            )
         return ReferenceJudge(restricted(ranking, list(texts)), texts)
 
     def _map(self, owner: str, ident: str) -> ServedMap:
         served = self.maps.get(owner, ident)
         if served is None:
-            raise HTTPProblem(404, "no-map", f"there is no map {clip(ident, 80)}; the maps are listed at /v1/maps")
+            raise HTTPProblem(
+                404, "no-map", f"there is no map {clip(ident, 80)}; the maps are listed at /v1/maps"
+            )
         return served
 
     def _new(self, owner: str, req: Mapping[str, Any], mission_id: str = "") -> tuple[Live, Any]:
@@ -276,22 +337,43 @@ class Missions:
         tmap = served.map
         stray = [r for r in req.get("texts") or {} if r not in tmap.regions]
         if stray:
-            raise HTTPProblem(422, "bad-input", f"\"texts\" names region {clip(stray[0], 40)}, which is not on "
-                              f"map {served.id}")
-        texts = {r: (req.get("texts") or {}).get(r) or reg.text or "" for r, reg in tmap.regions.items()}
+            raise HTTPProblem(
+                422,
+                "bad-input",
+                f'"texts" names region {clip(stray[0], 40)}, which is not on map {served.id}',
+            )
+        texts = {
+            r: (req.get("texts") or {}).get(r) or reg.text or "" for r, reg in tmap.regions.items()
+        }
         spec = {
-            "map": served.id, "map_owner": served.owner, "map_digest": served.digest,
-            "planner": req["planner"], "mode": req.get("mode", "incremental"),
+            "map": served.id,
+            "map_owner": served.owner,
+            "map_digest": served.digest,
+            "planner": req["planner"],
+            "mode": req.get("mode", "incremental"),
             "ranking": None if ranking is None else ranking.to_json(),
-            "instruction": req.get("instruction", ""), "seed": int(req.get("seed", 0)),
-            "start": req["start"], "goal": req["goal"], "texts": dict(req.get("texts") or {}),
+            "instruction": req.get("instruction", ""),
+            "seed": int(req.get("seed", 0)),
+            "start": req["start"],
+            "goal": req["goal"],
+            "texts": dict(req.get("texts") or {}),
         }
         channel = Channel()
         ref: list[Live] = []
         judge, planner = self._judge_or_planner(ref, spec, pspec, ranking, texts, channel)
-        mission = Mission(tmap, req["start"], req["goal"], spec["instruction"], judge=judge, planner=planner,
-                          seed=spec["seed"], scratch=spec["mode"] == "scratch", describer=self.backends.describer,
-                          texts=spec["texts"], id=mission_id)
+        mission = Mission(
+            tmap,
+            req["start"],
+            req["goal"],
+            spec["instruction"],
+            judge=judge,
+            planner=planner,
+            seed=spec["seed"],
+            scratch=spec["mode"] == "scratch",
+            describer=self.backends.describer,
+            texts=spec["texts"],
+            id=mission_id,
+        )
         now = self.clock()
         live = Live(mission_id, owner, spec, served, mission, channel, judge, {}, now, now)
         live.lookup = regions_by_text(texts)
@@ -313,7 +395,11 @@ class Missions:
             update = await live.mission.start_plan()
         except Exception as exc:  # noqa: BLE001 - every failure is this request's problem
             raise problem_of(exc, uses_model=self._uses_model(req)) from None
-        return {"map": live.served.id, "planner": req["planner"], "update": update_json(live.served, update)}
+        return {
+            "map": live.served.id,
+            "planner": req["planner"],
+            "update": update_json(live.served, update),
+        }
 
     async def create(self, owner: str, req: Mapping[str, Any]) -> dict[str, Any]:
         """``POST /v1/missions``: a mission and its first plan, journaled before it is answered."""
@@ -321,24 +407,40 @@ class Missions:
         async with lock:  # the count and the new mission together
             held = sum(1 for m in self.live.values() if m.owner == owner)
             if held >= self.limits.max_missions:
-                raise HTTPProblem(429, "too-many-missions",
-                                  f"this token holds {held} missions, the most it may (--max-missions); delete one "
-                                  "or let one expire", headers={"Retry-After": "60"})
+                raise HTTPProblem(
+                    429,
+                    "too-many-missions",
+                    f"this token holds {held} missions, the most it may (--max-missions); delete "
+                    "one "
+                    "or let one expire",
+                    headers={"Retry-After": "60"},
+                )
             mission_id = secrets.token_urlsafe(12)
             try:
                 live, _ = self._new(owner, req, mission_id)
                 update = await live.mission.start_plan()
                 body = self._view_created(live, update)
                 live.last = body["update"]
-                row = MissionRow(mission_id, owner, live.spec, live.mission.state(), live.last,
-                                 live.created, live.touched)
+                row = MissionRow(
+                    mission_id,
+                    owner,
+                    live.spec,
+                    live.mission.state(),
+                    live.last,
+                    live.created,
+                    live.touched,
+                )
                 await asyncio.to_thread(self.journal.add_mission, row)
             except Exception as exc:  # noqa: BLE001 - every failure is this request's problem
                 raise problem_of(exc, uses_model=self._uses_model(req)) from None
             self.live[mission_id] = live
         live.channel.publish("route", live.last)
-        log.info("mission started", extra={"fields": {"mission": mission_id, "planner": req["planner"],
-                                                      "map": live.served.id}})
+        log.info(
+            "mission started",
+            extra={
+                "fields": {"mission": mission_id, "planner": req["planner"], "map": live.served.id}
+            },
+        )
         return body
 
     def _view_created(self, live: Live, update: Update) -> dict[str, Any]:
@@ -353,13 +455,18 @@ class Missions:
         if isinstance(found, Dormant):
             revived = await self._revive(found.row)
             if isinstance(revived, Dormant):
-                raise HTTPProblem(409, "mission-dormant",
-                                  f"mission {mission_id} cannot run on this server now: {revived.reason}")
+                raise HTTPProblem(
+                    409,
+                    "mission-dormant",
+                    f"mission {mission_id} cannot run on this server now: {revived.reason}",
+                )
             found = revived
         self._touch(found)
         return found
 
-    async def observe(self, owner: str, mission_id: str, obs: Mapping[str, Any]) -> tuple[dict[str, Any], bool]:
+    async def observe(
+        self, owner: str, mission_id: str, obs: Mapping[str, Any]
+    ) -> tuple[dict[str, Any], bool]:
         """``POST /v1/missions/{id}/observations``: ``(answer, replayed)``. A key seen before
         gives the stored answer; the same key for another observation is a conflict."""
         live = await self.get(owner, mission_id)
@@ -368,22 +475,35 @@ class Missions:
             stored = await asyncio.to_thread(self.journal.observation, mission_id, obs["key"])
             if stored is not None:
                 if stored.digest != digest:
-                    raise HTTPProblem(409, "key-reused", f"the key {clip(obs['key'], 40)} was used for another "
-                                      "observation of this mission; give each observation its own key")
+                    raise HTTPProblem(
+                        409,
+                        "key-reused",
+                        f"the key {clip(obs['key'], 40)} was used for another "
+                        "observation of this mission; give each observation its own key",
+                    )
                 self._count("replayed")
                 return {**stored.answer, "replayed": True}, True
             regions, cleared = self._seen(live, obs)
             before = await asyncio.to_thread(live.mission.state)
             applied = False
             try:
-                update = await live.mission.observe(at=_at(obs.get("at")), regions=regions, cleared=cleared)
+                update = await live.mission.observe(
+                    at=_at(obs.get("at")), regions=regions, cleared=cleared
+                )
                 applied = True
-                answer = {"id": live.id, "key": obs["key"], "replayed": False,
-                          "update": update_json(live.served, update)}
+                answer = {
+                    "id": live.id,
+                    "key": obs["key"],
+                    "replayed": False,
+                    "update": update_json(live.served, update),
+                }
                 # the state is read in the worker too (the mission's lock keeps it still meanwhile)
                 now = self.clock()
-                await asyncio.to_thread(lambda: self.journal.add_observation(
-                    live.id, obs["key"], digest, update.seq, answer, live.mission.state(), now))
+                await asyncio.to_thread(
+                    lambda: self.journal.add_observation(
+                        live.id, obs["key"], digest, update.seq, answer, live.mission.state(), now
+                    )
+                )
             except Exception as exc:  # noqa: BLE001 - this observation fails alone
                 # Mission.observe refuses bad input before it changes anything; past that (a
                 # model error half way, the journal) the mission is put back as it was
@@ -411,33 +531,58 @@ class Missions:
                 try:
                     data = base64.b64decode(text, validate=True)
                 except (binascii.Error, ValueError):
-                    raise HTTPProblem(422, "bad-image", f"region {clip(rid, 40)} image {k + 1} is not base64") from None
+                    raise HTTPProblem(
+                        422, "bad-image", f"region {clip(rid, 40)} image {k + 1} is not base64"
+                    ) from None
                 if media_type(data) is None:
-                    raise HTTPProblem(415, "image-type", f"region {clip(rid, 40)} image {k + 1} is not a PNG or "
-                                      "JPEG image (by its first bytes)")
+                    raise HTTPProblem(
+                        415,
+                        "image-type",
+                        f"region {clip(rid, 40)} image {k + 1} is not a PNG or "
+                        "JPEG image (by its first bytes)",
+                    )
                 images.append(data)
             if images and not seen.get("text") and self.backends.describer is None:
-                raise HTTPProblem(422, "needs-describer", f"region {clip(rid, 40)} has images but no text, and this "
-                                  "server describes no images: start cors serve with --describer, or send the text")
+                raise HTTPProblem(
+                    422,
+                    "needs-describer",
+                    f"region {clip(rid, 40)} has images but no text, and this "
+                    "server describes no images: start cors serve with --describer, or send the "
+                    "text",
+                )
             polygon = seen.get("polygon")
-            regions[rid] = Seen(text=seen.get("text"), images=tuple(images),
-                                polygon=None if polygon is None else tuple(tuple(p) for p in polygon))
+            regions[rid] = Seen(
+                text=seen.get("text"),
+                images=tuple(images),
+                polygon=None if polygon is None else tuple(tuple(p) for p in polygon),
+            )
         cleared = list(obs.get("cleared") or [])
         if live.spec["planner"] == "reference" or live.spec.get("ranking") is not None:
             self._learn_reference(live, regions, cleared)
         return regions, cleared
 
-    def _learn_reference(self, live: Live, regions: Mapping[str, Seen], cleared: Sequence[str]) -> None:
+    def _learn_reference(
+        self, live: Live, regions: Mapping[str, Seen], cleared: Sequence[str]
+    ) -> None:
         """A mission with a reference ranking: new regions must be in it, and they are judged
         by their text (no images)."""
         ranking = Ranking.from_json(live.spec["ranking"])
         unknown = [r for r in regions if r not in ranking.level]
         if unknown:
-            raise HTTPProblem(422, "bad-input", f"region {clip(unknown[0], 40)} is not in the mission's ranking "
-                              f"{clip(str(ranking), 200)}; a {live.spec['planner']} mission knows only its regions")
+            raise HTTPProblem(
+                422,
+                "bad-input",
+                f"region {clip(unknown[0], 40)} is not in the mission's ranking "
+                f"{clip(str(ranking), 200)}; a {live.spec['planner']} mission knows only its "
+                "regions",
+            )
         if any(s.images and not s.text for s in regions.values()):
-            raise HTTPProblem(422, "bad-input", f"a {live.spec['planner']} mission answers from its ranking by "
-                              "text: send each region's text, not images")
+            raise HTTPProblem(
+                422,
+                "bad-input",
+                f"a {live.spec['planner']} mission answers from its ranking by "
+                "text: send each region's text, not images",
+            )
         if live.judge is None:
             return
         texts = {r: t for r, t in live.mission.region_texts.items() if r not in cleared}
@@ -454,9 +599,14 @@ class Missions:
         try:
             await self._restore(live, state)
         except Exception as exc:  # noqa: BLE001 - the request fails either way; the mission must not run half-changed
-            row = MissionRow(live.id, live.owner, live.spec, state, live.last, live.created, live.touched)
-            self.live[live.id] = Dormant(row, f"it could not be restored after a failed observation "
-                                              f"({type(exc).__name__}); it is tried again when next used")
+            row = MissionRow(
+                live.id, live.owner, live.spec, state, live.last, live.created, live.touched
+            )
+            self.live[live.id] = Dormant(
+                row,
+                f"it could not be restored after a failed observation "
+                f"({type(exc).__name__}); it is tried again when next used",
+            )
 
     async def _restore(self, live: Live, state: dict[str, Any]) -> Mission:
         spec = live.spec
@@ -464,8 +614,9 @@ class Missions:
         texts = {r: v["text"] for r, v in state["regions"].items()}
         judge, planner = self._judge_or_planner([live], spec, pspec, ranking, texts, live.channel)
         live.judge = judge
-        mission = Mission.restore(state, live.served.map, judge=judge, planner=planner,
-                                  describer=self.backends.describer)
+        mission = Mission.restore(
+            state, live.served.map, judge=judge, planner=planner, describer=self.backends.describer
+        )
         old, live.mission = live.mission, mission
         try:
             await mission.resume()
@@ -531,7 +682,10 @@ class Missions:
             found = await self._revive(row)
             if isinstance(found, Dormant):
                 dormant += 1
-                log.warning("mission not resumed", extra={"fields": {"mission": row.id, "reason": found.reason}})
+                log.warning(
+                    "mission not resumed",
+                    extra={"fields": {"mission": row.id, "reason": found.reason}},
+                )
             else:
                 resumed += 1
         return resumed, dormant
@@ -541,15 +695,29 @@ class Missions:
         served = self.maps.exact(spec["map_owner"], spec["map"])
         reason = None
         if served is None:
-            reason = f"its map {spec['map']!r} is not served (give it with --map or PUT /v1/maps/{spec['map']})"
+            reason = (
+                f"its map {spec['map']!r} is not served "
+                f"(give it with --map or PUT /v1/maps/{spec['map']})"
+            )
         elif served.digest != spec["map_digest"]:
             reason = f"its map {spec['map']!r} has changed since the mission started"
         elif self._uses_model(spec) and self.backends.judge is None:
             reason = f"its {spec['planner']} planner needs a model: start cors serve with --model"
         if reason is None:
             assert served is not None
-            live = Live(row.id, row.owner, spec, served, None, Channel(), None, row.last,  # type: ignore[arg-type]  # set by _restore
-                        row.created, row.touched, journaled_touch=row.touched)
+            live = Live(
+                row.id,
+                row.owner,
+                spec,
+                served,
+                None,  # type: ignore[arg-type]  # set by _restore
+                Channel(),
+                None,
+                row.last,
+                row.created,
+                row.touched,
+                journaled_touch=row.touched,
+            )
             try:
                 await self._restore(live, row.state)
             except Exception as exc:  # noqa: BLE001 - a mission that cannot come back waits, the server goes on
@@ -563,8 +731,12 @@ class Missions:
 
 
 def links(mission_id: str) -> dict[str, str]:
-    return {"self": f"/v1/missions/{mission_id}", "observations": f"/v1/missions/{mission_id}/observations",
-            "events": f"/v1/missions/{mission_id}/events", "page": f"/missions/{mission_id}"}
+    return {
+        "self": f"/v1/missions/{mission_id}",
+        "observations": f"/v1/missions/{mission_id}/observations",
+        "events": f"/v1/missions/{mission_id}/events",
+        "page": f"/missions/{mission_id}",
+    }
 
 
 def _at(at: Any) -> Any:
@@ -605,11 +777,34 @@ def summary(found: Live | Dormant) -> dict[str, Any]:
     """One line of ``GET /v1/missions``."""
     if isinstance(found, Dormant):
         spec = found.row.spec
-        return {"id": found.id, "map": spec["map"], "planner": spec["planner"], "seq": found.row.state.get("seq"),
-                "running": False, "reason": found.reason}
-    return {"id": found.id, "map": found.spec["map"], "planner": found.spec["planner"], "seq": found.mission.seq,
-            "running": True, "links": links(found.id)}
+        return {
+            "id": found.id,
+            "map": spec["map"],
+            "planner": spec["planner"],
+            "seq": found.row.state.get("seq"),
+            "running": False,
+            "reason": found.reason,
+        }
+    return {
+        "id": found.id,
+        "map": found.spec["map"],
+        "planner": found.spec["planner"],
+        "seq": found.mission.seq,
+        "running": True,
+        "links": links(found.id),
+    }
 
 
-__all__ = ["Dormant", "Live", "Missions", "WithReference", "feature", "links", "problem_of", "restricted",
-           "summary", "update_json", "view"]
+__all__ = [
+    "Dormant",
+    "Live",
+    "Missions",
+    "WithReference",
+    "feature",
+    "links",
+    "problem_of",
+    "restricted",
+    "summary",
+    "update_json",
+    "view",
+]

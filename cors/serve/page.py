@@ -22,16 +22,24 @@ def template() -> str:
 
 
 def render(mission_id: str, map_id: str, nonce: str) -> str:
-    """The page of ``mission_id`` on ``map_id`` (ids are plain: the routes' patterns allow no markup)."""
+    """The page of ``mission_id`` on ``map_id`` (ids are plain: the routes' patterns allow
+    no markup)."""
     boot = json.dumps({"id": mission_id, "map": map_id}).replace("<", "\\u003c")
-    return (template().replace("{{nonce}}", nonce).replace("{{boot}}", boot)
-            .replace("{{title}}", f"mission {mission_id}"))
+    return (
+        template()
+        .replace("{{nonce}}", nonce)
+        .replace("{{boot}}", boot)
+        .replace("{{title}}", f"mission {mission_id}")
+    )
 
 
 def response(mission_id: str, map_id: str) -> HTMLResponse:
     nonce = secrets.token_urlsafe(16)
-    csp = (f"default-src 'none'; script-src 'nonce-{nonce}'; style-src 'nonce-{nonce}'; connect-src 'self'; "
-           "img-src 'self' data:; base-uri 'none'; form-action 'none'; frame-ancestors 'none'")
+    csp = (
+        f"default-src 'none'; script-src 'nonce-{nonce}'; style-src 'nonce-{nonce}'; connect-src "
+        "'self'; "
+        "img-src 'self' data:; base-uri 'none'; form-action 'none'; frame-ancestors 'none'"
+    )
     return HTMLResponse(render(mission_id, map_id, nonce), headers={"Content-Security-Policy": csp})
 
 

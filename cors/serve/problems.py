@@ -35,8 +35,16 @@ class Problem(Exception):
     ``slug`` names the kind (``type`` is ``urn:cors:problem:SLUG``); ``headers`` go on the
     response (``WWW-Authenticate`` for 401, ``Retry-After`` for 429 and 503)."""
 
-    def __init__(self, status: int, slug: str, detail: str, *, title: str | None = None,
-                 headers: Mapping[str, str] | None = None, extra: Mapping[str, Any] | None = None):
+    def __init__(
+        self,
+        status: int,
+        slug: str,
+        detail: str,
+        *,
+        title: str | None = None,
+        headers: Mapping[str, str] | None = None,
+        extra: Mapping[str, Any] | None = None,
+    ):
         super().__init__(detail)
         self.status = status
         self.slug = slug
@@ -57,8 +65,15 @@ def safe_detail(text: str, *secrets: str) -> str:
     return clip_text(text, 1000)
 
 
-def problem_body(status: int, slug: str, detail: str, request_id: str, *, title: str | None = None,
-                 extra: Mapping[str, Any] | None = None) -> dict[str, Any]:
+def problem_body(
+    status: int,
+    slug: str,
+    detail: str,
+    request_id: str,
+    *,
+    title: str | None = None,
+    extra: Mapping[str, Any] | None = None,
+) -> dict[str, Any]:
     """The problem document (RFC 9457) as a dict."""
     body = {
         "type": TYPE_PREFIX + slug,
@@ -71,13 +86,29 @@ def problem_body(status: int, slug: str, detail: str, request_id: str, *, title:
     return body
 
 
-def problem_bytes(status: int, slug: str, detail: str, request_id: str, *, title: str | None = None,
-                  extra: Mapping[str, Any] | None = None) -> bytes:
-    return json.dumps(problem_body(status, slug, detail, request_id, title=title, extra=extra)).encode("utf-8")
+def problem_bytes(
+    status: int,
+    slug: str,
+    detail: str,
+    request_id: str,
+    *,
+    title: str | None = None,
+    extra: Mapping[str, Any] | None = None,
+) -> bytes:
+    return json.dumps(
+        problem_body(status, slug, detail, request_id, title=title, extra=extra)
+    ).encode("utf-8")
 
 
-async def send_problem(send: Any, status: int, slug: str, detail: str, request_id: str, *,
-                       headers: Mapping[str, str] | None = None) -> None:
+async def send_problem(
+    send: Any,
+    status: int,
+    slug: str,
+    detail: str,
+    request_id: str,
+    *,
+    headers: Mapping[str, str] | None = None,
+) -> None:
     """Send a problem response straight through ASGI (for the middlewares, before routing)."""
     body = problem_bytes(status, slug, detail, request_id)
     raw = [(b"content-type", PROBLEM_JSON.encode()), (b"content-length", str(len(body)).encode())]
@@ -95,7 +126,10 @@ PROBLEM_SCHEMA: dict[str, Any] = {
         "title": {"type": "string"},
         "status": {"type": "integer"},
         "detail": {"type": "string"},
-        "instance": {"type": "string", "description": "urn:uuid: of the request (its X-Request-ID)"},
+        "instance": {
+            "type": "string",
+            "description": "urn:uuid: of the request (its X-Request-ID)",
+        },
         "errors": {"type": "array", "items": {"type": "object"}},
     },
 }

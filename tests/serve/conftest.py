@@ -22,8 +22,11 @@ from tests.models.fake_server import FakeServer, anthropic_handler
 pytest.importorskip("fastapi", reason="the service's tests need the serve extra")
 
 CORRIDOR = EXAMPLES / "corridor.yaml"
-TOKENS = {"robot": "robot-token-0123456789abcdef", "other": "other-token-0123456789abcdef",
-          "quota": "quota-token-0123456789abcdef"}
+TOKENS = {
+    "robot": "robot-token-0123456789abcdef",
+    "other": "other-token-0123456789abcdef",
+    "quota": "quota-token-0123456789abcdef",
+}
 ROBOT, OTHER, QUOTA = TOKENS["robot"], TOKENS["other"], TOKENS["quota"]
 MODEL = "anthropic:claude-haiku-4-5"
 
@@ -34,8 +37,13 @@ class Server:
     def __init__(self, args: list[str], tmp: Path, env: dict[str, str] | None = None):
         self.args = list(args)
         self.tmp = tmp
-        self.env = {**os.environ, "PYTHONPATH": str(ROOT), "XDG_STATE_HOME": str(tmp / "state"),
-                    "CORS_CACHE": str(tmp / "models.sqlite"), **(env or {})}
+        self.env = {
+            **os.environ,
+            "PYTHONPATH": str(ROOT),
+            "XDG_STATE_HOME": str(tmp / "state"),
+            "CORS_CACHE": str(tmp / "models.sqlite"),
+            **(env or {}),
+        }
         for name in ("ANTHROPIC_BASE_URL", "OPENAI_BASE_URL", "CORS_JOURNAL"):
             if name not in (env or {}):
                 self.env.pop(name, None)
@@ -50,7 +58,10 @@ class Server:
         with self.log.open("ab") as err:
             self.proc = subprocess.Popen(
                 [sys.executable, "-m", "cors.cli", "serve", *self.args, "--port", "0"],
-                cwd=self.tmp, env=self.env, stdout=subprocess.DEVNULL, stderr=err,
+                cwd=self.tmp,
+                env=self.env,
+                stdout=subprocess.DEVNULL,
+                stderr=err,
             )
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
@@ -89,11 +100,14 @@ class Server:
         headers = dict(kw.pop("headers", None) or {})
         if token is not None:
             headers["authorization"] = f"Bearer {token}"
-        return self.http.request(method, self.url + path, headers=headers, timeout=kw.pop("timeout", 60), **kw)
+        return self.http.request(
+            method, self.url + path, headers=headers, timeout=kw.pop("timeout", 60), **kw
+        )
 
     @property
     def http(self) -> httpx.Client:
-        # one client (one SSL context, pooled connections): a client per request costs ~0.5 s under load
+        # one client (one SSL context, pooled connections): a client per request costs ~0.5 s
+        # under load
         if self._http is None:
             self._http = httpx.Client(timeout=60)
         return self._http
@@ -138,7 +152,9 @@ def model_server():
 @pytest.fixture(scope="session")
 def token_file(tmp_path_factory) -> Path:
     path = tmp_path_factory.mktemp("tokens") / "tokens.txt"
-    path.write_text("# two robots\n" + "".join(f"{name}:{token}\n" for name, token in TOKENS.items()))
+    path.write_text(
+        "# two robots\n" + "".join(f"{name}:{token}\n" for name, token in TOKENS.items())
+    )
     return path
 
 
@@ -147,10 +163,28 @@ def served(tmp_path_factory, model_server, token_file):
     """One server for the security, fuzzing, model and page tests: two tokens, the corridor,
     a model (the fake server), small bounds so that going past them is cheap."""
     tmp = tmp_path_factory.mktemp("served")
-    args = ["--map", str(CORRIDOR), "--token-file", str(token_file), "--model", MODEL,
-            "--base-url", model_server.url, "--describer", MODEL, "--retry-delay", "0.01",
-            "--max-body-bytes", "200000", "--max-image-bytes", "50000", "--max-missions", "4",
-            "--journal", str(tmp / "journal.sqlite")]
+    args = [
+        "--map",
+        str(CORRIDOR),
+        "--token-file",
+        str(token_file),
+        "--model",
+        MODEL,
+        "--base-url",
+        model_server.url,
+        "--describer",
+        MODEL,
+        "--retry-delay",
+        "0.01",
+        "--max-body-bytes",
+        "200000",
+        "--max-image-bytes",
+        "50000",
+        "--max-missions",
+        "4",
+        "--journal",
+        str(tmp / "journal.sqlite"),
+    ]
     server = Server(args, tmp, {"ANTHROPIC_API_KEY": PLANTED_KEY}).start()
     yield server
     server.stop()
@@ -168,8 +202,14 @@ def robot(served):
 
 def corridor_mission(planner: str = "reference", **extra) -> dict:
     """A mission request on the corridor: the reference planner on 'wet > len > sticker'."""
-    body = {"map": "corridor", "start": "entrance", "goal": "backroom", "planner": planner,
-            "instruction": "Carry this full tray to the backroom.", **extra}
+    body = {
+        "map": "corridor",
+        "start": "entrance",
+        "goal": "backroom",
+        "planner": planner,
+        "instruction": "Carry this full tray to the backroom.",
+        **extra,
+    }
     if planner in ("reference", "oracle") and "ranking" not in extra:
         body["ranking"] = "wet > len > sticker"
     return body

@@ -68,7 +68,9 @@ def serve_args(command: str) -> list[str] | None:
 
 
 def needs_key(words: list[str]) -> bool:
-    return any(flag in words and ":" in words[words.index(flag) + 1] for flag in ("--model", "--describer"))
+    return any(
+        flag in words and ":" in words[words.index(flag) + 1] for flag in ("--model", "--describer")
+    )
 
 
 @pytest.fixture(scope="module")
@@ -102,12 +104,19 @@ def servers(tmp_path_factory):
 def run_session(commands: list[str], cwd: Path, url: str) -> list[str]:
     """Each command's output (stdout and stderr), run in order in one bash."""
     cors = f"{shlex.quote(sys.executable)} -m cors.cli"
-    script = [f"cors() {{ {cors} \"$@\"; }}"]
+    script = [f'cors() {{ {cors} "$@"; }}']
     for cmd in commands:
         script += [f"echo {MARK}", cmd.replace(DEFAULT, url) + " 2>&1"]
     env = dict(os.environ, PYTHONPATH=str(ROOT), NO_COLOR="1", COLUMNS="120")
-    proc = subprocess.run(["bash", "-c", "\n".join(script)], cwd=cwd, env=env, capture_output=True,
-                          text=True, timeout=120, check=False)
+    proc = subprocess.run(
+        ["bash", "-c", "\n".join(script)],
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
     return proc.stdout.split(MARK + "\n")[1:]
 
 
@@ -129,20 +138,27 @@ def test_the_docs_curl_sessions_and_client_run_as_written(doc, tools, servers, t
         elif lang == "bash" and doc == "service":
             for line in body.splitlines():
                 words = shlex.split(line, comments=True)
-                assert not words or words[0] in ("pip", "export") or needs_key(words), \
+                assert not words or words[0] in ("pip", "export") or needs_key(words), (
                     f"a bash block the test does not run: {line!r} (make it a console session)"
+                )
     assert server is not None and steps, f"{doc}: no session with a server"
     outputs = run_session([c for c, _ in steps], tmp_path, server.url)
     assert len(outputs) == len(steps)
-    for (cmd, expected), got in zip(steps, outputs):
+    for (cmd, expected), got in zip(steps, outputs, strict=True):
         assert matches(expected, got), f"$ {cmd}\nexpected:\n{expected}\ngot:\n{got}"
     ran = 0
-    for (lang, body), after in zip(found, found[1:] + [("", "")]):
+    for (lang, body), after in zip(found, found[1:] + [("", "")], strict=True):
         if lang != "python" or doc != "service":
             continue
         assert after[0] == "text", "a python block is followed by the text it prints"
-        proc = subprocess.run([sys.executable, "-c", body.replace(DEFAULT, server.url)], cwd=tmp_path,
-                              capture_output=True, text=True, timeout=120, check=False)
+        proc = subprocess.run(
+            [sys.executable, "-c", body.replace(DEFAULT, server.url)],
+            cwd=tmp_path,
+            capture_output=True,
+            text=True,
+            timeout=120,
+            check=False,
+        )
         assert proc.returncode == 0, proc.stderr
         assert matches(after[1], proc.stdout), f"expected:\n{after[1]}\ngot:\n{proc.stdout}"
         ran += 1

@@ -19,17 +19,37 @@ LADDER = [[11, 7], [13, 7], [13, 9], [11, 9]]
 OBSERVATIONS = [
     {"key": "k1", "at": "front_left"},
     {"key": "k2", "at": [5.0, 8.2], "cleared": ["wet"]},
-    {"key": "k3", "at": "front_mid", "regions": {"wet": {"text": "Water covers the tiles across the aisle.",
-                                                          "polygon": [[13, -1.5], [15, -1.5], [15, 1.5], [13, 1.5]]}}},
+    {
+        "key": "k3",
+        "at": "front_mid",
+        "regions": {
+            "wet": {
+                "text": "Water covers the tiles across the aisle.",
+                "polygon": [[13, -1.5], [15, -1.5], [15, 1.5], [13, 1.5]],
+            }
+        },
+    },
     {"key": "k4", "regions": {"sticker": {"text": "The sticker peels."}}},
     {"key": "k5", "at": "front_right", "cleared": ["sticker"]},
 ]
 
 
-def test_kill_9_then_restart_resumes_every_mission_with_no_observation_lost_or_applied_twice(tmp_path, model_server):
+def test_kill_9_then_restart_resumes_every_mission_with_no_observation_lost_or_applied_twice(
+    tmp_path, model_server
+):
     journal = tmp_path / "journal.sqlite"
-    args = ["--map", str(CORRIDOR), "--journal", str(journal), "--model", MODEL, "--base-url", model_server.url,
-            "--retry-delay", "0.01"]
+    args = [
+        "--map",
+        str(CORRIDOR),
+        "--journal",
+        str(journal),
+        "--model",
+        MODEL,
+        "--base-url",
+        model_server.url,
+        "--retry-delay",
+        "0.01",
+    ]
     env = {"ANTHROPIC_API_KEY": PLANTED_KEY}
     first = Server(args, tmp_path, env).start()
     try:
@@ -50,7 +70,9 @@ def test_kill_9_then_restart_resumes_every_mission_with_no_observation_lost_or_a
 
         def send():
             try:
-                first.request("POST", f"/v1/missions/{m2['id']}/observations", json=in_flight, timeout=30)
+                first.request(
+                    "POST", f"/v1/missions/{m2['id']}/observations", json=in_flight, timeout=30
+                )
             except httpx.HTTPError as exc:  # the server was killed under it
                 failed.append(exc)
 
@@ -74,29 +96,43 @@ def test_kill_9_then_restart_resumes_every_mission_with_no_observation_lost_or_a
         assert back["seq"] == 6 and len(back["history"]) == 6
         assert back["ranking"] == last["ranking"] and back["route"] == last["route"]
         assert back["position"] == "front_right" and "sticker" not in back["regions"]
-        for obs, answer in zip(OBSERVATIONS, answers):
+        for obs, answer in zip(OBSERVATIONS, answers, strict=True):
             again = second.request("POST", f"/v1/missions/{m1['id']}/observations", json=obs)
             assert again.status_code == 200 and again.headers["idempotent-replayed"] == "true"
             assert again.json()["update"] == answer["update"]
         assert second.request("GET", f"/v1/missions/{m1['id']}").json()["seq"] == 6
-        goes_on = second.request("POST", f"/v1/missions/{m1['id']}/observations", json={"key": "k6", "at": "backroom"})
+        goes_on = second.request(
+            "POST", f"/v1/missions/{m1['id']}/observations", json={"key": "k6", "at": "backroom"}
+        )
         assert goes_on.json()["update"]["seq"] == 7
 
-        # the observation in flight was never acknowledged, so it is not there; sent again, it is applied once
+        # the observation in flight was never acknowledged, so it is not there; sent again, it
+        # is applied once
         back2 = second.request("GET", f"/v1/missions/{m2['id']}").json()
         assert back2["seq"] == 1 and len(back2["history"]) == 1
-        assert back2["ranking"] == m2["update"]["ranking"] and back2["route"] == m2["update"]["route"]
+        assert (
+            back2["ranking"] == m2["update"]["ranking"] and back2["route"] == m2["update"]["route"]
+        )
         applied = second.request("POST", f"/v1/missions/{m2['id']}/observations", json=in_flight)
-        assert applied.status_code == 200 and applied.json()["update"]["seq"] == 2 and not applied.json()["replayed"]
-        assert second.request("POST", f"/v1/missions/{m2['id']}/observations", json=in_flight).json()["replayed"]
+        assert (
+            applied.status_code == 200
+            and applied.json()["update"]["seq"] == 2
+            and not applied.json()["replayed"]
+        )
+        assert second.request(
+            "POST", f"/v1/missions/{m2['id']}/observations", json=in_flight
+        ).json()["replayed"]
         resumed = [line for line in second.log_lines() if line.get("msg") == "serving"]
         assert resumed and resumed[0]["missions_resumed"] == 2
     finally:
         second.stop()
     with sqlite3.connect(journal) as db:
-        keys = db.execute("SELECT mission, key, COUNT(*) FROM observations GROUP BY mission, key").fetchall()
-        assert sorted((k, n) for _, k, n in keys) == sorted([(o["key"], 1) for o in OBSERVATIONS]
-                                                            + [("k6", 1), ("slow", 1)])
+        keys = db.execute(
+            "SELECT mission, key, COUNT(*) FROM observations GROUP BY mission, key"
+        ).fetchall()
+        assert sorted((k, n) for _, k, n in keys) == sorted(
+            [(o["key"], 1) for o in OBSERVATIONS] + [("k6", 1), ("slow", 1)]
+        )
         assert db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
         stored = " ".join(str(row) for row in db.execute("SELECT * FROM missions"))
         assert PLANTED_KEY not in stored

@@ -37,8 +37,16 @@ def browser():
     with sync_playwright() as p:
         b = p.chromium.launch(
             executable_path=exe,
-            args=["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                  "--disable-background-networking", "--disable-component-update", "--disable-sync"],
+            args=[
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-quic",
+                "--no-first-run",
+                "--disable-background-networking",
+                "--disable-component-update",
+                "--disable-sync",
+            ],
         )
         yield b
         b.close()
@@ -72,9 +80,16 @@ def test_the_live_page_draws_the_mission_and_streams_its_judgments_in_a_browser(
     assert page.locator("#ranking").inner_text() == ranking
 
     # the robot moves and sees the sticker change: the page shows the new judgments and routes
-    seen = robot.request("POST", f"/v1/missions/{mid}/observations", token=ROBOT,
-                         json={"key": "p1", "at": "front_left",
-                               "regions": {"sticker": {"text": "The sticker is peeling and slippery."}}})
+    seen = robot.request(
+        "POST",
+        f"/v1/missions/{mid}/observations",
+        token=ROBOT,
+        json={
+            "key": "p1",
+            "at": "front_left",
+            "regions": {"sticker": {"text": "The sticker is peeling and slippery."}},
+        },
+    )
     assert seen.status_code == 200, seen.text
     update = seen.json()["update"]
     assert update["judgments"], "the changed region was judged again"
