@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from cors.benchmark.errors import BenchmarkError, join_problems
-from cors.kinds import COMMON_PROP_KEYS, PROPS
+from cors.kinds import PROPS, placement_problem, prop_keys
 from cors.maps.files import read_data, schema_problems
 
 JUDGMENT_WORDS = (
@@ -94,9 +94,13 @@ def prop_problems(where: str, prop: Any) -> list[str]:
         return [f"{where}: unknown prop kind {kind!r}; known kinds: {', '.join(PROPS)}"]
     keys = PROPS[kind].keys
     problems = []
-    extra = set(prop) - set(COMMON_PROP_KEYS) - set(keys)
+    taken = prop_keys(kind)
+    extra = set(prop) - set(taken)
     if extra:
-        problems.append(f"{where} ({kind}): unknown key(s) {', '.join(sorted(extra))}")
+        problems.append(
+            f"{where} ({kind}): unknown key(s) {', '.join(sorted(extra))}; "
+            f"a {kind} takes {', '.join(taken)}"
+        )
     for key, allowed in keys.items():
         if key not in prop or allowed is None:
             continue
@@ -107,8 +111,11 @@ def prop_problems(where: str, prop: Any) -> list[str]:
 
 
 def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]:
-    """The situations of a parsed ``situations.yaml``; :class:`BenchmarkError` lists every problem."""
-    problems = schema_problems(data, "situations")  # the shape (cors/schemas/situations.schema.json)
+    """The situations of a parsed ``situations.yaml``; :class:`BenchmarkError` lists every
+    problem."""
+    problems = schema_problems(
+        data, "situations"
+    )  # the shape (cors/schemas/situations.schema.json)
     if problems:
         raise BenchmarkError(join_problems(source, problems))
     if data["env"] != env_id:
@@ -120,10 +127,14 @@ def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]
         bad = judgment_words_in(desc)
         if bad:
             problems.append(
-                f"{where}: the description passes judgment ({', '.join(bad)}); describe what is seen"
+                f"{where}: the description passes judgment ({', '.join(bad)}); "
+                "describe what is seen"
             )
         for i, prop in enumerate(spec["props"]):
             problems += prop_problems(f"{where} props[{i}]", prop)
+            placing = placement_problem(prop, i)
+            if placing is not None:
+                problems.append(f"{where} props[{i}] ({prop['kind']}): {placing}")
         facts = spec.get("facts") or []
         problems += fact_problems(where, facts, len(spec["props"]))
         out[str(sid)] = Situation(
@@ -143,7 +154,6 @@ def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]
     if problems:
         raise BenchmarkError(join_problems(source, problems))
     return out
-
 
 
 def load_catalogue(path: str | Path, env_id: str) -> dict[str, Situation]:

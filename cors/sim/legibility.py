@@ -62,7 +62,9 @@ def read(face: TextFace, camera: Camera) -> Reading:
     # Image rows grow downwards: an upright, unmirrored text has its up vector at negative
     # rows when its baseline runs along +x, so the cross product is negative.
     cross = du[0] * dv[1] - du[1] * dv[0]
-    return Reading(bool(inside), bool(abs(angle) < MAX_TILT), bool(cross >= 0), float(np.hypot(*dv)))
+    return Reading(
+        bool(inside), bool(abs(angle) < MAX_TILT), bool(cross >= 0), float(np.hypot(*dv))
+    )
 
 
 def best_reading(
@@ -107,6 +109,8 @@ def turn_to_read(
         faces = faces_of(prop, i)
         if not faces or any(best_reading(f, cameras) for f in faces):
             continue
+        if prop.get("kind") == "wall_sign" and prop.get("mount") == "wall":
+            continue  # turned, it would hang on another wall (cors.sim.fitting)
         key = "rotation"
         base = float(prop.get(key, 0.0) or 0.0)
         best: tuple[float, dict[str, Any]] | None = None
