@@ -7,6 +7,7 @@ import random
 import numpy as np
 
 from cors.benchmark.bootstrap import cluster_interval, outcome_fraction, pairs_fraction
+from tests.benchmark.records import record
 
 
 def records(pattern, scenarios=9, pairs=10, per_pair=5, env="e"):
@@ -14,8 +15,8 @@ def records(pattern, scenarios=9, pairs=10, per_pair=5, env="e"):
     for s in range(scenarios):
         for p in range(pairs):
             for i in range(per_pair):
-                out.append({"id": f"{env}/s{s}/p{p:02d}/i{i}", "env": env, "scenario": f"s{s}", "pair": p,
-                            "outcome": {"behavior_match": pattern(s, p, i)}})
+                out.append(record(env=env, scenario=f"s{s}", pair=p, bm=pattern(s, p, i),
+                                  id=f"{env}/s{s}/p{p:02d}/i{i}"))
     return out
 
 
@@ -29,7 +30,7 @@ def test_a_constant_outcome_has_a_degenerate_interval():
 def test_the_interval_contains_the_estimate_and_is_seeded():
     recs = records(lambda s, p, i: (s + p) % 3 == 0)
     lo, hi = cluster_interval(recs, BM, seed=1)
-    est = 100 * sum(r["outcome"]["behavior_match"] for r in recs) / len(recs)
+    est = 100 * sum(r.outcome.behavior_match for r in recs) / len(recs)
     assert lo <= est <= hi
     assert cluster_interval(recs, BM, seed=1) == (lo, hi)
 
