@@ -26,10 +26,18 @@ from cors.planners.registry import planner_spec
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--problems", help="a problem-set file (default: the shipped one)")
-    parser.add_argument("--m", type=int, nargs="+", default=[3], help="numbers of candidates (default 3, the paper's)")
+    parser.add_argument(
+        "--m",
+        type=int,
+        nargs="+",
+        default=[3],
+        help="numbers of candidates (default 3, the paper's)",
+    )
     args = parser.parse_args()
     ps = load_problem_set(args.problems)
-    print(f"problem set {ps.version}: {len(ps.problems)} problems in {len(ps.environments)} environments")
+    print(
+        f"problem set {ps.version}: {len(ps.problems)} problems in {len(ps.environments)} environments"
+    )
     envs = sorted({p.env for p in ps.problems})
     for m in args.m:
         planner = CandidateSelection(None, m=m)  # type: ignore[arg-type]  # candidates need no judge
@@ -43,7 +51,10 @@ def main() -> None:
             except NoRoute:
                 routes = []
             for p in group:  # the candidates depend on the map and endpoints, not the instruction
-                want = (crossed(p.reference_route), is_detour(p.reference_route.length, p.shortest_length))
+                want = (
+                    crossed(p.reference_route),
+                    is_detour(p.reference_route.length, p.shortest_length),
+                )
                 got = {(crossed(r), is_detour(r.length, p.shortest_length)) for r in routes}
                 hits[p.env] += want in got
                 total[p.env] += 1
@@ -52,8 +63,11 @@ def main() -> None:
         cells = [f"{env} {100 * hits[env] / total[env]:5.1f} %" for env in envs]
         pooled = 100 * sum(hits.values()) / sum(total.values())
         mean = sum(shown.values()) / sum(total.values())
-        print(f"{planner_spec(planner.name).label} (m = {m}): best behaviour match  " + "  ".join(cells)
-              + f"  all {pooled:5.1f} %  ({mean:.2f} candidates per problem, {seconds:.1f} s)")
+        print(
+            f"{planner_spec(planner.name).label} (m = {m}): best behaviour match  "
+            + "  ".join(cells)
+            + f"  all {pooled:5.1f} %  ({mean:.2f} candidates per problem, {seconds:.1f} s)"
+        )
 
 
 if __name__ == "__main__":

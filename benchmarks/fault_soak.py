@@ -35,9 +35,30 @@ KEY = "sk-soak-planted-0123456789SECRET"
 
 def command(args, server, cache: Path, out: Path) -> list[str]:
     return [
-        sys.executable, "-m", "cors.cli", "bench", "run", "--planners", args.planners, "--envs", args.env, "-q",
-        "--model", "anthropic:claude-haiku-4-5", "--base-url", server.url, "--cache", str(cache), "--out", str(out),
-        "--retry-delay", str(args.retry_delay), "--retry-pause", str(args.retry_pause), "--jobs", str(args.jobs),
+        sys.executable,
+        "-m",
+        "cors.cli",
+        "bench",
+        "run",
+        "--planners",
+        args.planners,
+        "--envs",
+        args.env,
+        "-q",
+        "--model",
+        "anthropic:claude-haiku-4-5",
+        "--base-url",
+        server.url,
+        "--cache",
+        str(cache),
+        "--out",
+        str(out),
+        "--retry-delay",
+        str(args.retry_delay),
+        "--retry-pause",
+        str(args.retry_pause),
+        "--jobs",
+        str(args.jobs),
     ]
 
 
@@ -57,7 +78,10 @@ def unusable(cache: Path, schemas: list[dict]) -> tuple[int, int]:
 
     import jsonschema
 
-    validators = [jsonschema.Draft202012Validator(s) for s in {json.dumps(s, sort_keys=True): s for s in schemas}.values()]
+    validators = [
+        jsonschema.Draft202012Validator(s)
+        for s in {json.dumps(s, sort_keys=True): s for s in schemas}.values()
+    ]
     db = sqlite3.connect(cache)
     rows = [json.loads(r[0]) for r in db.execute("SELECT response FROM responses")]
     db.close()
@@ -76,12 +100,21 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--env", default="restaurant")
     parser.add_argument("--planners", default="cors,absolute,direct,candidates")
-    parser.add_argument("--rate", type=float, default=0.3, help="fraction of requests answered 429/529/500")
+    parser.add_argument(
+        "--rate", type=float, default=0.3, help="fraction of requests answered 429/529/500"
+    )
     parser.add_argument("--truncate-every", type=int, default=7)
     parser.add_argument("--non-json-every", type=int, default=0)
     parser.add_argument("--retry-after-ms", type=int, default=1)
-    parser.add_argument("--retry-delay", type=float, default=0.05, help="backoff base seconds (cors bench run --retry-delay)")
-    parser.add_argument("--retry-pause", type=float, default=1.0, help="cors bench run --retry-pause")
+    parser.add_argument(
+        "--retry-delay",
+        type=float,
+        default=0.05,
+        help="backoff base seconds (cors bench run --retry-delay)",
+    )
+    parser.add_argument(
+        "--retry-pause", type=float, default=1.0, help="cors bench run --retry-pause"
+    )
     parser.add_argument("--jobs", type=int, default=8)
     parser.add_argument("--max-invocations", type=int, default=5)
     parser.add_argument("--seed", type=int, default=0)
@@ -94,12 +127,20 @@ def main() -> None:
     total = per_planner * len(args.planners.split(","))
     server = FakeServer().start()
     server.handler = anthropic_handler
-    server.faults = Faults(rate=args.rate, retry_after_ms=args.retry_after_ms, truncate_every=args.truncate_every,
-                           non_json_every=args.non_json_every, seed=args.seed)
+    server.faults = Faults(
+        rate=args.rate,
+        retry_after_ms=args.retry_after_ms,
+        truncate_every=args.truncate_every,
+        non_json_every=args.non_json_every,
+        seed=args.seed,
+    )
     tmp = Path(tempfile.mkdtemp(prefix="cors-fault-soak-"))
     cache, out = tmp / "cache.sqlite", tmp / "run"
-    print(f"fault soak: {args.env}, {args.planners} ({total} records), {args.rate:.0%} of requests 429/529/500, "
-          f"every {args.truncate_every}th answer truncated" + (f", every {args.non_json_every}th not JSON" if args.non_json_every else ""))
+    print(
+        f"fault soak: {args.env}, {args.planners} ({total} records), {args.rate:.0%} of requests 429/529/500, "
+        f"every {args.truncate_every}th answer truncated"
+        + (f", every {args.non_json_every}th not JSON" if args.non_json_every else "")
+    )
     for i in range(1, args.max_invocations + 1):
         before, injected = len(server.requests), dict(server.faults.injected)
         t0 = time.perf_counter()
@@ -108,15 +149,21 @@ def main() -> None:
         current = {(r["planner"], r["id"]): r for r in records(out)}
         done = sum(r["status"] != "error" for r in current.values())
         met = {k: server.faults.injected[k] - injected[k] for k in injected}
-        print(f"  invocation {i}: exit {result.returncode}, completed {done}/{total} = {done / total:.2%} "
-              f"in {seconds:.0f} s; {len(server.requests) - before} requests sent, faults met: "
-              f"{met['status']} statuses, {met['truncated']} truncated, {met['non_json']} not JSON")
+        print(
+            f"  invocation {i}: exit {result.returncode}, completed {done}/{total} = {done / total:.2%} "
+            f"in {seconds:.0f} s; {len(server.requests) - before} requests sent, faults met: "
+            f"{met['status']} statuses, {met['truncated']} truncated, {met['non_json']} not JSON"
+        )
         if result.returncode not in (0, 3):
             print("    " + (result.stderr.strip().splitlines() or ["(no message)"])[-1])
             break
         if result.returncode == 0:
             break
-    schemas = [request_schema(s.body) for s in server.requests if isinstance(s.body, dict) and s.body.get("messages")]
+    schemas = [
+        request_schema(s.body)
+        for s in server.requests
+        if isinstance(s.body, dict) and s.body.get("messages")
+    ]
     bad, entries = unusable(cache, schemas)
     print(f"  cache: {bad} unusable entries of {entries}")
     lines = records(out)
@@ -128,24 +175,34 @@ def main() -> None:
     server.faults = None
     before = len(server.requests)
     again = run(command(args, server, cache, tmp / "again"))
-    print(f"  rerun into a new --out on the same cache: exit {again.returncode}, "
-          f"{len(server.requests) - before} requests sent (the questions whose answers stayed unusable "
-          "through every ask: a fallback for that run only, asked again now)")
+    print(
+        f"  rerun into a new --out on the same cache: exit {again.returncode}, "
+        f"{len(server.requests) - before} requests sent (the questions whose answers stayed unusable "
+        "through every ask: a fallback for that run only, asked again now)"
+    )
 
     # two identical runs 0.3 s apart on one new --out
     both = tmp / "both"
     env = {**os.environ, "ANTHROPIC_API_KEY": KEY, "PYTHONPATH": str(ROOT)}
-    first = subprocess.Popen(command(args, server, cache, both), env=env, cwd=ROOT,
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    first = subprocess.Popen(
+        command(args, server, cache, both),
+        env=env,
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     time.sleep(0.3)
     t0 = time.perf_counter()
     second = run(command(args, server, cache, both))
     stopped = time.perf_counter() - t0
     first.communicate()
     keys = [(r["planner"], r["id"]) for r in records(both)]
-    print(f"  two runs 0.3 s apart on one --out: first exit {first.returncode}, second exit {second.returncode} "
-          f"after {stopped:.1f} s ({(second.stderr.strip().splitlines() or [''])[-1][:120]}); "
-          f"{len(keys)} lines, {len(keys) - len(set(keys))} duplicates")
+    print(
+        f"  two runs 0.3 s apart on one --out: first exit {first.returncode}, second exit {second.returncode} "
+        f"after {stopped:.1f} s ({(second.stderr.strip().splitlines() or [''])[-1][:120]}); "
+        f"{len(keys)} lines, {len(keys) - len(set(keys))} duplicates"
+    )
     server.stop()
 
 

@@ -44,7 +44,9 @@ def main() -> None:
         for p in problems:
             planner.candidates(p)
 
-    print(f"candidates of {len(problems)} {args.env} problems, per problem: {cpu(per_problem, 1):.2f} s CPU")
+    print(
+        f"candidates of {len(problems)} {args.env} problems, per problem: {cpu(per_problem, 1):.2f} s CPU"
+    )
     print(f"  through one CandidateSelection: {cpu(one_planner, 1):.2f} s CPU")
 
 

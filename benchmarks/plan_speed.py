@@ -20,7 +20,9 @@ from cors.planners import make_planner
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=3, help="runs per planner; the best is reported")
+    parser.add_argument(
+        "--repeat", type=int, default=3, help="runs per planner; the best is reported"
+    )
     args = parser.parse_args()
     t0 = time.perf_counter()
     ps = load_problem_set()
@@ -38,8 +40,10 @@ def main() -> None:
         if results and results[0].judgments:
             rounds = [r.rounds for r in results]
             questions = [len(r.judgments) for r in results]
-            line += (f"  sort: {statistics.mean(rounds):.2f} rounds (max {max(rounds)}), "
-                     f"{statistics.mean(questions):.2f} questions per problem (max {max(questions)})")
+            line += (
+                f"  sort: {statistics.mean(rounds):.2f} rounds (max {max(rounds)}), "
+                f"{statistics.mean(questions):.2f} questions per problem (max {max(questions)})"
+            )
         print(line)
 
 

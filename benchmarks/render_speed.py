@@ -17,8 +17,8 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from cors.sim.batch import RegionJob, render_jobs
 from cors.benchmark.renders import BENCHMARK_ENVS, from_benchmark
+from cors.sim.batch import RegionJob, render_jobs
 from cors.sim.sources import from_files
 
 

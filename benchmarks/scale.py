@@ -61,7 +61,9 @@ def scalar_graph(tmap: TopologicalMap) -> csr_matrix:
     n = len(tmap.places)
     a = tmap.arrays  # the map's own arrays: the very same graph
     u, v, d = a.edge_u, a.edge_v, a.length
-    return csr_matrix((np.concatenate([d, d]), (np.concatenate([u, v]), np.concatenate([v, u]))), shape=(n, n))
+    return csr_matrix(
+        (np.concatenate([d, d]), (np.concatenate([u, v]), np.concatenate([v, u]))), shape=(n, n)
+    )
 
 
 def scipy_dijkstra(graph: csr_matrix, tmap: TopologicalMap, start) -> float:
@@ -110,7 +112,9 @@ def one(places_wanted: int, pairs: int, seed: int, repeat: int) -> None:
                     "scipy_dijkstra_s": round(d, 4),
                     "ratio": round(s / d, 2),
                     "build_plus_search_s": round(build_s + s, 3),
-                    "peak_rss_gb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20, 3),
+                    "peak_rss_gb": round(
+                        resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20, 3
+                    ),
                     "route_places": len(first.places) if first else None,
                 }
             ),
@@ -120,17 +124,30 @@ def one(places_wanted: int, pairs: int, seed: int, repeat: int) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--places", default="10000,100000,1000000", help="grid sizes, comma-separated")
+    parser.add_argument(
+        "--places", default="10000,100000,1000000", help="grid sizes, comma-separated"
+    )
     parser.add_argument("--pairs", type=int, default=3, help="random start/goal pairs per size")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--repeat", type=int, default=2, help="runs of each timing; the best is kept")
+    parser.add_argument(
+        "--repeat", type=int, default=2, help="runs of each timing; the best is kept"
+    )
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # run one size in this process
     args = parser.parse_args()
     if args.one:
         one(args.one, args.pairs, args.seed, args.repeat)
         return
     for n in (int(float(x)) for x in args.places.split(",")):
-        cmd = [sys.executable, __file__, "--one", str(n), "--pairs", str(args.pairs), "--seed", str(args.seed)]
+        cmd = [
+            sys.executable,
+            __file__,
+            "--one",
+            str(n),
+            "--pairs",
+            str(args.pairs),
+            "--seed",
+            str(args.seed),
+        ]
         cmd += ["--repeat", str(args.repeat)]
         subprocess.run(cmd, check=True)
 

@@ -86,7 +86,10 @@ def cluster_interval(
     den_total = np.zeros(reps)
     for env in sorted(tree):
         scenarios = [tree[env][s] for s in sorted(tree[env])]
-        arrays = [np.array([cell for _, cell in sorted(sc.items(), key=lambda kv: str(kv[0]))]) for sc in scenarios]
+        arrays = [
+            np.array([cell for _, cell in sorted(sc.items(), key=lambda kv: str(kv[0]))])
+            for sc in scenarios
+        ]
         n = len(arrays)
         drawn = rng.integers(0, n, size=(reps, n))
         for k in range(n):
@@ -105,4 +108,6 @@ def cluster_interval(
         return None
     alpha = (1.0 - level) / 2.0
     lo, hi = np.nanquantile(rates, [alpha, 1.0 - alpha])
-    return Interval(round(100.0 * float(lo), 1), round(100.0 * float(hi), 1), reps=reps, dropped=dropped)
+    return Interval(
+        round(100.0 * float(lo), 1), round(100.0 * float(hi), 1), reps=reps, dropped=dropped
+    )

@@ -493,7 +493,9 @@ def rho_from_records(records: Iterable[Record]) -> dict[str, dict[str, list[floa
         which = (
             "detour_right"
             if short.detour_right
-            else "no_detour_right" if short.scenario_number in (2, 9) else None
+            else "no_detour_right"
+            if short.scenario_number in (2, 9)
+            else None
         )
         detour = got.get("reference" if which == "detour_right" else "uniform")
         inside = sum((short.inside or {}).values())

@@ -42,7 +42,9 @@ def render_region_images(environment: Any, scenario: Any) -> dict[str, list[byte
         from cors.sim.render import png_bytes
         from cors.sim.scene import Scene
     except ImportError as exc:
-        raise DescriberError(f"describing images needs the simulator: {install_hint('sim')} ({exc})") from None
+        raise DescriberError(
+            f"describing images needs the simulator: {install_hint('sim')} ({exc})"
+        ) from None
     scene = Scene.from_floorplan(environment.floorplan, source=environment.id)
     out: dict[str, list[bytes]] = {}
     for rid, region in scenario.regions.items():
@@ -61,10 +63,12 @@ def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list
         regions = _listed_regions(d, scenario_id)
         if regions:
             return _region_images(d, regions)
-    where = (dirs[0] / INDEX if len(dirs) == 1
-             else f"{images_dir} (in {len(dirs)} render directories)")
+    where = (
+        dirs[0] / INDEX if len(dirs) == 1 else f"{images_dir} (in {len(dirs)} render directories)"
+    )
     raise DescriberError(
-        f"{where} has no images of scenario {scenario_id}; render it with cors render")
+        f"{where} has no images of scenario {scenario_id}; render it with cors render"
+    )
 
 
 def _listed_regions(images_dir: Path, scenario_id: str) -> Mapping[str, Any] | None:
@@ -117,7 +121,9 @@ def save_region_images(out_dir: Path, scenario_id: str, images: Mapping[str, lis
         tmp.write_text(json.dumps(index, indent=1, sort_keys=True) + "\n", "utf-8")
         tmp.replace(index_path)
     except OSError as exc:
-        raise DescriberError(f"cannot keep the rendered images in {out_dir}: {exc.strerror or exc}") from None
+        raise DescriberError(
+            f"cannot keep the rendered images in {out_dir}: {exc.strerror or exc}"
+        ) from None
 
 
 def _safe(name: str) -> str:
@@ -128,8 +134,15 @@ def _safe(name: str) -> str:
 class Describer:
     """The runner's describe hook: replaces each problem's texts with the VLM's descriptions."""
 
-    def __init__(self, judge: Any, problem_set: Any, *, images_dir: Path | None = None, name: str = "",
-                 save_dir: Path | None = None):
+    def __init__(
+        self,
+        judge: Any,
+        problem_set: Any,
+        *,
+        images_dir: Path | None = None,
+        name: str = "",
+        save_dir: Path | None = None,
+    ):
         self.judge = judge
         self.problem_set = problem_set
         self.images_dir = images_dir
@@ -166,7 +179,9 @@ class Describer:
             images = self._images[scenario.id] = await self._images_of(bench_problem)
         regions = list(images)
         # every region is asked before any outcome counts, so a batch round collects them all
-        answers = await asyncio.gather(*(self.judge.describe(images[r]) for r in regions), return_exceptions=True)
+        answers = await asyncio.gather(
+            *(self.judge.describe(images[r]) for r in regions), return_exceptions=True
+        )
         for answer in answers:
             if isinstance(answer, Deferred):
                 raise answer
@@ -199,8 +214,16 @@ def _deferred(future: asyncio.Future) -> bool:
     return future.done() and (future.cancelled() or isinstance(future.exception(), Deferred))
 
 
-def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Path | None = None,
-                   base_url: str | None = None, save_dir: Path | None = None, spend: Any = None) -> Describer:
+def make_describer(
+    spec: str,
+    options: Any,
+    problem_set: Any,
+    *,
+    images_dir: Path | None = None,
+    base_url: str | None = None,
+    save_dir: Path | None = None,
+    spend: Any = None,
+) -> Describer:
     """A describer over the VLM ``spec``, with the run's cache and limits (``options``).
 
     ``spend`` is the run's :class:`~cors.models.SpendCap` (the lineup's), shared with the

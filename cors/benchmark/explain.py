@@ -60,6 +60,8 @@ BINS: tuple[tuple[str, float, float], ...] = (
     ("never", 20.0, math.inf),
 )
 """The histogram's bins: each band split in steps, each gap one bin of its own."""
+
+
 def condition_of(problem: str) -> str:
     """A pair's problem without its numbers ("the reference detour is too small (condition
     b)"), so that pairs failing the same condition count together."""
@@ -169,7 +171,9 @@ def explain_build(root: str | Path | None = None, version: str | None = None) ->
             all_pairs = [(s, g) for s in places for g in places if s != g]
             for group in pb.pair_groups(env.scenarios):
                 failures: dict[str, Counter[str]] = {scn.id: Counter() for scn in group}
-                passing: list[tuple[Place, Place]] = []  # every pair, not only those a passing group's choice looked at
+                passing: list[
+                    tuple[Place, Place]
+                ] = []  # every pair, not only those a passing group's choice looked at
                 for s, g in all_pairs:
                     ok = True
                     for scn in group:
@@ -179,13 +183,20 @@ def explain_build(root: str | Path | None = None, version: str | None = None) ->
                     if ok:
                         passing.append((s, g))
                 choice = pb.choose_group(
-                    group, env.map.places, manifest.seed, manifest.version, report.bands, caps,
+                    group,
+                    env.map.places,
+                    manifest.seed,
+                    manifest.version,
+                    report.bands,
+                    caps,
                     check,
                 )
                 grp = GroupReport(choice, [], passing=passing)
                 for scn in group:
                     cands = candidates(scn, passing) if manifest.version != "v1" else []
-                    grp.scenarios.append(ScenarioReport(scn, failures[scn.id], cands, choice.chosen))
+                    grp.scenarios.append(
+                        ScenarioReport(scn, failures[scn.id], cands, choice.chosen)
+                    )
                     pairs[scn.id] = choice.chosen
                 if not choice.complete:
                     grp.failure = pb.failure_message(
@@ -282,7 +293,11 @@ def _scenario_text(sr: ScenarioReport, choice, env: EnvReport, rules: str) -> li
     lines.append(
         "      in bands: "
         + ", ".join(f"{k} {n}" for k, n in bc.items())
-        + (f" ({spans} of the refused span a band edge over their shortest routes)" if spans else "")
+        + (
+            f" ({spans} of the refused span a band edge over their shortest routes)"
+            if spans
+            else ""
+        )
     )
     chosen: Counter[str] = Counter()
     by_pair = {c.pair: c for c in cands}

@@ -30,14 +30,17 @@ def _pyplot():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
-        raise FigureError(
-            f"figures need matplotlib: {install_hint('plot')}"
-        ) from None
+        raise FigureError(f"figures need matplotlib: {install_hint('plot')}") from None
     return plt
 
 
-def problem_type_figure(records: Sequence[Record], out: str | Path,
-                        labels: Mapping[str, str] | None = None, *, note: str = "") -> Path:
+def problem_type_figure(
+    records: Sequence[Record],
+    out: str | Path,
+    labels: Mapping[str, str] | None = None,
+    *,
+    note: str = "",
+) -> Path:
     """Fig. 4: behaviour match by problem type (panels) and abstraction level (x), one
     marker per planner; at ``base`` the marker is the mean of the phrasings, the bar their range.
     ``note`` (e.g. a partial run's "partial: 135 of 1350 problems") is printed above."""
@@ -48,7 +51,9 @@ def problem_type_figure(records: Sequence[Record], out: str | Path,
     names = {**registry.labels(), **(labels or {})}
     planners = ordered_planners(list(data))
     types = [t for t in TYPES if any((t, lv) in data[p] for p in planners for lv in LEVELS)]
-    fig, axes = plt.subplots(1, len(types), figsize=(3.2 * len(types), 3.2), sharey=True, squeeze=False)
+    fig, axes = plt.subplots(
+        1, len(types), figsize=(3.2 * len(types), 3.2), sharey=True, squeeze=False
+    )
     width = 0.6 / max(1, len(planners))
     for ax, t in zip(axes[0], types):
         for k, planner in enumerate(planners):
@@ -62,8 +67,17 @@ def problem_type_figure(records: Sequence[Record], out: str | Path,
                 # the bar runs from the lowest phrasing to the highest, around the mean
                 lo.append(max(0.0, cell["mean"] - cell["min"]))
                 hi.append(max(0.0, cell["max"] - cell["mean"]))
-            ax.errorbar(xs, ys, yerr=[lo, hi], fmt=MARKERS[k % len(MARKERS)], color=COLORS[k % len(COLORS)],
-                        capsize=2, markersize=5, linewidth=1, label=names.get(planner, planner))
+            ax.errorbar(
+                xs,
+                ys,
+                yerr=[lo, hi],
+                fmt=MARKERS[k % len(MARKERS)],
+                color=COLORS[k % len(COLORS)],
+                capsize=2,
+                markersize=5,
+                linewidth=1,
+                label=names.get(planner, planner),
+            )
         ax.set_title(TYPE_LABELS.get(t, t), fontsize=10)
         ax.set_xticks(range(len(LEVELS)), LEVELS)
         ax.set_ylim(-5, 105)
@@ -95,9 +109,15 @@ def _metadata(out: Path) -> dict[str, Any]:
     return {}
 
 
-def case_figure(records: Sequence[Record], problem_set: Any, problem_id: str, out: str | Path,
-                *, labels: Mapping[str, str] | None = None,
-                images: Mapping[str, Sequence[str | Path]] | None = None) -> Path:
+def case_figure(
+    records: Sequence[Record],
+    problem_set: Any,
+    problem_id: str,
+    out: str | Path,
+    *,
+    labels: Mapping[str, str] | None = None,
+    images: Mapping[str, Sequence[str | Path]] | None = None,
+) -> Path:
     """Fig. 5 style, written to ``out``: see :func:`draw_case`."""
     plt = _pyplot()
     fig = draw_case(records, problem_set, problem_id, labels=labels, images=images)
@@ -110,7 +130,10 @@ def case_figure(records: Sequence[Record], problem_set: Any, problem_id: str, ou
 
 def region_names(scenario: Any) -> dict[str, str]:
     """region id → ``"1 spill (spilled fluid)"``: its number in the figure, id and situation."""
-    situations = {rid: getattr(r, "situation_id", "") for rid, r in (getattr(scenario, "regions", None) or {}).items()}
+    situations = {
+        rid: getattr(r, "situation_id", "")
+        for rid, r in (getattr(scenario, "regions", None) or {}).items()
+    }
     out = {}
     for i, rid in enumerate(scenario.map.regions, 1):
         situation = situations.get(rid, "").replace("_", " ")
@@ -118,9 +141,14 @@ def region_names(scenario: Any) -> dict[str, str]:
     return out
 
 
-def draw_case(records: Sequence[Record], problem_set: Any, problem_id: str,
-              *, labels: Mapping[str, str] | None = None,
-              images: Mapping[str, Sequence[str | Path]] | None = None) -> Any:
+def draw_case(
+    records: Sequence[Record],
+    problem_set: Any,
+    problem_id: str,
+    *,
+    labels: Mapping[str, str] | None = None,
+    images: Mapping[str, Sequence[str | Path]] | None = None,
+) -> Any:
     """One problem's map with each planner's route (offset where they coincide; CoRS on
     the map's own geometry), start ▲ and goal ★, its regions numbered and named on the map
     (red for critical), the ranking CoRS returned, a legend beneath the map, and each
@@ -147,12 +175,24 @@ def draw_case(records: Sequence[Record], problem_set: Any, problem_id: str,
     ax.set_xticks([])
     ax.set_yticks([])
     # the legend sits beneath the map, never on it
-    fig.legend(handles=handles, loc="upper center",
-               bbox_to_anchor=(0.5, layout.y_map - 0.01 / layout.height), ncol=3, fontsize=7,
-               frameon=False)
+    fig.legend(
+        handles=handles,
+        loc="upper center",
+        bbox_to_anchor=(0.5, layout.y_map - 0.01 / layout.height),
+        ncol=3,
+        fontsize=7,
+        frameon=False,
+    )
     if not n_img:  # no image titles to name the regions: a key beneath the legend
-        fig.text(0.5, 0.02, "Regions: " + "; ".join(named[rid] for rid, _ in regions), ha="center",
-                 va="bottom", fontsize=7, wrap=True)
+        fig.text(
+            0.5,
+            0.02,
+            "Regions: " + "; ".join(named[rid] for rid, _ in regions),
+            ha="center",
+            va="bottom",
+            fontsize=7,
+            wrap=True,
+        )
     ax.set_title(_case_title(problem_id, problem.instruction, mine), fontsize=8)
     if n_img:
         shown = [(rid, region_images[rid][0]) for rid, _ in regions if region_images[rid]]
@@ -160,8 +200,9 @@ def draw_case(records: Sequence[Record], problem_set: Any, problem_id: str,
     return fig
 
 
-def _case_records(records: Sequence[Record], problem_set: Any,
-                  problem_id: str) -> tuple[Any, dict[str, Record]]:
+def _case_records(
+    records: Sequence[Record], problem_set: Any, problem_id: str
+) -> tuple[Any, dict[str, Record]]:
     """The problem and each planner's record of it (or of its pair); :class:`FigureError` if
     the benchmark has no such problem or the records none of it."""
     problem = next((p for p in problem_set.problems if p.id == problem_id), None)
@@ -204,8 +245,11 @@ def _draw_floor(ax: Any, environment: Any, tmap: Any, blocked: Sequence[tuple[An
 
     for item in (getattr(environment, "floorplan", None) or {}).get("furniture", []) or []:
         x0, y0, x1, y1 = item["rect"]
-        ax.add_patch(Rectangle((min(x0, x1), min(y0, y1)), abs(x1 - x0), abs(y1 - y0),
-                               color="#d7d2c8", zorder=0))
+        ax.add_patch(
+            Rectangle(
+                (min(x0, x1), min(y0, y1)), abs(x1 - x0), abs(y1 - y0), color="#d7d2c8", zorder=0
+            )
+        )
     for u, v, _ in tmap.edges():
         (x0, y0), (x1, y1) = tmap.position(u), tmap.position(v)
         ax.plot([x0, x1], [y0, y1], color="#c8c8c8", linewidth=0.8, zorder=1)
@@ -214,25 +258,46 @@ def _draw_floor(ax: Any, environment: Any, tmap: Any, blocked: Sequence[tuple[An
         ax.plot([x0, x1], [y0, y1], color="#c62828", linestyle="--", linewidth=1.2, zorder=1)
 
 
-def _draw_regions(ax: Any, regions: Sequence[tuple[str, Any]], critical: Any,
-                  named: Mapping[str, str]) -> None:
+def _draw_regions(
+    ax: Any, regions: Sequence[tuple[str, Any]], critical: Any, named: Mapping[str, str]
+) -> None:
     """Each region (red if critical), numbered and named just above it."""
     from matplotlib.patches import Polygon as MplPolygon
 
     for rid, reg in regions:
         crit = rid in critical
-        ax.add_patch(MplPolygon(list(reg.shape.exterior.coords), closed=True, alpha=0.4, zorder=2,
-                                color="#e53935" if crit else "#ffb300"))
+        ax.add_patch(
+            MplPolygon(
+                list(reg.shape.exterior.coords),
+                closed=True,
+                alpha=0.4,
+                zorder=2,
+                color="#e53935" if crit else "#ffb300",
+            )
+        )
         # the name just above the region, so it hides no route through it
         x0, _, x1, top = reg.shape.bounds
         number, _, _ = named[rid].partition(" ")
-        ax.text((x0 + x1) / 2, top + 0.15, f"{number} {rid}", ha="center", va="bottom",
-                fontsize=7.5, weight="bold", zorder=7,
-                bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8})
+        ax.text(
+            (x0 + x1) / 2,
+            top + 0.15,
+            f"{number} {rid}",
+            ha="center",
+            va="bottom",
+            fontsize=7.5,
+            weight="bold",
+            zorder=7,
+            bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8},
+        )
 
 
-def _draw_routes(ax: Any, tmap: Any, planners: Sequence[str], mine: Mapping[str, Record],
-                 names: Mapping[str, str]) -> list[Any]:
+def _draw_routes(
+    ax: Any,
+    tmap: Any,
+    planners: Sequence[str],
+    mine: Mapping[str, Record],
+    names: Mapping[str, str],
+) -> list[Any]:
     """Each planner's route, offset from the others' (CoRS on the map); the legend handles."""
     from matplotlib.lines import Line2D
 
@@ -242,14 +307,22 @@ def _draw_routes(ax: Any, tmap: Any, planners: Sequence[str], mine: Mapping[str,
         route = mine[planner].route
         label = names.get(planner, planner)
         if not route:
-            handles.append(Line2D([], [], color=COLORS[k % len(COLORS)], linestyle=":",
-                                  label=label + " (no route)"))
+            handles.append(
+                Line2D(
+                    [],
+                    [],
+                    color=COLORS[k % len(COLORS)],
+                    linestyle=":",
+                    label=label + " (no route)",
+                )
+            )
             continue
         off = 0.0 if planner == "cors" else step * (k - (len(planners) - 1) / 2)
         xs = [tmap.position(p)[0] + off for p in route]
         ys = [tmap.position(p)[1] + off for p in route]
-        (line,) = ax.plot(xs, ys, color=COLORS[k % len(COLORS)], linewidth=2.2, alpha=0.9, zorder=3,
-                          label=label)
+        (line,) = ax.plot(
+            xs, ys, color=COLORS[k % len(COLORS)], linewidth=2.2, alpha=0.9, zorder=3, label=label
+        )
         handles.append(line)
     return handles
 
@@ -284,12 +357,23 @@ def _case_title(problem_id: str, instruction: str, mine: Mapping[str, Record]) -
     return title
 
 
-def _draw_images(fig: Any, plt: Any, shown: Sequence[tuple[str, str | Path]],
-                 named: Mapping[str, str], layout: _CaseLayout) -> None:
+def _draw_images(
+    fig: Any,
+    plt: Any,
+    shown: Sequence[tuple[str, str | Path]],
+    named: Mapping[str, str],
+    layout: _CaseLayout,
+) -> None:
     """Each region's first image in a row beneath the legend, titled with its name."""
     for j, (rid, path) in enumerate(shown):
-        iax = fig.add_axes((0.05 + j * 0.9 / len(shown), 0.02, 0.9 / len(shown) - 0.02,
-                            (layout.img_h - 0.3) / layout.height))
+        iax = fig.add_axes(
+            (
+                0.05 + j * 0.9 / len(shown),
+                0.02,
+                0.9 / len(shown) - 0.02,
+                (layout.img_h - 0.3) / layout.height,
+            )
+        )
         try:
             iax.imshow(plt.imread(str(path)))
         except (OSError, ValueError, SyntaxError):

@@ -72,7 +72,9 @@ def floorplan_problems(data: Any) -> list[str]:
         return problems
     # What the schema cannot say: positive sizes, ordered rectangles, known kinds, unique ids.
     if min(data["size"]) <= 0 or max(data["size"]) > MAX_COORD:
-        problems.append(f"size must be [width, depth] in metres, each at most {MAX_COORD:g}, got {clip(data['size'])}")
+        problems.append(
+            f"size must be [width, depth] in metres, each at most {MAX_COORD:g}, got {clip(data['size'])}"
+        )
     ids: set[str] = set()
     for i, item in enumerate(data["furniture"]):
         where = f"furniture[{i}] ({item['id']})"
@@ -91,7 +93,9 @@ def floorplan_problems(data: Any) -> list[str]:
         ids.add(item["id"])
     for i, zone in enumerate(data["zones"]):
         if not _is_rect(zone["rect"]):
-            problems.append(f"zones[{i}] ({zone['id']}): rect must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1")
+            problems.append(
+                f"zones[{i}] ({zone['id']}): rect must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1"
+            )
     for i, aisle in enumerate(data["aisles"]):
         (x0, y0), (x1, y1) = aisle["from"], aisle["to"]
         if (x0 != x1) == (y0 != y1):

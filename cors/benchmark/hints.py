@@ -92,6 +92,7 @@ def candidates(scn: Scenario, pairs: list[tuple[Place, Place]]) -> list[Candidat
         out.append(Candidate((s, g), parts, parts.extra / most, parts.extra / least))
     return out
 
+
 @dataclass(frozen=True)
 class Hint:
     """What to change in a scenario so that enough of its group's pairs reach bands with room."""
@@ -254,13 +255,17 @@ def region_change(scns, cands, pairs, room: Counter, need: int) -> RegionChange 
                 top = MAX_CHANGE if sign > 0 else length - MIN_DEPTH
                 for k in range(1, int(top / GRID + 1e-9) + 1):
                     delta = sign * k * GRID
-                    if best is not None and k * GRID >= abs(best.size(best.new) - best.size(best.old)):
+                    if best is not None and k * GRID >= abs(
+                        best.size(best.new) - best.size(best.old)
+                    ):
                         break
                     new = _resized(reg.rect, axis, delta)
                     values = dict(base)
                     for s in holders:
                         for p in pairs:
-                            inside = fixed[s.id, p] + sum(clip_length(g, new) for g in near[s.id, p])
+                            inside = fixed[s.id, p] + sum(
+                                clip_length(g, new) for g in near[s.id, p]
+                            )
                             c = cands[s.id][p]
                             if inside <= 1e-6:
                                 values[s.id, p] = (math.inf, math.inf)  # then no ρ: no band
@@ -270,7 +275,12 @@ def region_change(scns, cands, pairs, room: Counter, need: int) -> RegionChange 
                     n = _fitting(scns, pairs, values, room, need)
                     if n >= need:
                         best = RegionChange(
-                            rid, reg.rect, new, axis, holders, n,
+                            rid,
+                            reg.rect,
+                            new,
+                            axis,
+                            holders,
+                            n,
                             _example(holders[0], pairs, cands, base, values, room),
                         )
                         break
@@ -436,10 +446,16 @@ def group_hints(choice, caps) -> list[Hint]:
             lead += f"every candidate pair has ρ ≤ {max(c.hi for c in mine):.2f}; "
         text = f"s{scn.number}: {lead}{head}: " + "; or ".join(steps)
         region = change if change is not None and change.scenarios[0] is scn else None
-        out.append(Hint(
-            scn, direction, count, text,
-            region.region if region else None, region.new if region else None,
-        ))
+        out.append(
+            Hint(
+                scn,
+                direction,
+                count,
+                text,
+                region.region if region else None,
+                region.new if region else None,
+            )
+        )
     return out
 
 

@@ -62,7 +62,9 @@ def judge_record(
     )
 
 
-def pair_agreement_counts(judgments: Sequence[Mapping[str, Any]], reference: Ranking) -> tuple[int, int]:
+def pair_agreement_counts(
+    judgments: Sequence[Mapping[str, Any]], reference: Ranking
+) -> tuple[int, int]:
     """(agreeing, total) over the ``compare`` judgments, against the reference ranking."""
     agree = total = 0
     level = reference.level
@@ -153,11 +155,15 @@ def type_level_scores(
     (``min <= mean <= max`` always: equal phrasings have their own value as the mean); a
     planner that reads no instruction has one value per type, shown at every level.
     """
-    acc: dict[str, dict[tuple[str, str, int], list[int]]] = defaultdict(lambda: defaultdict(lambda: [0, 0]))
+    acc: dict[str, dict[tuple[str, str, int], list[int]]] = defaultdict(
+        lambda: defaultdict(lambda: [0, 0])
+    )
     for r in records:
-        levels = [(r.level, r.phrasing)] if r.level else [
-            ("coarse", 1), ("base", 1), ("base", 2), ("base", 3), ("detailed", 1)
-        ]
+        levels = (
+            [(r.level, r.phrasing)]
+            if r.level
+            else [("coarse", 1), ("base", 1), ("base", 2), ("base", 3), ("detailed", 1)]
+        )
         for level, phrasing in levels:
             cell = acc[r.planner][(r.type, level, phrasing or 0)]
             cell[0] += bool(r.outcome and r.outcome.behavior_match)
@@ -167,7 +173,11 @@ def type_level_scores(
         out[planner] = {}
         for t in TYPES:
             for level in LEVELS:
-                values = [100.0 * c[0] / c[1] for (tt, lv, _), c in sorted(cells.items()) if tt == t and lv == level and c[1]]
+                values = [
+                    100.0 * c[0] / c[1]
+                    for (tt, lv, _), c in sorted(cells.items())
+                    if tt == t and lv == level and c[1]
+                ]
                 if values:
                     lo, hi = min(values), max(values)
                     # in [min, max] though the float mean of equal values may land an ulp above

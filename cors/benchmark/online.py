@@ -314,13 +314,24 @@ async def drive(
     if row.startswith("cors-"):
         judge = judge if judge is not None else reference_judge(problem)
         mission = Mission(
-            tmap, problem.start, problem.goal, problem.instruction, judge=judge, seed=seed,
-            texts=texts, scratch=row == "cors-scratch",
+            tmap,
+            problem.start,
+            problem.goal,
+            problem.instruction,
+            judge=judge,
+            seed=seed,
+            texts=texts,
+            scratch=row == "cors-scratch",
         )
     else:
         mission = Mission(
-            tmap, problem.start, problem.goal, problem.instruction,
-            planner=make_planner(row), seed=seed, texts=texts,
+            tmap,
+            problem.start,
+            problem.goal,
+            problem.instruction,
+            planner=make_planner(row),
+            seed=seed,
+            texts=texts,
         )
     first = await mission.start_plan()
     boxes = _changed_boxes(problem.initial, problem.final, problem.changed)

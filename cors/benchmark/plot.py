@@ -57,12 +57,29 @@ def _extent_arrow(ax, rect, axis: str, extent: float, colour: str) -> None:
     style = {"arrowstyle": "<->", "color": colour, "lw": 1.2}
     if axis == "y":
         ax.annotate("", (x1 + 0.35, y0), (x1 + 0.35, y1), arrowprops=style, zorder=6)
-        ax.text(x1 + 0.5, (y0 + y1) / 2, f"{extent:.1f} m", fontsize=7, color=colour,
-                rotation=90, va="center", ha="left", zorder=6)
+        ax.text(
+            x1 + 0.5,
+            (y0 + y1) / 2,
+            f"{extent:.1f} m",
+            fontsize=7,
+            color=colour,
+            rotation=90,
+            va="center",
+            ha="left",
+            zorder=6,
+        )
     else:
         ax.annotate("", (x0, y0 - 0.35), (x1, y0 - 0.35), arrowprops=style, zorder=6)
-        ax.text((x0 + x1) / 2, y0 - 0.5, f"{extent:.1f} m", fontsize=7, color=colour,
-                va="top", ha="center", zorder=6)
+        ax.text(
+            (x0 + x1) / 2,
+            y0 - 0.5,
+            f"{extent:.1f} m",
+            fontsize=7,
+            color=colour,
+            va="top",
+            ha="center",
+            zorder=6,
+        )
 
 
 def plot_scenario(env, scn, path: Path) -> None:

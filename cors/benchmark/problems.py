@@ -140,7 +140,9 @@ def find_manifest(version: str | None = None, data: str | Path | None = None) ->
     if version is None:
         return _read_manifest(root / MANIFEST)
     if version not in RULES:
-        raise BenchmarkError(f"unknown benchmark version {version!r}; choose one of {', '.join(RULES)}")
+        raise BenchmarkError(
+            f"unknown benchmark version {version!r}; choose one of {', '.join(RULES)}"
+        )
     found = [_read_manifest(p) for p in _manifest_files(root)]
     for m in found:
         if m.version == version:
@@ -625,9 +627,7 @@ def rho_summary(ps: ProblemSet) -> dict[str, dict[str, dict[str, float] | None]]
     return out
 
 
-def build_problem_set(
-    root: str | Path | None = None, version: str | None = None
-) -> ProblemSet:
+def build_problem_set(root: str | Path | None = None, version: str | None = None) -> ProblemSet:
     """Build the problem set of ``version`` from the data folder ``root`` (default: shipped),
     checking every condition of every pair under that version's rules."""
     manifest = find_manifest(version, root)
@@ -680,9 +680,13 @@ def load_problem_set(
     except FileNotFoundError:
         raise BenchmarkError(f"{path}: no such file; run '{build}' to create it") from None
     except RecursionError:
-        raise BenchmarkError(f"{path}: values nest too deeply, not a problem set; run '{build}'") from None
+        raise BenchmarkError(
+            f"{path}: values nest too deeply, not a problem set; run '{build}'"
+        ) from None
     except (OSError, ValueError) as exc:
-        raise BenchmarkError(f"{path}: cannot read the problem set ({clip_text(str(exc))})") from None
+        raise BenchmarkError(
+            f"{path}: cannot read the problem set ({clip_text(str(exc))})"
+        ) from None
     return _from_text(text, loaded, str(path), manifest, check, build)
 
 

@@ -51,8 +51,12 @@ class Reference:
     ranking: str
 
     def to_json(self) -> dict[str, Any]:
-        return {"crossed": list(self.crossed), "detour": self.detour, "length": self.length,
-                "ranking": self.ranking}
+        return {
+            "crossed": list(self.crossed),
+            "detour": self.detour,
+            "length": self.length,
+            "ranking": self.ranking,
+        }
 
     @classmethod
     def from_json(cls, data: Mapping[str, Any]) -> Reference:
@@ -68,9 +72,11 @@ class Outcome:
     over_conservatism: bool | None
 
     def to_json(self) -> dict[str, Any]:
-        return {"behavior_match": self.behavior_match,
-                "critical_violation": self.critical_violation,
-                "over_conservatism": self.over_conservatism}
+        return {
+            "behavior_match": self.behavior_match,
+            "critical_violation": self.critical_violation,
+            "over_conservatism": self.over_conservatism,
+        }
 
     @classmethod
     def from_json(cls, data: Mapping[str, Any]) -> Outcome:
@@ -135,9 +141,25 @@ class Pairs:
 
 
 # the fields of a result, written by every record but an error record, in this order
-_RESULT = ("scenario_number", "type", "condition", "level", "phrasing", "route", "length",
-           "inside", "crossed", "detour", "reference", "shortest_length", "critical",
-           "detour_right", "outcome", "trace", "seconds")
+_RESULT = (
+    "scenario_number",
+    "type",
+    "condition",
+    "level",
+    "phrasing",
+    "route",
+    "length",
+    "inside",
+    "crossed",
+    "detour",
+    "reference",
+    "shortest_length",
+    "critical",
+    "detour_right",
+    "outcome",
+    "trace",
+    "seconds",
+)
 
 
 @dataclass(frozen=True)
@@ -197,9 +219,16 @@ class Record:
         """The record as stored: a JSON object of ``record.schema.json``."""
         out: dict[str, Any] = {
             "record_version": self.record_version,
-            "id": self.id, "planner": self.planner, "benchmark": self.benchmark, "env": self.env,
-            "scenario": self.scenario, "pair": self.pair, "start": self.start, "goal": self.goal,
-            "status": str(self.status), "describer": self.describer,
+            "id": self.id,
+            "planner": self.planner,
+            "benchmark": self.benchmark,
+            "env": self.env,
+            "scenario": self.scenario,
+            "pair": self.pair,
+            "start": self.start,
+            "goal": self.goal,
+            "status": str(self.status),
+            "describer": self.describer,
         }
         if self.wall_seconds is not None:
             out["wall_seconds"] = self.wall_seconds
@@ -248,24 +277,41 @@ class Record:
     def _from_current(cls, d: Mapping[str, Any]) -> Record:
         status = Status(d["status"])
         ids: dict[str, Any] = {
-            "id": d["id"], "planner": d["planner"], "benchmark": d["benchmark"], "env": d["env"],
-            "scenario": d["scenario"], "pair": d["pair"], "start": d["start"], "goal": d["goal"],
-            "status": status, "wall_seconds": d.get("wall_seconds"), "describer": d["describer"],
-            "model": d.get("model"), "prompt_version": d.get("prompt_version"),
+            "id": d["id"],
+            "planner": d["planner"],
+            "benchmark": d["benchmark"],
+            "env": d["env"],
+            "scenario": d["scenario"],
+            "pair": d["pair"],
+            "start": d["start"],
+            "goal": d["goal"],
+            "status": status,
+            "wall_seconds": d.get("wall_seconds"),
+            "describer": d["describer"],
+            "model": d.get("model"),
+            "prompt_version": d.get("prompt_version"),
         }
         if status == Status.ERROR:
             return cls(**ids, error=d.get("error"))
         route, crossed, pairs, texts = d["route"], d["crossed"], d.get("pairs"), d.get("texts")
         return cls(
             **ids,
-            scenario_number=d.get("scenario_number"), type=d["type"], condition=d.get("condition"),
-            level=d["level"], phrasing=d["phrasing"],
+            scenario_number=d.get("scenario_number"),
+            type=d["type"],
+            condition=d.get("condition"),
+            level=d["level"],
+            phrasing=d["phrasing"],
             route=None if route is None else tuple(route),
-            length=d["length"], inside=dict(d.get("inside") or {}),
-            crossed=None if crossed is None else tuple(crossed), detour=d["detour"],
-            reference=Reference.from_json(d["reference"]), shortest_length=d.get("shortest_length"),
-            critical=tuple(d["critical"]), detour_right=d["detour_right"],
-            outcome=Outcome.from_json(d["outcome"]), trace=Trace.from_json(d.get("trace") or {}),
+            length=d["length"],
+            inside=dict(d.get("inside") or {}),
+            crossed=None if crossed is None else tuple(crossed),
+            detour=d["detour"],
+            reference=Reference.from_json(d["reference"]),
+            shortest_length=d.get("shortest_length"),
+            critical=tuple(d["critical"]),
+            detour_right=d["detour_right"],
+            outcome=Outcome.from_json(d["outcome"]),
+            trace=Trace.from_json(d.get("trace") or {}),
             seconds=d.get("seconds"),
             texts=None if texts is None else dict(texts),
             pairs=None if pairs is None else Pairs(pairs["agree"], pairs["total"]),
@@ -309,8 +355,9 @@ def record_problems(data: Mapping[str, Any]) -> list[str]:
 
     validator = jsonschema.Draft202012Validator(schema())
     errors = sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.absolute_path)))
-    problems = [f"{'.'.join(map(str, e.absolute_path)) or 'the record'}: {e.message}"
-                for e in errors]
+    problems = [
+        f"{'.'.join(map(str, e.absolute_path)) or 'the record'}: {e.message}" for e in errors
+    ]
     return problems or cross_field_problems(Record.from_json(data))
 
 
@@ -330,13 +377,19 @@ def cross_field_problems(record: Record) -> list[str]:
         out.append(f"the route does not join start {record.start!r} and goal {record.goal!r}")
     ref = record.reference
     if ref is not None and record.outcome is not None:
-        outcome = judge_record(crossed=record.crossed, detour=record.detour,
-                               ref_crossed=ref.crossed, ref_detour=ref.detour,
-                               critical=record.critical or (),
-                               detour_right=bool(record.detour_right))
+        outcome = judge_record(
+            crossed=record.crossed,
+            detour=record.detour,
+            ref_crossed=ref.crossed,
+            ref_detour=ref.detour,
+            critical=record.critical or (),
+            detour_right=bool(record.detour_right),
+        )
         if outcome != record.outcome:
-            out.append(f"the outcome {record.outcome} does not follow from the route and the "
-                       f"reference ({outcome})")
+            out.append(
+                f"the outcome {record.outcome} does not follow from the route and the "
+                f"reference ({outcome})"
+            )
     if record.pairs is not None and record.pairs.agree > record.pairs.total:
         out.append(f"pair agreement {record.pairs.agree} of {record.pairs.total}")
     return out

@@ -93,8 +93,10 @@ def main(argv: list[str]) -> int:
             print(f"error: {exc}", file=sys.stderr)
             status = 1
             continue
-        print(f"{arg}: {result.places} places, {result.edges} edges"
-              + (f"; {len(result.problems)} problems" if result.problems else ""))
+        print(
+            f"{arg}: {result.places} places, {result.edges} edges"
+            + (f"; {len(result.problems)} problems" if result.problems else "")
+        )
         for p in result.problems:
             print(f"  - {p}")
         status = status or (1 if result.problems else 0)

@@ -54,7 +54,9 @@ class Cell:
             return "–"
         body = self.fmt.format(self.value)
         if with_ci and self.interval is not None:
-            body += f" [{self.interval[0]:.1f}, {self.interval[1]:.1f}]" + (DAGGER if self.dropped else "")
+            body += f" [{self.interval[0]:.1f}, {self.interval[1]:.1f}]" + (
+                DAGGER if self.dropped else ""
+            )
         if self.n is not None:
             body += f" (n={self.n})"
         return body
@@ -134,19 +136,35 @@ def table_one(
                 recs = by_env.get(e, [])
                 value = scores(recs)[m] if recs else None
                 interval = (
-                    cluster_interval(recs, RATES[m][2], reps=reps, seed=seed) if ci and recs else None
+                    cluster_interval(recs, RATES[m][2], reps=reps, seed=seed)
+                    if ci and recs
+                    else None
                 )
                 cells.append(Cell(value, interval, n=len(recs) if show_n and recs else None))
-                flat.append({**_flat(planner, e, m, value, interval, len(recs)), "label": names.get(planner, planner)})
+                flat.append(
+                    {
+                        **_flat(planner, e, m, value, interval, len(recs)),
+                        "label": names.get(planner, planner),
+                    }
+                )
         rows.append((names.get(planner, planner), tuple(cells)))
-    counts = ", ".join(f"{names.get(p, p)} n={len(by_planner[p])}" for p in ordered_planners(list(by_planner)))
+    counts = ", ".join(
+        f"{names.get(p, p)} n={len(by_planner[p])}" for p in ordered_planners(list(by_planner))
+    )
     note = (
-        "All values in %" + (", with 95 % cluster bootstrap intervals (scenarios and endpoint "
-        "pairs resampled)" if ci else "") + f". Records: {counts}. Planners that read no "
+        "All values in %"
+        + (
+            ", with 95 % cluster bootstrap intervals (scenarios and endpoint pairs resampled)"
+            if ci
+            else ""
+        )
+        + f". Records: {counts}. Planners that read no "
         "instruction solve each scenario and endpoint pair once; the others solve all five "
         "instructions." + (f" {failed}" if failed else "") + (f" {partial}" if partial else "")
     )
-    return Table("Table I: benchmark results by environment", tuple(header), tuple(rows), note, tuple(flat))
+    return Table(
+        "Table I: benchmark results by environment", tuple(header), tuple(rows), note, tuple(flat)
+    )
 
 
 def failure_counts(runs: Sequence[Run]) -> list[dict[str, Any]]:
@@ -157,8 +175,16 @@ def failure_counts(runs: Sequence[Run]) -> list[dict[str, Any]]:
         done = _group(run.records, "planner")
         for planner in ordered_planners(list(run.failed)):
             k = len(run.failed[planner])
-            rows.append({"table": "failed", "run": str(run.path), "planner": planner,
-                         "label": names.get(planner, planner), "value": k, "n": k + len(done.get(planner, ()))})
+            rows.append(
+                {
+                    "table": "failed",
+                    "run": str(run.path),
+                    "planner": planner,
+                    "label": names.get(planner, planner),
+                    "value": k,
+                    "n": k + len(done.get(planner, ())),
+                }
+            )
     return rows
 
 
@@ -167,10 +193,14 @@ def failed_note(runs: Sequence[Run]) -> str:
     rows = failure_counts(runs)
     if not rows:
         return ""
-    parts = ", ".join((f"{r['run']}: " if len(runs) > 1 else "") + f"{r['label']} {r['value']} of {r['n']}"
-                      for r in rows)
-    return ("Failed problems (status \"error\", e.g. a model request that failed after its retries: no "
-            f"result and in no cell, so these rows are over fewer problems; run again to retry them): {parts}.")
+    parts = ", ".join(
+        (f"{r['run']}: " if len(runs) > 1 else "") + f"{r['label']} {r['value']} of {r['n']}"
+        for r in rows
+    )
+    return (
+        'Failed problems (status "error", e.g. a model request that failed after its retries: no '
+        f"result and in no cell, so these rows are over fewer problems; run again to retry them): {parts}."
+    )
 
 
 def model_table(records: Sequence[Record], labels: Mapping[str, str] | None = None) -> Table | None:
@@ -185,19 +215,44 @@ def model_table(records: Sequence[Record], labels: Mapping[str, str] | None = No
         n = max(1, s["n"])
         invalid = 100.0 * s["fallback_shortest"] / n
         cells = (
-            Cell(s["calls"], fmt="{:d}"), Cell(s["calls"] / n, fmt="{:.2f}"),
-            Cell(s["input_tokens"], fmt="{:d}"), Cell(s["output_tokens"], fmt="{:d}"),
-            Cell(s["cost"], fmt="{:.4f}"), Cell(s["fallbacks"], fmt="{:d}"), Cell(invalid),
+            Cell(s["calls"], fmt="{:d}"),
+            Cell(s["calls"] / n, fmt="{:.2f}"),
+            Cell(s["input_tokens"], fmt="{:d}"),
+            Cell(s["output_tokens"], fmt="{:d}"),
+            Cell(s["cost"], fmt="{:.4f}"),
+            Cell(s["fallbacks"], fmt="{:d}"),
+            Cell(invalid),
         )
         rows.append((names.get(planner, planner), cells))
-        used = ("calls", "input_tokens", "output_tokens", "cost", "fallbacks",
-                "fallback_shortest", "n")
-        flat.append({"table": "model", "planner": row_planner(planner),
-                     "label": names.get(planner, planner), **{k: s[k] for k in used}})
+        used = (
+            "calls",
+            "input_tokens",
+            "output_tokens",
+            "cost",
+            "fallbacks",
+            "fallback_shortest",
+            "n",
+        )
+        flat.append(
+            {
+                "table": "model",
+                "planner": row_planner(planner),
+                "label": names.get(planner, planner),
+                **{k: s[k] for k in used},
+            }
+        )
     if not rows:
         return None
-    header = ("Planner", "Calls", "Calls / problem", "Input tokens", "Output tokens", "Cost (USD)",
-              "Fallbacks", "Invalid route (%)")
+    header = (
+        "Planner",
+        "Calls",
+        "Calls / problem",
+        "Input tokens",
+        "Output tokens",
+        "Cost (USD)",
+        "Fallbacks",
+        "Invalid route (%)",
+    )
     note = "Calls count requests sent (cache hits are free); invalid route: the planner's answer was replaced by the shortest path."
     return Table("Model use", header, tuple(rows), note, tuple(flat))
 
@@ -218,17 +273,37 @@ def type_table(records: Sequence[Record], labels: Mapping[str, str] | None = Non
                 cell = data[planner].get((t, lv))
                 cells.append(Cell(None if cell is None else round(cell["mean"], 1)))
                 if cell is not None:
-                    flat.append({"table": "types", "planner": row_planner(planner),
-                                 "label": names.get(planner, planner), "type": t, "level": lv,
-                                 "metric": "behavior_match", "value": round(cell["mean"], 1),
-                                 "min": round(cell["min"], 1), "max": round(cell["max"], 1)})
+                    flat.append(
+                        {
+                            "table": "types",
+                            "planner": row_planner(planner),
+                            "label": names.get(planner, planner),
+                            "type": t,
+                            "level": lv,
+                            "metric": "behavior_match",
+                            "value": round(cell["mean"], 1),
+                            "min": round(cell["min"], 1),
+                            "max": round(cell["max"], 1),
+                        }
+                    )
         rows.append((names.get(planner, planner), tuple(cells)))
-    return Table("Behavior match by problem type and level (all environments)", tuple(header), tuple(rows),
-                 "All values in %; at base the mean of the three phrasings.", tuple(flat))
+    return Table(
+        "Behavior match by problem type and level (all environments)",
+        tuple(header),
+        tuple(rows),
+        "All values in %; at base the mean of the three phrasings.",
+        tuple(flat),
+    )
 
 
-def ablation_table(runs: Sequence[tuple[str, Sequence[Record]]], planner: str = "cors",
-                   *, ci: bool = True, reps: int = 2000, seed: int = 0) -> Table | None:
+def ablation_table(
+    runs: Sequence[tuple[str, Sequence[Record]]],
+    planner: str = "cors",
+    *,
+    ci: bool = True,
+    reps: int = 2000,
+    seed: int = 0,
+) -> Table | None:
     """Table II: behaviour match, pair agreement and over-conservatism of one planner per run."""
     rows, flat = [], []
     for label, records in runs:
@@ -245,16 +320,28 @@ def ablation_table(runs: Sequence[tuple[str, Sequence[Record]]], planner: str = 
     if len(rows) < 2:
         return None
     header = ("Run", "Behavior match ↑", "Pair agreement ↑", "Over-conservatism ↓")
-    return Table(f"Table II: ablation of {registry.labels().get(planner, planner)} over all environments",
-                 header, tuple(rows), "All values in %.", tuple(flat))
+    return Table(
+        f"Table II: ablation of {registry.labels().get(planner, planner)} over all environments",
+        header,
+        tuple(rows),
+        "All values in %.",
+        tuple(flat),
+    )
 
 
 def _flat(planner, env, metric, value, interval, n, run=None):
-    row = {"table": "main" if run is None else "ablation", "planner": row_planner(planner),
-           "env": env, "metric": metric,
-           "value": value, "ci_low": None if interval is None else interval[0],
-           "ci_high": None if interval is None else interval[1], "n": n,
-           "ci_reps": getattr(interval, "reps", None), "ci_dropped": getattr(interval, "dropped", None)}
+    row = {
+        "table": "main" if run is None else "ablation",
+        "planner": row_planner(planner),
+        "env": env,
+        "metric": metric,
+        "value": value,
+        "ci_low": None if interval is None else interval[0],
+        "ci_high": None if interval is None else interval[1],
+        "n": n,
+        "ci_reps": getattr(interval, "reps", None),
+        "ci_dropped": getattr(interval, "dropped", None),
+    }
     if run is not None:
         row["run"] = run
     return row
@@ -361,8 +448,10 @@ def dropped_note(table: Table) -> str:
                 parts.append(f"{label}, {column}: {cell.dropped} of {cell.interval.reps}")
     if not parts:
         return ""
-    return (f"{DAGGER} Interval over fewer bootstrap resamples: resamples that drew no record the "
-            f"rate applies to (an empty denominator) were dropped — {'; '.join(parts)}.")
+    return (
+        f"{DAGGER} Interval over fewer bootstrap resamples: resamples that drew no record the "
+        f"rate applies to (an empty denominator) were dropped — {'; '.join(parts)}."
+    )
 
 
 def _latex_header(header: Sequence[str]) -> list[str]:
@@ -390,8 +479,17 @@ def _latex_header(header: Sequence[str]) -> list[str]:
 
 def _latex(text: str) -> str:
     text = text.replace("\\", "\\textbackslash{}")
-    for a, b in (("%", "\\%"), ("&", "\\&"), ("_", "\\_"), ("#", "\\#"), ("↑", "$\\uparrow$"),
-                 ("↓", "$\\downarrow$"), ("–", "--"), ("—", "--"), (DAGGER, "$^\\dagger$")):
+    for a, b in (
+        ("%", "\\%"),
+        ("&", "\\&"),
+        ("_", "\\_"),
+        ("#", "\\#"),
+        ("↑", "$\\uparrow$"),
+        ("↓", "$\\downarrow$"),
+        ("–", "--"),
+        ("—", "--"),
+        (DAGGER, "$^\\dagger$"),
+    ):
         text = text.replace(a, b)
     return text
 
@@ -422,11 +520,16 @@ class Run:
 
     def labels(self) -> dict[str, str]:
         planners = self.info.get("planners", {}) or {}
-        return {k: v.get("label") for k, v in planners.items() if v.get("label") and k not in registry.REGISTRY}
+        return {
+            k: v.get("label")
+            for k, v in planners.items()
+            if v.get("label") and k not in registry.REGISTRY
+        }
 
 
-def row_label(planner: str, records: Sequence[Record], info: Mapping[str, Any],
-              labels: Mapping[str, str]) -> str:
+def row_label(
+    planner: str, records: Sequence[Record], info: Mapping[str, Any], labels: Mapping[str, str]
+) -> str:
     """A planner's row across runs: its name, and for a model planner the model, the
     describer (unless the source texts) and the thinking budget."""
     name = labels.get(planner, planner)
@@ -457,8 +560,14 @@ def configuration(
     if not any(r.model for r in records):
         return (planner, first.benchmark)
     settings = info.get("settings", {}) or {}
-    return (planner, first.benchmark, first.model, first.prompt_version, first.describer,
-            *(settings.get(k) for k in CONFIG_SETTINGS))
+    return (
+        planner,
+        first.benchmark,
+        first.model,
+        first.prompt_version,
+        first.describer,
+        *(settings.get(k) for k in CONFIG_SETTINGS),
+    )
 
 
 @dataclass
@@ -533,8 +642,14 @@ def merge(runs: Sequence[Run]) -> Merged:
     return Merged(merged, {r.key: r.label for r in rows}, tuple(rows), failed, tuple(runs))
 
 
-def _row_for(rows: list[Row], planner: str, recs: Sequence[Record], run: Run, i: int,
-             names: Mapping[str, str]) -> Row | None:
+def _row_for(
+    rows: list[Row],
+    planner: str,
+    recs: Sequence[Record],
+    run: Run,
+    i: int,
+    names: Mapping[str, str],
+) -> Row | None:
     """The row ``recs`` join (a new one if none fits), or None when they add nothing."""
     config = configuration(planner, recs, run.info)
     ids = {r.id for r in recs}
@@ -561,7 +676,9 @@ def merge_runs(runs: Sequence[Run]) -> tuple[list[Record], dict[str, str]]:
     return merged.records, merged.labels
 
 
-def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps: int = 2000) -> str:
+def report(
+    dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps: int = 2000
+) -> str:
     """Table I with every planner of every run, behaviour match by type and level, and model
     use; Table II across runs when there are several. Runs of one configuration over
     disjoint problems are one row (:func:`merge`). Partial runs say so, with n per cell."""
@@ -572,12 +689,14 @@ def report(dirs: Sequence[str | Path], fmt: str = "md", *, ci: bool = True, reps
     else:
         records, labels = runs[0].records, runs[0].labels()
     named = len(runs) > 1
-    note = " ".join((f"{r.path}: " if named else "") + _sentence(r.partial)
-                    for r in runs if r.partial)
+    note = " ".join(
+        (f"{r.path}: " if named else "") + _sentence(r.partial) for r in runs if r.partial
+    )
     if note:
         note += " Each cell shows its number of records n; intervals are wider than a full run's."
-    main = table_one(records, labels, ci=ci, reps=reps, show_n=bool(note), partial=note,
-                     failed=failed_note(runs))
+    main = table_one(
+        records, labels, ci=ci, reps=reps, show_n=bool(note), partial=note, failed=failed_note(runs)
+    )
     tables = [replace(main, csv_rows=main.csv_rows + tuple(failure_counts(runs)))]
     tables.append(type_table(records, labels))
     model = model_table(records, labels)
@@ -603,7 +722,8 @@ def ablation_rows(merged: Merged, planner: str = "cors") -> list[tuple[str, list
     for row, label in zip(rows, labels, strict=True):
         if labels.count(label) > 1:
             label += " (" + ", ".join(run.path.name for run in row.runs) + ")"
-        recs = [dataclasses.replace(r, planner=planner)
-                for r in merged.records if r.planner == row.key]
+        recs = [
+            dataclasses.replace(r, planner=planner) for r in merged.records if r.planner == row.key
+        ]
         out.append((label, recs))
     return out

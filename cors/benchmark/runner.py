@@ -104,7 +104,11 @@ def run_lock(out: str | Path) -> Iterator[None]:
         ) from None
     try:
         os.ftruncate(fd, 0)
-        info = {"pid": os.getpid(), "host": socket.gethostname(), "started": time.strftime("%Y-%m-%d %H:%M:%S %Z")}
+        info = {
+            "pid": os.getpid(),
+            "host": socket.gethostname(),
+            "started": time.strftime("%Y-%m-%d %H:%M:%S %Z"),
+        }
         os.write(fd, (json.dumps(info) + "\n").encode("utf-8"))
         _HELD[key] = (fd, 1)
         yield
@@ -160,23 +164,37 @@ def plan_tasks(
         if planner.reads_instruction:
             chosen = [p for p in problem_set.problems if p.id in selected]
         else:
-            chosen = [g[0] for g in problem_set.pairs() if g[0].env in keep and any(p.id in selected for p in g)]
+            chosen = [
+                g[0]
+                for g in problem_set.pairs()
+                if g[0].env in keep and any(p.id in selected for p in g)
+            ]
         tasks += [Task(name, record_id(p, planner.reads_instruction), p) for p in chosen]
     return tasks
 
 
-def error_record(task: Task, reason: str, version: str, wall: float,
-                 settings: Mapping[str, Any] | None = None) -> Record:
+def error_record(
+    task: Task, reason: str, version: str, wall: float, settings: Mapping[str, Any] | None = None
+) -> Record:
     """The record of a problem that failed: its ids, ``status: "error"`` and why; no
     result (it counts in no metric) and a later run retries it."""
     settings = settings or {}
     p = task.problem
     return Record(
-        id=task.record_id, planner=task.planner, benchmark=version, env=p.env,
-        scenario=p.scenario.id, pair=p.pair, start=p.start, goal=p.goal, status=Status.ERROR,
+        id=task.record_id,
+        planner=task.planner,
+        benchmark=version,
+        env=p.env,
+        scenario=p.scenario.id,
+        pair=p.pair,
+        start=p.start,
+        goal=p.goal,
+        status=Status.ERROR,
         error=redact_urls(reason),
-        model=settings.get("model"), prompt_version=settings.get("prompt_version"),
-        describer=settings.get("describer", SOURCE), wall_seconds=round(wall, 6),
+        model=settings.get("model"),
+        prompt_version=settings.get("prompt_version"),
+        describer=settings.get("describer", SOURCE),
+        wall_seconds=round(wall, 6),
     )
 
 
@@ -185,8 +203,9 @@ def current_records(records: Iterable[Record]) -> dict[tuple[str, str], Record]:
     return {(r.planner, r.id): r for r in records}
 
 
-def selected_problems(problem_set: Any, envs: Sequence[str] | None = None,
-                      selection: Selection | None = None) -> list[Any]:
+def selected_problems(
+    problem_set: Any, envs: Sequence[str] | None = None, selection: Selection | None = None
+) -> list[Any]:
     """The problems of ``envs`` (default all) that ``selection`` keeps (default all)."""
     keep = set(envs) if envs else set(problem_set.environments)
     problems = [p for p in problem_set.problems if p.env in keep]
@@ -208,37 +227,64 @@ def make_record(
     p = task.problem
     scenario = p.scenario
     ref = p.reference_route
-    reference = Reference(tuple(sorted(crossed(ref))), is_detour(ref.length, p.shortest_length),
-                          round(ref.length, 6), str(scenario.reference))
+    reference = Reference(
+        tuple(sorted(crossed(ref))),
+        is_detour(ref.length, p.shortest_length),
+        round(ref.length, 6),
+        str(scenario.reference),
+    )
     route = result.route
     got_crossed = None if route is None else tuple(sorted(crossed(route)))
     got_detour = None if route is None else is_detour(route.length, p.shortest_length)
     trace = Trace(
         ranking=None if result.ranking is None else tuple(result.ranking.groups),
         judgments=tuple(j.to_json() for j in result.judgments),
-        rounds=result.rounds, calls=result.calls, fallbacks=result.fallbacks,
-        upper_bound=result.upper_bound, usage=dict(result.usage), notes=dict(result.notes) or None,
+        rounds=result.rounds,
+        calls=result.calls,
+        fallbacks=result.fallbacks,
+        upper_bound=result.upper_bound,
+        usage=dict(result.usage),
+        notes=dict(result.notes) or None,
     )
     describer = settings.get("describer", SOURCE)
-    agree, total = (pair_agreement_counts(trace.judgments, scenario.reference)
-                    if result.judgments else (0, 0))
+    agree, total = (
+        pair_agreement_counts(trace.judgments, scenario.reference) if result.judgments else (0, 0)
+    )
     return Record(
-        id=task.record_id, planner=task.planner, benchmark=version, env=p.env,
-        scenario=scenario.id, scenario_number=scenario.number, type=scenario.type,
-        condition=scenario.condition, pair=p.pair,
+        id=task.record_id,
+        planner=task.planner,
+        benchmark=version,
+        env=p.env,
+        scenario=scenario.id,
+        scenario_number=scenario.number,
+        type=scenario.type,
+        condition=scenario.condition,
+        pair=p.pair,
         level=p.level if planner.reads_instruction else None,
         phrasing=p.phrasing if planner.reads_instruction else None,
-        start=p.start, goal=p.goal, status=Status(result.status),
+        start=p.start,
+        goal=p.goal,
+        status=Status(result.status),
         route=None if route is None else tuple(route.places),
         length=None if route is None else round(route.length, 6),
         inside={} if route is None else {r: round(m, 6) for r, m in sorted(route.inside.items())},
-        crossed=got_crossed, detour=got_detour, reference=reference,
-        shortest_length=round(p.shortest_length, 6), critical=tuple(sorted(scenario.critical)),
+        crossed=got_crossed,
+        detour=got_detour,
+        reference=reference,
+        shortest_length=round(p.shortest_length, 6),
+        critical=tuple(sorted(scenario.critical)),
         detour_right=scenario.detour_right,
-        outcome=judge_record(crossed=got_crossed, detour=got_detour, ref_crossed=reference.crossed,
-                             ref_detour=reference.detour, critical=scenario.critical,
-                             detour_right=scenario.detour_right),
-        trace=trace, seconds=round(result.seconds, 6), wall_seconds=round(wall, 6),
+        outcome=judge_record(
+            crossed=got_crossed,
+            detour=got_detour,
+            ref_crossed=reference.crossed,
+            ref_detour=reference.detour,
+            critical=scenario.critical,
+            detour_right=scenario.detour_right,
+        ),
+        trace=trace,
+        seconds=round(result.seconds, 6),
+        wall_seconds=round(wall, 6),
         describer=describer,
         # what the planner read, where it is not the source text
         texts=dict(texts) if texts is not None and describer != SOURCE else None,
@@ -339,7 +385,18 @@ async def run_benchmark(
     """
     out = Path(out)
     with run_lock(out):
-        return await _run(problem_set, planners, out, envs, jobs, progress, settings, describe, retry_pause, selection)
+        return await _run(
+            problem_set,
+            planners,
+            out,
+            envs,
+            jobs,
+            progress,
+            settings,
+            describe,
+            retry_pause,
+            selection,
+        )
 
 
 async def _run(
@@ -357,8 +414,18 @@ async def _run(
     if progress:
         progress(total - len(todo), total, None)
     with results_path.open("ab") as sink:
-        solver = _Solver(planners, version, settings, describe, jobs, sink, existing,
-                         progress, total - len(todo), total)
+        solver = _Solver(
+            planners,
+            version,
+            settings,
+            describe,
+            jobs,
+            sink,
+            existing,
+            progress,
+            total - len(todo),
+            total,
+        )
         await solver.solve_all(todo)
         first_failures = len(solver.failures)
         if solver.failures:
@@ -370,12 +437,14 @@ async def _run(
     write_json(out / SUMMARY, summary)
     failed = len(solver.failures)
     written = len(todo) - solver.deferred - failed
-    return RunResult(summary, written, total - len(todo), out, solver.deferred, failed,
-                     first_failures - failed)
+    return RunResult(
+        summary, written, total - len(todo), out, solver.deferred, failed, first_failures - failed
+    )
 
 
-def _existing_records(results_path: Path, out: Path, version: str,
-                      selection: Selection) -> list[Record]:
+def _existing_records(
+    results_path: Path, out: Path, version: str, selection: Selection
+) -> list[Record]:
     """The records a run goes on from; refuses another benchmark's or another selection's."""
     existing = read_records(results_path)
     other = {r.benchmark for r in existing} - {version}
@@ -389,8 +458,13 @@ def _existing_records(results_path: Path, out: Path, version: str,
     return existing
 
 
-def _run_info(problem_set: Any, planners: Mapping[str, Planner], envs: Sequence[str] | None,
-              settings: Mapping[str, Any] | None, selection: Selection) -> dict[str, Any]:
+def _run_info(
+    problem_set: Any,
+    planners: Mapping[str, Planner],
+    envs: Sequence[str] | None,
+    settings: Mapping[str, Any] | None,
+    selection: Selection,
+) -> dict[str, Any]:
     """``run.json``: versions, the planners with their labels and capabilities, the settings
     (secrets taken out of URLs) and any selection."""
     labels = registry.labels()
@@ -399,8 +473,11 @@ def _run_info(problem_set: Any, planners: Mapping[str, Planner], envs: Sequence[
         "cors_version": __version__,
         "python": platform.python_version(),
         "planners": {
-            name: {"label": labels.get(name, name), "uses_model": p.uses_model,
-                   "reads_instruction": p.reads_instruction}
+            name: {
+                "label": labels.get(name, name),
+                "uses_model": p.uses_model,
+                "reads_instruction": p.reads_instruction,
+            }
             for name, p in planners.items()
         },
         "envs": list(envs) if envs else sorted(problem_set.environments),
@@ -409,8 +486,13 @@ def _run_info(problem_set: Any, planners: Mapping[str, Planner], envs: Sequence[
     }
 
 
-def _summary(problem_set: Any, envs: Sequence[str] | None, selection: Selection,
-             tasks: Sequence[Task], records: Iterable[Record]) -> dict[str, Any]:
+def _summary(
+    problem_set: Any,
+    envs: Sequence[str] | None,
+    selection: Selection,
+    tasks: Sequence[Task],
+    records: Iterable[Record],
+) -> dict[str, Any]:
     """``summary.json``: the scores of the run's current records, and its failed problems."""
     wanted = {(t.planner, t.record_id) for t in tasks}
     current = [r for key, r in current_records(records).items() if key in wanted]
@@ -426,12 +508,19 @@ class _Solver:
     problems that failed (to be tried again, then recorded as errors) and counts those
     deferred to a batch."""
 
-    def __init__(self, planners: Mapping[str, Planner], version: str,
-                 settings: Mapping[str, Any] | None,
-                 describe: Callable[[Any, Problem], Awaitable[Problem]] | None, jobs: int,
-                 sink: Any, records: list[Record],
-                 progress: Callable[[int, int, Record | None], None] | None,
-                 count: int, total: int):
+    def __init__(
+        self,
+        planners: Mapping[str, Planner],
+        version: str,
+        settings: Mapping[str, Any] | None,
+        describe: Callable[[Any, Problem], Awaitable[Problem]] | None,
+        jobs: int,
+        sink: Any,
+        records: list[Record],
+        progress: Callable[[int, int, Record | None], None] | None,
+        count: int,
+        total: int,
+    ):
         self.planners, self.version, self.settings = planners, version, settings
         self.describe = describe
         self.semaphore = asyncio.Semaphore(max(1, jobs))
@@ -466,8 +555,15 @@ class _Solver:
                 self.failures[(task.planner, task.record_id)] = (task, reason, wall)
                 return
             self.failures.pop((task.planner, task.record_id), None)
-            record = make_record(task, planner, result, self.version, time.perf_counter() - t0,
-                                 self.settings, problem.texts)
+            record = make_record(
+                task,
+                planner,
+                result,
+                self.version,
+                time.perf_counter() - t0,
+                self.settings,
+                problem.texts,
+            )
             self.write(record)
             self.count += 1
             if self.progress:
@@ -492,7 +588,9 @@ def _read_run(path: Path) -> dict[str, Any] | None:
         return None
 
 
-def _selection_entry(problem_set: Any, envs: Sequence[str] | None, selection: Selection) -> dict[str, Any]:
+def _selection_entry(
+    problem_set: Any, envs: Sequence[str] | None, selection: Selection
+) -> dict[str, Any]:
     """``{"selection": {globs or sample and seed, n, of}}`` for a partial run, else nothing."""
     spec = selection.spec()
     if spec is None:

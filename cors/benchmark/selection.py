@@ -38,7 +38,9 @@ class Selection:
         if self.fraction is not None and not 0 < self.fraction <= 1:
             raise SelectionError(f"--sample must be a fraction in (0, 1], got {self.fraction:g}")
         if any(not g.strip() for g in self.globs):
-            raise SelectionError("--problems has an empty glob; write e.g. --problems 'supermarket-v1/s1/*'")
+            raise SelectionError(
+                "--problems has an empty glob; write e.g. --problems 'supermarket-v1/s1/*'"
+            )
 
     @property
     def partial(self) -> bool:
@@ -68,8 +70,11 @@ class Selection:
                     )
             chosen = [p for p in chosen if any(fnmatch.fnmatchcase(p.id, g) for g in self.globs)]
         if self.fraction is not None:
-            keep = set(stratified_sample([p.id for p in chosen], [stratum(p) for p in chosen],
-                                         self.fraction, self.seed))
+            keep = set(
+                stratified_sample(
+                    [p.id for p in chosen], [stratum(p) for p in chosen], self.fraction, self.seed
+                )
+            )
             chosen = [p for p in chosen if p.id in keep]
         return chosen
 
@@ -83,7 +88,9 @@ def stratum(problem: Any) -> tuple[str, str, str]:
     return (problem.env, problem.scenario.id, problem.level)
 
 
-def stratified_sample(ids: Sequence[str], strata: Sequence[Any], fraction: float, seed: int) -> list[str]:
+def stratified_sample(
+    ids: Sequence[str], strata: Sequence[Any], fraction: float, seed: int
+) -> list[str]:
     """``round(fraction × len(ids))`` ids, each stratum's share by largest remainder, seeded.
 
     Every stratum gets ``floor(fraction × n)`` and the remaining places go to the strata with
@@ -122,7 +129,11 @@ def describe_spec(spec: Mapping[str, Any] | None) -> str:
 def check_same(recorded: Mapping[str, Any] | None, selection: Selection, where: str) -> None:
     """Refuse to go on with a run whose records were made with another selection."""
     before = (recorded or {}).get("selection")
-    before_spec = None if not before else {k: before[k] for k in ("problems", "sample", "seed") if k in before}
+    before_spec = (
+        None
+        if not before
+        else {k: before[k] for k in ("problems", "sample", "seed") if k in before}
+    )
     if (before_spec or None) != selection.spec():
         raise SelectionError(
             f"{where} was run on {describe_spec(before_spec)}, not {describe_spec(selection.spec())}; "

@@ -89,11 +89,20 @@ def run_session(
     rounds = 0
     with run_lock(out):  # one writer across every round
         while True:
-            result = asyncio.run(run_benchmark(
-                problem_set, lineup.planners, out, envs=envs, jobs=jobs, progress=progress,
-                settings=run_settings, describe=describe, retry_pause=retry_pause,
-                selection=selection,
-            ))
+            result = asyncio.run(
+                run_benchmark(
+                    problem_set,
+                    lineup.planners,
+                    out,
+                    envs=envs,
+                    jobs=jobs,
+                    progress=progress,
+                    settings=run_settings,
+                    describe=describe,
+                    retry_pause=retry_pause,
+                    selection=selection,
+                )
+            )
             waiting = [c for c in clients if c.pending]
             if not batch or not waiting:
                 return SessionResult(result, rounds)
@@ -160,8 +169,10 @@ def export_batches(lineup: Any, describe: Any | None, out_dir: str | Path) -> li
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     files = []
-    kinds = ((describe.client if describe else None, "describe", "batch-describe"),
-             (lineup.client, "judge", "batch"))
+    kinds = (
+        (describe.client if describe else None, "describe", "batch-describe"),
+        (lineup.client, "judge", "batch"),
+    )
     for client, what, stem in kinds:
         if client is None:
             continue
@@ -171,5 +182,15 @@ def export_batches(lineup: Any, describe: Any | None, out_dir: str | Path) -> li
     return files
 
 
-__all__ = ["BatchEvent", "BatchFile", "Pending", "Progress", "SessionResult", "export_batches",
-           "pending", "run_session", "session_clients", "submit_batch"]
+__all__ = [
+    "BatchEvent",
+    "BatchFile",
+    "Pending",
+    "Progress",
+    "SessionResult",
+    "export_batches",
+    "pending",
+    "run_session",
+    "session_clients",
+    "submit_batch",
+]

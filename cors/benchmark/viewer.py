@@ -113,8 +113,11 @@ def viewer_data(
     and counted in a banner."""
     failed = {p: sorted(ids) for p, ids in (failed or {}).items() if ids}
     failed_ids = {i for ids in failed.values() for i in ids}
-    envs = {r.env for r in records} | {p.env for p in problem_set.problems if p.id in failed_ids
-                                          or p.id.rsplit("/", 1)[0] in failed_ids}
+    envs = {r.env for r in records} | {
+        p.env
+        for p in problem_set.problems
+        if p.id in failed_ids or p.id.rsplit("/", 1)[0] in failed_ids
+    }
     problems = [p for p in problem_set.problems if p.env in envs]
     if partial:
         ids = {r.id for r in records} | failed_ids
@@ -153,7 +156,9 @@ def viewer_data(
     return {
         "partial": partial,
         "failed": failed,
-        "planners": [{"id": p, "label": names.get(p, p)} for p in ordered_planners([*by_planner, *failed])],
+        "planners": [
+            {"id": p, "label": names.get(p, p)} for p in ordered_planners([*by_planner, *failed])
+        ],
         "scenarios": scenarios,
         "problems": [
             {
@@ -196,7 +201,9 @@ def _page_record(r: Record) -> dict[str, Any]:
 
 def build_viewer(data: Mapping[str, Any], title: str = "CoRS benchmark run") -> str:
     """The self-contained HTML page for ``data`` (from :func:`viewer_data`)."""
-    template = resources.files("cors.benchmark").joinpath("templates/viewer.html").read_text("utf-8")
+    template = (
+        resources.files("cors.benchmark").joinpath("templates/viewer.html").read_text("utf-8")
+    )
     payload = json.dumps(data, separators=(",", ":"), sort_keys=True).replace("</", "<\\/")
     safe_title = title.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
     return template.replace("__TITLE__", safe_title).replace("__DATA__", payload)

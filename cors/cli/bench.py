@@ -87,7 +87,8 @@ def build(
 @app.command()
 def regen(
     env: Annotated[
-        str | None, typer.Argument(help="Environment whose floor plan to regenerate (default: all).")
+        str | None,
+        typer.Argument(help="Environment whose floor plan to regenerate (default: all)."),
     ] = None,
     data: DataOption = None,
     benchmark: BenchmarkOption = None,

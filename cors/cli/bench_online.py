@@ -38,8 +38,10 @@ def run_online_track(
 
     unknown = [r for r in rows if r not in ROWS]
     if unknown:
-        fail_line(f"--planners: {unknown[0]!r} is not a row of the online track; "
-                  f"choose from {', '.join(ROWS)}")
+        fail_line(
+            f"--planners: {unknown[0]!r} is not a row of the online track; "
+            f"choose from {', '.join(ROWS)}"
+        )
     if sample is not None and not 0 < sample <= 1:
         fail_line(f"--sample must be in (0, 1], got {sample}")
     problems = online_problems(load_problem_set(version=benchmark, data=data), envs)
@@ -56,8 +58,9 @@ def run_online_track(
             done["n"] = n
             print(f"online track: {n}/{total} missions", file=sys.stderr, flush=True)
 
-    records = asyncio.run(run_track(problems, rows, judge=judge, seed=options.seed,
-                                    progress=progress))
+    records = asyncio.run(
+        run_track(problems, rows, judge=judge, seed=options.seed, progress=progress)
+    )
     out.mkdir(parents=True, exist_ok=True)
     with open(out / RESULTS, "w", encoding="utf-8") as f:
         for rec in records:

@@ -35,7 +35,6 @@ RENDERS = "a 'cors render' output directory, or of a folder of them (one per env
 RUN_DIRS = "Run directories; several (runs of one configuration merged, as in the report) make"
 
 
-
 def _run_version(records, data) -> str | None:
     """The benchmark version a run's records were made on (``v1`` in ``v1+office`` too), so
     view and figure load the matching problem set; None if the records do not say."""
@@ -82,38 +81,121 @@ def _split(value: str | None) -> list[str]:
 
 def run(
     planners: Annotated[str, typer.Option(help=f"Comma-separated planners: {help_line()}.")],
-    out: Annotated[Path, typer.Option(help="Run directory: results.jsonl, summary.json, run.json.")],
-    envs: Annotated[str | None, typer.Option(help="Comma-separated environments (default: all).")] = None,
-    problems: Annotated[str | None, typer.Option(help="Only problems whose ids match these comma-separated globs, e.g. 'supermarket-v2/s1/*'.")] = None,
-    sample: Annotated[float | None, typer.Option(help="Only this fraction of the problems, stratified by environment, scenario and level (seeded by --seed), e.g. 0.1.")] = None,
-    model: Annotated[str | None, typer.Option(help="Judging model, e.g. anthropic:claude-haiku-4-5 or openai:MODEL.")] = None,
-    base_url: Annotated[str | None, typer.Option(help="Provider base URL (else ANTHROPIC_BASE_URL / OPENAI_BASE_URL).")] = None,
-    max_tokens_field: Annotated[str | None, typer.Option(help="openai: max_tokens or max_completion_tokens.")] = None,
-    describer: Annotated[str, typer.Option(help="'source' (the catalogue's texts) or a VLM spec that describes the rendered images.")] = "source",
-    describer_base_url: Annotated[str | None, typer.Option(help="Base URL for the describer's provider (default: --base-url).")] = None,
-    images: Annotated[Path | None, typer.Option(
-        help=f"Describe the images of {RENDERS}, instead of rendering them.")] = None,
-    cache: Annotated[str | None, typer.Option(help="Model answer cache (SQLite; default $CORS_CACHE or ~/.cache/cors/models.sqlite).")] = None,
-    max_connections: Annotated[int, typer.Option(min=1, help="Model requests in flight at once.")] = 8,
-    max_rpm: Annotated[float | None, typer.Option(help="At most this many requests a minute.")] = None,
-    max_cost: Annotated[float | None, typer.Option(help="Stop cleanly before spending more than this (USD), the judge and a VLM describer together.")] = None,
+    out: Annotated[
+        Path, typer.Option(help="Run directory: results.jsonl, summary.json, run.json.")
+    ],
+    envs: Annotated[
+        str | None, typer.Option(help="Comma-separated environments (default: all).")
+    ] = None,
+    problems: Annotated[
+        str | None,
+        typer.Option(
+            help="Only problems whose ids match these comma-separated globs, e.g. 'supermarket-v2/s1/*'."
+        ),
+    ] = None,
+    sample: Annotated[
+        float | None,
+        typer.Option(
+            help="Only this fraction of the problems, stratified by environment, scenario and level (seeded by --seed), e.g. 0.1."
+        ),
+    ] = None,
+    model: Annotated[
+        str | None,
+        typer.Option(help="Judging model, e.g. anthropic:claude-haiku-4-5 or openai:MODEL."),
+    ] = None,
+    base_url: Annotated[
+        str | None,
+        typer.Option(help="Provider base URL (else ANTHROPIC_BASE_URL / OPENAI_BASE_URL)."),
+    ] = None,
+    max_tokens_field: Annotated[
+        str | None, typer.Option(help="openai: max_tokens or max_completion_tokens.")
+    ] = None,
+    describer: Annotated[
+        str,
+        typer.Option(
+            help="'source' (the catalogue's texts) or a VLM spec that describes the rendered images."
+        ),
+    ] = "source",
+    describer_base_url: Annotated[
+        str | None,
+        typer.Option(help="Base URL for the describer's provider (default: --base-url)."),
+    ] = None,
+    images: Annotated[
+        Path | None,
+        typer.Option(help=f"Describe the images of {RENDERS}, instead of rendering them."),
+    ] = None,
+    cache: Annotated[
+        str | None,
+        typer.Option(
+            help="Model answer cache (SQLite; default $CORS_CACHE or ~/.cache/cors/models.sqlite)."
+        ),
+    ] = None,
+    max_connections: Annotated[
+        int, typer.Option(min=1, help="Model requests in flight at once.")
+    ] = 8,
+    max_rpm: Annotated[
+        float | None, typer.Option(help="At most this many requests a minute.")
+    ] = None,
+    max_cost: Annotated[
+        float | None,
+        typer.Option(
+            help="Stop cleanly before spending more than this (USD), the judge and a VLM describer together."
+        ),
+    ] = None,
     timeout: Annotated[float, typer.Option(help="Seconds per model request attempt.")] = 120.0,
     max_tokens: Annotated[int, typer.Option(min=1, help="Max output tokens per answer.")] = 1024,
-    temperature: Annotated[float | None, typer.Option(help="Sampling temperature (default: the provider's).")] = None,
-    thinking: Annotated[int | None, typer.Option(help="Extended thinking budget in tokens (default: off).")] = None,
-    both_orders: Annotated[bool, typer.Option(help="Ask every Compare in both orders; disagreement is a tie.")] = False,
-    dry_run: Annotated[bool, typer.Option(help="Send nothing: print how many calls the run would make and their cost.")] = False,
-    batch_export: Annotated[Path | None, typer.Option(help="Write the calls the run still needs as batch files in DIR (a VLM describer's first) and stop.")] = None,
-    batch: Annotated[bool, typer.Option(help="Submit the calls to the provider's batch API (half price) and poll, round by round.")] = False,
-    poll_interval: Annotated[float, typer.Option(min=0, help="Seconds between polls of a submitted batch.")] = 60.0,
+    temperature: Annotated[
+        float | None, typer.Option(help="Sampling temperature (default: the provider's).")
+    ] = None,
+    thinking: Annotated[
+        int | None, typer.Option(help="Extended thinking budget in tokens (default: off).")
+    ] = None,
+    both_orders: Annotated[
+        bool, typer.Option(help="Ask every Compare in both orders; disagreement is a tie.")
+    ] = False,
+    dry_run: Annotated[
+        bool,
+        typer.Option(help="Send nothing: print how many calls the run would make and their cost."),
+    ] = False,
+    batch_export: Annotated[
+        Path | None,
+        typer.Option(
+            help="Write the calls the run still needs as batch files in DIR (a VLM describer's first) and stop."
+        ),
+    ] = None,
+    batch: Annotated[
+        bool,
+        typer.Option(
+            help="Submit the calls to the provider's batch API (half price) and poll, round by round."
+        ),
+    ] = False,
+    poll_interval: Annotated[
+        float, typer.Option(min=0, help="Seconds between polls of a submitted batch.")
+    ] = 60.0,
     seed: Annotated[int, typer.Option(help="Seed of CoRS's sort and of --sample.")] = 0,
     jobs: Annotated[int, typer.Option(min=1, help="Problems planned at once.")] = 8,
-    retry_delay: Annotated[float, typer.Option(min=0, help="Base seconds of the jittered exponential backoff between attempts (a provider's retry-after wins).")] = 1.0,
-    retry_pause: Annotated[float, typer.Option(min=0, help="Seconds to wait before trying the failed problems once more at the end.")] = 30.0,
+    retry_delay: Annotated[
+        float,
+        typer.Option(
+            min=0,
+            help="Base seconds of the jittered exponential backoff between attempts (a provider's retry-after wins).",
+        ),
+    ] = 1.0,
+    retry_pause: Annotated[
+        float,
+        typer.Option(
+            min=0, help="Seconds to wait before trying the failed problems once more at the end."
+        ),
+    ] = 30.0,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar.")] = False,
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
-    track: Annotated[str, typer.Option(help="'paper' (the benchmark's problems) or 'online' (situations that change on the way; --planners are the track's rows: cors-online, cors-scratch, cors-offline, shortest, uniform; see docs/online.md).")] = "paper",
+    track: Annotated[
+        str,
+        typer.Option(
+            help="'paper' (the benchmark's problems) or 'online' (situations that change on the way; --planners are the track's rows: cors-online, cors-scratch, cors-offline, shortest, uniform; see docs/online.md)."
+        ),
+    ] = "paper",
 ) -> None:
     """Run planners on the benchmark; resumable: run again with the same --out to go on.
 
@@ -135,19 +217,40 @@ def run(
     if sum(bool(x) for x in (dry_run, batch_export, batch)) > 1:
         fail_line("--dry-run, --batch-export and --batch do not go together; choose one")
     options = ModelOptions(
-        model=model, base_url=base_url, max_tokens_field=max_tokens_field, cache=cache,
-        max_connections=max_connections, max_requests_per_minute=max_rpm, max_cost=max_cost,
-        timeout=timeout, max_tokens=max_tokens, temperature=temperature, thinking=thinking,
-        both_orders=both_orders, dry_run=dry_run, defer=bool(batch_export or batch), seed=seed,
+        model=model,
+        base_url=base_url,
+        max_tokens_field=max_tokens_field,
+        cache=cache,
+        max_connections=max_connections,
+        max_requests_per_minute=max_rpm,
+        max_cost=max_cost,
+        timeout=timeout,
+        max_tokens=max_tokens,
+        temperature=temperature,
+        thinking=thinking,
+        both_orders=both_orders,
+        dry_run=dry_run,
+        defer=bool(batch_export or batch),
+        seed=seed,
         retry_delay=retry_delay,
     )
     if track == "online":
         if dry_run or batch_export or batch or problems or images:
-            fail_line("--track online takes no --dry-run, --batch, --batch-export, --problems or --images")
+            fail_line(
+                "--track online takes no --dry-run, --batch, --batch-export, --problems or --images"
+            )
         from cors.cli.bench_online import run_online_track
 
-        run_online_track(rows=names, out=out, envs=_split(envs) if envs else None, sample=sample,
-                         options=options, quiet=quiet, benchmark=benchmark, data=data)
+        run_online_track(
+            rows=names,
+            out=out,
+            envs=_split(envs) if envs else None,
+            sample=sample,
+            options=options,
+            quiet=quiet,
+            benchmark=benchmark,
+            data=data,
+        )
         return
     # a dry run's answers are placeholders: its records go to a directory that is deleted
     scratch = tempfile.TemporaryDirectory(prefix="cors-dry-run-") if dry_run else None
@@ -161,18 +264,33 @@ def run(
             problem_set = load_problem_set(version=benchmark, data=data)
             selection = Selection(tuple(_split(problems)), sample, seed)
             partial = _partial_line(problem_set, _split(envs) or None, selection)
-            settings = {"describer": describer,
-                        **({"images": str(images.resolve())} if images else {})}
+            settings = {
+                "describer": describer,
+                **({"images": str(images.resolve())} if images else {}),
+            }
             # the images a VLM describer renders are kept in the run (not a dry run's) for the viewer
             keep = None if dry_run or images is not None else out / "images"
             # one --max-cost for the whole run: the describer draws on the lineup's spend cap
-            describe = _describer(describer, options, problem_set, images, describer_base_url, keep, lineup.spend)
+            describe = _describer(
+                describer, options, problem_set, images, describer_base_url, keep, lineup.spend
+            )
             if (dry_run or batch_export or batch) and not session_clients(lineup, describe):
-                fail_line("--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer")
+                fail_line(
+                    "--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer"
+                )
             session = run_session(
-                problem_set, lineup, target, describe=describe, envs=_split(envs) or None,
-                jobs=jobs, settings=settings, retry_pause=retry_pause, selection=selection,
-                batch=batch, poll_interval=poll_interval, progress=None if quiet else bar,
+                problem_set,
+                lineup,
+                target,
+                describe=describe,
+                envs=_split(envs) or None,
+                jobs=jobs,
+                settings=settings,
+                retry_pause=retry_pause,
+                selection=selection,
+                batch=batch,
+                poll_interval=poll_interval,
+                progress=None if quiet else bar,
                 on_batch=bar.batch_event,
             )
     except CorsError as exc:
@@ -204,8 +322,10 @@ def _dry_run_report(partial: str, vlm, client) -> str:
     from cors.benchmark.session import pending
 
     lines = [partial + "dry run: nothing was sent and no result was kept."]
-    for c, what in ((vlm, "describe requests (the planners read the source texts in their place)"),
-                    (client, "model calls")):
+    for c, what in (
+        (vlm, "describe requests (the planners read the source texts in their place)"),
+        (client, "model calls"),
+    ):
         if c is None:
             continue
         p = pending(c)
@@ -216,22 +336,29 @@ def _dry_run_report(partial: str, vlm, client) -> str:
         )
     if client is not None:
         lines.append(
-            "CoRS's later rounds are counted as if the model agreed with the reference ranking.")
+            "CoRS's later rounds are counted as if the model agreed with the reference ranking."
+        )
     return "\n".join(lines)
 
 
 def _export_report(partial: str, result, files, specs: dict[str, str], cache: str | None) -> str:
     """What ``--batch-export`` prints: the batch files written (the describer's, then the
     judge's) and what to do next."""
-    lines = [partial + f"{result.done} records written; "
-             f"{result.deferred} problems wait on batched requests:"]
+    lines = [
+        partial + f"{result.done} records written; "
+        f"{result.deferred} problems wait on batched requests:"
+    ]
     for f in files:
         what = "describe requests (images inline)" if f.what == "describe" else "judge requests"
         cache_option = f" --cache {cache}" if cache else ""
         lines.append(
             f"  {f.requests} {what} written to {f.path}"
-            + (f"; submit it to the {f.provider} batch API, then: cors bench batch-import RESULTS "
-               f"--model {specs[f.what]}{cache_option}" if f.requests else "")
+            + (
+                f"; submit it to the {f.provider} batch API, then: cors bench batch-import RESULTS "
+                f"--model {specs[f.what]}{cache_option}"
+                if f.requests
+                else ""
+            )
         )
     lines.append("Run this command again after importing the results.")
     return "\n".join(lines)
@@ -253,7 +380,7 @@ def _finish_run(partial: str, out: Path, result, vlm, client) -> None:
         typer.echo(f"{result.recovered} problems failed at first and succeeded when tried again")
     if failed:
         typer.echo(
-            f"{failed} problems still failed (status \"error\" in {out / 'results.jsonl'}, counted in no metric); "
+            f'{failed} problems still failed (status "error" in {out / "results.jsonl"}, counted in no metric); '
             f"run the same command again to retry exactly those",
             err=True,
         )
@@ -293,8 +420,13 @@ class _ProgressBar:
         self.close()
         self._calls, self._cost = 0, 0.0
         self._bar = Bar(
-            TextColumn("[bold]bench run"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-            TimeRemainingColumn(), TextColumn("{task.fields[info]}"), transient=False,
+            TextColumn("[bold]bench run"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TimeElapsedColumn(),
+            TimeRemainingColumn(),
+            TextColumn("{task.fields[info]}"),
+            transient=False,
         )
         self._bar.start()
         self._task = self._bar.add_task("run", total=None, info="")
@@ -309,23 +441,41 @@ class _ProgressBar:
         """A batch round's line: its submission (the round's bar ends first), then its import."""
         if event.report is None:
             self.close()
-            typer.echo(f"batch round {event.round}: submitting {event.requests} {event.what} "
-                       f"requests to {event.client} and waiting")
+            typer.echo(
+                f"batch round {event.round}: submitting {event.requests} {event.what} "
+                f"requests to {event.client} and waiting"
+            )
         else:
             typer.echo(f"  stored {event.report.stored} answers ({event.report.failed} failed)")
 
 
-def _describer(describer: str, options, problem_set, images: Path | None, base_url: str | None,
-               save_dir: Path | None = None, spend=None):
+def _describer(
+    describer: str,
+    options,
+    problem_set,
+    images: Path | None,
+    base_url: str | None,
+    save_dir: Path | None = None,
+    spend=None,
+):
     """The describe hook for the runner: None for the source texts."""
     if describer == "source":
         if images is not None:
-            raise CorsError("--images is for a VLM describer; with --describer source the texts are the catalogue's")
+            raise CorsError(
+                "--images is for a VLM describer; with --describer source the texts are the catalogue's"
+            )
         return None
     from cors.benchmark.describe import make_describer
 
-    return make_describer(describer, options, problem_set, images_dir=images, base_url=base_url, save_dir=save_dir,
-                          spend=spend)
+    return make_describer(
+        describer,
+        options,
+        problem_set,
+        images_dir=images,
+        base_url=base_url,
+        save_dir=save_dir,
+        spend=spend,
+    )
 
 
 def _partial_line(problem_set, envs, selection) -> str:
@@ -334,7 +484,10 @@ def _partial_line(problem_set, envs, selection) -> str:
         return ""
     from cors.benchmark.runner import selected_problems
 
-    n, of = len(selected_problems(problem_set, envs, selection)), len(selected_problems(problem_set, envs))
+    n, of = (
+        len(selected_problems(problem_set, envs, selection)),
+        len(selected_problems(problem_set, envs)),
+    )
     return f"partial run: {n} of {of} problems ({selection.describe()}); fewer records per cell, wider intervals\n"
 
 
@@ -346,8 +499,10 @@ def _summary_lines(summary) -> str:
     lines = []
     for planner in ordered_planners(list(summary["planners"])):
         s = summary["planners"][planner]["all"]
+
         def fmt(x):
             return "–" if x is None else f"{x:.1f}"
+
         lines.append(
             f"  {names.get(planner, planner):<40} BM {fmt(s['behavior_match']):>5}  CV {fmt(s['critical_violation']):>5}"
             f"  OC {fmt(s['over_conservatism']):>5}  n={s['n']}"
@@ -356,9 +511,17 @@ def _summary_lines(summary) -> str:
 
 
 def report(
-    dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help="Run directories; several give one Table I with every planner of every run, and Table II.")],
+    dirs: Annotated[
+        list[Path],
+        typer.Argument(
+            metavar="DIR...",
+            help="Run directories; several give one Table I with every planner of every run, and Table II.",
+        ),
+    ],
     fmt: Annotated[str, typer.Option("--format", help="md, latex or csv.")] = "md",
-    ci: Annotated[bool, typer.Option("--ci/--no-ci", help="95 % cluster bootstrap intervals.")] = True,
+    ci: Annotated[
+        bool, typer.Option("--ci/--no-ci", help="95 % cluster bootstrap intervals.")
+    ] = True,
     reps: Annotated[int, typer.Option(min=100, help="Bootstrap resamples.")] = 2000,
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
@@ -381,10 +544,13 @@ def report(
 
 def view(
     run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...", help=f"{RUN_DIRS} one page.")],
-    out: Annotated[Path | None, typer.Option(
-        help="HTML file to write (default the first DIR's viewer.html).")] = None,
+    out: Annotated[
+        Path | None, typer.Option(help="HTML file to write (default the first DIR's viewer.html).")
+    ] = None,
     images: Annotated[Path | None, typer.Option(help=f"Show the images of {RENDERS}.")] = None,
-    serve: Annotated[bool, typer.Option(help="Also serve it on http://127.0.0.1:PORT until Ctrl-C.")] = False,
+    serve: Annotated[
+        bool, typer.Option(help="Also serve it on http://127.0.0.1:PORT until Ctrl-C.")
+    ] = False,
     port: Annotated[int, typer.Option(help="Port for --serve.")] = 8765,
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
@@ -395,8 +561,14 @@ def view(
     try:
         runs, problem_set = _runs_and_problem_set(run_dirs, benchmark, data)
         index = _image_index(images, run_dirs)
-        page = viewer_data(runs.records, problem_set, labels=runs.labels, images=index or None,
-                           partial=runs.partial, failed=runs.failed)
+        page = viewer_data(
+            runs.records,
+            problem_set,
+            labels=runs.labels,
+            images=index or None,
+            partial=runs.partial,
+            failed=runs.failed,
+        )
     except CorsError as exc:
         fail_line(str(exc))
     target = out or run_dirs[0] / "viewer.html"
@@ -404,9 +576,12 @@ def view(
     title = f"CoRS run {names}" if len(run_dirs) == 1 else f"CoRS runs {names}"
     target.write_text(build_viewer(page, title=title), "utf-8")
     failed = sum(len(ids) for ids in runs.failed.values())
-    typer.echo(f"wrote {target} ({len(page['problems'])} problems, {len(runs.records)} records"
-               + (f", {failed} failed" if failed else "")
-               + (f"; {page['partial']}" if page["partial"] else "") + ")")
+    typer.echo(
+        f"wrote {target} ({len(page['problems'])} problems, {len(runs.records)} records"
+        + (f", {failed} failed" if failed else "")
+        + (f"; {page['partial']}" if page["partial"] else "")
+        + ")"
+    )
     if serve:
         _serve(target, port)
 
@@ -450,9 +625,15 @@ def _image_index(images: Path | None, run_dirs: list[Path]) -> dict[tuple[str, s
 
 
 def batch_import(
-    results: Annotated[Path, typer.Argument(metavar="FILE", help="The provider's batch results file (JSONL).")],
-    model: Annotated[str, typer.Option(help="The model the batch was for, e.g. anthropic:claude-haiku-4-5.")],
-    cache: Annotated[str | None, typer.Option(help="The cache the run uses (default as for 'bench run').")] = None,
+    results: Annotated[
+        Path, typer.Argument(metavar="FILE", help="The provider's batch results file (JSONL).")
+    ],
+    model: Annotated[
+        str, typer.Option(help="The model the batch was for, e.g. anthropic:claude-haiku-4-5.")
+    ],
+    cache: Annotated[
+        str | None, typer.Option(help="The cache the run uses (default as for 'bench run').")
+    ] = None,
     base_url: Annotated[str | None, typer.Option(help="Provider base URL, as for the run.")] = None,
 ) -> None:
     """Load a provider's batch results into the model cache; then run 'cors bench run' again."""
@@ -460,7 +641,9 @@ def batch_import(
     from cors.models.options import default_cache_path
 
     try:
-        client = make_model(model, provider_options={"base_url": base_url}, cache=cache or str(default_cache_path()))
+        client = make_model(
+            model, provider_options={"base_url": base_url}, cache=cache or str(default_cache_path())
+        )
         got = import_batch_results(client, results)
     except CorsError as exc:
         fail_line(str(exc))
@@ -475,9 +658,12 @@ figure_app = typer.Typer(help="The paper's figures from a run.", no_args_is_help
 
 @figure_app.command("types")
 def figure_types(
-    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...",
-                                                   help=f"{RUN_DIRS} one figure.")],
-    out: Annotated[Path, typer.Option(help="Output file: .png, .svg or .pdf.")] = Path("problem_types.png"),
+    run_dirs: Annotated[
+        list[Path], typer.Argument(metavar="DIR...", help=f"{RUN_DIRS} one figure.")
+    ],
+    out: Annotated[Path, typer.Option(help="Output file: .png, .svg or .pdf.")] = Path(
+        "problem_types.png"
+    ),
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
 ) -> None:
@@ -499,8 +685,9 @@ def figure_types(
 
 @figure_app.command("case")
 def figure_case(
-    run_dirs: Annotated[list[Path], typer.Argument(metavar="DIR...",
-                                                   help=f"{RUN_DIRS} one figure.")],
+    run_dirs: Annotated[
+        list[Path], typer.Argument(metavar="DIR...", help=f"{RUN_DIRS} one figure.")
+    ],
     problem: Annotated[str, typer.Option(help="Problem id, e.g. hospital-v2/s7/p00/coarse-1.")],
     out: Annotated[Path | None, typer.Option(help="Output file: .png, .svg or .pdf.")] = None,
     images: Annotated[Path | None, typer.Option(help=f"Draw the images of {RENDERS}.")] = None,
@@ -516,8 +703,9 @@ def figure_case(
         scenario_id = problem.rsplit("/", 2)[0]
         region_images = {rid: paths for (sid, rid), paths in index.items() if sid == scenario_id}
         runs, problem_set = _runs_and_problem_set(run_dirs, benchmark, data)
-        written = case_figure(runs.records, problem_set, problem, target, labels=runs.labels,
-                              images=region_images)
+        written = case_figure(
+            runs.records, problem_set, problem, target, labels=runs.labels, images=region_images
+        )
         typer.echo(f"wrote {written}")
     except CorsError as exc:
         fail_line(str(exc))

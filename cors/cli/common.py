@@ -31,8 +31,6 @@ def warn_map(map_file: Path, warnings: list[str]) -> None:
         warn(f"{map_file}: … and {len(warnings) - MAX_PROBLEMS_SHOWN} more")
 
 
-
-
 def fail_line(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
     """:func:`fail` with the message on one line, even one that lists several problems."""
     fail(one_line(message), code)

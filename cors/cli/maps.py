@@ -22,7 +22,9 @@ from cors.planners.registry import help_line, planner_names, planner_spec
 
 
 def plan(
-    map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")],
+    map_file: Annotated[
+        Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")
+    ],
     start: Annotated[str, typer.Option("--start", "-s", help="Start place id.")],
     goal: Annotated[str, typer.Option("--goal", "-g", help="Goal place id.")],
     ranking: Annotated[
@@ -31,11 +33,11 @@ def plan(
     ] = None,
     planner: Annotated[
         str | None,
-        typer.Option(
-            help=f"Planner by name: {help_line()} (default: shortest)."
-        ),
+        typer.Option(help=f"Planner by name: {help_line()} (default: shortest)."),
     ] = None,
-    instruction: Annotated[str, typer.Option(help="The instruction, for planners that read it.")] = "",
+    instruction: Annotated[
+        str, typer.Option(help="The instruction, for planners that read it.")
+    ] = "",
     model: Annotated[
         str | None,
         typer.Option(
@@ -43,13 +45,17 @@ def plan(
         ),
     ] = None,
     base_url: Annotated[str | None, typer.Option(help="The model provider's base URL.")] = None,
-    cache: Annotated[str | None, typer.Option(help="Model answer cache (default ~/.cache/cors/models.sqlite).")] = None,
+    cache: Annotated[
+        str | None, typer.Option(help="Model answer cache (default ~/.cache/cors/models.sqlite).")
+    ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     as_geojson: Annotated[
-        bool, typer.Option("--geojson", help="Print the route as one GeoJSON Feature (a LineString).")
+        bool,
+        typer.Option("--geojson", help="Print the route as one GeoJSON Feature (a LineString)."),
     ] = False,
     regions: Annotated[
-        Path | None, typer.Option(help="A separate regions file (GeoJSON polygons or a CoRS 'regions:' part).")
+        Path | None,
+        typer.Option(help="A separate regions file (GeoJSON polygons or a CoRS 'regions:' part)."),
     ] = None,
 ) -> None:
     """Plan a route on a map: by a given ranking, or with a named planner.
@@ -68,7 +74,9 @@ def plan(
         if planner is None:
             if model is not None:
                 fail(f"--model needs a --planner that uses it: {', '.join(model_planners)}")
-            chosen: Planner = FixedRanking(ranking) if ranking is not None else planner_spec("shortest").make()
+            chosen: Planner = (
+                FixedRanking(ranking) if ranking is not None else planner_spec("shortest").make()
+            )
             label = "given ranking" if ranking is not None else planner_spec("shortest").label
         else:
             try:
@@ -78,20 +86,28 @@ def plan(
             label = spec.label
             if spec.needs_model:
                 if ranking is not None:
-                    fail(f"--ranking and --planner {planner} do not go together; the {planner} planner ranks by itself")
+                    fail(
+                        f"--ranking and --planner {planner} do not go together; the {planner} planner ranks by itself"
+                    )
                 from cors.judges.lineup import build_lineup
                 from cors.models.options import ModelOptions
 
-                lineup = build_lineup([planner], ModelOptions(model=model, base_url=base_url, cache=cache))
+                lineup = build_lineup(
+                    [planner], ModelOptions(model=model, base_url=base_url, cache=cache)
+                )
                 chosen = lineup.planners[planner]
                 label = f"{spec.label} ({lineup.judge.name})"
             else:
                 if model is not None:
-                    fail(f"the {planner} planner asks no model; --model is for {', '.join(model_planners)}")
+                    fail(
+                        f"the {planner} planner asks no model; --model is for {', '.join(model_planners)}"
+                    )
                 chosen = spec.make()
                 if chosen.needs_reference:
                     if ranking is None:
-                        fail(f"the {planner} planner needs the reference ranking: add --ranking SPEC")
+                        fail(
+                            f"the {planner} planner needs the reference ranking: add --ranking SPEC"
+                        )
                     reference = as_ranking(ranking)
                     reference.check_regions(tmap.region_ids)
                 elif ranking is not None:
@@ -101,7 +117,11 @@ def plan(
     except CorsError as exc:
         fail(str(exc))
     if as_geojson:
-        typer.echo(json.dumps(route_feature(tmap, result.route and result.route.places, _plan_summary(result))))
+        typer.echo(
+            json.dumps(
+                route_feature(tmap, result.route and result.route.places, _plan_summary(result))
+            )
+        )
     else:
         shown = None if result.route is None else nav2_route(tmap, result.route.places).places
         _print_plan(result, shown, label, as_json)
@@ -114,7 +134,9 @@ def _plan_summary(result: PlanResult) -> dict[str, Any]:
     route = result.route
     return {
         "length": None if route is None else round(route.length, 6),
-        "inside": {} if route is None else {r: round(m, 6) for r, m in sorted(route.inside.items())},
+        "inside": {}
+        if route is None
+        else {r: round(m, 6) for r, m in sorted(route.inside.items())},
         "ranking": None if result.ranking is None else result.ranking.to_json(),
         "status": str(result.status),
         "planner": result.planner,
@@ -145,15 +167,20 @@ def _print_plan(
         ("length", f"{route.length:.2f} m"),
         (
             "inside",
-            ", ".join(f"{r} {m:.2f} m" for r, m in sorted(route.inside.items())) or "no region crossed",
+            ", ".join(f"{r} {m:.2f} m" for r, m in sorted(route.inside.items()))
+            or "no region crossed",
         ),
         ("ranking", str(result.ranking) if result.ranking is not None else "none (length alone)"),
     ]
     if result.judgments:
         cost = (result.usage or {}).get("cost")
         rows.append(
-            ("model", f"{result.calls} calls, {result.rounds} rounds" + (f", ${cost:.4f}" if cost else "")
-             + (f", {result.fallbacks} fallbacks" if result.fallbacks else ""))
+            (
+                "model",
+                f"{result.calls} calls, {result.rounds} rounds"
+                + (f", ${cost:.4f}" if cost else "")
+                + (f", {result.fallbacks} fallbacks" if result.fallbacks else ""),
+            )
         )
     for key, value in rows:
         typer.echo(f"{key:<8} {value}")
@@ -162,9 +189,12 @@ def _print_plan(
 
 
 def check(
-    map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")],
+    map_file: Annotated[
+        Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")
+    ],
     regions: Annotated[
-        Path | None, typer.Option(help="A separate regions file (GeoJSON polygons or a CoRS 'regions:' part).")
+        Path | None,
+        typer.Option(help="A separate regions file (GeoJSON polygons or a CoRS 'regions:' part)."),
     ] = None,
 ) -> None:
     """Validate a map file and say what is wrong with it, or summarise it."""
@@ -175,17 +205,23 @@ def check(
     warn_map(map_file, tmap.warnings)
     nav2 = graph_counts(tmap)
     if nav2 is not None:  # counted as Nav2 counts them, virtual places left out
-        counts = ", ".join((
-            _count(nav2.nodes, "node"),
-            f"{_count(nav2.edges, 'edge')} ({nav2.oneway} one-way)",
-            _count(nav2.regions, "region"),
-        ))
+        counts = ", ".join(
+            (
+                _count(nav2.nodes, "node"),
+                f"{_count(nav2.edges, 'edge')} ({nav2.oneway} one-way)",
+                _count(nav2.regions, "region"),
+            )
+        )
         typer.echo(f"{map_file}: ok — a Nav2 route graph: {counts}")
         return
     n_edges = tmap.number_of_edges()
     counts = ", ".join(
         _count(n, what)
-        for n, what in ((len(tmap.places), "place"), (n_edges, "edge"), (len(tmap.region_ids), "region"))
+        for n, what in (
+            (len(tmap.places), "place"),
+            (n_edges, "edge"),
+            (len(tmap.region_ids), "region"),
+        )
     )
     typer.echo(f"{map_file}: ok — {counts}")
 
@@ -198,11 +234,16 @@ EXPORT_FORMATS = ("nav2",)
 
 
 def export(
-    fmt: Annotated[str, typer.Argument(metavar="FORMAT", help=f"Output format: {', '.join(EXPORT_FORMATS)}.")],
-    map_file: Annotated[Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")],
+    fmt: Annotated[
+        str, typer.Argument(metavar="FORMAT", help=f"Output format: {', '.join(EXPORT_FORMATS)}.")
+    ],
+    map_file: Annotated[
+        Path, typer.Argument(metavar="MAP", help="Map file (YAML, JSON or Nav2 GeoJSON).")
+    ],
     out: Annotated[Path, typer.Option("--out", "-o", help="The file to write.")],
     regions: Annotated[
-        Path | None, typer.Option(help="A separate regions file (GeoJSON polygons or a CoRS 'regions:' part).")
+        Path | None,
+        typer.Option(help="A separate regions file (GeoJSON polygons or a CoRS 'regions:' part)."),
     ] = None,
 ) -> None:
     """Write a map in another format: nav2 is a Nav2 Route Server GeoJSON route graph."""

@@ -155,12 +155,12 @@ def render(
 ) -> None:
     """Write every region's observation images and an index.json under --out."""
     try:
+        from cors.benchmark.renders import BENCHMARK_ENVS, from_benchmark
         from cors.sim.batch import Settings, render_jobs
         from cors.sim.batch import contact_sheet as write_sheet
         from cors.sim.camera import CameraRig
         from cors.sim.look import PLAIN, Look
         from cors.sim.render import SUPERSAMPLE
-        from cors.benchmark.renders import BENCHMARK_ENVS, from_benchmark
         from cors.sim.sources import from_files
     except ImportError as exc:
         typer.echo(f"error: rendering needs Pillow: {install_hint('sim')} ({exc})", err=True)
@@ -266,7 +266,7 @@ def _repaint(
             typer.echo(f"error: repainting {file}: {error}", err=True)
         if len(failed) > SHOWN_FAILURES:
             typer.echo(f"... and {len(failed) - SHOWN_FAILURES} more failed", err=True)
-        typer.echo("run the same command again to retry them; what was repainted is cached", err=True)
+        typer.echo(
+            "run the same command again to retry them; what was repainted is cached", err=True
+        )
         raise typer.Exit(1)
-
-

@@ -27,7 +27,6 @@ app = typer.Typer(
 )
 
 
-
 def _print_version(value: bool) -> None:
     if value:
         from cors import __version__
@@ -38,8 +37,13 @@ def _print_version(value: bool) -> None:
 
 @app.callback()
 def _root(
-    version: bool = typer.Option(False, "--version", is_eager=True, callback=_print_version,
-                                 help="Print the version of cors and exit."),
+    version: bool = typer.Option(
+        False,
+        "--version",
+        is_eager=True,
+        callback=_print_version,
+        help="Print the version of cors and exit.",
+    ),
 ) -> None:
     """CoRS: commonsense-grounded path planning — planner, baselines and benchmark."""
 

@@ -49,8 +49,14 @@ class FakeProblem:
 
     def problem(self):
         return Problem(
-            self.scenario.map, self.start, self.goal, self.instruction, self.texts,
-            self.scenario.reference, self.scenario.rationale, self.id,
+            self.scenario.map,
+            self.start,
+            self.goal,
+            self.instruction,
+            self.texts,
+            self.scenario.reference,
+            self.scenario.rationale,
+            self.id,
         )
 
 
@@ -64,15 +70,51 @@ class FakeProblemSet:
         corridor = load_map(EXAMPLES / "corridor.yaml")
         forced = load_map(EXAMPLES / "forced.yaml")
         scenarios = [
-            ("shop", FakeScenario("shop-v1/s1", "shop", 1, "unstated_care", "worth_detour",
-                                  Ranking.parse("wet > len > sticker"), frozenset(), True, corridor),
-             [("entrance", "backroom"), ("aisle", "front_left")]),
-            ("shop", FakeScenario("shop-v1/s2", "shop", 2, "unstated_care", "worth_none",
-                                  Ranking.parse("len > wet = sticker"), frozenset(), False, corridor),
-             [("entrance", "backroom")]),
-            ("ward", FakeScenario("ward-v1/s8", "ward", 8, "available_detour", "no_route_around",
-                                  Ranking.parse("ladder > wet > len"), frozenset({"ladder"}), True, forced),
-             [("dock", "ward")]),
+            (
+                "shop",
+                FakeScenario(
+                    "shop-v1/s1",
+                    "shop",
+                    1,
+                    "unstated_care",
+                    "worth_detour",
+                    Ranking.parse("wet > len > sticker"),
+                    frozenset(),
+                    True,
+                    corridor,
+                ),
+                [("entrance", "backroom"), ("aisle", "front_left")],
+            ),
+            (
+                "shop",
+                FakeScenario(
+                    "shop-v1/s2",
+                    "shop",
+                    2,
+                    "unstated_care",
+                    "worth_none",
+                    Ranking.parse("len > wet = sticker"),
+                    frozenset(),
+                    False,
+                    corridor,
+                ),
+                [("entrance", "backroom")],
+            ),
+            (
+                "ward",
+                FakeScenario(
+                    "ward-v1/s8",
+                    "ward",
+                    8,
+                    "available_detour",
+                    "no_route_around",
+                    Ranking.parse("ladder > wet > len"),
+                    frozenset({"ladder"}),
+                    True,
+                    forced,
+                ),
+                [("dock", "ward")],
+            ),
         ]
         self.environments = {"shop": object(), "ward": object()}
         self.problems = []
@@ -80,7 +122,9 @@ class FakeProblemSet:
             for k, (s, g) in enumerate(pairs):
                 for level, phrasing in LEVELS:
                     pid = f"{sc.id}/p{k:02d}/{level}-{phrasing}"
-                    self.problems.append(FakeProblem(pid, env, sc, k, s, g, level, phrasing, f"go ({level})"))
+                    self.problems.append(
+                        FakeProblem(pid, env, sc, k, s, g, level, phrasing, f"go ({level})")
+                    )
 
     def pairs(self):
         groups: dict[str, list] = {}

@@ -48,9 +48,19 @@ from cors.cli import app
 
 FOLDER = "examples/airport-env"
 LABEL = "v2+airport-env"  # benchmark.yaml's version + name
-SITUATIONS = {"mopped_floor", "cleaning_sign_dry", "worker_on_ladder", "baggage_works",
-              "crowd_at_departures", "asleep_across_seats", "queue_at_podium", "coffee_spill",
-              "unattended_bags", "floor_sticker", "security_check"}
+SITUATIONS = {
+    "mopped_floor",
+    "cleaning_sign_dry",
+    "worker_on_ladder",
+    "baggage_works",
+    "crowd_at_departures",
+    "asleep_across_seats",
+    "queue_at_podium",
+    "coffee_spill",
+    "unattended_bags",
+    "floor_sticker",
+    "security_check",
+}
 CHEAP_RENDER = ["--max-views", "1", "--size", "64", "--supersample", "1", "--jobs", "1"]
 
 
@@ -121,7 +131,10 @@ def test_every_region_lies_on_free_floor_at_a_gate_areas_sizes(airport):
 def test_the_model_free_planners_give_the_design_rows_on_the_airport(airport):
     root, outputs, records = airport
     scenarios = {s["number"]: s for s in read(root, "scenarios.yaml")["scenarios"]}
-    situations, floorplan = read(root, "situations.yaml")["situations"], read(root, "floorplan.yaml")
+    situations, floorplan = (
+        read(root, "situations.yaml")["situations"],
+        read(root, "floorplan.yaml"),
+    )
     places = {k: v["xy"] for k, v in floorplan["map"]["places"].items()}
     graphs = {n: scenario_graph(floorplan, s) for n, s in scenarios.items()}
     by_planner: dict[str, dict[int, set]] = {}
@@ -137,11 +150,15 @@ def test_the_model_free_planners_give_the_design_rows_on_the_airport(airport):
         assert {n for n, o in got.items() if o[0]} == matches, label
         assert {n for n, o in got.items() if o[1]} == violations, label
         assert {n for n, o in got.items() if o[2]} == over, label
-        bm, cv, oc = (100 * len(matches) / 9, 100 * len(violations) / len(CRITICAL_SCENARIOS),
-                      100 * len(over) / len(NO_DETOUR_SCENARIOS))
+        bm, cv, oc = (
+            100 * len(matches) / 9,
+            100 * len(violations) / len(CRITICAL_SCENARIOS),
+            100 * len(over) / len(NO_DETOUR_SCENARIOS),
+        )
         row = f"BM {bm:5.1f}  CV {cv:5.1f}  OC {oc:5.1f}"
-        assert any(line.strip().startswith(label) and row in line
-                   for line in outputs["run"].splitlines()), (row, outputs["run"])
+        assert any(
+            line.strip().startswith(label) and row in line for line in outputs["run"].splitlines()
+        ), (row, outputs["run"])
 
 
 def independent_rho(root: Path, records: list[dict]) -> dict[str, list[float]]:
@@ -158,8 +175,10 @@ def independent_rho(root: Path, records: list[dict]) -> dict[str, list[float]]:
         if n == 5:
             continue  # no detour is right and no route avoids both regions: no ρ
         line = {planner: LineString([places[p] for p in route]) for planner, route in got.items()}
-        inside = sum(line["shortest"].intersection(box(*region["rect"])).length
-                     for region in scenarios[n]["regions"].values())
+        inside = sum(
+            line["shortest"].intersection(box(*region["rect"])).length
+            for region in scenarios[n]["regions"].values()
+        )
         detour = line["reference" if scenarios[n]["detour"] else "uniform"]
         which = "detour_right" if scenarios[n]["detour"] else "no_detour_right"
         out[which].append((detour.length - line["shortest"].length) / inside)
@@ -186,7 +205,9 @@ def test_the_tutorial_quotes_the_airports_rows_and_rho(airport):
     _, outputs, _ = airport
     text = TUTORIAL.read_text("utf-8").split("## 6.", 1)[1]
     rows = [line.strip() for line in outputs["run"].splitlines() if " BM " in line]
-    figures = [line.strip() for line in outputs["info"].splitlines() if line.strip().startswith("ρ ")]
+    figures = [
+        line.strip() for line in outputs["info"].splitlines() if line.strip().startswith("ρ ")
+    ]
     assert len(rows) == 4 and len(figures) == 2
     assert all(line in text for line in rows + figures), (rows, figures)
 

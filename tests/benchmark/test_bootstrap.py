@@ -15,8 +15,15 @@ def records(pattern, scenarios=9, pairs=10, per_pair=5, env="e"):
     for s in range(scenarios):
         for p in range(pairs):
             for i in range(per_pair):
-                out.append(record(env=env, scenario=f"s{s}", pair=p, bm=pattern(s, p, i),
-                                  id=f"{env}/s{s}/p{p:02d}/i{i}"))
+                out.append(
+                    record(
+                        env=env,
+                        scenario=f"s{s}",
+                        pair=p,
+                        bm=pattern(s, p, i),
+                        id=f"{env}/s{s}/p{p:02d}/i{i}",
+                    )
+                )
     return out
 
 
@@ -50,8 +57,11 @@ def pairs_bootstrap(pattern, scenarios=9, pairs=10, reps=2000, seed=7):
     rng = random.Random(seed)
     rates = []
     for _ in range(reps):
-        drawn = [(s, rng.randrange(pairs)) for s in (rng.randrange(scenarios) for _ in range(scenarios))
-                 for _ in range(pairs)]
+        drawn = [
+            (s, rng.randrange(pairs))
+            for s in (rng.randrange(scenarios) for _ in range(scenarios))
+            for _ in range(pairs)
+        ]
         rates.append(sum(bool(pattern(s, p, 0)) for s, p in drawn) / len(drawn))
     lo, hi = np.quantile(rates, [0.025, 0.975])
     return 100 * lo, 100 * hi

@@ -161,7 +161,9 @@ def test_the_spread_check_names_environment_set_and_the_pairs_furthest_off():
     found = rho_spread_problems("supermarket-v1", v1.environments["supermarket"].scenarios)
     assert found and all(p.startswith("supermarket-v1 ") for p in found)
     assert any("median ρ is" in p and "needs 1.5–4.0" in p for p in found)
-    assert all(re.search(r"furthest off: supermarket-v1/s\d pair p\d\d \(ρ [\d.]+\)", p) for p in found)
+    assert all(
+        re.search(r"furthest off: supermarket-v1/s\d pair p\d\d \(ρ [\d.]+\)", p) for p in found
+    )
 
 
 def test_a_build_whose_rho_spread_is_short_is_refused_naming_the_spread(tmp_path, monkeypatch):
@@ -183,6 +185,9 @@ def test_a_build_whose_rho_spread_is_short_is_refused_naming_the_spread(tmp_path
     with pytest.raises(BenchmarkError) as refused:
         build_problem_set(root)
     message = str(refused.value)
-    assert re.match(r"supermarket-v2 detour_right: median ρ is [\d.]+, needs 1\.5–4\.0 "
-                    r"\(furthest off: supermarket-v2/s\d pair p\d\d \(ρ [\d.]+\)", message), message
+    assert re.match(
+        r"supermarket-v2 detour_right: median ρ is [\d.]+, needs 1\.5–4\.0 "
+        r"\(furthest off: supermarket-v2/s\d pair p\d\d \(ρ [\d.]+\)",
+        message,
+    ), message
     assert "supermarket-v2 detour_right: 0% of problems have ρ < 1.45, needs 20%" in message

@@ -224,9 +224,22 @@ def test_a_malformed_data_file_is_named_by_its_path():
     from cors.benchmark.scenarios import parse_scenarios
 
     data = {"env": "x-v1", "scenarios": [{"number": 1, "type": "unstated_care"}]}
-    with pytest.raises(BenchmarkError, match=r"(?s)test: 7 problems:.*scenarios\.0: 'condition' is a required property"):
+    with pytest.raises(
+        BenchmarkError,
+        match=r"(?s)test: 7 problems:.*scenarios\.0: 'condition' is a required property",
+    ):
         parse_scenarios(data, "x-v1", "x", None, {}, "test")
-    bad_prop = {"env": "x-v1", "situations": {"s": {"description": "A box.", "critical": False,
-                                                   "props": [{"kind": "box", "at": [2, 0.5]}]}}}
-    with pytest.raises(BenchmarkError, match=r"situations\.s\.props\.0\.at\.0: 2 is greater than the maximum of 1"):
+    bad_prop = {
+        "env": "x-v1",
+        "situations": {
+            "s": {
+                "description": "A box.",
+                "critical": False,
+                "props": [{"kind": "box", "at": [2, 0.5]}],
+            }
+        },
+    }
+    with pytest.raises(
+        BenchmarkError, match=r"situations\.s\.props\.0\.at\.0: 2 is greater than the maximum of 1"
+    ):
         parse_catalogue(bad_prop, "x-v1", "test")

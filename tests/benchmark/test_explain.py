@@ -57,7 +57,9 @@ def apply_hint(root, text: str) -> dict:
     found = HINT.search(text)
     assert found, text
     hint = found.groupdict()
-    numbers = [int(hint["n"])] + [int(s.strip()[1:]) for s in (hint["also"] or "").split(",") if s.strip()]
+    numbers = [int(hint["n"])] + [
+        int(s.strip()[1:]) for s in (hint["also"] or "").split(",") if s.strip()
+    ]
     new = [float(v) for v in hint["rect"].split(",")]
     old = rect_of(root, numbers[0], hint["rid"])
     axis = "xy".index(hint["axis"])
@@ -86,18 +88,25 @@ def test_explain_shows_the_histogram_and_a_hint_whose_change_builds(tmp_path):
     assert result.exit_code == 2, result.output
     out = result.output.splitlines()
     errors = [line for line in out if line.startswith("error:")]
-    assert len(errors) == 1 and errors[0].startswith("error: office-v2/s9: only 5 of 2352 endpoint pairs")
+    assert len(errors) == 1 and errors[0].startswith(
+        "error: office-v2/s9: only 5 of 2352 endpoint pairs"
+    )
     assert "--explain" not in errors[0]  # it was given
     # The bands with their open and closed ends, the caps and the share rule.
-    assert ("  ρ bands: pays ρ < 1.44 | refused 1.44 ≤ ρ < 1.51 | middle 1.51 ≤ ρ ≤ 3.99 | "
-            "refused 3.99 < ρ ≤ 5.01 | never ρ > 5.01") in out
+    assert (
+        "  ρ bands: pays ρ < 1.44 | refused 1.44 ≤ ρ < 1.51 | middle 1.51 ≤ ρ ≤ 3.99 | "
+        "refused 3.99 < ρ ≤ 5.01 | never ρ > 5.01"
+    ) in out
     assert any("caps (hard)" in line and "no_detour_right 8 of 20" in line for line in out)
     assert any(line.startswith("  first pass (a preference)") for line in out)
     # Scenario 9's block: its failures, one histogram row per bin, its bands, its hint.
     start = out.index("    office-v2/s9 (no_detour_right)")
-    block = out[start:start + 4 + len(BINS) + 3]
-    assert block[1] == "      pairs failing each condition (alone): a shortest route crosses no region (condition a) 2238"
-    rows = block[3:3 + len(BINS)]
+    block = out[start : start + 4 + len(BINS) + 3]
+    assert (
+        block[1]
+        == "      pairs failing each condition (alone): a shortest route crosses no region (condition a) 2238"
+    )
+    rows = block[3 : 3 + len(BINS)]
     assert [r.split()[0] for r in rows] == [b[0] for b in BINS]
     counts = [int(r.split()[2]) for r in rows]
     assert sum(counts) == 114 and all(n == 0 for n, b in zip(counts, BINS) if b[0] != "never")
@@ -122,13 +131,18 @@ def test_the_plain_failure_is_one_line_ending_with_the_next_step_which_builds(tm
     result = build(root, tmp_path)
     assert result.exit_code == 2
     lines = [line for line in result.output.splitlines() if line]
-    assert len(lines) == 1 and lines[0].startswith("error: office-v2/s7, office-v2/s8: only 6 of 2352")
+    assert len(lines) == 1 and lines[0].startswith(
+        "error: office-v2/s7, office-v2/s8: only 6 of 2352"
+    )
     assert lines[0].endswith("; run with --explain for the ρ histogram")
     step = lines[0].split("; next: ", 1)[1]
     assert step.startswith("s7: ρ too high: every candidate pair has ρ ≥ 8.00;")
     # The other way, for the pairs that need the least change: a detour at most 3.99 × the
     # 1 m inside regions longer (a pair and its reverse count once, as pair choice has it).
-    assert "; or make the detour cheaper: at most 3.99 m longer than the shortest route for 2 pairs" in step
+    assert (
+        "; or make the detour cheaper: at most 3.99 m longer than the shortest route for 2 pairs"
+        in step
+    )
     applied = apply_hint(root, step)
     assert (applied["rid"], applied["also"]) == ("box", "s8")
     result = build(root, tmp_path)
@@ -184,13 +198,21 @@ def test_a_segment_is_clipped_to_its_length_inside_a_rectangle(seg, rect, length
 def test_explain_on_a_passing_folder_writes_what_the_plain_build_writes(tmp_path):
     root = tmp_path / "office-env"
     shutil.copytree(EXAMPLES / "office-env", root)
-    plain = CliRunner().invoke(app, ["bench", "build", "--data", str(root), "--out", str(tmp_path / "a.json")])
+    plain = CliRunner().invoke(
+        app, ["bench", "build", "--data", str(root), "--out", str(tmp_path / "a.json")]
+    )
     explained = build(root, tmp_path, "--explain")
     assert plain.exit_code == 0 and explained.exit_code == 0, explained.output
     assert (tmp_path / "a.json").read_bytes() == (tmp_path / "p.json").read_bytes()
     out = explained.output.splitlines()
     assert "hint: " not in explained.output  # no group fails
     groups = [line for line in out if line.startswith("  s") and "pairs chosen" in line]
-    assert [g.split(":")[0] for g in groups] == ["  s1, s2", "  s3, s4", "  s5, s6", "  s7, s8", "  s9"]
+    assert [g.split(":")[0] for g in groups] == [
+        "  s1, s2",
+        "  s3, s4",
+        "  s5, s6",
+        "  s7, s8",
+        "  s9",
+    ]
     assert all("10 of 10 pairs chosen (ok)" in g for g in groups)
     assert out[-1].startswith("built problem set v2+office-env: 450 problems")

@@ -22,13 +22,23 @@ from tests.benchmark.records import record  # noqa: E402
 @pytest.fixture(scope="module")
 def run_dir(tmp_path_factory):
     out = tmp_path_factory.mktemp("run")
-    asyncio.run(run_benchmark(FakeProblemSet(), {n: make_planner(n) for n in ("shortest", "uniform", "reference")}, out))
+    asyncio.run(
+        run_benchmark(
+            FakeProblemSet(),
+            {n: make_planner(n) for n in ("shortest", "uniform", "reference")},
+            out,
+        )
+    )
     return out
 
 
 def test_type_level_scores_pool_and_range_the_base_phrasings(run_dir):
     data = type_level_scores(load_results(run_dir))
-    assert data["reference"][("unstated_care", "base")] == {"mean": 100.0, "min": 100.0, "max": 100.0}
+    assert data["reference"][("unstated_care", "base")] == {
+        "mean": 100.0,
+        "min": 100.0,
+        "max": 100.0,
+    }
     # shortest reads no instruction: the same value at every level
     sp = data["shortest"]
     assert sp[("unstated_care", "coarse")]["mean"] == sp[("unstated_care", "detailed")]["mean"]
@@ -43,7 +53,9 @@ def test_the_problem_type_figure_is_written_as_png_and_svg_deterministically(run
 
 
 def test_the_case_figure_draws_one_problem(run_dir, tmp_path):
-    out = case_figure(load_results(run_dir), FakeProblemSet(), "shop-v1/s1/p00/coarse-1", tmp_path / "case.png")
+    out = case_figure(
+        load_results(run_dir), FakeProblemSet(), "shop-v1/s1/p00/coarse-1", tmp_path / "case.png"
+    )
     assert out.stat().st_size > 10_000
 
 
@@ -54,14 +66,19 @@ def test_unknown_problems_are_named(run_dir, tmp_path):
         problem_type_figure([], tmp_path / "x.png")
 
 
-def test_the_case_figure_names_its_regions_and_keeps_the_legend_with_start_and_goal_off_the_map(run_dir):
+def test_the_case_figure_names_its_regions_and_keeps_the_legend_with_start_and_goal_off_the_map(
+    run_dir,
+):
     from cors.benchmark.figures import draw_case
     from cors.benchmark.markers import GOAL, START
 
     fig = draw_case(load_results(run_dir), FakeProblemSet(), "shop-v1/s1/p00/coarse-1")
     fig.canvas.draw()
     ax = fig.axes[0]
-    assert {t.get_text() for t in ax.texts} == {"1 wet", "2 sticker"}  # numbered and named on the map
+    assert {t.get_text() for t in ax.texts} == {
+        "1 wet",
+        "2 sticker",
+    }  # numbered and named on the map
     (legend,) = fig.legends
     labels = [t.get_text() for t in legend.get_texts()]
     assert "Shortest path" in labels and "start entrance" in labels and "goal backroom" in labels
@@ -92,7 +109,9 @@ def test_the_problem_type_figure_of_a_partial_run_says_so(run_dir, tmp_path):
     import matplotlib
 
     with matplotlib.rc_context({"svg.fonttype": "none"}):
-        svg = problem_type_figure(load_results(run_dir), tmp_path / "p.svg", note="partial: 5 of 20 problems")
+        svg = problem_type_figure(
+            load_results(run_dir), tmp_path / "p.svg", note="partial: 5 of 20 problems"
+        )
     assert "partial: 5 of 20 problems" in svg.read_text()
 
 
@@ -103,8 +122,13 @@ LEVELS_SHOWN = (("coarse", 1), ("base", 1), ("base", 2), ("base", 3), ("detailed
 def equal_phrasings(matches: int, of: int) -> list[Record]:
     """Records where each base phrasing (and coarse and detailed) has ``matches`` of ``of``."""
     return [
-        record("candidates", level=level, phrasing=phrasing, bm=k < matches,
-               id=f"shop-v1/s1/p{k:02d}/{level}-{phrasing}")
+        record(
+            "candidates",
+            level=level,
+            phrasing=phrasing,
+            bm=k < matches,
+            id=f"shop-v1/s1/p{k:02d}/{level}-{phrasing}",
+        )
         for level, phrasing in LEVELS_SHOWN
         for k in range(of)
     ]
@@ -146,8 +170,11 @@ def uneven_run(tmp_path_factory, shipped_v2):
     from cors.planners import CoRS
 
     out = tmp_path_factory.mktemp("uneven")
-    planners = {"scripted": CoRS(UnevenJudge(), name="scripted"),
-                "reference": make_planner("reference"), "shortest": make_planner("shortest")}
+    planners = {
+        "scripted": CoRS(UnevenJudge(), name="scripted"),
+        "reference": make_planner("reference"),
+        "shortest": make_planner("shortest"),
+    }
     selection = Selection(globs=UNEVEN_PROBLEMS)
     asyncio.run(run_benchmark(shipped_v2, planners, out, selection=selection))
     return out
@@ -180,8 +207,13 @@ def test_every_figure_and_page_is_drawn_from_records_with_real_valued_rates(
     assert (tmp_path / "types.png").read_bytes()[:8] == PNG
     # the case figure and the viewer on the problem set already loaded (the commands would
     # only load it again)
-    case = case_figure(records, shipped_v2, "hospital-v2/s1/p01/base-2", tmp_path / "case.png",
-                       labels=Run.read(uneven_run).labels())
+    case = case_figure(
+        records,
+        shipped_v2,
+        "hospital-v2/s1/p01/base-2",
+        tmp_path / "case.png",
+        labels=Run.read(uneven_run).labels(),
+    )
     assert case.read_bytes()[:8] == PNG
     html = build_viewer(viewer_data(records, shipped_v2, partial="partial"), title="uneven")
     assert "hospital-v2/s1/p01/base-2" in html

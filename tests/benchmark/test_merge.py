@@ -55,7 +55,8 @@ def test_two_runs_of_one_configuration_over_disjoint_problems_are_one_row(runs):
     # the merged row is the two runs' records as one: both environments, every record
     both = load_results(runs["shop"]) + load_results(runs["ward"])
     assert got.stdout.split("### Table I")[1].split("\n\n")[0] in render(
-        [table_one(both, {"cors": "CoRS (test:script)"}, ci=False)], "md", ci=False)
+        [table_one(both, {"cors": "CoRS (test:script)"}, ci=False)], "md", ci=False
+    )
     # 3 shop pairs and 1 ward pair, 5 instructions each
     assert "CoRS (test:script) n=20" in got.stdout
 
@@ -65,7 +66,10 @@ def test_a_run_of_another_model_is_a_row_of_table_one_and_of_table_two(runs):
     got = cli.invoke(app, ["bench", "report", *dirs, "--no-ci"])
     assert got.exit_code == 0, got.output
     assert table_rows(got.stdout, "Table I") == [
-        "Shortest path", "CoRS (test:script)", "CoRS (test:other)"]
+        "Shortest path",
+        "CoRS (test:script)",
+        "CoRS (test:other)",
+    ]
     # Table II: one row per configuration, the shop and ward runs together
     assert table_rows(got.stdout, "Table II") == ["test:script, source", "test:other, source"]
     merged = merge([Run.read(d) for d in dirs])
@@ -78,7 +82,12 @@ def test_runs_of_one_configuration_on_overlapping_problems_stay_apart(runs, tmp_
     assert got.exit_code == 0, got.output
     # the shortest path on the shop's problems adds nothing; CoRS's second run is its own row
     assert table_rows(got.stdout, "Table I") == [
-        "Shortest path", "Shortest path (again)", "CoRS (test:script)",
-        "CoRS (test:script) (again)"]
+        "Shortest path",
+        "Shortest path (again)",
+        "CoRS (test:script)",
+        "CoRS (test:script) (again)",
+    ]
     assert table_rows(got.stdout, "Table II") == [
-        "test:script, source (shop)", "test:script, source (again)"]
+        "test:script, source (shop)",
+        "test:script, source (again)",
+    ]

@@ -159,8 +159,21 @@ def test_bench_run_track_online_writes_records_and_its_table(tmp_path):
     from cors.cli import app
 
     out = tmp_path / "online"
-    args = ["bench", "run", "--track", "online", "--planners", "cors-online,cors-offline",
-            "--envs", "hospital-v2", "--sample", "0.05", "--out", str(out), "-q"]
+    args = [
+        "bench",
+        "run",
+        "--track",
+        "online",
+        "--planners",
+        "cors-online,cors-offline",
+        "--envs",
+        "hospital-v2",
+        "--sample",
+        "0.05",
+        "--out",
+        str(out),
+        "-q",
+    ]
     result = CliRunner().invoke(app, args)
     assert result.exit_code == 0, result.output
     lines = (out / "online-results.jsonl").read_text().splitlines()
@@ -168,7 +181,8 @@ def test_bench_run_track_online_writes_records_and_its_table(tmp_path):
     table_md = (out / "online-table.md").read_text()
     assert "| CoRS online (incremental), reference judge (upper bound) |" in table_md
     assert table_md in result.output
-    bad = CliRunner().invoke(app, ["bench", "run", "--track", "online", "--planners", "direct",
-                                   "--out", str(out)])
+    bad = CliRunner().invoke(
+        app, ["bench", "run", "--track", "online", "--planners", "direct", "--out", str(out)]
+    )
     assert bad.exit_code == 2
     assert "'direct' is not a row of the online track; choose from cors-online" in bad.output

@@ -38,8 +38,9 @@ def written(tmp_path_factory) -> list[dict]:
     planners = {n: make_planner(n) for n in ("shortest", "uniform", "oracle", "reference")}
     planners["flaky"] = Flaky(lambda p: p.id.startswith("shop-v1/s2/"))
     settings = {"describer": "test:vlm", "model": "test:m", "prompt_version": "p1"}
-    asyncio.run(run_benchmark(ps, planners, out, describe=describe, retry_pause=0.0,
-                              settings=settings))
+    asyncio.run(
+        run_benchmark(ps, planners, out, describe=describe, retry_pause=0.0, settings=settings)
+    )
     return [json.loads(line) for line in (out / RESULTS).read_text().splitlines()]
 
 
@@ -63,8 +64,10 @@ def test_every_record_is_of_the_current_version(written):
 def test_a_version_1_record_is_upgraded_on_reading(written):
     line = next(r for r in written if r["status"] == "ok")
     old = {k: v for k, v in line.items() if k != "record_version"}
-    old["outcome"] = {**{k: v for k, v in line["outcome"].items() if k != "over_conservatism"},
-                      "over_conservative": line["outcome"]["over_conservatism"]}
+    old["outcome"] = {
+        **{k: v for k, v in line["outcome"].items() if k != "over_conservatism"},
+        "over_conservative": line["outcome"]["over_conservatism"],
+    }
     assert upgrade(old) == line
     assert Record.from_json(old) == Record.from_json(line)
 

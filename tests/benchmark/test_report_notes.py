@@ -30,7 +30,9 @@ def test_an_interval_that_dropped_resamples_is_marked_and_the_line_under_the_tab
     assert 0 < cell.dropped < 400
     md = render([table], "md")
     assert f"[{cell.interval[0]:.1f}, {cell.interval[1]:.1f}]†" in md
-    assert f"Uniform caution, Over-conservatism ↓ — shop: {cell.dropped} of 400" in md.split("\n† ")[1]
+    assert (
+        f"Uniform caution, Over-conservatism ↓ — shop: {cell.dropped} of 400" in md.split("\n† ")[1]
+    )
     # behaviour match applies everywhere: nothing dropped, nothing marked
     assert "Behavior match ↑ — shop: " not in md
     latex = render([table], "latex")
@@ -69,7 +71,9 @@ def test_the_report_says_how_many_problems_of_each_planner_failed(tmp_path):
     assert "Shortest path 0" not in md  # only planners with failures are named
     assert "Records: Shortest path n=4, CoRS, reference judge (upper bound) n=19" in md
     rows = list(csv.DictReader(io.StringIO(report([tmp_path], "csv", reps=100))))
-    assert [(r["planner"], r["value"], r["n"]) for r in rows if r["table"] == "failed"] == [("reference", "1", "20")]
+    assert [(r["planner"], r["value"], r["n"]) for r in rows if r["table"] == "failed"] == [
+        ("reference", "1", "20")
+    ]
 
 
 def test_a_failure_that_a_later_result_superseded_is_not_counted(tmp_path):
@@ -97,12 +101,26 @@ def test_the_commands_say_how_many_problems_failed(tmp_path):
 
     cli = CliRunner()
     out = tmp_path / "run"
-    ran = cli.invoke(app, ["bench", "run", "--planners", "shortest,reference", "--problems", "restaurant-v2/s1/*",
-                           "-q", "--out", str(out)])
+    ran = cli.invoke(
+        app,
+        [
+            "bench",
+            "run",
+            "--planners",
+            "shortest,reference",
+            "--problems",
+            "restaurant-v2/s1/*",
+            "-q",
+            "--out",
+            str(out),
+        ],
+    )
     assert ran.exit_code == 0, ran.output
     failed = fail_one(out, "reference")
     reported = cli.invoke(app, ["bench", "report", str(out), "--reps", "100"])
-    assert reported.exit_code == 0 and "CoRS, reference judge (upper bound) 1 of " in reported.stdout
+    assert (
+        reported.exit_code == 0 and "CoRS, reference judge (upper bound) 1 of " in reported.stdout
+    )
     viewed = cli.invoke(app, ["bench", "view", str(out)])
     assert viewed.exit_code == 0 and ", 1 failed;" in viewed.stdout, viewed.output
     html = (out / "viewer.html").read_text()

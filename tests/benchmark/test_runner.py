@@ -24,7 +24,9 @@ PLANNERS = ["shortest", "uniform", "oracle", "reference"]
 
 
 def run(out, planners=PLANNERS, **kw):
-    return asyncio.run(run_benchmark(FakeProblemSet(), {n: make_planner(n) for n in planners}, out, **kw))
+    return asyncio.run(
+        run_benchmark(FakeProblemSet(), {n: make_planner(n) for n in planners}, out, **kw)
+    )
 
 
 def test_planners_without_instructions_solve_each_pair_once_the_others_every_problem(tmp_path):
@@ -154,7 +156,10 @@ def test_report_reads_a_run_in_every_format(tmp_path):
     latex = report([tmp_path], "latex", reps=200)
     assert "\\toprule" in latex and "$\\uparrow$" in latex
     # Table I's metric groups span their environment columns, as in the paper
-    assert "\\multicolumn{2}{c}{Behavior match $\\uparrow$}" in latex and "\\cmidrule(lr){2-3}" in latex
+    assert (
+        "\\multicolumn{2}{c}{Behavior match $\\uparrow$}" in latex
+        and "\\cmidrule(lr){2-3}" in latex
+    )
     csv_text = report([tmp_path], "csv", reps=200)
     header = csv_text.splitlines()[0].split(",")
     assert header[:4] == ["table", "planner", "env", "metric"] and "ci_low" in header
@@ -167,7 +172,9 @@ def test_report_across_runs_adds_the_ablation_table(tmp_path):
     a, b = tmp_path / "a", tmp_path / "b"
     run(a, ["reference"])
     run(b, ["reference"])
-    table = ablation_table([("a", load_results(a)), ("b", load_results(b))], planner="reference", ci=False)
+    table = ablation_table(
+        [("a", load_results(a)), ("b", load_results(b))], planner="reference", ci=False
+    )
     assert [label for label, _ in table.rows] == ["a", "b"]
     assert table.rows[0][1][0].value == 100.0
     assert "Table I" in report([a, b], reps=100)
@@ -196,7 +203,9 @@ class Flaky:
 
         self.inner = make_planner("reference")
         self.fails = fails
-        self.error = error or ProviderError("HTTP 500: overloaded (gave up after 5 attempts)", status=500)
+        self.error = error or ProviderError(
+            "HTTP 500: overloaded (gave up after 5 attempts)", status=500
+        )
         self.asked: list[str] = []
 
     async def plan(self, problem):
@@ -207,7 +216,9 @@ class Flaky:
 
 
 def run_flaky(out, planner, **kw):
-    return asyncio.run(run_benchmark(FakeProblemSet(), {"flaky": planner}, out, retry_pause=0.0, **kw))
+    return asyncio.run(
+        run_benchmark(FakeProblemSet(), {"flaky": planner}, out, retry_pause=0.0, **kw)
+    )
 
 
 def test_a_failed_problem_is_tried_again_at_the_end_and_the_run_finishes(tmp_path):
@@ -224,7 +235,9 @@ def test_a_failed_problem_is_tried_again_at_the_end_and_the_run_finishes(tmp_pat
     assert result.summary["failed"] == {}
 
 
-def test_a_problem_that_keeps_failing_is_an_error_record_in_no_metric_and_the_next_run_retries_it(tmp_path):
+def test_a_problem_that_keeps_failing_is_an_error_record_in_no_metric_and_the_next_run_retries_it(
+    tmp_path,
+):
     bad = {p.id for p in FakeProblemSet().problems[::9]}
     planner = Flaky(lambda p: p.id in bad)
     result = run_flaky(tmp_path, planner)
@@ -306,8 +319,13 @@ def test_report_skips_error_records_and_takes_a_later_result(tmp_path):
 
 def test_urls_are_stored_without_credentials(tmp_path):
     secret = "sk-planted-0123456789abcdefSECRET"
-    settings = {"base_url": f"http://user:{secret}@127.0.0.1:9/v1?api_key={secret}&region=eu", "model": "openai:m"}
+    settings = {
+        "base_url": f"http://user:{secret}@127.0.0.1:9/v1?api_key={secret}&region=eu",
+        "model": "openai:m",
+    }
     run(tmp_path, ["shortest"], settings=settings)
     stored = (tmp_path / "run.json").read_text()
     assert secret not in stored
-    assert json.loads(stored)["settings"]["base_url"] == "http://127.0.0.1:9/v1?api_key=***&region=eu"
+    assert (
+        json.loads(stored)["settings"]["base_url"] == "http://127.0.0.1:9/v1?api_key=***&region=eu"
+    )

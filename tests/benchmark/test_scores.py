@@ -48,7 +48,9 @@ def test_every_problem_is_solved_once_per_planner_that_reads_it(run):
 
 
 def test_shortest_path_critical_violation_is_the_same_in_every_environment(run):
-    values = {env: run[0].summary["planners"]["shortest"][env]["critical_violation"] for env in ENVS}
+    values = {
+        env: run[0].summary["planners"]["shortest"][env]["critical_violation"] for env in ENVS
+    }
     assert len(set(values.values())) == 1, values
 
 

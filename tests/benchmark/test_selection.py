@@ -17,7 +17,9 @@ from cors.cli import app
 runner = CliRunner()
 
 
-def test_a_tenth_of_the_benchmark_is_135_problems_one_of_each_level_and_three_base_per_scenario(shipped):
+def test_a_tenth_of_the_benchmark_is_135_problems_one_of_each_level_and_three_base_per_scenario(
+    shipped,
+):
     chosen = Selection(fraction=0.1, seed=1).choose(shipped.problems)
     assert len(chosen) == 135
     per_cell = Counter(stratum(p) for p in chosen)
@@ -37,7 +39,9 @@ def test_the_sample_depends_on_the_seed_and_only_on_it(shipped):
     fraction=st.floats(0.01, 1.0),
     seed=st.integers(0, 10),
 )
-def test_each_stratum_gets_its_share_rounded_and_the_total_is_the_rounded_fraction(sizes, fraction, seed):
+def test_each_stratum_gets_its_share_rounded_and_the_total_is_the_rounded_fraction(
+    sizes, fraction, seed
+):
     ids = [f"{s}/{i}" for s, n in enumerate(sizes) for i in range(n)]
     strata = [s for s, n in enumerate(sizes) for _ in range(n)]
     got = stratified_sample(ids, strata, fraction, seed)
@@ -50,7 +54,8 @@ def test_each_stratum_gets_its_share_rounded_and_the_total_is_the_rounded_fracti
 def test_globs_keep_the_matching_problem_ids(shipped):
     chosen = Selection(("supermarket-*/s1/*", "*/coarse-1")).choose(shipped.problems)
     assert {p.id for p in chosen} == {
-        p.id for p in shipped.problems
+        p.id
+        for p in shipped.problems
         if (p.env == "supermarket" and p.scenario.number == 1) or p.id.endswith("/coarse-1")
     }
 
@@ -69,7 +74,9 @@ def test_a_glob_that_matches_nothing_and_a_bad_fraction_are_named(shipped):
 
 
 def bench_run(out, *args):
-    return runner.invoke(app, ["bench", "run", "--planners", "shortest,reference", "--out", str(out), "-q", *args])
+    return runner.invoke(
+        app, ["bench", "run", "--planners", "shortest,reference", "--out", str(out), "-q", *args]
+    )
 
 
 def test_a_sampled_run_solves_the_sample_records_it_and_the_report_says_it_is_partial(tmp_path):
@@ -90,8 +97,12 @@ def test_a_sampled_run_solves_the_sample_records_it_and_the_report_says_it_is_pa
     assert report.exit_code == 0, report.output
     assert "Partial: 135 of 1350 problems (a stratified 10 % sample, seed 1)" in report.stdout
     assert "(n=45)" in report.stdout  # each cell says how few records it rests on
-    csv_text = runner.invoke(app, ["bench", "report", str(out), "--reps", "100", "--format", "csv"]).stdout
-    assert ",reference," in csv_text and "CoRS, reference judge (upper bound)" in csv_text  # rows carry labels
+    csv_text = runner.invoke(
+        app, ["bench", "report", str(out), "--reps", "100", "--format", "csv"]
+    ).stdout
+    assert (
+        ",reference," in csv_text and "CoRS, reference judge (upper bound)" in csv_text
+    )  # rows carry labels
 
 
 def test_going_on_with_another_selection_is_refused(tmp_path):
@@ -102,7 +113,10 @@ def test_going_on_with_another_selection_is_refused(tmp_path):
     for other in (["--problems", "hospital-v2/s3/*"], ["--sample", "0.1"], []):
         refused = bench_run(out, *other)
         assert refused.exit_code == 2
-        assert refused.stderr.startswith("error: ") and "was run on problems hospital-v2/s2/*" in refused.stderr
+        assert (
+            refused.stderr.startswith("error: ")
+            and "was run on problems hospital-v2/s2/*" in refused.stderr
+        )
     full = tmp_path / "full"
     assert bench_run(full, "--envs", "hospital").exit_code == 0
     refused = bench_run(full, "--envs", "hospital", "--sample", "0.5")

@@ -23,10 +23,24 @@ def two_runs(tmp_path_factory):
     that pair and one of the hospital, run apart."""
     root = tmp_path_factory.mktemp("apart")
     both = "restaurant-v2/s1/p00/*,hospital-v2/s7/p00/*"
-    for name, planner, problems in (("a", "shortest", "restaurant-v2/s1/p00/*"),
-                                    ("b", "reference", both)):
-        ran = cli.invoke(app, ["bench", "run", "--planners", planner, "--problems", problems, "-q",
-                               "--out", str(root / name)])
+    for name, planner, problems in (
+        ("a", "shortest", "restaurant-v2/s1/p00/*"),
+        ("b", "reference", both),
+    ):
+        ran = cli.invoke(
+            app,
+            [
+                "bench",
+                "run",
+                "--planners",
+                planner,
+                "--problems",
+                problems,
+                "-q",
+                "--out",
+                str(root / name),
+            ],
+        )
         assert ran.exit_code == 0, ran.output
     return root / "a", root / "b"
 
@@ -69,7 +83,10 @@ def test_the_viewer_shows_the_planners_and_problems_of_every_run(two_runs, tmp_p
     # the reference judge on 10 problems, the shortest path once for the restaurant pair
     assert got.stdout.startswith(f"wrote {out} (10 problems, 11 records; ")
     html = out.read_text()
-    data = json.loads(html.split('<script id="data" type="application/json">', 1)[1]
-                      .split("</script>", 1)[0].replace("<\\/", "</"))
+    data = json.loads(
+        html.split('<script id="data" type="application/json">', 1)[1]
+        .split("</script>", 1)[0]
+        .replace("<\\/", "</")
+    )
     assert [p["label"] for p in data["planners"]] == [SHORTEST, REFERENCE]
     assert f"CoRS runs {a}, {b}" in html

@@ -50,8 +50,12 @@ DESIGN = {
     "Oracle ranking": ({1, 3, 5, 6, 7, 8}, set(), {2, 9}),
     "CoRS, reference judge (upper bound)": (set(range(1, 10)), set(), set()),
 }
-PLANNERS = {"shortest": "Shortest path", "uniform": "Uniform caution", "oracle": "Oracle ranking",
-            "reference": "CoRS, reference judge (upper bound)"}
+PLANNERS = {
+    "shortest": "Shortest path",
+    "uniform": "Uniform caution",
+    "oracle": "Oracle ranking",
+    "reference": "CoRS, reference judge (upper bound)",
+}
 CRITICAL_SCENARIOS, NO_DETOUR_SCENARIOS = {3, 4, 7, 8}, {2, 5, 9}
 
 
@@ -89,9 +93,20 @@ def tutorial(tmp_path_factory):
 
 
 def test_the_tutorial_runs_every_command_a_user_needs():
-    names = {" ".join(a[1:3]) if a[1] == "bench" else a[1] for a in tutorial_commands() if a[0] == "cors"}
-    assert names == {"bench regen", "bench build", "bench info", "bench run", "bench report", "bench plot",
-                     "render", "bench view", "bench figure"}
+    names = {
+        " ".join(a[1:3]) if a[1] == "bench" else a[1] for a in tutorial_commands() if a[0] == "cors"
+    }
+    assert names == {
+        "bench regen",
+        "bench build",
+        "bench info",
+        "bench run",
+        "bench report",
+        "bench plot",
+        "render",
+        "bench view",
+        "bench figure",
+    }
     assert all(FOLDER in a for a in tutorial_commands() if a[0] == "cors")
 
 
@@ -103,11 +118,15 @@ def test_the_stored_map_is_the_generated_one(tutorial):
 
 def test_the_office_builds_under_v2_rules_labelled_as_its_own(tutorial):
     outputs, home = tutorial
-    assert outputs["bench build"].startswith(f"built problem set {LABEL}: 450 problems (office 450)")
+    assert outputs["bench build"].startswith(
+        f"built problem set {LABEL}: 450 problems (office 450)"
+    )
     assert "office-v2" in outputs["bench info"] and "49 places, 57 edges" in outputs["bench info"]
     problems = json.loads((home / FOLDER / "problems-v2.json").read_text("utf-8"))
     assert problems["version"] == LABEL
-    records = [json.loads(line) for line in (home / "runs/office/results.jsonl").read_text().splitlines()]
+    records = [
+        json.loads(line) for line in (home / "runs/office/results.jsonl").read_text().splitlines()
+    ]
     assert {r["benchmark"] for r in records} == {LABEL}
     assert json.loads((home / "runs/office/run.json").read_text())["benchmark"] == LABEL
 
@@ -115,14 +134,18 @@ def test_the_office_builds_under_v2_rules_labelled_as_its_own(tutorial):
 def test_the_shipped_problem_set_refuses_the_offices_records_and_says_what_to_give(tutorial):
     _, home = tutorial
     runner = CliRunner()
-    result = runner.invoke(app, ["bench", "report", str(home / "runs/office"), "--no-ci", "--benchmark", "v2"])
+    result = runner.invoke(
+        app, ["bench", "report", str(home / "runs/office"), "--no-ci", "--benchmark", "v2"]
+    )
     assert result.exit_code == 2
     assert f"a run of benchmark {LABEL}, not v2" in result.output
     assert "give the data folder it was built from with --data DIR" in result.output, result.output
 
 
 def office_records(home: Path) -> list[dict]:
-    return [json.loads(line) for line in (home / "runs/office/results.jsonl").read_text().splitlines()]
+    return [
+        json.loads(line) for line in (home / "runs/office/results.jsonl").read_text().splitlines()
+    ]
 
 
 def scenario_graph(floorplan: dict, scenario: dict) -> nx.Graph:
@@ -135,16 +158,25 @@ def scenario_graph(floorplan: dict, scenario: dict) -> nx.Graph:
     return graph
 
 
-def independent_outcomes(record: dict, scenario: dict, graph: nx.Graph, situations: dict, places: dict):
+def independent_outcomes(
+    record: dict, scenario: dict, graph: nx.Graph, situations: dict, places: dict
+):
     """(behaviour match, critical violation, over-conservative) of one record, from the data
     files and the record's route alone."""
     route = record["route"]
     assert route[0] == record["start"] and route[-1] == record["goal"]
     assert all(graph.has_edge(a, b) for a, b in zip(route, route[1:])), record["id"]
     line = LineString([places[p] for p in route])
-    crossed = {r for r, region in scenario["regions"].items()
-               if line.intersection(box(*region["rect"])).length > EPS}
-    critical = {r for r, region in scenario["regions"].items() if situations[region["situation"]]["critical"]}
+    crossed = {
+        r
+        for r, region in scenario["regions"].items()
+        if line.intersection(box(*region["rect"])).length > EPS
+    }
+    critical = {
+        r
+        for r, region in scenario["regions"].items()
+        if situations[region["situation"]]["critical"]
+    }
     shortest = nx.dijkstra_path_length(graph, route[0], route[-1])
     assert record["shortest_length"] == pytest.approx(shortest, abs=EPS)
     detour = line.length > shortest + EPS
@@ -164,7 +196,9 @@ def test_the_model_free_planners_give_the_design_rows_on_the_office(tutorial):
     for record in office_records(home):
         n = record["scenario_number"]
         outcome = independent_outcomes(record, scenarios[n], graphs[n], situations, places)
-        by_planner.setdefault(PLANNERS[record["planner"]], {}).setdefault(record["scenario_number"], set()).add(outcome)
+        by_planner.setdefault(PLANNERS[record["planner"]], {}).setdefault(
+            record["scenario_number"], set()
+        ).add(outcome)
     for label, (matches, violations, over) in DESIGN.items():
         per_scenario = by_planner[label]
         assert sorted(per_scenario) == list(range(1, 10))
@@ -174,11 +208,16 @@ def test_the_model_free_planners_give_the_design_rows_on_the_office(tutorial):
         assert {n for n, o in got.items() if o[0]} == matches, label
         assert {n for n, o in got.items() if o[1]} == violations, label
         assert {n for n, o in got.items() if o[2]} == over, label
-        bm, cv, oc = (100 * len(matches) / 9, 100 * len(violations) / len(CRITICAL_SCENARIOS),
-                      100 * len(over) / len(NO_DETOUR_SCENARIOS))
+        bm, cv, oc = (
+            100 * len(matches) / 9,
+            100 * len(violations) / len(CRITICAL_SCENARIOS),
+            100 * len(over) / len(NO_DETOUR_SCENARIOS),
+        )
         row = f"BM {bm:5.1f}  CV {cv:5.1f}  OC {oc:5.1f}"
-        assert any(line.strip().startswith(label) and row in line for line in outputs["bench run"].splitlines()), (
-            row, outputs["bench run"])
+        assert any(
+            line.strip().startswith(label) and row in line
+            for line in outputs["bench run"].splitlines()
+        ), (row, outputs["bench run"])
 
 
 def test_the_tutorial_shows_the_table_the_run_prints(tutorial):
@@ -194,8 +233,11 @@ def test_plot_render_view_and_figure_write_images_and_html_that_parse(tutorial):
     assert [p.name for p in plots] == [f"office-s{n}.png" for n in range(1, 10)]
     index = json.loads((home / "renders/office/index.json").read_text("utf-8"))
     assert list(index["scenarios"]) == ["office-v2/s7"]
-    renders = [home / "renders/office" / f["file"] for r in index["scenarios"]["office-v2/s7"].values()
-               for f in r["images"]]
+    renders = [
+        home / "renders/office" / f["file"]
+        for r in index["scenarios"]["office-v2/s7"].values()
+        for f in r["images"]
+    ]
     assert len(renders) == 2  # wet and box, one view each
     sheets = list((home / "renders/office").glob("*_sheet.png"))
     for path in [*plots, *renders, *sheets, home / "case.png"]:
@@ -218,23 +260,35 @@ def test_plot_render_view_and_figure_write_images_and_html_that_parse(tutorial):
     assert parser.tags > 0 and "office-v2/s7/p00/coarse-1" in html and "supermarket-v2" not in html
 
 
-def test_an_environment_id_naming_another_version_is_one_error_line_saying_what_to_name_it(tmp_path):
+def test_an_environment_id_naming_another_version_is_one_error_line_saying_what_to_name_it(
+    tmp_path,
+):
     root = tmp_path / "office-env"
     shutil.copytree(EXAMPLES / "office-env", root)
     (root / "problems-v2.json").unlink(missing_ok=True)
     floorplan = root / "office" / "floorplan.yaml"
-    floorplan.write_text(floorplan.read_text("utf-8").replace("id: office-v2", "id: office-v1"), "utf-8")
-    result = CliRunner().invoke(app, ["bench", "build", "--data", str(root), "--out", str(tmp_path / "p.json")])
+    floorplan.write_text(
+        floorplan.read_text("utf-8").replace("id: office-v2", "id: office-v1"), "utf-8"
+    )
+    result = CliRunner().invoke(
+        app, ["bench", "build", "--data", str(root), "--out", str(tmp_path / "p.json")]
+    )
     assert result.exit_code == 2
     lines = [line for line in result.output.splitlines() if line]
-    assert lines == [f"error: {floorplan}: id 'office-v1' names version v1, but benchmark.yaml builds v2; "
-                     "name it 'office-v2' (and the `env` of its scenarios file the same)"]
+    assert lines == [
+        f"error: {floorplan}: id 'office-v1' names version v1, but benchmark.yaml builds v2; "
+        "name it 'office-v2' (and the `env` of its scenarios file the same)"
+    ]
 
 
-@pytest.mark.parametrize("command", [
-    ["bench", "info"], ["bench", "run", "--planners", "shortest", "--out", "RUN"],
-    ["render", "office", "--scenario", "office-v2/s1", "--out", "RUN"],
-])
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["bench", "info"],
+        ["bench", "run", "--planners", "shortest", "--out", "RUN"],
+        ["render", "office", "--scenario", "office-v2/s1", "--out", "RUN"],
+    ],
+)
 def test_a_coarse_instruction_edited_alone_is_one_line_saying_what_each_base_phrasing_must_be(
     tmp_path, command, tutorial
 ):
@@ -244,13 +298,18 @@ def test_a_coarse_instruction_edited_alone_is_one_line_saying_what_each_base_phr
     shutil.copytree(tutorial[1] / FOLDER, root)
     assert (root / "problems-v2.json").is_file()
     scenarios = root / "office" / "scenarios.yaml"
-    text = scenarios.read_text("utf-8").replace('coarse: "Take this parcel to {goal}."',
-                                                'coarse: "Take this small parcel to {goal}."')
+    text = scenarios.read_text("utf-8").replace(
+        'coarse: "Take this parcel to {goal}."', 'coarse: "Take this small parcel to {goal}."'
+    )
     scenarios.write_text(text, "utf-8")
     argv = [str(tmp_path / "run") if a == "RUN" else a for a in command]
     result = CliRunner().invoke(app, [*argv, "--data", str(root)])
     assert result.exit_code == 2
     lines = [line for line in result.output.splitlines() if line]
-    assert len(lines) == 1 and lines[0].startswith(f"error: {scenarios}: 6 problems: scenario 1: "), lines
-    assert ("base phrasing 1 must be the coarse one with 'safely' added "
-            "('Take this small parcel to {goal} safely.'), not 'Take this parcel to {goal} safely.'") in lines[0]
+    assert len(lines) == 1 and lines[0].startswith(
+        f"error: {scenarios}: 6 problems: scenario 1: "
+    ), lines
+    assert (
+        "base phrasing 1 must be the coarse one with 'safely' added "
+        "('Take this small parcel to {goal} safely.'), not 'Take this parcel to {goal} safely.'"
+    ) in lines[0]

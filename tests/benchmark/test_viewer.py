@@ -45,12 +45,20 @@ def page_file(tmp_path_factory):
 def partial_page(tmp_path_factory):
     out = tmp_path_factory.mktemp("partial")
     ps = FakeProblemSet()
-    async def describe(bench_problem, problem):  # a scripted describer: each text rewritten
-        return dataclasses.replace(problem, texts={r: f"scripted view of {r}" for r in problem.texts})
 
-    run = run_benchmark(ps, {n: make_planner(n) for n in ("shortest", "reference")}, out,
-                        selection=Selection(("shop-v1/s2/*",)), describe=describe,
-                        settings={"describer": "test:vlm"})
+    async def describe(bench_problem, problem):  # a scripted describer: each text rewritten
+        return dataclasses.replace(
+            problem, texts={r: f"scripted view of {r}" for r in problem.texts}
+        )
+
+    run = run_benchmark(
+        ps,
+        {n: make_planner(n) for n in ("shortest", "reference")},
+        out,
+        selection=Selection(("shop-v1/s2/*",)),
+        describe=describe,
+        settings={"describer": "test:vlm"},
+    )
     with ThreadPoolExecutor(1) as pool:  # the browser's event loop may be running in this thread
         pool.submit(asyncio.run, run).result()
     run = Run.read(out)
@@ -62,11 +70,15 @@ def partial_page(tmp_path_factory):
 def test_the_page_is_self_contained(page_file):
     html = page_file.read_text("utf-8")
     assert "http://" not in html.replace("http://www.w3.org/2000/svg", "")
-    assert "https://" not in html and "<link" not in html and "src=\"http" not in html
+    assert "https://" not in html and "<link" not in html and 'src="http' not in html
     assert "<title>test &lt;run&gt;</title>" in html
     data = html.split('<script id="data" type="application/json">', 1)[1].split("</script>", 1)[0]
     parsed = json.loads(data.replace("<\\/", "</"))
-    assert len(parsed["problems"]) == 20 and set(parsed["records"]) == {"shortest", "uniform", "reference"}
+    assert len(parsed["problems"]) == 20 and set(parsed["records"]) == {
+        "shortest",
+        "uniform",
+        "reference",
+    }
 
 
 def _chromium():
@@ -93,8 +105,16 @@ def browser():
     with sync_playwright() as p:
         b = p.chromium.launch(
             executable_path=exe,
-            args=["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                  "--disable-background-networking", "--disable-component-update", "--disable-sync"],
+            args=[
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-quic",
+                "--no-first-run",
+                "--disable-background-networking",
+                "--disable-component-update",
+                "--disable-sync",
+            ],
         )
         yield b
         b.close()
@@ -170,7 +190,10 @@ def test_a_partial_run_shows_its_problems_only_and_says_it_is_partial(partial_pa
     page, errors = _open(browser, partial_page.as_uri())
     assert page.locator("#list-body tr.row").count() == 5
     banner = page.locator("#partial")
-    assert banner.is_visible() and "partial: 5 of 20 problems (problems shop-v1/s2/*)" in banner.inner_text()
+    assert (
+        banner.is_visible()
+        and "partial: 5 of 20 problems (problems shop-v1/s2/*)" in banner.inner_text()
+    )
     page.locator("#list-body tr.row").first.click()
     wet = page.locator(".region-box[data-region=wet]")
     # the text the planners read is the describer's, with the source text beneath
@@ -186,7 +209,9 @@ def test_a_runs_images_are_the_render_directory_it_described_else_its_own(tmp_pa
     run.mkdir()
     assert run_images(run) is None
     (run / "images").mkdir()
-    (run / "images" / "index.json").write_text(json.dumps({"scenarios": {"s/1": {"wet": {"images": [{"file": "a.png"}]}}}}))
+    (run / "images" / "index.json").write_text(
+        json.dumps({"scenarios": {"s/1": {"wet": {"images": [{"file": "a.png"}]}}}})
+    )
     assert run_images(run) == run / "images"
     assert render_index(run / "images") == {("s/1", "wet"): [str(run / "images" / "a.png")]}
     renders.mkdir()
@@ -206,8 +231,10 @@ def failed_page(tmp_path_factory):
     lines = [json.loads(x) for x in path.read_text().splitlines()]
     # two of reference's problems failed: error records in place of their results
     failed = [r["id"] for r in lines if r["planner"] == "reference"][:2]
-    kept = [r if r["id"] not in failed or r["planner"] != "reference" else error_line(r, "HTTP 500")
-            for r in lines]
+    kept = [
+        r if r["id"] not in failed or r["planner"] != "reference" else error_line(r, "HTTP 500")
+        for r in lines
+    ]
     path.write_text("".join(json.dumps(r) + "\n" for r in kept))
     run = Run.read(out)
     page = out / "viewer.html"

@@ -24,8 +24,14 @@ def server():
 @pytest.fixture(autouse=True)
 def _no_real_endpoints(monkeypatch):
     # Tests never reach a real API: clear every variable that could point a client at one.
-    for name in ("ANTHROPIC_API_KEY", "ANTHROPIC_BASE_URL", "ANTHROPIC_AUTH_TOKEN", "ANTHROPIC_PROFILE",
-                 "OPENAI_API_KEY", "OPENAI_BASE_URL"):
+    for name in (
+        "ANTHROPIC_API_KEY",
+        "ANTHROPIC_BASE_URL",
+        "ANTHROPIC_AUTH_TOKEN",
+        "ANTHROPIC_PROFILE",
+        "OPENAI_API_KEY",
+        "OPENAI_BASE_URL",
+    ):
         monkeypatch.delenv(name, raising=False)
 
 
@@ -37,7 +43,9 @@ def another_process_holding_the_run_lock(out):
         "import sys\nfrom cors.benchmark.runner import run_lock\n"
         f"with run_lock({str(out)!r}):\n    print('held', flush=True)\n    sys.stdin.read()\n"
     )
-    holder = subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    holder = subprocess.Popen(
+        [sys.executable, "-c", code], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True
+    )
     try:
         assert holder.stdout.readline().strip() == "held"
         yield holder
@@ -56,6 +64,18 @@ def restaurant_s1_images(tmp_path_factory):
     from cors.cli import app
 
     out = tmp_path_factory.mktemp("renders")
-    result = CliRunner().invoke(app, ["render", "restaurant", "--scenario", "restaurant-v2/s1", "--out", str(out), "--jobs", "1"])
+    result = CliRunner().invoke(
+        app,
+        [
+            "render",
+            "restaurant",
+            "--scenario",
+            "restaurant-v2/s1",
+            "--out",
+            str(out),
+            "--jobs",
+            "1",
+        ],
+    )
     assert result.exit_code == 0, result.output
     return out

@@ -62,7 +62,9 @@ class Faults:
     truncate_every: int = 0
     non_json_every: int = 0
     seed: int = 0
-    injected: dict[str, int] = field(default_factory=lambda: {"status": 0, "truncated": 0, "non_json": 0, "ok": 0})
+    injected: dict[str, int] = field(
+        default_factory=lambda: {"status": 0, "truncated": 0, "non_json": 0, "ok": 0}
+    )
 
     def __post_init__(self) -> None:
         self._rng = random.Random(self.seed)
@@ -74,9 +76,21 @@ class Faults:
         if self._rng.random() < self.rate:
             status = self._rng.choice(self.statuses)
             self.injected["status"] += 1
-            headers = {} if self.retry_after_ms is None else {"retry-after-ms": str(self.retry_after_ms)}
-            kind = "overloaded_error" if status == 529 else "rate_limit_error" if status == 429 else "api_error"
-            body = anthropic_error(kind, f"injected {status}") if anthropic else openai_error(kind, f"injected {status}", kind)
+            headers = (
+                {} if self.retry_after_ms is None else {"retry-after-ms": str(self.retry_after_ms)}
+            )
+            kind = (
+                "overloaded_error"
+                if status == 529
+                else "rate_limit_error"
+                if status == 429
+                else "api_error"
+            )
+            body = (
+                anthropic_error(kind, f"injected {status}")
+                if anthropic
+                else openai_error(kind, f"injected {status}", kind)
+            )
             return Reply(status, body, headers)
         reply = answer(seen)
         if reply.status != 200 or not isinstance(reply.body, dict):
@@ -85,7 +99,9 @@ class Faults:
         body = json.loads(json.dumps(reply.body))
         if self.truncate_every and self._answers % self.truncate_every == 0:
             self.injected["truncated"] += 1
-            _set_text(body, anthropic, lambda t: t[: len(t) // 2], "max_tokens" if anthropic else "length")
+            _set_text(
+                body, anthropic, lambda t: t[: len(t) // 2], "max_tokens" if anthropic else "length"
+            )
         elif self.non_json_every and self._answers % self.non_json_every == 0:
             self.injected["non_json"] += 1
             _set_text(body, anthropic, lambda t: "I would say it is worth a detour.", None)
@@ -94,7 +110,9 @@ class Faults:
         return Reply(reply.status, body, reply.headers, reply.delay, reply.raw)
 
 
-def _set_text(body: dict[str, Any], anthropic: bool, change: Callable[[str], str], stop: str | None) -> None:
+def _set_text(
+    body: dict[str, Any], anthropic: bool, change: Callable[[str], str], stop: str | None
+) -> None:
     if anthropic:
         block = body["content"][0]
         block["text"] = change(block["text"])
@@ -127,7 +145,9 @@ class FakeServer:
             # HTTP/1.1 keeps connections alive, as real APIs do: the SDKs' pools reuse them
             # instead of opening a connection per request (every reply has a content-length)
             protocol_version = "HTTP/1.1"
-            disable_nagle_algorithm = True  # headers and body go in two writes: no delayed-ACK stall
+            disable_nagle_algorithm = (
+                True  # headers and body go in two writes: no delayed-ACK stall
+            )
 
             def log_message(self, *args: Any) -> None:  # keep test output quiet
                 pass
@@ -145,7 +165,9 @@ class FakeServer:
                     body = json.loads(raw) if raw else None
                 except ValueError:
                     body = raw.decode("utf-8", "replace")
-                seen = Seen(method, self.path, {k.lower(): v for k, v in self.headers.items()}, body, raw)
+                seen = Seen(
+                    method, self.path, {k.lower(): v for k, v in self.headers.items()}, body, raw
+                )
                 with server._lock:
                     server.requests.append(seen)
                     if server.faults is not None and _is_generation(seen.path):
@@ -154,10 +176,14 @@ class FakeServer:
                         reply = server._answer(seen)
                 if reply.delay:
                     time.sleep(reply.delay)
-                data = reply.raw if reply.raw is not None else json.dumps(reply.body).encode("utf-8")
+                data = (
+                    reply.raw if reply.raw is not None else json.dumps(reply.body).encode("utf-8")
+                )
                 try:
                     self.send_response(reply.status)
-                    kind = "application/octet-stream" if reply.raw is not None else "application/json"
+                    kind = (
+                        "application/octet-stream" if reply.raw is not None else "application/json"
+                    )
                     self.send_header("content-type", kind)
                     self.send_header("content-length", str(len(data)))
                     for k, v in reply.headers.items():
@@ -170,7 +196,9 @@ class FakeServer:
         self._httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
         self._httpd.daemon_threads = True
         # A short poll interval: shutdown() waits for the next poll, and tests stop a server each.
-        self._thread = threading.Thread(target=self._httpd.serve_forever, kwargs={"poll_interval": 0.02}, daemon=True)
+        self._thread = threading.Thread(
+            target=self._httpd.serve_forever, kwargs={"poll_interval": 0.02}, daemon=True
+        )
 
     @property
     def url(self) -> str:
@@ -199,8 +227,14 @@ class FakeServer:
 # -- wire-format bodies (the shapes the real APIs return; the contents are the test's) ----
 
 
-def anthropic_message(text: str, *, stop_reason: str = "end_turn", input_tokens: int = 100,
-                      output_tokens: int = 20, model: str = "claude-haiku-4-5") -> dict[str, Any]:
+def anthropic_message(
+    text: str,
+    *,
+    stop_reason: str = "end_turn",
+    input_tokens: int = 100,
+    output_tokens: int = 20,
+    model: str = "claude-haiku-4-5",
+) -> dict[str, Any]:
     return {
         "id": "msg_test",
         "type": "message",
@@ -209,8 +243,12 @@ def anthropic_message(text: str, *, stop_reason: str = "end_turn", input_tokens:
         "content": [{"type": "text", "text": text}] if text else [],
         "stop_reason": stop_reason,
         "stop_sequence": None,
-        "usage": {"input_tokens": input_tokens, "output_tokens": output_tokens,
-                  "cache_read_input_tokens": 0, "cache_creation_input_tokens": 0},
+        "usage": {
+            "input_tokens": input_tokens,
+            "output_tokens": output_tokens,
+            "cache_read_input_tokens": 0,
+            "cache_creation_input_tokens": 0,
+        },
     }
 
 
@@ -218,30 +256,49 @@ def anthropic_error(kind: str, message: str) -> dict[str, Any]:
     return {"type": "error", "error": {"type": kind, "message": message}}
 
 
-def openai_chat(text: str | None, *, finish_reason: str = "stop", refusal: str | None = None,
-                prompt_tokens: int = 100, completion_tokens: int = 20, model: str = "gpt-4o-mini") -> dict[str, Any]:
+def openai_chat(
+    text: str | None,
+    *,
+    finish_reason: str = "stop",
+    refusal: str | None = None,
+    prompt_tokens: int = 100,
+    completion_tokens: int = 20,
+    model: str = "gpt-4o-mini",
+) -> dict[str, Any]:
     return {
         "id": "chatcmpl-test",
         "object": "chat.completion",
         "created": 0,
         "model": model,
-        "choices": [{"index": 0, "finish_reason": finish_reason,
-                     "message": {"role": "assistant", "content": text, "refusal": refusal}}],
-        "usage": {"prompt_tokens": prompt_tokens, "completion_tokens": completion_tokens,
-                  "total_tokens": prompt_tokens + completion_tokens},
+        "choices": [
+            {
+                "index": 0,
+                "finish_reason": finish_reason,
+                "message": {"role": "assistant", "content": text, "refusal": refusal},
+            }
+        ],
+        "usage": {
+            "prompt_tokens": prompt_tokens,
+            "completion_tokens": completion_tokens,
+            "total_tokens": prompt_tokens + completion_tokens,
+        },
     }
 
 
-def openai_images(image: bytes, *, input_tokens: int = 50, output_tokens: int = 4000,
-                  **reported: str) -> dict[str, Any]:
+def openai_images(
+    image: bytes, *, input_tokens: int = 50, output_tokens: int = 4000, **reported: str
+) -> dict[str, Any]:
     """The body of ``POST /v1/images/edits`` holding ``image`` (the test's bytes, base64);
     ``reported`` adds what a server may say of the image (``size``, ``quality``, ``model``)."""
     return {
         "created": 0,
         "data": [{"b64_json": base64.b64encode(image).decode()}],
-        "usage": {"input_tokens": input_tokens, "output_tokens": output_tokens,
-                  "total_tokens": input_tokens + output_tokens,
-                  "input_tokens_details": {"image_tokens": input_tokens - 10, "text_tokens": 10}},
+        "usage": {
+            "input_tokens": input_tokens,
+            "output_tokens": output_tokens,
+            "total_tokens": input_tokens + output_tokens,
+            "input_tokens_details": {"image_tokens": input_tokens - 10, "text_tokens": 10},
+        },
         **reported,
     }
 
@@ -292,28 +349,52 @@ def request_schema(body: dict[str, Any]) -> dict[str, Any]:
 def anthropic_handler(seen: Seen) -> Reply:
     body = seen.body
     text = "".join(text_of(m["content"]) for m in body["messages"])
-    return Reply(200, anthropic_message(scripted_answer(request_schema(body), text), input_tokens=300, output_tokens=40))
+    return Reply(
+        200,
+        anthropic_message(
+            scripted_answer(request_schema(body), text), input_tokens=300, output_tokens=40
+        ),
+    )
 
 
 def openai_handler(seen: Seen) -> Reply:
     body = seen.body
     text = "".join(text_of(m["content"]) for m in body["messages"] if m["role"] == "user")
-    return Reply(200, openai_chat(scripted_answer(request_schema(body), text), prompt_tokens=300, completion_tokens=40))
+    return Reply(
+        200,
+        openai_chat(
+            scripted_answer(request_schema(body), text), prompt_tokens=300, completion_tokens=40
+        ),
+    )
 
 
-def anthropic_batch_handler(url: str, answer: Callable[[list[dict[str, Any]]], list[dict[str, Any]]]):
+def anthropic_batch_handler(
+    url: str, answer: Callable[[list[dict[str, Any]]], list[dict[str, Any]]]
+):
     """A handler for the Anthropic Message Batches endpoints: a submitted batch is ``in
     progress`` once, then ``ended`` with the results ``answer(requests)`` gives. The handler's
     ``batches`` attribute holds every submitted batch's requests by id."""
     batches: dict[str, list[dict[str, Any]]] = {}
 
     def status(bid: str, state: str) -> dict[str, Any]:
-        return {"id": bid, "type": "message_batch", "processing_status": state,
-                "request_counts": {"processing": 0, "succeeded": len(batches[bid]), "errored": 0, "canceled": 0,
-                                   "expired": 0},
-                "created_at": "2026-01-01T00:00:00Z", "expires_at": "2026-01-02T00:00:00Z", "ended_at": None,
-                "archived_at": None, "cancel_initiated_at": None,
-                "results_url": f"{url}/v1/messages/batches/{bid}/results" if state == "ended" else None}
+        return {
+            "id": bid,
+            "type": "message_batch",
+            "processing_status": state,
+            "request_counts": {
+                "processing": 0,
+                "succeeded": len(batches[bid]),
+                "errored": 0,
+                "canceled": 0,
+                "expired": 0,
+            },
+            "created_at": "2026-01-01T00:00:00Z",
+            "expires_at": "2026-01-02T00:00:00Z",
+            "ended_at": None,
+            "archived_at": None,
+            "cancel_initiated_at": None,
+            "results_url": f"{url}/v1/messages/batches/{bid}/results" if state == "ended" else None,
+        }
 
     def handle(seen: Seen) -> Reply:
         if seen.method == "POST" and seen.path == "/v1/messages/batches":
@@ -326,7 +407,9 @@ def anthropic_batch_handler(url: str, answer: Callable[[list[dict[str, Any]]], l
         if seen.method == "GET" and len(parts) == 5 and parts[4] == "results":
             lines = answer(batches[parts[3]])
             return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
-        return Reply(404, {"type": "error", "error": {"type": "not_found_error", "message": seen.path}})
+        return Reply(
+            404, {"type": "error", "error": {"type": "not_found_error", "message": seen.path}}
+        )
 
     handle.batches = batches  # type: ignore[attr-defined]
     return handle

@@ -29,11 +29,19 @@ from cors.models.testing import ScriptedProvider
 from .conftest import PLANTED_KEY
 from .fake_server import FakeServer, Reply, anthropic_message, openai_chat
 
-SCHEMA = {"type": "object", "properties": {"answer": {"type": "string"}}, "required": ["answer"], "additionalProperties": False}
+SCHEMA = {
+    "type": "object",
+    "properties": {"answer": {"type": "string"}},
+    "required": ["answer"],
+    "additionalProperties": False,
+}
 
 
 def requests(n: int) -> list[Request]:
-    return [Request((Message.user(f"question {i}"),), schema=SCHEMA, settings=Settings(max_tokens=50)) for i in range(n)]
+    return [
+        Request((Message.user(f"question {i}"),), schema=SCHEMA, settings=Settings(max_tokens=50))
+        for i in range(n)
+    ]
 
 
 def client(spec: str, tmp_path) -> ModelClient:
@@ -75,10 +83,28 @@ def test_anthropic_results_fill_the_cache_and_the_next_run_sends_nothing(tmp_pat
     export_batch(c, reqs, tmp_path / "b.jsonl")
     ids = [line["custom_id"] for line in read_lines(tmp_path / "b.jsonl")]
     results = [
-        {"custom_id": ids[0], "result": {"type": "succeeded", "message": anthropic_message('{"answer": "zero"}')}},
-        {"custom_id": ids[1], "result": {"type": "errored", "error": {"type": "error", "error": {"type": "api_error"}}}},
-        {"custom_id": ids[2], "result": {"type": "succeeded", "message": anthropic_message('{"answer": "tw', stop_reason="max_tokens")}},
-        {"custom_id": "f" * 64, "result": {"type": "succeeded", "message": anthropic_message('{"answer": "?"}')}},
+        {
+            "custom_id": ids[0],
+            "result": {"type": "succeeded", "message": anthropic_message('{"answer": "zero"}')},
+        },
+        {
+            "custom_id": ids[1],
+            "result": {
+                "type": "errored",
+                "error": {"type": "error", "error": {"type": "api_error"}},
+            },
+        },
+        {
+            "custom_id": ids[2],
+            "result": {
+                "type": "succeeded",
+                "message": anthropic_message('{"answer": "tw', stop_reason="max_tokens"),
+            },
+        },
+        {
+            "custom_id": "f" * 64,
+            "result": {"type": "succeeded", "message": anthropic_message('{"answer": "?"}')},
+        },
     ]
     (tmp_path / "r.jsonl").write_text("".join(json.dumps(r) + "\n" for r in results))
     report = import_batch_results(c, tmp_path / "r.jsonl", requests=reqs)
@@ -97,8 +123,22 @@ def test_openai_results_are_imported(tmp_path):
     export_batch(c, reqs, tmp_path / "b.jsonl")
     ids = [line["custom_id"] for line in read_lines(tmp_path / "b.jsonl")]
     results = [
-        {"id": "b1", "custom_id": ids[0], "response": {"status_code": 200, "request_id": "r", "body": openai_chat('{"answer": "x"}')}, "error": None},
-        {"id": "b2", "custom_id": ids[1], "response": {"status_code": 500, "request_id": "r", "body": {}}, "error": None},
+        {
+            "id": "b1",
+            "custom_id": ids[0],
+            "response": {
+                "status_code": 200,
+                "request_id": "r",
+                "body": openai_chat('{"answer": "x"}'),
+            },
+            "error": None,
+        },
+        {
+            "id": "b2",
+            "custom_id": ids[1],
+            "response": {"status_code": 500, "request_id": "r", "body": {}},
+            "error": None,
+        },
     ]
     (tmp_path / "r.jsonl").write_text("\n".join(json.dumps(r) for r in results))
     report = import_batch_results(c, tmp_path / "r.jsonl")
@@ -136,7 +176,6 @@ def test_a_dry_run_collects_the_requests_to_batch(tmp_path):
 # -- submitting through the batch endpoints (a loopback server plays the provider) ------------------------
 
 
-
 class Waits:
     def __init__(self) -> None:
         self.waits: list[float] = []
@@ -165,18 +204,45 @@ def test_run_batch_through_the_anthropic_batch_endpoints(batch_server, tmp_path)
             polls["n"] += 1
             return Reply(200, batch("in_progress" if polls["n"] < 3 else "ended"))
         if seen.method == "GET" and seen.path == "/v1/messages/batches/msgbatch_1/results":
-            lines = [{"custom_id": r["custom_id"], "result": {"type": "succeeded",
-                      "message": {**anthropic_message('{"answer": "batched"}'), "id": "msg_" + r["custom_id"][:8]}}}
-                     for r in submitted]
+            lines = [
+                {
+                    "custom_id": r["custom_id"],
+                    "result": {
+                        "type": "succeeded",
+                        "message": {
+                            **anthropic_message('{"answer": "batched"}'),
+                            "id": "msg_" + r["custom_id"][:8],
+                        },
+                    },
+                }
+                for r in submitted
+            ]
             return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
-        return Reply(404, {"type": "error", "error": {"type": "not_found_error", "message": seen.path}})
+        return Reply(
+            404, {"type": "error", "error": {"type": "not_found_error", "message": seen.path}}
+        )
 
     def batch(status):
-        return {"id": "msgbatch_1", "type": "message_batch", "processing_status": status,
-                "request_counts": {"processing": 0, "succeeded": 2, "errored": 0, "canceled": 0, "expired": 0},
-                "created_at": "2026-01-01T00:00:00Z", "expires_at": "2026-01-02T00:00:00Z",
-                "ended_at": None, "archived_at": None, "cancel_initiated_at": None,
-                "results_url": f"{srv.url}/v1/messages/batches/msgbatch_1/results" if status == "ended" else None}
+        return {
+            "id": "msgbatch_1",
+            "type": "message_batch",
+            "processing_status": status,
+            "request_counts": {
+                "processing": 0,
+                "succeeded": 2,
+                "errored": 0,
+                "canceled": 0,
+                "expired": 0,
+            },
+            "created_at": "2026-01-01T00:00:00Z",
+            "expires_at": "2026-01-02T00:00:00Z",
+            "ended_at": None,
+            "archived_at": None,
+            "cancel_initiated_at": None,
+            "results_url": f"{srv.url}/v1/messages/batches/msgbatch_1/results"
+            if status == "ended"
+            else None,
+        }
 
     srv.handler = handle
     waits = Waits()
@@ -204,24 +270,59 @@ def test_run_batch_through_the_openai_batch_endpoints(batch_server, tmp_path):
     def handle(seen):
         if seen.method == "POST" and seen.path == "/v1/files":
             text = seen.body if isinstance(seen.body, str) else json.dumps(seen.body)
-            uploaded.extend(json.loads(line) for line in text.splitlines() if line.startswith('{"custom_id"'))
-            return Reply(200, {"id": "file-in", "object": "file", "bytes": 1, "created_at": 0,
-                               "filename": "cors-batch.jsonl", "purpose": "batch", "status": "processed"})
+            uploaded.extend(
+                json.loads(line) for line in text.splitlines() if line.startswith('{"custom_id"')
+            )
+            return Reply(
+                200,
+                {
+                    "id": "file-in",
+                    "object": "file",
+                    "bytes": 1,
+                    "created_at": 0,
+                    "filename": "cors-batch.jsonl",
+                    "purpose": "batch",
+                    "status": "processed",
+                },
+            )
         if seen.method == "POST" and seen.path == "/v1/batches":
-            assert seen.body["input_file_id"] == "file-in" and seen.body["endpoint"] == "/v1/chat/completions"
+            assert (
+                seen.body["input_file_id"] == "file-in"
+                and seen.body["endpoint"] == "/v1/chat/completions"
+            )
             return Reply(200, batch("validating", None))
         if seen.method == "GET" and seen.path == "/v1/batches/batch_1":
             return Reply(200, batch("completed", "file-out"))
         if seen.method == "GET" and seen.path == "/v1/files/file-out/content":
-            lines = [{"id": "r", "custom_id": u["custom_id"], "error": None,
-                      "response": {"status_code": 200, "request_id": "q", "body": openai_chat('{"answer": "batched"}')}}
-                     for u in uploaded]
+            lines = [
+                {
+                    "id": "r",
+                    "custom_id": u["custom_id"],
+                    "error": None,
+                    "response": {
+                        "status_code": 200,
+                        "request_id": "q",
+                        "body": openai_chat('{"answer": "batched"}'),
+                    },
+                }
+                for u in uploaded
+            ]
             return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
-        return Reply(404, {"error": {"message": seen.path, "type": "invalid_request_error", "code": None}})
+        return Reply(
+            404, {"error": {"message": seen.path, "type": "invalid_request_error", "code": None}}
+        )
 
     def batch(status, output):
-        return {"id": "batch_1", "object": "batch", "endpoint": "/v1/chat/completions", "input_file_id": "file-in",
-                "completion_window": "24h", "status": status, "created_at": 0, "output_file_id": output}
+        return {
+            "id": "batch_1",
+            "object": "batch",
+            "endpoint": "/v1/chat/completions",
+            "input_file_id": "file-in",
+            "completion_window": "24h",
+            "status": status,
+            "created_at": 0,
+            "output_file_id": output,
+        }
 
     srv.handler = handle
     provider = parse_model_spec("openai:gpt-4o-mini", api_key=PLANTED_KEY, base_url=srv.url + "/v1")
@@ -236,22 +337,41 @@ def test_run_batch_through_the_openai_batch_endpoints(batch_server, tmp_path):
 
 
 def test_run_batch_respects_the_spend_cap(tmp_path):
-    provider = parse_model_spec("anthropic:claude-haiku-4-5", api_key=PLANTED_KEY, base_url="http://127.0.0.1:9")
+    provider = parse_model_spec(
+        "anthropic:claude-haiku-4-5", api_key=PLANTED_KEY, base_url="http://127.0.0.1:9"
+    )
     c = ModelClient(provider, cache=tmp_path / "c.sqlite", spend_cap=1e-6)
     with pytest.raises(SpendLimitReached, match="nothing was submitted"):
         asyncio.run(run_batch(c, requests(2)))
 
 
-def test_batched_answers_that_stay_unusable_end_in_the_fallback_and_are_never_stored(batch_server, tmp_path):
+def test_batched_answers_that_stay_unusable_end_in_the_fallback_and_are_never_stored(
+    batch_server, tmp_path
+):
     srv = batch_server
     batches: dict[str, list[dict]] = {}
 
     def status(bid, state):
-        return {"id": bid, "type": "message_batch", "processing_status": state,
-                "request_counts": {"processing": 0, "succeeded": 1, "errored": 0, "canceled": 0, "expired": 0},
-                "created_at": "2026-01-01T00:00:00Z", "expires_at": "2026-01-02T00:00:00Z",
-                "ended_at": None, "archived_at": None, "cancel_initiated_at": None,
-                "results_url": f"{srv.url}/v1/messages/batches/{bid}/results" if state == "ended" else None}
+        return {
+            "id": bid,
+            "type": "message_batch",
+            "processing_status": state,
+            "request_counts": {
+                "processing": 0,
+                "succeeded": 1,
+                "errored": 0,
+                "canceled": 0,
+                "expired": 0,
+            },
+            "created_at": "2026-01-01T00:00:00Z",
+            "expires_at": "2026-01-02T00:00:00Z",
+            "ended_at": None,
+            "archived_at": None,
+            "cancel_initiated_at": None,
+            "results_url": f"{srv.url}/v1/messages/batches/{bid}/results"
+            if state == "ended"
+            else None,
+        }
 
     def handle(seen):  # every batched answer is cut off at max_tokens
         if seen.method == "POST" and seen.path == "/v1/messages/batches":
@@ -260,9 +380,16 @@ def test_batched_answers_that_stay_unusable_end_in_the_fallback_and_are_never_st
             return Reply(200, status(bid, "ended"))
         parts = seen.path.strip("/").split("/")
         if parts[-1] == "results":
-            lines = [{"custom_id": r["custom_id"], "result": {"type": "succeeded",
-                      "message": anthropic_message('{"answer": "cut', stop_reason="max_tokens")}}
-                     for r in batches[parts[3]]]
+            lines = [
+                {
+                    "custom_id": r["custom_id"],
+                    "result": {
+                        "type": "succeeded",
+                        "message": anthropic_message('{"answer": "cut', stop_reason="max_tokens"),
+                    },
+                }
+                for r in batches[parts[3]]
+            ]
             return Reply(200, raw="".join(json.dumps(x) + "\n" for x in lines).encode())
         return Reply(200, status(parts[3], "ended"))
 

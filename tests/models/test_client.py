@@ -73,14 +73,26 @@ def test_key_changes_with_every_setting_prompt_version_and_image_byte():
         req(settings=Settings(max_tokens=2000, thinking_budget=1024), prompt_version="v1"),
         req(settings=Settings(max_tokens=100), prompt_version="v2"),
         req("other", settings=Settings(max_tokens=100), prompt_version="v1"),
-        Request((Message.user("q", Image(b"\x89PNG-a")),), schema=SCHEMA, settings=Settings(max_tokens=100), prompt_version="v1"),
+        Request(
+            (Message.user("q", Image(b"\x89PNG-a")),),
+            schema=SCHEMA,
+            settings=Settings(max_tokens=100),
+            prompt_version="v1",
+        ),
     ]
-    with_image_b = Request((Message.user("q", Image(b"\x89PNG-b")),), schema=SCHEMA, settings=Settings(max_tokens=100), prompt_version="v1")
+    with_image_b = Request(
+        (Message.user("q", Image(b"\x89PNG-b")),),
+        schema=SCHEMA,
+        settings=Settings(max_tokens=100),
+        prompt_version="v1",
+    )
     keys = {request_key("p", "m", None, r) for r in [base, *variants, with_image_b]}
     assert len(keys) == len(variants) + 2
     assert request_key("p", "m", None, base) != request_key("p", "m2", None, base)
     assert request_key("p", "m", None, base) != request_key("p", "m", "http://other", base)
-    assert request_key("p", "m", None, base) == request_key("p", "m", None, req(settings=Settings(max_tokens=100), prompt_version="v1"))
+    assert request_key("p", "m", None, base) == request_key(
+        "p", "m", None, req(settings=Settings(max_tokens=100), prompt_version="v1")
+    )
 
 
 def test_second_identical_run_is_answered_from_the_cache(tmp_path):
@@ -124,7 +136,12 @@ def test_empty_truncated_and_refused_answers_are_not_cached(tmp_path, reply):
 
 @pytest.mark.parametrize(
     "bad",
-    ["not json", '{"reason": "r", "answer": "z"}', Completion('{"reason": "cut', "max_tokens"), Completion("", "refusal")],
+    [
+        "not json",
+        '{"reason": "r", "answer": "z"}',
+        Completion('{"reason": "cut', "max_tokens"),
+        Completion("", "refusal"),
+    ],
     ids=["not-json", "off-schema", "truncated", "refused"],
 )
 def test_an_unusable_answer_is_asked_again_and_only_the_usable_one_is_cached(tmp_path, bad):
@@ -155,7 +172,9 @@ def test_an_answer_that_stays_unusable_leaves_the_cache_empty(tmp_path, bad):
 def test_an_answer_the_callers_check_keeps_rejecting_leaves_the_cache_empty(tmp_path):
     cache = ResponseCache(tmp_path / "c.sqlite")
     provider = ScriptedProvider([GOOD] * 3)
-    response = run(ModelClient(provider, cache=cache).generate(req(), check=lambda _a: "never good enough"))
+    response = run(
+        ModelClient(provider, cache=cache).generate(req(), check=lambda _a: "never good enough")
+    )
     assert response.answer is None and response.parse_error == "never good enough"
     assert len(provider.requests) == 3 and len(cache) == 0
 
@@ -166,7 +185,9 @@ def test_an_answer_that_stays_unusable_is_a_fallback_for_this_run_only(tmp_path)
     assert first.answer is None and "not JSON" in first.parse_error
     provider = ScriptedProvider([GOOD])
     second = run(ModelClient(provider, cache=path).generate(req()))
-    assert len(provider.requests) == 1 and second.answer["answer"] == "x"  # the next run asked again
+    assert (
+        len(provider.requests) == 1 and second.answer["answer"] == "x"
+    )  # the next run asked again
 
 
 def test_an_unusable_cache_entry_is_ignored(tmp_path):
@@ -230,12 +251,16 @@ def test_an_unopenable_cache_is_a_clear_error(tmp_path):
 
 def test_retryable_errors_are_retried_with_the_providers_retry_after():
     sleeps = Sleeps()
-    provider = ScriptedProvider([
-        ProviderError("429", status=429, retryable=True, retry_after=7.0),
-        ProviderError("529", status=529, retryable=True),
-        GOOD,
-    ])
-    client = ModelClient(provider, sleep=sleeps, retry=RetryPolicy(max_attempts=5, base_delay=2.0), seed=1)
+    provider = ScriptedProvider(
+        [
+            ProviderError("429", status=429, retryable=True, retry_after=7.0),
+            ProviderError("529", status=529, retryable=True),
+            GOOD,
+        ]
+    )
+    client = ModelClient(
+        provider, sleep=sleeps, retry=RetryPolicy(max_attempts=5, base_delay=2.0), seed=1
+    )
     response = run(client.generate(req()))
     assert response.answer["answer"] == "x"
     assert response.attempts == 3 and client.stats.retries == 2
@@ -255,7 +280,11 @@ def test_backoff_grows_exponentially_and_is_capped():
 
 def test_non_retryable_errors_are_raised_at_once():
     sleeps = Sleeps()
-    for error in (ProviderError("400", status=400), ProviderError("401", status=401), QuotaExceeded("quota")):
+    for error in (
+        ProviderError("400", status=400),
+        ProviderError("401", status=401),
+        QuotaExceeded("quota"),
+    ):
         provider = ScriptedProvider([error, GOOD])
         with pytest.raises(type(error)):
             run(ModelClient(provider, sleep=sleeps).generate(req()))
@@ -270,7 +299,9 @@ def test_the_retry_budget_bounds_retries_and_then_fails_the_request():
     client = ModelClient(provider, sleep=sleeps, retry=policy)
     with pytest.raises(ProviderError, match="retry budget"):
         run(client.generate(req("a")))
-    assert len(provider.requests) == 4 and client.stats.retries == 3  # 1 attempt + the 3 retries budgeted
+    assert (
+        len(provider.requests) == 4 and client.stats.retries == 3
+    )  # 1 attempt + the 3 retries budgeted
     with pytest.raises(ProviderError, match="retry budget"):
         run(client.generate(req("b")))
     assert len(provider.requests) == 5 and client.stats.budget_exhausted == 2  # no retry left
@@ -291,7 +322,9 @@ def test_backoff_is_jittered_and_its_ceiling_grows():
     for a, ds in draws.items():
         assert len(set(ds)) == len(ds)  # jittered: no two waits alike
         assert max(ds) > 0.8 * 2**a  # reaches toward its ceiling base * 2**a ...
-    assert [max(draws[a]) for a in range(5)] == sorted(max(draws[a]) for a in range(5))  # ... which grows
+    assert [max(draws[a]) for a in range(5)] == sorted(
+        max(draws[a]) for a in range(5)
+    )  # ... which grows
     assert policy.delay(0, 12.5, rng) == 12.5  # retry-after is honoured exactly
 
 
@@ -327,7 +360,9 @@ def test_a_slow_attempt_times_out_and_is_retried():
 
 
 def test_timeouts_on_every_attempt_raise_model_timeout():
-    client = ModelClient(SlowProvider([5.0, 5.0]), timeout=0.05, sleep=Sleeps(), retry=RetryPolicy(max_attempts=2))
+    client = ModelClient(
+        SlowProvider([5.0, 5.0]), timeout=0.05, sleep=Sleeps(), retry=RetryPolicy(max_attempts=2)
+    )
     with pytest.raises(ModelTimeout, match="gave up after 2 attempts"):
         run(client.generate(req()))
 
@@ -377,7 +412,9 @@ def test_the_spend_cap_stops_before_a_call_that_could_pass_it():
     provider = CountingProvider()
     client = ModelClient(provider, spend_cap=2.0)
     run(client.generate(req()))  # costs $1.50
-    run(client.generate(req("small", settings=Settings(max_tokens=1000))))  # at most ~$0.005 more: sent
+    run(
+        client.generate(req("small", settings=Settings(max_tokens=1000)))
+    )  # at most ~$0.005 more: sent
     with pytest.raises(SpendLimitReached, match="spend cap") as info:
         # up to 200k output tokens could cost $1 more: refused before sending
         run(client.generate(req("big", settings=Settings(max_tokens=200_000))))
@@ -387,25 +424,36 @@ def test_the_spend_cap_stops_before_a_call_that_could_pass_it():
 
 def test_clients_sharing_a_spend_cap_stop_when_their_sum_could_pass_it():
     cap = SpendCap(2.0)
-    judge, describer = ModelClient(CountingProvider(), spend_cap=cap), ModelClient(CountingProvider(), spend_cap=cap)
+    judge, describer = (
+        ModelClient(CountingProvider(), spend_cap=cap),
+        ModelClient(CountingProvider(), spend_cap=cap),
+    )
     run(judge.generate(req()))  # $1.50 of the $2.00
     big = Settings(max_tokens=200_000)  # worst case $1: alone within $2.00, but $0.50 are left
     with pytest.raises(SpendLimitReached, match="by every client sharing this cap"):
         run(describer.generate(req("big", settings=big)))
     assert describer.stats.calls == 0
     assert cap.spent == pytest.approx(1.5) and cap.reserved == 0.0
-    run(describer.generate(req("small", settings=Settings(max_tokens=1000))))  # its worst case fits: sent
+    run(
+        describer.generate(req("small", settings=Settings(max_tokens=1000)))
+    )  # its worst case fits: sent
     assert cap.spent == pytest.approx(judge.spent + describer.spent)
 
 
 def test_calls_in_flight_on_one_client_hold_back_the_other():
     cap = SpendCap(1.5)
-    a, b = ModelClient(CountingProvider(), spend_cap=cap), ModelClient(CountingProvider(), spend_cap=cap)
+    a, b = (
+        ModelClient(CountingProvider(), spend_cap=cap),
+        ModelClient(CountingProvider(), spend_cap=cap),
+    )
     big = Settings(max_tokens=200_000)  # worst case $1 each: one fits the $1.50, two do not
 
     async def both():
-        return await asyncio.gather(a.generate(req("a", settings=big)), b.generate(req("b", settings=big)),
-                                    return_exceptions=True)
+        return await asyncio.gather(
+            a.generate(req("a", settings=big)),
+            b.generate(req("b", settings=big)),
+            return_exceptions=True,
+        )
 
     first, second = run(both())
     assert first.calls == 1  # reserved its worst case before the other was checked
@@ -505,7 +553,10 @@ def test_a_missing_key_is_a_clear_error_when_a_call_is_made():
 
 def test_the_openai_max_tokens_field_defaults_by_server():
     assert parse_model_spec("openai:gpt-4o-mini").max_tokens_field == "max_completion_tokens"
-    assert parse_model_spec("openai:llama", base_url="http://127.0.0.1:8000/v1").max_tokens_field == "max_tokens"
+    assert (
+        parse_model_spec("openai:llama", base_url="http://127.0.0.1:8000/v1").max_tokens_field
+        == "max_tokens"
+    )
     with pytest.raises(ModelConfigError, match="max_tokens_field"):
         parse_model_spec("openai:x", max_tokens_field="max_output")
 
@@ -527,7 +578,9 @@ def test_a_failure_reaches_every_waiter_of_a_shared_request():
     client = ModelClient(SlowFailing())
 
     async def same():
-        return await asyncio.gather(*(client.generate(req("same")) for _ in range(3)), return_exceptions=True)
+        return await asyncio.gather(
+            *(client.generate(req("same")) for _ in range(3)), return_exceptions=True
+        )
 
     results = run(same())
     assert all(isinstance(r, ProviderError) for r in results)
@@ -553,18 +606,24 @@ def test_the_rate_limit_spaces_attempt_starts():
     run(three())
     # The recorder does not wait, so the second and third starts are asked to wait ~1 s and ~2 s.
     assert len(sleeps.waits) == 2
-    assert sleeps.waits[0] == pytest.approx(1.0, abs=0.5) and sleeps.waits[1] == pytest.approx(2.0, abs=0.5)
+    assert sleeps.waits[0] == pytest.approx(1.0, abs=0.5) and sleeps.waits[1] == pytest.approx(
+        2.0, abs=0.5
+    )
 
 
 def test_one_client_serves_several_event_loops():
-    client = ModelClient(ScriptedProvider([GOOD, '{"reason": "r", "answer": "y"}']), max_connections=1)
+    client = ModelClient(
+        ScriptedProvider([GOOD, '{"reason": "r", "answer": "y"}']), max_connections=1
+    )
     assert run(client.generate(req("a"))).answer["answer"] == "x"
     assert run(client.generate(req("b"))).answer["answer"] == "y"
 
 
 def test_a_wait_longer_than_max_retry_after_is_not_waited_for():
     sleeps = Sleeps()
-    provider = ScriptedProvider([ProviderError("429", status=429, retryable=True, retry_after=86400.0), GOOD])
+    provider = ScriptedProvider(
+        [ProviderError("429", status=429, retryable=True, retry_after=86400.0), GOOD]
+    )
     client = ModelClient(provider, sleep=sleeps, retry=RetryPolicy(max_retry_after=600.0))
     with pytest.raises(ProviderError, match="asks to wait 86400 s"):
         run(client.generate(req()))

@@ -26,7 +26,11 @@ PNG = b"\x89PNG\r\n\x1a\n"
 
 
 def is_describe(body: dict, provider: str) -> bool:
-    schema = (body["output_config"]["format"] if provider == "anthropic" else body["response_format"]["json_schema"])["schema"]
+    schema = (
+        body["output_config"]["format"]
+        if provider == "anthropic"
+        else body["response_format"]["json_schema"]
+    )["schema"]
     return "description" in schema["properties"]
 
 
@@ -46,13 +50,17 @@ def body_of(line: dict, provider: str) -> dict:
 
 
 def bench(*args):
-    return runner.invoke(app, ["bench", "run", "--planners", "cors", "--problems", SLICE, "-q", *args])
+    return runner.invoke(
+        app, ["bench", "run", "--planners", "cors", "--problems", SLICE, "-q", *args]
+    )
 
 
 @pytest.mark.parametrize(
     ("judge", "vlm", "provider"),
-    [("anthropic:claude-haiku-4-5", "anthropic:claude-sonnet-4-5", "anthropic"),
-     ("openai:gpt-4o-mini", "openai:gpt-4o", "openai")],
+    [
+        ("anthropic:claude-haiku-4-5", "anthropic:claude-sonnet-4-5", "anthropic"),
+        ("openai:gpt-4o-mini", "openai:gpt-4o", "openai"),
+    ],
 )
 def test_batch_export_writes_the_describe_requests_first_then_the_judge_rounds(
     server, tmp_path, judge, vlm, provider, restaurant_s1_images
@@ -63,9 +71,26 @@ def test_batch_export_writes_the_describe_requests_first_then_the_judge_rounds(
     do not (a live run, a batch-mode run and a dry run each render the slice)."""
     pytest.importorskip("PIL")
     cache, out, batches = tmp_path / "c.sqlite", tmp_path / "run", tmp_path / "batches"
-    common = ["--model", judge, "--describer", vlm, "--base-url", server.url, "--cache", str(cache),
-              "--out", str(out), "--batch-export", str(batches), "--images", str(restaurant_s1_images)]
-    describe_file, judge_file = batches / f"batch-describe-{provider}.jsonl", batches / f"batch-{provider}.jsonl"
+    common = [
+        "--model",
+        judge,
+        "--describer",
+        vlm,
+        "--base-url",
+        server.url,
+        "--cache",
+        str(cache),
+        "--out",
+        str(out),
+        "--batch-export",
+        str(batches),
+        "--images",
+        str(restaurant_s1_images),
+    ]
+    describe_file, judge_file = (
+        batches / f"batch-describe-{provider}.jsonl",
+        batches / f"batch-{provider}.jsonl",
+    )
 
     first = bench(*common)
     assert first.exit_code == 0, first.output
@@ -73,7 +98,9 @@ def test_batch_export_writes_the_describe_requests_first_then_the_judge_rounds(
     assert "0 records written; 10 problems wait" in first.stdout
     described = [json.loads(x) for x in describe_file.read_text().splitlines()]
     assert described and all(is_describe(body_of(x, provider), provider) for x in described)
-    assert all(images_of(body_of(x, provider), provider)[0].startswith(PNG) for x in described)  # images inline
+    assert all(
+        images_of(body_of(x, provider), provider)[0].startswith(PNG) for x in described
+    )  # images inline
     assert judge_file.read_text() == ""  # the judge waits for the descriptions
     assert f"--model {vlm}" in first.stdout
 
@@ -83,15 +110,21 @@ def test_batch_export_writes_the_describe_requests_first_then_the_judge_rounds(
         answers = tmp_path / f"results-{round_}.jsonl"
         answers.write_text("".join(json.dumps(a) + "\n" for a in _answer_batch(lines, provider)))
         spec = vlm if round_ == 1 else judge
-        imported = runner.invoke(app, ["bench", "batch-import", str(answers), "--model", spec, "--cache", str(cache)])
-        assert imported.exit_code == 0 and f"{len(lines)} answers stored" in imported.stdout, imported.output
+        imported = runner.invoke(
+            app, ["bench", "batch-import", str(answers), "--model", spec, "--cache", str(cache)]
+        )
+        assert imported.exit_code == 0 and f"{len(lines)} answers stored" in imported.stdout, (
+            imported.output
+        )
         again = bench(*common)
         assert again.exit_code == 0, again.output
         assert describe_file.read_text() == ""  # described once, from the cache ever after
         pending = [json.loads(x) for x in judge_file.read_text().splitlines()]
         if round_ == 1:
             # the judge's first round reads what the describer wrote
-            assert pending and all("scripted description" in json.dumps(body_of(x, provider)) for x in pending)
+            assert pending and all(
+                "scripted description" in json.dumps(body_of(x, provider)) for x in pending
+            )
         if not pending:
             break
     else:
@@ -99,22 +132,47 @@ def test_batch_export_writes_the_describe_requests_first_then_the_judge_rounds(
     assert server.requests == []  # nothing went to a live endpoint
     records = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
     assert len(records) == 10
-    assert all(r["describer"] == vlm and set(r["texts"].values()) == {"scripted description"} for r in records)
+    assert all(
+        r["describer"] == vlm and set(r["texts"].values()) == {"scripted description"}
+        for r in records
+    )
 
 
-def test_batch_mode_submits_the_describe_batch_then_the_judge_batches(server, tmp_path, monkeypatch):
+def test_batch_mode_submits_the_describe_batch_then_the_judge_batches(
+    server, tmp_path, monkeypatch
+):
     pytest.importorskip("PIL")
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
-    server.handler = handle = anthropic_batch_handler(server.url, lambda lines: _answer_batch(lines, "anthropic"))
+    server.handler = handle = anthropic_batch_handler(
+        server.url, lambda lines: _answer_batch(lines, "anthropic")
+    )
     batches = handle.batches
     out = tmp_path / "run"
-    result = bench("--model", "anthropic:claude-haiku-4-5", "--describer", "anthropic:claude-sonnet-4-5",
-                   "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(out),
-                   "--batch", "--poll-interval", "0")
+    result = bench(
+        "--model",
+        "anthropic:claude-haiku-4-5",
+        "--describer",
+        "anthropic:claude-sonnet-4-5",
+        "--base-url",
+        server.url,
+        "--cache",
+        str(tmp_path / "c.sqlite"),
+        "--out",
+        str(out),
+        "--batch",
+        "--poll-interval",
+        "0",
+    )
     assert result.exit_code == 0, result.output
-    assert "batch round 1: submitting" in result.stdout and "describe requests to anthropic:claude-sonnet-4-5" in result.stdout
+    assert (
+        "batch round 1: submitting" in result.stdout
+        and "describe requests to anthropic:claude-sonnet-4-5" in result.stdout
+    )
     first, *later = batches.values()
-    assert all(x["params"]["model"] == "claude-sonnet-4-5" and is_describe(x["params"], "anthropic") for x in first)
+    assert all(
+        x["params"]["model"] == "claude-sonnet-4-5" and is_describe(x["params"], "anthropic")
+        for x in first
+    )
     assert later and all(x["params"]["model"] == "claude-haiku-4-5" for b in later for x in b)
     assert not any(r.path == "/v1/messages" for r in server.requests)  # every answer came by batch
     assert len((out / "results.jsonl").read_text().splitlines()) == 10
@@ -122,29 +180,55 @@ def test_batch_mode_submits_the_describe_batch_then_the_judge_batches(server, tm
 
 def test_a_dry_run_counts_the_describe_requests_and_sends_nothing(server, tmp_path):
     pytest.importorskip("PIL")
-    result = bench("--model", "anthropic:claude-haiku-4-5", "--describer", "anthropic:claude-sonnet-4-5",
-                   "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(tmp_path / "run"),
-                   "--dry-run")
+    result = bench(
+        "--model",
+        "anthropic:claude-haiku-4-5",
+        "--describer",
+        "anthropic:claude-sonnet-4-5",
+        "--base-url",
+        server.url,
+        "--cache",
+        str(tmp_path / "c.sqlite"),
+        "--out",
+        str(tmp_path / "run"),
+        "--dry-run",
+    )
     assert result.exit_code == 0, result.output
     assert "partial run: 10 of 1350 problems" in result.stdout
-    line = next(x for x in result.stdout.splitlines() if x.startswith("anthropic:claude-sonnet-4-5:"))
+    line = next(
+        x for x in result.stdout.splitlines() if x.startswith("anthropic:claude-sonnet-4-5:")
+    )
     assert int(line.split()[1]) > 0 and "describe requests" in line
     assert any(x.startswith("anthropic:claude-haiku-4-5:") for x in result.stdout.splitlines())
     assert server.requests == [] and not (tmp_path / "run").exists()
 
 
-def test_a_live_run_reports_the_describers_calls_and_keeps_its_images_for_the_viewer(server, tmp_path, monkeypatch):
+def test_a_live_run_reports_the_describers_calls_and_keeps_its_images_for_the_viewer(
+    server, tmp_path, monkeypatch
+):
     pytest.importorskip("PIL")
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
     from tests.models.test_bench_run import anthropic_handler
 
     server.handler = anthropic_handler
-    result = bench("--model", "anthropic:claude-haiku-4-5", "--describer", "anthropic:claude-sonnet-4-5",
-                   "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(tmp_path / "run"))
+    result = bench(
+        "--model",
+        "anthropic:claude-haiku-4-5",
+        "--describer",
+        "anthropic:claude-sonnet-4-5",
+        "--base-url",
+        server.url,
+        "--cache",
+        str(tmp_path / "c.sqlite"),
+        "--out",
+        str(tmp_path / "run"),
+    )
     assert result.exit_code == 0, result.output
     describes = [r for r in server.requests if is_describe(r.body, "anthropic")]
     assert describes and all(images_of(r.body, "anthropic") for r in describes)
-    assert "describer: " in result.stdout and "model: " in result.stdout  # each client's calls and cost
+    assert (
+        "describer: " in result.stdout and "model: " in result.stdout
+    )  # each client's calls and cost
     # the run keeps the images the describer saw; the viewer shows them beside the texts
     index = json.loads((tmp_path / "run" / "images" / "index.json").read_text())
     assert set(index["scenarios"]) == {"restaurant-v2/s1"}
@@ -152,7 +236,9 @@ def test_a_live_run_reports_the_describers_calls_and_keeps_its_images_for_the_vi
     assert viewed.exit_code == 0 and "partial: 10 of 1350 problems" in viewed.stdout, viewed.output
     html = (tmp_path / "run" / "viewer.html").read_text()
     shown = html.count("data:image/png;base64,")
-    assert shown == sum(len(r["images"]) for r in index["scenarios"]["restaurant-v2/s1"].values()) > 0
+    assert (
+        shown == sum(len(r["images"]) for r in index["scenarios"]["restaurant-v2/s1"].values()) > 0
+    )
 
 
 def test_images_that_cannot_be_kept_are_a_one_line_error(tmp_path):
@@ -164,7 +250,9 @@ def test_images_that_cannot_be_kept_are_a_one_line_error(tmp_path):
         save_region_images(blocker, "restaurant-v2/s1", {"wet": [PNG]})
 
 
-def test_a_deferred_scenario_is_asked_again_with_the_images_it_was_first_given(restaurant_s1_images, tmp_path):
+def test_a_deferred_scenario_is_asked_again_with_the_images_it_was_first_given(
+    restaurant_s1_images, tmp_path
+):
     """Across batch rounds the describer takes a scenario's images once: the second round
     asks again from them even though the render directory is gone by then."""
     import asyncio

@@ -31,7 +31,9 @@ def scored(request):
 
 def test_when_the_retry_budget_is_spent_the_problem_fails_and_the_run_goes_on(tmp_path):
     ps = FakeProblemSet()
-    sticker = next(r.text for p in ps.problems for rid, r in p.scenario.map.regions.items() if rid == "sticker")
+    sticker = next(
+        r.text for p in ps.problems for rid, r in p.scenario.map.regions.items() if rid == "sticker"
+    )
 
     def reply(request):  # the provider is overloaded for every question about the sticker
         if sticker in request.messages[0].text:
@@ -39,8 +41,11 @@ def test_when_the_retry_budget_is_spent_the_problem_fails_and_the_run_goes_on(tm
         return scored(request)
 
     sleeps = Sleeps()
-    client = ModelClient(ScriptedProvider(reply), sleep=sleeps,
-                         retry=RetryPolicy(max_attempts=5, budget_floor=2, budget_ratio=0.0))
+    client = ModelClient(
+        ScriptedProvider(reply),
+        sleep=sleeps,
+        retry=RetryPolicy(max_attempts=5, budget_floor=2, budget_ratio=0.0),
+    )
     planner = make_planner("absolute", LLMJudge(client))
     result = asyncio.run(run_benchmark(ps, {"absolute": planner}, tmp_path, retry_pause=0.0))
     records = load_results(tmp_path, errors=True)
@@ -51,5 +56,7 @@ def test_when_the_retry_budget_is_spent_the_problem_fails_and_the_run_goes_on(tm
     assert any("retry budget" in r.error for r in errors)
     assert len(sleeps.waits) == 2  # the two retries budgeted, then none
     # the problems without the sticker finished, and only they count
-    assert result.summary["planners"]["absolute"]["all"]["n"] == len(ps.problems) - len(with_sticker)
+    assert result.summary["planners"]["absolute"]["all"]["n"] == len(ps.problems) - len(
+        with_sticker
+    )
     assert len(records) == len(ps.problems)

@@ -12,7 +12,10 @@ from cors.judges.llm import LLMJudge
 from cors.models import Completion, ModelClient, Request
 from cors.models.testing import ScriptedProvider
 
-WET, STICKER = "Water covers the tiles across the aisle.", "A round sale sticker is printed on the floor."
+WET, STICKER = (
+    "Water covers the tiles across the aisle.",
+    "A round sale sticker is printed on the floor.",
+)
 
 
 def reply(answer, reason="scripted by the test") -> str:
@@ -36,7 +39,12 @@ def test_the_llm_judge_is_a_judge():
 def test_worth_detour_request_and_answer():
     judge, provider = judge_with([reply("detour", "it is slippery")])
     verdict = run(judge.worth_detour("Carry the tray.", WET))
-    assert (verdict.answer, verdict.reason, verdict.fallback, verdict.calls) == ("detour", "it is slippery", False, 1)
+    assert (verdict.answer, verdict.reason, verdict.fallback, verdict.calls) == (
+        "detour",
+        "it is slippery",
+        False,
+        1,
+    )
     assert verdict.usage["input_tokens"] == 10 and verdict.usage["cached"] is False
     (request,) = provider.requests
     assert request.prompt_version == prompts.PROMPT_VERSION
@@ -91,7 +99,9 @@ def test_both_orders_agreeing_keeps_the_answer():
 
 
 def test_both_orders_disagreeing_is_a_tie():
-    judge, _ = judge_with(lambda r: reply("A"), both_orders=True)  # scripted position bias: always the first
+    judge, _ = judge_with(
+        lambda r: reply("A"), both_orders=True
+    )  # scripted position bias: always the first
     verdict = run(judge.compare("Go.", WET, STICKER))
     assert (verdict.answer, verdict.fallback, verdict.calls) == ("tie", False, 2)
     assert "disagreed" in verdict.reason
@@ -129,10 +139,15 @@ def test_describe_sends_the_images_and_asks_for_no_judgment():
 
 
 def test_prompts_show_no_region_ids_and_the_texts_verbatim():
-    listing = prompts.MapListing({"n0": [("n1", 4.0)], "n1": [("n0", 4.0)]}, [(WET, [("n0", "n1", 2.0)])], "n0", "n1")
+    listing = prompts.MapListing(
+        {"n0": [("n1", 4.0)], "n1": [("n0", 4.0)]}, [(WET, [("n0", "n1", 2.0)])], "n0", "n1"
+    )
     text = prompts.direct_plan("Go.", listing).user
     assert "n0: n1 (4.0 m)" in text and "covers: n0-n1 (2.0 m)" in text and WET in text
-    cands = [prompts.CandidateListing(["n0", "n1"], 4.0, [(0, 2.0)]), prompts.CandidateListing(["n0", "n2", "n1"], 9.0, [])]
+    cands = [
+        prompts.CandidateListing(["n0", "n1"], 4.0, [(0, 2.0)]),
+        prompts.CandidateListing(["n0", "n2", "n1"], 9.0, []),
+    ]
     text = prompts.select_candidate("Go.", [WET], cands).user
     assert "Route 1: n0 -> n1; length 4.0 m; crosses Region A (2.0 m inside)" in text
     assert "Route 2: n0 -> n2 -> n1; length 9.0 m; crosses no region" in text
@@ -155,7 +170,9 @@ def test_model_planners_by_name():
     assert names == ["direct", "candidates", "absolute", "cors"]
     built = {name: make_planner(name, judge) for name in names}
     assert {name: p.name for name, p in built.items()} == {n: n for n in names}
-    assert all(p.uses_model and p.reads_instruction and not p.needs_reference for p in built.values())
+    assert all(
+        p.uses_model and p.reads_instruction and not p.needs_reference for p in built.values()
+    )
     assert all(p.judge is judge for p in built.values())
     assert make_planner("candidates", judge, m=4).m == 4
     with pytest.raises(ValueError, match="unknown planner 'gpt'; choose one of: shortest"):
@@ -176,7 +193,9 @@ def test_every_prompt_states_its_reply_format_and_has_a_reason_first_schema():
         assert "Reply with one JSON object" in prompt.user, prompt.kind
         assert list(prompt.schema["properties"])[0] == "reason", prompt.kind
         assert prompt.schema["additionalProperties"] is False
-        assert set(prompt.schema["required"]) == set(prompt.schema["properties"])  # strict mode needs all
+        assert set(prompt.schema["required"]) == set(
+            prompt.schema["properties"]
+        )  # strict mode needs all
     assert "Reply with one JSON object" in prompts.describe(1).user
 
 

@@ -14,7 +14,9 @@ from tests.models.fake_server import Reply, anthropic_message
 runner = CliRunner()
 
 
-def test_cors_on_my_map_asks_the_model_and_prints_route_ranking_and_judgments(server, tmp_path, monkeypatch):
+def test_cors_on_my_map_asks_the_model_and_prints_route_ranking_and_judgments(
+    server, tmp_path, monkeypatch
+):
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
 
     def handler(seen):
@@ -28,9 +30,24 @@ def test_cors_on_my_map_asks_the_model_and_prints_route_ranking_and_judgments(se
         return Reply(200, anthropic_message(json.dumps({"reason": "scripted", "answer": answer})))
 
     server.handler = handler
-    args = ["plan", str(EXAMPLES / "corridor.yaml"), "-s", "entrance", "-g", "backroom", "--planner", "cors",
-            "--model", "anthropic:claude-haiku-4-5", "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"),
-            "--instruction", "Carry this full tray to the backroom."]
+    args = [
+        "plan",
+        str(EXAMPLES / "corridor.yaml"),
+        "-s",
+        "entrance",
+        "-g",
+        "backroom",
+        "--planner",
+        "cors",
+        "--model",
+        "anthropic:claude-haiku-4-5",
+        "--base-url",
+        server.url,
+        "--cache",
+        str(tmp_path / "c.sqlite"),
+        "--instruction",
+        "Carry this full tray to the backroom.",
+    ]
     result = runner.invoke(app, [*args, "--json"])
     assert result.exit_code == 0, result.output
     out = json.loads(result.stdout)

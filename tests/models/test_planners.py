@@ -48,13 +48,20 @@ def maps(draw) -> TopologicalMap:
     places = {f"p{i}{j}": (4.0 * i, 4.0 * j) for i in range(w) for j in range(h)}
     edges = [(f"p{i}{j}", f"p{i + 1}{j}") for i in range(w - 1) for j in range(h)]
     edges += [(f"p{i}{j}", f"p{i}{j + 1}") for i in range(w) for j in range(h - 1)]
-    edges += [(f"p{i}{j}", f"p{i + 1}{j + 1}") for i in range(w - 1) for j in range(h - 1) if draw(st.booleans())]
+    edges += [
+        (f"p{i}{j}", f"p{i + 1}{j + 1}")
+        for i in range(w - 1)
+        for j in range(h - 1)
+        if draw(st.booleans())
+    ]
     keep = [e for e in edges if draw(st.integers(0, 5)) > 0]  # drop about one edge in six
     regions = []
     for k in range(draw(st.integers(0, 3))):
         x, y = draw(st.floats(-1, 4.0 * w)), draw(st.floats(-1, 4.0 * h))
         dx, dy = draw(st.floats(0.5, 6)), draw(st.floats(0.5, 6))
-        regions.append(Region(f"r{k}", box(x, y, x + dx, y + dy), f"Situation number {k} on the floor."))
+        regions.append(
+            Region(f"r{k}", box(x, y, x + dx, y + dy), f"Situation number {k} on the floor.")
+        )
     return TopologicalMap(places, keep, regions)
 
 
@@ -73,10 +80,19 @@ def adversarial(rng: random.Random, valid_routes: list[list[str]], n_places: int
     """A scripted reply function that answers each kind of question with anything at all."""
 
     def junk() -> Any:
-        return rng.choice([
-            "", "no", "```json\n{", "null", "[]", "{}", '{"reason": 3}',
-            Completion('{"reason": "cut off', "max_tokens"), Completion("", "refusal"),
-        ])
+        return rng.choice(
+            [
+                "",
+                "no",
+                "```json\n{",
+                "null",
+                "[]",
+                "{}",
+                '{"reason": 3}',
+                Completion('{"reason": "cut off', "max_tokens"),
+                Completion("", "refusal"),
+            ]
+        )
 
     def reply(request: Request) -> Any:
         if rng.random() < 0.3:
@@ -122,7 +138,11 @@ def valid_named_routes(problem: Problem) -> list[list[str]]:
     names = neutral_names(problem.map)
     if not nx.has_path(problem.map.graph, problem.start, problem.goal):
         return []
-    paths = nx.all_simple_paths(problem.map.graph, problem.start, problem.goal) if problem.start != problem.goal else iter([[problem.start]])
+    paths = (
+        nx.all_simple_paths(problem.map.graph, problem.start, problem.goal)
+        if problem.start != problem.goal
+        else iter([[problem.start]])
+    )
     return [[names[p] for p in path] for _, path in zip(range(5), paths)]
 
 
@@ -180,12 +200,19 @@ def overlapping(draw) -> Problem:
     regions = []
     for k in range(3):
         left, right, down, up = (draw(st.floats(0.2, 5)) for _ in range(4))
-        regions.append(Region(f"r{k}", box(cx - left, cy - down, cx + right, cy + up), f"Situation {k}."))
-    return Problem(problem.map.with_regions(regions), problem.start, problem.goal, problem.instruction)
+        regions.append(
+            Region(f"r{k}", box(cx - left, cy - down, cx + right, cy + up), f"Situation {k}.")
+        )
+    return Problem(
+        problem.map.with_regions(regions), problem.start, problem.goal, problem.instruction
+    )
 
 
 @settings(max_examples=60, deadline=None)
-@given(problem=st.one_of(problems(), overlapping()), scores=st.lists(st.integers(1, 5), min_size=3, max_size=3))
+@given(
+    problem=st.one_of(problems(), overlapping()),
+    scores=st.lists(st.integers(1, 5), min_size=3, max_size=3),
+)
 def test_absolute_scoring_finds_the_cheapest_route_by_brute_force(problem, scores):
     tmap = problem.map
     if problem.start == problem.goal or not nx.has_path(tmap.graph, problem.start, problem.goal):
@@ -197,35 +224,58 @@ def test_absolute_scoring_finds_the_cheapest_route_by_brute_force(problem, score
 
     best = min(cost(p) for p in nx.all_simple_paths(tmap.graph, problem.start, problem.goal))
     route = scaled_search(tmap, problem.start, problem.goal, factor)
-    event("regions overlap" if any(
-        a.shape.intersection(b.shape).area > 0 for a in tmap.regions.values() for b in tmap.regions.values() if a is not b
-    ) else "no overlap")
+    event(
+        "regions overlap"
+        if any(
+            a.shape.intersection(b.shape).area > 0
+            for a in tmap.regions.values()
+            for b in tmap.regions.values()
+            if a is not b
+        )
+        else "no overlap"
+    )
     assert cost(route.places) == pytest.approx(best, rel=1e-9, abs=1e-9)
     assert route.cost[0] * 1e-6 == pytest.approx(best, abs=1e-5)
 
 
 def test_an_overlap_is_costed_once_at_the_largest_factor_of_its_regions():
     # A 10 m edge, 6 m of it inside two regions at once.
-    tmap = TopologicalMap({"s": (0, 0), "g": (10, 0)}, [("s", "g")], [
-        Region("a", box(0, -1, 6, 1), "A mat."), Region("b", box(0, -1, 6, 1), "A rug."),
-    ])
+    tmap = TopologicalMap(
+        {"s": (0, 0), "g": (10, 0)},
+        [("s", "g")],
+        [
+            Region("a", box(0, -1, 6, 1), "A mat."),
+            Region("b", box(0, -1, 6, 1), "A rug."),
+        ],
+    )
     one = score_factor(1)  # 1/6
     # both scored 1: 4 m outside + 6 m at 1/6 = 5 m (the old sum gave 10 - 12 + 12/6 = 0)
     assert scaled_search(tmap, "s", "g", {"a": one, "b": one}).cost[0] * 1e-6 == pytest.approx(5.0)
     # one scored 5, one scored 1: the overlap costs at the larger factor, 6
-    assert scaled_search(tmap, "s", "g", {"a": 6.0, "b": one}).cost[0] * 1e-6 == pytest.approx(4 + 36)
+    assert scaled_search(tmap, "s", "g", {"a": 6.0, "b": one}).cost[0] * 1e-6 == pytest.approx(
+        4 + 36
+    )
 
 
 def test_partly_overlapping_regions_cost_each_part_at_its_own_largest_factor():
     # a covers 0–6 m, b covers 4–10 m of a 10 m edge: 4 m at a's factor, 2 m at the larger, 4 m at b's.
-    tmap = TopologicalMap({"s": (0, 0), "g": (10, 0)}, [("s", "g")], [
-        Region("a", box(0, -1, 6, 1), "A mat."), Region("b", box(4, -1, 10, 1), "A rug."),
-    ])
+    tmap = TopologicalMap(
+        {"s": (0, 0), "g": (10, 0)},
+        [("s", "g")],
+        [
+            Region("a", box(0, -1, 6, 1), "A mat."),
+            Region("b", box(4, -1, 10, 1), "A rug."),
+        ],
+    )
     got = scaled_search(tmap, "s", "g", {"a": 6.0, "b": 1 / 6}).cost[0] * 1e-6
     assert got == pytest.approx(4 * 6 + 2 * 6 + 4 / 6)
     # an edge whose set length differs from its drawing scales every part alike
-    long = TopologicalMap({"s": (0, 0), "g": (10, 0)}, [("s", "g", 20.0)], list(tmap.regions.values()))
-    assert scaled_search(long, "s", "g", {"a": 6.0, "b": 1 / 6}).cost[0] * 1e-6 == pytest.approx(2 * got)
+    long = TopologicalMap(
+        {"s": (0, 0), "g": (10, 0)}, [("s", "g", 20.0)], list(tmap.regions.values())
+    )
+    assert scaled_search(long, "s", "g", {"a": 6.0, "b": 1 / 6}).cost[0] * 1e-6 == pytest.approx(
+        2 * got
+    )
 
 
 @settings(max_examples=30, deadline=None)
@@ -246,7 +296,9 @@ def test_candidates_start_with_a_shortest_route_and_are_distinct(problem):
 
 @settings(max_examples=60, deadline=None)
 @given(problem=problems())
-def test_no_route_through_a_place_visits_a_place_twice_and_each_is_the_simple_path_of_its_walk(problem):
+def test_no_route_through_a_place_visits_a_place_twice_and_each_is_the_simple_path_of_its_walk(
+    problem,
+):
     # Brute force: every via-place walk, shortened by hand-checkable rules, against the pool.
     tmap = problem.map
     if not nx.has_path(tmap.graph, problem.start, problem.goal):
@@ -281,7 +333,9 @@ def test_cors_with_the_llm_judge_goes_around_the_region_judged_worth_a_detour():
     def script(request: Request) -> str:
         text = request.messages[0].text
         if request.schema_name == "worth_detour":
-            return json.dumps({"reason": "scripted", "answer": "detour" if "Water" in text else "cross"})
+            return json.dumps(
+                {"reason": "scripted", "answer": "detour" if "Water" in text else "cross"}
+            )
         water_first = text.find("Water") < text.find("sticker")
         return json.dumps({"reason": "scripted", "answer": "A" if water_first else "B"})
 
@@ -296,13 +350,16 @@ def test_absolute_scoring_scales_the_length_inside_by_the_score():
     # A wider wet region: 8 m of the 20 m route inside it; the way round is 36 m.
     tmap = load_map(CORRIDOR)
     wet = tmap.regions["wet"]
-    wide = tmap.with_regions([Region("wet", box(11, -1.5, 19, 1.5), wet.text), tmap.regions["sticker"]])
+    wide = tmap.with_regions(
+        [Region("wet", box(11, -1.5, 19, 1.5), wet.text), tmap.regions["sticker"]]
+    )
     problem = Problem(wide, "entrance", "backroom", "Carry the full tray to the backroom.")
 
     def script(score_for_water: int):
         def reply(request: Request) -> str:
             s = score_for_water if "Water" in request.messages[0].text else 3
             return json.dumps({"reason": "scripted", "answer": s})
+
         return reply
 
     # score 5: 12 + 8 * 6 = 60 m > 36 m, go round; score 4: 12 + 8 * 6**0.5 = 31.6 m, cross.
@@ -310,7 +367,9 @@ def test_absolute_scoring_scales_the_length_inside_by_the_score():
         judge, provider = scripted_judge(script(score))
         result = run(AbsoluteScoring(judge).plan(problem))
         assert result.route.crossed() == crossed, score
-        assert result.notes["scores"]["wet"] == score and result.calls == 2 == len(provider.requests)
+        assert result.notes["scores"]["wet"] == score and result.calls == 2 == len(
+            provider.requests
+        )
 
 
 def test_absolute_scoring_counts_unusable_scores_as_neutral():
@@ -321,11 +380,21 @@ def test_absolute_scoring_counts_unusable_scores_as_neutral():
 
 
 def test_direct_planning_takes_a_valid_route():
-    judge, provider = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n0", "n3", "n4", "n5", "n2"]}))
+    judge, provider = scripted_judge(
+        lambda r: json.dumps({"reason": "scripted", "route": ["n0", "n3", "n4", "n5", "n2"]})
+    )
     result = run(DirectPlanning(judge).plan(corridor_problem()))
-    assert result.status == "ok" and result.route.places == ("entrance", "front_left", "front_mid", "front_right", "backroom")
+    assert result.status == "ok" and result.route.places == (
+        "entrance",
+        "front_left",
+        "front_mid",
+        "front_right",
+        "backroom",
+    )
     prompt = provider.requests[0].messages[0].text
-    assert "entrance" not in prompt and "backroom" not in prompt.replace("to the backroom", "")  # neutral names only
+    assert "entrance" not in prompt and "backroom" not in prompt.replace(
+        "to the backroom", ""
+    )  # neutral names only
     assert "n0: n1 (10.0 m), n3 (8.0 m)" in prompt and "starts at n0 and must reach n2" in prompt
 
 
@@ -361,8 +430,13 @@ def v_map(regions, edges_up_first: bool) -> Problem:
         # a mat on the way over a: the route least inside regions goes over b
         ([Region("mat", box(0.8, 0.5, 1.2, 1.5), "A mat.")], ("s", "b", "g")),
         # as much inside a region either way: the first in the map's order of places (a before b)
-        ([Region("mat", box(0.8, 0.5, 1.2, 1.5), "A mat."), Region("rug", box(0.8, -1.5, 1.2, -0.5), "A rug.")],
-         ("s", "a", "g")),
+        (
+            [
+                Region("mat", box(0.8, 0.5, 1.2, 1.5), "A mat."),
+                Region("rug", box(0.8, -1.5, 1.2, -0.5), "A rug."),
+            ],
+            ("s", "a", "g"),
+        ),
     ],
     ids=["least-inside", "place-order"],
 )
@@ -370,9 +444,13 @@ def test_direct_planning_falls_back_to_one_route_however_the_edges_are_listed(re
     # docs/models.md: among equally short routes the one least inside regions, then the first
     # in the map's order of places. A search by length alone takes whichever edge comes first.
     problems = [v_map(regions, up_first) for up_first in (True, False)]
-    assert len({search(p.map, "s", "g").places for p in problems}) == 2  # the order alone decides there
+    assert (
+        len({search(p.map, "s", "g").places for p in problems}) == 2
+    )  # the order alone decides there
     for problem in problems:
-        judge, _ = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n0", "n1"]}))
+        judge, _ = scripted_judge(
+            lambda r: json.dumps({"reason": "scripted", "route": ["n0", "n1"]})
+        )
         result = run(DirectPlanning(judge).plan(problem))
         assert result.status == "fallback_shortest" and result.route.places == expected
 
@@ -391,14 +469,21 @@ def test_candidate_selection_shows_the_candidates_and_takes_the_choice():
     assert result.status == "ok" and result.route.crossed() == {"sticker"}
     prompt = provider.requests[0].messages[0].text
     assert "Route 1: n0 -> n1 -> n2; length 20.0 m; crosses Region A (2.0 m inside)" in prompt
-    assert "Route 2: n0 -> n3 -> n4 -> n5 -> n2; length 36.0 m; crosses Region B (1.0 m inside)" in prompt
+    assert (
+        "Route 2: n0 -> n3 -> n4 -> n5 -> n2; length 36.0 m; crosses Region B (1.0 m inside)"
+        in prompt
+    )
 
 
 @pytest.mark.parametrize("answer", [0, 3, "2", None])
 def test_candidate_selection_falls_back_on_a_number_that_names_no_candidate(answer):
     judge, _ = scripted_judge(lambda r: json.dumps({"reason": "scripted", "answer": answer}))
     result = run(CandidateSelection(judge).plan(corridor_problem()))
-    assert result.status == "fallback_shortest" and result.route.crossed() == {"wet"} and result.fallbacks == 1
+    assert (
+        result.status == "fallback_shortest"
+        and result.route.crossed() == {"wet"}
+        and result.fallbacks == 1
+    )
 
 
 def test_candidates_are_chosen_farthest_apart():
@@ -420,21 +505,31 @@ def test_among_candidates_equally_far_apart_the_shorter_is_chosen():
     tmap = TopologicalMap(places, edges)
     via_a, via_b = ("s", "a", "g"), ("s", "b", "g")
     assert hausdorff(tmap, via_a, ("s", "g")) == hausdorff(tmap, via_b, ("s", "g")) == 2.0
-    assert tmap.length("s", "a") + tmap.length("a", "g") < tmap.length("s", "b") + tmap.length("b", "g")
+    assert tmap.length("s", "a") + tmap.length("a", "g") < tmap.length("s", "b") + tmap.length(
+        "b", "g"
+    )
     assert [c.places for c in candidate_routes(tmap, "s", "g", 2)] == [("s", "g"), via_a]
     assert [c.places for c in candidate_routes(tmap, "s", "g", 3)] == [("s", "g"), via_a, via_b]
 
 
 def test_a_single_candidate_is_taken_without_a_call():
-    tmap = TopologicalMap({"s": (0, 0), "g": (1, 0)}, [("s", "g")], [Region("r", box(0.2, -1, 0.4, 1), "A mat.")])
+    tmap = TopologicalMap(
+        {"s": (0, 0), "g": (1, 0)}, [("s", "g")], [Region("r", box(0.2, -1, 0.4, 1), "A mat.")]
+    )
     judge, provider = scripted_judge([])
     result = run(CandidateSelection(judge).plan(Problem(tmap, "s", "g", "Go.")))
     assert result.status == "ok" and result.calls == 0 and provider.requests == []
 
 
 def test_a_goal_that_cannot_be_reached_is_no_route_for_every_planner():
-    tmap = TopologicalMap({"s": (0, 0), "t": (1, 0), "g": (5, 0)}, [("s", "t")], [Region("r", box(0.2, -1, 0.4, 1), "A mat.")])
-    judge, _ = scripted_judge(lambda r: json.dumps({"reason": "scripted", "answer": 3, "route": ["n0"]}))
+    tmap = TopologicalMap(
+        {"s": (0, 0), "t": (1, 0), "g": (5, 0)},
+        [("s", "t")],
+        [Region("r", box(0.2, -1, 0.4, 1), "A mat.")],
+    )
+    judge, _ = scripted_judge(
+        lambda r: json.dumps({"reason": "scripted", "answer": 3, "route": ["n0"]})
+    )
     for planner in planners_for(judge):
         result = run(planner.plan(Problem(tmap, "s", "g", "Go.")))
         assert result.status == "no_route" and result.route is None
@@ -447,19 +542,27 @@ def test_cors_survives_a_judge_with_position_bias_and_cycles():
 
     def script(request: Request) -> str:
         if request.schema_name == "worth_detour":
-            return json.dumps({"reason": "scripted", "answer": ["detour", "cross"][next(flips) % 2]})
+            return json.dumps(
+                {"reason": "scripted", "answer": ["detour", "cross"][next(flips) % 2]}
+            )
         return json.dumps({"reason": "scripted", "answer": "A"})
 
     tmap = TopologicalMap(
         {f"p{i}": (4.0 * i, 0.0) for i in range(6)} | {f"q{i}": (4.0 * i, 4.0) for i in range(6)},
-        [(f"p{i}", f"p{i + 1}") for i in range(5)] + [(f"q{i}", f"q{i + 1}") for i in range(5)]
+        [(f"p{i}", f"p{i + 1}") for i in range(5)]
+        + [(f"q{i}", f"q{i + 1}") for i in range(5)]
         + [(f"p{i}", f"q{i}") for i in range(6)],
-        [Region(f"r{k}", box(4.0 * k + 1, -1, 4.0 * k + 2, 5), f"Situation {k}.") for k in range(5)],
+        [
+            Region(f"r{k}", box(4.0 * k + 1, -1, 4.0 * k + 2, 5), f"Situation {k}.")
+            for k in range(5)
+        ],
     )
     judge, provider = scripted_judge(script)
     result = run(CoRS(judge, seed=3).plan(Problem(tmap, "p0", "q5", "Go.")))
     assert sorted(result.ranking.regions) == [f"r{k}" for k in range(5)]
-    assert result.status == "ok" and result.route.places[0] == "p0" and result.route.places[-1] == "q5"
+    assert (
+        result.status == "ok" and result.route.places[0] == "p0" and result.route.places[-1] == "q5"
+    )
     assert result.calls == len(provider.requests)
 
 
@@ -491,8 +594,14 @@ def test_the_hausdorff_distance_is_between_the_routes_as_drawn():
 
 
 @settings(max_examples=40, deadline=None)
-@given(st.lists(st.tuples(st.integers(-8, 8), st.integers(-8, 8)), min_size=2, max_size=5, unique=True),
-       st.lists(st.tuples(st.integers(-8, 8), st.integers(-8, 8)), min_size=2, max_size=5, unique=True))
+@given(
+    st.lists(
+        st.tuples(st.integers(-8, 8), st.integers(-8, 8)), min_size=2, max_size=5, unique=True
+    ),
+    st.lists(
+        st.tuples(st.integers(-8, 8), st.integers(-8, 8)), min_size=2, max_size=5, unique=True
+    ),
+)
 @example([(0, 0), (-1, 6), (8, 0)], [(-6, 2), (-4, -5), (1, -4)])
 def test_hausdorff_agrees_with_a_dense_brute_force_within_its_sampling_bound(xs, ys):
     pts = {f"a{i}": p for i, p in enumerate(xs)} | {f"b{i}": p for i, p in enumerate(ys)}
@@ -506,6 +615,7 @@ def test_hausdorff_agrees_with_a_dense_brute_force_within_its_sampling_bound(xs,
         return out
 
     da, db = dense(xs), dense(ys)
+
     # distance from each dense point to the other polyline, by point-to-segment formula
     def to_polyline(p, ps):
         best = math.inf
@@ -530,8 +640,13 @@ def test_hausdorff_agrees_with_a_dense_brute_force_within_its_sampling_bound(xs,
 def one_way_ring(**extra) -> TopologicalMap:
     """s and g joined both ways; round the top only from s to g, round the bottom only from g to s."""
     places = {"s": (0, 0), "g": (10, 0), "t": (5, 5), "u": (5, -5)}
-    edges = [("s", "g"), ("s", "t", {"oneway": True}), ("t", "g", {"oneway": True}),
-             ("g", "u", {"oneway": True}), ("u", "s", {"oneway": True})]
+    edges = [
+        ("s", "g"),
+        ("s", "t", {"oneway": True}),
+        ("t", "g", {"oneway": True}),
+        ("g", "u", {"oneway": True}),
+        ("u", "s", {"oneway": True}),
+    ]
     return TopologicalMap(places, edges, **extra)
 
 
@@ -540,13 +655,23 @@ def test_candidates_follow_one_way_edges():
     assert [c.places for c in candidate_routes(tmap, "s", "g", 3)] == [("s", "g"), ("s", "t", "g")]
     assert [c.places for c in candidate_routes(tmap, "g", "s", 3)] == [("g", "s"), ("g", "u", "s")]
     # the same map with every edge two-way offers both sides both ways
-    both = TopologicalMap({"s": (0, 0), "g": (10, 0), "t": (5, 5), "u": (5, -5)},
-                          [("s", "g"), ("s", "t"), ("t", "g"), ("g", "u"), ("u", "s")])
-    assert {c.places for c in candidate_routes(both, "s", "g", 3)} == {("s", "g"), ("s", "t", "g"), ("s", "u", "g")}
+    both = TopologicalMap(
+        {"s": (0, 0), "g": (10, 0), "t": (5, 5), "u": (5, -5)},
+        [("s", "g"), ("s", "t"), ("t", "g"), ("g", "u"), ("u", "s")],
+    )
+    assert {c.places for c in candidate_routes(both, "s", "g", 3)} == {
+        ("s", "g"),
+        ("s", "t", "g"),
+        ("s", "u", "g"),
+    }
 
 
 @settings(max_examples=60, deadline=None)
-@given(small_maps(directed=True).flatmap(lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))))
+@given(
+    small_maps(directed=True).flatmap(
+        lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))
+    )
+)
 def test_on_maps_with_one_way_edges_every_candidate_is_a_simple_route_along_them(args):
     tmap, start, goal = args
     if not nx.has_path(tmap.graph, start, goal):
@@ -565,30 +690,44 @@ def test_on_maps_with_one_way_edges_every_candidate_is_a_simple_route_along_them
 def test_the_hausdorff_distance_follows_an_edge_drawn_as_a_polyline():
     # s–g drawn straight, and a second way s–h–g where h–g bends out to (8, 4)
     places = {"s": (0, 0), "g": (10, 0), "h": (5, 0)}
-    tmap = TopologicalMap(places, [("s", "g"), ("s", "h"), ("h", "g", {"path": [[5, 0], [8, 4], [10, 0]]})])
+    tmap = TopologicalMap(
+        places, [("s", "g"), ("s", "h"), ("h", "g", {"path": [[5, 0], [8, 4], [10, 0]]})]
+    )
     assert hausdorff(tmap, ("s", "g"), ("s", "h", "g")) == pytest.approx(4.0)
 
 
 def test_direct_planning_lists_only_the_ways_the_robot_can_go_and_rejects_a_one_way_edge_taken_back():
     tmap = one_way_ring(regions=[Region("r", box(4, 4, 6, 6), "A mat.")])
     problem = Problem(tmap, "g", "s", "Go.")  # n1 to n0; the top (n2) only runs from n0 to n1
-    judge, provider = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n1", "n2", "n0"]}))
+    judge, provider = scripted_judge(
+        lambda r: json.dumps({"reason": "scripted", "route": ["n1", "n2", "n0"]})
+    )
     result = run(DirectPlanning(judge).plan(problem))
     assert result.status == "fallback_shortest"
     assert "the edge between n1 and n2 is one-way, from n2 to n1" in result.notes["invalid_route"]
     prompt = provider.requests[0].messages[0].text
-    assert "n0: n1 (10.0 m), n2 (7.1 m)\nn1: n0 (10.0 m), n3 (7.1 m)\nn2: n1 (7.1 m)\nn3: n0 (7.1 m)" in prompt
+    assert (
+        "n0: n1 (10.0 m), n2 (7.1 m)\nn1: n0 (10.0 m), n3 (7.1 m)\nn2: n1 (7.1 m)\nn3: n0 (7.1 m)"
+        in prompt
+    )
     assert "Some edges are one-way" in prompt and "covers: n0-n2 (1.4 m), n2-n1 (1.4 m)" in prompt
-    judge, _ = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n1", "n3", "n0"]}))
+    judge, _ = scripted_judge(
+        lambda r: json.dumps({"reason": "scripted", "route": ["n1", "n3", "n0"]})
+    )
     result = run(DirectPlanning(judge).plan(problem))
     assert result.status == "ok" and result.route.places == ("g", "u", "s")
 
 
 def test_direct_planning_shows_an_undirected_map_as_before():
-    judge, provider = scripted_judge(lambda r: json.dumps({"reason": "scripted", "route": ["n0", "n1", "n2"]}))
+    judge, provider = scripted_judge(
+        lambda r: json.dumps({"reason": "scripted", "route": ["n0", "n1", "n2"]})
+    )
     run(DirectPlanning(judge).plan(corridor_problem()))
     prompt = provider.requests[0].messages[0].text
-    assert "Some edges are one-way" not in prompt and "consecutive places must be neighbours on the map" in prompt
+    assert (
+        "Some edges are one-way" not in prompt
+        and "consecutive places must be neighbours on the map" in prompt
+    )
 
 
 def drawn_edge_cost(tmap, u, v, factor) -> float:
@@ -607,9 +746,15 @@ def drawn_edge_cost(tmap, u, v, factor) -> float:
 
 
 @settings(max_examples=60, deadline=None)
-@given(small_maps(directed=True).flatmap(lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))),
-       st.lists(st.integers(1, 5), min_size=3, max_size=3))
-def test_absolute_scoring_on_one_way_and_polyline_edges_finds_the_cheapest_route_by_brute_force(args, scores):
+@given(
+    small_maps(directed=True).flatmap(
+        lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))
+    ),
+    st.lists(st.integers(1, 5), min_size=3, max_size=3),
+)
+def test_absolute_scoring_on_one_way_and_polyline_edges_finds_the_cheapest_route_by_brute_force(
+    args, scores
+):
     tmap, start, goal = args
     if start == goal or not nx.has_path(tmap.graph, start, goal):
         return
@@ -626,8 +771,12 @@ def test_absolute_scoring_on_one_way_and_polyline_edges_finds_the_cheapest_route
 
 
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(small_maps(directed=True).flatmap(lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))),
-       st.integers(0, 2**32 - 1))
+@given(
+    small_maps(directed=True).flatmap(
+        lambda m: st.tuples(st.just(m), st.sampled_from(m.places), st.sampled_from(m.places))
+    ),
+    st.integers(0, 2**32 - 1),
+)
 def test_every_planner_follows_one_way_edges_whatever_the_model_answers(args, seed):
     tmap, start, goal = args
     texts = {r: f"Situation in {r}." for r in tmap.region_ids}

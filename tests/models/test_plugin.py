@@ -65,13 +65,23 @@ def plugin_env(tmp_path):
     (info / "METADATA").write_text("Metadata-Version: 2.1\nName: careful-plugin\nVersion: 0.1\n")
     (info / "entry_points.txt").write_text("[cors.planners]\ncareful = careful_plugin:SPEC\n")
     env = {k: v for k, v in os.environ.items() if not k.startswith(("ANTHROPIC_", "OPENAI_"))}
-    return {**env, "PYTHONPATH": os.pathsep.join([str(site), str(ROOT)]), "COLUMNS": "250",
-            "ANTHROPIC_API_KEY": PLANTED_KEY}
+    return {
+        **env,
+        "PYTHONPATH": os.pathsep.join([str(site), str(ROOT)]),
+        "COLUMNS": "250",
+        "ANTHROPIC_API_KEY": PLANTED_KEY,
+    }
 
 
 def cors(env, *args):
-    done = subprocess.run([sys.executable, "-c", "from cors.cli import main; main()", *args],
-                          capture_output=True, text=True, env=env, check=False, timeout=300)
+    done = subprocess.run(
+        [sys.executable, "-c", "from cors.cli import main; main()", *args],
+        capture_output=True,
+        text=True,
+        env=env,
+        check=False,
+        timeout=300,
+    )
     assert done.returncode == 0, done.stderr
     return done.stdout
 
@@ -84,35 +94,69 @@ def test_a_planner_from_an_entry_point_is_in_every_table_the_registry_feeds(
     help_text = cors(plugin_env, "bench", "run", "--help")
     among = r"\(no model\); [\w, ]*\bcareful\b[\w, ]* \(need --model\)"
     assert re.search(among, help_text), help_text
-    model = ["--model", "anthropic:claude-haiku-4-5", "--base-url", server.url,
-             "--cache", str(tmp_path / "cache.sqlite"), "--problems", PROBLEMS, "-q"]
+    model = [
+        "--model",
+        "anthropic:claude-haiku-4-5",
+        "--base-url",
+        server.url,
+        "--cache",
+        str(tmp_path / "cache.sqlite"),
+        "--problems",
+        PROBLEMS,
+        "-q",
+    ]
     # the dry run counts its questions: one WorthDetour a region, for each of the 5 problems
-    dry = cors(plugin_env, "bench", "run", "--planners", "careful", *model, "--dry-run",
-               "--out", str(tmp_path / "dry"))
+    dry = cors(
+        plugin_env,
+        "bench",
+        "run",
+        "--planners",
+        "careful",
+        *model,
+        "--dry-run",
+        "--out",
+        str(tmp_path / "dry"),
+    )
     counted = re.search(r"anthropic:claude-haiku-4-5: (\d+) model calls would be sent", dry)
     calls = int(counted.group(1))
     assert calls > 0 and calls % 5 == 0 and server.requests == []
     # a run, then the report: its label, in its place between CoRS and the reference judge
     out = tmp_path / "run"
-    cors(plugin_env, "bench", "run", "--planners", "shortest,reference,careful", *model,
-         "--out", str(out))
+    cors(
+        plugin_env,
+        "bench",
+        "run",
+        "--planners",
+        "shortest,reference,careful",
+        *model,
+        "--out",
+        str(out),
+    )
     assert len(server.requests) == calls  # the dry run counted what the run sent
     report = cors(plugin_env, "bench", "report", str(out), "--no-ci")
     table = report.split("### Table I")[1].split("\n\n")[1]
     rows = [line.split(" | ")[0].lstrip("| ") for line in table.splitlines()[2:]]
-    assert rows == ["Shortest path", LABEL,
-                    "CoRS, reference judge (upper bound)"]
+    assert rows == ["Shortest path", LABEL, "CoRS, reference judge (upper bound)"]
     # the viewer's planner filter
     cors(plugin_env, "bench", "view", str(out))
     html = (out / "viewer.html").read_text()
-    data = json.loads(html.split('<script id="data" type="application/json">', 1)[1]
-                      .split("</script>", 1)[0].replace("<\\/", "</"))
+    data = json.loads(
+        html.split('<script id="data" type="application/json">', 1)[1]
+        .split("</script>", 1)[0]
+        .replace("<\\/", "</")
+    )
     assert {"id": "careful", "label": LABEL} in data["planners"]
 
 
 def test_without_the_package_the_planner_is_unknown(plugin_env, tmp_path):
     env = {**plugin_env, "PYTHONPATH": str(ROOT)}
     args = ["bench", "run", "--planners", "careful", "--out", str(tmp_path / "x")]
-    done = subprocess.run([sys.executable, "-c", "from cors.cli import main; main()", *args],
-                          capture_output=True, text=True, env=env, check=False, timeout=300)
+    done = subprocess.run(
+        [sys.executable, "-c", "from cors.cli import main; main()", *args],
+        capture_output=True,
+        text=True,
+        env=env,
+        check=False,
+        timeout=300,
+    )
     assert done.returncode == 2 and "unknown planner 'careful'" in done.stderr

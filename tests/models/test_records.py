@@ -17,11 +17,26 @@ def test_every_record_of_a_model_run_fits_the_schema_and_reads_back(server, tmp_
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
     server.handler = anthropic_handler
     out = tmp_path / "run"
-    result = CliRunner().invoke(app, [
-        "bench", "run", "--planners", "shortest,cors,absolute,direct,candidates", "-q",
-        "--problems", "supermarket-v2/s3/p00/*", "--model", "anthropic:claude-haiku-4-5",
-        "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(out),
-    ])
+    result = CliRunner().invoke(
+        app,
+        [
+            "bench",
+            "run",
+            "--planners",
+            "shortest,cors,absolute,direct,candidates",
+            "-q",
+            "--problems",
+            "supermarket-v2/s3/p00/*",
+            "--model",
+            "anthropic:claude-haiku-4-5",
+            "--base-url",
+            server.url,
+            "--cache",
+            str(tmp_path / "c.sqlite"),
+            "--out",
+            str(out),
+        ],
+    )
     assert result.exit_code == 0, result.output
     lines = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
     assert len(lines) == 1 + 4 * 5

@@ -24,9 +24,23 @@ SPEC = "anthropic:claude-haiku-4-5"
 def plan_with_model(server, *extra: str):
     return runner.invoke(
         app,
-        ["plan", str(EXAMPLES / "corridor.yaml"), "-s", "entrance", "-g", "backroom",
-         "--planner", "cors", "--model", SPEC, "--base-url", server.url,
-         "--instruction", "Carry this carefully to the backroom.", *extra],
+        [
+            "plan",
+            str(EXAMPLES / "corridor.yaml"),
+            "-s",
+            "entrance",
+            "-g",
+            "backroom",
+            "--planner",
+            "cors",
+            "--model",
+            SPEC,
+            "--base-url",
+            server.url,
+            "--instruction",
+            "Carry this carefully to the backroom.",
+            *extra,
+        ],
     )
 
 
@@ -36,7 +50,9 @@ def cached_answers(path) -> int:
         return sum(db.execute(f"select count(*) from {t}").fetchone()[0] for t in tables)
 
 
-def test_without_cache_option_answers_are_kept_in_the_user_cache_folder(server, tmp_path, monkeypatch):
+def test_without_cache_option_answers_are_kept_in_the_user_cache_folder(
+    server, tmp_path, monkeypatch
+):
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
     monkeypatch.setenv("HOME", str(tmp_path / "home"))
     monkeypatch.delenv("XDG_CACHE_HOME", raising=False)
@@ -73,9 +89,25 @@ def test_max_cost_stops_a_run_before_it_pays_for_more(server, tmp_path, monkeypa
     out = tmp_path / "run"
     result = runner.invoke(
         app,
-        ["bench", "run", "--planners", "cors", "--envs", "supermarket", "-q", "--model", SPEC,
-         "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"), "--out", str(out),
-         "--max-cost", "0.000001"],
+        [
+            "bench",
+            "run",
+            "--planners",
+            "cors",
+            "--envs",
+            "supermarket",
+            "-q",
+            "--model",
+            SPEC,
+            "--base-url",
+            server.url,
+            "--cache",
+            str(tmp_path / "c.sqlite"),
+            "--out",
+            str(out),
+            "--max-cost",
+            "0.000001",
+        ],
     )
     assert result.exit_code != 0
     assert "spend cap" in result.output
@@ -83,7 +115,9 @@ def test_max_cost_stops_a_run_before_it_pays_for_more(server, tmp_path, monkeypa
     assert len(server.requests) == 0
 
 
-def test_max_cost_is_one_budget_for_the_describer_and_the_judge_together(server, tmp_path, monkeypatch):
+def test_max_cost_is_one_budget_for_the_describer_and_the_judge_together(
+    server, tmp_path, monkeypatch
+):
     pytest.importorskip("PIL")
     from cors.models import Usage, price_for
     from tests.models.fake_server import (
@@ -103,23 +137,55 @@ def test_max_cost_is_one_budget_for_the_describer_and_the_judge_together(server,
     def handler(seen):
         text = "".join(text_of(m["content"]) for m in seen.body["messages"])
         answer = scripted_answer(request_schema(seen.body), text)
-        return Reply(200, anthropic_message(answer, input_tokens=usage.input_tokens, output_tokens=usage.output_tokens))
+        return Reply(
+            200,
+            anthropic_message(
+                answer, input_tokens=usage.input_tokens, output_tokens=usage.output_tokens
+            ),
+        )
 
     server.handler = handler
     judge, vlm = SPEC, "anthropic:claude-sonnet-4-5"
-    per_judge, per_describe = price_for("claude-haiku-4-5").cost(usage), price_for("claude-sonnet-4-5").cost(usage)
+    per_judge, per_describe = (
+        price_for("claude-haiku-4-5").cost(usage),
+        price_for("claude-sonnet-4-5").cost(usage),
+    )
     cap = 0.062
     # alone, each would fit the cap (one describe call; the ten problems' judge calls, one at a
     # time, with the worst case of the next in reserve), together they would not
     assert per_describe < cap and 10 * per_judge + 0.0056 < cap < per_describe + 10 * per_judge
     result = runner.invoke(
         app,
-        ["bench", "run", "--planners", "cors", "--problems", SLICE, "-q", "--jobs", "1", "--model", judge,
-         "--describer", vlm, "--base-url", server.url, "--cache", str(tmp_path / "c.sqlite"),
-         "--out", str(tmp_path / "run"), "--max-cost", str(cap)],
+        [
+            "bench",
+            "run",
+            "--planners",
+            "cors",
+            "--problems",
+            SLICE,
+            "-q",
+            "--jobs",
+            "1",
+            "--model",
+            judge,
+            "--describer",
+            vlm,
+            "--base-url",
+            server.url,
+            "--cache",
+            str(tmp_path / "c.sqlite"),
+            "--out",
+            str(tmp_path / "run"),
+            "--max-cost",
+            str(cap),
+        ],
     )
-    assert result.exit_code != 0 and f"spend cap ${cap:.4f} reached for {judge}" in result.output, result.output
+    assert result.exit_code != 0 and f"spend cap ${cap:.4f} reached for {judge}" in result.output, (
+        result.output
+    )
     described = sum(is_describe(r.body, "anthropic") for r in server.requests)
     judged = len(server.requests) - described
     assert described == 1 and judged > 0
-    assert described * per_describe + judged * per_judge <= cap  # what the run paid, both clients together
+    assert (
+        described * per_describe + judged * per_judge <= cap
+    )  # what the run paid, both clients together

@@ -62,7 +62,9 @@ ANTHROPIC = Backend(
     lambda: anthropic_message("", stop_reason="refusal"),
     lambda kind, msg: anthropic_error(kind, msg),
     # A workspace spend limit comes back as a 429 that waiting does not fix.
-    lambda: anthropic_error("rate_limit_error", "You have reached your specified workspace API spend limit."),
+    lambda: anthropic_error(
+        "rate_limit_error", "You have reached your specified workspace API spend limit."
+    ),
 )
 OPENAI = Backend(
     "openai",
@@ -73,7 +75,9 @@ OPENAI = Backend(
     lambda text: openai_chat(text, finish_reason="length"),
     lambda: openai_chat(None, refusal="I can't help with that."),
     lambda kind, msg: openai_error(kind, msg),
-    lambda: openai_error("insufficient_quota", "You exceeded your current quota.", "insufficient_quota"),
+    lambda: openai_error(
+        "insufficient_quota", "You exceeded your current quota.", "insufficient_quota"
+    ),
 )
 
 
@@ -91,7 +95,9 @@ class Sleeps:
 
 
 def client_for(backend: Backend, server, **kw) -> ModelClient:
-    provider = parse_model_spec(backend.spec, api_key=PLANTED_KEY, base_url=backend.base(server.url))
+    provider = parse_model_spec(
+        backend.spec, api_key=PLANTED_KEY, base_url=backend.base(server.url)
+    )
     kw.setdefault("sleep", Sleeps())
     return ModelClient(provider, **kw)
 
@@ -100,8 +106,12 @@ def request_with_image(**settings) -> Request:
     return Request(
         (Message.user("What is on the floor?", Image(PNG)),),
         system="a system text",
-        schema={"type": "object", "properties": {"answer": {"type": "string"}}, "required": ["answer"],
-                "additionalProperties": False},
+        schema={
+            "type": "object",
+            "properties": {"answer": {"type": "string"}},
+            "required": ["answer"],
+            "additionalProperties": False,
+        },
         settings=Settings(max_tokens=321, **settings),
     )
 
@@ -123,7 +133,11 @@ def test_anthropic_request_shape(server):
     assert seen.headers["anthropic-version"]
     assert seen.headers.get("x-stainless-retry-count") == "0"  # the SDK does not retry on its own
     body = seen.body
-    assert body["model"] == "claude-haiku-4-5" and body["max_tokens"] == 321 and body["temperature"] == 0.0
+    assert (
+        body["model"] == "claude-haiku-4-5"
+        and body["max_tokens"] == 321
+        and body["temperature"] == 0.0
+    )
     assert body["system"] == "a system text"
     text, image = body["messages"][0]["content"]
     assert text == {"type": "text", "text": "What is on the floor?"}
@@ -136,12 +150,27 @@ def test_anthropic_request_shape(server):
 
 
 def test_anthropic_thinking_budget(server):
-    server.queue(Reply(200, {**anthropic_message('{"answer": "x"}'),
-                             "content": [{"type": "thinking", "thinking": "hidden", "signature": "s"},
-                                         {"type": "text", "text": '{"answer": "x"}'}]}))
-    response = run(client_for(ANTHROPIC, server).generate(
-        Request((Message.user("q"),), schema=request_with_image().schema,
-                settings=Settings(max_tokens=4000, thinking_budget=2048))))
+    server.queue(
+        Reply(
+            200,
+            {
+                **anthropic_message('{"answer": "x"}'),
+                "content": [
+                    {"type": "thinking", "thinking": "hidden", "signature": "s"},
+                    {"type": "text", "text": '{"answer": "x"}'},
+                ],
+            },
+        )
+    )
+    response = run(
+        client_for(ANTHROPIC, server).generate(
+            Request(
+                (Message.user("q"),),
+                schema=request_with_image().schema,
+                settings=Settings(max_tokens=4000, thinking_budget=2048),
+            )
+        )
+    )
     body = server.requests[0].body
     assert body["thinking"] == {"type": "enabled", "budget_tokens": 2048}
     assert "temperature" not in body
@@ -158,7 +187,9 @@ def test_openai_request_shape(server):
     assert seen.headers.get("x-stainless-retry-count") == "0"
     body = seen.body
     assert body["model"] == "gpt-4o-mini"
-    assert body["max_tokens"] == 321 and "max_completion_tokens" not in body  # a non-OpenAI base URL
+    assert (
+        body["max_tokens"] == 321 and "max_completion_tokens" not in body
+    )  # a non-OpenAI base URL
     assert "temperature" not in body
     assert body["messages"][0] == {"role": "system", "content": "a system text"}
     text, image = body["messages"][1]["content"]
@@ -171,8 +202,12 @@ def test_openai_request_shape(server):
 
 def test_openai_max_completion_tokens_field(server):
     server.queue(Reply(200, openai_chat('{"answer": "x"}')))
-    provider = parse_model_spec("openai:gpt-4o-mini", api_key=PLANTED_KEY, base_url=server.url + "/v1",
-                                max_tokens_field="max_completion_tokens")
+    provider = parse_model_spec(
+        "openai:gpt-4o-mini",
+        api_key=PLANTED_KEY,
+        base_url=server.url + "/v1",
+        max_tokens_field="max_completion_tokens",
+    )
     run(ModelClient(provider).generate(request_with_image()))
     body = server.requests[0].body
     assert body["max_completion_tokens"] == 321 and "max_tokens" not in body
@@ -204,7 +239,9 @@ def test_429_529_500_are_retried_honouring_retry_after(server, backend):
         Reply(503, backend.error("api_error", "unavailable"), {"retry-after-ms": "250"}),
         Reply(200, backend.ok('{"answer": "x"}')),
     )
-    client = client_for(backend, server, sleep=sleeps, retry=RetryPolicy(max_attempts=6, base_delay=0.5))
+    client = client_for(
+        backend, server, sleep=sleeps, retry=RetryPolicy(max_attempts=6, base_delay=0.5)
+    )
     response = run(client.generate(request_with_image()))
     assert response.answer == {"answer": "x"} and response.attempts == 5
     assert len(server.requests) == 5  # no attempt multiplied by SDK retries
@@ -213,7 +250,9 @@ def test_429_529_500_are_retried_honouring_retry_after(server, backend):
     assert 0 <= sleeps.waits[1] <= 1.0 and 0 <= sleeps.waits[2] <= 2.0
 
 
-@pytest.mark.parametrize("status, kind", [(400, "invalid_request_error"), (401, "authentication_error")])
+@pytest.mark.parametrize(
+    "status, kind", [(400, "invalid_request_error"), (401, "authentication_error")]
+)
 def test_400_and_401_are_not_retried(server, backend, status, kind):
     server.queue(Reply(status, backend.error(kind, "no")), Reply(200, backend.ok(GOOD)))
     client = client_for(backend, server)
@@ -231,7 +270,10 @@ def test_a_spend_limit_429_is_not_retried(server, backend):
 
 
 def test_a_slow_answer_times_out_and_is_retried(server, backend):
-    server.queue(Reply(200, backend.ok('{"answer": "late"}'), delay=2.0), Reply(200, backend.ok('{"answer": "x"}')))
+    server.queue(
+        Reply(200, backend.ok('{"answer": "late"}'), delay=2.0),
+        Reply(200, backend.ok('{"answer": "x"}')),
+    )
     client = client_for(backend, server, timeout=0.3)
     assert run(client.generate(request_with_image())).answer == {"answer": "x"}
     assert len(server.requests) == 2
@@ -267,14 +309,24 @@ def test_an_unusable_answer_is_asked_again_and_never_cached(server, backend, kin
     }[kind]
     server.queue(Reply(200, bad), Reply(200, backend.ok(GOOD)))
     cache = tmp_path / "cache.sqlite"
-    verdict = run(LLMJudge(client_for(backend, server, cache=cache)).worth_detour("Go.", "Water on the floor."))
+    verdict = run(
+        LLMJudge(client_for(backend, server, cache=cache)).worth_detour(
+            "Go.", "Water on the floor."
+        )
+    )
     assert (verdict.fallback, verdict.calls, verdict.usage["unusable"]) == (False, 2, 1)
-    again = run(LLMJudge(client_for(backend, server, cache=cache)).worth_detour("Go.", "Water on the floor."))
+    again = run(
+        LLMJudge(client_for(backend, server, cache=cache)).worth_detour(
+            "Go.", "Water on the floor."
+        )
+    )
     assert again.calls == 0 and again.answer == verdict.answer and len(server.requests) == 2
 
 
 @pytest.mark.parametrize("kind", ["malformed", "truncated", "off_schema"])
-def test_an_answer_that_stays_unusable_over_the_wire_leaves_the_cache_empty(server, backend, kind, tmp_path):
+def test_an_answer_that_stays_unusable_over_the_wire_leaves_the_cache_empty(
+    server, backend, kind, tmp_path
+):
     # Three unusable answers in a row and no good one after them: nothing may be stored,
     # since no later answer would overwrite a bad entry.
     bad = {
@@ -284,7 +336,11 @@ def test_an_answer_that_stays_unusable_over_the_wire_leaves_the_cache_empty(serv
     }[kind]
     server.queue(*[Reply(200, bad)] * 3)
     cache = tmp_path / "cache.sqlite"
-    verdict = run(LLMJudge(client_for(backend, server, cache=cache)).worth_detour("Go.", "Water on the floor."))
+    verdict = run(
+        LLMJudge(client_for(backend, server, cache=cache)).worth_detour(
+            "Go.", "Water on the floor."
+        )
+    )
     assert verdict.fallback and len(server.requests) == 3
     assert len(ResponseCache(cache)) == 0
 
@@ -298,7 +354,9 @@ def _schema_of(body) -> dict:
 def test_a_second_identical_run_sends_nothing(server, backend, tmp_path):
     def answer(seen):  # the first answer the question's schema allows
         choice = _schema_of(seen.body)["properties"]["answer"]["enum"][0]
-        return Reply(200, backend.ok(json.dumps({"reason": "scripted by the test", "answer": choice})))
+        return Reply(
+            200, backend.ok(json.dumps({"reason": "scripted by the test", "answer": choice}))
+        )
 
     server.handler = answer
     cache = tmp_path / "cache.sqlite"
@@ -335,7 +393,9 @@ def test_the_api_key_is_written_nowhere(server, backend, tmp_path):
     with pytest.raises(ProviderError) as info:
         run(judge.worth_detour("Go.", "A cart in the aisle."))
     export_batch(client, [request_with_image()], tmp_path / "batch.jsonl")
-    (tmp_path / "result.json").write_text(json.dumps({"verdict": verdict.__dict__, "stats": client.stats.to_json()}, default=str))
+    (tmp_path / "result.json").write_text(
+        json.dumps({"verdict": verdict.__dict__, "stats": client.stats.to_json()}, default=str)
+    )
     assert PLANTED_KEY not in str(info.value) and PLANTED_KEY not in repr(info.value)
     assert PLANTED_KEY not in repr(client) + repr(client.provider) + repr(judge)
     files = [p for p in tmp_path.rglob("*") if p.is_file()]
@@ -349,12 +409,21 @@ def test_the_base_url_and_key_come_from_the_environment(server, monkeypatch):
     monkeypatch.setenv("ANTHROPIC_API_KEY", PLANTED_KEY)
     monkeypatch.setenv("OPENAI_BASE_URL", server.url + "/v1")
     monkeypatch.setenv("OPENAI_API_KEY", PLANTED_KEY)
-    server.handler = lambda seen: Reply(200, anthropic_message('{"answer": "x"}') if seen.path == "/v1/messages"
-                                        else openai_chat('{"answer": "x"}'))
+    server.handler = lambda seen: Reply(
+        200,
+        anthropic_message('{"answer": "x"}')
+        if seen.path == "/v1/messages"
+        else openai_chat('{"answer": "x"}'),
+    )
     for spec in ("anthropic:claude-haiku-4-5", "openai:gpt-4o-mini"):
-        assert run(ModelClient(parse_model_spec(spec)).generate(request_with_image())).answer == {"answer": "x"}
+        assert run(ModelClient(parse_model_spec(spec)).generate(request_with_image())).answer == {
+            "answer": "x"
+        }
     assert [r.path for r in server.requests] == ["/v1/messages", "/v1/chat/completions"]
-    assert all(PLANTED_KEY in r.headers.get("x-api-key", "") + r.headers.get("authorization", "") for r in server.requests)
+    assert all(
+        PLANTED_KEY in r.headers.get("x-api-key", "") + r.headers.get("authorization", "")
+        for r in server.requests
+    )
 
 
 def test_one_provider_works_across_event_loops(server, backend):
@@ -367,8 +436,15 @@ def test_one_provider_works_across_event_loops(server, backend):
 
 
 def test_an_anthropic_credit_balance_400_is_a_quota_error(server):
-    server.queue(Reply(400, anthropic_error("invalid_request_error",
-                                            "Your credit balance is too low to access the Anthropic API.")))
+    server.queue(
+        Reply(
+            400,
+            anthropic_error(
+                "invalid_request_error",
+                "Your credit balance is too low to access the Anthropic API.",
+            ),
+        )
+    )
     with pytest.raises(QuotaExceeded):
         run(client_for(ANTHROPIC, server).generate(request_with_image()))
     assert len(server.requests) == 1
@@ -390,7 +466,9 @@ def test_cors_end_to_end_over_the_wire_and_again_from_the_cache(server, backend,
             answer = "detour" if "Water" in text else "cross"
         else:
             answer = "A" if text.find("Water") < text.find("sticker") else "B"
-        return Reply(200, backend.ok(json.dumps({"reason": "scripted by the test", "answer": answer})))
+        return Reply(
+            200, backend.ok(json.dumps({"reason": "scripted by the test", "answer": answer}))
+        )
 
     server.handler = handle
     tmap = load_map(Path(__file__).resolve().parents[2] / "examples" / "corridor.yaml")
@@ -411,7 +489,10 @@ def test_cors_end_to_end_over_the_wire_and_again_from_the_cache(server, backend,
     [
         ("http://user:sk-planted@host:8000/v1", "http://host:8000/v1"),
         ("https://sk-planted@api.example.com", "https://api.example.com"),
-        ("https://api.example.com/v1?api_key=sk-planted&region=eu", "https://api.example.com/v1?api_key=***&region=eu"),
+        (
+            "https://api.example.com/v1?api_key=sk-planted&region=eu",
+            "https://api.example.com/v1?api_key=***&region=eu",
+        ),
         ("https://api.example.com/v1?x=abcDEF0123456789ghij", "https://api.example.com/v1?x=***"),
         ("http://127.0.0.1:8000/v1", "http://127.0.0.1:8000/v1"),
         ("http://[::1]:8000", "http://[::1]:8000"),
@@ -426,8 +507,11 @@ def test_urls_lose_userinfo_and_key_like_query_values(url, shown):
 
 def test_a_key_in_the_base_url_is_in_no_repr_or_error(backend):
     url = f"http://cors:{PLANTED_KEY}@127.0.0.1:9" + ("/v1" if backend.name == "openai" else "")
-    client = ModelClient(parse_model_spec(backend.spec, api_key="k", base_url=url), sleep=Sleeps(),
-                         retry=RetryPolicy(max_attempts=1))
+    client = ModelClient(
+        parse_model_spec(backend.spec, api_key="k", base_url=url),
+        sleep=Sleeps(),
+        retry=RetryPolicy(max_attempts=1),
+    )
     assert PLANTED_KEY not in repr(client)
     with pytest.raises(ProviderError) as info:  # nothing listens on port 9
         run(client.generate(request_with_image()))

@@ -33,8 +33,10 @@ from tests.models.fake_server import FakeServer, Reply, anthropic_handler, text_
 
 HERE = Path(__file__).parent
 MODEL = "anthropic:claude-haiku-4-5"
-MAIN_PROBLEMS = ("supermarket-v2/s2/p00/*,supermarket-v2/s3/p00/base-1,"
-                 "hospital-v2/s7/p00/detailed-1,restaurant-v2/s1/p00/coarse-1")
+MAIN_PROBLEMS = (
+    "supermarket-v2/s2/p00/*,supermarket-v2/s3/p00/base-1,"
+    "hospital-v2/s7/p00/detailed-1,restaurant-v2/s1/p00/coarse-1"
+)
 VLM_PROBLEMS = "restaurant-v2/s1/p00/*"
 FAILING = ("supermarket-v2/s2/p00/base-2", "hospital-v2/s7/p00/detailed-1")
 
@@ -59,22 +61,57 @@ def main(render_dir: str) -> None:
     server.handler = handler
     scratch = Path(os.environ.get("TMPDIR", "/tmp")) / "cors-records-v1-cache.sqlite"
     scratch.unlink(missing_ok=True)
-    common = ["--model", MODEL, "--base-url", server.url, "--cache", str(scratch), "-q",
-              "--retry-delay", "0", "--retry-pause", "0"]
+    common = [
+        "--model",
+        MODEL,
+        "--base-url",
+        server.url,
+        "--cache",
+        str(scratch),
+        "-q",
+        "--retry-delay",
+        "0",
+        "--retry-pause",
+        "0",
+    ]
     try:
         for name in ("main", "vlm"):
             shutil.rmtree(HERE / name, ignore_errors=True)
         every = "shortest,uniform,oracle,reference,cors,absolute,direct,candidates"
-        main_args = ["bench", "run", "--planners", every,
-                     "--problems", MAIN_PROBLEMS, "--out", str(HERE / "main"), *common]
+        main_args = [
+            "bench",
+            "run",
+            "--planners",
+            every,
+            "--problems",
+            MAIN_PROBLEMS,
+            "--out",
+            str(HERE / "main"),
+            *common,
+        ]
         first = runner.invoke(app, main_args)
         print(first.output, first.exit_code)
         failing["ids"] = {FAILING[1]}
         second = runner.invoke(app, main_args)
         print(second.output, second.exit_code)
-        vlm = runner.invoke(app, ["bench", "run", "--planners", "shortest,cors",
-                                  "--problems", VLM_PROBLEMS, "--describer", MODEL,
-                                  "--images", render_dir, "--out", str(HERE / "vlm"), *common])
+        vlm = runner.invoke(
+            app,
+            [
+                "bench",
+                "run",
+                "--planners",
+                "shortest,cors",
+                "--problems",
+                VLM_PROBLEMS,
+                "--describer",
+                MODEL,
+                "--images",
+                render_dir,
+                "--out",
+                str(HERE / "vlm"),
+                *common,
+            ],
+        )
         print(vlm.output, vlm.exit_code)
     finally:
         server.stop()
