@@ -58,7 +58,8 @@ def tables(recorded: list[tuple[int, dict]]) -> str:
             "",
             f"**{env}**",
             "",
-            f"| situation | facts listed | recovered (pass {last_n}) |{cols} not recovered (pass {last_n}) |",
+            f"| situation | facts listed | recovered (pass {last_n}) |{cols} not recovered (pass "
+            f"{last_n}) |",
             "|---|---|---|" + "---|" * len(earlier) + "---|",
         ]
         for name, s in situations.items():
@@ -122,10 +123,12 @@ def demands_table(folder: Path = BLIND / "demands") -> str:
         ]
         grand = [x + y for x, y in zip(grand, row)]
         lines.append(
-            f"| {path.stem} | {row[0]} | {row[1]} | {row[2]} / {row[3]} | {row[4]} / {row[0] - row[3]} |"
+            f"| {path.stem} | {row[0]} | {row[1]} | {row[2]} / {row[3]} | {row[4]} / "
+            f"{row[0] - row[3]} |"
         )
     lines.append(
-        f"| all | {grand[0]} | {grand[1]} | {grand[2]} / {grand[3]} | {grand[4]} / {grand[0] - grand[3]} |"
+        f"| all | {grand[0]} | {grand[1]} | {grand[2]} / {grand[3]} | {grand[4]} / "
+        f"{grand[0] - grand[3]} |"
     )
     return "\n".join(lines)
 

@@ -36,7 +36,8 @@ def main() -> None:
     args = parser.parse_args()
     ps = load_problem_set(args.problems)
     print(
-        f"problem set {ps.version}: {len(ps.problems)} problems in {len(ps.environments)} environments"
+        f"problem set {ps.version}: {len(ps.problems)} problems in {len(ps.environments)} "
+        "environments"
     )
     envs = sorted({p.env for p in ps.problems})
     for m in args.m:

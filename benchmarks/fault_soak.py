@@ -137,7 +137,8 @@ def main() -> None:
     tmp = Path(tempfile.mkdtemp(prefix="cors-fault-soak-"))
     cache, out = tmp / "cache.sqlite", tmp / "run"
     print(
-        f"fault soak: {args.env}, {args.planners} ({total} records), {args.rate:.0%} of requests 429/529/500, "
+        f"fault soak: {args.env}, {args.planners} ({total} records), {args.rate:.0%} of requests "
+        "429/529/500, "
         f"every {args.truncate_every}th answer truncated"
         + (f", every {args.non_json_every}th not JSON" if args.non_json_every else "")
     )
@@ -150,7 +151,8 @@ def main() -> None:
         done = sum(r["status"] != "error" for r in current.values())
         met = {k: server.faults.injected[k] - injected[k] for k in injected}
         print(
-            f"  invocation {i}: exit {result.returncode}, completed {done}/{total} = {done / total:.2%} "
+            f"  invocation {i}: exit {result.returncode}, completed {done}/{total} = "
+            f"{done / total:.2%} "
             f"in {seconds:.0f} s; {len(server.requests) - before} requests sent, faults met: "
             f"{met['status']} statuses, {met['truncated']} truncated, {met['non_json']} not JSON"
         )
@@ -177,7 +179,8 @@ def main() -> None:
     again = run(command(args, server, cache, tmp / "again"))
     print(
         f"  rerun into a new --out on the same cache: exit {again.returncode}, "
-        f"{len(server.requests) - before} requests sent (the questions whose answers stayed unusable "
+        f"{len(server.requests) - before} requests sent (the questions whose answers stayed "
+        "unusable "
         "through every ask: a fallback for that run only, asked again now)"
     )
 
@@ -199,7 +202,8 @@ def main() -> None:
     first.communicate()
     keys = [(r["planner"], r["id"]) for r in records(both)]
     print(
-        f"  two runs 0.3 s apart on one --out: first exit {first.returncode}, second exit {second.returncode} "
+        f"  two runs 0.3 s apart on one --out: first exit {first.returncode}, second exit "
+        f"{second.returncode} "
         f"after {stopped:.1f} s ({(second.stderr.strip().splitlines() or [''])[-1][:120]}); "
         f"{len(keys)} lines, {len(keys) - len(set(keys))} duplicates"
     )

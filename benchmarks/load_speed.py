@@ -45,7 +45,8 @@ def main() -> None:
             planner.candidates(p)
 
     print(
-        f"candidates of {len(problems)} {args.env} problems, per problem: {cpu(per_problem, 1):.2f} s CPU"
+        f"candidates of {len(problems)} {args.env} problems, per problem: "
+        f"{cpu(per_problem, 1):.2f} s CPU"
     )
     print(f"  through one CandidateSelection: {cpu(one_planner, 1):.2f} s CPU")
 

@@ -60,7 +60,9 @@ def main() -> None:
         "--data",
         type=Path,
         default=None,
-        help="render the environments in these folders instead (floorplan/situations/scenarios.yaml)",
+        help=(
+            "render the environments in these folders instead (floorplan/situations/scenarios.yaml)"
+        ),
     )
     args = parser.parse_args()
     total_images = total_regions = 0

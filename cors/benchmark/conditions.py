@@ -238,13 +238,16 @@ def check_pair(scn: Scenario, start: Place, goal: Place, *, quick: bool = False)
         p.append(f"the reference route crosses {_fmt(x)}, the scenario declares {_fmt(scn.cross)}")
     if is_detour(ref.length, shortest_len) != scn.detour_right:
         p.append(
-            f"the reference route {'detours' if is_detour(ref.length, shortest_len) else 'does not detour'}"
-            f" ({ref.length:.2f} m vs shortest {shortest_len:.2f} m), but detour right is {scn.detour_right}"
+            "the reference route "
+            f"{'detours' if is_detour(ref.length, shortest_len) else 'does not detour'}"
+            f" ({ref.length:.2f} m vs shortest {shortest_len:.2f} m), but detour right is "
+            f"{scn.detour_right}"
         )
     # (b): where a detour is right, it costs more than a little.
     if scn.detour_right and not detour_is_large(ref.length, shortest_len):
         p.append(
-            f"the reference detour is too small ({ref.length:.2f} m vs shortest {shortest_len:.2f} m; "
+            f"the reference detour is too small ({ref.length:.2f} m vs shortest "
+            f"{shortest_len:.2f} m; "
             "needs at least 10 % and 2 m more) (condition b)"
         )
     n = scn.number
@@ -275,7 +278,8 @@ def check_pair(scn: Scenario, start: Place, goal: Place, *, quick: bool = False)
             p.append(f"no route crosses only {b!r}")
         elif ref.inside.get(a, 0.0) > alt.inside[b] + EPS:
             p.append(
-                f"the reference's crossing of {a!r} is longer inside than the other crossing of {b!r}"
+                f"the reference's crossing of {a!r} is longer inside than the other crossing of "
+                f"{b!r}"
             )
         rankings = (
             ("every region above len", all_above_len(scn.reference)),
@@ -285,7 +289,8 @@ def check_pair(scn: Scenario, start: Place, goal: Place, *, quick: bool = False)
             r = search(m, start, goal, ranking)
             if crossed(r) != scn.cross or is_detour(r.length, shortest_len):
                 p.append(
-                    f"the route ranked {label} does not take the reference crossing on a shortest route"
+                    f"the route ranked {label} does not take the reference crossing on a shortest "
+                    "route"
                 )
     if n == 6:
         r = search(m, start, goal, uniform(m.region_ids))

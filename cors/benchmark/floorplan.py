@@ -73,14 +73,16 @@ def floorplan_problems(data: Any) -> list[str]:
     # What the schema cannot say: positive sizes, ordered rectangles, known kinds, unique ids.
     if min(data["size"]) <= 0 or max(data["size"]) > MAX_COORD:
         problems.append(
-            f"size must be [width, depth] in metres, each at most {MAX_COORD:g}, got {clip(data['size'])}"
+            f"size must be [width, depth] in metres, each at most {MAX_COORD:g}, got "
+            f"{clip(data['size'])}"
         )
     ids: set[str] = set()
     for i, item in enumerate(data["furniture"]):
         where = f"furniture[{i}] ({item['id']})"
         if item["kind"] not in FURNITURE_KINDS:
             problems.append(
-                f"{where}: unknown kind {item['kind']!r}; known kinds: {', '.join(sorted(FURNITURE_KINDS))}"
+                f"{where}: unknown kind {item['kind']!r}; known kinds: "
+                f"{', '.join(sorted(FURNITURE_KINDS))}"
             )
         else:
             problems.extend(f"{where}: {p}" for p in furniture_problems(item))

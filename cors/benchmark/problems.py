@@ -108,7 +108,8 @@ def _read_manifest(path: Path) -> Manifest:
     version = data["version"]
     if version not in RULES:
         raise BenchmarkError(
-            f"{path}: version {version!r} is not a benchmark version; choose one of {', '.join(RULES)}"
+            f"{path}: version {version!r} is not a benchmark version; choose one of "
+            f"{', '.join(RULES)}"
         )
     name = data.get("name") or root.resolve().name
     label = version if _is_shipped(root) else f"{version}+{name}"
@@ -673,7 +674,8 @@ def load_problem_set(
             raw = f.read(MAX_FILE_BYTES + 1)
         if len(raw) > MAX_FILE_BYTES:
             raise BenchmarkError(
-                f"{path}: larger than {MAX_FILE_BYTES // 2**20} MiB, not a problem set; run '{build}'"
+                f"{path}: larger than {MAX_FILE_BYTES // 2**20} MiB, not a problem set; run "
+                f"'{build}'"
             )
         text = raw.decode("utf-8")
         loaded = json.loads(text)

@@ -199,7 +199,8 @@ def failed_note(runs: Sequence[Run]) -> str:
     )
     return (
         'Failed problems (status "error", e.g. a model request that failed after its retries: no '
-        f"result and in no cell, so these rows are over fewer problems; run again to retry them): {parts}."
+        "result and in no cell, so these rows are over fewer problems; run again to retry them): "
+        f"{parts}."
     )
 
 
@@ -370,8 +371,10 @@ def _read_results(out: str | Path) -> tuple[list[Record], dict[str, list[str]]]:
         key = (r.planner, r.id)
         if key in first:
             raise RunError(
-                f"{Path(out) / RESULTS}: planner {key[0]!r} has two records for {key[1]!r} (records "
-                f"{first[key]} and {line}); two runs wrote this file at once — keep one run's records "
+                f"{Path(out) / RESULTS}: planner {key[0]!r} has two records for {key[1]!r} "
+                "(records "
+                f"{first[key]} and {line}); two runs wrote this file at once — keep one run's "
+                "records "
                 "or run again into a new --out"
             )
         first[key] = line

@@ -155,7 +155,8 @@ def plan_tasks(
     unknown = sorted(set(envs or ()) - set(problem_set.environments))
     if unknown:
         raise RunError(
-            f"unknown environment {', '.join(unknown)}; choose from {', '.join(problem_set.environments)}"
+            f"unknown environment {', '.join(unknown)}; choose from "
+            f"{', '.join(problem_set.environments)}"
         )
     keep = set(envs) if envs else set(problem_set.environments)
     selected = {p.id for p in selected_problems(problem_set, envs, selection)}

@@ -194,7 +194,8 @@ def parse_scenarios(
             cross = []
         elif regions and len(set(cross)) != CROSS_COUNT[n]:
             sp.append(
-                f"the reference route crosses {CROSS_COUNT[n]} region(s) in this scenario (docs/benchmark.md), cross lists {len(set(cross))}"
+                f"the reference route crosses {CROSS_COUNT[n]} region(s) in this scenario "
+                f"(docs/benchmark.md), cross lists {len(set(cross))}"
             )
         if reference is not None:
             for r in critical:

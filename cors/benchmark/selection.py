@@ -136,7 +136,8 @@ def check_same(recorded: Mapping[str, Any] | None, selection: Selection, where: 
     )
     if (before_spec or None) != selection.spec():
         raise SelectionError(
-            f"{where} was run on {describe_spec(before_spec)}, not {describe_spec(selection.spec())}; "
+            f"{where} was run on {describe_spec(before_spec)}, not "
+            f"{describe_spec(selection.spec())}; "
             "go on with the same --problems/--sample/--seed, or use a new --out directory"
         )
 

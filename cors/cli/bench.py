@@ -158,7 +158,8 @@ def info(
     typer.echo(f"problem set {ps.version} (seed {ps.seed}): {data['problems']} problems")
     for name, env in data["environments"].items():
         typer.echo(
-            f"  {name:12s} {ps.environments[name].id:16s} {env['places']} places, {env['edges']} edges, "
+            f"  {name:12s} {ps.environments[name].id:16s} {env['places']} places, {env['edges']} "
+            "edges, "
             f"{env['scenarios']} scenarios, {env['problems']} problems"
         )
         for which, q in env["rho"].items():

@@ -90,13 +90,19 @@ def run(
     problems: Annotated[
         str | None,
         typer.Option(
-            help="Only problems whose ids match these comma-separated globs, e.g. 'supermarket-v2/s1/*'."
+            help=(
+                "Only problems whose ids match these comma-separated globs, e.g. "
+                "'supermarket-v2/s1/*'."
+            )
         ),
     ] = None,
     sample: Annotated[
         float | None,
         typer.Option(
-            help="Only this fraction of the problems, stratified by environment, scenario and level (seeded by --seed), e.g. 0.1."
+            help=(
+                "Only this fraction of the problems, stratified by environment, scenario and "
+                "level (seeded by --seed), e.g. 0.1."
+            )
         ),
     ] = None,
     model: Annotated[
@@ -113,7 +119,9 @@ def run(
     describer: Annotated[
         str,
         typer.Option(
-            help="'source' (the catalogue's texts) or a VLM spec that describes the rendered images."
+            help=(
+                "'source' (the catalogue's texts) or a VLM spec that describes the rendered images."
+            )
         ),
     ] = "source",
     describer_base_url: Annotated[
@@ -139,7 +147,10 @@ def run(
     max_cost: Annotated[
         float | None,
         typer.Option(
-            help="Stop cleanly before spending more than this (USD), the judge and a VLM describer together."
+            help=(
+                "Stop cleanly before spending more than this (USD), the judge and a VLM "
+                "describer together."
+            )
         ),
     ] = None,
     timeout: Annotated[float, typer.Option(help="Seconds per model request attempt.")] = 120.0,
@@ -160,13 +171,19 @@ def run(
     batch_export: Annotated[
         Path | None,
         typer.Option(
-            help="Write the calls the run still needs as batch files in DIR (a VLM describer's first) and stop."
+            help=(
+                "Write the calls the run still needs as batch files in DIR (a VLM describer's "
+                "first) and stop."
+            )
         ),
     ] = None,
     batch: Annotated[
         bool,
         typer.Option(
-            help="Submit the calls to the provider's batch API (half price) and poll, round by round."
+            help=(
+                "Submit the calls to the provider's batch API (half price) and poll, round by "
+                "round."
+            )
         ),
     ] = False,
     poll_interval: Annotated[
@@ -178,7 +195,10 @@ def run(
         float,
         typer.Option(
             min=0,
-            help="Base seconds of the jittered exponential backoff between attempts (a provider's retry-after wins).",
+            help=(
+                "Base seconds of the jittered exponential backoff between attempts (a "
+                "provider's retry-after wins)."
+            ),
         ),
     ] = 1.0,
     retry_pause: Annotated[
@@ -193,7 +213,11 @@ def run(
     track: Annotated[
         str,
         typer.Option(
-            help="'paper' (the benchmark's problems) or 'online' (situations that change on the way; --planners are the track's rows: cors-online, cors-scratch, cors-offline, shortest, uniform; see docs/online.md)."
+            help=(
+                "'paper' (the benchmark's problems) or 'online' (situations that change on the "
+                "way; --planners are the track's rows: cors-online, cors-scratch, cors-offline, "
+                "shortest, uniform; see docs/online.md)."
+            )
         ),
     ] = "paper",
 ) -> None:
@@ -276,7 +300,8 @@ def run(
             )
             if (dry_run or batch_export or batch) and not session_clients(lineup, describe):
                 fail_line(
-                    "--dry-run, --batch-export and --batch are for planners with a model or a VLM --describer"
+                    "--dry-run, --batch-export and --batch are for planners with a model or a VLM "
+                    "--describer"
                 )
             session = run_session(
                 problem_set,
@@ -371,7 +396,8 @@ def _finish_run(partial: str, out: Path, result, vlm, client) -> None:
         if c is not None:
             st = c.stats
             typer.echo(
-                f"{what}: {st.calls} calls sent, {st.cache_hits} answered by the cache, cost ${c.spent:.4f}; "
+                f"{what}: {st.calls} calls sent, {st.cache_hits} answered by the cache, cost "
+                f"${c.spent:.4f}; "
                 f"{st.retries} retries, {st.unusable} unusable answers asked again"
             )
     typer.echo(_summary_lines(result.summary))
@@ -380,7 +406,8 @@ def _finish_run(partial: str, out: Path, result, vlm, client) -> None:
         typer.echo(f"{result.recovered} problems failed at first and succeeded when tried again")
     if failed:
         typer.echo(
-            f'{failed} problems still failed (status "error" in {out / "results.jsonl"}, counted in no metric); '
+            f'{failed} problems still failed (status "error" in {out / "results.jsonl"}, counted '
+            "in no metric); "
             f"run the same command again to retry exactly those",
             err=True,
         )
@@ -462,7 +489,8 @@ def _describer(
     if describer == "source":
         if images is not None:
             raise CorsError(
-                "--images is for a VLM describer; with --describer source the texts are the catalogue's"
+                "--images is for a VLM describer; with --describer source the texts are the "
+                "catalogue's"
             )
         return None
     from cors.benchmark.describe import make_describer
@@ -504,7 +532,8 @@ def _summary_lines(summary) -> str:
             return "–" if x is None else f"{x:.1f}"
 
         lines.append(
-            f"  {names.get(planner, planner):<40} BM {fmt(s['behavior_match']):>5}  CV {fmt(s['critical_violation']):>5}"
+            f"  {names.get(planner, planner):<40} BM {fmt(s['behavior_match']):>5}  CV "
+            f"{fmt(s['critical_violation']):>5}"
             f"  OC {fmt(s['over_conservatism']):>5}  n={s['n']}"
         )
     return "\n".join(lines)
@@ -515,7 +544,10 @@ def report(
         list[Path],
         typer.Argument(
             metavar="DIR...",
-            help="Run directories; several give one Table I with every planner of every run, and Table II.",
+            help=(
+                "Run directories; several give one Table I with every planner of every run, and "
+                "Table II."
+            ),
         ),
     ],
     fmt: Annotated[str, typer.Option("--format", help="md, latex or csv.")] = "md",

@@ -41,7 +41,10 @@ def plan(
     model: Annotated[
         str | None,
         typer.Option(
-            help=f"Model for {'/'.join(planner_names(needs_model=True))}, e.g. anthropic:claude-haiku-4-5."
+            help=(
+                f"Model for {'/'.join(planner_names(needs_model=True))}, e.g. "
+                "anthropic:claude-haiku-4-5."
+            )
         ),
     ] = None,
     base_url: Annotated[str | None, typer.Option(help="The model provider's base URL.")] = None,
@@ -87,7 +90,8 @@ def plan(
             if spec.needs_model:
                 if ranking is not None:
                     fail(
-                        f"--ranking and --planner {planner} do not go together; the {planner} planner ranks by itself"
+                        f"--ranking and --planner {planner} do not go together; the {planner} "
+                        "planner ranks by itself"
                     )
                 from cors.judges.lineup import build_lineup
                 from cors.models.options import ModelOptions
@@ -100,7 +104,8 @@ def plan(
             else:
                 if model is not None:
                     fail(
-                        f"the {planner} planner asks no model; --model is for {', '.join(model_planners)}"
+                        f"the {planner} planner asks no model; --model is for "
+                        f"{', '.join(model_planners)}"
                     )
                 chosen = spec.make()
                 if chosen.needs_reference:

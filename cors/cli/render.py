@@ -40,7 +40,10 @@ def render(
         str,
         typer.Argument(
             metavar="ENV_OR_FLOORPLAN",
-            help="A benchmark environment (supermarket, restaurant, hospital; with --data, one of that folder's) or a floorplan.yaml.",
+            help=(
+                "A benchmark environment (supermarket, restaurant, hospital; with --data, one "
+                "of that folder's) or a floorplan.yaml."
+            ),
         ),
     ],
     out: Annotated[
@@ -104,7 +107,10 @@ def render(
     aim: Annotated[
         str | None,
         typer.Option(
-            help="'region': cameras turn towards the region; 'aisle': fixed, along the aisle (default: region)."
+            help=(
+                "'region': cameras turn towards the region; 'aisle': fixed, along the aisle "
+                "(default: region)."
+            )
         ),
     ] = None,
     size: Annotated[
@@ -177,14 +183,16 @@ def render(
         if path.is_file():
             if not situations:
                 fail_line(
-                    f"{env} is a floor plan: also pass --situations FILE with its situations and scenarios"
+                    f"{env} is a floor plan: also pass --situations FILE with its situations and "
+                    "scenarios"
                 )
             source = from_files(path, situations)
         elif env in BENCHMARK_ENVS or "-v" in env or data is not None or benchmark is not None:
             source = from_benchmark(env, version=benchmark, data=data)
         else:
             fail_line(
-                f"{env!r} is neither a file nor a benchmark environment ({', '.join(BENCHMARK_ENVS)})"
+                f"{env!r} is neither a file nor a benchmark environment "
+                f"({', '.join(BENCHMARK_ENVS)})"
             )
         source = source.whole_catalogue() if whole_catalogue else source.only(scenario)
         repainter = None
@@ -218,7 +226,8 @@ def render(
         )
         count = sum(len(r["images"]) for sc in index["scenarios"].values() for r in sc.values())
         typer.echo(
-            f"{count} images of {len(source.jobs)} regions in {time.perf_counter() - start:.1f} s -> {out}/index.json"
+            f"{count} images of {len(source.jobs)} regions in {time.perf_counter() - start:.1f} s "
+            f"-> {out}/index.json"
         )
         if repainter is not None:
             _repaint(repainter, index, source.jobs, out, repaint_size, repaint_connections)

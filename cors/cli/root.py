@@ -63,7 +63,9 @@ app.command(
 )(render_command)
 app.command(
     name="serve",
-    help="Serve CoRS over HTTP/JSON: routes, missions, observations, events (needs the serve extra).",
+    help=(
+        "Serve CoRS over HTTP/JSON: routes, missions, observations, events (needs the serve extra)."
+    ),
 )(serve_command)
 
 
@@ -87,7 +89,8 @@ def main() -> None:
         if os.environ.get("CORS_DEBUG"):
             raise
         typer.echo(
-            f"error: internal error ({type(exc).__name__}: {clip_text(str(exc))}); please report it "
+            f"error: internal error ({type(exc).__name__}: {clip_text(str(exc))}); please report "
+            "it "
             "with the input that caused it (CORS_DEBUG=1 shows the traceback)",
             err=True,
         )
