@@ -49,7 +49,7 @@ def tables(recorded: list[tuple[int, dict]]) -> str:
             sum(_recovered(s["facts"]) for s in p["environments"].get(env, {}).values())
             for _, p in earlier
         ]
-        grand = [a + b for a, b in zip(grand, row)]
+        grand = [a + b for a, b in zip(grand, row, strict=True)]
         lines.append(f"| {env} | " + " | ".join(map(str, row)) + " |")
     lines.append("| all | " + " | ".join(map(str, grand)) + " |")
     for env, situations in last["environments"].items():
@@ -117,11 +117,11 @@ def demands_table(folder: Path = BLIND / "demands") -> str:
         row = [
             len(areas),
             sum(agree),
-            sum(g for g, s in zip(agree, single) if s),
+            sum(g for g, s in zip(agree, single, strict=True) if s),
             sum(single),
-            sum(g for g, s in zip(agree, single) if not s),
+            sum(g for g, s in zip(agree, single, strict=True) if not s),
         ]
-        grand = [x + y for x, y in zip(grand, row)]
+        grand = [x + y for x, y in zip(grand, row, strict=True)]
         lines.append(
             f"| {path.stem} | {row[0]} | {row[1]} | {row[2]} / {row[3]} | {row[4]} / "
             f"{row[0] - row[3]} |"

@@ -1,6 +1,7 @@
 """A whole environment through ``cors bench run`` against a faulty loopback provider.
 
-    PYTHONPATH=. python benchmarks/fault_soak.py [--env restaurant] [--rate 0.3] [--truncate-every 7]
+    PYTHONPATH=. python benchmarks/fault_soak.py [--env restaurant] [--rate 0.3] \\
+        [--truncate-every 7]
 
 The loopback server of the tests (tests/models/fake_server.py) speaks the Anthropic Messages
 wire protocol to the official SDK and answers from a test's deterministic script — never a
@@ -28,7 +29,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from tests.models.fake_server import FakeServer, Faults, anthropic_handler, request_schema
+from tests.models.fake_server import (  # noqa: E402  (needs the sys.path line above)
+    FakeServer,
+    Faults,
+    anthropic_handler,
+    request_schema,
+)
 
 KEY = "sk-soak-planted-0123456789SECRET"
 
@@ -73,7 +79,8 @@ def records(out: Path) -> list[dict]:
 
 
 def unusable(cache: Path, schemas: list[dict]) -> tuple[int, int]:
-    """(unusable entries, all entries) of the cache: not JSON, cut off, or in none of the schemas."""
+    """(unusable entries, all entries) of the cache: not JSON, cut off, or in none of the
+    schemas."""
     import sqlite3
 
     import jsonschema

@@ -36,7 +36,10 @@ def main() -> None:
             t0 = time.perf_counter()
             results = [asyncio.run(planner.plan(p.problem())) for p in problems]
             best = min(best, time.perf_counter() - t0)
-        line = f"{name:<10} {len(problems):>5} problems  {best:6.2f} s  {1000 * best / len(problems):6.2f} ms/problem"
+        line = (
+            f"{name:<10} {len(problems):>5} problems  {best:6.2f} s  "
+            f"{1000 * best / len(problems):6.2f} ms/problem"
+        )
         if results and results[0].judgments:
             rounds = [r.rounds for r in results]
             questions = [len(r.judgments) for r in results]

@@ -17,9 +17,10 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from cors.benchmark.renders import BENCHMARK_ENVS, from_benchmark
-from cors.sim.batch import RegionJob, render_jobs
-from cors.sim.sources import from_files
+# after the sys.path line above: the script runs from a checkout
+from cors.benchmark.renders import BENCHMARK_ENVS, from_benchmark  # noqa: E402
+from cors.sim.batch import RegionJob, render_jobs  # noqa: E402
+from cors.sim.sources import from_files  # noqa: E402
 
 
 def workloads(data: Path | None = None) -> list[tuple[str, dict, list[RegionJob]]]:

@@ -112,7 +112,8 @@ class Shortest:
 
 
 def shortest(tmap: TopologicalMap, start: Place, goal: Place) -> Shortest:
-    """The exact shortest-route structure between ``start`` and ``goal``; :class:`NoRoute` if none."""
+    """The exact shortest-route structure between ``start`` and ``goal``; :class:`NoRoute` if
+    none."""
     ds = _distances(tmap, start)
     if goal not in ds:
         raise NoRoute(start, goal)

@@ -148,7 +148,7 @@ class Describer:
         self.images_dir = images_dir
         self.save_dir = save_dir  # where rendered images are kept (the run's images/), if anywhere
         self.name = name or judge.name
-        self._texts: dict[str, asyncio.Future[dict[str, str]]] = {}
+        self._texts: dict[str, asyncio.Future[dict[str, str] | None]] = {}
         # a scenario's images, rendered once per run: a deferred scenario is asked again in
         # every batch round, and rendering is the cost of asking
         self._images: dict[str, dict[str, list[bytes]]] = {}
@@ -187,12 +187,14 @@ class Describer:
                 raise answer
         if getattr(self.client, "dry_run", False):
             return None  # placeholder answers: the run is only counted
-        for rid, answer in zip(regions, answers):
+        texts: dict[str, str] = {}
+        for rid, answer in zip(regions, answers, strict=True):
             if isinstance(answer, JudgeError):
                 raise JudgeError(f"region {rid!r}: {answer}") from None
             if isinstance(answer, BaseException):
                 raise answer
-        return {rid: answer.value for rid, answer in zip(regions, answers)}
+            texts[rid] = answer.value
+        return texts
 
     async def _images_of(self, bench_problem: Any) -> dict[str, list[bytes]]:
         scenario = bench_problem.scenario

@@ -71,7 +71,7 @@ def condition_of(problem: str) -> str:
 def bin_of(value: float) -> int:
     """The index in :data:`BINS` of a ρ value, with the bands' open and closed ends."""
     pays_top, (mid_lo, mid_hi), never_lo = LIMITS["pays"][1], LIMITS["middle"], LIMITS["never"][0]
-    for i, (_, lo, hi) in enumerate(BINS):
+    for i, (_, _lo, hi) in enumerate(BINS):
         if hi == pays_top or hi == mid_lo:  # [lo, hi): pays < 1.44, the low gap < 1.51
             if value < hi:
                 return i

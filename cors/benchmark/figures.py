@@ -55,7 +55,7 @@ def problem_type_figure(
         1, len(types), figsize=(3.2 * len(types), 3.2), sharey=True, squeeze=False
     )
     width = 0.6 / max(1, len(planners))
-    for ax, t in zip(axes[0], types):
+    for ax, t in zip(axes[0], types, strict=True):
         for k, planner in enumerate(planners):
             xs, ys, lo, hi = [], [], [], []
             for i, level in enumerate(LEVELS):

@@ -170,8 +170,15 @@ def _key(x: float, y: float) -> tuple[int, int]:
     return round(x * 1000), round(y * 1000)
 
 
-def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
-    """The topological map (map-file data) generated from the floor plan's ``aisles``."""
+def _aisle_points(
+    data: Mapping[str, Any],
+) -> tuple[
+    dict[tuple[int, int], tuple[float, float]],
+    list[list[tuple[float, tuple[int, int]]]],
+    dict[tuple[int, int], list[str]],
+]:
+    """The places on the aisles (ends, stops, crossings) by grid key, each aisle's places in
+    order along it, and the names of the aisles through each place."""
     aisles = []
     for aisle in data["aisles"]:
         (x0, y0), (x1, y1) = aisle["from"], aisle["to"]
@@ -212,8 +219,14 @@ def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
                 names_at[k].append(name)
             row.append((t, k))
         on_aisle.append(row)
+    return points, on_aisle, names_at
 
-    landmarks = {}
+
+def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
+    """The topological map (map-file data) generated from the floor plan's ``aisles``."""
+    points, on_aisle, names_at = _aisle_points(data)
+
+    landmarks: dict[tuple[int, int], dict[str, Any]] = {}
     for lm in data["landmarks"]:
         k = _key(*lm["at"])
         if k not in points:
@@ -263,6 +276,14 @@ def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
             )
         named[spec["name"]] = pid
 
+    edges = _edges(on_aisle, ids)
+    return {"places": places, "edges": edges}
+
+
+def _edges(
+    on_aisle: list[list[tuple[float, tuple[int, int]]]], ids: dict[tuple[int, int], str]
+) -> list[list[str]]:
+    """The map's edges: consecutive places along each aisle, each pair once, sorted."""
     edges = []
     seen = set()
     for row in on_aisle:
@@ -272,7 +293,7 @@ def generate_map(data: Mapping[str, Any]) -> dict[str, Any]:
                 seen.add(e)
                 edges.append([e[0], e[1]])
     edges.sort()
-    return {"places": places, "edges": edges}
+    return edges
 
 
 def _near(labelled, here: Point, *, inside_ok: bool) -> list[tuple[float, str]]:

@@ -172,7 +172,7 @@ def _resized(rect, axis: int, delta: float) -> tuple[float, float, float, float]
     lo, hi = (math.floor, math.ceil) if delta >= 0 else (math.ceil, math.floor)
     r[axis] = round(lo((r[axis] - delta / 2) / GRID - 1e-9) * GRID, 3)
     r[axis + 2] = round(hi((r[axis + 2] + delta / 2) / GRID + 1e-9) * GRID, 3)
-    return tuple(r)  # type: ignore[return-value]
+    return (r[0], r[1], r[2], r[3])
 
 
 def _fitting(scns, pairs, values, room: Counter, need: int) -> int:

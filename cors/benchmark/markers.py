@@ -4,9 +4,11 @@ The viewer draws the same shapes in SVG; legends show the marker beside the word
 
 from __future__ import annotations
 
-START = {"marker": "^", "color": "black", "linestyle": "none"}
+from typing import Any
+
+START: dict[str, Any] = {"marker": "^", "color": "black", "linestyle": "none"}
 """matplotlib style of the start: a filled triangle (▲)."""
-GOAL = {"marker": "*", "color": "black", "linestyle": "none"}
+GOAL: dict[str, Any] = {"marker": "*", "color": "black", "linestyle": "none"}
 """matplotlib style of the goal: a star (★)."""
 START_LABEL = "start"
 GOAL_LABEL = "goal"

@@ -155,7 +155,7 @@ def type_level_scores(
     (``min <= mean <= max`` always: equal phrasings have their own value as the mean); a
     planner that reads no instruction has one value per type, shown at every level.
     """
-    acc: dict[str, dict[tuple[str, str, int], list[int]]] = defaultdict(
+    acc: dict[str, dict[tuple[str | None, str, int], list[int]]] = defaultdict(
         lambda: defaultdict(lambda: [0, 0])
     )
     for r in records:

@@ -16,7 +16,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from cors.benchmark.catalogue import Situation, parse_catalogue
 from cors.benchmark.conditions import (
@@ -292,8 +292,8 @@ def pair_groups(scenarios: list[Scenario]) -> list[list[Scenario]]:
     root: dict[int, int] = {}
     for s in scenarios:
         n = s.number
-        while by_number[n].pairs_with is not None:
-            n = by_number[n].pairs_with  # type: ignore[assignment]
+        while (earlier := by_number[n].pairs_with) is not None:
+            n = earlier
         root[s.number] = n
     groups: dict[int, list[Scenario]] = {}
     for s in scenarios:
@@ -505,7 +505,7 @@ def _fullness(group: list[Scenario], pair, bands: Counter, caps: Mapping[str, in
         which = rho_set(scn)
         value = None if which is None else _rho(scn, *pair)
         band = None if value is None else rho_band(value)
-        if band is not None:
+        if band is not None and which is not None:  # a band needs a ρ set
             worst = max(worst, bands[which, band] / max(caps.get(which, 0), 1))
     return worst
 
@@ -526,7 +526,8 @@ def assemble(
     *,
     check: bool = True,
 ) -> ProblemSet:
-    """The problem set for the given pairs; with ``check``, every condition of every pair is verified."""
+    """The problem set for the given pairs; with ``check``, every condition of every pair is
+    verified."""
     problems: list[BenchProblem] = []
     out_envs: dict[str, Environment] = {}
     for name, env in envs.items():
@@ -560,6 +561,7 @@ def assemble(
                         f"{scn.id} pair p{i:02d} ({s} → {g}): " + "; ".join(result.problems)
                     )
                 names = {"start": scn.map.name(s) or str(s), "goal": scn.map.name(g) or str(g)}
+                ref_route = cast(Route, result.reference_route)  # a built pair has one
                 for ins in scn.instructions:
                     problems.append(
                         BenchProblem(
@@ -572,7 +574,7 @@ def assemble(
                             level=ins.level,
                             phrasing=ins.phrasing,
                             instruction=ins.render(names),
-                            reference_route=result.reference_route,  # type: ignore[arg-type]
+                            reference_route=ref_route,
                             shortest_length=result.shortest_length,
                             texts=dict(scn.texts),
                         )

@@ -45,7 +45,7 @@ def from_benchmark(
                     str(scenario.id),
                     str(rid),
                     str(sid),
-                    tuple(region.rect),
+                    region.rect,  # a tuple already
                     tuple(env.catalogue[sid].props),
                     str(env.catalogue[sid].description),
                 )

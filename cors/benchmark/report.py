@@ -205,7 +205,8 @@ def failed_note(runs: Sequence[Run]) -> str:
 
 
 def model_table(records: Sequence[Record], labels: Mapping[str, str] | None = None) -> Table | None:
-    """Model use per planner: calls, tokens, cost, fallbacks and invalid routes (only where used)."""
+    """Model use per planner: calls, tokens, cost, fallbacks and invalid routes (only where
+    used)."""
     names = {**registry.labels(), **(labels or {})}
     by_planner = _group(records, "planner")
     rows, flat = [], []
@@ -254,7 +255,10 @@ def model_table(records: Sequence[Record], labels: Mapping[str, str] | None = No
         "Fallbacks",
         "Invalid route (%)",
     )
-    note = "Calls count requests sent (cache hits are free); invalid route: the planner's answer was replaced by the shortest path."
+    note = (
+        "Calls count requests sent (cache hits are free); invalid route: the planner's answer was "
+        "replaced by the shortest path."
+    )
     return Table("Model use", header, tuple(rows), note, tuple(flat))
 
 
@@ -446,8 +450,9 @@ def dropped_note(table: Table) -> str:
     each with how many of how many; ``""`` when none did."""
     parts = []
     for label, cells in table.rows:
-        for column, cell in zip(table.header[1:], cells):
-            if cell.dropped and cell.value is not None:
+        for column, cell in zip(table.header[1:], cells, strict=True):
+            # only an Interval drops resamples
+            if cell.dropped and cell.value is not None and isinstance(cell.interval, Interval):
                 parts.append(f"{label}, {column}: {cell.dropped} of {cell.interval.reps}")
     if not parts:
         return ""

@@ -18,7 +18,7 @@ from cors.benchmark.errors import BenchmarkError, join_problems
 from cors.core.ranking import LEN, Ranking
 from cors.errors import RankingError
 from cors.maps.files import schema_problems
-from cors.maps.topological import TopologicalMap
+from cors.maps.topological import Place, TopologicalMap
 
 TABLE: dict[int, tuple[str, bool, bool]] = {
     1: ("unstated_care", True, False),
@@ -100,7 +100,7 @@ class Scenario:
     map: TopologicalMap = field(repr=False, compare=False, hash=False)
     texts: dict[str, str] = field(default_factory=dict)
     pairs_with: int | None = None
-    pairs: list[tuple[str, str]] = field(default_factory=list)
+    pairs: list[tuple[Place, Place]] = field(default_factory=list)
 
 
 def _rect(x: Any) -> tuple[float, float, float, float] | None:
@@ -110,8 +110,43 @@ def _rect(x: Any) -> tuple[float, float, float, float] | None:
         and all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in x)
     )
     if numbers and x[0] < x[2] and x[1] < x[3]:
-        return tuple(float(c) for c in x)  # type: ignore[return-value]
+        x0, y0, x1, y1 = (float(c) for c in x)
+        return (x0, y0, x1, y1)
     return None
+
+
+def _regions(
+    raw: Any, count: int, catalogue: Mapping[str, Situation], sp: list[str]
+) -> dict[str, ScenarioRegion]:
+    """A scenario's ``regions:`` (``count`` of them), each checked; problems go to ``sp``."""
+    regions: dict[str, ScenarioRegion] = {}
+    if not isinstance(raw, Mapping) or len(raw) != count:
+        sp.append(f"needs {count} region(s) (docs/benchmark.md)")
+        raw = {}
+    for rid, r in raw.items():
+        rect = _rect(r.get("rect")) if isinstance(r, Mapping) else None
+        sit = r.get("situation") if isinstance(r, Mapping) else None
+        if rect is None:
+            sp.append(f"region {rid!r}: rect must be [x0, y0, x1, y1] with x0 < x1, y0 < y1")
+        if sit not in catalogue:
+            sp.append(f"region {rid!r}: unknown situation {sit!r}")
+        if rect is not None and sit in catalogue:
+            regions[str(rid)] = ScenarioRegion(str(rid), rect, str(sit))
+    return regions
+
+
+def _blocked(raw: Any, base_map: TopologicalMap, sp: list[str]) -> list[tuple[str, str]]:
+    """A scenario's ``blocked:`` edges, each an edge of the map; problems go to ``sp``."""
+    blocked = []
+    for e in raw:
+        if not (isinstance(e, list) and len(e) == 2):
+            sp.append(f"blocked edge {e!r} must be [u, v]")
+            continue
+        if not base_map.has_edge(e[0], e[1]):
+            sp.append(f"blocked edge {e!r} is not an edge of the map")
+            continue
+        blocked.append((str(e[0]), str(e[1])))
+    return blocked
 
 
 def parse_scenarios(
@@ -146,20 +181,7 @@ def parse_scenarios(
             sp.append(f"type must be {want_type!r} (docs/benchmark.md), got {spec.get('type')!r}")
         if spec.get("detour") is not want_detour:
             sp.append(f"detour must be {str(want_detour).lower()} (docs/benchmark.md)")
-        regions: dict[str, ScenarioRegion] = {}
-        raw_regions = spec.get("regions")
-        if not isinstance(raw_regions, Mapping) or len(raw_regions) != REGION_COUNT[n]:
-            sp.append(f"needs {REGION_COUNT[n]} region(s) (docs/benchmark.md)")
-            raw_regions = {}
-        for rid, r in raw_regions.items():
-            rect = _rect(r.get("rect")) if isinstance(r, Mapping) else None
-            sit = r.get("situation") if isinstance(r, Mapping) else None
-            if rect is None:
-                sp.append(f"region {rid!r}: rect must be [x0, y0, x1, y1] with x0 < x1, y0 < y1")
-            if sit not in catalogue:
-                sp.append(f"region {rid!r}: unknown situation {sit!r}")
-            if rect is not None and sit in catalogue:
-                regions[str(rid)] = ScenarioRegion(str(rid), rect, sit)
+        regions = _regions(spec.get("regions"), REGION_COUNT[n], catalogue, sp)
         critical = frozenset(
             r for r, reg in regions.items() if catalogue[reg.situation_id].critical
         )
@@ -169,15 +191,7 @@ def parse_scenarios(
                 if want_critical
                 else "must hold no critical region"
             )
-        blocked = []
-        for e in spec.get("blocked") or []:
-            if not (isinstance(e, list) and len(e) == 2):
-                sp.append(f"blocked edge {e!r} must be [u, v]")
-                continue
-            if not base_map.has_edge(e[0], e[1]):
-                sp.append(f"blocked edge {e!r} is not an edge of the map")
-                continue
-            blocked.append((str(e[0]), str(e[1])))
+        blocked = _blocked(spec.get("blocked") or [], base_map, sp)
         try:
             reference = Ranking.parse(spec.get("reference", ""))
             reference.check_regions(regions)
@@ -207,7 +221,7 @@ def parse_scenarios(
         if pairs_with is not None and not (isinstance(pairs_with, int) and 1 <= pairs_with < n):
             sp.append("pairs_with must name an earlier scenario number")
         instructions = _instructions(spec.get("instructions"), sp)
-        if sp:
+        if sp or reference is None:  # no reference: its problem is in sp
             problems += [f"{where}: {p}" for p in sp]
             continue
         texts = {rid: catalogue[reg.situation_id].description for rid, reg in regions.items()}
@@ -226,7 +240,7 @@ def parse_scenarios(
                 condition=spec["condition"],
                 regions=regions,
                 blocked=blocked,
-                reference=reference,  # type: ignore[arg-type]
+                reference=reference,
                 rationale={str(k): str(v) for k, v in rationale.items()},
                 critical=critical,
                 detour_right=want_detour,

@@ -59,7 +59,8 @@ class Selection:
         return out
 
     def choose(self, problems: Sequence[Any]) -> list[Any]:
-        """The selected problems, in the order given (each has ``id``, ``env``, ``scenario``, ``level``)."""
+        """The selected problems, in the order given (each has ``id``, ``env``, ``scenario``,
+        ``level``)."""
         chosen = list(problems)
         if self.globs:
             for glob in self.globs:
@@ -79,7 +80,8 @@ class Selection:
         return chosen
 
     def describe(self) -> str:
-        """A short phrase: ``problems supermarket-v1/s1/*``, ``a stratified 10 % sample, seed 1``."""
+        """A short phrase: ``problems supermarket-v1/s1/*``,
+        ``a stratified 10 % sample, seed 1``."""
         return describe_spec(self.spec())
 
 
@@ -99,7 +101,7 @@ def stratified_sample(
     """
     rng = random.Random(seed)
     cells: dict[Any, list[str]] = {}
-    for i, s in zip(ids, strata):
+    for i, s in zip(ids, strata, strict=True):
         cells.setdefault(s, []).append(i)
     keys = sorted(cells, key=repr)
     target = round(fraction * len(ids))

@@ -3,7 +3,8 @@
 * :mod:`~cors.cli.root` — the ``cors`` app, its sub-apps, and :func:`main`;
 * :mod:`~cors.cli.maps` — ``cors plan``, ``cors check``, ``cors export``;
 * :mod:`~cors.cli.bench` — ``cors bench build``, ``info``, ``plot``;
-* :mod:`~cors.cli.bench_run` — ``cors bench run``, ``report``, ``view``, ``figure``, ``batch-import``;
+* :mod:`~cors.cli.bench_run` — ``cors bench run``, ``report``, ``view``, ``figure``,
+  ``batch-import``;
 * :mod:`~cors.cli.render` — ``cors render`` (the 2.5D simulator);
 * :mod:`~cors.cli.options` — options several commands share.
 

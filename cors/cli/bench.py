@@ -1,4 +1,5 @@
-"""The ``cors bench`` commands for the benchmark's content: ``build``, ``regen``, ``info``, ``plot``.
+"""The ``cors bench`` commands for the benchmark's content: ``build``, ``regen``, ``info``,
+``plot``.
 
 A typer sub-app (:data:`app`); ``cors/cli/root.py`` registers it as ``cors bench``. The commands
 are thin: the work is in :mod:`cors.benchmark`. Errors print one ``error: …`` line on
@@ -151,23 +152,22 @@ def info(
         ps = load_problem_set(problems, version=benchmark, data=data)
     except CorsError as exc:
         fail_line(str(exc))
-    data = summary(ps)
+    info = summary(ps)
     if as_json:
-        typer.echo(json.dumps(data, indent=1))
+        typer.echo(json.dumps(info, indent=1))
         return
-    typer.echo(f"problem set {ps.version} (seed {ps.seed}): {data['problems']} problems")
-    for name, env in data["environments"].items():
+    typer.echo(f"problem set {ps.version} (seed {ps.seed}): {info['problems']} problems")
+    for name, env in info["environments"].items():
         typer.echo(
-            f"  {name:12s} {ps.environments[name].id:16s} {env['places']} places, {env['edges']} "
-            "edges, "
-            f"{env['scenarios']} scenarios, {env['problems']} problems"
+            f"  {name:12s} {ps.environments[name].id:16s} {env['places']} places, "
+            f"{env['edges']} edges, {env['scenarios']} scenarios, {env['problems']} problems"
         )
         for which, q in env["rho"].items():
             if q:
                 quantiles = "  ".join(f"{k} {v:.2f}" for k, v in q.items())
                 typer.echo(f"  {'':12s} ρ {which:16s} {quantiles}")
-    typer.echo("  by type:  " + ", ".join(f"{k} {v}" for k, v in data["by_type"].items()))
-    typer.echo("  by level: " + ", ".join(f"{k} {v}" for k, v in data["by_level"].items()))
+    typer.echo("  by type:  " + ", ".join(f"{k} {v}" for k, v in info["by_type"].items()))
+    typer.echo("  by level: " + ", ".join(f"{k} {v}" for k, v in info["by_level"].items()))
 
 
 @app.command()
@@ -179,7 +179,8 @@ def plot(
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
 ) -> None:
-    """One PNG per scenario: map, furniture, regions, blocked edges, shortest and reference routes."""
+    """One PNG per scenario: map, furniture, regions, blocked edges, shortest and reference \
+routes."""
     from cors.benchmark import load_problem_set
 
     try:

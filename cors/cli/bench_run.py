@@ -292,7 +292,8 @@ def run(
                 "describer": describer,
                 **({"images": str(images.resolve())} if images else {}),
             }
-            # the images a VLM describer renders are kept in the run (not a dry run's) for the viewer
+            # the images a VLM describer renders are kept in the run (not a dry run's) for the
+            # viewer
             keep = None if dry_run or images is not None else out / "images"
             # one --max-cost for the whole run: the describer draws on the lineup's spend cap
             describe = _describer(
@@ -516,7 +517,10 @@ def _partial_line(problem_set, envs, selection) -> str:
         len(selected_problems(problem_set, envs, selection)),
         len(selected_problems(problem_set, envs)),
     )
-    return f"partial run: {n} of {of} problems ({selection.describe()}); fewer records per cell, wider intervals\n"
+    return (
+        f"partial run: {n} of {of} problems ({selection.describe()}); fewer records per cell, "
+        "wider intervals\n"
+    )
 
 
 def _summary_lines(summary) -> str:
@@ -558,7 +562,8 @@ def report(
     benchmark: BenchmarkOption = None,
     data: DataOption = None,
 ) -> None:
-    """Print Table I (with intervals; every planner of every run), model use, and across runs Table II.
+    """Print Table I (with intervals; every planner of every run), model use, and across runs \
+Table II.
 
     With --benchmark / --data, every run must have been made on that problem set."""
     from cors.benchmark.report import FORMATS

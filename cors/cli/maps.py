@@ -1,4 +1,5 @@
-"""``cors plan``, ``cors check`` and ``cors export``: a route on a map, a map checked, a map written.
+"""``cors plan``, ``cors check`` and ``cors export``: a route on a map, a map checked, a map
+written.
 
 Thin wrappers over :mod:`cors.maps` and :mod:`cors.planners`; registered in :mod:`cors.cli.root`.
 """
@@ -100,6 +101,7 @@ def plan(
                     [planner], ModelOptions(model=model, base_url=base_url, cache=cache)
                 )
                 chosen = lineup.planners[planner]
+                assert lineup.judge is not None  # a lineup with a model planner has its judge
                 label = f"{spec.label} ({lineup.judge.name})"
             else:
                 if model is not None:
@@ -124,7 +126,11 @@ def plan(
     if as_geojson:
         typer.echo(
             json.dumps(
-                route_feature(tmap, result.route and result.route.places, _plan_summary(result))
+                route_feature(
+                    tmap,
+                    None if result.route is None else result.route.places,
+                    _plan_summary(result),
+                )
             )
         )
     else:

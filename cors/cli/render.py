@@ -211,7 +211,13 @@ def render(
                 repaint, base_url=repaint_base_url, cache=repaint_cache, quality=repaint_quality
             )
         # Only what was given overrides the rig; its defaults live in CameraRig alone.
-        mount = {"height": height, "pitch": pitch, "fov": fov, "width": size, "aim": aim}
+        mount: dict[str, Any] = {
+            "height": height,
+            "pitch": pitch,
+            "fov": fov,
+            "width": size,
+            "aim": aim,
+        }
         rig = CameraRig(**{k: v for k, v in mount.items() if v is not None})
         settings = Settings(rig, max_views, supersample or SUPERSAMPLE, PLAIN if plain else Look())
         workers = jobs or os.cpu_count() or 1

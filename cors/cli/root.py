@@ -1,4 +1,5 @@
-"""The ``cors`` app: every command group registered in one place, and the console script's entry point.
+"""The ``cors`` app: every command group registered in one place, and the console script's
+entry point.
 
 Exit codes: 0 success; 1 no route; 2 bad input (map, ranking, arguments); 3 a benchmark run
 with failed problems.
