@@ -11,7 +11,8 @@ import logging
 import os
 import time
 import uuid
-from collections.abc import AsyncIterator, MutableMapping
+from collections.abc import AsyncIterator, Callable, MutableMapping
+from contextlib import AbstractAsyncContextManager
 from dataclasses import dataclass, field
 from http.cookies import SimpleCookie
 from pathlib import Path
@@ -318,11 +319,6 @@ def create_app(config: ServeConfig) -> FastAPI:
     """The service over ``config``'s maps, journal, tokens, bounds and model."""
     limits = config.limits
     schemas = build(limits, ["cors", *[n for n in planner_names() if n != "cors"]])
-    PlanRequest, Observation, MapDocument = (
-        schemas.PlanRequest,
-        schemas.Observation,
-        schemas.MapDocument,
-    )
     journal = Journal(config.journal)
     maps = MapStore()
     for served in config.maps:
@@ -335,6 +331,35 @@ def create_app(config: ServeConfig) -> FastAPI:
     metrics = Metrics(clients, lambda: len(holder["missions"]) if holder else 0)
     missions = holder["missions"] = Missions(maps, config.backends, journal, limits, metrics)
     interval = config.expiry_interval or min(60.0, limits.idle_seconds / 4)
+    app = FastAPI(
+        title="CoRS service",
+        version="1",
+        summary=(
+            "Commonsense-grounded path planning over HTTP: routes, missions, observations, events."
+        ),
+        lifespan=_lifespan(config, journal, maps, missions, interval),
+        responses=ERRORS,
+    )
+    app.state.missions = missions
+    app.state.metrics = metrics
+    app.state.config = config
+    _add_error_handlers(app)
+    _add_service_routes(app, metrics)
+    _add_map_routes(app, maps, journal, limits, schemas.MapDocument)
+    _add_mission_routes(app, missions, metrics, limits, schemas.PlanRequest, schemas.Observation)
+    _shape_openapi(app, config)
+
+    # the last added is the outermost: Observe (ids, logs, metrics, 500s), then Guard
+    app.add_middleware(Guard, tokens=config.tokens, limits=limits)
+    app.add_middleware(Observe, metrics=metrics)
+    return app
+
+
+def _lifespan(
+    config: ServeConfig, journal: Journal, maps: MapStore, missions: Missions, interval: float
+) -> Callable[[FastAPI], AbstractAsyncContextManager[None]]:
+    """Startup (the journal's maps loaded, its missions resumed, the idle sweep started) and
+    shutdown (the sweep stopped, event streams closed, the journal closed)."""
 
     @contextlib.asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
@@ -374,18 +399,16 @@ def create_app(config: ServeConfig) -> FastAPI:
                     m.channel.close()
             journal.close()
 
-    app = FastAPI(
-        title="CoRS service",
-        version="1",
-        summary=(
-            "Commonsense-grounded path planning over HTTP: routes, missions, observations, events."
-        ),
-        lifespan=lifespan,
-        responses=ERRORS,
-    )
-    app.state.missions = missions
-    app.state.metrics = metrics
-    app.state.config = config
+    return lifespan
+
+
+def _owner_of(request: Request) -> Owner:
+    return request.scope["state"]["owner"]
+
+
+def _add_error_handlers(app: FastAPI) -> None:
+    """Every error as a problem+json answer: ours, invalid requests, unknown paths and
+    methods, and anything unexpected."""
 
     @app.exception_handler(Problem)
     async def on_problem(request: Request, exc: Problem) -> JSONResponse:
@@ -422,11 +445,9 @@ def create_app(config: ServeConfig) -> FastAPI:
             request, Problem(exc.status_code, slug, detail, headers=exc.headers)
         )
 
-    def owner_of(request: Request) -> Owner:
-        return request.scope["state"]["owner"]
 
-    MissionId = Annotated[str, PathParam(pattern=MISSION_ID, description="a mission id")]
-    MapId = Annotated[str, PathParam(pattern=MAP_ID.pattern, description="a map id")]
+def _add_service_routes(app: FastAPI, metrics: Metrics) -> None:
+    """``/healthz`` and ``/metrics``."""
 
     @app.get("/healthz", tags=["service"], responses={})
     async def healthz() -> dict[str, str]:
@@ -444,15 +465,22 @@ def create_app(config: ServeConfig) -> FastAPI:
         spend (Prometheus text)."""
         return Response(metrics.exposition(), media_type=CONTENT_TYPE)
 
+
+def _add_map_routes(
+    app: FastAPI, maps: MapStore, journal: Journal, limits: Limits, MapDocument: Any
+) -> None:
+    """``/v1/maps``: list, get and put maps."""
+    MapId = Annotated[str, PathParam(pattern=MAP_ID.pattern, description="a map id")]
+
     @app.get("/v1/maps", tags=["maps"])
     async def list_maps(request: Request) -> dict[str, Any]:
         """The maps this token may plan on: the server's and its own."""
-        return {"maps": [m.summary() for m in maps.visible(owner_of(request).id)]}
+        return {"maps": [m.summary() for m in maps.visible(_owner_of(request).id)]}
 
     @app.get("/v1/maps/{map_id}", tags=["maps"])
     async def get_map(request: Request, map_id: MapId) -> dict[str, Any]:
         """A map as a Nav2 route graph (GeoJSON FeatureCollection)."""
-        served = maps.get(owner_of(request).id, map_id)
+        served = maps.get(_owner_of(request).id, map_id)
         if served is None:
             raise Problem(404, "no-map", f"there is no map {map_id}")
         return {"map": served.summary(), "geojson": served.geojson()}
@@ -462,11 +490,11 @@ def create_app(config: ServeConfig) -> FastAPI:
         request: Request,
         response: Response,
         map_id: MapId,
-        document: Annotated[MapDocument, Body()],  # type: ignore[valid-type]  # built per app
+        document: Annotated[MapDocument, Body()],
     ) -> dict[str, Any]:
         """Put a map (a CoRS map or a Nav2 route graph) under ``map_id``, once: the same map
         again changes nothing (200); another one under the same id is a conflict (409)."""
-        owner = owner_of(request).id
+        owner = _owner_of(request).id
         data = dump(document)
         served = maps.exact(owner, map_id)
         if maps.exact("", map_id) is not None:
@@ -504,38 +532,50 @@ def create_app(config: ServeConfig) -> FastAPI:
         response.headers["Location"] = f"/v1/maps/{map_id}"
         return {"map": served.summary(), "created": True}
 
+
+def _add_mission_routes(
+    app: FastAPI,
+    missions: Missions,
+    metrics: Metrics,
+    limits: Limits,
+    PlanRequest: Any,
+    Observation: Any,
+) -> None:
+    """``/v1/plan``, ``/v1/missions`` (observations, events) and the live page."""
+    MissionId = Annotated[str, PathParam(pattern=MISSION_ID, description="a mission id")]
+
     @app.post("/v1/plan", tags=["routes"], responses=MODEL_ERRORS)
-    async def plan(request: Request, req: PlanRequest) -> dict[str, Any]:  # type: ignore[valid-type]  # built per app
+    async def plan(request: Request, req: PlanRequest) -> dict[str, Any]:
         """Plan one route in one shot (nothing is kept)."""
-        return await missions.plan(owner_of(request).id, dump(req))
+        return await missions.plan(_owner_of(request).id, dump(req))
 
     @app.post("/v1/missions", tags=["missions"], status_code=201, responses=MODEL_ERRORS)
     async def create_mission(
         request: Request,
         response: Response,
-        req: PlanRequest,  # type: ignore[valid-type]  # built per app
+        req: PlanRequest,
     ) -> dict[str, Any]:
         """Start a mission: its id and its first plan."""
-        body = await missions.create(owner_of(request).id, dump(req))
+        body = await missions.create(_owner_of(request).id, dump(req))
         response.headers["Location"] = body["links"]["self"]
         return body
 
     @app.get("/v1/missions", tags=["missions"])
     async def list_missions(request: Request) -> dict[str, Any]:
         """This token's missions."""
-        return {"missions": [summary(m) for m in missions.owned(owner_of(request).id)]}
+        return {"missions": [summary(m) for m in missions.owned(_owner_of(request).id)]}
 
     @app.get("/v1/missions/{mission_id}", tags=["missions"], responses=MODEL_ERRORS)
     async def get_mission(request: Request, mission_id: MissionId) -> dict[str, Any]:
         """A mission now: position, route (and as a Nav2 feature), ranking, regions, history."""
-        return view(await missions.get(owner_of(request).id, mission_id))
+        return view(await missions.get(_owner_of(request).id, mission_id))
 
     @app.delete(
         "/v1/missions/{mission_id}", tags=["missions"], status_code=204, response_class=Response
     )
     async def delete_mission(request: Request, mission_id: MissionId) -> Response:
         """End a mission (its journal entries go too)."""
-        await missions.delete(owner_of(request).id, mission_id)
+        await missions.delete(_owner_of(request).id, mission_id)
         return Response(status_code=204)
 
     @app.post("/v1/missions/{mission_id}/observations", tags=["missions"], responses=MODEL_ERRORS)
@@ -543,11 +583,11 @@ def create_app(config: ServeConfig) -> FastAPI:
         request: Request,
         response: Response,
         mission_id: MissionId,
-        obs: Observation,  # type: ignore[valid-type]  # built per app
+        obs: Observation,
     ) -> dict[str, Any]:
         """What the robot sees now; the answer is the update (route, ranking, judgments). Sent
         again with the same key, it is answered from the journal and applied once."""
-        answer, replayed = await missions.observe(owner_of(request).id, mission_id, dump(obs))
+        answer, replayed = await missions.observe(_owner_of(request).id, mission_id, dump(obs))
         response.headers["Idempotent-Replayed"] = "true" if replayed else "false"
         return answer
 
@@ -567,7 +607,7 @@ def create_app(config: ServeConfig) -> FastAPI:
     ) -> StreamingResponse:
         """Server-sent events: ``judgment`` as each arrives, ``route`` at each update,
         ``deleted`` at the end."""
-        live = await missions.get(owner_of(request).id, mission_id)
+        live = await missions.get(_owner_of(request).id, mission_id)
         if follow and live.channel.subscribers >= limits.max_subscribers:
             raise Problem(
                 429,
@@ -602,8 +642,12 @@ def create_app(config: ServeConfig) -> FastAPI:
     )
     async def mission_page(request: Request, mission_id: MissionId) -> HTMLResponse:
         """The live page of a mission: the map, regions, route driven and planned, judgments."""
-        live = await missions.get(owner_of(request).id, mission_id)
+        live = await missions.get(_owner_of(request).id, mission_id)
         return page.response(live.id, live.spec["map"])
+
+
+def _shape_openapi(app: FastAPI, config: ServeConfig) -> None:
+    """The OpenAPI document with the bearer scheme and problem+json for every 422."""
 
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:
@@ -632,11 +676,6 @@ def create_app(config: ServeConfig) -> FastAPI:
         return app.openapi_schema
 
     app.openapi = openapi  # type: ignore[method-assign]  # FastAPI's documented way to shape the document
-
-    # the last added is the outermost: Observe (ids, logs, metrics, 500s), then Guard
-    app.add_middleware(Guard, tokens=config.tokens, limits=limits)
-    app.add_middleware(Observe, metrics=metrics)
-    return app
 
 
 __all__ = ["ServeConfig", "create_app"]
