@@ -15,8 +15,8 @@ Three figures, printed as JSON lines (figures, not assertions: timing belongs he
    the judge answering at once, so the time is the library's own (re-ranking bookkeeping,
    the map's regions, the search of every place's cost to the goal and the route). p50/p99.
 3. **Replanning** on every ``--places`` size (:class:`cors.core.replan.GoalSearch`): once per
-   map and goal, every place's distance to the goal; then, per replan, the route from a
-   random place under a 3-level and a 21-level ranking (lexicographic A* guided by that
+   map and goal, every place's distance to the goal, and the first route (which builds the
+   map's per-edge cost tables, once per map); then, per replan, the route from a random place under a 3-level and a 21-level ranking (lexicographic A* guided by that
    distance, or the level search past A*'s budget). Median and worst over ``--pairs`` starts.
 """
 
@@ -156,6 +156,9 @@ def replan_figures(places: int, seed: int, pairs: int = 10) -> list[dict]:
     t0 = time.perf_counter()
     goal_search = GoalSearch(tmap, goal)
     once = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    goal_search.route(0, rankings()["3 levels"])  # the first route builds per-edge tables
+    first = time.perf_counter() - t0
     out = []
     for name, ranking in rankings().items():
         times = []
@@ -170,6 +173,7 @@ def replan_figures(places: int, seed: int, pairs: int = 10) -> list[dict]:
                 "places": side * side,
                 "ranking": name,
                 "goal_distances_ms": round(1000 * once, 1),
+            "first_route_ms": round(1000 * first, 1),
                 "route_p50_ms": round(1000 * statistics.median(times), 1),
                 "route_max_ms": round(1000 * max(times), 1),
             }
