@@ -13,8 +13,9 @@ from pathlib import Path
 from typing import Any
 
 from cors.benchmark.errors import BenchmarkError, join_problems
+from cors.benchmark.schemas import data_problems
 from cors.kinds import PROPS, placement_problem, prop_keys
-from cors.maps.files import read_data, schema_problems
+from cors.maps.files import read_data
 
 JUDGMENT_WORDS = (
     "dangerous",
@@ -113,9 +114,7 @@ def prop_problems(where: str, prop: Any) -> list[str]:
 def parse_catalogue(data: Any, env_id: str, source: str) -> dict[str, Situation]:
     """The situations of a parsed ``situations.yaml``; :class:`BenchmarkError` lists every
     problem."""
-    problems = schema_problems(
-        data, "situations"
-    )  # the shape (cors/schemas/situations.schema.json)
+    problems = data_problems(data, "situations")  # the shape (cors/schemas/situations.schema.json)
     if problems:
         raise BenchmarkError(join_problems(source, problems))
     if data["env"] != env_id:

@@ -24,9 +24,10 @@ from shapely.geometry import LineString, Point, box
 from shapely.ops import nearest_points, unary_union
 
 from cors.benchmark.errors import BenchmarkError, join_problems
+from cors.benchmark.schemas import data_problems
 from cors.errors import clip
 from cors.kinds import FURNITURE, furniture_problems
-from cors.maps.files import read_data, schema_problems
+from cors.maps.files import read_data
 from cors.maps.topological import MAX_COORD
 
 FURNITURE_KINDS = frozenset(FURNITURE)
@@ -67,7 +68,7 @@ def _is_rect(x: object) -> bool:
 
 def floorplan_problems(data: Any) -> list[str]:
     """Every way ``data`` breaks the floor-plan format, one line each (empty when it is fine)."""
-    problems = schema_problems(data, "floorplan")  # the shape (cors/schemas/floorplan.schema.json)
+    problems = data_problems(data, "floorplan")  # the shape (cors/schemas/floorplan.schema.json)
     if problems:
         return problems
     # What the schema cannot say: positive sizes, ordered rectangles, known kinds, unique ids.
@@ -339,7 +340,7 @@ def regenerate(path: str | Path) -> None:
     data = read_data(path)
     # The shape first (the map may be missing or stale: it is what is being generated).
     stub = {**data, "map": {"places": {}, "edges": []}} if isinstance(data, Mapping) else data
-    shape = schema_problems(stub, "floorplan")
+    shape = data_problems(stub, "floorplan")
     if shape:
         raise BenchmarkError(join_problems(str(path), shape))
     try:

@@ -15,9 +15,9 @@ from typing import Any
 
 from cors.benchmark.catalogue import Situation
 from cors.benchmark.errors import BenchmarkError, join_problems
+from cors.benchmark.schemas import data_problems
 from cors.core.ranking import LEN, Ranking
 from cors.errors import RankingError
-from cors.maps.files import schema_problems
 from cors.maps.topological import TopologicalMap
 
 TABLE: dict[int, tuple[str, bool, bool]] = {
@@ -126,7 +126,7 @@ def parse_scenarios(
     from cors.maps import geometry
     from cors.maps.topological import Region
 
-    problems = schema_problems(data, "scenarios")  # the shape (cors/schemas/scenarios.schema.json)
+    problems = data_problems(data, "scenarios")  # the shape (cors/schemas/scenarios.schema.json)
     if problems:
         raise BenchmarkError(join_problems(source, problems))
     if data.get("env") != env_id:

@@ -31,7 +31,6 @@ from cors.maps.topological import (
 )
 
 __all__ = [
-    "SCHEMAS",
     "load_map",
     "map_from_data",
     "map_to_data",
@@ -39,20 +38,24 @@ __all__ = [
     "resolve_images",
     "schema",
     "schema_problems",
+    "shipped_schema",
 ]
 
-SCHEMAS = ("map", "floorplan", "situations", "scenarios")
-"""The JSON Schemas shipped in ``cors/schemas/``: map files, and an environment's files."""
-
-
 @cache
-def schema(name: str = "map") -> dict[str, Any]:
-    """A shipped JSON Schema: ``map`` (map files) or ``floorplan``, ``situations``,
-    ``scenarios`` (an environment's data files)."""
-    if name not in SCHEMAS:
-        raise ValueError(f"no schema {name!r}; the schemas are {', '.join(SCHEMAS)}")
+def shipped_schema(name: str) -> dict[str, Any]:
+    """The JSON Schema ``cors/schemas/NAME.schema.json`` shipped in the package."""
     text = resources.files("cors").joinpath(f"schemas/{name}.schema.json").read_text("utf-8")
     return json.loads(text)
+
+
+def schema(name: str = "map") -> dict[str, Any]:
+    """The map file's JSON Schema (``cors/schemas/map.schema.json``). The schemas of an
+    environment's data files are the benchmark's (:mod:`cors.benchmark.schemas`)."""
+    if name != "map":
+        raise ValueError(
+            f"no map schema {name!r}: an environment's schemas are cors.benchmark.schemas'"
+        )
+    return shipped_schema("map")
 
 
 def load_map(
@@ -107,9 +110,10 @@ def load_regions(path: str | Path, *, images_root: str | Path | None = None) -> 
     )
 
 
-def schema_problems(data: Any, name: str = "map") -> list[str]:
-    """Every way ``data`` breaks the schema ``name``, one line each, named by its path."""
-    validator = jsonschema.Draft202012Validator(schema(name))
+def schema_problems(data: Any, against: Mapping[str, Any] | None = None) -> list[str]:
+    """Every way ``data`` breaks the JSON Schema ``against`` (the map file's by default), one
+    line each, named by its path."""
+    validator = jsonschema.Draft202012Validator(schema() if against is None else against)
     problems = []
     for err in sorted(validator.iter_errors(data), key=lambda e: [str(p) for p in e.absolute_path]):
         where = ".".join(str(p) for p in err.absolute_path) or "the file"

@@ -200,12 +200,13 @@ def test_furniture_kinds_are_the_ones_the_format_documents():
 @pytest.mark.parametrize("name", ["floorplan", "situations", "scenarios"])
 def test_the_shipped_data_files_fit_their_shipped_schemas(name):
     from cors.benchmark.problems import data_dir
-    from cors.maps.files import read_data, schema_problems
+    from cors.benchmark.schemas import data_problems
+    from cors.maps.files import read_data
 
     for env in ("supermarket", "restaurant", "hospital"):
         for suffix in ("", "-v2") if name != "situations" else ("",):
             path = data_dir() / env / f"{name}{suffix}.yaml"
-            assert schema_problems(read_data(path), name) == [], path
+            assert data_problems(read_data(path), name) == [], path
 
 
 def test_regen_reports_a_map_it_cannot_generate_in_one_line(tmp_path, capsys):
