@@ -78,7 +78,8 @@ def _run(job: RegionJob, settings: Settings, out_dir: str) -> dict[str, Any]:
     )
     images = []
     for rank, shot in enumerate(shots):
-        rel = f"{_safe(job.scenario_id)}/{_safe(job.region_id)}_{rank}_{_safe(shot.view.camera.place)}.png"
+        place = _safe(shot.view.camera.place)
+        rel = f"{_safe(job.scenario_id)}/{_safe(job.region_id)}_{rank}_{place}.png"
         path = Path(out_dir) / rel
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(".png.tmp")
@@ -134,7 +135,7 @@ def render_jobs(
     if isinstance(before, dict) and before.get("camera_rig") == index["camera_rig"]:
         index["scenarios"] = dict(before.get("scenarios") or {})
         index["envs"] = sorted(set(before.get("envs") or [before.get("env")]) - {None, ""} | {env})
-    for job, result in zip(jobs, results):
+    for job, result in zip(jobs, results, strict=True):
         index["scenarios"].setdefault(job.scenario_id, {})[job.region_id] = result
     write_index(out, index)
     return index

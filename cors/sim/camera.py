@@ -44,7 +44,8 @@ class Camera:
             )
         if not 0 <= self.pitch <= 90:
             raise SceneError(
-                f"camera {self.place!r}: pitch must be 0..90 degrees below the horizon, got {self.pitch}"
+                f"camera {self.place!r}: pitch must be 0..90 degrees below the horizon, "
+                f"got {self.pitch}"
             )
         if self.height <= 0 or self.width < 8:
             raise SceneError(f"camera {self.place!r}: needs height > 0 and width >= 8 pixels")
@@ -59,7 +60,8 @@ class Camera:
 
     def basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Unit vectors ``(right, up, forward)`` of the camera in world coordinates."""
-        return tuple(v.copy() for v in _basis(self.pitch, self.yaw))  # type: ignore[return-value]
+        right, up, forward = _basis(self.pitch, self.yaw)
+        return right.copy(), up.copy(), forward.copy()
 
     @property
     def focal(self) -> float:

@@ -371,7 +371,9 @@ def _table_chairs(f: Furniture) -> list[Primitive]:
             yaw = math.degrees(math.atan2(ay, ax)) - 90  # local +y towards the table
             c, s_ = math.cos(math.radians(yaw)), math.sin(math.radians(yaw))
 
-            def at(lx: float, ly: float) -> tuple[float, float]:
+            def at(
+                lx: float, ly: float, cx: float = cx, cy: float = cy, c: float = c, s_: float = s_
+            ) -> tuple[float, float]:
                 return cx + lx * c - ly * s_, cy + lx * s_ + ly * c
 
             out.append(Box.on_floor(cx, cy, 0.44, 0.42, 0.42, 0.47, seat, yaw=yaw))

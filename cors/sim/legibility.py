@@ -101,8 +101,8 @@ def turn_to_read(
 ) -> list[dict[str, Any]]:
     """``props`` with each text prop whose text reads in none of ``cameras`` turned (in 15°
     steps, smallest turn first) until it reads in one; ``faces_of(prop, i)`` gives the text
-    faces of prop ``i`` drawn as ``prop``. A text too small to read in any of them is turned so that it
-    is at least upright and unmirrored, with the largest letters (a zoomed view can then
+    faces of prop ``i`` drawn as ``prop``. A text too small to read in any of them is turned so
+    that it is at least upright and unmirrored, with the largest letters (a zoomed view can then
     read it: :func:`zoom_to_read`)."""
     out = [dict(p) for p in props]
     for i, prop in enumerate(out):

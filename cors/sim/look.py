@@ -46,6 +46,9 @@ class Look:
     """People of the place drawn outside the region, at most."""
 
 
+CEILING = Look()
+"""The default look: the image of a ceiling camera."""
+
 PLAIN = Look(light=0.0, noise=0.0, jpeg=0, bystanders=0)
 """The diagram look: even light, no noise, no bystanders."""
 

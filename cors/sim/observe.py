@@ -18,7 +18,7 @@ from PIL import Image
 from cors.sim.camera import Camera, CameraRig, place_cameras, region_cameras
 from cors.sim.detail import best_detail_camera, too_small
 from cors.sim.legibility import best_reading, read, turn_to_read, zoom_to_read
-from cors.sim.look import Look, bystanders
+from cors.sim.look import CEILING, Look, bystanders
 from cors.sim.props import prop_points, text_faces
 from cors.sim.render import SUPERSAMPLE, render
 from cors.sim.scene import Rect, Scene
@@ -107,7 +107,7 @@ def observe_region(
     max_views: int = 3,
     min_visible: float = MIN_VISIBLE,
     supersample: float = SUPERSAMPLE,
-    look: Look = Look(),
+    look: Look = CEILING,
 ) -> list[RegionImage]:
     """The observation images of a region with its situation's ``props`` drawn in, from the
     views of :func:`plan_region`, as a ceiling camera shows them (``look``: lamp light,
@@ -173,7 +173,8 @@ def _zoom_for_text(scene, rect, drawn, views, max_views, region_id) -> list[View
 
 def _zoom_for_detail(scene, rect, drawn, views, out, max_views, region_id) -> list[View]:
     """``out`` (``views`` plus their text zooms) with one zoomed view added that frames the
-    situation's detail props too small in every view (:func:`~cors.sim.detail.too_small`). At ``max_views`` it takes the place of the last view that is
+    situation's detail props too small in every view (:func:`~cors.sim.detail.too_small`). At
+    ``max_views`` it takes the place of the last view that is
     neither the best view nor a text zoom; when only text zooms could make room, a zoom
     that frames the detail props and the texts together replaces the last text zoom if
     every text then still reads, else the text zooms stay and no detail view is added."""

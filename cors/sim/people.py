@@ -19,7 +19,6 @@ from cors.sim.primitives import (
     PY,
     PZ,
     Box,
-    Cylinder,
     hex_color,
     tilt_matrix,
 )
@@ -92,11 +91,7 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         own: Out = []
         _draw_person(prop, f, own, canvas)
         for solid in own:  # raised as a whole (cors.sim.things.lifted does the same)
-            if isinstance(solid, Cylinder):
-                solid.z0 += prop.get("on_seat")
-                solid.z1 += prop.get("on_seat")
-            else:
-                solid.center = solid.center + np.array([0.0, 0.0, prop.get("on_seat")])
+            solid.lift(prop.get("on_seat"))
         out.extend(own)
         return
     _draw_person(prop, f, out, canvas)

@@ -22,7 +22,7 @@ PX, NX, PY, NY, PZ, NZ = range(6)
 def hex_color(value: str) -> Color:
     """'#rrggbb' as float RGB."""
     value = value.lstrip("#")
-    return tuple(int(value[i : i + 2], 16) / 255 for i in (0, 2, 4))  # type: ignore[return-value]
+    return (int(value[0:2], 16) / 255, int(value[2:4], 16) / 255, int(value[4:6], 16) / 255)
 
 
 def yaw_matrix(degrees: float) -> np.ndarray:
@@ -70,6 +70,10 @@ class Primitive:
 
         Split from :meth:`hit` because only the rays that end up nearest need shading.
         """
+        raise NotImplementedError
+
+    def lift(self, dz: float) -> None:
+        """Raise the solid by ``dz`` metres in place (a person on a ladder step, on a bed)."""
         raise NotImplementedError
 
 
@@ -121,6 +125,9 @@ class Box(Primitive):
 
     def corners(self) -> np.ndarray:
         return _box_corners(self.center, self.rot, self.half)
+
+    def lift(self, dz: float) -> None:
+        self.center = self.center + np.array([0.0, 0.0, dz])
 
     def hit(self, origin, dirs):
         rot = self.rot.astype(np.float32)
@@ -199,6 +206,9 @@ class Ellipsoid(Primitive):
     def corners(self) -> np.ndarray:
         return _box_corners(self.center, self.rot, self.radii)
 
+    def lift(self, dz: float) -> None:
+        self.center = self.center + np.array([0.0, 0.0, dz])
+
     def hit(self, origin, dirs):
         o = ((origin - self.center) @ self.rot / self.radii).astype(np.float32)
         d = dirs @ (self.rot / self.radii[None, :]).astype(np.float32)
@@ -239,6 +249,10 @@ class Cylinder(Primitive):
             yaw_matrix(self.yaw),
             np.array([self.rx, self.ry, (self.z1 - self.z0) / 2]),
         )
+
+    def lift(self, dz: float) -> None:
+        self.z0 += dz
+        self.z1 += dz
 
     def _local(self, origin, dirs):
         rot = yaw_matrix(self.yaw)

@@ -277,7 +277,6 @@ def draw_worker_on_ladder(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> Non
     out.extend(lifted(sub, step))
     head = f.p(0, 0.0, step + 1.62)
     out.append(Ellipsoid(head, np.eye(3), np.array([0.14, 0.15, 0.08]), hex_color("#ffd000")))
-    hands = 1.02 + 1.95  # where raised hands reach
     if task == "box":
         out.append(f.box(0, 0.35, 0.35, 0.25, 2.0, 2.25, hex_color("#b58450")))
     elif task == "top_shelf":
@@ -338,7 +337,7 @@ def draw_barrier(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         out.append(f.cyl(x, 0, 0.03, 0.03, 0, 1.0, (0.2, 0.2, 0.22), top=hex_color("#d0d0d0")))
         shadow(canvas, f, 0.35, 0.35, 100, lx=x)
     if prop.get("rope", False):
-        for a, b in zip(xs, xs[1:]):
+        for a, b in zip(xs, xs[1:], strict=False):
             mid = (a + b) / 2
             for p, q in (((a, 0, 0.95), (mid, 0, 0.8)), ((mid, 0, 0.8), (b, 0, 0.95))):
                 out.append(f.rod(p, q, 0.04, tuple(c / 255 for c in tape)))
@@ -420,7 +419,7 @@ def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
                 continue
             # Two wrap packs at one end, peel pouches at the other.
             pw, pd = w * 0.42, d * 0.45
-            for k, lx in enumerate((-w / 4, w / 4)):
+            for lx in (-w / 4, w / 4):
                 top = loads.wrap_pack_top(pw, pd)
                 side = loads.wrap_pack_side(pw, 0.1)
                 out.append(
@@ -804,9 +803,10 @@ def detail_corners(prop: Prop) -> np.ndarray:
     boxes = [s.corners() for s in solids]
     if pose == "lying":
         a = math.radians(prop.rotation)
-        along = lambda pts: (
-            -(pts[:, 0] - prop.xy[0]) * math.sin(a) + (pts[:, 1] - prop.xy[1]) * math.cos(a)
-        )  # noqa: E731
+
+        def along(pts: np.ndarray) -> np.ndarray:
+            return -(pts[:, 0] - prop.xy[0]) * math.sin(a) + (pts[:, 1] - prop.xy[1]) * math.cos(a)
+
         boxes = [b for b in boxes if along(b).mean() > -0.05]  # not the belly and legs
     elif pose not in ("crouching", "kneeling"):
         top = max(float(b[:, 2].max()) for b in boxes)

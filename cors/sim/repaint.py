@@ -205,7 +205,8 @@ class Repainter:
         backend, model = backend.strip().lower(), model.strip()
         if backend not in PROVIDERS:
             raise ModelConfigError(
-                f"unknown repaint backend {backend!r} in {spec!r}; choose one of: {', '.join(PROVIDERS)}"
+                f"unknown repaint backend {backend!r} in {spec!r}; "
+                f"choose one of: {', '.join(PROVIDERS)}"
             )
         if not model:
             raise ModelConfigError(f"repaint model spec {spec!r} names no model after '{backend}:'")

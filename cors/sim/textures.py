@@ -31,7 +31,8 @@ def rgb(value: str) -> RGB:
 
 
 def shade(color: RGB, factor: float) -> RGB:
-    return tuple(max(0, min(255, round(c * factor))) for c in color)  # type: ignore[return-value]
+    r, g, b = (max(0, min(255, round(c * factor))) for c in color)
+    return r, g, b
 
 
 def text_color_on(bg: RGB) -> RGB:

@@ -17,7 +17,7 @@ from PIL import Image, ImageDraw
 
 import cors.sim.liquids as liquids
 from cors.sim.people import draw_person
-from cors.sim.primitives import NY, PY, PZ, Box, Cylinder, Ellipsoid, hex_color, tilt_matrix
+from cors.sim.primitives import NY, PY, PZ, Box, Ellipsoid, hex_color, tilt_matrix
 from cors.sim.propframe import Frame, Out, color_of, shadow
 from cors.sim.scene import Prop
 from cors.sim.textures import Canvas, blob, rgb, rotated_rect, shade
@@ -26,11 +26,7 @@ from cors.sim.textures import Canvas, blob, rgb, rotated_rect, shade
 def lifted(solids: Out, dz: float) -> Out:
     """The same solids raised by ``dz`` metres (a person on a ladder step, on a bed)."""
     for solid in solids:
-        if isinstance(solid, Cylinder):
-            solid.z0 += dz
-            solid.z1 += dz
-        else:
-            solid.center = solid.center + np.array([0.0, 0.0, dz])  # type: ignore[attr-defined]
+        solid.lift(dz)
     return solids
 
 
@@ -727,7 +723,7 @@ def draw_granules(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
             blob(x - s * 0.12, y + s * 0.12, s * 0.6, s * 0.6, 0, 3, points=8, roughness=0.0),
             fill=(*color, 255),
         )
-    for k in range(6):  # the biggest pellets stand proud of the floor
+    for _ in range(6):  # the biggest pellets stand proud of the floor
         lx = ox + rng.uniform(0.15, w * 0.7)
         ly = rng.uniform(-d / 4, d / 4)
         out.append(f.ell(lx, ly, 0.0, 0.018, 0.018, 0.016, fc))
@@ -754,7 +750,9 @@ def draw_syringes(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         cx, cy = f.xy(lx, ly)
         ux, uy = math.cos(a), math.sin(a)
 
-        def at(t):
+        def at(
+            t: float, cx: float = cx, cy: float = cy, ux: float = ux, uy: float = uy
+        ) -> tuple[float, float]:
             return cx + ux * t * scale, cy + uy * t * scale
 
         out.append(

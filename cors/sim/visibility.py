@@ -141,7 +141,7 @@ def signs_in_the_way(
     origin = camera.position
     x0, y0, x1, y1 = rect
     hidden = set()
-    for i, (sign, boxes) in enumerate(zip(scene.signs, sign_occluders(scene))):
+    for i, (sign, boxes) in enumerate(zip(scene.signs, sign_occluders(scene), strict=True)):
         if x0 <= sign.at[0] <= x1 and y0 <= sign.at[1] <= y1:
             continue
         board = boxes[0]

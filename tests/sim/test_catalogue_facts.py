@@ -10,7 +10,7 @@ simulator renders of every region the situation is used in.
 from __future__ import annotations
 
 import re
-from functools import cache, lru_cache
+from functools import cache
 from pathlib import Path
 
 import pytest

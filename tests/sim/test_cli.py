@@ -74,7 +74,8 @@ def test_a_floor_plan_without_situations_is_a_clear_error(tmp_path):
 def test_a_region_no_camera_sees_fails_naming_it(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text(
-        "situations:\n  s: {description: x, critical: false, props: [{kind: puddle, at: [0.5, 0.5]}]}\n"
+        "situations:\n  s: {description: x, critical: false,"
+        " props: [{kind: puddle, at: [0.5, 0.5]}]}\n"
         # A region wholly inside shelf_1: no camera can see its floor.
         "scenarios:\n  - {id: x1, regions: {corner: {rect: [5.0, 3.2, 11.0, 4.0], situation: s}}}\n"
     )
@@ -211,8 +212,8 @@ def test_without_pillow_render_says_which_extra_to_install(tmp_path, monkeypatch
     result = CliRunner().invoke(app, [*ARGS, "--out", str(tmp_path)])
     assert result.exit_code == 2
     assert (
-        "rendering needs Pillow: pip install 'cors-planner[sim]' (from a checkout: pip install '.[sim]')"
-        in result.output
+        "rendering needs Pillow: pip install 'cors-planner[sim]'"
+        " (from a checkout: pip install '.[sim]')" in result.output
     )
 
 
