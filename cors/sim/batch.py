@@ -176,7 +176,9 @@ def contact_sheet(
         for col, img in enumerate(entry["images"]):
             x = x0 + col * (thumb + pad)
             with Image.open(out / img["file"]) as im:
-                sheet.paste(im.convert("RGB").resize((thumb, thumb), Image.BOX), (x, y + label_h))
+                sheet.paste(
+                    im.convert("RGB").resize((thumb, thumb), Image.Resampling.BOX), (x, y + label_h)
+                )
             cam = img["camera"]
             draw.text(
                 (x, y + 22),

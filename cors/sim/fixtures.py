@@ -304,8 +304,8 @@ def _vending_front(w: float, h: float, seed: int) -> np.ndarray:
         dr.line((pw * 0.06, y1 - 3, gx1 - 2, y1 - 3), fill=(200, 200, 200), width=2)  # shelf edge
     dr.rectangle((pw * 0.73, ph * 0.12, pw * 0.95, ph * 0.2), fill=(120, 220, 160))  # screen
     for r in range(4):
-        for c in range(3):
-            x, y = pw * 0.75 + c * pw * 0.07, ph * 0.25 + r * ph * 0.05
+        for col in range(3):
+            x, y = pw * 0.75 + col * pw * 0.07, ph * 0.25 + r * ph * 0.05
             dr.rectangle((x, y, x + pw * 0.05, y + ph * 0.035), fill=(225, 225, 225))
     dr.rectangle((pw * 0.76, ph * 0.5, pw * 0.92, ph * 0.56), fill=(25, 25, 25))  # card reader
     dr.rectangle((pw * 0.1, ph * 0.83, pw * 0.62, ph * 0.93), fill=(15, 15, 15))  # the flap
@@ -346,8 +346,8 @@ def _glazing(length: float, height: float) -> np.ndarray:
     for y in range(ph):
         t = y / ph
         dr.line((0, y, pw, y), fill=(int(150 + 60 * t), int(195 + 40 * t), int(230 + 15 * t)))
-    for x in range(-ph, pw, 45):
-        dr.line((x, ph, x + ph * 0.6, 0), fill=(235, 245, 252), width=6)
+    for sx in range(-ph, pw, 45):
+        dr.line((sx, ph, sx + ph * 0.6, 0), fill=(235, 245, 252), width=6)
     frame = (120, 128, 136)
     dr.rectangle((0, 0, pw - 1, ph - 1), outline=frame, width=6)
     panes = max(1, round(length / 1.2))

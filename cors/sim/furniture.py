@@ -141,7 +141,7 @@ def _table_desk(f: Furniture, g: _Shape) -> list[Primitive]:
     x0, y0, x1, y1, cx, cy, w, d, h = g.x0, g.y0, g.x1, g.y1, g.cx, g.cy, g.w, g.d, g.h
     side, top, long_x, k = g.side, g.top, g.long_x, f.kind
     textures = g.textures
-    out = [Box.on_floor(cx, cy, w, d, h - 0.05, h, top, textures=textures)]
+    out: list[Primitive] = [Box.on_floor(cx, cy, w, d, h - 0.05, h, top, textures=textures)]
     for lx in (x0 + 0.06, x1 - 0.06):
         for ly in (y0 + 0.06, y1 - 0.06):
             out.append(Box.on_floor(lx, ly, 0.06, 0.06, 0, h - 0.05, side))
@@ -176,7 +176,7 @@ def _chair(f: Furniture, g: _Shape) -> list[Primitive]:
     x1, y1, cx, cy, w, d, h, side, top = g.x1, g.y1, g.cx, g.cy, g.w, g.d, g.h, g.side, g.top
     long_x = g.long_x
     seat = min(h, 0.45)
-    out = [Box.on_floor(cx, cy, w, d, seat - 0.05, seat, top)]
+    out: list[Primitive] = [Box.on_floor(cx, cy, w, d, seat - 0.05, seat, top)]
     out.append(
         Box.on_floor(cx, y1 - 0.03, w, 0.06, seat, h, side)
         if not long_x or w == d
@@ -188,7 +188,7 @@ def _chair(f: Furniture, g: _Shape) -> list[Primitive]:
 def _bench(f: Furniture, g: _Shape) -> list[Primitive]:
     x0, y0, x1, y1, cx, cy, w, d, h = g.x0, g.y0, g.x1, g.y1, g.cx, g.cy, g.w, g.d, g.h
     side, top, long_x = g.side, g.top, g.long_x
-    out = [Box.on_floor(cx, cy, w, d, h - 0.05, h, top)]
+    out: list[Primitive] = [Box.on_floor(cx, cy, w, d, h - 0.05, h, top)]
     n = max(2, int((w if long_x else d) / 0.12))
     for i in range(1, n):
         if long_x:
@@ -239,7 +239,7 @@ def _piano(f: Furniture, g: _Shape) -> list[Primitive]:
 def _bed(f: Furniture, g: _Shape) -> list[Primitive]:
     x1, y1, cx, cy, w, d, h, top, long_x = g.x1, g.y1, g.cx, g.cy, g.w, g.d, g.h, g.top, g.long_x
     textures = g.textures
-    out = [
+    out: list[Primitive] = [
         Box.on_floor(cx, cy, w, d, 0, h, hex_color("#9aa4ae"), faces={PZ: top}, textures=textures)
     ]
     if long_x:
@@ -293,7 +293,9 @@ def _bar(f: Furniture, g: _Shape) -> list[Primitive]:
     x0, y0, cx, cy, w, d, h, side, top = g.x0, g.y0, g.cx, g.cy, g.w, g.d, g.h, g.side, g.top
     long_x = g.long_x
     textures = g.textures
-    out = [Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures=textures)]
+    out: list[Primitive] = [
+        Box.on_floor(cx, cy, w, d, 0, h, side, faces={PZ: top}, textures=textures)
+    ]
     n = max(2, int(max(w, d) / 0.5))
     for i in range(n):
         t = (i + 0.5) / n
@@ -364,10 +366,10 @@ def _table_chairs(f: Furniture) -> list[Primitive]:
             # The chair's centre 0.12 m outside the edge; ``ax``/``ay``: from it to the table.
             if long_x:
                 cx, cy = x0 + w * t, (y1 + 0.12) if side > 0 else (y0 - 0.12)
-                ax, ay = 0.0, -side
+                ax, ay = 0.0, float(-side)
             else:
                 cx, cy = (x1 + 0.12) if side > 0 else (x0 - 0.12), y0 + d * t
-                ax, ay = -side, 0.0
+                ax, ay = float(-side), 0.0
             yaw = math.degrees(math.atan2(ay, ax)) - 90  # local +y towards the table
             c, s_ = math.cos(math.radians(yaw)), math.sin(math.radians(yaw))
 

@@ -10,9 +10,9 @@ import random
 
 from shapely.geometry import Point, Polygon, box
 
-from cors.sim.primitives import Box
+from cors.sim.primitives import Box, unit_color
 from cors.sim.propframe import Frame, Out
-from cors.sim.textures import Canvas, blob, shade
+from cors.sim.textures import RGB, Canvas, blob, shade
 
 LIQUIDS: dict[str, tuple[int, int, int]] = {
     "oil": (214, 160, 18),
@@ -51,7 +51,7 @@ def pool_outline(
     return [tuple(p) for p in cut.exterior.coords[:-1]]
 
 
-def wall_mirror(canvas: Canvas, f: Frame, outline, color=(58, 66, 80)) -> None:
+def wall_mirror(canvas: Canvas, f: Frame, outline, color: RGB = (58, 66, 80)) -> None:
     """Where a wall-to-wall pool meets its walls, the dark mirror image of their bases:
     bands along both cut edges that fade towards the middle (a still pool mirrors what
     stands at its edge; the floor layer cannot follow the camera, so it is the dark foot
@@ -82,7 +82,7 @@ def inset(outline: list[tuple[float, float]], metres: float) -> list[tuple[float
     return [tuple(p) for p in inner.exterior.coords[:-1]]
 
 
-def paint_oil(canvas: Canvas, outline, seed: int, color=LIQUIDS["oil"]) -> None:
+def paint_oil(canvas: Canvas, outline, seed: int, color: RGB = LIQUIDS["oil"]) -> None:
     """Cooking oil: translucent gold through which the floor shows, fully glossy, with the
     thick rounded rim of a viscous liquid (a dark band and a light meniscus inside it)."""
     canvas.polygon(outline, fill=(*color, 150), outline=(*shade(color, 0.62), 235), width=7)
@@ -95,7 +95,7 @@ def paint_oil(canvas: Canvas, outline, seed: int, color=LIQUIDS["oil"]) -> None:
     _glints(canvas, outline, seed)
 
 
-def paint_soup(canvas: Canvas, out: Out, outline, seed: int, color) -> None:
+def paint_soup(canvas: Canvas, out: Out, outline, seed: int, color: RGB) -> None:
     """Soup: opaque orange-red with what was in it — carrot and potato cubes, green herbs,
     pale noodles — a few cubes standing proud of the surface."""
     canvas.polygon(outline, fill=(*color, 240), outline=(*shade(color, 0.7), 250), width=6)
@@ -121,7 +121,7 @@ def paint_soup(canvas: Canvas, out: Out, outline, seed: int, color) -> None:
                 _square(x, y, s, yaw), fill=(*c, 255), outline=(*shade(c, 0.6), 255), width=2
             )
             if placed % 4 == 0:
-                out.append(Box.on_floor(x, y, s, s, 0, 0.018, tuple(v / 255 for v in c), yaw=yaw))
+                out.append(Box.on_floor(x, y, s, s, 0, 0.018, unit_color(c), yaw=yaw))
         elif pick < 0.75:  # herbs
             s = rng.uniform(0.015, 0.03)
             canvas.polygon(
@@ -140,7 +140,7 @@ def paint_soup(canvas: Canvas, out: Out, outline, seed: int, color) -> None:
             canvas.draw.line(canvas.pts(pts), fill=(246, 226, 150, 255), width=4, joint="curve")
 
 
-def paint_plain(canvas: Canvas, outline, color, clear: bool, wet: int) -> None:
+def paint_plain(canvas: Canvas, outline, color: RGB, clear: bool, wet: int) -> None:
     """A splat of one colour, or (``clear``) a colourless liquid seen only as its sheen
     and rim."""
     if clear:
@@ -151,7 +151,7 @@ def paint_plain(canvas: Canvas, outline, color, clear: bool, wet: int) -> None:
         canvas.wet_draw.polygon(canvas.pts(outline), fill=wet)
 
 
-def stream(canvas: Canvas, start, end, width: float, color, seed: int) -> None:
+def stream(canvas: Canvas, start, end, width: float, color: RGB, seed: int) -> None:
     """A tongue of liquid from a container's mouth (``start``) to where it pools (``end``):
     a band that widens as it runs, so the pool is seen to come out of the container."""
     (sx, sy), (ex, ey) = start, end

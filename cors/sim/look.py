@@ -86,7 +86,8 @@ def light_field(x: np.ndarray, y: np.ndarray, look: Look, seed: int) -> np.ndarr
     rng = random.Random(seed)
     s = np.float32(look.lamp_spacing)
     x, y = x.astype(np.float32, copy=False), y.astype(np.float32, copy=False)
-    ox, oy = np.float32(rng.uniform(0, s)), np.float32(rng.uniform(0, s))
+    # rng.uniform(0, s) worked out in float32, as the lamp grids have always been drawn.
+    ox, oy = s * np.float32(rng.random()), s * np.float32(rng.random())
     # Distance to the nearest lamp of the grid (lamps at ox + i s, oy + j s).
     dx = np.abs(((x - ox) + s / 2) % s - s / 2)
     dy = np.abs(((y - oy) + s / 2) % s - s / 2)
@@ -181,7 +182,7 @@ def bystanders(
         pool = free_seats if pose == "sitting" and free_seats else free_places
         if pool:
             chosen.append(((role, pose, holding), pool.pop()))
-    out = []
+    out: list[tuple[Rect, list[Mapping[str, Any]]]] = []
     for (role, pose, holding), (x, y) in chosen:
         if pose == "sitting" and tables:
             near = min(
@@ -196,7 +197,7 @@ def bystanders(
             pose, facing = "standing", rng.uniform(0, 360)
         else:
             facing = rng.uniform(0, 360)
-        prop = {
+        prop: dict[str, Any] = {
             "kind": "person",
             "at": [0.5, 0.5],
             "pose": pose,

@@ -53,7 +53,7 @@ def region_views(
     """The views of the cameras that see the region, best first; ``tops`` (the props'
     highest points) make the cameras tilt up to keep tall props in view; views that cut off
     the props' ``keypoints`` (bounding-box corners) rank lower."""
-    box: Rect = tuple(float(v) for v in rect)  # type: ignore[assignment]
+    box: Rect = (float(rect[0]), float(rect[1]), float(rect[2]), float(rect[3]))
     return views_of(
         scene,
         box,
@@ -123,7 +123,7 @@ def observe_region(
         min_visible=min_visible,
     )
     staged = scene.root.with_situation(rect, drawn, region_id=region_id)
-    box: Rect = tuple(float(v) for v in rect)  # type: ignore[assignment]
+    box: Rect = (float(rect[0]), float(rect[1]), float(rect[2]), float(rect[3]))
     for k, (small, people) in enumerate(
         bystanders(scene.root, box, [v.camera for v in views], look)
     ):

@@ -220,7 +220,15 @@ def _turned(f: Frame, lx: float, ly: float, dyaw: float) -> Frame:
 
 
 def _arm(
-    f: Frame, out: Out, shoulder, elbow, hand, color, skin, s: float, palm: bool = False
+    f: Frame,
+    out: Out,
+    shoulder,
+    elbow,
+    hand: tuple[float, float, float],
+    color,
+    skin,
+    s: float,
+    palm: bool = False,
 ) -> None:
     out.append(f.rod(shoulder, elbow, 0.09 * s, color))
     out.append(f.rod(elbow, hand, 0.08 * s, color))

@@ -19,6 +19,16 @@ Color = tuple[float, float, float]
 PX, NX, PY, NY, PZ, NZ = range(6)
 
 
+def scaled(color: Color, factor: float) -> Color:
+    """``color`` with each channel multiplied by ``factor`` (a darker or lighter tone)."""
+    return (color[0] * factor, color[1] * factor, color[2] * factor)
+
+
+def unit_color(color: tuple[int, int, int]) -> Color:
+    """An 8-bit RGB colour as float RGB (0..1)."""
+    return (color[0] / 255, color[1] / 255, color[2] / 255)
+
+
 def hex_color(value: str) -> Color:
     """'#rrggbb' as float RGB."""
     value = value.lstrip("#")

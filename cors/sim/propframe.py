@@ -84,6 +84,10 @@ def color_of(prop: Prop, default: str) -> tuple[float, float, float]:
     return hex_color(prop.get("color", default))
 
 
+def _point(v: np.ndarray) -> tuple[float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
 def box_text(
     canvas: Canvas, prop: Prop, box: Box, face: int, text: str, glyph_px: int, rows: int
 ) -> None:
@@ -102,9 +106,9 @@ def box_text(
     canvas.texts.append(
         TextFace(
             text,
-            tuple(map(float, center)),
-            tuple(map(float, right)),
-            tuple(map(float, up)),
+            _point(center),
+            _point(right),
+            _point(up),
             glyph_px * extent / rows,
             prop.index,
         )

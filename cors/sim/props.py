@@ -29,6 +29,7 @@ from cors.sim.primitives import (
     Ellipsoid,
     Primitive,
     hex_color,
+    scaled,
     tilt_matrix,
 )
 from cors.sim.propframe import Drawer, Frame, Out, color_of, shadow
@@ -468,9 +469,9 @@ def draw_trolley(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         out.append(f.box(0, 0, w + 0.04, d + 0.04, h, h + 0.03, (0.62, 0.65, 0.7)))  # top rim
         # Shut: a swing latch bar across the seam of both doors on each long side, and on the
         # top a tray of meals under domed plate covers (what the cabinet carries).
-        for side in (-1, 1):
+        for sgn in (-1, 1):
             out.append(
-                f.box(side * (w / 2 + 0.015), 0, 0.03, d * 0.34, 0.74, 0.78, (0.2, 0.21, 0.23))
+                f.box(sgn * (w / 2 + 0.015), 0, 0.03, d * 0.34, 0.74, 0.78, (0.2, 0.21, 0.23))
             )
         out.append(f.box(0, 0, w * 0.85, d * 0.7, h + 0.03, h + 0.05, hex_color("#c8b27a")))
         for k in range(3):
@@ -515,7 +516,7 @@ def draw_box(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     dr.rectangle((34, 0, 46, 64), fill=(200, 180, 140))
     if prop.get("open", False):
         out.append(f.box(0, 0, w, d, 0, 0.4, color, faces={PZ: (0.25, 0.18, 0.1)}))
-        flap = tuple(c * 0.85 for c in color)
+        flap = scaled(color, 0.85)
         for side in (-1, 1):
             out.append(
                 Box(

@@ -134,7 +134,8 @@ def render_array(
         facing = np.einsum("ij,ij->i", n, d) > 0
         n[facing] = -n[facing]
         light = AMBIENT + DIFFUSE * np.clip(n @ LIGHT, 0, 1) + FILL * np.clip(n @ FILL_LIGHT, 0, 1)
-        if lit:  # a solid is lit by the lamps above its centre (cheaper than per pixel)
+        # A solid is lit by the lamps above its centre (cheaper than per pixel).
+        if lit and look is not None:
             cx, cy = solid.corners()[:, :2].mean(axis=0)
             light = light * float(light_field(np.array([cx]), np.array([cy]), look, seed)[0])
         mask = closer.reshape(dsub.shape)
@@ -145,7 +146,7 @@ def render_array(
     if (rows, cols) != (camera.image_height, camera.width):
         # A box filter: each output pixel is the mean of the rays that fall inside it.
         image = np.asarray(
-            Image.fromarray(image).resize((camera.width, camera.image_height), Image.BOX)
+            Image.fromarray(image).resize((camera.width, camera.image_height), Image.Resampling.BOX)
         )
     return image
 

@@ -148,12 +148,17 @@ def draw_floor_sticker(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     elif arrow in ("left", "right"):  # the arrow under the words
         ay = box[3] - t * 2
         x0, x1 = box[0] + (box[2] - box[0]) * 0.2, box[2] - (box[2] - box[0]) * 0.2
-        tip, tail = (x1, x0) if arrow == "right" else (x0, x1)
-        back = tip - t * 3 if arrow == "right" else tip + t * 3
-        dr.line((tail, ay, back, ay), fill=fg, width=t)
-        dr.polygon([(tip, ay), (back, ay - t * 2), (back, ay + t * 2)], fill=fg)
+        tip_x, tail_x = (x1, x0) if arrow == "right" else (x0, x1)
+        back_x = tip_x - t * 3 if arrow == "right" else tip_x + t * 3
+        dr.line((tail_x, ay, back_x, ay), fill=fg, width=t)
+        dr.polygon([(tip_x, ay), (back_x, ay - t * 2), (back_x, ay + t * 2)], fill=fg)
         box[3] = ay - t * 2.5
-    glyph = fit_text(dr, text.replace("\\n", "\n"), tuple(int(v) for v in box), fg)
+    glyph = fit_text(
+        dr,
+        text.replace("\\n", "\n"),
+        (int(box[0]), int(box[1]), int(box[2]), int(box[3])),
+        fg,
+    )
     canvas.paste(pic, (f.x, f.y), f.yaw)
     cx, cy = f.xy(0, (ph / 2 - (box[1] + box[3]) / 2) / ppm)
     floor_text(canvas, prop, (cx, cy), f.yaw, text, glyph / ppm)

@@ -168,7 +168,7 @@ def from_files(floorplan: str | Path, situations: Sequence[str | Path]) -> Rende
                     sid,
                     str(rid),
                     str(situation),
-                    tuple(float(v) for v in rect),
+                    (float(rect[0]), float(rect[1]), float(rect[2]), float(rect[3])),
                     tuple(props or ()),
                     _description(catalogue[situation]),
                 )

@@ -30,6 +30,11 @@ def rgb(value: str) -> RGB:
     return (int(value[0:2], 16), int(value[2:4], 16), int(value[4:6], 16))
 
 
+def byte_color(color: tuple[float, float, float]) -> RGB:
+    """A float RGB colour (0..1) as 8-bit RGB, each channel truncated."""
+    return (int(color[0] * 255), int(color[1] * 255), int(color[2] * 255))
+
+
 def shade(color: RGB, factor: float) -> RGB:
     r, g, b = (max(0, min(255, round(c * factor))) for c in color)
     return r, g, b
@@ -59,7 +64,7 @@ def fit_text(
     draw: ImageDraw.ImageDraw,
     text: str,
     box: tuple[int, int, int, int],
-    fill: RGB,
+    fill: RGB | tuple[int, int, int, int],
     max_size: int | None = None,
 ) -> int:
     """Draw ``text`` as large as fits, centred in ``box``; long text is wrapped onto the
@@ -88,7 +93,7 @@ def _layout(text: str, w: int, h: int, max_size: int | None) -> tuple[int, list[
     else:
         words = text.split()
         layouts = [_wrap(words, n) for n in range(1, min(4, len(words)) + 1)] or [[text]]
-    best: tuple[int, list[str]] | None = None
+    fitted: list[tuple[int, list[str]]] = []
     for lines in layouts:
         size = min(max_size or h, max(6, int(h / len(lines) / 1.1)))
         # Text width grows about linearly with the size: start from the estimate, then step.
@@ -97,9 +102,8 @@ def _layout(text: str, w: int, h: int, max_size: int | None) -> tuple[int, list[
             size = max(6, min(size, int(w * 0.92 * 100 / ref) + 1))
         while size > 6 and max(_line_width(line, size) for line in lines) > w * 0.92:
             size -= 1
-        if best is None or size > best[0]:
-            best = (size, lines)
-    return best  # type: ignore[return-value]
+        fitted.append((size, lines))
+    return max(fitted, key=lambda fit: fit[0])  # the first of the largest
 
 
 @lru_cache(maxsize=4096)
@@ -321,7 +325,7 @@ class Canvas:
 
     def paste(self, picture: Image.Image, center: tuple[float, float], rotation: float) -> None:
         """Paste an RGBA picture (already at this canvas's scale) rotated about its centre."""
-        pic = picture.rotate(rotation, resample=Image.BICUBIC, expand=True)
+        pic = picture.rotate(rotation, resample=Image.Resampling.BICUBIC, expand=True)
         cx, cy = self.px(*center)
         self.image.alpha_composite(pic, (round(cx - pic.width / 2), round(cy - pic.height / 2)))
 
@@ -330,7 +334,7 @@ class Canvas:
         shadow = self.shadow.filter(ImageFilter.GaussianBlur(max(1.0, shadow_blur_m * self.ppm)))
         dark = Image.new("RGBA", self.size, (0, 0, 0, 0))
         dark.putalpha(shadow)
-        if self.image.getextrema()[3][0] == 255:  # an opaque base: shadows darken it
+        if self.image.getchannel("A").getextrema()[0] == 255:  # an opaque base: shadows darken it
             out = Image.alpha_composite(self.image, dark)
         else:
             out = Image.alpha_composite(dark, self.image)

@@ -17,10 +17,20 @@ from PIL import Image, ImageDraw
 
 import cors.sim.liquids as liquids
 from cors.sim.people import draw_person
-from cors.sim.primitives import NY, PY, PZ, Box, Ellipsoid, hex_color, tilt_matrix
+from cors.sim.primitives import (
+    NY,
+    PY,
+    PZ,
+    Box,
+    Ellipsoid,
+    hex_color,
+    scaled,
+    tilt_matrix,
+    unit_color,
+)
 from cors.sim.propframe import Frame, Out, color_of, shadow
 from cors.sim.scene import Prop
-from cors.sim.textures import Canvas, blob, rgb, rotated_rect, shade
+from cors.sim.textures import RGB, Canvas, blob, byte_color, rgb, rotated_rect, shade
 
 
 def lifted(solids: Out, dz: float) -> Out:
@@ -102,7 +112,7 @@ def draw_curtain(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     for k in range(0, pleats.width, 9):
         dr.rectangle((k, 0, k + 3, 40), fill=shade(color, 0.78))
     tex = np.asarray(pleats)
-    cloth = tuple(c / 255 for c in color)
+    cloth = unit_color(color)
     if frac >= 1.0:
         out.append(
             f.box(-w / 2 + cw / 2, 0, cw, 0.06, 0.35, 2.2, cloth, textures={NY: tex, PY: tex})
@@ -115,7 +125,7 @@ def draw_curtain(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         for k in range(n):
             cx, cy = f.xy(-w / 2 + pw * (k + 0.5), 0)
             turn = 40 if k % 2 else -40
-            tone = cloth if k % 2 else tuple(c * 0.8 for c in cloth)
+            tone = cloth if k % 2 else scaled(cloth, 0.8)
             out.append(
                 Box.on_floor(
                     cx, cy, pw / math.cos(math.radians(40)), 0.03, 0.35, 2.2, tone, yaw=f.yaw + turn
@@ -215,16 +225,16 @@ def draw_till(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     gx = w / 2 - 0.2
     out.append(f.box(gx, 0.0, 0.36, d * 0.9, 0.78, 0.8, (0.75, 0.77, 0.8)))
     white = (0.97, 0.97, 0.95)
-    for j, (by, goods) in enumerate(
+    for j, (by, bagged) in enumerate(
         ((-d * 0.2, ("#43a047", "#e53935")), (d * 0.2, ("#fdd835", "#1e88e5")))
     ):
         out.append(f.box(gx, by, 0.26, 0.17, 0.8, 1.1, white, faces={PZ: (0.3, 0.27, 0.24)}))
         out.append(
             f.box(gx, by, 0.28, 0.19, 1.08, 1.1, (0.88, 0.88, 0.86), faces={PZ: (0.3, 0.27, 0.24)})
         )
-        for k, c in enumerate(goods):
+        for k, good in enumerate(bagged):
             out.append(
-                f.box(gx - 0.06 + k * 0.12, by, 0.08, 0.08, 1.0, 1.19 - 0.04 * j, hex_color(c))
+                f.box(gx - 0.06 + k * 0.12, by, 0.08, 0.08, 1.0, 1.19 - 0.04 * j, hex_color(good))
             )
         for side in (-1, 1):  # a handle loop on each long rim, up from both ends
             y = by + side * 0.08
@@ -449,7 +459,9 @@ def draw_suitcase(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
 # --- small things on the floor ----------------------------------------------------------
 
 
-def _liquid(canvas: Canvas, center, w, d, yaw, seed, color, clear: bool) -> None:
+def _liquid(
+    canvas: Canvas, center: tuple[float, float], w, d, yaw, seed, color: RGB, clear: bool
+) -> None:
     """A pool: coloured (opaque) or clear (the floor shows through, only its sheen and rim)."""
     outline = blob(*center, w, d, yaw, seed, roughness=0.3)
     if clear:
@@ -841,7 +853,7 @@ def draw_napkin(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     middle, one corner lying out flat (local ``+x``), a thin hem line along its edges."""
     w, d = prop.size
     cloth = color_of(prop, "#fbfbf8")
-    c255 = tuple(int(c * 255) for c in cloth)
+    c255 = byte_color(cloth)
     rng = random.Random(prop.seed)
     # the flat cloth around the folds: an irregular square turned 45 degrees, one corner out
     corner = [
@@ -884,7 +896,7 @@ def draw_packet(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         cx, cy = rng.uniform(12, 28), rng.uniform(26, 42)
         dr.ellipse((cx - 4, cy - 3, cx + 4, cy + 3), fill=(235, 175, 50), outline=(190, 120, 30))
     for k in range(0, 60, 7):  # the foil's crinkles
-        dr.line((0, k, 40, k + 3), fill=shade(tuple(int(c * 255) for c in color), 0.8), width=1)
+        dr.line((0, k, 40, k + 3), fill=shade(byte_color(color), 0.8), width=1)
     tex = np.asarray(face)
     if prop.get("held", False):  # held up in a child's hands: raised, its face tilted up
         out.append(
@@ -893,7 +905,7 @@ def draw_packet(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
                 tilt_matrix(f.yaw, -55),
                 np.array([w / 2, 0.025, d * 0.42]),
                 color,
-                textures={PY: np.asarray(face.transpose(Image.FLIP_TOP_BOTTOM)), NY: tex},
+                textures={PY: np.asarray(face.transpose(Image.Transpose.FLIP_TOP_BOTTOM)), NY: tex},
             )
         )
         shadow(canvas, f, w + 0.04, d * 0.6, 110)
