@@ -19,6 +19,7 @@ from cors.sim.primitives import (
     PY,
     PZ,
     Box,
+    Color,
     hex_color,
     tilt_matrix,
 )
@@ -266,35 +267,7 @@ def _face(h: Frame, out: Out, z: float, s: float, skin, hair, mouth: str) -> Non
 def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s, colors) -> None:
     """Body, arms, head and what both hands hold, for a standing, walking or sitting person."""
     shirt, torso, skin, hair = colors
-    worn = bool(prop.get("coat", False))
-    sleeve = shirt
-    if worn:  # a long coat over the clothes: below the hips, a collar, the shirt at the neck
-        coat = hex_color(COATS[(prop.index * 3 + prop.seed) % len(COATS)])
-        low = b0 - (0.12 if seated else 0.42) * s
-        out.append(f.cyl(0, 0, 0.215 * s, 0.145 * s, low, b1, coat, top=coat))
-        out.append(f.box(0, 0.14 * s, 0.09 * s, 0.02 * s, b1 - 0.3 * s, b1 - 0.01 * s, shirt))
-        for side in (-1, 1):  # the lapels of the collar, standing up at the neck
-            out.append(
-                f.rod(
-                    (side * 0.05 * s, 0.13 * s, b1 - 0.28 * s),
-                    (side * 0.11 * s, 0.1 * s, b1 + 0.06 * s),
-                    0.05 * s,
-                    shade_c(coat, 0.75),
-                )
-            )
-        out.append(f.ell(0, 0, b1 - 0.02 * s, 0.25 * s, 0.145 * s, 0.085 * s, coat))
-        sleeve = coat
-    else:
-        coat_low = b0 - 0.3 if role == "doctor" and not seated else b0
-        out.append(f.cyl(0, 0, 0.19 * s, 0.12 * s, coat_low, b1, torso, top=torso))
-        out.append(f.ell(0, 0, b1 - 0.02 * s, 0.24 * s, 0.135 * s, 0.08 * s, shirt))
-        # The front of the clothes: a darker placket and the neck, so front and back differ.
-        out.append(
-            f.box(
-                0, 0.115 * s, 0.035 * s, 0.02 * s, b0 + 0.08 * s, b1 - 0.08 * s, shade_c(torso, 0.7)
-            )
-        )
-        out.append(f.ell(0, 0.06 * s, b1 + 0.03 * s, 0.055 * s, 0.05 * s, 0.04 * s, skin))
+    sleeve = _clothes(prop, f, out, role, seated, b0, b1, s, shirt, torso, skin)
     _uniform(f, out, role, b1, s)
     gesture = prop.get("gesture", "none")
     look = LOOK[prop.get("look", "ahead")]
@@ -329,29 +302,7 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
                 (side * 0.13 * s, 0.03 * s, head_z),
             )
         arms[-1] = ((-0.42 * s, 0.02 * s, b1 + 0.1 * s), (-0.14 * s, 0.0, head_z - 0.07 * s))
-        # The left palm flat against the side of the head, covering the ear, its fingers
-        # spread up over the hair: a broad thin hand, not a fist beside the head.
-        hx_, hz_ = -0.122 * s, head_z + 0.005 * s
-        out.append(f.ell(hx_, 0.01 * s, hz_, 0.02 * s, 0.07 * s, 0.08 * s, skin))
-        for k in (-1, 0, 1):  # the fingers spread up over the side of the head
-            out.append(
-                f.rod(
-                    (hx_, 0.01 * s + k * 0.035 * s, hz_ + 0.05 * s),
-                    (hx_ + 0.01 * s, 0.01 * s + k * 0.05 * s, hz_ + 0.12 * s),
-                    0.022 * s,
-                    skin,
-                )
-            )
-        # The phone's broad back turned partly to the front, so that it reads as a phone.
-        out.append(
-            Box(
-                f.p(0.13 * s, 0.06 * s, head_z - 0.01 * s),
-                tilt_matrix(f.yaw + 35, -20),
-                np.array([0.014, 0.045, 0.085]),
-                (0.04, 0.04, 0.05),
-                faces={PX: (0.25, 0.3, 0.38)},
-            )
-        )
+        _phone_call_hands(f, out, s, head_z, skin)
     elif holding == "menu":
         up = b1 + 0.12 * s
         for side in (-1, 1):
@@ -396,6 +347,65 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
     h = _turned(f, lean, back, look)
     _face(h, out, head_z, s, skin, hair, "open" if gesture in ("laughing", "talking") else "smile")
     _headwear(f, h, out, role, b1, head_z, s)
+
+
+def _clothes(
+    prop, f: Frame, out: Out, role, seated, b0, b1, s, shirt: Color, torso: Color, skin: Color
+) -> Color:
+    """The torso's clothes (a long coat when ``coat`` is set); returns the sleeves' colour."""
+    if prop.get("coat", False):
+        # A long coat over the clothes: below the hips, a collar, the shirt at the neck.
+        coat = hex_color(COATS[(prop.index * 3 + prop.seed) % len(COATS)])
+        low = b0 - (0.12 if seated else 0.42) * s
+        out.append(f.cyl(0, 0, 0.215 * s, 0.145 * s, low, b1, coat, top=coat))
+        out.append(f.box(0, 0.14 * s, 0.09 * s, 0.02 * s, b1 - 0.3 * s, b1 - 0.01 * s, shirt))
+        for side in (-1, 1):  # the lapels of the collar, standing up at the neck
+            out.append(
+                f.rod(
+                    (side * 0.05 * s, 0.13 * s, b1 - 0.28 * s),
+                    (side * 0.11 * s, 0.1 * s, b1 + 0.06 * s),
+                    0.05 * s,
+                    shade_c(coat, 0.75),
+                )
+            )
+        out.append(f.ell(0, 0, b1 - 0.02 * s, 0.25 * s, 0.145 * s, 0.085 * s, coat))
+        return coat
+    coat_low = b0 - 0.3 if role == "doctor" and not seated else b0
+    out.append(f.cyl(0, 0, 0.19 * s, 0.12 * s, coat_low, b1, torso, top=torso))
+    out.append(f.ell(0, 0, b1 - 0.02 * s, 0.24 * s, 0.135 * s, 0.08 * s, shirt))
+    # The front of the clothes: a darker placket and the neck, so front and back differ.
+    out.append(
+        f.box(0, 0.115 * s, 0.035 * s, 0.02 * s, b0 + 0.08 * s, b1 - 0.08 * s, shade_c(torso, 0.7))
+    )
+    out.append(f.ell(0, 0.06 * s, b1 + 0.03 * s, 0.055 * s, 0.05 * s, 0.04 * s, skin))
+    return shirt
+
+
+def _phone_call_hands(f: Frame, out: Out, s: float, head_z: float, skin: Color) -> None:
+    """A phone call's hands: the left palm over the left ear, the phone at the right ear."""
+    # The left palm flat against the side of the head, covering the ear, its fingers
+    # spread up over the hair: a broad thin hand, not a fist beside the head.
+    hx_, hz_ = -0.122 * s, head_z + 0.005 * s
+    out.append(f.ell(hx_, 0.01 * s, hz_, 0.02 * s, 0.07 * s, 0.08 * s, skin))
+    for k in (-1, 0, 1):  # the fingers spread up over the side of the head
+        out.append(
+            f.rod(
+                (hx_, 0.01 * s + k * 0.035 * s, hz_ + 0.05 * s),
+                (hx_ + 0.01 * s, 0.01 * s + k * 0.05 * s, hz_ + 0.12 * s),
+                0.022 * s,
+                skin,
+            )
+        )
+    # The phone's broad back turned partly to the front, so that it reads as a phone.
+    out.append(
+        Box(
+            f.p(0.13 * s, 0.06 * s, head_z - 0.01 * s),
+            tilt_matrix(f.yaw + 35, -20),
+            np.array([0.014, 0.045, 0.085]),
+            (0.04, 0.04, 0.05),
+            faces={PX: (0.25, 0.3, 0.38)},
+        )
+    )
 
 
 def _uniform(f: Frame, out: Out, role: str, b1: float, s: float) -> None:
