@@ -106,30 +106,7 @@ def _draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     s = 0.68 if role == "child" else 1.0
     hand_z = 0.8 * s
     if pose == "lying":
-        out.append(f.ell(0, -0.1, 0.12, 0.2, 0.42, 0.12, torso))
-        out.append(f.ell(0, 0.2, 0.13, 0.23, 0.14, 0.1, shirt))
-        out.append(f.ell(-0.1, -0.62, 0.08, 0.08, 0.3, 0.08, trousers))
-        out.append(f.ell(0.1, -0.62, 0.08, 0.08, 0.3, 0.08, trousers))
-        out.append(f.ell(-0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
-        out.append(f.ell(0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
-        # The head on the pillow, face up, drawn 1.25x so that a ceiling camera reads the eyes:
-        # shut, a dark curved lash line with a lid over it; open, a white eye and a dark iris.
-        out.append(f.ell(0, 0.47, 0.12, 0.125, 0.15, 0.12, skin))
-        out.append(f.ell(0, 0.56, 0.13, 0.15, 0.09, 0.1, hair))
-        out.append(f.ell(0, 0.4, 0.235, 0.02, 0.03, 0.02, shade_c(skin, 0.9)))  # the nose
-        out.append(f.ell(0, 0.34, 0.225, 0.035, 0.012, 0.008, MOUTH))
-        closed = prop.get("eyes", "open") == "closed"
-        for side in (-1, 1):
-            if closed:
-                out.append(f.ell(side * 0.052, 0.47, 0.225, 0.038, 0.02, 0.01, shade_c(skin, 0.85)))
-                out.append(
-                    f.ell(side * 0.052, 0.462, 0.232, 0.036, 0.007, 0.006, (0.15, 0.08, 0.06))
-                )
-            else:
-                out.append(f.ell(side * 0.052, 0.47, 0.226, 0.032, 0.02, 0.01, (0.97, 0.97, 0.97)))
-                out.append(f.ell(side * 0.052, 0.47, 0.233, 0.015, 0.015, 0.008, (0.1, 0.1, 0.1)))
-        shadow(canvas, f, 0.7, 1.9)
-        hand = (0.35, 0.3, 0.05)
+        hand = _lying(prop, f, out, canvas, shirt, torso, trousers, hair, skin)
     elif pose in ("crouching", "kneeling"):
         low = pose == "crouching"
         hip = (0.45 if low else 0.55) * s
@@ -196,6 +173,42 @@ def _draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     if role == "musician" and holding == "none" and pose in ("standing", "walking"):
         _guitar(f, out, canvas, hand_z + 0.2)
     _held(holding, f, out, canvas, hand, s)
+
+
+def _lying(
+    prop: Prop,
+    f: Frame,
+    out: Out,
+    canvas: Canvas,
+    shirt: Color,
+    torso: Color,
+    trousers: Color,
+    hair: Color,
+    skin: Color,
+) -> tuple[float, float, float]:
+    """A person lying on their back; returns where the right hand is."""
+    out.append(f.ell(0, -0.1, 0.12, 0.2, 0.42, 0.12, torso))
+    out.append(f.ell(0, 0.2, 0.13, 0.23, 0.14, 0.1, shirt))
+    out.append(f.ell(-0.1, -0.62, 0.08, 0.08, 0.3, 0.08, trousers))
+    out.append(f.ell(0.1, -0.62, 0.08, 0.08, 0.3, 0.08, trousers))
+    out.append(f.ell(-0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
+    out.append(f.ell(0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
+    # The head on the pillow, face up, drawn 1.25x so that a ceiling camera reads the eyes:
+    # shut, a dark curved lash line with a lid over it; open, a white eye and a dark iris.
+    out.append(f.ell(0, 0.47, 0.12, 0.125, 0.15, 0.12, skin))
+    out.append(f.ell(0, 0.56, 0.13, 0.15, 0.09, 0.1, hair))
+    out.append(f.ell(0, 0.4, 0.235, 0.02, 0.03, 0.02, shade_c(skin, 0.9)))  # the nose
+    out.append(f.ell(0, 0.34, 0.225, 0.035, 0.012, 0.008, MOUTH))
+    closed = prop.get("eyes", "open") == "closed"
+    for side in (-1, 1):
+        if closed:
+            out.append(f.ell(side * 0.052, 0.47, 0.225, 0.038, 0.02, 0.01, shade_c(skin, 0.85)))
+            out.append(f.ell(side * 0.052, 0.462, 0.232, 0.036, 0.007, 0.006, (0.15, 0.08, 0.06)))
+        else:
+            out.append(f.ell(side * 0.052, 0.47, 0.226, 0.032, 0.02, 0.01, (0.97, 0.97, 0.97)))
+            out.append(f.ell(side * 0.052, 0.47, 0.233, 0.015, 0.015, 0.008, (0.1, 0.1, 0.1)))
+    shadow(canvas, f, 0.7, 1.9)
+    return (0.35, 0.3, 0.05)  # the right hand
 
 
 def _chair(f: Frame, out: Out) -> None:
@@ -327,17 +340,7 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
         for side in (-1, 1):
             arms[side] = ((side * 0.26 * s, 0.2 * s, b1 - 0.33 * s), (side * 0.2 * s, 0.5 * s, 0.8))
     if -1 not in arms:
-        if gesture == "talking":  # the left hand raised, palm open, towards the listener
-            arms[-1] = ((-0.3 * s, 0.16 * s, b1 - 0.32 * s), (-0.2 * s, 0.4 * s, b1 - 0.06 * s))
-            palm[-1] = True
-        elif gesture == "laughing":  # a hand at the chest
-            arms[-1] = ((-0.32 * s, 0.14 * s, b1 - 0.35 * s), (-0.08 * s, 0.2 * s, b1 - 0.18 * s))
-            palm[-1] = True
-        elif gesture == "reading":  # a product held up in the left hand at reading distance
-            arms[-1] = ((-0.27 * s, 0.2 * s, b1 - 0.3 * s), (-0.1 * s, 0.36 * s, b1 - 0.04 * s))
-            _product(f, out, -0.08 * s, 0.4 * s, b1 + 0.02 * s, prop.seed)
-        elif gesture == "reaching":  # the left arm stretched forward and up, to a shelf
-            arms[-1] = ((-0.25 * s, 0.3 * s, b1 + 0.02 * s), (-0.22 * s, 0.6 * s, b1 + 0.2 * s))
+        _gesture_arm(f, out, gesture, arms, palm, b1, s, prop.seed)
     for side in (-1, 1):
         elbow, hand = arms.get(side, hang[side])
         _arm(f, out, sh[side], elbow, hand, sleeve, skin, s, palm[side])
@@ -406,6 +409,30 @@ def _phone_call_hands(f: Frame, out: Out, s: float, head_z: float, skin: Color) 
             faces={PX: (0.25, 0.3, 0.38)},
         )
     )
+
+
+def _gesture_arm(
+    f: Frame,
+    out: Out,
+    gesture: str,
+    arms: dict[int, tuple],
+    palm: dict[int, bool],
+    b1: float,
+    s: float,
+    seed: int,
+) -> None:
+    """The left arm of a ``gesture`` set in ``arms`` and ``palm`` (and a product read)."""
+    if gesture == "talking":  # the left hand raised, palm open, towards the listener
+        arms[-1] = ((-0.3 * s, 0.16 * s, b1 - 0.32 * s), (-0.2 * s, 0.4 * s, b1 - 0.06 * s))
+        palm[-1] = True
+    elif gesture == "laughing":  # a hand at the chest
+        arms[-1] = ((-0.32 * s, 0.14 * s, b1 - 0.35 * s), (-0.08 * s, 0.2 * s, b1 - 0.18 * s))
+        palm[-1] = True
+    elif gesture == "reading":  # a product held up in the left hand at reading distance
+        arms[-1] = ((-0.27 * s, 0.2 * s, b1 - 0.3 * s), (-0.1 * s, 0.36 * s, b1 - 0.04 * s))
+        _product(f, out, -0.08 * s, 0.4 * s, b1 + 0.02 * s, seed)
+    elif gesture == "reaching":  # the left arm stretched forward and up, to a shelf
+        arms[-1] = ((-0.25 * s, 0.3 * s, b1 + 0.02 * s), (-0.22 * s, 0.6 * s, b1 + 0.2 * s))
 
 
 def _uniform(f: Frame, out: Out, role: str, b1: float, s: float) -> None:
