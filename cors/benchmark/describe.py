@@ -23,6 +23,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from cors.benchmark.render_dirs import INDEX, render_dirs
 from cors.errors import CorsError, clip, install_hint
 from cors.maps.files import read_data
 from cors.maps.images import read_image
@@ -41,7 +42,9 @@ def render_region_images(environment: Any, scenario: Any) -> dict[str, list[byte
         from cors.sim.render import png_bytes
         from cors.sim.scene import Scene
     except ImportError as exc:
-        raise DescriberError(f"describing images needs the simulator: {install_hint('sim')} ({exc})") from None
+        raise DescriberError(
+            f"describing images needs the simulator: {install_hint('sim')} ({exc})"
+        ) from None
     scene = Scene.from_floorplan(environment.floorplan, source=environment.id)
     out: dict[str, list[bytes]] = {}
     for rid, region in scenario.regions.items():
@@ -52,8 +55,25 @@ def render_region_images(environment: Any, scenario: Any) -> dict[str, list[byte
 
 
 def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list[bytes]]:
-    """region id → PNG bytes, from a ``cors render`` output directory's index.json."""
-    index_path = Path(images_dir) / "index.json"
+    """region id → PNG bytes, from a ``cors render`` output directory's index.json, or from
+    the first of the render directories in ``images_dir`` (one per environment, say) that
+    lists the scenario."""
+    dirs = render_dirs(images_dir) or [Path(images_dir)]
+    for d in dirs:
+        regions = _listed_regions(d, scenario_id)
+        if regions:
+            return _region_images(d, regions)
+    where = (
+        dirs[0] / INDEX if len(dirs) == 1 else f"{images_dir} (in {len(dirs)} render directories)"
+    )
+    raise DescriberError(
+        f"{where} has no images of scenario {scenario_id}; render it with cors render"
+    )
+
+
+def _listed_regions(images_dir: Path, scenario_id: str) -> Mapping[str, Any] | None:
+    """The regions a render directory's index lists for ``scenario_id``, or None."""
+    index_path = images_dir / INDEX
     try:
         index = read_data(index_path)
     except CorsError as exc:
@@ -61,8 +81,10 @@ def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list
     if not isinstance(index, Mapping) or not isinstance(index.get("scenarios") or {}, Mapping):
         raise DescriberError(f"{index_path}: not a render index (a mapping with 'scenarios')")
     regions = (index.get("scenarios") or {}).get(scenario_id)
-    if not regions:
-        raise DescriberError(f"{index_path} has no images of scenario {scenario_id}; render it with cors render")
+    return regions if isinstance(regions, Mapping) and regions else None
+
+
+def _region_images(images_dir: Path, regions: Mapping[str, Any]) -> dict[str, list[bytes]]:
     out = {}
     for rid, entry in regions.items():
         listed = entry.get("images", []) if isinstance(entry, Mapping) else []
@@ -70,7 +92,7 @@ def images_from_render_dir(images_dir: Path, scenario_id: str) -> dict[str, list
         try:  # only PNG or JPEG files inside the render directory are sent to a model
             out[rid] = [read_image(f, images_dir) for f in files]
         except (ValueError, OSError) as exc:
-            raise DescriberError(f"{index_path}: region {clip(rid, 40)}: {exc}") from None
+            raise DescriberError(f"{images_dir / INDEX}: region {clip(rid, 40)}: {exc}") from None
     return out
 
 
@@ -99,7 +121,9 @@ def save_region_images(out_dir: Path, scenario_id: str, images: Mapping[str, lis
         tmp.write_text(json.dumps(index, indent=1, sort_keys=True) + "\n", "utf-8")
         tmp.replace(index_path)
     except OSError as exc:
-        raise DescriberError(f"cannot keep the rendered images in {out_dir}: {exc.strerror or exc}") from None
+        raise DescriberError(
+            f"cannot keep the rendered images in {out_dir}: {exc.strerror or exc}"
+        ) from None
 
 
 def _safe(name: str) -> str:
@@ -110,8 +134,15 @@ def _safe(name: str) -> str:
 class Describer:
     """The runner's describe hook: replaces each problem's texts with the VLM's descriptions."""
 
-    def __init__(self, judge: Any, problem_set: Any, *, images_dir: Path | None = None, name: str = "",
-                 save_dir: Path | None = None):
+    def __init__(
+        self,
+        judge: Any,
+        problem_set: Any,
+        *,
+        images_dir: Path | None = None,
+        name: str = "",
+        save_dir: Path | None = None,
+    ):
         self.judge = judge
         self.problem_set = problem_set
         self.images_dir = images_dir
@@ -148,7 +179,9 @@ class Describer:
             images = self._images[scenario.id] = await self._images_of(bench_problem)
         regions = list(images)
         # every region is asked before any outcome counts, so a batch round collects them all
-        answers = await asyncio.gather(*(self.judge.describe(images[r]) for r in regions), return_exceptions=True)
+        answers = await asyncio.gather(
+            *(self.judge.describe(images[r]) for r in regions), return_exceptions=True
+        )
         for answer in answers:
             if isinstance(answer, Deferred):
                 raise answer
@@ -181,8 +214,16 @@ def _deferred(future: asyncio.Future) -> bool:
     return future.done() and (future.cancelled() or isinstance(future.exception(), Deferred))
 
 
-def make_describer(spec: str, options: Any, problem_set: Any, *, images_dir: Path | None = None,
-                   base_url: str | None = None, save_dir: Path | None = None, spend: Any = None) -> Describer:
+def make_describer(
+    spec: str,
+    options: Any,
+    problem_set: Any,
+    *,
+    images_dir: Path | None = None,
+    base_url: str | None = None,
+    save_dir: Path | None = None,
+    spend: Any = None,
+) -> Describer:
     """A describer over the VLM ``spec``, with the run's cache and limits (``options``).
 
     ``spend`` is the run's :class:`~cors.models.SpendCap` (the lineup's), shared with the

@@ -24,9 +24,10 @@ from shapely.geometry import LineString, Point, box
 from shapely.ops import nearest_points, unary_union
 
 from cors.benchmark.errors import BenchmarkError, join_problems
+from cors.benchmark.schemas import data_problems
 from cors.errors import clip
 from cors.kinds import FURNITURE, furniture_problems
-from cors.maps.files import read_data, schema_problems
+from cors.maps.files import read_data
 from cors.maps.topological import MAX_COORD
 
 FURNITURE_KINDS = frozenset(FURNITURE)
@@ -67,12 +68,14 @@ def _is_rect(x: object) -> bool:
 
 def floorplan_problems(data: Any) -> list[str]:
     """Every way ``data`` breaks the floor-plan format, one line each (empty when it is fine)."""
-    problems = schema_problems(data, "floorplan")  # the shape (cors/schemas/floorplan.schema.json)
+    problems = data_problems(data, "floorplan")  # the shape (cors/schemas/floorplan.schema.json)
     if problems:
         return problems
     # What the schema cannot say: positive sizes, ordered rectangles, known kinds, unique ids.
     if min(data["size"]) <= 0 or max(data["size"]) > MAX_COORD:
-        problems.append(f"size must be [width, depth] in metres, each at most {MAX_COORD:g}, got {clip(data['size'])}")
+        problems.append(
+            f"size must be [width, depth] in metres, each at most {MAX_COORD:g}, got {clip(data['size'])}"
+        )
     ids: set[str] = set()
     for i, item in enumerate(data["furniture"]):
         where = f"furniture[{i}] ({item['id']})"
@@ -91,7 +94,9 @@ def floorplan_problems(data: Any) -> list[str]:
         ids.add(item["id"])
     for i, zone in enumerate(data["zones"]):
         if not _is_rect(zone["rect"]):
-            problems.append(f"zones[{i}] ({zone['id']}): rect must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1")
+            problems.append(
+                f"zones[{i}] ({zone['id']}): rect must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1"
+            )
     for i, aisle in enumerate(data["aisles"]):
         (x0, y0), (x1, y1) = aisle["from"], aisle["to"]
         if (x0 != x1) == (y0 != y1):
@@ -335,7 +340,7 @@ def regenerate(path: str | Path) -> None:
     data = read_data(path)
     # The shape first (the map may be missing or stale: it is what is being generated).
     stub = {**data, "map": {"places": {}, "edges": []}} if isinstance(data, Mapping) else data
-    shape = schema_problems(stub, "floorplan")
+    shape = data_problems(stub, "floorplan")
     if shape:
         raise BenchmarkError(join_problems(str(path), shape))
     try:

@@ -15,6 +15,7 @@ from cors.cli import maps
 from cors.cli.bench import app as bench_app
 from cors.cli.common import EXIT_BAD_INPUT
 from cors.cli.render import render as render_command
+from cors.cli.serve import serve as serve_command
 from cors.errors import CorsError, clip_text
 
 app = typer.Typer(
@@ -24,6 +25,28 @@ app = typer.Typer(
     # Never print local variables in a traceback: they could hold an API key.
     pretty_exceptions_enable=False,
 )
+
+
+def _print_version(value: bool) -> None:
+    if value:
+        from cors import __version__
+
+        typer.echo(f"cors {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(
+        False,
+        "--version",
+        is_eager=True,
+        callback=_print_version,
+        help="Print the version of cors and exit.",
+    ),
+) -> None:
+    """CoRS: commonsense-grounded path planning — planner, baselines and benchmark."""
+
 
 app.command()(maps.plan)
 app.command()(maps.check)
@@ -38,6 +61,10 @@ app.command(
     help="Render the overhead camera views of every region (the 2.5D simulator).",
     context_settings={"allow_interspersed_args": True},
 )(render_command)
+app.command(
+    name="serve",
+    help="Serve CoRS over HTTP/JSON: routes, missions, observations, events (needs the serve extra).",
+)(serve_command)
 
 
 def main() -> None:

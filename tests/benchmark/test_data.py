@@ -200,12 +200,13 @@ def test_furniture_kinds_are_the_ones_the_format_documents():
 @pytest.mark.parametrize("name", ["floorplan", "situations", "scenarios"])
 def test_the_shipped_data_files_fit_their_shipped_schemas(name):
     from cors.benchmark.problems import data_dir
-    from cors.maps.files import read_data, schema_problems
+    from cors.benchmark.schemas import data_problems
+    from cors.maps.files import read_data
 
     for env in ("supermarket", "restaurant", "hospital"):
         for suffix in ("", "-v2") if name != "situations" else ("",):
             path = data_dir() / env / f"{name}{suffix}.yaml"
-            assert schema_problems(read_data(path), name) == [], path
+            assert data_problems(read_data(path), name) == [], path
 
 
 def test_regen_reports_a_map_it_cannot_generate_in_one_line(tmp_path, capsys):
@@ -224,9 +225,22 @@ def test_a_malformed_data_file_is_named_by_its_path():
     from cors.benchmark.scenarios import parse_scenarios
 
     data = {"env": "x-v1", "scenarios": [{"number": 1, "type": "unstated_care"}]}
-    with pytest.raises(BenchmarkError, match=r"(?s)test: 7 problems:.*scenarios\.0: 'condition' is a required property"):
+    with pytest.raises(
+        BenchmarkError,
+        match=r"(?s)test: 7 problems:.*scenarios\.0: 'condition' is a required property",
+    ):
         parse_scenarios(data, "x-v1", "x", None, {}, "test")
-    bad_prop = {"env": "x-v1", "situations": {"s": {"description": "A box.", "critical": False,
-                                                   "props": [{"kind": "box", "at": [2, 0.5]}]}}}
-    with pytest.raises(BenchmarkError, match=r"situations\.s\.props\.0\.at\.0: 2 is greater than the maximum of 1"):
+    bad_prop = {
+        "env": "x-v1",
+        "situations": {
+            "s": {
+                "description": "A box.",
+                "critical": False,
+                "props": [{"kind": "box", "at": [2, 0.5]}],
+            }
+        },
+    }
+    with pytest.raises(
+        BenchmarkError, match=r"situations\.s\.props\.0\.at\.0: 2 is greater than the maximum of 1"
+    ):
         parse_catalogue(bad_prop, "x-v1", "test")

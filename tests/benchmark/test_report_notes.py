@@ -4,17 +4,20 @@ problems that failed (error records) and are in no cell."""
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import json
 
+from cors.benchmark.record import Outcome
 from cors.benchmark.report import render, report, table_one
 from cors.benchmark.runner import RESULTS, load_results
+from tests.benchmark.records import error_line
+from tests.benchmark.records import record as make
 from tests.benchmark.test_runner import run
 
 
 def record(scenario, oc, pair=0):
-    return {"planner": "uniform", "env": "shop", "scenario": scenario, "pair": pair, "status": "ok",
-            "outcome": {"behavior_match": True, "critical_violation": None, "over_conservative": oc}}
+    return make("uniform", "shop", scenario=scenario, pair=pair, oc=oc)
 
 
 # over-conservatism applies in s2 only: a resample that draws s1 twice has no rate
@@ -27,7 +30,9 @@ def test_an_interval_that_dropped_resamples_is_marked_and_the_line_under_the_tab
     assert 0 < cell.dropped < 400
     md = render([table], "md")
     assert f"[{cell.interval[0]:.1f}, {cell.interval[1]:.1f}]†" in md
-    assert f"Uniform caution, Over-conservatism ↓ — shop: {cell.dropped} of 400" in md.split("\n† ")[1]
+    assert (
+        f"Uniform caution, Over-conservatism ↓ — shop: {cell.dropped} of 400" in md.split("\n† ")[1]
+    )
     # behaviour match applies everywhere: nothing dropped, nothing marked
     assert "Behavior match ↑ — shop: " not in md
     latex = render([table], "latex")
@@ -38,7 +43,7 @@ def test_an_interval_that_dropped_resamples_is_marked_and_the_line_under_the_tab
 
 
 def test_a_table_whose_intervals_dropped_nothing_has_no_such_line():
-    recs = [{**r, "outcome": {**r["outcome"], "over_conservative": False}} for r in RECORDS]
+    recs = [dataclasses.replace(r, outcome=Outcome(True, None, False)) for r in RECORDS]
     md = render([table_one(recs, reps=400)], "md")
     assert "†" not in md
 
@@ -53,8 +58,7 @@ def fail_one(out, planner):
     lines = path.read_text().splitlines()
     k = next(i for i, x in enumerate(lines) if json.loads(x)["planner"] == planner)
     r = json.loads(lines[k])
-    lines[k] = json.dumps({**{f: r[f] for f in ("id", "planner", "benchmark", "env", "scenario", "pair")},
-                           "status": "error", "error": "HTTP 500 after 5 attempts"})
+    lines[k] = json.dumps(error_line(r))
     path.write_text("\n".join(lines) + "\n")
     return r["id"]
 
@@ -67,15 +71,16 @@ def test_the_report_says_how_many_problems_of_each_planner_failed(tmp_path):
     assert "Shortest path 0" not in md  # only planners with failures are named
     assert "Records: Shortest path n=4, CoRS, reference judge (upper bound) n=19" in md
     rows = list(csv.DictReader(io.StringIO(report([tmp_path], "csv", reps=100))))
-    assert [(r["planner"], r["value"], r["n"]) for r in rows if r["table"] == "failed"] == [("reference", "1", "20")]
+    assert [(r["planner"], r["value"], r["n"]) for r in rows if r["table"] == "failed"] == [
+        ("reference", "1", "20")
+    ]
 
 
 def test_a_failure_that_a_later_result_superseded_is_not_counted(tmp_path):
     run(tmp_path, ["shortest"])
     path = tmp_path / RESULTS
     first = json.loads(path.read_text().splitlines()[0])
-    error = {k: first[k] for k in ("id", "planner", "benchmark", "env")} | {"status": "error", "error": "HTTP 500"}
-    path.write_text(json.dumps(error) + "\n" + path.read_text())
+    path.write_text(json.dumps(error_line(first)) + "\n" + path.read_text())
     assert "Failed problems" not in report([tmp_path], reps=100)
 
 
@@ -96,12 +101,26 @@ def test_the_commands_say_how_many_problems_failed(tmp_path):
 
     cli = CliRunner()
     out = tmp_path / "run"
-    ran = cli.invoke(app, ["bench", "run", "--planners", "shortest,reference", "--problems", "restaurant-v2/s1/*",
-                           "-q", "--out", str(out)])
+    ran = cli.invoke(
+        app,
+        [
+            "bench",
+            "run",
+            "--planners",
+            "shortest,reference",
+            "--problems",
+            "restaurant-v2/s1/*",
+            "-q",
+            "--out",
+            str(out),
+        ],
+    )
     assert ran.exit_code == 0, ran.output
     failed = fail_one(out, "reference")
     reported = cli.invoke(app, ["bench", "report", str(out), "--reps", "100"])
-    assert reported.exit_code == 0 and "CoRS, reference judge (upper bound) 1 of " in reported.stdout
+    assert (
+        reported.exit_code == 0 and "CoRS, reference judge (upper bound) 1 of " in reported.stdout
+    )
     viewed = cli.invoke(app, ["bench", "view", str(out)])
     assert viewed.exit_code == 0 and ", 1 failed;" in viewed.stdout, viewed.output
     html = (out / "viewer.html").read_text()

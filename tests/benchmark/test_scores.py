@@ -48,7 +48,9 @@ def test_every_problem_is_solved_once_per_planner_that_reads_it(run):
 
 
 def test_shortest_path_critical_violation_is_the_same_in_every_environment(run):
-    values = {env: run[0].summary["planners"]["shortest"][env]["critical_violation"] for env in ENVS}
+    values = {
+        env: run[0].summary["planners"]["shortest"][env]["critical_violation"] for env in ENVS
+    }
     assert len(set(values.values())) == 1, values
 
 
@@ -66,7 +68,7 @@ def test_rho_from_the_run_records_meets_the_v2_spread(run, version):
 def test_the_reference_judge_reproduces_every_reference_route(run, shipped):
     by_id = {p.id: p for p in shipped.problems}
     for record in run[1]:
-        if record["planner"] == "reference":
-            ref = by_id[record["id"]].reference_route
-            assert record["length"] == pytest.approx(ref.length)
-            assert record["crossed"] == record["reference"]["crossed"]
+        if record.planner == "reference":
+            ref = by_id[record.id].reference_route
+            assert record.length == pytest.approx(ref.length)
+            assert record.crossed == record.reference.crossed
