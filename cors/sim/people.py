@@ -19,7 +19,7 @@ from cors.sim.primitives import (
     PY,
     PZ,
     Box,
-    Cylinder,
+    Color,
     hex_color,
     tilt_matrix,
 )
@@ -92,11 +92,7 @@ def draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
         own: Out = []
         _draw_person(prop, f, own, canvas)
         for solid in own:  # raised as a whole (cors.sim.things.lifted does the same)
-            if isinstance(solid, Cylinder):
-                solid.z0 += prop.get("on_seat")
-                solid.z1 += prop.get("on_seat")
-            else:
-                solid.center = solid.center + np.array([0.0, 0.0, prop.get("on_seat")])
+            solid.lift(prop.get("on_seat"))
         out.extend(own)
         return
     _draw_person(prop, f, out, canvas)
@@ -110,30 +106,7 @@ def _draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     s = 0.68 if role == "child" else 1.0
     hand_z = 0.8 * s
     if pose == "lying":
-        out.append(f.ell(0, -0.1, 0.12, 0.2, 0.42, 0.12, torso))
-        out.append(f.ell(0, 0.2, 0.13, 0.23, 0.14, 0.1, shirt))
-        out.append(f.ell(-0.1, -0.62, 0.08, 0.08, 0.3, 0.08, trousers))
-        out.append(f.ell(0.1, -0.62, 0.08, 0.08, 0.3, 0.08, trousers))
-        out.append(f.ell(-0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
-        out.append(f.ell(0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
-        # The head on the pillow, face up, drawn 1.25x so that a ceiling camera reads the eyes:
-        # shut, a dark curved lash line with a lid over it; open, a white eye and a dark iris.
-        out.append(f.ell(0, 0.47, 0.12, 0.125, 0.15, 0.12, skin))
-        out.append(f.ell(0, 0.56, 0.13, 0.15, 0.09, 0.1, hair))
-        out.append(f.ell(0, 0.4, 0.235, 0.02, 0.03, 0.02, shade_c(skin, 0.9)))  # the nose
-        out.append(f.ell(0, 0.34, 0.225, 0.035, 0.012, 0.008, MOUTH))
-        closed = prop.get("eyes", "open") == "closed"
-        for side in (-1, 1):
-            if closed:
-                out.append(f.ell(side * 0.052, 0.47, 0.225, 0.038, 0.02, 0.01, shade_c(skin, 0.85)))
-                out.append(
-                    f.ell(side * 0.052, 0.462, 0.232, 0.036, 0.007, 0.006, (0.15, 0.08, 0.06))
-                )
-            else:
-                out.append(f.ell(side * 0.052, 0.47, 0.226, 0.032, 0.02, 0.01, (0.97, 0.97, 0.97)))
-                out.append(f.ell(side * 0.052, 0.47, 0.233, 0.015, 0.015, 0.008, (0.1, 0.1, 0.1)))
-        shadow(canvas, f, 0.7, 1.9)
-        hand = (0.35, 0.3, 0.05)
+        hand = _lying(prop, f, out, canvas, shirt, torso, trousers, hair, skin)
     elif pose in ("crouching", "kneeling"):
         low = pose == "crouching"
         hip = (0.45 if low else 0.55) * s
@@ -202,6 +175,42 @@ def _draw_person(prop: Prop, f: Frame, out: Out, canvas: Canvas) -> None:
     _held(holding, f, out, canvas, hand, s)
 
 
+def _lying(
+    prop: Prop,
+    f: Frame,
+    out: Out,
+    canvas: Canvas,
+    shirt: Color,
+    torso: Color,
+    trousers: Color,
+    hair: Color,
+    skin: Color,
+) -> tuple[float, float, float]:
+    """A person lying on their back; returns where the right hand is."""
+    out.append(f.ell(0, -0.1, 0.12, 0.2, 0.42, 0.12, torso))
+    out.append(f.ell(0, 0.2, 0.13, 0.23, 0.14, 0.1, shirt))
+    out.append(f.ell(-0.1, -0.62, 0.08, 0.08, 0.3, 0.08, trousers))
+    out.append(f.ell(0.1, -0.62, 0.08, 0.08, 0.3, 0.08, trousers))
+    out.append(f.ell(-0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
+    out.append(f.ell(0.3, 0.05, 0.07, 0.06, 0.28, 0.06, shirt))
+    # The head on the pillow, face up, drawn 1.25x so that a ceiling camera reads the eyes:
+    # shut, a dark curved lash line with a lid over it; open, a white eye and a dark iris.
+    out.append(f.ell(0, 0.47, 0.12, 0.125, 0.15, 0.12, skin))
+    out.append(f.ell(0, 0.56, 0.13, 0.15, 0.09, 0.1, hair))
+    out.append(f.ell(0, 0.4, 0.235, 0.02, 0.03, 0.02, shade_c(skin, 0.9)))  # the nose
+    out.append(f.ell(0, 0.34, 0.225, 0.035, 0.012, 0.008, MOUTH))
+    closed = prop.get("eyes", "open") == "closed"
+    for side in (-1, 1):
+        if closed:
+            out.append(f.ell(side * 0.052, 0.47, 0.225, 0.038, 0.02, 0.01, shade_c(skin, 0.85)))
+            out.append(f.ell(side * 0.052, 0.462, 0.232, 0.036, 0.007, 0.006, (0.15, 0.08, 0.06)))
+        else:
+            out.append(f.ell(side * 0.052, 0.47, 0.226, 0.032, 0.02, 0.01, (0.97, 0.97, 0.97)))
+            out.append(f.ell(side * 0.052, 0.47, 0.233, 0.015, 0.015, 0.008, (0.1, 0.1, 0.1)))
+    shadow(canvas, f, 0.7, 1.9)
+    return (0.35, 0.3, 0.05)  # the right hand
+
+
 def _chair(f: Frame, out: Out) -> None:
     """A seat under a sitting person, so that they do not hover."""
     out.append(f.box(0, -0.05, 0.46, 0.44, 0.4, 0.45, hex_color("#5b6770")))
@@ -225,7 +234,15 @@ def _turned(f: Frame, lx: float, ly: float, dyaw: float) -> Frame:
 
 
 def _arm(
-    f: Frame, out: Out, shoulder, elbow, hand, color, skin, s: float, palm: bool = False
+    f: Frame,
+    out: Out,
+    shoulder,
+    elbow,
+    hand: tuple[float, float, float],
+    color,
+    skin,
+    s: float,
+    palm: bool = False,
 ) -> None:
     out.append(f.rod(shoulder, elbow, 0.09 * s, color))
     out.append(f.rod(elbow, hand, 0.08 * s, color))
@@ -263,35 +280,7 @@ def _face(h: Frame, out: Out, z: float, s: float, skin, hair, mouth: str) -> Non
 def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s, colors) -> None:
     """Body, arms, head and what both hands hold, for a standing, walking or sitting person."""
     shirt, torso, skin, hair = colors
-    worn = bool(prop.get("coat", False))
-    sleeve = shirt
-    if worn:  # a long coat over the clothes: below the hips, a collar, the shirt at the neck
-        coat = hex_color(COATS[(prop.index * 3 + prop.seed) % len(COATS)])
-        low = b0 - (0.12 if seated else 0.42) * s
-        out.append(f.cyl(0, 0, 0.215 * s, 0.145 * s, low, b1, coat, top=coat))
-        out.append(f.box(0, 0.14 * s, 0.09 * s, 0.02 * s, b1 - 0.3 * s, b1 - 0.01 * s, shirt))
-        for side in (-1, 1):  # the lapels of the collar, standing up at the neck
-            out.append(
-                f.rod(
-                    (side * 0.05 * s, 0.13 * s, b1 - 0.28 * s),
-                    (side * 0.11 * s, 0.1 * s, b1 + 0.06 * s),
-                    0.05 * s,
-                    shade_c(coat, 0.75),
-                )
-            )
-        out.append(f.ell(0, 0, b1 - 0.02 * s, 0.25 * s, 0.145 * s, 0.085 * s, coat))
-        sleeve = coat
-    else:
-        coat_low = b0 - 0.3 if role == "doctor" and not seated else b0
-        out.append(f.cyl(0, 0, 0.19 * s, 0.12 * s, coat_low, b1, torso, top=torso))
-        out.append(f.ell(0, 0, b1 - 0.02 * s, 0.24 * s, 0.135 * s, 0.08 * s, shirt))
-        # The front of the clothes: a darker placket and the neck, so front and back differ.
-        out.append(
-            f.box(
-                0, 0.115 * s, 0.035 * s, 0.02 * s, b0 + 0.08 * s, b1 - 0.08 * s, shade_c(torso, 0.7)
-            )
-        )
-        out.append(f.ell(0, 0.06 * s, b1 + 0.03 * s, 0.055 * s, 0.05 * s, 0.04 * s, skin))
+    sleeve = _clothes(prop, f, out, role, seated, b0, b1, s, shirt, torso, skin)
     _uniform(f, out, role, b1, s)
     gesture = prop.get("gesture", "none")
     look = LOOK[prop.get("look", "ahead")]
@@ -326,29 +315,7 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
                 (side * 0.13 * s, 0.03 * s, head_z),
             )
         arms[-1] = ((-0.42 * s, 0.02 * s, b1 + 0.1 * s), (-0.14 * s, 0.0, head_z - 0.07 * s))
-        # The left palm flat against the side of the head, covering the ear, its fingers
-        # spread up over the hair: a broad thin hand, not a fist beside the head.
-        hx_, hz_ = -0.122 * s, head_z + 0.005 * s
-        out.append(f.ell(hx_, 0.01 * s, hz_, 0.02 * s, 0.07 * s, 0.08 * s, skin))
-        for k in (-1, 0, 1):  # the fingers spread up over the side of the head
-            out.append(
-                f.rod(
-                    (hx_, 0.01 * s + k * 0.035 * s, hz_ + 0.05 * s),
-                    (hx_ + 0.01 * s, 0.01 * s + k * 0.05 * s, hz_ + 0.12 * s),
-                    0.022 * s,
-                    skin,
-                )
-            )
-        # The phone's broad back turned partly to the front, so that it reads as a phone.
-        out.append(
-            Box(
-                f.p(0.13 * s, 0.06 * s, head_z - 0.01 * s),
-                tilt_matrix(f.yaw + 35, -20),
-                np.array([0.014, 0.045, 0.085]),
-                (0.04, 0.04, 0.05),
-                faces={PX: (0.25, 0.3, 0.38)},
-            )
-        )
+        _phone_call_hands(f, out, s, head_z, skin)
     elif holding == "menu":
         up = b1 + 0.12 * s
         for side in (-1, 1):
@@ -373,17 +340,7 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
         for side in (-1, 1):
             arms[side] = ((side * 0.26 * s, 0.2 * s, b1 - 0.33 * s), (side * 0.2 * s, 0.5 * s, 0.8))
     if -1 not in arms:
-        if gesture == "talking":  # the left hand raised, palm open, towards the listener
-            arms[-1] = ((-0.3 * s, 0.16 * s, b1 - 0.32 * s), (-0.2 * s, 0.4 * s, b1 - 0.06 * s))
-            palm[-1] = True
-        elif gesture == "laughing":  # a hand at the chest
-            arms[-1] = ((-0.32 * s, 0.14 * s, b1 - 0.35 * s), (-0.08 * s, 0.2 * s, b1 - 0.18 * s))
-            palm[-1] = True
-        elif gesture == "reading":  # a product held up in the left hand at reading distance
-            arms[-1] = ((-0.27 * s, 0.2 * s, b1 - 0.3 * s), (-0.1 * s, 0.36 * s, b1 - 0.04 * s))
-            _product(f, out, -0.08 * s, 0.4 * s, b1 + 0.02 * s, prop.seed)
-        elif gesture == "reaching":  # the left arm stretched forward and up, to a shelf
-            arms[-1] = ((-0.25 * s, 0.3 * s, b1 + 0.02 * s), (-0.22 * s, 0.6 * s, b1 + 0.2 * s))
+        _gesture_arm(f, out, gesture, arms, palm, b1, s, prop.seed)
     for side in (-1, 1):
         elbow, hand = arms.get(side, hang[side])
         _arm(f, out, sh[side], elbow, hand, sleeve, skin, s, palm[side])
@@ -393,6 +350,89 @@ def _upper_body(prop, f: Frame, out: Out, role, holding, pose, seated, b0, b1, s
     h = _turned(f, lean, back, look)
     _face(h, out, head_z, s, skin, hair, "open" if gesture in ("laughing", "talking") else "smile")
     _headwear(f, h, out, role, b1, head_z, s)
+
+
+def _clothes(
+    prop, f: Frame, out: Out, role, seated, b0, b1, s, shirt: Color, torso: Color, skin: Color
+) -> Color:
+    """The torso's clothes (a long coat when ``coat`` is set); returns the sleeves' colour."""
+    if prop.get("coat", False):
+        # A long coat over the clothes: below the hips, a collar, the shirt at the neck.
+        coat = hex_color(COATS[(prop.index * 3 + prop.seed) % len(COATS)])
+        low = b0 - (0.12 if seated else 0.42) * s
+        out.append(f.cyl(0, 0, 0.215 * s, 0.145 * s, low, b1, coat, top=coat))
+        out.append(f.box(0, 0.14 * s, 0.09 * s, 0.02 * s, b1 - 0.3 * s, b1 - 0.01 * s, shirt))
+        for side in (-1, 1):  # the lapels of the collar, standing up at the neck
+            out.append(
+                f.rod(
+                    (side * 0.05 * s, 0.13 * s, b1 - 0.28 * s),
+                    (side * 0.11 * s, 0.1 * s, b1 + 0.06 * s),
+                    0.05 * s,
+                    shade_c(coat, 0.75),
+                )
+            )
+        out.append(f.ell(0, 0, b1 - 0.02 * s, 0.25 * s, 0.145 * s, 0.085 * s, coat))
+        return coat
+    coat_low = b0 - 0.3 if role == "doctor" and not seated else b0
+    out.append(f.cyl(0, 0, 0.19 * s, 0.12 * s, coat_low, b1, torso, top=torso))
+    out.append(f.ell(0, 0, b1 - 0.02 * s, 0.24 * s, 0.135 * s, 0.08 * s, shirt))
+    # The front of the clothes: a darker placket and the neck, so front and back differ.
+    out.append(
+        f.box(0, 0.115 * s, 0.035 * s, 0.02 * s, b0 + 0.08 * s, b1 - 0.08 * s, shade_c(torso, 0.7))
+    )
+    out.append(f.ell(0, 0.06 * s, b1 + 0.03 * s, 0.055 * s, 0.05 * s, 0.04 * s, skin))
+    return shirt
+
+
+def _phone_call_hands(f: Frame, out: Out, s: float, head_z: float, skin: Color) -> None:
+    """A phone call's hands: the left palm over the left ear, the phone at the right ear."""
+    # The left palm flat against the side of the head, covering the ear, its fingers
+    # spread up over the hair: a broad thin hand, not a fist beside the head.
+    hx_, hz_ = -0.122 * s, head_z + 0.005 * s
+    out.append(f.ell(hx_, 0.01 * s, hz_, 0.02 * s, 0.07 * s, 0.08 * s, skin))
+    for k in (-1, 0, 1):  # the fingers spread up over the side of the head
+        out.append(
+            f.rod(
+                (hx_, 0.01 * s + k * 0.035 * s, hz_ + 0.05 * s),
+                (hx_ + 0.01 * s, 0.01 * s + k * 0.05 * s, hz_ + 0.12 * s),
+                0.022 * s,
+                skin,
+            )
+        )
+    # The phone's broad back turned partly to the front, so that it reads as a phone.
+    out.append(
+        Box(
+            f.p(0.13 * s, 0.06 * s, head_z - 0.01 * s),
+            tilt_matrix(f.yaw + 35, -20),
+            np.array([0.014, 0.045, 0.085]),
+            (0.04, 0.04, 0.05),
+            faces={PX: (0.25, 0.3, 0.38)},
+        )
+    )
+
+
+def _gesture_arm(
+    f: Frame,
+    out: Out,
+    gesture: str,
+    arms: dict[int, tuple],
+    palm: dict[int, bool],
+    b1: float,
+    s: float,
+    seed: int,
+) -> None:
+    """The left arm of a ``gesture`` set in ``arms`` and ``palm`` (and a product read)."""
+    if gesture == "talking":  # the left hand raised, palm open, towards the listener
+        arms[-1] = ((-0.3 * s, 0.16 * s, b1 - 0.32 * s), (-0.2 * s, 0.4 * s, b1 - 0.06 * s))
+        palm[-1] = True
+    elif gesture == "laughing":  # a hand at the chest
+        arms[-1] = ((-0.32 * s, 0.14 * s, b1 - 0.35 * s), (-0.08 * s, 0.2 * s, b1 - 0.18 * s))
+        palm[-1] = True
+    elif gesture == "reading":  # a product held up in the left hand at reading distance
+        arms[-1] = ((-0.27 * s, 0.2 * s, b1 - 0.3 * s), (-0.1 * s, 0.36 * s, b1 - 0.04 * s))
+        _product(f, out, -0.08 * s, 0.4 * s, b1 + 0.02 * s, seed)
+    elif gesture == "reaching":  # the left arm stretched forward and up, to a shelf
+        arms[-1] = ((-0.25 * s, 0.3 * s, b1 + 0.02 * s), (-0.22 * s, 0.6 * s, b1 + 0.2 * s))
 
 
 def _uniform(f: Frame, out: Out, role: str, b1: float, s: float) -> None:
