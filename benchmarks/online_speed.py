@@ -174,7 +174,7 @@ def replan_figures(places: int, seed: int, pairs: int = 10) -> list[dict]:
                 "places": side * side,
                 "ranking": name,
                 "goal_distances_ms": round(1000 * once, 1),
-            "first_route_ms": round(1000 * first, 1),
+                "first_route_ms": round(1000 * first, 1),
                 "route_p50_ms": round(1000 * statistics.median(times), 1),
                 "route_max_ms": round(1000 * max(times), 1),
             }
