@@ -35,7 +35,7 @@ from tests.conftest import EXAMPLES, ROOT
 
 README = ROOT / "README.md"
 FENCE = re.compile(r"^```(\w*)\n(.*?)^```", re.M | re.S)
-SETUP = ("pip", "export", "python")  # installing and key setup: the user's, not the test's
+SETUP = ("pip", "export", "python", "ruff", "mypy")  # setup and lint: .ci/run lints itself
 
 
 def blocks(text: str) -> list[tuple[str, str]]:
