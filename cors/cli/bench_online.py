@@ -71,4 +71,48 @@ def run_online_track(
     typer.echo(f"wrote {out / RESULTS} ({len(records)} records) and {out / TABLE}")
 
 
-__all__ = ["RESULTS", "TABLE", "run_online_track"]
+def online_report(dirs: Sequence[Path]) -> str | None:
+    """The online track's Table I over the records of ``dirs``, if every one is an online
+    run directory (it holds ``online-results.jsonl`` and no ``results.jsonl``); else None."""
+    from cors.benchmark.online import table, table_markdown
+
+    if not dirs or not all(
+        (d / RESULTS).is_file() and not (d / "results.jsonl").exists() for d in dirs
+    ):
+        return None
+    records = []
+    for d in dirs:
+        for n, line in enumerate((d / RESULTS).read_text(encoding="utf-8").splitlines(), 1):
+            if not line.strip():
+                continue
+            try:
+                rec = json.loads(line)
+            except json.JSONDecodeError as exc:
+                fail_line(f"{d / RESULTS}: line {n} is not JSON ({exc.msg})")
+            missing = _missing(rec)
+            if missing:
+                fail_line(
+                    f"{d / RESULTS}: line {n} is not an online-track record "
+                    f"(no {missing}); run 'cors bench run --track online' again"
+                )
+            records.append(rec)
+    return table_markdown(table(records))
+
+
+RECORD_KEYS = ("row", "label", "outcome", "questions_update", "calls_update", "update_seconds")
+OUTCOME_KEYS = ("behavior_match", "critical_violation", "over_conservatism")
+
+
+def _missing(rec: Any) -> str | None:
+    """The first key an online-track record lacks, or None."""
+    if not isinstance(rec, dict):
+        return "object"
+    for key in RECORD_KEYS:
+        if key not in rec:
+            return repr(key)
+    if not isinstance(rec["outcome"], dict):
+        return "'outcome' object"
+    return next((f"'outcome.{k}'" for k in OUTCOME_KEYS if k not in rec["outcome"]), None)
+
+
+__all__ = ["RESULTS", "TABLE", "online_report", "run_online_track"]

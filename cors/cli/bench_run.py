@@ -571,6 +571,12 @@ Table II.
 
     if fmt not in FORMATS:
         fail_line(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
+    from cors.cli.bench_online import online_report
+
+    online = online_report(dirs)
+    if online is not None:  # runs of the online track: its own Table I
+        typer.echo(online, nl=False)
+        return
     try:
         if benchmark is not None or data is not None:
             _check_runs_label(dirs, benchmark, data)

@@ -181,6 +181,12 @@ def test_bench_run_track_online_writes_records_and_its_table(tmp_path):
     table_md = (out / "online-table.md").read_text()
     assert "| CoRS online (incremental), reference judge (upper bound) |" in table_md
     assert table_md in result.output
+    report = CliRunner().invoke(app, ["bench", "report", str(out)])
+    assert report.exit_code == 0 and report.output == table_md
+    (out / "online-results.jsonl").write_text('{"row": "cors-online"}\n')
+    torn = CliRunner().invoke(app, ["bench", "report", str(out)])
+    assert torn.exit_code == 2
+    assert "line 1 is not an online-track record (no 'label')" in torn.output
     bad = CliRunner().invoke(
         app, ["bench", "run", "--track", "online", "--planners", "direct", "--out", str(out)]
     )
