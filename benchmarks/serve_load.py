@@ -19,7 +19,9 @@ fraction F of the updates is acknowledged, starts it again on the same journal a
 lets every client send what was not acknowledged again with the same idempotency key.
 
 Prints the update latency (p50, p99), the server's overhead per update (its latency minus
-the model's: the update's model calls times ``--latency``), updates per second, errors, lost
+the model's time: what the mission spent waiting for its judge, which it reports as the
+update's ``model_seconds``: the model calls through the client and the SDK, or the cache),
+the model time itself, updates per second, errors, lost
 updates (acknowledged but not in the mission's history after the run) and updates applied
 twice, the journal's count of each key, and the server's peak memory (VmHWM). The run is
 bounded: ``--missions`` × ``--updates`` requests and ``--time-limit`` seconds. Figures, not
@@ -282,8 +284,8 @@ async def robot(
         tally.latencies.append(seconds)
         tally.calls.append(update["calls"])
         tally.questions.append(len(update["judgments"]))
-        tally.overheads.append(seconds - update["calls"] * args.latency)
-        tally.inside.append(update["seconds"] - update["calls"] * args.latency)
+        tally.overheads.append(seconds - update["model_seconds"])
+        tally.inside.append(update["seconds"] - update["model_seconds"])
         route = update["route"] or route
         await progress.put(1)
 
@@ -500,13 +502,18 @@ def print_figures(
         print(f"  update latency        p50 {pct(ms, 50):.0f} ms  p99 {pct(ms, 99):.0f} ms")
         print(
             f"  server overhead       p50 {pct(over, 50):.1f} ms  p99 {pct(over, 99):.1f} ms "
-            "(latency minus model calls x model latency)"
+            "(latency minus the model's time)"
         )
         inside = [1000 * s for s in tally.inside]
         print(
             f"    of which in the mission p50 {pct(inside, 50):.1f} ms  p99 {pct(inside, 99):.1f} "
-            "ms "
-            "(ranking, search, the model client; the rest is HTTP, checks and the journal)"
+            "ms (re-ranking and re-planning; the rest is HTTP, checks and the journal)"
+        )
+        model = [1000 * (a - b) for a, b in zip(tally.latencies, tally.overheads, strict=True)]
+        print(
+            f"  model time            p50 {pct(model, 50):.0f} ms  p99 {pct(model, 99):.0f} ms "
+            f"(the calls x {1000 * args.latency:.0f} ms of the fake model, and each call's own "
+            "work in the client and the SDK)"
         )
         print(
             f"  model calls / update  mean {statistics.mean(tally.calls):.2f}  max "

@@ -66,6 +66,9 @@ class Update:
     judgments: tuple[Judgment, ...] = ()
     seconds: float = 0.0
     status: Status = Status.OK
+    model_seconds: float = 0.0
+    """Of ``seconds``, the time spent waiting for the judge and the describer (the model's
+    time, as the mission sees it: its calls, or its cache)."""
 
     @property
     def calls(self) -> int:
@@ -87,6 +90,7 @@ class Update:
             "judgments": [j.to_json() for j in self.judgments],
             "calls": self.calls,
             "seconds": round(self.seconds, 6),
+            "model_seconds": round(self.model_seconds, 6),
         }
 
 
@@ -180,15 +184,17 @@ class Mission:
                 f"region {missing[0]!r} has no text; give texts= or a text on the map"
             )
         judgments: tuple[Judgment, ...] = ()
+        waited = 0.0
         if self.judge is not None:
             result = await commonsense_sort(
                 self.instruction, self._texts, self.judge, seed=self.seed
             )
+            waited = time.perf_counter() - t0
             self._incremental = IncrementalRanking.from_sort(
                 result, self._texts, self.instruction, self.judge, seed=self.seed
             )
             self.ranking, judgments = result.ranking, result.judgments
-        update = await self._replan(judgments, t0, first=True)
+        update = await self._replan(judgments, t0, first=True, model_seconds=waited)
         return update
 
     async def observe(
@@ -212,7 +218,9 @@ class Mission:
         cleared = list(dict.fromkeys(cleared))
         where = self.position if at is None else locate(self.current_map, at)
         plan = self._check(regions, cleared)
+        t_model = time.perf_counter()
         texts = await self._texts_of(plan)
+        waited = time.perf_counter() - t_model
         # nothing above may fail after this point has changed state
         self.position = where
         shapes_changed = bool(cleared) or any(p is not None for _, p in plan.values())
@@ -227,9 +235,13 @@ class Mission:
             self._current = None
         judgments: tuple[Judgment, ...] = ()
         if self.judge is not None:
+            t_model = time.perf_counter()
             judgments = await self._rerank(texts, cleared)
+            waited += time.perf_counter() - t_model
         changed_any = bool(texts) or shapes_changed
-        return await self._replan(judgments, t0, first=False, changed_any=changed_any)
+        return await self._replan(
+            judgments, t0, first=False, changed_any=changed_any, model_seconds=waited
+        )
 
     def _check(
         self, regions: Mapping[str, str | Seen], cleared: Sequence[str]
@@ -305,7 +317,13 @@ class Mission:
         return judgments
 
     async def _replan(
-        self, judgments: tuple[Judgment, ...], t0: float, *, first: bool, changed_any: bool = True
+        self,
+        judgments: tuple[Judgment, ...],
+        t0: float,
+        *,
+        first: bool,
+        changed_any: bool = True,
+        model_seconds: float = 0.0,
     ) -> Update:
         before = self._remaining()
         if self.planner is not None:
@@ -327,6 +345,7 @@ class Mission:
             judgments,
             time.perf_counter() - t0,
             status,
+            model_seconds,
         )
         self.history.append(
             {

@@ -180,3 +180,24 @@ def test_a_point_snaps_to_the_nearest_drawing_and_its_offset_runs_along_a_path()
         assert (pos.u, pos.v) == nearest
         assert pos.offset == pytest.approx(lines[nearest].project(Point(xy)))
         assert pos.off == pytest.approx(lines[nearest].distance(Point(xy)))
+
+
+def test_an_update_says_how_much_of_its_time_the_judge_took():
+    class SlowJudge(PreorderJudge):
+        async def worth_detour(self, instruction, text):
+            await asyncio.sleep(0.05)
+            return await super().worth_detour(instruction, text)
+
+        async def compare(self, instruction, a, b):
+            await asyncio.sleep(0.05)
+            return await super().compare(instruction, a, b)
+
+    mission = corridor_mission(judge=SlowJudge())
+    first = asyncio.run(mission.start_plan())
+    update = asyncio.run(mission.observe(regions={"sticker": "c-2 a fallen crate"}))
+    for u in (first, update):  # the questions of one round are asked at once
+        rounds = len({j.round for j in u.judgments})
+        assert rounds and 0.05 * rounds <= u.model_seconds <= u.seconds
+        assert u.to_json()["model_seconds"] == round(u.model_seconds, 6)
+    moved = asyncio.run(mission.observe(at="front_left"))  # nothing new: the judge is not asked
+    assert moved.judgments == () and moved.model_seconds < 0.05
