@@ -15,7 +15,9 @@ JPEG = b"\xff\xd8\xff\xe0" + bytes(16)
 
 def test_media_type_is_read_from_the_signature():
     assert media_type(PNG) == "image/png" and media_type(JPEG) == "image/jpeg"
-    assert media_type(b"GIF89a") is None and media_type(b"\x89PN") is None and media_type(b"") is None
+    assert (
+        media_type(b"GIF89a") is None and media_type(b"\x89PN") is None and media_type(b"") is None
+    )
 
 
 def test_read_image_returns_the_bytes_of_an_image_inside_the_root(tmp_path):
@@ -47,7 +49,11 @@ def render_dir(tmp_path, files):
 def test_the_describer_reads_only_images_inside_the_render_directory(tmp_path):
     (tmp_path / "wet.png").write_bytes(PNG)
     assert images_from_render_dir(render_dir(tmp_path, ["wet.png"]), "s1") == {"wet": [PNG]}
-    for bad, why in [("/etc/passwd", "leads outside"), ("../../etc/hostname", "leads outside"), ("index.json", "not a PNG or JPEG")]:
+    for bad, why in [
+        ("/etc/passwd", "leads outside"),
+        ("../../etc/hostname", "leads outside"),
+        ("index.json", "not a PNG or JPEG"),
+    ]:
         with pytest.raises(DescriberError, match=why):
             images_from_render_dir(render_dir(tmp_path, [bad]), "s1")
 
@@ -69,10 +75,13 @@ def test_a_folder_of_render_directories_gives_each_scenario_from_the_one_that_li
         d.mkdir()
         (d / f"{env}.png").write_bytes(PNG)
         (d / "index.json").write_text(
-            json.dumps({"scenarios": {scenario: {"wet": {"images": [{"file": f"{env}.png"}]}}}}))
+            json.dumps({"scenarios": {scenario: {"wet": {"images": [{"file": f"{env}.png"}]}}}})
+        )
     assert images_from_render_dir(tmp_path, "s1") == {"wet": [PNG]}
-    assert render_index(tmp_path) == {("h1", "wet"): [str(tmp_path / "hospital" / "hospital.png")],
-                                      ("s1", "wet"): [str(tmp_path / "shop" / "shop.png")]}
+    assert render_index(tmp_path) == {
+        ("h1", "wet"): [str(tmp_path / "hospital" / "hospital.png")],
+        ("s1", "wet"): [str(tmp_path / "shop" / "shop.png")],
+    }
     nowhere = r"\(in 2 render directories\) has no images of scenario w1"
     with pytest.raises(DescriberError, match=nowhere):
         images_from_render_dir(tmp_path, "w1")

@@ -263,5 +263,3 @@ def is_hashable(x: object) -> bool:
     except TypeError:
         return False
     return True
-
-

@@ -41,6 +41,7 @@ __all__ = [
     "shipped_schema",
 ]
 
+
 @cache
 def shipped_schema(name: str) -> dict[str, Any]:
     """The JSON Schema ``cors/schemas/NAME.schema.json`` shipped in the package."""
