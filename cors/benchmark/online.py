@@ -2,8 +2,9 @@
 
 The paper's benchmark judges every region once, before the robot moves. This track starts a
 mission (:class:`cors.online.Mission`) with one situation and changes it on the way, when
-the robot first comes within :data:`SIGHT` metres of the region (or reaches the trigger
-place the track names), and scores the route the robot drove. Three variants, made from
+the robot first reaches a place from which a camera sees the region (the simulator's
+cameras and visibility, :mod:`cors.benchmark.sight`) or the trigger place the track names,
+and scores the route the robot drove. Three variants, made from
 the scenarios of a problem set (docs/online.md):
 
 * **change** — two scenarios whose regions lie on the same rectangles and whose situations
@@ -16,8 +17,8 @@ the scenarios of a problem set (docs/online.md):
 
 The endpoint pairs are the first scenario's; the instructions are its coarse and base
 phrasings (the detailed one names the situation of the start). The **trigger** is the first
-place of the start's reference route within sight of the changed region (the start if none
-is). The **reference** is the start's reference route up to the trigger, then the final
+place of the start's reference route from which a camera sees a changed region (the start
+if none does). The **reference** is the start's reference route up to the trigger, then the final
 situation's reference route from there (:func:`cors.core.search.search` on the reference
 rankings); a robot whose own first route sees the change elsewhere is held to its own route
 up to that place, then the final reference route from it (:func:`reference_from`), so that
@@ -34,11 +35,10 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from shapely.geometry import Point
-
 from cors.benchmark.metrics import judge_record, rate
 from cors.benchmark.problems import ProblemSet
 from cors.benchmark.scenarios import Scenario
+from cors.benchmark.sight import Sight
 from cors.benchmark.spec import crossed, is_detour
 from cors.core.ranking import LEN, Ranking
 from cors.core.search import Route, route_on, search
@@ -48,9 +48,6 @@ from cors.maps.geometry import rect
 from cors.maps.topological import Place, Region, TopologicalMap
 from cors.online.mission import Mission, Seen
 from cors.planners.registry import make_planner
-
-SIGHT = 6.0
-"""Metres from a place to a region within which the robot's cameras see the region."""
 
 VARIANTS = ("change", "appears", "clears")
 """The kinds of change; a problem's variant is ``change``, ``appears-REGION`` or
@@ -101,6 +98,7 @@ class OnlineProblem:
     initial_map: TopologicalMap
     final_map: TopologicalMap
     changed: frozenset[str]
+    seeing: frozenset[Place]
     trigger: Place
     reference_route: Route
     shortest_length: float
@@ -185,12 +183,13 @@ def _route(tmap: TopologicalMap, start: Place, goal: Place, ranking: Ranking | N
     )
 
 
-def sees(
-    tmap: TopologicalMap, place: Place, boxes: Iterable[tuple[float, float, float, float]]
-) -> bool:
-    """Whether a robot at ``place`` sees any of the rectangles (within :data:`SIGHT`)."""
-    point = Point(tmap.position(place))
-    return any(rect(*box).distance(point) <= SIGHT for box in boxes)
+def changed_regions(initial: Situation, final: Situation) -> frozenset[str]:
+    """The regions whose rectangle or text differs between the two situations."""
+    return frozenset(
+        r
+        for r in set(initial.regions) | set(final.regions)
+        if initial.regions.get(r) != final.regions.get(r)
+    )
 
 
 def _changed_boxes(initial: Situation, final: Situation, changed: Iterable[str]):
@@ -206,19 +205,16 @@ def make_problem(
     maps: tuple[TopologicalMap, TopologicalMap, TopologicalMap],
     pair: int,
     instruction: Any,
+    seeing: frozenset[Place],
 ) -> OnlineProblem:
     """One problem of the track (see the module's docstring for the trigger and reference);
-    ``maps`` are the map without regions, with the initial and with the final situation."""
+    ``maps`` are the map without regions, with the initial and with the final situation;
+    ``seeing`` the places from which a camera sees a changed region."""
     base, initial_map, final_map = maps
     start, goal = first.pairs[pair]
-    changed = frozenset(
-        r
-        for r in set(initial.regions) | set(final.regions)
-        if initial.regions.get(r) != final.regions.get(r)
-    )
-    boxes = _changed_boxes(initial, final, changed)
+    changed = changed_regions(initial, final)
     before = _route(initial_map, start, goal, initial.ranking)
-    trigger = next((p for p in before.places if sees(base, p, boxes)), start)
+    trigger = next((p for p in before.places if p in seeing), start)
     i = before.places.index(trigger)
     after = _route(final_map, trigger, goal, final.ranking)
     reference = route_on(final_map, (*before.places[:i], *after.places))
@@ -240,6 +236,7 @@ def make_problem(
         initial_map=initial_map,
         final_map=final_map,
         changed=changed,
+        seeing=seeing,
         trigger=trigger,
         reference_route=reference,
         shortest_length=search(base, start, goal).length,
@@ -255,14 +252,17 @@ def online_problems(
         if envs and env_name not in envs and env.id not in envs:
             continue
         base = env.map.with_regions([])
+        sight = Sight(env.floorplan, env.id)
         for variant, first, initial, final in variants_of(env.scenarios):
             maps = (base, situation_map(base, initial), situation_map(base, final))
+            boxes = _changed_boxes(initial, final, changed_regions(initial, final))
+            seeing = frozenset().union(*(sight.places_seeing(b) for b in boxes))
             phrasings = [i for i in first.instructions if i.level != "detailed"]
             for pair in range(len(first.pairs)):
                 for instruction in phrasings:
                     out.append(
                         make_problem(
-                            env.id, variant, first, initial, final, maps, pair, instruction
+                            env.id, variant, first, initial, final, maps, pair, instruction, seeing
                         )
                     )
     if not out:
@@ -334,12 +334,11 @@ async def drive(
             texts=texts,
         )
     first = await mission.start_plan()
-    boxes = _changed_boxes(problem.initial, problem.final, problem.changed)
     if first.route is None:
         return _record(problem, row, judge, first, None, None, None, None)
     places = first.route.places
     seen = next(
-        (i for i, p in enumerate(places) if p == problem.trigger or sees(tmap, p, boxes)), None
+        (i for i, p in enumerate(places) if p == problem.trigger or p in problem.seeing), None
     )
     if seen is None or row == "cors-offline":
         return _record(problem, row, judge, first, None, list(places), seen, None)
@@ -482,7 +481,6 @@ def table_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
 
 __all__ = [
     "ROWS",
-    "SIGHT",
     "VARIANTS",
     "OnlineProblem",
     "OnlineTrackError",
@@ -493,7 +491,7 @@ __all__ = [
     "reference_from",
     "reference_judge",
     "run_track",
-    "sees",
+    "changed_regions",
     "situation_map",
     "table",
     "table_markdown",

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import math
 from collections import Counter
 
 import pytest
@@ -16,7 +17,6 @@ from cors.benchmark.online import (
     online_problems,
     reference_judge,
     run_track,
-    sees,
     table,
     table_markdown,
 )
@@ -50,13 +50,35 @@ def test_every_environment_has_each_variant_and_the_change_both_ways(problems):
     assert {p.level for p in problems} == {"coarse", "base"}
 
 
+def test_the_places_that_see_a_change_are_those_whose_camera_sees_its_region(problems):
+    from cors.sim.camera import CameraRig, region_cameras
+    from cors.sim.scene import Scene
+    from cors.sim.visibility import MIN_VISIBLE, occluders, view_of
+
+    env = load_problem_set().environments["supermarket"]
+    scene = Scene.from_floorplan(env.floorplan, source=env.id)
+    boxes = occluders(scene.root)
+    p = next(q for q in problems if q.env == "supermarket-v2" and q.variant == "change")
+    (rect, _), = [p.final.regions[r] for r in p.changed]
+    cams = region_cameras(scene.places, scene.edges, rect, CameraRig())
+    by_camera = {c.place: view_of(c, rect, boxes, None) for c in cams.values()}
+    assert p.seeing == {q for q, v in by_camera.items() if v.visible >= MIN_VISIBLE and v.area}
+    assert 0 < len(p.seeing) < len(p.base.places)  # some places see it, not all
+    far = max(p.base.places, key=lambda q: rect_distance(p.base.position(q), rect))
+    assert far not in p.seeing
+
+
+def rect_distance(xy, rect):
+    x, y = xy
+    return math.hypot(max(rect[0] - x, 0, x - rect[2]), max(rect[1] - y, 0, y - rect[3]))
+
+
 def test_the_trigger_is_the_first_place_of_the_start_reference_that_sees_the_change(problems):
     for p in problems[::37]:
         first = search(
             p.initial_map, p.start, p.goal, p.initial.ranking if p.initial.regions else None
         )
-        boxes = [(p.final.regions.get(r) or p.initial.regions[r])[0] for r in p.changed]
-        seen = [q for q in first.places if sees(p.base, q, boxes)]
+        seen = [q for q in first.places if q in p.seeing]
         assert p.trigger == (seen[0] if seen else p.start)
         i = first.places.index(p.trigger)
         assert p.reference_route.places[: i + 1] == first.places[: i + 1]
