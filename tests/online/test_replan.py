@@ -86,3 +86,16 @@ def test_route_goes_round_the_wet_floor_and_bad_entries_are_refused():
         goal_search.route_from([("entrance", (0,))], "wet > len > sticker")
     with pytest.raises(ValueError, match="at least one entry"):
         goal_search.route_from([], None)
+
+
+def test_a_route_that_nears_the_goal_early_does_not_win_over_a_shorter_one():
+    from cors import TopologicalMap
+
+    # s -> b runs 9.5 m to within 1 m of the goal; s -> a is 1 m, then 9 m to the goal:
+    # an overestimating guide (any more than the exact distance) takes the 10.5 m route
+    tmap = TopologicalMap(
+        {"s": (0.0, 0.0), "a": (1.0, 0.0), "b": (0.0, 9.5), "t": (10.0, 0.0)},
+        [("s", "a", 1.0), ("a", "t", 9.0), ("s", "b", 9.5), ("b", "t", 1.0)],
+    )
+    route = GoalSearch(tmap, "t").route("s")
+    assert route.places == ("s", "a", "t") and route.length == pytest.approx(10.0)
