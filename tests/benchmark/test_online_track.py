@@ -214,3 +214,21 @@ def test_bench_run_track_online_writes_records_and_its_table(tmp_path):
     )
     assert bad.exit_code == 2
     assert "'direct' is not a row of the online track; choose from cors-online" in bad.output
+
+
+def test_a_robot_that_saw_the_change_elsewhere_is_held_to_its_own_way_there(problems):
+    from cors.benchmark.online import reference_from
+
+    # a robot that saw the change at the start, where the reference sees it later and the
+    # final situation's route from the start differs from the reference's way
+    cases = [
+        (p, search(p.final_map, p.start, p.goal, p.final.ranking))
+        for p in problems[::7]
+        if p.trigger != p.start
+    ]
+    p, from_start = next((p, r) for p, r in cases if r.places != p.reference_route.places)
+    assert reference_from(p, (p.start,)).places == from_start.places
+    assert reference_from(p, None) == p.reference_route  # never saw it: the problem's own
+    first = search(p.initial_map, p.start, p.goal, p.initial.ranking)
+    i = first.places.index(p.trigger)
+    assert reference_from(p, first.places[: i + 1]).places == p.reference_route.places
