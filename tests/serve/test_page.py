@@ -73,6 +73,15 @@ def test_the_live_page_draws_the_mission_and_streams_its_judgments_in_a_browser(
     assert page.locator("#map polyline.planned").count() == 1
     assert page.locator("#map polyline.driven").count() == 0
     assert page.locator("#map circle.place").count() == 6
+    # the map's edges are drawn (a Nav2 export's MultiLineStrings), and sizes are in map
+    # units: a region's label and the route's stroke are small beside the map
+    assert page.locator("#map polyline.edge").count() >= 6
+    map_box = page.locator("#map").bounding_box()
+    label_box = page.locator("#map text.region-label").first.bounding_box()
+    route_box = page.locator("#map polyline.planned").bounding_box()
+    assert map_box and label_box and route_box
+    assert label_box["height"] < 0.1 * map_box["height"]
+    assert route_box["width"] < map_box["width"] and route_box["height"] < map_box["height"]
     assert "update 1" in page.locator("#state").inner_text()
     planned = page.locator("#map polyline.planned").get_attribute("points") or ""
     assert len(planned.split()) == len(first["feature"]["geometry"]["coordinates"])
