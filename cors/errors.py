@@ -11,6 +11,7 @@ large, floods the output; :func:`install_hint` words every "pip install" hint th
 
 from __future__ import annotations
 
+import re
 import reprlib
 
 MAX_QUOTE = 200
@@ -60,7 +61,8 @@ def clip_text(text: str, limit: int = MAX_QUOTE) -> str:
 def one_line(message: str) -> str:
     """A message that lists several problems on several lines, as one line for a CLI's
     ``error:``: ``N problems: first; second``."""
-    parts = [part.strip(" -") for part in message.splitlines() if part.strip()]
+    # a line's list bullet ("- ") goes, an option's dashes ("--sample") stay
+    parts = [re.sub(r"^\s*-\s+", "", part).strip() for part in message.splitlines() if part.strip()]
     return "".join(
         p + ("" if i == len(parts) - 1 else " " if p.endswith(":") else "; ")
         for i, p in enumerate(parts)

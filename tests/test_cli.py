@@ -374,3 +374,13 @@ def test_bench_run_help_gives_problem_ids_of_the_default_benchmark():
     text = runner.invoke(app, ["bench", "run", "--help"], env={"COLUMNS": "250"}).stdout
     examples = re.findall(r"'(\w+-v\d+)/", text)
     assert examples and set(examples) == {f"supermarket-{find_manifest(None, None).label}"}
+
+
+def test_one_line_drops_list_bullets_but_keeps_an_options_dashes():
+    from cors.errors import one_line
+
+    assert one_line("--sample must be in (0, 1], got 3.0") == "--sample must be in (0, 1], got 3.0"
+    assert one_line("2 problems:\n  - a: bad\n  - b: worse") == "2 problems: a: bad; b: worse"
+    out = run("bench", "run", "--track", "online", "--planners", "cors-online", "--sample", "3",
+              "--out", "unused")
+    assert out.exit_code == 2 and "error: --sample must be in (0, 1], got 3.0" in out.output

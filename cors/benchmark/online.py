@@ -247,6 +247,13 @@ def online_problems(
     problem_set: ProblemSet, envs: Sequence[str] | None = None
 ) -> list[OnlineProblem]:
     """The track's problems for ``problem_set`` (all environments, or ``envs``)."""
+    known = {n for name, env in problem_set.environments.items() for n in (name, env.id)}
+    unknown = [e for e in envs or () if e not in known]
+    if unknown:
+        raise OnlineTrackError(
+            f"no environment {unknown[0]!r}; environments: "
+            + ", ".join(env.id for env in problem_set.environments.values())
+        )
     out = []
     for env_name, env in problem_set.environments.items():
         if envs and env_name not in envs and env.id not in envs:

@@ -168,6 +168,11 @@ def test_the_reference_judge_knows_both_situations(problems):
             assert asyncio.run(judge.worth_detour("", text)).answer == want
 
 
+def test_an_unknown_environment_is_refused_naming_the_environments():
+    with pytest.raises(OnlineTrackError, match="no environment 'nowhere'; environments: "):
+        online_problems(load_problem_set(), ["nowhere"])
+
+
 def test_an_unknown_row_is_refused(sample):
     with pytest.raises(
         OnlineTrackError, match="unknown online row 'astar'; choose from cors-online"
