@@ -381,6 +381,16 @@ def test_one_line_drops_list_bullets_but_keeps_an_options_dashes():
 
     assert one_line("--sample must be in (0, 1], got 3.0") == "--sample must be in (0, 1], got 3.0"
     assert one_line("2 problems:\n  - a: bad\n  - b: worse") == "2 problems: a: bad; b: worse"
-    out = run("bench", "run", "--track", "online", "--planners", "cors-online", "--sample", "3",
-              "--out", "unused")
+    out = run(
+        "bench",
+        "run",
+        "--track",
+        "online",
+        "--planners",
+        "cors-online",
+        "--sample",
+        "3",
+        "--out",
+        "unused",
+    )
     assert out.exit_code == 2 and "error: --sample must be in (0, 1], got 3.0" in out.output

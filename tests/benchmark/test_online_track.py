@@ -59,7 +59,7 @@ def test_the_places_that_see_a_change_are_those_whose_camera_sees_its_region(pro
     scene = Scene.from_floorplan(env.floorplan, source=env.id)
     boxes = occluders(scene.root)
     p = next(q for q in problems if q.env == "supermarket-v2" and q.variant == "change")
-    (rect, _), = [p.final.regions[r] for r in p.changed]
+    ((rect, _),) = [p.final.regions[r] for r in p.changed]
     cams = region_cameras(scene.places, scene.edges, rect, CameraRig())
     by_camera = {c.place: view_of(c, rect, boxes, None) for c in cams.values()}
     assert p.seeing == {q for q, v in by_camera.items() if v.visible >= MIN_VISIBLE and v.area}
