@@ -268,7 +268,7 @@ def region_change(scns, cands, pairs, room: Counter, need: int) -> RegionChange 
                             )
                             c = cands[s.id][p]
                             if inside <= 1e-6:
-                                values[s.id, p] = (math.inf, math.inf)  # then no ρ: no band
+                                values[s.id, p] = NO_RHO  # it crosses no region: no band
                                 continue
                             hi = c.parts.extra / inside
                             values[s.id, p] = (c.lo * hi / c.hi, hi)
@@ -312,6 +312,11 @@ def clip_length(seg: Segment, rect) -> float:
     return (hi - lo) * math.hypot(dx, dy) if hi > lo else 0.0
 
 
+NO_RHO = (0.0, math.inf)
+"""The (lo, hi) of a pair a change leaves with no length inside regions: a range across
+every band, so :func:`rho_band` gives it none (the pair would break condition (a); as
+(inf, inf) it counted in 'never' and the example's length inside was 0)."""
+
 MAX_CHANGE = 12.0
 """Metres: the most a hint lengthens a region by."""
 
@@ -323,6 +328,8 @@ def _example(scn, pairs, cands, before, after, room) -> tuple[Candidate, float] 
     """A pair of ``scn`` the change moves from outside the bands with room into one of them."""
     which = rho_set(scn)
     for p in pairs:
+        if not 0 < after[scn.id, p][1] < math.inf:
+            continue  # no detour (ρ 0) or no length inside: no metres to quote
         old, new = rho_band(before[scn.id, p]), rho_band(after[scn.id, p])
         if new is not None and new != old and room[which, new] > 0:
             c = cands[scn.id][p]

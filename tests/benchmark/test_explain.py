@@ -17,7 +17,7 @@ from typer.testing import CliRunner
 
 from cors.benchmark.conditions import rho_band
 from cors.benchmark.explain import BINS, bin_of
-from cors.benchmark.hints import LIMITS, clip_length
+from cors.benchmark.hints import LIMITS, NO_RHO, clip_length
 from cors.cli import app
 from tests.conftest import EXAMPLES, ROOT
 
@@ -216,3 +216,10 @@ def test_explain_on_a_passing_folder_writes_what_the_plain_build_writes(tmp_path
     ]
     assert all("10 of 10 pairs chosen (ok)" in g for g in groups)
     assert out[-1].startswith("built problem set v2+office-env: 450 problems")
+
+
+def test_a_pair_a_change_leaves_outside_every_region_has_no_band():
+    # It would break condition (a); counted as 'never' (ρ = inf) it made a region hint that
+    # fits no real pair, and its example divided by a length inside of 0.
+    assert rho_band(NO_RHO) is None
+    assert rho_band((math.inf, math.inf)) == "never"  # why NO_RHO is not (inf, inf)
