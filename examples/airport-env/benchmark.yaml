@@ -1,4 +1,4 @@
-# A user's own data folder: one environment, an airport gate area, built under v2's rules
+# A user's own data folder: one environment, an airport gate pier, built under v2's rules
 # (every condition of docs/benchmark.md and the ρ spread). Its records are labelled
 # v2+airport-env, never mistaken for the shipped benchmark.
 version: v2

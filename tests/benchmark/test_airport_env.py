@@ -101,18 +101,18 @@ def airport(tmp_path_factory):
     return home / FOLDER, outputs, records
 
 
-def read(root: Path, name: str) -> dict:
-    return yaml.safe_load((root / "airport" / name).read_text("utf-8"))
+def read(root: Path, name: str, env: str = "airport") -> dict:
+    return yaml.safe_load((root / env / name).read_text("utf-8"))
 
 
 def test_the_stored_map_is_the_generated_one_and_it_builds_under_v2_rules(airport):
     root, outputs, records = airport
     before, after = outputs["regen"]
     assert before == after
-    assert outputs["regen output"].endswith("49 places, 57 edges; map unchanged\n")
+    assert outputs["regen output"].endswith("47 places, 61 edges; map unchanged\n")
     assert outputs["build"].startswith(f"built problem set {LABEL}: 450 problems (airport 450)")
     assert "every condition met" in outputs["build"]
-    assert "airport-v2" in outputs["info"] and "49 places, 57 edges" in outputs["info"]
+    assert "airport-v2" in outputs["info"] and "47 places, 61 edges" in outputs["info"]
     assert json.loads((root / "problems-v2.json").read_text("utf-8"))["version"] == LABEL
     assert {r["benchmark"] for r in records} == {LABEL}
 
@@ -125,7 +125,21 @@ def test_every_region_lies_on_free_floor_at_a_gate_areas_sizes(airport):
             x0, y0, x1, y1 = region["rect"]
             where = f"s{scenario['number']} region {rid}"
             assert box(x0, y0, x1, y1).intersection(blocked).area < 1e-9, where
-            assert max(x1 - x0, y1 - y0) <= 7.0, where  # no region far deeper than its situation
+            assert 2.0 <= max(x1 - x0, y1 - y0) <= 7.0, where  # as deep as its situation spreads
+
+
+def test_the_airport_has_its_own_map_not_the_offices():
+    """The airport was first drawn over the office's aisles; its map shares no place and no
+    edge with the office's now."""
+
+    def segments(tmap: dict) -> tuple[set, set]:
+        xy = {k: tuple(v["xy"]) for k, v in tmap["places"].items()}
+        return set(xy.values()), {frozenset((xy[u], xy[v])) for u, v in tmap["edges"]}
+
+    airport = segments(read(EXAMPLES / "airport-env", "floorplan.yaml")["map"])
+    office = segments(read(EXAMPLES / "office-env", "floorplan.yaml", env="office")["map"])
+    assert not airport[0] & office[0], sorted(airport[0] & office[0])
+    assert not airport[1] & office[1]
 
 
 def test_the_model_free_planners_give_the_design_rows_on_the_airport(airport):

@@ -1,313 +1,366 @@
-# An airport gate area: travellers leave the security checkpoint into the exit hall, and
-# three passages through its wall lead to the gate floor, where banks of seats for gates
-# B10 and B12 stand between four north-south aisles and three walkways (the north one is
-# the concourse). Along the concourse: the glass-walled lounge of gate B14 (two
-# entrances), the café and the restrooms. Windows look out on the apron; a staff-only door
-# leads off the west aisle. The `map` at the end is generated from `aisles`
-# (python -m cors.benchmark.regen FILE).
+# An airport's gate pier: travellers leave the security checkpoint through its exit (an
+# open door in the south wall) into the exit hall, and three passages (2-2.6 m wide,
+# 5.5 m long, either side of the duty-free shop and the staff room) lead north onto the
+# concourse, a 5 m wide walkway the length of the pier, walked in two lanes. Gates line
+# both sides: to the north gates B11 and B13, each two banks of back-to-back seat rows
+# with aisles between them, a podium by its jet-bridge door and windows on the apron; to
+# the south-west the glass-walled lounge (hold room) of gate B10 with two entrances, and
+# to the south-east the open seating of gate B12. The café and the restrooms open off the
+# concourse's north-east end; a staff-only door leads to the apron stairs at the end of
+# gate B11's middle aisle. The `map` at the end is generated from `aisles`
+# (cors bench regen airport --data examples/airport-env).
 id: airport-v2
-name: Airport gate area
-size: [36, 26]
+name: Airport gate pier
+size: [46, 27]
 floor: {color: "#c9c6bd", tile: 0.6}     # pale terrazzo tiles
 walls:
-  - {from: [0, 0], to: [15, 0], height: 3.0, thickness: 0.2}
-  - {from: [17, 0], to: [36, 0], height: 3.0, thickness: 0.2}
-  - {from: [36, 0], to: [36, 26], height: 3.0, thickness: 0.2}
-  - {from: [36, 26], to: [0, 26], height: 3.0, thickness: 0.2}
-  - {from: [0, 26], to: [0, 10.0], height: 3.0, thickness: 0.2}
-  - {from: [0, 8.8], to: [0, 0], height: 3.0, thickness: 0.2}
-  # the exit hall's wall, with passages to the gate floor at x = 7, 16 and 27
-  - {from: [0, 3.6], to: [6, 3.6], height: 3.0, thickness: 0.2}
-  - {from: [8, 3.6], to: [15, 3.6], height: 3.0, thickness: 0.2}
-  - {from: [17, 3.6], to: [26, 3.6], height: 3.0, thickness: 0.2}
-  - {from: [28, 3.6], to: [36, 3.6], height: 3.0, thickness: 0.2}
-  # the concourse wall: the lounge's entrances at x = 3 and 8, the café at 19, the restrooms at 29
-  - {from: [0, 19.4], to: [2, 19.4], height: 3.0, thickness: 0.2}
-  - {from: [4, 19.4], to: [7, 19.4], height: 3.0, thickness: 0.2}
-  - {from: [9, 19.4], to: [18, 19.4], height: 3.0, thickness: 0.2}
-  - {from: [20, 19.4], to: [28, 19.4], height: 3.0, thickness: 0.2}
-  - {from: [30, 19.4], to: [36, 19.4], height: 3.0, thickness: 0.2}
-  - {from: [13, 19.4], to: [13, 26], height: 3.0, thickness: 0.2}
-  - {from: [25, 19.4], to: [25, 26], height: 3.0, thickness: 0.2}
+  # the outer walls: the security exit at x = 22-24 in the south wall, the staff-only
+  # door at x = 8.4-9.6 in the north wall
+  - {from: [0, 0], to: [22, 0], height: 3.0, thickness: 0.2}
+  - {from: [24, 0], to: [46, 0], height: 3.0, thickness: 0.2}
+  - {from: [46, 0], to: [46, 27], height: 3.0, thickness: 0.2}
+  - {from: [46, 27], to: [9.6, 27], height: 3.0, thickness: 0.2}
+  - {from: [8.4, 27], to: [0, 27], height: 3.0, thickness: 0.2}
+  - {from: [0, 27], to: [0, 0], height: 3.0, thickness: 0.2}
+  # gate B10's lounge: glass towards the concourse, entrances at x = 1-4 and 7.5-10.5
+  - {from: [0, 10], to: [1, 10], height: 3.0, thickness: 0.2}
+  - {from: [4, 10], to: [7.5, 10], height: 3.0, thickness: 0.2}
+  - {from: [10.5, 10], to: [12, 10], height: 3.0, thickness: 0.2}
+  - {from: [12, 0], to: [12, 10], height: 3.0, thickness: 0.2}
+  # the exit hall's north wall, with the three passages at x = 15-17, 22-24 and 31.4-34
+  - {from: [12, 4.5], to: [15, 4.5], height: 3.0, thickness: 0.2}
+  - {from: [17, 4.5], to: [22, 4.5], height: 3.0, thickness: 0.2}
+  - {from: [24, 4.5], to: [31.4, 4.5], height: 3.0, thickness: 0.2}
+  - {from: [34, 0], to: [34, 10], height: 3.0, thickness: 0.2}
+  # the passages' sides: the duty-free shop (x 17-22) and the staff room (x 24-31.4)
+  - {from: [15, 4.5], to: [15, 10], height: 3.0, thickness: 0.2}
+  - {from: [17, 4.5], to: [17, 10], height: 3.0, thickness: 0.2}
+  - {from: [22, 4.5], to: [22, 10], height: 3.0, thickness: 0.2}
+  - {from: [24, 4.5], to: [24, 10], height: 3.0, thickness: 0.2}
+  - {from: [31.4, 4.5], to: [31.4, 10], height: 3.0, thickness: 0.2}
+  - {from: [12, 10], to: [15, 10], height: 3.0, thickness: 0.2}
+  - {from: [17, 10], to: [22, 10], height: 3.0, thickness: 0.2}
+  - {from: [24, 10], to: [31.4, 10], height: 3.0, thickness: 0.2}
+  # the café (x 32-39) and the restrooms (x 39-46), doors at x = 34.5-36.5 and 41.5-43.5
+  - {from: [32, 15], to: [34.5, 15], height: 3.0, thickness: 0.2}
+  - {from: [36.5, 15], to: [41.5, 15], height: 3.0, thickness: 0.2}
+  - {from: [43.5, 15], to: [46, 15], height: 3.0, thickness: 0.2}
+  - {from: [32, 15], to: [32, 27], height: 3.0, thickness: 0.2}
+  - {from: [39, 15], to: [39, 27], height: 3.0, thickness: 0.2}
 zones:
-  - {id: exit_hall, name: "the security exit hall", rect: [0, 0, 36, 3.6], floor: "#b7b4ac"}
-  - {id: gate_floor, name: "the gate floor", rect: [0, 3.6, 36, 19.4], floor: "#c9c6bd"}
-  - {id: lounge, name: "the gate B14 lounge", rect: [0, 19.4, 13, 26], floor: "#8f9aa6"}
-  - {id: cafe, name: "the café", rect: [13, 19.4, 25, 26], floor: "#a8876a"}
-  - {id: restrooms, name: "the restrooms", rect: [25, 19.4, 36, 26], floor: "#dfe3e6"}
+  - {id: exit_hall, name: "the security exit hall", rect: [12, 0, 34, 4.5], floor: "#b7b4ac"}
+  - {id: concourse, name: "the concourse", rect: [0, 10, 46, 15], floor: "#d3d0c6"}
+  - {id: gate_b11, name: "gate B11", rect: [0, 15, 16, 27], floor: "#c9c6bd"}
+  - {id: gate_b13, name: "gate B13", rect: [16, 15, 32, 27], floor: "#c9c6bd"}
+  - {id: lounge, name: "the gate B10 lounge", rect: [0, 0, 12, 10], floor: "#8f9aa6"}
+  - {id: gate_b12, name: "gate B12", rect: [34, 0, 46, 10], floor: "#c9c6bd"}
+  - {id: duty_free, name: "the duty-free shop", rect: [17, 4.5, 22, 10], floor: "#9c8f7a"}
+  - {id: staff_room, name: "the staff room", rect: [24, 4.5, 31.4, 10], floor: "#b0b0a8"}
+  - {id: cafe, name: "the café", rect: [32, 15, 39, 27], floor: "#a8876a"}
+  - {id: restrooms, name: "the restrooms", rect: [39, 15, 46, 27], floor: "#dfe3e6"}
 furniture:
-  # banks of seats between the aisles and walkways, two back-to-back rows each
-  - {id: seats_sw, kind: seats, rect: [4.4, 6.2, 9.6, 7.4], height: 0.85, label: "the west seats"}
-  - {id: seats_sw2, kind: seats, rect: [4.4, 7.9, 9.6, 9.1], height: 0.85}
-  - {id: seats_nw, kind: seats, rect: [4.4, 11.9, 9.6, 13.1], height: 0.85, label: "the window seats"}
-  - {id: seats_nw2, kind: seats, rect: [4.4, 15.2, 9.6, 16.4], height: 0.85}
-  - {id: seats_s, kind: seats, rect: [12.4, 6.2, 16.4, 7.4], height: 0.85, label: "the gate B12 seats"}
-  - {id: seats_s2, kind: seats, rect: [12.4, 7.9, 16.4, 9.1], height: 0.85}
-  - {id: podium_b12, kind: gate_podium, rect: [17.6, 8.6, 18.8, 9.3], height: 1.05, label: "gate B12", facing: north}
-  - {id: seats_n, kind: seats, rect: [12.4, 11.9, 19.6, 13.1], height: 0.85, label: "the middle seats"}
-  - {id: vending, kind: vending_machine, rect: [13.0, 15.4, 14.0, 16.2], height: 1.85, label: "the vending machine", facing: north}
-  - {id: plant_n, kind: plant, rect: [18.4, 15.4, 19.4, 16.4], height: 1.4}
-  - {id: seats_se, kind: seats, rect: [22.4, 6.2, 31.6, 7.4], height: 0.85, label: "the gate B10 seats"}
-  - {id: seats_se2, kind: seats, rect: [22.4, 7.9, 31.6, 9.1], height: 0.85}
-  - {id: seats_ne, kind: seats, rect: [22.4, 11.9, 31.6, 13.1], height: 0.85, label: "the east seats"}
-  - {id: seats_ne2, kind: seats, rect: [22.4, 15.2, 31.6, 16.4], height: 0.85}
-  - {id: podium_b10, kind: gate_podium, rect: [34.4, 9.8, 35.1, 11.0], height: 1.05, label: "gate B10", facing: west}
-  - {id: charging, kind: cabinet, rect: [34.9, 16.4, 35.6, 17.0], height: 1.1, label: "the charging station"}
-  - {id: windows_e, kind: window, rect: [35.9, 5.0, 36.1, 17.0], height: 2.5}
-  - {id: windows_w, kind: window, rect: [-0.1, 12.6, 0.1, 18.6], height: 2.5}
-  - {id: staff_door, kind: door, rect: [-0.1, 8.8, 0.1, 10.0], state: staff_only}
+  # gate B11: two banks of back-to-back seat rows each side of its middle aisle
+  - {id: b11_w1, kind: seats, rect: [3.7, 15.6, 7.8, 16.6], height: 0.85, facing: south, label: "the gate B11 seats"}
+  - {id: b11_w2, kind: seats, rect: [3.7, 17.4, 7.8, 18.4], height: 0.85, facing: north}
+  - {id: b11_w3, kind: seats, rect: [3.7, 20.6, 7.8, 21.6], height: 0.85, facing: south}
+  - {id: b11_w4, kind: seats, rect: [3.7, 22.4, 7.8, 23.4], height: 0.85, facing: north, label: "the gate B11 window seats"}
+  - {id: b11_e1, kind: seats, rect: [10.2, 15.6, 14.8, 16.6], height: 0.85, facing: south}
+  - {id: b11_e2, kind: seats, rect: [10.2, 17.4, 14.8, 18.4], height: 0.85, facing: north}
+  - {id: b11_e3, kind: seats, rect: [10.2, 20.6, 14.8, 21.6], height: 0.85, facing: south}
+  - {id: b11_e4, kind: seats, rect: [10.2, 22.4, 14.8, 23.4], height: 0.85, facing: north}
+  - {id: podium_b11, kind: gate_podium, rect: [12.3, 25.9, 13.5, 26.6], height: 1.05, label: "gate B11's podium", facing: south}
+  - {id: bridge_b11, kind: door, rect: [13.9, 26.9, 15.3, 27.1], state: closed}
+  - {id: staff_door, kind: door, rect: [8.4, 26.9, 9.6, 27.1], state: staff_only, label: "the staff-only door"}
+  - {id: windows_b11, kind: window, rect: [0.4, 26.9, 8.0, 27.1], height: 2.5}
+  # gate B13, the same
+  - {id: b13_w1, kind: seats, rect: [17.2, 15.6, 21.8, 16.6], height: 0.85, facing: south, label: "the gate B13 seats"}
+  - {id: b13_w2, kind: seats, rect: [17.2, 17.4, 21.8, 18.4], height: 0.85, facing: north}
+  - {id: b13_w3, kind: seats, rect: [17.2, 20.6, 21.8, 21.6], height: 0.85, facing: south}
+  - {id: b13_w4, kind: seats, rect: [17.2, 22.4, 21.8, 23.4], height: 0.85, facing: north}
+  - {id: b13_e1, kind: seats, rect: [24.2, 15.6, 28.8, 16.6], height: 0.85, facing: south}
+  - {id: b13_e2, kind: seats, rect: [24.2, 17.4, 28.8, 18.4], height: 0.85, facing: north}
+  - {id: b13_e3, kind: seats, rect: [24.2, 20.6, 28.8, 21.6], height: 0.85, facing: south}
+  - {id: b13_e4, kind: seats, rect: [24.2, 22.4, 28.8, 23.4], height: 0.85, facing: north, label: "the gate B13 window seats"}
+  - {id: podium_b13, kind: gate_podium, rect: [26.3, 25.9, 27.5, 26.6], height: 1.05, label: "gate B13's podium", facing: south}
+  - {id: bridge_b13, kind: door, rect: [27.9, 26.9, 29.3, 27.1], state: closed}
+  - {id: windows_b13, kind: window, rect: [16.5, 26.9, 25.8, 27.1], height: 2.5}
+  - {id: charging, kind: cabinet, rect: [30.9, 16.0, 31.6, 16.7], height: 1.1, label: "the charging station"}
+  # gate B10's lounge
+  - {id: b10_seats_1, kind: seats, rect: [1.2, 2.6, 10.8, 3.6], height: 0.85, facing: north, label: "the gate B10 seats"}
+  - {id: b10_seats_2, kind: seats, rect: [4.4, 7.4, 7.1, 8.4], height: 0.85, facing: south, label: "the lounge's middle seats"}
+  - {id: podium_b10, kind: gate_podium, rect: [10.8, 5.4, 11.5, 6.6], height: 1.05, label: "gate B10's podium", facing: west}
+  - {id: windows_b10, kind: window, rect: [0.5, -0.1, 11.5, 0.1], height: 2.5}
+  - {id: glass_b10, kind: window, rect: [4.1, 9.9, 7.4, 10.1], height: 2.8}
   # the exit hall
-  - {id: info_desk, kind: gate_desk, rect: [20.0, 0.3, 23.0, 0.7], height: 1.05, label: "the information desk"}
-  - {id: hall_seats, kind: seats, rect: [2.0, 0.2, 4.4, 0.7], height: 0.85, label: "the exit hall seats", facing: north}
-  - {id: hall_plant, kind: plant, rect: [33.6, 0.4, 34.6, 1.4], height: 1.4, label: "the exit hall palm"}
-  - {id: hall_vending, kind: vending_machine, rect: [12.8, 0.15, 13.8, 0.9], height: 1.85, label: "the drinks machine", facing: north}
-  - {id: security_exit, kind: door, rect: [15, -0.1, 17, 0.1], state: open}
-  # the lounge, the café and the restrooms
-  - {id: lounge_seats, kind: seats, rect: [9.0, 24.4, 12.4, 25.6], height: 0.85, label: "the lounge seats"}
-  - {id: podium_b14, kind: gate_podium, rect: [9.4, 20.6, 10.1, 21.8], height: 1.05, label: "gate B14", facing: west}
-  - {id: lounge_windows, kind: window, rect: [0.5, 25.9, 12.5, 26.1], height: 2.5}
-  - {id: lounge_glass, kind: window, rect: [9.2, 19.3, 12.8, 19.5], height: 2.8}
-  - {id: cafe_counter, kind: counter, rect: [15.6, 24.8, 22.4, 25.6], height: 1.0, label: "the café counter"}
-  - {id: cafe_table_1, kind: table, rect: [14.0, 20.6, 15.0, 21.6], height: 0.75}
-  - {id: cafe_table_2, kind: table, rect: [22.8, 20.6, 23.8, 21.6], height: 0.75}
-  - {id: cafe_windows, kind: window, rect: [13.5, 25.9, 15.2, 26.1], height: 2.5}
-  - {id: washbasins, kind: counter, rect: [26.0, 24.8, 35.6, 25.6], height: 0.9, label: "the washbasins"}
-  - {id: hand_dryers, kind: cabinet, rect: [34.9, 20.0, 35.6, 20.8], height: 1.4, label: "the hand dryers"}
-  - {id: restroom_door, kind: door, rect: [28, 19.3, 30, 19.5], state: open}
+  - {id: security_exit, kind: door, rect: [22, -0.1, 24, 0.1], state: open}
+  - {id: info_desk, kind: gate_desk, rect: [18.5, 0.3, 21.0, 0.7], height: 1.05, label: "the information desk"}
+  - {id: hall_vending, kind: vending_machine, rect: [26.0, 0.15, 27.0, 0.9], height: 1.85, label: "the drinks machine", facing: north}
+  - {id: hall_seats, kind: seats, rect: [12.5, 0.2, 14.9, 0.7], height: 0.85, label: "the exit hall seats", facing: north}
+  - {id: hall_plant, kind: plant, rect: [33.0, 0.3, 33.8, 1.1], height: 1.4, label: "the exit hall palm"}
+  # the duty-free shop and the staff room, behind the passages' walls
+  - {id: duty_free_shelves, kind: shelf, rect: [17.4, 5.0, 21.6, 5.6], height: 1.8}
+  - {id: staff_lockers, kind: cabinet, rect: [24.4, 5.0, 28.6, 5.6], height: 1.9}
+  # gate B12's open seating
+  - {id: b12_seats_1, kind: seats, rect: [37.0, 3.6, 43.0, 4.6], height: 0.85, facing: south, label: "the gate B12 seats"}
+  - {id: b12_seats_2, kind: seats, rect: [37.0, 5.4, 43.0, 6.4], height: 0.85, facing: north}
+  - {id: b12_seats_3, kind: seats, rect: [37.0, 7.8, 43.0, 8.8], height: 0.85, facing: north, label: "the gate B12 front seats"}
+  - {id: podium_b12, kind: gate_podium, rect: [39.4, 0.4, 40.6, 1.1], height: 1.05, label: "gate B12's podium", facing: north}
+  - {id: windows_b12, kind: window, rect: [34.5, -0.1, 38.8, 0.1], height: 2.5}
+  - {id: vending, kind: vending_machine, rect: [45.1, 10.6, 45.9, 11.6], height: 1.85, label: "the vending machine", facing: west}
+  # the café and the restrooms
+  - {id: cafe_counter, kind: counter, rect: [32.4, 24.8, 38.6, 25.6], height: 1.0, label: "the café counter"}
+  - {id: cafe_table_1, kind: table, rect: [32.6, 17.0, 33.6, 18.0], height: 0.75}
+  - {id: cafe_table_2, kind: table, rect: [37.4, 17.0, 38.4, 18.0], height: 0.75}
+  - {id: cafe_table_3, kind: table, rect: [32.6, 21.6, 33.6, 22.6], height: 0.75}
+  - {id: washbasins, kind: counter, rect: [39.4, 24.8, 45.6, 25.6], height: 0.9, label: "the washbasins"}
+  - {id: changing_table, kind: cabinet, rect: [39.2, 19.9, 39.9, 21.1], height: 0.9, label: "the baby-changing table"}
+  - {id: hand_dryers, kind: cabinet, rect: [45.0, 17.0, 45.7, 17.8], height: 1.4, label: "the hand dryers"}
+  - {id: restroom_door, kind: door, rect: [41.5, 14.9, 43.5, 15.1], state: open}
+  - {id: plant_w, kind: plant, rect: [0.3, 10.4, 1.1, 11.2], height: 1.4, label: "the concourse palm"}
 signs:
-  - {text: "GATE B14", at: [5.5, 19.6], height: 2.4, width: 1.6}
-  - {text: "CAFE", at: [19, 19.6], height: 2.4, width: 1.2}
-  - {text: "TOILETS", at: [29, 19.6], height: 2.4, width: 1.4}
-  - {text: "INFORMATION", at: [21.5, 0.2], height: 2.2, width: 1.8}
+  - {text: "GATE B10", at: [5.75, 10.2], height: 2.4, width: 1.4}
+  - {text: "GATE B11", at: [6, 14.8], height: 2.6, width: 1.4}
+  - {text: "GATE B13", at: [20, 14.8], height: 2.6, width: 1.4}
+  - {text: "GATE B12", at: [40, 10.2], height: 2.6, width: 1.4}
+  - {text: "CAFE", at: [35.5, 15.2], height: 2.4, width: 1.2}
+  - {text: "TOILETS", at: [42.5, 15.2], height: 2.4, width: 1.4}
+  - {text: "INFORMATION", at: [19.7, 0.2], height: 2.2, width: 1.8}
+  - {text: "DUTY FREE", at: [19.5, 4.3], height: 2.6, width: 1.8}
 landmarks:
-  - {id: security_exit, name: "the security exit", at: [16, 1.3]}
-  - {id: info_desk, name: "the information desk", at: [21.5, 1.3]}
-  - {id: gate_b12, name: "gate B12", at: [18, 10.5]}
-  - {id: gate_b14, name: "the gate B14 lounge", at: [5.5, 22.5]}
-  - {id: cafe, name: "the café", at: [19, 22.5]}
-  - {id: restrooms, name: "the restrooms", at: [31, 22.5]}
+  - {id: security_exit, name: "the security exit", at: [23, 2]}
+  - {id: info_desk, name: "the information desk", at: [19.5, 2]}
+  - {id: duty_free, name: "the duty-free shop", at: [17.5, 2]}
+  - {id: gate_b10, name: "gate B10", at: [7, 6]}
+  - {id: gate_b11, name: "gate B11", at: [12.5, 25]}
+  - {id: gate_b13, name: "gate B13", at: [26.5, 25]}
+  - {id: gate_b12, name: "gate B12", at: [40, 2]}
+  - {id: cafe, name: "the café", at: [35.5, 20.5]}
+  - {id: restrooms, name: "the restrooms", at: [42.5, 20.5]}
 aisles:
-  - {name: "the south walkway", from: [1.5, 4.8], to: [34, 4.8]}
-  - {name: "the middle walkway", from: [3, 10.5], to: [33, 10.5], stops: [7, 18, 27]}
-  - {name: "the concourse", from: [1.5, 17.8], to: [34, 17.8]}
-  - {name: "the west aisle", from: [3, 4.8], to: [3, 17.8], stops: [7.5, 14.5]}
-  - {name: "aisle 2", from: [11, 4.8], to: [11, 17.8], stops: [7.5]}
-  - {name: "aisle 3", from: [21, 4.8], to: [21, 17.8], stops: [7.5, 14.5]}
-  - {name: "the east aisle", from: [33, 4.8], to: [33, 17.8], stops: [7.5, 14.5]}
-  - {name: "the exit hall", from: [3, 1.3], to: [33, 1.3], stops: [13.5, 21.5]}
-  - {name: "the west passage", from: [7, 1.3], to: [7, 4.8]}
-  - {name: "the middle passage", from: [16, 1.3], to: [16, 4.8]}
-  - {name: "the east passage", from: [27, 1.3], to: [27, 4.8]}
-  - {name: "the lounge's first entrance", from: [3, 17.8], to: [3, 22.5]}
-  - {name: "the lounge's second entrance", from: [8, 17.8], to: [8, 22.5]}
-  - {name: "the café entrance", from: [19, 17.8], to: [19, 22.5]}
-  - {name: "the restroom door", from: [29, 17.8], to: [29, 22.5]}
-  - {name: "the lounge", from: [1.5, 22.5], to: [11.5, 22.5], stops: [5.5]}
-  - {name: "the restrooms", from: [26.5, 22.5], to: [33.5, 22.5], stops: [31]}
+  - {name: "the concourse's south side", from: [2.5, 11.5], to: [44.5, 11.5]}
+  - {name: "the concourse's north side", from: [2.5, 13.5], to: [44.5, 13.5]}
+  - {name: "gate B11's west aisle", from: [2.5, 11.5], to: [2.5, 25]}
+  - {name: "gate B11's middle aisle", from: [9, 11.5], to: [9, 25]}
+  - {name: "the aisle between gates B11 and B13", from: [16, 11.5], to: [16, 25]}
+  - {name: "gate B13's middle aisle", from: [23, 11.5], to: [23, 25]}
+  - {name: "gate B13's east aisle", from: [30, 13.5], to: [30, 25]}
+  - {name: "the aisle between the seat rows", from: [2.5, 19.5], to: [30, 19.5]}
+  - {name: "the window walkway", from: [2.5, 25], to: [30, 25], stops: [12.5, 26.5]}
+  - {name: "the lounge's west entrance", from: [2.5, 11.5], to: [2.5, 6]}
+  - {name: "the lounge's east entrance", from: [9, 11.5], to: [9, 6]}
+  - {name: "the gate B10 lounge", from: [1.5, 6], to: [10.3, 6], stops: [5, 7]}
+  - {name: "the exit hall", from: [13.5, 2], to: [32.5, 2], stops: [17.5, 19.5, 26.5]}
+  - {name: "the west passage", from: [16, 2], to: [16, 11.5]}
+  - {name: "the middle passage", from: [23, 2], to: [23, 11.5]}
+  - {name: "the east passage", from: [32.5, 2], to: [32.5, 11.5]}
+  - {name: "gate B12's west aisle", from: [35.5, 11.5], to: [35.5, 2]}
+  - {name: "gate B12's east aisle", from: [44.5, 11.5], to: [44.5, 2]}
+  - {name: "gate B12's window walkway", from: [35.5, 2], to: [44.5, 2], stops: [40]}
+  - {name: "the café entrance", from: [35.5, 13.5], to: [35.5, 20.5]}
+  - {name: "the restroom door", from: [42.5, 13.5], to: [42.5, 20.5]}
+  - {name: "the restrooms", from: [40.5, 20.5], to: [44.5, 20.5]}
 map:
   places:
-    p030_013:
-      xy: [3, 1.3]
+    p135_020:
+      xy: [13.5, 2]
       name: the exit hall by the exit hall seats
-    p070_013:
-      xy: [7, 1.3]
+    p160_020:
+      xy: [16, 2]
       name: where the exit hall meets the west passage
-    p135_013:
-      xy: [13.5, 1.3]
-      name: the exit hall by the drinks machine
-    security_exit:
-      xy: [16, 1.3]
-      name: the security exit
+    duty_free:
+      xy: [17.5, 2]
+      name: the duty-free shop
     info_desk:
-      xy: [21.5, 1.3]
+      xy: [19.5, 2]
       name: the information desk
-    p270_013:
-      xy: [27, 1.3]
+    security_exit:
+      xy: [23, 2]
+      name: the security exit
+    p265_020:
+      xy: [26.5, 2]
+      name: the exit hall by the drinks machine
+    p325_020:
+      xy: [32.5, 2]
       name: where the exit hall meets the east passage
-    p330_013:
-      xy: [33, 1.3]
-      name: the exit hall by the exit hall palm
-    p015_048:
-      xy: [1.5, 4.8]
-      name: the south walkway by the west seats
-    p030_048:
-      xy: [3, 4.8]
-      name: where the south walkway meets the west aisle
-    p070_048:
-      xy: [7, 4.8]
-      name: where the south walkway meets the west passage
-    p110_048:
-      xy: [11, 4.8]
-      name: where the south walkway meets aisle 2
-    p160_048:
-      xy: [16, 4.8]
-      name: where the south walkway meets the middle passage
-    p210_048:
-      xy: [21, 4.8]
-      name: where the south walkway meets aisle 3
-    p270_048:
-      xy: [27, 4.8]
-      name: where the south walkway meets the east passage
-    p330_048:
-      xy: [33, 4.8]
-      name: where the south walkway meets the east aisle
-    p340_048:
-      xy: [34, 4.8]
-      name: the south walkway by the gate B10 seats
-    p030_075:
-      xy: [3, 7.5]
-      name: the west aisle by the west seats
-    p110_075:
-      xy: [11, 7.5]
-      name: aisle 2 by the gate B12 seats
-    p210_075:
-      xy: [21, 7.5]
-      name: aisle 3 by the gate B10 seats
-    p330_075:
-      xy: [33, 7.5]
-      name: the east aisle by the gate B10 seats
-    p030_105:
-      xy: [3, 10.5]
-      name: where the middle walkway meets the west aisle
-    p070_105:
-      xy: [7, 10.5]
-      name: the middle walkway by the window seats
-    p110_105:
-      xy: [11, 10.5]
-      name: where the middle walkway meets aisle 2
+    p355_020:
+      xy: [35.5, 2]
+      name: where gate B12's west aisle meets gate B12's window walkway
     gate_b12:
-      xy: [18, 10.5]
+      xy: [40, 2]
       name: gate B12
-    p210_105:
-      xy: [21, 10.5]
-      name: where the middle walkway meets aisle 3
-    p270_105:
-      xy: [27, 10.5]
-      name: the middle walkway by the east seats
-    p330_105:
-      xy: [33, 10.5]
-      name: where the middle walkway meets the east aisle
-    p030_145:
-      xy: [3, 14.5]
-      name: the west aisle by the window seats
-    p210_145:
-      xy: [21, 14.5]
-      name: aisle 3 by the east seats
-    p330_145:
-      xy: [33, 14.5]
-      name: the east aisle by the east seats
-    p015_178:
-      xy: [1.5, 17.8]
-      name: the concourse by the gate B14 lounge
-    p030_178:
-      xy: [3, 17.8]
-      name: where the concourse meets the west aisle
-    p080_178:
-      xy: [8, 17.8]
-      name: where the concourse meets the lounge's second entrance
-    p110_178:
-      xy: [11, 17.8]
-      name: where the concourse meets aisle 2
-    p190_178:
-      xy: [19, 17.8]
-      name: "where the concourse meets the caf\xE9 entrance"
-    p210_178:
-      xy: [21, 17.8]
-      name: where the concourse meets aisle 3
-    p290_178:
-      xy: [29, 17.8]
-      name: where the concourse meets the restroom door
-    p330_178:
-      xy: [33, 17.8]
-      name: where the concourse meets the east aisle
-    p340_178:
-      xy: [34, 17.8]
-      name: the concourse by the charging station
-    p015_225:
-      xy: [1.5, 22.5]
-      name: the lounge by the gate floor
-    p030_225:
-      xy: [3, 22.5]
-      name: where the lounge's first entrance meets the lounge
-    gate_b14:
-      xy: [5.5, 22.5]
-      name: the gate B14 lounge
-    p080_225:
-      xy: [8, 22.5]
-      name: where the lounge's second entrance meets the lounge
-    p115_225:
-      xy: [11.5, 22.5]
-      name: the lounge by gate B14
+    p445_020:
+      xy: [44.5, 2]
+      name: where gate B12's east aisle meets gate B12's window walkway
+    p015_060:
+      xy: [1.5, 6]
+      name: the gate B10 lounge by the gate B10 seats
+    p025_060:
+      xy: [2.5, 6]
+      name: where the lounge's west entrance meets the gate B10 lounge
+    p050_060:
+      xy: [5, 6]
+      name: the gate B10 lounge by the lounge's middle seats
+    gate_b10:
+      xy: [7, 6]
+      name: gate B10
+    p090_060:
+      xy: [9, 6]
+      name: where the lounge's east entrance meets the gate B10 lounge
+    p103_060:
+      xy: [10.3, 6]
+      name: the gate B10 lounge by gate B10's podium
+    p025_115:
+      xy: [2.5, 11.5]
+      name: where the concourse's south side meets gate B11's west aisle
+    p090_115:
+      xy: [9, 11.5]
+      name: where the concourse's south side meets gate B11's middle aisle
+    p160_115:
+      xy: [16, 11.5]
+      name: where the concourse's south side meets the aisle between gates B11 and B13
+    p230_115:
+      xy: [23, 11.5]
+      name: where the concourse's south side meets gate B13's middle aisle
+    p325_115:
+      xy: [32.5, 11.5]
+      name: where the concourse's south side meets the east passage
+    p355_115:
+      xy: [35.5, 11.5]
+      name: where the concourse's south side meets gate B12's west aisle
+    p445_115:
+      xy: [44.5, 11.5]
+      name: where the concourse's south side meets gate B12's east aisle
+    p025_135:
+      xy: [2.5, 13.5]
+      name: where the concourse's north side meets gate B11's west aisle
+    p090_135:
+      xy: [9, 13.5]
+      name: where the concourse's north side meets gate B11's middle aisle
+    p160_135:
+      xy: [16, 13.5]
+      name: where the concourse's north side meets the aisle between gates B11 and B13
+    p230_135:
+      xy: [23, 13.5]
+      name: where the concourse's north side meets gate B13's middle aisle
+    p300_135:
+      xy: [30, 13.5]
+      name: where the concourse's north side meets gate B13's east aisle
+    p355_135:
+      xy: [35.5, 13.5]
+      name: "where the concourse's north side meets the caf\xE9 entrance"
+    p425_135:
+      xy: [42.5, 13.5]
+      name: where the concourse's north side meets the restroom door
+    p445_135:
+      xy: [44.5, 13.5]
+      name: the concourse's north side by the vending machine
+    p025_195:
+      xy: [2.5, 19.5]
+      name: where gate B11's west aisle meets the aisle between the seat rows
+    p090_195:
+      xy: [9, 19.5]
+      name: where gate B11's middle aisle meets the aisle between the seat rows
+    p160_195:
+      xy: [16, 19.5]
+      name: where the aisle between gates B11 and B13 meets the aisle between the seat rows
+    p230_195:
+      xy: [23, 19.5]
+      name: where gate B13's middle aisle meets the aisle between the seat rows
+    p300_195:
+      xy: [30, 19.5]
+      name: where gate B13's east aisle meets the aisle between the seat rows
     cafe:
-      xy: [19, 22.5]
+      xy: [35.5, 20.5]
       name: "the caf\xE9"
-    p265_225:
-      xy: [26.5, 22.5]
-      name: the restrooms by the washbasins
-    p290_225:
-      xy: [29, 22.5]
-      name: where the restroom door meets the restrooms
+    p405_205:
+      xy: [40.5, 20.5]
+      name: the restrooms by the baby-changing table
     restrooms:
-      xy: [31, 22.5]
+      xy: [42.5, 20.5]
       name: the restrooms
-    p335_225:
-      xy: [33.5, 22.5]
+    p445_205:
+      xy: [44.5, 20.5]
       name: the restrooms by the hand dryers
+    p025_250:
+      xy: [2.5, 25]
+      name: where gate B11's west aisle meets the window walkway
+    p090_250:
+      xy: [9, 25]
+      name: where gate B11's middle aisle meets the window walkway
+    gate_b11:
+      xy: [12.5, 25]
+      name: gate B11
+    p160_250:
+      xy: [16, 25]
+      name: where the aisle between gates B11 and B13 meets the window walkway
+    p230_250:
+      xy: [23, 25]
+      name: where gate B13's middle aisle meets the window walkway
+    gate_b13:
+      xy: [26.5, 25]
+      name: gate B13
+    p300_250:
+      xy: [30, 25]
+      name: where gate B13's east aisle meets the window walkway
   edges:
-  - [cafe, p190_178]
-  - [gate_b12, p110_105]
-  - [gate_b12, p210_105]
-  - [gate_b14, p030_225]
-  - [gate_b14, p080_225]
-  - [info_desk, p270_013]
+  - [cafe, p355_135]
+  - [duty_free, info_desk]
+  - [duty_free, p160_020]
+  - [gate_b10, p050_060]
+  - [gate_b10, p090_060]
+  - [gate_b11, p090_250]
+  - [gate_b11, p160_250]
+  - [gate_b12, p355_020]
+  - [gate_b12, p445_020]
+  - [gate_b13, p230_250]
+  - [gate_b13, p300_250]
   - [info_desk, security_exit]
-  - [p015_048, p030_048]
-  - [p015_178, p030_178]
-  - [p015_225, p030_225]
-  - [p030_013, p070_013]
-  - [p030_048, p030_075]
-  - [p030_048, p070_048]
-  - [p030_075, p030_105]
-  - [p030_105, p030_145]
-  - [p030_105, p070_105]
-  - [p030_145, p030_178]
-  - [p030_178, p030_225]
-  - [p030_178, p080_178]
-  - [p070_013, p070_048]
-  - [p070_013, p135_013]
-  - [p070_048, p110_048]
-  - [p070_105, p110_105]
-  - [p080_178, p080_225]
-  - [p080_178, p110_178]
-  - [p080_225, p115_225]
-  - [p110_048, p110_075]
-  - [p110_048, p160_048]
-  - [p110_075, p110_105]
-  - [p110_105, p110_178]
-  - [p110_178, p190_178]
-  - [p135_013, security_exit]
-  - [p160_048, p210_048]
-  - [p160_048, security_exit]
-  - [p190_178, p210_178]
-  - [p210_048, p210_075]
-  - [p210_048, p270_048]
-  - [p210_075, p210_105]
-  - [p210_105, p210_145]
-  - [p210_105, p270_105]
-  - [p210_145, p210_178]
-  - [p210_178, p290_178]
-  - [p265_225, p290_225]
-  - [p270_013, p270_048]
-  - [p270_013, p330_013]
-  - [p270_048, p330_048]
-  - [p270_105, p330_105]
-  - [p290_178, p290_225]
-  - [p290_178, p330_178]
-  - [p290_225, restrooms]
-  - [p330_048, p330_075]
-  - [p330_048, p340_048]
-  - [p330_075, p330_105]
-  - [p330_105, p330_145]
-  - [p330_145, p330_178]
-  - [p330_178, p340_178]
-  - [p335_225, restrooms]
+  - [p015_060, p025_060]
+  - [p025_060, p025_115]
+  - [p025_060, p050_060]
+  - [p025_115, p025_135]
+  - [p025_115, p090_115]
+  - [p025_135, p025_195]
+  - [p025_135, p090_135]
+  - [p025_195, p025_250]
+  - [p025_195, p090_195]
+  - [p025_250, p090_250]
+  - [p090_060, p090_115]
+  - [p090_060, p103_060]
+  - [p090_115, p090_135]
+  - [p090_115, p160_115]
+  - [p090_135, p090_195]
+  - [p090_135, p160_135]
+  - [p090_195, p090_250]
+  - [p090_195, p160_195]
+  - [p135_020, p160_020]
+  - [p160_020, p160_115]
+  - [p160_115, p160_135]
+  - [p160_115, p230_115]
+  - [p160_135, p160_195]
+  - [p160_135, p230_135]
+  - [p160_195, p160_250]
+  - [p160_195, p230_195]
+  - [p160_250, p230_250]
+  - [p230_115, p230_135]
+  - [p230_115, p325_115]
+  - [p230_115, security_exit]
+  - [p230_135, p230_195]
+  - [p230_135, p300_135]
+  - [p230_195, p230_250]
+  - [p230_195, p300_195]
+  - [p265_020, p325_020]
+  - [p265_020, security_exit]
+  - [p300_135, p300_195]
+  - [p300_135, p355_135]
+  - [p300_195, p300_250]
+  - [p325_020, p325_115]
+  - [p325_115, p355_115]
+  - [p355_020, p355_115]
+  - [p355_115, p445_115]
+  - [p355_135, p425_135]
+  - [p405_205, restrooms]
+  - [p425_135, p445_135]
+  - [p425_135, restrooms]
+  - [p445_020, p445_115]
+  - [p445_205, restrooms]
