@@ -1,4 +1,4 @@
-"""The airport example's recorded blind pass (docs/blind/airport/pass1.json) covers every
+"""The airport example's recorded blind passes (docs/blind/airport/passN.json) each cover every
 situation and every fact of its catalogue, quotes only the describer's words, names each
 situation, and its totals add up."""
 
@@ -8,16 +8,18 @@ import json
 import re
 from collections import Counter
 
+import pytest
 import yaml
 
 from tests.conftest import ROOT
 
-RECORD = ROOT / "docs" / "blind" / "airport" / "pass1.json"
+PASSES = sorted((ROOT / "docs" / "blind" / "airport").glob("pass*.json"))
 CATALOGUE = ROOT / "examples" / "airport-env" / "airport" / "situations.yaml"
 
 
-def test_the_blind_pass_names_every_situation_of_the_airport_in_the_describers_words():
-    record = json.loads(RECORD.read_text(encoding="utf-8"))
+@pytest.mark.parametrize("record_file", PASSES, ids=lambda p: p.stem)
+def test_the_blind_pass_names_every_situation_of_the_airport_in_the_describers_words(record_file):
+    record = json.loads(record_file.read_text(encoding="utf-8"))
     catalogue = yaml.safe_load(CATALOGUE.read_text(encoding="utf-8"))["situations"]
     assert set(record["situations"]) == set(catalogue)
     regions = [s["region"] for s in record["situations"].values()]
@@ -42,3 +44,8 @@ def test_the_blind_pass_names_every_situation_of_the_airport_in_the_describers_w
                 assert (quoted.group(1) if quoted else g["words"]) in description, (sid, g)
     kinds = ("recovered", "partly", "missed")
     assert record["totals"] == {**{k: totals[k] for k in kinds}, "facts": sum(totals.values())}
+
+
+def test_the_latest_pass_is_of_the_current_layout():
+    latest = json.loads(PASSES[-1].read_text(encoding="utf-8"))
+    assert len(PASSES) >= 2 and "own layout" in latest["about"]
