@@ -6,8 +6,6 @@ import asyncio
 import base64
 import dataclasses
 import json
-import os
-import shutil
 from concurrent.futures import ThreadPoolExecutor
 
 import pytest
@@ -79,45 +77,6 @@ def test_the_page_is_self_contained(page_file):
         "uniform",
         "reference",
     }
-
-
-def _chromium():
-    for name in ("chromium", "chromium-browser", "google-chrome"):
-        path = shutil.which(name)
-        if path:
-            return path
-    return None
-
-
-@pytest.fixture(scope="module")
-def browser():
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        if os.environ.get("CI"):
-            pytest.fail("playwright is not installed: CI must test the viewer in a real browser")
-        pytest.skip("playwright is not installed")
-    exe = _chromium()
-    if exe is None:
-        if os.environ.get("CI"):
-            pytest.fail("no Chromium on this machine: CI must install Debian's chromium")
-        pytest.skip("no Chromium")
-    with sync_playwright() as p:
-        b = p.chromium.launch(
-            executable_path=exe,
-            args=[
-                "--headless",
-                "--no-sandbox",
-                "--disable-gpu",
-                "--disable-quic",
-                "--no-first-run",
-                "--disable-background-networking",
-                "--disable-component-update",
-                "--disable-sync",
-            ],
-        )
-        yield b
-        b.close()
 
 
 def test_the_page_loads_filters_and_draws_routes_in_a_browser(page_file, browser):

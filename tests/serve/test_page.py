@@ -5,51 +5,7 @@ update, says when the mission ends, and breaks no rule of its Content-Security-P
 
 from __future__ import annotations
 
-import os
-import shutil
-
-import pytest
-
 from tests.serve.conftest import ROBOT, corridor_mission
-
-
-def _chromium() -> str | None:
-    for name in ("chromium", "chromium-browser", "google-chrome"):
-        path = shutil.which(name)
-        if path:
-            return path
-    return None
-
-
-@pytest.fixture(scope="module")
-def browser():
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        if os.environ.get("CI"):
-            pytest.fail("playwright is not installed: CI must test the live page in a real browser")
-        pytest.skip("playwright is not installed")
-    exe = _chromium()
-    if exe is None:
-        if os.environ.get("CI"):
-            pytest.fail("no Chromium on this machine: CI must install Debian's chromium")
-        pytest.skip("no Chromium")
-    with sync_playwright() as p:
-        b = p.chromium.launch(
-            executable_path=exe,
-            args=[
-                "--headless",
-                "--no-sandbox",
-                "--disable-gpu",
-                "--disable-quic",
-                "--no-first-run",
-                "--disable-background-networking",
-                "--disable-component-update",
-                "--disable-sync",
-            ],
-        )
-        yield b
-        b.close()
 
 
 def test_the_live_page_draws_the_mission_and_streams_its_judgments_in_a_browser(robot, browser):
