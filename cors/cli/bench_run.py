@@ -16,7 +16,19 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from cors.cli.common import fail_line
-from cors.cli.options import BenchmarkOption, DataOption
+from cors.cli.options import (
+    BaseUrlOption,
+    BenchmarkOption,
+    BothOrdersOption,
+    CacheOption,
+    DataOption,
+    DescriberBaseUrlOption,
+    MaxTokensFieldOption,
+    MaxTokensOption,
+    TemperatureOption,
+    ThinkingOption,
+    TimeoutOption,
+)
 from cors.errors import CorsError
 from cors.planners.registry import help_line
 
@@ -109,13 +121,8 @@ def run(
         str | None,
         typer.Option(help="Judging model, e.g. anthropic:claude-haiku-4-5 or openai:MODEL."),
     ] = None,
-    base_url: Annotated[
-        str | None,
-        typer.Option(help="Provider base URL (else ANTHROPIC_BASE_URL / OPENAI_BASE_URL)."),
-    ] = None,
-    max_tokens_field: Annotated[
-        str | None, typer.Option(help="openai: max_tokens or max_completion_tokens.")
-    ] = None,
+    base_url: BaseUrlOption = None,
+    max_tokens_field: MaxTokensFieldOption = None,
     describer: Annotated[
         str,
         typer.Option(
@@ -124,20 +131,12 @@ def run(
             )
         ),
     ] = "source",
-    describer_base_url: Annotated[
-        str | None,
-        typer.Option(help="Base URL for the describer's provider (default: --base-url)."),
-    ] = None,
+    describer_base_url: DescriberBaseUrlOption = None,
     images: Annotated[
         Path | None,
         typer.Option(help=f"Describe the images of {RENDERS}, instead of rendering them."),
     ] = None,
-    cache: Annotated[
-        str | None,
-        typer.Option(
-            help="Model answer cache (SQLite; default $CORS_CACHE or ~/.cache/cors/models.sqlite)."
-        ),
-    ] = None,
+    cache: CacheOption = None,
     max_connections: Annotated[
         int, typer.Option(min=1, help="Model requests in flight at once.")
     ] = 8,
@@ -153,17 +152,11 @@ def run(
             )
         ),
     ] = None,
-    timeout: Annotated[float, typer.Option(help="Seconds per model request attempt.")] = 120.0,
-    max_tokens: Annotated[int, typer.Option(min=1, help="Max output tokens per answer.")] = 1024,
-    temperature: Annotated[
-        float | None, typer.Option(help="Sampling temperature (default: the provider's).")
-    ] = None,
-    thinking: Annotated[
-        int | None, typer.Option(help="Extended thinking budget in tokens (default: off).")
-    ] = None,
-    both_orders: Annotated[
-        bool, typer.Option(help="Ask every Compare in both orders; disagreement is a tie.")
-    ] = False,
+    timeout: TimeoutOption = 120.0,
+    max_tokens: MaxTokensOption = 1024,
+    temperature: TemperatureOption = None,
+    thinking: ThinkingOption = None,
+    both_orders: BothOrdersOption = False,
     dry_run: Annotated[
         bool,
         typer.Option(help="Send nothing: print how many calls the run would make and their cost."),

@@ -13,6 +13,17 @@ from typing import Annotated
 import typer
 
 from cors.cli.common import fail, fail_line
+from cors.cli.options import (
+    BaseUrlOption,
+    BothOrdersOption,
+    CacheOption,
+    DescriberBaseUrlOption,
+    MaxTokensFieldOption,
+    MaxTokensOption,
+    TemperatureOption,
+    ThinkingOption,
+    TimeoutOption,
+)
 from cors.errors import CorsError, install_hint
 from cors.serve.limits import Limits as _Limits
 
@@ -69,13 +80,8 @@ def serve(
             )
         ),
     ] = None,
-    base_url: Annotated[
-        str | None,
-        typer.Option(help="Provider base URL (else ANTHROPIC_BASE_URL / OPENAI_BASE_URL)."),
-    ] = None,
-    max_tokens_field: Annotated[
-        str | None, typer.Option(help="openai: max_tokens or max_completion_tokens.")
-    ] = None,
+    base_url: BaseUrlOption = None,
+    max_tokens_field: MaxTokensFieldOption = None,
     describer: Annotated[
         str | None,
         typer.Option(
@@ -85,16 +91,8 @@ def serve(
             )
         ),
     ] = None,
-    describer_base_url: Annotated[
-        str | None,
-        typer.Option(help="Base URL for the describer's provider (default: --base-url)."),
-    ] = None,
-    cache: Annotated[
-        str | None,
-        typer.Option(
-            help="Model answer cache (SQLite; default $CORS_CACHE or ~/.cache/cors/models.sqlite)."
-        ),
-    ] = None,
+    describer_base_url: DescriberBaseUrlOption = None,
+    cache: CacheOption = None,
     max_connections: Annotated[
         int, typer.Option(min=1, help="Model requests in flight at once, all missions together.")
     ] = 8,
@@ -110,17 +108,11 @@ def serve(
             )
         ),
     ] = None,
-    timeout: Annotated[float, typer.Option(help="Seconds per model request attempt.")] = 120.0,
-    max_tokens: Annotated[int, typer.Option(min=1, help="Max output tokens per answer.")] = 1024,
-    temperature: Annotated[
-        float | None, typer.Option(help="Sampling temperature (default: the provider's).")
-    ] = None,
-    thinking: Annotated[
-        int | None, typer.Option(help="Extended thinking budget in tokens (default: off).")
-    ] = None,
-    both_orders: Annotated[
-        bool, typer.Option(help="Ask every Compare in both orders; disagreement is a tie.")
-    ] = False,
+    timeout: TimeoutOption = 120.0,
+    max_tokens: MaxTokensOption = 1024,
+    temperature: TemperatureOption = None,
+    thinking: ThinkingOption = None,
+    both_orders: BothOrdersOption = False,
     retry_delay: Annotated[
         float, typer.Option(min=0, help="Base seconds of the backoff between model attempts.")
     ] = 1.0,
