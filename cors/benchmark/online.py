@@ -69,7 +69,7 @@ class OnlineTrackError(CorsError):
 
 
 @dataclass(frozen=True)
-class Situation:
+class RegionSet:
     """The regions on the map at one moment: id → (rectangle, text), and their ranking."""
 
     regions: Mapping[str, tuple[tuple[float, float, float, float], str]]
@@ -93,8 +93,8 @@ class OnlineProblem:
     phrasing: int
     instruction: str
     base: TopologicalMap
-    initial: Situation
-    final: Situation
+    initial: RegionSet
+    final: RegionSet
     initial_map: TopologicalMap
     final_map: TopologicalMap
     changed: frozenset[str]
@@ -119,18 +119,18 @@ def _corners(box: tuple[float, float, float, float]) -> tuple[tuple[float, float
     return ((x0, y0), (x1, y0), (x1, y1), (x0, y1))
 
 
-def situation_map(base: TopologicalMap, situation: Situation) -> TopologicalMap:
+def situation_map(base: TopologicalMap, situation: RegionSet) -> TopologicalMap:
     """``base`` with the situation's regions."""
     return base.with_regions(
         Region(r, rect(*box), text) for r, (box, text) in situation.regions.items()
     )
 
 
-def _situation(scn: Scenario, rename: Mapping[str, str] | None = None) -> Situation:
+def _situation(scn: Scenario, rename: Mapping[str, str] | None = None) -> RegionSet:
     rename = rename or {}
     regions = {rename.get(r, r): (reg.rect, scn.texts[r]) for r, reg in scn.regions.items()}
     groups = tuple(tuple(rename.get(r, r) for r in g) for g in scn.reference.groups)
-    return Situation(regions, Ranking(groups), frozenset(rename.get(r, r) for r in scn.critical))
+    return RegionSet(regions, Ranking(groups), frozenset(rename.get(r, r) for r in scn.critical))
 
 
 def _same_rects(a: Scenario, b: Scenario) -> dict[str, str] | None:
@@ -146,7 +146,7 @@ def _group(scn: Scenario) -> int:
     return scn.pairs_with or scn.number
 
 
-def variants_of(scenarios: Sequence[Scenario]) -> list[tuple[str, Scenario, Situation, Situation]]:
+def variants_of(scenarios: Sequence[Scenario]) -> list[tuple[str, Scenario, RegionSet, RegionSet]]:
     """Every (variant, first scenario, situation at the start, final situation) of an
     environment's scenarios."""
     out = []
@@ -168,13 +168,13 @@ def variants_of(scenarios: Sequence[Scenario]) -> list[tuple[str, Scenario, Situ
     return out
 
 
-def _without(sit: Situation, region: str) -> Situation:
+def _without(sit: RegionSet, region: str) -> RegionSet:
     """``sit`` with ``region`` gone: out of the map, the ranking and the critical set."""
     assert sit.ranking is not None
     groups = tuple(g for g in (tuple(r for r in g if r != region) for g in sit.ranking.groups) if g)
     regions = {r: v for r, v in sit.regions.items() if r != region}
     ranking = Ranking(groups) if regions else None
-    return Situation(regions, ranking, sit.critical - {region})
+    return RegionSet(regions, ranking, sit.critical - {region})
 
 
 def _route(tmap: TopologicalMap, start: Place, goal: Place, ranking: Ranking | None) -> Route:
@@ -183,7 +183,7 @@ def _route(tmap: TopologicalMap, start: Place, goal: Place, ranking: Ranking | N
     )
 
 
-def changed_regions(initial: Situation, final: Situation) -> frozenset[str]:
+def changed_regions(initial: RegionSet, final: RegionSet) -> frozenset[str]:
     """The regions whose rectangle or text differs between the two situations."""
     return frozenset(
         r
@@ -192,7 +192,7 @@ def changed_regions(initial: Situation, final: Situation) -> frozenset[str]:
     )
 
 
-def _changed_boxes(initial: Situation, final: Situation, changed: Iterable[str]):
+def _changed_boxes(initial: RegionSet, final: RegionSet, changed: Iterable[str]):
     return [(final.regions.get(r) or initial.regions[r])[0] for r in changed]
 
 
@@ -200,8 +200,8 @@ def make_problem(
     env_id: str,
     variant: str,
     first: Scenario,
-    initial: Situation,
-    final: Situation,
+    initial: RegionSet,
+    final: RegionSet,
     maps: tuple[TopologicalMap, TopologicalMap, TopologicalMap],
     pair: int,
     instruction: Any,
@@ -491,7 +491,7 @@ __all__ = [
     "VARIANTS",
     "OnlineProblem",
     "OnlineTrackError",
-    "Situation",
+    "RegionSet",
     "drive",
     "make_problem",
     "online_problems",

@@ -22,13 +22,8 @@ from shapely.geometry import LineString, box
 from typer.testing import CliRunner
 
 from tests.benchmark.test_user_env import (
-    CRITICAL_SCENARIOS,
-    DESIGN,
-    NO_DETOUR_SCENARIOS,
-    PLANNERS,
     TUTORIAL,
-    independent_outcomes,
-    scenario_graph,
+    assert_design_rows,
 )
 from tests.conftest import EXAMPLES
 
@@ -144,35 +139,7 @@ def test_the_airport_has_its_own_map_not_the_offices():
 
 def test_the_model_free_planners_give_the_design_rows_on_the_airport(airport):
     root, outputs, records = airport
-    scenarios = {s["number"]: s for s in read(root, "scenarios.yaml")["scenarios"]}
-    situations, floorplan = (
-        read(root, "situations.yaml")["situations"],
-        read(root, "floorplan.yaml"),
-    )
-    places = {k: v["xy"] for k, v in floorplan["map"]["places"].items()}
-    graphs = {n: scenario_graph(floorplan, s) for n, s in scenarios.items()}
-    by_planner: dict[str, dict[int, set]] = {}
-    for record in records:
-        n = record["scenario_number"]
-        outcome = independent_outcomes(record, scenarios[n], graphs[n], situations, places)
-        by_planner.setdefault(PLANNERS[record["planner"]], {}).setdefault(n, set()).add(outcome)
-    for label, (matches, violations, over) in DESIGN.items():
-        per_scenario = by_planner[label]
-        assert sorted(per_scenario) == list(range(1, 10))
-        assert all(len(outcomes) == 1 for outcomes in per_scenario.values()), (label, per_scenario)
-        got = {n: next(iter(o)) for n, o in per_scenario.items()}
-        assert {n for n, o in got.items() if o[0]} == matches, label
-        assert {n for n, o in got.items() if o[1]} == violations, label
-        assert {n for n, o in got.items() if o[2]} == over, label
-        bm, cv, oc = (
-            100 * len(matches) / 9,
-            100 * len(violations) / len(CRITICAL_SCENARIOS),
-            100 * len(over) / len(NO_DETOUR_SCENARIOS),
-        )
-        row = f"BM {bm:5.1f}  CV {cv:5.1f}  OC {oc:5.1f}"
-        assert any(
-            line.strip().startswith(label) and row in line for line in outputs["run"].splitlines()
-        ), (row, outputs["run"])
+    assert_design_rows(root / "airport", records, outputs["run"])
 
 
 def independent_rho(root: Path, records: list[dict]) -> dict[str, list[float]]:

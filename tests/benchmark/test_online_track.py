@@ -142,7 +142,6 @@ def test_the_driven_route_is_a_route_on_the_map_and_offline_never_observes(sampl
 
 
 def test_offline_drives_into_what_appeared_where_online_goes_round(sample, records):
-    problems = {p.id: p for p in sample}
     by = {(r["id"], r["row"]): r for r in records}
     into = 0
     for p in sample:
@@ -155,7 +154,6 @@ def test_offline_drives_into_what_appeared_where_online_goes_round(sample, recor
             assert not offline["outcome"]["behavior_match"]
             into += 1
     assert into > 0
-    assert problems  # the sample is not empty
 
 
 def test_the_reference_judge_knows_both_situations(problems):

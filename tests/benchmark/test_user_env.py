@@ -184,21 +184,19 @@ def independent_outcomes(
     return match, bool(crossed & critical), detour and not scenario["detour"]
 
 
-def test_the_model_free_planners_give_the_design_rows_on_the_office(tutorial):
-    outputs, home = tutorial
-    env = home / FOLDER / "office"
+def assert_design_rows(env: Path, records, run_output: str) -> None:
+    """The model-free planners' outcomes on the environment folder ``env``, recomputed from
+    its files and the records' routes, are the design rows, and ``run_output`` prints them."""
     read = lambda name: yaml.safe_load((env / name).read_text("utf-8"))  # noqa: E731
     scenarios = {s["number"]: s for s in read("scenarios.yaml")["scenarios"]}
     situations, floorplan = read("situations.yaml")["situations"], read("floorplan.yaml")
     places = {k: v["xy"] for k, v in floorplan["map"]["places"].items()}
     graphs = {n: scenario_graph(floorplan, s) for n, s in scenarios.items()}
     by_planner: dict[str, dict[int, set]] = {}
-    for record in office_records(home):
+    for record in records:
         n = record["scenario_number"]
         outcome = independent_outcomes(record, scenarios[n], graphs[n], situations, places)
-        by_planner.setdefault(PLANNERS[record["planner"]], {}).setdefault(
-            record["scenario_number"], set()
-        ).add(outcome)
+        by_planner.setdefault(PLANNERS[record["planner"]], {}).setdefault(n, set()).add(outcome)
     for label, (matches, violations, over) in DESIGN.items():
         per_scenario = by_planner[label]
         assert sorted(per_scenario) == list(range(1, 10))
@@ -215,9 +213,13 @@ def test_the_model_free_planners_give_the_design_rows_on_the_office(tutorial):
         )
         row = f"BM {bm:5.1f}  CV {cv:5.1f}  OC {oc:5.1f}"
         assert any(
-            line.strip().startswith(label) and row in line
-            for line in outputs["bench run"].splitlines()
-        ), (row, outputs["bench run"])
+            line.strip().startswith(label) and row in line for line in run_output.splitlines()
+        ), (row, run_output)
+
+
+def test_the_model_free_planners_give_the_design_rows_on_the_office(tutorial):
+    outputs, home = tutorial
+    assert_design_rows(home / FOLDER / "office", office_records(home), outputs["bench run"])
 
 
 def test_the_tutorial_shows_the_table_the_run_prints(tutorial):
